@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.16)
+project(SimpleFluids LANGUAGES C CXX)
+
+# Release by default: the chapters are real-time programs and the tests run many steps.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# Every dependency comes from Debian's packages (tools/setup-debian.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glfw3 3.3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)   # 1.86, GLFW + OpenGL3 backends inside
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+enable_testing()
+
+add_subdirectory(common)
+add_subdirectory(chapters)
+add_subdirectory(exercises)
+add_subdirectory(tests)
+add_subdirectory(book)

@@ -1,0 +1,43 @@
+// Chapter 00's solver: a scalar field (heat, dye) diffusing on the GPU, one fragment pass per
+// substep, painted with the mouse, shown through a colormap.
+#pragma once
+
+#include "app/simulation.h"
+#include "gl/field.h"
+
+namespace hello {
+
+// The chapter's parameters, declared once for the panel, --set, scenes and --list-params.
+void declareParameters(sf::app::Registry& params);
+
+class HelloGrid final : public sf::app::Simulation {
+ public:
+  explicit HelloGrid(const sf::app::Setup& setup);
+
+  void step() override;
+  double dt() const override { return params_.number("dt"); }
+  double dx() const override { return 1.0 / n_; }
+  int width() const override { return n_; }
+  int height() const override { return n_; }
+  void draw() override;
+  sf::gl::PassList& passes() override { return passes_; }
+  std::vector<sf::cpu::NamedArray> fields() override;
+  sf::cpu::Diagnostics diagnose() override;
+  void paint(const sf::app::Brush& brush) override;
+  std::string reloadShaders() override;
+
+  // For tests and the benchmark: the field being diffused.
+  sf::gl::Field& field() { return state_.read(); }
+
+ private:
+  const sf::app::Registry& params_;
+  int n_;
+  sf::gl::PingPong state_;
+  sf::gl::Program diffuse_, paint_, display_;
+  sf::gl::PassList passes_;
+};
+
+// For main.cpp and the tests: the chapter as the framework runs it.
+sf::app::Chapter chapter();
+
+}  // namespace hello

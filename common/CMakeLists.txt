@@ -1,0 +1,15 @@
+# The framework every chapter links: GL plumbing, the program loop, CPU grids and diagnostics.
+
+add_library(sf_cpu STATIC cpu/grid.cpp cpu/diagnostics.cpp)
+target_include_directories(sf_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_cpu PUBLIC Eigen3::Eigen)
+
+add_library(sf_gl STATIC gl/context.cpp gl/shader.cpp gl/field.cpp gl/pass.cpp gl/canvas.cpp gl/paths.cpp)
+target_include_directories(sf_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_gl PUBLIC sf_cpu PkgConfig::EPOXY glfw)
+# Shaders, scenes and exercises are found from the source tree whatever the working directory.
+target_compile_definitions(sf_gl PRIVATE SF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_library(sf_app STATIC app/params.cpp app/scene.cpp app/files.cpp app/session.cpp app/run.cpp app/window.cpp)
+target_include_directories(sf_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sf_app PUBLIC sf_gl tomlplusplus::tomlplusplus CLI11::CLI11 PkgConfig::IMGUI PkgConfig::STB)

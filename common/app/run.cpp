@@ -1,0 +1,171 @@
+// The chapter program: command line (DESIGN §4), then the headless loop or the window.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "app/errors.h"
+#include "app/files.h"
+#include "app/session.h"
+
+namespace fs = std::filesystem;
+
+namespace sf::app {
+
+namespace {
+
+struct Options {
+  bool headless = false;
+  long steps = -1;  // -1: 100 headless, unlimited in the window
+  std::vector<std::string> sets;
+  std::string scene, png, frames, stats, dump;
+  int every = 10;
+  int scale = 0;  // 0: Session::defaultScale()
+  std::uint64_t seed = 1;
+  bool listParams = false;
+  bool learner = false;
+};
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// DIR/<field>.npy for each field, and DIR/fields.json saying what they are.
+void writeDump(Session& session, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ostringstream meta;
+  meta.precision(17);
+  meta << "{\n  \"chapter\": " << jsonString(session.chapter().id) << ",\n  \"step\": " << session.steps()
+       << ",\n  \"t\": " << session.time() << ",\n  \"dx\": " << session.sim().dx()
+       << ",\n  \"layout\": \"float32, C order; 2D fields are [y, x] with y = 0 the bottom row (cell centres at ((i + 0.5) dx, (j + 0.5) dx))\",\n  \"fields\": [";
+  std::string sep = "\n";
+  for (const auto& a : session.sim().fields()) {
+    writeNpy(dir / (a.name + ".npy"), a);
+    meta << sep << "    {\"name\": " << jsonString(a.name) << ", \"file\": " << jsonString(a.name + ".npy") << ", \"axes\": "
+         << jsonString(a.axes) << ", \"shape\": [";
+    for (size_t k = 0; k < a.shape.size(); ++k) meta << (k ? ", " : "") << a.shape[k];
+    meta << "]}";
+    sep = ",\n";
+  }
+  meta << "\n  ],\n  \"params\": {";
+  sep = "\n";
+  for (const auto& p : session.params().all()) {
+    meta << sep << "    " << jsonString(p.name) << ": " << jsonString(p.text());
+    sep = ",\n";
+  }
+  meta << "\n  }\n}\n";
+  writeFileAtomically(dir / "fields.json", meta.str());
+}
+
+int runHeadless(Session& session, const Options& o) {
+  const long steps = o.steps < 0 ? 100 : o.steps;
+  const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  const bool progress = ::isatty(2);
+  std::string stats;
+  if (!o.stats.empty()) stats = session.statsHeader() + session.statsRow();
+  if (!o.frames.empty()) fs::create_directories(o.frames);
+  auto frame = [&](long n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", n);
+    session.writePng((fs::path(o.frames) / name).string(), scale);
+  };
+  if (!o.frames.empty()) frame(0);
+  const auto start = std::chrono::steady_clock::now();
+  for (long n = 1; n <= steps; ++n) {
+    session.step();
+    if (!o.stats.empty()) stats += session.statsRow();
+    if (!o.frames.empty() && n % o.every == 0) frame(n);
+    if (progress && (n % 10 == 0 || n == steps)) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\r%s: step %ld/%ld  %.2f ms/step  ", session.chapter().id.c_str(), n, steps, 1e3 * s / n);
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  if (!o.stats.empty()) writeFileAtomically(o.stats, stats);
+  if (!o.png.empty()) session.writePng(o.png, scale);
+  if (!o.dump.empty()) writeDump(session, o.dump);
+  std::vector<std::string> wrote;
+  if (!o.png.empty()) wrote.push_back(o.png);
+  if (!o.frames.empty()) wrote.push_back(o.frames + "/ (every " + std::to_string(o.every) + " steps)");
+  if (!o.stats.empty()) wrote.push_back(o.stats);
+  if (!o.dump.empty()) wrote.push_back((fs::path(o.dump) / "").string());
+  std::string list;
+  for (const auto& w : wrote) list += (list.empty() ? " wrote " : ", ") + w;
+  std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), list.c_str());
+  return 0;
+}
+
+bool haveDisplay() {
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (w && *w);
+}
+
+}  // namespace
+
+int run(int argc, char** argv, const Chapter& chapter) {
+  Registry params;
+  chapter.declare(params);
+  Options o;
+  CLI::App cli{chapter.id + " — " + chapter.title};
+  cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");
+  cli.add_option("--steps", o.steps, "time steps to run (default 100 headless, unlimited in a window)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
+  cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
+  cli.add_option("--png", o.png, "write the final frame as a PNG");
+  cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
+  cli.add_option("--every", o.every, "K for --frames (default 10)")->check(CLI::PositiveNumber);
+  cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(CLI::PositiveNumber);
+  cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");
+  cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
+  cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)");
+  cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
+  cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << "\n(run with --help for the options)\n";
+    return kExitUsage;
+  }
+
+  try {
+    if (o.listParams) {
+      std::cout << params.describe();
+      return 0;
+    }
+    Scene scene = o.scene.empty() ? Scene() : Scene::load(o.scene);
+    scene.checkSections(chapter.sceneSections);
+    scene.applyParams(params);
+    for (const auto& s : o.sets) params.assign(s);
+
+    const bool window = !o.headless && haveDisplay();
+    if (!o.headless && !window) std::fprintf(stderr, "%s: no display, running headless\n", chapter.id.c_str());
+    auto context = window ? gl::Context::window(1280, 800, chapter.id + " — " + chapter.title) : gl::Context::headless();
+    Session session(chapter, params, std::move(scene),
+                    o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
+    if (!window) return runHeadless(session, o);
+    return runWindow(session);
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const gl::ShaderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace sf::app

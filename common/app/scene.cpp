@@ -1,0 +1,85 @@
+#include "app/scene.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "app/errors.h"
+
+namespace sf::app {
+
+Scene::Scene() : table_(std::make_shared<toml::table>()) {}
+
+Scene Scene::load(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw UsageError("scene file not found: " + file.string());
+  Scene s;
+  s.file_ = file;
+  try {
+    s.table_ = std::make_shared<toml::table>(toml::parse_file(file.string()));
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw UsageError(file.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +
+                     std::string(e.description()));
+  }
+  return s;
+}
+
+std::string Scene::where(const toml::node& node) const {
+  const auto& b = node.source().begin;
+  return file_.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column);
+}
+
+void Scene::fail(const toml::node& node, const std::string& message) const {
+  throw UsageError(where(node) + ": " + message);
+}
+
+void Scene::applyParams(Registry& params) const {
+  const toml::node* node = table_->get("params");
+  if (!node) return;
+  const toml::table* t = node->as_table();
+  if (!t) fail(*node, "[params] must be a table");
+  for (const auto& [key, value] : *t) {
+    std::string text;
+    if (auto b = value.as_boolean()) text = b->get() ? "true" : "false";
+    else if (auto i = value.as_integer()) text = std::to_string(i->get());
+    else if (auto f = value.as_floating_point()) {
+      std::ostringstream s;
+      s.precision(17);
+      s << f->get();
+      text = s.str();
+    }
+    else if (auto s = value.as_string()) text = s->get();
+    else fail(value, "parameter " + std::string(key.str()) + " needs a number, bool or string");
+    try {
+      params.set(std::string(key.str()), text);
+    } catch (const UsageError& e) {
+      fail(value, e.what());
+    }
+  }
+}
+
+void Scene::checkSections(const std::vector<std::string>& known) const {
+  for (const auto& [key, value] : *table_) {
+    const std::string k(key.str());
+    if (k == "params" || std::find(known.begin(), known.end(), k) != known.end()) continue;
+    std::string valid = "params";
+    for (const auto& n : known) valid += ", " + n;
+    fail(value, "unknown section '" + k + "' (this chapter reads: " + valid + ")");
+  }
+}
+
+double Scene::number(const toml::table& t, const std::string& key, double fallback) const {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  if (auto i = n->as_integer()) return double(i->get());
+  if (auto f = n->as_floating_point()) return f->get();
+  fail(*n, "'" + key + "' must be a number");
+}
+
+std::string Scene::string(const toml::table& t, const std::string& key, const std::string& fallback) const {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  if (auto s = n->as_string()) return s->get();
+  fail(*n, "'" + key + "' must be a string");
+}
+
+}  // namespace sf::app

@@ -1,0 +1,42 @@
+// Scene files (TOML): a [params] table that sets registry parameters, plus tables that the
+// chapter reads itself (initial shapes, sources...). Every error names file:line:column.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "app/params.h"
+
+namespace sf::app {
+
+class Scene {
+ public:
+  Scene();  // an empty scene: no file, nothing set
+  // Throws UsageError "file:line:column: reason" for a malformed file.
+  static Scene load(const std::filesystem::path& file);
+
+  // Sets each key of [params]; an unknown name or a bad value is reported at its line.
+  void applyParams(Registry& params) const;
+  // Reports top-level tables other than [params] and `known`.
+  void checkSections(const std::vector<std::string>& known) const;
+
+  const toml::table& table() const { return *table_; }
+  const std::filesystem::path& file() const { return file_; }
+  bool empty() const { return file_.empty(); }
+
+  // "file:line:column" of a node, for the chapter's own error messages.
+  std::string where(const toml::node& node) const;
+  [[noreturn]] void fail(const toml::node& node, const std::string& message) const;
+  // A number (integer or float) under `key` of `t`, or `fallback` when the key is absent.
+  double number(const toml::table& t, const std::string& key, double fallback) const;
+  std::string string(const toml::table& t, const std::string& key, const std::string& fallback) const;
+
+ private:
+  std::filesystem::path file_;
+  std::shared_ptr<toml::table> table_;
+};
+
+}  // namespace sf::app

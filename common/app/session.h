@@ -1,0 +1,60 @@
+// One run of a chapter program: its parameters, scene, shaders, context and the solver built
+// from them. The headless loop, the window loop and the tests all drive a Session.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/simulation.h"
+
+namespace sf::app {
+
+class Session {
+ public:
+  Session(const Chapter& chapter, Registry& params, Scene scene, gl::ShaderLibrary shaders,
+          std::uint64_t seed, gl::Context& context);
+
+  const Chapter& chapter() const { return chapter_; }
+  Registry& params() { return params_; }
+  const Scene& scene() const { return scene_; }
+  const gl::ShaderLibrary& shaders() const { return shaders_; }
+  gl::Context& context() { return context_; }
+  Simulation& sim() { return *sim_; }
+
+  // A new solver from the current parameters and the scene: back to step 0.
+  void rebuild();
+  void step();  // one step; the pass timings are collected without stalling
+  long steps() const { return steps_; }
+  double time() const { return time_; }
+
+  // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell.
+  std::vector<std::uint8_t> renderPixels(int scale, int* width, int* height);
+  void writePng(const std::string& path, int scale);
+  // A PNG scale that makes small grids at least 512 pixels across.
+  int defaultScale() const;
+
+  // One stats row (and the header, from the same names, so they cannot disagree).
+  std::string statsHeader();
+  std::string statsRow();
+
+ private:
+  const Chapter& chapter_;
+  Registry& params_;
+  Scene scene_;
+  gl::ShaderLibrary shaders_;
+  std::uint64_t seed_;
+  gl::Context& context_;
+  std::unique_ptr<Simulation> sim_;
+  long steps_ = 0;
+  double time_ = 0;
+  double mass0_ = 0;
+};
+
+// The whole chapter program: parses the command line (DESIGN §4), then runs headless or in a
+// window. Returns the process exit code (2 for bad input).
+int run(int argc, char** argv, const Chapter& chapter);
+
+// The window loop (window.cpp): the ImGui panel over the running solver.
+int runWindow(Session& session);
+
+}  // namespace sf::app

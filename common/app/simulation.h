@@ -1,0 +1,69 @@
+// What a chapter gives the framework: a solver behind one small interface, and the way to make
+// one from parameters. The framework does the rest (CLI, window, panel, stats, dumps, PNGs).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/params.h"
+#include "app/scene.h"
+#include "cpu/diagnostics.h"
+#include "cpu/grid.h"
+#include "gl/context.h"
+#include "gl/pass.h"
+#include "gl/shader.h"
+
+namespace sf::app {
+
+// A mouse stroke, in domain coordinates: the domain is [0, 1] across its width.
+struct Brush {
+  float x = 0, y = 0;    // position
+  float dx = 0, dy = 0;  // motion since the last frame (for chapters that push the flow)
+  bool erase = false;    // right button
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+
+  virtual void step() = 0;           // advance one time step: passes().run() and bookkeeping
+  virtual double dt() const = 0;     // the step just taken (or about to be), in seconds
+  virtual double dx() const = 0;     // cell size, domain units
+  virtual int width() const = 0;     // grid cells across
+  virtual int height() const = 0;
+
+  // Draws the field through its colormap into the bound framebuffer, whose viewport is set.
+  virtual void draw() = 0;
+  virtual gl::PassList& passes() = 0;
+
+  // Reads the state back: every field, for --dump and the tests (axes documented in each).
+  virtual std::vector<cpu::NamedArray> fields() = 0;
+  virtual cpu::Diagnostics diagnose() = 0;
+
+  virtual void paint(const Brush&) {}
+  // Recompiles shaders whose files changed; returns the errors ("" when all compile). The
+  // programs that fail keep their last good version.
+  virtual std::string reloadShaders() { return ""; }
+};
+
+// What a solver is built from.
+struct Setup {
+  const Registry& params;
+  const gl::ShaderLibrary& shaders;
+  const Scene& scene;
+  std::uint64_t seed;
+  const gl::ContextInfo& gl;
+};
+
+struct Chapter {
+  std::string id;     // "00_hello_grid": folder name under chapters/ and shaders/
+  std::string title;  // one line, for the window title and --help
+  std::function<void(Registry&)> declare;
+  std::function<std::unique_ptr<Simulation>(const Setup&)> create;
+  std::vector<std::string> sceneSections;  // top-level scene tables the chapter reads
+};
+
+}  // namespace sf::app

@@ -1,0 +1,86 @@
+// Fields: the course's simulation state lives in float textures, 2D or 3D, 1 to 4 channels,
+// stored at half (fp16) or single (fp32) precision.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cpu/grid.h"
+#include "gl/gl.h"
+
+namespace sf::gl {
+
+enum class Precision { F16, F32 };
+Precision parsePrecision(const std::string& s);  // "fp16" | "fp32"
+const char* name(Precision p);
+
+// How the texture answers texture(): NEAREST leaves interpolation to the shader (explicit,
+// exact bilinear from texelFetch, the default), LINEAR uses the hardware filter (faster, but
+// about 8-bit weights on real GPUs).
+enum class Filter { Nearest, Linear };
+
+struct FieldSpec {
+  int width = 1, height = 1, depth = 1;  // depth > 1 makes a 3D texture
+  int channels = 1;                      // 1..4
+  Precision precision = Precision::F32;
+  Filter filter = Filter::Nearest;
+};
+
+class Field {
+ public:
+  Field() = default;
+  explicit Field(const FieldSpec& spec);
+  ~Field();
+  Field(Field&& o) noexcept { *this = std::move(o); }
+  Field& operator=(Field&& o) noexcept;
+  Field(const Field&) = delete;
+  Field& operator=(const Field&) = delete;
+
+  const FieldSpec& spec() const { return spec_; }
+  int width() const { return spec_.width; }
+  int height() const { return spec_.height; }
+  int depth() const { return spec_.depth; }
+  int channels() const { return spec_.channels; }
+  bool is3D() const { return spec_.depth > 1; }
+  GLenum target() const { return is3D() ? GL_TEXTURE_3D : GL_TEXTURE_2D; }
+  GLuint texture() const { return texture_; }
+  size_t texelCount() const { return size_t(spec_.width) * spec_.height * spec_.depth; }
+
+  // Interleaved texels, x fastest, then y, then z: texelCount() * channels() floats.
+  void upload(const std::vector<float>& texels);
+  std::vector<float> download() const;
+  // 2D, one grid per channel (fewer grids leave the remaining channels at zero).
+  void upload(const std::vector<const cpu::Grid*>& channels);
+  void upload(const cpu::Grid& g) { upload(std::vector<const cpu::Grid*>{&g}); }
+  cpu::Grid downloadChannel(int channel = 0) const;
+  void fill(float r, float g = 0, float b = 0, float a = 0);
+  void setFilter(Filter f);
+
+  // A framebuffer that renders into this field (all layers of a 3D field: layered rendering).
+  GLuint framebuffer();
+  // Binds framebuffer() and sets the viewport to the field.
+  void bindAsTarget();
+
+ private:
+  FieldSpec spec_;
+  GLuint texture_ = 0;
+  GLuint framebuffer_ = 0;
+};
+
+// Two fields of the same spec: passes read one and write the other, then swap.
+class PingPong {
+ public:
+  PingPong() = default;
+  explicit PingPong(const FieldSpec& spec) : a_(spec), b_(spec) {}
+  Field& read() { return flipped_ ? b_ : a_; }
+  Field& write() { return flipped_ ? a_ : b_; }
+  const Field& read() const { return flipped_ ? b_ : a_; }
+  void swap() { flipped_ = !flipped_; }
+
+ private:
+  Field a_, b_;
+  bool flipped_ = false;
+};
+
+}  // namespace sf::gl

@@ -1,0 +1,123 @@
+#include "gl/pass.h"
+
+#include <stdexcept>
+
+#include "gl/context.h"
+
+namespace sf::gl {
+
+namespace {
+void bindEmptyVertexArray() {
+  Context* c = Context::current();
+  if (!c) throw std::logic_error("drawFullscreen without a current context");
+  glBindVertexArray(c->emptyVertexArray());
+}
+}  // namespace
+
+void drawFullscreen(Field& target) {
+  target.bindAsTarget();
+  bindEmptyVertexArray();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void drawFullscreenBound() {
+  bindEmptyVertexArray();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
+  glDispatchCompute(GLuint((width + lx - 1) / lx), GLuint((height + ly - 1) / ly), GLuint((depth + lz - 1) / lz));
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+}
+
+GpuTimer::GpuTimer() { glGenQueries(kRing, queries_.data()); }
+GpuTimer::~GpuTimer() {
+  if (queries_[0]) glDeleteQueries(kRing, queries_.data());
+}
+GpuTimer::GpuTimer(GpuTimer&& o) noexcept { *this = std::move(o); }
+GpuTimer& GpuTimer::operator=(GpuTimer&& o) noexcept {
+  if (this != &o) {
+    if (queries_[0]) glDeleteQueries(kRing, queries_.data());
+    queries_ = o.queries_;
+    o.queries_.fill(0);
+    pending_ = o.pending_;
+    next_ = o.next_;
+    latest_ = o.latest_;
+    ms_ = o.ms_;
+  }
+  return *this;
+}
+
+void GpuTimer::begin() {
+  // A query still in flight in this slot is dropped: its frame is too old to matter.
+  if (pending_[next_]) {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries_[next_], GL_QUERY_RESULT, &ns);
+    pending_[next_] = false;
+  }
+  glBeginQuery(GL_TIME_ELAPSED, queries_[next_]);
+}
+
+void GpuTimer::end() {
+  glEndQuery(GL_TIME_ELAPSED);
+  pending_[next_] = true;
+  latest_ = next_;
+  next_ = (next_ + 1) % kRing;
+}
+
+double GpuTimer::ms() {
+  // Walk from the oldest to the newest slot, keeping the newest available result.
+  for (int k = 0; k < kRing; ++k) {
+    int slot = (next_ + k) % kRing;
+    if (!pending_[slot]) continue;
+    GLint available = 0;
+    glGetQueryObjectiv(queries_[slot], GL_QUERY_RESULT_AVAILABLE, &available);
+    if (!available) continue;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries_[slot], GL_QUERY_RESULT, &ns);
+    pending_[slot] = false;
+    ms_ = double(ns) * 1e-6;
+  }
+  return ms_;
+}
+
+double GpuTimer::waitMs() {
+  if (latest_ >= 0 && pending_[latest_]) {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries_[latest_], GL_QUERY_RESULT, &ns);
+    pending_[latest_] = false;
+    ms_ = double(ns) * 1e-6;
+  }
+  return ms();
+}
+
+void PassList::add(std::string name, std::function<void()> run) {
+  passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0});
+}
+
+void PassList::run() {
+  for (auto& p : passes_) {
+    p.timer.begin();
+    p.run();
+    p.timer.end();
+  }
+}
+
+void PassList::collect(bool wait) {
+  for (auto& p : passes_) p.ms = wait ? p.timer.waitMs() : p.timer.ms();
+}
+
+double PassList::totalMs() const {
+  double t = 0;
+  for (const auto& p : passes_) t += p.ms;
+  return t;
+}
+
+std::vector<std::string> PassList::names() const {
+  std::vector<std::string> n;
+  for (const auto& p : passes_) n.push_back(p.name);
+  return n;
+}
+
+}  // namespace sf::gl

@@ -1,0 +1,72 @@
+// Passes: the unit of GPU work. A solver is an ordered PassList built from its parameters;
+// each pass is timed on the GPU so the panel and the benchmarks can show what it costs.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gl/field.h"
+#include "gl/shader.h"
+
+namespace sf::gl {
+
+// Draws one triangle that covers the 2D target (lib/fullscreen.vert); the fragment shader of
+// the program in use runs once per texel.
+void drawFullscreen(Field& target);
+// Draws into the framebuffer that is already bound (the window, or a PNG buffer).
+void drawFullscreenBound();
+// Runs a compute program over width x height x depth invocations in groups of `local` and waits
+// for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).
+void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);
+
+// GL_TIME_ELAPSED around a piece of GPU work. Results arrive a few frames later without
+// stalling the pipeline; ms() is the latest one available (0 before the first).
+class GpuTimer {
+ public:
+  GpuTimer();
+  ~GpuTimer();
+  GpuTimer(GpuTimer&&) noexcept;
+  GpuTimer& operator=(GpuTimer&&) noexcept;
+  GpuTimer(const GpuTimer&) = delete;
+  GpuTimer& operator=(const GpuTimer&) = delete;
+
+  void begin();
+  void end();
+  double ms();              // polls without waiting
+  double waitMs();          // waits for the latest query (benchmarks, tests)
+
+ private:
+  static constexpr int kRing = 4;
+  std::array<GLuint, kRing> queries_{};
+  std::array<bool, kRing> pending_{};
+  int next_ = 0;
+  int latest_ = -1;
+  double ms_ = 0;
+};
+
+struct Pass {
+  std::string name;
+  std::function<void()> run;
+  GpuTimer timer;
+  double ms = 0;  // latest GPU time of this pass, summed over repeats within one step
+};
+
+class PassList {
+ public:
+  void clear() { passes_.clear(); }
+  void add(std::string name, std::function<void()> run);
+  // Runs every pass in order, each inside its timer.
+  void run();
+  // Collects the timers' latest results (waiting for them if `wait`).
+  void collect(bool wait = false);
+  double totalMs() const;
+  std::vector<std::string> names() const;
+  const std::vector<Pass>& passes() const { return passes_; }
+
+ private:
+  std::vector<Pass> passes_;
+};
+
+}  // namespace sf::gl

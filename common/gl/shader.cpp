@@ -1,0 +1,269 @@
+#include "gl/shader.h"
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "gl/paths.h"
+
+namespace fs = std::filesystem;
+
+namespace sf::gl {
+
+ShaderLibrary::ShaderLibrary(std::vector<fs::path> roots) : roots_(std::move(roots)) {}
+
+ShaderLibrary ShaderLibrary::reference() { return ShaderLibrary({sourceRoot() / "shaders"}); }
+
+ShaderLibrary ShaderLibrary::learner() {
+  return ShaderLibrary({sourceRoot() / "exercises", sourceRoot() / "shaders"});
+}
+
+fs::path ShaderLibrary::find(const std::string& name) const {
+  std::string tried;
+  for (const auto& root : roots_) {
+    fs::path p = root / name;
+    if (fs::is_regular_file(p)) return p;
+    tried += "\n  " + p.string();
+  }
+  throw ShaderError("shader '" + name + "' not found; searched:" + tried);
+}
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw ShaderError("cannot read shader " + p.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Expander {
+  const ShaderLibrary& lib;
+  ExpandedSource out;
+  std::set<fs::path> included;  // each file once, like #pragma once
+
+  void expand(const fs::path& file, const std::map<std::string, std::string>* defines,
+              const std::vector<std::string>& stack) {
+    const int index = static_cast<int>(out.files.size());
+    out.files.push_back(file);
+    included.insert(file);
+    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+    std::istringstream in(readFile(file));
+    std::string line;
+    int number = 0;
+    // #line N S: the next line is line N of source string S (GLSL 3.30 and later).
+    if (index > 0) out.text += "#line 1 " + std::to_string(index) + "\n";
+    while (std::getline(in, line)) {
+      ++number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::smatch m;
+      if (std::regex_match(line, m, includeLine)) {
+        const std::string name = m[1];
+        for (const auto& s : stack)
+          if (s == name) throw ShaderError(file.string() + ":" + std::to_string(number) + ": #include cycle through '" + name + "'");
+        fs::path child;
+        try {
+          child = lib.find(name);
+        } catch (const ShaderError& e) {
+          throw ShaderError(file.string() + ":" + std::to_string(number) + ": " + e.what());
+        }
+        if (!included.count(child)) {
+          auto next = stack;
+          next.push_back(name);
+          expand(child, nullptr, next);
+        }
+        out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+        continue;
+      }
+      out.text += line + "\n";
+      if (defines && number == 1 && line.rfind("#version", 0) == 0) {
+        for (const auto& [k, v] : *defines) out.text += "#define " + k + " " + v + "\n";
+        out.text += "#line 2 0\n";
+      }
+    }
+  }
+};
+
+}  // namespace
+
+ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
+                              const std::map<std::string, std::string>& defines) {
+  Expander e{lib, {}, {}};
+  e.expand(lib.find(name), &defines, {name});
+  return std::move(e.out);
+}
+
+std::string mapCompilerLog(const std::string& log, const std::vector<fs::path>& files) {
+  // Source-string number and line, in the three common log dialects.
+  static const std::regex mesa(R"(^(\d+):(\d+)\(\d+\):)");       // 0:12(3): error: ...
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:)");      // 0(12) : error C0000: ...
+  static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+):)");  // ERROR: 0:12: ...
+  std::istringstream in(log);
+  std::string line, out;
+  auto fileName = [&](const std::string& idx) {
+    size_t i = std::stoul(idx);
+    return i < files.size() ? files[i].string() : "<source " + idx + ">";
+  };
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia)) {
+      out += fileName(m[1]) + ":" + m[2].str() + ":" + m.suffix().str() + "\n";
+    } else if (std::regex_search(line, m, amd)) {
+      out += fileName(m[2]) + ":" + m[3].str() + ": " + m[1].str() + ":" + m.suffix().str() + "\n";
+    } else if (!line.empty()) {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
+Program::Program(const ShaderLibrary& lib, ProgramSources sources)
+    : lib_(lib), sources_(std::move(sources)) {
+  id_ = build();
+}
+
+Program Program::compute(const ShaderLibrary& lib, const std::string& name,
+                         std::map<std::string, std::string> defines) {
+  ProgramSources s;
+  s.compute = name;
+  s.defines = std::move(defines);
+  return Program(lib, std::move(s));
+}
+
+Program Program::fullscreen(const ShaderLibrary& lib, const std::string& fragment,
+                            std::map<std::string, std::string> defines) {
+  ProgramSources s;
+  s.vertex = "lib/fullscreen.vert";
+  s.fragment = fragment;
+  s.defines = std::move(defines);
+  return Program(lib, std::move(s));
+}
+
+Program::~Program() {
+  if (id_) glDeleteProgram(id_);
+}
+
+Program::Program(Program&& o) noexcept { *this = std::move(o); }
+
+Program& Program::operator=(Program&& o) noexcept {
+  if (this != &o) {
+    if (id_) glDeleteProgram(id_);
+    lib_ = std::move(o.lib_);
+    sources_ = std::move(o.sources_);
+    id_ = o.id_;
+    o.id_ = 0;
+    error_ = std::move(o.error_);
+    files_ = std::move(o.files_);
+    stamps_ = std::move(o.stamps_);
+    locations_ = std::move(o.locations_);
+  }
+  return *this;
+}
+
+GLuint Program::build() {
+  struct Stage {
+    GLenum type;
+    const std::string* name;
+  };
+  const Stage stages[] = {{GL_VERTEX_SHADER, &sources_.vertex},
+                          {GL_GEOMETRY_SHADER, &sources_.geometry},
+                          {GL_FRAGMENT_SHADER, &sources_.fragment},
+                          {GL_COMPUTE_SHADER, &sources_.compute}};
+  std::vector<fs::path> files;
+  std::vector<GLuint> shaders;
+  auto cleanup = [&] {
+    for (GLuint s : shaders) glDeleteShader(s);
+  };
+  GLuint program = glCreateProgram();
+  try {
+    for (const auto& st : stages) {
+      if (st.name->empty()) continue;
+      ExpandedSource src = expandIncludes(lib_, *st.name, sources_.defines);
+      files.insert(files.end(), src.files.begin(), src.files.end());
+      GLuint sh = glCreateShader(st.type);
+      shaders.push_back(sh);
+      const char* text = src.text.c_str();
+      glShaderSource(sh, 1, &text, nullptr);
+      glCompileShader(sh);
+      GLint ok = 0;
+      glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
+        std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+        glGetShaderInfoLog(sh, len, nullptr, log.data());
+        throw ShaderError("shader " + *st.name + " does not compile:\n" + mapCompilerLog(log.c_str(), src.files));
+      }
+      glAttachShader(program, sh);
+    }
+    glLinkProgram(program);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      GLint len = 0;
+      glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
+      std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+      glGetProgramInfoLog(program, len, nullptr, log.data());
+      throw ShaderError("program (" + sources_.vertex + sources_.fragment + sources_.compute + ") does not link:\n" + log.c_str());
+    }
+  } catch (...) {
+    cleanup();
+    glDeleteProgram(program);
+    // Remember the files even on failure, so that hot reload retries when any of them changes.
+    files_ = files;
+    stamps_.clear();
+    for (const auto& f : files_) stamps_.push_back(fs::exists(f) ? fs::last_write_time(f) : fs::file_time_type{});
+    throw;
+  }
+  cleanup();
+  files_ = files;
+  stamps_.clear();
+  for (const auto& f : files_) stamps_.push_back(fs::last_write_time(f));
+  locations_.clear();
+  return program;
+}
+
+bool Program::reloadIfChanged() {
+  bool changed = false;
+  for (size_t i = 0; i < files_.size(); ++i) {
+    std::error_code ec;
+    auto t = fs::last_write_time(files_[i], ec);
+    if (ec || t != stamps_[i]) changed = true;
+  }
+  if (!changed) return false;
+  try {
+    GLuint fresh = build();
+    if (id_) glDeleteProgram(id_);
+    id_ = fresh;
+    error_.clear();
+    return true;
+  } catch (const ShaderError& e) {
+    error_ = e.what();  // the last good program stays in id_
+    return false;
+  }
+}
+
+GLint Program::location(const char* name) const {
+  auto it = locations_.find(name);
+  if (it != locations_.end()) return it->second;
+  GLint loc = glGetUniformLocation(id_, name);
+  locations_[name] = loc;
+  return loc;
+}
+
+void Program::set(const char* n, float v) const { glUniform1f(location(n), v); }
+void Program::set(const char* n, int v) const { glUniform1i(location(n), v); }
+void Program::set(const char* n, float x, float y) const { glUniform2f(location(n), x, y); }
+void Program::set(const char* n, float x, float y, float z) const { glUniform3f(location(n), x, y, z); }
+void Program::set(const char* n, float x, float y, float z, float w) const { glUniform4f(location(n), x, y, z, w); }
+void Program::setInts(const char* n, int x, int y) const { glUniform2i(location(n), x, y); }
+
+void Program::texture(const char* name, int unit, GLuint tex, GLenum target) const {
+  glActiveTexture(GL_TEXTURE0 + unit);
+  glBindTexture(target, tex);
+  glUniform1i(location(name), unit);
+}
+
+}  // namespace sf::gl

@@ -1,0 +1,108 @@
+// GLSL programs loaded from the shaders/ tree, with #include, errors reported at the line of
+// the original file, and hot reload.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gl/gl.h"
+
+namespace sf::gl {
+
+// A shader that does not compile or link, or cannot be found. what() is ready to print:
+// each compiler message starts with "file:line:".
+struct ShaderError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Where shader sources come from: a list of root folders, searched in order, so that a learner's
+// folder (exercises/) can stand in front of the reference shaders/ for the files it has.
+class ShaderLibrary {
+ public:
+  ShaderLibrary() = default;
+  explicit ShaderLibrary(std::vector<std::filesystem::path> roots);
+  // shaders/ of the source tree, found whatever the working directory (see paths.h).
+  static ShaderLibrary reference();
+  // exercises/ in front of shaders/: the learner's version of every file they have one of.
+  static ShaderLibrary learner();
+
+  // The file for a name such as "lib/sampling.glsl"; throws ShaderError naming every path tried.
+  std::filesystem::path find(const std::string& name) const;
+  const std::vector<std::filesystem::path>& roots() const { return roots_; }
+
+ private:
+  std::vector<std::filesystem::path> roots_;
+};
+
+// A source with its #includes expanded. Each file gets a GLSL source-string number through
+// #line, so that compiler messages can be mapped back to file:line.
+struct ExpandedSource {
+  std::string text;
+  std::vector<std::filesystem::path> files;  // index = source-string number in #line
+};
+
+// `defines` are inserted right after #version as "#define NAME VALUE".
+ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
+                              const std::map<std::string, std::string>& defines = {});
+
+// Rewrites "0:12(3): error" (Mesa), "0(12) : error" (NVIDIA) and "ERROR: 0:12:" (AMD) into
+// "path/file.glsl:12: error".
+std::string mapCompilerLog(const std::string& log, const std::vector<std::filesystem::path>& files);
+
+struct ProgramSources {
+  std::string vertex, fragment, geometry, compute;  // shader names; empty = stage absent
+  std::map<std::string, std::string> defines;
+};
+
+class Program {
+ public:
+  Program() = default;
+  Program(const ShaderLibrary& lib, ProgramSources sources);  // throws ShaderError
+  static Program compute(const ShaderLibrary& lib, const std::string& name,
+                         std::map<std::string, std::string> defines = {});
+  // The usual pass: a full-screen triangle and a fragment shader.
+  static Program fullscreen(const ShaderLibrary& lib, const std::string& fragment,
+                            std::map<std::string, std::string> defines = {});
+  ~Program();
+  Program(Program&& other) noexcept;
+  Program& operator=(Program&& other) noexcept;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  GLuint id() const { return id_; }
+  void use() const { glUseProgram(id_); }
+
+  // Recompiles when a file it was built from changed on disk. On failure the last good
+  // program keeps running and error() says why; returns true when a new program was installed.
+  bool reloadIfChanged();
+  const std::string& error() const { return error_; }
+  const std::vector<std::filesystem::path>& files() const { return files_; }
+
+  // Uniform setters (the program must be in use). Unknown names are ignored, as GL does,
+  // because the compiler removes uniforms a shader does not read.
+  void set(const char* name, float v) const;
+  void set(const char* name, int v) const;
+  void set(const char* name, float x, float y) const;
+  void set(const char* name, float x, float y, float z) const;
+  void set(const char* name, float x, float y, float z, float w) const;
+  void setInts(const char* name, int x, int y) const;
+  // Binds a texture to `unit` and points the sampler uniform at it.
+  void texture(const char* name, int unit, GLuint texture, GLenum target = GL_TEXTURE_2D) const;
+
+ private:
+  GLint location(const char* name) const;
+  GLuint build();  // compiles sources_; throws ShaderError
+
+  ShaderLibrary lib_;
+  ProgramSources sources_;
+  GLuint id_ = 0;
+  std::string error_;
+  std::vector<std::filesystem::path> files_;
+  std::vector<std::filesystem::file_time_type> stamps_;
+  mutable std::map<std::string, GLint> locations_;
+};
+
+}  // namespace sf::gl
