@@ -1,0 +1,160 @@
+// The chapter program as a user runs it: the outputs of DESIGN §4 and exit code 2 with a
+// message that names the problem for each kind of bad input.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <stb_image.h>
+
+#include "app/files.h"
+#include "app/scene.h"
+#include "diffusion_cpu.h"
+#include "gl/paths.h"
+#include "support/run_command.h"
+
+namespace fs = std::filesystem;
+using sf::test::runCommand;
+
+namespace {
+const std::string kProgram = sf::test::program("ch00_hello_grid");
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A private copy of the shaders/ tree, to break on purpose; the program finds it via SF_ROOT.
+fs::path copyOfShaders(const fs::path& dir) {
+  fs::copy(sf::sourceRoot() / "shaders", dir / "shaders", fs::copy_options::recursive);
+  return dir;
+}
+}  // namespace
+
+TEST(Cli, HeadlessRunWritesPngStatsAndDumpThatTheCpuTwinReproduces) {
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand("cd " + dir.string() + " && " + kProgram +
+                            " --headless --steps 100 --png out.png --stats stats.csv --dump out/");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load((dir / "out.png").c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 512);
+  std::set<unsigned> colours;
+  for (int k = 0; k < w * h; ++k) colours.insert(unsigned(px[4 * k]) << 16 | unsigned(px[4 * k + 1]) << 8 | px[4 * k + 2]);
+  stbi_image_free(px);
+  EXPECT_GT(colours.size(), 50u) << "a non-blank picture has many colours";
+
+  std::istringstream csv(readText(dir / "stats.csv"));
+  std::string line, header;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header.empty()) header = line; else ++rows;
+  }
+  EXPECT_EQ(header.rfind("step,t,dt,mass,mass_drift,max_speed,cfl,kinetic_energy,divergence_l2,nan_count,gpu_ms", 0), 0u) << header;
+  EXPECT_EQ(rows, 101) << "the initial state and one row per step";
+
+  const auto value = sf::app::readNpy(dir / "out/value.npy");
+  ASSERT_EQ(value.shape, (std::vector<size_t>{128, 128}));
+  hello::Grid u = hello::initialField(sf::app::Scene(), 128, 1);
+  const auto sub = hello::substeps(1e-3, 0.01, 1.0 / 128);
+  for (int s = 0; s < 100; ++s)
+    for (int k = 0; k < sub.count; ++k) u = hello::diffuseStep(u, sub.alpha);
+  float worst = 0;
+  for (size_t k = 0; k < value.data.size(); ++k) worst = std::max(worst, std::abs(value.data[k] - u.data()[k]));
+  EXPECT_LT(worst, 1e-5f) << "the dumped field is what the CPU twin computes";
+  EXPECT_NE(readText(dir / "out/fields.json").find("\"axes\": \"y,x\""), std::string::npos);
+}
+
+TEST(Cli, FramesAreWrittenEveryKSteps) {
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand(kProgram + " --headless --steps 20 --every 5 --frames " + (dir / "f").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir / "f")) count += e.path().extension() == ".png";
+  EXPECT_EQ(count, 5) << "frames 0, 5, 10, 15, 20";
+}
+
+TEST(Cli, ListParamsShowsRangesAndUnits) {
+  const auto r = runCommand(kProgram + " --list-params");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.output.find("diffusivity (float)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("domain^2/s"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownParameterSuggestsTheNearest) {
+  const auto r = runCommand(kProgram + " --headless --steps 1 --set difusivity=0.1");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("did you mean 'diffusivity'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, OutOfRangeValueSaysTheRange) {
+  const auto r = runCommand(kProgram + " --headless --steps 1 --set resolution=5");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("out of range [16, 1024] cells"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MalformedSceneGivesFileLineColumn) {
+  const fs::path scene = fs::path(sf::test::scratchDir()) / "bad.toml";
+  std::ofstream(scene) << "[params]\ndt = 0.01\n[[shape]]\nkind = \"disk\"\nradius = \n";
+  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
+  const fs::path scene = fs::path(sf::test::scratchDir()) / "shape.toml";
+  std::ofstream(scene) << "[[shape]]\nkind = \"triangle\"\n";
+  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":1:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"triangle\""), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingSceneFileIsNamed) {
+  const auto r = runCommand(kProgram + " --headless --steps 1 --scene /nonexistent/scene.toml");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/scene.toml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingShaderListsThePathsSearched) {
+  const fs::path root = copyOfShaders(sf::test::scratchDir());
+  fs::remove(root / "shaders/00_hello_grid/paint.frag");
+  const auto r = runCommand("SF_ROOT=" + root.string() + " " + kProgram + " --headless --steps 1");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("00_hello_grid/paint.frag' not found; searched:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((root / "shaders/00_hello_grid/paint.frag").string()), std::string::npos) << r.output;
+}
+
+TEST(Cli, ShaderCompileErrorPointsIntoTheIncludedFile) {
+  const fs::path root = copyOfShaders(sf::test::scratchDir());
+  const fs::path stencil = root / "shaders/00_hello_grid/diffusion_stencil.glsl";
+  std::string text = readText(stencil);
+  const std::string good = "    return u + alpha";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
+  text.replace(at, good.size(), "    return u + alpah");
+  std::ofstream(stencil) << text;
+  const auto r = runCommand("SF_ROOT=" + root.string() + " " + kProgram + " --headless --steps 1");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(stencil.string() + ":" + std::to_string(line) + ":"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownFlagIsUsageError) {
+  const auto r = runCommand(kProgram + " --headles");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--headles"), std::string::npos) << r.output;
+}
+
+TEST(Cli, OutputIntoAMissingPlaceFailsWithoutPartialFiles) {
+  const fs::path dir = sf::test::scratchDir();
+  fs::create_directories(dir / "blocker.png");  // the PNG path is a directory: cannot be written
+  const auto r = runCommand("cd " + dir.string() + " && " + kProgram + " --headless --steps 2 --png blocker.png");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("blocker.png"), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "blocker.png");
+}

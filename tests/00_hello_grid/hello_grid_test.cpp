@@ -1,0 +1,142 @@
+// Chapter 00: the GPU diffusion pass against its CPU twin, and the invariants of diffusion.
+#include <gtest/gtest.h>
+
+#include "diffusion_cpu.h"
+#include "hello_grid.h"
+#include "gl/paths.h"
+#include "support/gl_environment.h"
+
+using namespace hello;
+using sf::app::Registry;
+using sf::app::Scene;
+
+namespace {
+
+struct Fixture {
+  Registry params;
+  Scene scene;
+  sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
+  explicit Fixture(std::vector<std::string> sets = {}) {
+    declareParameters(params);
+    params.assign("resolution=64");
+    for (const auto& s : sets) params.assign(s);
+  }
+  std::unique_ptr<HelloGrid> make(std::uint64_t seed = 1) {
+    return std::make_unique<HelloGrid>(sf::app::Setup{params, shaders, scene, seed, sf::test::context().info()});
+  }
+};
+
+float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
+
+}  // namespace
+
+TEST(HelloGrid, GpuStepMatchesCpuTwin) {
+  Fixture f({"diffusivity=0.004"});  // alpha = 0.004 * 0.01 * 64^2 = 0.164: one substep
+  auto sim = f.make();
+  Grid cpu = sim->field().downloadChannel(0);
+  const Substeps sub = substeps(0.004, 0.01, 1.0 / 64);
+  ASSERT_EQ(sub.count, 1);
+  for (int step = 0; step < 50; ++step) {
+    sim->step();
+    cpu = diffuseStep(cpu, sub.alpha);
+  }
+  // Both sides compute the same five-point sum in fp32; the GPU may fuse multiply-adds, so the
+  // results differ by rounding only: a few ulps of values <= 1 after 50 steps.
+  EXPECT_LT(maxAbsDiff(sim->field().downloadChannel(0), cpu), 1e-5f);
+}
+
+TEST(HelloGrid, SubstepsMatchCpuTwinAtLargeAlpha) {
+  Fixture f({"diffusivity=0.01", "dt=0.05"});  // alpha = 0.01 * 0.05 * 4096 = 2.05: 9 substeps
+  auto sim = f.make();
+  Grid cpu = sim->field().downloadChannel(0);
+  const Substeps sub = substeps(0.01, 0.05, 1.0 / 64);
+  EXPECT_EQ(sub.count, 9);
+  EXPECT_LE(sub.alpha, 0.25f);
+  for (int step = 0; step < 5; ++step) {
+    sim->step();
+    for (int k = 0; k < sub.count; ++k) cpu = diffuseStep(cpu, sub.alpha);
+  }
+  EXPECT_LT(maxAbsDiff(sim->field().downloadChannel(0), cpu), 1e-5f);
+}
+
+TEST(HelloGrid, MassIsConservedByTheWalls) {
+  Fixture f({"diffusivity=0.01"});
+  auto sim = f.make();
+  const double m0 = sim->diagnose().mass;
+  for (int step = 0; step < 200; ++step) sim->step();
+  // Zero-flux walls: every exchange between two cells cancels. fp32 rounding over 4096 cells
+  // and 200 steps stays far below 1e-5 relative.
+  EXPECT_NEAR(sim->diagnose().mass / m0, 1.0, 1e-5);
+}
+
+TEST(HelloGrid, Fp16StorageConservesMassLessWell) {
+  Fixture f32({"diffusivity=0.01"}), f16({"diffusivity=0.01", "precision=fp16"});
+  auto a = f32.make(), b = f16.make();
+  const double m0a = a->diagnose().mass, m0b = b->diagnose().mass;
+  for (int step = 0; step < 200; ++step) a->step(), b->step();
+  const double driftA = std::abs(a->diagnose().mass / m0a - 1), driftB = std::abs(b->diagnose().mass / m0b - 1);
+  // fp16 keeps 11 bits of every write; where the conversion truncates (llvmpipe does), the
+  // small increments at the edge of the blobs are lost one way only, and mass drains away.
+  EXPECT_GT(driftB, 10 * driftA) << "fp16 drift " << driftB << ", fp32 drift " << driftA;
+  EXPECT_EQ(b->diagnose().nan_count, 0);
+}
+
+TEST(HelloGrid, MaximumPrincipleHoldsEvenAtHugeDiffusivity) {
+  // The hard case: alpha far beyond 1/4 would blow up in one step without substeps.
+  Fixture f({"diffusivity=0.01", "dt=0.1", "resolution=128"});  // alpha = 16.4
+  auto sim = f.make();
+  const Grid u0 = sim->field().downloadChannel(0);
+  const float lo = u0.minCoeff(), hi = u0.maxCoeff();
+  for (int step = 0; step < 20; ++step) sim->step();
+  const Grid u = sim->field().downloadChannel(0);
+  EXPECT_EQ(sim->diagnose().nan_count, 0);
+  EXPECT_GE(u.minCoeff(), lo - 1e-6f);
+  EXPECT_LE(u.maxCoeff(), hi + 1e-6f);
+  EXPECT_LT(u.maxCoeff(), hi) << "it did diffuse";
+}
+
+TEST(HelloGrid, UniformFieldStaysUniform) {
+  Fixture f;
+  auto sim = f.make();
+  sim->field().fill(0.7f);
+  for (int step = 0; step < 20; ++step) sim->step();
+  const Grid u = sim->field().downloadChannel(0);
+  EXPECT_FLOAT_EQ(u.minCoeff(), 0.7f);
+  EXPECT_FLOAT_EQ(u.maxCoeff(), 0.7f);
+}
+
+TEST(HelloGrid, SymmetricStartStaysSymmetric) {
+  Fixture f;
+  f.scene = Scene::load(sf::sourceRoot() / "chapters/00_hello_grid/scenes/centered_disk.toml");
+  auto sim = f.make();
+  for (int step = 0; step < 30; ++step) sim->step();
+  const Grid u = sim->field().downloadChannel(0);
+  EXPECT_LT((u - u.rowwise().reverse()).abs().maxCoeff(), 1e-6f) << "mirror in x";
+  EXPECT_LT((u - u.colwise().reverse()).abs().maxCoeff(), 1e-6f) << "mirror in y";
+  EXPECT_LT((u - u.transpose()).abs().maxCoeff(), 1e-6f) << "mirror in the diagonal";
+}
+
+TEST(HelloGrid, BrushMatchesCpuTwin) {
+  Fixture f;
+  auto sim = f.make();
+  Grid cpu = sim->field().downloadChannel(0);
+  sf::app::Brush b;
+  b.x = 0.3f, b.y = 0.6f;
+  sim->paint(b);
+  b.erase = true, b.x = 0.35f;
+  sim->paint(b);
+  const float r = float(f.params.number("brush_radius") * 64), amount = f.params.f("brush_amount");
+  paint(cpu, 0.3f * 64, 0.6f * 64, r, amount, 1);
+  paint(cpu, 0.35f * 64, 0.6f * 64, r, amount, -1);
+  EXPECT_LT(maxAbsDiff(sim->field().downloadChannel(0), cpu), 1e-6f);
+  EXPECT_GE(sim->field().downloadChannel(0).minCoeff(), 0.0f);
+}
+
+TEST(HelloGrid, NoiseSceneIsDeterministicForASeed) {
+  Fixture f;
+  f.scene = Scene::load(sf::sourceRoot() / "chapters/00_hello_grid/scenes/noise.toml");
+  const Grid a = f.make(5)->field().downloadChannel(0), b = f.make(5)->field().downloadChannel(0),
+             c = f.make(6)->field().downloadChannel(0);
+  EXPECT_TRUE((a == b).all());
+  EXPECT_FALSE((a == c).all());
+}

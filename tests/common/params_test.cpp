@@ -1,0 +1,113 @@
+// The parameter registry and scene files: values, ranges, suggestions, file:line:column.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+#include "app/errors.h"
+#include "app/params.h"
+#include "app/scene.h"
+#include "support/run_command.h"
+
+using namespace sf::app;
+
+namespace {
+Registry sample() {
+  Registry r;
+  r.addFloat("viscosity", 0.1, 0, 1, "m^2/s", "kinematic viscosity");
+  r.addInt("iterations", 10, 0, 200, "", "Jacobi iterations").rebuilds();
+  r.addBool("vorticity", false, "vorticity confinement");
+  r.addChoice("scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"}, "advection scheme");
+  return r;
+}
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string writeScene(const std::string& text) {
+  const std::string path = sf::test::scratchDir() + "/scene.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(Params, SetParsesEachType) {
+  Registry r = sample();
+  r.assign("viscosity=0.25");
+  r.assign("iterations=40");
+  r.assign("vorticity=true");
+  r.assign("scheme=bfecc");
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 0.25);
+  EXPECT_EQ(r.i("iterations"), 40);
+  EXPECT_TRUE(r.b("vorticity"));
+  EXPECT_EQ(r.choice("scheme"), "bfecc");
+  EXPECT_TRUE(r.param("iterations").rebuild);
+  EXPECT_FALSE(r.param("viscosity").rebuild);
+}
+
+TEST(Params, UnknownNameSuggestsTheNearestAndListsAll) {
+  Registry r = sample();
+  const std::string msg = messageOf([&] { r.assign("viscosty=0.2"); });
+  EXPECT_NE(msg.find("unknown parameter 'viscosty'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'viscosity'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("iterations, vorticity, scheme"), std::string::npos) << msg;
+}
+
+TEST(Params, OutOfRangeSaysTheRange) {
+  Registry r = sample();
+  const std::string msg = messageOf([&] { r.assign("viscosity=3"); });
+  EXPECT_NE(msg.find("out of range [0, 1] m^2/s"), std::string::npos) << msg;
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 0.1) << "a rejected value must not stick";
+}
+
+TEST(Params, RejectsMalformedValues) {
+  Registry r = sample();
+  EXPECT_NE(messageOf([&] { r.assign("viscosity=abc"); }).find("expects a number"), std::string::npos);
+  EXPECT_NE(messageOf([&] { r.assign("iterations=2.5"); }).find("whole number"), std::string::npos);
+  EXPECT_NE(messageOf([&] { r.assign("scheme=rk4"); }).find("semi-lagrangian|maccormack|bfecc"), std::string::npos);
+  EXPECT_NE(messageOf([&] { r.assign("vorticity=maybe"); }).find("true or false"), std::string::npos);
+  EXPECT_NE(messageOf([&] { r.assign("viscosity"); }).find("name=value"), std::string::npos);
+  EXPECT_NE(messageOf([&] { r.assign("viscosity=nan"); }).find("expects a number"), std::string::npos);
+}
+
+TEST(Params, DescribeShowsRangeUnitAndHelp) {
+  const std::string d = sample().describe();
+  EXPECT_NE(d.find("viscosity (float) = 0.1  default 0.1  range [0, 1] m^2/s"), std::string::npos) << d;
+  EXPECT_NE(d.find("kinematic viscosity"), std::string::npos);
+  EXPECT_NE(d.find("[rebuilds]"), std::string::npos);
+}
+
+TEST(Scene, SetsParamsFromTheParamsTable) {
+  Registry r = sample();
+  Scene::load(writeScene("[params]\nviscosity = 0.5\niterations = 3\nvorticity = true\nscheme = \"maccormack\"\n")).applyParams(r);
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 0.5);
+  EXPECT_EQ(r.i("iterations"), 3);
+  EXPECT_TRUE(r.b("vorticity"));
+  EXPECT_EQ(r.choice("scheme"), "maccormack");
+}
+
+TEST(Scene, MalformedTomlGivesFileLineColumn) {
+  const std::string path = writeScene("[params]\nviscosity = 0.5\niterations = = 3\n");
+  const std::string msg = messageOf([&] { Scene::load(path); });
+  EXPECT_NE(msg.find(path + ":3:"), std::string::npos) << msg;
+}
+
+TEST(Scene, BadParameterIsReportedAtItsLine) {
+  Registry r = sample();
+  const std::string path = writeScene("# comment\n[params]\nviscosity = 7.0\n");
+  const std::string msg = messageOf([&] { Scene::load(path).applyParams(r); });
+  EXPECT_NE(msg.find(path + ":3:13: parameter viscosity"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+}
+
+TEST(Scene, UnknownSectionIsReported) {
+  const std::string path = writeScene("[params]\n[shapes]\nx = 1\n");
+  const std::string msg = messageOf([&] { Scene::load(path).checkSections({"shape"}); });
+  EXPECT_NE(msg.find(path + ":2:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown section 'shapes'"), std::string::npos) << msg;
+}

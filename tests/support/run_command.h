@@ -1,0 +1,22 @@
+// Runs a shell command and captures what it printed (stdout and stderr together) and its exit
+// code: for testing programs the way a user runs them.
+#pragma once
+
+#include <string>
+
+namespace sf::test {
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string output;
+};
+
+CommandResult runCommand(const std::string& command);
+
+// A program of the build, e.g. program("ch00_hello_grid").
+std::string program(const std::string& name);
+
+// A fresh, empty folder under the system temp dir, named after the running test.
+std::string scratchDir();
+
+}  // namespace sf::test
