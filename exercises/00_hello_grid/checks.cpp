@@ -1,0 +1,85 @@
+// Chapter 00's check: the learner's diffusion stencil, run through the chapter's own pass
+// (diffuse.frag), against the CPU twin hello::diffuseStep.
+#include <random>
+
+#include "check.h"
+#include "diffusion_cpu.h"
+#include "gl/field.h"
+#include "gl/pass.h"
+
+namespace {
+
+using hello::Grid;
+using sf::exercises::CheckResult;
+
+// Both sides compute the same five-point sum in fp32; the GPU may fuse multiply-adds or add in
+// another order, so the two differ by rounding only: a few ulps (~1e-7) of values <= 1 per step.
+// A wrong stencil is off by alpha times a difference between neighbours, which these fields
+// make at least 1e-3 (100 times the tolerance) in the cells it gets wrong.
+constexpr float kTolerance = 1e-5f;
+constexpr int kSteps = 4;
+
+// A non-square grid, so that swapped axes show.
+Grid randomField(int nx, int ny) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  Grid u(ny, nx);
+  for (Eigen::Index k = 0; k < u.size(); ++k) u.data()[k] = uniform(rng);
+  return u;
+}
+
+// Uniform inside, structure only along the walls: a hot west column, a ramp along the south row
+// and one warm corner. Any stencil that treats the outside as zero, or wraps around to the
+// opposite wall, gets the edge cells wrong while the inside stays right.
+Grid wallField(int nx, int ny) {
+  Grid u = Grid::Constant(ny, nx, 0.25f);
+  u.col(0) = 1.0f;
+  for (int i = 0; i < nx; ++i) u(0, i) = 0.25f + 0.5f * float(i) / float(nx - 1);
+  u(ny - 1, nx - 1) = 0.8f;
+  return u;
+}
+
+// kSteps steps on the GPU (the pass reads its own last output, as in the chapter) and on the
+// CPU, compared after each step; the first wrong step is reported.
+CheckResult compareSteps(const std::string& name, sf::gl::Program& pass, const Grid& start, float alpha) {
+  sf::gl::PingPong state({int(start.cols()), int(start.rows()), 1, 1, sf::gl::Precision::F32});
+  state.read().upload(start);
+  Grid cpu = start;
+  const std::string what = name + " " + std::to_string(start.cols()) + "x" + std::to_string(start.rows()) +
+                           " field, alpha " + std::to_string(alpha).substr(0, 4);
+  CheckResult result;
+  for (int step = 1; step <= kSteps; ++step) {
+    pass.use();
+    pass.set("u_alpha", alpha);
+    pass.texture("u_field", 0, state.read().texture());
+    sf::gl::drawFullscreen(state.write());
+    state.swap();
+    const Grid before = cpu;
+    cpu = hello::diffuseStep(cpu, alpha);
+    result = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps),
+                                         state.read().downloadChannel(0), cpu, kTolerance, &before);
+    if (!result.passed) return result;
+  }
+  return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0),
+                                     cpu, kTolerance);
+}
+
+// [listing check-diffusion-stencil]
+CheckResult checkDiffusionStencil(const sf::gl::ShaderLibrary& shaders) {
+  // The chapter's pass, which #includes 00_hello_grid/diffusion_stencil.glsl from `shaders`.
+  sf::gl::Program pass = sf::gl::Program::fullscreen(shaders, "00_hello_grid/diffuse.frag");
+  // Two alphas, so that a stencil with a number in place of alpha fails one of them.
+  const CheckResult cases[] = {compareSteps("random", pass, randomField(48, 40), 0.23f),
+                               compareSteps("walls", pass, wallField(40, 48), 0.1f)};
+  CheckResult all{true, ""};
+  for (const auto& c : cases) {
+    all.passed = all.passed && c.passed;
+    all.report += c.report + "\n";
+  }
+  return all;
+}
+// [/listing]
+
+const bool registered = sf::exercises::registerCheck("diffusion-stencil", checkDiffusionStencil);
+
+}  // namespace

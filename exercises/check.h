@@ -1,0 +1,63 @@
+// The exercise system's API: what a check is, where checks are registered, and the manifest
+// (exercises.toml) that names every exercise. Each chapter's checks live in
+// exercises/NN_name/checks.cpp and register themselves with registerCheck().
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cpu/grid.h"
+#include "gl/shader.h"
+
+namespace sf::exercises {
+
+// What a check found. `report` is for the learner: plain words, one line per case, saying what
+// was expected and what their shader gave.
+struct CheckResult {
+  bool passed = false;
+  std::string report;
+};
+
+// A check builds the chapter's programs from `shaders` (the learner's roots, or the reference
+// ones) and compares what they compute with the chapter's CPU twin. It needs a current GL
+// context. It may throw gl::ShaderError; runCheck() turns that into a failed result.
+using Check = std::function<CheckResult(const gl::ShaderLibrary& shaders)>;
+
+// Adds a check under `name` (the manifest's `check` key). Returns true so that a checks.cpp can
+// register at static-initialisation time:
+//   static const bool registered = sf::exercises::registerCheck("diffusion-stencil", checkStencil);
+bool registerCheck(const std::string& name, Check check);
+bool isRegistered(const std::string& name);
+std::vector<std::string> registeredChecks();
+
+// Runs the named check; a shader that does not compile or link fails with the compiler's
+// messages (file:line of the learner's file) as the report.
+CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
+
+// One case of a check: `got` (read back from the GPU) against `expected` (the CPU twin), every
+// cell within `tolerance`. `input` is the field the step started from; when given, the report
+// guesses what went wrong at the worst cell ("unchanged input?", "wrong sign?"). The report is
+// one line starting with "ok" or "FAIL" and naming `what`.
+CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
+                         const cpu::Grid* input = nullptr);
+
+// One [[exercise]] of exercises/exercises.toml.
+struct Exercise {
+  std::string id;         // "00.1": chapter, then its number within the chapter
+  std::string chapter;    // "00"
+  std::string title;
+  std::string file;       // what the learner edits, relative to the repository root
+  std::string reference;  // the real file it stands in for (shaders/...), same path below the root
+  std::string check;      // the registered check's name
+  std::string hint;
+  std::string expected;   // one line: what a solution does
+};
+
+// Reads the manifest; throws app::UsageError "file:line:column: reason" when it is malformed.
+std::vector<Exercise> loadManifest(const std::filesystem::path& file);
+// exercises/exercises.toml of the source tree (sf::sourceRoot()).
+std::filesystem::path manifestPath();
+
+}  // namespace sf::exercises

@@ -1,0 +1,155 @@
+// build/bin/exercises: checks your solutions, prints the hints, lists what is solved.
+//   exercises check NN|ID   run the checks of chapter NN (or one exercise, e.g. 00.1) on your files
+//   exercises hint NN|ID    the hints
+//   exercises list          every chapter and its exercises, solved or not
+// Exit code: 0 when every exercise checked passes, 1 when one fails, 2 for bad input.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "app/errors.h"
+#include "check.h"
+#include "gl/context.h"
+#include "gl/paths.h"
+
+namespace fs = std::filesystem;
+using sf::app::UsageError;
+using sf::exercises::Exercise;
+
+namespace {
+
+const char* kUsage =
+    "usage: exercises check NN|ID   check your solutions (chapter NN, or one exercise such as 00.1)\n"
+    "       exercises hint NN|ID    the hints\n"
+    "       exercises list          the chapters and their exercises, solved or not\n";
+
+// Chapter number -> folder name, from chapters/NN_name of the source tree.
+std::map<std::string, std::string> chapterFolders() {
+  std::map<std::string, std::string> out;
+  const fs::path dir = sf::sourceRoot() / "chapters";
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && name.size() > 3 && std::isdigit(name[0]) && std::isdigit(name[1]) && name[2] == '_')
+      out[name.substr(0, 2)] = name;
+  }
+  return out;
+}
+
+// The exercises an argument names: one id, or every exercise of a chapter.
+std::vector<Exercise> select(const std::vector<Exercise>& all, const std::string& arg) {
+  std::vector<Exercise> out;
+  for (const auto& x : all)
+    if (x.id == arg || x.chapter == arg) out.push_back(x);
+  if (!out.empty() || chapterFolders().count(arg)) return out;
+  std::string known;
+  for (const auto& x : all) known += " " + x.id;
+  std::string chapters;
+  for (const auto& [nn, folder] : chapterFolders()) chapters += " " + nn;
+  throw UsageError("no chapter or exercise '" + arg + "'; chapters:" + chapters + "; exercises:" + known);
+}
+
+// A headless context for the checks, made once.
+void needContext() {
+  static std::unique_ptr<sf::gl::Context> context;
+  if (!context) context = sf::gl::Context::headless();
+}
+
+// Indents every line of `text` by `pad`.
+std::string indent(const std::string& text, const std::string& pad) {
+  std::string out;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    out += pad + text.substr(start, end - start) + "\n";
+    start = end + 1;
+  }
+  return out;
+}
+
+int check(const std::vector<Exercise>& exercises) {
+  needContext();
+  const auto learner = sf::gl::ShaderLibrary::learner();
+  int solved = 0;
+  for (const auto& x : exercises) {
+    std::cout << x.id << "  " << x.title << "  (your file: " << x.file << ")\n"
+              << "      expected: " << x.expected << "\n";
+    const auto result = sf::exercises::runCheck(x.check, learner);
+    std::cout << indent(result.report, "      ");
+    if (result.passed) {
+      ++solved;
+      std::cout << "      => solved\n\n";
+    } else {
+      std::cout << "      => not solved yet (stuck? ./course hint " << x.id << ")\n\n";
+    }
+  }
+  std::cout << "summary: " << solved << " of " << exercises.size() << " exercise" << (exercises.size() == 1 ? "" : "s")
+            << " solved\n";
+  return solved == int(exercises.size()) ? 0 : 1;
+}
+
+int hint(const std::vector<Exercise>& exercises) {
+  for (const auto& x : exercises) {
+    std::cout << x.id << "  " << x.title << "  (your file: " << x.file << ")\n"
+              << "      expected: " << x.expected << "\n\n"
+              << indent(x.hint, "      ") << "\n";
+  }
+  return 0;
+}
+
+int list(const std::vector<Exercise>& all) {
+  needContext();
+  const auto learner = sf::gl::ShaderLibrary::learner();
+  std::map<std::string, std::string> chapters = chapterFolders();
+  for (const auto& x : all) chapters.emplace(x.chapter, x.chapter);  // an exercise without its folder still shows
+  std::cout << "chapter / exercise   status     (solved: its check passes with your file)\n";
+  for (const auto& [nn, folder] : chapters) {
+    std::cout << folder << "   (./course run " << nn << ")\n";
+    int count = 0;
+    for (const auto& x : all) {
+      if (x.chapter != nn) continue;
+      ++count;
+      const bool passed = sf::exercises::runCheck(x.check, learner).passed;
+      std::cout << "  " << x.id << "  " << (passed ? "solved  " : "unsolved") << "  " << x.title << "  (" << x.file << ")\n";
+    }
+    if (count == 0) std::cout << "  (no exercises)\n";
+  }
+  return 0;
+}
+
+int run(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? sf::app::kExitUsage : 0;
+  }
+  const std::string& command = args[0];
+  const auto all = sf::exercises::loadManifest(sf::exercises::manifestPath());
+  if (command == "list" && args.size() == 1) return list(all);
+  if ((command == "check" || command == "hint") && args.size() == 2) {
+    const auto chosen = select(all, args[1]);
+    if (chosen.empty()) {
+      std::cout << "chapter " << args[1] << " has no exercises.\n";
+      return 0;
+    }
+    return command == "check" ? check(chosen) : hint(chosen);
+  }
+  throw UsageError(std::string("bad command line\n") + kUsage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "exercises: " << e.what() << "\n";
+    return sf::app::kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "exercises: " << e.what() << "\n";
+    return 1;
+  }
+}

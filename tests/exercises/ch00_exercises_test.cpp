@@ -1,0 +1,110 @@
+// Chapter 00's exercise 00.1 (the diffusion stencil): the reference passes its check, the shipped
+// stub fails it, and so does every trivial or nearly-right answer, each written into a temporary
+// root that stands in front of shaders/ exactly as exercises/ does for a learner.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+namespace fs = std::filesystem;
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kCheck = "diffusion-stencil";
+const std::string kStub = "exercises/00_hello_grid/diffusion_stencil.glsl";
+
+// A library whose 00_hello_grid/diffusion_stencil.glsl is `body`, everything else from shaders/.
+ShaderLibrary withStencil(const std::string& body) {
+  const fs::path root = sf::test::scratchDir();
+  sf::test::writeText(root / "00_hello_grid/diffusion_stencil.glsl", body);
+  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
+}
+
+// The function around a body that computes `result` from u, east, west, north, south.
+std::string stencil(const std::string& fetch, const std::string& result) {
+  return "float diffuse(sampler2D field, ivec2 c, float alpha) {\n" + fetch +
+         "    float u = get(field, c);\n"
+         "    float east = get(field, c + ivec2(1, 0)), west = get(field, c + ivec2(-1, 0));\n"
+         "    float north = get(field, c + ivec2(0, 1)), south = get(field, c + ivec2(0, -1));\n"
+         "    return " + result + ";\n}\n";
+}
+
+// How a neighbour is read; the reference clamps to the edge cell.
+const std::string kClamped = "#define get(f, p) fetchClamped(f, p).r\n";
+const std::string kWrapped =
+    "#define get(f, p) texelFetch(f, (p + textureSize(f, 0)) % textureSize(f, 0), 0).r\n";
+const std::string kZeroOutside =
+    "#define get(f, p) (all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, textureSize(f, 0))) ? texelFetch(f, p, 0).r : 0.0)\n";
+// Mirror about the edge cell's far side: the cell beyond the wall is the one next to the edge.
+const std::string kReflected =
+    "#define get(f, p) texelFetch(f, (textureSize(f, 0) - 1) - abs((textureSize(f, 0) - 1) - abs(p)), 0).r\n";
+const std::string kLaplacian = "(east + west + north + south - 4.0 * u)";
+
+struct Wrong {
+  const char* name;
+  std::string body;
+  bool onlyWalls;  // the answer is right inside and wrong only along the walls
+};
+
+// Test names and failure messages show the variant's name, not its bytes.
+void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
+
+class TrivialAnswer : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+TEST(Exercise00_1, ReferencePasses) {
+  const auto r = runCheck(kCheck, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+TEST(Exercise00_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kStub))
+    GTEST_SKIP() << kStub << " differs from the committed stub (your solution): nothing to test here";
+  const auto r = runCheck(kCheck, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
+}
+
+TEST(Exercise00_1, AnotherCorrectWritingPasses) {
+  // Weights instead of the Laplacian, another rounding: the tolerance must accept it.
+  const auto r = runCheck(kCheck, withStencil(stencil(kClamped, "(1.0 - 4.0 * alpha) * u + alpha * (south + north + west + east)")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST(Exercise00_1, ShaderThatDoesNotCompileFailsWithItsLine) {
+  const auto r = runCheck(kCheck, withStencil("float diffuse(sampler2D field, ivec2 c, float alpha) {\n  return oops;\n}\n"));
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("diffusion_stencil.glsl:2:"), std::string::npos) << r.report;
+}
+
+TEST_P(TrivialAnswer, IsRejected) {
+  const Wrong& w = GetParam();
+  const auto r = runCheck(kCheck, withStencil(w.body));
+  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
+  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
+  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
+  if (w.onlyWalls) {
+    EXPECT_NE(r.report.find("on the edge of the grid"), std::string::npos) << r.report;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise00_1, TrivialAnswer,
+    ::testing::Values(
+        Wrong{"InputUnchanged", stencil(kClamped, "u"), false},
+        Wrong{"Zero", stencil(kClamped, "0.0"), false},
+        Wrong{"WrongSign", stencil(kClamped, "u - alpha * " + kLaplacian), false},
+        Wrong{"WrapAround", stencil(kWrapped, "u + alpha * " + kLaplacian), true},
+        Wrong{"ZeroOutside", stencil(kZeroOutside, "u + alpha * " + kLaplacian), true},
+        Wrong{"ReflectingWalls", stencil(kReflected, "u + alpha * " + kLaplacian), true},
+        Wrong{"FixedAlpha", stencil(kClamped, "u + 0.23 * " + kLaplacian), false},
+        // x and y exchanged: the check's grids are not square, so this shows.
+        Wrong{"SwappedAxes", stencil("#define get(f, p) fetchClamped(f, (p).yx).r\n", "u + alpha * " + kLaplacian), false},
+        Wrong{"OnlyX", stencil(kClamped, "u + alpha * (east + west - 2.0 * u)"), false},
+        Wrong{"Laplacian", stencil(kClamped, "alpha * " + kLaplacian), false}),
+    [](const auto& info) { return std::string(info.param.name); });

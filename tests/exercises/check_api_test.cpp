@@ -1,0 +1,56 @@
+// compareGrids: the report a learner reads. It must count NaN as wrong, name the worst cell
+// with both values, and say when only the walls are wrong.
+#include <gtest/gtest.h>
+
+#include "check.h"
+
+using sf::cpu::Grid;
+using sf::exercises::compareGrids;
+
+TEST(CompareGrids, EqualGridsPass) {
+  const Grid a = Grid::Constant(4, 5, 0.5f);
+  const auto r = compareGrids("same", a, a, 1e-5f);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(r.report.rfind("ok", 0), 0u) << r.report;
+}
+
+TEST(CompareGrids, ReportNamesTheWorstCellAndBothValues) {
+  const Grid expected = Grid::Constant(4, 5, 0.5f);
+  Grid got = expected;
+  got(2, 3) = 0.25f;  // cell (i = 3, j = 2), inside
+  got(1, 1) = 0.45f;
+  const auto r = compareGrids("case", got, expected, 1e-5f);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("2 of 20 cells"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("cell (3, 2): expected 0.5000 (the CPU reference), your shader gave 0.2500"), std::string::npos)
+      << r.report;
+  EXPECT_EQ(r.report.find("edge"), std::string::npos) << "an inside cell is wrong: " << r.report;
+}
+
+TEST(CompareGrids, NanIsWrong) {
+  const Grid expected = Grid::Zero(3, 3);
+  Grid got = expected;
+  got(1, 1) = std::nanf("");
+  const auto r = compareGrids("nan", got, expected, 1e-5f, &expected);
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("not a number"), std::string::npos) << r.report;
+}
+
+TEST(CompareGrids, GuessesUnchangedInputAndWrongSign) {
+  const Grid input = Grid::Constant(3, 3, 0.5f);
+  const Grid expected = Grid::Constant(3, 3, 0.6f);
+  const auto unchanged = compareGrids("u", input, expected, 1e-5f, &input);
+  EXPECT_NE(unchanged.report.find("unchanged input?"), std::string::npos) << unchanged.report;
+  const auto flipped = compareGrids("s", Grid::Constant(3, 3, 0.4f), expected, 1e-5f, &input);
+  EXPECT_NE(flipped.report.find("wrong sign?"), std::string::npos) << flipped.report;
+}
+
+TEST(CompareGrids, SaysWhenOnlyTheEdgeIsWrong) {
+  const Grid expected = Grid::Constant(5, 6, 1.0f);
+  Grid got = expected;
+  got.col(0) = 0.9f;
+  got.row(4) = 0.9f;
+  const auto r = compareGrids("walls", got, expected, 1e-5f);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("all of them on the edge"), std::string::npos) << r.report;
+}

@@ -1,0 +1,73 @@
+// build/bin/exercises as a learner runs it: exit codes, and messages that say what was expected.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+
+namespace fs = std::filesystem;
+using sf::test::runCommand;
+
+namespace {
+const std::string kProgram = sf::test::program("exercises");
+const std::string kStub = "exercises/00_hello_grid/diffusion_stencil.glsl";
+
+// A private source tree with shaders/ and exercises/ copies, for SF_ROOT.
+fs::path copyOfTree() {
+  const fs::path dir = sf::test::scratchDir();
+  fs::copy(sf::sourceRoot() / "shaders", dir / "shaders", fs::copy_options::recursive);
+  fs::copy(sf::sourceRoot() / "exercises", dir / "exercises", fs::copy_options::recursive);
+  return dir;
+}
+}  // namespace
+
+TEST(ExercisesCli, StubFailsWithWhatWasExpected) {
+  if (sf::test::editedSinceCommit(kStub))
+    GTEST_SKIP() << kStub << " differs from the committed stub (your solution): nothing to test here";
+  const auto r = runCommand(kProgram + " check 00");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("expected 0."), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(the CPU reference), your shader gave"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 of 1 exercise solved"), std::string::npos) << r.output;
+}
+
+TEST(ExercisesCli, ReferenceSolutionInPlacePasses) {
+  const fs::path tree = copyOfTree();
+  fs::copy_file(tree / "shaders/00_hello_grid/diffusion_stencil.glsl", tree / kStub,
+                fs::copy_options::overwrite_existing);
+  const std::string env = "SF_ROOT='" + tree.string() + "' ";
+  const auto r = runCommand("cd / && " + env + kProgram + " check 00");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("=> solved"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 of 1 exercise solved"), std::string::npos) << r.output;
+
+  const auto list = runCommand(env + kProgram + " list");
+  EXPECT_EQ(list.exitCode, 0) << list.output;
+  EXPECT_NE(list.output.find("00.1  solved"), std::string::npos) << list.output;
+}
+
+TEST(ExercisesCli, ListShowsAnUnsolvedExercise) {
+  const fs::path tree = copyOfTree();
+  sf::test::writeText(tree / kStub, "float diffuse(sampler2D field, ivec2 c, float alpha) { return 0.0; }\n");
+  const auto r = runCommand("SF_ROOT='" + tree.string() + "' " + kProgram + " list");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("00.1  unsolved"), std::string::npos) << r.output;
+}
+
+TEST(ExercisesCli, HintPrintsTheManifestsHint) {
+  const auto all = sf::exercises::loadManifest(sf::exercises::manifestPath());
+  ASSERT_FALSE(all.empty());
+  const auto& x = all.front();
+  const auto r = runCommand(kProgram + " hint " + x.id);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(x.hint.substr(0, x.hint.find('\n'))), std::string::npos) << r.output;
+}
+
+TEST(ExercisesCli, UnknownChapterOrIdIsAUsageError) {
+  for (const std::string arg : {"check 99", "check 00.99", "hint 99", "frobnicate", "check"}) {
+    const auto r = runCommand(kProgram + " " + arg);
+    EXPECT_EQ(r.exitCode, 2) << arg << ":\n" << r.output;
+  }
+  const auto r = runCommand(kProgram + " check 99");
+  EXPECT_NE(r.output.find("no chapter or exercise '99'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("00.1"), std::string::npos) << "lists the valid ones: " << r.output;
+}
