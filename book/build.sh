@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# Builds the book: one standalone HTML page per book/NN-name.md, an index, the figures and the
+# tables, all made from the course itself so the text cannot drift from the code.
+#
+#   book/build.sh BUILD_DIR [--out DIR] [--pages DIR]
+#
+#   BUILD_DIR     the CMake build folder; its bin/ holds the chapter programs and benchmarks
+#   --out DIR     where the book goes (default BUILD_DIR/book); replaced whole, or not at all
+#   --pages DIR   where the pages are (default book/); the tests point it at broken fixtures
+#
+# In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
+# for OUT/OUTPUT), each chapter's benchmark benchNN_* runs in --quick mode into OUT/bench/, then
+# pandoc turns every page into HTML through book/filters/book.lua, which pulls in the listings
+# and tables and fails on anything missing. Works offline: MathML, local CSS, local images.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+
+die() { echo "book: $*" >&2; exit "${code:-1}"; }
+usage() { code=2 die "usage: book/build.sh BUILD_DIR [--out DIR] [--pages DIR]"; }
+
+[ $# -ge 1 ] || usage
+build="$(cd "$1" 2>/dev/null && pwd)" || code=2 die "no build folder '$1' (configure and build first: ./course build)"
+shift
+out="$build/book"
+pages="$here"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) [ $# -ge 2 ] || usage; out="$2"; shift 2 ;;
+    --pages) [ $# -ge 2 ] || usage; pages="$(cd "$2" 2>/dev/null && pwd)" || code=2 die "no pages folder '$2'"; shift 2 ;;
+    *) usage ;;
+  esac
+done
+command -v pandoc >/dev/null || die "pandoc is not installed (./course setup installs it)"
+
+mapfile -t page_files < <(find "$pages" -maxdepth 1 -name '[0-9][0-9]-*.md' | sort)
+[ ${#page_files[@]} -gt 0 ] || die "no pages NN-name.md in $pages"
+
+# Build into a fresh folder next to the destination and move it into place only when every
+# page built: a failed build leaves the last good book untouched. The destination may hold
+# other things (build/book/ is also CMake's folder for book/): only the entries listed in its
+# .sf-book, the previous build's own, are ever replaced or removed.
+mkdir -p "$(dirname "$out")"
+out="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
+tmp="$out.tmp$$"
+rm -rf "$tmp"
+mkdir -p "$tmp/figures" "$tmp/bench"
+trap 'rm -rf "$tmp"' EXIT
+log="$tmp/.log"
+
+# How the reader is shown the folders: relative to the repository root when inside it.
+shown() { case "$1" in "$root"/*) echo "${1#"$root"/}" ;; *) echo "$1" ;; esac; }
+
+# The chapter programs find shaders and scenes in this source tree.
+export SF_ROOT="$root"
+
+# 1. Figures (and data files) from the pages' ```{.figures} blocks.
+figure_lines() {
+  awk '/^```+ *\{ *\.figures *\} *$/ { inside = 1; next } inside && /^```+ *$/ { inside = 0; next } inside' "$1"
+}
+for page in "${page_files[@]}"; do
+  while IFS= read -r line; do
+    [[ "$line" =~ ^[[:space:]]*(#|$) ]] && continue
+    [[ "$line" =~ ^[[:space:]]*([A-Za-z0-9_./-]+)[[:space:]]*:[[:space:]]*(.+)$ ]] ||
+      die "$(basename "$page"): figure line '$line' is not 'OUTPUT: program args'"
+    file="${BASH_REMATCH[1]}"
+    read -r -a words <<<"${BASH_REMATCH[2]}"
+    [[ "$file" != *..* ]] || die "$(basename "$page"): figure output '$file' must stay inside the book"
+    program="$build/bin/${words[0]}"
+    [ -x "$program" ] || die "$(basename "$page"): figure '$file' needs ${words[0]}, which is not built ($(shown "$program") missing)"
+    args=("${words[@]:1}")
+    args=("${args[@]//\{out\}/$tmp/$file}")
+    mkdir -p "$(dirname "$tmp/$file")"
+    if ! (cd "$root" && "$program" "${args[@]}") >"$log" 2>&1; then
+      cat "$log" >&2
+      die "$(basename "$page"): the command for '$file' failed: ${words[*]}"
+    fi
+    [ -s "$tmp/$file" ] || die "$(basename "$page"): '${words[*]}' ran but did not write $file (did it use {out}?)"
+  done < <(figure_lines "$page")
+done
+
+# 2. Each chapter's benchmark, quick, for the chapters that have a page.
+for page in "${page_files[@]}"; do
+  nn="$(basename "$page" | cut -c1-2)"
+  for bench in "$build"/bin/bench"$nn"_*; do
+    [ -x "$bench" ] || continue
+    if ! (cd "$root" && "$bench" --quick --out "$tmp/bench") >"$log" 2>&1; then
+      cat "$log" >&2
+      die "benchmark $(basename "$bench") --quick failed"
+    fi
+  done
+done
+
+# 3. The pages, then the index that lists them.
+cp "$here/style/book.css" "$tmp/book.css"
+export BOOK_ROOT="$root" BOOK_OUT="$tmp" BOOK_BIN_SHOWN="$(shown "$build/bin")" BOOK_OUT_SHOWN="$(shown "$out")"
+title_of() { sed -n 's/^title: *//p' "$1" | head -n 1 | sed 's/^"\(.*\)"$/\1/'; }
+html_of() { basename "${1%.md}.html"; }
+nav() {  # the links above and below a page: previous, contents, next
+  local prev="$1" next="$2"
+  echo '<nav class="pager">'
+  [ -n "$prev" ] && echo "<a class=\"prev\" href=\"$(html_of "$prev")\">← $(title_of "$prev")</a>"
+  echo '<a class="contents" href="index.html">Contents</a>'
+  [ -n "$next" ] && echo "<a class=\"next\" href=\"$(html_of "$next")\">$(title_of "$next") →</a>"
+  echo '</nav>'
+}
+pandoc_page() {  # pandoc_page IN OUT [pandoc options]
+  local in="$1" to="$2"
+  shift 2
+  pandoc "$in" --from markdown --to html5 --standalone --mathml --css book.css \
+    --lua-filter "$here/filters/book.lua" --metadata title-prefix="Simple Fluids" "$@" --output "$to"
+}
+for k in "${!page_files[@]}"; do
+  page="${page_files[$k]}"
+  [ -n "$(title_of "$page")" ] || die "$(basename "$page") has no 'title:' in its YAML header"
+  prev=""; next=""
+  [ "$k" -gt 0 ] && prev="${page_files[$((k - 1))]}"
+  [ "$((k + 1))" -lt ${#page_files[@]} ] && next="${page_files[$((k + 1))]}"
+  nav "$prev" "$next" >"$tmp/.nav.html"
+  pandoc_page "$page" "$tmp/$(html_of "$page")" --toc --toc-depth 2 \
+    --include-before-body "$tmp/.nav.html" --include-after-body "$tmp/.nav.html" ||
+    die "$(basename "$page") did not build (the message above says why)"
+done
+
+{
+  cat "$here/index.md"
+  echo
+  for page in "${page_files[@]}"; do echo "- [$(title_of "$page")]($(html_of "$page"))"; done
+} >"$tmp/.index.md"
+pandoc_page "$tmp/.index.md" "$tmp/index.html" || die "the index did not build"
+
+rm -f "$tmp"/.log "$tmp"/.nav.html "$tmp"/.index.md
+mkdir -p "$out"
+if [ -f "$out/.sf-book" ]; then
+  while IFS= read -r entry; do
+    [[ -n "$entry" && "$entry" != */* && "$entry" != .* ]] && rm -rf "${out:?}/$entry"
+  done <"$out/.sf-book"
+fi
+(cd "$tmp" && ls -A) >"$tmp/.sf-book"
+while IFS= read -r entry; do
+  [ "$entry" = .sf-book ] && continue
+  rm -rf "${out:?}/$entry"
+  mv "$tmp/$entry" "$out/$entry"
+done <"$tmp/.sf-book"
+grep -vx '.sf-book' "$tmp/.sf-book" >"$out/.sf-book" || true
+rm -rf "$tmp"
+trap - EXIT
+echo "book: $(shown "$out")/index.html (${#page_files[@]} pages, $(find "$out/figures" -type f | wc -l) figures)"

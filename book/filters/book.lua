@@ -1,0 +1,290 @@
+-- The book's pandoc filter (pandoc 2.17 runs Lua filters itself). It makes the pages out of
+-- the real course instead of copies of it, and refuses to build a page that would lie:
+--
+--   ```{.glsl include="shaders/00_hello_grid/diffusion_stencil.glsl" region="diffusion-stencil"}
+--   ```
+--       becomes the lines between `// [listing diffusion-stencil]` and `// [/listing]` in that
+--       file (markers dropped, common indentation removed), captioned with the file's name.
+--       A missing file or region stops the build, naming it.
+--
+--   ```{.csv-table file="bench/00.csv" caption="..." columns="a,b" steps="0,100"}
+--   ```
+--       becomes a table of that CSV (written by a benchmark or a figure command into the
+--       output folder). '#' lines of the CSV are shown as a note under the table.
+--
+--   ```{.figures}
+--   figures/00-start.png: ch00_hello_grid --headless --steps 0 --png {out}
+--   ```
+--       is the page's list of figure commands; book/build.sh has already run them. Here it is
+--       shown as the commands a reader can type to make the same pictures.
+--
+--   ![caption](figures/00-start.png)
+--       must exist in the output folder: a picture nothing made stops the build.
+--
+-- book/build.sh sets the environment: BOOK_ROOT (the source tree), BOOK_OUT (the folder being
+-- written), BOOK_BIN_SHOWN and BOOK_OUT_SHOWN (how those folders are named for the reader).
+
+local root = os.getenv("BOOK_ROOT") or "."
+local out = os.getenv("BOOK_OUT") or "."
+local bin_shown = os.getenv("BOOK_BIN_SHOWN") or "build/bin"
+local out_shown = os.getenv("BOOK_OUT_SHOWN") or "build/book"
+
+local function page()
+  local file = (PANDOC_STATE.input_files or {})[1] or "(page)"
+  if file:sub(1, #root + 1) == root .. "/" then file = file:sub(#root + 2) end
+  return file
+end
+
+-- Every failure goes through here, so the message always says which page asked for what.
+-- (A plain message and exit code 1: a Lua error() would add pandoc's stack trace.)
+local function fail(message)
+  io.stderr:write("book: " .. page() .. ": " .. message .. "\n")
+  os.exit(1)
+end
+
+local function read_lines(path)
+  local f = io.open(path, "r")
+  if not f then return nil end
+  local lines = {}
+  for line in f:lines() do lines[#lines + 1] = line end
+  f:close()
+  return lines
+end
+
+local function exists(path)
+  local f = io.open(path, "r")
+  if f then f:close() end
+  return f ~= nil
+end
+
+local function trim(s) return (s:gsub("^%s+", ""):gsub("%s+$", "")) end
+
+local function split(s, sep)
+  local parts = {}
+  for piece in (s .. sep):gmatch("(.-)" .. sep) do parts[#parts + 1] = trim(piece) end
+  return parts
+end
+
+------------------------------------------------------------------------------------------
+-- Listings
+
+local language_of = { glsl = "glsl", frag = "glsl", vert = "glsl", comp = "glsl", geom = "glsl",
+                      cpp = "cpp", h = "cpp", hpp = "cpp", toml = "toml", sh = "bash", txt = "" }
+
+-- A marker line: `// [listing NAME]` or `// [/listing]` (any comment style before it).
+local function marker(line)
+  local name = line:match("%[listing%s+([^%]]+)%]")
+  if name then return "start", trim(name) end
+  if line:find("[/listing]", 1, true) then return "end" end
+  return nil
+end
+
+-- The lines of region `name` of `path`, their first and last line numbers in the file.
+local function region_lines(path, lines, name)
+  local first, last
+  for n, line in ipairs(lines) do
+    local kind, found = marker(line)
+    if kind == "start" and found == name then
+      if first then fail("region '" .. name .. "' is marked twice in " .. path .. " (lines " .. first - 1 .. " and " .. n .. ")") end
+      first = n + 1
+    elseif kind == "end" and first and not last then
+      last = n - 1
+    end
+  end
+  if not first then
+    local names = {}
+    for _, line in ipairs(lines) do
+      local kind, found = marker(line)
+      if kind == "start" then names[#names + 1] = found end
+    end
+    fail("no region '" .. name .. "' in " .. path .. " (it has: " ..
+         (#names > 0 and table.concat(names, ", ") or "no listing regions") .. ")")
+  end
+  if not last then fail("region '" .. name .. "' in " .. path .. " has no closing `[/listing]`") end
+  local body = {}
+  for n = first, last do
+    -- Markers of other regions that overlap this one are not code: leave them out.
+    if not marker(lines[n]) then body[#body + 1] = lines[n] end
+  end
+  if #body == 0 then fail("region '" .. name .. "' in " .. path .. " is empty") end
+  return body, first, last
+end
+
+-- Removes the indentation every non-blank line shares (a region cut from inside a function).
+local function dedent(lines)
+  local common
+  for _, line in ipairs(lines) do
+    if line:find("%S") then
+      local indent = #line:match("^ *")
+      if not common or indent < common then common = indent end
+    end
+  end
+  local result = {}
+  for k, line in ipairs(lines) do result[k] = line:sub((common or 0) + 1) end
+  return result
+end
+
+local function listing(block)
+  local path = block.attributes.include
+  local name = block.attributes.region
+  local lines = read_lines(root .. "/" .. path)
+  if not lines then fail("listing file '" .. path .. "' not found (looked in " .. root .. "/" .. path .. ")") end
+  local body, first, last
+  if name then
+    body, first, last = region_lines(path, lines, name)
+  else
+    body, first, last = lines, 1, #lines
+  end
+  local classes = {}
+  for _, c in ipairs(block.classes) do classes[#classes + 1] = c end
+  if #classes == 0 then
+    local language = language_of[path:match("%.([%w]+)$") or ""]
+    if language and language ~= "" then classes[1] = language end
+  end
+  local code = pandoc.CodeBlock(table.concat(dedent(body), "\n"), pandoc.Attr("", classes))
+  local caption = pandoc.Plain({ pandoc.Code(path), pandoc.Str(", lines " .. first .. "–" .. last) })
+  return pandoc.Div({ pandoc.Div({ caption }, pandoc.Attr("", { "listing-caption" })), code },
+                    pandoc.Attr(block.identifier, { "listing" }))
+end
+
+------------------------------------------------------------------------------------------
+-- Tables from CSV
+
+-- One CSV line into cells; handles "quoted, cells" and "" inside them.
+local function csv_cells(line)
+  local cells, cell, quoted, k = {}, "", false, 1
+  while k <= #line do
+    local c = line:sub(k, k)
+    if quoted then
+      if c == '"' and line:sub(k + 1, k + 1) == '"' then cell = cell .. '"'; k = k + 1
+      elseif c == '"' then quoted = false
+      else cell = cell .. c end
+    elseif c == '"' then quoted = true
+    elseif c == "," then cells[#cells + 1] = cell; cell = ""
+    else cell = cell .. c end
+    k = k + 1
+  end
+  cells[#cells + 1] = cell
+  return cells
+end
+
+local function is_number(s) return tonumber(s) ~= nil and s:match("^%s*[-+%d.]") ~= nil end
+
+-- Integers as they are; other numbers to `digits` significant digits.
+local function show(cell, digits)
+  if is_number(cell) and cell:find("[.eE]") then
+    return string.format("%." .. digits .. "g", tonumber(cell))
+  end
+  return cell
+end
+
+local function csv_table(block)
+  local file = block.attributes.file
+  if not file then fail("a csv-table needs file=\"...\"") end
+  local lines = read_lines(out .. "/" .. file)
+  if not lines then
+    fail("table file '" .. file .. "' was not produced (looked for " .. out_shown .. "/" .. file ..
+         "; a benchmark writes bench/NN.csv when " .. bin_shown .. "/benchNN_* is built)")
+  end
+  local notes, header, rows = {}, nil, {}
+  for _, line in ipairs(lines) do
+    if line:match("^#") then notes[#notes + 1] = trim(line:sub(2))
+    elseif line:find("%S") then
+      if not header then header = csv_cells(line) else rows[#rows + 1] = csv_cells(line) end
+    end
+  end
+  if not header then fail("table file '" .. file .. "' has no header line") end
+
+  -- columns="a,b": those columns, in that order; every name must exist.
+  local index = {}
+  for k, name in ipairs(header) do index[name] = k end
+  local picked = {}
+  if block.attributes.columns then
+    for _, name in ipairs(split(block.attributes.columns, ",")) do
+      if not index[name] then fail("table file '" .. file .. "' has no column '" .. name .. "' (it has: " .. table.concat(header, ", ") .. ")") end
+      picked[#picked + 1] = index[name]
+    end
+  else
+    for k = 1, #header do picked[k] = k end
+  end
+
+  -- steps="0,100": only the rows whose `step` column is one of these.
+  if block.attributes.steps then
+    if not index.step then fail("steps=\"...\" needs a 'step' column in '" .. file .. "'") end
+    local wanted = {}
+    for _, s in ipairs(split(block.attributes.steps, ",")) do wanted[s] = true end
+    local kept = {}
+    for _, row in ipairs(rows) do
+      if wanted[trim(row[index.step] or "")] then kept[#kept + 1] = row; wanted[trim(row[index.step])] = nil end
+    end
+    local missing = {}
+    for s in pairs(wanted) do missing[#missing + 1] = s end
+    if #missing > 0 then fail("table file '" .. file .. "' has no row for step " .. table.concat(missing, ", ")) end
+    rows = kept
+  end
+  if #rows == 0 then fail("table file '" .. file .. "' has no rows") end
+
+  local digits = tonumber(block.attributes.digits or "4")
+  local aligns, widths, head, body = {}, {}, {}, {}
+  for k, col in ipairs(picked) do
+    local numeric = is_number(rows[1][col] or "")
+    aligns[k] = numeric and pandoc.AlignRight or pandoc.AlignLeft
+    widths[k] = 0
+    head[k] = { pandoc.Plain({ pandoc.Code(header[col]) }) }
+  end
+  for r, row in ipairs(rows) do
+    if #row ~= #header then fail("table file '" .. file .. "': row " .. r .. " has " .. #row .. " cells, the header " .. #header) end
+    local cells = {}
+    for k, col in ipairs(picked) do cells[k] = { pandoc.Plain({ pandoc.Str(show(row[col], digits)) }) } end
+    body[r] = cells
+  end
+  local caption = {}
+  if block.attributes.caption then caption = pandoc.read(block.attributes.caption, "markdown").blocks[1].content end
+  local tbl = pandoc.utils.from_simple_table(pandoc.SimpleTable(caption, aligns, widths, head, body))
+  local parts = { tbl }
+  if #notes > 0 then
+    local note = { pandoc.Str("From "), pandoc.Code(out_shown .. "/" .. file), pandoc.Str(": " .. table.concat(notes, " · ")) }
+    parts[2] = pandoc.Div({ pandoc.Plain(note) }, pandoc.Attr("", { "table-note" }))
+  end
+  return pandoc.Div(parts, pandoc.Attr(block.identifier, { "csv-table" }))
+end
+
+------------------------------------------------------------------------------------------
+-- The figure commands, shown as a reader would type them
+
+local function figures(block)
+  local commands = {}
+  for line in (block.text .. "\n"):gmatch("(.-)\n") do
+    if line:find("%S") and not line:match("^%s*#") then
+      local file, command = line:match("^%s*([^:%s]+)%s*:%s*(.+)$")
+      if not file then fail("figure line '" .. line .. "' is not `OUTPUT: program args`") end
+      command = command:gsub("{out}", out_shown .. "/" .. file)
+      commands[#commands + 1] = bin_shown .. "/" .. trim(command)
+    end
+  end
+  local intro = pandoc.Plain({ pandoc.Str("The figures and data of this page were made by these commands, run from the repository root by "),
+                               pandoc.Code("./course book"), pandoc.Str(":") })
+  return pandoc.Div({ intro, pandoc.CodeBlock(table.concat(commands, "\n"), pandoc.Attr("", { "bash" })) },
+                    pandoc.Attr("", { "made-by" }))
+end
+
+------------------------------------------------------------------------------------------
+
+function CodeBlock(block)
+  if block.attributes.include then return listing(block) end
+  if block.classes:includes("csv-table") then return csv_table(block) end
+  if block.classes:includes("figures") then return figures(block) end
+  if block.attributes.region then fail("a code block has region=\"" .. block.attributes.region .. "\" but no include=\"file\"") end
+end
+
+function Image(image)
+  local src = image.src
+  -- The book is read offline and moved around whole: its pictures are its own files.
+  if src:match("^%a[%w+.-]*:") or src:match("^/") then
+    fail("image '" .. src .. "' must be a relative path inside the book (e.g. figures/NN-name.png)")
+  end
+  if not exists(out .. "/" .. src) then
+    fail("image '" .. src .. "' does not exist (looked for " .. out_shown .. "/" .. src ..
+         "); add a line for it to the page's ```{.figures} block")
+  end
+end
