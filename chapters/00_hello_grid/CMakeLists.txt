@@ -6,3 +6,7 @@ target_link_libraries(ch00 PUBLIC sf_app)
 
 add_executable(ch00_hello_grid main.cpp)
 target_link_libraries(ch00_hello_grid PRIVATE ch00)
+
+# Its benchmark: the diffusion pass against a plain copy (./course bench 00).
+add_executable(bench00_hello_grid bench.cpp)
+target_link_libraries(bench00_hello_grid PRIVATE ch00)

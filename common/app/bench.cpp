@@ -1,0 +1,224 @@
+#include "app/bench.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/errors.h"
+#include "app/files.h"
+#include "gl/gl.h"
+
+namespace sf::app::bench {
+
+namespace {
+
+// For people: `sig` significant digits without an exponent for the sizes a benchmark meets;
+// whole numbers (grid sizes, counts) as integers.
+std::string formatNumber(double v, int sig) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[64];
+  if (v == std::round(v) && std::abs(v) < 1e12) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  const int magnitude = int(std::floor(std::log10(std::abs(v))));
+  if (magnitude < -4 || magnitude >= 12) {
+    std::snprintf(buf, sizeof buf, "%.*g", sig, v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, sig - 1 - magnitude), v);
+  }
+  return buf;
+}
+
+std::string cellText(const Cell& c) {
+  if (const auto* s = std::get_if<std::string>(&c)) return *s;
+  return formatNumber(std::get<double>(c), 4);
+}
+
+// For programs that read the CSV: 6 significant digits, an exponent where it is shorter.
+std::string cellCsv(const Cell& c) {
+  if (const auto* s = std::get_if<std::string>(&c)) return *s;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", std::get<double>(c));
+  return buf;
+}
+
+// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// Mesa's llvmpipe puts the start of a time query into every tile of the batch of commands it
+// was issued in, and each of its threads overwrites the start as it reaches a tile: a pass
+// drawn in that same batch is timed by its last tiles only (a copy of 512^2 texels read
+// 0.015 ms against 0.9 ms of wall-clock time). A flush right after the start sends the query
+// off in a batch of its own. Real GPUs need no such thing, and there the flush would add the
+// CPU's submission time to the measurement, so it is done on llvmpipe only.
+bool onLlvmpipe() {
+  const gl::Context* c = gl::Context::current();
+  if (!c) throw std::logic_error("bench::measure without a current context");
+  return c->info().renderer.find("llvmpipe") != std::string::npos;
+}
+
+}  // namespace
+
+Table::Table(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+void Table::add(std::vector<Cell> row) {
+  if (row.size() != columns_.size())
+    throw std::logic_error("bench table: a row of " + std::to_string(row.size()) + " cells for " +
+                           std::to_string(columns_.size()) + " columns");
+  rows_.push_back(std::move(row));
+}
+
+std::string Table::text() const {
+  std::vector<size_t> width(columns_.size());
+  for (size_t c = 0; c < columns_.size(); ++c) width[c] = columns_[c].size();
+  for (const auto& row : rows_)
+    for (size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], cellText(row[c]).size());
+
+  std::ostringstream s;
+  auto pad = [&](const std::string& text, size_t w, bool right) {
+    const std::string fill(w - text.size(), ' ');
+    s << (right ? fill + text : text + fill);
+  };
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    if (c) s << "  ";
+    pad(columns_[c], width[c], true);
+  }
+  s << "\n";
+  for (size_t c = 0; c < columns_.size(); ++c) s << (c ? "  " : "") << std::string(width[c], '-');
+  s << "\n";
+  for (const auto& row : rows_) {
+    for (size_t c = 0; c < row.size(); ++c) {
+      if (c) s << "  ";
+      // Numbers line up on the right, words read from the left.
+      pad(cellText(row[c]), width[c], std::holds_alternative<double>(row[c]));
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string Table::csv() const {
+  std::ostringstream s;
+  for (size_t c = 0; c < columns_.size(); ++c) s << (c ? "," : "") << csvField(columns_[c]);
+  s << "\n";
+  for (const auto& row : rows_) {
+    for (size_t c = 0; c < row.size(); ++c) s << (c ? "," : "") << csvField(cellCsv(row[c]));
+    s << "\n";
+  }
+  return s.str();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) throw std::logic_error("median of no values");
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  if (v.size() % 2) return v[mid];
+  const double upper = v[mid];
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
+}
+
+// [listing bench-measure]
+Timing measure(const std::function<void()>& work, const Options& o) {
+  // Warm-up: the first runs pay for shader compilation and lazy allocations in the driver.
+  for (int k = 0; k < o.warmup; ++k) work();
+  glFinish();
+  gl::GpuTimer timer;
+  std::vector<double> gpu, wall;
+  const bool flushAfterBegin = onLlvmpipe();
+  for (int k = 0; k < o.repeats; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    timer.begin();
+    if (flushAfterBegin) glFlush();
+    work();
+    timer.end();
+    glFinish();  // GL calls only queue work: wait until it is done before reading the clock
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    gpu.push_back(timer.waitMs());
+  }
+  gl::checkError("bench::measure");
+  return {median(gpu), median(wall)};
+}
+// [/listing]
+
+const gl::Pass& findPass(const gl::PassList& passes, const std::string& name) {
+  for (const auto& p : passes.passes())
+    if (p.name == name) return p;
+  std::string names;
+  for (const auto& n : passes.names()) names += (names.empty() ? "" : ", ") + n;
+  throw std::logic_error("no pass '" + name + "' in the solver; its passes: " + (names.empty() ? "none" : names));
+}
+
+int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body) {
+  Options o;
+  CLI::App cli{"bench " + info.id + " — " + info.title};
+  cli.add_flag("--quick", o.quick, "fewer sizes and repetitions (a few seconds; the book build uses it)");
+  cli.add_option("--out", o.out, "write the table as DIR/" + info.id + ".csv (default: print it only)")->type_name("DIR");
+  auto* warmup = cli.add_option("--warmup", o.warmup, "untimed runs before timing (default 3, quick 1)")->check(CLI::Range(0, 100000));
+  auto* repeats = cli.add_option("--repeats", o.repeats, "timed runs, the median is reported (default 20, quick 5)")->check(CLI::Range(1, 100000));
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << "\n(run with --help for the options)\n";
+    return kExitUsage;
+  }
+  if (o.quick && !warmup->count()) o.warmup = 1;
+  if (o.quick && !repeats->count()) o.repeats = 5;
+
+  try {
+    if (!o.out.empty()) {
+      // Checked before measuring, not after: a folder that cannot be made is bad input.
+      std::error_code ec;
+      std::filesystem::create_directories(o.out, ec);
+      if (ec) throw UsageError("--out " + o.out.string() + ": cannot create the folder (" + ec.message() + ")");
+    }
+    auto context = gl::Context::headless();
+    const gl::ShaderLibrary shaders = gl::ShaderLibrary::reference();
+    Bench bench{o, *context, shaders};
+    const Table table = body(bench);
+
+    // Numbers only mean something with the device named: it heads the table and the CSV.
+    const gl::ContextInfo& gl = context->info();
+    std::ostringstream about;
+    about << "# bench " << info.id << ": " << info.title << "\n"
+          << "# renderer " << gl.renderer << "\n"
+          << "# gl_version " << gl.version << " (" << gl.platform << ")\n"
+          << "# timing median of " << o.repeats << " runs after " << o.warmup << " warm-up runs"
+          << (o.quick ? ", quick" : "") << "\n";
+    std::cout << "bench " << info.id << ": " << info.title << "\n"
+              << "renderer: " << gl.renderer << ", OpenGL " << gl.version << " (" << gl.platform << ")\n"
+              << "median of " << o.repeats << " runs after " << o.warmup << " warm-up runs" << (o.quick ? " (quick)" : "")
+              << "\n\n"
+              << table.text() << std::flush;
+    if (!o.out.empty()) {
+      const auto file = o.out / (info.id + ".csv");
+      writeFileAtomically(file, about.str() + table.csv());
+      std::cout << "\nwrote " << file.string() << "\n";
+    }
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const gl::ShaderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace sf::app::bench

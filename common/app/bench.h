@@ -1,0 +1,85 @@
+// Benchmarks: what a pass costs, measured on the device at hand and written down with the
+// device's name. Timings live here and never in tests (DESIGN §5).
+//
+// A chapter's benchmark is a small program, bench<NN>_<name>, whose main() is one call to
+// sf::app::bench::run: it gets a headless context and the options, fills a Table, and the
+// framework prints it and writes OUT/<NN>.csv.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "gl/context.h"
+#include "gl/pass.h"
+#include "gl/shader.h"
+
+namespace sf::app::bench {
+
+// A table of named columns; each cell a number or a string (a scheme, a precision).
+using Cell = std::variant<double, std::string>;
+
+class Table {
+ public:
+  explicit Table(std::vector<std::string> columns);
+
+  // One row, a cell for each column in order; throws std::logic_error on a count mismatch.
+  void add(std::vector<Cell> row);
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<Cell>>& rows() const { return rows_; }
+
+  // Aligned plain text for the terminal: numbers to 4 significant digits, right-aligned.
+  std::string text() const;
+  // CSV: a header line of the column names, then the rows, numbers to 6 significant digits (%g).
+  std::string csv() const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<Cell>> rows_;
+};
+
+struct Options {
+  bool quick = false;         // fewer sizes and repetitions: seconds, for the book build
+  std::filesystem::path out;  // where <NN>.csv goes; empty: print the table only
+  int warmup = 3;             // runs before timing: shader compile, first-use allocations
+  int repeats = 20;           // timed runs; the median is reported
+};
+
+// The median of a few timings: unlike the mean, one run disturbed by the OS does not move it.
+double median(std::vector<double> values);
+
+struct Timing {
+  double gpuMs = 0;   // median GL_TIME_ELAPSED of one run (on llvmpipe: its CPU threads' work)
+  double wallMs = 0;  // median wall-clock time of one run, from submission to glFinish
+};
+
+// Runs `work` options.warmup times, then options.repeats times each inside a GpuTimer and
+// followed by glFinish, and reports the medians. `work` must not start timer queries itself
+// (GL does not nest GL_TIME_ELAPSED): time a Pass's run function, not PassList::run.
+Timing measure(const std::function<void()>& work, const Options& options);
+
+// The pass called `name` in a solver's list; throws std::logic_error listing the names there.
+const gl::Pass& findPass(const gl::PassList& passes, const std::string& name);
+
+// What a benchmark body is handed.
+struct Bench {
+  const Options& options;
+  gl::Context& context;  // headless, current
+  const gl::ShaderLibrary& shaders;
+};
+
+struct Info {
+  std::string id;     // "00": the CSV is OUT/<id>.csv
+  std::string title;  // one line, printed above the table
+};
+
+// The whole benchmark program: parses --quick, --out DIR, --warmup N, --repeats N; opens a
+// headless context; calls `body`; prints the renderer and the table; writes the CSV (with the
+// renderer and the options as '#' comment lines) atomically. Returns the exit code: 2 for bad
+// input (sf::app::UsageError or a bad flag), 1 for other failures.
+int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body);
+
+}  // namespace sf::app::bench
