@@ -8,6 +8,8 @@
 //
 //   ./course bench 00            256^2, 512^2, 1024^2 at fp16 and fp32; writes build/bench/00.csv
 //   ./course bench 00 --quick    128^2 and 256^2, 5 runs each: a few seconds
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
