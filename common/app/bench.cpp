@@ -57,18 +57,6 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
-// Mesa's llvmpipe puts the start of a time query into every tile of the batch of commands it
-// was issued in, and each of its threads overwrites the start as it reaches a tile: a pass
-// drawn in that same batch is timed by its last tiles only (a copy of 512^2 texels read
-// 0.015 ms against 0.9 ms of wall-clock time). A flush right after the start sends the query
-// off in a batch of its own. Real GPUs need no such thing, and there the flush would add the
-// CPU's submission time to the measurement, so it is done on llvmpipe only.
-bool onLlvmpipe() {
-  const gl::Context* c = gl::Context::current();
-  if (!c) throw std::logic_error("bench::measure without a current context");
-  return c->info().renderer.find("llvmpipe") != std::string::npos;
-}
-
 }  // namespace
 
 Table::Table(std::vector<std::string> columns) : columns_(std::move(columns)) {}
@@ -136,11 +124,9 @@ Timing measure(const std::function<void()>& work, const Options& o) {
   glFinish();
   gl::GpuTimer timer;
   std::vector<double> gpu, wall;
-  const bool flushAfterBegin = onLlvmpipe();
   for (int k = 0; k < o.repeats; ++k) {
     const auto start = std::chrono::steady_clock::now();
     timer.begin();
-    if (flushAfterBegin) glFlush();
     work();
     timer.end();
     glFinish();  // GL calls only queue work: wait until it is done before reading the clock

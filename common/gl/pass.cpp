@@ -31,7 +31,16 @@ void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
                   GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
 }
 
-GpuTimer::GpuTimer() { glGenQueries(kRing, queries_.data()); }
+GpuTimer::GpuTimer() {
+  glGenQueries(kRing, queries_.data());
+  // Mesa's llvmpipe (22.3) writes the start of a time query into every tile of the batch of
+  // commands it was issued in, and each render thread overwrites it as it reaches a tile: work
+  // drawn in that same batch is timed by its last tiles only (a 512^2 copy read 0.015 ms
+  // against 0.9 ms of wall clock). A flush right after the start puts the query in a batch of
+  // its own. Real GPUs need none, and there a flush would add CPU submission time.
+  const Context* c = Context::current();
+  flushAfterBegin_ = c && c->info().renderer.find("llvmpipe") != std::string::npos;
+}
 GpuTimer::~GpuTimer() {
   if (queries_[0]) glDeleteQueries(kRing, queries_.data());
 }
@@ -45,6 +54,7 @@ GpuTimer& GpuTimer::operator=(GpuTimer&& o) noexcept {
     next_ = o.next_;
     latest_ = o.latest_;
     ms_ = o.ms_;
+    flushAfterBegin_ = o.flushAfterBegin_;
   }
   return *this;
 }
@@ -57,6 +67,7 @@ void GpuTimer::begin() {
     pending_[next_] = false;
   }
   glBeginQuery(GL_TIME_ELAPSED, queries_[next_]);
+  if (flushAfterBegin_) glFlush();
 }
 
 void GpuTimer::end() {

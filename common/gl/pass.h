@@ -40,6 +40,7 @@ class GpuTimer {
  private:
   static constexpr int kRing = 4;
   std::array<GLuint, kRing> queries_{};
+  bool flushAfterBegin_ = false;  // llvmpipe only, see GpuTimer::GpuTimer
   std::array<bool, kRing> pending_{};
   int next_ = 0;
   int latest_ = -1;
