@@ -5,11 +5,13 @@
 
 namespace hello {
 
+// [listing substeps]
 Substeps substeps(double diffusivity, double dt, double dx) {
   const double alpha = diffusivity * dt / (dx * dx);
   const int count = std::max(1, int(std::ceil(alpha / 0.25 - 1e-9)));
   return {count, float(alpha / count)};
 }
+// [/listing]
 
 void paint(Grid& u, float cx, float cy, float radius, float amount, float sign) {
   for (Eigen::Index j = 0; j < u.rows(); ++j)

@@ -3,10 +3,12 @@
 
 // The texel of cell `c`, with cells outside the grid clamped to the nearest edge cell: a wall
 // across which the field does not change (zero normal gradient).
+// [listing fetch-clamped]
 vec4 fetchClamped(sampler2D field, ivec2 c) {
     ivec2 last = textureSize(field, 0) - 1;
     return texelFetch(field, clamp(c, ivec2(0), last), 0);
 }
+// [/listing]
 
 // Bilinear interpolation written out from four texelFetch, exact in fp32 on every GPU (the
 // hardware filter uses about 8-bit weights on real GPUs). `p` is a position in cells.
