@@ -1,6 +1,11 @@
 // The exercise system's API: what a check is, where checks are registered, and the manifest
-// (exercises.toml) that names every exercise. Each chapter's checks live in
-// exercises/NN_name/checks.cpp and register themselves with registerCheck().
+// (exercises.toml) that names every exercise.
+//
+// Adding an exercise to chapter NN: put the stub at exercises/NN_name/<same path as in shaders/>,
+// write its check in exercises/NN_name/checks.cpp (CMake finds that file and links it with the
+// chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern), explain the task in
+// exercises/NN_name/README.md, and add an [[exercise]] to exercises.toml. tests/exercises then
+// checks that the reference passes and the stub fails; add the trivial answers it must reject.
 #pragma once
 
 #include <filesystem>
