@@ -1,20 +1,317 @@
-// Placeholder until the ImGui window loop lands: draws the solver in the window, no panel.
+// The window loop: the field on the left, the ImGui panel on the right. See window.h.
+#include "app/window.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+
 #include "app/session.h"
 #include "gl/gl.h"
 
 namespace sf::app {
 
+namespace {
+
+constexpr int kFrameHistory = 120;  // frames in the frame-time plot
+const ImVec4 kRed(1.0f, 0.35f, 0.3f, 1.0f);
+const ImVec4 kAmber(1.0f, 0.75f, 0.3f, 1.0f);
+
+// A slider whose range spans more than a decade moves by factors, not by steps: otherwise the
+// small values (a dt of 1e-4 next to 0.1) would all sit in the first pixel. A range that starts
+// at 0 stays linear, since a logarithm cannot reach 0.
+bool logarithmic(const Param& p) { return p.min > 0 && p.max > 10 * p.min; }
+
+void tooltip(const Param& p) {
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
+  ImGui::TextUnformatted(p.help.c_str());
+  Param def = p;
+  def.value = p.defaultValue;
+  ImGui::TextDisabled("range %s%s%s, default %s", p.rangeText().c_str(), p.unit.empty() ? "" : " ", p.unit.c_str(),
+                      def.text().c_str());
+  ImGui::TextDisabled(p.rebuild ? "changing it rebuilds the solver: the state starts again"
+                                : "read live by the solver at its next step");
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+}  // namespace
+
+Window::Window(Session& session) : session_(session), frameMs_(kFrameHistory, 0.0f) {
+  GLFWwindow* window = session_.context().glfwWindow();
+  if (!window) throw std::logic_error("sf::app::Window needs a GLFW window context");
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini dropped into the working directory
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);  // true: chains GLFW's input callbacks
+  ImGui_ImplOpenGL3_Init("#version 410");      // the course's floor, OpenGL 4.1 core
+  lastReload_ = lastFrameStart_ = glfwGetTime();
+}
+
+Window::~Window() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+// [listing window-frame]
+bool Window::frame() {
+  GLFWwindow* window = session_.context().glfwWindow();
+  glfwPollEvents();
+  const double now = glfwGetTime();
+  frameMs_[frameMsNext_] = float(1e3 * (now - lastFrameStart_));
+  frameMsNext_ = (frameMsNext_ + 1) % kFrameHistory;
+  frameMsCount_ = std::min(frameMsCount_ + 1, kFrameHistory);
+  lastFrameStart_ = now;
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();  // reads the real mouse into io.MousePos / io.MouseDown
+  if (beforeNewFrame) beforeNewFrame(ImGui::GetIO());
+  ImGui::NewFrame();
+
+  // Hot reload: a few file-time checks twice a second cost nothing. A shader that fails keeps
+  // its last good program running; the panel shows why.
+  if (now - lastReload_ >= reloadInterval) {
+    lastReload_ = now;
+    if (solverMissing_) rebuildRequested_ = true;  // perhaps the file that broke it is fixed
+    else errors_ = session_.sim().reloadShaders();
+  }
+  handleKeys();
+  drawPanel();  // the widgets write the registry; the solver reads it in the step below
+  if (rebuildRequested_) rebuild();
+  if (!solverMissing_) {
+    handleMouse();
+    if (!paused_ || stepOnce_) session_.step();
+  }
+  stepOnce_ = false;
+
+  ImGui::Render();
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window, &fw, &fh);
+  drawField(fw, fh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (beforeSwap) beforeSwap();
+  glfwSwapBuffers(window);
+  return !glfwWindowShouldClose(window);
+}
+// [/listing]
+
+void Window::rebuild() {
+  rebuildRequested_ = false;
+  try {
+    session_.rebuild();
+    solverMissing_ = false;
+    errors_.clear();
+  } catch (const std::exception& e) {
+    // Session::rebuild released the old solver first (to free its fields), so there is none
+    // now; a later frame tries again.
+    solverMissing_ = true;
+    errors_ = std::string("rebuild failed: ") + e.what();
+  }
+}
+
+void Window::handleKeys() {
+  if (ImGui::GetIO().WantCaptureKeyboard) return;  // typing into a widget
+  // ImGui 1.86 indexes io.KeysDown by GLFW key code.
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) paused_ = !paused_;
+  if (paused_ && (ImGui::IsKeyPressed(GLFW_KEY_N) || ImGui::IsKeyPressed(GLFW_KEY_RIGHT))) stepOnce_ = true;
+  if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) rebuildRequested_ = true;
+}
+
+// [listing window-brush]
+void Window::handleMouse() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool down = io.MouseDown[0] || io.MouseDown[1];
+  // A stroke starts on the field, away from the panel, and goes on until the button is released.
+  if (!down || io.WantCaptureMouse || (!brushDown_ && !fieldRect_.contains(io.MousePos.x, io.MousePos.y))) {
+    brushDown_ = false;
+    return;
+  }
+  // Domain coordinates: [0, 1] across the field's width, y up from its bottom edge.
+  const float x = (io.MousePos.x - fieldRect_.x0) / fieldRect_.width();
+  const float y = (fieldRect_.y1 - io.MousePos.y) / fieldRect_.width();
+  Brush brush;
+  brush.x = x;
+  brush.y = y;
+  brush.dx = brushDown_ ? x - brushX_ : 0;
+  brush.dy = brushDown_ ? y - brushY_ : 0;
+  brush.erase = !io.MouseDown[0];  // right button alone
+  session_.sim().paint(brush);
+  brushDown_ = true;
+  brushX_ = x;
+  brushY_ = y;
+}
+// [/listing]
+
+void Window::drawField(int fw, int fh) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fw, fh);
+  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (solverMissing_) return;
+
+  // Letterbox: the largest rectangle with square cells that fits left of the panel, centred.
+  const ImGuiIO& io = ImGui::GetIO();
+  const float areaW = std::max(1.0f, io.DisplaySize.x - kPanelWidth), areaH = std::max(1.0f, io.DisplaySize.y);
+  const int nx = session_.sim().width(), ny = session_.sim().height();
+  const float cell = std::min(areaW / nx, areaH / ny);
+  const float w = std::floor(cell * nx), h = std::floor(cell * ny);
+  fieldRect_.x0 = std::floor(0.5f * (areaW - w));
+  fieldRect_.y0 = std::floor(0.5f * (areaH - h));
+  fieldRect_.x1 = fieldRect_.x0 + w;
+  fieldRect_.y1 = fieldRect_.y0 + h;
+
+  // Window coordinates are y-down points; GL viewports are y-up framebuffer pixels (they differ
+  // on high-DPI screens).
+  const ImVec2 s = io.DisplayFramebufferScale;
+  glViewport(int(std::lround(fieldRect_.x0 * s.x)), int(std::lround((io.DisplaySize.y - fieldRect_.y1) * s.y)),
+             int(std::lround(w * s.x)), int(std::lround(h * s.y)));
+  session_.sim().draw();
+}
+
+void Window::drawPanel() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kPanelWidth, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y));
+  ImGui::Begin("panel", nullptr,
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  const Chapter& chapter = session_.chapter();
+  const gl::ContextInfo& gl = session_.context().info();
+  ImGui::Text("%s", chapter.id.c_str());
+  ImGui::TextWrapped("%s", chapter.title.c_str());
+  ImGui::TextDisabled("%s", gl.renderer.c_str());
+  ImGui::TextDisabled("OpenGL %s", gl.version.c_str());
+  ImGui::Separator();
+
+  ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
+  if (ImGui::Button(paused_ ? "Resume" : "Pause")) paused_ = !paused_;
+  ImGui::SameLine();
+  if (ImGui::Button("Step") && paused_) stepOnce_ = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) rebuildRequested_ = true;
+  ImGui::TextDisabled("keys: Space pause/resume, N or Right one step,");
+  ImGui::TextDisabled("R reset; left-drag paints, right-drag erases");
+
+  if (!errors_.empty()) {
+    ImGui::Separator();
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(errors_.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+  }
+
+  // Frame times, oldest first (the ring starts at the slot written next); slots not yet
+  // written hold 0 and stay out of the mean.
+  float sum = 0;
+  for (float ms : frameMs_) sum += ms;
+  const float mean = sum / float(std::max(1, frameMsCount_));
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "frame %.1f ms (%.0f fps)", mean, mean > 0 ? 1e3f / mean : 0.0f);
+  // (PlotLines in 1.86 takes its size as given: no -FLT_MIN for "the full width".)
+  ImGui::PlotLines("##frames", frameMs_.data(), kFrameHistory, frameMsNext_, overlay, 0.0f, FLT_MAX,
+                   ImVec2(ImGui::GetContentRegionAvail().x, 48));
+
+  if (!solverMissing_ && ImGui::CollapsingHeader("Passes (GPU ms)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const gl::PassList& passes = session_.sim().passes();
+    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg)) {
+      for (const gl::Pass& p : passes.passes()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(p.name.c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%8.3f", p.ms);
+      }
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("total");
+      ImGui::TableNextColumn();
+      ImGui::Text("%8.3f", passes.totalMs());
+      ImGui::EndTable();
+    }
+  }
+  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters();
+  ImGui::End();
+}
+
+// [listing panel-parameters]
+// One widget per parameter, chosen by its type; the registry is the only copy of the values.
+void Window::drawParameters() {
+  Registry& params = session_.params();
+  const float width = kPanelWidth * 0.5f;
+  for (Param& p : params.all()) {
+    ImGui::PushID(p.name.c_str());
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetFrameHeight();
+    widgetRects_[p.name] = {at.x, at.y, at.x + (p.type == ParamType::Bool ? h : width), at.y + h};
+    ImGui::SetNextItemWidth(width);
+    double value = p.value;
+    bool changed = false;
+    switch (p.type) {
+      case ParamType::Float: {
+        const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
+        changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &p.min, &p.max, "%.3g", flags);
+        break;
+      }
+      case ParamType::Int: {
+        int v = int(p.value);
+        const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
+        changed = ImGui::SliderInt("##v", &v, int(p.min), int(p.max), "%d", flags);
+        value = v;
+        break;
+      }
+      case ParamType::Bool: {
+        bool v = p.value != 0;
+        changed = ImGui::Checkbox("##v", &v);
+        value = v ? 1 : 0;
+        break;
+      }
+      case ParamType::Choice: {
+        int v = int(p.value);
+        changed = ImGui::Combo(
+            "##v", &v,
+            [](void* data, int k, const char** text) {
+              *text = (*static_cast<const std::vector<std::string>*>(data))[size_t(k)].c_str();
+              return true;
+            },
+            &p.choices, int(p.choices.size()));
+        value = v;
+        break;
+      }
+    }
+    // A parameter that rebuilds is applied when the slider is let go, not at every pixel of the drag.
+    const bool apply = p.rebuild ? (changed && !ImGui::IsItemActive()) || ImGui::IsItemDeactivatedAfterEdit() : changed;
+    bool hovered = ImGui::IsItemHovered();
+    ImGui::SameLine();
+    ImGui::TextUnformatted(p.name.c_str());
+    hovered |= ImGui::IsItemHovered();
+    if (p.rebuild) {
+      ImGui::SameLine();
+      ImGui::TextColored(kAmber, "resets");
+      hovered |= ImGui::IsItemHovered();
+    }
+    if (hovered) tooltip(p);
+    if (changed) params.setNumber(p.name, value);
+    if (apply && p.rebuild) rebuildRequested_ = true;
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Reset to defaults")) {
+    params.resetToDefaults();
+    rebuildRequested_ = true;  // a clean start from the declared defaults
+  }
+}
+// [/listing]
+
 int runWindow(Session& session) {
-  GLFWwindow* w = session.context().glfwWindow();
-  while (!glfwWindowShouldClose(w)) {
-    glfwPollEvents();
-    session.step();
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(w, &fw, &fh);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fw, fh);
-    session.sim().draw();
-    glfwSwapBuffers(w);
+  Window window(session);
+  while (window.frame()) {
   }
   return 0;
 }

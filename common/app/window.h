@@ -1,0 +1,86 @@
+// The window mode of every chapter program: the field drawn letterboxed on the left, the ImGui
+// panel on the right (parameters, pass timings, frame times, shader errors), keys, mouse
+// painting and shader hot reload. It runs one frame at a time, so a test can drive it with
+// synthetic input and look at the result after each frame.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+struct ImGuiIO;
+
+namespace sf::app {
+
+class Session;
+
+// A rectangle in window coordinates: pixels from the top-left corner, y down, as GLFW and
+// ImGui report the mouse.
+struct ScreenRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+  float centerX() const { return 0.5f * (x0 + x1); }
+  float centerY() const { return 0.5f * (y0 + y1); }
+  bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
+class Window {
+ public:
+  static constexpr float kPanelWidth = 380;  // pixels on the right; the field gets the rest
+
+  explicit Window(Session& session);  // session.context() must be a GLFW window
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  // One frame: events, keys, mouse, the panel, a step (unless paused), drawing, swap.
+  // Returns false once the window has been asked to close.
+  bool frame();
+
+  // Runs after the GLFW backend has written io.MousePos / io.MouseDown from the real mouse and
+  // before ImGui::NewFrame: the place for synthetic input (ImGui 1.86 has no AddMousePosEvent).
+  std::function<void(ImGuiIO&)> beforeNewFrame;
+  // Runs when the frame is drawn, before the buffers swap (screenshots with glReadPixels).
+  std::function<void()> beforeSwap;
+
+  bool paused() const { return paused_; }
+  void setPaused(bool paused) { paused_ = paused; }
+
+  // Seconds between two hot-reload checks of the shader files (0: every frame).
+  double reloadInterval = 0.5;
+  // What the panel shows in red: the last hot-reload errors, or why a rebuild failed; "" if none.
+  const std::string& errors() const { return errors_; }
+
+  // Where each parameter's widget was drawn in the last frame, by parameter name.
+  const std::map<std::string, ScreenRect>& widgetRects() const { return widgetRects_; }
+  // Where the field was drawn in the last frame (square cells, centred in the space left of the panel).
+  const ScreenRect& fieldRect() const { return fieldRect_; }
+
+ private:
+  void handleKeys();
+  void handleMouse();
+  void drawPanel();
+  void drawParameters();
+  void drawField(int framebufferWidth, int framebufferHeight);
+  void rebuild();
+
+  Session& session_;
+  bool paused_ = false;
+  bool stepOnce_ = false;
+  bool rebuildRequested_ = false;
+  bool solverMissing_ = false;  // a rebuild failed: nothing to step or draw until one succeeds
+  std::string errors_;
+  double lastReload_ = 0;
+  double lastFrameStart_ = 0;
+  std::vector<float> frameMs_;  // the last frames' durations, a ring
+  int frameMsNext_ = 0;
+  int frameMsCount_ = 0;  // slots written so far
+  bool brushDown_ = false;
+  float brushX_ = 0, brushY_ = 0;  // last brush position, domain coordinates
+  std::map<std::string, ScreenRect> widgetRects_;
+  ScreenRect fieldRect_;
+};
+
+}  // namespace sf::app

@@ -1,0 +1,336 @@
+// The window mode, driven frame by frame with synthetic ImGui input on a virtual display
+// (run it as `xvfb-run -a test_window`; `ctest -L window` does). Each test looks at what a
+// learner would see change: the registry, the solver's next step, the field under the mouse.
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <cfloat>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "app/files.h"
+#include "app/session.h"
+#include "app/window.h"
+#include "diffusion_cpu.h"
+#include "gl/gl.h"
+#include "gl/paths.h"
+#include "hello_grid.h"
+
+namespace fs = std::filesystem;
+using sf::app::Registry;
+using sf::app::ScreenRect;
+using sf::app::Session;
+using sf::app::Window;
+using sf::cpu::Grid;
+
+namespace {
+
+std::unique_ptr<sf::gl::Context> g_window;  // one GLFW window for the whole binary
+
+// What the synthetic user does during the next frame.
+struct Input {
+  float x = -FLT_MAX, y = -FLT_MAX;  // ImGui's "no mouse"
+  bool left = false, right = false;
+  int key = -1;  // a GLFW key held down during this frame
+};
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void start(std::vector<std::string> sets = {}, sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference()) {
+    hello::declareParameters(params);
+    params.assign("resolution=64");  // small grids keep every frame cheap on llvmpipe
+    for (const auto& s : sets) params.assign(s);
+    session = std::make_unique<Session>(chapter, params, sf::app::Scene(), std::move(shaders), 1, *g_window);
+    window = std::make_unique<Window>(*session);
+    window->beforeNewFrame = [this](ImGuiIO& io) {
+      io.MousePos = ImVec2(input.x, input.y);
+      io.MouseDown[0] = input.left;
+      io.MouseDown[1] = input.right;
+      for (int k : {GLFW_KEY_SPACE, GLFW_KEY_N, GLFW_KEY_RIGHT, GLFW_KEY_R}) io.KeysDown[k] = k == input.key;
+    };
+  }
+  void TearDown() override {
+    window.reset();
+    session.reset();
+  }
+
+  void frames(int n) {
+    for (int k = 0; k < n; ++k) window->frame();
+  }
+  // A key pressed during one frame, released before the next.
+  void tap(int key) {
+    input.key = key;
+    window->frame();
+    input.key = -1;
+  }
+  // Press at `from`, move to `to` over a few frames, release: a drag as ImGui sees it.
+  void drag(float fromX, float toX, float y, int moves = 3) {
+    input.y = y;
+    input.left = true;
+    for (int k = 0; k <= moves; ++k) {
+      input.x = fromX + (toX - fromX) * float(k) / float(moves);
+      window->frame();
+    }
+    input.left = false;
+    window->frame();
+  }
+  Grid field() { return dynamic_cast<hello::HelloGrid&>(session->sim()).field().downloadChannel(0); }
+  const ScreenRect& widget(const std::string& name) { return window->widgetRects().at(name); }
+
+  sf::app::Chapter chapter = hello::chapter();
+  Registry params;
+  std::unique_ptr<Session> session;
+  std::unique_ptr<Window> window;
+  Input input;
+};
+
+float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
+
+// Where ImGui 1.86 puts a linear slider's value for a mouse at x (SliderBehaviorT): the grab's
+// centre travels between 2 px of padding plus half a grab from either end of the frame, and the
+// value is rounded to the display format ("%.3g").
+double linearSliderValue(const ScreenRect& r, float x, double min, double max) {
+  const float grab = ImGui::GetStyle().GrabMinSize, pad = 2.0f;
+  const float t = std::clamp((x - (r.x0 + pad + 0.5f * grab)) / (r.width() - 2 * pad - grab), 0.0f, 1.0f);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", min + t * (max - min));
+  return std::atof(text);
+}
+
+}  // namespace
+
+TEST_F(WindowTest, DraggingALiveSliderChangesTheNextStep) {
+  start();
+  window->setPaused(true);
+  frames(2);  // the panel exists and has recorded where its widgets are
+  const ScreenRect r = widget("diffusivity");
+  const double before = params.number("diffusivity");
+  const float toX = r.x0 + 0.7f * r.width();
+  drag(r.x0 + 0.2f * r.width(), toX, r.centerY());
+  const double expected = linearSliderValue(r, toX, 0.0, 1e-2);
+  // The registry holds what the slider shows: the format rounds to 3 significant digits.
+  EXPECT_NEAR(params.number("diffusivity"), expected, 1e-5) << "before the drag " << before;
+  EXPECT_GT(std::abs(params.number("diffusivity") - before), 1e-3);
+  EXPECT_EQ(session->steps(), 0) << "paused: the drag took no step";
+
+  // The next step diffuses with the new value: it matches the CPU twin run with it (same fp32
+  // five-point sums, rounding differences only) and not the twin run with the old value.
+  const Grid u0 = field();
+  tap(GLFW_KEY_N);
+  ASSERT_EQ(session->steps(), 1);
+  const double dt = params.number("dt"), dx = 1.0 / 64;
+  auto twin = [&](double diffusivity) {
+    const hello::Substeps sub = hello::substeps(diffusivity, dt, dx);
+    Grid u = u0;
+    for (int k = 0; k < sub.count; ++k) u = hello::diffuseStep(u, sub.alpha);
+    return u;
+  };
+  const Grid u1 = field();
+  EXPECT_LT(maxAbsDiff(u1, twin(params.number("diffusivity"))), 1e-5f);
+  EXPECT_GT(maxAbsDiff(u1, twin(before)), 1e-2f) << "the old diffusivity would give the same step";
+}
+
+TEST_F(WindowTest, ARebuildParameterRebuildsWhenTheSliderIsLetGo) {
+  start();
+  window->setPaused(true);
+  frames(2);
+  tap(GLFW_KEY_N);
+  ASSERT_EQ(session->steps(), 1);
+  const ScreenRect r = widget("resolution");
+  // Press on the slider and drag past its left end: the value clamps to the minimum, 16.
+  input.y = r.centerY();
+  input.left = true;
+  for (float x : {r.centerX(), r.x0 + 10, r.x0 - 40}) {
+    input.x = x;
+    window->frame();
+  }
+  EXPECT_EQ(params.i("resolution"), 16);
+  EXPECT_EQ(session->sim().width(), 64) << "the solver is rebuilt on release, not at every pixel";
+  input.left = false;
+  window->frame();
+  EXPECT_EQ(session->sim().width(), 16);
+  EXPECT_EQ(session->sim().height(), 16);
+  EXPECT_EQ(session->steps(), 0) << "a rebuild starts again from step 0";
+  // ... from the scene's initial field, drawn at the new size.
+  EXPECT_LT(maxAbsDiff(field(), hello::initialField(sf::app::Scene(), 16, 1)), 1e-6f);
+}
+
+TEST_F(WindowTest, SpacePausesNStepsRResets) {
+  start();
+  frames(3);
+  EXPECT_EQ(session->steps(), 3) << "running: one step a frame";
+  tap(GLFW_KEY_SPACE);
+  EXPECT_TRUE(window->paused());
+  frames(3);
+  EXPECT_EQ(session->steps(), 3) << "paused: no steps";
+  tap(GLFW_KEY_N);
+  EXPECT_EQ(session->steps(), 4);
+  tap(GLFW_KEY_RIGHT);
+  EXPECT_EQ(session->steps(), 5);
+  frames(2);
+  EXPECT_EQ(session->steps(), 5);
+
+  // Keys go to ImGui while it holds the keyboard (here: a slider held with the mouse).
+  const ScreenRect r = widget("brush_amount");
+  input.x = r.centerX();
+  input.y = r.centerY();
+  input.left = true;
+  window->frame();
+  tap(GLFW_KEY_SPACE);
+  EXPECT_TRUE(window->paused()) << "Space reached the program while a widget was active";
+  input.left = false;
+  input.x = input.y = -FLT_MAX;
+  window->frame();
+
+  tap(GLFW_KEY_R);
+  EXPECT_EQ(session->steps(), 0);
+  EXPECT_LT(maxAbsDiff(field(), hello::initialField(sf::app::Scene(), 64, 1)), 1e-6f) << "R resets the state";
+  tap(GLFW_KEY_SPACE);
+  EXPECT_FALSE(window->paused());
+  frames(2);
+  EXPECT_EQ(session->steps(), 3) << "the Space frame and two more";
+}
+
+TEST_F(WindowTest, AShaderBrokenOnHotReloadKeepsTheLastGoodProgram) {
+  // A private copy of the shaders, so the test can break one without touching the sources.
+  const fs::path tmp = fs::temp_directory_path() / ("sf_window_test_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fs::copy(sf::sourceRoot() / "shaders", tmp / "shaders", fs::copy_options::recursive);
+  const fs::path file = tmp / "shaders" / "00_hello_grid" / "diffuse.frag";
+  std::ifstream in(file);
+  std::stringstream original;
+  original << in.rdbuf();
+  in.close();
+
+  start({}, sf::gl::ShaderLibrary({tmp / "shaders"}));
+  window->setPaused(true);
+  window->reloadInterval = 0;  // check the files every frame
+  frames(1);
+  EXPECT_EQ(window->errors(), "");
+
+  // Line 2 of the file becomes a syntax error; the file's time moves on so the change is seen.
+  std::string text = original.str();
+  text.insert(text.find('\n') + 1, "this is not GLSL;\n");
+  sf::app::writeFileAtomically(file, text);
+  fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(2));
+  window->frame();
+  EXPECT_NE(window->errors().find("00_hello_grid/diffuse.frag:2"), std::string::npos)
+      << "the panel's error text: " << window->errors();
+
+  // The solver still steps with the last good program: the CPU twin agrees.
+  const Grid u0 = field();
+  tap(GLFW_KEY_N);
+  const hello::Substeps sub = hello::substeps(params.number("diffusivity"), params.number("dt"), 1.0 / 64);
+  Grid cpu = u0;
+  for (int k = 0; k < sub.count; ++k) cpu = hello::diffuseStep(cpu, sub.alpha);
+  EXPECT_LT(maxAbsDiff(field(), cpu), 1e-5f);
+
+  // Fixed again: the error goes away.
+  sf::app::writeFileAtomically(file, original.str());
+  fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(4));
+  window->frame();
+  EXPECT_EQ(window->errors(), "");
+  window.reset();
+  session.reset();
+  fs::remove_all(tmp);
+}
+
+TEST_F(WindowTest, TheMousePaintsTheFieldWhereItIs) {
+  start();
+  window->setPaused(true);
+  frames(2);
+  const ScreenRect f = window->fieldRect();
+  // Letterboxed: square cells for a square grid, left of the panel, as large as fits.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  EXPECT_FLOAT_EQ(f.width(), f.height());
+  EXPECT_LE(f.x1, display.x - Window::kPanelWidth);
+  EXPECT_FLOAT_EQ(f.width(), std::min(display.x - Window::kPanelWidth, display.y));
+
+  // Left button at 30 % across and 60 % down the drawn field: domain (0.3, 0.4), y up.
+  const int n = 64;
+  const Grid u0 = field();
+  input.x = f.x0 + 0.3f * f.width();
+  input.y = f.y0 + 0.6f * f.height();
+  input.left = true;
+  window->frame();
+  input.left = false;
+  window->frame();
+  EXPECT_EQ(session->steps(), 0);
+  Grid cpu = u0;
+  hello::paint(cpu, 0.3f * n, 0.4f * n, params.f("brush_radius") * n, params.f("brush_amount"), 1);
+  EXPECT_GT(maxAbsDiff(cpu, u0), 0.1f) << "the brush should add something";
+  // The same fp32 bump on both sides; the mouse position is exact in window pixels.
+  EXPECT_LT(maxAbsDiff(field(), cpu), 1e-5f);
+
+  // The right button erases there.
+  const Grid u1 = field();
+  input.right = true;
+  window->frame();
+  input.right = false;
+  window->frame();
+  const Grid u2 = field();
+  const int i = int(0.3f * n), j = int(0.4f * n);
+  EXPECT_LT(u2(j, i), u1(j, i));
+  EXPECT_LE((u2 - u1).maxCoeff(), 0.0f) << "erasing never adds";
+
+  // On the panel the mouse belongs to ImGui: no paint.
+  input.x = display.x - 20;
+  input.y = display.y - 20;
+  input.left = true;
+  window->frame();
+  input.left = false;
+  window->frame();
+  EXPECT_EQ(maxAbsDiff(field(), u2), 0.0f);
+}
+
+TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
+  start();
+  std::vector<std::uint8_t> pixels;
+  int fw = 0, fh = 0;
+  window->beforeSwap = [&] {
+    glfwGetFramebufferSize(g_window->glfwWindow(), &fw, &fh);
+    pixels.assign(size_t(fw) * fh * 4, 0);
+    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  };
+  frames(3);
+  ASSERT_GT(fw, 0);
+  auto pixel = [&](float x, float y) {  // window coordinates, y down
+    const size_t k = 4 * (size_t(fh - 1 - int(y)) * fw + size_t(x));
+    return std::array<int, 3>{pixels[k], pixels[k + 1], pixels[k + 2]};
+  };
+  const ScreenRect f = window->fieldRect();
+  const auto bar = pixel(f.x0 - 5, f.centerY());
+  EXPECT_EQ(bar, pixel(2, 2)) << "the letterbox bars are the clear colour";
+  EXPECT_NE(pixel(f.x0 + 2, f.y1 - 2), bar) << "the field is drawn (viridis at 0 is not the clear colour)";
+  EXPECT_NE(pixel(fw - Window::kPanelWidth / 2, 5), bar) << "the panel is drawn";
+  if (const char* out = std::getenv("SF_WINDOW_SCREENSHOT")) sf::app::writePng(out, fw, fh, pixels);
+
+  // Closing the window ends the loop of runWindow().
+  glfwSetWindowShouldClose(g_window->glfwWindow(), GLFW_TRUE);
+  EXPECT_FALSE(window->frame());
+  glfwSetWindowShouldClose(g_window->glfwWindow(), GLFW_FALSE);  // the window serves the next tests
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    std::fprintf(stderr, "test_window needs an X display: run it as `xvfb-run -a %s` (ctest -L window does)\n", argv[0]);
+    return 1;
+  }
+  try {
+    g_window = sf::gl::Context::window(1280, 800, "test_window");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "test_window: %s\n", e.what());
+    return 1;
+  }
+  const int result = RUN_ALL_TESTS();
+  g_window.reset();
+  return result;
+}
