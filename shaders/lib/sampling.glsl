@@ -28,3 +28,15 @@ vec4 sampleBilinear(sampler2D field, vec2 p) {
 vec4 sampleHardware(sampler2D field, vec2 p) {
     return texture(field, p / vec2(textureSize(field, 0)));
 }
+
+// The smallest and largest of the four cells sampleBilinear(field, p) blends: the range a
+// limiter keeps an interpolated value in, so that it makes no new maximum or minimum.
+void cellRange(sampler2D field, vec2 p, out vec4 lo, out vec4 hi) {
+    ivec2 c = ivec2(floor(p - 0.5));
+    vec4 a = fetchClamped(field, c);
+    vec4 b = fetchClamped(field, c + ivec2(1, 0));
+    vec4 d = fetchClamped(field, c + ivec2(0, 1));
+    vec4 e = fetchClamped(field, c + ivec2(1, 1));
+    lo = min(min(a, b), min(d, e));
+    hi = max(max(a, b), max(d, e));
+}
