@@ -154,7 +154,10 @@ void Window::drawField(int fw, int fh) {
   glViewport(0, 0, fw, fh);
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (solverMissing_) return;
+  if (solverMissing_) {
+    glUseProgram(0);
+    return;
+  }
 
   // Letterbox: the largest rectangle with square cells that fits left of the panel, centred.
   const ImGuiIO& io = ImGui::GetIO();
@@ -173,6 +176,9 @@ void Window::drawField(int fw, int fh) {
   glViewport(int(std::lround(fieldRect_.x0 * s.x)), int(std::lround((io.DisplaySize.y - fieldRect_.y1) * s.y)),
              int(std::lround(w * s.x)), int(std::lround(h * s.y)));
   session_.sim().draw();
+  // Leave no program in use: ImGui's backend puts back the program it finds, and a solver may
+  // delete that one (rebuild, hot reload) while it is still current; naming it then is an error.
+  glUseProgram(0);
 }
 
 void Window::drawPanel() {

@@ -58,13 +58,18 @@ class WindowTest : public ::testing::Test {
     session.reset();
   }
 
+  // One frame; it must leave no OpenGL error behind (the next GL check would blame someone else).
+  void frame() {
+    window->frame();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  }
   void frames(int n) {
-    for (int k = 0; k < n; ++k) window->frame();
+    for (int k = 0; k < n; ++k) frame();
   }
   // A key pressed during one frame, released before the next.
   void tap(int key) {
     input.key = key;
-    window->frame();
+    frame();
     input.key = -1;
   }
   // Press at `from`, move to `to` over a few frames, release: a drag as ImGui sees it.
@@ -73,10 +78,10 @@ class WindowTest : public ::testing::Test {
     input.left = true;
     for (int k = 0; k <= moves; ++k) {
       input.x = fromX + (toX - fromX) * float(k) / float(moves);
-      window->frame();
+      frame();
     }
     input.left = false;
-    window->frame();
+    frame();
   }
   Grid field() { return dynamic_cast<hello::HelloGrid&>(session->sim()).field().downloadChannel(0); }
   const ScreenRect& widget(const std::string& name) { return window->widgetRects().at(name); }
@@ -146,12 +151,12 @@ TEST_F(WindowTest, ARebuildParameterRebuildsWhenTheSliderIsLetGo) {
   input.left = true;
   for (float x : {r.centerX(), r.x0 + 10, r.x0 - 40}) {
     input.x = x;
-    window->frame();
+    frame();
   }
   EXPECT_EQ(params.i("resolution"), 16);
   EXPECT_EQ(session->sim().width(), 64) << "the solver is rebuilt on release, not at every pixel";
   input.left = false;
-  window->frame();
+  frame();
   EXPECT_EQ(session->sim().width(), 16);
   EXPECT_EQ(session->sim().height(), 16);
   EXPECT_EQ(session->steps(), 0) << "a rebuild starts again from step 0";
@@ -179,12 +184,12 @@ TEST_F(WindowTest, SpacePausesNStepsRResets) {
   input.x = r.centerX();
   input.y = r.centerY();
   input.left = true;
-  window->frame();
+  frame();
   tap(GLFW_KEY_SPACE);
   EXPECT_TRUE(window->paused()) << "Space reached the program while a widget was active";
   input.left = false;
   input.x = input.y = -FLT_MAX;
-  window->frame();
+  frame();
 
   tap(GLFW_KEY_R);
   EXPECT_EQ(session->steps(), 0);
@@ -218,7 +223,7 @@ TEST_F(WindowTest, AShaderBrokenOnHotReloadKeepsTheLastGoodProgram) {
   text.insert(text.find('\n') + 1, "this is not GLSL;\n");
   sf::app::writeFileAtomically(file, text);
   fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(2));
-  window->frame();
+  frame();
   EXPECT_NE(window->errors().find("00_hello_grid/diffuse.frag:2"), std::string::npos)
       << "the panel's error text: " << window->errors();
 
@@ -230,11 +235,21 @@ TEST_F(WindowTest, AShaderBrokenOnHotReloadKeepsTheLastGoodProgram) {
   for (int k = 0; k < sub.count; ++k) cpu = hello::diffuseStep(cpu, sub.alpha);
   EXPECT_LT(maxAbsDiff(field(), cpu), 1e-5f);
 
-  // Fixed again: the error goes away.
+  // A reset now cannot build the solver (its shader does not compile): the window says so and
+  // keeps running without one ...
+  tap(GLFW_KEY_R);
+  EXPECT_EQ(window->errors().rfind("rebuild failed", 0), 0u) << window->errors();
+  EXPECT_NE(window->errors().find("diffuse.frag:2"), std::string::npos) << window->errors();
+  frames(2);
+
+  // ... until the file is fixed: the next check rebuilds it, and the error goes away.
   sf::app::writeFileAtomically(file, original.str());
   fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(4));
-  window->frame();
+  frame();
   EXPECT_EQ(window->errors(), "");
+  EXPECT_EQ(session->sim().width(), 64);
+  tap(GLFW_KEY_N);
+  EXPECT_EQ(session->steps(), 1);
   window.reset();
   session.reset();
   fs::remove_all(tmp);
@@ -257,9 +272,9 @@ TEST_F(WindowTest, TheMousePaintsTheFieldWhereItIs) {
   input.x = f.x0 + 0.3f * f.width();
   input.y = f.y0 + 0.6f * f.height();
   input.left = true;
-  window->frame();
+  frame();
   input.left = false;
-  window->frame();
+  frame();
   EXPECT_EQ(session->steps(), 0);
   Grid cpu = u0;
   hello::paint(cpu, 0.3f * n, 0.4f * n, params.f("brush_radius") * n, params.f("brush_amount"), 1);
@@ -270,9 +285,9 @@ TEST_F(WindowTest, TheMousePaintsTheFieldWhereItIs) {
   // The right button erases there.
   const Grid u1 = field();
   input.right = true;
-  window->frame();
+  frame();
   input.right = false;
-  window->frame();
+  frame();
   const Grid u2 = field();
   const int i = int(0.3f * n), j = int(0.4f * n);
   EXPECT_LT(u2(j, i), u1(j, i));
@@ -282,10 +297,76 @@ TEST_F(WindowTest, TheMousePaintsTheFieldWhereItIs) {
   input.x = display.x - 20;
   input.y = display.y - 20;
   input.left = true;
-  window->frame();
+  frame();
   input.left = false;
-  window->frame();
+  frame();
   EXPECT_EQ(maxAbsDiff(field(), u2), 0.0f);
+}
+
+// A solver that only records the brushes it is given, on a grid twice as wide as tall: what the
+// window hands to chapters that push the flow with the mouse (they read dx, dy).
+class BrushRecorder final : public sf::app::Simulation {
+ public:
+  void step() override {}
+  double dt() const override { return 0.01; }
+  double dx() const override { return 1.0 / 32; }
+  int width() const override { return 32; }
+  int height() const override { return 16; }
+  void draw() override {}
+  sf::gl::PassList& passes() override { return passes_; }
+  std::vector<sf::cpu::NamedArray> fields() override { return {}; }
+  sf::cpu::Diagnostics diagnose() override { return {}; }
+  void paint(const sf::app::Brush& b) override { brushes.push_back(b); }
+  std::vector<sf::app::Brush> brushes;
+
+ private:
+  sf::gl::PassList passes_;
+};
+
+TEST_F(WindowTest, AStrokeGivesDomainPositionsAndMotion) {
+  BrushRecorder* recorder = nullptr;
+  chapter = {"recorder", "records brushes", [](Registry&) {},
+             [&recorder](const sf::app::Setup&) {
+               auto sim = std::make_unique<BrushRecorder>();
+               recorder = sim.get();
+               return sim;
+             },
+             {}};
+  session = std::make_unique<Session>(chapter, params, sf::app::Scene(), sf::gl::ShaderLibrary::reference(), 1, *g_window);
+  window = std::make_unique<Window>(*session);
+  window->beforeNewFrame = [this](ImGuiIO& io) {
+    io.MousePos = ImVec2(input.x, input.y);
+    io.MouseDown[0] = input.left;
+    io.MouseDown[1] = input.right;
+  };
+  frames(2);
+  // Letterboxed 2:1: the full width left of the panel, centred vertically.
+  const ScreenRect f = window->fieldRect();
+  const float areaW = ImGui::GetIO().DisplaySize.x - Window::kPanelWidth;
+  EXPECT_FLOAT_EQ(f.width(), areaW);
+  EXPECT_FLOAT_EQ(f.height(), std::floor(areaW / 2));
+
+  // Right button from 25 % to 75 % across, from 80 % down to 20 % down: x in [0, 1] across the
+  // width, y up from the bottom in the same unit, so the field's top is at y = 0.5. (Whole
+  // pixels: ImGui floors io.MousePos.)
+  input.right = true;
+  const float xs[] = {0.25f, 0.5f, 0.75f}, ys[] = {0.8f, 0.5f, 0.2f};
+  for (int k = 0; k < 3; ++k) {
+    input.x = f.x0 + xs[k] * f.width();
+    input.y = f.y0 + ys[k] * f.height();
+    frame();
+  }
+  input.right = false;
+  frame();
+  ASSERT_EQ(recorder->brushes.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const sf::app::Brush& b = recorder->brushes[size_t(k)];
+    EXPECT_NEAR(b.x, xs[k], 1e-5f);
+    EXPECT_NEAR(b.y, 0.5f * (1 - ys[k]), 1e-5f);
+    EXPECT_NEAR(b.dx, k ? 0.25f : 0.0f, 1e-5f) << "motion since the last frame, none at the start";
+    EXPECT_NEAR(b.dy, k ? 0.15f : 0.0f, 1e-5f);
+    EXPECT_TRUE(b.erase);
+  }
 }
 
 TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
