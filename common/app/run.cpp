@@ -118,7 +118,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
   Options o;
   CLI::App cli{chapter.id + " — " + chapter.title};
   cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");
-  cli.add_option("--steps", o.steps, "time steps to run (default 100 headless, unlimited in a window)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--steps", o.steps, "time steps to run (default 100 headless; in a window: pause after N)")->check(CLI::NonNegativeNumber);
   cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
   cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
   cli.add_option("--png", o.png, "write the final frame as a PNG");
@@ -155,7 +155,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
     Session session(chapter, params, std::move(scene),
                     o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
     if (!window) return runHeadless(session, o);
-    return runWindow(session);
+    return runWindow(session, o.steps);
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitUsage;

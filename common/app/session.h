@@ -54,7 +54,8 @@ class Session {
 // window. Returns the process exit code (2 for bad input).
 int run(int argc, char** argv, const Chapter& chapter);
 
-// The window loop (window.cpp): the ImGui panel over the running solver.
-int runWindow(Session& session);
+// The window loop (window.cpp): the ImGui panel over the running solver. With maxSteps >= 0
+// the solver pauses once it has taken that many steps.
+int runWindow(Session& session, long maxSteps = -1);
 
 }  // namespace sf::app

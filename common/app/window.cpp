@@ -315,9 +315,11 @@ void Window::drawParameters() {
 }
 // [/listing]
 
-int runWindow(Session& session) {
+int runWindow(Session& session, long maxSteps) {
   Window window(session);
   while (window.frame()) {
+    // --steps N in a window: run N steps, then pause there (Space goes on).
+    if (maxSteps >= 0 && session.steps() == maxSteps) window.setPaused(true);
   }
   return 0;
 }

@@ -108,13 +108,16 @@ class EglContext final : public Context {
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 
+void printGlfwError(int code, const char* text) { std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, text); }
+
 class GlfwContext final : public Context {
  public:
   GlfwContext(int width, int height, const std::string& title) {
-    glfwSetErrorCallback([](int code, const char* text) {
-      std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, text);
-    });
+    glfwSetErrorCallback(printGlfwError);
     if (!glfwInit()) throw std::runtime_error("cannot open a window: glfwInit failed (is DISPLAY set?)");
+    // Ask for the newest version first; the refusals on the way down are expected, so the
+    // error callback stays quiet until a window exists.
+    glfwSetErrorCallback(nullptr);
     for (const auto& v : kVersions) {
       glfwDefaultWindowHints();
       glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v[0]);
@@ -124,6 +127,7 @@ class GlfwContext final : public Context {
       window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
       if (window_) break;
     }
+    glfwSetErrorCallback(printGlfwError);
     if (!window_) {
       glfwTerminate();
       throw std::runtime_error("cannot open a window with an OpenGL 4.1+ core context");
