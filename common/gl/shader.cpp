@@ -162,6 +162,18 @@ Program& Program::operator=(Program&& o) noexcept {
   return *this;
 }
 
+namespace {
+// The compiler's or linker's log of a shader or program object.
+template <typename GetIv, typename GetLog>
+std::string infoLog(GLuint object, GetIv getiv, GetLog getLog) {
+  GLint len = 0;
+  getiv(object, GL_INFO_LOG_LENGTH, &len);
+  std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+  getLog(object, len, nullptr, log.data());
+  return log.c_str();
+}
+}  // namespace
+
 GLuint Program::build() {
   struct Stage {
     GLenum type;
@@ -189,25 +201,17 @@ GLuint Program::build() {
       glCompileShader(sh);
       GLint ok = 0;
       glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-      if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-        std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
-        glGetShaderInfoLog(sh, len, nullptr, log.data());
-        throw ShaderError("shader " + *st.name + " does not compile:\n" + mapCompilerLog(log.c_str(), src.files));
-      }
+      if (!ok)
+        throw ShaderError("shader " + *st.name + " does not compile:\n" +
+                          mapCompilerLog(infoLog(sh, glGetShaderiv, glGetShaderInfoLog), src.files));
       glAttachShader(program, sh);
     }
     glLinkProgram(program);
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      GLint len = 0;
-      glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
-      std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
-      glGetProgramInfoLog(program, len, nullptr, log.data());
-      throw ShaderError("program (" + sources_.vertex + sources_.fragment + sources_.compute + ") does not link:\n" + log.c_str());
-    }
+    if (!ok)
+      throw ShaderError("program (" + sources_.vertex + " " + sources_.geometry + " " + sources_.fragment + " " +
+                        sources_.compute + ") does not link:\n" + infoLog(program, glGetProgramiv, glGetProgramInfoLog));
   } catch (...) {
     cleanup();
     glDeleteProgram(program);
