@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -42,9 +43,9 @@ class EglContext final : public Context {
 
   ~EglContext() override {
     if (current() == this) markNoneCurrent();
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    release(display_);
   }
 
   void makeCurrent() override {
@@ -63,6 +64,7 @@ class EglContext final : public Context {
     }
     EGLint maj = 0, min = 0;
     if (!eglInitialize(display, &maj, &min)) return fail(why, "eglInitialize");
+    ++users()[display];
     if (!eglBindAPI(EGL_OPENGL_API)) return fail(why, "eglBindAPI(OpenGL)");
     // No surface is ever made, so any config will do; without one, EGL_KHR_no_config_context.
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
@@ -81,11 +83,21 @@ class EglContext final : public Context {
     }
     if (context_ == EGL_NO_CONTEXT) {
       fail(why, "eglCreateContext");
-      eglTerminate(display);
+      release(display);
       return false;
     }
     display_ = display;
     return true;
+  }
+
+  // An EGL display is one per device and process, and eglTerminate ends every context on it:
+  // count the contexts that use it and terminate with the last.
+  static std::map<EGLDisplay, int>& users() {
+    static std::map<EGLDisplay, int> count;
+    return count;
+  }
+  static void release(EGLDisplay display) {
+    if (--users()[display] == 0) eglTerminate(display);
   }
 
   static bool fail(std::string* why, const char* what) {
