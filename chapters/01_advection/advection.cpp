@@ -1,0 +1,244 @@
+#include "advection.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace advection {
+
+using sf::gl::Field;
+using sf::gl::Program;
+
+void declareParameters(sf::app::Registry& p) {
+  p.addChoice("scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
+              "semi-lagrangian: one pass, smears; maccormack, bfecc: 3 or 4 passes, sharper").rebuilds();
+  p.addBool("limiter", true, "clamp maccormack/bfecc to the range of the cells at the departure point (no new extremes)");
+  p.addChoice("flow", "rotation", {"translation", "rotation", "vortex", "deformation"},
+              "the prescribed velocity: uniform, solid-body turn, LeVeque's vortex, the vortex reversing at T/2");
+  p.addFloat("period", 6.283185307179586, 0.1, 100, "s",
+             "T: one revolution (rotation), back to the start (deformation), a run's length (others)");
+  p.addFloat("translation_u", 0.5, -4, 4, "domain/s", "x velocity of the translation flow");
+  p.addFloat("translation_v", 0.25, -4, 4, "domain/s", "y velocity of the translation flow");
+  p.addFloat("cfl", 1, 0.05, 8, "cells/step", "largest |u| dt/dx; dt = T/N for the fewest steps N within it");
+  p.addInt("resolution", 128, 16, 1024, "cells", "grid cells across the unit square").rebuilds();
+  p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
+  p.addChoice("sampling", "bilinear", {"bilinear", "hardware"},
+              "bilinear: exact, from 4 texelFetch; hardware: the texture filter (faster, ~8-bit weights on GPUs)").rebuilds();
+  p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush");
+  p.addFloat("brush_amount", 0.2, 0, 5, "per frame", "dye the brush adds at its centre each frame");
+  p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
+  p.addFloat("display_max", 1, 1e-3, 100, "", "dye shown at the top of the colormap (0 at the bottom)");
+}
+
+Advection::Advection(const sf::app::Setup& s)
+    : params_(s.params),
+      n_(s.params.i("resolution")),
+      scheme_(Scheme(s.params.i("scheme"))),
+      shapes_(readShapes(s.scene)),
+      startFlow_(flow()) {
+  const bool hardware = params_.choice("sampling") == "hardware";
+  const sf::gl::FieldSpec spec{n_, n_, 1, 1, sf::gl::parsePrecision(params_.choice("precision")),
+                               hardware ? sf::gl::Filter::Linear : sf::gl::Filter::Nearest};
+  sf::gl::FieldSpec velocitySpec = spec;
+  velocitySpec.channels = 2;
+  dye_ = sf::gl::PingPong(spec);
+  velocity_ = Field(velocitySpec);
+  dye_.read().upload(initialDye(shapes_, n_));
+
+  // Every program of the chosen scheme, reading fields through the chosen sampling.
+  std::map<std::string, std::string> defines;
+  if (hardware) defines["SF_HARDWARE_FILTER"] = "1";
+  auto build = [&](Program& p, const char* fragment, bool withDefines = true) {
+    p = Program::fullscreen(s.shaders, fragment, withDefines ? defines : std::map<std::string, std::string>{});
+    programs_.push_back(&p);
+  };
+  build(velocityPass_, "01_advection/velocity.frag", false);
+  build(semiLagrangian_, "01_advection/semi_lagrangian.frag");
+  build(paint_, "00_hello_grid/paint.frag", false);
+  build(display_, "lib/display.frag", false);
+  if (scheme_ != Scheme::SemiLagrangian) {
+    forward_ = Field(spec);
+    backward_ = Field(spec);
+  }
+  if (scheme_ == Scheme::MacCormack) build(macCormack_, "01_advection/maccormack.frag");
+  if (scheme_ == Scheme::Bfecc) {
+    compensated_ = Field(spec);
+    build(compensate_, "01_advection/bfecc_compensate.frag", false);
+    build(bfeccAdvect_, "01_advection/bfecc_advect.frag");
+  }
+
+  stepDt_ = dt();
+  fillVelocity(0.5 * stepDt_);
+  announcePeriod();
+
+  // [listing pass-list]
+  // The velocity of the step's middle time: RK2 along a time-dependent flow stays second order.
+  passes_.add("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
+  // One semi-Lagrangian step from `in` into `out`; h < 0 steps forward in time (the backward pass).
+  auto semiLagrangian = [this](Field& in, Field& out, float h) {
+    semiLagrangian_.use();
+    semiLagrangian_.texture("u_field", 0, in.texture());
+    semiLagrangian_.texture("u_velocity", 1, velocity_.texture());
+    semiLagrangian_.set("u_h", h);
+    sf::gl::drawFullscreen(out);
+  };
+  const auto h = [this] { return float(stepDt_ / dx()); };
+  if (scheme_ == Scheme::SemiLagrangian) {
+    passes_.add("advect", [=] {
+      semiLagrangian(dye_.read(), dye_.write(), h());
+      dye_.swap();
+    });
+  } else {
+    passes_.add("forward", [=] { semiLagrangian(dye_.read(), forward_, h()); });
+    passes_.add("backward", [=] { semiLagrangian(forward_, backward_, -h()); });
+  }
+  if (scheme_ == Scheme::MacCormack) {
+    passes_.add("correct", [=] {
+      macCormack_.use();
+      macCormack_.texture("u_field", 0, dye_.read().texture());
+      macCormack_.texture("u_forward", 1, forward_.texture());
+      macCormack_.texture("u_backward", 2, backward_.texture());
+      macCormack_.texture("u_velocity", 3, velocity_.texture());
+      macCormack_.set("u_h", h());
+      macCormack_.set("u_limiter", int(params_.b("limiter")));
+      sf::gl::drawFullscreen(dye_.write());
+      dye_.swap();
+    });
+  }
+  if (scheme_ == Scheme::Bfecc) {
+    passes_.add("compensate", [this] {
+      compensate_.use();
+      compensate_.texture("u_field", 0, dye_.read().texture());
+      compensate_.texture("u_backward", 1, backward_.texture());
+      sf::gl::drawFullscreen(compensated_);
+    });
+    passes_.add("advect compensated", [=] {
+      bfeccAdvect_.use();
+      bfeccAdvect_.texture("u_field", 0, dye_.read().texture());
+      bfeccAdvect_.texture("u_compensated", 1, compensated_.texture());
+      bfeccAdvect_.texture("u_velocity", 2, velocity_.texture());
+      bfeccAdvect_.set("u_h", h());
+      bfeccAdvect_.set("u_limiter", int(params_.b("limiter")));
+      sf::gl::drawFullscreen(dye_.write());
+      dye_.swap();
+    });
+  }
+  // [/listing]
+}
+
+FlowSpec Advection::flow() const {
+  return {Flow(params_.i("flow")), params_.number("period"), params_.number("translation_u"),
+          params_.number("translation_v")};
+}
+
+int Advection::stepsPerPeriod() const {
+  const FlowSpec f = flow();
+  if (peak_ < 0 || f != peakFlow_) peak_ = peakSpeed(f, n_), peakFlow_ = f;
+  return stepsFor(f.period, peak_, n_, params_.number("cfl"));
+}
+
+double Advection::dt() const { return params_.number("period") / stepsPerPeriod(); }
+
+void Advection::announcePeriod() const {
+  const int steps = stepsPerPeriod();
+  if (steps == announcedSteps_) return;
+  announcedSteps_ = steps;
+  const FlowSpec f = flow();
+  std::fprintf(stderr, "01_advection: %s flow, one period (T = %.6g s) = %d steps of dt = %.6g s (cfl %.3g, max |u| %.4g)\n",
+               name(f.kind), f.period, steps, f.period / steps, params_.number("cfl"), peak_);
+}
+
+void Advection::fillVelocity(double t) {
+  const FlowSpec f = flow();
+  // A steady flow is filled once; the deformation changes every step.
+  if (f == filledFlow_ && (f.kind != Flow::Deformation || t == filledTime_) && filledTime_ >= 0) return;
+  velocityPass_.use();
+  velocityPass_.set("u_flow", int(f.kind));
+  velocityPass_.set("u_time", float(t));
+  velocityPass_.set("u_period", float(f.period));
+  velocityPass_.set("u_translation", float(f.u), float(f.v));
+  velocityPass_.set("u_cells", float(n_));
+  sf::gl::drawFullscreen(velocity_);
+  filledFlow_ = f;
+  filledTime_ = t;
+}
+
+void Advection::step() {
+  stepDt_ = dt();
+  if (flow() != startFlow_) exactPossible_ = false;  // the closed form is for one flow from t = 0
+  announcePeriod();
+  passes_.run();
+  time_ += stepDt_;
+}
+
+bool Advection::exact(Grid* out) const {
+  return exactPossible_ && exactDye(shapes_, startFlow_, n_, time_, out);
+}
+
+size_t Advection::textureBytes() const {
+  auto bytes = [](const Field& f) {
+    return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
+  };
+  return 2 * bytes(dye_.read()) + bytes(velocity_) + bytes(forward_) + bytes(backward_) + bytes(compensated_);
+}
+
+void Advection::paint(const sf::app::Brush& b) {
+  paint_.use();
+  paint_.texture("u_field", 0, dye_.read().texture());
+  paint_.set("u_center", b.x * n_, b.y * n_);
+  paint_.set("u_radius", params_.f("brush_radius") * n_);
+  paint_.set("u_amount", params_.f("brush_amount"));
+  paint_.set("u_sign", b.erase ? -1.0f : 1.0f);
+  sf::gl::drawFullscreen(dye_.write());
+  dye_.swap();
+  exactPossible_ = false;  // the scene's shapes no longer say what the dye is
+}
+
+void Advection::draw() {
+  display_.use();
+  display_.texture("u_field", 0, dye_.read().texture());
+  display_.set("u_channel", 0);
+  display_.set("u_min", 0.0f);
+  display_.set("u_max", params_.f("display_max"));
+  display_.set("u_colormap", int(params_.number("colormap")));
+  sf::gl::drawFullscreenBound();
+}
+
+std::vector<sf::cpu::NamedArray> Advection::fields() {
+  const auto vel = sf::cpu::splitChannels(velocity_.download(), n_, n_, 2);
+  std::vector<sf::cpu::NamedArray> out = {sf::cpu::NamedArray::fromGrid("dye", dye_.read().downloadChannel(0)),
+                                          sf::cpu::NamedArray::fromGrid("u", vel[0]),
+                                          sf::cpu::NamedArray::fromGrid("v", vel[1])};
+  Grid e;
+  if (exact(&e)) out.push_back(sf::cpu::NamedArray::fromGrid("exact", e));
+  return out;
+}
+
+sf::cpu::Diagnostics Advection::diagnose() {
+  const Grid dye = dye_.read().downloadChannel(0);
+  const auto vel = sf::cpu::splitChannels(velocity_.download(), n_, n_, 2);
+  sf::cpu::Diagnostics d = sf::cpu::diagnose(dye, &vel[0], &vel[1], dx());
+  d.kinetic_energy = sf::cpu::kineticEnergy(vel[0], vel[1], nullptr, dx());  // of the flow: dye weighs nothing
+  Grid e;
+  const double l1 = exact(&e) ? double((dye - e).abs().sum()) * dx() * dx() : std::numeric_limits<double>::quiet_NaN();
+  d.extra = {{"min", dye.minCoeff()}, {"max", dye.maxCoeff()}, {"l1_error", l1}, {"period_steps", stepsPerPeriod()}};
+  return d;
+}
+
+std::string Advection::reloadShaders() {
+  std::string errors;
+  for (Program* p : programs_) {
+    p->reloadIfChanged();
+    if (!p->error().empty()) errors += p->error();
+  }
+  return errors;
+}
+
+sf::app::Chapter chapter() {
+  return {"01_advection", "advection: dye carried by a flow, semi-Lagrangian, MacCormack, BFECC",
+          declareParameters,
+          [](const sf::app::Setup& s) { return std::make_unique<Advection>(s); },
+          {"shape"}};
+}
+
+}  // namespace advection

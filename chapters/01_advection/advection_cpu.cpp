@@ -1,0 +1,64 @@
+#include "advection_cpu.h"
+
+#include <cmath>
+
+namespace advection {
+
+void cellRange(const Grid& g, Vec2 p, float& lo, float& hi) {
+  const int i = int(std::floor(p.x - 0.5f)), j = int(std::floor(p.y - 0.5f));
+  const float a = fetchClamped(g, i, j), b = fetchClamped(g, i + 1, j);
+  const float d = fetchClamped(g, i, j + 1), e = fetchClamped(g, i + 1, j + 1);
+  lo = std::min(std::min(a, b), std::min(d, e));
+  hi = std::max(std::max(a, b), std::max(d, e));
+}
+
+namespace {
+Vec2 centre(Eigen::Index i, Eigen::Index j) { return {float(i) + 0.5f, float(j) + 0.5f}; }
+}  // namespace
+
+// [listing schemes-cpu]
+Grid semiLagrangian(const Grid& phi, const Velocity& vel, float h) {
+  Grid out(phi.rows(), phi.cols());
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    for (Eigen::Index i = 0; i < phi.cols(); ++i) out(j, i) = sampleBilinear(phi, backtrace(vel, centre(i, j), h));
+  return out;
+}
+
+Grid macCormack(const Grid& phi, const Velocity& vel, float h, bool limiter) {
+  const Grid forward = semiLagrangian(phi, vel, h);        // phi_hat
+  const Grid backward = semiLagrangian(forward, vel, -h);  // phi_hat carried back: phi_n + 2 x error
+  Grid out(phi.rows(), phi.cols());
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    for (Eigen::Index i = 0; i < phi.cols(); ++i) {
+      float value = forward(j, i) + 0.5f * (phi(j, i) - backward(j, i));
+      if (limiter) {
+        float lo, hi;
+        cellRange(phi, backtrace(vel, centre(i, j), h), lo, hi);
+        value = std::clamp(value, lo, hi);
+      }
+      out(j, i) = value;
+    }
+  return out;
+}
+
+Grid bfecc(const Grid& phi, const Velocity& vel, float h, bool limiter) {
+  const Grid forward = semiLagrangian(phi, vel, h);
+  const Grid backward = semiLagrangian(forward, vel, -h);
+  const Grid compensated = phi + 0.5f * (phi - backward);  // phi_n minus half the round-trip error
+  Grid out(phi.rows(), phi.cols());
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    for (Eigen::Index i = 0; i < phi.cols(); ++i) {
+      const Vec2 from = backtrace(vel, centre(i, j), h);
+      float value = sampleBilinear(compensated, from);
+      if (limiter) {
+        float lo, hi;
+        cellRange(phi, from, lo, hi);
+        value = std::clamp(value, lo, hi);
+      }
+      out(j, i) = value;
+    }
+  return out;
+}
+// [/listing]
+
+}  // namespace advection

@@ -1,0 +1,2 @@
+sf_add_test(test_01_advection LABELS ch01 SOURCES advection_test.cpp cli_test.cpp LIBS ch01)
+add_dependencies(test_01_advection ch01_advection)  # cli_test runs the program
