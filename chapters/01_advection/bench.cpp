@@ -10,9 +10,10 @@
 //               peak_lost   1 - max(phi) / max(phi0): smearing lowers the peak; below 0, an overshoot
 // The accuracy run uses the smaller size only: each row's numbers all belong to its `size`, and
 // the rows of the larger size leave the accuracy columns empty ("-"). One revolution is 565
-// steps at 128^2 and 1133 at 256^2, most of the benchmark's time, so --quick runs it for the
-// default (bilinear) sampling only. llvmpipe filters exactly, so there hardware sampling gives
-// nearly the same error; a GPU's 8-bit filter weights may not: the full run measures both.
+// steps at 128^2 and 1133 at 256^2, most of the benchmark's time, so --quick runs it at the
+// default settings only (fp32, bilinear): one row a scheme, enough to order them. The full run
+// measures every row: fp16's error, and hardware sampling's (llvmpipe filters exactly, so there
+// it nearly repeats bilinear's; a GPU's 8-bit filter weights may not).
 //
 // fp16 costs accuracy beyond its 3 digits on llvmpipe: its pass writes truncate instead of
 // rounding (book/00-hello-grid.md), so every step shaves up to one unit in the last place off the
@@ -135,7 +136,8 @@ bench::Table measureAll(bench::Bench& b) {
       Solver solver(b, v, n);
       advection::Advection& sim = *solver.sim;
       std::vector<bench::Cell> accuracy = {"-", "-", "-", "-"};
-      if (n == accuracySize && (!b.options.quick || v.sampling == "bilinear")) {
+      const bool defaults = v.precision == "fp32" && v.sampling == "bilinear";
+      if (n == accuracySize && (!b.options.quick || defaults)) {
         const Accuracy a = oneRevolution(sim);
         accuracy = {double(sim.stepsPerPeriod()), a.l1Error, a.areaRatio, a.peakLost};
       }
