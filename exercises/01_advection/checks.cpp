@@ -1,0 +1,385 @@
+// Chapter 01's checks, each run through the chapter's own passes on fields that expose the usual
+// mistakes, against the CPU twins of chapters/01_advection/advection_cpu.h:
+//   01.1  backtrace() and sampleField() (advect.glsl) through semi_lagrangian.frag
+//   01.2  maccormack() (maccormack.glsl) through the forward, backward and correct passes
+// When a result is wrong, the report also says which common mistake it matches, if any.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+
+#include "advection_cpu.h"
+#include "check.h"
+#include "gl/field.h"
+#include "gl/pass.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using advection::Grid;
+using advection::Vec2;
+using advection::Velocity;
+using sf::exercises::CheckResult;
+using sf::gl::Field;
+using sf::gl::Program;
+
+// Both sides do the same fp32 arithmetic in the same order; the GPU may fuse multiply-adds, which
+// moves a departure point (up to ~60 cells from the origin here) by an ulp or so, ~4e-6 cells.
+// Bilinear sampling is continuous, so that changes a value by at most that times the steepest
+// step between cells (1 at the sharp edges): a few 1e-6 per step, and each step is compared
+// from the same input. The mistakes these fields catch are off by 1e-2 or more in many cells (an
+// Euler step moves the departure point by ~0.1 cell near the corners).
+constexpr float kTolerance = 1e-4f;
+constexpr int kSteps = 3;
+
+Vec2 centre(Eigen::Index i, Eigen::Index j) { return {float(i) + 0.5f, float(j) + 0.5f}; }
+
+// ---- the fields ---------------------------------------------------------------------------
+
+// A turn about a point off the centre plus a shift, in cells per second (dx = 1, so h = dt):
+// both velocity components vary, and in both directions, so swapped or mirrored components
+// show. With the h of the cases the turn is 0.07-0.11 radian a step, far enough from a translation that a single
+// Euler step misses the midpoint rule's departure point by ~0.1 cell near the corners.
+Velocity swirl(int nx, int ny) {
+  const float omega = 0.043f, shiftU = 0.31f, shiftV = -0.23f;  // no round numbers: see ambiguousCells()
+  const float cx = 0.45f * nx, cy = 0.55f * ny;
+  Velocity vel{Grid(ny, nx), Grid(ny, nx)};
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 p = centre(i, j);
+      vel.u(j, i) = omega * (cy - p.y) + shiftU;
+      vel.v(j, i) = omega * (p.x - cx) + shiftV;
+    }
+  return vel;
+}
+
+// Sharp edges (a box and a disk of 1 on 0, where the limiter has work to do), a smooth bump,
+// and structure along three walls, where the departure points leave the grid: reading zero
+// outside, or wrapping around, gets those cells wrong.
+Grid shapes(int nx, int ny) {
+  Grid g = Grid::Zero(ny, nx);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const float x = (i + 0.5f) / nx, y = (j + 0.5f) / ny;  // in [0, 1] along each side
+      const float bump = 1.0f - ((x - 0.3f) * (x - 0.3f) + (y - 0.35f) * (y - 0.35f)) / 0.04f;
+      if (bump > 0) g(j, i) = 0.8f * bump * bump;
+      if (x > 0.6f && x < 0.85f && y > 0.3f && y < 0.6f) g(j, i) = 1.0f;                         // box
+      if ((x - 0.35f) * (x - 0.35f) * nx * nx + (y - 0.78f) * (y - 0.78f) * ny * ny < 36.0f) g(j, i) = 1.0f;  // disk, r 6 cells
+    }
+  for (int i = 0; i < nx; ++i) g(0, i) = 0.2f + 0.6f * float(i) / float(nx - 1);  // a ramp along the south wall
+  g.col(0) = 0.7f;                                                                 // the west wall
+  for (int j = 0; j < ny; ++j) g(j, nx - 1) = j % 3 == 0 ? 0.9f : 0.1f;           // stripes on the east wall
+  return g;
+}
+
+// Noise: every cell differs from its neighbours, so every wrong weight shows, and the limiter
+// clamps in many cells.
+Grid noise(int nx, int ny) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  Grid g(ny, nx);
+  for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
+  return g;
+}
+
+struct Case {
+  std::string name;
+  Grid dye;
+  float h;  // dt / dx; negative: the backward step of MacCormack
+  bool limiter = true;
+};
+
+// "shapes 56x40, h 2.50, up to 4.3 cells a step"
+std::string describe(const Case& c, const Velocity& vel) {
+  const float cells = std::sqrt((vel.u.square() + vel.v.square()).maxCoeff()) * std::abs(c.h);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s %dx%d, h %.2f, up to %.1f cells a step", c.name.c_str(), int(c.dye.cols()),
+                int(c.dye.rows()), c.h, cells);
+  return buf;
+}
+
+// ---- the GPU side -------------------------------------------------------------------------
+
+Field upload(const Grid& g) {
+  Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32});
+  f.upload(g);
+  return f;
+}
+
+Field upload(const Velocity& vel) {
+  Field f({int(vel.u.cols()), int(vel.u.rows()), 1, 2, sf::gl::Precision::F32});
+  f.upload(std::vector<const Grid*>{&vel.u, &vel.v});
+  return f;
+}
+
+// One semi-Lagrangian step from `in` into `out`, as the chapter's solver runs it.
+void semiLagrangian(const Program& pass, const Field& in, const Field& velocity, float h, Field& out) {
+  pass.use();
+  pass.texture("u_field", 0, in.texture());
+  pass.texture("u_velocity", 1, velocity.texture());
+  pass.set("u_h", h);
+  sf::gl::drawFullscreen(out);
+}
+
+// ---- what wrong answers give, to name the mistake -----------------------------------------
+
+struct Mistake {
+  std::string looksLike;            // what the learner's code probably does, and the way out
+  std::function<Grid(const Grid&)> step;  // what one step from `before` gives with that mistake
+};
+
+// True when `got` equals what `mistake` gives in 99 % of the cells (a few cells may differ by
+// rounding where nearest-cell reads jump from one cell to the next).
+bool matches(const Grid& got, const Grid& mistaken) {
+  const auto same = ((got - mistaken).abs() <= kTolerance).count();
+  return same >= 0.99 * double(got.size());
+}
+
+// Cells left out of a comparison (true = not compared).
+using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Runs `gpuStep` kSteps times from the case's dye; each step's result is compared with the CPU
+// step `cpuStep` from the same input (what the GPU gave the step before), so that a mistake
+// shows at the step it happens and a cell that differs does not spread to its neighbours. On
+// the first wrong step, names the mistake that step matches. Cells in `leaveOut` count as equal.
+CheckResult compareSteps(const Case& c, const Velocity& vel, const std::function<void(sf::gl::PingPong&)>& gpuStep,
+                         const std::function<Grid(const Grid&)>& cpuStep, const std::vector<Mistake>& mistakes,
+                         const Mask* leaveOut = nullptr) {
+  sf::gl::PingPong dye({int(c.dye.cols()), int(c.dye.rows()), 1, 1, sf::gl::Precision::F32});
+  dye.read().upload(c.dye);
+  std::string what = describe(c, vel);
+  if (leaveOut && leaveOut->count() > 0)
+    what += " (" + std::to_string(leaveOut->count()) + " cells with a departure point on a cell boundary left out)";
+  Grid worstGot, worstExpected;
+  float worst = -1;
+  for (int step = 1; step <= kSteps; ++step) {
+    const Grid before = dye.read().downloadChannel(0);
+    gpuStep(dye);
+    const Grid expected = cpuStep(before);
+    Grid got = dye.read().downloadChannel(0);
+    if (leaveOut) got = leaveOut->select(expected, got);
+    CheckResult r = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps),
+                                                got, expected, kTolerance, &before);
+    if (r.passed) {
+      const float diff = (got - expected).abs().maxCoeff();
+      if (diff > worst) worst = diff, worstGot = got, worstExpected = expected;
+      continue;
+    }
+    for (const Mistake& m : mistakes)
+      if (matches(got, m.step(before))) {
+        r.report += "\n      it looks like " + m.looksLike;
+        break;
+      }
+    return r;
+  }
+  return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", worstGot, worstExpected, kTolerance);
+}
+
+CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note = "") {
+  CheckResult all{true, note.empty() ? "" : note + "\n"};
+  for (const auto& c : cases) {
+    all.passed = all.passed && c.passed;
+    all.report += c.report + "\n";
+  }
+  return all;
+}
+
+// ---- 01.1: backtrace() and sampleField() --------------------------------------------------
+
+// One semi-Lagrangian step, traced and sampled the way some wrong answers do.
+struct Tracing {
+  bool euler = false;    // a single step with the velocity at p
+  bool swapped = false;  // u and v exchanged
+  bool nearest = false;  // every read takes the cell p lies in
+  float hSign = 1;       // -1: traced the wrong way
+};
+
+Grid traceWith(const Grid& phi, const Velocity& vel, float h, Tracing t) {
+  auto sample = [&](const Grid& g, Vec2 p) {
+    return t.nearest ? advection::fetchClamped(g, int(std::floor(p.x)), int(std::floor(p.y)))
+                     : advection::sampleBilinear(g, p);
+  };
+  auto velocityAt = [&](Vec2 p) {
+    const float u = sample(vel.u, p), v = sample(vel.v, p);
+    return t.swapped ? Vec2{v, u} : Vec2{u, v};
+  };
+  h *= t.hSign;
+  Grid out(phi.rows(), phi.cols());
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    for (Eigen::Index i = 0; i < phi.cols(); ++i) {
+      const Vec2 p = centre(i, j);
+      Vec2 u = velocityAt(p);
+      if (!t.euler) u = velocityAt({p.x - 0.5f * h * u.x, p.y - 0.5f * h * u.y});
+      out(j, i) = sample(phi, {p.x - h * u.x, p.y - h * u.y});
+    }
+  return out;
+}
+
+std::vector<Mistake> tracingMistakes(const Velocity& vel, float h) {
+  auto with = [&](Tracing t) { return [&vel, h, t](const Grid& phi) { return traceWith(phi, vel, h, t); }; };
+  return {
+      {"the dye did not move: backtrace() must return where the fluid came from, not p itself.",
+       [](const Grid& phi) { return phi; }},
+      {"a single Euler step, p - h u(p). The chapter traces back by the midpoint rule (RK2), and so must\n"
+       "      you: mid = p - (h/2) u(p), then p - h u(mid). Euler's error grows with the turn of the flow.",
+       with({true, false, false, 1})},
+      {"the step went the wrong way, p + h u: the fluid now at p came from upstream, p - h u.",
+       with({false, false, false, -1})},
+      {"u and v swapped: .x of the velocity is the speed along x (to the east), .y along y.",
+       with({false, true, false, 1})},
+      {"nearest-cell reads: between cell centres sampleField() must blend the four cells around p\n"
+       "      (bilinear). Or did it use the texture unit (sampleHardware) although SF_HARDWARE_FILTER\n"
+       "      is not defined? This check's textures do not filter.",
+       with({false, false, true, 1})},
+  };
+}
+
+// [listing check-backtrace]
+CheckResult checkBacktrace(const sf::gl::ShaderLibrary& shaders) {
+  // The chapter's semi-Lagrangian pass, which #includes 01_advection/advect.glsl from `shaders`.
+  const Program pass = Program::fullscreen(shaders, "01_advection/semi_lagrangian.frag");
+  // Non-square grids; a forward step and a backward one (h < 0), both more than a cell long.
+  const Case cases[] = {{"shapes", shapes(56, 40), 2.5f}, {"noise", noise(40, 56), -1.6f}};
+  std::vector<CheckResult> results;
+  for (const Case& c : cases) {
+    const Velocity vel = swirl(int(c.dye.cols()), int(c.dye.rows()));
+    const Field velocity = upload(vel);
+    auto gpu = [&](sf::gl::PingPong& dye) {
+      semiLagrangian(pass, dye.read(), velocity, c.h, dye.write());
+      dye.swap();
+    };
+    auto cpu = [&](const Grid& phi) { return advection::semiLagrangian(phi, vel, c.h); };
+    results.push_back(compareSteps(c, vel, gpu, cpu, tracingMistakes(vel, c.h)));
+  }
+  return combine(results);
+}
+// [/listing]
+
+// ---- 01.2: maccormack() -------------------------------------------------------------------
+
+// A library like `shaders`, except that 01_advection/advect.glsl is the course's: maccormack.frag
+// calls backtrace() too (for the limiter's range), and 01.2 must not fail because 01.1 is not
+// solved yet. A folder holding only that file, searched first, removed when done.
+class WithReferenceBacktrace {
+ public:
+  explicit WithReferenceBacktrace(const sf::gl::ShaderLibrary& shaders)
+      : root_(fs::temp_directory_path() / ("sf-check-01-" + std::to_string(::getpid()))) {
+    const std::string name = "01_advection/advect.glsl";
+    fs::create_directories(root_ / "01_advection");
+    fs::copy_file(sf::gl::ShaderLibrary::reference().find(name), root_ / name, fs::copy_options::overwrite_existing);
+    std::vector<fs::path> roots{root_};
+    roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+    library_ = sf::gl::ShaderLibrary(roots);
+  }
+  ~WithReferenceBacktrace() {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+  WithReferenceBacktrace(const WithReferenceBacktrace&) = delete;
+  WithReferenceBacktrace& operator=(const WithReferenceBacktrace&) = delete;
+  const sf::gl::ShaderLibrary& library() const { return library_; }
+
+ private:
+  fs::path root_;
+  sf::gl::ShaderLibrary library_;
+};
+
+// The limiter's range is not continuous: it comes from the four cells around floor(departure
+// point - 0.5), and where that lands within a rounding error of a whole number, a GPU that
+// rounds the backtrace a little differently takes the next four cells, a correct answer that
+// differs by up to the jump between cells. 01.2 leaves out the cells whose departure point
+// lies within kBoundary cells of such a boundary: about 0.4 % of them, so every mistake still
+// shows in hundreds of cells. 1e-3 is a hundred times the rounding of a departure point.
+constexpr float kBoundary = 1e-3f;
+
+Mask ambiguousCells(const Velocity& vel, float h) {
+  auto nearWhole = [](float x) { return std::abs(x - std::round(x)) < kBoundary; };
+  Mask out(vel.u.rows(), vel.u.cols());
+  for (Eigen::Index j = 0; j < out.rows(); ++j)
+    for (Eigen::Index i = 0; i < out.cols(); ++i) {
+      const Vec2 d = advection::backtrace(vel, centre(i, j), h);
+      out(j, i) = nearWhole(d.x - 0.5f) || nearWhole(d.y - 0.5f);
+    }
+  return out;
+}
+
+// MacCormack's last step with `weight` times (phi_n - phi_back) added to phi_hat, clamped to the
+// departure cells' range when `clampToRange` (weight 0.5 and the limiter's flag: the chapter's).
+Grid correctWith(const Grid& phi, const Velocity& vel, float h, float weight, bool clampToRange) {
+  const Grid forward = advection::semiLagrangian(phi, vel, h);
+  const Grid backward = advection::semiLagrangian(forward, vel, -h);
+  Grid out(phi.rows(), phi.cols());
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    for (Eigen::Index i = 0; i < phi.cols(); ++i) {
+      float value = forward(j, i) + weight * (phi(j, i) - backward(j, i));
+      if (clampToRange) {
+        float lo, hi;
+        advection::cellRange(phi, advection::backtrace(vel, centre(i, j), h), lo, hi);
+        value = std::clamp(value, lo, hi);
+      }
+      out(j, i) = value;
+    }
+  return out;
+}
+
+std::vector<Mistake> correctionMistakes(const Velocity& vel, float h, bool limiter) {
+  auto with = [&vel, h](float weight, bool clampToRange) {
+    return [&vel, h, weight, clampToRange](const Grid& phi) { return correctWith(phi, vel, h, weight, clampToRange); };
+  };
+  std::vector<Mistake> out = {
+      {"no correction: that is phi_hat, the plain semi-Lagrangian step. Add (phi_n - phi_back) / 2.", with(0, limiter)},
+      {"the correction with the wrong sign: phi_back is phi_n plus twice the error, so add\n"
+       "      (phi_n - phi_back) / 2, not its opposite.", with(-0.5f, limiter)},
+      {"the whole of (phi_n - phi_back) added: it is twice one step's error, so add half of it.", with(1, limiter)},
+  };
+  if (limiter)
+    out.push_back({"the limiter is missing: with limit true, clamp the corrected value to [lo, hi].", with(0.5f, false)});
+  else
+    out.push_back({"clamped although limit is false (then the pass leaves lo = hi = 0): clamp only when limit is true.",
+                   [](const Grid& phi) { return Grid(Grid::Zero(phi.rows(), phi.cols())); }});
+  return out;
+}
+
+// [listing check-maccormack]
+CheckResult checkMacCormack(const sf::gl::ShaderLibrary& shaders) {
+  const WithReferenceBacktrace isolated(shaders);
+  const Program semi = Program::fullscreen(isolated.library(), "01_advection/semi_lagrangian.frag");
+  const Program correct = Program::fullscreen(isolated.library(), "01_advection/maccormack.frag");
+  // Sharp edges with the limiter on (without it the correction overshoots) and off (clamping
+  // anyway cuts the overshoot), and noise, whose many extremes keep the limiter busy.
+  const Case cases[] = {{"shapes, limiter on,", shapes(56, 40), 2.5f, true},
+                        {"shapes, limiter off,", shapes(56, 40), 2.5f, false},
+                        {"noise, limiter on,", noise(40, 56), -1.6f, true}};
+  std::vector<CheckResult> results;
+  for (const Case& c : cases) {
+    const Velocity vel = swirl(int(c.dye.cols()), int(c.dye.rows()));
+    const Field velocity = upload(vel);
+    Field forward = upload(c.dye), backward = upload(c.dye);  // scratch fields of the dye's size
+    auto gpu = [&](sf::gl::PingPong& dye) {
+      semiLagrangian(semi, dye.read(), velocity, c.h, forward);  // phi_hat
+      semiLagrangian(semi, forward, velocity, -c.h, backward);   // phi_back
+      correct.use();
+      correct.texture("u_field", 0, dye.read().texture());
+      correct.texture("u_forward", 1, forward.texture());
+      correct.texture("u_backward", 2, backward.texture());
+      correct.texture("u_velocity", 3, velocity.texture());
+      correct.set("u_h", c.h);
+      correct.set("u_limiter", int(c.limiter));
+      sf::gl::drawFullscreen(dye.write());
+      dye.swap();
+    };
+    auto cpu = [&](const Grid& phi) { return advection::macCormack(phi, vel, c.h, c.limiter); };
+    const Mask leaveOut = ambiguousCells(vel, c.h);
+    results.push_back(compareSteps(c, vel, gpu, cpu, correctionMistakes(vel, c.h, c.limiter), c.limiter ? &leaveOut : nullptr));
+  }
+  return combine(results, "(the forward and backward steps use the course's backtrace, so only your maccormack() counts)");
+}
+// [/listing]
+
+const bool registered = sf::exercises::registerCheck("backtrace-bilinear", checkBacktrace) &&
+                        sf::exercises::registerCheck("maccormack-correction", checkMacCormack);
+
+}  // namespace

@@ -1,0 +1,231 @@
+// Chapter 01's exercises, 01.1 (the backtrace and the bilinear sample) and 01.2 (MacCormack's
+// correction and its limiter): the reference passes each check, the shipped stub fails it, and so
+// does every trivial or nearly-right answer, each written into a temporary root that stands in
+// front of shaders/ exactly as exercises/ does for a learner. Where the check can name the
+// mistake, the test asks that it does.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+namespace fs = std::filesystem;
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kBacktrace = "backtrace-bilinear";
+const std::string kMacCormack = "maccormack-correction";
+const std::string kAdvectStub = "exercises/01_advection/advect.glsl";
+const std::string kMacCormackStub = "exercises/01_advection/maccormack.glsl";
+
+// A library whose 01_advection/<file> is `text`, everything else from shaders/.
+ShaderLibrary with(const std::string& file, const std::string& text) {
+  const fs::path root = sf::test::scratchDir();
+  sf::test::writeText(root / "01_advection" / file, text);
+  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
+}
+
+// advect.glsl with the given bodies of sampleField() and backtrace(); advect() as the chapter's.
+std::string advectFile(const std::string& sample, const std::string& trace) {
+  return "#include \"lib/sampling.glsl\"\n"
+         "vec4 sampleField(sampler2D field, vec2 p) {\n" + sample + "}\n"
+         "vec2 backtrace(sampler2D velocity, vec2 p, float h) {\n" + trace + "}\n"
+         "vec4 advect(sampler2D field, sampler2D velocity, vec2 p, float h) {\n"
+         "    return sampleField(field, backtrace(velocity, p, h));\n}\n";
+}
+
+const std::string kSample =
+    "#ifdef SF_HARDWARE_FILTER\n    return sampleHardware(field, p);\n#else\n    return sampleBilinear(field, p);\n#endif\n";
+// Bilinear written out, with the cell reads `get` and weights `w` (for wrong variants).
+std::string bilinear(const std::string& get, const std::string& w = "f") {
+  return "#define get(c) " + get + "\n"
+         "    vec2 q = p - 0.5;\n    vec2 f = q - floor(q);\n    ivec2 c = ivec2(floor(q));\n"
+         "    vec2 w = " + w + ";\n"
+         "    return mix(mix(get(c), get(c + ivec2(1, 0)), w.x), mix(get(c + ivec2(0, 1)), get(c + ivec2(1, 1)), w.x), w.y);\n"
+         "#undef get\n";
+}
+const std::string kClamped = "fetchClamped(field, c)";
+const std::string kZeroOutside =
+    "(all(greaterThanEqual(c, ivec2(0))) && all(lessThan(c, textureSize(field, 0))) ? texelFetch(field, c, 0) : vec4(0.0))";
+
+// The midpoint rule with the velocity read by `u(x)`.
+std::string midpoint(const std::string& u = "sampleField(velocity, x).xy") {
+  return "#define u(x) " + u + "\n    vec2 mid = p - 0.5 * h * u(p);\n    return p - h * u(mid);\n#undef u\n";
+}
+
+// maccormack.glsl returning `result`, with `corrected` = the right correction available.
+std::string macCormackFile(const std::string& result) {
+  return "vec4 maccormack(vec4 phiN, vec4 phiHat, vec4 phiBack, vec4 lo, vec4 hi, bool limit) {\n"
+         "    vec4 corrected = phiHat + 0.5 * (phiN - phiBack);\n"
+         "    return " + result + ";\n}\n";
+}
+
+struct Wrong {
+  const char* name;
+  std::string file;      // the whole file, advect.glsl or maccormack.glsl
+  const char* mustSay;   // what the report must say about the mistake; nullptr: no guess required
+};
+
+void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
+
+void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
+  const auto r = runCheck(check, with(file, w.file));
+  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
+  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
+  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
+}
+
+class WrongBacktrace : public ::testing::TestWithParam<Wrong> {};
+class WrongMacCormack : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+// ---- 01.1 ---------------------------------------------------------------------------------
+
+TEST(Exercise01_1, ReferencePasses) {
+  const auto r = runCheck(kBacktrace, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+  std::printf("%s", r.report.c_str());
+}
+
+TEST(Exercise01_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kAdvectStub))
+    GTEST_SKIP() << kAdvectStub << " differs from the committed stub (your solution): nothing to test here";
+  const auto r = runCheck(kBacktrace, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("the dye did not move"), std::string::npos) << r.report;
+}
+
+TEST(Exercise01_1, AnotherCorrectWritingPasses) {
+  // Bilinear written out, the midpoint in one expression: other rounding, the same answer.
+  const std::string sample = "#ifdef SF_HARDWARE_FILTER\n    return sampleHardware(field, p);\n#else\n" +
+                             bilinear(kClamped) + "#endif\n";
+  const std::string trace = "    return p - h * sampleField(velocity, p - sampleField(velocity, p).xy * (h / 2.0)).xy;\n";
+  const auto r = runCheck(kBacktrace, with("advect.glsl", advectFile(sample, trace)));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST(Exercise01_1, ShaderThatDoesNotCompileFailsWithItsLine) {
+  const auto r = runCheck(kBacktrace, with("advect.glsl", advectFile(kSample, "    return oops;\n")));
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("advect.glsl:10:"), std::string::npos) << r.report;
+}
+
+TEST_P(WrongBacktrace, IsRejected) { expectRejected(GetParam(), kBacktrace, "advect.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise01_1, WrongBacktrace,
+    ::testing::Values(
+        Wrong{"NoMotion", advectFile(kSample, "    return p;\n"), "the dye did not move"},
+        // The chapter's reference is the midpoint rule; an Euler step is a different scheme and
+        // must fail, with a report that says so.
+        Wrong{"Euler", advectFile(kSample, "    return p - h * sampleField(velocity, p).xy;\n"), "single Euler step"},
+        Wrong{"WrongSignOfH", advectFile(kSample, midpoint("-sampleField(velocity, x).xy")), "the wrong way"},
+        Wrong{"AbsoluteH", advectFile(kSample, "    float k = abs(h);\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
+                                               "    return p - k * sampleField(velocity, mid).xy;\n"), nullptr},
+        Wrong{"FixedH", advectFile(kSample, "    float k = 2.5;\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
+                                            "    return p - k * sampleField(velocity, mid).xy;\n"), nullptr},
+        Wrong{"SwappedComponents", advectFile(kSample, midpoint("sampleField(velocity, x).yx")), "u and v swapped"},
+        Wrong{"MidpointAWholeStepBack", advectFile(kSample, "    vec2 mid = p - h * sampleField(velocity, p).xy;\n"
+                                                            "    return p - h * sampleField(velocity, mid).xy;\n"), nullptr},
+        Wrong{"NearestCell", advectFile("    return fetchClamped(field, ivec2(floor(p)));\n", midpoint()), "nearest-cell"},
+        // Always the texture unit, whatever SF_HARDWARE_FILTER says: the check's textures do not
+        // filter, so this reads the nearest cell.
+        Wrong{"HardwareOnly", advectFile("    return sampleHardware(field, p);\n", midpoint()), "nearest-cell"},
+        Wrong{"VelocityByTexelFetch", advectFile(kSample, midpoint("texelFetch(velocity, ivec2(x), 0).xy")), nullptr},
+        Wrong{"BilinearZeroOutside", advectFile(bilinear(kZeroOutside), midpoint()), nullptr},
+        Wrong{"BilinearWeightsFlipped", advectFile(bilinear(kClamped, "1.0 - f"), midpoint()), nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 01.2 ---------------------------------------------------------------------------------
+
+TEST(Exercise01_2, ReferencePasses) {
+  const auto r = runCheck(kMacCormack, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+  std::printf("%s", r.report.c_str());
+}
+
+TEST(Exercise01_2, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kMacCormackStub))
+    GTEST_SKIP() << kMacCormackStub << " differs from the committed stub (your solution): nothing to test here";
+  const auto r = runCheck(kMacCormack, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("no correction"), std::string::npos) << r.report;
+}
+
+TEST(Exercise01_2, UnsolvedBacktraceDoesNotMatter) {
+  // The learner's advect.glsl still the stub, maccormack.glsl solved: 01.2 is solved.
+  const fs::path root = sf::test::scratchDir();
+  fs::create_directories(root / "01_advection");
+  fs::copy_file(sf::sourceRoot() / kAdvectStub, root / "01_advection/advect.glsl");
+  const auto r = runCheck(kMacCormack, ShaderLibrary({root, sf::sourceRoot() / "shaders"}));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST(Exercise01_2, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kMacCormack, with("maccormack.glsl",
+                                            "vec4 maccormack(vec4 phiN, vec4 phiHat, vec4 phiBack, vec4 lo, vec4 hi, bool limit) {\n"
+                                            "    vec4 v = phiHat + (phiN - phiBack) * 0.5;\n"
+                                            "    if (limit) v = max(lo, min(hi, v));\n"
+                                            "    return v;\n}\n"));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST(Exercise01_2, ShaderThatDoesNotCompileFailsWithItsLine) {
+  const auto r = runCheck(kMacCormack, with("maccormack.glsl", macCormackFile("oops")));
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("maccormack.glsl:3:"), std::string::npos) << r.report;
+}
+
+TEST_P(WrongMacCormack, IsRejected) { expectRejected(GetParam(), kMacCormack, "maccormack.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise01_2, WrongMacCormack,
+    ::testing::Values(
+        Wrong{"NoCorrection", macCormackFile("phiHat"), "no correction"},
+        Wrong{"WrongSign", macCormackFile("limit ? clamp(phiHat - 0.5 * (phiN - phiBack), lo, hi) : phiHat - 0.5 * (phiN - phiBack)"),
+              "wrong sign"},
+        Wrong{"FullCorrection", macCormackFile("limit ? clamp(phiHat + (phiN - phiBack), lo, hi) : phiHat + (phiN - phiBack)"),
+              "the whole of"},
+        // Fails on the sharp-edged case with the limiter on, where the correction overshoots.
+        Wrong{"LimiterMissing", macCormackFile("corrected"), "the limiter is missing"},
+        Wrong{"LimiterAlwaysOn", macCormackFile("clamp(corrected, lo, hi)"), "clamped although limit is false"},
+        Wrong{"ClampToZeroOne", macCormackFile("limit ? clamp(corrected, 0.0, 1.0) : corrected"), nullptr},
+        Wrong{"BfeccCompensationInstead", macCormackFile("phiN + 0.5 * (phiN - phiBack)"), nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- ./course check 01 as a learner runs it -----------------------------------------------
+
+namespace {
+const std::string kProgram = sf::test::program("exercises");
+}
+
+TEST(Exercises01Cli, StubsFailWithWhatWasExpected) {
+  if (sf::test::editedSinceCommit(kAdvectStub) || sf::test::editedSinceCommit(kMacCormackStub))
+    GTEST_SKIP() << "a chapter 01 stub differs from the committed one (your solution): nothing to test here";
+  const auto r = sf::test::runCommand(kProgram + " check 01");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("(the CPU reference), your shader gave"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the dye did not move"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no correction"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 of 2 exercises solved"), std::string::npos) << r.output;
+}
+
+TEST(Exercises01Cli, ReferenceSolutionsInPlacePass) {
+  const fs::path tree = sf::test::scratchDir();
+  fs::copy(sf::sourceRoot() / "shaders", tree / "shaders", fs::copy_options::recursive);
+  fs::copy(sf::sourceRoot() / "exercises", tree / "exercises", fs::copy_options::recursive);
+  for (const char* file : {"01_advection/advect.glsl", "01_advection/maccormack.glsl"})
+    fs::copy_file(tree / "shaders" / file, tree / "exercises" / file, fs::copy_options::overwrite_existing);
+  const auto r = sf::test::runCommand("cd / && SF_ROOT='" + tree.string() + "' " + kProgram + " check 01");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("2 of 2 exercises solved"), std::string::npos) << r.output;
+}
