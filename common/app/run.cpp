@@ -21,6 +21,7 @@ namespace {
 struct Options {
   bool headless = false;
   long steps = -1;  // -1: 100 headless, unlimited in the window
+  double until = -1;  // >= 0: run headless until the simulated time reaches it
   std::vector<std::string> sets;
   std::string scene, png, frames, stats, dump;
   int every = 10;
@@ -67,7 +68,12 @@ void writeDump(Session& session, const fs::path& dir) {
 }
 
 int runHeadless(Session& session, const Options& o) {
+  const bool byTime = o.until >= 0;
   const long steps = o.steps < 0 ? 100 : o.steps;
+  // --until T stops at the step that ends nearest to T (dt may change from step to step).
+  auto more = [&] {
+    return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
+  };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
   const bool progress = ::isatty(2);
   std::string stats;
@@ -80,13 +86,16 @@ int runHeadless(Session& session, const Options& o) {
   };
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
-  for (long n = 1; n <= steps; ++n) {
+  for (long n = 1; more(); ++n) {
     session.step();
     if (!o.stats.empty()) stats += session.statsRow();
     if (!o.frames.empty() && n % o.every == 0) frame(n);
-    if (progress && (n % 10 == 0 || n == steps)) {
+    if (progress && (n % 10 == 0 || !more())) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\r%s: step %ld/%ld  %.2f ms/step  ", session.chapter().id.c_str(), n, steps, 1e3 * s / n);
+      if (byTime)
+        std::fprintf(stderr, "\r%s: t = %.4g/%.4g s  %.2f ms/step  ", session.chapter().id.c_str(), session.time(), o.until, 1e3 * s / n);
+      else
+        std::fprintf(stderr, "\r%s: step %ld/%ld  %.2f ms/step  ", session.chapter().id.c_str(), n, steps, 1e3 * s / n);
     }
   }
   if (progress) std::fprintf(stderr, "\n");
@@ -118,7 +127,9 @@ int run(int argc, char** argv, const Chapter& chapter) {
   Options o;
   CLI::App cli{chapter.id + " — " + chapter.title};
   cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");
-  cli.add_option("--steps", o.steps, "time steps to run (default 100 headless; in a window: pause after N)")->check(CLI::NonNegativeNumber);
+  auto* stepsOption = cli.add_option("--steps", o.steps, "time steps to run (default 100 headless; in a window: pause after N)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--until", o.until, "headless: run until the simulated time reaches T seconds (e.g. one period of a flow)")
+      ->check(CLI::NonNegativeNumber)->excludes(stepsOption)->type_name("T");
   cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
   cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
   cli.add_option("--png", o.png, "write the final frame as a PNG");

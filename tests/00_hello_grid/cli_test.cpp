@@ -158,3 +158,13 @@ TEST(Cli, OutputIntoAMissingPlaceFailsWithoutPartialFiles) {
   EXPECT_NE(r.output.find("blocker.png"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "blocker.png");
 }
+
+TEST(Cli, UntilRunsToTheStepNearestThatTime) {
+  const fs::path dir = sf::test::scratchDir();
+  // dt = 0.01 s: t = 0.05 s is five steps, and the stats have the initial row plus five.
+  const auto r = runCommand(kProgram + " --headless --until 0.05 --stats " + (dir / "s.csv").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("5 steps, t = 0.05 s"), std::string::npos) << r.output;
+  const auto both = runCommand(kProgram + " --headless --until 1 --steps 3");
+  EXPECT_EQ(both.exitCode, 2) << both.output;
+}
