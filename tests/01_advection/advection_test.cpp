@@ -216,7 +216,7 @@ TEST(Advection, DeformationReturnsCloseToTheStart) {
     for (int step = steps / 2; step < steps; ++step) sim->step();
     atT[scheme] = l1Error(*sim);
     std::printf("deformation T = 2, %d steps: %s L1 at T/2 %.4f, at T %.4f\n", steps, scheme, halfWay, atT[scheme]);
-    // Half way the dye is a thin spiral far from the disk (L1 ~ 0.14, twice the disk's area);
+    // Half way the dye is a crescent mostly off the disk (L1 ~ 0.14, twice the disk's area);
     // at T it is back on the disk: the difference is a fraction of that (measured 0.33 or less).
     EXPECT_LT(atT[scheme], 0.5 * halfWay) << scheme;
   }

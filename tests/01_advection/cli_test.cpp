@@ -1,0 +1,126 @@
+// Chapter 01's program as a user runs it: the README check (one Zalesak revolution with
+// MacCormack, dumped, and its error computed here from dye.npy alone), and bad input.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <regex>
+#include <sstream>
+
+#include "app/files.h"
+#include "gl/paths.h"
+#include "support/run_command.h"
+
+namespace fs = std::filesystem;
+using sf::test::runCommand;
+
+namespace {
+const std::string kProgram = sf::test::program("ch01_advection");
+const std::string kZalesak = (sf::sourceRoot() / "chapters/01_advection/scenes/zalesak.toml").string();
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Zalesak's slotted disk from validation.md, written out here independently of the chapter's
+// shapes.cpp: the unit square, centre (0.5, 0.75), radius 0.15, a slot 0.05 wide centred on
+// x = 0.5 from the disk's bottom up to y = 0.85. Sampled at the cell centres.
+std::vector<float> zalesak(int n) {
+  std::vector<float> g(size_t(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      const bool disk = std::hypot(x - 0.5, y - 0.75) <= 0.15;
+      const bool slot = std::abs(x - 0.5) < 0.025 && y < 0.85;
+      g[size_t(j) * n + i] = disk && !slot ? 1.0f : 0.0f;
+    }
+  return g;
+}
+
+double l1(const std::vector<float>& a, const std::vector<float>& b, int n) {
+  double sum = 0;
+  for (size_t k = 0; k < a.size(); ++k) sum += std::abs(double(a[k]) - b[k]);
+  return sum / (double(n) * n);
+}
+
+// "one period (T = ...) = N steps" as the program prints it.
+long periodSteps(const std::string& output) {
+  std::smatch m;
+  if (!std::regex_search(output, m, std::regex(R"(one period \(T = [^)]*\) = (\d+) steps)"))) return -1;
+  return std::stol(m[1]);
+}
+}  // namespace
+
+TEST(Cli, ZalesakRevolutionDumpMatchesAnIndependentExactSolution) {
+  const int n = 128;  // the scene's 256 would take longer than a test should
+  const std::string common = kProgram + " --headless --scene " + kZalesak + " --set scheme=maccormack --set resolution=128";
+  const auto probe = runCommand(common + " --steps 0");
+  ASSERT_EQ(probe.exitCode, 0) << probe.output;
+  const long steps = periodSteps(probe.output);
+  // 2 pi s at cfl 1: the corner cell centres turn at |u| = 0.70, so dt <= dx / 0.70.
+  ASSERT_EQ(steps, 565) << probe.output;
+
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand("cd " + dir.string() + " && " + common + " --steps " + std::to_string(steps) +
+                            " --dump out/ --stats stats.csv");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto dye = sf::app::readNpy(dir / "out/dye.npy");
+  ASSERT_EQ(dye.shape, (std::vector<size_t>{size_t(n), size_t(n)}));
+  const std::vector<float> exact = zalesak(n);
+  const double error = l1(dye.data, exact, n);
+  // The disk covers 0.058 of the square; after 565 steps MacCormack has blurred its edge by a
+  // few cells (measured L1 0.037; semi-Lagrangian: 0.061). Not blank, not blown up, clearly
+  // better than semi-Lagrangian's.
+  EXPECT_GT(error, 0.0);
+  EXPECT_LT(error, 0.05) << "L1 error of the MacCormack revolution";
+  double mass = 0, mass0 = 0;
+  for (size_t k = 0; k < exact.size(); ++k) mass += dye.data[k], mass0 += exact[k];
+  EXPECT_NEAR(mass / mass0, 1.0, 0.02) << "the disk is still there";
+
+  // The program's own exact field is the same disk, and its stats say the same error.
+  const auto own = sf::app::readNpy(dir / "out/exact.npy");
+  EXPECT_EQ(own.data, exact);
+  for (const char* name : {"dye", "u", "v", "exact"})
+    EXPECT_NE(readText(dir / "out/fields.json").find(std::string("\"name\": \"") + name + "\""), std::string::npos) << name;
+  const std::string stats = readText(dir / "stats.csv");
+  const auto header = stats.find("step,t,dt,mass,mass_drift,max_speed,cfl,kinetic_energy,divergence_l2,nan_count,gpu_ms,min,max,l1_error,period_steps");
+  EXPECT_NE(header, std::string::npos) << stats.substr(0, 2000);
+  const std::string last = stats.substr(stats.rfind('\n', stats.size() - 2) + 1);
+  std::vector<std::string> cells;
+  std::stringstream row(last);
+  for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 15u) << last;
+  EXPECT_EQ(cells[0], std::to_string(steps));
+  EXPECT_NEAR(std::stod(cells[13]), error, 1e-6) << "l1_error column";
+}
+
+TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {
+  const auto ok = runCommand(kProgram + " --headless --steps 2 --set scheme=bfecc --set resolution=32");
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  const auto bad = runCommand(kProgram + " --headless --steps 1 --set scheme=upwind");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_NE(bad.output.find("maccormack"), std::string::npos) << "lists the choices: " << bad.output;
+  const auto range = runCommand(kProgram + " --headless --steps 1 --set cfl=20");
+  EXPECT_EQ(range.exitCode, 2) << range.output;
+  EXPECT_NE(range.output.find("cfl"), std::string::npos) << range.output;
+}
+
+TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
+  const fs::path scene = fs::path(sf::test::scratchDir()) / "shape.toml";
+  std::ofstream(scene) << "[params]\nflow = \"rotation\"\n\n[[shape]]\nkind = \"triangle\"\n";
+  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("slotted_disk"), std::string::npos) << "names the kinds there are: " << r.output;
+}
+
+TEST(Cli, EveryShippedSceneRuns) {
+  for (const auto& e : fs::directory_iterator(sf::sourceRoot() / "chapters/01_advection/scenes")) {
+    const auto r = runCommand(kProgram + " --headless --steps 3 --set resolution=32 --scene " + e.path().string());
+    EXPECT_EQ(r.exitCode, 0) << e.path() << "\n" << r.output;
+    EXPECT_GT(periodSteps(r.output), 0) << r.output;
+  }
+}
