@@ -48,14 +48,14 @@ Advection::Advection(const sf::app::Setup& s)
   // Every program of the chosen scheme, reading fields through the chosen sampling.
   std::map<std::string, std::string> defines;
   if (hardware) defines["SF_HARDWARE_FILTER"] = "1";
-  auto build = [&](Program& p, const char* fragment, bool withDefines = true) {
-    p = Program::fullscreen(s.shaders, fragment, withDefines ? defines : std::map<std::string, std::string>{});
+  auto build = [&](Program& p, const char* fragment) {
+    p = Program::fullscreen(s.shaders, fragment, defines);
     programs_.push_back(&p);
   };
-  build(velocityPass_, "01_advection/velocity.frag", false);
+  build(velocityPass_, "01_advection/velocity.frag");
   build(semiLagrangian_, "01_advection/semi_lagrangian.frag");
-  build(paint_, "00_hello_grid/paint.frag", false);
-  build(display_, "lib/display.frag", false);
+  build(paint_, "00_hello_grid/paint.frag");  // chapter 00's brush
+  build(display_, "lib/display.frag");
   if (scheme_ != Scheme::SemiLagrangian) {
     forward_ = Field(spec);
     backward_ = Field(spec);
@@ -63,7 +63,7 @@ Advection::Advection(const sf::app::Setup& s)
   if (scheme_ == Scheme::MacCormack) build(macCormack_, "01_advection/maccormack.frag");
   if (scheme_ == Scheme::Bfecc) {
     compensated_ = Field(spec);
-    build(compensate_, "01_advection/bfecc_compensate.frag", false);
+    build(compensate_, "01_advection/bfecc_compensate.frag");
     build(bfeccAdvect_, "01_advection/bfecc_advect.frag");
   }
 
