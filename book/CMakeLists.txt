@@ -3,27 +3,12 @@
 # is built by ./course book (book/build.sh), not by the compile step.
 find_program(PANDOC_EXECUTABLE pandoc)
 if(NOT PANDOC_EXECUTABLE)
-  message(STATUS "pandoc not found: the book tests are left out (tools/setup-debian.sh installs it)")
-  return()
+  message(FATAL_ERROR "pandoc not found: the book is part of the tests (tools/setup-debian.sh installs it)")
 endif()
 
-# The programs the figures and tables come from: every chapter program and benchmark.
-set(book_programs "")
-get_property(chapter_dirs DIRECTORY ${PROJECT_SOURCE_DIR}/chapters PROPERTY SUBDIRECTORIES)
-foreach(dir IN LISTS chapter_dirs)
-  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(target IN LISTS targets)
-    if(target MATCHES "^(ch|bench)[0-9][0-9]_")
-      list(APPEND book_programs ${target})
-    endif()
-  endforeach()
-endforeach()
-
-# A test cannot depend on a target, so the first one builds them (a no-op after ./course build)
-# and the others require it as a fixture: `ctest -L book` alone never runs stale programs.
-add_test(NAME book.programs_built COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${book_programs})
-set_tests_properties(book.programs_built PROPERTIES FIXTURES_SETUP book_programs LABELS book)
-
+# The figures and tables come from the chapter programs and benchmarks of this build, which
+# ./course test compiles before it runs ctest. (Building them from inside a test would relink
+# programs that other tests are running at the same moment.)
 add_test(NAME book.builds
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build.sh ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/book-test)
 
@@ -49,5 +34,4 @@ add_test(NAME book.fails_on_failing_figure_command
   COMMAND ${run_fixture} ${fixtures}/failing-figure-command.md fail "the command for 'figures/99-bad.png' failed")
 
 get_property(book_tests DIRECTORY PROPERTY TESTS)
-list(REMOVE_ITEM book_tests book.programs_built)
-set_tests_properties(${book_tests} PROPERTIES LABELS book FIXTURES_REQUIRED book_programs TIMEOUT 120)
+set_tests_properties(${book_tests} PROPERTIES LABELS book TIMEOUT 120)

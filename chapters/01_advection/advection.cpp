@@ -69,8 +69,6 @@ Advection::Advection(const sf::app::Setup& s)
 
   stepDt_ = dt();
   fillVelocity(0.5 * stepDt_);
-  announcePeriod();
-
   // [listing pass-list]
   // The velocity of the step's middle time: RK2 along a time-dependent flow stays second order.
   passes_.add("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
@@ -139,13 +137,13 @@ int Advection::stepsPerPeriod() const {
 
 double Advection::dt() const { return params_.number("period") / stepsPerPeriod(); }
 
-void Advection::announcePeriod() const {
+std::string Advection::status() const {
   const int steps = stepsPerPeriod();
-  if (steps == announcedSteps_) return;
-  announcedSteps_ = steps;
   const FlowSpec f = flow();
-  std::fprintf(stderr, "01_advection: %s flow, one period (T = %.6g s) = %d steps of dt = %.6g s (cfl %.3g, max |u| %.4g)\n",
-               name(f.kind), f.period, steps, f.period / steps, params_.number("cfl"), peak_);
+  char line[200];
+  std::snprintf(line, sizeof line, "%s flow, one period (T = %.6g s) = %d steps of dt = %.6g s (cfl %.3g, max |u| %.4g)",
+                name(f.kind), f.period, steps, f.period / steps, params_.number("cfl"), peak_);
+  return line;
 }
 
 void Advection::fillVelocity(double t) {
@@ -166,7 +164,6 @@ void Advection::fillVelocity(double t) {
 void Advection::step() {
   stepDt_ = dt();
   if (flow() != startFlow_) exactPossible_ = false;  // the closed form is for one flow from t = 0
-  announcePeriod();
   passes_.run();
   time_ += stepDt_;
 }

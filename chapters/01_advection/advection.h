@@ -37,6 +37,8 @@ class Advection final : public sf::app::Simulation {
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;
   std::string reloadShaders() override;
+  // "rotation flow, one period (T = ...) = N steps of dt = ...": what --steps one period takes.
+  std::string status() const override;
 
   // For tests and the benchmark.
   sf::gl::Field& dye() { return dye_.read(); }
@@ -49,7 +51,6 @@ class Advection final : public sf::app::Simulation {
 
  private:
   void fillVelocity(double t);
-  void announcePeriod() const;
 
   const sf::app::Registry& params_;
   int n_;
@@ -63,7 +64,6 @@ class Advection final : public sf::app::Simulation {
   double filledTime_ = -1;
   mutable FlowSpec peakFlow_;     // peakSpeed() costs a pass over the grid: remember it
   mutable double peak_ = -1;
-  mutable int announcedSteps_ = 0;
 
   sf::gl::PingPong dye_;
   sf::gl::Field velocity_;

@@ -24,8 +24,6 @@
 //
 //   ./course bench 01            256^2 (accuracy too) and 512^2; writes build/bench/01.csv
 //   ./course bench 01 --quick    128^2 (accuracy too) and 256^2, 5 runs each: seconds
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -55,24 +53,6 @@ std::vector<Variant> variants() {
   return out;
 }
 
-// The solver prints "one period = N steps" as it is built: useful in the chapter's program,
-// noise thirty times over in a benchmark. Its stderr goes to /dev/null while it is built.
-class QuietStderr {
- public:
-  QuietStderr() : saved_(dup(STDERR_FILENO)) {
-    std::fflush(stderr);
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, STDERR_FILENO), close(null);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) dup2(saved_, STDERR_FILENO), close(saved_);
-  }
-
- private:
-  int saved_;
-};
-
 // The chapter's solver on Zalesak's scene, as `./course run 01 --scene zalesak.toml` builds it.
 struct Solver {
   sf::app::Registry params;
@@ -88,7 +68,6 @@ struct Solver {
     params.set("precision", v.precision);
     params.set("sampling", v.sampling);
     params.setNumber("resolution", n);
-    QuietStderr quiet;
     sim = std::make_unique<advection::Advection>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
   }
 };

@@ -84,6 +84,8 @@ int runHeadless(Session& session, const Options& o) {
     std::snprintf(name, sizeof name, "frame_%06ld.png", n);
     session.writePng((fs::path(o.frames) / name).string(), scale);
   };
+  if (const std::string s = session.sim().status(); !s.empty())
+    std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; more(); ++n) {

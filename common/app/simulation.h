@@ -44,6 +44,9 @@ class Simulation {
   virtual cpu::Diagnostics diagnose() = 0;
 
   virtual void paint(const Brush&) {}
+  // One line about the run the user should know (e.g. "one period = 1133 steps"): printed when
+  // a headless run starts and shown in the window's panel. Empty when there is nothing to say.
+  virtual std::string status() const { return ""; }
   // Recompiles shaders whose files changed; returns the errors ("" when all compile). The
   // programs that fail keep their last good version.
   virtual std::string reloadShaders() { return ""; }

@@ -197,6 +197,8 @@ void Window::drawPanel() {
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
+  if (!solverMissing_)
+    if (const std::string s = session_.sim().status(); !s.empty()) ImGui::TextWrapped("%s", s.c_str());
   if (ImGui::Button(paused_ ? "Resume" : "Pause")) paused_ = !paused_;
   ImGui::SameLine();
   if (ImGui::Button("Step") && paused_) stepOnce_ = true;
