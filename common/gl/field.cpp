@@ -123,6 +123,10 @@ void Field::fill(float r, float g, float b, float a) {
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
 }
 
+void Field::bindImage(GLuint unit, GLenum access) const {
+  glBindImageTexture(unit, texture_, 0, is3D() ? GL_TRUE : GL_FALSE, 0, access, internalFormat(spec_.channels, spec_.precision));
+}
+
 GLuint Field::framebuffer() {
   if (!framebuffer_) {
     glGenFramebuffers(1, &framebuffer_);

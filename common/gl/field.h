@@ -57,6 +57,10 @@ class Field {
   void fill(float r, float g = 0, float b = 0, float a = 0);
   void setFilter(Filter f);
 
+  // Binds the field as image `unit` for a compute shader (GL 4.3): access is GL_READ_ONLY,
+  // GL_WRITE_ONLY or GL_READ_WRITE; the shader's image format must match the field's.
+  void bindImage(GLuint unit, GLenum access) const;
+
   // A framebuffer that renders into this field (all layers of a 3D field: layered rendering).
   GLuint framebuffer();
   // Binds framebuffer() and sets the viewport to the field.
