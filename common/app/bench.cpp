@@ -153,18 +153,11 @@ int run(int argc, char** argv, const Info& info, const std::function<Table(Bench
   cli.add_option("--out", o.out, "write the table as DIR/" + info.id + ".csv (default: print it only)")->type_name("DIR");
   auto* warmup = cli.add_option("--warmup", o.warmup, "untimed runs before timing (default 3, quick 1)")->check(CLI::Range(0, 100000));
   auto* repeats = cli.add_option("--repeats", o.repeats, "timed runs, the median is reported (default 20, quick 5)")->check(CLI::Range(1, 100000));
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << "\n(run with --help for the options)\n";
-    return kExitUsage;
-  }
+  if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
   if (o.quick && !warmup->count()) o.warmup = 1;
   if (o.quick && !repeats->count()) o.repeats = 5;
 
-  try {
+  return exitCodeOf([&] {
     if (!o.out.empty()) {
       // Checked before measuring, not after: a folder that cannot be made is bad input.
       std::error_code ec;
@@ -195,16 +188,7 @@ int run(int argc, char** argv, const Info& info, const std::function<Table(Bench
       std::cout << "\nwrote " << file.string() << "\n";
     }
     return 0;
-  } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const gl::ShaderError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace sf::app::bench

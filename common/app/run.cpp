@@ -143,16 +143,9 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)");
   cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
   cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << "\n(run with --help for the options)\n";
-    return kExitUsage;
-  }
+  if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
-  try {
+  return exitCodeOf([&] {
     if (o.listParams) {
       std::cout << params.describe();
       return 0;
@@ -169,16 +162,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
                     o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
     if (!window) return runHeadless(session, o);
     return runWindow(session, o.steps);
-  } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const gl::ShaderError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace sf::app

@@ -5,6 +5,7 @@
 #include "hello_grid.h"
 #include "gl/paths.h"
 #include "support/gl_environment.h"
+#include "support/solver_fixture.h"
 
 using namespace hello;
 using sf::app::Registry;
@@ -12,18 +13,8 @@ using sf::app::Scene;
 
 namespace {
 
-struct Fixture {
-  Registry params;
-  Scene scene;
-  sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
-  explicit Fixture(std::vector<std::string> sets = {}) {
-    declareParameters(params);
-    params.assign("resolution=64");
-    for (const auto& s : sets) params.assign(s);
-  }
-  std::unique_ptr<HelloGrid> make(std::uint64_t seed = 1) {
-    return std::make_unique<HelloGrid>(sf::app::Setup{params, shaders, scene, seed, sf::test::context().info()});
-  }
+struct Fixture : sf::test::SolverFixture<HelloGrid> {
+  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
 };
 
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }

@@ -9,6 +9,7 @@
 #include "advection_cpu.h"
 #include "gl/paths.h"
 #include "support/gl_environment.h"
+#include "support/solver_fixture.h"
 
 using namespace advection;
 using sf::app::Registry;
@@ -16,18 +17,8 @@ using sf::app::Scene;
 
 namespace {
 
-struct Fixture {
-  Registry params;
-  Scene scene;
-  sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
-  explicit Fixture(std::vector<std::string> sets = {}) {
-    declareParameters(params);
-    params.assign("resolution=64");
-    for (const auto& s : sets) params.assign(s);
-  }
-  std::unique_ptr<Advection> make() {
-    return std::make_unique<Advection>(sf::app::Setup{params, shaders, scene, 1, sf::test::context().info()});
-  }
+struct Fixture : sf::test::SolverFixture<Advection> {
+  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
 };
 
 Velocity velocityOf(Advection& sim) {
