@@ -143,13 +143,5 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const UsageError& e) {
-    std::cerr << "exercises: " << e.what() << "\n";
-    return sf::app::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "exercises: " << e.what() << "\n";
-    return 1;
-  }
+  return sf::app::exitCodeOf([&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }
