@@ -55,10 +55,12 @@ double peakSpeed(const FlowSpec& flow, int n) {
   return std::sqrt((vel.u.square() + vel.v.square()).maxCoeff());
 }
 
+// [listing steps-for]
 int stepsFor(double period, double peakSpeed, int n, double cfl) {
   const double steps = period * peakSpeed * n / cfl;
   return std::max(1, int(std::ceil(steps - 1e-9)));  // 1e-9: a whole number stays itself
 }
+// [/listing]
 
 bool startingPoint(const FlowSpec& flow, double x, double y, double t, double* x0, double* y0) {
   switch (flow.kind) {

@@ -10,6 +10,7 @@ vec4 fetchClamped(sampler2D field, ivec2 c) {
 }
 // [/listing]
 
+// [listing bilinear]
 // Bilinear interpolation written out from four texelFetch, exact in fp32 on every GPU (the
 // hardware filter uses about 8-bit weights on real GPUs). `p` is a position in cells.
 vec4 sampleBilinear(sampler2D field, vec2 p) {
@@ -23,6 +24,7 @@ vec4 sampleBilinear(sampler2D field, vec2 p) {
     vec4 e = fetchClamped(field, c + ivec2(1, 1));
     return mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
 }
+// [/listing]
 
 // The same through the texture unit's filter (the field must use Filter::Linear).
 vec4 sampleHardware(sampler2D field, vec2 p) {
