@@ -19,8 +19,9 @@ vec4 sampleField(sampler2D field, vec2 p) {
 
 // Where the fluid now at p was one step ago, by the midpoint rule (RK2): half a step back with
 // the velocity here, then a whole step with the velocity found there. A plain Euler step
-// leaves the circle of a rotation on its tangent, so the dye spirals out by O(dt) a turn;
-// the midpoint rule's error is O(dt^2) and costs one more velocity read.
+// leaves the circle of a rotation on its tangent, so every cell reads its dye from a little
+// too far out and the picture spirals inwards by O(dt) a turn; the midpoint rule's error is
+// O(dt^2) and costs one more velocity read.
 vec2 backtrace(sampler2D velocity, vec2 p, float h) {
     vec2 mid = p - 0.5 * h * sampleField(velocity, p).xy;
     return p - h * sampleField(velocity, mid).xy;
