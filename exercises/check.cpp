@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <set>
 
 #include "app/errors.h"
@@ -114,6 +115,14 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
     out.push_back(std::move(x));
   }
   return out;
+}
+
+cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  cpu::Grid g(ny, nx);
+  for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
+  return g;
 }
 
 }  // namespace sf::exercises

@@ -48,6 +48,10 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
 
+// Values uniform in [0, 1) on an nx x ny grid, the same for a seed: every cell differs from its
+// neighbours, so every wrong weight in a stencil shows.
+cpu::Grid noiseGrid(int nx, int ny, unsigned seed);
+
 // One [[exercise]] of exercises/exercises.toml.
 struct Exercise {
   std::string id;         // "00.1": chapter, then its number within the chapter

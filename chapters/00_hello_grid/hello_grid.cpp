@@ -76,14 +76,7 @@ sf::cpu::Diagnostics HelloGrid::diagnose() {
   return d;
 }
 
-std::string HelloGrid::reloadShaders() {
-  std::string errors;
-  for (Program* p : {&diffuse_, &paint_, &display_}) {
-    p->reloadIfChanged();
-    if (!p->error().empty()) errors += p->error();
-  }
-  return errors;
-}
+std::string HelloGrid::reloadShaders() { return sf::gl::reloadChanged({&diffuse_, &paint_, &display_}); }
 
 sf::app::Chapter chapter() {
   return {"00_hello_grid", "hello grid: a field, a pass, a colormap",

@@ -222,14 +222,7 @@ sf::cpu::Diagnostics Advection::diagnose() {
   return d;
 }
 
-std::string Advection::reloadShaders() {
-  std::string errors;
-  for (Program* p : programs_) {
-    p->reloadIfChanged();
-    if (!p->error().empty()) errors += p->error();
-  }
-  return errors;
-}
+std::string Advection::reloadShaders() { return sf::gl::reloadChanged(programs_); }
 
 sf::app::Chapter chapter() {
   return {"01_advection", "advection: dye carried by a flow, semi-Lagrangian, MacCormack, BFECC",

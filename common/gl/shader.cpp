@@ -249,6 +249,15 @@ bool Program::reloadIfChanged() {
   }
 }
 
+std::string reloadChanged(const std::vector<Program*>& programs) {
+  std::string errors;
+  for (Program* p : programs) {
+    p->reloadIfChanged();
+    errors += p->error();
+  }
+  return errors;
+}
+
 GLint Program::location(const char* name) const {
   auto it = locations_.find(name);
   if (it != locations_.end()) return it->second;

@@ -105,4 +105,8 @@ class Program {
   mutable std::map<std::string, GLint> locations_;
 };
 
+// Hot reload for a solver's programs: reloads those whose files changed and returns their
+// errors, one after the other ("" when every program compiles).
+std::string reloadChanged(const std::vector<Program*>& programs);
+
 }  // namespace sf::gl

@@ -19,15 +19,6 @@ using sf::exercises::CheckResult;
 constexpr float kTolerance = 1e-5f;
 constexpr int kSteps = 4;
 
-// A non-square grid, so that swapped axes show.
-Grid randomField(int nx, int ny) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-  Grid u(ny, nx);
-  for (Eigen::Index k = 0; k < u.size(); ++k) u.data()[k] = uniform(rng);
-  return u;
-}
-
 // Uniform inside, structure only along the walls: a hot west column, a ramp along the south row
 // and one warm corner. Any stencil that treats the outside as zero, or wraps around to the
 // opposite wall, gets the edge cells wrong while the inside stays right.
@@ -69,7 +60,7 @@ CheckResult checkDiffusionStencil(const sf::gl::ShaderLibrary& shaders) {
   // The chapter's pass, which #includes 00_hello_grid/diffusion_stencil.glsl from `shaders`.
   sf::gl::Program pass = sf::gl::Program::fullscreen(shaders, "00_hello_grid/diffuse.frag");
   // Two alphas, so that a stencil with a number in place of alpha fails one of them.
-  const CheckResult cases[] = {compareSteps("random", pass, randomField(48, 40), 0.23f),
+  const CheckResult cases[] = {compareSteps("random", pass, sf::exercises::noiseGrid(48, 40, 7) /* non-square: swapped axes show */, 0.23f),
                                compareSteps("walls", pass, wallField(40, 48), 0.1f)};
   CheckResult all{true, ""};
   for (const auto& c : cases) {

@@ -75,15 +75,8 @@ Grid shapes(int nx, int ny) {
   return g;
 }
 
-// Noise: every cell differs from its neighbours, so every wrong weight shows, and the limiter
-// clamps in many cells.
-Grid noise(int nx, int ny) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-  Grid g(ny, nx);
-  for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
-  return g;
-}
+// Noise (noiseGrid): every wrong weight shows, and the limiter clamps in many cells.
+Grid noise(int nx, int ny) { return sf::exercises::noiseGrid(nx, ny, 11); }
 
 struct Case {
   std::string name;
