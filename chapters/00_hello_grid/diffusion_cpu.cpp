@@ -32,19 +32,22 @@ void addShape(Grid& u, const sf::app::Scene& scene, const toml::table& shape, st
   const std::string kind = scene.string(shape, "kind", "");
   const double value = scene.number(shape, "value", 1.0);
   if (kind == "noise") {
+    scene.checkKeys(shape, {"kind", "value"});
     for (Eigen::Index k = 0; k < u.size(); ++k) u.data()[k] += float(value * uniform01(rng));
     return;
   }
+  if (kind == "disk") scene.checkKeys(shape, {"kind", "x", "y", "radius", "value"});
+  if (kind == "box") scene.checkKeys(shape, {"kind", "x", "y", "width", "height", "value"});
   const double x = scene.number(shape, "x", 0.5), y = scene.number(shape, "y", 0.5);
   if (kind == "disk") {
-    const double r = scene.number(shape, "radius", 0.1);
+    const double r = scene.positive(shape, "radius", 0.1);
     for (Eigen::Index j = 0; j < u.rows(); ++j)
       for (Eigen::Index i = 0; i < n; ++i) {
         const double px = (i + 0.5) / n - x, py = (j + 0.5) / n - y;
         if (px * px + py * py <= r * r) u(j, i) += float(value);
       }
   } else if (kind == "box") {
-    const double w = scene.number(shape, "width", 0.2), h = scene.number(shape, "height", 0.2);
+    const double w = scene.positive(shape, "width", 0.2), h = scene.positive(shape, "height", 0.2);
     for (Eigen::Index j = 0; j < u.rows(); ++j)
       for (Eigen::Index i = 0; i < n; ++i)
         if (std::abs((i + 0.5) / n - x) <= w / 2 && std::abs((j + 0.5) / n - y) <= h / 2) u(j, i) += float(value);

@@ -16,12 +16,19 @@ Shape readShape(const sf::app::Scene& scene, const toml::table& t) {
   else if (kind == "slotted_disk") s.kind = Shape::SlottedDisk;
   else scene.fail(kindNode ? *kindNode : static_cast<const toml::node&>(t),
                   "shape kind must be \"disk\", \"box\", \"bump\" or \"slotted_disk\", not \"" + kind + "\"");
+  // The keys each kind reads: any other key is a typo, not something to ignore.
+  switch (s.kind) {
+    case Shape::Disk:
+    case Shape::Bump: scene.checkKeys(t, {"kind", "x", "y", "radius", "value"}); break;
+    case Shape::Box: scene.checkKeys(t, {"kind", "x", "y", "width", "height", "value"}); break;
+    case Shape::SlottedDisk: scene.checkKeys(t, {"kind", "x", "y", "radius", "slot_width", "slot_top", "value"}); break;
+  }
   s.x = scene.number(t, "x", s.x);
   s.y = scene.number(t, "y", s.y);
-  s.radius = scene.number(t, "radius", s.radius);
-  s.width = scene.number(t, "width", s.width);
-  s.height = scene.number(t, "height", s.height);
-  s.slotWidth = scene.number(t, "slot_width", s.slotWidth);
+  s.radius = scene.positive(t, "radius", s.radius);
+  s.width = scene.positive(t, "width", s.width);
+  s.height = scene.positive(t, "height", s.height);
+  s.slotWidth = scene.positive(t, "slot_width", s.slotWidth);
   s.slotTop = scene.number(t, "slot_top", s.slotTop);
   s.value = scene.number(t, "value", s.value);
   return s;

@@ -11,11 +11,15 @@ namespace sf::app {
 
 namespace {
 
+// The shortest text that reads back as the same double: "0.1", not "0.10000000000000001", and
+// all 17 digits of 2 pi, so that a value written out (fields.json, stats) sets the same run.
 std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
+  for (int digits = 6;; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    if (digits >= 17 || std::strtod(s.str().c_str(), nullptr) == v) return s.str();
+  }
 }
 
 size_t editDistance(const std::string& a, const std::string& b) {
@@ -29,6 +33,20 @@ size_t editDistance(const std::string& a, const std::string& b) {
   }
   return prev[b.size()];
 }
+
+}  // namespace
+
+std::string nearest(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t bestDistance = size_t(-1);
+  for (const auto& c : candidates) {
+    const size_t d = editDistance(name, c);
+    if (d < bestDistance) bestDistance = d, best = c;
+  }
+  return best;
+}
+
+namespace {
 
 const char* typeName(ParamType t) {
   switch (t) {
@@ -97,13 +115,9 @@ bool Registry::has(const std::string& name) const {
 }
 
 std::string Registry::nearest(const std::string& name) const {
-  std::string best;
-  size_t bestDistance = size_t(-1);
-  for (const auto& p : params_) {
-    size_t d = editDistance(name, p.name);
-    if (d < bestDistance) bestDistance = d, best = p.name;
-  }
-  return best;
+  std::vector<std::string> names;
+  for (const auto& p : params_) names.push_back(p.name);
+  return app::nearest(name, names);
 }
 
 const Param& Registry::param(const std::string& name) const {

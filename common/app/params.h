@@ -10,6 +10,9 @@ namespace sf::app {
 
 enum class ParamType { Float, Int, Bool, Choice };
 
+// The candidate closest to `name` by edit distance, for "did you mean ...?" ("" if none).
+std::string nearest(const std::string& name, const std::vector<std::string>& candidates);
+
 struct Param {
   std::string name;
   ParamType type = ParamType::Float;

@@ -5,7 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <unistd.h>
 
 #include "app/errors.h"
@@ -40,9 +44,23 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-// DIR/<field>.npy for each field, and DIR/fields.json saying what they are.
+// The .npy files an earlier dump's fields.json in `dir` lists.
+std::set<std::string> dumpedBefore(const fs::path& dir) {
+  std::set<std::string> files;
+  std::ifstream in(dir / "fields.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  static const std::regex entry(R"re("file": "([^"/\\]+\.npy)")re");
+  const std::string s = text.str();
+  for (std::sregex_iterator it(s.begin(), s.end(), entry), end; it != end; ++it) files.insert((*it)[1]);
+  return files;
+}
+
+// DIR/<field>.npy for each field, and DIR/fields.json saying what they are. The fields of an
+// earlier dump into the same folder that this one does not write are removed, so the folder
+// never mixes two runs.
 void writeDump(Session& session, const fs::path& dir) {
-  fs::create_directories(dir);
+  std::set<std::string> stale = dumpedBefore(dir);
   std::ostringstream meta;
   meta.precision(17);
   meta << "{\n  \"chapter\": " << jsonString(session.chapter().id) << ",\n  \"step\": " << session.steps()
@@ -51,6 +69,7 @@ void writeDump(Session& session, const fs::path& dir) {
   std::string sep = "\n";
   for (const auto& a : session.sim().fields()) {
     writeNpy(dir / (a.name + ".npy"), a);
+    stale.erase(a.name + ".npy");
     meta << sep << "    {\"name\": " << jsonString(a.name) << ", \"file\": " << jsonString(a.name + ".npy") << ", \"axes\": "
          << jsonString(a.axes) << ", \"shape\": [";
     for (size_t k = 0; k < a.shape.size(); ++k) meta << (k ? ", " : "") << a.shape[k];
@@ -65,6 +84,25 @@ void writeDump(Session& session, const fs::path& dir) {
   }
   meta << "\n  }\n}\n";
   writeFileAtomically(dir / "fields.json", meta.str());
+  for (const auto& f : stale) fs::remove(dir / f);
+}
+
+// The output places, made ready before the run rather than found wanting after it: a folder
+// that cannot be made, or a file path that is a folder, is bad input (exit 2).
+void prepareOutputs(const Options& o) {
+  auto folder = [](const fs::path& dir, const char* flag) {
+    std::error_code ec;
+    if (!dir.empty()) fs::create_directories(dir, ec);
+    if (ec || (!dir.empty() && !fs::is_directory(dir)))
+      throw UsageError(std::string(flag) + " " + dir.string() + ": cannot make this folder" + (ec ? " (" + ec.message() + ")" : ""));
+  };
+  for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}}) {
+    if (file.empty()) continue;
+    if (fs::is_directory(file)) throw UsageError(std::string(flag) + " " + file + ": is a folder, not a file");
+    folder(fs::path(file).parent_path(), flag);
+  }
+  folder(o.frames, "--frames");
+  folder(o.dump, "--dump");
 }
 
 int runHeadless(Session& session, const Options& o) {
@@ -75,10 +113,10 @@ int runHeadless(Session& session, const Options& o) {
     return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
   };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  prepareOutputs(o);
   const bool progress = ::isatty(2);
   std::string stats;
   if (!o.stats.empty()) stats = session.statsHeader() + session.statsRow();
-  if (!o.frames.empty()) fs::create_directories(o.frames);
   auto frame = [&](long n) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06ld.png", n);

@@ -1,16 +1,28 @@
 #include "app/scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "app/errors.h"
+#include "gl/paths.h"
 
 namespace sf::app {
 
 Scene::Scene() : table_(std::make_shared<toml::table>()) {}
 
-Scene Scene::load(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw UsageError("scene file not found: " + file.string());
+Scene Scene::load(const std::filesystem::path& given) {
+  // A relative path is tried from the working directory, then from the source tree, so the
+  // paths the book and the README print work from anywhere.
+  std::filesystem::path file = given;
+  if (!std::filesystem::is_regular_file(file)) {
+    const auto fromRoot = sourceRoot() / given;
+    if (given.is_absolute() || !std::filesystem::is_regular_file(fromRoot))
+      throw UsageError("scene file not found: " + given.string() +
+                       (given.is_absolute() ? "" : " (looked in " + std::filesystem::current_path().string() + " and " +
+                                                         sourceRoot().string() + ")"));
+    file = fromRoot;
+  }
   Scene s;
   s.file_ = file;
   try {
@@ -67,12 +79,31 @@ void Scene::checkSections(const std::vector<std::string>& known) const {
   }
 }
 
+void Scene::checkKeys(const toml::table& t, const std::vector<std::string>& allowed) const {
+  for (const auto& [key, value] : t) {
+    const std::string k(key.str());
+    if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+    std::string valid;
+    for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
+    fail(value, "unknown key '" + k + "' (did you mean '" + nearest(k, allowed) + "'?); here the keys are: " + valid);
+  }
+}
+
 double Scene::number(const toml::table& t, const std::string& key, double fallback) const {
   const toml::node* n = t.get(key);
   if (!n) return fallback;
-  if (auto i = n->as_integer()) return double(i->get());
-  if (auto f = n->as_floating_point()) return f->get();
-  fail(*n, "'" + key + "' must be a number");
+  double v = 0;
+  if (auto i = n->as_integer()) v = double(i->get());
+  else if (auto f = n->as_floating_point()) v = f->get();
+  else fail(*n, "'" + key + "' must be a number");
+  if (!std::isfinite(v)) fail(*n, "'" + key + "' must be a finite number");
+  return v;
+}
+
+double Scene::positive(const toml::table& t, const std::string& key, double fallback) const {
+  const double v = number(t, key, fallback);
+  if (!(v > 0)) fail(*t.get(key), "'" + key + "' must be above zero");
+  return v;
 }
 
 std::string Scene::string(const toml::table& t, const std::string& key, const std::string& fallback) const {

@@ -15,7 +15,8 @@ namespace sf::app {
 class Scene {
  public:
   Scene();  // an empty scene: no file, nothing set
-  // Throws UsageError "file:line:column: reason" for a malformed file.
+  // Throws UsageError "file:line:column: reason" for a malformed file. A relative path that is
+  // not found from the working directory is looked up in the source tree.
   static Scene load(const std::filesystem::path& file);
 
   // Sets each key of [params]; an unknown name or a bad value is reported at its line.
@@ -30,8 +31,13 @@ class Scene {
   // "file:line:column" of a node, for the chapter's own error messages.
   std::string where(const toml::node& node) const;
   [[noreturn]] void fail(const toml::node& node, const std::string& message) const;
-  // A number (integer or float) under `key` of `t`, or `fallback` when the key is absent.
+  // Reports a key of `t` that is not in `allowed`, at its line, with the nearest allowed one:
+  // a misspelt key must not fall back silently to a default.
+  void checkKeys(const toml::table& t, const std::vector<std::string>& allowed) const;
+  // A finite number (integer or float) under `key` of `t`, or `fallback` when the key is absent.
   double number(const toml::table& t, const std::string& key, double fallback) const;
+  // The same, and it must be above zero (a size, a radius).
+  double positive(const toml::table& t, const std::string& key, double fallback) const;
   std::string string(const toml::table& t, const std::string& key, const std::string& fallback) const;
 
  private:

@@ -154,7 +154,7 @@ TEST(Cli, OutputIntoAMissingPlaceFailsWithoutPartialFiles) {
   const fs::path dir = sf::test::scratchDir();
   fs::create_directories(dir / "blocker.png");  // the PNG path is a directory: cannot be written
   const auto r = runCommand("cd " + dir.string() + " && " + kProgram + " --headless --steps 2 --png blocker.png");
-  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("blocker.png"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "blocker.png");
 }
@@ -167,4 +167,45 @@ TEST(Cli, UntilRunsToTheStepNearestThatTime) {
   EXPECT_NE(r.output.find("5 steps, t = 0.05 s"), std::string::npos) << r.output;
   const auto both = runCommand(kProgram + " --headless --until 1 --steps 3");
   EXPECT_EQ(both.exitCode, 2) << both.output;
+}
+
+TEST(Cli, MisspeltShapeKeyIsReportedNotIgnored) {
+  const fs::path scene = fs::path(sf::test::scratchDir()) / "typo.toml";
+  std::ofstream(scene) << "[[shape]]\nkind = \"disk\"\nradus = 0.3\n";
+  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":3:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you mean 'radius'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SceneRelativeToTheSourceTreeIsFoundFromAnyFolder) {
+  const auto r = runCommand("cd " + sf::test::scratchDir() + " && " + kProgram +
+                            " --headless --steps 1 --scene chapters/00_hello_grid/scenes/noise.toml");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
+TEST(Cli, DumpReplacesTheFieldsOfAnEarlierDump) {
+  const fs::path dir = fs::path(sf::test::scratchDir()) / "dump";
+  fs::create_directories(dir);
+  std::ofstream(dir / "fields.json") << "{\"fields\": [{\"name\": \"old\", \"file\": \"old.npy\"}]}\n";
+  std::ofstream(dir / "old.npy") << "stale";
+  std::ofstream(dir / "notes.txt") << "mine";
+  const auto r = runCommand(kProgram + " --headless --steps 1 --dump " + dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "old.npy")) << "a field the earlier dump listed and this one did not write";
+  EXPECT_TRUE(fs::exists(dir / "value.npy"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt")) << "files no dump wrote are left alone";
+}
+
+TEST(Cli, OutputPlacesThatCannotBeMadeAreBadInputFoundBeforeTheRun) {
+  const fs::path dir = sf::test::scratchDir();
+  std::ofstream(dir / "afile") << "x";
+  const auto dump = runCommand(kProgram + " --headless --steps 1 --dump " + (dir / "afile").string());
+  EXPECT_EQ(dump.exitCode, 2) << dump.output;
+  EXPECT_NE(dump.output.find("--dump"), std::string::npos) << dump.output;
+  fs::create_directories(dir / "adir");
+  const auto png = runCommand(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png " + (dir / "adir").string());
+  EXPECT_EQ(png.exitCode, 2) << png.output;
+  EXPECT_NE(png.output.find("is a folder"), std::string::npos) << png.output;
+  EXPECT_FALSE(fs::exists(dir / "s.csv")) << "nothing is written when an output cannot be";
 }

@@ -111,3 +111,11 @@ TEST(Scene, UnknownSectionIsReported) {
   EXPECT_NE(msg.find(path + ":2:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("unknown section 'shapes'"), std::string::npos) << msg;
 }
+
+TEST(Params, NumbersAreWrittenSoTheyReadBackExactly) {
+  Registry r;
+  r.addFloat("period", 6.283185307179586, 0, 10, "s", "a period");
+  r.addFloat("nu", 0.1, 0, 1, "", "a round value");
+  EXPECT_EQ(r.param("period").text(), "6.283185307179586");
+  EXPECT_EQ(r.param("nu").text(), "0.1");
+}
