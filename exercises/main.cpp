@@ -71,7 +71,14 @@ std::string indent(const std::string& text, const std::string& pad) {
   return out;
 }
 
+// The learner library falls back to shaders/ for files exercises/ lacks: without this, a
+// deleted or renamed stub would be "solved" by the reference answer.
+bool learnerFileExists(const Exercise& x) { return std::filesystem::is_regular_file(sf::sourceRoot() / x.file); }
+
 int check(const std::vector<Exercise>& exercises) {
+  for (const auto& x : exercises)
+    if (!learnerFileExists(x))
+      throw UsageError(x.id + ": your file " + x.file + " is missing (restore the stub with: git checkout -- " + x.file + ")");
   needContext();
   const auto learner = sf::gl::ShaderLibrary::learner();
   int solved = 0;
@@ -113,8 +120,8 @@ int list(const std::vector<Exercise>& all) {
     for (const auto& x : all) {
       if (x.chapter != nn) continue;
       ++count;
-      const bool passed = sf::exercises::runCheck(x.check, learner).passed;
-      std::cout << "  " << x.id << "  " << (passed ? "solved  " : "unsolved") << "  " << x.title << "  (" << x.file << ")\n";
+      const char* status = !learnerFileExists(x) ? "missing " : sf::exercises::runCheck(x.check, learner).passed ? "solved  " : "unsolved";
+      std::cout << "  " << x.id << "  " << status << "  " << x.title << "  (" << x.file << ")\n";
     }
     if (count == 0) std::cout << "  (no exercises)\n";
   }

@@ -15,6 +15,7 @@
 #include "app/errors.h"
 #include "app/files.h"
 #include "app/session.h"
+#include "gl/gl.h"
 
 namespace fs = std::filesystem;
 
@@ -113,6 +114,11 @@ int runHeadless(Session& session, const Options& o) {
     return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
   };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().width(), session.sim().height())) * scale > maxSize)
+    throw UsageError("--scale " + std::to_string(scale) + ": a picture of " + std::to_string(session.sim().width() * long(scale)) +
+                     " pixels across is more than this GPU's " + std::to_string(maxSize));
   prepareOutputs(o);
   const bool progress = ::isatty(2);
   std::string stats;
@@ -153,6 +159,18 @@ int runHeadless(Session& session, const Options& o) {
   return 0;
 }
 
+// "--every 0": a plain message rather than CLI11's range with three hundred digits.
+CLI::Validator atLeast(double min) {
+  return CLI::Validator(
+      [min](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(v >= min)) return "must be a number >= " + std::to_string(long(min)) + ", not '" + text + "'";
+        return std::string();
+      },
+      ">=" + std::to_string(long(min)));
+}
+
 bool haveDisplay() {
   const char* x = std::getenv("DISPLAY");
   const char* w = std::getenv("WAYLAND_DISPLAY");
@@ -167,34 +185,40 @@ int run(int argc, char** argv, const Chapter& chapter) {
   Options o;
   CLI::App cli{chapter.id + " — " + chapter.title};
   cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");
-  auto* stepsOption = cli.add_option("--steps", o.steps, "time steps to run (default 100 headless; in a window: pause after N)")->check(CLI::NonNegativeNumber);
+  auto* stepsOption = cli.add_option("--steps", o.steps, "time steps to run (default 100 headless; in a window: pause after N)")->check(atLeast(0));
   cli.add_option("--until", o.until, "headless: run until the simulated time reaches T seconds (e.g. one period of a flow)")
-      ->check(CLI::NonNegativeNumber)->excludes(stepsOption)->type_name("T");
+      ->check(atLeast(0))->excludes(stepsOption)->type_name("T");
   cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
   cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
   cli.add_option("--png", o.png, "write the final frame as a PNG");
   cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
-  cli.add_option("--every", o.every, "K for --frames (default 10)")->check(CLI::PositiveNumber);
-  cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(CLI::PositiveNumber);
+  cli.add_option("--every", o.every, "K for --frames (default 10)")->check(atLeast(1));
+  cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(atLeast(1));
   cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");
   cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
-  cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)");
+  cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)")->check(atLeast(0));
   cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
   cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
   return exitCodeOf([&] {
-    if (o.listParams) {
-      std::cout << params.describe();
-      return 0;
-    }
     Scene scene = o.scene.empty() ? Scene() : Scene::load(o.scene);
     scene.checkSections(chapter.sceneSections);
     scene.applyParams(params);
     for (const auto& s : o.sets) params.assign(s);
+    if (o.listParams) {  // after the scene and --set: it shows the values this run would use
+      std::cout << params.describe();
+      return 0;
+    }
 
     const bool window = !o.headless && haveDisplay();
     if (!o.headless && !window) std::fprintf(stderr, "%s: no display, running headless\n", chapter.id.c_str());
+    // The window writes no files: asking for them there would silently get nothing.
+    if (window)
+      for (const auto& [given, flag] : {std::pair{!o.png.empty(), "--png"}, std::pair{!o.stats.empty(), "--stats"},
+                                        std::pair{!o.dump.empty(), "--dump"}, std::pair{!o.frames.empty(), "--frames"},
+                                        std::pair{o.until >= 0, "--until"}})
+        if (given) throw UsageError(std::string(flag) + " is for headless runs: add --headless");
     auto context = window ? gl::Context::window(1280, 800, chapter.id + " — " + chapter.title) : gl::Context::headless();
     Session session(chapter, params, std::move(scene),
                     o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);

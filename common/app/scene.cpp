@@ -50,6 +50,15 @@ void Scene::applyParams(Registry& params) const {
   const toml::table* t = node->as_table();
   if (!t) fail(*node, "[params] must be a table");
   for (const auto& [key, value] : *t) {
+    // The TOML type must be the parameter's: dt = "0.01" is a string, not a number.
+    const std::string name(key.str());
+    const ParamType type = params.has(name) ? params.param(name).type : ParamType::Float;
+    const bool fits = (type == ParamType::Bool && value.is_boolean()) || (type == ParamType::Choice && value.is_string()) ||
+                      (type == ParamType::Int && value.is_integer()) || (type == ParamType::Float && value.is_number());
+    if (params.has(name) && !fits) {
+      const char* want = type == ParamType::Bool ? "true or false" : type == ParamType::Choice ? "a string (one of " : type == ParamType::Int ? "a whole number" : "a number";
+      fail(value, "parameter " + name + " needs " + want + (type == ParamType::Choice ? params.param(name).rangeText() + ")" : ""));
+    }
     std::string text;
     if (auto b = value.as_boolean()) text = b->get() ? "true" : "false";
     else if (auto i = value.as_integer()) text = std::to_string(i->get());

@@ -41,12 +41,28 @@ std::string readFile(const fs::path& p) {
 
 struct Expander {
   const ShaderLibrary& lib;
+  std::vector<fs::path>* opened;  // may be null
   ExpandedSource out;
   std::set<fs::path> included;  // each file once, like #pragma once
+
+  // A file the source needs, found or not: hot reload watches them all, so that fixing a
+  // misspelt #include (or creating the missing file) triggers the next build.
+  void need(const fs::path& p) {
+    if (opened) opened->push_back(p);
+  }
+  fs::path find(const std::string& name) {
+    try {
+      return lib.find(name);
+    } catch (const ShaderError&) {
+      if (!lib.roots().empty()) need(lib.roots().front() / name);
+      throw;
+    }
+  }
 
   void expand(const fs::path& file, const std::map<std::string, std::string>* defines,
               const std::vector<std::string>& stack) {
     const int index = static_cast<int>(out.files.size());
+    need(file);
     out.files.push_back(file);
     included.insert(file);
     static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
@@ -65,7 +81,7 @@ struct Expander {
           if (s == name) throw ShaderError(file.string() + ":" + std::to_string(number) + ": #include cycle through '" + name + "'");
         fs::path child;
         try {
-          child = lib.find(name);
+          child = find(name);
         } catch (const ShaderError& e) {
           throw ShaderError(file.string() + ":" + std::to_string(number) + ": " + e.what());
         }
@@ -78,9 +94,12 @@ struct Expander {
         continue;
       }
       out.text += line + "\n";
-      if (defines && number == 1 && line.rfind("#version", 0) == 0) {
+      // The defines go right after #version (which only comments may precede), wherever it is.
+      if (defines && line.find_first_not_of(" \t") != std::string::npos &&
+          line.compare(line.find_first_not_of(" \t"), 8, "#version") == 0) {
         for (const auto& [k, v] : *defines) out.text += "#define " + k + " " + v + "\n";
-        out.text += "#line 2 0\n";
+        out.text += "#line " + std::to_string(number + 1) + " 0\n";
+        defines = nullptr;
       }
     }
   }
@@ -89,9 +108,9 @@ struct Expander {
 }  // namespace
 
 ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
-                              const std::map<std::string, std::string>& defines) {
-  Expander e{lib, {}, {}};
-  e.expand(lib.find(name), &defines, {name});
+                              const std::map<std::string, std::string>& defines, std::vector<fs::path>* opened) {
+  Expander e{lib, opened, {}, {}};
+  e.expand(e.find(name), &defines, {name});
   return std::move(e.out);
 }
 
@@ -192,8 +211,7 @@ GLuint Program::build() {
   try {
     for (const auto& st : stages) {
       if (st.name->empty()) continue;
-      ExpandedSource src = expandIncludes(lib_, *st.name, sources_.defines);
-      files.insert(files.end(), src.files.begin(), src.files.end());
+      ExpandedSource src = expandIncludes(lib_, *st.name, sources_.defines, &files);
       GLuint sh = glCreateShader(st.type);
       shaders.push_back(sh);
       const char* text = src.text.c_str();

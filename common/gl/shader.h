@@ -44,9 +44,12 @@ struct ExpandedSource {
   std::vector<std::filesystem::path> files;  // index = source-string number in #line
 };
 
-// `defines` are inserted right after #version as "#define NAME VALUE".
+// `defines` are inserted right after #version as "#define NAME VALUE". `opened`, when given,
+// receives every file the source needs, even when expansion fails (a missing file is named by
+// its path in the first root): what hot reload must watch.
 ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
-                              const std::map<std::string, std::string>& defines = {});
+                              const std::map<std::string, std::string>& defines = {},
+                              std::vector<std::filesystem::path>* opened = nullptr);
 
 // Rewrites "0:12(3): error" (Mesa), "0(12) : error" (NVIDIA) and "ERROR: 0:12:" (AMD) into
 // "path/file.glsl:12: error".

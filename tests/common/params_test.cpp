@@ -119,3 +119,15 @@ TEST(Params, NumbersAreWrittenSoTheyReadBackExactly) {
   EXPECT_EQ(r.param("period").text(), "6.283185307179586");
   EXPECT_EQ(r.param("nu").text(), "0.1");
 }
+
+TEST(Scene, ParameterOfTheWrongTomlTypeIsReported) {
+  Registry r = sample();
+  const std::string path = writeScene("[params]\nviscosity = \"0.5\"\n");
+  const std::string msg = messageOf([&] { Scene::load(path).applyParams(r); });
+  EXPECT_NE(msg.find(path + ":2:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("viscosity needs a number"), std::string::npos) << msg;
+  const std::string path2 = writeScene("[params]\nscheme = 3\n");
+  EXPECT_NE(messageOf([&] { Scene::load(path2).applyParams(r); }).find("semi-lagrangian|maccormack|bfecc"), std::string::npos);
+  Scene::load(writeScene("[params]\nviscosity = 1\n")).applyParams(r);  // an integer is a number too
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 1.0);
+}

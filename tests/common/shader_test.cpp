@@ -136,3 +136,30 @@ TEST(Shader, HotReloadKeepsTheLastGoodProgramOnError) {
   EXPECT_TRUE(p.error().empty());
   EXPECT_FLOAT_EQ(render(), 0.75f);
 }
+
+TEST(Shader, HotReloadRecoversFromAMisspeltInclude) {
+  const fs::path dir = sf::test::scratchDir();
+  write(dir / "lib/value.glsl", "float value() { return 0.5; }\n");
+  const fs::path frag = dir / "main.frag";
+  auto version = [&](const std::string& include) {
+    write(frag, std::string(kHeader) + "#include \"" + include + "\"\nout vec4 c;\nvoid main() { c = vec4(value()); }\n");
+    fs::last_write_time(frag, fs::last_write_time(frag) + std::chrono::seconds(2));
+  };
+  version("lib/value.glsl");
+  ShaderLibrary lib({dir, sf::sourceRoot() / "shaders"});
+  Program p = Program::fullscreen(lib, "main.frag");
+  version("lib/valeu.glsl");  // misspelt: not found
+  EXPECT_FALSE(p.reloadIfChanged());
+  EXPECT_NE(p.error().find("lib/valeu.glsl"), std::string::npos) << p.error();
+  version("lib/value.glsl");  // fixed: the main file must still be watched
+  EXPECT_TRUE(p.reloadIfChanged()) << "files watched after the failure did not include main.frag";
+  EXPECT_TRUE(p.error().empty()) << p.error();
+}
+
+TEST(Shader, DefinesFollowAVersionLineThatIsNotTheFirst) {
+  const fs::path dir = sf::test::scratchDir();
+  write(dir / "main.frag", "// a comment first\n#version 410 core\nout vec4 c;\nvoid main() { c = vec4(VALUE); }\n");
+  ExpandedSource src = expandIncludes(ShaderLibrary({dir}), "main.frag", {{"VALUE", "0.25"}});
+  EXPECT_NE(src.text.find("#version 410 core\n#define VALUE 0.25\n#line 3 0\n"), std::string::npos) << src.text;
+  Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag", {{"VALUE", "0.25"}});
+}

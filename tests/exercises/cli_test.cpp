@@ -71,3 +71,15 @@ TEST(ExercisesCli, UnknownChapterOrIdIsAUsageError) {
   EXPECT_NE(r.output.find("no chapter or exercise '99'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("00.1"), std::string::npos) << "lists the valid ones: " << r.output;
 }
+
+TEST(ExercisesCli, MissingLearnerFileIsReportedNotSolvedByTheReference) {
+  // The learner roots fall back to shaders/, so a deleted stub would pass with the reference.
+  const fs::path tree = copyOfTree();
+  fs::remove(tree / kStub);
+  const std::string env = "SF_ROOT='" + tree.string() + "' ";
+  const auto check = runCommand(env + kProgram + " check 00");
+  EXPECT_EQ(check.exitCode, 2) << check.output;
+  EXPECT_NE(check.output.find("is missing"), std::string::npos) << check.output;
+  const auto list = runCommand(env + kProgram + " list");
+  EXPECT_NE(list.output.find("00.1  missing"), std::string::npos) << list.output;
+}
