@@ -216,7 +216,9 @@ TEST(Advection, DeformationReturnsCloseToTheStart) {
   EXPECT_LT(atT["bfecc"], 0.6 * atT["semi-lagrangian"]);
 }
 
-TEST(Advection, Fp16KeepsTheAccuracyOfFp32) {
+// What fp16 keeps is the L1 error; what it does not keep is mass, where the conversion truncates
+// (llvmpipe: semi-Lagrangian loses ~8 % of the dye on this turn) — book 01 shows both.
+TEST(Advection, Fp16KeepsTheL1ErrorOfFp32) {
   for (const char* scheme : {"semi-lagrangian", "maccormack", "bfecc"}) {
     Fixture a({std::string("scheme=") + scheme}), b({std::string("scheme=") + scheme, "precision=fp16"});
     auto full = a.make(), half = b.make();
