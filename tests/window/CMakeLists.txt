@@ -2,7 +2,7 @@
 # ImGui panel driven by synthetic input. The binary has its own main: it needs a window context,
 # not the shared headless EGL one of sf_test_support.
 add_executable(test_window window_test.cpp)
-target_link_libraries(test_window PRIVATE ch00 GTest::gtest)
+target_link_libraries(test_window PRIVATE ch00 ch01 GTest::gtest)
 # 1280x800 so the whole window lies on the screen (pixels off screen cannot be read back).
 add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window>)
 set_tests_properties(window PROPERTIES LABELS window TIMEOUT 120)

@@ -18,6 +18,7 @@
 #include "diffusion_cpu.h"
 #include "gl/gl.h"
 #include "gl/paths.h"
+#include "advection.h"
 #include "hello_grid.h"
 
 namespace fs = std::filesystem;
@@ -41,7 +42,7 @@ struct Input {
 class WindowTest : public ::testing::Test {
  protected:
   void start(std::vector<std::string> sets = {}, sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference()) {
-    hello::declareParameters(params);
+    chapter.declare(params);
     params.assign("resolution=64");  // small grids keep every frame cheap on llvmpipe
     for (const auto& s : sets) params.assign(s);
     session = std::make_unique<Session>(chapter, params, sf::app::Scene(), std::move(shaders), 1, *g_window);
@@ -82,6 +83,25 @@ class WindowTest : public ::testing::Test {
     }
     input.left = false;
     frame();
+  }
+  // A press and a release at (x, y), a frame each, after a frame of hovering there.
+  void click(float x, float y) {
+    input.x = x, input.y = y;
+    frame();
+    input.left = true;
+    frame();
+    input.left = false;
+    frame();
+  }
+  // Opens the combo box of a choice parameter and clicks its k-th item. The popup opens just
+  // below the box, with the window's vertical padding, one text line (with spacing) an item.
+  void choose(const std::string& name, int k) {
+    const ScreenRect r = widget(name);
+    click(r.x0 + 10, r.centerY());
+    frame();  // the popup appears
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    click(r.x0 + 10, r.y1 + ImGui::GetStyle().WindowPadding.y + line * (float(k) + 0.5f));
+    frames(2);
   }
   Grid field() { return dynamic_cast<hello::HelloGrid&>(session->sim()).field().downloadChannel(0); }
   const ScreenRect& widget(const std::string& name) { return window->widgetRects().at(name); }
@@ -414,4 +434,29 @@ int main(int argc, char** argv) {
   const int result = RUN_ALL_TESTS();
   g_window.reset();
   return result;
+}
+
+TEST_F(WindowTest, ChoosingFromAComboSetsTheChoice) {
+  start();
+  window->setPaused(true);
+  frames(2);
+  ASSERT_EQ(params.choice("colormap"), "viridis");
+  choose("colormap", 2);
+  EXPECT_EQ(params.choice("colormap"), "diverging");
+}
+
+// Chapter 01 in the window: choosing another scheme rebuilds the solver with that scheme's
+// passes, and the panel lists them with their GPU times (the cost of the choice, live).
+TEST_F(WindowTest, SwitchingTheAdvectionSchemeChangesThePassList) {
+  chapter = advection::chapter();
+  start();
+  frames(3);
+  EXPECT_EQ(session->sim().passes().names(), (std::vector<std::string>{"velocity", "advect"}));
+  choose("scheme", 2);  // semi-lagrangian, maccormack, bfecc
+  ASSERT_EQ(params.choice("scheme"), "bfecc");
+  frames(3);
+  const auto names = session->sim().passes().names();
+  EXPECT_GT(names.size(), 2u);
+  EXPECT_NE(std::find(names.begin(), names.end(), "compensate"), names.end()) << "BFECC's passes";
+  for (const auto& p : session->sim().passes().passes()) EXPECT_GT(p.ms, 0.0) << p.name << " has a GPU time to show";
 }
