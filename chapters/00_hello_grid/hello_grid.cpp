@@ -42,25 +42,22 @@ HelloGrid::HelloGrid(const sf::app::Setup& s)
 
 void HelloGrid::step() { passes_.run(); }
 
-void HelloGrid::paint(const sf::app::Brush& b) {
-  paint_.use();
-  paint_.texture("u_field", 0, state_.read().texture());
-  paint_.set("u_center", b.x * n_, b.y * n_);
-  paint_.set("u_radius", params_.f("brush_radius") * n_);
-  paint_.set("u_amount", params_.f("brush_amount"));
-  paint_.set("u_sign", b.erase ? -1.0f : 1.0f);
-  sf::gl::drawFullscreen(state_.write());
-  state_.swap();
+void paintBrush(const Program& paint, sf::gl::PingPong& field, const sf::app::Brush& b, const sf::app::Registry& params,
+                int n) {
+  paint.use();
+  paint.texture("u_field", 0, field.read().texture());
+  paint.set("u_center", b.x * n, b.y * n);
+  paint.set("u_radius", params.f("brush_radius") * n);
+  paint.set("u_amount", params.f("brush_amount"));
+  paint.set("u_sign", b.erase ? -1.0f : 1.0f);
+  sf::gl::drawFullscreen(field.write());
+  field.swap();
 }
 
+void HelloGrid::paint(const sf::app::Brush& b) { paintBrush(paint_, state_, b, params_, n_); }
+
 void HelloGrid::draw() {
-  display_.use();
-  display_.texture("u_field", 0, state_.read().texture());
-  display_.set("u_channel", 0);
-  display_.set("u_min", 0.0f);
-  display_.set("u_max", params_.f("display_max"));
-  display_.set("u_colormap", int(params_.number("colormap")));
-  sf::gl::drawFullscreenBound();
+  sf::gl::drawColormap(display_, state_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")));
 }
 
 std::vector<sf::cpu::NamedArray> HelloGrid::fields() {

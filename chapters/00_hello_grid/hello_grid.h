@@ -10,6 +10,11 @@ namespace hello {
 // The chapter's parameters, declared once for the panel, --set, scenes and --list-params.
 void declareParameters(sf::app::Registry& params);
 
+// Chapter 00's brush (paint.frag) applied to `field`, a grid of n cells across, with the
+// brush_radius and brush_amount parameters. Chapter 01 paints its dye with it too.
+void paintBrush(const sf::gl::Program& paint, sf::gl::PingPong& field, const sf::app::Brush& brush,
+                const sf::app::Registry& params, int n);
+
 class HelloGrid final : public sf::app::Simulation {
  public:
   explicit HelloGrid(const sf::app::Setup& setup);

@@ -1,5 +1,7 @@
 #include "advection.h"
 
+#include "hello_grid.h"  // chapter 00's brush
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -180,25 +182,12 @@ size_t Advection::textureBytes() const {
 }
 
 void Advection::paint(const sf::app::Brush& b) {
-  paint_.use();
-  paint_.texture("u_field", 0, dye_.read().texture());
-  paint_.set("u_center", b.x * n_, b.y * n_);
-  paint_.set("u_radius", params_.f("brush_radius") * n_);
-  paint_.set("u_amount", params_.f("brush_amount"));
-  paint_.set("u_sign", b.erase ? -1.0f : 1.0f);
-  sf::gl::drawFullscreen(dye_.write());
-  dye_.swap();
+  hello::paintBrush(paint_, dye_, b, params_, n_);
   exactPossible_ = false;  // the scene's shapes no longer say what the dye is
 }
 
 void Advection::draw() {
-  display_.use();
-  display_.texture("u_field", 0, dye_.read().texture());
-  display_.set("u_channel", 0);
-  display_.set("u_min", 0.0f);
-  display_.set("u_max", params_.f("display_max"));
-  display_.set("u_colormap", int(params_.number("colormap")));
-  sf::gl::drawFullscreenBound();
+  sf::gl::drawColormap(display_, dye_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")));
 }
 
 std::vector<sf::cpu::NamedArray> Advection::fields() {

@@ -25,6 +25,16 @@ void drawFullscreenBound() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap) {
+  display.use();
+  display.texture("u_field", 0, field.texture());
+  display.set("u_channel", channel);
+  display.set("u_min", min);
+  display.set("u_max", max);
+  display.set("u_colormap", colormap);
+  drawFullscreenBound();
+}
+
 void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
   glDispatchCompute(GLuint((width + lx - 1) / lx), GLuint((height + ly - 1) / ly), GLuint((depth + lz - 1) / lz));
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

@@ -17,6 +17,11 @@ namespace sf::gl {
 void drawFullscreen(Field& target);
 // Draws into the framebuffer that is already bound (the window, or a PNG buffer).
 void drawFullscreenBound();
+// The display pass of every chapter (lib/display.frag, built by the chapter so that it hot
+// reloads with its other programs): one channel of `field` through colormap `colormap` (0
+// viridis, 1 grey, 2 diverging), min at the bottom of the map and max at the top, into the
+// framebuffer that is bound.
+void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
 // Runs a compute program over width x height x depth invocations in groups of `local` and waits
 // for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).
 void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);
