@@ -11,10 +11,14 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addFloat("diffusivity", 1e-3, 0, 1e-2, "domain^2/s", "D in du/dt = D laplacian(u)");
   p.addFloat("dt", 0.01, 1e-4, 0.1, "s", "time step; substeps keep alpha = D dt/dx^2 <= 1/4");
+  declareBrushAndView(p, "value");
+}
+
+void declareBrushAndView(sf::app::Registry& p, const std::string& what) {
   p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush");
-  p.addFloat("brush_amount", 0.2, 0, 5, "per frame", "value the brush adds at its centre each frame");
+  p.addFloat("brush_amount", 0.2, 0, 5, "per frame", what + " the brush adds at its centre each frame");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
-  p.addFloat("display_max", 1, 1e-3, 100, "", "value shown at the top of the colormap (0 at the bottom)");
+  p.addFloat("display_max", 1, 1e-3, 100, "", what + " shown at the top of the colormap (0 at the bottom)");
 }
 
 HelloGrid::HelloGrid(const sf::app::Setup& s)

@@ -10,6 +10,10 @@ namespace hello {
 // The chapter's parameters, declared once for the panel, --set, scenes and --list-params.
 void declareParameters(sf::app::Registry& params);
 
+// The parameters of the brush and the colormap view (brush_radius, brush_amount, colormap,
+// display_max), which chapters that paint and show a scalar share; `what` names the scalar.
+void declareBrushAndView(sf::app::Registry& params, const std::string& what);
+
 // Chapter 00's brush (paint.frag) applied to `field`, a grid of n cells across, with the
 // brush_radius and brush_amount parameters. Chapter 01 paints its dye with it too.
 void paintBrush(const sf::gl::Program& paint, sf::gl::PingPong& field, const sf::app::Brush& brush,

@@ -26,10 +26,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addChoice("sampling", "bilinear", {"bilinear", "hardware"},
               "bilinear: exact, from 4 texelFetch; hardware: the texture filter (faster, ~8-bit weights on GPUs)").rebuilds();
-  p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush");
-  p.addFloat("brush_amount", 0.2, 0, 5, "per frame", "dye the brush adds at its centre each frame");
-  p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
-  p.addFloat("display_max", 1, 1e-3, 100, "", "dye shown at the top of the colormap (0 at the bottom)");
+  hello::declareBrushAndView(p, "dye");
 }
 
 Advection::Advection(const sf::app::Setup& s)
