@@ -10,10 +10,7 @@ TEST(Bench00, QuickRunWritesTheTableWithTheRenderer) {
   const std::string dir = sf::test::scratchDir();
   const auto r = sf::test::runCommand(sf::test::program("bench00_hello_grid") + " --quick --warmup 0 --repeats 1 --out " + dir);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  std::ifstream in(dir + "/00.csv");
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string csv = s.str();
+  const std::string csv = sf::test::readText(dir + "/00.csv");
   EXPECT_NE(csv.find("\n# renderer "), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nsize,precision,diffuse_ms,copy_ms,ratio"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n128,fp16,"), std::string::npos) << csv;

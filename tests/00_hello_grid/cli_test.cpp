@@ -13,17 +13,11 @@
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
+using sf::test::readText;
 using sf::test::runCommand;
 
 namespace {
 const std::string kProgram = sf::test::program("ch00_hello_grid");
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A private copy of the shaders/ tree, to break on purpose; the program finds it via SF_ROOT.
 fs::path copyOfShaders(const fs::path& dir) {
@@ -98,16 +92,14 @@ TEST(Cli, OutOfRangeValueSaysTheRange) {
 }
 
 TEST(Cli, MalformedSceneGivesFileLineColumn) {
-  const fs::path scene = fs::path(sf::test::scratchDir()) / "bad.toml";
-  std::ofstream(scene) << "[params]\ndt = 0.01\n[[shape]]\nkind = \"disk\"\nradius = \n";
+  const fs::path scene = sf::test::scratchFile("bad.toml", "[params]\ndt = 0.01\n[[shape]]\nkind = \"disk\"\nradius = \n");
   const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
-  const fs::path scene = fs::path(sf::test::scratchDir()) / "shape.toml";
-  std::ofstream(scene) << "[[shape]]\nkind = \"triangle\"\n";
+  const fs::path scene = sf::test::scratchFile("shape.toml", "[[shape]]\nkind = \"triangle\"\n");
   const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":1:"), std::string::npos) << r.output;
@@ -170,8 +162,7 @@ TEST(Cli, UntilRunsToTheStepNearestThatTime) {
 }
 
 TEST(Cli, MisspeltShapeKeyIsReportedNotIgnored) {
-  const fs::path scene = fs::path(sf::test::scratchDir()) / "typo.toml";
-  std::ofstream(scene) << "[[shape]]\nkind = \"disk\"\nradus = 0.3\n";
+  const fs::path scene = sf::test::scratchFile("typo.toml", "[[shape]]\nkind = \"disk\"\nradus = 0.3\n");
   const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":3:"), std::string::npos) << r.output;

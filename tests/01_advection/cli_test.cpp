@@ -12,18 +12,12 @@
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
+using sf::test::readText;
 using sf::test::runCommand;
 
 namespace {
 const std::string kProgram = sf::test::program("ch01_advection");
 const std::string kZalesak = (sf::sourceRoot() / "chapters/01_advection/scenes/zalesak.toml").string();
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Zalesak's slotted disk from validation.md, written out here independently of the chapter's
 // shapes.cpp: the unit square, centre (0.5, 0.75), radius 0.15, a slot 0.05 wide centred on
@@ -109,8 +103,7 @@ TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {
 }
 
 TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
-  const fs::path scene = fs::path(sf::test::scratchDir()) / "shape.toml";
-  std::ofstream(scene) << "[params]\nflow = \"rotation\"\n\n[[shape]]\nkind = \"triangle\"\n";
+  const fs::path scene = sf::test::scratchFile("shape.toml", "[params]\nflow = \"rotation\"\n\n[[shape]]\nkind = \"triangle\"\n");
   const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;

@@ -29,11 +29,7 @@ std::string messageOf(const std::function<void()>& f) {
   return "(no error)";
 }
 
-std::string writeScene(const std::string& text) {
-  const std::string path = sf::test::scratchDir() + "/scene.toml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeScene(const std::string& text) { return sf::test::scratchFile("scene.toml", text); }
 }  // namespace
 
 TEST(Params, SetParsesEachType) {

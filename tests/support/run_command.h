@@ -2,6 +2,7 @@
 // code: for testing programs the way a user runs them.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace sf::test {
@@ -18,5 +19,11 @@ std::string program(const std::string& name);
 
 // A fresh, empty folder under the system temp dir, named after the running test.
 std::string scratchDir();
+
+// The whole text of a file ("" when it cannot be read).
+std::string readText(const std::filesystem::path& path);
+// Writes `text` to a file of that name in a fresh scratchDir() and returns its path (a scene,
+// say, to run a program on).
+std::string scratchFile(const std::string& name, const std::string& text);
 
 }  // namespace sf::test
