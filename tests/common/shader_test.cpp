@@ -16,10 +16,7 @@ using namespace sf::gl;
 
 namespace {
 
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using sf::test::writeText;
 
 const char* kHeader = "#version 410 core\n";
 
@@ -27,9 +24,9 @@ const char* kHeader = "#version 410 core\n";
 
 TEST(Shader, IncludesAreExpandedOnceAndInOrder) {
   const fs::path dir = sf::test::scratchDir();
-  write(dir / "lib/a.glsl", "float a() { return 1.0; }\n");
-  write(dir / "lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return a() + 1.0; }\n");
-  write(dir / "main.frag", std::string(kHeader) + "#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nout vec4 c;\nvoid main() { c = vec4(b()); }\n");
+  writeText(dir / "lib/a.glsl", "float a() { return 1.0; }\n");
+  writeText(dir / "lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return a() + 1.0; }\n");
+  writeText(dir / "main.frag", std::string(kHeader) + "#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nout vec4 c;\nvoid main() { c = vec4(b()); }\n");
   ExpandedSource src = expandIncludes(ShaderLibrary({dir}), "main.frag");
   ASSERT_EQ(src.files.size(), 3u);  // main, a, b: a only once
   EXPECT_EQ(src.files[1].filename(), "a.glsl");
@@ -41,8 +38,8 @@ TEST(Shader, IncludesAreExpandedOnceAndInOrder) {
 TEST(Shader, CompileErrorNamesTheIncludedFileAndItsLine) {
   const fs::path dir = sf::test::scratchDir();
   // The error (an undeclared name) is on line 3 of lib/broken.glsl.
-  write(dir / "lib/broken.glsl", "// a comment\nfloat f() {\n  return undeclared_name;\n}\n");
-  write(dir / "main.frag", std::string(kHeader) + "// line 2\n#include \"lib/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
+  writeText(dir / "lib/broken.glsl", "// a comment\nfloat f() {\n  return undeclared_name;\n}\n");
+  writeText(dir / "main.frag", std::string(kHeader) + "// line 2\n#include \"lib/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
   try {
     Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
     FAIL() << "expected a compile error";
@@ -54,9 +51,9 @@ TEST(Shader, CompileErrorNamesTheIncludedFileAndItsLine) {
 
 TEST(Shader, CompileErrorInTheMainFileAfterAnIncludeKeepsItsLine) {
   const fs::path dir = sf::test::scratchDir();
-  write(dir / "lib/ok.glsl", "float g() {\n  return 2.0;\n}\n");
+  writeText(dir / "lib/ok.glsl", "float g() {\n  return 2.0;\n}\n");
   // Line 5 of main.frag has the error, after a three-line include.
-  write(dir / "main.frag", std::string(kHeader) + "#include \"lib/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(g() + nope);\n}\n");
+  writeText(dir / "main.frag", std::string(kHeader) + "#include \"lib/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(g() + nope);\n}\n");
   try {
     Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
     FAIL() << "expected a compile error";
@@ -86,7 +83,7 @@ TEST(Shader, MissingShaderListsEveryPathSearched) {
 
 TEST(Shader, MissingIncludeNamesTheIncludingLine) {
   const fs::path dir = sf::test::scratchDir();
-  write(dir / "main.frag", std::string(kHeader) + "\n#include \"lib/absent.glsl\"\n");
+  writeText(dir / "main.frag", std::string(kHeader) + "\n#include \"lib/absent.glsl\"\n");
   try {
     expandIncludes(ShaderLibrary({dir}), "main.frag");
     FAIL();
@@ -98,9 +95,9 @@ TEST(Shader, MissingIncludeNamesTheIncludingLine) {
 
 TEST(Shader, EarlierRootsStandInFrontOfLaterOnes) {
   const fs::path mine = sf::test::scratchDir(), ref = mine / "ref";
-  write(ref / "x.glsl", "reference\n");
-  write(ref / "y.glsl", "reference y\n");
-  write(mine / "x.glsl", "mine\n");
+  writeText(ref / "x.glsl", "reference\n");
+  writeText(ref / "y.glsl", "reference y\n");
+  writeText(mine / "x.glsl", "mine\n");
   ShaderLibrary lib({mine, ref});
   EXPECT_EQ(lib.find("x.glsl"), mine / "x.glsl");
   EXPECT_EQ(lib.find("y.glsl"), ref / "y.glsl");
@@ -110,7 +107,7 @@ TEST(Shader, HotReloadKeepsTheLastGoodProgramOnError) {
   const fs::path dir = sf::test::scratchDir();
   const fs::path frag = dir / "main.frag";
   auto version = [&](const std::string& body) {
-    write(frag, std::string(kHeader) + "out vec4 c;\nvoid main() { " + body + " }\n");
+    writeText(frag, std::string(kHeader) + "out vec4 c;\nvoid main() { " + body + " }\n");
     // Make sure the modification time moves even on coarse file systems.
     fs::last_write_time(frag, fs::last_write_time(frag) + std::chrono::seconds(1));
   };
@@ -139,10 +136,10 @@ TEST(Shader, HotReloadKeepsTheLastGoodProgramOnError) {
 
 TEST(Shader, HotReloadRecoversFromAMisspeltInclude) {
   const fs::path dir = sf::test::scratchDir();
-  write(dir / "lib/value.glsl", "float value() { return 0.5; }\n");
+  writeText(dir / "lib/value.glsl", "float value() { return 0.5; }\n");
   const fs::path frag = dir / "main.frag";
   auto version = [&](const std::string& include) {
-    write(frag, std::string(kHeader) + "#include \"" + include + "\"\nout vec4 c;\nvoid main() { c = vec4(value()); }\n");
+    writeText(frag, std::string(kHeader) + "#include \"" + include + "\"\nout vec4 c;\nvoid main() { c = vec4(value()); }\n");
     fs::last_write_time(frag, fs::last_write_time(frag) + std::chrono::seconds(2));
   };
   version("lib/value.glsl");
@@ -158,7 +155,7 @@ TEST(Shader, HotReloadRecoversFromAMisspeltInclude) {
 
 TEST(Shader, DefinesFollowAVersionLineThatIsNotTheFirst) {
   const fs::path dir = sf::test::scratchDir();
-  write(dir / "main.frag", "// a comment first\n#version 410 core\nout vec4 c;\nvoid main() { c = vec4(VALUE); }\n");
+  writeText(dir / "main.frag", "// a comment first\n#version 410 core\nout vec4 c;\nvoid main() { c = vec4(VALUE); }\n");
   ExpandedSource src = expandIncludes(ShaderLibrary({dir}), "main.frag", {{"VALUE", "0.25"}});
   EXPECT_NE(src.text.find("#version 410 core\n#define VALUE 0.25\n#line 3 0\n"), std::string::npos) << src.text;
   Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag", {{"VALUE", "0.25"}});

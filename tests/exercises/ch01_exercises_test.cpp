@@ -91,7 +91,6 @@ TEST(Exercise01_1, ReferencePasses) {
   const auto r = runCheck(kBacktrace, ShaderLibrary::reference());
   EXPECT_TRUE(r.passed) << r.report;
   EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-  std::printf("%s", r.report.c_str());
 }
 
 TEST(Exercise01_1, ShippedStubFails) {
@@ -150,7 +149,6 @@ TEST(Exercise01_2, ReferencePasses) {
   const auto r = runCheck(kMacCormack, ShaderLibrary::reference());
   EXPECT_TRUE(r.passed) << r.report;
   EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-  std::printf("%s", r.report.c_str());
 }
 
 TEST(Exercise01_2, ShippedStubFails) {

@@ -19,9 +19,4 @@ inline bool editedSinceCommit(const std::string& file) {
   return runCommand(git + "diff --quiet HEAD -- '" + file + "'").exitCode != 0;
 }
 
-inline void writeText(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
-
 }  // namespace sf::test

@@ -42,9 +42,14 @@ std::string readText(const std::filesystem::path& path) {
   return s.str();
 }
 
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
 std::string scratchFile(const std::string& name, const std::string& text) {
   const std::string path = scratchDir() + "/" + name;
-  std::ofstream(path) << text;
+  writeText(path, text);
   return path;
 }
 

@@ -22,6 +22,8 @@ std::string scratchDir();
 
 // The whole text of a file ("" when it cannot be read).
 std::string readText(const std::filesystem::path& path);
+// Writes `text` to `path`, making the folders on the way.
+void writeText(const std::filesystem::path& path, const std::string& text);
 // Writes `text` to a file of that name in a fresh scratchDir() and returns its path (a scene,
 // say, to run a program on).
 std::string scratchFile(const std::string& name, const std::string& text);
