@@ -10,12 +10,19 @@ target_include_directories(sf_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_test_support PUBLIC sf_app GTest::gtest)
 target_compile_definitions(sf_test_support PUBLIC SF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
+# What GoogleTest prints for a GTEST_SKIP: ctest counts a test whose output matches it as
+# "Skipped", not "Passed", and its log (or --output-on-failure) shows the reason printed with it.
+# gtest_discover_tests sets this itself from CMake 3.19 on; it is said here for the older CMake
+# the project accepts, and for the window tests, which are added one by one.
+set(SF_GTEST_SKIPPED "\\[  SKIPPED \\]")
+
 # sf_add_test(name LABELS l1 [l2...] SOURCES a.cpp ... LIBS lib...)
 function(sf_add_test name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE sf_test_support ${T_LIBS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB suite_dirs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
