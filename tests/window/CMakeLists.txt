@@ -3,6 +3,25 @@
 # not the shared headless EGL one of sf_test_support.
 add_executable(test_window window_test.cpp)
 target_link_libraries(test_window PRIVATE ch00 ch01 GTest::gtest)
-# 1280x800 so the whole window lies on the screen (pixels off screen cannot be read back).
-add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window>)
-set_tests_properties(window PROPERTIES LABELS window TIMEOUT 120)
+
+# One ctest entry per case, each in its own Xvfb, so that a failure or a skip among them shows by
+# name. The cases are read from the source (CMake reconfigures when it changes): discovering them
+# by running the binary would need a display at build time. `xvfb-run -a` looks for a free display
+# number from -n upwards, but two xvfb-run started at once can both find the same one free and one
+# of them fails to start its server; giving each case its own starting number keeps the cases of a
+# parallel ctest apart (the numbers from 200 leave xvfb-run's default 99 to other users).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS window_test.cpp)
+file(STRINGS window_test.cpp cases REGEX "^TEST_F\\(WindowTest, [A-Za-z0-9_]+\\)")
+file(STRINGS window_test.cpp all_cases REGEX "TEST_F\\(")
+if(NOT cases STREQUAL all_cases)
+  message(FATAL_ERROR "tests/window/window_test.cpp: write each case as `TEST_F(WindowTest, Name) {` at the start of a line, so that it gets its ctest entry")
+endif()
+set(display 200)
+foreach(line IN LISTS cases)
+  string(REGEX REPLACE "^TEST_F\\(WindowTest, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
+  # 1280x800 so the whole window lies on the screen (pixels off screen cannot be read back).
+  add_test(NAME WindowTest.${case}
+           COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window> --gtest_filter=WindowTest.${case})
+  set_tests_properties(WindowTest.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+  math(EXPR display "${display} + 1")
+endforeach()
