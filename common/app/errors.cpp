@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/params.h"
 #include "gl/shader.h"
 
 namespace sf::app {
@@ -28,6 +29,17 @@ int parseCommandLine(CLI::App& cli, int argc, char** argv) {
     return -1;
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    // A flag it does not know: name the nearest one it does ("--headles": "--headless").
+    std::vector<std::string> flags;
+    for (const CLI::Option* option : cli.get_options())
+      for (const auto& name : option->get_lnames()) flags.push_back("--" + name);
+    std::cerr << "error: " << e.what() << "\n";
+    for (const auto& given : cli.remaining())
+      if (given.rfind("--", 0) == 0)
+        std::cerr << given << ": did you mean " << nearest(given.substr(0, given.find('=')), flags) << "?\n";
+    std::cerr << "(run with --help for the options)\n";
+    return kExitUsage;
   } catch (const CLI::ParseError& e) {
     std::cerr << "error: " << e.what() << "\n(run with --help for the options)\n";
     return kExitUsage;

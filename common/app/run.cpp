@@ -88,22 +88,35 @@ void writeDump(Session& session, const fs::path& dir) {
   for (const auto& f : stale) fs::remove(dir / f);
 }
 
+// Whether a file can be created in `dir` ("" is the working folder): made and removed again,
+// since permission bits do not tell (root may write anywhere, except where it may not: /proc).
+bool canCreateFileIn(const fs::path& dir) {
+  const fs::path probe = (dir.empty() ? fs::path(".") : dir) / (".sf-probe" + std::to_string(::getpid()));
+  const bool ok = std::ofstream(probe).is_open();
+  std::error_code ec;
+  fs::remove(probe, ec);
+  return ok;
+}
+
 // The output places, made ready before the run rather than found wanting after it: a folder
-// that cannot be made, or a file path that is a folder, is bad input (exit 2).
+// that cannot be made or written into, or a file path that is a folder, is bad input (exit 2).
 void prepareOutputs(const Options& o) {
-  auto folder = [](const fs::path& dir, const char* flag) {
+  // `given` is what the flag named: the folder itself, or a file to be written into it.
+  auto folder = [](const fs::path& dir, const char* flag, const std::string& given) {
     std::error_code ec;
     if (!dir.empty()) fs::create_directories(dir, ec);
     if (ec || (!dir.empty() && !fs::is_directory(dir)))
-      throw UsageError(std::string(flag) + " " + dir.string() + ": cannot make this folder" + (ec ? " (" + ec.message() + ")" : ""));
+      throw UsageError(std::string(flag) + " " + given + ": cannot make the folder " + dir.string() + (ec ? " (" + ec.message() + ")" : ""));
+    if (!canCreateFileIn(dir))
+      throw UsageError(std::string(flag) + " " + given + ": cannot write into the folder " + (dir.empty() ? fs::current_path() : dir).string());
   };
   for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}}) {
     if (file.empty()) continue;
     if (fs::is_directory(file)) throw UsageError(std::string(flag) + " " + file + ": is a folder, not a file");
-    folder(fs::path(file).parent_path(), flag);
+    folder(fs::path(file).parent_path(), flag, file);
   }
-  folder(o.frames, "--frames");
-  folder(o.dump, "--dump");
+  if (!o.frames.empty()) folder(o.frames, "--frames", o.frames);
+  if (!o.dump.empty()) folder(o.dump, "--dump", o.dump);
 }
 
 int runHeadless(Session& session, const Options& o) {
@@ -156,6 +169,8 @@ int runHeadless(Session& session, const Options& o) {
   std::string list;
   for (const auto& w : wrote) list += (list.empty() ? " wrote " : ", ") + w;
   std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), list.c_str());
+  if (wrote.empty())
+    std::fprintf(stderr, "%s: nothing written; ask for --png FILE, --stats FILE, --dump DIR or --frames DIR\n", session.chapter().id.c_str());
   return 0;
 }
 

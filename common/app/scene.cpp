@@ -17,10 +17,13 @@ Scene Scene::load(const std::filesystem::path& given) {
   std::filesystem::path file = given;
   if (!std::filesystem::is_regular_file(file)) {
     const auto fromRoot = sourceRoot() / given;
-    if (given.is_absolute() || !std::filesystem::is_regular_file(fromRoot))
-      throw UsageError("scene file not found: " + given.string() +
-                       (given.is_absolute() ? "" : " (looked in " + std::filesystem::current_path().string() + " and " +
-                                                         sourceRoot().string() + ")"));
+    if (given.is_absolute() || !std::filesystem::is_regular_file(fromRoot)) {
+      // The places searched, each once: run from the source tree, the two are the same folder.
+      std::string searched = std::filesystem::current_path().string();
+      if (std::filesystem::weakly_canonical(sourceRoot()) != std::filesystem::weakly_canonical(std::filesystem::current_path()))
+        searched += " and " + sourceRoot().string();
+      throw UsageError("scene file not found: " + given.string() + (given.is_absolute() ? "" : " (looked in " + searched + ")"));
+    }
     file = fromRoot;
   }
   Scene s;

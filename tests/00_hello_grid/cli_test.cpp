@@ -136,10 +136,54 @@ TEST(Cli, ShaderCompileErrorPointsIntoTheIncludedFile) {
   EXPECT_NE(r.output.find(stencil.string() + ":" + std::to_string(line) + ":"), std::string::npos) << r.output;
 }
 
-TEST(Cli, UnknownFlagIsUsageError) {
+TEST(Cli, UnknownFlagIsUsageErrorWithTheNearestFlag) {
   const auto r = runCommand(kProgram + " --headles");
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("--headles"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--headles: did you mean --headless?"), std::string::npos) << r.output;
+  const auto value = runCommand(kProgram + " --headless --stpes=3");
+  EXPECT_EQ(value.exitCode, 2) << value.output;
+  EXPECT_NE(value.output.find("--stpes=3: did you mean --steps?"), std::string::npos) << value.output;
+}
+
+TEST(Cli, UnwritableOutputPlaceIsBadInputFoundBeforeTheRun) {
+  const fs::path dir = sf::test::scratchDir();
+  // /proc exists and is a folder, but no file can be made in it, not even by root.
+  const auto r = runCommand(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png /proc/x.png");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--png /proc/x.png: cannot write into the folder /proc"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "s.csv")) << "nothing is written when an output cannot be";
+  const auto frames = runCommand(kProgram + " --headless --steps 1 --frames /proc");
+  EXPECT_EQ(frames.exitCode, 2) << frames.output;
+  EXPECT_NE(frames.output.find("--frames /proc: cannot write into"), std::string::npos) << frames.output;
+}
+
+TEST(Cli, MissingSceneNamesEachPlaceSearchedOnce) {
+  const std::string root = sf::sourceRoot().string();
+  auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  // From the source tree the working folder and the source tree are one place.
+  const auto here = runCommand("cd " + root + " && " + kProgram + " --headless --steps 1 --scene no_such_scene.toml");
+  EXPECT_EQ(here.exitCode, 2) << here.output;
+  EXPECT_NE(here.output.find("(looked in " + root + ")"), std::string::npos) << here.output;
+  EXPECT_EQ(count(here.output, root), 1u) << here.output;
+  // From elsewhere, both.
+  const std::string dir = sf::test::scratchDir();
+  const auto there = runCommand("cd " + dir + " && " + kProgram + " --headless --steps 1 --scene no_such_scene.toml");
+  EXPECT_EQ(there.exitCode, 2) << there.output;
+  EXPECT_NE(there.output.find("(looked in " + dir + " and " + root + ")"), std::string::npos) << there.output;
+}
+
+TEST(Cli, HeadlessRunWithoutOutputsSaysWhatItCouldWrite) {
+  const auto none = runCommand(kProgram + " --headless --steps 1");
+  EXPECT_EQ(none.exitCode, 0) << none.output;
+  EXPECT_NE(none.output.find("nothing written; ask for --png FILE, --stats FILE, --dump DIR or --frames DIR"), std::string::npos)
+      << none.output;
+  const auto some = runCommand(kProgram + " --headless --steps 1 --stats " + sf::test::scratchDir() + "/s.csv");
+  EXPECT_EQ(some.exitCode, 0) << some.output;
+  EXPECT_EQ(some.output.find("nothing written"), std::string::npos) << "said only when nothing was asked for: " << some.output;
 }
 
 TEST(Cli, OutputIntoAMissingPlaceFailsWithoutPartialFiles) {
