@@ -11,6 +11,8 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addFloat("diffusivity", 1e-3, 0, 1e-2, "domain^2/s", "D in du/dt = D laplacian(u)");
   p.addFloat("dt", 0.01, 1e-4, 0.1, "s", "time step; substeps keep alpha = D dt/dx^2 <= 1/4");
+  p.addChoice("substeps", "auto", {"auto", "off"},
+              "auto: split a step into passes of alpha <= 1/4 (stable); off: one pass of the whole alpha, to see alpha > 1/4 blow up");
   declareBrushAndView(p, "value");
 }
 
@@ -32,7 +34,7 @@ HelloGrid::HelloGrid(const sf::app::Setup& s)
   // [listing pass-list]
   // The solver is its pass list: here one pass, run as many times as the stability limit asks.
   passes_.add("diffuse", [this] {
-    const Substeps sub = substeps(params_.number("diffusivity"), dt(), dx());
+    const Substeps sub = plannedSubsteps();
     diffuse_.use();
     diffuse_.set("u_alpha", sub.alpha);
     for (int k = 0; k < sub.count; ++k) {
@@ -45,6 +47,12 @@ HelloGrid::HelloGrid(const sf::app::Setup& s)
 }
 
 void HelloGrid::step() { passes_.run(); }
+
+Substeps HelloGrid::plannedSubsteps() const {
+  const double diffusivity = params_.number("diffusivity");
+  if (params_.choice("substeps") == "off") return {1, float(diffusivity * dt() / (dx() * dx()))};  // unprotected
+  return substeps(diffusivity, dt(), dx());
+}
 
 void paintBrush(const Program& paint, sf::gl::PingPong& field, const sf::app::Brush& b, const sf::app::Registry& params,
                 int n) {
@@ -73,7 +81,7 @@ sf::cpu::Diagnostics HelloGrid::diagnose() {
   sf::cpu::Diagnostics d = sf::cpu::diagnose(u, nullptr, nullptr, dx());
   d.extra = {{"min", u.minCoeff()},
              {"max", u.maxCoeff()},
-             {"substeps", substeps(params_.number("diffusivity"), dt(), dx()).count}};
+             {"substeps", plannedSubsteps().count}};
   return d;
 }
 

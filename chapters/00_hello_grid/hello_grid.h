@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/simulation.h"
+#include "diffusion_cpu.h"
 #include "gl/field.h"
 
 namespace hello {
@@ -39,6 +40,9 @@ class HelloGrid final : public sf::app::Simulation {
   sf::gl::Field& field() { return state_.read(); }
 
  private:
+  // The passes of one step: substeps(), or with substeps=off a single pass of the whole alpha.
+  Substeps plannedSubsteps() const;
+
   const sf::app::Registry& params_;
   int n_;
   sf::gl::PingPong state_;

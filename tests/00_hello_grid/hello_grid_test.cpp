@@ -86,6 +86,36 @@ TEST(HelloGrid, MaximumPrincipleHoldsEvenAtHugeDiffusivity) {
   EXPECT_LT(u.maxCoeff(), hi) << "it did diffuse";
 }
 
+TEST(HelloGrid, WithoutSubstepsALargeAlphaBlowsUpAsACheckerboard) {
+  // alpha = 0.01 * 0.0125 * 64^2 = 0.512: auto takes 3 passes of 0.17, off one of 0.512, whose
+  // checkerboard factor |1 - 8 alpha| = 3.1 per step grows the sharp box edges' finest wiggles
+  // by 3.1^30 ~ 5e14 in 30 steps (measured: max 1.3e12).
+  Fixture on({"diffusivity=0.01", "dt=0.0125"}), off({"diffusivity=0.01", "dt=0.0125", "substeps=off"});
+  auto guarded = on.make(), broken = off.make();
+  const float hi = guarded->field().downloadChannel(0).maxCoeff();
+  auto extra = [](sf::app::Simulation& sim, const std::string& name) {
+    for (const auto& [n, v] : sim.diagnose().extra)
+      if (n == name) return v;
+    ADD_FAILURE() << "no stats column " << name;
+    return 0.0;
+  };
+  EXPECT_EQ(extra(*guarded, "substeps"), 3);
+  EXPECT_EQ(extra(*broken, "substeps"), 1);
+  for (int step = 0; step < 30; ++step) guarded->step(), broken->step();
+  // Protected: the maximum principle (1e-6: fp32 rounding of values <= 1).
+  EXPECT_LE(guarded->field().downloadChannel(0).maxCoeff(), hi + 1e-6f);
+  // Unprotected: orders of magnitude beyond the start (the factor 1e3 is far below the 1e12
+  // measured, far above anything a stable scheme could reach), still finite...
+  const Grid u = broken->field().downloadChannel(0);
+  EXPECT_EQ(broken->diagnose().nan_count, 0);
+  Eigen::Index j = 0, i = 0;
+  const float top = u.maxCoeff(&j, &i);
+  EXPECT_GT(top, 1e3f * hi);
+  // ... and a checkerboard: the largest cell's four neighbours have the other sign.
+  ASSERT_TRUE(i > 0 && j > 0 && i < u.cols() - 1 && j < u.rows() - 1) << "at " << i << ", " << j;
+  for (const float nb : {u(j, i - 1), u(j, i + 1), u(j - 1, i), u(j + 1, i)}) EXPECT_LT(nb, 0.0f);
+}
+
 TEST(HelloGrid, UniformFieldStaysUniform) {
   Fixture f;
   auto sim = f.make();
