@@ -25,8 +25,8 @@ void Session::rebuild() {
 }
 
 void Session::step() {
-  time_ += sim_->dt();  // the step about to be taken
   sim_->step();
+  time_ += sim_->dt();  // the step just taken: a solver may choose its dt in step() (dt = auto)
   ++steps_;
   sim_->passes().collect(false);
 }

@@ -1,5 +1,6 @@
 // The chapter program as a user runs it: the outputs of DESIGN §4 and exit code 2 with a
 // message that names the problem for each kind of bad input.
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "app/scene.h"
 #include "diffusion_cpu.h"
 #include "gl/paths.h"
+#include "support/csv.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -41,15 +43,26 @@ TEST(Cli, HeadlessRunWritesPngStatsAndDumpThatTheCpuTwinReproduces) {
   stbi_image_free(px);
   EXPECT_GT(colours.size(), 50u) << "a non-blank picture has many colours";
 
-  std::istringstream csv(readText(dir / "stats.csv"));
-  std::string line, header;
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header.empty()) header = line; else ++rows;
+  const sf::test::Csv stats = sf::test::readCsv(dir / "stats.csv");
+  const std::vector<std::string> contract = {"step", "t", "dt", "mass", "mass_drift", "max_speed", "cfl", "kinetic_energy",
+                                             "divergence_l2", "nan_count", "gpu_ms"};
+  ASSERT_GE(stats.columns.size(), contract.size());
+  EXPECT_EQ(std::vector<std::string>(stats.columns.begin(), stats.columns.begin() + long(contract.size())), contract)
+      << "every chapter's columns first, in the documented order";
+  for (const char* own : {"min", "max", "substeps"}) EXPECT_TRUE(stats.has(own)) << own;
+  EXPECT_EQ(stats.rows.size(), 101u) << "the initial state and one row per step";
+  // Nothing moves in chapter 00, and the walls keep the mass (fp32: a few parts in 1e8 after
+  // 100 steps, see the book's table; 1e-6 leaves room and still catches a leak at a wall).
+  const auto mass = stats.numbers("mass"), drift = stats.numbers("mass_drift"), speed = stats.numbers("max_speed"),
+             cfl = stats.numbers("cfl"), max = stats.numbers("max"), steps = stats.numbers("step");
+  for (size_t n = 0; n < mass.size(); ++n) {
+    EXPECT_EQ(steps[n], double(n));
+    EXPECT_EQ(speed[n], 0);
+    EXPECT_EQ(cfl[n], 0);
+    EXPECT_NEAR(drift[n], (mass[n] - mass[0]) / mass[0], 1e-8);
+    EXPECT_LT(std::abs(drift[n]), 1e-6);
   }
-  EXPECT_EQ(header.rfind("step,t,dt,mass,mass_drift,max_speed,cfl,kinetic_energy,divergence_l2,nan_count,gpu_ms", 0), 0u) << header;
-  EXPECT_EQ(rows, 101) << "the initial state and one row per step";
+  EXPECT_LT(max.back(), max.front()) << "the peak flattens";
 
   const auto value = sf::app::readNpy(dir / "out/value.npy");
   ASSERT_EQ(value.shape, (std::vector<size_t>{128, 128}));
@@ -61,6 +74,34 @@ TEST(Cli, HeadlessRunWritesPngStatsAndDumpThatTheCpuTwinReproduces) {
   for (size_t k = 0; k < value.data.size(); ++k) worst = std::max(worst, std::abs(value.data[k] - u.data()[k]));
   EXPECT_LT(worst, 1e-5f) << "the dumped field is what the CPU twin computes";
   EXPECT_NE(readText(dir / "out/fields.json").find("\"axes\": \"y,x\""), std::string::npos);
+}
+
+TEST(Cli, PngShowsTheBottomLeftCellAtTheBottomLeftInTheColormapsEnds) {
+  // A 16-cell grid, hot (1 = display_max, viridis' top) in its 4 x 4 bottom-left cells and 0
+  // elsewhere. The ends of viridis are matplotlib's #440154 and #fde725; the shader's stops
+  // are rounded to 3 decimals, so the 8-bit colours may be 1 off.
+  const fs::path scene = sf::test::scratchFile("corner.toml", "[params]\nresolution = 16\n\n[[shape]]\nkind = \"box\"\n"
+                                                              "x = 0.125\ny = 0.125\nwidth = 0.25\nheight = 0.25\nvalue = 1.0\n");
+  const fs::path png = scene.parent_path() / "corner.png";
+  const auto r = runCommand(kProgram + " --headless --steps 0 --scale 2 --scene " + scene.string() + " --png " + png.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(png.c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  ASSERT_EQ(w, 32);
+  ASSERT_EQ(h, 32);
+  auto near = [&](int x, int row, std::array<int, 3> rgb) {  // row 0 is the PNG's top
+    const unsigned char* p = px + 4 * (size_t(row) * w + x);
+    return std::abs(p[0] - rgb[0]) <= 1 && std::abs(p[1] - rgb[1]) <= 1 && std::abs(p[2] - rgb[2]) <= 1;
+  };
+  const std::array<int, 3> hot{0xfd, 0xe7, 0x25}, cold{0x44, 0x01, 0x54};
+  EXPECT_TRUE(near(0, h - 1, hot)) << "bottom left is the hot corner";
+  EXPECT_TRUE(near(7, h - 8, hot)) << "so is the whole 4 x 4-cell box";
+  EXPECT_TRUE(near(8, h - 1, cold)) << "and no further";
+  EXPECT_TRUE(near(w - 1, 0, cold)) << "top right";
+  EXPECT_TRUE(near(0, 0, cold)) << "top left: a picture upside down would be hot here";
+  EXPECT_TRUE(near(w - 1, h - 1, cold)) << "bottom right: a mirrored picture would be hot here";
+  stbi_image_free(px);
 }
 
 TEST(Cli, FramesAreWrittenEveryKSteps) {

@@ -9,6 +9,7 @@
 
 #include "app/files.h"
 #include "gl/paths.h"
+#include "support/csv.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -79,16 +80,37 @@ TEST(Cli, ZalesakRevolutionDumpMatchesAnIndependentExactSolution) {
   EXPECT_EQ(own.data, exact);
   for (const char* name : {"dye", "u", "v", "exact"})
     EXPECT_NE(readText(dir / "out/fields.json").find(std::string("\"name\": \"") + name + "\""), std::string::npos) << name;
-  const std::string stats = readText(dir / "stats.csv");
-  const auto header = stats.find("step,t,dt,mass,mass_drift,max_speed,cfl,kinetic_energy,divergence_l2,nan_count,gpu_ms,min,max,l1_error,period_steps");
-  EXPECT_NE(header, std::string::npos) << stats.substr(0, 2000);
-  const std::string last = stats.substr(stats.rfind('\n', stats.size() - 2) + 1);
-  std::vector<std::string> cells;
-  std::stringstream row(last);
-  for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-  ASSERT_EQ(cells.size(), 15u) << last;
-  EXPECT_EQ(cells[0], std::to_string(steps));
-  EXPECT_NEAR(std::stod(cells[13]), error, 1e-6) << "l1_error column";
+  const sf::test::Csv stats = sf::test::readCsv(dir / "stats.csv");
+  EXPECT_EQ(stats.numbers("step").back(), double(steps));
+  EXPECT_EQ(stats.numbers("period_steps").back(), double(steps));
+  EXPECT_NEAR(stats.numbers("l1_error").back(), error, 1e-6) << "l1_error column";
+}
+
+TEST(Cli, TranslationStatsAreTheSceneVelocity) {
+  // A uniform flow of (0.3, -0.4): |u| = 0.5 in every cell, and no divergence.
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand(kProgram + " --headless --set flow=translation --set translation_u=0.3 --set translation_v=-0.4"
+                                       " --set resolution=32 --steps 5 --stats " + (dir / "s.csv").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sf::test::Csv stats = sf::test::readCsv(dir / "s.csv");
+  const auto step = stats.numbers("step"), t = stats.numbers("t"), dt = stats.numbers("dt"), speed = stats.numbers("max_speed"),
+             cfl = stats.numbers("cfl"), energy = stats.numbers("kinetic_energy"), divergence = stats.numbers("divergence_l2"),
+             mass = stats.numbers("mass"), drift = stats.numbers("mass_drift");
+  ASSERT_EQ(step.size(), 6u);
+  const double dx = 1.0 / 32;
+  for (size_t n = 0; n < step.size(); ++n) {
+    SCOPED_TRACE("row " + std::to_string(n));
+    // 0.3 and -0.4 are stored in fp32 (relative error 3e-8); the CSV keeps 9 digits.
+    EXPECT_NEAR(speed[n], 0.5, 1e-7);
+    EXPECT_NEAR(cfl[n], speed[n] * dt[n] / dx, 1e-8);
+    EXPECT_LE(cfl[n], 1 + 1e-8) << "the cfl parameter's bound (default 1)";
+    // ½ |u|² over the unit square: the flow's energy (the dye weighs nothing).
+    EXPECT_NEAR(energy[n], 0.125, 1e-7);
+    // A uniform flow has no divergence, even at the clamped edges: exactly 0 up to fp32 noise.
+    EXPECT_LT(divergence[n], 1e-6);
+    EXPECT_NEAR(t[n], n == 0 ? 0.0 : t[n - 1] + dt[n], 1e-9);
+    EXPECT_NEAR(drift[n], (mass[n] - mass[0]) / mass[0], 1e-8);
+  }
 }
 
 TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <stb_image.h>
 
 #include "app/files.h"
 #include "support/run_command.h"
@@ -37,7 +38,20 @@ TEST(Files, FailedWriteLeavesNoPartialFile) {
 
 TEST(Files, PngIsStoredTopDown) {
   const fs::path p = fs::path(sf::test::scratchDir()) / "img.png";
-  // 1x2 image, bottom row red, top row blue (as OpenGL reads: bottom row first).
-  writePng(p, 1, 2, {255, 0, 0, 255, 0, 0, 255, 255});
-  EXPECT_TRUE(fs::file_size(p) > 8);
+  // 2x3 pixels as OpenGL reads them, bottom row first: bottom row red, green; middle row grey;
+  // top row blue, white. Decoded, a PNG's first row is its top.
+  writePng(p, 2, 3, {255, 0, 0, 255, /**/ 0, 255, 0, 255,       //
+                     128, 128, 128, 255, /**/ 128, 128, 128, 255,  //
+                     0, 0, 255, 255, /**/ 255, 255, 255, 255});
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(p.c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(w, 2);
+  EXPECT_EQ(h, 3);
+  auto at = [&](int x, int row) { return std::vector<int>(px + 4 * (row * w + x), px + 4 * (row * w + x) + 3); };
+  EXPECT_EQ(at(0, 0), (std::vector<int>{0, 0, 255})) << "top left: blue";
+  EXPECT_EQ(at(1, 0), (std::vector<int>{255, 255, 255})) << "top right: white";
+  EXPECT_EQ(at(0, 2), (std::vector<int>{255, 0, 0})) << "bottom left: red";
+  EXPECT_EQ(at(1, 2), (std::vector<int>{0, 255, 0})) << "bottom right: green";
+  stbi_image_free(px);
 }
