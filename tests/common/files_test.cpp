@@ -5,6 +5,8 @@
 #include <stb_image.h>
 
 #include "app/files.h"
+#include "support/csv.h"
+#include "support/npy.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -23,6 +25,34 @@ TEST(Npy, HeaderIsAlignedAndRoundTrips) {
   const auto back = readNpy(p);
   EXPECT_EQ(back.shape, a.shape);
   EXPECT_EQ(back.data, a.data);
+}
+
+TEST(Npy, NonSquareGridIsWrittenRowsFirstBottomRowFirst) {
+  // A grid 5 cells wide and 3 high, each cell holding 10 y + x, read back with the tests' own
+  // parser: shape [3, 5] ([y, x]) and the value of cell (x, y) at [y, x].
+  sf::cpu::Grid g(3, 5);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) g(y, x) = float(10 * y + x);
+  const fs::path p = fs::path(sf::test::scratchDir()) / "g.npy";
+  writeNpy(p, sf::cpu::NamedArray::fromGrid("g", g));
+  const sf::test::Npy back = sf::test::loadNpy(p);
+  EXPECT_EQ(back.descr, "<f4");
+  EXPECT_FALSE(back.fortranOrder);
+  ASSERT_EQ(back.shape, (std::vector<size_t>{3, 5}));
+  for (size_t y = 0; y < 3; ++y)
+    for (size_t x = 0; x < 5; ++x) EXPECT_EQ(back.at(y, x), float(10 * y + x)) << "x = " << x << ", y = " << y;
+  EXPECT_EQ(back.data[1], 1.0f) << "x is the fastest axis";
+}
+
+TEST(TestCsv, ColumnsAreFoundByNameWhereverTheyAre) {
+  const auto csv = sf::test::parseCsv("# chapter x\n# param dt=0.1\nb,a,\"c,d\"\n1,2,\"say \"\"hi\"\", then\"\n3,4,x\n");
+  EXPECT_EQ(csv.comments, (std::vector<std::string>{"chapter x", "param dt=0.1"}));
+  EXPECT_EQ(csv.numbers("a"), (std::vector<double>{2, 4}));
+  EXPECT_EQ(csv.numbers("b"), (std::vector<double>{1, 3}));
+  EXPECT_EQ(csv.text("c,d"), (std::vector<std::string>{"say \"hi\", then", "x"}));
+  EXPECT_THROW(csv.numbers("e"), std::runtime_error) << "a missing column is an error, not an empty one";
+  EXPECT_THROW(csv.numbers("c,d"), std::runtime_error) << "text is not a number";
+  EXPECT_THROW(sf::test::parseCsv("a,b\n1\n"), std::runtime_error) << "a short row";
 }
 
 TEST(Npy, OneAxisShapeHasTheTrailingComma) {
