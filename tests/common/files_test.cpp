@@ -2,8 +2,11 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <stb_image.h>
 
 #include "app/files.h"
+#include "support/csv.h"
+#include "support/npy.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -24,6 +27,34 @@ TEST(Npy, HeaderIsAlignedAndRoundTrips) {
   EXPECT_EQ(back.data, a.data);
 }
 
+TEST(Npy, NonSquareGridIsWrittenRowsFirstBottomRowFirst) {
+  // A grid 5 cells wide and 3 high, each cell holding 10 y + x, read back with the tests' own
+  // parser: shape [3, 5] ([y, x]) and the value of cell (x, y) at [y, x].
+  sf::cpu::Grid g(3, 5);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) g(y, x) = float(10 * y + x);
+  const fs::path p = fs::path(sf::test::scratchDir()) / "g.npy";
+  writeNpy(p, sf::cpu::NamedArray::fromGrid("g", g));
+  const sf::test::Npy back = sf::test::loadNpy(p);
+  EXPECT_EQ(back.descr, "<f4");
+  EXPECT_FALSE(back.fortranOrder);
+  ASSERT_EQ(back.shape, (std::vector<size_t>{3, 5}));
+  for (size_t y = 0; y < 3; ++y)
+    for (size_t x = 0; x < 5; ++x) EXPECT_EQ(back.at(y, x), float(10 * y + x)) << "x = " << x << ", y = " << y;
+  EXPECT_EQ(back.data[1], 1.0f) << "x is the fastest axis";
+}
+
+TEST(TestCsv, ColumnsAreFoundByNameWhereverTheyAre) {
+  const auto csv = sf::test::parseCsv("# chapter x\n# param dt=0.1\nb,a,\"c,d\"\n1,2,\"say \"\"hi\"\", then\"\n3,4,x\n");
+  EXPECT_EQ(csv.comments, (std::vector<std::string>{"chapter x", "param dt=0.1"}));
+  EXPECT_EQ(csv.numbers("a"), (std::vector<double>{2, 4}));
+  EXPECT_EQ(csv.numbers("b"), (std::vector<double>{1, 3}));
+  EXPECT_EQ(csv.text("c,d"), (std::vector<std::string>{"say \"hi\", then", "x"}));
+  EXPECT_THROW(csv.numbers("e"), std::runtime_error) << "a missing column is an error, not an empty one";
+  EXPECT_THROW(csv.numbers("c,d"), std::runtime_error) << "text is not a number";
+  EXPECT_THROW(sf::test::parseCsv("a,b\n1\n"), std::runtime_error) << "a short row";
+}
+
 TEST(Npy, OneAxisShapeHasTheTrailingComma) {
   EXPECT_NE(encodeNpy({3}, {1, 2, 3}).find("'shape': (3,)"), std::string::npos);
 }
@@ -37,7 +68,20 @@ TEST(Files, FailedWriteLeavesNoPartialFile) {
 
 TEST(Files, PngIsStoredTopDown) {
   const fs::path p = fs::path(sf::test::scratchDir()) / "img.png";
-  // 1x2 image, bottom row red, top row blue (as OpenGL reads: bottom row first).
-  writePng(p, 1, 2, {255, 0, 0, 255, 0, 0, 255, 255});
-  EXPECT_TRUE(fs::file_size(p) > 8);
+  // 2x3 pixels as OpenGL reads them, bottom row first: bottom row red, green; middle row grey;
+  // top row blue, white. Decoded, a PNG's first row is its top.
+  writePng(p, 2, 3, {255, 0, 0, 255, /**/ 0, 255, 0, 255,       //
+                     128, 128, 128, 255, /**/ 128, 128, 128, 255,  //
+                     0, 0, 255, 255, /**/ 255, 255, 255, 255});
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(p.c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(w, 2);
+  EXPECT_EQ(h, 3);
+  auto at = [&](int x, int row) { return std::vector<int>(px + 4 * (row * w + x), px + 4 * (row * w + x) + 3); };
+  EXPECT_EQ(at(0, 0), (std::vector<int>{0, 0, 255})) << "top left: blue";
+  EXPECT_EQ(at(1, 0), (std::vector<int>{255, 255, 255})) << "top right: white";
+  EXPECT_EQ(at(0, 2), (std::vector<int>{255, 0, 0})) << "bottom left: red";
+  EXPECT_EQ(at(1, 2), (std::vector<int>{0, 255, 0})) << "bottom right: green";
+  stbi_image_free(px);
 }
