@@ -37,6 +37,25 @@ std::string guess(float in, float expected, float got, float tolerance) {
   return "";
 }
 
+// The `hints` array of one [[exercise]]: non-empty strings, each without the blank lines that
+// TOML's multi-line strings leave at their ends.
+std::vector<std::string> hintTiers(const app::Scene& toml, const toml::table& exercise) {
+  const toml::node* node = exercise.get("hints");
+  if (!node || !node->as_array() || node->as_array()->empty())
+    toml.fail(node ? *node : static_cast<const toml::node&>(exercise),
+              "this exercise needs 'hints', a list of strings: the idea, then the formula, then the code");
+  std::vector<std::string> tiers;
+  for (const toml::node& tier : *node->as_array()) {
+    const auto* text = tier.as_string();
+    std::string s = text ? text->get() : "";
+    s.erase(0, s.find_first_not_of("\n"));
+    s.erase(s.find_last_not_of(" \n") + 1);
+    if (s.empty()) toml.fail(tier, "each hint must be a non-empty string");
+    tiers.push_back(s);
+  }
+  return tiers;
+}
+
 }  // namespace
 
 bool registerCheck(const std::string& name, Check check) {
@@ -108,8 +127,8 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
       if (v.empty()) toml.fail(*t, std::string("this exercise needs a non-empty '") + key + "'");
       return v;
     };
-    Exercise x{required("id"),   required("chapter"), required("title"), required("file"), required("reference"),
-               required("check"), required("hint"),    required("expected")};
+    Exercise x{required("id"),    required("chapter"), required("title"), required("file"), required("reference"),
+               required("check"), hintTiers(toml, *t), required("expected")};
     if (x.id.rfind(x.chapter + ".", 0) != 0) toml.fail(*t, "id '" + x.id + "' must start with its chapter, '" + x.chapter + ".'");
     if (!ids.insert(x.id).second) toml.fail(*t, "a second exercise with id '" + x.id + "'");
     out.push_back(std::move(x));

@@ -60,7 +60,7 @@ struct Exercise {
   std::string file;       // what the learner edits, relative to the repository root
   std::string reference;  // the real file it stands in for (shaders/...), same path below the root
   std::string check;      // the registered check's name
-  std::string hint;
+  std::vector<std::string> hints;  // tiers, each giving away more: the idea, the formula, the code
   std::string expected;   // one line: what a solution does
 };
 

@@ -1,10 +1,11 @@
 // build/bin/exercises: checks your solutions, prints the hints, lists what is solved.
 //   exercises check NN|ID   run the checks of chapter NN (or one exercise, e.g. 00.1) on your files
-//   exercises hint NN|ID    the hints
+//   exercises hint NN|ID    the next hint of each exercise (--all: every hint; --reset: start over)
 //   exercises list          every chapter and its exercises, solved or not
 // Exit code: 0 when every exercise checked passes, 1 when one fails, 2 for bad input.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -23,7 +24,7 @@ namespace {
 
 const char* kUsage =
     "usage: exercises check NN|ID   check your solutions (chapter NN, or one exercise such as 00.1)\n"
-    "       exercises hint NN|ID    the hints\n"
+    "       exercises hint NN|ID    the next hint (--all: every hint, --reset: start again)\n"
     "       exercises list          the chapters and their exercises, solved or not\n";
 
 // Chapter number -> folder name, from chapters/NN_name of the source tree.
@@ -99,12 +100,58 @@ int check(const std::vector<Exercise>& exercises) {
   return solved == int(exercises.size()) ? 0 : 1;
 }
 
-int hint(const std::vector<Exercise>& exercises) {
-  for (const auto& x : exercises) {
-    std::cout << x.id << "  " << x.title << "  (your file: " << x.file << ")\n"
-              << "      expected: " << x.expected << "\n\n"
-              << indent(x.hint, "      ") << "\n";
+// How many hints of each exercise the learner has seen, kept in exercises/.hints-seen (ignored by
+// git), one "ID COUNT" a line, so that each ./course hint gives the next tier. Deleting the file,
+// or ./course hint NN --reset, starts again from the first hint.
+fs::path hintsSeenFile() { return sf::sourceRoot() / "exercises" / ".hints-seen"; }
+
+std::map<std::string, int> readHintsSeen() {
+  std::map<std::string, int> seen;
+  std::ifstream in(hintsSeenFile());
+  std::string id;
+  int count = 0;
+  while (in >> id >> count) seen[id] = count;
+  return seen;  // a missing or damaged file: nothing seen yet
+}
+
+void writeHintsSeen(const std::map<std::string, int>& seen) {
+  const fs::path file = hintsSeenFile(), tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    for (const auto& [id, count] : seen)
+      if (count > 0) out << id << " " << count << "\n";
+    if (!out) throw UsageError("cannot write " + tmp.string() + " (where ./course hint remembers the hints you saw)");
   }
+  fs::rename(tmp, file);
+}
+
+enum class HintMode { Next, All, Reset };
+
+int hint(const std::vector<Exercise>& exercises, HintMode mode) {
+  auto seen = readHintsSeen();
+  for (const auto& x : exercises) {
+    const int tiers = int(x.hints.size());
+    if (mode == HintMode::Reset) {
+      seen.erase(x.id);
+      std::cout << x.id << "  hints reset: the next ./course hint " << x.id << " shows the first again\n";
+      continue;
+    }
+    std::cout << x.id << "  " << x.title << "  (your file: " << x.file << ")\n"
+              << "      expected: " << x.expected << "\n\n";
+    if (mode == HintMode::All) {
+      for (int k = 0; k < tiers; ++k)
+        std::cout << "      hint " << k + 1 << " of " << tiers << "\n" << indent(x.hints[k], "      ") << "\n";
+      continue;
+    }
+    const int shown = std::min(seen[x.id] + 1, tiers);
+    seen[x.id] = shown;
+    std::cout << "      hint " << shown << " of " << tiers << "\n" << indent(x.hints[shown - 1], "      ");
+    if (shown < tiers)
+      std::cout << "      (still stuck? ./course hint " << x.id << " again for hint " << shown + 1 << ", which gives away more)\n\n";
+    else
+      std::cout << "      (that was the last hint; ./course hint " << x.id << " --all shows every one, --reset starts again)\n\n";
+  }
+  if (mode != HintMode::All) writeHintsSeen(seen);
   return 0;
 }
 
@@ -136,13 +183,26 @@ int run(const std::vector<std::string>& args) {
   const std::string& command = args[0];
   const auto all = sf::exercises::loadManifest(sf::exercises::manifestPath());
   if (command == "list" && args.size() == 1) return list(all);
-  if ((command == "check" || command == "hint") && args.size() == 2) {
-    const auto chosen = select(all, args[1]);
+  // hint takes one option, before or after the chapter: --all or --reset.
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  HintMode mode = HintMode::Next;
+  if (command == "hint")
+    for (auto it = rest.begin(); it != rest.end();) {
+      if (*it == "--all" || *it == "--reset") {
+        if (mode != HintMode::Next) throw UsageError("hint takes --all or --reset, not both");
+        mode = *it == "--all" ? HintMode::All : HintMode::Reset;
+        it = rest.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  if ((command == "check" || command == "hint") && rest.size() == 1) {
+    const auto chosen = select(all, rest[0]);
     if (chosen.empty()) {
-      std::cout << "chapter " << args[1] << " has no exercises.\n";
+      std::cout << "chapter " << rest[0] << " has no exercises.\n";
       return 0;
     }
-    return command == "check" ? check(chosen) : hint(chosen);
+    return command == "check" ? check(chosen) : hint(chosen, mode);
   }
   throw UsageError(std::string("bad command line\n") + kUsage);
 }

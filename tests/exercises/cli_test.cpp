@@ -53,13 +53,47 @@ TEST(ExercisesCli, ListShowsAnUnsolvedExercise) {
   EXPECT_NE(r.output.find("00.1  unsolved"), std::string::npos) << r.output;
 }
 
-TEST(ExercisesCli, HintPrintsTheManifestsHint) {
-  const auto all = sf::exercises::loadManifest(sf::exercises::manifestPath());
+// The first line of a hint tier: enough to tell which tier was printed.
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+TEST(ExercisesCli, HintGivesTheNextTierEachTime) {
+  const fs::path tree = copyOfTree();
+  fs::remove(tree / "exercises/.hints-seen");  // the copy starts with no hint seen
+  const auto all = sf::exercises::loadManifest(tree / "exercises/exercises.toml");
   ASSERT_FALSE(all.empty());
   const auto& x = all.front();
-  const auto r = runCommand(kProgram + " hint " + x.id);
-  EXPECT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find(x.hint.substr(0, x.hint.find('\n'))), std::string::npos) << r.output;
+  ASSERT_GE(x.hints.size(), 3u);
+  const std::string hint = "SF_ROOT='" + tree.string() + "' " + kProgram + " hint ";
+  // Tier k is shown on the k-th request, and no later tier with it.
+  for (size_t k = 0; k < x.hints.size(); ++k) {
+    SCOPED_TRACE("request " + std::to_string(k + 1));
+    const auto r = runCommand(hint + x.id);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("hint " + std::to_string(k + 1) + " of "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(firstLine(x.hints[k])), std::string::npos) << r.output;
+    if (k + 1 < x.hints.size()) {
+      EXPECT_EQ(r.output.find(firstLine(x.hints[k + 1])), std::string::npos) << "gave away the next tier:\n" << r.output;
+    }
+  }
+  // Past the last tier it stays on the last one and says so.
+  const auto after = runCommand(hint + x.id);
+  EXPECT_NE(after.output.find(firstLine(x.hints.back())), std::string::npos) << after.output;
+  EXPECT_NE(after.output.find("that was the last hint"), std::string::npos) << after.output;
+  // The other exercises have their own count: another one still starts at its first tier.
+  if (all.size() > 1) {
+    const auto other = runCommand(hint + all[1].id);
+    EXPECT_NE(other.output.find("hint 1 of "), std::string::npos) << other.output;
+  }
+  // --all prints every tier and does not move the count; --reset starts again.
+  const auto every = runCommand(hint + x.id + " --all");
+  EXPECT_EQ(every.exitCode, 0) << every.output;
+  for (const auto& tier : x.hints) EXPECT_NE(every.output.find(firstLine(tier)), std::string::npos) << every.output;
+  const auto reset = runCommand(hint + "--reset " + x.id);
+  EXPECT_EQ(reset.exitCode, 0) << reset.output;
+  const auto again = runCommand(hint + x.id);
+  EXPECT_NE(again.output.find("hint 1 of "), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find(firstLine(x.hints[0])), std::string::npos) << again.output;
+  EXPECT_EQ(runCommand(hint + x.id + " --all --reset").exitCode, 2);
 }
 
 TEST(ExercisesCli, UnknownChapterOrIdIsAUsageError) {

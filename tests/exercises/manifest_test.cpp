@@ -20,7 +20,9 @@ TEST(Manifest, EveryExerciseIsComplete) {
     EXPECT_TRUE(fs::is_regular_file(root / x.reference)) << x.reference;
     EXPECT_TRUE(fs::is_regular_file((root / x.file).parent_path() / "README.md")) << "a README next to " << x.file;
     EXPECT_TRUE(sf::exercises::isRegistered(x.check)) << "check '" << x.check << "'";
-    EXPECT_GT(x.hint.size(), 20u) << "a hint that helps";
+    // Tiers that give away more and more: the idea, the formula, the code (./course hint).
+    EXPECT_GE(x.hints.size(), 3u) << "hints in at least three tiers";
+    for (const auto& tier : x.hints) EXPECT_GT(tier.size(), 20u) << "a hint that helps: " << tier;
     EXPECT_FALSE(x.title.empty());
     // exercises/P stands in for shaders/P: ShaderLibrary::learner() puts exercises/ first.
     ASSERT_EQ(x.file.rfind("exercises/", 0), 0u) << x.file;
@@ -34,7 +36,7 @@ TEST(Manifest, MissingKeyIsReportedAtItsEntry) {
   const fs::path file = fs::path(sf::test::scratchDir()) / "exercises.toml";
   sf::test::writeText(file,
                       "[[exercise]]\nid = \"00.1\"\nchapter = \"00\"\ntitle = \"t\"\nfile = \"f\"\nreference = \"r\"\n"
-                      "check = \"c\"\nhint = \"h\"\nexpected = \"e\"\n\n"
+                      "check = \"c\"\nhints = [\"h\"]\nexpected = \"e\"\n\n"
                       "[[exercise]]\nid = \"00.2\"\nchapter = \"00\"\n");
   try {
     loadManifest(file);
@@ -50,6 +52,21 @@ TEST(Manifest, IdMustStartWithItsChapter) {
   const fs::path file = fs::path(sf::test::scratchDir()) / "exercises.toml";
   sf::test::writeText(file,
                       "[[exercise]]\nid = \"01.1\"\nchapter = \"00\"\ntitle = \"t\"\nfile = \"f\"\nreference = \"r\"\n"
-                      "check = \"c\"\nhint = \"h\"\nexpected = \"e\"\n");
+                      "check = \"c\"\nhints = [\"h\"]\nexpected = \"e\"\n");
   EXPECT_THROW(loadManifest(file), sf::app::UsageError);
+}
+
+TEST(Manifest, HintsMustBeAListOfStrings) {
+  const fs::path file = fs::path(sf::test::scratchDir()) / "exercises.toml";
+  sf::test::writeText(file,
+                      "[[exercise]]\nid = \"00.1\"\nchapter = \"00\"\ntitle = \"t\"\nfile = \"f\"\nreference = \"r\"\n"
+                      "check = \"c\"\nhints = \"one string\"\nexpected = \"e\"\n");
+  try {
+    loadManifest(file);
+    FAIL() << "hints given as one string were accepted";
+  } catch (const sf::app::UsageError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("exercises.toml:8:"), std::string::npos) << what;  // the hints line
+    EXPECT_NE(what.find("'hints', a list of strings"), std::string::npos) << what;
+  }
 }
