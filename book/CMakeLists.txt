@@ -32,6 +32,20 @@ add_test(NAME book.fails_on_missing_csv
   COMMAND ${run_fixture} ${fixtures}/missing-csv.md fail "table file 'bench/99.csv' was not produced")
 add_test(NAME book.fails_on_failing_figure_command
   COMMAND ${run_fixture} ${fixtures}/failing-figure-command.md fail "the command for 'figures/99-bad.png' failed")
+# Exercises (book/filters/book.lua, top): a region an exercise covers is shown as the stub with
+# the reference in a collapsed <details>; shown openly, or pasted into the page, it stops the build.
+add_test(NAME book.fixture_exercise_listings_show_stub_and_solution
+  COMMAND ${run_fixture} ${fixtures}/exercise-listings.md pass
+    "exercises/01_advection/maccormack.glsl</code>, lines" ": no correction yet, the plain semi-Lagrangian step"
+    "<details class=\"solution\">" "<summary>Solution (exercise 01.2)</summary>"
+    "shaders/01_advection/maccormack.glsl</code>, lines" "<summary>Solution: sampleBilinear</summary>"
+    "Bilinear interpolation written out from four texelFetch")
+add_test(NAME book.fails_on_exercise_answer_listed_openly
+  COMMAND ${run_fixture} ${fixtures}/answer-listing-shown-openly.md fail
+    "99-fixture.md: the listing of shaders/lib/sampling.glsl region 'bilinear' is the answer of exercise 01.1")
+add_test(NAME book.fails_on_exercise_answer_pasted_into_page
+  COMMAND ${run_fixture} ${fixtures}/answer-pasted-into-page.md fail
+    "a code block shows the answer of exercise 00.1 (the diffusion stencil) openly: `return u + alpha * (east + west + north + south - 4.0 * u);` is from shaders/00_hello_grid/diffusion_stencil.glsl")
 
 get_property(book_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${book_tests} PROPERTIES LABELS book TIMEOUT 120)

@@ -7,6 +7,34 @@
 --       file (markers dropped, common indentation removed), captioned with the file's name.
 --       A missing file or region stops the build, naming it.
 --
+--   Exercises: the book never prints an exercise's answer openly. The manifest
+--   exercises/exercises.toml says, for each exercise, the reference file it stands in for
+--   (`reference`), the stub the learner edits (`file`) and, optionally, other listing regions
+--   that print the same code (`covers = ["path#region", ...]`, e.g. sampleBilinear in
+--   shaders/lib/sampling.glsl, which exercise 01.1 asks the reader to write). A listing is
+--   COVERED by an exercise when
+--     (a) its file is the exercise's reference file (any region of it, or the file whole), or
+--     (b) its "file#region" is one of the exercise's `covers`.
+--   A covered listing of kind (a) is shown as the stub's region of the same name (the stub marks
+--   the part the learner writes with the same `// [listing NAME]` markers), followed by the
+--   reference inside a collapsed `<details class="solution"><summary>Solution ...</summary>`
+--   that this filter adds. A covered listing of kind (b) has no stub to show: the page must put
+--   it inside a solution block itself,
+--       ::: solution
+--       ```{.glsl include="shaders/lib/sampling.glsl" region="bilinear"}
+--       ```
+--       :::
+--   which this filter turns into the same collapsed `<details>` (inside one, listings are shown
+--   as they are). Besides, an exercise's ANSWER LINES — the code lines of its reference file
+--   that its stub does not have, compared without spaces and comments, ignoring lines of fewer
+--   than 12 characters such as `}` — may not appear in any code the page shows outside a
+--   solution: another file's listing, a code block typed into the page, or inline code. (The
+--   lines of `covers` regions are not answer lines: a CPU twin shares loops and declarations
+--   with every other twin; those regions are refused whole instead.) The build FAILS, naming
+--   the page, the file, the region and
+--   the exercise, when a covered listing stands outside a solution with no stub region to stand
+--   for it, or when an answer line shows openly.
+--
 --   ```{.csv-table file="bench/00.csv" caption="..." columns="a,b" steps="0,100"}
 --   ```
 --       becomes a table of that CSV (written by a benchmark or a figure command into the
@@ -68,6 +96,48 @@ end
 ------------------------------------------------------------------------------------------
 -- Listings
 
+-- The exercises of exercises/exercises.toml, read with just enough TOML for its simple keys:
+-- `key = "value"` lines and the `covers = ["a", "b"]` list of each [[exercise]]; the multi-line strings
+-- (the hints) are skipped.
+local function load_exercises()
+  local lines = read_lines(root .. "/exercises/exercises.toml")
+  if not lines then return {} end  -- a course without exercises
+  local list, current, in_string, in_covers = {}, nil, false, false
+  for _, line in ipairs(lines) do
+    local _, quotes = line:gsub('"""', "")
+    if not in_string then
+      if line:match("^%s*%[%[exercise%]%]") then
+        current = { covers = {} }
+        list[#list + 1] = current
+      elseif current and quotes == 0 then
+        local key, value = line:match('^%s*([%w_]+)%s*=%s*"([^"]*)"%s*$')
+        if key then current[key] = value end
+        if line:match("^%s*covers%s*=%s*%[") then in_covers = true end
+      end
+      if in_covers then  -- the list may go on over several lines, up to its `]`
+        for item in line:gsub("^%s*covers%s*=", ""):gmatch('"([^"]*)"') do current.covers[#current.covers + 1] = item end
+        if line:find("]", 1, true) then in_covers = false end
+      end
+    end
+    if quotes % 2 == 1 then in_string = not in_string end
+  end
+  return list
+end
+
+local exercises = load_exercises()
+
+-- The exercise that covers a listing of `path` (region `name`, or nil for the whole file), and
+-- how: "reference" (kind a) or "covers" (kind b).
+local function covering(path, name)
+  for _, x in ipairs(exercises) do
+    if x.reference == path then return x, "reference" end
+    for _, c in ipairs(x.covers) do
+      if name and c == path .. "#" .. name then return x, "covers" end
+    end
+  end
+  return nil
+end
+
 local language_of = { glsl = "glsl", frag = "glsl", vert = "glsl", comp = "glsl", geom = "glsl",
                       cpp = "cpp", h = "cpp", hpp = "cpp", toml = "toml", sh = "bash", txt = "" }
 
@@ -124,17 +194,29 @@ local function dedent(lines)
   return result
 end
 
-local function listing(block)
-  local path = block.attributes.include
-  local name = block.attributes.region
+-- The lines a listing of `path` shows: region `name`, or the whole file without its markers.
+local function listing_lines(path, name)
   local lines = read_lines(root .. "/" .. path)
   if not lines then fail("listing file '" .. path .. "' not found (looked in " .. root .. "/" .. path .. ")") end
-  local body, first, last
-  if name then
-    body, first, last = region_lines(path, lines, name)
-  else
-    body, first, last = lines, 1, #lines
+  if name then return region_lines(path, lines, name) end
+  local body = {}
+  for _, line in ipairs(lines) do
+    if not marker(line) then body[#body + 1] = line end
   end
+  return body, 1, #lines
+end
+
+local function has_region(path, name)
+  for _, line in ipairs(read_lines(root .. "/" .. path) or {}) do
+    local kind, found = marker(line)
+    if kind == "start" and found == name then return true end
+  end
+  return false
+end
+
+-- A captioned listing of `path` (region `name`), its code block classed like `block`.
+local function listing_of(block, path, name, note)
+  local body, first, last = listing_lines(path, name)
   local classes = {}
   for _, c in ipairs(block.classes) do classes[#classes + 1] = c end
   if #classes == 0 then
@@ -142,9 +224,96 @@ local function listing(block)
     if language and language ~= "" then classes[1] = language end
   end
   local code = pandoc.CodeBlock(table.concat(dedent(body), "\n"), pandoc.Attr("", classes))
-  local caption = pandoc.Plain({ pandoc.Code(path), pandoc.Str(", lines " .. first .. "–" .. last) })
-  return pandoc.Div({ pandoc.Div({ caption }, pandoc.Attr("", { "listing-caption" })), code },
-                    pandoc.Attr(block.identifier, { "listing" }))
+  local caption = { pandoc.Code(path), pandoc.Str(", lines " .. first .. "–" .. last) }
+  if note then caption[#caption + 1] = pandoc.Str(note) end
+  return pandoc.Div({ pandoc.Div({ pandoc.Plain(caption) }, pandoc.Attr("", { "listing-caption" })), code },
+                    pandoc.Attr(block.identifier, { "listing" })), body
+end
+
+------------------------------------------------------------------------------------------
+-- Answers stay hidden
+
+-- A line of code as it is compared: no comment, no spaces.
+local function squeeze(line)
+  return (line:gsub("//.*$", ""):gsub("%s+", ""))
+end
+
+-- Every exercise's answer lines (see the top of this file), squeezed, with where each comes from.
+local answer_lines = {}
+do
+  for _, x in ipairs(exercises) do
+    local function add(line, source)
+      local code = squeeze(line)
+      if #code >= 12 and not code:match("^/%*") and not code:match("^%*") then
+        answer_lines[#answer_lines + 1] = { code = code, line = trim(line), source = source, exercise = x }
+      end
+    end
+    if x.reference and x.file then
+      local in_stub = {}
+      for _, line in ipairs(read_lines(root .. "/" .. x.file) or {}) do in_stub[squeeze(line)] = true end
+      for _, line in ipairs(read_lines(root .. "/" .. x.reference) or {}) do
+        if not in_stub[squeeze(line)] and not marker(line) then add(line, x.reference) end
+      end
+    end
+    for _, c in ipairs(x.covers) do
+      local path, name = c:match("^(.-)#(.+)$")
+      local lines = path and read_lines(root .. "/" .. path)
+      if not lines then
+        fail("exercises/exercises.toml: exercise " .. (x.id or "?") .. " covers '" .. c .. "', which is not an existing \"path#region\"")
+      end
+      region_lines(path, lines, name)  -- fails when the region is not there
+    end
+  end
+end
+
+-- Fails when `text`, code the page shows outside a solution, holds an exercise's answer line.
+local function refuse_answers(text, where)
+  local lines = {}
+  for line in (text .. "\n"):gmatch("(.-)\n") do lines[#lines + 1] = squeeze(line) end
+  for _, a in ipairs(answer_lines) do
+    local found = false
+    for _, line in ipairs(lines) do
+      if line:find(a.code, 1, true) then found = true; break end
+    end
+    if found then
+      fail(where .. " shows the answer of exercise " .. a.exercise.id .. " (" .. a.exercise.title .. ") openly: `" .. a.line ..
+           "` is from " .. a.source .. ". Put it inside a `::: solution` block, or show the stub " .. a.exercise.file)
+    end
+  end
+end
+
+local function solution(blocks, summary)
+  local out = { pandoc.RawBlock("html", '<details class="solution">\n<summary>' .. summary .. "</summary>") }
+  for _, b in ipairs(blocks) do out[#out + 1] = b end
+  out[#out + 1] = pandoc.RawBlock("html", "</details>")
+  return out
+end
+
+local function listing(block)
+  local path = block.attributes.include
+  local name = block.attributes.region
+  local where = "the listing of " .. path .. (name and (" region '" .. name .. "'") or "")
+  local x, how = covering(path, name)
+  if not x then
+    local shown, body = listing_of(block, path, name)
+    refuse_answers(table.concat(body, "\n"), where)
+    return shown
+  end
+  if how == "covers" then
+    fail(where .. " is the answer of exercise " .. x.id .. " (" .. x.title .. "; exercises/exercises.toml lists it under `covers`)" ..
+         " and stands outside a solution: put it inside a `::: solution` block")
+  end
+  if name and not has_region(x.file, name) then
+    fail(where .. " is the answer of exercise " .. x.id .. " (" .. x.title .. "), and its stub " .. x.file ..
+         " has no region '" .. name .. "' to show in its place: mark the part the learner writes with" ..
+         " `// [listing " .. name .. "]` ... `// [/listing]` in the stub")
+  end
+  local stub = listing_of(block, x.file, name, " — exercise " .. x.id .. ": you write this part (./course check " .. x.chapter .. ")")
+  stub.classes:insert("exercise-stub")
+  local reference = listing_of(block, path, name)
+  local out = { stub }
+  for _, b in ipairs(solution({ reference }, "Solution (exercise " .. x.id .. ")")) do out[#out + 1] = b end
+  return out
 end
 
 ------------------------------------------------------------------------------------------
@@ -270,11 +439,35 @@ end
 
 ------------------------------------------------------------------------------------------
 
+-- Top down, so that a solution block is seen before what it holds: what is inside one is shown
+-- as it is (listings without a stub, no answer refused), and nothing inside is visited again.
+traverse = "topdown"
+
+-- Listings inside a `::: solution` block: the real file, as it is.
+local inside_solution = {
+  CodeBlock = function(block)
+    if not block.attributes.include then return nil end
+    local shown = listing_of(block, block.attributes.include, block.attributes.region)
+    return shown
+  end,
+}
+
+function Div(div)
+  if not div.classes:includes("solution") then return nil end
+  local content = pandoc.walk_block(pandoc.Div(div.content), inside_solution).content
+  return solution(content, div.attributes.summary or "Solution"), false
+end
+
 function CodeBlock(block)
-  if block.attributes.include then return listing(block) end
-  if block.classes:includes("csv-table") then return csv_table(block) end
-  if block.classes:includes("figures") then return figures(block) end
+  if block.attributes.include then return listing(block), false end
+  if block.classes:includes("csv-table") then return csv_table(block), false end
+  if block.classes:includes("figures") then return figures(block), false end
   if block.attributes.region then fail("a code block has region=\"" .. block.attributes.region .. "\" but no include=\"file\"") end
+  refuse_answers(block.text, "a code block")
+end
+
+function Code(code)
+  refuse_answers(code.text, "the inline code `" .. code.text .. "`")
 end
 
 function Image(image)

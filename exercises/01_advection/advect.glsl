@@ -2,19 +2,18 @@
 // shaders/01_advection/advect.glsl when you run with --learner or ./course check. It replaces
 // the WHOLE file for every pass of the chapter, so it keeps all three functions: you write
 // sampleField's bilinear branch and backtrace(); advect() and the hardware branch stay as given.)
-//
+// exercises/01_advection/README.md says what to do; ./course hint 01.1 helps, a little more each
+// time you ask.
+// [listing advect]
 // Positions are in cells: cell (i, j) has its centre at (i + 0.5, j + 0.5). h = dt / dx turns a
 // velocity (texture channels .x, .y) into cells per step; a negative h traces forward in time
 // (MacCormack's backward step uses it).
 #include "lib/sampling.glsl"
 
 // The field at any position p, between cell centres too.
-// TODO 1 (the #else branch): bilinear interpolation between the four cell centres around p:
-//     q = p - 0.5        cell centres sit at integer q
-//     c = floor(q)       the cell below and to the west of p; f = q - c, both weights in [0, 1)
-//     value = mix(mix(cell c, cell c + (1, 0), f.x), mix(cell c + (0, 1), cell c + (1, 1), f.x), f.y)
-// Read each cell with fetchClamped(field, ivec2(...)): outside the grid it gives the edge cell,
-// so the dye beyond a wall is the dye at the wall.
+// TODO 1 (the #else branch): blend the four cell centres around p bilinearly. Read each cell
+// with fetchClamped(field, ivec2(...)): outside the grid it gives the edge cell, so the dye
+// beyond a wall is the dye at the wall.
 vec4 sampleField(sampler2D field, vec2 p) {
 #ifdef SF_HARDWARE_FILTER
     return sampleHardware(field, p);  // given: the texture unit's filter (--set sampling=hardware)
@@ -24,9 +23,8 @@ vec4 sampleField(sampler2D field, vec2 p) {
 }
 
 // Where the fluid now at p was one step ago.
-// TODO 2: the midpoint rule (RK2), reading the velocity with sampleField(velocity, x).xy:
-//     mid = p - (h / 2) u(p)     half a step back
-//     return p - h u(mid)        the whole step, with the velocity found half way
+// TODO 2: the midpoint rule (RK2): half a step back with the velocity at p, then the whole step
+// from p with the velocity found there. Read the velocity with sampleField(velocity, x).xy.
 vec2 backtrace(sampler2D velocity, vec2 p, float h) {
     return p;  // TODO: as if nothing moved
 }
@@ -35,3 +33,4 @@ vec2 backtrace(sampler2D velocity, vec2 p, float h) {
 vec4 advect(sampler2D field, sampler2D velocity, vec2 p, float h) {
     return sampleField(field, backtrace(velocity, p, h));
 }
+// [/listing]
