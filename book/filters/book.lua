@@ -303,6 +303,7 @@ local function listing(block)
     fail(where .. " is the answer of exercise " .. x.id .. " (" .. x.title .. "; exercises/exercises.toml lists it under `covers`)" ..
          " and stands outside a solution: put it inside a `::: solution` block")
   end
+  local reference = listing_of(block, path, name)  -- first, so that a missing region is named as such
   if name and not has_region(x.file, name) then
     fail(where .. " is the answer of exercise " .. x.id .. " (" .. x.title .. "), and its stub " .. x.file ..
          " has no region '" .. name .. "' to show in its place: mark the part the learner writes with" ..
@@ -310,7 +311,6 @@ local function listing(block)
   end
   local stub = listing_of(block, x.file, name, " — exercise " .. x.id .. ": you write this part (./course check " .. x.chapter .. ")")
   stub.classes:insert("exercise-stub")
-  local reference = listing_of(block, path, name)
   local out = { stub }
   for _, b in ipairs(solution({ reference }, "Solution (exercise " .. x.id .. ")")) do out[#out + 1] = b end
   return out
