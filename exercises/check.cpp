@@ -27,13 +27,25 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
-// A guess at what went wrong in one cell, from the value the step started with.
-std::string guess(float in, float expected, float got, float tolerance) {
-  if (!std::isfinite(got)) return " (not a number: a division by zero, or an unbounded value?)";
-  if (std::abs(got - in) <= tolerance) return " (unchanged input?)";
-  if (std::abs(got) <= tolerance) return " (zero?)";
-  const float change = expected - in, yours = got - in;
-  if (std::abs(yours + change) <= 0.01f * std::abs(change) + tolerance) return " (the right change with the wrong sign?)";
+// A guess at what went wrong, from the field the step started with. Each guess must hold for
+// (nearly) the whole grid: one cell that happens to keep its value says nothing about the shader.
+std::string guess(const cpu::Grid& in, const cpu::Grid& expected, const cpu::Grid& got, float tolerance,
+                  float worstGot) {
+  if (!std::isfinite(worstGot)) return " (not a number: a division by zero, or an unbounded value?)";
+  auto share = [&](auto&& holds) {
+    Eigen::Index n = 0;
+    for (Eigen::Index k = 0; k < got.size(); ++k) n += holds(in.data()[k], expected.data()[k], got.data()[k]);
+    return double(n) / double(got.size());
+  };
+  if (share([&](float i, float, float g) { return std::abs(g - i) <= tolerance; }) == 1.0) return " (unchanged input?)";
+  if (share([&](float, float, float g) { return std::abs(g) <= tolerance; }) == 1.0) return " (zero?)";
+  // The right change with the wrong sign, in the cells that change at all (99 %: rounding).
+  const double changing = share([&](float i, float e, float) { return std::abs(e - i) > tolerance; });
+  const double flipped = share([&](float i, float e, float g) {
+    const float change = e - i, yours = g - i;
+    return std::abs(change) > tolerance && std::abs(yours + change) <= 0.01f * std::abs(change) + tolerance;
+  });
+  if (changing > 0 && flipped >= 0.99 * changing) return " (the right change with the wrong sign?)";
   return "";
 }
 
@@ -107,7 +119,7 @@ CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cp
   const float e = expected(worstJ, worstI), g = got(worstJ, worstI);
   r += "; the worst, cell (" + std::to_string(worstI) + ", " + std::to_string(worstJ) + "): expected " +
        format("%.4f", e) + " (the CPU reference), your shader gave " + format("%.4f", g);
-  if (input) r += guess((*input)(worstJ, worstI), e, g, tolerance);
+  if (input && input->rows() == ny && input->cols() == nx) r += guess(*input, expected, got, tolerance, g);
   return {false, r};
 }
 

@@ -43,8 +43,9 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 
 // One case of a check: `got` (read back from the GPU) against `expected` (the CPU twin), every
 // cell within `tolerance`. `input` is the field the step started from; when given, the report
-// guesses what went wrong at the worst cell ("unchanged input?", "wrong sign?"). The report is
-// one line starting with "ok" or "FAIL" and naming `what`.
+// guesses what went wrong when the guess holds for the whole grid ("unchanged input?" when every
+// cell kept its value, "zero?", "wrong sign?" when every changing cell changed the other way).
+// The report is one line starting with "ok" or "FAIL" and naming `what`.
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
 

@@ -30,6 +30,43 @@ Grid wallField(int nx, int ny) {
   return u;
 }
 
+// ---- what wrong walls give, to name the mistake --------------------------------------------
+
+// One step of the right stencil whose neighbours beyond the walls are `outside(u, i, j)`
+// (i, j possibly off the grid), in place of the cell itself.
+template <class Outside>
+Grid stepWithWalls(const Grid& u, float alpha, Outside outside) {
+  const Eigen::Index ny = u.rows(), nx = u.cols();
+  auto at = [&](Eigen::Index i, Eigen::Index j) {
+    return i >= 0 && j >= 0 && i < nx && j < ny ? u(j, i) : outside(u, i, j);
+  };
+  Grid out(ny, nx);
+  for (Eigen::Index j = 0; j < ny; ++j)
+    for (Eigen::Index i = 0; i < nx; ++i)
+      out(j, i) = u(j, i) + alpha * (at(i + 1, j) + at(i - 1, j) + at(i, j + 1) + at(i, j - 1) - 4.0f * u(j, i));
+  return out;
+}
+
+struct WallMistake {
+  const char* looksLike;
+  Grid (*step)(const Grid&, float);
+};
+
+const WallMistake kWallMistakes[] = {
+    {"the neighbours beyond the walls read as 0, as texelFetch outside the texture often does (its\n"
+     "      result there is undefined): heat leaks out through every wall. Read the neighbours with\n"
+     "      fetchClamped, so that beyond a wall is the edge cell itself.",
+     [](const Grid& u, float alpha) { return stepWithWalls(u, alpha, [](const Grid&, Eigen::Index, Eigen::Index) { return 0.0f; }); }},
+    {"the neighbours wrap around to the opposite wall (a periodic grid): heat crosses from one wall\n"
+     "      to the other. Read the neighbours with fetchClamped, so that beyond a wall is the edge cell.",
+     [](const Grid& u, float alpha) {
+       return stepWithWalls(u, alpha, [](const Grid& g, Eigen::Index i, Eigen::Index j) {
+         const Eigen::Index nx = g.cols(), ny = g.rows();
+         return g((j + ny) % ny, (i + nx) % nx);
+       });
+     }},
+};
+
 // kSteps steps on the GPU (the pass reads its own last output, as in the chapter) and on the
 // CPU, compared after each step; the first wrong step is reported.
 CheckResult compareSteps(const std::string& name, sf::gl::Program& pass, const Grid& start, float alpha) {
@@ -47,9 +84,16 @@ CheckResult compareSteps(const std::string& name, sf::gl::Program& pass, const G
     state.swap();
     const Grid before = cpu;
     cpu = hello::diffuseStep(cpu, alpha);
-    result = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps),
-                                         state.read().downloadChannel(0), cpu, kTolerance, &before);
-    if (!result.passed) return result;
+    const Grid got = state.read().downloadChannel(0);
+    result = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), got,
+                                         cpu, kTolerance, &before);
+    if (result.passed) continue;
+    for (const WallMistake& m : kWallMistakes)
+      if (((got - m.step(before, alpha)).abs() <= kTolerance).all()) {
+        result.report += "\n      it looks like " + std::string(m.looksLike);
+        break;
+      }
+    return result;
   }
   return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0),
                                      cpu, kTolerance);

@@ -3,6 +3,10 @@
 //   01.1  backtrace() and sampleField() (advect.glsl) through semi_lagrangian.frag
 //   01.2  maccormack() (maccormack.glsl) through the forward, backward and correct passes
 // When a result is wrong, the report also says which common mistake it matches, if any.
+// Heun's rule in place of the midpoint rule is rejected on purpose, and the report says why: the
+// check compares cell by cell with the chapter's twin, which uses the midpoint rule (an exact
+// comparison names every mistake; a convergence-order check that accepted any RK2 would be
+// slower and looser). exercises/01_advection/README.md explains the choice to the learner.
 #include <unistd.h>
 
 #include <cmath>
@@ -182,51 +186,125 @@ CheckResult combine(const std::vector<CheckResult>& cases, const std::string& no
 
 // ---- 01.1: backtrace() and sampleField() --------------------------------------------------
 
-// One semi-Lagrangian step, traced and sampled the way some wrong answers do.
-struct Tracing {
-  bool euler = false;    // a single step with the velocity at p
-  bool swapped = false;  // u and v exchanged
-  bool nearest = false;  // every read takes the cell p lies in
-  float hSign = 1;       // -1: traced the wrong way
+// How some wrong answers read a field between cell centres; the defaults are sampleBilinear.
+struct Sampling {
+  bool nearest = false;       // every read takes the cell p lies in
+  float centre = 0.5f;        // cell centres sit at integer p - centre; 0: off by half a cell
+  bool weightsSwapped = false;  // 1 - f in place of f
+  enum { Floor, TruncateMinus, TruncateFract } cell = Floor;  // int() in place of floor(), f = q - c or fract(q)
+  bool zeroOutside = false;   // texelFetch beyond the walls (0 there) in place of fetchClamped
 };
 
-Grid traceWith(const Grid& phi, const Velocity& vel, float h, Tracing t) {
-  auto sample = [&](const Grid& g, Vec2 p) {
-    return t.nearest ? advection::fetchClamped(g, int(std::floor(p.x)), int(std::floor(p.y)))
-                     : advection::sampleBilinear(g, p);
+float sampleWith(const Grid& g, Vec2 p, const Sampling& s) {
+  auto get = [&](int i, int j) {
+    const bool inside = i >= 0 && j >= 0 && i < g.cols() && j < g.rows();
+    return s.zeroOutside && !inside ? 0.0f : advection::fetchClamped(g, i, j);
   };
+  if (s.nearest) return get(int(std::floor(p.x)), int(std::floor(p.y)));
+  const float qx = p.x - s.centre, qy = p.y - s.centre;
+  float cx = std::floor(qx), cy = std::floor(qy), fx = qx - cx, fy = qy - cy;
+  if (s.cell != Sampling::Floor) {
+    cx = std::trunc(qx), cy = std::trunc(qy);
+    if (s.cell == Sampling::TruncateMinus) fx = qx - cx, fy = qy - cy;  // negative below zero: extrapolates
+  }
+  if (s.weightsSwapped) fx = 1.0f - fx, fy = 1.0f - fy;
+  const int i = int(cx), j = int(cy);
+  auto mix = [](float a, float b, float t) { return a * (1.0f - t) + b * t; };  // GLSL's mix
+  return mix(mix(get(i, j), get(i + 1, j), fx), mix(get(i, j + 1), get(i + 1, j + 1), fx), fy);
+}
+
+// One semi-Lagrangian step, traced and sampled the way some wrong answers do.
+struct Tracing {
+  enum { Midpoint, Euler, Heun } rule = Midpoint;
+  float midpointStep = 0.5f;  // how far the midpoint rule goes for its velocity: 1 = the whole step
+  bool swapped = false;       // u and v exchanged
+  float hSign = 1;            // -1: traced the wrong way
+  Sampling sampling;          // how the field and the velocity are read
+};
+
+Grid traceWith(const Grid& phi, const Velocity& vel, float h, const Tracing& t) {
   auto velocityAt = [&](Vec2 p) {
-    const float u = sample(vel.u, p), v = sample(vel.v, p);
+    const float u = sampleWith(vel.u, p, t.sampling), v = sampleWith(vel.v, p, t.sampling);
     return t.swapped ? Vec2{v, u} : Vec2{u, v};
   };
+  auto back = [](Vec2 p, float k, Vec2 u) { return Vec2{p.x - k * u.x, p.y - k * u.y}; };
   h *= t.hSign;
   Grid out(phi.rows(), phi.cols());
   for (Eigen::Index j = 0; j < phi.rows(); ++j)
     for (Eigen::Index i = 0; i < phi.cols(); ++i) {
       const Vec2 p = centre(i, j);
-      Vec2 u = velocityAt(p);
-      if (!t.euler) u = velocityAt({p.x - 0.5f * h * u.x, p.y - 0.5f * h * u.y});
-      out(j, i) = sample(phi, {p.x - h * u.x, p.y - h * u.y});
+      const Vec2 u = velocityAt(p);
+      Vec2 from;
+      if (t.rule == Tracing::Euler) {
+        from = back(p, h, u);
+      } else if (t.rule == Tracing::Heun) {  // the average of the velocities at p and at Euler's point
+        const Vec2 w = velocityAt(back(p, h, u));
+        from = back(p, h, {0.5f * (u.x + w.x), 0.5f * (u.y + w.y)});
+      } else {
+        from = back(p, h, velocityAt(back(p, t.midpointStep * h, u)));
+      }
+      out(j, i) = sampleWith(phi, from, t.sampling);
     }
   return out;
 }
 
 std::vector<Mistake> tracingMistakes(const Velocity& vel, float h) {
   auto with = [&](Tracing t) { return [&vel, h, t](const Grid& phi) { return traceWith(phi, vel, h, t); }; };
+  auto sampled = [](Sampling s) {
+    Tracing t;
+    t.sampling = s;
+    return t;
+  };
+  Tracing euler, heun, fullStep, swapped, backwards;
+  euler.rule = Tracing::Euler;
+  heun.rule = Tracing::Heun;
+  fullStep.midpointStep = 1;
+  swapped.swapped = true;
+  backwards.hSign = -1;
+  Sampling nearest, offByHalf, weightsSwapped, truncated, truncatedFract, zeroOutside;
+  nearest.nearest = true;
+  offByHalf.centre = 0;
+  weightsSwapped.weightsSwapped = true;
+  truncated.cell = Sampling::TruncateMinus;
+  truncatedFract.cell = Sampling::TruncateFract;
+  zeroOutside.zeroOutside = true;
+  const std::string truncation =
+      "int() in place of floor() for the cell below and to the west of p: the two differ below zero,\n"
+      "      where the departure points beyond the west and the south wall land (int() goes up to\n"
+      "      the next whole number there, floor() down), so the cells and weights there are wrong.";
   return {
       {"the dye did not move: backtrace() must return where the fluid came from, not p itself.",
        [](const Grid& phi) { return phi; }},
-      {"a single Euler step, p - h u(p). The chapter traces back by the midpoint rule (RK2), and so must\n"
-       "      you: mid = p - (h/2) u(p), then p - h u(mid). Euler's error grows with the turn of the flow.",
-       with({true, false, false, 1})},
-      {"the step went the wrong way, p + h u: the fluid now at p came from upstream, p - h u.",
-       with({false, false, false, -1})},
-      {"u and v swapped: .x of the velocity is the speed along x (to the east), .y along y.",
-       with({false, true, false, 1})},
+      {"a single Euler step, one step back with the velocity at p. The chapter traces back by the\n"
+       "      midpoint rule (RK2), and so must you: half a step back for the velocity, then the whole step\n"
+       "      from p with it. Euler's error grows with the turn of the flow.",
+       with(euler)},
+      {"the whole step taken to find the midpoint's velocity: the midpoint rule goes only HALF a step\n"
+       "      back from p for it, then takes the whole step from p with the velocity found there.",
+       with(fullStep)},
+      {"Heun's rule (the average of the velocities at p and at the Euler departure point). It is a\n"
+       "      sound second-order method, but this exercise asks for the midpoint rule: the check compares\n"
+       "      your pass cell by cell with the chapter's CPU twin, which uses it, and the two rules part\n"
+       "      where the path leaves the grid (exercises/01_advection/README.md says more).",
+       with(heun)},
+      {"the step went the wrong way, p + h u: the fluid now at p came from upstream, p - h u.", with(backwards)},
+      {"u and v swapped: .x of the velocity is the speed along x (to the east), .y along y.", with(swapped)},
       {"nearest-cell reads: between cell centres sampleField() must blend the four cells around p\n"
        "      (bilinear). Or did it use the texture unit (sampleHardware) although SF_HARDWARE_FILTER\n"
        "      is not defined? This check's textures do not filter.",
-       with({false, false, true, 1})},
+       with(sampled(nearest))},
+      {"every read is off by half a cell: cell (i, j) has its centre at (i + 0.5, j + 0.5), so the\n"
+       "      four centres around p and the weights must be found from p - 0.5, not from p.",
+       with(sampled(offByHalf))},
+      {"the bilinear weights swapped: the cell to the east (north) weighs f, how far p lies past the\n"
+       "      centre of cell c towards it, and the cell c itself 1 - f, not the other way round.",
+       with(sampled(weightsSwapped))},
+      {truncation, with(sampled(truncated))},
+      {truncation, with(sampled(truncatedFract))},
+      {"the cells beyond the walls read as 0, as texelFetch outside the texture often does (its result\n"
+       "      there is undefined): departure points near a wall leave the grid. Read every cell with\n"
+       "      fetchClamped, which gives the edge cell beyond a wall.",
+       with(sampled(zeroOutside))},
   };
 }
 
@@ -300,8 +378,9 @@ Mask ambiguousCells(const Velocity& vel, float h) {
 }
 
 // MacCormack's last step with `weight` times (phi_n - phi_back) added to phi_hat, clamped to the
-// departure cells' range when `clampToRange` (weight 0.5 and the limiter's flag: the chapter's).
-Grid correctWith(const Grid& phi, const Velocity& vel, float h, float weight, bool clampToRange) {
+// departure cells' range when `clampToRange` (weight 0.5 and the limiter's flag: the chapter's),
+// or to [0, 1] when `clampToUnit`.
+Grid correctWith(const Grid& phi, const Velocity& vel, float h, float weight, bool clampToRange, bool clampToUnit = false) {
   const Grid forward = advection::semiLagrangian(phi, vel, h);
   const Grid backward = advection::semiLagrangian(forward, vel, -h);
   Grid out(phi.rows(), phi.cols());
@@ -313,6 +392,7 @@ Grid correctWith(const Grid& phi, const Velocity& vel, float h, float weight, bo
         advection::cellRange(phi, advection::backtrace(vel, centre(i, j), h), lo, hi);
         value = std::clamp(value, lo, hi);
       }
+      if (clampToUnit) value = std::clamp(value, 0.0f, 1.0f);
       out(j, i) = value;
     }
   return out;
@@ -328,8 +408,12 @@ std::vector<Mistake> correctionMistakes(const Velocity& vel, float h, bool limit
        "      (phi_n - phi_back) / 2, not its opposite.", with(-0.5f, limiter)},
       {"the whole of (phi_n - phi_back) added: it is twice one step's error, so add half of it.", with(1, limiter)},
   };
-  if (limiter)
+  if (limiter) {
     out.push_back({"the limiter is missing: with limit true, clamp the corrected value to [lo, hi].", with(0.5f, false)});
+    out.push_back({"clamped to a fixed range [0, 1]: the limiter clamps to [lo, hi], the range of the four cells\n"
+                   "      around the departure point, which is narrower wherever the field is not flat.",
+                   [&vel, h](const Grid& phi) { return correctWith(phi, vel, h, 0.5f, false, true); }});
+  }
   else
     out.push_back({"clamped although limit is false (then the pass leaves lo = hi = 0): clamp only when limit is true.",
                    [](const Grid& phi) { return Grid(Grid::Zero(phi.rows(), phi.cols())); }});

@@ -47,6 +47,7 @@ struct Wrong {
   const char* name;
   std::string body;
   bool onlyWalls;  // the answer is right inside and wrong only along the walls
+  const char* mustSay = nullptr;  // what the report must say about the mistake; nullptr: no diagnosis required
 };
 
 // Test names and failure messages show the variant's name, not its bytes.
@@ -91,16 +92,26 @@ TEST_P(TrivialAnswer, IsRejected) {
   if (w.onlyWalls) {
     EXPECT_NE(r.report.find("on the edge of the grid"), std::string::npos) << r.report;
   }
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
+  // "unchanged input?" only when the answer really returns its input.
+  if (std::string(w.name) != "InputUnchanged") {
+    EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Exercise00_1, TrivialAnswer,
     ::testing::Values(
-        Wrong{"InputUnchanged", stencil(kClamped, "u"), false},
+        Wrong{"InputUnchanged", stencil(kClamped, "u"), false, "unchanged input?"},
         Wrong{"Zero", stencil(kClamped, "0.0"), false},
-        Wrong{"WrongSign", stencil(kClamped, "u - alpha * " + kLaplacian), false},
-        Wrong{"WrapAround", stencil(kWrapped, "u + alpha * " + kLaplacian), true},
-        Wrong{"ZeroOutside", stencil(kZeroOutside, "u + alpha * " + kLaplacian), true},
+        Wrong{"WrongSign", stencil(kClamped, "u - alpha * " + kLaplacian), false, "wrong sign?"},
+        Wrong{"WrapAround", stencil(kWrapped, "u + alpha * " + kLaplacian), true, "wrap around to the opposite wall"},
+        Wrong{"ZeroOutside", stencil(kZeroOutside, "u + alpha * " + kLaplacian), true, "beyond the walls read as 0"},
+        // texelFetch itself, as a learner writes it: outside the texture its result is undefined;
+        // llvmpipe (and most GPUs) give 0, which the check names, but any value fails it.
+        Wrong{"PlainTexelFetch", stencil("#define get(f, p) texelFetch(f, p, 0).r\n", "u + alpha * " + kLaplacian), true},
         Wrong{"ReflectingWalls", stencil(kReflected, "u + alpha * " + kLaplacian), true},
         Wrong{"FixedAlpha", stencil(kClamped, "u + 0.23 * " + kLaplacian), false},
         // x and y exchanged: the check's grids are not square, so this shows.

@@ -46,6 +46,12 @@ std::string bilinear(const std::string& get, const std::string& w = "f") {
          "    return mix(mix(get(c), get(c + ivec2(1, 0)), w.x), mix(get(c + ivec2(0, 1)), get(c + ivec2(1, 1)), w.x), w.y);\n"
          "#undef get\n";
 }
+// Bilinear with the cell reads clamped, from q = `shifted`, cell `cell` and weights `weights`.
+std::string bilinearFrom(const std::string& shifted, const std::string& cell, const std::string& weights) {
+  return "    vec2 q = " + shifted + ";\n    ivec2 c = ivec2(" + cell + ");\n    vec2 f = " + weights + ";\n"
+         "    return mix(mix(fetchClamped(field, c), fetchClamped(field, c + ivec2(1, 0)), f.x),\n"
+         "               mix(fetchClamped(field, c + ivec2(0, 1)), fetchClamped(field, c + ivec2(1, 1)), f.x), f.y);\n";
+}
 const std::string kClamped = "fetchClamped(field, c)";
 const std::string kZeroOutside =
     "(all(greaterThanEqual(c, ivec2(0))) && all(lessThan(c, textureSize(field, 0))) ? texelFetch(field, c, 0) : vec4(0.0))";
@@ -77,6 +83,10 @@ void expectRejected(const Wrong& w, const std::string& check, const std::string&
   EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
   if (w.mustSay) {
     EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
+  // "unchanged input?" only when the answer returns its input, as the shipped stub does.
+  if (std::string(w.name) != "NoMotion") {
+    EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
   }
 }
 
@@ -132,15 +142,31 @@ INSTANTIATE_TEST_SUITE_P(
         Wrong{"FixedH", advectFile(kSample, "    float k = 2.5;\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
                                             "    return p - k * sampleField(velocity, mid).xy;\n"), nullptr},
         Wrong{"SwappedComponents", advectFile(kSample, midpoint("sampleField(velocity, x).yx")), "u and v swapped"},
+        // The full step taken instead of the half step to the midpoint.
         Wrong{"MidpointAWholeStepBack", advectFile(kSample, "    vec2 mid = p - h * sampleField(velocity, p).xy;\n"
-                                                            "    return p - h * sampleField(velocity, mid).xy;\n"), nullptr},
+                                                            "    return p - h * sampleField(velocity, mid).xy;\n"),
+              "the whole step taken to find the midpoint"},
+        // Heun's rule: second order too, but not the chapter's rule; the check says why it asks
+        // for the midpoint rule (the two part where the path leaves the grid).
+        Wrong{"Heun", advectFile(kSample, "    vec2 u0 = sampleField(velocity, p).xy;\n"
+                                          "    vec2 u1 = sampleField(velocity, p - h * u0).xy;\n"
+                                          "    return p - h * 0.5 * (u0 + u1);\n"),
+              "Heun's rule"},
         Wrong{"NearestCell", advectFile("    return fetchClamped(field, ivec2(floor(p)));\n", midpoint()), "nearest-cell"},
         // Always the texture unit, whatever SF_HARDWARE_FILTER says: the check's textures do not
         // filter, so this reads the nearest cell.
         Wrong{"HardwareOnly", advectFile("    return sampleHardware(field, p);\n", midpoint()), "nearest-cell"},
         Wrong{"VelocityByTexelFetch", advectFile(kSample, midpoint("texelFetch(velocity, ivec2(x), 0).xy")), nullptr},
-        Wrong{"BilinearZeroOutside", advectFile(bilinear(kZeroOutside), midpoint()), nullptr},
-        Wrong{"BilinearWeightsFlipped", advectFile(bilinear(kClamped, "1.0 - f"), midpoint()), nullptr}),
+        Wrong{"BilinearZeroOutside", advectFile(bilinear(kZeroOutside), midpoint()), "beyond the walls read as 0"},
+        Wrong{"BilinearWeightsFlipped", advectFile(bilinear(kClamped, "1.0 - f"), midpoint()), "bilinear weights swapped"},
+        // Cell centres taken at whole numbers: every read half a cell off.
+        Wrong{"BilinearOffByHalfACell", advectFile(bilinearFrom("p", "floor(q)", "q - floor(q)"), midpoint()), "off by half a cell"},
+        // int() truncates towards zero: right for positive positions, wrong beyond the west and
+        // south walls, where departure points are negative. Two ways to write the weights.
+        Wrong{"BilinearIntNotFloor", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "q - vec2(ivec2(q))"), midpoint()),
+              "int() in place of floor()"},
+        Wrong{"BilinearIntNotFloorFract", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "fract(q)"), midpoint()),
+              "int() in place of floor()"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // ---- 01.2 ---------------------------------------------------------------------------------
@@ -196,7 +222,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Fails on the sharp-edged case with the limiter on, where the correction overshoots.
         Wrong{"LimiterMissing", macCormackFile("corrected"), "the limiter is missing"},
         Wrong{"LimiterAlwaysOn", macCormackFile("clamp(corrected, lo, hi)"), "clamped although limit is false"},
-        Wrong{"ClampToZeroOne", macCormackFile("limit ? clamp(corrected, 0.0, 1.0) : corrected"), nullptr},
+        Wrong{"ClampToZeroOne", macCormackFile("limit ? clamp(corrected, 0.0, 1.0) : corrected"), "a fixed range [0, 1]"},
         Wrong{"BfeccCompensationInstead", macCormackFile("phiN + 0.5 * (phiN - phiBack)"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
 

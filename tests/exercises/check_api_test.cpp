@@ -54,3 +54,18 @@ TEST(CompareGrids, SaysWhenOnlyTheEdgeIsWrong) {
   EXPECT_FALSE(r.passed);
   EXPECT_NE(r.report.find("all of them on the edge"), std::string::npos) << r.report;
 }
+
+TEST(CompareGrids, NoUnchangedInputGuessWhenOnlyTheWorstCellKeptItsValue) {
+  // Every cell changes but the worst one, which happens to keep its input: the input was not
+  // returned unchanged, and the report must not say so.
+  Grid input(3, 4), expected(3, 4);
+  for (Eigen::Index k = 0; k < input.size(); ++k) input.data()[k] = 0.1f * float(k), expected.data()[k] = 0.1f * float(k) + 0.05f;
+  expected(1, 2) = input(1, 2) + 0.5f;  // the worst cell: expected to change most
+  Grid got = expected;
+  got(1, 2) = input(1, 2);  // ... and left as it was
+  got(0, 0) = expected(0, 0) + 0.01f;
+  const auto r = compareGrids("one cell kept", got, expected, 1e-5f, &input);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.report.find("cell (2, 1)"), std::string::npos) << r.report;
+  EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
+}
