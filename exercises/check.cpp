@@ -49,6 +49,20 @@ std::string guess(const cpu::Grid& in, const cpu::Grid& expected, const cpu::Gri
   return "";
 }
 
+// The optional `covers` list of one [[exercise]]: "path#region" strings.
+std::vector<std::string> coveredRegions(const app::Scene& toml, const toml::table& exercise) {
+  std::vector<std::string> out;
+  const toml::node* node = exercise.get("covers");
+  if (!node) return out;
+  if (!node->as_array()) toml.fail(*node, "'covers' must be a list of \"path#region\" strings");
+  for (const toml::node& item : *node->as_array()) {
+    const auto* text = item.as_string();
+    if (!text || text->get().find('#') == std::string::npos) toml.fail(item, "each 'covers' entry must be \"path#region\"");
+    out.push_back(text->get());
+  }
+  return out;
+}
+
 // The `hints` array of one [[exercise]]: non-empty strings, each without the blank lines that
 // TOML's multi-line strings leave at their ends.
 std::vector<std::string> hintTiers(const app::Scene& toml, const toml::table& exercise) {
@@ -140,7 +154,7 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
       return v;
     };
     Exercise x{required("id"),    required("chapter"), required("title"), required("file"), required("reference"),
-               required("check"), hintTiers(toml, *t), required("expected")};
+               required("check"), coveredRegions(toml, *t), hintTiers(toml, *t), required("expected")};
     if (x.id.rfind(x.chapter + ".", 0) != 0) toml.fail(*t, "id '" + x.id + "' must start with its chapter, '" + x.chapter + ".'");
     if (!ids.insert(x.id).second) toml.fail(*t, "a second exercise with id '" + x.id + "'");
     out.push_back(std::move(x));

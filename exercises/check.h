@@ -4,8 +4,13 @@
 // Adding an exercise to chapter NN: put the stub at exercises/NN_name/<same path as in shaders/>,
 // write its check in exercises/NN_name/checks.cpp (CMake finds that file and links it with the
 // chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern), explain the task in
-// exercises/NN_name/README.md, and add an [[exercise]] to exercises.toml. tests/exercises then
-// checks that the reference passes and the stub fails; add the trivial answers it must reject.
+// exercises/NN_name/README.md (the idea, not the answer: the book links it), and add an
+// [[exercise]] to exercises.toml with hints in tiers (idea, formula, code). Mark the part the
+// learner writes with the reference's `// [listing NAME]` markers in the stub, so that the book
+// shows the stub there and the reference behind a solution (book/filters/book.lua), and list in
+// `covers` any other region that prints the answer (a CPU twin). tests/exercises then checks that
+// the reference passes and the stub fails; add the wrong answers it must reject, and for each
+// common mistake a Mistake the check recognises, so that its report names it.
 #pragma once
 
 #include <filesystem>
@@ -61,6 +66,7 @@ struct Exercise {
   std::string file;       // what the learner edits, relative to the repository root
   std::string reference;  // the real file it stands in for (shaders/...), same path below the root
   std::string check;      // the registered check's name
+  std::vector<std::string> covers;  // other listing regions, "path#region", that hold the answer (the book hides them)
   std::vector<std::string> hints;  // tiers, each giving away more: the idea, the formula, the code
   std::string expected;   // one line: what a solution does
 };

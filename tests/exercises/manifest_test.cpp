@@ -2,6 +2,9 @@
 // the learner's file mirrors the reference path so that the --learner roots find it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include "app/errors.h"
 #include "check.h"
 #include "support.h"
@@ -29,6 +32,40 @@ TEST(Manifest, EveryExerciseIsComplete) {
     ASSERT_EQ(x.reference.rfind("shaders/", 0), 0u) << x.reference;
     EXPECT_EQ(x.file.substr(std::string("exercises/").size()), x.reference.substr(std::string("shaders/").size()));
     EXPECT_EQ(x.file.substr(10, 2), x.chapter) << "the file lies in its chapter's folder";
+  }
+}
+
+namespace {
+// The names of the `// [listing NAME]` regions of a file (book/filters/book.lua reads them).
+std::vector<std::string> listingRegions(const fs::path& file) {
+  std::vector<std::string> names;
+  std::istringstream text(sf::test::readText(file));
+  const std::string start = "[listing ";
+  for (std::string line; std::getline(text, line);) {
+    const auto at = line.find(start);
+    if (at == std::string::npos) continue;
+    const auto end = line.find(']', at);
+    names.push_back(line.substr(at + start.size(), end - at - start.size()));
+  }
+  return names;
+}
+}  // namespace
+
+TEST(Manifest, StubsMarkTheReferencesListingRegions) {
+  // The book shows the stub's region in place of the reference's: each must be there.
+  const fs::path root = sf::sourceRoot();
+  for (const auto& x : loadManifest(manifestPath())) {
+    SCOPED_TRACE("exercise " + x.id);
+    const auto reference = listingRegions(root / x.reference);
+    EXPECT_FALSE(reference.empty()) << x.reference << " has no listing region for the book";
+    EXPECT_EQ(listingRegions(root / x.file), reference) << x.file << " must mark the same regions as " << x.reference;
+    for (const auto& covered : x.covers) {
+      const auto hash = covered.find('#');
+      const fs::path file = root / covered.substr(0, hash);
+      ASSERT_TRUE(fs::is_regular_file(file)) << covered;
+      const auto regions = listingRegions(file);
+      EXPECT_NE(std::find(regions.begin(), regions.end(), covered.substr(hash + 1)), regions.end()) << covered;
+    }
   }
 }
 
