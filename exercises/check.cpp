@@ -162,6 +162,17 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
   return out;
 }
 
+std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
+                        float tolerance, double share) {
+  for (const Mistake& m : mistakes) {
+    const cpu::Grid mistaken = m.step(before);
+    if (mistaken.rows() != got.rows() || mistaken.cols() != got.cols()) continue;
+    const auto same = ((got - mistaken).abs() <= tolerance).count();
+    if (double(same) >= share * double(got.size())) return "\n      it looks like " + m.looksLike;
+  }
+  return "";
+}
+
 cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);

@@ -10,7 +10,7 @@
 // shows the stub there and the reference behind a solution (book/filters/book.lua), and list in
 // `covers` any other region that prints the answer (a CPU twin). tests/exercises then checks that
 // the reference passes and the stub fails; add the wrong answers it must reject, and for each
-// common mistake a Mistake the check recognises, so that its report names it.
+// common mistake a Mistake (below) that the check passes to nameMistake, so that its report names it.
 #pragma once
 
 #include <filesystem>
@@ -53,6 +53,20 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 // The report is one line starting with "ok" or "FAIL" and naming `what`.
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
+
+// A common mistake a check can recognise: what one step from `before` gives when it is made, and
+// the words that name it for the learner ("a single Euler step, ...": what the code probably
+// does, and the way out).
+struct Mistake {
+  std::string looksLike;
+  std::function<cpu::Grid(const cpu::Grid& before)> step;
+};
+
+// For a failed case: the first of `mistakes` whose step from `before` gives `got` within
+// `tolerance` in at least `share` of the cells, as a line to add to the report
+// ("\n      it looks like ..."); "" when none does.
+std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
+                        float tolerance, double share = 1.0);
 
 // Values uniform in [0, 1) on an nx x ny grid, the same for a seed: every cell differs from its
 // neighbours, so every wrong weight in a stencil shows.

@@ -47,25 +47,23 @@ Grid stepWithWalls(const Grid& u, float alpha, Outside outside) {
   return out;
 }
 
-struct WallMistake {
-  const char* looksLike;
-  Grid (*step)(const Grid&, float);
-};
-
-const WallMistake kWallMistakes[] = {
-    {"the neighbours beyond the walls read as 0, as texelFetch outside the texture often does (its\n"
-     "      result there is undefined): heat leaks out through every wall. Read the neighbours with\n"
-     "      fetchClamped, so that beyond a wall is the edge cell itself.",
-     [](const Grid& u, float alpha) { return stepWithWalls(u, alpha, [](const Grid&, Eigen::Index, Eigen::Index) { return 0.0f; }); }},
-    {"the neighbours wrap around to the opposite wall (a periodic grid): heat crosses from one wall\n"
-     "      to the other. Read the neighbours with fetchClamped, so that beyond a wall is the edge cell.",
-     [](const Grid& u, float alpha) {
-       return stepWithWalls(u, alpha, [](const Grid& g, Eigen::Index i, Eigen::Index j) {
-         const Eigen::Index nx = g.cols(), ny = g.rows();
-         return g((j + ny) % ny, (i + nx) % nx);
-       });
-     }},
-};
+// The walls done wrong, each as one step with `alpha` and the words that name it.
+std::vector<sf::exercises::Mistake> wallMistakes(float alpha) {
+  auto zero = [](const Grid&, Eigen::Index, Eigen::Index) { return 0.0f; };
+  auto wrapped = [](const Grid& g, Eigen::Index i, Eigen::Index j) {
+    const Eigen::Index nx = g.cols(), ny = g.rows();
+    return g((j + ny) % ny, (i + nx) % nx);
+  };
+  return {
+      {"the neighbours beyond the walls read as 0, as texelFetch outside the texture often does (its\n"
+       "      result there is undefined): heat leaks out through every wall. Read the neighbours with\n"
+       "      fetchClamped, so that beyond a wall is the edge cell itself.",
+       [=](const Grid& u) { return stepWithWalls(u, alpha, zero); }},
+      {"the neighbours wrap around to the opposite wall (a periodic grid): heat crosses from one wall\n"
+       "      to the other. Read the neighbours with fetchClamped, so that beyond a wall is the edge cell.",
+       [=](const Grid& u) { return stepWithWalls(u, alpha, wrapped); }},
+  };
+}
 
 // kSteps steps on the GPU (the pass reads its own last output, as in the chapter) and on the
 // CPU, compared after each step; the first wrong step is reported.
@@ -88,11 +86,7 @@ CheckResult compareSteps(const std::string& name, sf::gl::Program& pass, const G
     result = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), got,
                                          cpu, kTolerance, &before);
     if (result.passed) continue;
-    for (const WallMistake& m : kWallMistakes)
-      if (((got - m.step(before, alpha)).abs() <= kTolerance).all()) {
-        result.report += "\n      it looks like " + std::string(m.looksLike);
-        break;
-      }
+    result.report += sf::exercises::nameMistake(got, before, wallMistakes(alpha), kTolerance);
     return result;
   }
   return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0),

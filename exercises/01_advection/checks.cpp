@@ -123,17 +123,11 @@ void semiLagrangian(const Program& pass, const Field& in, const Field& velocity,
 
 // ---- what wrong answers give, to name the mistake -----------------------------------------
 
-struct Mistake {
-  std::string looksLike;            // what the learner's code probably does, and the way out
-  std::function<Grid(const Grid&)> step;  // what one step from `before` gives with that mistake
-};
+using sf::exercises::Mistake;
 
-// True when `got` equals what `mistake` gives in 99 % of the cells (a few cells may differ by
-// rounding where nearest-cell reads jump from one cell to the next).
-bool matches(const Grid& got, const Grid& mistaken) {
-  const auto same = ((got - mistaken).abs() <= kTolerance).count();
-  return same >= 0.99 * double(got.size());
-}
+// A mistake is recognised when it gives the learner's result in 99 % of the cells: a few cells may
+// differ by rounding where nearest-cell reads jump from one cell to the next.
+constexpr double kMistakeShare = 0.99;
 
 // Cells left out of a comparison (true = not compared).
 using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -165,11 +159,7 @@ CheckResult compareSteps(const Case& c, const Velocity& vel, const std::function
       if (diff > worst) worst = diff, worstGot = got, worstExpected = expected;
       continue;
     }
-    for (const Mistake& m : mistakes)
-      if (matches(got, m.step(before))) {
-        r.report += "\n      it looks like " + m.looksLike;
-        break;
-      }
+    r.report += sf::exercises::nameMistake(got, before, mistakes, kTolerance, kMistakeShare);
     return r;
   }
   return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", worstGot, worstExpected, kTolerance);

@@ -69,3 +69,18 @@ TEST(CompareGrids, NoUnchangedInputGuessWhenOnlyTheWorstCellKeptItsValue) {
   EXPECT_NE(r.report.find("cell (2, 1)"), std::string::npos) << r.report;
   EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
 }
+
+TEST(NameMistake, NamesTheFirstMistakeThatGivesTheResult) {
+  const Grid before = Grid::Constant(4, 4, 0.5f);
+  const std::vector<sf::exercises::Mistake> mistakes = {
+      {"doubled", [](const Grid& g) { return Grid(2.0f * g); }},
+      {"halved", [](const Grid& g) { return Grid(0.5f * g); }},
+  };
+  EXPECT_EQ(sf::exercises::nameMistake(Grid::Constant(4, 4, 0.25f), before, mistakes, 1e-5f), "\n      it looks like halved");
+  EXPECT_EQ(sf::exercises::nameMistake(Grid::Constant(4, 4, 0.3f), before, mistakes, 1e-5f), "");
+  // One cell in 16 off: recognised only when the share allows it.
+  Grid almost = Grid::Constant(4, 4, 1.0f);
+  almost(0, 0) = 0.9f;
+  EXPECT_EQ(sf::exercises::nameMistake(almost, before, mistakes, 1e-5f), "");
+  EXPECT_EQ(sf::exercises::nameMistake(almost, before, mistakes, 1e-5f, 0.9), "\n      it looks like doubled");
+}
