@@ -42,7 +42,7 @@ add_test(NAME book.fixture_exercise_listings_show_stub_and_solution
     "Bilinear interpolation written out from four texelFetch")
 add_test(NAME book.fails_on_exercise_answer_listed_openly
   COMMAND ${run_fixture} ${fixtures}/answer-listing-shown-openly.md fail
-    "99-fixture.md: the listing of shaders/lib/sampling.glsl region 'bilinear' is the answer of exercise 01.1")
+    "99-fixture.md: the listing of shaders/lib/sampling.glsl region 'bilinear' holds the answer of exercise 01.1")
 add_test(NAME book.fails_on_exercise_answer_pasted_into_page
   COMMAND ${run_fixture} ${fixtures}/answer-pasted-into-page.md fail
     "a code block shows the answer of exercise 00.1 (the diffusion stencil) openly: `return u + alpha * (east + west + north + south - 4.0 * u);` is from shaders/00_hello_grid/diffusion_stencil.glsl")

@@ -14,7 +14,8 @@
 --   shaders/lib/sampling.glsl, which exercise 01.1 asks the reader to write). A listing is
 --   COVERED by an exercise when
 --     (a) its file is the exercise's reference file (any region of it, or the file whole), or
---     (b) its "file#region" is one of the exercise's `covers`.
+--     (b) its "file#region" is one of the exercise's `covers` (or it is the whole of a file
+--         that holds one of them).
 --   A covered listing of kind (a) is shown as the stub's region of the same name (the stub marks
 --   the part the learner writes with the same `// [listing NAME]` markers), followed by the
 --   reference inside a collapsed `<details class="solution"><summary>Solution ...</summary>`
@@ -31,9 +32,8 @@
 --   solution: another file's listing, a code block typed into the page, or inline code. (The
 --   lines of `covers` regions are not answer lines: a CPU twin shares loops and declarations
 --   with every other twin; those regions are refused whole instead.) The build FAILS, naming
---   the page, the file, the region and
---   the exercise, when a covered listing stands outside a solution with no stub region to stand
---   for it, or when an answer line shows openly.
+--   the page, the file, the region and the exercise, when a covered listing stands outside a
+--   solution with no stub region to stand for it, or when an answer line shows openly.
 --
 --   ```{.csv-table file="bench/00.csv" caption="..." columns="a,b" steps="0,100"}
 --   ```
@@ -97,8 +97,8 @@ end
 -- Listings
 
 -- The exercises of exercises/exercises.toml, read with just enough TOML for its simple keys:
--- `key = "value"` lines and the `covers = ["a", "b"]` list of each [[exercise]]; the multi-line strings
--- (the hints) are skipped.
+-- `key = "value"` lines and the `covers = ["a", "b"]` list of each [[exercise]]; the multi-line
+-- strings (the hints) are skipped.
 local function load_exercises()
   local lines = read_lines(root .. "/exercises/exercises.toml")
   if not lines then return {} end  -- a course without exercises
@@ -127,12 +127,13 @@ end
 local exercises = load_exercises()
 
 -- The exercise that covers a listing of `path` (region `name`, or nil for the whole file), and
--- how: "reference" (kind a) or "covers" (kind b).
+-- how: "reference" (kind a) or "covers" (kind b, with the `covers` entry).
 local function covering(path, name)
   for _, x in ipairs(exercises) do
     if x.reference == path then return x, "reference" end
     for _, c in ipairs(x.covers) do
-      if name and c == path .. "#" .. name then return x, "covers" end
+      local covered_path, covered_name = c:match("^(.-)#(.+)$")
+      if covered_path == path and (name == nil or name == covered_name) then return x, "covers", c end
     end
   end
   return nil
@@ -293,14 +294,14 @@ local function listing(block)
   local path = block.attributes.include
   local name = block.attributes.region
   local where = "the listing of " .. path .. (name and (" region '" .. name .. "'") or "")
-  local x, how = covering(path, name)
+  local x, how, entry = covering(path, name)
   if not x then
     local shown, body = listing_of(block, path, name)
     refuse_answers(table.concat(body, "\n"), where)
     return shown
   end
   if how == "covers" then
-    fail(where .. " is the answer of exercise " .. x.id .. " (" .. x.title .. "; exercises/exercises.toml lists it under `covers`)" ..
+    fail(where .. " holds the answer of exercise " .. x.id .. " (" .. x.title .. "; exercises/exercises.toml lists " .. entry .. " under `covers`)" ..
          " and stands outside a solution: put it inside a `::: solution` block")
   end
   local reference = listing_of(block, path, name)  -- first, so that a missing region is named as such
