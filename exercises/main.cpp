@@ -114,15 +114,23 @@ std::map<std::string, int> readHintsSeen() {
   return seen;  // a missing or damaged file: nothing seen yet
 }
 
+// Written whole (a temporary file, then renamed). A course folder that cannot be written still
+// shows its hints; it only cannot move on to the next one, and says so.
 void writeHintsSeen(const std::map<std::string, int>& seen) {
   const fs::path file = hintsSeenFile(), tmp = file.string() + ".tmp";
+  bool written;
   {
     std::ofstream out(tmp);
     for (const auto& [id, count] : seen)
       if (count > 0) out << id << " " << count << "\n";
-    if (!out) throw UsageError("cannot write " + tmp.string() + " (where ./course hint remembers the hints you saw)");
+    written = bool(out);
   }
-  fs::rename(tmp, file);
+  std::error_code error;
+  if (written) fs::rename(tmp, file, error);
+  if (!written || error) {
+    fs::remove(tmp, error);
+    std::cerr << "note: cannot write " << file.string() << ", so the next ./course hint shows the same hint again\n";
+  }
 }
 
 enum class HintMode { Next, All, Reset };
