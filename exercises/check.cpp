@@ -27,14 +27,59 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
-// A guess at what went wrong in one cell, from the value the step started with.
-std::string guess(float in, float expected, float got, float tolerance) {
-  if (!std::isfinite(got)) return " (not a number: a division by zero, or an unbounded value?)";
-  if (std::abs(got - in) <= tolerance) return " (unchanged input?)";
-  if (std::abs(got) <= tolerance) return " (zero?)";
-  const float change = expected - in, yours = got - in;
-  if (std::abs(yours + change) <= 0.01f * std::abs(change) + tolerance) return " (the right change with the wrong sign?)";
+// A guess at what went wrong, from the field the step started with. Each guess must hold for
+// (nearly) the whole grid: one cell that happens to keep its value says nothing about the shader.
+std::string guess(const cpu::Grid& in, const cpu::Grid& expected, const cpu::Grid& got, float tolerance,
+                  float worstGot) {
+  if (!std::isfinite(worstGot)) return " (not a number: a division by zero, or an unbounded value?)";
+  auto share = [&](auto&& holds) {
+    Eigen::Index n = 0;
+    for (Eigen::Index k = 0; k < got.size(); ++k) n += holds(in.data()[k], expected.data()[k], got.data()[k]);
+    return double(n) / double(got.size());
+  };
+  if (share([&](float i, float, float g) { return std::abs(g - i) <= tolerance; }) == 1.0) return " (unchanged input?)";
+  if (share([&](float, float, float g) { return std::abs(g) <= tolerance; }) == 1.0) return " (zero?)";
+  // The right change with the wrong sign, in the cells that change at all (99 %: rounding).
+  const double changing = share([&](float i, float e, float) { return std::abs(e - i) > tolerance; });
+  const double flipped = share([&](float i, float e, float g) {
+    const float change = e - i, yours = g - i;
+    return std::abs(change) > tolerance && std::abs(yours + change) <= 0.01f * std::abs(change) + tolerance;
+  });
+  if (changing > 0 && flipped >= 0.99 * changing) return " (the right change with the wrong sign?)";
   return "";
+}
+
+// The optional `covers` list of one [[exercise]]: "path#region" strings.
+std::vector<std::string> coveredRegions(const app::Scene& toml, const toml::table& exercise) {
+  std::vector<std::string> out;
+  const toml::node* node = exercise.get("covers");
+  if (!node) return out;
+  if (!node->as_array()) toml.fail(*node, "'covers' must be a list of \"path#region\" strings");
+  for (const toml::node& item : *node->as_array()) {
+    const auto* text = item.as_string();
+    if (!text || text->get().find('#') == std::string::npos) toml.fail(item, "each 'covers' entry must be \"path#region\"");
+    out.push_back(text->get());
+  }
+  return out;
+}
+
+// The `hints` array of one [[exercise]]: non-empty strings, each without the blank lines that
+// TOML's multi-line strings leave at their ends.
+std::vector<std::string> hintTiers(const app::Scene& toml, const toml::table& exercise) {
+  const toml::node* node = exercise.get("hints");
+  if (!node || !node->as_array() || node->as_array()->empty())
+    toml.fail(node ? *node : static_cast<const toml::node&>(exercise),
+              "this exercise needs 'hints', a list of strings: the idea, then the formula, then the code");
+  std::vector<std::string> tiers;
+  for (const toml::node& tier : *node->as_array()) {
+    const auto* text = tier.as_string();
+    std::string s = text ? text->get() : "";
+    s.erase(0, s.find_first_not_of("\n"));
+    s.erase(s.find_last_not_of(" \n") + 1);
+    if (s.empty()) toml.fail(tier, "each hint must be a non-empty string");
+    tiers.push_back(s);
+  }
+  return tiers;
 }
 
 }  // namespace
@@ -88,7 +133,7 @@ CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cp
   const float e = expected(worstJ, worstI), g = got(worstJ, worstI);
   r += "; the worst, cell (" + std::to_string(worstI) + ", " + std::to_string(worstJ) + "): expected " +
        format("%.4f", e) + " (the CPU reference), your shader gave " + format("%.4f", g);
-  if (input) r += guess((*input)(worstJ, worstI), e, g, tolerance);
+  if (input && input->rows() == ny && input->cols() == nx) r += guess(*input, expected, got, tolerance, g);
   return {false, r};
 }
 
@@ -108,13 +153,24 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
       if (v.empty()) toml.fail(*t, std::string("this exercise needs a non-empty '") + key + "'");
       return v;
     };
-    Exercise x{required("id"),   required("chapter"), required("title"), required("file"), required("reference"),
-               required("check"), required("hint"),    required("expected")};
+    Exercise x{required("id"),    required("chapter"), required("title"), required("file"), required("reference"),
+               required("check"), coveredRegions(toml, *t), hintTiers(toml, *t), required("expected")};
     if (x.id.rfind(x.chapter + ".", 0) != 0) toml.fail(*t, "id '" + x.id + "' must start with its chapter, '" + x.chapter + ".'");
     if (!ids.insert(x.id).second) toml.fail(*t, "a second exercise with id '" + x.id + "'");
     out.push_back(std::move(x));
   }
   return out;
+}
+
+std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
+                        float tolerance, double share) {
+  for (const Mistake& m : mistakes) {
+    const cpu::Grid mistaken = m.step(before);
+    if (mistaken.rows() != got.rows() || mistaken.cols() != got.cols()) continue;
+    const auto same = ((got - mistaken).abs() <= tolerance).count();
+    if (double(same) >= share * double(got.size())) return "\n      it looks like " + m.looksLike;
+  }
+  return "";
 }
 
 cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {

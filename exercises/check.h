@@ -4,8 +4,13 @@
 // Adding an exercise to chapter NN: put the stub at exercises/NN_name/<same path as in shaders/>,
 // write its check in exercises/NN_name/checks.cpp (CMake finds that file and links it with the
 // chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern), explain the task in
-// exercises/NN_name/README.md, and add an [[exercise]] to exercises.toml. tests/exercises then
-// checks that the reference passes and the stub fails; add the trivial answers it must reject.
+// exercises/NN_name/README.md (the idea, not the answer: the book links it), and add an
+// [[exercise]] to exercises.toml with hints in tiers (idea, formula, code). Mark the part the
+// learner writes with the reference's `// [listing NAME]` markers in the stub, so that the book
+// shows the stub there and the reference behind a solution (book/filters/book.lua), and list in
+// `covers` any other region that prints the answer (a CPU twin). tests/exercises then checks that
+// the reference passes and the stub fails; add the wrong answers it must reject, and for each
+// common mistake a Mistake (below) that the check passes to nameMistake, so that its report names it.
 #pragma once
 
 #include <filesystem>
@@ -43,10 +48,25 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 
 // One case of a check: `got` (read back from the GPU) against `expected` (the CPU twin), every
 // cell within `tolerance`. `input` is the field the step started from; when given, the report
-// guesses what went wrong at the worst cell ("unchanged input?", "wrong sign?"). The report is
-// one line starting with "ok" or "FAIL" and naming `what`.
+// guesses what went wrong when the guess holds for the whole grid ("unchanged input?" when every
+// cell kept its value, "zero?", "wrong sign?" when every changing cell changed the other way).
+// The report is one line starting with "ok" or "FAIL" and naming `what`.
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
+
+// A common mistake a check can recognise: what one step from `before` gives when it is made, and
+// the words that name it for the learner ("a single Euler step, ...": what the code probably
+// does, and the way out).
+struct Mistake {
+  std::string looksLike;
+  std::function<cpu::Grid(const cpu::Grid& before)> step;
+};
+
+// For a failed case: the first of `mistakes` whose step from `before` gives `got` within
+// `tolerance` in at least `share` of the cells, as a line to add to the report
+// ("\n      it looks like ..."); "" when none does.
+std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
+                        float tolerance, double share = 1.0);
 
 // Values uniform in [0, 1) on an nx x ny grid, the same for a seed: every cell differs from its
 // neighbours, so every wrong weight in a stencil shows.
@@ -60,7 +80,8 @@ struct Exercise {
   std::string file;       // what the learner edits, relative to the repository root
   std::string reference;  // the real file it stands in for (shaders/...), same path below the root
   std::string check;      // the registered check's name
-  std::string hint;
+  std::vector<std::string> covers;  // other listing regions, "path#region", that hold the answer (the book hides them)
+  std::vector<std::string> hints;  // tiers, each giving away more: the idea, the formula, the code
   std::string expected;   // one line: what a solution does
 };
 
