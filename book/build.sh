@@ -9,9 +9,20 @@
 #   --pages DIR   where the pages are (default book/); the tests point it at broken fixtures
 #
 # In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
-# for OUT/OUTPUT), each chapter's benchmark benchNN_* runs in --quick mode into OUT/bench/, then
-# pandoc turns every page into HTML through book/filters/book.lua, which pulls in the listings
-# and tables and fails on anything missing. Works offline: MathML, local CSS, local images.
+# for OUT/OUTPUT; a line `window: OUTPUT: program args` runs the program in a window on a virtual
+# display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
+# runs in --quick mode into OUT/bench/, then pandoc turns every page into HTML through
+# book/filters/book.lua, which pulls in the listings and tables and fails on anything missing.
+# Works offline: MathML, local CSS, local images.
+#
+# The pages, in reading order (each with previous / contents / next links, all on the index):
+#   book/NN-name.md                 -> NN-name.html        a chapter
+#   exercises/NN_name/README.md     -> NN-exercises.html   that chapter's exercises
+#   book/reference/NAME.md          -> reference-NAME.html the reference notes the pages cite
+# A Markdown link in a page names the *source* file ([notes](reference/validation.md)), so it
+# also works when the sources are read on their own; the filter points it at the built page,
+# and stops the build on a local link to anything that is neither a page nor a file of the book.
+# The diagrams (book/diagrams/*.svg, checked in) are copied to OUT/diagrams/.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -34,8 +45,17 @@ while [ $# -gt 0 ]; do
 done
 command -v pandoc >/dev/null || die "pandoc is not installed (./course setup installs it)"
 
-mapfile -t page_files < <(find "$pages" -maxdepth 1 -name '[0-9][0-9]-*.md' | sort)
-[ ${#page_files[@]} -gt 0 ] || die "no pages NN-name.md in $pages"
+mapfile -t chapter_files < <(find "$pages" -maxdepth 1 -name '[0-9][0-9]-*.md' | sort)
+[ ${#chapter_files[@]} -gt 0 ] || die "no pages NN-name.md in $pages"
+# Every page in reading order: each chapter followed by its exercises, then the reference notes.
+page_files=()
+for chapter in "${chapter_files[@]}"; do
+  page_files+=("$chapter")
+  nn="$(basename "$chapter" | cut -c1-2)"
+  for readme in "$root"/exercises/"$nn"_*/README.md; do [ -f "$readme" ] && page_files+=("$readme"); done
+done
+mapfile -t reference_files < <(find "$pages/reference" -maxdepth 1 -name '*.md' 2>/dev/null | sort)
+page_files+=("${reference_files[@]}")
 
 # Build into a fresh folder next to the destination and move it into place only when every
 # page built: a failed build leaves the last good book untouched. The destination may hold
@@ -45,7 +65,7 @@ mkdir -p "$(dirname "$out")"
 out="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
 tmp="$out.tmp$$"
 rm -rf "$tmp"
-mkdir -p "$tmp/figures" "$tmp/bench"
+mkdir -p "$tmp/figures" "$tmp/bench" "$tmp/diagrams"
 trap 'rm -rf "$tmp"' EXIT
 log="$tmp/.log"
 
@@ -62,8 +82,16 @@ figure_lines() {
 for page in "${page_files[@]}"; do
   while IFS= read -r line; do
     [[ "$line" =~ ^[[:space:]]*(#|$) ]] && continue
+    # `window: OUTPUT: program args`: the program needs a display (a window --screenshot).
+    in_window=()
+    if [[ "$line" =~ ^[[:space:]]*window[[:space:]]*:(.*)$ ]]; then
+      line="${BASH_REMATCH[1]}"
+      command -v xvfb-run >/dev/null || die "$(basename "$page"): window figures need xvfb-run (./course setup installs it)"
+      # The screen as large as the window (1280x800), or its pixels could not be read back.
+      in_window=(xvfb-run -a -s "-screen 0 1280x800x24")
+    fi
     [[ "$line" =~ ^[[:space:]]*([A-Za-z0-9_./-]+)[[:space:]]*:[[:space:]]*(.+)$ ]] ||
-      die "$(basename "$page"): figure line '$line' is not 'OUTPUT: program args'"
+      die "$(basename "$page"): figure line '$line' is not '[window:] OUTPUT: program args'"
     file="${BASH_REMATCH[1]}"
     read -r -a words <<<"${BASH_REMATCH[2]}"
     [[ "$file" != *..* ]] || die "$(basename "$page"): figure output '$file' must stay inside the book"
@@ -72,7 +100,7 @@ for page in "${page_files[@]}"; do
     args=("${words[@]:1}")
     args=("${args[@]//\{out\}/$tmp/$file}")
     mkdir -p "$(dirname "$tmp/$file")"
-    if ! (cd "$root" && "$program" "${args[@]}") >"$log" 2>&1; then
+    if ! (cd "$root" && "${in_window[@]}" "$program" "${args[@]}") >"$log" 2>&1; then
       cat "$log" >&2
       die "$(basename "$page"): the command for '$file' failed: ${words[*]}"
     fi
@@ -81,7 +109,7 @@ for page in "${page_files[@]}"; do
 done
 
 # 2. Each chapter's benchmark, quick, for the chapters that have a page.
-for page in "${page_files[@]}"; do
+for page in "${chapter_files[@]}"; do
   nn="$(basename "$page" | cut -c1-2)"
   for bench in "$build"/bin/bench"$nn"_*; do
     [ -x "$bench" ] || continue
@@ -94,9 +122,26 @@ done
 
 # 3. The pages, then the index that lists them.
 cp "$here/style/book.css" "$tmp/book.css"
-export BOOK_ROOT="$root" BOOK_OUT="$tmp" BOOK_BIN_SHOWN="$(shown "$build/bin")" BOOK_OUT_SHOWN="$(shown "$out")"
-title_of() { sed -n 's/^title: *//p' "$1" | head -n 1 | sed 's/^"\(.*\)"$/\1/'; }
-html_of() { basename "${1%.md}.html"; }
+cp "$here"/diagrams/*.svg "$tmp/diagrams/"
+# The title: the YAML header's, else the first level-1 heading (the exercise READMEs).
+title_of() {
+  local title
+  title="$(sed -n 's/^title: *//p' "$1" | head -n 1 | sed 's/^"\(.*\)"$/\1/')"
+  [ -n "$title" ] || title="$(sed -n 's/^# \+//p' "$1" | head -n 1)"
+  echo "$title"
+}
+html_of() {
+  case "$1" in
+    */exercises/*/README.md) echo "$(basename "$(dirname "$1")" | cut -c1-2)-exercises.html" ;;
+    */reference/*.md) echo "reference-$(basename "${1%.md}").html" ;;
+    *) basename "${1%.md}.html" ;;
+  esac
+}
+# The filter's map from source files (relative to the repository root, or absolute when
+# outside it) to the pages they became, one `SOURCE=PAGE.html` a line.
+book_pages=""
+for page in "${page_files[@]}"; do book_pages+="$(shown "$page")=$(html_of "$page")"$'\n'; done
+export BOOK_ROOT="$root" BOOK_OUT="$tmp" BOOK_BIN_SHOWN="$(shown "$build/bin")" BOOK_OUT_SHOWN="$(shown "$out")" BOOK_PAGES="$book_pages"
 nav() {  # the links above and below a page: previous, contents, next
   local prev="$1" next="$2"
   echo '<nav class="pager">'
@@ -118,15 +163,28 @@ for k in "${!page_files[@]}"; do
   [ "$k" -gt 0 ] && prev="${page_files[$((k - 1))]}"
   [ "$((k + 1))" -lt ${#page_files[@]} ] && next="${page_files[$((k + 1))]}"
   nav "$prev" "$next" >"$tmp/.nav.html"
-  pandoc_page "$page" "$tmp/$(html_of "$page")" --toc --toc-depth 2 \
+  # A README's first heading is its title: shifted up, it becomes the page's.
+  shift_headings=()
+  [[ "$page" == */README.md ]] && shift_headings=(--shift-heading-level-by=-1)
+  pandoc_page "$page" "$tmp/$(html_of "$page")" --toc --toc-depth 2 "${shift_headings[@]}" \
     --include-before-body "$tmp/.nav.html" --include-after-body "$tmp/.nav.html" ||
-    die "$(basename "$page") did not build (the message above says why)"
+    die "$(shown "$page") did not build (the message above says why)"
 done
 
 {
   cat "$here/index.md"
   echo
-  for page in "${page_files[@]}"; do echo "- [$(title_of "$page")]($(html_of "$page"))"; done
+  for page in "${page_files[@]}"; do
+    case "$page" in
+      */README.md) echo "    - [$(title_of "$page")]($(html_of "$page"))" ;;
+      */reference/*) ;;
+      *) echo "- [$(title_of "$page")]($(html_of "$page"))" ;;
+    esac
+  done
+  if [ ${#reference_files[@]} -gt 0 ]; then
+    printf '\n## Reference notes\n\n'
+    for page in "${reference_files[@]}"; do echo "- [$(title_of "$page")]($(html_of "$page"))"; done
+  fi
 } >"$tmp/.index.md"
 pandoc_page "$tmp/.index.md" "$tmp/index.html" || die "the index did not build"
 
@@ -146,4 +204,4 @@ done <"$tmp/.sf-book"
 grep -vx '.sf-book' "$tmp/.sf-book" >"$out/.sf-book" || true
 rm -rf "$tmp"
 trap - EXIT
-echo "book: $(shown "$out")/index.html (${#page_files[@]} pages, $(find "$out/figures" -type f | wc -l) figures)"
+echo "book: $(shown "$out")/index.html (${#page_files[@]} pages, $(find "$out/figures" -type f | wc -l) figures, $(find "$out/diagrams" -type f | wc -l) diagrams)"

@@ -18,11 +18,22 @@
 --       is the page's list of figure commands; book/build.sh has already run them. Here it is
 --       shown as the commands a reader can type to make the same pictures.
 --
---   ![caption](figures/00-start.png)
---       must exist in the output folder: a picture nothing made stops the build.
+--   window: figures/00-window.png: ch00_hello_grid --steps 5 --screenshot {out}
+--       (a line of that block starting `window:`) is run by book/build.sh in a window on a
+--       virtual display (xvfb-run): for --screenshot, which writes the window, panel included.
+--
+--   ![caption](figures/00-start.png)   ![caption](diagrams/stencil.svg)
+--       must exist in the output folder: a picture nothing made stops the build. The diagrams
+--       are book/diagrams/*.svg, which book/build.sh copies there.
+--
+--   [the validation notes](reference/validation.md)
+--       a link to a source file that is a page of the book (a chapter, an exercise README, a
+--       reference note: BOOK_PAGES) is pointed at that page; any other local link must name a
+--       file of the built book, or the build stops.
 --
 -- book/build.sh sets the environment: BOOK_ROOT (the source tree), BOOK_OUT (the folder being
--- written), BOOK_BIN_SHOWN and BOOK_OUT_SHOWN (how those folders are named for the reader).
+-- written), BOOK_BIN_SHOWN and BOOK_OUT_SHOWN (how those folders are named for the reader),
+-- BOOK_PAGES (lines `SOURCE=PAGE.html`, SOURCE relative to BOOK_ROOT).
 
 local root = os.getenv("BOOK_ROOT") or "."
 local out = os.getenv("BOOK_OUT") or "."
@@ -256,6 +267,7 @@ local function figures(block)
   local commands = {}
   for line in (block.text .. "\n"):gmatch("(.-)\n") do
     if line:find("%S") and not line:match("^%s*#") then
+      line = line:gsub("^%s*window%s*:", "")  -- a reader with a display types it as it is
       local file, command = line:match("^%s*([^:%s]+)%s*:%s*(.+)$")
       if not file then fail("figure line '" .. line .. "' is not `OUTPUT: program args`") end
       command = command:gsub("{out}", out_shown .. "/" .. file)
@@ -287,4 +299,38 @@ function Image(image)
     fail("image '" .. src .. "' does not exist (looked for " .. out_shown .. "/" .. src ..
          "); add a line for it to the page's ```{.figures} block")
   end
+end
+
+------------------------------------------------------------------------------------------
+-- Links between pages
+
+-- "a/b/../c/./d" -> "a/c/d"
+local function normalize(path)
+  local parts = {}
+  for piece in path:gmatch("[^/]+") do
+    if piece == ".." and #parts > 0 and parts[#parts] ~= ".." then parts[#parts] = nil
+    elseif piece ~= "." then parts[#parts + 1] = piece end
+  end
+  return (path:sub(1, 1) == "/" and "/" or "") .. table.concat(parts, "/")
+end
+
+local built_page = {}  -- source file (relative to root) -> page
+for line in (os.getenv("BOOK_PAGES") or ""):gmatch("[^\n]+") do
+  local source, html = line:match("^(.*)=([^=]+)$")
+  if source then built_page[source] = html end
+end
+
+function Link(link)
+  local target = link.target
+  if target:match("^%a[%w+.-]*:") or target:sub(1, 1) == "#" then return nil end  -- web, mail, same page
+  local path, anchor = target:match("^([^#]*)(.*)$")
+  local dir = page():match("^(.*)/[^/]*$") or "."
+  local source = normalize(dir .. "/" .. path)
+  if built_page[source] then
+    link.target = built_page[source] .. anchor
+    return link
+  end
+  if exists(out .. "/" .. path) then return nil end  -- a file of the book (the index's links)
+  fail("link to '" .. target .. "': " .. source .. " is not a page of the book, and " .. out_shown .. "/" .. path ..
+       " does not exist")
 end

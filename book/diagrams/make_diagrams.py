@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""Writes the book's explanatory diagrams as SVG files into book/diagrams/ (or the folder given).
+
+    python3 book/diagrams/make_diagrams.py [OUT_DIR]
+
+The SVGs are checked in; the book build copies them and the pages show them. Run this again after
+changing a drawing here, and commit both (the test book.diagrams_are_current compares the two).
+Only the standard library: each drawing is a list of SVG elements written as text.
+
+Conventions, the same as the course's: cell (i, j) is column i (x, to the right) and row j (y, up;
+row 0 at the bottom); the drawings put y up, so the SVG's y-down coordinates are flipped in Y().
+"""
+import math
+import os
+import sys
+
+INK = "#1d1d1f"
+GRID = "#9aa0a6"
+CELL = "#eef1ea"
+BLUE = "#1f5f9e"
+AMBER = "#c69b3a"
+RED = "#b3261e"
+FONT = 'font-family="DejaVu Sans, Helvetica, Arial, sans-serif"'
+
+
+class Drawing:
+    """An SVG canvas in drawing units (y up); `unit` pixels per unit, `margin` pixels around."""
+
+    def __init__(self, x0, y0, x1, y1, unit=60, margin=30, title=""):
+        self.x0, self.y1, self.unit, self.margin = x0, y1, unit, margin
+        self.width = (x1 - x0) * unit + 2 * margin
+        self.height = (y1 - y0) * unit + 2 * margin
+        self.items = []
+        self.title = title
+
+    def X(self, x):
+        return round(self.margin + (x - self.x0) * self.unit, 2)
+
+    def Y(self, y):
+        return round(self.margin + (self.y1 - y) * self.unit, 2)
+
+    def rect(self, x, y, w, h, fill="none", stroke=GRID, width=1, extra=""):
+        self.items.append(f'<rect x="{self.X(x)}" y="{self.Y(y + h)}" width="{w * self.unit:.2f}" '
+                          f'height="{h * self.unit:.2f}" fill="{fill}" stroke="{stroke}" stroke-width="{width}" {extra}/>')
+
+    def line(self, xa, ya, xb, yb, stroke=GRID, width=1, arrow=False, dash=""):
+        marker = ' marker-end="url(#arrow)"' if arrow else ""
+        dashes = f' stroke-dasharray="{dash}"' if dash else ""
+        self.items.append(f'<line x1="{self.X(xa)}" y1="{self.Y(ya)}" x2="{self.X(xb)}" y2="{self.Y(yb)}" '
+                          f'stroke="{stroke}" stroke-width="{width}"{dashes}{marker}/>')
+
+    def dot(self, x, y, r=4, fill=INK):
+        self.items.append(f'<circle cx="{self.X(x)}" cy="{self.Y(y)}" r="{r}" fill="{fill}"/>')
+
+    def text(self, x, y, s, size=13, anchor="middle", fill=INK, style=""):
+        s = s.replace("&", "&amp;").replace("<", "&lt;")
+        self.items.append(f'<text x="{self.X(x)}" y="{self.Y(y)}" font-size="{size}" text-anchor="{anchor}" '
+                          f'fill="{fill}" {FONT} {style}>{s}</text>')
+
+    def svg(self):
+        head = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{self.width:.0f}" height="{self.height:.0f}" '
+                f'viewBox="0 0 {self.width:.0f} {self.height:.0f}">\n'
+                f'<title>{self.title}</title>\n'
+                '<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" '
+                'orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker></defs>\n'
+                f'<rect width="100%" height="100%" fill="#fdfdfb"/>\n')
+        return head + "\n".join(self.items) + "\n</svg>\n"
+
+
+def grid(d, nx, ny, fill=CELL):
+    for i in range(nx):
+        for j in range(ny):
+            d.rect(i, j, 1, 1, fill=fill)
+
+
+def stencil():
+    """The five-point stencil: cell (i, j), its four neighbours and their weights."""
+    d = Drawing(0, -0.4, 5, 5, title="The five-point stencil")
+    grid(d, 5, 5)
+    cells = {(2, 2): ("1 − 4α", "(i, j)"), (3, 2): ("α", "(i+1, j)"), (1, 2): ("α", "(i−1, j)"),
+             (2, 3): ("α", "(i, j+1)"), (2, 1): ("α", "(i, j−1)")}
+    for (i, j), (weight, name) in cells.items():
+        centre = (i, j) == (2, 2)
+        d.rect(i, j, 1, 1, fill="#f6e7c1" if centre else "#d6e4f2", stroke=INK, width=1.5)
+        d.text(i + 0.5, j + 0.55, weight, size=15, style='font-weight="bold"')
+        d.text(i + 0.5, j + 0.22, name, size=11)
+    d.text(2.5, -0.3, "new u(i, j) = the sum of weight × old u over the five cells", size=13)
+    return d
+
+
+def cell_centres():
+    """Cells, their centres in domain units, and the texel coordinates the GPU uses."""
+    nx, ny = 4, 3
+    d = Drawing(-1.2, -1.1, nx + 3.6, ny + 0.5, unit=70, title="Cell centres and texel coordinates")
+    grid(d, nx, ny)
+    for i in range(nx):
+        for j in range(ny):
+            d.dot(i + 0.5, j + 0.5, r=3, fill=GRID)
+    d.rect(1, 1, 1, 1, fill="#f6e7c1", stroke=INK, width=1.5)
+    d.dot(1.5, 1.5, r=5, fill=RED)
+    for i in range(nx + 1):  # domain axis: multiples of dx
+        d.text(i, -0.35, "0" if i == 0 else f"{i}Δx", size=12)
+    for j in range(ny + 1):
+        d.text(-0.15, j - 0.05, "0" if j == 0 else f"{j}Δx", size=12, anchor="end")
+    for i in range(nx):  # cell indices = texelFetch coordinates
+        d.text(i + 0.5, -0.8, f"i = {i}", size=12, fill=BLUE)
+    for j in range(ny):
+        d.text(-0.75, j + 0.45, f"j = {j}", size=12, fill=BLUE, anchor="end")
+    d.line(0, 0, nx + 0.35, 0, stroke=INK, width=1.2, arrow=True)
+    d.line(0, 0, 0, ny + 0.35, stroke=INK, width=1.2, arrow=True)
+    d.text(nx + 0.45, -0.1, "x", size=13, anchor="start")
+    d.text(0.1, ny + 0.3, "y", size=13, anchor="start")
+    x = nx + 0.3
+    d.line(1.62, 1.55, x - 0.05, 2.55, stroke=RED, width=1)
+    d.text(x, 2.6, "cell (1, 1):", size=13, anchor="start", style='font-weight="bold"')
+    d.text(x, 2.2, "centre ((1+½)Δx, (1+½)Δx)", size=12, anchor="start")
+    d.text(x, 1.8, "texelFetch(f, ivec2(1, 1), 0)", size=12, anchor="start", fill=BLUE)
+    d.text(x, 1.4, "gl_FragCoord.xy = (1.5, 1.5)", size=12, anchor="start", fill=BLUE)
+    d.text(x, 1.0, "texture(f, (1.5, 1.5) / (4, 3))", size=12, anchor="start", fill=BLUE)
+    d.text(x, 0.45, "row 0 is the bottom;", size=12, anchor="start")
+    d.text(x, 0.1, "texel i covers [iΔx, (i+1)Δx)", size=12, anchor="start")
+    return d
+
+
+def backtrace():
+    """The semi-Lagrangian backtrace: from a cell centre back along the flow to a departure point."""
+    d = Drawing(0, 0, 7, 5, unit=64, margin=20, title="The semi-Lagrangian backtrace")
+    grid(d, 7, 5)
+    # A rotation about (1, 0.5), in cells: the fluid now at x came along the arc from x_d.
+    cx, cy, turn = 1.0, 0.5, 0.35
+    def vel(x, y):
+        return (-(y - cy) * turn, (x - cx) * turn)
+    for i in range(7):
+        for j in range(5):
+            x, y = i + 0.5, j + 0.5
+            u, v = vel(x, y)
+            s = 0.22 / max(1e-6, math.hypot(u, v))
+            d.line(x - u * s, y - v * s, x + u * s, y + v * s, stroke="#b9c3cf", width=1.2, arrow=True)
+    p = (4.5, 3.5)
+    # The exact path: the arc back through angle theta.
+    r = math.hypot(p[0] - cx, p[1] - cy)
+    a0 = math.atan2(p[1] - cy, p[0] - cx)
+    theta = turn  # one step of h = 1
+    arc = [(cx + r * math.cos(a0 - theta * k / 20), cy + r * math.sin(a0 - theta * k / 20)) for k in range(21)]
+    path = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in arc)
+    d.items.append(f'<polyline points="{path}" fill="none" stroke="{AMBER}" stroke-width="2" stroke-dasharray="5 3"/>')
+    # Midpoint rule: half a step back, read u there, take the whole step with it.
+    u, v = vel(*p)
+    mid = (p[0] - 0.5 * u, p[1] - 0.5 * v)
+    um, vm = vel(*mid)
+    xd = (p[0] - um, p[1] - vm)
+    d.line(p[0], p[1], mid[0], mid[1], stroke=BLUE, width=1.5, dash="3 3")
+    d.dot(*mid, r=3.5, fill=BLUE)
+    d.line(p[0], p[1], xd[0] + 0.06, xd[1] + 0.1, stroke=RED, width=2.2, arrow=True)
+    # The four centres around the departure point.
+    i0, j0 = math.floor(xd[0] - 0.5), math.floor(xd[1] - 0.5)
+    d.rect(i0 + 0.5, j0 + 0.5, 1, 1, fill="none", stroke=RED, width=1.2, extra='stroke-dasharray="4 3"')
+    for di in (0, 1):
+        for dj in (0, 1):
+            d.dot(i0 + 0.5 + di, j0 + 0.5 + dj, r=4.5, fill=AMBER)
+    d.dot(*p, r=5, fill=INK)
+    d.dot(*xd, r=5, fill=RED)
+    d.text(p[0] + 0.12, p[1] + 0.18, "x (a cell centre)", size=12, anchor="start")
+    d.text(mid[0] + 0.12, mid[1] - 0.05, "midpoint x − (h/2) u(x)", size=11, anchor="start", fill=BLUE)
+    d.text(xd[0] + 0.15, xd[1] - 0.3, "departure point x_d", size=12, anchor="start", fill=RED)
+    return d
+
+
+def bilinear():
+    """Bilinear weights: each corner's weight is the area of the rectangle opposite it."""
+    d = Drawing(-2.6, -0.9, 6.2, 4.1, unit=80, margin=10, title="Bilinear weights")
+    s = 3.6  # the square between four centres, side one cell
+    fx, fy = 0.35, 0.6
+    px, py = fx * s, fy * s
+    colours = {"a": "#d6e4f2", "b": "#f6e7c1", "d": "#dcefd8", "e": "#f3d9e0"}
+    # Area opposite each corner: the corner c (bottom left) weighs (1 - fx)(1 - fy), the area top right.
+    d.rect(px, py, s - px, s - py, fill=colours["a"], stroke="none")
+    d.rect(0, py, px, s - py, fill=colours["b"], stroke="none")
+    d.rect(px, 0, s - px, py, fill=colours["d"], stroke="none")
+    d.rect(0, 0, px, py, fill=colours["e"], stroke="none")
+    d.rect(0, 0, s, s, stroke=INK, width=1.5)
+    d.line(px, 0, px, s, stroke=INK, dash="4 3")
+    d.line(0, py, s, py, stroke=INK, dash="4 3")
+    d.text((px + s) / 2, (py + s) / 2, "(1−f.x)(1−f.y)", size=13)
+    d.text(px / 2, (py + s) / 2 + 0.1, "f.x", size=13)
+    d.text(px / 2, (py + s) / 2 - 0.2, "(1−f.y)", size=13)
+    d.text((px + s) / 2, py / 2, "(1−f.x) f.y", size=13)
+    d.text(px / 2, py / 2, "f.x f.y", size=12)
+    corners = [(0, 0, "φ(c)", "weight (1−f.x)(1−f.y)", colours["a"]), (s, 0, "φ(c+(1,0))", "weight f.x (1−f.y)", colours["b"]),
+               (0, s, "φ(c+(0,1))", "weight (1−f.x) f.y", colours["d"]), (s, s, "φ(c+(1,1))", "weight f.x f.y", colours["e"])]
+    for x, y, name, weight, colour in corners:
+        d.dot(x, y, r=6, fill=INK)
+        d.items.append(f'<circle cx="{d.X(x)}" cy="{d.Y(y)}" r="3.5" fill="{colour}"/>')
+        side, anchor = (-0.18, "end") if x == 0 else (0.18, "start")
+        d.text(x + side, y + 0.05, name, size=13, anchor=anchor, style='font-weight="bold"')
+        d.text(x + side, y - 0.25, weight, size=12, anchor=anchor)
+    d.dot(px, py, r=5, fill=RED)
+    d.text(px + 0.1, py + 0.12, "p", size=14, anchor="start", fill=RED, style='font-weight="bold"')
+    d.text(px / 2, -0.75, "f.x", size=12, fill=BLUE)
+    d.line(0, -0.6, px, -0.6, stroke=BLUE, arrow=True)
+    d.text(-0.5, py / 2, "f.y", size=12, fill=BLUE)
+    d.line(-0.3, 0, -0.3, py, stroke=BLUE, arrow=True)
+    return d
+
+
+def ping_pong():
+    """Two textures per field: a pass reads one and writes the other, then they swap."""
+    d = Drawing(0, -0.2, 9.6, 4.2, unit=60, title="Ping-pong textures")
+
+    def texture(x, y, name, role, colour):
+        d.rect(x, y, 1.8, 1.2, fill=colour, stroke=INK, width=1.5, extra='rx="6"')
+        d.text(x + 0.9, y + 0.7, name, size=15, style='font-weight="bold"')
+        d.text(x + 0.9, y + 0.3, role, size=11)
+
+    def step(y, label, read, write):
+        d.text(0.1, y + 0.55, label, size=13, anchor="start", style='font-weight="bold"')
+        texture(1.9, y, read, "read (sampler)", "#d6e4f2")
+        d.rect(4.6, y + 0.2, 1.6, 0.8, fill="#f6e7c1", stroke=INK, extra='rx="14"')
+        d.text(5.4, y + 0.5, "pass", size=13)
+        texture(7.2, y, write, "written (target)", "#f3d9e0")
+        d.line(3.7, y + 0.6, 4.55, y + 0.6, stroke=INK, width=1.5, arrow=True)
+        d.line(6.2, y + 0.6, 7.15, y + 0.6, stroke=INK, width=1.5, arrow=True)
+
+    step(2.6, "step n", "A", "B")
+    step(0.4, "step n+1", "B", "A")
+    d.line(8.1, 2.55, 3.0, 1.65, stroke=BLUE, width=1.2, arrow=True, dash="5 3")
+    d.text(6.0, 2.25, "swap: what was written is read next", size=12, fill=BLUE, anchor="start")
+    return d
+
+
+DIAGRAMS = {"stencil.svg": stencil, "cell-centres.svg": cell_centres, "backtrace.svg": backtrace,
+            "bilinear.svg": bilinear, "ping-pong.svg": ping_pong}
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
+    os.makedirs(out, exist_ok=True)
+    for name, make in DIAGRAMS.items():
+        with open(os.path.join(out, name), "w", encoding="utf-8") as f:
+            f.write(make().svg())
+    print(f"wrote {len(DIAGRAMS)} diagrams into {out}")
+
+
+if __name__ == "__main__":
+    main()
