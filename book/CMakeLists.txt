@@ -11,6 +11,29 @@ endif()
 # programs that other tests are running at the same moment.)
 add_test(NAME book.builds
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build.sh ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/book-test)
+set_tests_properties(book.builds PROPERTIES FIXTURES_SETUP book_built)
+
+# The built book in a real browser (headless Chromium): every page visited, no broken link or
+# anchor, no image that fails to load, no console error, the formulas laid out as MathML, and a
+# screenshot of a chapter page that is not blank (left in the build folder to look at).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(browser_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser_check.py)
+add_test(NAME book.browser
+  COMMAND ${browser_check} ${CMAKE_BINARY_DIR}/book-test --screenshot 01-advection.html ${CMAKE_BINARY_DIR}/book-screenshot.png)
+set_tests_properties(book.browser PROPERTIES FIXTURES_REQUIRED book_built)
+# ...and the same check on hand-made pages with one fault of each kind: it must find them all.
+add_test(NAME book.browser_check_finds_faults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect-faults.sh
+    "no-such-page.html does not exist" "image figures/never-made.png did not load"
+    "image garbage.png did not load or decode" "console error: fixture console error"
+    "no id 'no-such-id' in good.html" "formulas are not displayed as MathML"
+    "the fraction 'xy' is not laid out as MathML" "is blank: one colour" "3 pages, 10 faults"
+    -- ${browser_check} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser-fixture
+       --screenshot blank.html ${CMAKE_CURRENT_BINARY_DIR}/blank-screenshot.png)
+
+# The checked-in diagrams are what book/diagrams/make_diagrams.py draws (run it and commit both).
+add_test(NAME book.diagrams_are_current
+  COMMAND bash -c "out=$(mktemp -d) && trap 'rm -rf $out' EXIT && ${Python3_EXECUTABLE} '${CMAKE_CURRENT_SOURCE_DIR}/diagrams/make_diagrams.py' $out && diff -r --exclude=make_diagrams.py --exclude=__pycache__ $out '${CMAKE_CURRENT_SOURCE_DIR}/diagrams'")
 
 # Fixture pages (book/tests/fixtures): one that has everything it asks for, and one per way a
 # page can ask for something missing. Each failure must name what is missing.
@@ -30,6 +53,8 @@ add_test(NAME book.fails_on_missing_figure
   COMMAND ${run_fixture} ${fixtures}/missing-figure.md fail "image 'figures/99-never-made.png' does not exist")
 add_test(NAME book.fails_on_missing_csv
   COMMAND ${run_fixture} ${fixtures}/missing-csv.md fail "table file 'bench/99.csv' was not produced")
+add_test(NAME book.fails_on_broken_link
+  COMMAND ${run_fixture} ${fixtures}/broken-link.md fail "link to 'reference/no-such-note.md'")
 add_test(NAME book.fails_on_failing_figure_command
   COMMAND ${run_fixture} ${fixtures}/failing-figure-command.md fail "the command for 'figures/99-bad.png' failed")
 

@@ -13,6 +13,8 @@ packages=(
   libgl1-mesa-dri libegl-mesa0 libegl1 xvfb xauth
   # the book
   pandoc
+  # the book's browser test (headless Chromium: links, images, console errors, MathML)
+  chromium
 )
 
 missing=()
