@@ -15,6 +15,7 @@
 #include "app/errors.h"
 #include "app/files.h"
 #include "app/session.h"
+#include "app/window.h"
 #include "gl/gl.h"
 
 namespace fs = std::filesystem;
@@ -28,7 +29,7 @@ struct Options {
   long steps = -1;  // -1: 100 headless, unlimited in the window
   double until = -1;  // >= 0: run headless until the simulated time reaches it
   std::vector<std::string> sets;
-  std::string scene, png, frames, stats, dump;
+  std::string scene, png, frames, stats, dump, screenshot;
   int every = 10;
   int scale = 0;  // 0: Session::defaultScale()
   std::uint64_t seed = 1;
@@ -97,7 +98,7 @@ void prepareOutputs(const Options& o) {
     if (ec || (!dir.empty() && !fs::is_directory(dir)))
       throw UsageError(std::string(flag) + " " + dir.string() + ": cannot make this folder" + (ec ? " (" + ec.message() + ")" : ""));
   };
-  for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}}) {
+  for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}, std::pair{o.screenshot, "--screenshot"}}) {
     if (file.empty()) continue;
     if (fs::is_directory(file)) throw UsageError(std::string(flag) + " " + file + ": is a folder, not a file");
     folder(fs::path(file).parent_path(), flag);
@@ -191,6 +192,8 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
   cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
   cli.add_option("--png", o.png, "write the final frame as a PNG");
+  cli.add_option("--screenshot", o.screenshot, "window: after --steps N (default 0), write the whole window, panel included, as a PNG and exit")
+      ->type_name("FILE");
   cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
   cli.add_option("--every", o.every, "K for --frames (default 10)")->check(atLeast(1));
   cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(atLeast(1));
@@ -219,11 +222,15 @@ int run(int argc, char** argv, const Chapter& chapter) {
                                         std::pair{!o.dump.empty(), "--dump"}, std::pair{!o.frames.empty(), "--frames"},
                                         std::pair{o.until >= 0, "--until"}})
         if (given) throw UsageError(std::string(flag) + " is for headless runs: add --headless");
-    auto context = window ? gl::Context::window(1280, 800, chapter.id + " — " + chapter.title) : gl::Context::headless();
+    if (!window && !o.screenshot.empty())
+      throw UsageError("--screenshot writes the window, panel included" + std::string(o.headless ? "" : ", and there is no display") +
+                       ": run without --headless on a display (or under xvfb-run -a), or use --png for the field alone");
+    if (window) prepareOutputs(o);  // a --screenshot place that cannot be written, before the window opens
+    auto context = window ? gl::Context::window(Window::kWidth, Window::kHeight, chapter.id + " — " + chapter.title) : gl::Context::headless();
     Session session(chapter, params, std::move(scene),
                     o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
     if (!window) return runHeadless(session, o);
-    return runWindow(session, o.steps);
+    return runWindow(session, o.steps, o.screenshot);
   });
 }
 

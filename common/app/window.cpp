@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/files.h"
 #include "app/session.h"
 #include "gl/gl.h"
 
@@ -317,12 +318,40 @@ void Window::drawParameters() {
 }
 // [/listing]
 
-int runWindow(Session& session, long maxSteps) {
+std::vector<unsigned char> Window::readWindowPixels(int* width, int* height) {
+  glfwGetFramebufferSize(glfwGetCurrentContext(), width, height);
+  std::vector<unsigned char> px(size_t(*width) * size_t(*height) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);  // the frame just drawn, not yet swapped
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, *width, *height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  return px;
+}
+
+int runWindow(Session& session, long maxSteps, const std::string& screenshot) {
   Window window(session);
-  while (window.frame()) {
-    // --steps N in a window: run N steps, then pause there (Space goes on).
-    if (maxSteps >= 0 && session.steps() == maxSteps) window.setPaused(true);
+  // --steps N in a window: run N steps, then pause there (Space goes on).
+  if (maxSteps == 0) window.setPaused(true);
+  bool shoot = false, shot = false;
+  if (!screenshot.empty()) {
+    // The frame is read after ImGui has drawn the panel over it, so the PNG is what is on screen.
+    window.beforeSwap = [&] {
+      if (!shoot) return;
+      int w = 0, h = 0;
+      const auto px = Window::readWindowPixels(&w, &h);
+      writePng(screenshot, w, h, px);
+      shot = true;
+    };
+    shoot = maxSteps <= 0;  // nothing to wait for: the first frame (its panel shows step 0)
   }
+  while (window.frame() && !shot) {
+    if (maxSteps >= 0 && session.steps() == maxSteps) {
+      window.setPaused(true);
+      // The frame that reached step N drew the panel before stepping; the next one shows N in both.
+      shoot = !screenshot.empty();
+    }
+  }
+  if (shot) std::fprintf(stderr, "%s: %ld steps, wrote %s\n", session.chapter().id.c_str(), session.steps(), screenshot.c_str());
   return 0;
 }
 

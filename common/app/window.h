@@ -29,6 +29,11 @@ struct ScreenRect {
 class Window {
  public:
   static constexpr float kPanelWidth = 380;  // pixels on the right; the field gets the rest
+  static constexpr int kWidth = 1280, kHeight = 800;  // the chapter programs' window
+
+  // The default framebuffer as it is now (call it after drawing, before the swap), RGBA rows
+  // bottom-up as app::writePng takes them.
+  static std::vector<unsigned char> readWindowPixels(int* width, int* height);
 
   explicit Window(Session& session);  // session.context() must be a GLFW window
   ~Window();
