@@ -32,6 +32,8 @@ struct Options {
   std::string scene, png, frames, stats, dump, screenshot;
   int every = 10;
   int scale = 0;  // 0: Session::defaultScale()
+  bool colorbar = false;
+  std::string crop;  // "x0,y0,x1,y1" in domain units; "" for the whole domain
   std::uint64_t seed = 1;
   bool listParams = false;
   bool learner = false;
@@ -115,6 +117,13 @@ int runHeadless(Session& session, const Options& o) {
     return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
   };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  PngOptions picture;
+  picture.colorbar = o.colorbar;
+  if (!o.crop.empty()) {
+    picture.cropped = true;
+    picture.crop = parseDomainRect(o.crop, "--crop");
+    session.checkPngOptions(picture, scale);  // before the run, not after it
+  }
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().width(), session.sim().height())) * scale > maxSize)
@@ -127,7 +136,7 @@ int runHeadless(Session& session, const Options& o) {
   auto frame = [&](long n) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06ld.png", n);
-    session.writePng((fs::path(o.frames) / name).string(), scale);
+    session.writePng((fs::path(o.frames) / name).string(), scale, picture);
   };
   if (const std::string s = session.sim().status(); !s.empty())
     std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
@@ -147,7 +156,7 @@ int runHeadless(Session& session, const Options& o) {
   }
   if (progress) std::fprintf(stderr, "\n");
   if (!o.stats.empty()) writeFileAtomically(o.stats, stats);
-  if (!o.png.empty()) session.writePng(o.png, scale);
+  if (!o.png.empty()) session.writePng(o.png, scale, picture);
   if (!o.dump.empty()) writeDump(session, o.dump);
   std::vector<std::string> wrote;
   if (!o.png.empty()) wrote.push_back(o.png);
@@ -197,6 +206,9 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
   cli.add_option("--every", o.every, "K for --frames (default 10)")->check(atLeast(1));
   cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(atLeast(1));
+  cli.add_flag("--colorbar", o.colorbar, "PNGs get a colour bar under the field: the colormap from its min to its max, labelled");
+  cli.add_option("--crop", o.crop, "PNGs show only this part of the domain, in domain units (the domain is [0, 1] across)")
+      ->type_name("X0,Y0,X1,Y1");
   cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");
   cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
   cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)")->check(atLeast(0));
@@ -220,7 +232,8 @@ int run(int argc, char** argv, const Chapter& chapter) {
     if (window)
       for (const auto& [given, flag] : {std::pair{!o.png.empty(), "--png"}, std::pair{!o.stats.empty(), "--stats"},
                                         std::pair{!o.dump.empty(), "--dump"}, std::pair{!o.frames.empty(), "--frames"},
-                                        std::pair{o.until >= 0, "--until"}})
+                                        std::pair{o.until >= 0, "--until"}, std::pair{o.colorbar, "--colorbar"},
+                                        std::pair{!o.crop.empty(), "--crop"}})
         if (given) throw UsageError(std::string(flag) + " is for headless runs: add --headless");
     if (!window && !o.screenshot.empty())
       throw UsageError("--screenshot writes the window, panel included" + std::string(o.headless ? "" : ", and there is no display") +

@@ -42,10 +42,34 @@ std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* heig
   return canvas.read();
 }
 
-void Session::writePng(const std::string& path, int scale) {
-  int w = 0, h = 0;
-  auto px = renderPixels(scale, &w, &h);
-  app::writePng(path, w, h, px);
+void Session::checkPngOptions(const PngOptions& options, int scale) {
+  if (!options.cropped) return;
+  Picture empty{sim_->width() * scale, sim_->height() * scale, {}};
+  empty.rgba.resize(size_t(empty.width) * empty.height * 4);
+  crop(empty, options.crop, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(), scale / sim_->dx(), "--crop");
+}
+
+void Session::writePng(const std::string& path, int scale, const PngOptions& options) {
+  Picture picture;
+  picture.rgba = renderPixels(scale, &picture.width, &picture.height);
+  if (options.cropped)
+    picture = crop(picture, options.crop, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(), scale / sim_->dx(), "--crop");
+  if (options.colorbar) {
+    const gl::ColormapUse used = gl::lastColormap();  // what renderPixels just drew with
+    if (!used.drawn) throw std::logic_error("--colorbar: the chapter drew no colormap (gl::drawColormap)");
+    // The bar is the display shader's own output for a ramp of values from min to max, one
+    // per column of the picture, so it cannot disagree with the field's colours.
+    if (!colorbarDisplay_) colorbarDisplay_ = std::make_unique<gl::Program>(gl::Program::fullscreen(shaders_, "lib/display.frag"));
+    gl::Field ramp(gl::FieldSpec{picture.width, 1});
+    std::vector<float> values(size_t(picture.width));
+    for (int x = 0; x < picture.width; ++x) values[size_t(x)] = used.min + (used.max - used.min) * (x + 0.5f) / picture.width;
+    ramp.upload(values);
+    gl::Canvas canvas(picture.width, 1);
+    canvas.bind();
+    gl::drawColormap(*colorbarDisplay_, ramp, 0, used.min, used.max, used.colormap);
+    appendColorbar(picture, canvas.read(), used.min, used.max);
+  }
+  app::writePng(path, picture.width, picture.height, picture.rgba);
 }
 
 namespace {

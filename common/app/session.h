@@ -5,9 +5,16 @@
 #include <memory>
 #include <string>
 
+#include "app/picture.h"
 #include "app/simulation.h"
 
 namespace sf::app {
+
+struct PngOptions {
+  bool colorbar = false;
+  bool cropped = false;
+  DomainRect crop;  // when cropped; checked against the domain by checkPngOptions
+};
 
 class Session {
  public:
@@ -29,7 +36,11 @@ class Session {
 
   // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell.
   std::vector<std::uint8_t> renderPixels(int scale, int* width, int* height);
-  void writePng(const std::string& path, int scale);
+  // The current frame as a PNG; `options` can crop it to part of the domain and add a colour
+  // bar (the colormap and range the chapter drew with, drawn by lib/display.frag itself).
+  void writePng(const std::string& path, int scale, const PngOptions& options = {});
+  // Throws UsageError when the options do not fit this solver (a crop outside the domain).
+  void checkPngOptions(const PngOptions& options, int scale);
   // A PNG scale that makes small grids at least 512 pixels across.
   int defaultScale() const;
 
@@ -48,6 +59,7 @@ class Session {
   long steps_ = 0;
   double time_ = 0;
   double mass0_ = 0;
+  std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for --colorbar, made when first needed
 };
 
 // The whole chapter program: parses the command line (DESIGN §4), then runs headless or in a

@@ -25,7 +25,14 @@ void drawFullscreenBound() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+namespace {
+ColormapUse g_lastColormap;
+}
+
+const ColormapUse& lastColormap() { return g_lastColormap; }
+
 void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap) {
+  g_lastColormap = {true, min, max, colormap};
   display.use();
   display.texture("u_field", 0, field.texture());
   display.set("u_channel", channel);

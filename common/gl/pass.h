@@ -22,6 +22,14 @@ void drawFullscreenBound();
 // viridis, 1 grey, 2 diverging), min at the bottom of the map and max at the top, into the
 // framebuffer that is bound.
 void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
+// The range and colormap of the last drawColormap call, so that a picture of the field can be
+// given its colour bar without asking the chapter again (app::Session::writePng).
+struct ColormapUse {
+  bool drawn = false;  // false until drawColormap was called
+  float min = 0, max = 1;
+  int colormap = 0;
+};
+const ColormapUse& lastColormap();
 // Runs a compute program over width x height x depth invocations in groups of `local` and waits
 // for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).
 void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);
