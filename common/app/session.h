@@ -67,9 +67,9 @@ class Session {
 int run(int argc, char** argv, const Chapter& chapter);
 
 // The window loop (window.cpp): the ImGui panel over the running solver. With maxSteps >= 0
-// the solver pauses once it has taken that many steps. With a screenshot path, the next frame
-// after that (panel and field both showing step maxSteps, or step 0 when maxSteps < 0) is
-// written as a PNG of the whole window, and the loop ends.
+// the solver pauses once it has taken that many steps. With a screenshot path, the frame after
+// that (panel and field both showing step maxSteps; step 0 when maxSteps < 0) is written as a
+// PNG of the whole window, and the loop ends.
 int runWindow(Session& session, long maxSteps = -1, const std::string& screenshot = "");
 
 }  // namespace sf::app

@@ -330,6 +330,7 @@ std::vector<unsigned char> Window::readWindowPixels(int* width, int* height) {
 
 int runWindow(Session& session, long maxSteps, const std::string& screenshot) {
   Window window(session);
+  if (!screenshot.empty() && maxSteps < 0) maxSteps = 0;  // a screenshot of the start
   // --steps N in a window: run N steps, then pause there (Space goes on).
   if (maxSteps == 0) window.setPaused(true);
   bool shoot = false, shot = false;
@@ -342,7 +343,6 @@ int runWindow(Session& session, long maxSteps, const std::string& screenshot) {
       writePng(screenshot, w, h, px);
       shot = true;
     };
-    shoot = maxSteps <= 0;  // nothing to wait for: the first frame (its panel shows step 0)
   }
   while (window.frame() && !shot) {
     if (maxSteps >= 0 && session.steps() == maxSteps) {

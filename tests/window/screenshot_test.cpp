@@ -106,3 +106,11 @@ TEST(ScreenshotInput, AFolderIsBadInputBeforeTheWindowOpens) {
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("--screenshot " + dir + ": is a folder"), std::string::npos) << r.output;
 }
+
+TEST(ScreenshotInput, WithoutStepsItIsTheStart) {
+  const fs::path png = fs::path(sf::test::scratchDir()) / "start.png";
+  const auto r = runCommand(sf::test::program("ch00_hello_grid") + " --set resolution=64 --screenshot " + png.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("0 steps, wrote " + png.string()), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(png));
+}
