@@ -60,3 +60,6 @@ add_test(NAME book.fails_on_failing_figure_command
 
 get_property(book_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${book_tests} PROPERTIES LABELS book TIMEOUT 120)
+# The whole book runs every figure command and benchmark: about a minute on two idle cores, and
+# a shared machine under load has taken twice that. The limit is a guard against a hang only.
+set_tests_properties(book.builds PROPERTIES TIMEOUT 300)

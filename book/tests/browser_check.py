@@ -145,6 +145,14 @@ class Browser:
             self.events.append(json.loads(self.ws.receive()))
         raise RuntimeError(f"no {event} within {LOAD_TIMEOUT_S} s")
 
+    def wait_until_complete(self):
+        """The load event seen may be a stale one: wait until this document says it has loaded."""
+        deadline = time.time() + LOAD_TIMEOUT_S
+        while self.evaluate("document.readyState") != "complete":
+            if time.time() > deadline:
+                raise RuntimeError(f"the page did not finish loading within {LOAD_TIMEOUT_S} s")
+            time.sleep(0.05)
+
     def evaluate(self, expression):
         result = self.call("Runtime.evaluate", expression=expression, returnByValue=True)
         if "exceptionDetails" in result:
@@ -277,6 +285,7 @@ def main():
             path = os.path.join(book, page)
             browser.call("Page.navigate", url="file://" + urllib.parse.quote(path))
             browser.wait_for("Page.loadEventFired")
+            browser.wait_until_complete()
             report = browser.evaluate(PAGE_REPORT)
             ids_of[path] = set(report["ids"])
             for u in report["urls"]:
