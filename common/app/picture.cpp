@@ -26,8 +26,8 @@ DomainRect parseDomainRect(const std::string& text, const std::string& flag) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-Picture crop(const Picture& picture, const DomainRect& r, double domainWidth, double domainHeight, double pixelsPerUnit,
-             const std::string& flag) {
+PixelRect pixelsOf(const DomainRect& r, int width, int height, double domainWidth, double domainHeight,
+                   double pixelsPerUnit, const std::string& flag) {
   // A little slack for the domain's height, a product of rounded numbers (128 * (1 / 128)).
   const double slack = 1e-9;
   if (r.x0 < -slack || r.y0 < -slack || r.x1 > domainWidth + slack || r.y1 > domainHeight + slack) {
@@ -36,9 +36,15 @@ Picture crop(const Picture& picture, const DomainRect& r, double domainWidth, do
     throw UsageError(flag + ": " + what);
   }
   auto pixel = [&](double x, int limit) { return std::clamp(int(std::lround(x * pixelsPerUnit)), 0, limit); };
-  const int x0 = pixel(r.x0, picture.width), x1 = pixel(r.x1, picture.width);
-  const int y0 = pixel(r.y0, picture.height), y1 = pixel(r.y1, picture.height);  // rows bottom-up: y up, like the domain
-  if (x1 <= x0 || y1 <= y0) throw UsageError(flag + ": the rectangle is less than a pixel across at this --scale");
+  // Rows are bottom-up, so y counts up like the domain's.
+  const PixelRect p{pixel(r.x0, width), pixel(r.y0, height), pixel(r.x1, width), pixel(r.y1, height)};
+  if (p.x1 <= p.x0 || p.y1 <= p.y0) throw UsageError(flag + ": the rectangle is less than a pixel across at this --scale");
+  return p;
+}
+
+Picture crop(const Picture& picture, const DomainRect& r, double domainWidth, double domainHeight, double pixelsPerUnit,
+             const std::string& flag) {
+  const auto [x0, y0, x1, y1] = pixelsOf(r, picture.width, picture.height, domainWidth, domainHeight, pixelsPerUnit, flag);
   Picture out;
   out.width = x1 - x0;
   out.height = y1 - y0;

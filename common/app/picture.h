@@ -23,8 +23,16 @@ struct DomainRect {
 // x0 >= x1 or y0 >= y1.
 DomainRect parseDomainRect(const std::string& text, const std::string& flag);
 
-// The pixels of `rect` in a picture of a domain `domainWidth` x `domainHeight` units drawn
-// `pixelsPerUnit` pixels per unit; throws UsageError when the rectangle leaves the domain.
+// The pixel columns [x0, x1) and rows [y0, y1) (bottom-up) of `rect` in a picture `width` x
+// `height` of a domain `domainWidth` x `domainHeight` units drawn `pixelsPerUnit` pixels per
+// unit; throws UsageError naming `flag` when the rectangle leaves the domain or is under a pixel.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+PixelRect pixelsOf(const DomainRect& rect, int width, int height, double domainWidth, double domainHeight,
+                   double pixelsPerUnit, const std::string& flag);
+
+// Those pixels of the picture (pixelsOf for the checks).
 Picture crop(const Picture& picture, const DomainRect& rect, double domainWidth, double domainHeight,
              double pixelsPerUnit, const std::string& flag);
 

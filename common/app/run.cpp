@@ -117,6 +117,8 @@ int runHeadless(Session& session, const Options& o) {
     return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
   };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  if ((o.colorbar || !o.crop.empty()) && o.png.empty() && o.frames.empty())
+    throw UsageError(std::string(o.colorbar ? "--colorbar" : "--crop") + " changes the PNGs, and none was asked for: add --png FILE or --frames DIR");
   PngOptions picture;
   picture.colorbar = o.colorbar;
   if (!o.crop.empty()) {

@@ -44,9 +44,8 @@ std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* heig
 
 void Session::checkPngOptions(const PngOptions& options, int scale) {
   if (!options.cropped) return;
-  Picture empty{sim_->width() * scale, sim_->height() * scale, {}};
-  empty.rgba.resize(size_t(empty.width) * empty.height * 4);
-  crop(empty, options.crop, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(), scale / sim_->dx(), "--crop");
+  pixelsOf(options.crop, sim_->width() * scale, sim_->height() * scale, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(),
+           scale / sim_->dx(), "--crop");
 }
 
 void Session::writePng(const std::string& path, int scale, const PngOptions& options) {

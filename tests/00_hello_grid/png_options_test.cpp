@@ -72,3 +72,9 @@ TEST(PngOptions, ACropOutsideTheDomainIsBadInputBeforeTheRun) {
   EXPECT_NE(r.output.find("--crop: the rectangle leaves the domain [0, 1] x [0, 1]"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
+
+TEST(PngOptions, WithoutAPngToChangeTheyAreBadInput) {
+  const auto r = runCommand(kProgram + " --headless --steps 1 --colorbar");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--colorbar changes the PNGs, and none was asked for"), std::string::npos) << r.output;
+}
