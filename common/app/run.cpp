@@ -15,6 +15,7 @@
 #include "app/errors.h"
 #include "app/files.h"
 #include "app/session.h"
+#include "app/window.h"
 #include "gl/gl.h"
 
 namespace fs = std::filesystem;
@@ -28,9 +29,11 @@ struct Options {
   long steps = -1;  // -1: 100 headless, unlimited in the window
   double until = -1;  // >= 0: run headless until the simulated time reaches it
   std::vector<std::string> sets;
-  std::string scene, png, frames, stats, dump;
+  std::string scene, png, frames, stats, dump, screenshot;
   int every = 10;
   int scale = 0;  // 0: Session::defaultScale()
+  bool colorbar = false;
+  std::string crop;  // "x0,y0,x1,y1" in domain units; "" for the whole domain
   std::uint64_t seed = 1;
   bool listParams = false;
   bool learner = false;
@@ -110,7 +113,7 @@ void prepareOutputs(const Options& o) {
     if (!canCreateFileIn(dir))
       throw UsageError(std::string(flag) + " " + given + ": cannot write into the folder " + (dir.empty() ? fs::current_path() : dir).string());
   };
-  for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}}) {
+  for (const auto& [file, flag] : {std::pair{o.png, "--png"}, std::pair{o.stats, "--stats"}, std::pair{o.screenshot, "--screenshot"}}) {
     if (file.empty()) continue;
     if (fs::is_directory(file)) throw UsageError(std::string(flag) + " " + file + ": is a folder, not a file");
     folder(fs::path(file).parent_path(), flag, file);
@@ -127,6 +130,15 @@ int runHeadless(Session& session, const Options& o) {
     return byTime ? session.time() + 0.5 * session.sim().dt() < o.until : session.steps() < steps;
   };
   const int scale = o.scale > 0 ? o.scale : session.defaultScale();
+  if ((o.colorbar || !o.crop.empty()) && o.png.empty() && o.frames.empty())
+    throw UsageError(std::string(o.colorbar ? "--colorbar" : "--crop") + " changes the PNGs, and none was asked for: add --png FILE or --frames DIR");
+  PngOptions picture;
+  picture.colorbar = o.colorbar;
+  if (!o.crop.empty()) {
+    picture.cropped = true;
+    picture.crop = parseDomainRect(o.crop, "--crop");
+    session.checkPngOptions(picture, scale);  // before the run, not after it
+  }
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().width(), session.sim().height())) * scale > maxSize)
@@ -139,7 +151,7 @@ int runHeadless(Session& session, const Options& o) {
   auto frame = [&](long n) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06ld.png", n);
-    session.writePng((fs::path(o.frames) / name).string(), scale);
+    session.writePng((fs::path(o.frames) / name).string(), scale, picture);
   };
   if (const std::string s = session.sim().status(); !s.empty())
     std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
@@ -159,7 +171,7 @@ int runHeadless(Session& session, const Options& o) {
   }
   if (progress) std::fprintf(stderr, "\n");
   if (!o.stats.empty()) writeFileAtomically(o.stats, stats);
-  if (!o.png.empty()) session.writePng(o.png, scale);
+  if (!o.png.empty()) session.writePng(o.png, scale, picture);
   if (!o.dump.empty()) writeDump(session, o.dump);
   std::vector<std::string> wrote;
   if (!o.png.empty()) wrote.push_back(o.png);
@@ -206,9 +218,14 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--set", o.sets, "set a parameter: --set name=value (repeatable; see --list-params)");
   cli.add_option("--scene", o.scene, "scene file (TOML) with [params] and the chapter's initial state");
   cli.add_option("--png", o.png, "write the final frame as a PNG");
+  cli.add_option("--screenshot", o.screenshot, "window: after --steps N (default 0), write the whole window, panel included, as a PNG and exit")
+      ->type_name("FILE");
   cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
   cli.add_option("--every", o.every, "K for --frames (default 10)")->check(atLeast(1));
   cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(atLeast(1));
+  cli.add_flag("--colorbar", o.colorbar, "PNGs get a colour bar under the field: the colormap from its min to its max, labelled");
+  cli.add_option("--crop", o.crop, "PNGs show only this part of the domain, in domain units (the domain is [0, 1] across)")
+      ->type_name("X0,Y0,X1,Y1");
   cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");
   cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
   cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)")->check(atLeast(0));
@@ -232,13 +249,18 @@ int run(int argc, char** argv, const Chapter& chapter) {
     if (window)
       for (const auto& [given, flag] : {std::pair{!o.png.empty(), "--png"}, std::pair{!o.stats.empty(), "--stats"},
                                         std::pair{!o.dump.empty(), "--dump"}, std::pair{!o.frames.empty(), "--frames"},
-                                        std::pair{o.until >= 0, "--until"}})
+                                        std::pair{o.until >= 0, "--until"}, std::pair{o.colorbar, "--colorbar"},
+                                        std::pair{!o.crop.empty(), "--crop"}})
         if (given) throw UsageError(std::string(flag) + " is for headless runs: add --headless");
-    auto context = window ? gl::Context::window(1280, 800, chapter.id + " — " + chapter.title) : gl::Context::headless();
+    if (!window && !o.screenshot.empty())
+      throw UsageError("--screenshot writes the window, panel included" + std::string(o.headless ? "" : ", and there is no display") +
+                       ": run without --headless on a display (or under xvfb-run -a), or use --png for the field alone");
+    if (window) prepareOutputs(o);  // a --screenshot place that cannot be written, before the window opens
+    auto context = window ? gl::Context::window(Window::kWidth, Window::kHeight, chapter.id + " — " + chapter.title) : gl::Context::headless();
     Session session(chapter, params, std::move(scene),
                     o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
     if (!window) return runHeadless(session, o);
-    return runWindow(session, o.steps);
+    return runWindow(session, o.steps, o.screenshot);
   });
 }
 
