@@ -39,6 +39,17 @@ std::string readFile(const fs::path& p) {
   return s.str();
 }
 
+// Mesa (22.x at least) reports semantic errors, such as an undeclared name, with source-string
+// number 0 whatever #line said, though it keeps the line that #line set; only syntax errors come
+// with the right number. So the line number alone must say which file a message is about: line
+// N of source string S is given to the compiler as line S * kLinesPerFile + N, and the source
+// number is set too, for the compilers that report it faithfully.
+constexpr long kLinesPerFile = 100000;
+
+std::string lineDirective(long line, int index) {
+  return "#line " + std::to_string(index * kLinesPerFile + line) + " " + std::to_string(index) + "\n";
+}
+
 struct Expander {
   const ShaderLibrary& lib;
   std::vector<fs::path>* opened;  // may be null
@@ -70,9 +81,10 @@ struct Expander {
     std::string line;
     int number = 0;
     // #line N S: the next line is line N of source string S (GLSL 3.30 and later).
-    if (index > 0) out.text += "#line 1 " + std::to_string(index) + "\n";
+    if (index > 0) out.text += lineDirective(1, index);
     while (std::getline(in, line)) {
-      ++number;
+      if (++number >= kLinesPerFile)
+        throw ShaderError(file.string() + ": more than " + std::to_string(kLinesPerFile - 1) + " lines, too long to map errors back");
       if (!line.empty() && line.back() == '\r') line.pop_back();
       std::smatch m;
       if (std::regex_match(line, m, includeLine)) {
@@ -90,7 +102,7 @@ struct Expander {
           next.push_back(name);
           expand(child, nullptr, next);
         }
-        out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+        out.text += lineDirective(number + 1, index);
         continue;
       }
       out.text += line + "\n";
@@ -98,7 +110,7 @@ struct Expander {
       if (defines && line.find_first_not_of(" \t") != std::string::npos &&
           line.compare(line.find_first_not_of(" \t"), 8, "#version") == 0) {
         for (const auto& [k, v] : *defines) out.text += "#define " + k + " " + v + "\n";
-        out.text += "#line " + std::to_string(number + 1) + " 0\n";
+        out.text += lineDirective(number + 1, index);
         defines = nullptr;
       }
     }
@@ -121,16 +133,20 @@ std::string mapCompilerLog(const std::string& log, const std::vector<fs::path>& 
   static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+):)");  // ERROR: 0:12: ...
   std::istringstream in(log);
   std::string line, out;
-  auto fileName = [&](const std::string& idx) {
-    size_t i = std::stoul(idx);
-    return i < files.size() ? files[i].string() : "<source " + idx + ">";
+  // The file and its line, from the line number alone (see kLinesPerFile): the source number
+  // a compiler reports is not to be trusted.
+  auto where = [&](const std::string& lineText) {
+    const long n = std::stol(lineText);
+    const size_t i = static_cast<size_t>(n / kLinesPerFile);
+    const std::string file = i < files.size() ? files[i].string() : "<source " + std::to_string(i) + ">";
+    return file + ":" + std::to_string(n % kLinesPerFile);
   };
   while (std::getline(in, line)) {
     std::smatch m;
     if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia)) {
-      out += fileName(m[1]) + ":" + m[2].str() + ":" + m.suffix().str() + "\n";
+      out += where(m[2]) + ":" + m.suffix().str() + "\n";
     } else if (std::regex_search(line, m, amd)) {
-      out += fileName(m[2]) + ":" + m[3].str() + ": " + m[1].str() + ":" + m.suffix().str() + "\n";
+      out += where(m[3]) + ": " + m[1].str() + ":" + m.suffix().str() + "\n";
     } else if (!line.empty()) {
       out += line + "\n";
     }

@@ -37,8 +37,9 @@ class ShaderLibrary {
   std::vector<std::filesystem::path> roots_;
 };
 
-// A source with its #includes expanded. Each file gets a GLSL source-string number through
-// #line, so that compiler messages can be mapped back to file:line.
+// A source with its #includes expanded. Each file gets a GLSL source-string number S through
+// #line, and its line N is numbered S * 100000 + N, so that every compiler message can be
+// mapped back to file:line, even from a compiler that reports the wrong source number.
 struct ExpandedSource {
   std::string text;
   std::vector<std::filesystem::path> files;  // index = source-string number in #line
@@ -52,7 +53,7 @@ ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
                               std::vector<std::filesystem::path>* opened = nullptr);
 
 // Rewrites "0:12(3): error" (Mesa), "0(12) : error" (NVIDIA) and "ERROR: 0:12:" (AMD) into
-// "path/file.glsl:12: error".
+// "path/file.glsl:12: error"; line 200012 is line 12 of files[2] (see ExpandedSource).
 std::string mapCompilerLog(const std::string& log, const std::vector<std::filesystem::path>& files);
 
 struct ProgramSources {

@@ -1,7 +1,10 @@
 // Shader loading: #include, line mapping of compiler errors, search paths, hot reload.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <thread>
 
 #include "gl/field.h"
@@ -63,10 +66,78 @@ TEST(Shader, CompileErrorInTheMainFileAfterAnIncludeKeepsItsLine) {
 }
 
 TEST(Shader, MapsTheLogDialectsOfThreeVendors) {
+  // Line N of source string S reaches the compiler as line S * 100000 + N (see expandIncludes).
   const std::vector<fs::path> files = {"main.frag", "lib/x.glsl"};
-  EXPECT_EQ(mapCompilerLog("1:7(12): error: `y' undeclared\n", files), "lib/x.glsl:7: error: `y' undeclared\n");
+  EXPECT_EQ(mapCompilerLog("1:100007(12): error: `y' undeclared\n", files), "lib/x.glsl:7: error: `y' undeclared\n");
   EXPECT_EQ(mapCompilerLog("0(3) : error C1008: undefined variable\n", files), "main.frag:3: error C1008: undefined variable\n");
-  EXPECT_EQ(mapCompilerLog("ERROR: 1:9: 'z' : undeclared identifier\n", files), "lib/x.glsl:9: ERROR: 'z' : undeclared identifier\n");
+  EXPECT_EQ(mapCompilerLog("ERROR: 1:100009: 'z' : undeclared identifier\n", files), "lib/x.glsl:9: ERROR: 'z' : undeclared identifier\n");
+  // Mesa's semantic errors name source 0 whatever the file: the line number decides.
+  EXPECT_EQ(mapCompilerLog("0:100007(5): error: `y' undeclared\n", files), "lib/x.glsl:7: error: `y' undeclared\n");
+}
+
+namespace {
+
+// SF_ROOT pointed at `root` for the life of the object, then put back.
+struct SourceRootOverride {
+  explicit SourceRootOverride(const fs::path& root) {
+    if (const char* old = std::getenv("SF_ROOT")) saved = old, hadOne = true;
+    setenv("SF_ROOT", root.c_str(), 1);
+  }
+  ~SourceRootOverride() { hadOne ? setenv("SF_ROOT", saved.c_str(), 1) : unsetenv("SF_ROOT"); }
+  std::string saved;
+  bool hadOne = false;
+};
+
+// Builds chapter 00's diffusion pass (00_hello_grid/diffuse.frag, which includes
+// lib/sampling.glsl and then 00_hello_grid/diffusion_stencil.glsl) with `stencilFile`, a copy of
+// the course's stencil file, replaced by `stencil`; returns the compiler's messages, mapped.
+std::string diffusionPassErrors(const fs::path& tree, const fs::path& stencilFile, const std::string& stencil,
+                                const std::function<ShaderLibrary()>& library) {
+  fs::copy(sf::sourceRoot() / "shaders", tree / "shaders", fs::copy_options::recursive);
+  fs::copy(sf::sourceRoot() / "exercises", tree / "exercises", fs::copy_options::recursive);
+  writeText(stencilFile, stencil);
+  const SourceRootOverride root(tree);
+  try {
+    Program::fullscreen(library(), "00_hello_grid/diffuse.frag");
+  } catch (const ShaderError& e) {
+    return e.what();
+  }
+  return "(it compiled)";
+}
+
+// Every message line of `log` (those naming a file) names `file`:`line`, and there is one.
+void expectEveryErrorAt(const std::string& log, const fs::path& file, int line) {
+  const std::string at = file.string() + ":" + std::to_string(line) + ": ";
+  std::istringstream in(log);
+  int found = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l.find(".frag:") == std::string::npos && l.find(".glsl:") == std::string::npos) continue;  // the heading
+    EXPECT_EQ(l.rfind(at, 0), 0u) << "expected at " << at << ", got: " << l;
+    ++found;
+  }
+  EXPECT_GT(found, 0) << log;
+}
+
+// Line 4 of the stencil file holds the mistake.
+const std::string kStencilHead = "// the stencil, broken on line 4\nfloat diffuse(sampler2D field, ivec2 c, float alpha) {\n"
+                                 "    float u = fetchClamped(field, c).r;\n";
+const std::string kSemantic = kStencilHead + "    return u + undeclared_name;\n}\n";
+const std::string kSyntax = kStencilHead + "    return u +;\n}\n";
+
+}  // namespace
+
+TEST(Shader, ErrorsInAnIncludedReferenceFileNameItAndItsLine) {
+  for (const std::string& stencil : {kSemantic, kSyntax}) {
+    const fs::path tree = sf::test::scratchDir(), file = tree / "shaders/00_hello_grid/diffusion_stencil.glsl";
+    expectEveryErrorAt(diffusionPassErrors(tree, file, stencil, &ShaderLibrary::reference), file, 4);
+  }
+}
+
+TEST(Shader, ErrorsInALearnersFileNameItAndItsLine) {
+  for (const std::string& stencil : {kSemantic, kSyntax}) {
+    const fs::path tree = sf::test::scratchDir(), file = tree / "exercises/00_hello_grid/diffusion_stencil.glsl";
+    expectEveryErrorAt(diffusionPassErrors(tree, file, stencil, &ShaderLibrary::learner), file, 4);
+  }
 }
 
 TEST(Shader, MissingShaderListsEveryPathSearched) {
