@@ -72,6 +72,28 @@ TEST(ExercisesCli, UnknownChapterOrIdIsAUsageError) {
   EXPECT_NE(r.output.find("00.1"), std::string::npos) << "lists the valid ones: " << r.output;
 }
 
+TEST(ExercisesCli, ACopiedCourseGradesItsOwnFiles) {
+  // A course folder copied elsewhere with its build/: the program must find the copy from where
+  // it lies (COPY/build/bin/), not from the path compiled in or from SF_ROOT.
+  const fs::path copy = copyOfTree();
+  fs::copy_file(sf::sourceRoot() / "course", copy / "course");
+  fs::create_directories(copy / "build/bin");
+  fs::copy_file(kProgram, copy / "build/bin/exercises");
+  const std::string run = "cd / && env -u SF_ROOT '" + (copy / "build/bin/exercises").string() + "' check 00";
+
+  // Solved in the copy, and unsolved: whatever the source tree's file holds, the two runs
+  // disagree only if the copy's file is the one graded.
+  fs::copy_file(copy / "shaders/00_hello_grid/diffusion_stencil.glsl", copy / kStub, fs::copy_options::overwrite_existing);
+  const auto solved = runCommand(run);
+  EXPECT_EQ(solved.exitCode, 0) << solved.output;
+  EXPECT_NE(solved.output.find("1 of 1 exercise solved"), std::string::npos) << solved.output;
+
+  sf::test::writeText(copy / kStub, "float diffuse(sampler2D field, ivec2 c, float alpha) { return 0.0; }\n");
+  const auto unsolved = runCommand(run);
+  EXPECT_EQ(unsolved.exitCode, 1) << unsolved.output;
+  EXPECT_NE(unsolved.output.find("0 of 1 exercise solved"), std::string::npos) << unsolved.output;
+}
+
 TEST(ExercisesCli, MissingLearnerFileIsReportedNotSolvedByTheReference) {
   // The learner roots fall back to shaders/, so a deleted stub would pass with the reference.
   const fs::path tree = copyOfTree();
