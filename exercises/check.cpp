@@ -4,11 +4,8 @@
 #include <cstdio>
 #include <map>
 #include <random>
-#include <set>
 
-#include "app/errors.h"
-#include "app/scene.h"
-#include "gl/paths.h"
+#include "app/manifest.h"
 
 namespace sf::exercises {
 
@@ -92,26 +89,17 @@ CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cp
   return {false, r};
 }
 
-std::filesystem::path manifestPath() { return sourceRoot() / "exercises" / "exercises.toml"; }
+std::filesystem::path manifestPath() { return app::manifestPath(); }
 
 std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
-  const app::Scene toml = app::Scene::load(file);  // a TOML file whose errors name file:line:column
-  const toml::node* list = toml.table().get("exercise");
-  if (!list || !list->as_array()) throw app::UsageError(file.string() + ": no [[exercise]] entries");
+  // id, chapter, file and reference are read (and checked) by app::Manifest, the part the
+  // chapter programs' --learner needs too; the other keys here.
+  const app::Manifest manifest = app::Manifest::load(file);
   std::vector<Exercise> out;
-  std::set<std::string> ids;
-  for (const auto& item : *list->as_array()) {
-    const toml::table* t = item.as_table();
-    if (!t) toml.fail(item, "each [[exercise]] must be a table");
-    auto required = [&](const char* key) {
-      std::string v = toml.string(*t, key, "");
-      if (v.empty()) toml.fail(*t, std::string("this exercise needs a non-empty '") + key + "'");
-      return v;
-    };
-    Exercise x{required("id"),   required("chapter"), required("title"), required("file"), required("reference"),
+  for (const auto& e : manifest.entries()) {
+    auto required = [&](const char* key) { return manifest.required(e, key); };
+    Exercise x{e.id,   e.chapter, required("title"), e.file, e.reference,
                required("check"), required("hint"),    required("expected")};
-    if (x.id.rfind(x.chapter + ".", 0) != 0) toml.fail(*t, "id '" + x.id + "' must start with its chapter, '" + x.chapter + ".'");
-    if (!ids.insert(x.id).second) toml.fail(*t, "a second exercise with id '" + x.id + "'");
     out.push_back(std::move(x));
   }
   return out;

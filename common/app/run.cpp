@@ -14,6 +14,7 @@
 
 #include "app/errors.h"
 #include "app/files.h"
+#include "app/manifest.h"
 #include "app/session.h"
 #include "gl/gl.h"
 
@@ -198,7 +199,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
   cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)")->check(atLeast(0));
   cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
-  cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones");
+  cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones (named when the run starts)");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
   return exitCodeOf([&] {
@@ -220,8 +221,9 @@ int run(int argc, char** argv, const Chapter& chapter) {
                                         std::pair{o.until >= 0, "--until"}})
         if (given) throw UsageError(std::string(flag) + " is for headless runs: add --headless");
     auto context = window ? gl::Context::window(1280, 800, chapter.id + " — " + chapter.title) : gl::Context::headless();
-    Session session(chapter, params, std::move(scene),
-                    o.learner ? gl::ShaderLibrary::learner() : gl::ShaderLibrary::reference(), o.seed, *context);
+    Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(),
+                    o.seed, *context);
+    if (o.learner) std::fprintf(stderr, "%s: --learner: %s\n", chapter.id.c_str(), describeLearnerFiles(session.shaders()).c_str());
     if (!window) return runHeadless(session, o);
     return runWindow(session, o.steps);
   });

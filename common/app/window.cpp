@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/manifest.h"
 #include "app/session.h"
 #include "gl/gl.h"
 
@@ -194,6 +195,9 @@ void Window::drawPanel() {
   ImGui::TextWrapped("%s", chapter.title.c_str());
   ImGui::TextDisabled("%s", gl.renderer.c_str());
   ImGui::TextDisabled("OpenGL %s", gl.version.c_str());
+  // --learner: which of the learner's files the programs use (grows when a rebuild adds passes).
+  if (const std::string learner = describeLearnerFiles(session_.shaders()); !learner.empty())
+    ImGui::TextWrapped("--learner: %s", learner.c_str());
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");

@@ -1,5 +1,6 @@
 #include "gl/shader.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -19,11 +20,22 @@ ShaderLibrary ShaderLibrary::learner() {
   return ShaderLibrary({sourceRoot() / "exercises", sourceRoot() / "shaders"});
 }
 
+void ShaderLibrary::requireInFirstRoot(const std::string& name, const std::string& why) { requiredInFirst_[name] = why; }
+
 fs::path ShaderLibrary::find(const std::string& name) const {
+  auto found = [&](const fs::path& p) {
+    if (std::find(found_->begin(), found_->end(), p) == found_->end()) found_->push_back(p);
+    return p;
+  };
+  if (auto it = requiredInFirst_.find(name); it != requiredInFirst_.end() && !roots_.empty()) {
+    const fs::path p = roots_.front() / name;
+    if (!fs::is_regular_file(p)) throw ShaderError(p.string() + " is missing: " + it->second);
+    return found(p);
+  }
   std::string tried;
   for (const auto& root : roots_) {
     fs::path p = root / name;
-    if (fs::is_regular_file(p)) return p;
+    if (fs::is_regular_file(p)) return found(p);
     tried += "\n  " + p.string();
   }
   throw ShaderError("shader '" + name + "' not found; searched:" + tried);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,8 +34,19 @@ class ShaderLibrary {
   std::filesystem::path find(const std::string& name) const;
   const std::vector<std::filesystem::path>& roots() const { return roots_; }
 
+  // A name that only the first root may give: when it is missing there, find() throws
+  // ShaderError "<first root>/<name> is missing: <why>" rather than fall back to a later root.
+  // (--learner requires the exercises' files, so that a deleted one is not silently replaced
+  // by the reference answer.)
+  void requireInFirstRoot(const std::string& name, const std::string& why);
+  // Every file find() has returned, in the order first found, for this library and its copies
+  // (the programs built from it keep one): the files a run uses.
+  const std::vector<std::filesystem::path>& found() const { return *found_; }
+
  private:
   std::vector<std::filesystem::path> roots_;
+  std::map<std::string, std::string> requiredInFirst_;  // name -> why
+  std::shared_ptr<std::vector<std::filesystem::path>> found_ = std::make_shared<std::vector<std::filesystem::path>>();
 };
 
 // A source with its #includes expanded. Each file gets a GLSL source-string number S through

@@ -117,3 +117,38 @@ TEST(Cli, EveryShippedSceneRuns) {
     EXPECT_GT(periodSteps(r.output), 0) << r.output;
   }
 }
+
+// --learner names the learner's files the run's programs use: advect.glsl always, maccormack.glsl
+// only when the scheme builds the MacCormack pass.
+TEST(Cli, LearnerRunNamesTheLearnersFilesInUse) {
+  const std::string inUse = "01_advection: --learner: your files in use in place of the reference shaders: ";
+  const auto plain = runCommand(kProgram + " --headless --learner --steps 1");
+  EXPECT_EQ(plain.exitCode, 0) << plain.output;
+  EXPECT_NE(plain.output.find(inUse + "exercises/01_advection/advect.glsl\n"), std::string::npos) << plain.output;
+
+  const auto mac = runCommand(kProgram + " --headless --learner --steps 1 --set scheme=maccormack");
+  EXPECT_EQ(mac.exitCode, 0) << mac.output;
+  EXPECT_NE(mac.output.find(inUse + "exercises/01_advection/advect.glsl, exercises/01_advection/maccormack.glsl\n"),
+            std::string::npos)
+      << mac.output;
+
+  const auto reference = runCommand(kProgram + " --headless --steps 1");
+  EXPECT_EQ(reference.output.find("--learner"), std::string::npos) << reference.output;
+}
+
+// A learner's file that is gone is an error naming it, not the reference answer in its place.
+TEST(Cli, LearnerTreeMissingAnExerciseFileExitsTwoNamingIt) {
+  const fs::path tree = sf::test::scratchDir();
+  fs::copy(sf::sourceRoot() / "shaders", tree / "shaders", fs::copy_options::recursive);
+  fs::copy(sf::sourceRoot() / "exercises", tree / "exercises", fs::copy_options::recursive);
+  fs::remove(tree / "exercises/01_advection/maccormack.glsl");
+  const std::string run = "SF_ROOT='" + tree.string() + "' " + kProgram + " --headless --learner --steps 1";
+
+  const auto r = runCommand(run + " --set scheme=maccormack");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find((tree / "exercises/01_advection/maccormack.glsl").string() + " is missing"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("exercise 01.2"), std::string::npos) << r.output;
+  // Without MacCormack no program includes it: nothing stands in for it, and the run goes on.
+  const auto semiLagrangian = runCommand(run);
+  EXPECT_EQ(semiLagrangian.exitCode, 0) << semiLagrangian.output;
+}

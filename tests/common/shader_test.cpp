@@ -174,6 +174,27 @@ TEST(Shader, EarlierRootsStandInFrontOfLaterOnes) {
   EXPECT_EQ(lib.find("y.glsl"), ref / "y.glsl");
 }
 
+TEST(Shader, ANameRequiredInTheFirstRootDoesNotFallBack) {
+  const fs::path mine = sf::test::scratchDir(), ref = mine / "ref";
+  writeText(ref / "x.glsl", "reference\n");
+  writeText(ref / "y.glsl", "reference y\n");
+  ShaderLibrary lib({mine, ref});
+  lib.requireInFirstRoot("x.glsl", "the reason");
+  try {
+    lib.find("x.glsl");
+    FAIL() << "the reference was taken in place of the missing " << (mine / "x.glsl");
+  } catch (const ShaderError& e) {
+    EXPECT_EQ(std::string(e.what()), (mine / "x.glsl").string() + " is missing: the reason");
+  }
+  writeText(mine / "x.glsl", "mine\n");
+  EXPECT_EQ(lib.find("x.glsl"), mine / "x.glsl");
+  EXPECT_EQ(lib.find("y.glsl"), ref / "y.glsl") << "names not required still fall back";
+  // What was found, once each, shared with copies (the programs keep one).
+  ShaderLibrary copy = lib;
+  copy.find("x.glsl");
+  EXPECT_EQ(lib.found(), (std::vector<fs::path>{mine / "x.glsl", ref / "y.glsl"}));
+}
+
 TEST(Shader, HotReloadKeepsTheLastGoodProgramOnError) {
   const fs::path dir = sf::test::scratchDir();
   const fs::path frag = dir / "main.frag";

@@ -42,7 +42,7 @@ TEST(Manifest, MissingKeyIsReportedAtItsEntry) {
   } catch (const sf::app::UsageError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("exercises.toml:11:"), std::string::npos) << what;  // the second [[exercise]]
-    EXPECT_NE(what.find("'title'"), std::string::npos) << what;
+    EXPECT_NE(what.find("'file'"), std::string::npos) << what;  // the first key it lacks that --learner needs
   }
 }
 
