@@ -1,5 +1,6 @@
 #include "gl/shader.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -19,11 +20,22 @@ ShaderLibrary ShaderLibrary::learner() {
   return ShaderLibrary({sourceRoot() / "exercises", sourceRoot() / "shaders"});
 }
 
+void ShaderLibrary::requireInFirstRoot(const std::string& name, const std::string& why) { requiredInFirst_[name] = why; }
+
 fs::path ShaderLibrary::find(const std::string& name) const {
+  auto found = [&](const fs::path& p) {
+    if (std::find(found_->begin(), found_->end(), p) == found_->end()) found_->push_back(p);
+    return p;
+  };
+  if (auto it = requiredInFirst_.find(name); it != requiredInFirst_.end() && !roots_.empty()) {
+    const fs::path p = roots_.front() / name;
+    if (!fs::is_regular_file(p)) throw ShaderError(p.string() + " is missing: " + it->second);
+    return found(p);
+  }
   std::string tried;
   for (const auto& root : roots_) {
     fs::path p = root / name;
-    if (fs::is_regular_file(p)) return p;
+    if (fs::is_regular_file(p)) return found(p);
     tried += "\n  " + p.string();
   }
   throw ShaderError("shader '" + name + "' not found; searched:" + tried);
@@ -37,6 +49,17 @@ std::string readFile(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Mesa (22.x at least) reports semantic errors, such as an undeclared name, with source-string
+// number 0 whatever #line said, though it keeps the line that #line set; only syntax errors come
+// with the right number. So the line number alone must say which file a message is about: line
+// N of source string S is given to the compiler as line S * kLinesPerFile + N, and the source
+// number is set too, for the compilers that report it faithfully.
+constexpr long kLinesPerFile = 100000;
+
+std::string lineDirective(long line, int index) {
+  return "#line " + std::to_string(index * kLinesPerFile + line) + " " + std::to_string(index) + "\n";
 }
 
 struct Expander {
@@ -70,9 +93,10 @@ struct Expander {
     std::string line;
     int number = 0;
     // #line N S: the next line is line N of source string S (GLSL 3.30 and later).
-    if (index > 0) out.text += "#line 1 " + std::to_string(index) + "\n";
+    if (index > 0) out.text += lineDirective(1, index);
     while (std::getline(in, line)) {
-      ++number;
+      if (++number >= kLinesPerFile)
+        throw ShaderError(file.string() + ": more than " + std::to_string(kLinesPerFile - 1) + " lines, too long to map errors back");
       if (!line.empty() && line.back() == '\r') line.pop_back();
       std::smatch m;
       if (std::regex_match(line, m, includeLine)) {
@@ -90,7 +114,7 @@ struct Expander {
           next.push_back(name);
           expand(child, nullptr, next);
         }
-        out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+        out.text += lineDirective(number + 1, index);
         continue;
       }
       out.text += line + "\n";
@@ -98,7 +122,7 @@ struct Expander {
       if (defines && line.find_first_not_of(" \t") != std::string::npos &&
           line.compare(line.find_first_not_of(" \t"), 8, "#version") == 0) {
         for (const auto& [k, v] : *defines) out.text += "#define " + k + " " + v + "\n";
-        out.text += "#line " + std::to_string(number + 1) + " 0\n";
+        out.text += lineDirective(number + 1, index);
         defines = nullptr;
       }
     }
@@ -121,16 +145,20 @@ std::string mapCompilerLog(const std::string& log, const std::vector<fs::path>& 
   static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+):)");  // ERROR: 0:12: ...
   std::istringstream in(log);
   std::string line, out;
-  auto fileName = [&](const std::string& idx) {
-    size_t i = std::stoul(idx);
-    return i < files.size() ? files[i].string() : "<source " + idx + ">";
+  // The file and its line, from the line number alone (see kLinesPerFile): the source number
+  // a compiler reports is not to be trusted.
+  auto where = [&](const std::string& lineText) {
+    const long n = std::stol(lineText);
+    const size_t i = static_cast<size_t>(n / kLinesPerFile);
+    const std::string file = i < files.size() ? files[i].string() : "<source " + std::to_string(i) + ">";
+    return file + ":" + std::to_string(n % kLinesPerFile);
   };
   while (std::getline(in, line)) {
     std::smatch m;
     if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia)) {
-      out += fileName(m[1]) + ":" + m[2].str() + ":" + m.suffix().str() + "\n";
+      out += where(m[2]) + ":" + m.suffix().str() + "\n";
     } else if (std::regex_search(line, m, amd)) {
-      out += fileName(m[2]) + ":" + m[3].str() + ": " + m[1].str() + ":" + m.suffix().str() + "\n";
+      out += where(m[3]) + ": " + m[1].str() + ":" + m.suffix().str() + "\n";
     } else if (!line.empty()) {
       out += line + "\n";
     }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,12 +34,24 @@ class ShaderLibrary {
   std::filesystem::path find(const std::string& name) const;
   const std::vector<std::filesystem::path>& roots() const { return roots_; }
 
+  // A name that only the first root may give: when it is missing there, find() throws
+  // ShaderError "<first root>/<name> is missing: <why>" rather than fall back to a later root.
+  // (--learner requires the exercises' files, so that a deleted one is not silently replaced
+  // by the reference answer.)
+  void requireInFirstRoot(const std::string& name, const std::string& why);
+  // Every file find() has returned, in the order first found, for this library and its copies
+  // (the programs built from it keep one): the files a run uses.
+  const std::vector<std::filesystem::path>& found() const { return *found_; }
+
  private:
   std::vector<std::filesystem::path> roots_;
+  std::map<std::string, std::string> requiredInFirst_;  // name -> why
+  std::shared_ptr<std::vector<std::filesystem::path>> found_ = std::make_shared<std::vector<std::filesystem::path>>();
 };
 
-// A source with its #includes expanded. Each file gets a GLSL source-string number through
-// #line, so that compiler messages can be mapped back to file:line.
+// A source with its #includes expanded. Each file gets a GLSL source-string number S through
+// #line, and its line N is numbered S * 100000 + N, so that every compiler message can be
+// mapped back to file:line, even from a compiler that reports the wrong source number.
 struct ExpandedSource {
   std::string text;
   std::vector<std::filesystem::path> files;  // index = source-string number in #line
@@ -52,7 +65,7 @@ ExpandedSource expandIncludes(const ShaderLibrary& lib, const std::string& name,
                               std::vector<std::filesystem::path>* opened = nullptr);
 
 // Rewrites "0:12(3): error" (Mesa), "0(12) : error" (NVIDIA) and "ERROR: 0:12:" (AMD) into
-// "path/file.glsl:12: error".
+// "path/file.glsl:12: error"; line 200012 is line 12 of files[2] (see ExpandedSource).
 std::string mapCompilerLog(const std::string& log, const std::vector<std::filesystem::path>& files);
 
 struct ProgramSources {
