@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <gtest/gtest.h>
@@ -29,7 +30,9 @@ std::string scratchDir() {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
   for (char& c : name)
     if (c == '/') c = '_';
-  auto dir = std::filesystem::temp_directory_path() / ("sf-test-" + name);
+  // Named after the build too, so that two checkouts testing at once keep out of each other's way.
+  const std::string build = std::to_string(std::hash<std::string>{}(SF_BIN_DIR) % 100000);
+  auto dir = std::filesystem::temp_directory_path() / ("sf-test-" + build + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
