@@ -13,6 +13,8 @@ packages=(
   libgl1-mesa-dri libegl-mesa0 libegl1 xvfb xauth
   # the book
   pandoc
+  # the mutation check (tools/mutants: Python 3.11's tomllib reads its catalogues)
+  python3
 )
 
 missing=()
