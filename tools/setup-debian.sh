@@ -15,6 +15,8 @@ packages=(
   pandoc
   # the book's browser test (headless Chromium: links, images, console errors, MathML)
   chromium
+  # tools/mutants (Python 3.11's tomllib reads its catalogues), the book's diagrams and browser check
+  python3
 )
 
 missing=()
