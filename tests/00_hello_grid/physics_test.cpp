@@ -9,6 +9,7 @@
 #include "hello_grid.h"
 #include "support/gl_environment.h"
 #include "support/moments.h"
+#include "support/run_command.h"
 #include "support/solver_fixture.h"
 
 using namespace hello;
@@ -180,4 +181,57 @@ TEST(BrushPhysics, PaintsTheDocumentedBumpWhereItIsPointed) {
   });
   EXPECT_LT((erased - expectedErased).abs().maxCoeff(), 2e-6f);  // as above (measured 1e-7)
   EXPECT_EQ(erased.minCoeff(), 0.0f) << "the centre is cleared, not negative";
+}
+
+// A scene's shapes land where and as large as the scene says, on the GPU's starting field: a
+// disk of radius r covers about pi r^2 of the unit square, centred where it was put, and a box
+// whose edges fall between cell centres covers exactly its width x height in cells. The counts
+// are the geometry of the shapes, not the solver's: a disk tested against r instead of r^2, a
+// box of half its width or a shape mirrored in y fail them.
+TEST(ScenePhysics, ShapesHaveTheSizeAndPlaceTheSceneGives) {
+  Fixture f;
+  f.scene = sf::app::Scene::load(sf::test::scratchFile("shapes.toml", R"(
+[[shape]]
+kind = "disk"
+x = 0.3
+y = 0.65
+radius = 0.2
+value = 2.0
+
+[[shape]]
+kind = "box"
+x = 0.75
+y = 0.25
+width = 0.25
+height = 0.125
+value = 0.5
+)"));
+  auto sim = f.make();
+  const Grid u = sim->field().downloadChannel(0);
+  int disk = 0, box = 0;
+  double dx = 0, dy = 0;  // the disk's centre, summed over its cells
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      if (u(j, i) == 2.0f) {
+        ++disk;
+        dx += (i + 0.5) / kN;
+        dy += (j + 0.5) / kN;
+      } else if (u(j, i) == 0.5f) {
+        ++box;
+        EXPECT_NEAR((i + 0.5) / kN, 0.75, 0.125) << "a box cell outside the box's columns";
+        EXPECT_NEAR((j + 0.5) / kN, 0.25, 0.0625) << "a box cell outside the box's rows (mirrored in y?)";
+      } else {
+        EXPECT_EQ(u(j, i), 0.0f) << "cell (" << i << ", " << j << ") is neither disk, box nor empty";
+      }
+    }
+  // pi r^2 n^2 = 514.7 cells; counting centres misses or adds at most the cells the circle cuts,
+  // and on average they cancel: Gauss's circle problem keeps the error near the perimeter's
+  // square root (here ~ 10 cells, 2 %). 4 % catches a radius off by 2 % or more.
+  const double area = kPi * 0.2 * 0.2 * kN * kN;
+  EXPECT_NEAR(disk, area, 0.04 * area) << "the disk's cells against pi r^2";
+  ASSERT_GT(disk, 0);
+  EXPECT_NEAR(dx / disk, 0.3, 0.5 / kN) << "the disk's centre, x";
+  EXPECT_NEAR(dy / disk, 0.65, 0.5 / kN) << "the disk's centre, y (y up)";
+  // [0.625, 0.875] x [0.1875, 0.3125]: 16 x 8 cell centres, none on an edge.
+  EXPECT_EQ(box, 16 * 8) << "the box's cells";
 }
