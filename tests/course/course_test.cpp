@@ -98,3 +98,21 @@ TEST(Course, AFailingCompileExitsNonZero) {
   EXPECT_NE(r.output.find("hello.c:1:"), std::string::npos) << "the compiler's message: " << r.output;
   EXPECT_NE(r.output.find("course: the build failed"), std::string::npos) << r.output;
 }
+
+// ./course test as CI and a learner read it: ctest names a skipped test and no more, so the script
+// prints why each one skipped (the reason GoogleTest wrote after "Skipped"), and keeps ctest's
+// exit code. The scratch project's one test prints what a GTEST_SKIP prints.
+TEST(Course, TestSaysWhyATestSkipped) {
+  const fs::path dir = fs::path(sf::test::scratchDir()) / "course";
+  const std::string skipping = kProject +
+      "enable_testing()\n"
+      "add_test(NAME Gpu.NeedsADevice COMMAND sh -c \"echo 'gpu_test.cpp:12: Skipped'; echo 'no EGL device platform on this machine'; "
+      "echo '[  SKIPPED ] Gpu.NeedsADevice (0 ms)'\")\n"
+      "set_tests_properties(Gpu.NeedsADevice PROPERTIES SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\n";
+  makeCourse(dir, skipping, kHello);
+  const auto r = runCommand("cd / && env -u SF_BUILD bash '" + (dir / "course").string() + "' test");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("Gpu.NeedsADevice (Skipped)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  Gpu.NeedsADevice: no EGL device platform on this machine"), std::string::npos)
+      << "the reason of the skip:\n" << r.output;
+}
