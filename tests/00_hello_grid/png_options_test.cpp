@@ -2,8 +2,8 @@
 // range the field was drawn with, and the crop is the asked part of the domain.
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -12,18 +12,7 @@ using sf::test::runCommand;
 namespace {
 const std::string kProgram = sf::test::program("ch00_hello_grid");
 
-struct Png {
-  int w = 0, h = 0;
-  std::vector<unsigned char> px;  // top-down
-  const unsigned char* at(int x, int yFromTop) const { return &px[(size_t(yFromTop) * w + x) * 4]; }
-};
-Png load(const fs::path& path) {
-  Png p;
-  int n = 0;
-  unsigned char* data = stbi_load(path.c_str(), &p.w, &p.h, &n, 4);
-  if (data) p.px.assign(data, data + size_t(p.w) * p.h * 4), stbi_image_free(data);
-  return p;
-}
+using sf::test::Png;
 int distance(const unsigned char* a, const unsigned char* b) { return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]); }
 }  // namespace
 
@@ -35,19 +24,19 @@ TEST(PngOptions, ColorbarShowsTheFieldsColoursFromMinToMax) {
   const auto r = runCommand(kProgram + " --headless --steps 0 --set resolution=64 --set display_max=0.5 --scale 8 --colorbar --png " +
                             (dir / "bar.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const Png p = load(dir / "bar.png");
-  ASSERT_EQ(p.w, 512);
-  ASSERT_GT(p.h, 512) << "the bar adds rows under the field";
+  const Png p = sf::test::loadPng(dir / "bar.png");
+  ASSERT_EQ(p.width, 512);
+  ASSERT_GT(p.height, 512) << "the bar adds rows under the field";
   // The bar's row: the first row under the field whose left and right ends differ.
   int row = -1;
-  for (int y = 512; y < p.h && row < 0; ++y)
-    if (distance(p.at(0, y), p.at(p.w - 1, y)) > 100) row = y;
+  for (int y = 512; y < p.height && row < 0; ++y)
+    if (distance(p.at(0, y), p.at(p.width - 1, y)) > 100) row = y;
   ASSERT_GE(row, 0) << "no colour bar under the field";
   // Its left end is the colour of 0 (a corner of the field), its right end the colour of the
   // saturated box. The bar samples the middle of its first and last columns (1/1024 of
   // the range from the ends): within 3 levels summed over the channels.
   EXPECT_LE(distance(p.at(0, row), p.at(0, 0)), 3) << "left end vs the field's 0";
-  EXPECT_LE(distance(p.at(p.w - 1, row), p.at(int(0.675 * 512), 512 - int(0.325 * 512))), 3) << "right end vs the saturated box";
+  EXPECT_LE(distance(p.at(p.width - 1, row), p.at(int(0.675 * 512), 512 - int(0.325 * 512))), 3) << "right end vs the saturated box";
 }
 
 TEST(PngOptions, CropIsThatPartOfTheDomain) {
@@ -57,12 +46,12 @@ TEST(PngOptions, CropIsThatPartOfTheDomain) {
                                (dir / "part.png").string());
   ASSERT_EQ(full.exitCode, 0) << full.output;
   ASSERT_EQ(part.exitCode, 0) << part.output;
-  const Png f = load(dir / "full.png"), c = load(dir / "part.png");
-  ASSERT_EQ(c.w, 128);  // half of 256 pixels across
-  ASSERT_EQ(c.h, 128);
+  const Png f = sf::test::loadPng(dir / "full.png"), c = sf::test::loadPng(dir / "part.png");
+  ASSERT_EQ(c.width, 128);  // half of 256 pixels across
+  ASSERT_EQ(c.height, 128);
   // The top half of the domain is the top rows of the full picture; x from 0.25 is column 64.
-  for (int y = 0; y < c.h; y += 7)
-    for (int x = 0; x < c.w; x += 7) ASSERT_EQ(distance(c.at(x, y), f.at(64 + x, y)), 0) << "at " << x << ", " << y;
+  for (int y = 0; y < c.height; y += 7)
+    for (int x = 0; x < c.width; x += 7) ASSERT_EQ(distance(c.at(x, y), f.at(64 + x, y)), 0) << "at " << x << ", " << y;
 }
 
 TEST(PngOptions, ACropOutsideTheDomainIsBadInputBeforeTheRun) {

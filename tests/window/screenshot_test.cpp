@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/window.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -41,13 +42,8 @@ struct Image {
 };
 
 Image load(const fs::path& path) {
-  Image image;
-  int n = 0;
-  unsigned char* px = stbi_load(path.c_str(), &image.width, &image.height, &n, 4);
-  if (!px) return image;
-  image.rgba.assign(px, px + size_t(image.width) * image.height * 4);
-  stbi_image_free(px);
-  return image;
+  sf::test::Png png = sf::test::loadPng(path);
+  return {png.width, png.height, std::move(png.rgba)};
 }
 
 class Screenshot : public ::testing::TestWithParam<const char*> {};
