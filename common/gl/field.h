@@ -25,6 +25,9 @@ struct FieldSpec {
   int channels = 1;                      // 1..4
   Precision precision = Precision::F32;
   Filter filter = Filter::Nearest;
+  // What the field is called where a learner sees it (--describe, the texture-memory list):
+  // "dye", "velocity", "density"... Fields of a PingPong share the name.
+  std::string name;
 };
 
 class Field {
