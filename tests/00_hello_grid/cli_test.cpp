@@ -5,13 +5,13 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <stb_image.h>
 
 #include "app/files.h"
 #include "app/scene.h"
 #include "diffusion_cpu.h"
 #include "gl/paths.h"
 #include "support/csv.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -34,13 +34,12 @@ TEST(Cli, HeadlessRunWritesPngStatsAndDumpThatTheCpuTwinReproduces) {
                             " --headless --steps 100 --png out.png --stats stats.csv --dump out/");
   ASSERT_EQ(r.exitCode, 0) << r.output;
 
-  int w = 0, h = 0, n = 0;
-  unsigned char* px = stbi_load((dir / "out.png").c_str(), &w, &h, &n, 4);
-  ASSERT_NE(px, nullptr);
-  EXPECT_EQ(w, 512);
+  const sf::test::Png png = sf::test::loadPng(dir / "out.png");
+  ASSERT_FALSE(png.rgba.empty()) << png.failure;
+  EXPECT_EQ(png.width, 512);
   std::set<unsigned> colours;
-  for (int k = 0; k < w * h; ++k) colours.insert(unsigned(px[4 * k]) << 16 | unsigned(px[4 * k + 1]) << 8 | px[4 * k + 2]);
-  stbi_image_free(px);
+  const unsigned char* px = png.rgba.data();
+  for (int k = 0; k < png.width * png.height; ++k) colours.insert(unsigned(px[4 * k]) << 16 | unsigned(px[4 * k + 1]) << 8 | px[4 * k + 2]);
   EXPECT_GT(colours.size(), 50u) << "a non-blank picture has many colours";
 
   const sf::test::Csv stats = sf::test::readCsv(dir / "stats.csv");
@@ -85,13 +84,13 @@ TEST(Cli, PngShowsTheBottomLeftCellAtTheBottomLeftInTheColormapsEnds) {
   const fs::path png = scene.parent_path() / "corner.png";
   const auto r = runCommand(kProgram + " --headless --steps 0 --scale 2 --scene " + scene.string() + " --png " + png.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  int w = 0, h = 0, n = 0;
-  unsigned char* px = stbi_load(png.c_str(), &w, &h, &n, 4);
-  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  const sf::test::Png picture = sf::test::loadPng(png);
+  ASSERT_FALSE(picture.rgba.empty()) << picture.failure;
+  const int w = picture.width, h = picture.height;
   ASSERT_EQ(w, 32);
   ASSERT_EQ(h, 32);
   auto near = [&](int x, int row, std::array<int, 3> rgb) {  // row 0 is the PNG's top
-    const unsigned char* p = px + 4 * (size_t(row) * w + x);
+    const unsigned char* p = picture.at(x, row);
     return std::abs(p[0] - rgb[0]) <= 1 && std::abs(p[1] - rgb[1]) <= 1 && std::abs(p[2] - rgb[2]) <= 1;
   };
   const std::array<int, 3> hot{0xfd, 0xe7, 0x25}, cold{0x44, 0x01, 0x54};
@@ -101,7 +100,6 @@ TEST(Cli, PngShowsTheBottomLeftCellAtTheBottomLeftInTheColormapsEnds) {
   EXPECT_TRUE(near(w - 1, 0, cold)) << "top right";
   EXPECT_TRUE(near(0, 0, cold)) << "top left: a picture upside down would be hot here";
   EXPECT_TRUE(near(w - 1, h - 1, cold)) << "bottom right: a mirrored picture would be hot here";
-  stbi_image_free(px);
 }
 
 TEST(Cli, FramesAreWrittenEveryKSteps) {

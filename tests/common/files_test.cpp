@@ -2,11 +2,11 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include "app/files.h"
 #include "support/csv.h"
 #include "support/npy.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -73,15 +73,13 @@ TEST(Files, PngIsStoredTopDown) {
   writePng(p, 2, 3, {255, 0, 0, 255, /**/ 0, 255, 0, 255,       //
                      128, 128, 128, 255, /**/ 128, 128, 128, 255,  //
                      0, 0, 255, 255, /**/ 255, 255, 255, 255});
-  int w = 0, h = 0, n = 0;
-  unsigned char* px = stbi_load(p.c_str(), &w, &h, &n, 4);
-  ASSERT_NE(px, nullptr) << stbi_failure_reason();
-  EXPECT_EQ(w, 2);
-  EXPECT_EQ(h, 3);
-  auto at = [&](int x, int row) { return std::vector<int>(px + 4 * (row * w + x), px + 4 * (row * w + x) + 3); };
+  const sf::test::Png png = sf::test::loadPng(p);
+  ASSERT_FALSE(png.rgba.empty()) << png.failure;
+  EXPECT_EQ(png.width, 2);
+  EXPECT_EQ(png.height, 3);
+  auto at = [&](int x, int row) { return std::vector<int>(png.at(x, row), png.at(x, row) + 3); };
   EXPECT_EQ(at(0, 0), (std::vector<int>{0, 0, 255})) << "top left: blue";
   EXPECT_EQ(at(1, 0), (std::vector<int>{255, 255, 255})) << "top right: white";
   EXPECT_EQ(at(0, 2), (std::vector<int>{255, 0, 0})) << "bottom left: red";
   EXPECT_EQ(at(1, 2), (std::vector<int>{0, 255, 0})) << "bottom right: green";
-  stbi_image_free(px);
 }

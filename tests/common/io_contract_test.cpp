@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <regex>
-#include <stb_image.h>
 
 #include "app/session.h"
 #include "gl/field.h"
@@ -15,6 +14,7 @@
 #include "support/csv.h"
 #include "support/gl_environment.h"
 #include "support/npy.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -89,8 +89,8 @@ int runProbe(std::vector<std::string> args) {
 struct Rgb {
   int r, g, b;
 };
-Rgb pixel(const unsigned char* px, int width, int x, int row) {
-  const unsigned char* p = px + 4 * (size_t(row) * width + x);
+Rgb pixel(const sf::test::Png& png, int x, int row) {
+  const unsigned char* p = png.at(x, row);
   return {p[0], p[1], p[2]};
 }
 
@@ -137,9 +137,9 @@ TEST_F(IoContract, FieldsJsonDescribesEachFileShapeAndAxes) {
 }
 
 TEST_F(IoContract, PngShowsTheBottomLeftCellAtTheBottomLeft) {
-  int w = 0, h = 0, n = 0;
-  unsigned char* px = stbi_load((dir_ / "last.png").c_str(), &w, &h, &n, 4);
-  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  const sf::test::Png png = sf::test::loadPng(dir_ / "last.png");
+  ASSERT_FALSE(png.rgba.empty()) << png.failure;
+  const int w = png.width, h = png.height;
   EXPECT_EQ(w, kWidth * kScale);
   EXPECT_EQ(h, kHeight * kScale);
   // Grey levels 255 (v + 5) / 14, as 8 bits: the GPU may round either way (±1).
@@ -150,12 +150,11 @@ TEST_F(IoContract, PngShowsTheBottomLeftCellAtTheBottomLeft) {
     float value;
   } corners[] = {{"bottom left", 0, h - 1, -5}, {"bottom right", w - 1, h - 1, -1}, {"top left", 0, 0, 5}, {"top right", w - 1, 0, 9}};
   for (const auto& c : corners) {
-    const Rgb p = pixel(px, w, c.x, c.row);
+    const Rgb p = pixel(png, c.x, c.row);
     EXPECT_NEAR(p.r, grey(c.value), 1.0) << c.where;
     EXPECT_EQ(p.r, p.g) << c.where;
     EXPECT_EQ(p.r, p.b) << c.where;
   }
-  stbi_image_free(px);
 }
 
 TEST_F(IoContract, StatsColumnsAgreeWithEachOtherAndWithTheKnownField) {

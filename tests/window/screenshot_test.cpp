@@ -4,10 +4,10 @@
 // ImGui panel; a screenshot asked of a headless run, or of a place that cannot be written, is
 // bad input (exit 2) and leaves no file.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "app/window.h"
@@ -20,30 +20,20 @@ using sf::test::runCommand;
 
 namespace {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgba;  // rows top-down, as the PNG stores them
-
-  // The mean colour and the number of distinct colours of the rectangle [x0, x1) x [y0, y1)
-  // (pixels from the top-left, like window coordinates).
-  void region(int x0, int y0, int x1, int y1, double mean[3], size_t* distinct) const {
-    std::set<unsigned> colours;
-    double sum[3] = {0, 0, 0};
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const unsigned char* p = &rgba[4 * (size_t(y) * width + x)];
-        for (int c = 0; c < 3; ++c) sum[c] += p[c];
-        colours.insert(unsigned(p[0]) << 16 | unsigned(p[1]) << 8 | p[2]);
-      }
-    const double n = double(x1 - x0) * (y1 - y0);
-    for (int c = 0; c < 3; ++c) mean[c] = sum[c] / n;
-    *distinct = colours.size();
-  }
-};
-
-Image load(const fs::path& path) {
-  sf::test::Png png = sf::test::loadPng(path);
-  return {png.width, png.height, std::move(png.rgba)};
+// The mean colour and the number of distinct colours of the rectangle [x0, x1) x [y0, y1) of a
+// picture (pixels from the top-left, like window coordinates).
+void region(const sf::test::Png& image, int x0, int y0, int x1, int y1, double mean[3], size_t* distinct) {
+  std::set<unsigned> colours;
+  double sum[3] = {0, 0, 0};
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = image.at(x, y);
+      for (int c = 0; c < 3; ++c) sum[c] += p[c];
+      colours.insert(unsigned(p[0]) << 16 | unsigned(p[1]) << 8 | p[2]);
+    }
+  const double n = double(x1 - x0) * (y1 - y0);
+  for (int c = 0; c < 3; ++c) mean[c] = sum[c] / n;
+  *distinct = colours.size();
 }
 
 class Screenshot : public ::testing::TestWithParam<const char*> {};
@@ -57,8 +47,8 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("5 steps, wrote " + png.string()), std::string::npos) << r.output;
 
-  const Image image = load(png);
-  ASSERT_FALSE(image.rgba.empty()) << "stb_image could not decode " << png << ": " << stbi_failure_reason();
+  const sf::test::Png image = sf::test::loadPng(png);
+  ASSERT_FALSE(image.rgba.empty()) << "could not decode " << png << ": " << image.failure;
   EXPECT_EQ(image.width, Window::kWidth);
   EXPECT_EQ(image.height, Window::kHeight);
 
@@ -69,8 +59,8 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   const int fx = (Window::kWidth - int(Window::kPanelWidth)) / 2, fy = Window::kHeight / 2;
   double fieldMean[3], panelMean[3];
   size_t fieldColours = 0, panelColours = 0;
-  image.region(fx - fieldSide / 4, fy - fieldSide / 4, fx + fieldSide / 4, fy + fieldSide / 4, fieldMean, &fieldColours);
-  image.region(Window::kWidth - int(Window::kPanelWidth) + 8, 8, Window::kWidth - 8, Window::kHeight - 8, panelMean,
+  region(image, fx - fieldSide / 4, fy - fieldSide / 4, fx + fieldSide / 4, fy + fieldSide / 4, fieldMean, &fieldColours);
+  region(image, Window::kWidth - int(Window::kPanelWidth) + 8, 8, Window::kWidth - 8, Window::kHeight - 8, panelMean,
                &panelColours);
   // The panel is text on ImGui's dark grey: many pixels of a few colours, with antialiased
   // letters adding more; a panel that was not drawn would be the one clear colour.
