@@ -5,6 +5,10 @@ find_program(PANDOC_EXECUTABLE pandoc)
 if(NOT PANDOC_EXECUTABLE)
   message(FATAL_ERROR "pandoc not found: the book is part of the tests (tools/setup-debian.sh installs it)")
 endif()
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(FATAL_ERROR "gnuplot not found: the book draws its plots with it (tools/setup-debian.sh installs gnuplot-nox)")
+endif()
 
 # The figures and tables come from the chapter programs and benchmarks of this build, which
 # ./course test compiles before it runs ctest. (Building them from inside a test would relink
@@ -42,7 +46,7 @@ set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures)
 add_test(NAME book.fixture_with_everything_builds
   COMMAND ${run_fixture} ${fixtures}/good.md pass
     "Neighbours beyond the grid are the cell itself" "src=\"figures/99-small.png\""
-    "diffusion_stencil.glsl</code>, lines" "<code>mass</code>")
+    "diffusion_stencil.glsl</code>, lines" "<code>mass</code>" "src=\"figures/99-mass.svg\"")
 add_test(NAME book.fails_on_missing_listing_region
   COMMAND ${run_fixture} ${fixtures}/missing-region.md fail
     "no region 'no-such-region' in shaders/00_hello_grid/diffusion_stencil.glsl")
@@ -57,6 +61,27 @@ add_test(NAME book.fails_on_broken_link
   COMMAND ${run_fixture} ${fixtures}/broken-link.md fail "link to 'reference/no-such-note.md'")
 add_test(NAME book.fails_on_failing_figure_command
   COMMAND ${run_fixture} ${fixtures}/failing-figure-command.md fail "the command for 'figures/99-bad.png' failed")
+# Plot lines (`plot: SVG: SCRIPT`, drawn by gnuplot after the figures and benchmarks): each way a
+# plot can go wrong stops the build with the page and line of the plot line. The scripts are in
+# book/tests/fixtures/plots/; the line numbers are those of the plot lines in the fixture pages.
+add_test(NAME book.fails_on_failing_plot_script
+  COMMAND ${run_fixture} ${fixtures}/plot-script-fails.md fail
+    "99-fixture.md, line 7: the plot script book/tests/fixtures/plots/99-syntax-error.gp for 'figures/99-plot.svg' failed")
+add_test(NAME book.fails_on_plot_reading_missing_csv
+  COMMAND ${run_fixture} ${fixtures}/plot-reads-missing-csv.md fail
+    "99-fixture.md, line 6: the plot script book/tests/fixtures/plots/99-missing-csv.gp for 'figures/99-plot.svg' failed")
+add_test(NAME book.fails_on_plot_naming_missing_column
+  COMMAND ${run_fixture} ${fixtures}/plot-missing-column.md fail
+    "99-fixture.md, line 7: the plot script book/tests/fixtures/plots/99-missing-column.gp for 'figures/99-plot.svg' read something that is not there: \"book/tests/fixtures/plots/99-missing-column.gp\" line 3: warning: no column with header \"no_such_column\"")
+add_test(NAME book.fails_on_plot_drawing_nothing
+  COMMAND ${run_fixture} ${fixtures}/plot-draws-nothing.md fail
+    "99-fixture.md, line 7: the plot script book/tests/fixtures/plots/99-draws-nothing.gp ran but drew no SVG into figures/99-plot.svg")
+add_test(NAME book.fails_on_missing_plot_script
+  COMMAND ${run_fixture} ${fixtures}/plot-missing-script.md fail
+    "99-fixture.md, line 6: plot 'figures/99-plot.svg' needs the script book/plots/99-no-such-script.gp, which does not exist")
+add_test(NAME book.fails_on_malformed_plot_line
+  COMMAND ${run_fixture} ${fixtures}/plot-bad-line.md fail
+    "99-fixture.md, line 6: plot line 'plot: figures/99-plot.png: book/tests/fixtures/plots/99-stats-mass.gp' is not 'plot: figures/NN-name.svg: book/plots/NN-name.gp'")
 # Exercises (book/filters/book.lua, top): a region an exercise covers is shown as the stub with
 # the reference in a collapsed <details>; shown openly, or pasted into the page, it stops the build.
 add_test(NAME book.fixture_exercise_listings_show_stub_and_solution

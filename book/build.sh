@@ -11,9 +11,17 @@
 # In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
 # for OUT/OUTPUT; a line `window: OUTPUT: program args` runs the program in a window on a virtual
 # display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
-# runs in --quick mode into OUT/bench/, then pandoc turns every page into HTML through
-# book/filters/book.lua, which pulls in the listings and tables and fails on anything missing.
-# Works offline: MathML, local CSS, local images.
+# runs in --quick mode into OUT/bench/, then the blocks' plot lines are drawn, then pandoc turns
+# every page into HTML through book/filters/book.lua, which pulls in the listings and tables and
+# fails on anything missing. Works offline: MathML, local CSS, local images.
+#
+# A plot line `plot: figures/NN-name.svg: book/plots/NN-name.gp` draws an SVG with gnuplot, once
+# the figures and the benchmarks have written their CSVs:
+#   gnuplot -e "bench='OUT/bench'; data='OUT/data'; out='OUT/figures/NN-name.svg'" \
+#           book/plots/style.gp book/plots/NN-name.gp
+# style.gp sets the terminal, the output and the CSV format, so a script only plots (see its
+# header). A script that fails, reads a file that is not there, names a column no header has,
+# finds no valid point in a file, or writes no SVG stops the build, naming the page and line.
 #
 # The pages, in reading order (each with previous / contents / next links, all on the index):
 #   book/NN-name.md                 -> NN-name.html        a chapter
@@ -44,6 +52,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 command -v pandoc >/dev/null || die "pandoc is not installed (./course setup installs it)"
+command -v gnuplot >/dev/null || die "gnuplot is not installed (./course setup installs it)"
 
 mapfile -t chapter_files < <(find "$pages" -maxdepth 1 -name '[0-9][0-9]-*.md' | sort)
 [ ${#chapter_files[@]} -gt 0 ] || die "no pages NN-name.md in $pages"
@@ -75,36 +84,50 @@ shown() { case "$1" in "$root"/*) echo "${1#"$root"/}" ;; *) echo "$1" ;; esac; 
 # The chapter programs find shaders and scenes in this source tree.
 export SF_ROOT="$root"
 
-# 1. Figures (and data files) from the pages' ```{.figures} blocks.
+# 1. Figures (and data files) from the pages' ```{.figures} blocks, each line with its number
+# in the page ("12<TAB>line") so that a message can point at it.
 figure_lines() {
-  awk '/^```+ *\{ *\.figures *\} *$/ { inside = 1; next } inside && /^```+ *$/ { inside = 0; next } inside' "$1"
+  awk '/^```+ *\{ *\.figures *\} *$/ { inside = 1; next } inside && /^```+ *$/ { inside = 0; next } inside { print NR "\t" $0 }' "$1"
 }
+plots=()  # "PAGE<TAB>LINE<TAB>SVG<TAB>SCRIPT", drawn in step 3 once every CSV is written
 for page in "${page_files[@]}"; do
-  while IFS= read -r line; do
+  while IFS=$'\t' read -r lineno line; do
     [[ "$line" =~ ^[[:space:]]*(#|$) ]] && continue
+    at="$(basename "$page"), line $lineno"
+    # `plot: SVG: SCRIPT`: drawn later, from the CSVs the figures and benchmarks write.
+    if [[ "$line" =~ ^[[:space:]]*plot[[:space:]]*: ]]; then
+      [[ "$line" =~ ^[[:space:]]*plot[[:space:]]*:[[:space:]]*([A-Za-z0-9_./-]+\.svg)[[:space:]]*:[[:space:]]*([A-Za-z0-9_./-]+\.gp)[[:space:]]*$ ]] ||
+        die "$at: plot line '$line' is not 'plot: figures/NN-name.svg: book/plots/NN-name.gp'"
+      svg="${BASH_REMATCH[1]}" script="${BASH_REMATCH[2]}"
+      [[ "$svg" != *..* && "$script" != *..* && "$script" != /* ]] ||
+        die "$at: plot '$svg' and its script '$script' must stay inside the book and the repository"
+      [ -f "$root/$script" ] || die "$at: plot '$svg' needs the script $script, which does not exist"
+      plots+=("$page"$'\t'"$lineno"$'\t'"$svg"$'\t'"$script")
+      continue
+    fi
     # `window: OUTPUT: program args`: the program needs a display (a window --screenshot).
     in_window=()
     if [[ "$line" =~ ^[[:space:]]*window[[:space:]]*:(.*)$ ]]; then
       line="${BASH_REMATCH[1]}"
-      command -v xvfb-run >/dev/null || die "$(basename "$page"): window figures need xvfb-run (./course setup installs it)"
+      command -v xvfb-run >/dev/null || die "$at: window figures need xvfb-run (./course setup installs it)"
       # The screen as large as the window (1280x800), or its pixels could not be read back.
       in_window=(xvfb-run -a -s "-screen 0 1280x800x24")
     fi
     [[ "$line" =~ ^[[:space:]]*([A-Za-z0-9_./-]+)[[:space:]]*:[[:space:]]*(.+)$ ]] ||
-      die "$(basename "$page"): figure line '$line' is not '[window:] OUTPUT: program args'"
+      die "$at: figure line '$line' is not '[window:] OUTPUT: program args'"
     file="${BASH_REMATCH[1]}"
     read -r -a words <<<"${BASH_REMATCH[2]}"
-    [[ "$file" != *..* ]] || die "$(basename "$page"): figure output '$file' must stay inside the book"
+    [[ "$file" != *..* ]] || die "$at: figure output '$file' must stay inside the book"
     program="$build/bin/${words[0]}"
-    [ -x "$program" ] || die "$(basename "$page"): figure '$file' needs ${words[0]}, which is not built ($(shown "$program") missing)"
+    [ -x "$program" ] || die "$at: figure '$file' needs ${words[0]}, which is not built ($(shown "$program") missing)"
     args=("${words[@]:1}")
     args=("${args[@]//\{out\}/$tmp/$file}")
     mkdir -p "$(dirname "$tmp/$file")"
     if ! (cd "$root" && "${in_window[@]}" "$program" "${args[@]}") >"$log" 2>&1; then
       cat "$log" >&2
-      die "$(basename "$page"): the command for '$file' failed: ${words[*]}"
+      die "$at: the command for '$file' failed: ${words[*]}"
     fi
-    [ -s "$tmp/$file" ] || die "$(basename "$page"): '${words[*]}' ran but did not write $file (did it use {out}?)"
+    [ -s "$tmp/$file" ] || die "$at: '${words[*]}' ran but did not write $file (did it use {out}?)"
   done < <(figure_lines "$page")
 done
 
@@ -120,7 +143,29 @@ for page in "${chapter_files[@]}"; do
   done
 done
 
-# 3. The pages, then the index that lists them.
+# 3. The plots, now that every CSV they read is written. gnuplot exits 0 when a file is missing
+# from a plot that has other data, or a column name matches no header (it only warns): those
+# warnings stop the build too, since the plot would silently lack its points.
+plot_faults='Cannot find or open file|no column with header|Skipping data file with no valid points|No data in plot'
+for entry in "${plots[@]}"; do
+  IFS=$'\t' read -r page lineno svg script <<<"$entry"
+  at="$(basename "$page"), line $lineno"
+  mkdir -p "$(dirname "$tmp/$svg")"
+  if ! (cd "$root" && gnuplot -e "bench='$tmp/bench'; data='$tmp/data'; out='$tmp/$svg'" \
+          "$here/plots/style.gp" "$script") >"$log" 2>&1; then
+    cat "$log" >&2
+    die "$at: the plot script $script for '$svg' failed (gnuplot's message above)"
+  fi
+  if grep -Eq "$plot_faults" "$log"; then
+    cat "$log" >&2
+    die "$at: the plot script $script for '$svg' read something that is not there: $(grep -Em1 "$plot_faults" "$log")"
+  fi
+  [ -s "$tmp/$svg" ] && grep -q '<svg' "$tmp/$svg" ||
+    die "$at: the plot script $script ran but drew no SVG into $svg (it must plot, and never set terminal or output)"
+  if [ -s "$log" ]; then sed "s|^|book: $script: |" "$log" >&2; fi  # other warnings: shown, not fatal
+done
+
+# 4. The pages, then the index that lists them.
 cp "$here/style/book.css" "$tmp/book.css"
 cp "$here"/diagrams/*.svg "$tmp/diagrams/"
 # The title: the YAML header's, else the first level-1 heading (the exercise READMEs).

@@ -13,6 +13,8 @@ packages=(
   libgl1-mesa-dri libegl-mesa0 libegl1 xvfb xauth
   # the book
   pandoc
+  # the book's plots (book/plots/*.gp, drawn from the benchmarks' CSVs into SVG)
+  gnuplot-nox
   # the book's browser test (headless Chromium: links, images, console errors, MathML)
   chromium
   # tools/mutants (Python 3.11's tomllib reads its catalogues), the book's diagrams and browser check
