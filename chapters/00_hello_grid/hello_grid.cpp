@@ -26,7 +26,7 @@ void declareBrushAndView(sf::app::Registry& p, const std::string& what) {
 HelloGrid::HelloGrid(const sf::app::Setup& s)
     : params_(s.params),
       n_(s.params.i("resolution")),
-      state_({n_, n_, 1, 1, sf::gl::parsePrecision(s.params.choice("precision"))}),
+      state_({n_, n_, 1, 1, sf::gl::parsePrecision(s.params.choice("precision")), sf::gl::Filter::Nearest, "value"}),
       diffuse_(Program::fullscreen(s.shaders, "00_hello_grid/diffuse.frag")),
       paint_(Program::fullscreen(s.shaders, "00_hello_grid/paint.frag")),
       display_(Program::fullscreen(s.shaders, "lib/display.frag")) {

@@ -37,11 +37,16 @@ Advection::Advection(const sf::app::Setup& s)
       startFlow_(flow()) {
   const bool hardware = params_.choice("sampling") == "hardware";
   const sf::gl::FieldSpec spec{n_, n_, 1, 1, sf::gl::parsePrecision(params_.choice("precision")),
-                               hardware ? sf::gl::Filter::Linear : sf::gl::Filter::Nearest};
-  sf::gl::FieldSpec velocitySpec = spec;
-  velocitySpec.channels = 2;
+                               hardware ? sf::gl::Filter::Linear : sf::gl::Filter::Nearest, "dye"};
+  // The other fields are the dye's shape under their own names (--describe lists them).
+  auto named = [&spec](const char* name, int channels = 1) {
+    sf::gl::FieldSpec s = spec;
+    s.name = name;
+    s.channels = channels;
+    return s;
+  };
   dye_ = sf::gl::PingPong(spec);
-  velocity_ = Field(velocitySpec);
+  velocity_ = Field(named("velocity", 2));
   dye_.read().upload(initialDye(shapes_, n_));
 
   // Every program of the chosen scheme, reading fields through the chosen sampling.
@@ -56,12 +61,12 @@ Advection::Advection(const sf::app::Setup& s)
   build(paint_, "00_hello_grid/paint.frag");  // chapter 00's brush
   build(display_, "lib/display.frag");
   if (scheme_ != Scheme::SemiLagrangian) {
-    forward_ = Field(spec);
-    backward_ = Field(spec);
+    forward_ = Field(named("forward"));
+    backward_ = Field(named("backward"));
   }
   if (scheme_ == Scheme::MacCormack) build(macCormack_, "01_advection/maccormack.frag");
   if (scheme_ == Scheme::Bfecc) {
-    compensated_ = Field(spec);
+    compensated_ = Field(named("compensated"));
     build(compensate_, "01_advection/bfecc_compensate.frag");
     build(bfeccAdvect_, "01_advection/bfecc_advect.frag");
   }
@@ -172,10 +177,8 @@ bool Advection::exact(Grid* out) const {
 }
 
 size_t Advection::textureBytes() const {
-  auto bytes = [](const Field& f) {
-    return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
-  };
-  return 2 * bytes(dye_.read()) + bytes(velocity_) + bytes(forward_) + bytes(backward_) + bytes(compensated_);
+  // An empty Field (a pass this scheme does not build) counts 0.
+  return 2 * dye_.read().bytes() + velocity_.bytes() + forward_.bytes() + backward_.bytes() + compensated_.bytes();
 }
 
 void Advection::paint(const sf::app::Brush& b) {

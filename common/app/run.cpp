@@ -37,6 +37,7 @@ struct Options {
   std::string crop;  // "x0,y0,x1,y1" in domain units; "" for the whole domain
   std::uint64_t seed = 1;
   bool listParams = false;
+  bool describe = false;
   bool learner = false;
 };
 
@@ -230,7 +231,18 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");
   cli.add_option("--dump", o.dump, "write the fields at the end as DIR/<name>.npy (float32) and DIR/fields.json");
   cli.add_option("--seed", o.seed, "random seed of the scene's random parts (default 1)")->check(atLeast(0));
-  cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
+  auto* listOption = cli.add_flag("--list-params", o.listParams, "list the parameters with their ranges and units, then exit");
+  cli.add_flag("--describe", o.describe,
+               "build the solver from the scene and --set values (headless), list its passes in order and the fields it "
+               "allocated (name, size, format, bytes) with their total, then exit")
+      ->excludes(listOption)
+      ->excludes(stepsOption)
+      ->excludes("--until")
+      ->excludes("--png")
+      ->excludes("--screenshot")
+      ->excludes("--frames")
+      ->excludes("--stats")
+      ->excludes("--dump");
   cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones (named when the run starts)");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
@@ -241,6 +253,14 @@ int run(int argc, char** argv, const Chapter& chapter) {
     for (const auto& s : o.sets) params.assign(s);
     if (o.listParams) {  // after the scene and --set: it shows the values this run would use
       std::cout << params.describe();
+      return 0;
+    }
+
+    if (o.describe) {  // on a headless context, display or not: it draws nothing and runs no step
+      auto context = gl::Context::headless();
+      Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(), o.seed,
+                      *context);
+      std::cout << session.describe();
       return 0;
     }
 

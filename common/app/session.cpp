@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iomanip>
 #include <sstream>
 
 #include "app/files.h"
@@ -18,7 +20,9 @@ Session::Session(const Chapter& chapter, Registry& params, Scene scene, gl::Shad
 
 void Session::rebuild() {
   sim_.reset();  // release the old fields before allocating new ones
+  firstSolverField_ = gl::fieldsMadeSoFar() + 1;
   sim_ = chapter_.create(Setup{params_, shaders_, scene_, seed_, context_.info()});
+  lastSolverField_ = gl::fieldsMadeSoFar();
   steps_ = 0;
   time_ = 0;
   mass0_ = sim_->diagnose().mass;
@@ -98,6 +102,41 @@ std::string Session::statsRow() {
     << d.nan_count << "," << (steps_ ? sim_->passes().totalMs() : 0.0);
   for (const auto& [name, value] : d.extra) s << "," << value;
   s << "\n";
+  return s.str();
+}
+
+std::vector<gl::LiveField> Session::solverFields() const {
+  std::vector<gl::LiveField> out;
+  for (const gl::LiveField& f : gl::liveFields())
+    if (f.serial >= firstSolverField_ && f.serial <= lastSolverField_) out.push_back(f);
+  return out;
+}
+
+std::string Session::describe() const {
+  std::ostringstream s;
+  s << chapter_.id << ": the solver these parameters and this scene build\n\npasses, in the order each step runs them:\n";
+  const auto& passes = sim_->passes().passes();
+  for (size_t k = 0; k < passes.size(); ++k) s << "  " << k + 1 << ". " << passes[k].name << "\n";
+  if (passes.empty()) s << "  (none)\n";
+
+  const std::vector<gl::LiveField> fields = solverFields();
+  size_t total = 0, nameWidth = 4;
+  for (const auto& f : fields) total += f.bytes, nameWidth = std::max(nameWidth, f.name.empty() ? 9 : f.name.size());
+  auto size = [](const gl::LiveField& f) {
+    return std::to_string(f.width) + "x" + std::to_string(f.height) + (f.depth > 1 ? "x" + std::to_string(f.depth) : "");
+  };
+  auto row = [&](const std::string& name, const std::string& sz, const std::string& format, const std::string& bytes) {
+    s << "  " << std::left << std::setw(int(nameWidth)) << name << "  " << std::setw(11) << sz << "  " << std::setw(8) << format
+      << "  " << std::right << std::setw(10) << bytes << "\n";
+  };
+  s << "\nfields the solver allocated (GPU textures; a ping-pong pair is two fields of one name):\n";
+  row("name", "size", "format", "bytes");
+  for (const auto& f : fields) row(f.name.empty() ? "(unnamed)" : f.name, size(f), f.format, std::to_string(f.bytes));
+  char mib[32];
+  std::snprintf(mib, sizeof mib, "%.2f MiB", double(total) / (1024.0 * 1024.0));
+  s << "  total: " << fields.size() << " field" << (fields.size() == 1 ? "" : "s") << ", " << total << " bytes (" << mib << ")\n";
+  s << "\nNot listed: the textures the program makes only to show the field (the colour bar's ramp, the PNG\n"
+       "and window canvases, the panel's font); they are not the solver's, and --describe makes none.\n";
   return s.str();
 }
 

@@ -48,6 +48,14 @@ class Session {
   std::string statsHeader();
   std::string statsRow();
 
+  // The fields the solver made while it was built and still holds (gl::liveFields() made
+  // between the start and the end of its construction), in the order it made them. Display
+  // textures made later (the colour bar's ramp) are not among them.
+  std::vector<gl::LiveField> solverFields() const;
+  // What --describe prints: the pass list in order, the solver's fields (name, size, format,
+  // bytes) and their total.
+  std::string describe() const;
+
  private:
   const Chapter& chapter_;
   Registry& params_;
@@ -59,6 +67,7 @@ class Session {
   long steps_ = 0;
   double time_ = 0;
   double mass0_ = 0;
+  std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
   std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for --colorbar, made when first needed
 };
 

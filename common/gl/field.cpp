@@ -1,5 +1,7 @@
 #include "gl/field.h"
 
+#include <algorithm>
+#include <mutex>
 #include <stdexcept>
 
 #include "gl/context.h"
@@ -13,6 +15,48 @@ Precision parsePrecision(const std::string& s) {
 }
 
 const char* name(Precision p) { return p == Precision::F16 ? "fp16" : "fp32"; }
+
+const char* formatName(int channels, Precision p) {
+  static const char* const f16[] = {"R16F", "RG16F", "RGB16F", "RGBA16F"};
+  static const char* const f32[] = {"R32F", "RG32F", "RGB32F", "RGBA32F"};
+  if (channels < 1 || channels > 4) throw std::invalid_argument("a field has 1 to 4 channels");
+  return (p == Precision::F16 ? f16 : f32)[channels - 1];
+}
+
+int bytesPerTexel(int channels, Precision p) { return channels * (p == Precision::F16 ? 2 : 4); }
+
+namespace {
+// The registry (see field.h): the Field objects that hold a texture, in the order of their serials.
+// Fields are made and destroyed on the thread of their GL context; the lock keeps the list whole
+// should two threads with two contexts ever make fields at once.
+std::mutex registryMutex;
+std::vector<const Field*>& registry() {
+  static std::vector<const Field*> fields;
+  return fields;
+}
+std::uint64_t madeSoFar = 0;
+
+void forget(const Field* f) {
+  auto& r = registry();
+  r.erase(std::remove(r.begin(), r.end(), f), r.end());
+}
+}  // namespace
+
+std::vector<LiveField> liveFields() {
+  std::lock_guard<std::mutex> lock(registryMutex);
+  std::vector<LiveField> out;
+  for (const Field* f : registry()) {
+    const FieldSpec& s = f->spec();
+    out.push_back({s.name, s.width, s.height, s.depth, s.channels, s.precision, formatName(s.channels, s.precision), f->bytes(),
+                   f->serial()});
+  }
+  return out;
+}
+
+std::uint64_t fieldsMadeSoFar() {
+  std::lock_guard<std::mutex> lock(registryMutex);
+  return madeSoFar;
+}
 
 namespace {
 GLenum internalFormat(int channels, Precision p) {
@@ -44,20 +88,34 @@ Field::Field(const FieldSpec& spec) : spec_(spec) {
   setFilter(spec.filter);
   fill(0, 0, 0, 0);
   checkError("Field()");
+  std::lock_guard<std::mutex> lock(registryMutex);
+  serial_ = ++madeSoFar;
+  registry().push_back(this);
 }
 
 Field::~Field() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-  if (texture_) glDeleteTextures(1, &texture_);
+  if (texture_) {
+    glDeleteTextures(1, &texture_);
+    std::lock_guard<std::mutex> lock(registryMutex);
+    forget(this);
+  }
 }
 
 Field& Field::operator=(Field&& o) noexcept {
   if (this != &o) {
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-    if (texture_) glDeleteTextures(1, &texture_);
+    std::lock_guard<std::mutex> lock(registryMutex);
+    if (texture_) {
+      glDeleteTextures(1, &texture_);
+      forget(this);  // the texture this field held is gone
+    }
     spec_ = o.spec_;
     texture_ = std::exchange(o.texture_, 0);
     framebuffer_ = std::exchange(o.framebuffer_, 0);
+    serial_ = std::exchange(o.serial_, 0);
+    // The texture moved here keeps its place in the registry, now under this Field.
+    if (texture_) std::replace(registry().begin(), registry().end(), static_cast<const Field*>(&o), static_cast<const Field*>(this));
   }
   return *this;
 }

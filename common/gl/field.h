@@ -2,6 +2,7 @@
 // stored at half (fp16) or single (fp32) precision.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,11 @@ namespace sf::gl {
 enum class Precision { F16, F32 };
 Precision parsePrecision(const std::string& s);  // "fp16" | "fp32"
 const char* name(Precision p);
+// The texture format a field of this kind is stored in, as OpenGL names it without GL_:
+// "R32F", "RG16F", ... (the `format` column of --describe).
+const char* formatName(int channels, Precision p);
+// Bytes per texel of that format: 2 per channel in fp16, 4 in fp32.
+int bytesPerTexel(int channels, Precision p);
 
 // How the texture answers texture(): NEAREST leaves interpolation to the shader (explicit,
 // exact bilinear from texelFetch, the default), LINEAR uses the hardware filter (faster, but
@@ -49,6 +55,10 @@ class Field {
   GLenum target() const { return is3D() ? GL_TEXTURE_3D : GL_TEXTURE_2D; }
   GLuint texture() const { return texture_; }
   size_t texelCount() const { return size_t(spec_.width) * spec_.height * spec_.depth; }
+  // The GPU memory its texture takes (0 for an empty Field): texels times bytesPerTexel.
+  size_t bytes() const { return texture_ ? texelCount() * size_t(bytesPerTexel(spec_.channels, spec_.precision)) : 0; }
+  // Its place in the registry of live fields below (0 for an empty Field).
+  std::uint64_t serial() const { return serial_; }
 
   // Interleaved texels, x fastest, then y, then z: texelCount() * channels() floats.
   void upload(const std::vector<float>& texels);
@@ -73,7 +83,25 @@ class Field {
   FieldSpec spec_;
   GLuint texture_ = 0;
   GLuint framebuffer_ = 0;
+  std::uint64_t serial_ = 0;  // in the registry while texture_ is not 0
 };
+
+// The registry of live fields: every Field holding a texture, in the order the textures were
+// made. A Field joins it when constructed, a move hands its place to the Field moved into, and
+// destruction (or being moved over) leaves it. --describe lists a solver's fields from here and
+// the tests check what a solver holds with it; it sees every Field of the process, of any context.
+struct LiveField {
+  std::string name;  // FieldSpec::name ("" when the code that made it gave none)
+  int width = 0, height = 0, depth = 0, channels = 0;
+  Precision precision = Precision::F32;
+  const char* format = "";  // formatName(channels, precision)
+  size_t bytes = 0;         // Field::bytes()
+  std::uint64_t serial = 0; // the how-manieth texture made by a Field in this process (1, 2, ...)
+};
+std::vector<LiveField> liveFields();
+// How many Field textures this process has made so far: the next one's serial is this plus 1.
+// Two readings around a piece of code bracket the fields it made (app::Session does that).
+std::uint64_t fieldsMadeSoFar();
 
 // Two fields of the same spec: passes read one and write the other, then swap.
 class PingPong {

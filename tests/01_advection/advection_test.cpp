@@ -7,6 +7,7 @@
 
 #include "advection.h"
 #include "advection_cpu.h"
+#include "app/session.h"
 #include "gl/paths.h"
 #include "support/gl_environment.h"
 #include "support/solver_fixture.h"
@@ -264,6 +265,33 @@ TEST(Solver, EachSchemeBuildsOnlyItsPassesAndFields) {
     auto sim = f.make();
     EXPECT_EQ(sim->passes().names(), names);
     EXPECT_EQ(sim->textureBytes(), bytes.at(scheme)) << scheme;
+  }
+}
+
+// What --describe lists (app::Session::solverFields, from the registry of live fields): only the
+// scheme's own fields, and bytes that add up to the solver's own count, textureBytes().
+TEST(Solver, DescribeListsEachSchemesFieldsAndTheirBytes) {
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"semi-lagrangian", {"dye", "dye", "velocity"}},
+      {"maccormack", {"dye", "dye", "velocity", "forward", "backward"}},
+      {"bfecc", {"dye", "dye", "velocity", "forward", "backward", "compensated"}}};
+  const sf::app::Chapter ch01 = chapter();
+  for (const auto& [scheme, names] : expected) {
+    Registry params;
+    declareParameters(params);
+    params.assign("resolution=64");
+    params.assign("scheme=" + scheme);
+    sf::app::Session session(ch01, params, Scene(), sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
+    std::vector<std::string> listed;
+    size_t total = 0;
+    for (const auto& f : session.solverFields()) listed.push_back(f.name), total += f.bytes;
+    EXPECT_EQ(listed, names) << scheme;
+    EXPECT_EQ(total, static_cast<Advection&>(session.sim()).textureBytes()) << scheme;
+    const std::string text = session.describe();
+    EXPECT_NE(text.find("total: " + std::to_string(names.size()) + " fields, " + std::to_string(total) + " bytes"), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("forward") != std::string::npos, scheme != "semi-lagrangian") << text;
+    EXPECT_EQ(text.find("compensated") != std::string::npos, scheme == "bfecc") << text;
   }
 }
 

@@ -124,6 +124,19 @@ TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {
   EXPECT_NE(range.output.find("cfl"), std::string::npos) << range.output;
 }
 
+TEST(Cli, DescribeListsTheSchemesPassesAndFieldsAndExitsZero) {
+  const auto plain = runCommand(kProgram + " --describe --set scheme=semi-lagrangian --set resolution=32");
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
+  EXPECT_NE(plain.output.find("1. velocity\n  2. advect\n"), std::string::npos) << plain.output;
+  // dye twice (ping-pong) and the 2-channel velocity, at 32^2 in fp32: (2 + 2) * 32 * 32 * 4 bytes.
+  EXPECT_NE(plain.output.find("total: 3 fields, 16384 bytes"), std::string::npos) << plain.output;
+  EXPECT_EQ(plain.output.find("forward"), std::string::npos) << plain.output;
+  const auto bfecc = runCommand(kProgram + " --describe --set scheme=bfecc --set resolution=32");
+  ASSERT_EQ(bfecc.exitCode, 0) << bfecc.output;
+  for (const char* field : {"forward ", "backward ", "compensated "}) EXPECT_NE(bfecc.output.find(field), std::string::npos) << field;
+  EXPECT_NE(bfecc.output.find("total: 6 fields, 28672 bytes"), std::string::npos) << "+ 3 one-channel fields\n" << bfecc.output;
+}
+
 TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
   const fs::path scene = sf::test::scratchFile("shape.toml", "[params]\nflow = \"rotation\"\n\n[[shape]]\nkind = \"triangle\"\n");
   const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
