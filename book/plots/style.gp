@@ -6,7 +6,9 @@
 # A plot script therefore never sets the terminal or the output. It reads a chapter's benchmark
 # as bench.'/NN.csv' and a figure's data file as data.'/name.csv', and names columns by their
 # header: using (column('step_ms')):(column('l1_error')). The CSVs' leading '#' lines (what made
-# them) are comments to gnuplot; the first other line is the header.
+# them) are comments to gnuplot; the first other line is the header. That holds for every file
+# and datablock: a script that builds its own ($points, with `set print $points`) prints a header
+# line first. Rows are kept or dropped with a filter: (strcol('config') eq 'cg' ? column('x') : NaN).
 
 if (!exists("out")) { print "style.gp: run by book/build.sh, which sets bench, data and out"; exit status 2 }
 
