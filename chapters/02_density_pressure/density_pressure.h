@@ -1,0 +1,152 @@
+// Chapter 02's solver: a weakly compressible gas in a closed box, on the GPU. The pressure is not
+// solved for: it is computed from the density by an equation of state (the paper's §3.1-3.2),
+// and a few Jacobi iterations of a Poisson projection can be added after it (§3.3's remedy).
+//
+// The pass list, in order (each its own entry, so the panel shows its cost; the discretisation
+// of each is written out in density_pressure_cpu.h, whose functions are its CPU twins):
+//   max speed             reads the velocity back for max|u| (the advective dt limit; dt = auto)
+//   advect velocity       chapter 01's semi-Lagrangian pass on u            velocity_scheme = semi-lagrangian
+//   advect velocity: forward, backward, correct  chapter 01's MacCormack    velocity_scheme = maccormack
+//   continuity            rho from div(u), advective or conservative form   continuity
+//   equation of state     P = k ((rho/rho0)^gamma - 1) [max(P, 0)]           k, rho0, gamma, pressure_clamp
+//   pressure gradient     u -= dt grad(P) / rho
+//   viscosity             u += dt nu lap(u)                                   nu
+//   jet                   only when the scene has [[jet]]s
+//   walls                 normal velocity 0 in the edge cells
+//   divergence, jacobi, project   only when jacobi > 0: the Poisson projection, `jacobi`
+//                         iterations timed together in the one "jacobi" entry
+//
+// Fields (FieldSpec::name): "velocity" (2 channels, ping-pong), "density" (ping-pong),
+// "pressure"; with MacCormack "velocity forward", "velocity backward"; with jacobi > 0
+// "divergence" and "phi" (ping-pong). Nothing else is allocated.
+//
+// Dumps (--dump, [y, x], float32): "density", "pressure", "u", "v" (domain/s), "divergence"
+// (D u, the projection's divergence). Stats columns (Diagnostics::extra) after the common ones:
+//   sound_speed       c = sqrt(k gamma / rho0), domain/s
+//   dt_acoustic       dx / c, s
+//   dt_advective      dx / max|u| (inf when the gas is at rest), s
+//   dt_viscous        dx^2 / (4 nu) (inf when nu = 0), s
+//   dt_binding        which is smallest: 0 acoustic, 1 advective, 2 viscous
+//   dt_over_limit     dt / the smallest limit: > 1 means a manual dt exceeds it
+//   density_min, density_max   in units of rho0
+//   checkerboard_density, checkerboard_pressure   density_pressure::checkerboard() of rho, P
+// The common columns: mass = sum rho dx^2 (mass_drift its relative change), kinetic_energy =
+// sum 1/2 rho |u|^2 dx^2, divergence_l2 = the L2 of D u (the divergence the projection removes,
+// with the walls' mirror rule; not common/'s clamped one).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/simulation.h"
+#include "density_pressure_cpu.h"
+#include "gl/field.h"
+
+namespace density_pressure {
+
+// The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
+//   resolution (cells, rebuilds), precision (fp32|fp16, rebuilds),
+//   velocity_scheme (semi-lagrangian|maccormack, rebuilds), limiter (MacCormack's clamp),
+//   continuity (advective|conservative), rho0, k, gamma (1|3|5|7), pressure_clamp (max(P, 0)),
+//   density_clamp (GCE11's [0.5, 3] rho0), nu (domain^2/s, >= 0),
+//   timestep (auto|manual), dt (s, the manual step; must be > 0 when manual),
+//   safety (dt = safety x the smallest limit when auto), jacobi (0..200, rebuilds),
+//   show (density|pressure|speed|divergence), display_range, brush_radius, stir_gain.
+void declareParameters(sf::app::Registry& params);
+
+// The initial state and forcing a scene gives (scenes/*.toml; read by readGasScene):
+//   [[bump]]  x, y, radius, amplitude      rho += rho0 amplitude (1 - (r/R)^2)^2 for r < R
+//   [[jet]]   x, y, radius, u, v           the velocity is held at (u, v) inside the disk
+//   [taylor_green]  amplitude, modes       u = U sin(m pi x) cos(m pi y), v = -U cos(m pi x) sin(m pi y)
+//                                          (free slip at all four walls), with, if `balanced`
+//                                          (default true), the density whose pressure balances it:
+//                                          P = rho0 U^2 / 4 (cos 2 m pi x + cos 2 m pi y)
+// A bump or jet centre outside the box, or a radius <= 0, is an error at its line (exit 2).
+struct Bump {
+  double x = 0.5, y = 0.5, radius = 0.1, amplitude = 0.1;
+};
+struct Jet {
+  double x = 0.05, y = 0.5, radius = 0.05, u = 0.5, v = 0;
+};
+struct TaylorGreen {
+  bool present = false;
+  double amplitude = 0.1;
+  int modes = 1;
+  bool balanced = true;
+};
+struct GasScene {
+  std::vector<Bump> bumps;
+  std::vector<Jet> jets;
+  TaylorGreen taylorGreen;
+};
+GasScene readGasScene(const sf::app::Scene& scene);
+// The state at t = 0 on an n x n grid: rho0 plus the bumps, and the Taylor-Green velocity.
+struct GasState {
+  Grid density;
+  Velocity velocity;
+};
+GasState initialState(const GasScene& scene, int n, const EquationOfState& eos);
+
+class DensityPressure final : public sf::app::Simulation {
+ public:
+  explicit DensityPressure(const sf::app::Setup& setup);
+
+  void step() override;
+  double dt() const override { return stepDt_; }
+  double dx() const override { return 1.0 / n_; }
+  int width() const override { return n_; }
+  int height() const override { return n_; }
+  void draw() override;
+  sf::gl::PassList& passes() override { return passes_; }
+  std::vector<sf::cpu::NamedArray> fields() override;
+  sf::cpu::Diagnostics diagnose() override;
+  void paint(const sf::app::Brush& brush) override;  // drag pushes the gas (stir)
+  std::string reloadShaders() override;
+  // "c = 1 domain/s; dt limits: acoustic 0.0078 s, advective inf, viscous 7.8 s; dt = auto =
+  // 0.5 x acoustic = 0.0039 s", or with a manual dt beyond a limit "... exceeds the acoustic
+  // limit 2.6x".
+  std::string status() const override;
+
+  // For tests and the benchmark.
+  sf::gl::Field& velocity() { return velocity_.read(); }
+  sf::gl::Field& density() { return density_.read(); }
+  sf::gl::Field& pressureField() { return pressure_; }
+  EquationOfState equationOfState() const;  // as the parameters say now
+  double soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
+  // The limits for the state now (max|u| as measured at the start of the last step, or now
+  // before the first step).
+  TimeStepLimits limits() const;
+  double time() const { return time_; }
+  const GasScene& scene() const { return scene_; }
+  size_t textureBytes() const;  // GPU memory of the fields allocated
+  // Replace the state (tests: a CPU-made state to compare a pass with its twin).
+  void setState(const Grid& density, const Velocity& velocity);
+
+ private:
+  double chooseDt() const;   // auto: safety x the smallest limit; manual: the dt parameter
+  void measureMaxSpeed();
+
+  const sf::app::Registry& params_;
+  int n_;
+  VelocityScheme scheme_;
+  int jacobi_;
+  GasScene scene_;
+  double time_ = 0;
+  double stepDt_ = 0;
+  double maxSpeed_ = 0;   // max|u| of the velocity at the start of the step
+
+  sf::gl::PingPong velocity_, density_;
+  sf::gl::Field pressure_;
+  sf::gl::Field forward_, backward_;  // MacCormack only
+  sf::gl::Field divergence_;          // jacobi > 0 only
+  sf::gl::PingPong phi_;              // jacobi > 0 only
+  sf::gl::Program advect_, forwardPass_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
+      divergencePass_, jacobiPass_, project_, stir_, display_;
+  std::vector<sf::gl::Program*> programs_;  // the ones built
+  sf::gl::PassList passes_;
+};
+
+// For main.cpp and the tests: the chapter as the framework runs it.
+sf::app::Chapter chapter();
+
+}  // namespace density_pressure
