@@ -51,7 +51,7 @@ namespace density_pressure {
 //   density_clamp (GCE11's [0.5, 3] rho0), nu (domain^2/s, >= 0),
 //   timestep (auto|manual), dt (s, the manual step; must be > 0 when manual),
 //   safety (dt = safety x the smallest limit when auto), jacobi (0..200, rebuilds),
-//   show (density|pressure|speed|divergence), display_range, brush_radius, stir_gain.
+//   show (density|pressure|u|v), display_range, brush_radius, stir_gain.
 void declareParameters(sf::app::Registry& params);
 
 // The initial state and forcing a scene gives (scenes/*.toml; read by readGasScene):
@@ -62,6 +62,8 @@ void declareParameters(sf::app::Registry& params);
 //                                          (default true), the density whose pressure balances it:
 //                                          P = rho0 U^2 / 4 (cos 2 m pi x + cos 2 m pi y)
 // A bump or jet centre outside the box, or a radius <= 0, is an error at its line (exit 2).
+// Without a scene file (Scene::empty()) the scene is scenes/pulse.toml's bump; a scene file
+// with none of these tables is the gas at rest.
 struct Bump {
   double x = 0.5, y = 0.5, radius = 0.1, amplitude = 0.1;
 };
@@ -111,6 +113,8 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::Field& velocity() { return velocity_.read(); }
   sf::gl::Field& density() { return density_.read(); }
   sf::gl::Field& pressureField() { return pressure_; }
+  sf::gl::Field& divergenceField() { return divergence_; }  // jacobi > 0 only
+  sf::gl::Field& phi() { return phi_.read(); }               // jacobi > 0 only
   EquationOfState equationOfState() const;  // as the parameters say now
   double soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
   // The limits for the state now (max|u| as measured at the start of the last step, or now

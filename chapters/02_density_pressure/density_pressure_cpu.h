@@ -121,10 +121,12 @@ Grid continuity(const Grid& rho, const Velocity& u, float dt, float dx, Continui
 float pressureOf(float rho, const EquationOfState& eos);
 Grid pressure(const Grid& rho, const EquationOfState& eos);
 
-// 4. u - dt grad(P) / rho, central differences, P mirrored.
-Velocity pressureGradientStep(const Velocity& u, const Grid& p, const Grid& rho, float dt, float dx);
+// 4. u + dt (-grad(P) / rho), central differences, P mirrored; a density below 1e-6 rho0
+//    divides as 1e-6 rho0 (a cell the gas emptied when dt was too large).
+Velocity pressureGradientStep(const Velocity& u, const Grid& p, const Grid& rho, float dt, float dx, float rho0);
 
-// 5. u + dt nu lap(u), five-point Laplacian with the velocity's mirror rule.
+// 5. u + alpha (sum of the four neighbours - 4 u), alpha = nu dt / dx^2 (in float, as the
+//    host computes the GPU's uniform): the five-point Laplacian with the velocity's mirror rule.
 Velocity viscosityStep(const Velocity& u, float nu, float dt, float dx);
 
 // 6. A jet of the scene: inside the disk of `radius` (domain units) around (x, y) the velocity
