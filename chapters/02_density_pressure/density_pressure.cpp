@@ -20,7 +20,7 @@ void declareParameters(sf::app::Registry& p) {
               "u.grad(u) by chapter 01's semi-Lagrangian pass (one, smears) or MacCormack (three, sharper)").rebuilds();
   p.addBool("limiter", true, "clamp MacCormack's velocity to the range of the cells at the departure point");
   p.addChoice("continuity", "advective", {"advective", "conservative"},
-              "advective: -u.grad(rho) - rho div(u) (the paper's eq. 1); conservative: -div(rho u), mass kept to rounding");
+              "advective: -u.grad(rho) - rho div(u) (the paper's eq. 1, transport semi-Lagrangian); conservative: -div(rho u), donor cell, mass kept to rounding").rebuilds();
   p.addFloat("rho0", 1, 1e-3, 1e3, "density", "rest density: the gas starts here and the pressure pulls it back");
   // GCE11's K = 0.2 at dt = 0.15 (grid units) is an acoustic Courant number c dt/dx = 0.17:
   // density_pressure_cpu.h works out the mapping.
@@ -146,6 +146,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     : params_(s.params),
       n_(s.params.i("resolution")),
       scheme_(VelocityScheme(s.params.i("velocity_scheme"))),
+      continuity_form_(Continuity(s.params.i("continuity"))),
       jacobi_(s.params.i("jacobi")),
       scene_(readGasScene(s.scene)) {
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
@@ -171,6 +172,10 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   build(walls_, "02_density_pressure/walls.frag");
   build(stir_, "02_density_pressure/stir.frag");
   build(display_, "lib/display.frag");
+  if (continuity_form_ == Continuity::Advective) {
+    transported_ = Field(spec(1, "density transported"));
+    build(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
+  }
   if (!scene_.jets.empty()) build(jet_, "02_density_pressure/jet.frag");
   if (scheme_ == VelocityScheme::MacCormack) {
     forward_ = Field(spec(2, "velocity forward"));
@@ -224,13 +229,22 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
       velocity_.swap();
     });
   }
+  if (continuity_form_ == Continuity::Advective) {
+    passes_.add("continuity: transport", [=] {
+      transport_.use();
+      transport_.texture("u_field", 0, density_.read().texture());
+      transport_.texture("u_velocity", 1, velocity_.read().texture());
+      transport_.set("u_h", h());
+      sf::gl::drawFullscreen(transported_);
+    });
+  }
   passes_.add("continuity", [=] {
     continuity_.use();
-    continuity_.texture("u_density", 0, density_.read().texture());
+    continuity_.texture("u_density", 0, (continuity_form_ == Continuity::Advective ? transported_ : density_.read()).texture());
     continuity_.texture("u_velocity", 1, velocity_.read().texture());
     continuity_.set("u_dt", float(stepDt_));
     continuity_.set("u_dx", dx);
-    continuity_.set("u_conservative", int(params_.choice("continuity") == "conservative"));
+    continuity_.set("u_conservative", int(continuity_form_ == Continuity::Conservative));
     continuity_.set("u_clamp", int(params_.b("density_clamp")));
     continuity_.set("u_rho0", params_.f("rho0"));
     sf::gl::drawFullscreen(density_.write());
@@ -267,17 +281,21 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   if (!scene_.jets.empty()) {
     passes_.add("jet", [this] {
       jet_.use();
-      jet_.texture("u_velocity", 0, velocity_.read().texture());
       jet_.set("u_count", int(scene_.jets.size()));
       jet_.set("u_cells", float(n_));
+      jet_.set("u_rho0", params_.f("rho0"));
       for (size_t k = 0; k < scene_.jets.size(); ++k) {
         const Jet& j = scene_.jets[k];
         const std::string disk = "u_disk[" + std::to_string(k) + "]", speed = "u_speed[" + std::to_string(k) + "]";
         jet_.set(disk.c_str(), float(j.x), float(j.y), float(j.radius));
         jet_.set(speed.c_str(), float(j.u), float(j.v));
       }
-      sf::gl::drawFullscreen(velocity_.write());
-      velocity_.swap();
+      for (sf::gl::PingPong* field : {&velocity_, &density_}) {
+        jet_.set("u_density", int(field == &density_));
+        jet_.texture("u_field", 0, field->read().texture());
+        sf::gl::drawFullscreen(field->write());
+        field->swap();
+      }
     });
   }
   passes_.add("walls", [this] {
@@ -383,7 +401,7 @@ size_t DensityPressure::textureBytes() const {
   };
   auto& self = const_cast<DensityPressure&>(*this);  // PingPong's const read() has no write()
   return bytes(self.velocity_.read()) + bytes(self.velocity_.write()) + bytes(self.density_.read()) +
-         bytes(self.density_.write()) + bytes(pressure_) + bytes(forward_) + bytes(backward_) + bytes(divergence_) +
+         bytes(self.density_.write()) + bytes(pressure_) + bytes(transported_) + bytes(forward_) + bytes(backward_) + bytes(divergence_) +
          (jacobi_ > 0 ? bytes(self.phi_.read()) + bytes(self.phi_.write()) : 0);
 }
 

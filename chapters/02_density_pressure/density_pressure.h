@@ -7,17 +7,19 @@
 //   max speed             reads the velocity back for max|u| (the advective dt limit; dt = auto)
 //   advect velocity       chapter 01's semi-Lagrangian pass on u            velocity_scheme = semi-lagrangian
 //   advect velocity: forward, backward, correct  chapter 01's MacCormack    velocity_scheme = maccormack
-//   continuity            rho from div(u), advective or conservative form   continuity
+//   continuity: transport chapter 01's semi-Lagrangian step of rho           continuity = advective
+//   continuity            advective: rho -= dt rho div(u); conservative: the donor-cell flux step
 //   equation of state     P = k ((rho/rho0)^gamma - 1) [max(P, 0)]           k, rho0, gamma, pressure_clamp
 //   pressure gradient     u -= dt grad(P) / rho
 //   viscosity             u += dt nu lap(u)                                   nu
-//   jet                   only when the scene has [[jet]]s
+//   jet                   only when the scene has [[jet]]s: u and rho held in the jets' disks
 //   walls                 normal velocity 0 in the edge cells
 //   divergence, jacobi, project   only when jacobi > 0: the Poisson projection, `jacobi`
 //                         iterations timed together in the one "jacobi" entry
 //
 // Fields (FieldSpec::name): "velocity" (2 channels, ping-pong), "density" (ping-pong),
-// "pressure"; with MacCormack "velocity forward", "velocity backward"; with jacobi > 0
+// "pressure"; with continuity = advective "density transported"; with MacCormack
+// "velocity forward", "velocity backward"; with jacobi > 0
 // "divergence" and "phi" (ping-pong). Nothing else is allocated.
 //
 // Dumps (--dump, [y, x], float32): "density", "pressure", "u", "v" (domain/s), "divergence"
@@ -47,7 +49,7 @@ namespace density_pressure {
 // The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
 //   resolution (cells, rebuilds), precision (fp32|fp16, rebuilds),
 //   velocity_scheme (semi-lagrangian|maccormack, rebuilds), limiter (MacCormack's clamp),
-//   continuity (advective|conservative), rho0, k, gamma (1|3|5|7), pressure_clamp (max(P, 0)),
+//   continuity (advective|conservative, rebuilds), rho0, k, gamma (1|3|5|7), pressure_clamp (max(P, 0)),
 //   density_clamp (GCE11's [0.5, 3] rho0), nu (domain^2/s, >= 0),
 //   timestep (auto|manual), dt (s, the manual step; must be > 0 when manual),
 //   safety (dt = safety x the smallest limit when auto), jacobi (0..200, rebuilds),
@@ -56,7 +58,8 @@ void declareParameters(sf::app::Registry& params);
 
 // The initial state and forcing a scene gives (scenes/*.toml; read by readGasScene):
 //   [[bump]]  x, y, radius, amplitude      rho += rho0 amplitude (1 - (r/R)^2)^2 for r < R
-//   [[jet]]   x, y, radius, u, v           the velocity is held at (u, v) inside the disk
+//   [[jet]]   x, y, radius, u, v           the velocity is held at (u, v) and the density at rho0
+//                                          inside the disk (a nozzle fed at rest density)
 //   [taylor_green]  amplitude, modes       u = U sin(m pi x) cos(m pi y), v = -U cos(m pi x) sin(m pi y)
 //                                          (free slip at all four walls), with, if `balanced`
 //                                          (default true), the density whose pressure balances it:
@@ -133,6 +136,7 @@ class DensityPressure final : public sf::app::Simulation {
   const sf::app::Registry& params_;
   int n_;
   VelocityScheme scheme_;
+  Continuity continuity_form_;
   int jacobi_;
   GasScene scene_;
   double time_ = 0;
@@ -144,7 +148,8 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::Field forward_, backward_;  // MacCormack only
   sf::gl::Field divergence_;          // jacobi > 0 only
   sf::gl::PingPong phi_;              // jacobi > 0 only
-  sf::gl::Program advect_, forwardPass_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
+  sf::gl::Field transported_;         // continuity = advective only: rho*
+  sf::gl::Program advect_, transport_, forwardPass_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
       divergencePass_, jacobiPass_, project_, stir_, display_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   sf::gl::PassList passes_;

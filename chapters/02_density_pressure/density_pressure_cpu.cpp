@@ -28,24 +28,37 @@ Velocity advectVelocity(const Velocity& u, float h, VelocityScheme scheme, bool 
 }
 
 // [listing continuity-cpu]
+namespace {
+float faceFlux(float rho, float rhoNext, float u, float uNext) {  // donor cell, as continuity.frag
+  const float face = 0.5f * (u + uNext);
+  return face * (face > 0.0f ? rho : rhoNext);
+}
+}  // namespace
+
 Grid continuity(const Grid& rho, const Velocity& u, float dt, float dx, Continuity form, bool densityClamp, float rho0) {
+  // The advective form transports first (chapter 01's semi-Lagrangian step), then compresses.
+  const Grid in = form == Continuity::Advective ? advection::semiLagrangian(rho, u, dt / dx) : rho;
+  return compressOrFlux(in, u, dt, dx, form, densityClamp, rho0);
+}
+
+Grid compressOrFlux(const Grid& rho, const Velocity& u, float dt, float dx, Continuity form, bool densityClamp, float rho0) {
   Grid out(rho.rows(), rho.cols());
   forEachCell(rho, [&](int i, int j) {
     const float r = scalarAt(rho, i, j);
-    const float re = scalarAt(rho, i + 1, j), rw = scalarAt(rho, i - 1, j);
-    const float rn = scalarAt(rho, i, j + 1), rs = scalarAt(rho, i, j - 1);
+    const Vec2f uc = velocityAt(u, i, j);
     const Vec2f ue = velocityAt(u, i + 1, j), uw = velocityAt(u, i - 1, j);
     const Vec2f un = velocityAt(u, i, j + 1), us = velocityAt(u, i, j - 1);
-    float change;
+    float next;
     if (form == Continuity::Conservative) {
-      change = (re * ue.x - rw * uw.x + rn * un.y - rs * us.y) / (2.0f * dx);  // div(rho u)
+      const float fe = faceFlux(r, scalarAt(rho, i + 1, j), uc.x, ue.x);
+      const float fw = faceFlux(scalarAt(rho, i - 1, j), r, uw.x, uc.x);
+      const float fn = faceFlux(r, scalarAt(rho, i, j + 1), uc.y, un.y);
+      const float fs = faceFlux(scalarAt(rho, i, j - 1), r, us.y, uc.y);
+      next = r - dt * (fe - fw + fn - fs) / dx;
     } else {
-      const Vec2f uc = velocityAt(u, i, j);
-      const float advection = (uc.x * (re - rw) + uc.y * (rn - rs)) / (2.0f * dx);  // u . grad rho
-      const float divergence = (ue.x - uw.x + un.y - us.y) / (2.0f * dx);          // div u
-      change = advection + r * divergence;
+      const float divergence = (ue.x - uw.x + un.y - us.y) / (2.0f * dx);
+      next = r - dt * r * divergence;
     }
-    const float next = r - dt * change;
     out(j, i) = densityClamp ? std::clamp(next, kDensityClampLow * rho0, kDensityClampHigh * rho0) : next;
   });
   return out;
@@ -93,11 +106,11 @@ Velocity viscosityStep(const Velocity& u, float nu, float dt, float dx) {
   return out;
 }
 
-void applyJet(Velocity& u, float x, float y, float radius, float ju, float jv) {
+void applyJet(Velocity& u, Grid& rho, float x, float y, float radius, float ju, float jv, float rho0) {
   const float cells = float(u.u.cols());
   forEachCell(u.u, [&](int i, int j) {
     const float px = (float(i) + 0.5f) / cells, py = (float(j) + 0.5f) / cells;
-    if (std::hypot(px - x, py - y) <= radius) u.u(j, i) = ju, u.v(j, i) = jv;
+    if (std::sqrt((px - x) * (px - x) + (py - y) * (py - y)) <= radius) u.u(j, i) = ju, u.v(j, i) = jv, rho(j, i) = rho0;
   });
 }
 

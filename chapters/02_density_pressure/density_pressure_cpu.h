@@ -29,17 +29,25 @@
 // One step, in the order of the GPU's pass list (dt the step, h = dt/dx):
 //   1. advect velocity   u* = u^n carried by itself: chapter 01's semi-Lagrangian step (RK2
 //                        backtrace, bilinear) or its MacCormack (limited or not), each component.
-//   2. continuity        rho' = rho - dt (u*.grad rho + rho div u*)   advective (paper eq. 1)
-//                        rho' = rho - dt div(rho u*)                   conservative (flux form)
+//   2. continuity        advective (paper eq. 1, transport as the paper's §3.3 does it):
+//                          rho* = rho carried by u* (chapter 01's semi-Lagrangian step), then
+//                          rho' = rho* - dt rho* div(u*)   (the pass "continuity: transport", then "continuity")
+//                        conservative (flux form, donor cell):
+//                          rho' = rho - dt (F_e - F_w + F_n - F_s) / dx, F = u_face rho_upwind,
+//                          u_face the mean of the two cells' normal velocity (0 at a wall by the mirror)
 //                        then, with density_clamp, rho' is clamped to [0.5, 3] rho0 (GCE11).
-//                        The conservative form telescopes: with the mirrored walls the total
-//                        mass changes only by rounding. The advective form does not.
+//                        The conservative form's fluxes cancel between neighbours: the total mass
+//                        changes only by rounding. The advective form's semi-Lagrangian step does
+//                        not keep mass. (Central differences for the transport, as GCE11 writes
+//                        it, are unstable with an explicit step: a Mach 0.3 jet blows up.)
 //   3. equation of state P = k ((rho'/rho0)^gamma - 1), and with pressure_clamp max(P, 0).
 //                        gamma = 1 is the paper's eq. (4); 3, 5, 7 Becker & Teschner's (BT07).
 //   4. pressure gradient u = u* - dt grad(P) / rho'
 //   5. viscosity         u = u + dt nu lap(u)
-//   6. jet               inside each jet disk of the scene, u = the jet's velocity (a held inflow
-//                        of momentum, not of mass: the box stays closed).
+//   6. jet               inside each jet disk of the scene, u = the jet's velocity and rho = rho0:
+//                        a nozzle fed from a reservoir at rest density (gas flows in or out of
+//                        the disk as the box around is thinner or denser), so mass_drift is not
+//                        zero in a scene with jets.
 //   7. walls             normal velocity 0 in the edge cells.
 //   8. projection        only with jacobi > 0: div = D u; phi = 0, then `jacobi` iterations of
 //                        phi = (phi[i+2,j] + phi[i-2,j] + phi[i,j+2] + phi[i,j-2]) / 4 - dx^2 div;
@@ -112,9 +120,14 @@ double soundSpeed(const EquationOfState& eos);
 // 1. u* = u carried by itself for dt = h dx (h = dt / dx); chapter 01's schemes on each component.
 Velocity advectVelocity(const Velocity& u, float h, VelocityScheme scheme, bool limiter);
 
-// 2. One step of the continuity equation with velocity u; densityClamp applies [0.5, 3] rho0.
+// 2. One step of the continuity equation with velocity u (both passes of the advective form);
+//    densityClamp applies [0.5, 3] rho0.
 Grid continuity(const Grid& rho, const Velocity& u, float dt, float dx, Continuity form, bool densityClamp,
                 float rho0);
+// The "continuity" pass alone: the advective form's compression of an already transported rho,
+// or the conservative form's whole step.
+Grid compressOrFlux(const Grid& rho, const Velocity& u, float dt, float dx, Continuity form, bool densityClamp,
+                    float rho0);
 
 // 3. P = k ((rho/rho0)^gamma - 1), max(P, 0) with eos.clamp; (rho/rho0)^gamma by repeated
 //    multiplication, as the GPU does it.
@@ -130,8 +143,8 @@ Velocity pressureGradientStep(const Velocity& u, const Grid& p, const Grid& rho,
 Velocity viscosityStep(const Velocity& u, float nu, float dt, float dx);
 
 // 6. A jet of the scene: inside the disk of `radius` (domain units) around (x, y) the velocity
-//    is set to (ju, jv). Cells whose centre lies within the radius are inside.
-void applyJet(Velocity& u, float x, float y, float radius, float ju, float jv);
+//    is set to (ju, jv) and the density to rho0. Cells whose centre lies within the radius are inside.
+void applyJet(Velocity& u, Grid& rho, float x, float y, float radius, float ju, float jv, float rho0);
 
 // The mouse stirring the gas: u += gain (bdx, bdy) w(r), w = (1 - (r/R)^2)^2 for r < R, with
 // (bx, by) the brush centre and R its radius (all in domain units) and (bdx, bdy) the brush's
