@@ -1,2 +1,325 @@
-// placeholder, filled below
+// Chapter 02: every GPU pass against its CPU twin, one pass at a time from the same input, in
+// the configurations that change what the passes do; the exact projection (CG) against the
+// discrete divergence it must zero; and the claims density_pressure_cpu.h makes about the
+// discretisation (the gas at rest is an exact fixed point, the Jacobi residual never grows,
+// the conservative form keeps mass to rounding, the limits and the checkerboard indicator).
+// The physics (wave speed, decay rates, hard cases) is judged in physics_test.cpp.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+
+#include "density_pressure.h"
+#include "density_pressure_cpu.h"
+#include "gl/paths.h"
+#include "support/gl_environment.h"
+#include "support/run_command.h"
+#include "support/solver_fixture.h"
+
+using namespace density_pressure;
+
+namespace {
+
+struct Fixture : sf::test::SolverFixture<DensityPressure> {
+  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
+};
+
+Velocity velocityOf(DensityPressure& sim) {
+  const auto vel = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);
+  return {vel[0], vel[1]};
+}
+
+float maxAbs(const Grid& g) { return g.abs().maxCoeff(); }
+float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
+
+// A state that gives every pass something to do: smooth waves of density and velocity, and a
+// deterministic cell-to-cell roughness (a hash of the cell), so that a stencil reading the wrong
+// neighbour, or a wall rule reading the wrong side, shows. With `extremes`, a few cells far
+// outside [0.5, 3] rho0, for the density clamp.
+GasState roughState(int n, float rho0, float speed, bool extremes) {
+  GasState s{Grid(n, n), {Grid(n, n), Grid(n, n)}};
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      const unsigned h = (unsigned(i) * 73856093u) ^ (unsigned(j) * 19349663u);
+      const double noise = double(h % 1000) / 1000.0 - 0.5;  // in [-0.5, 0.5)
+      s.density(j, i) = float(rho0 * (1 + 0.05 * std::sin(2 * pi * x) * std::cos(3 * pi * y) + 0.02 * noise));
+      s.velocity.u(j, i) = float(speed * (std::sin(pi * x) * std::cos(2 * pi * y) + 0.3 * noise));
+      s.velocity.v(j, i) = float(speed * (std::cos(3 * pi * x) * std::sin(pi * y) - 0.2 * noise));
+    }
+  if (extremes) {
+    s.density(10, 10) = 0.2f * rho0, s.density(30, 40) = 4.0f * rho0, s.density(0, 5) = 0.3f * rho0;
+    s.density(63, 63) = 3.5f * rho0;
+  }
+  return s;
+}
+
+// What a GPU pass changed, against what its twin makes of the same input.
+struct Snapshot {
+  Grid rho, p;
+  Velocity u;
+};
+Snapshot snapshot(DensityPressure& sim) {
+  return {sim.density().downloadChannel(0), sim.pressureField().downloadChannel(0), velocityOf(sim)};
+}
+
+// Both sides do the same fp32 operations in the same order; the GPU may fuse a multiply and an
+// add that the CPU rounds twice, and llvmpipe divides by multiplying with a reciprocal, so one
+// result differs by a few ulps of the largest value it is made of (~1e-7 relative). 1e-5 of
+// the field's scale (and at least 1e-5 absolute) allows for that with margin; a wrong stencil,
+// sign, wall rule or coefficient is off by 1e-3 of the scale or more (the roughness of the test
+// state is 2 % of rho0 and 30 % of the speed). Measured on llvmpipe: at most 2 % of this
+// tolerance (continuity, advection), many passes exactly equal (SF_PRINT_TWIN=1 prints them).
+// `floor` is the scale below which a field counts as small (1 for rho and u, k for P).
+void expectClose(const Grid& gpu, const Grid& cpu, const std::string& what, float floor = 1) {
+  const float tolerance = 1e-5f * std::max(floor, maxAbs(cpu));
+  if (std::getenv("SF_PRINT_TWIN")) std::printf("%-40s %.3g of the tolerance\n", what.c_str(), maxAbsDiff(gpu, cpu) / tolerance);
+  EXPECT_LT(maxAbsDiff(gpu, cpu), tolerance) << what << " (largest |value| " << maxAbs(cpu) << ")";
+}
+
+struct Config {
+  std::vector<std::string> sets;
+  std::string scene;  // a scene file's text ("" none: the pulse)
+  bool extremes = false;
+};
+
+void runPassByPass(const Config& config, int steps) {
+  Fixture f(config.sets);
+  f.params.assign("resolution=64");
+  if (!config.scene.empty()) f.scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", config.scene));
+  auto sim = f.make();
+  const float rho0 = f.params.f("rho0");
+  const GasState start = roughState(64, rho0, 0.3f, config.extremes);
+  sim->setState(start.density, start.velocity);
+  const EquationOfState eos = sim->equationOfState();
+  const auto form = Continuity(f.params.i("continuity"));
+  const auto scheme = VelocityScheme(f.params.i("velocity_scheme"));
+  const float dx = float(sim->dx());
+  int compared = 0;
+
+  for (int step = 0; step < steps; ++step) {
+    Snapshot in = snapshot(*sim);  // the input of the next compared pass
+    for (const sf::gl::Pass& pass : sim->passes().passes()) {
+      const std::string& name = pass.name;
+      const std::string where = name + ", step " + std::to_string(step);
+      Grid divBefore, phiBefore;
+      if (name == "jacobi") divBefore = sim->divergenceField().downloadChannel(0);
+      if (name == "project") phiBefore = sim->phi().downloadChannel(0);
+      pass.run();
+      // The first passes of MacCormack and of the advective continuity write fields of their
+      // own; they are judged together with the pass that finishes them.
+      if (name == "advect velocity: forward" || name == "advect velocity: backward" || name == "continuity: transport")
+        continue;
+      const float dt = float(sim->dt());
+      Snapshot out = snapshot(*sim);
+      if (name == "max speed") {
+        const double speed = std::sqrt((in.u.u.square() + in.u.v.square()).maxCoeff());
+        const TimeStepLimits l = timeStepLimits(sim->dx(), soundSpeed(eos), speed, f.params.number("nu"));
+        const double expected = f.params.choice("timestep") == "auto" ? f.params.number("safety") * l.smallest() : f.params.number("dt");
+        EXPECT_NEAR(sim->dt(), expected, 1e-6 * expected) << where;  // max|u| in double of the same floats
+      } else if (name == "advect velocity" || name == "advect velocity: correct") {
+        const Velocity cpu = advectVelocity(in.u, dt / dx, scheme, f.params.b("limiter"));
+        expectClose(out.u.u, cpu.u, where + " u"), expectClose(out.u.v, cpu.v, where + " v");
+      } else if (name == "continuity") {
+        expectClose(out.rho, continuity(in.rho, in.u, dt, dx, form, f.params.b("density_clamp"), rho0), where);
+      } else if (name == "equation of state") {
+        expectClose(out.p, pressure(in.rho, eos), where, eos.k);
+      } else if (name == "pressure gradient") {
+        const Velocity cpu = pressureGradientStep(in.u, in.p, in.rho, dt, dx, rho0);
+        expectClose(out.u.u, cpu.u, where + " u"), expectClose(out.u.v, cpu.v, where + " v");
+      } else if (name == "viscosity") {
+        const Velocity cpu = viscosityStep(in.u, f.params.f("nu"), dt, dx);
+        expectClose(out.u.u, cpu.u, where + " u"), expectClose(out.u.v, cpu.v, where + " v");
+      } else if (name == "jet") {
+        Velocity cpu = in.u;
+        Grid rho = in.rho;
+        for (const Jet& j : sim->scene().jets)
+          applyJet(cpu, rho, float(j.x), float(j.y), float(j.radius), float(j.u), float(j.v), rho0);
+        expectClose(out.u.u, cpu.u, where + " u"), expectClose(out.u.v, cpu.v, where + " v");
+        expectClose(out.rho, rho, where + " rho");
+      } else if (name == "walls") {
+        const Velocity cpu = walls(in.u);
+        EXPECT_EQ(maxAbsDiff(out.u.u, cpu.u), 0.0f) << where << ": a copy and four zeroed edges are exact";
+        EXPECT_EQ(maxAbsDiff(out.u.v, cpu.v), 0.0f) << where;
+      } else if (name == "divergence") {
+        expectClose(sim->divergenceField().downloadChannel(0), divergence(in.u, dx), where, maxAbs(in.u.u) / dx);
+      } else if (name == "jacobi") {
+        Grid phi = Grid::Zero(64, 64);
+        for (int k = 0; k < f.params.i("jacobi"); ++k) phi = jacobiStep(phi, divBefore, dx);
+        // Each iteration averages (a contraction): rounding does not grow, it adds a few ulps of
+        // |phi| per iteration, so the 1e-5 relative bound holds for the 20 iterations run here.
+        expectClose(sim->phi().downloadChannel(0), phi, where, 0);
+      } else if (name == "project") {
+        const Velocity cpu = subtractGradient(in.u, phiBefore, dx);
+        expectClose(out.u.u, cpu.u, where + " u"), expectClose(out.u.v, cpu.v, where + " v");
+      } else {
+        ADD_FAILURE() << "no twin for pass \"" << name << "\": add it here";
+      }
+      ++compared;
+      in = std::move(out);
+    }
+  }
+  EXPECT_GT(compared, 0);
+}
+
+}  // namespace
+
+// ---- each pass against its twin ---------------------------------------------------------------
+
+TEST(Twin, SemiLagrangianAdvectiveLinear) {
+  runPassByPass({{"velocity_scheme=semi-lagrangian", "continuity=advective", "gamma=1", "nu=1e-3"}, "", false}, 3);
+}
+
+TEST(Twin, MacCormackConservativeTaitClampedWithJetsAndJacobi) {
+  runPassByPass({{"velocity_scheme=maccormack", "limiter=true", "continuity=conservative", "gamma=7", "pressure_clamp=true",
+                  "nu=5e-4", "jacobi=20"},
+                 "[[jet]]\nx = 0.05\ny = 0.5\nradius = 0.06\nu = 0.4\nv = 0.1\n\n[[jet]]\nx = 0.7\ny = 0.95\nradius = 0.04\nu = 0\nv = -0.3\n",
+                 false},
+                2);
+}
+
+TEST(Twin, MacCormackUnlimitedDensityClampManualDt) {
+  runPassByPass({{"velocity_scheme=maccormack", "limiter=false", "continuity=advective", "gamma=3", "density_clamp=true",
+                  "k=4", "rho0=2", "timestep=manual", "dt=0.003", "jacobi=5"},
+                 "",
+                 true},
+                2);
+}
+
+// Running the passes one by one above is running a step: the same passes, in order.
+TEST(Twin, StepRunsThePassListInItsOrder) {
+  Fixture f({"velocity_scheme=maccormack", "continuity=advective", "jacobi=3"});
+  f.scene = sf::app::Scene::load(sf::test::scratchFile("jet.toml", "[[jet]]\nx = 0.1\ny = 0.5\nradius = 0.05\nu = 0.2\nv = 0\n"));
+  EXPECT_EQ(f.make()->passes().names(),
+            (std::vector<std::string>{"max speed", "advect velocity: forward", "advect velocity: backward",
+                                      "advect velocity: correct", "continuity: transport", "continuity", "equation of state",
+                                      "pressure gradient", "viscosity", "jet", "walls", "divergence", "jacobi", "project"}));
+  Fixture plain({"continuity=conservative"});
+  EXPECT_EQ(plain.make()->passes().names(),
+            (std::vector<std::string>{"max speed", "advect velocity", "continuity", "equation of state", "pressure gradient",
+                                      "viscosity", "walls"}))
+      << "no jet, no MacCormack, no projection: none of their passes";
+}
+
+// ---- the projection -----------------------------------------------------------------------------
+
+TEST(Projection, ConjugateGradientZeroesTheDivergenceJacobiUses) {
+  const GasState s = roughState(32, 1, 1, false);
+  const float dx = 1.0f / 32;
+  const double before = divergenceL2(s.velocity, dx);
+  ASSERT_GT(before, 1.0) << "the test velocity must have a divergence to remove";
+  const ExactProjection exact = projectExact(s.velocity, dx);
+  EXPECT_LT(exact.residual, 1e-9);
+  // phi is solved in double and rounded to float; G phi then differs from the double answer
+  // by ~1e-7 of |G phi| <~ |u| = 1, and D turns that into ~1e-7 / dx = 3e-6 per cell. So the
+  // divergence left is ~1e-6 of what was there; any other Laplacian (the compact five-point one,
+  // a wrong wall rule) leaves ~10 % of it.
+  EXPECT_LT(divergenceL2(exact.velocity, dx), 1e-5 * before);
+  // The exact phi is the fixed point of the Jacobi step: L is D G.
+  const Grid div = divergence(s.velocity, dx);
+  EXPECT_LT(maxAbsDiff(jacobiStep(exact.phi, div, dx), exact.phi), 1e-5f * std::max(1.0f, maxAbs(exact.phi)));
+}
+
+TEST(Projection, JacobiResidualNeverGrowsAndHeadsForTheExactProjection) {
+  // The residual of Jacobi on L = D G is the divergence after projecting; L's diagonal is the
+  // same in every cell, so each iteration multiplies each eigenmode of the residual by a factor
+  // of size <= 1: its L2 cannot grow.
+  const GasState s = roughState(32, 1, 1, false);
+  const float dx = 1.0f / 32;
+  double last = divergenceL2(s.velocity, dx);
+  const double start = last;
+  for (int k : {1, 2, 5, 10, 20, 40, 80, 160}) {
+    const double d = divergenceL2(projectJacobi(s.velocity, dx, k), dx);
+    EXPECT_LE(d, last * (1 + 1e-6)) << k << " iterations";
+    last = d;
+  }
+  EXPECT_LT(last, 0.5 * start) << "160 iterations remove at least half of the divergence";
+}
+
+// ---- the discretisation's promises --------------------------------------------------------
+
+TEST(Discretisation, GasAtRestIsAnExactFixedPointOfEveryConfiguration) {
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"continuity=advective", "gamma=1"},
+        {"continuity=conservative", "gamma=7", "velocity_scheme=maccormack", "jacobi=10", "pressure_clamp=true", "density_clamp=true"},
+        {"continuity=advective", "gamma=3", "velocity_scheme=maccormack", "limiter=false", "rho0=2.5", "k=7"}}) {
+    Fixture f(sets);
+    f.params.assign("resolution=32");
+    f.scene = sf::app::Scene::load(sf::test::scratchFile("rest.toml", "[params]\nnu = 1e-3\n"));
+    auto sim = f.make();
+    for (int step = 0; step < 50; ++step) sim->step();
+    const Grid rho = sim->density().downloadChannel(0);
+    const Velocity u = velocityOf(*sim);
+    // Exactly: every difference of a uniform field is 0, (rho0/rho0)^gamma - 1 is 0.
+    EXPECT_EQ((rho - f.params.f("rho0")).abs().maxCoeff(), 0.0f) << sets[0] << " " << sets[1];
+    EXPECT_EQ(maxAbs(u.u) + maxAbs(u.v), 0.0f) << sets[0] << " " << sets[1];
+    EXPECT_EQ(maxAbs(sim->pressureField().downloadChannel(0)), 0.0f);
+  }
+}
+
+TEST(Discretisation, ConservativeFormKeepsMassToRoundingAdvectiveDoesNot) {
+  double drift[2];
+  for (int form = 0; form < 2; ++form) {
+    Fixture f({form ? "continuity=conservative" : "continuity=advective", "resolution=32"});
+    auto sim = f.make();
+    const GasState s = roughState(32, 1, 0.3f, false);
+    sim->setState(s.density, s.velocity);
+    const double m0 = sim->diagnose().mass;
+    for (int step = 0; step < 100; ++step) sim->step();
+    drift[form] = std::abs(sim->diagnose().mass / m0 - 1);
+  }
+  // fp32 sums of 1024 cells of ~1 and 100 steps of fluxes that cancel pairwise: ~1e-7 per step
+  // at most, so 1e-5; the semi-Lagrangian transport of a 2 % rough field moves mass by ~1e-4.
+  EXPECT_LT(drift[1], 1e-5) << "conservative";
+  EXPECT_GT(drift[0], 10 * drift[1]) << "the advective form's drift should be measurably larger";
+}
+
+TEST(Discretisation, CheckerboardIndicatorMeasuresTheOddEvenModes) {
+  Grid smooth(16, 16), checker(16, 16), mixed(16, 16);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      smooth(j, i) = float(1 + 0.1 * std::sin(3.14159265 * (i + 0.5) / 16));
+      checker(j, i) = ((i + j) % 2) ? 0.9f : 1.1f;
+      mixed(j, i) = smooth(j, i) + (((i) % 2) ? -0.05f : 0.05f);  // a (-1)^i stripe on the smooth field
+    }
+  EXPECT_NEAR(checkerboard(checker), 1.0, 1e-9);
+  EXPECT_LT(checkerboard(smooth), 0.01);
+  EXPECT_EQ(checkerboard(Grid::Constant(16, 16, 1.0f)), 0.0);
+  // The stripe's variance is 0.05^2 = 0.0025, the sine's ~0.1^2/2 - its mean^2 = 0.0009:
+  // about three quarters of the variance is odd-even.
+  const double share = checkerboard(mixed);
+  EXPECT_GT(share, 0.6);
+  EXPECT_LT(share, 0.85);
+}
+
+TEST(Discretisation, TimeStepLimitsAndTheBindingOne) {
+  const TimeStepLimits l = timeStepLimits(0.01, 2.0, 0.5, 1e-3);
+  EXPECT_DOUBLE_EQ(l.acoustic, 0.005);
+  EXPECT_DOUBLE_EQ(l.advective, 0.02);
+  EXPECT_DOUBLE_EQ(l.viscous, 0.025);
+  EXPECT_EQ(l.binding(), TimeStepLimits::Acoustic);
+  EXPECT_EQ(timeStepLimits(0.01, 0.1, 0.5, 1e-3).binding(), TimeStepLimits::Advective);
+  EXPECT_EQ(timeStepLimits(0.01, 0.1, 0.5, 1.0).binding(), TimeStepLimits::Viscous);
+  const TimeStepLimits rest = timeStepLimits(0.01, 1.0, 0.0, 0.0);
+  EXPECT_TRUE(std::isinf(rest.advective) && std::isinf(rest.viscous));
+  EXPECT_EQ(rest.binding(), TimeStepLimits::Acoustic);
+  EXPECT_DOUBLE_EQ(soundSpeed({4, 2, 7, false}), std::sqrt(14.0));
+}
+
+TEST(Discretisation, ManualDtBeyondALimitRunsAndStatusSaysByHowMuch) {
+  Fixture f({"timestep=manual", "dt=0.05", "resolution=32", "k=1"});
+  auto sim = f.make();
+  // dx/c = 1/32 s; 0.05 s is 1.6 times that.
+  const std::string status = sim->status();
+  EXPECT_NE(status.find("EXCEEDS the acoustic limit by 1.6x"), std::string::npos) << status;
+  sim->step();
+  EXPECT_DOUBLE_EQ(sim->dt(), 0.05);
+  Fixture fine({"resolution=32"});
+  const std::string autoStatus = fine.make()->status();
+  EXPECT_NE(autoStatus.find("dt = auto = 0.5 x acoustic"), std::string::npos) << autoStatus;
+  EXPECT_EQ(autoStatus.find("EXCEEDS"), std::string::npos) << autoStatus;
+}
