@@ -49,7 +49,8 @@ void checkInside(const sf::app::Scene& scene, const toml::table& t, const char* 
   if (x < 0 || x > 1 || y < 0 || y > 1) {
     std::ostringstream s;
     s << what << " centre (" << x << ", " << y << ") lies outside the box [0, 1] x [0, 1]";
-    scene.fail(t, s.str());
+    const toml::node* at = (x < 0 || x > 1) ? t.get("x") : t.get("y");
+    scene.fail(at ? *at : static_cast<const toml::node&>(t), s.str());
   }
 }
 

@@ -323,3 +323,20 @@ TEST(Discretisation, ManualDtBeyondALimitRunsAndStatusSaysByHowMuch) {
   EXPECT_NE(autoStatus.find("dt = auto = 0.5 x acoustic"), std::string::npos) << autoStatus;
   EXPECT_EQ(autoStatus.find("EXCEEDS"), std::string::npos) << autoStatus;
 }
+
+// The mouse pushes the gas (the stir pass, outside the pass list: the window calls paint()).
+TEST(Twin, StirringMatchesItsTwin) {
+  for (bool erase : {false, true}) {
+    Fixture f({"brush_radius=0.2", "stir_gain=30"});
+    auto sim = f.make();
+    const GasState s = roughState(64, 1, 0.3f, false);
+    sim->setState(s.density, s.velocity);
+    sim->paint(sf::app::Brush{0.3f, 0.6f, 0.02f, -0.01f, erase});
+    Velocity cpu = s.velocity;
+    stir(cpu, 0.3f, 0.6f, 0.02f, -0.01f, 0.2f, 30.0f, erase);
+    const Velocity gpu = velocityOf(*sim);
+    expectClose(gpu.u, cpu.u, erase ? "erase u" : "stir u"), expectClose(gpu.v, cpu.v, erase ? "erase v" : "stir v");
+    // The push is 30 x 0.02 = 0.6 domain/s at the centre: the brush did something.
+    EXPECT_GT(maxAbsDiff(gpu.u, s.velocity.u), erase ? 0.1f : 0.5f);
+  }
+}
