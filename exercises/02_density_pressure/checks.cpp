@@ -1,0 +1,288 @@
+// Chapter 02's checks, each run through the chapter's own passes on fields that expose the usual
+// mistakes, against the CPU twins of chapters/02_density_pressure/density_pressure_cpu.h:
+//   02.1  pressureOf() and pressureAcceleration() (equation_of_state.glsl) through
+//         equation_of_state.frag and pressure_gradient.frag
+//   02.2  jacobiStep() (jacobi.glsl) through jacobi.frag, a few iterations
+// When a result is wrong, the report also says which common mistake it matches, if any.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <tuple>
+
+#include "check.h"
+#include "density_pressure_cpu.h"
+#include "gl/field.h"
+#include "gl/pass.h"
+
+namespace {
+
+using density_pressure::EquationOfState;
+using density_pressure::Grid;
+using density_pressure::Velocity;
+using sf::exercises::CheckResult;
+using sf::exercises::Mistake;
+using sf::gl::Field;
+using sf::gl::Program;
+
+// Both sides do the same fp32 operations; the GPU may fuse a multiply-add or divide through a
+// reciprocal, a few ulps of the largest value involved (~1e-7 relative). pow() in place of the
+// repeated product is also right and differs by ~1e-6 relative. So 1e-5 of the field's scale;
+// every mistake below is off by 1e-2 of the scale or more in most cells.
+float toleranceFor(const Grid& expected) { return 1e-5f * std::max(1.0f, expected.abs().maxCoeff()); }
+
+// A mistake is recognised when it gives the learner's result in 99 % of the cells.
+constexpr double kMistakeShare = 0.99;
+
+Field upload(const Grid& g) {
+  Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32});
+  f.upload(g);
+  return f;
+}
+Field upload(const Velocity& u) {
+  Field f({int(u.u.cols()), int(u.u.rows()), 1, 2, sf::gl::Precision::F32});
+  f.upload(std::vector<const Grid*>{&u.u, &u.v});
+  return f;
+}
+
+void append(CheckResult& all, const CheckResult& one) {
+  all.passed = all.passed && one.passed;
+  all.report += one.report + "\n";
+}
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+// ---- 02.1: the equation of state ----------------------------------------------------------
+
+// Noise of density between lo and hi, with a block of cells exactly at rho0 (where P must be 0).
+Grid densityField(int nx, int ny, unsigned seed, float lo, float hi, float rho0) {
+  Grid g = lo + (hi - lo) * sf::exercises::noiseGrid(nx, ny, seed);
+  g.block(2, 2, 6, 9) = rho0;
+  return g;
+}
+
+Grid pressureWith(const Grid& rho, const std::function<float(float)>& law) {
+  Grid p(rho.rows(), rho.cols());
+  for (Eigen::Index k = 0; k < rho.size(); ++k) p.data()[k] = law(rho.data()[k]);
+  return p;
+}
+
+std::vector<Mistake> pressureMistakes(const EquationOfState& e) {
+  auto power = [](float r, int n) { return std::pow(r, float(n)); };
+  auto law = [](std::function<float(float)> f) { return [f](const Grid& rho) { return pressureWith(rho, f); }; };
+  return {
+      {"k (rho - rho0): the density not divided by rho0 before the power (the law is in rho / rho0)",
+       law([=](float rho) { float p = e.k * (power(rho, e.gamma) - power(e.rho0, e.gamma)); return e.clamp ? std::max(p, 0.0f) : p; })},
+      {"gamma left out: k (rho/rho0 - 1) whatever gamma is",
+       law([=](float rho) { float p = e.k * (rho / e.rho0 - 1); return e.clamp ? std::max(p, 0.0f) : p; })},
+      {"the - 1 missing: k (rho/rho0)^gamma is k, not 0, at rest density, and pushes a gas at rest",
+       law([=](float rho) { float p = e.k * power(rho / e.rho0, e.gamma); return e.clamp ? std::max(p, 0.0f) : p; })},
+      {"the clamp max(P, 0) missing when clampNegative is true",
+       law([=](float rho) { return e.k * (power(rho / e.rho0, e.gamma) - 1); })},
+      {"the clamp max(P, 0) applied although clampNegative is false",
+       law([=](float rho) { return std::max(e.k * (power(rho / e.rho0, e.gamma) - 1), 0.0f); })},
+  };
+}
+
+CheckResult checkPressure(const Program& pass, const std::string& name, const Grid& rho, const EquationOfState& eos) {
+  Field in = upload(rho), out({int(rho.cols()), int(rho.rows()), 1, 1, sf::gl::Precision::F32});
+  pass.use();
+  pass.texture("u_density", 0, in.texture());
+  pass.set("u_k", eos.k);
+  pass.set("u_rho0", eos.rho0);
+  pass.set("u_gamma", eos.gamma);
+  pass.set("u_clamp", int(eos.clamp));
+  sf::gl::drawFullscreen(out);
+  const Grid got = out.downloadChannel(0), expected = density_pressure::pressure(rho, eos);
+  const std::string what = "pressure, " + name + format(" (k %.2f, rho0 %.2f, gamma %.0f", eos.k, eos.rho0, eos.gamma) +
+                           (eos.clamp ? ", clamped)" : ")");
+  const float tolerance = toleranceFor(expected);
+  CheckResult r = sf::exercises::compareGrids(what, got, expected, tolerance);
+  if (r.passed) return r;
+  if (got.abs().maxCoeff() == 0.0f) r.report += "\n      the pressure is 0 everywhere: is pressureOf still the stub?";
+  else r.report += sf::exercises::nameMistake(got, rho, pressureMistakes(eos), tolerance, kMistakeShare);
+  return r;
+}
+
+// The gradient pass done wrong, as the u or v it gives (component 0 or 1).
+std::vector<Mistake> gradientMistakes(const Velocity& u, const Grid& p, const Grid& rho, float dt, float dx, float rho0, int component) {
+  using density_pressure::scalarAt;
+  // A pressure gradient pass with the pressure read by `at`, differences taken by `diff` and the
+  // acceleration divided by `by(rho)`.
+  auto step = [=](std::function<float(int, int)> at, std::function<float(float, float, float)> diff,
+                  std::function<float(float)> by, float sign) {
+    return [=](const Grid&) {
+      Grid out(p.rows(), p.cols());
+      for (int j = 0; j < int(p.rows()); ++j)
+        for (int i = 0; i < int(p.cols()); ++i) {
+          const float g = component == 0 ? diff(at(i + 1, j), at(i, j), at(i - 1, j)) : diff(at(i, j + 1), at(i, j), at(i, j - 1));
+          out(j, i) = (component == 0 ? u.u : u.v)(j, i) + dt * (sign * g / by(std::max(rho(j, i), 1e-6f * rho0)));
+        }
+      return out;
+    };
+  };
+  auto mirrored = [=](int i, int j) { return scalarAt(p, i, j); };
+  auto zeroOutside = [=](int i, int j) {
+    return i < 0 || j < 0 || i >= int(p.cols()) || j >= int(p.rows()) ? 0.0f : p(j, i);
+  };
+  auto central = [=](float next, float, float last) { return (next - last) / (2.0f * dx); };
+  auto oneSided = [=](float next, float here, float) { return (next - here) / dx; };
+  auto wide = [=](float next, float, float last) { return (next - last) / dx; };
+  auto divided = [](float r) { return r; };
+  auto notDivided = [](float) { return 1.0f; };
+  return {
+      {"the wrong sign: the gas is pushed towards high pressure (the acceleration is -grad(P) / rho)",
+       step(mirrored, central, divided, 1.0f)},
+      {"not divided by rho: that is grad(P), the force on a unit volume, not the acceleration",
+       step(mirrored, central, notDivided, -1.0f)},
+      {"a one-sided difference (P[i+1] - P[i]) / dx: the chapter's differences are central, over 2 dx",
+       step(mirrored, oneSided, divided, -1.0f)},
+      {"(P[i+1] - P[i-1]) / dx: the two neighbours are 2 dx apart",
+       step(mirrored, wide, divided, -1.0f)},
+      {"the pressure beyond the walls read as 0 (texelFetch outside the texture): read it with scalarAt",
+       step(zeroOutside, central, divided, -1.0f)},
+  };
+}
+
+CheckResult checkGradient(const Program& pass, const std::string& name, const Velocity& u, const Grid& p, const Grid& rho,
+                          float dt, float dx, float rho0) {
+  Field fu = upload(u), fp = upload(p), frho = upload(rho);
+  Field out({int(p.cols()), int(p.rows()), 1, 2, sf::gl::Precision::F32});
+  pass.use();
+  pass.texture("u_velocity", 0, fu.texture());
+  pass.texture("u_pressure", 1, fp.texture());
+  pass.texture("u_density", 2, frho.texture());
+  pass.set("u_dt", dt);
+  pass.set("u_dx", dx);
+  pass.set("u_rho0", rho0);
+  sf::gl::drawFullscreen(out);
+  const auto got = sf::cpu::splitChannels(out.download(), int(p.cols()), int(p.rows()), 2);
+  const Velocity expected = density_pressure::pressureGradientStep(u, p, rho, dt, dx, rho0);
+  CheckResult all{true, ""};
+  for (int c = 0; c < 2; ++c) {
+    const Grid& e = c == 0 ? expected.u : expected.v;
+    const Grid& before = c == 0 ? u.u : u.v;
+    const float tolerance = toleranceFor(e);
+    CheckResult r = sf::exercises::compareGrids("velocity after the pressure push, " + name + (c == 0 ? ", u" : ", v"), got[c], e,
+                                                tolerance, &before);
+    // A result that is its input has a name already (compareGrids: "unchanged input?"); a
+    // mistake close to no change (the unguarded division with the small dt) must not claim it.
+    const bool unchanged = (got[c] - before).abs().maxCoeff() <= tolerance;
+    if (!r.passed && !unchanged)
+      r.report += sf::exercises::nameMistake(got[c], before, gradientMistakes(u, p, rho, dt, dx, rho0, c), tolerance, kMistakeShare);
+    append(all, r);
+  }
+  return all;
+}
+
+// [listing check-equation-of-state]
+CheckResult checkEquationOfState(const sf::gl::ShaderLibrary& shaders) {
+  // The chapter's passes, which #include 02_density_pressure/equation_of_state.glsl from `shaders`.
+  const Program state = Program::fullscreen(shaders, "02_density_pressure/equation_of_state.frag");
+  const Program gradient = Program::fullscreen(shaders, "02_density_pressure/pressure_gradient.frag");
+  CheckResult all{true, ""};
+  // Three laws, none with k = 1 or rho0 = 1, so that a formula missing either shows.
+  append(all, checkPressure(state, "the paper's linear law", densityField(40, 48, 3, 0.3f, 2.6f, 1.3f), {2.7f, 1.3f, 1, false}));
+  append(all, checkPressure(state, "Tait, gamma 7", densityField(48, 40, 5, 0.5f, 1.6f, 0.8f), {0.6f, 0.8f, 7, false}));
+  append(all, checkPressure(state, "gamma 3, clamped", densityField(40, 40, 9, 0.4f, 2.0f, 1.1f), {1.9f, 1.1f, 3, true}));
+  // The push: rough pressure and velocity, a density between 0.5 and 2; then the same where
+  // the gas is gone (rho = 0 everywhere, so every cell divides by the guard 1e-6 rho0; dt is
+  // small enough to keep the result near 1).
+  const int nx = 48, ny = 40;
+  const Grid p = 3.0f * sf::exercises::noiseGrid(nx, ny, 21) - 1.0f;
+  const Grid rho = 0.5f + 1.5f * sf::exercises::noiseGrid(nx, ny, 22);
+  const Velocity u{sf::exercises::noiseGrid(nx, ny, 23) - 0.5f, sf::exercises::noiseGrid(nx, ny, 24) - 0.5f};
+  append(all, checkGradient(gradient, "rough fields 48x40", u, p, rho, 0.013f, 1.0f / 48, 1.2f));
+  append(all, checkGradient(gradient, "emptied cells (rho = 0)", u, p, Grid::Zero(ny, nx), 2e-8f, 1.0f / 48, 1.2f));
+  return all;
+}
+// [/listing]
+
+// ---- 02.2: one Jacobi iteration -----------------------------------------------------------
+
+constexpr int kIterations = 3;
+
+// One Jacobi step with phi read by `at`, neighbours `reach` cells away, and the divergence term
+// `dx2div` times dx^2 div (what the mistakes change).
+Grid jacobiWith(const Grid& phi, const Grid& div, float dx, int reach, float sign, float scale,
+                const std::function<float(const Grid&, int, int)>& at) {
+  Grid out(phi.rows(), phi.cols());
+  for (int j = 0; j < int(phi.rows()); ++j)
+    for (int i = 0; i < int(phi.cols()); ++i) {
+      const float far = at(phi, i + reach, j) + at(phi, i - reach, j) + at(phi, i, j + reach) + at(phi, i, j - reach);
+      out(j, i) = 0.25f * far - sign * scale * dx * dx * div(j, i);
+    }
+  return out;
+}
+
+std::vector<Mistake> jacobiMistakes(const Grid& div, float dx) {
+  auto mirrored = [](const Grid& g, int i, int j) { return density_pressure::scalarAt(g, i, j); };
+  auto clamped = [](const Grid& g, int i, int j) {
+    return g(std::clamp(j, 0, int(g.rows()) - 1), std::clamp(i, 0, int(g.cols()) - 1));
+  };
+  auto zero = [](const Grid& g, int i, int j) {
+    return i < 0 || j < 0 || i >= int(g.cols()) || j >= int(g.rows()) ? 0.0f : g(j, i);
+  };
+  auto with = [=](int reach, float sign, float scale, std::function<float(const Grid&, int, int)> at) {
+    return [=](const Grid& phi) { return jacobiWith(phi, div, dx, reach, sign, scale, at); };
+  };
+  return {
+      {"the neighbours one cell apart: that is the compact five-point Laplacian, which is not the divergence\n"
+       "      of this chapter's central gradient (README: why the stencil reaches two cells)",
+       with(1, 1, 1, mirrored)},
+      {"the compact five-point stencil, dx^2 div / 4: the neighbours must be two cells apart (README)",
+       with(1, 1, 0.25f, mirrored)},
+      {"the divergence term with the wrong sign", with(2, -1, 1, mirrored)},
+      {"the divergence term divided by 4 as well: only the neighbours' sum is", with(2, 1, 0.25f, mirrored)},
+      {"dx^2 missing from the divergence term", with(2, 1, 1 / (dx * dx), mirrored)},
+      {"the cells beyond a wall clamped to the edge cell (fetchClamped): two cells beyond the wall is the\n"
+       "      second cell, in the mirror; read phi with scalarAt",
+       with(2, 1, 1, clamped)},
+      {"the cells beyond a wall read as 0 (texelFetch outside the texture); read phi with scalarAt",
+       with(2, 1, 1, zero)},
+  };
+}
+
+// [listing check-jacobi]
+CheckResult checkJacobi(const sf::gl::ShaderLibrary& shaders) {
+  const Program pass = Program::fullscreen(shaders, "02_density_pressure/jacobi.frag");
+  CheckResult all{true, ""};
+  for (const auto& [nx, ny, seed] : {std::tuple{48, 40, 31u}, std::tuple{36, 44, 32u}}) {  // non-square: swapped axes show
+    const float dx = 1.0f / float(nx);
+    const Grid div = 40.0f * (sf::exercises::noiseGrid(nx, ny, seed) - 0.5f);  // ~ a rough velocity's D u
+    sf::gl::PingPong phi({nx, ny, 1, 1, sf::gl::Precision::F32});
+    phi.read().upload(Grid(0.01f * (sf::exercises::noiseGrid(nx, ny, seed + 100) - 0.5f)));
+    Field divergence = upload(div);
+    const std::string what = format("phi %.0fx%.0f", nx, ny);
+    CheckResult last;
+    for (int k = 1; k <= kIterations; ++k) {
+      const Grid before = phi.read().downloadChannel(0);
+      pass.use();
+      pass.texture("u_phi", 0, phi.read().texture());
+      pass.texture("u_divergence", 1, divergence.texture());
+      pass.set("u_dx", dx);
+      sf::gl::drawFullscreen(phi.write());
+      phi.swap();
+      const Grid got = phi.read().downloadChannel(0), expected = density_pressure::jacobiStep(before, div, dx);
+      const float tolerance = toleranceFor(expected) * 0.01f;  // phi ~ 1e-2: 1e-5 of its own scale
+      last = sf::exercises::compareGrids(what + ", iteration " + std::to_string(k) + " of " + std::to_string(kIterations), got,
+                                         expected, tolerance, &before);
+      if (!last.passed) {
+        last.report += sf::exercises::nameMistake(got, before, jacobiMistakes(div, dx), tolerance, kMistakeShare);
+        break;
+      }
+    }
+    append(all, last);
+  }
+  return all;
+}
+// [/listing]
+
+const bool registered = sf::exercises::registerCheck("equation-of-state", checkEquationOfState) &&
+                        sf::exercises::registerCheck("jacobi-iteration", checkJacobi);
+
+}  // namespace

@@ -1,0 +1,193 @@
+// Chapter 02's exercises, 02.1 (the equation of state and its push) and 02.2 (one Jacobi
+// iteration): the reference passes each check, the shipped stub fails it, and so does every
+// trivial or nearly-right answer, written into a temporary root that stands in front of shaders/
+// as exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+namespace fs = std::filesystem;
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kState = "equation-of-state";
+const std::string kJacobi = "jacobi-iteration";
+const std::string kStateStub = "exercises/02_density_pressure/equation_of_state.glsl";
+const std::string kJacobiStub = "exercises/02_density_pressure/jacobi.glsl";
+
+ShaderLibrary with(const std::string& file, const std::string& text) {
+  const fs::path root = sf::test::scratchDir();
+  sf::test::writeText(root / "02_density_pressure" / file, text);
+  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
+}
+
+const std::string kRightPressure =
+    "    float r = rho / rho0, power = r;\n    for (int n = 1; n < gamma; ++n) power *= r;\n"
+    "    float p = k * (power - 1.0);\n    return clampNegative ? max(p, 0.0) : p;\n";
+const std::string kRightPush =
+    "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+    "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+    "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / max(rho, 1e-6 * rho0);\n";
+
+std::string stateFile(const std::string& pressure, const std::string& push) {
+  return "#include \"02_density_pressure/gas.glsl\"\n"
+         "float pressureOf(float rho, float k, float rho0, int gamma, bool clampNegative) {\n" + pressure + "}\n"
+         "vec2 pressureAcceleration(sampler2D pressure, ivec2 c, float rho, float rho0, float dx) {\n" + push + "}\n";
+}
+
+std::string jacobiFile(const std::string& body) {
+  return "#include \"02_density_pressure/gas.glsl\"\n"
+         "float jacobiStep(sampler2D phi, sampler2D divergence, ivec2 c, float dx) {\n"
+         "    float div = texelFetch(divergence, c, 0).r;\n" + body + "}\n";
+}
+std::string farSum(const std::string& read, int reach) {
+  const std::string r = std::to_string(reach);
+  return "    float far = " + read + "(phi, c + " + r + " * EAST) + " + read + "(phi, c + " + r + " * WEST) + " + read + "(phi, c + " +
+         r + " * NORTH) + " + read + "(phi, c + " + r + " * SOUTH);\n";
+}
+const std::string kHelpers =
+    "float clampedAt(sampler2D f, ivec2 c) { return texelFetch(f, clamp(c, ivec2(0), textureSize(f, 0) - 1), 0).r; }\n"
+    "float zeroAt(sampler2D f, ivec2 c) { return all(greaterThanEqual(c, ivec2(0))) && all(lessThan(c, textureSize(f, 0))) ? "
+    "texelFetch(f, c, 0).r : 0.0; }\n";
+
+struct Wrong {
+  const char* name;
+  std::string file;
+  const char* mustSay;  // nullptr: no guess required
+};
+void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
+
+void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
+  const auto r = runCheck(check, with(file, w.file));
+  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
+  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
+  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
+}
+
+class WrongState : public ::testing::TestWithParam<Wrong> {};
+class WrongJacobi : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+// ---- 02.1 ---------------------------------------------------------------------------------
+
+TEST(Exercise02_1, ReferencePasses) {
+  const auto r = runCheck(kState, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+TEST(Exercise02_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kStateStub)) GTEST_SKIP() << kStateStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kState, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the pressure is 0 everywhere"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << "the stub's push is 0:\n" << r.report;
+}
+
+TEST(Exercise02_1, AnotherCorrectWritingPasses) {
+  // pow() for the power (exact at r = 1 on llvmpipe, within 1e-6 elsewhere), the push written as
+  // a gradient times 1/rho.
+  const std::string pressure = "    float p = k * (pow(rho / rho0, float(gamma)) - 1.0);\n    if (clampNegative) p = max(0.0, p);\n    return p;\n";
+  const std::string push = "    vec2 g = vec2(scalarAt(pressure, c + EAST) - scalarAt(pressure, c + WEST),\n"
+                           "                  scalarAt(pressure, c + NORTH) - scalarAt(pressure, c + SOUTH)) * (0.5 / dx);\n"
+                           "    return -g * (1.0 / max(rho, 1e-6 * rho0));\n";
+  const auto r = runCheck(kState, with("equation_of_state.glsl", stateFile(pressure, push)));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// A trivial answer: a pressure that is the density itself, with the push right.
+TEST(Exercise02_1, TrivialAnswerFails) {
+  const auto r = runCheck(kState, with("equation_of_state.glsl", stateFile("    return rho;\n", kRightPush)));
+  EXPECT_FALSE(r.passed) << r.report;
+}
+
+TEST_P(WrongState, IsRejected) { expectRejected(GetParam(), kState, "equation_of_state.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise02_1, WrongState,
+    ::testing::Values(
+        Wrong{"NotNormalised", stateFile("    float p = k * (pow(rho, float(gamma)) - pow(rho0, float(gamma)));\n"
+                                         "    return clampNegative ? max(p, 0.0) : p;\n", kRightPush), "not divided by rho0"},
+        Wrong{"GammaIgnored", stateFile("    float p = k * (rho / rho0 - 1.0);\n    return clampNegative ? max(p, 0.0) : p;\n", kRightPush),
+              "gamma left out"},
+        Wrong{"MinusOneMissing", stateFile("    float r = rho / rho0, power = r;\n    for (int n = 1; n < gamma; ++n) power *= r;\n"
+                                           "    return clampNegative ? max(k * power, 0.0) : k * power;\n", kRightPush), "the - 1 missing"},
+        Wrong{"ClampIgnored", stateFile("    float r = rho / rho0, power = r;\n    for (int n = 1; n < gamma; ++n) power *= r;\n"
+                                        "    return k * (power - 1.0);\n", kRightPush), "clamp max(P, 0) missing"},
+        Wrong{"ClampAlways", stateFile("    float r = rho / rho0, power = r;\n    for (int n = 1; n < gamma; ++n) power *= r;\n"
+                                       "    return max(k * (power - 1.0), 0.0);\n", kRightPush), "applied although"},
+        Wrong{"PushWrongSign", stateFile(kRightPressure,
+                                         "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+                                         "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+                                         "    return vec2(pe - pw, pn - ps) / (2.0 * dx) / max(rho, 1e-6 * rho0);\n"), "wrong sign"},
+        Wrong{"PushNotDividedByRho", stateFile(kRightPressure,
+                                               "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+                                               "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+                                               "    return -vec2(pe - pw, pn - ps) / (2.0 * dx);\n"), "not divided by rho"},
+        Wrong{"PushOneSided", stateFile(kRightPressure,
+                                        "    float p = scalarAt(pressure, c);\n"
+                                        "    return -vec2(scalarAt(pressure, c + EAST) - p, scalarAt(pressure, c + NORTH) - p) / dx / max(rho, 1e-6 * rho0);\n"),
+              "one-sided"},
+        Wrong{"PushOverDx", stateFile(kRightPressure,
+                                      "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+                                      "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+                                      "    return -vec2(pe - pw, pn - ps) / dx / max(rho, 1e-6 * rho0);\n"), "2 dx apart"},
+        Wrong{"PushZeroBeyondWalls", stateFile(kRightPressure,
+                                               kHelpers.substr(0, 0) +
+                                               "    ivec2 n = textureSize(pressure, 0);\n"
+                                               "#define at(q) (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, n)) ? texelFetch(pressure, q, 0).r : 0.0)\n"
+                                               "    return -vec2(at(c + EAST) - at(c + WEST), at(c + NORTH) - at(c + SOUTH)) / (2.0 * dx) / max(rho, 1e-6 * rho0);\n"
+                                               "#undef at\n"), "beyond the walls read as 0"},
+        Wrong{"PushUnguarded", stateFile(kRightPressure,
+                                         "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+                                         "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+                                         "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / rho;\n"), "not a number"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 02.2 ---------------------------------------------------------------------------------
+
+TEST(Exercise02_2, ReferencePasses) {
+  const auto r = runCheck(kJacobi, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+TEST(Exercise02_2, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kJacobiStub)) GTEST_SKIP() << kJacobiStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kJacobi, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
+}
+
+// A trivial answer: phi = -dx^2 div, the first iteration from phi = 0, right only there.
+TEST(Exercise02_2, TrivialAnswerFails) {
+  const auto r = runCheck(kJacobi, with("jacobi.glsl", jacobiFile("    return -dx * dx * div;\n")));
+  EXPECT_FALSE(r.passed) << r.report;
+}
+
+TEST(Exercise02_2, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kJacobi, with("jacobi.glsl", jacobiFile(farSum("scalarAt", 2) + "    return (far - 4.0 * dx * dx * div) / 4.0;\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST_P(WrongJacobi, IsRejected) { expectRejected(GetParam(), kJacobi, "jacobi.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise02_2, WrongJacobi,
+    ::testing::Values(
+        Wrong{"CompactNeighbours", jacobiFile(farSum("scalarAt", 1) + "    return 0.25 * far - dx * dx * div;\n"), "one cell apart"},
+        Wrong{"CompactStencil", jacobiFile(farSum("scalarAt", 1) + "    return 0.25 * (far - dx * dx * div);\n"), "compact five-point"},
+        Wrong{"WrongSign", jacobiFile(farSum("scalarAt", 2) + "    return 0.25 * far + dx * dx * div;\n"), "wrong sign"},
+        Wrong{"QuarterDivergence", jacobiFile(farSum("scalarAt", 2) + "    return 0.25 * (far - dx * dx * div);\n"), "divided by 4 as well"},
+        Wrong{"NoDx", jacobiFile(farSum("scalarAt", 2) + "    return 0.25 * far - div;\n"), "dx^2 missing"},
+        Wrong{"ClampedWalls", kHelpers + jacobiFile(farSum("clampedAt", 2) + "    return 0.25 * far - dx * dx * div;\n"), "clamped to the edge"},
+        Wrong{"ZeroWalls", kHelpers + jacobiFile(farSum("zeroAt", 2) + "    return 0.25 * far - dx * dx * div;\n"), "read as 0"}),
+    [](const auto& info) { return std::string(info.param.name); });
