@@ -197,9 +197,9 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
 
   const float dx = float(1.0 / n_);
   // [listing pass-list]
-  // max|u| for the advective limit, and the step's dt from it.
-  passes_.add("max speed", [this] {
-    measureMaxSpeed();
+  // max|u| and max rho for the advective and acoustic limits, and the step's dt from them.
+  passes_.add("dt limits", [this] {
+    measureLimits();
     stepDt_ = chooseDt();
   });
   // u.grad(u): chapter 01's semi-Lagrangian step, or its MacCormack, on the velocity.
@@ -343,16 +343,17 @@ void DensityPressure::setState(const Grid& density, const Velocity& velocity) {
   density_.read().upload(density);
   velocity_.read().upload(std::vector<const Grid*>{&velocity.u, &velocity.v});
   pressure_.upload(pressure(density, equationOfState()));
-  measureMaxSpeed();
+  measureLimits();
 }
 
-void DensityPressure::measureMaxSpeed() {
+void DensityPressure::measureLimits() {
   const auto vel = sf::cpu::splitChannels(velocity_.read().download(), n_, n_, 2);
   maxSpeed_ = sf::cpu::maxSpeed(vel[0], vel[1]);
+  maxDensity_ = density_.read().downloadChannel(0).maxCoeff();
 }
 
 TimeStepLimits DensityPressure::limits() const {
-  return timeStepLimits(dx(), soundSpeed(), maxSpeed_, params_.number("nu"));
+  return timeStepLimits(dx(), fastestSoundSpeed(), maxSpeed_, params_.number("nu"));
 }
 
 double DensityPressure::chooseDt() const {
@@ -373,7 +374,8 @@ std::string DensityPressure::status() const {
     return std::string(b);
   };
   char head[160];
-  std::snprintf(head, sizeof head, "c = %.4g domain/s (%.3g cells/s); dt limits: ", soundSpeed(), soundSpeed() / dx());
+  std::snprintf(head, sizeof head, "c = %.4g domain/s at rest (%.3g cells/s), fastest now %.4g; dt limits: ", soundSpeed(),
+                soundSpeed() / dx(), fastestSoundSpeed());
   std::string s = head;
   s += "acoustic dx/c " + seconds(l.acoustic) + ", advective dx/max|u| " + seconds(l.advective) + ", viscous dx^2/(4nu) " +
        seconds(l.viscous) + "; " + name(l.binding()) + " binds; ";
@@ -452,6 +454,7 @@ sf::cpu::Diagnostics DensityPressure::diagnose() {
   const TimeStepLimits l = limits();
   const double rho0 = params_.number("rho0");
   d.extra = {{"sound_speed", soundSpeed()},
+             {"sound_speed_max", fastestSoundSpeed()},
              {"dt_acoustic", l.acoustic},
              {"dt_advective", l.advective},
              {"dt_viscous", l.viscous},

@@ -4,7 +4,8 @@
 //
 // The pass list, in order (each its own entry, so the panel shows its cost; the discretisation
 // of each is written out in density_pressure_cpu.h, whose functions are its CPU twins):
-//   max speed             reads the velocity back for max|u| (the advective dt limit; dt = auto)
+//   dt limits             reads the velocity and density back for max|u| and max rho (the
+//                         advective and acoustic limits) and sets the step's dt from them
 //   advect velocity       chapter 01's semi-Lagrangian pass on u            velocity_scheme = semi-lagrangian
 //   advect velocity: forward, backward, correct  chapter 01's MacCormack    velocity_scheme = maccormack
 //   continuity: transport chapter 01's semi-Lagrangian step of rho           continuity = advective
@@ -24,8 +25,9 @@
 //
 // Dumps (--dump, [y, x], float32): "density", "pressure", "u", "v" (domain/s), "divergence"
 // (D u, the projection's divergence). Stats columns (Diagnostics::extra) after the common ones:
-//   sound_speed       c = sqrt(k gamma / rho0), domain/s
-//   dt_acoustic       dx / c, s
+//   sound_speed       c = sqrt(k gamma / rho0), domain/s: at rest density
+//   sound_speed_max   the fastest sound speed in the grid, c (rho_max/rho0)^((gamma-1)/2) (= c for gamma = 1)
+//   dt_acoustic       dx / sound_speed_max, s
 //   dt_advective      dx / max|u| (inf when the gas is at rest), s
 //   dt_viscous        dx^2 / (4 nu) (inf when nu = 0), s
 //   dt_binding        which is smallest: 0 acoustic, 1 advective, 2 viscous
@@ -120,9 +122,10 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::Field& phi() { return phi_.read(); }               // jacobi > 0 only
   EquationOfState equationOfState() const;  // as the parameters say now
   double soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
-  // The limits for the state now (max|u| as measured at the start of the last step, or now
-  // before the first step).
+  // The limits for the state now (max|u| and max rho as measured at the start of the last step,
+  // or now before the first step).
   TimeStepLimits limits() const;
+  double fastestSoundSpeed() const { return soundSpeedAt(equationOfState(), maxDensity_); }
   double time() const { return time_; }
   const GasScene& scene() const { return scene_; }
   size_t textureBytes() const;  // GPU memory of the fields allocated
@@ -131,7 +134,7 @@ class DensityPressure final : public sf::app::Simulation {
 
  private:
   double chooseDt() const;   // auto: safety x the smallest limit; manual: the dt parameter
-  void measureMaxSpeed();
+  void measureLimits();  // maxSpeed_, maxDensity_ from the fields
 
   const sf::app::Registry& params_;
   int n_;
@@ -141,7 +144,8 @@ class DensityPressure final : public sf::app::Simulation {
   GasScene scene_;
   double time_ = 0;
   double stepDt_ = 0;
-  double maxSpeed_ = 0;   // max|u| of the velocity at the start of the step
+  double maxSpeed_ = 0;    // max|u| at the start of the step
+  double maxDensity_ = 0;  // max rho at the start of the step
 
   sf::gl::PingPong velocity_, density_;
   sf::gl::Field pressure_;

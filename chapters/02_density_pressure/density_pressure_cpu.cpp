@@ -21,6 +21,11 @@ Velocity sameShape(const Velocity& u) { return {Grid(u.u.rows(), u.u.cols()), Gr
 
 double soundSpeed(const EquationOfState& eos) { return std::sqrt(double(eos.k) * eos.gamma / eos.rho0); }
 
+double soundSpeedAt(const EquationOfState& eos, double rho) {
+  if (eos.clamp && rho < eos.rho0) return 0;
+  return soundSpeed(eos) * std::pow(std::max(rho, 0.0) / eos.rho0, 0.5 * (eos.gamma - 1));
+}
+
 Velocity advectVelocity(const Velocity& u, float h, VelocityScheme scheme, bool limiter) {
   if (scheme == VelocityScheme::MacCormack)
     return {advection::macCormack(u.u, u, h, limiter), advection::macCormack(u.v, u, h, limiter)};

@@ -114,6 +114,10 @@ constexpr float kDensityClampLow = 0.5f, kDensityClampHigh = 3.0f;
 
 // c = sqrt(k gamma / rho0): the speed of sound of the equation of state at rho0 (dP/drho there).
 double soundSpeed(const EquationOfState& eos);
+// The speed of sound at density rho, sqrt(dP/drho) = c (rho/rho0)^((gamma - 1)/2): faster where
+// the gas is squeezed when gamma > 1 (0 below rho0 with the pressure clamp, where P is flat).
+// The acoustic limit takes it at the densest cell.
+double soundSpeedAt(const EquationOfState& eos, double rho);
 
 // ---- the passes, one function each ---------------------------------------------------------
 
@@ -191,7 +195,8 @@ double checkerboard(const Grid& f);
 // ---- the time step ----------------------------------------------------------------------------
 
 // The three limits of an explicit step, in seconds: acoustic dx/c (the pressure wave may not
-// cross more than a cell per step), advective dx/max|u| (nor the gas), viscous dx^2/(4 nu)
+// cross more than a cell per step; c the fastest sound speed in the grid, soundSpeedAt() of the
+// densest cell, which is sqrt(k gamma / rho0) for gamma = 1 or a gas at rest density), advective dx/max|u| (nor the gas), viscous dx^2/(4 nu)
 // (explicit diffusion with the five-point Laplacian in 2D). A limit that does not apply
 // (u = 0, nu = 0) is +infinity.
 struct TimeStepLimits {

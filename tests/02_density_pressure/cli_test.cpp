@@ -35,8 +35,8 @@ TEST(Cli, EveryShippedSceneRunsAndSaysItsLimits) {
 
 TEST(Cli, StatsCarryTheSoundSpeedTheLimitsAndTheCheckerboardIndicator) {
   const fs::path dir = sf::test::scratchDir();
-  // k = 4, gamma = 3, rho0 = 3: c = sqrt(4 * 3 / 3) = 2 domain/s; 32 cells: dx/c = 1/64 s.
-  const auto r = runCommand(kProgram + " --headless --steps 4 --set resolution=32 --set k=4 --set gamma=3 --set rho0=3"
+  // k = 12, gamma = 1, rho0 = 3: c = sqrt(12 / 3) = 2 domain/s; 32 cells: dx/c = 1/64 s.
+  const auto r = runCommand(kProgram + " --headless --steps 4 --set resolution=32 --set k=12 --set gamma=1 --set rho0=3"
                                        " --set nu=0.01 --stats " + (dir / "s.csv").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const sf::test::Csv stats = sf::test::readCsv(dir / "s.csv");
@@ -47,6 +47,7 @@ TEST(Cli, StatsCarryTheSoundSpeedTheLimitsAndTheCheckerboardIndicator) {
   for (size_t n = 0; n < c.size(); ++n) {
     SCOPED_TRACE("row " + std::to_string(n));
     EXPECT_NEAR(c[n], 2.0, 1e-6);
+    EXPECT_NEAR(stats.numbers("sound_speed_max")[n], 2.0, 1e-6) << "gamma = 1: the same at every density";
     EXPECT_NEAR(acoustic[n], 1.0 / 64, 1e-9);
     EXPECT_NEAR(viscous[n], (1.0 / 1024) / (4 * 0.01), 1e-9);  // dx^2 / (4 nu) = 0.0244 s
     EXPECT_GT(advective[n], acoustic[n]) << "the pulse is slow: sound binds";
@@ -56,6 +57,21 @@ TEST(Cli, StatsCarryTheSoundSpeedTheLimitsAndTheCheckerboardIndicator) {
   }
   for (const char* column : {"density_min", "density_max", "checkerboard_density", "checkerboard_pressure", "mass_drift"})
     EXPECT_EQ(stats.numbers(column).size(), 5u) << column;
+}
+
+TEST(Cli, AcousticLimitTakesTheFastestSoundInTheGrid) {
+  // gamma = 3: c(rho) = c rho/rho0, and the pulse starts at 1.1 rho0 in its middle, so the
+  // fastest sound is 1.1 c at step 0. k = 4, rho0 = 3: c = 2 domain/s.
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand(kProgram + " --headless --steps 2 --set resolution=32 --set k=4 --set gamma=3 --set rho0=3 --stats " +
+                            (dir / "s.csv").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sf::test::Csv stats = sf::test::readCsv(dir / "s.csv");
+  // The bump's peak cell centre is not exactly at its centre: (1 - (r/R)^2)^2 with r = dx/sqrt(2)
+  // off, 0.08 = 2.56 cells: 1 + 0.1 (1 - 0.076)^2 = 1.0854, so 2.171 within 1e-3.
+  EXPECT_NEAR(stats.numbers("sound_speed_max")[0], 2.171, 1e-3);
+  EXPECT_NEAR(stats.numbers("dt_acoustic")[0], (1.0 / 32) / stats.numbers("sound_speed_max")[0], 1e-9);
+  EXPECT_NEAR(stats.numbers("sound_speed")[0], 2.0, 1e-9);
 }
 
 TEST(Cli, BadInputExitsTwoWithTheReason) {

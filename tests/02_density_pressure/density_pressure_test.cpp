@@ -116,9 +116,9 @@ void runPassByPass(const Config& config, int steps) {
         continue;
       const float dt = float(sim->dt());
       Snapshot out = snapshot(*sim);
-      if (name == "max speed") {
+      if (name == "dt limits") {
         const double speed = std::sqrt((in.u.u.square() + in.u.v.square()).maxCoeff());
-        const TimeStepLimits l = timeStepLimits(sim->dx(), soundSpeed(eos), speed, f.params.number("nu"));
+        const TimeStepLimits l = timeStepLimits(sim->dx(), soundSpeedAt(eos, in.rho.maxCoeff()), speed, f.params.number("nu"));
         const double expected = f.params.choice("timestep") == "auto" ? f.params.number("safety") * l.smallest() : f.params.number("dt");
         EXPECT_NEAR(sim->dt(), expected, 1e-6 * expected) << where;  // max|u| in double of the same floats
       } else if (name == "advect velocity" || name == "advect velocity: correct") {
@@ -195,12 +195,12 @@ TEST(Twin, StepRunsThePassListInItsOrder) {
   Fixture f({"velocity_scheme=maccormack", "continuity=advective", "jacobi=3"});
   f.scene = sf::app::Scene::load(sf::test::scratchFile("jet.toml", "[[jet]]\nx = 0.1\ny = 0.5\nradius = 0.05\nu = 0.2\nv = 0\n"));
   EXPECT_EQ(f.make()->passes().names(),
-            (std::vector<std::string>{"max speed", "advect velocity: forward", "advect velocity: backward",
+            (std::vector<std::string>{"dt limits", "advect velocity: forward", "advect velocity: backward",
                                       "advect velocity: correct", "continuity: transport", "continuity", "equation of state",
                                       "pressure gradient", "viscosity", "jet", "walls", "divergence", "jacobi", "project"}));
   Fixture plain({"continuity=conservative"});
   EXPECT_EQ(plain.make()->passes().names(),
-            (std::vector<std::string>{"max speed", "advect velocity", "continuity", "equation of state", "pressure gradient",
+            (std::vector<std::string>{"dt limits", "advect velocity", "continuity", "equation of state", "pressure gradient",
                                       "viscosity", "walls"}))
       << "no jet, no MacCormack, no projection: none of their passes";
 }
@@ -308,6 +308,10 @@ TEST(Discretisation, TimeStepLimitsAndTheBindingOne) {
   EXPECT_TRUE(std::isinf(rest.advective) && std::isinf(rest.viscous));
   EXPECT_EQ(rest.binding(), TimeStepLimits::Acoustic);
   EXPECT_DOUBLE_EQ(soundSpeed({4, 2, 7, false}), std::sqrt(14.0));
+  // dP/drho of P = k ((rho/rho0)^7 - 1) at rho = 2 rho0: 7 k 2^6 / rho0.
+  EXPECT_NEAR(soundSpeedAt({4, 2, 7, false}, 4.0), std::sqrt(7.0 * 4 * 64 / 2), 1e-12);
+  EXPECT_DOUBLE_EQ(soundSpeedAt({4, 2, 1, false}, 4.0), std::sqrt(2.0)) << "linear: the same everywhere";
+  EXPECT_EQ(soundSpeedAt({4, 2, 7, true}, 1.0), 0.0) << "clamped: no pressure below rho0, no sound"; 
 }
 
 TEST(Discretisation, ManualDtBeyondALimitRunsAndStatusSaysByHowMuch) {
