@@ -85,7 +85,7 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   EXPECT_GT(fieldColours, 1u) << "the field region is one flat colour: was the field drawn?";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryChapter, Screenshot, ::testing::Values("ch00_hello_grid", "ch01_advection"));
+INSTANTIATE_TEST_SUITE_P(EveryChapter, Screenshot, ::testing::Values("ch00_hello_grid", "ch01_advection", "ch02_density_pressure"));
 
 TEST(ScreenshotInput, HeadlessIsBadInputAndWritesNothing) {
   const fs::path png = fs::path(sf::test::scratchDir()) / "out.png";
