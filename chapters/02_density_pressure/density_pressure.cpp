@@ -402,10 +402,9 @@ size_t DensityPressure::textureBytes() const {
   auto bytes = [](const Field& f) {
     return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
   };
-  auto& self = const_cast<DensityPressure&>(*this);  // PingPong's const read() has no write()
-  return bytes(self.velocity_.read()) + bytes(self.velocity_.write()) + bytes(self.density_.read()) +
-         bytes(self.density_.write()) + bytes(pressure_) + bytes(transported_) + bytes(forward_) + bytes(backward_) + bytes(divergence_) +
-         (jacobi_ > 0 ? bytes(self.phi_.read()) + bytes(self.phi_.write()) : 0);
+  // A ping-pong pair is two fields of one spec.
+  return 2 * bytes(velocity_.read()) + 2 * bytes(density_.read()) + bytes(pressure_) + bytes(transported_) + bytes(forward_) +
+         bytes(backward_) + bytes(divergence_) + 2 * bytes(phi_.read());
 }
 
 void DensityPressure::paint(const sf::app::Brush& b) {

@@ -344,3 +344,16 @@ TEST(Twin, StirringMatchesItsTwin) {
     EXPECT_GT(maxAbsDiff(gpu.u, s.velocity.u), erase ? 0.1f : 0.5f);
   }
 }
+
+// What is not needed is not allocated: jacobi = 0 allocates no divergence or phi, semi-Lagrangian
+// no MacCormack fields, the conservative form no transported density.
+TEST(Fields, OnlyTheChosenPassesAllocate) {
+  const size_t cell = 64 * 64 * 4;  // one fp32 channel of the 64^2 test grid, in bytes
+  auto bytes = [](std::vector<std::string> sets) { return Fixture(sets).make()->textureBytes(); };
+  // velocity 2 x 2 channels, density 2, pressure 1, transported density 1
+  EXPECT_EQ(bytes({"continuity=advective"}), (4 + 2 + 1 + 1) * cell);
+  EXPECT_EQ(bytes({"continuity=conservative"}), (4 + 2 + 1) * cell);
+  EXPECT_EQ(bytes({"continuity=conservative", "jacobi=1"}), (4 + 2 + 1 + 1 + 2) * cell) << "+ divergence, 2 x phi";
+  EXPECT_EQ(bytes({"continuity=conservative", "velocity_scheme=maccormack"}), (4 + 2 + 1 + 4) * cell) << "+ 2 x 2 channels";
+  EXPECT_EQ(bytes({"continuity=conservative", "precision=fp16"}), (4 + 2 + 1) * cell / 2);
+}
