@@ -147,7 +147,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     : params_(s.params),
       n_(s.params.i("resolution")),
       scheme_(VelocityScheme(s.params.i("velocity_scheme"))),
-      continuity_form_(Continuity(s.params.i("continuity"))),
+      continuityForm_(Continuity(s.params.i("continuity"))),
       jacobi_(s.params.i("jacobi")),
       scene_(readGasScene(s.scene)) {
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
@@ -173,7 +173,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   build(walls_, "02_density_pressure/walls.frag");
   build(stir_, "02_density_pressure/stir.frag");
   build(display_, "lib/display.frag");
-  if (continuity_form_ == Continuity::Advective) {
+  if (continuityForm_ == Continuity::Advective) {
     transported_ = Field(spec(1, "density transported"));
     build(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
   }
@@ -230,7 +230,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
       velocity_.swap();
     });
   }
-  if (continuity_form_ == Continuity::Advective) {
+  if (continuityForm_ == Continuity::Advective) {
     passes_.add("continuity: transport", [=] {
       transport_.use();
       transport_.texture("u_field", 0, density_.read().texture());
@@ -241,11 +241,11 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   }
   passes_.add("continuity", [=] {
     continuity_.use();
-    continuity_.texture("u_density", 0, (continuity_form_ == Continuity::Advective ? transported_ : density_.read()).texture());
+    continuity_.texture("u_density", 0, (continuityForm_ == Continuity::Advective ? transported_ : density_.read()).texture());
     continuity_.texture("u_velocity", 1, velocity_.read().texture());
     continuity_.set("u_dt", float(stepDt_));
     continuity_.set("u_dx", dx);
-    continuity_.set("u_conservative", int(continuity_form_ == Continuity::Conservative));
+    continuity_.set("u_conservative", int(continuityForm_ == Continuity::Conservative));
     continuity_.set("u_clamp", int(params_.b("density_clamp")));
     continuity_.set("u_rho0", params_.f("rho0"));
     sf::gl::drawFullscreen(density_.write());

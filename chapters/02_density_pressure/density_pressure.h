@@ -139,7 +139,7 @@ class DensityPressure final : public sf::app::Simulation {
   const sf::app::Registry& params_;
   int n_;
   VelocityScheme scheme_;
-  Continuity continuity_form_;
+  Continuity continuityForm_;
   int jacobi_;
   GasScene scene_;
   double time_ = 0;
@@ -153,7 +153,7 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::Field divergence_;          // jacobi > 0 only
   sf::gl::PingPong phi_;              // jacobi > 0 only
   sf::gl::Field transported_;         // continuity = advective only: rho*
-  sf::gl::Program advect_, transport_, forwardPass_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
+  sf::gl::Program advect_, transport_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
       divergencePass_, jacobiPass_, project_, stir_, display_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   sf::gl::PassList passes_;
