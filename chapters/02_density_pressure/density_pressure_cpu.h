@@ -195,7 +195,9 @@ double checkerboard(const Grid& f);
 // ---- the time step ----------------------------------------------------------------------------
 
 // The three limits of an explicit step, in seconds: acoustic dx/c (the pressure wave may not
-// cross more than a cell per step; c the fastest sound speed in the grid, soundSpeedAt() of the
+// cross more than a cell per step; the pass order, density then velocity from the new
+// density, is the forward-backward scheme, whose exact bound with central differences in 2D is
+// sqrt(2) dx/c, so dx/c keeps a margin; c the fastest sound speed in the grid, soundSpeedAt() of the
 // densest cell, which is sqrt(k gamma / rho0) for gamma = 1 or a gas at rest density), advective dx/max|u| (nor the gas), viscous dx^2/(4 nu)
 // (explicit diffusion with the five-point Laplacian in 2D). A limit that does not apply
 // (u = 0, nu = 0) is +infinity.

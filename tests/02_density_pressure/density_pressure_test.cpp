@@ -357,3 +357,27 @@ TEST(Fields, OnlyTheChosenPassesAllocate) {
   EXPECT_EQ(bytes({"continuity=conservative", "velocity_scheme=maccormack"}), (4 + 2 + 1 + 4) * cell) << "+ 2 x 2 channels";
   EXPECT_EQ(bytes({"continuity=conservative", "precision=fp16"}), (4 + 2 + 1) * cell / 2);
 }
+
+// The acoustic limit is real. Linearised about rest, the step is the forward-backward scheme
+// rho' = rho - dt rho0 D u, u' = u - dt (c^2/rho0) G rho'; a mode of the central differences has
+// frequency w = c sqrt(sin^2 kx dx + sin^2 ky dx) / dx <= c sqrt(2) / dx, and the scheme is stable
+// while w dt <= 2, that is dt <= sqrt(2) dx / c (von Neumann). dx/c, the cell-a-step rule the
+// limits report, lies inside that with a margin; 1.3 dx/c still runs, 1.6 dx/c blows up (within
+// 20 steps: 120 are enough to tell).
+TEST(Discretisation, PulseBlowsUpPastSqrtTwoTimesTheAcousticLimitAndNotBefore) {
+  for (double factor : {1.3, 1.6}) {
+    Fixture f({"resolution=32", "timestep=manual", "dt=" + std::to_string(factor / 32), "nu=0"});
+    auto sim = f.make();  // the pulse, c = 1 domain/s
+    long nan = 0;
+    for (int step = 0; step < 120 && nan == 0; ++step) {
+      sim->step();
+      if (step % 20 == 19) nan = sim->diagnose().nan_count;
+    }
+    if (factor < std::sqrt(2.0)) {
+      EXPECT_EQ(nan, 0) << factor << " dx/c is inside the bound";
+      EXPECT_LT(sim->diagnose().max_speed, 0.1) << "and the pulse's speed stays that of a weak sound wave";
+    } else {
+      EXPECT_GT(nan, 0) << factor << " dx/c is past sqrt(2) dx/c: the fastest modes grow every step";
+    }
+  }
+}
