@@ -86,6 +86,15 @@ GasScene readGasScene(const sf::app::Scene& scene) {
     checkInside(scene, t, "bump", b.x, b.y);
     return b;
   });
+  g.boxes = readList<DensityBox>(scene, "box", [&](const toml::table& t) {
+    scene.checkKeys(t, {"x", "y", "width", "height", "amplitude"});
+    DensityBox b;
+    b.x = scene.number(t, "x", b.x), b.y = scene.number(t, "y", b.y);
+    b.width = scene.positive(t, "width", b.width), b.height = scene.positive(t, "height", b.height);
+    b.amplitude = scene.number(t, "amplitude", b.amplitude);
+    checkInside(scene, t, "box", b.x, b.y);
+    return b;
+  });
   g.jets = readList<Jet>(scene, "jet", [&](const toml::table& t) {
     scene.checkKeys(t, {"x", "y", "radius", "u", "v"});
     Jet j;
@@ -124,6 +133,8 @@ GasState initialState(const GasScene& scene, int n, const EquationOfState& eos) 
         const double w = std::max(0.0, 1.0 - (std::pow(x - b.x, 2) + std::pow(y - b.y, 2)) / (b.radius * b.radius));
         rho += eos.rho0 * b.amplitude * w * w;
       }
+      for (const DensityBox& b : scene.boxes)
+        if (std::abs(x - b.x) <= b.width / 2 && std::abs(y - b.y) <= b.height / 2) rho += eos.rho0 * b.amplitude;
       const TaylorGreen& tg = scene.taylorGreen;
       if (tg.present) {
         const double a = tg.modes * pi, U = tg.amplitude;
@@ -472,7 +483,7 @@ sf::app::Chapter chapter() {
   return {"02_density_pressure", "density-based pressure: a weakly compressible gas, its sound speed, and the Poisson alternative",
           declareParameters,
           [](const sf::app::Setup& s) { return std::make_unique<DensityPressure>(s); },
-          {"bump", "jet", "taylor_green"}};
+          {"bump", "box", "jet", "taylor_green"}};
 }
 
 }  // namespace density_pressure

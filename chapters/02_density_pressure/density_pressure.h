@@ -60,17 +60,22 @@ void declareParameters(sf::app::Registry& params);
 
 // The initial state and forcing a scene gives (scenes/*.toml; read by readGasScene):
 //   [[bump]]  x, y, radius, amplitude      rho += rho0 amplitude (1 - (r/R)^2)^2 for r < R
+//   [[box]]   x, y, width, height, amplitude   rho += rho0 amplitude inside the box (a sharp step:
+//                                          amplitude 9 is a 10x density step); (x, y) its centre
 //   [[jet]]   x, y, radius, u, v           the velocity is held at (u, v) and the density at rho0
 //                                          inside the disk (a nozzle fed at rest density)
 //   [taylor_green]  amplitude, modes       u = U sin(m pi x) cos(m pi y), v = -U cos(m pi x) sin(m pi y)
 //                                          (free slip at all four walls), with, if `balanced`
 //                                          (default true), the density whose pressure balances it:
 //                                          P = rho0 U^2 / 4 (cos 2 m pi x + cos 2 m pi y)
-// A bump or jet centre outside the box, or a radius <= 0, is an error at its line (exit 2).
+// A bump, box or jet centre outside the unit box, or a size <= 0, is an error at its line (exit 2).
 // Without a scene file (Scene::empty()) the scene is scenes/pulse.toml's bump; a scene file
 // with none of these tables is the gas at rest.
 struct Bump {
   double x = 0.5, y = 0.5, radius = 0.1, amplitude = 0.1;
+};
+struct DensityBox {
+  double x = 0.5, y = 0.5, width = 0.2, height = 0.2, amplitude = 1;
 };
 struct Jet {
   double x = 0.05, y = 0.5, radius = 0.05, u = 0.5, v = 0;
@@ -83,11 +88,12 @@ struct TaylorGreen {
 };
 struct GasScene {
   std::vector<Bump> bumps;
+  std::vector<DensityBox> boxes;
   std::vector<Jet> jets;
   TaylorGreen taylorGreen;
 };
 GasScene readGasScene(const sf::app::Scene& scene);
-// The state at t = 0 on an n x n grid: rho0 plus the bumps, and the Taylor-Green velocity.
+// The state at t = 0 on an n x n grid: rho0 plus the bumps and boxes, and the Taylor-Green velocity.
 struct GasState {
   Grid density;
   Velocity velocity;

@@ -86,6 +86,8 @@ TEST(Cli, BadInputExitsTwoWithTheReason) {
   expectRefused("--scene " + jet.string(), jet.string() + ":2:5: jet centre (1.2, 0.5) lies outside the box");
   const fs::path bump = sf::test::scratchFile("bump.toml", "[[bump]]\nx = 0.5\ny = -0.1\nradius = 0.1\n");
   expectRefused("--scene " + bump.string(), bump.string() + ":3:5: bump centre (0.5, -0.1) lies outside the box");
+  const fs::path box = sf::test::scratchFile("box.toml", "[[box]]\nx = 0.5\ny = 1.5\nwidth = 0.1\nheight = 0.1\n");
+  expectRefused("--scene " + box.string(), box.string() + ":3:5: box centre (0.5, 1.5) lies outside the box");
   const fs::path radius = sf::test::scratchFile("radius.toml", "[[jet]]\nx = 0.1\ny = 0.5\nradius = 0\n");
   expectRefused("--scene " + radius.string(), "'radius' must be above zero");
   const fs::path typo = sf::test::scratchFile("typo.toml", "[[bump]]\nx = 0.5\ny = 0.5\nradus = 0.1\n");

@@ -381,3 +381,27 @@ TEST(Discretisation, PulseBlowsUpPastSqrtTwoTimesTheAcousticLimitAndNotBefore) {
     }
   }
 }
+
+TEST(Scene, BumpsAndBoxesAddToTheRestDensityAndTaylorGreenIsFreeSlip) {
+  GasScene scene;
+  scene.boxes.push_back({0.25, 0.25, 0.25, 0.25, 9});    // a 10x step over cells 4..11 of 32
+  scene.bumps.push_back({0.75, 0.75, 0.1, 0.5});
+  const GasState s = initialState(scene, 32, {1, 2, 1, false});
+  EXPECT_FLOAT_EQ(s.density(8, 8), 20.0f) << "10 rho0 inside the box";
+  EXPECT_FLOAT_EQ(s.density(8, 12), 2.0f) << "rho0 just outside it";
+  EXPECT_FLOAT_EQ(s.density(16, 16), 2.0f);
+  EXPECT_GT(s.density(23, 23), 2.0f * 1.4f) << "the bump's peak, near 1.5 rho0";
+  EXPECT_EQ(s.velocity.u.abs().maxCoeff(), 0.0f);
+
+  GasScene tg;
+  tg.taylorGreen = {true, 0.2, 1, true};
+  const GasState v = initialState(tg, 32, {1, 1, 1, false});
+  // u = U sin(pi x) cos(pi y): largest in the cells nearest x = 1/2 along the south and north
+  // walls, and the flow through each wall vanishes (the edge cells' normal velocity is
+  // U sin(pi dx/2), small).
+  const double pi = 3.14159265358979;
+  EXPECT_NEAR(v.velocity.u.abs().maxCoeff(), 0.2 * std::sin(pi * 15.5 / 32) * std::cos(pi * 0.5 / 32), 1e-6);
+  EXPECT_LT(v.velocity.u.col(0).abs().maxCoeff(), 0.2 * 0.05);
+  // Balanced: the density is highest where the pressure of the vortex is, at the corners.
+  EXPECT_GT(v.density(0, 0), v.density(16, 16));
+}
