@@ -393,11 +393,11 @@ std::string DensityPressure::status() const {
   char tail[200];
   const double dt = chooseDt();
   if (params_.choice("timestep") == "auto") {
-    std::snprintf(tail, sizeof tail, "dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g)", params_.number("safety"),
+    std::snprintf(tail, sizeof tail, "dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g; GCE11's step is 0.17)", params_.number("safety"),
                   name(l.binding()), dt, soundSpeed() * dt / dx());
     return s + tail;
   }
-  std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g)", dt, soundSpeed() * dt / dx());
+  std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g; GCE11's step is 0.17)", dt, soundSpeed() * dt / dx());
   s += tail;
   std::string over;
   for (auto w : {TimeStepLimits::Acoustic, TimeStepLimits::Advective, TimeStepLimits::Viscous})
