@@ -397,6 +397,8 @@ std::string DensityPressure::status() const {
                   name(l.binding()), dt, soundSpeed() * dt / dx());
     return s + tail;
   }
+  // A dt <= 0 is refused when the solver is built; set in the panel later, it only stops the gas.
+  if (!(dt > 0)) return s + "dt = " + params_.param("dt").text() + " s manual: nothing moves (a manual step must be > 0)";
   std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g; GCE11's step is 0.17)", dt, soundSpeed() * dt / dx());
   s += tail;
   std::string over;
