@@ -412,12 +412,9 @@ std::string DensityPressure::status() const {
 }
 
 size_t DensityPressure::textureBytes() const {
-  auto bytes = [](const Field& f) {
-    return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
-  };
-  // A ping-pong pair is two fields of one spec.
-  return 2 * bytes(velocity_.read()) + 2 * bytes(density_.read()) + bytes(pressure_) + bytes(transported_) + bytes(forward_) +
-         bytes(backward_) + bytes(divergence_) + 2 * bytes(phi_.read());
+  // A ping-pong pair is two fields of one spec; an empty Field (a pass not built) counts 0.
+  return 2 * velocity_.read().bytes() + 2 * density_.read().bytes() + pressure_.bytes() + transported_.bytes() +
+         forward_.bytes() + backward_.bytes() + divergence_.bytes() + 2 * phi_.read().bytes();
 }
 
 void DensityPressure::paint(const sf::app::Brush& b) {
