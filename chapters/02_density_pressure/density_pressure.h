@@ -114,6 +114,7 @@ class DensityPressure final : public sf::app::Simulation {
   std::vector<sf::cpu::NamedArray> fields() override;
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;  // drag pushes the gas (stir)
+  std::string mouseHelp() const override { return "left-drag pushes the gas, right-drag stills it"; }
   std::string reloadShaders() override;
   // "c = 1 domain/s; dt limits: acoustic 0.0078 s, advective inf, viscous 7.8 s; dt = auto =
   // 0.5 x acoustic = 0.0039 s", or with a manual dt beyond a limit "... exceeds the acoustic

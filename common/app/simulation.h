@@ -44,6 +44,8 @@ class Simulation {
   virtual cpu::Diagnostics diagnose() = 0;
 
   virtual void paint(const Brush&) {}
+  // What the mouse does in this chapter, for the window's key help line.
+  virtual std::string mouseHelp() const { return "left-drag paints, right-drag erases"; }
   // One line about the run the user should know (e.g. "one period = 1133 steps"): printed when
   // a headless run starts and shown in the window's panel. Empty when there is nothing to say.
   virtual std::string status() const { return ""; }

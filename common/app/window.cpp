@@ -210,7 +210,7 @@ void Window::drawPanel() {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) rebuildRequested_ = true;
   ImGui::TextDisabled("keys: Space pause/resume, N or Right one step,");
-  ImGui::TextDisabled("R reset; left-drag paints, right-drag erases");
+  ImGui::TextDisabled("R reset; %s", solverMissing_ ? "" : session_.sim().mouseHelp().c_str());
 
   if (!errors_.empty()) {
     ImGui::Separator();
