@@ -15,13 +15,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
               "semi-lagrangian: one pass, smears; maccormack, bfecc: 3 or 4 passes, sharper").rebuilds();
   p.addBool("limiter", true, "clamp maccormack/bfecc to the range of the cells at the departure point (no new extremes)");
-  p.addChoice("flow", "rotation", {"translation", "rotation", "vortex", "deformation"},
-              "the prescribed velocity: uniform, solid-body turn, LeVeque's vortex, the vortex reversing at T/2");
-  p.addFloat("period", 6.283185307179586, 0.1, 100, "s",
-             "T: one revolution (rotation), back to the start (deformation), a run's length (others)");
-  p.addFloat("translation_u", 0.5, -4, 4, "domain/s", "x velocity of the translation flow");
-  p.addFloat("translation_v", 0.25, -4, 4, "domain/s", "y velocity of the translation flow");
-  p.addFloat("cfl", 1, 0.05, 8, "cells/step", "largest |u| dt/dx; dt = T/N for the fewest steps N within it");
+  declareFlowParameters(p);
   p.addInt("resolution", 128, 16, 1024, "cells", "grid cells across the unit square").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addChoice("sampling", "bilinear", {"bilinear", "hardware"},
@@ -124,8 +118,7 @@ Advection::Advection(const sf::app::Setup& s)
 }
 
 FlowSpec Advection::flow() const {
-  return {Flow(params_.i("flow")), params_.number("period"), params_.number("translation_u"),
-          params_.number("translation_v")};
+  return flowFromParameters(params_);
 }
 
 int Advection::stepsPerPeriod() const {

@@ -87,4 +87,18 @@ bool startingPoint(const FlowSpec& flow, double x, double y, double t, double* x
   return false;
 }
 
+void declareFlowParameters(sf::app::Registry& p) {
+  p.addChoice("flow", "rotation", {"translation", "rotation", "vortex", "deformation"},
+              "the prescribed velocity: uniform, solid-body turn, LeVeque's vortex, the vortex reversing at T/2");
+  p.addFloat("period", 6.283185307179586, 0.1, 100, "s",
+             "T: one revolution (rotation), back to the start (deformation), a run's length (others)");
+  p.addFloat("translation_u", 0.5, -4, 4, "domain/s", "x velocity of the translation flow");
+  p.addFloat("translation_v", 0.25, -4, 4, "domain/s", "y velocity of the translation flow");
+  p.addFloat("cfl", 1, 0.05, 8, "cells/step", "largest |u| dt/dx; dt = T/N for the fewest steps N within it");
+}
+
+FlowSpec flowFromParameters(const sf::app::Registry& p) {
+  return {Flow(p.i("flow")), p.number("period"), p.number("translation_u"), p.number("translation_v")};
+}
+
 }  // namespace advection

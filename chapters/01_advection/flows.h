@@ -5,6 +5,7 @@
 #include <string>
 
 #include "advection_cpu.h"
+#include "app/params.h"
 
 namespace advection {
 
@@ -23,6 +24,11 @@ struct FlowSpec {
 };
 
 const char* name(Flow f);
+
+// The parameters of a flow (flow, period, translation_u, translation_v, cfl), for chapter 01
+// and the chapters whose particles chapter 01's flows carry (04), and the flow they set.
+void declareFlowParameters(sf::app::Registry& params);
+FlowSpec flowFromParameters(const sf::app::Registry& params);
 
 // [listing flows]
 // u(x, y, t):

@@ -252,6 +252,11 @@ GLuint Program::build() {
                           mapCompilerLog(infoLog(sh, glGetShaderiv, glGetShaderInfoLog), src.files));
       glAttachShader(program, sh);
     }
+    if (!sources_.feedback.empty()) {
+      std::vector<const char*> names;
+      for (const auto& v : sources_.feedback) names.push_back(v.c_str());
+      glTransformFeedbackVaryings(program, GLsizei(names.size()), names.data(), GL_SEPARATE_ATTRIBS);
+    }
     glLinkProgram(program);
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);

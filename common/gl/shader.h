@@ -71,6 +71,9 @@ std::string mapCompilerLog(const std::string& log, const std::vector<std::filesy
 struct ProgramSources {
   std::string vertex, fragment, geometry, compute;  // shader names; empty = stage absent
   std::map<std::string, std::string> defines;
+  // Transform-feedback varyings of the vertex (or geometry) stage, each captured into a buffer
+  // of its own, in this order (gl::ParticleSet::update); empty = no transform feedback.
+  std::vector<std::string> feedback;
 };
 
 class Program {

@@ -1,0 +1,135 @@
+// Chapter 04's solver: particles splatted onto a grid (the paper's §4). Particles are seeded in
+// the scene's shapes, moved by one of chapter 01's flows (or pushed with the mouse), and each
+// step splatted into a density and a velocity grid by one of two methods, switchable live:
+//   rasterizer  (OpenGL 4.1, the paper's) a geometry shader makes each particle a quad of half
+//               side l cells; the fragment shader computes W from the cell centre's distance to
+//               the particle and additive blending sums every particle into a float target
+//   atomics     (OpenGL 4.3) a compute shader, one invocation a particle, adds W into every cell
+//               of its disk with atomicAdd: float atomics (GL_NV_shader_atomic_float) where the
+//               context has them, 32-bit fixed point otherwise (splatting_cpu.h: scale, bound)
+// Both write the same accumulation field, then one pass normalises the velocity.
+//
+// Passes, in order (only those the parameters need are built):
+//   velocity          chapter 01's velocity.frag: the flow at the step's middle time   (motion=flow)
+//   move              RK2 through that velocity, transform feedback over the particles  (motion=flow)
+//   splat rasterizer | splat atomics
+//   normalise
+// Fields: "splat" (RGBA, the sums: channel 0 weight sum W, 1 and 2 momentum sum W u and sum W v,
+// 3 density sum m W) and "grid" (RGBA: 0 density, 1 u, 2 v, 3 weight; u = v = 0 where the weight
+// is below splatting::kWeightGuard), both n x n at the `precision` parameter, and the particle
+// set "particles" (position, velocity; capacity kMaxParticles at most). Units and cell centres:
+// splatting_cpu.h.
+#pragma once
+
+#include <string>
+
+#include "app/simulation.h"
+#include "flows.h"  // chapter 01's flows and their velocity pass
+#include "gl/field.h"
+#include "gl/particles.h"
+#include "splatting_cpu.h"
+
+namespace splatting {
+
+// The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
+//   method (rasterizer|atomics, live), atomics (auto|float|fixed, live), radius l (cells, 1-6,
+//   live), kernel (exponential|cubic, live), particles_per_cell (1-16, rebuilds), mass (live),
+//   resolution (16-1024, rebuilds), precision (fp32|fp16, rebuilds), motion (flow|still, live),
+//   chapter 01's flow, period, translation_u, translation_v and cfl, brush_radius, display
+//   (particles|density|velocity), colormap, display_max.
+void declareParameters(sf::app::Registry& params);
+
+// In the order of the `method` parameter's choices.
+enum class Method { Rasterizer, Atomics };
+const char* name(Method m);
+
+// The most particles a run may have: buffers of 2 x 2 x 2 floats a particle (both sides of
+// position and velocity) are 64 MiB at this count. A scene that seeds more is bad input.
+constexpr size_t kMaxParticles = size_t(1) << 21;  // 2,097,152
+
+// What the context offers the atomics method.
+struct AtomicsSupport {
+  bool compute = false;      // OpenGL 4.3 compute shaders and SSBOs (else: no atomics method)
+  bool floatAdd = false;     // GL_NV_shader_atomic_float (else: fixed point)
+  std::string why;           // when !compute: the message the program gives
+};
+AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info);
+
+class Splatting final : public sf::app::Simulation {
+ public:
+  // Throws sf::app::UsageError for a shape outside the domain, more than kMaxParticles
+  // particles, or method=atomics (atomics=float) where the context lacks it.
+  explicit Splatting(const sf::app::Setup& setup);
+  ~Splatting() override;  // the atomics accumulator
+
+  void step() override;
+  double dt() const override;
+  double dx() const override { return 1.0 / n_; }
+  int width() const override { return n_; }
+  int height() const override { return n_; }
+  void draw() override;
+  sf::gl::PassList& passes() override { return passes_; }
+  // "density", "u", "v", "weight" ([y, x], the "grid" field), "particles_x" and "particles_u"
+  // ([N, 2], axes "particle,component": positions in domain units, velocities in domain/s).
+  std::vector<sf::cpu::NamedArray> fields() override;
+  // mass = sum rho dx^2 of the grid, max_speed etc. of the grid's velocity; extra columns
+  // particles_in_domain, particles_per_cell_max.
+  sf::cpu::Diagnostics diagnose() override;
+  // Pushes the particles within brush_radius of the brush along its motion.
+  void paint(const sf::app::Brush& brush) override;
+  std::string reloadShaders() override;
+  // The particle count, the method in use and, when it was asked for and is missing, why not.
+  std::string status() const override;
+
+  // For tests and the benchmark.
+  sf::gl::ParticleSet& particles() { return particles_; }
+  // Replaces the particles (N x 2 each; throws std::invalid_argument beyond kMaxParticles).
+  void setParticles(const Points& positions, const Points& velocities);
+  // One splat of the particles as they are, by `method` (with the atomics and kernel
+  // parameters as set), then the normalise pass: "splat" and "grid" hold the result.
+  void splat(Method method);
+  Splat readSplat() const;      // the "splat" field read back (its channels as named above)
+  GridState readGrid() const;   // the "grid" field read back
+  sf::gl::Field& splatField() { return splat_; }
+  sf::gl::Field& gridField() { return grid_; }
+  Method method() const { return method_; }              // what step() splats with
+  const AtomicsSupport& atomics() const { return atomics_; }
+  bool fixedPoint() const;                               // the atomics method would use integers
+  Kernel kernel() const;
+  float radius() const;                                  // l, in cells
+  double time() const { return time_; }
+  advection::FlowSpec flow() const;
+  size_t textureBytes() const;
+
+ private:
+  void buildPasses();  // from method_ and motion_
+  void accumulateRasterizer();
+  void accumulateAtomics();
+  void normalisePass();
+  void fillVelocity(double t);
+
+  const sf::app::Registry& params_;
+  const sf::gl::ShaderLibrary& shaders_;
+  int n_;
+  AtomicsSupport atomics_;
+  Method method_;
+  bool moving_;
+  std::string notice_;  // why a live switch was refused, for status()
+  double time_ = 0;
+  double stepDt_ = 0;
+
+  sf::gl::ParticleSet particles_;
+  sf::gl::Field velocity_, splat_, grid_, speed_;
+  GLuint accumulator_ = 0;  // the atomics method's SSBO: 4 x n x n floats or int32s
+  sf::gl::Program velocityPass_, move_, push_, rasterize_, atomicFloat_, atomicFixed_, resolve_, normalise_;
+  sf::gl::Program display_, points_, speedPass_;
+  std::vector<sf::gl::Program*> programs_;  // the ones built
+  sf::gl::PassList passes_;
+  advection::FlowSpec filledFlow_;
+  double filledTime_ = -1;
+};
+
+// For main.cpp and the tests: the chapter as the framework runs it.
+sf::app::Chapter chapter();
+
+}  // namespace splatting

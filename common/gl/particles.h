@@ -1,0 +1,106 @@
+// Particle sets on the GPU: positions, velocities and optional attributes of up to `capacity`
+// particles, one float32 buffer per quantity, updated ping-pong like a field, uploaded from and
+// read back into Eigen arrays (cpu/points.h), and drawn as points. Chapter 04 splats them onto a
+// grid; the liquid, shallow-water and 3D chapters move them.
+//
+// Layout (what a shader sees). Quantity q is a buffer of `components(q)` floats per particle,
+// tightly packed: particle i's values are floats [i * c, (i + 1) * c). Quantity 0 is the
+// position, 1 the velocity (both `dimensions` components), then the attributes in the order of
+// the spec. Positions are in whatever unit the chapter chooses (the course: domain units, the
+// domain [0, 1] across; see the chapter's header).
+//   - As vertex input (drawPoints, update): attribute location q reads quantity q of the read
+//     side, as float, vec2, vec3 or vec4.
+//   - As storage (bindStorage, GL 4.3): std430 `float data[]` blocks; read side quantity q at
+//     binding base + q, write side at base + quantityCount() + q. (Use float arrays, not vec3[],
+//     whose std430 stride is 16 bytes.)
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "cpu/points.h"
+#include "gl/gl.h"
+#include "gl/shader.h"
+
+namespace sf::gl {
+
+struct ParticleQuantity {
+  std::string name;    // "mass", "colour", "age"...
+  int components = 1;  // 1..4
+};
+
+struct ParticleSpec {
+  size_t capacity = 0;  // the most particles the set holds; its buffers are allocated for these
+  int dimensions = 2;   // 2 or 3: the components of position and velocity
+  std::vector<ParticleQuantity> attributes;  // optional, after position and velocity
+  // What the set is called where a learner sees it (--describe, the memory list), like FieldSpec::name.
+  std::string name = "particles";
+};
+
+class ParticleSet {
+ public:
+  ParticleSet() = default;
+  explicit ParticleSet(const ParticleSpec& spec);  // throws std::invalid_argument for a bad spec
+  ~ParticleSet();
+  ParticleSet(ParticleSet&& o) noexcept { *this = std::move(o); }
+  ParticleSet& operator=(ParticleSet&& o) noexcept;
+  ParticleSet(const ParticleSet&) = delete;
+  ParticleSet& operator=(const ParticleSet&) = delete;
+
+  const ParticleSpec& spec() const { return spec_; }
+  size_t size() const { return size_; }  // particles in use, <= capacity
+  size_t capacity() const { return spec_.capacity; }
+  int dimensions() const { return spec_.dimensions; }
+  int quantityCount() const { return 2 + int(spec_.attributes.size()); }
+  int components(int quantity) const;
+  int quantity(const std::string& name) const;  // "position", "velocity" or an attribute; throws
+  size_t bytes() const;                          // GPU memory of both sides
+
+  // Sets size() to positions.rows(): positions and velocities are N x dimensions, each
+  // attribute N x its components (missing attributes are zero). Throws std::invalid_argument
+  // for a wrong shape or more than capacity() particles. Writes the read side.
+  void upload(const cpu::Points& positions, const cpu::Points& velocities,
+              const std::vector<const cpu::Points*>& attributes = {});
+  // One quantity of the read side; `values` must have size() rows.
+  void upload(int quantity, const cpu::Points& values);
+  // The read side of one quantity: size() x components(quantity).
+  cpu::Points download(int quantity) const;
+  cpu::Points positions() const { return download(0); }
+  cpu::Points velocities() const { return download(1); }
+
+  // Draws the particles of the read side as GL_POINTS with the program in use into the bound
+  // framebuffer: attribute location q reads quantity q.
+  void drawPoints() const;
+
+  // The OpenGL 4.1 update (transform feedback): `program`'s vertex shader runs once per
+  // particle, reading the read side as drawPoints() gives it and writing its feedback varyings
+  // (ProgramSources::feedback) into the write side, the k-th varying into quantity k; the
+  // quantities it does not write are copied over unchanged. Nothing is rasterised. Then swap().
+  void update(const Program& program);
+
+  // OpenGL 4.3: binds both sides as shader storage buffers (see the layout above), for a
+  // compute pass that reads one side and writes the other (then call swap()), or that reads
+  // the read side only (a splat).
+  void bindStorage(GLuint base) const;
+
+  GLuint buffer(int quantity, bool writeSide = false) const;
+  void swap() { flipped_ = !flipped_; }
+
+ private:
+  struct Side {
+    std::vector<GLuint> buffers;  // one per quantity
+    GLuint vertexArray = 0;       // its buffers as vertex attributes
+  };
+  const Side& read() const { return sides_[flipped_ ? 1 : 0]; }
+  const Side& write() const { return sides_[flipped_ ? 0 : 1]; }
+  void release();
+
+  ParticleSpec spec_;
+  size_t size_ = 0;
+  Side sides_[2];
+  bool flipped_ = false;
+  GLuint feedback_ = 0;  // the transform feedback object of update()
+};
+
+}  // namespace sf::gl
