@@ -101,6 +101,7 @@ class ParticleSet {
   Side sides_[2];
   bool flipped_ = false;
   GLuint feedback_ = 0;  // the transform feedback object of update()
+  GLuint updateTarget_ = 0, updateColour_ = 0;  // the 1 x 1 framebuffer update() draws into
 };
 
 }  // namespace sf::gl

@@ -1,0 +1,182 @@
+#include "gl/particles.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "gl/context.h"
+
+namespace sf::gl {
+
+ParticleSet::ParticleSet(const ParticleSpec& spec) : spec_(spec) {
+  if (spec.capacity < 1) throw std::invalid_argument("a particle set needs a capacity of at least one particle");
+  if (spec.dimensions != 2 && spec.dimensions != 3) throw std::invalid_argument("particles have 2 or 3 dimensions");
+  for (const auto& a : spec.attributes)
+    if (a.components < 1 || a.components > 4 || a.name.empty() || a.name == "position" || a.name == "velocity")
+      throw std::invalid_argument("particle attribute '" + a.name + "': a new name and 1 to 4 components");
+  for (Side& side : sides_) {
+    side.buffers.resize(size_t(quantityCount()));
+    glGenBuffers(GLsizei(side.buffers.size()), side.buffers.data());
+    glGenVertexArrays(1, &side.vertexArray);
+    glBindVertexArray(side.vertexArray);
+    for (int q = 0; q < quantityCount(); ++q) {
+      glBindBuffer(GL_ARRAY_BUFFER, side.buffers[size_t(q)]);
+      // Zero-filled, so that a quantity never uploaded reads as zero rather than as garbage.
+      const std::vector<float> zeros(spec.capacity * size_t(components(q)), 0.0f);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(zeros.size() * sizeof(float)), zeros.data(), GL_DYNAMIC_DRAW);
+      glVertexAttribPointer(GLuint(q), components(q), GL_FLOAT, GL_FALSE, 0, nullptr);
+      glEnableVertexAttribArray(GLuint(q));
+    }
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glGenTransformFeedbacks(1, &feedback_);
+  // A draw needs a complete framebuffer even when nothing is rasterised, and a headless
+  // (surfaceless) context has none by default: update() draws into this 1 x 1 one.
+  glGenRenderbuffers(1, &updateColour_);
+  glBindRenderbuffer(GL_RENDERBUFFER, updateColour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, 1, 1);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glGenFramebuffers(1, &updateTarget_);
+  glBindFramebuffer(GL_FRAMEBUFFER, updateTarget_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, updateColour_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkError("ParticleSet()");
+}
+
+ParticleSet::~ParticleSet() { release(); }
+
+void ParticleSet::release() {
+  for (Side& side : sides_) {
+    if (!side.buffers.empty()) glDeleteBuffers(GLsizei(side.buffers.size()), side.buffers.data());
+    if (side.vertexArray) glDeleteVertexArrays(1, &side.vertexArray);
+    side = Side{};
+  }
+  if (feedback_) glDeleteTransformFeedbacks(1, &feedback_);
+  if (updateTarget_) glDeleteFramebuffers(1, &updateTarget_);
+  if (updateColour_) glDeleteRenderbuffers(1, &updateColour_);
+  feedback_ = updateTarget_ = updateColour_ = 0;
+}
+
+ParticleSet& ParticleSet::operator=(ParticleSet&& o) noexcept {
+  if (this != &o) {
+    release();
+    spec_ = std::move(o.spec_);
+    size_ = std::exchange(o.size_, 0);
+    for (int s = 0; s < 2; ++s) sides_[s] = std::exchange(o.sides_[s], Side{});
+    flipped_ = std::exchange(o.flipped_, false);
+    feedback_ = std::exchange(o.feedback_, 0);
+    updateTarget_ = std::exchange(o.updateTarget_, 0);
+    updateColour_ = std::exchange(o.updateColour_, 0);
+  }
+  return *this;
+}
+
+int ParticleSet::components(int q) const {
+  if (q < 0 || q >= quantityCount()) throw std::out_of_range("no particle quantity " + std::to_string(q));
+  return q < 2 ? spec_.dimensions : spec_.attributes[size_t(q - 2)].components;
+}
+
+int ParticleSet::quantity(const std::string& name) const {
+  if (name == "position") return 0;
+  if (name == "velocity") return 1;
+  for (size_t a = 0; a < spec_.attributes.size(); ++a)
+    if (spec_.attributes[a].name == name) return int(a) + 2;
+  throw std::out_of_range("particle set '" + spec_.name + "' has no quantity '" + name + "'");
+}
+
+size_t ParticleSet::bytes() const {
+  size_t floats = 0;
+  for (int q = 0; q < quantityCount(); ++q) floats += size_t(components(q));
+  return sides_[0].buffers.empty() ? 0 : 2 * spec_.capacity * floats * sizeof(float);
+}
+
+GLuint ParticleSet::buffer(int q, bool writeSide) const {
+  components(q);  // range check
+  return (writeSide ? write() : read()).buffers[size_t(q)];
+}
+
+void ParticleSet::upload(const cpu::Points& positions, const cpu::Points& velocities,
+                         const std::vector<const cpu::Points*>& attributes) {
+  const size_t n = size_t(positions.rows());
+  if (n > spec_.capacity)
+    throw std::invalid_argument("particle set '" + spec_.name + "': " + std::to_string(n) + " particles, more than its capacity " +
+                                std::to_string(spec_.capacity));
+  if (size_t(velocities.rows()) != n) throw std::invalid_argument("ParticleSet::upload: positions and velocities differ in count");
+  if (attributes.size() > spec_.attributes.size()) throw std::invalid_argument("ParticleSet::upload: more attributes than the spec has");
+  size_ = n;
+  upload(0, positions);
+  upload(1, velocities);
+  for (int q = 2; q < quantityCount(); ++q) {
+    const size_t a = size_t(q - 2);
+    upload(q, a < attributes.size() && attributes[a] ? *attributes[a] : cpu::Points::Zero(Eigen::Index(n), components(q)));
+  }
+}
+
+void ParticleSet::upload(int q, const cpu::Points& values) {
+  if (size_t(values.rows()) != size_ || values.cols() != components(q))
+    throw std::invalid_argument("ParticleSet::upload: quantity " + std::to_string(q) + " needs " + std::to_string(size_) + " x " +
+                                std::to_string(components(q)) + " values, got " + std::to_string(values.rows()) + " x " +
+                                std::to_string(values.cols()));
+  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(values.size() * sizeof(float)), values.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  checkError("ParticleSet::upload");
+}
+
+cpu::Points ParticleSet::download(int q) const {
+  cpu::Points out(Eigen::Index(size_), components(q));
+  // A compute pass's storage writes reach a read-back only after a barrier (GL 4.2 and later).
+  if (const Context* c = Context::current(); c && c->info().atLeast(4, 2)) glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(out.size() * sizeof(float)), out.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  checkError("ParticleSet::download");
+  return out;
+}
+
+void ParticleSet::drawPoints() const {
+  glBindVertexArray(read().vertexArray);
+  glDrawArrays(GL_POINTS, 0, GLsizei(size_));
+  glBindVertexArray(0);
+}
+
+void ParticleSet::update(const Program& program) {
+  GLint written = 0;
+  glGetProgramiv(program.id(), GL_TRANSFORM_FEEDBACK_VARYINGS, &written);
+  if (written < 1 || written > quantityCount())
+    throw std::logic_error("ParticleSet::update: the program must capture 1 to " + std::to_string(quantityCount()) +
+                           " varyings (ProgramSources::feedback), not " + std::to_string(written));
+  // The quantities the program leaves alone keep their values on the other side too.
+  for (int q = written; q < quantityCount(); ++q) {
+    glBindBuffer(GL_COPY_READ_BUFFER, read().buffers[size_t(q)]);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, write().buffers[size_t(q)]);
+    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0, GLsizeiptr(size_ * size_t(components(q)) * sizeof(float)));
+  }
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, updateTarget_);
+  program.use();
+  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback_);
+  for (int q = 0; q < written; ++q) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(q), write().buffers[size_t(q)]);
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBindVertexArray(read().vertexArray);
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, GLsizei(size_));
+  glEndTransformFeedback();
+  glBindVertexArray(0);
+  glDisable(GL_RASTERIZER_DISCARD);
+  for (int q = 0; q < written; ++q) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(q), 0);
+  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(framebuffer));
+  checkError("ParticleSet::update");
+  swap();
+}
+
+void ParticleSet::bindStorage(GLuint base) const {
+  for (int q = 0; q < quantityCount(); ++q) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(q), read().buffers[size_t(q)]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(quantityCount() + q), write().buffers[size_t(q)]);
+  }
+}
+
+}  // namespace sf::gl
