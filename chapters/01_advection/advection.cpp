@@ -129,6 +129,16 @@ int Advection::stepsPerPeriod() const {
 
 double Advection::dt() const { return params_.number("period") / stepsPerPeriod(); }
 
+void fillFlowVelocity(const Program& velocityPass, Field& velocity, const FlowSpec& f, double t) {
+  velocityPass.use();
+  velocityPass.set("u_flow", int(f.kind));
+  velocityPass.set("u_time", float(t));
+  velocityPass.set("u_period", float(f.period));
+  velocityPass.set("u_translation", float(f.u), float(f.v));
+  velocityPass.set("u_cells", float(velocity.width()));
+  sf::gl::drawFullscreen(velocity);
+}
+
 std::string Advection::status() const {
   const int steps = stepsPerPeriod();
   const FlowSpec f = flow();
@@ -142,13 +152,7 @@ void Advection::fillVelocity(double t) {
   const FlowSpec f = flow();
   // A steady flow is filled once; the deformation changes every step.
   if (f == filledFlow_ && (f.kind != Flow::Deformation || t == filledTime_) && filledTime_ >= 0) return;
-  velocityPass_.use();
-  velocityPass_.set("u_flow", int(f.kind));
-  velocityPass_.set("u_time", float(t));
-  velocityPass_.set("u_period", float(f.period));
-  velocityPass_.set("u_translation", float(f.u), float(f.v));
-  velocityPass_.set("u_cells", float(n_));
-  sf::gl::drawFullscreen(velocity_);
+  fillFlowVelocity(velocityPass_, velocity_, f, t);
   filledFlow_ = f;
   filledTime_ = t;
 }

@@ -73,6 +73,10 @@ class Advection final : public sf::app::Simulation {
   sf::gl::PassList passes_;
 };
 
+// The velocity pass: `velocityPass` (01_advection/velocity.frag) fills `velocity`, a 2-channel
+// square field, with `flow` at time t on its cell centres. Chapter 04 moves its particles by it.
+void fillFlowVelocity(const sf::gl::Program& velocityPass, sf::gl::Field& velocity, const FlowSpec& flow, double t);
+
 // For main.cpp and the tests: the chapter as the framework runs it.
 sf::app::Chapter chapter();
 

@@ -121,7 +121,8 @@ class Splatting final : public sf::app::Simulation {
   sf::gl::ParticleSet particles_;
   sf::gl::Field velocity_, splat_, grid_, speed_;
   GLuint accumulator_ = 0;  // the atomics method's SSBO: 4 x n x n floats or int32s
-  sf::gl::Program velocityPass_, move_, push_, rasterize_, atomicFloat_, atomicFixed_, resolve_, normalise_;
+  // Built when first needed: a live switch of method or motion builds the programs it needs then.
+  sf::gl::Program velocityPass_, move_, push_, rasterize_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
   sf::gl::Program display_, points_, speedPass_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   sf::gl::PassList passes_;

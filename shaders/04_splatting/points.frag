@@ -1,0 +1,7 @@
+#version 410 core
+in vec3 v_colour;
+out vec4 color;
+
+void main() {
+    color = vec4(v_colour, 1.0);
+}

@@ -1,0 +1,16 @@
+#version 410 core
+// The particles display: each particle a point, coloured by its speed.
+#include "lib/colormap.glsl"
+
+layout(location = 0) in vec2 position;
+layout(location = 1) in vec2 velocity;
+uniform float u_pointSize;   // pixels
+uniform float u_speedMax;    // the speed at the top of the colormap
+uniform int u_colormap;
+out vec3 v_colour;
+
+void main() {
+    v_colour = colormap(u_colormap, length(velocity) / u_speedMax);
+    gl_PointSize = u_pointSize;
+    gl_Position = vec4(position * 2.0 - 1.0, 0.0, 1.0);
+}
