@@ -92,6 +92,7 @@ class Splatting final : public sf::app::Simulation {
   GridState readGrid() const;   // the "grid" field read back
   sf::gl::Field& splatField() { return splat_; }
   sf::gl::Field& gridField() { return grid_; }
+  sf::gl::Field& velocityField() { return velocity_; }   // the flow the last move used (motion=flow)
   Method method() const { return method_; }              // what step() splats with
   const AtomicsSupport& atomics() const { return atomics_; }
   bool fixedPoint() const;                               // the atomics method would use integers
