@@ -70,7 +70,7 @@ void writeDump(Session& session, const fs::path& dir) {
   meta.precision(17);
   meta << "{\n  \"chapter\": " << jsonString(session.chapter().id) << ",\n  \"step\": " << session.steps()
        << ",\n  \"t\": " << session.time() << ",\n  \"dx\": " << session.sim().dx()
-       << ",\n  \"layout\": \"float32, C order; 2D fields are [y, x] with y = 0 the bottom row (cell centres at ((i + 0.5) dx, (j + 0.5) dx))\",\n  \"fields\": [";
+       << ",\n  \"layout\": \"float32, C order; 2D fields are [y, x] with y = 0 the bottom row (cell centres at ((i + 0.5) dx, (j + 0.5) dx)); particle arrays are [N, 2] (3D: [N, 3]), axes particle,component, one row per particle (x, y[, z]): positions in domain units, velocities in domain units per second\",\n  \"fields\": [";
   std::string sep = "\n";
   for (const auto& a : session.sim().fields()) {
     writeNpy(dir / (a.name + ".npy"), a);

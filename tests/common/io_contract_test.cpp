@@ -10,6 +10,7 @@
 #include <stb_image.h>
 
 #include "app/session.h"
+#include "cpu/points.h"
 #include "gl/field.h"
 #include "gl/pass.h"
 #include "support/csv.h"
@@ -55,7 +56,10 @@ class Probe final : public sf::app::Simulation {
   void draw() override { sf::gl::drawColormap(display_, field_, 0, -5.0f, 9.0f, 1); }
   sf::gl::PassList& passes() override { return passes_; }
   std::vector<sf::cpu::NamedArray> fields() override {
-    return {sf::cpu::NamedArray::fromGrid("value", value_), sf::cpu::NamedArray::fromGrid("u", u_)};
+    // Three particles, so that a particle array's [N, 2] shape cannot pass for [2, N].
+    sf::cpu::Points x(3, 2);
+    x << 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, -0.6f;
+    return {sf::cpu::NamedArray::fromGrid("value", value_), sf::cpu::NamedArray::fromGrid("u", u_), sf::cpu::namedPoints("particles_x", x)};
   }
   sf::cpu::Diagnostics diagnose() override { return sf::cpu::diagnose(value_, &u_, &v_, kDx); }
 
@@ -132,6 +136,14 @@ TEST_F(IoContract, FieldsJsonDescribesEachFileShapeAndAxes) {
     EXPECT_EQ(sf::test::loadNpy(dir_ / "dump" / (std::string(name) + ".npy")).shape, (std::vector<size_t>{3, 5})) << name;
   }
   EXPECT_NE(json.find("y = 0 the bottom row"), std::string::npos) << json;
+  // Particle arrays (DESIGN §4): [N, 2], one row per particle, described like the grids.
+  EXPECT_TRUE(std::regex_search(json, std::regex(R"(\{"name": "particles_x", "file": "particles_x\.npy", "axes": "particle,component", "shape": \[3, 2\]\})")))
+      << json;
+  EXPECT_NE(json.find("particle arrays are [N, 2]"), std::string::npos) << json;
+  const sf::test::Npy particles = sf::test::loadNpy(dir_ / "dump/particles_x.npy");
+  ASSERT_EQ(particles.shape, (std::vector<size_t>{3, 2}));
+  EXPECT_EQ(particles.at(1, 0), 0.3f) << "row 1 is the second particle, column 0 its x";
+  EXPECT_EQ(particles.at(2, 1), -0.6f);
   EXPECT_NE(json.find("\"step\": 4"), std::string::npos) << json;
   EXPECT_NE(json.find("\"dx\": 0.2"), std::string::npos) << json;
 }
