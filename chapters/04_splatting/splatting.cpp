@@ -15,8 +15,9 @@ using sf::gl::Field;
 using sf::gl::Program;
 
 void declareParameters(sf::app::Registry& p) {
-  p.addChoice("method", "rasterizer", {"rasterizer", "atomics"},
-              "rasterizer: quads and additive blending (GL 4.1, the paper's); atomics: a compute shader adding with atomicAdd (GL 4.3)");
+  p.addChoice("method", "rasterizer", {"rasterizer", "atomics", "gather"},
+              "rasterizer: quads and additive blending (GL 4.1, the paper's); atomics: compute with atomicAdd (GL 4.3); "
+              "gather: bin by cell, each cell sums its neighbours (GL 4.3, deterministic)");
   p.addChoice("atomics", "auto", {"auto", "float", "fixed"},
               "the atomics method's adds: float (GL_NV_shader_atomic_float), fixed (int32, 1/65536 steps), auto: float where there");
   p.addFloat("radius", 3, 1, 6, "cells", "l: the splat radius; each particle reaches the cells whose centres are nearer than l");
@@ -36,13 +37,20 @@ void declareParameters(sf::app::Registry& p) {
              "the top of the colormap: density in units of a uniform region's (m ppc l^2 times the kernel's integral); speed in domain/s");
 }
 
-const char* name(Method m) { return m == Method::Rasterizer ? "rasterizer" : "atomics"; }
+const char* name(Method m) {
+  switch (m) {
+    case Method::Rasterizer: return "rasterizer";
+    case Method::Atomics: return "atomics";
+    case Method::Gather: return "gather";
+  }
+  return "?";
+}
 
 AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info) {
   AtomicsSupport a;
   a.compute = info.hasCompute();
   a.floatAdd = a.compute && epoxy_has_gl_extension("GL_NV_shader_atomic_float");
-  if (!a.compute) a.why = "the atomics method needs OpenGL 4.3 compute shaders; this context has " + info.version;
+  if (!a.compute) a.why = "the atomics and gather methods need OpenGL 4.3 compute shaders; this context has " + info.version;
   return a;
 }
 
@@ -77,7 +85,8 @@ Splatting::Splatting(const sf::app::Setup& s)
       atomics_(atomicsSupport(s.gl)),
       method_(Method(s.params.i("method"))),
       moving_(s.params.choice("motion") == "flow") {
-  if (method_ == Method::Atomics && !atomics_.compute) throw UsageError("method=atomics: " + atomics_.why + "; use method=rasterizer");
+  if (method_ != Method::Rasterizer && !atomics_.compute)
+    throw UsageError(std::string("method=") + name(method_) + ": " + atomics_.why + "; use method=rasterizer");
   if (method_ == Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd)
     throw UsageError("atomics=float: this context lacks GL_NV_shader_atomic_float; use atomics=fixed or auto");
 
@@ -109,6 +118,7 @@ Splatting::Splatting(const sf::app::Setup& s)
 
 Splatting::~Splatting() {
   if (accumulator_) glDeleteBuffers(1, &accumulator_);
+  if (gatherBuffers_[0]) glDeleteBuffers(4, gatherBuffers_);
 }
 
 Kernel Splatting::kernel() const { return Kernel(params_.i("kernel")); }
@@ -146,10 +156,11 @@ void Splatting::buildPasses() {
       particles_.update(move_);
     });
   }
-  if (method_ == Method::Rasterizer)
-    passes_.add("splat rasterizer", [this] { accumulateRasterizer(); });
-  else
-    passes_.add("splat atomics", [this] { accumulateAtomics(); });
+  passes_.add(std::string("splat ") + name(method_), [this] {
+    if (method_ == Method::Rasterizer) accumulateRasterizer();
+    if (method_ == Method::Atomics) accumulateAtomics();
+    if (method_ == Method::Gather) accumulateGather();
+  });
   passes_.add("normalise", [this] { normalisePass(); });
   // [/listing]
 }
@@ -221,6 +232,57 @@ void Splatting::accumulateAtomics() {
   sf::gl::dispatchCompute(n_, n_, 1, 8, 8);
 }
 
+void Splatting::accumulateGather() {
+  if (!gatherSum_.id()) {
+    const std::map<std::string, std::string> defines = {
+        {"IMAGE_FORMAT", splat_.spec().precision == sf::gl::Precision::F16 ? "rgba16f" : "rgba32f"}};
+    Program* built[] = {&gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_};
+    const char* files[] = {"count", "scan", "scatter", "order", "sum"};
+    for (int k = 0; k < 5; ++k) {
+      *built[k] = Program::compute(shaders_, std::string("04_splatting/gather_") + files[k] + ".comp", defines);
+      programs_.push_back(built[k]);
+    }
+  }
+  const size_t cells = size_t(n_) * n_;
+  if (!gatherBuffers_[0]) {
+    glGenBuffers(4, gatherBuffers_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(cells * 4), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[1]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr((cells + 1) * 4), nullptr, GL_DYNAMIC_COPY);
+  }
+  if (gatherCapacity_ < particles_.capacity()) {
+    gatherCapacity_ = particles_.capacity();
+    for (int k : {2, 3}) {
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k]);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(gatherCapacity_ * 4), nullptr, GL_DYNAMIC_COPY);
+    }
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+  const GLuint zero = 0;
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  particles_.bindStorage(0);
+  for (int k = 0; k < 4; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[k]);
+  const int count = int(particles_.size());
+  auto run = [&](Program& p, int width, int height, int local) {
+    p.use();
+    p.set("u_count", count);
+    p.set("u_cells", n_);
+    sf::gl::dispatchCompute(width, height, 1, local, local == 8 ? 8 : 1);
+  };
+  run(gatherCount_, count, 1, 64);
+  run(gatherScan_, 256, 1, 256);  // one work group
+  run(gatherScatter_, count, 1, 64);
+  run(gatherOrder_, n_, n_, 8);
+  gatherSum_.use();
+  gatherSum_.set("u_radius", radius());
+  gatherSum_.set("u_mass", params_.f("mass"));
+  gatherSum_.set("u_kernel", int(kernel()));
+  splat_.bindImage(0, GL_WRITE_ONLY);
+  run(gatherSum_, n_, n_, 8);
+}
+
 void Splatting::normalisePass() {
   normalise_.use();
   normalise_.texture("u_splat", 0, splat_.texture());
@@ -228,9 +290,10 @@ void Splatting::normalisePass() {
 }
 
 void Splatting::splat(Method m) {
-  if (m == Method::Atomics && !atomics_.compute) throw UsageError("method=atomics: " + atomics_.why);
+  if (m != Method::Rasterizer && !atomics_.compute) throw UsageError(std::string("method=") + name(m) + ": " + atomics_.why);
   if (m == Method::Rasterizer) accumulateRasterizer();
-  else accumulateAtomics();
+  if (m == Method::Atomics) accumulateAtomics();
+  if (m == Method::Gather) accumulateGather();
   normalisePass();
 }
 
@@ -238,8 +301,8 @@ void Splatting::step() {
   // method and motion switch live: the pass list changes, the particles stay.
   const Method wanted = Method(params_.i("method"));
   const bool moving = params_.choice("motion") == "flow";
-  if (wanted == Method::Atomics && !atomics_.compute) {
-    notice_ = "method=atomics is off: " + atomics_.why;
+  if (wanted != Method::Rasterizer && !atomics_.compute) {
+    notice_ = std::string("method=") + name(wanted) + " is off: " + atomics_.why;
   } else if (wanted != method_ || moving != moving_) {
     method_ = wanted;
     moving_ = moving;
@@ -272,7 +335,9 @@ size_t Splatting::textureBytes() const {
   auto bytes = [](const Field& f) {
     return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
   };
-  return bytes(splat_) + bytes(grid_) + bytes(velocity_) + bytes(speed_) + (accumulator_ ? size_t(16) * n_ * n_ : 0);
+  const size_t cells = size_t(n_) * n_;
+  return bytes(splat_) + bytes(grid_) + bytes(velocity_) + bytes(speed_) + (accumulator_ ? 16 * cells : 0) +
+         (gatherBuffers_[0] ? 4 * (2 * cells + 1) + 8 * gatherCapacity_ : 0);
 }
 
 void Splatting::paint(const sf::app::Brush& b) {

@@ -1,18 +1,22 @@
 // Chapter 04's solver: particles splatted onto a grid (the paper's §4). Particles are seeded in
 // the scene's shapes, moved by one of chapter 01's flows (or pushed with the mouse), and each
-// step splatted into a density and a velocity grid by one of two methods, switchable live:
+// step splatted into a density and a velocity grid by one of three methods, switchable live:
 //   rasterizer  (OpenGL 4.1, the paper's) a geometry shader makes each particle a quad of half
 //               side l cells; the fragment shader computes W from the cell centre's distance to
 //               the particle and additive blending sums every particle into a float target
 //   atomics     (OpenGL 4.3) a compute shader, one invocation a particle, adds W into every cell
 //               of its disk with atomicAdd: float atomics (GL_NV_shader_atomic_float) where the
 //               context has them, 32-bit fixed point otherwise (splatting_cpu.h: scale, bound)
-// Both write the same accumulation field, then one pass normalises the velocity.
+//   gather      (OpenGL 4.3) the neighbour search the paper avoids, as the measured counter-
+//               example: a counting sort bins the particles by cell, then each cell sums the
+//               particles of the bins around it in a fixed order (deterministic, no atomics on
+//               the sums)
+// All write the same accumulation field, then one pass normalises the velocity.
 //
 // Passes, in order (only those the parameters need are built):
 //   velocity          chapter 01's velocity.frag: the flow at the step's middle time   (motion=flow)
 //   move              RK2 through that velocity, transform feedback over the particles  (motion=flow)
-//   splat rasterizer | splat atomics
+//   splat rasterizer | splat atomics | splat gather
 //   normalise
 // Fields: "splat" (RGBA, the sums: channel 0 weight sum W, 1 and 2 momentum sum W u and sum W v,
 // 3 density sum m W) and "grid" (RGBA: 0 density, 1 u, 2 v, 3 weight; u = v = 0 where the weight
@@ -32,7 +36,7 @@
 namespace splatting {
 
 // The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
-//   method (rasterizer|atomics, live), atomics (auto|float|fixed, live), radius l (cells, 1-6,
+//   method (rasterizer|atomics|gather, live), atomics (auto|float|fixed, live), radius l (cells, 1-6,
 //   live), kernel (exponential|cubic, live), particles_per_cell (1-16, rebuilds), mass (live),
 //   resolution (16-1024, rebuilds), precision (fp32|fp16, rebuilds), motion (flow|still, live),
 //   chapter 01's flow, period, translation_u, translation_v and cfl, brush_radius, display
@@ -40,7 +44,7 @@ namespace splatting {
 void declareParameters(sf::app::Registry& params);
 
 // In the order of the `method` parameter's choices.
-enum class Method { Rasterizer, Atomics };
+enum class Method { Rasterizer, Atomics, Gather };
 const char* name(Method m);
 
 // The most particles a run may have: buffers of 2 x 2 x 2 floats a particle (both sides of
@@ -49,7 +53,7 @@ constexpr size_t kMaxParticles = size_t(1) << 21;  // 2,097,152
 
 // What the context offers the atomics method.
 struct AtomicsSupport {
-  bool compute = false;      // OpenGL 4.3 compute shaders and SSBOs (else: no atomics method)
+  bool compute = false;      // OpenGL 4.3 compute shaders and SSBOs (else: no atomics or gather method)
   bool floatAdd = false;     // GL_NV_shader_atomic_float (else: fixed point)
   std::string why;           // when !compute: the message the program gives
 };
@@ -58,7 +62,7 @@ AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info);
 class Splatting final : public sf::app::Simulation {
  public:
   // Throws sf::app::UsageError for a shape outside the domain, more than kMaxParticles
-  // particles, or method=atomics (atomics=float) where the context lacks it.
+  // particles, or method=atomics|gather (atomics=float) where the context lacks it.
   explicit Splatting(const sf::app::Setup& setup);
   ~Splatting() override;  // the atomics accumulator
 
@@ -106,6 +110,7 @@ class Splatting final : public sf::app::Simulation {
   void buildPasses();  // from method_ and motion_
   void accumulateRasterizer();
   void accumulateAtomics();
+  void accumulateGather();
   void normalisePass();
   void fillVelocity(double t);
 
@@ -122,8 +127,12 @@ class Splatting final : public sf::app::Simulation {
   sf::gl::ParticleSet particles_;
   sf::gl::Field velocity_, splat_, grid_, speed_;
   GLuint accumulator_ = 0;  // the atomics method's SSBO: 4 x n x n floats or int32s
+  // The gather method's SSBOs (gather.glsl): counts, offsets, each particle's bin, the sorted indices.
+  GLuint gatherBuffers_[4] = {0, 0, 0, 0};
+  size_t gatherCapacity_ = 0;  // particles the last two hold
   // Built when first needed: a live switch of method or motion builds the programs it needs then.
   sf::gl::Program velocityPass_, move_, push_, rasterize_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
+  sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;
   sf::gl::Program display_, points_, speedPass_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   sf::gl::PassList passes_;

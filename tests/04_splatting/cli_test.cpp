@@ -1,6 +1,6 @@
 // Chapter 04's program as a user runs it: a dumped particle set splatted again here, from the
 // paper's formulas written out afresh (not the chapter's twin), must give the dumped density and
-// velocity; the stats gain the particle columns; bad input exits with code 2 and the reason.
+// velocity (every method); the stats gain the particle columns; bad input exits with code 2 and the reason.
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -24,7 +24,7 @@ TEST(Cli, DumpedDensityAndVelocityAreTheSplatOfTheDumpedParticles) {
   const fs::path dir = sf::test::scratchDir();
   const int n = 48;
   const double l = 2.5, m = 0.8;
-  for (const char* method : {"rasterizer", "atomics"}) {
+  for (const char* method : {"rasterizer", "atomics", "gather"}) {
     const fs::path out = dir / method;
     const auto r = runCommand(kProgram + " --headless --steps 6 --set resolution=" + std::to_string(n) + " --set radius=2.5 --set mass=0.8" +
                               " --set flow=vortex --set particles_per_cell=2 --set method=" + method + " --dump " + out.string());

@@ -125,7 +125,9 @@ INSTANTIATE_TEST_SUITE_P(Methods, TwinTest,
                          ::testing::Values(Case{"rasterizer", "auto", "exponential", 3}, Case{"rasterizer", "auto", "cubic", 1.5f},
                                            Case{"rasterizer", "auto", "exponential", 6}, Case{"atomics", "float", "exponential", 3},
                                            Case{"atomics", "float", "cubic", 6}, Case{"atomics", "fixed", "exponential", 3},
-                                           Case{"atomics", "fixed", "cubic", 1}),
+                                           Case{"atomics", "fixed", "cubic", 1}, Case{"gather", "auto", "exponential", 3},
+                                           Case{"gather", "auto", "cubic", 6}, Case{"gather", "auto", "exponential", 1},
+                                           Case{"gather", "auto", "exponential", 2.5f}),
                          [](const auto& info) {
                            return info.param.method + "_" + info.param.atomics + "_" + info.param.kernel + "_r" +
                                   std::to_string(int(info.param.radius * 10));
@@ -137,7 +139,7 @@ TEST(Splat, HalfPrecisionStaysWithinHalfPrecisionOfTheDirectSum) {
   Points x, u;
   testParticles(sim->width(), &x, &u);
   sim->setParticles(x, u);
-  for (Method m : {Method::Rasterizer, Method::Atomics}) {
+  for (Method m : {Method::Rasterizer, Method::Atomics, Method::Gather}) {
     sim->splat(m);
     const Splat gpu = sim->readSplat();
     const Splat cpu = splatDirect(x, u, 1.0f, sim->kernel(), sim->radius(), sim->width());
@@ -152,9 +154,9 @@ TEST(Splat, HalfPrecisionStaysWithinHalfPrecisionOfTheDirectSum) {
 // ---- determinism -------------------------------------------------------------------------
 
 TEST(Splat, AFixedSeedGivesTheSameSplat) {
-  for (const char* method : {"rasterizer", "atomics"})
+  for (const char* method : {"rasterizer", "atomics", "gather"})
     for (const char* atomics : {"fixed", "auto"}) {
-      if (std::string(method) == "rasterizer" && std::string(atomics) == "fixed") continue;
+      if (std::string(method) != "atomics" && std::string(atomics) == "fixed") continue;
       Fixture f({std::string("method=") + method, std::string("atomics=") + atomics});
       auto a = f.make(7), b = f.make(7), other = f.make(8);
       for (int s = 0; s < 5; ++s) a->step(), b->step(), other->step();
@@ -166,7 +168,8 @@ TEST(Splat, AFixedSeedGivesTheSameSplat) {
         // order, ~1e-7 relative each (the sums here are below 10).
         EXPECT_LT(maxAbsDiff(sa.weight, sb.weight), 1e-5f) << method << " " << atomics;
       } else {
-        // Blending follows primitive order; integer sums have no order: bit for bit.
+        // Blending follows primitive order, the gather adds in a fixed order, integer sums have
+        // no order: bit for bit.
         EXPECT_TRUE((sa.weight == sb.weight).all() && (sa.momentumU == sb.momentumU).all()) << method << " " << atomics;
       }
       EXPECT_GT(maxAbsDiff(sa.weight, other->readSplat().weight), 1e-2f) << "another seed, another jitter";
@@ -221,9 +224,15 @@ TEST(Methods, SwitchLiveKeepingTheParticlesAndListingTheirPass) {
   f.params.set("motion", "flow");
   sim->step();
   EXPECT_EQ(sim->passes().names(), (std::vector<std::string>{"velocity", "move", "splat atomics", "normalise"}));
+  f.params.set("motion", "still");
+  f.params.set("method", "gather");
+  sim->step();
+  EXPECT_EQ(sim->passes().names(), (std::vector<std::string>{"splat gather", "normalise"}));
+  const Splat direct = splatDirect(sim->particles().positions(), sim->particles().velocities(), 1.0f, sim->kernel(), sim->radius(), 64);
+  EXPECT_LT(maxAbsDiff(sim->readSplat().weight, direct.weight), 1e-4f) << "the gather splat of the particles as the flow left them";
 }
 
-TEST(Methods, AtomicsNeedOpenGL43AndSaySo) {
+TEST(Methods, AtomicsAndGatherNeedOpenGL43AndSaySo) {
   Fixture f({"method=atomics"});
   sf::gl::ContextInfo old = sf::test::context().info();
   old.major = 4, old.minor = 1, old.version = "4.1 (pretend)";
@@ -233,6 +242,8 @@ TEST(Methods, AtomicsNeedOpenGL43AndSaySo) {
   } catch (const sf::app::UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("OpenGL 4.3"), std::string::npos) << e.what();
   }
+  f.params.set("method", "gather");
+  EXPECT_THROW(Splatting({f.params, f.shaders, f.scene, 1, old}), sf::app::UsageError);
   // Chosen live on such a context, it is refused with a notice and the rasterizer goes on.
   f.params.set("method", "rasterizer");
   Splatting sim({f.params, f.shaders, f.scene, 1, old});
