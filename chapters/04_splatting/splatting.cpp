@@ -131,8 +131,11 @@ bool Splatting::fixedPoint() const {
 }
 
 double Splatting::dt() const {
+  // As chapter 01: the fewest whole steps per period within the cfl. The peak speed costs a
+  // pass over the grid's cell centres, so it is remembered for the flow it was found for.
   const advection::FlowSpec f = flow();
-  return f.period / advection::stepsPerPeriod(f, n_, params_.number("cfl"));
+  if (peak_ < 0 || f != peakFlow_) peak_ = advection::peakSpeed(f, n_), peakFlow_ = f;
+  return f.period / advection::stepsFor(f.period, peak_, n_, params_.number("cfl"));
 }
 
 void Splatting::buildPasses() {

@@ -138,6 +138,8 @@ class Splatting final : public sf::app::Simulation {
   sf::gl::PassList passes_;
   advection::FlowSpec filledFlow_;
   double filledTime_ = -1;
+  mutable advection::FlowSpec peakFlow_;  // the flow whose peak speed peak_ is (dt())
+  mutable double peak_ = -1;
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.

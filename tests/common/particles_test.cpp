@@ -72,7 +72,9 @@ TEST(Particles, UpdateWritesTheOtherSideSwapsAndKeepsWhatItDoesNotWrite) {
   const GLuint before = set.buffer(0);
   step.use();
   step.set("u_dt", 0.25f);
-  for (int k = 0; k < 2; ++k) set.update(step);  // twice: back on the first side, the mass copied twice
+  set.update(step);
+  EXPECT_TRUE((set.download(2) == m).all()) << "the mass, which the update does not write, is on the other side too";
+  set.update(step);  // back on the first side
   EXPECT_EQ(set.buffer(0), before) << "two updates bring the read side back";
   const Points x2 = set.positions(), u2 = set.velocities();
   for (int p = 0; p < 50; ++p) {
@@ -83,7 +85,7 @@ TEST(Particles, UpdateWritesTheOtherSideSwapsAndKeepsWhatItDoesNotWrite) {
     EXPECT_EQ(u2(p, 0), -u(p, 0)) << p;
     EXPECT_EQ(u2(p, 1), -u(p, 1)) << p;
   }
-  EXPECT_TRUE((set.download(2) == m).all()) << "the mass, which the update does not write, survived both swaps";
+  EXPECT_TRUE((set.download(2) == m).all()) << "and still after the second update";
   set.update(step);
   EXPECT_NE(set.buffer(0), before);
   checkError("particle update test");
