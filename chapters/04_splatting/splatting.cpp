@@ -18,6 +18,8 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("method", "rasterizer", {"rasterizer", "atomics", "gather"},
               "rasterizer: quads and additive blending (GL 4.1, the paper's); atomics: compute with atomicAdd (GL 4.3); "
               "gather: bin by cell, each cell sums its neighbours (GL 4.3, deterministic)");
+  p.addChoice("quads", "instanced", {"instanced", "geometry"},
+              "how the rasterizer makes each particle's quad: instanced 4-vertex strips, or a geometry shader (the paper's)");
   p.addChoice("atomics", "auto", {"auto", "float", "fixed"},
               "the atomics method's adds: float (GL_NV_shader_atomic_float), fixed (int32, 1/65536 steps), auto: float where there");
   p.addFloat("radius", 3, 1, 6, "cells", "l: the splat radius; each particle reaches the cells whose centres are nearer than l");
@@ -181,21 +183,25 @@ void Splatting::fillVelocity(double t) {
 }
 
 void Splatting::accumulateRasterizer() {
-  if (!rasterize_.id()) {
-    rasterize_ = Program(shaders_, {"04_splatting/splat.vert", "04_splatting/splat.frag", "04_splatting/splat.geom", "", {}, {}});
-    programs_.push_back(&rasterize_);
+  const bool geometry = params_.choice("quads") == "geometry";
+  Program& rasterize = geometry ? rasterizeGeometry_ : rasterize_;
+  if (!rasterize.id()) {
+    rasterize = geometry ? Program(shaders_, {"04_splatting/splat.vert", "04_splatting/splat.frag", "04_splatting/splat.geom", "", {}, {}})
+                         : Program(shaders_, {"04_splatting/splat_quad.vert", "04_splatting/splat.frag", "", "", {}, {}});
+    programs_.push_back(&rasterize);
   }
   splat_.bindAsTarget();
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE);  // every fragment adds: the sum over particles
-  rasterize_.use();
-  rasterize_.set("u_cells", float(n_));
-  rasterize_.set("u_radius", radius());
-  rasterize_.set("u_mass", params_.f("mass"));
-  rasterize_.set("u_kernel", int(kernel()));
-  particles_.drawPoints();
+  rasterize.use();
+  rasterize.set("u_cells", float(n_));
+  rasterize.set("u_radius", radius());
+  rasterize.set("u_mass", params_.f("mass"));
+  rasterize.set("u_kernel", int(kernel()));
+  if (geometry) particles_.drawPoints();  // splat.geom makes each point a quad
+  else particles_.drawQuads();
   glDisable(GL_BLEND);
 }
 

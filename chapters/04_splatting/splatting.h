@@ -1,9 +1,11 @@
 // Chapter 04's solver: particles splatted onto a grid (the paper's §4). Particles are seeded in
 // the scene's shapes, moved by one of chapter 01's flows (or pushed with the mouse), and each
 // step splatted into a density and a velocity grid by one of three methods, switchable live:
-//   rasterizer  (OpenGL 4.1, the paper's) a geometry shader makes each particle a quad of half
-//               side l cells; the fragment shader computes W from the cell centre's distance to
-//               the particle and additive blending sums every particle into a float target
+//   rasterizer  (OpenGL 4.1, the paper's) each particle becomes a quad of half side l + 1/2
+//               cells, drawn as an instanced strip (quads=instanced) or made by a geometry shader
+//               (quads=geometry, as the paper); the fragment shader computes W from the cell
+//               centre's distance to the particle and additive blending sums every particle
+//               into a float target
 //   atomics     (OpenGL 4.3) a compute shader, one invocation a particle, adds W into every cell
 //               of its disk with atomicAdd: float atomics (GL_NV_shader_atomic_float) where the
 //               context has them, 32-bit fixed point otherwise (splatting_cpu.h: scale, bound)
@@ -36,7 +38,7 @@
 namespace splatting {
 
 // The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
-//   method (rasterizer|atomics|gather, live), atomics (auto|float|fixed, live), radius l (cells, 1-6,
+//   method (rasterizer|atomics|gather, live), quads (instanced|geometry, live), atomics (auto|float|fixed, live), radius l (cells, 1-6,
 //   live), kernel (exponential|cubic, live), particles_per_cell (1-16, rebuilds), mass (live),
 //   resolution (16-1024, rebuilds), precision (fp32|fp16, rebuilds), motion (flow|still, live),
 //   chapter 01's flow, period, translation_u, translation_v and cfl, brush_radius, display
@@ -131,7 +133,7 @@ class Splatting final : public sf::app::Simulation {
   GLuint gatherBuffers_[4] = {0, 0, 0, 0};
   size_t gatherCapacity_ = 0;  // particles the last two hold
   // Built when first needed: a live switch of method or motion builds the programs it needs then.
-  sf::gl::Program velocityPass_, move_, push_, rasterize_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
+  sf::gl::Program velocityPass_, move_, push_, rasterize_, rasterizeGeometry_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
   sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;
   sf::gl::Program display_, points_, speedPass_;
   std::vector<sf::gl::Program*> programs_;  // the ones built

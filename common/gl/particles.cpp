@@ -140,6 +140,14 @@ void ParticleSet::drawPoints() const {
   glBindVertexArray(0);
 }
 
+void ParticleSet::drawQuads() const {
+  glBindVertexArray(read().vertexArray);
+  for (int q = 0; q < quantityCount(); ++q) glVertexAttribDivisor(GLuint(q), 1);  // one particle per instance
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(size_));
+  for (int q = 0; q < quantityCount(); ++q) glVertexAttribDivisor(GLuint(q), 0);
+  glBindVertexArray(0);
+}
+
 void ParticleSet::update(const Program& program) {
   GLint written = 0;
   glGetProgramiv(program.id(), GL_TRANSFORM_FEEDBACK_VARYINGS, &written);

@@ -72,6 +72,11 @@ class ParticleSet {
   // Draws the particles of the read side as GL_POINTS with the program in use into the bound
   // framebuffer: attribute location q reads quantity q.
   void drawPoints() const;
+  // Draws each particle of the read side as a quad, a 4-vertex GL_TRIANGLE_STRIP instanced once
+  // per particle: attribute location q reads quantity q of the instance's particle, gl_VertexID
+  // (0..3: (-,-), (+,-), (-,+), (+,+)) says which corner the vertex shader is placing. A particle
+  // splat without a geometry shader, which some GL implementations run slowly.
+  void drawQuads() const;
 
   // The OpenGL 4.1 update (transform feedback): `program`'s vertex shader runs once per
   // particle, reading the read side as drawPoints() gives it and writing its feedback varyings

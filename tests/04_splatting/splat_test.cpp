@@ -64,10 +64,11 @@ float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff()
 struct Case {
   std::string method, atomics, kernel;
   float radius;
+  std::string quads = "instanced";
 };
 
 std::ostream& operator<<(std::ostream& o, const Case& c) {
-  return o << "method=" << c.method << " atomics=" << c.atomics << " kernel=" << c.kernel << " radius=" << c.radius;
+  return o << "method=" << c.method << " quads=" << c.quads << " atomics=" << c.atomics << " kernel=" << c.kernel << " radius=" << c.radius;
 }
 
 class TwinTest : public ::testing::TestWithParam<Case> {};
@@ -75,7 +76,7 @@ class TwinTest : public ::testing::TestWithParam<Case> {};
 TEST_P(TwinTest, SplatMatchesTheDirectSum) {
   const Case c = GetParam();
   Fixture f({"method=" + c.method, "atomics=" + c.atomics, "kernel=" + c.kernel, "radius=" + std::to_string(c.radius),
-             "mass=0.7", "motion=still"});
+             "mass=0.7", "motion=still", "quads=" + c.quads});
   auto sim = f.make();
   if (c.atomics == "float" && !sim->atomics().floatAdd) GTEST_SKIP() << "no GL_NV_shader_atomic_float here";
   const int n = sim->width();
@@ -123,13 +124,16 @@ TEST_P(TwinTest, SplatMatchesTheDirectSum) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, TwinTest,
                          ::testing::Values(Case{"rasterizer", "auto", "exponential", 3}, Case{"rasterizer", "auto", "cubic", 1.5f},
+                                           Case{"rasterizer", "auto", "exponential", 3, "geometry"},
+                                           Case{"rasterizer", "auto", "cubic", 5, "geometry"},
                                            Case{"rasterizer", "auto", "exponential", 6}, Case{"atomics", "float", "exponential", 3},
                                            Case{"atomics", "float", "cubic", 6}, Case{"atomics", "fixed", "exponential", 3},
                                            Case{"atomics", "fixed", "cubic", 1}, Case{"gather", "auto", "exponential", 3},
                                            Case{"gather", "auto", "cubic", 6}, Case{"gather", "auto", "exponential", 1},
                                            Case{"gather", "auto", "exponential", 2.5f}),
                          [](const auto& info) {
-                           return info.param.method + "_" + info.param.atomics + "_" + info.param.kernel + "_r" +
+                           return info.param.method + (info.param.method == "rasterizer" ? "_" + info.param.quads : "") + "_" +
+                                  info.param.atomics + "_" + info.param.kernel + "_r" +
                                   std::to_string(int(info.param.radius * 10));
                          });
 

@@ -123,6 +123,46 @@ TEST(Particles, DrawPointsPutsEachParticleOnThePixelOfItsPosition) {
   checkError("particle draw test");
 }
 
+TEST(Particles, DrawQuadsGivesEachParticleItsInstanceAndFourCorners) {
+  sf::test::context();
+  ProgramSources src;
+  src.vertex = "particles_quads.vert";
+  src.fragment = "particles_points.frag";
+  Program quads(testShaders(), src);
+  const int n = 16;
+  // Two particles, each a 3 x 3 pixel square around its pixel; the second one's weight 2.
+  Points x(2, 2), u = Points::Zero(2, 2), w(2, 1);
+  x << 4.5f / n, 4.5f / n, 10.5f / n, 7.5f / n;
+  w << 1, 2;
+  ParticleSet set({4, 2, {{"weight", 1}}, "test"});
+  set.upload(x, u, {&w});
+  Field target({n, n, 1, 2});
+  target.bindAsTarget();
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  quads.use();
+  set.drawQuads();
+  glDisable(GL_BLEND);
+  const auto texels = target.download();
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const bool first = std::abs(i - 4) <= 1 && std::abs(j - 4) <= 1, second = std::abs(i - 10) <= 1 && std::abs(j - 7) <= 1;
+      EXPECT_EQ(texels[size_t(j * n + i) * 2], first ? 1.0f : second ? 2.0f : 0.0f) << i << "," << j;
+      EXPECT_EQ(texels[size_t(j * n + i) * 2 + 1], first || second ? 1.0f : 0.0f) << "one fragment: " << i << "," << j;
+    }
+  // drawPoints works as before on the same set: the divisors were put back.
+  target.fill(0);
+  ProgramSources points;
+  points.vertex = "particles_points.vert";
+  points.fragment = "particles_points.frag";
+  Program p(testShaders(), points);
+  target.bindAsTarget();
+  p.use();
+  set.drawPoints();
+  EXPECT_EQ(target.download()[(7 * n + 10) * 2], 2.0f);
+  checkError("particle quads test");
+}
+
 TEST(Particles, ComputeSeesTheStorageLayoutOfTheHeader) {
   if (!sf::test::context().info().hasCompute()) GTEST_SKIP() << "OpenGL " << sf::test::context().info().version << " has no compute shaders";
   Program scale = Program::compute(testShaders(), "particles_scale.comp");
