@@ -128,8 +128,8 @@ float Splatting::radius() const { return params_.f("radius"); }
 advection::FlowSpec Splatting::flow() const { return advection::flowFromParameters(params_); }
 
 bool Splatting::fixedPoint() const {
-  const std::string& a = params_.choice("atomics");
-  return a == "fixed" || (a == "auto" && !atomics_.floatAdd);
+  // atomics=float chosen live where float atomics are missing gets fixed point, with a notice.
+  return params_.choice("atomics") == "fixed" || !atomics_.floatAdd;
 }
 
 double Splatting::dt() const {
@@ -232,11 +232,11 @@ void Splatting::accumulateAtomics() {
   add.set("u_count", int(particles_.size()));
   add.set("u_cells", n_);
   add.set("u_radius", radius());
-  add.set("u_mass", params_.f("mass"));
   add.set("u_kernel", int(kernel()));
   sf::gl::dispatchCompute(int(particles_.size()), 1, 1, 64);
   resolve.use();
   resolve.set("u_cells", n_);
+  resolve.set("u_mass", params_.f("mass"));
   splat_.bindImage(0, GL_WRITE_ONLY);
   sf::gl::dispatchCompute(n_, n_, 1, 8, 8);
 }
@@ -307,15 +307,20 @@ void Splatting::splat(Method m) {
 }
 
 void Splatting::step() {
-  // method and motion switch live: the pass list changes, the particles stay.
-  const Method wanted = Method(params_.i("method"));
+  // method and motion switch live: the pass list changes, the particles stay. A method the
+  // context cannot run is refused with a notice (status()), and the one running goes on.
+  Method wanted = Method(params_.i("method"));
   const bool moving = params_.choice("motion") == "flow";
+  notice_.clear();
   if (wanted != Method::Rasterizer && !atomics_.compute) {
     notice_ = std::string("method=") + name(wanted) + " is off: " + atomics_.why;
-  } else if (wanted != method_ || moving != moving_) {
+    wanted = method_;
+  } else if (wanted == Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd) {
+    notice_ = "atomics=float is off: this context lacks GL_NV_shader_atomic_float; adding in fixed point";
+  }
+  if (wanted != method_ || moving != moving_) {
     method_ = wanted;
     moving_ = moving;
-    notice_.clear();
     buildPasses();
   }
   stepDt_ = dt();

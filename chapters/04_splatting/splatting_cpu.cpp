@@ -72,30 +72,29 @@ GridState normalise(const Splat& s) {
 }
 // [/listing]
 
-std::int32_t toFixed(float value) { return std::int32_t(std::lround(double(value) * kFixedScale)); }
+std::int32_t toFixed(float value) { return std::int32_t(std::floor(value * float(kFixedScale) + 0.5f)); }
 float fromFixed(std::int32_t sum) { return float(double(sum) / kFixedScale); }
 
 Splat splatFixed(const Points& x, const Points& u, float mass, Kernel kernel, float l, int n) {
-  std::vector<std::int64_t> sums(size_t(4) * n * n, 0);  // 64 bits: an overflow of 32 shows as a mismatch
+  std::vector<std::int64_t> sums(size_t(3) * n * n, 0);  // 64 bits: an overflow of 32 shows as a mismatch
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
       for (Eigen::Index p = 0; p < x.rows(); ++p) {
         const float w = kernelW(kernel, cellDistance(i, j, x(p, 0), x(p, 1), n), l);
         if (w <= 0.0f) continue;
-        std::int64_t* c = &sums[(size_t(j) * n + i) * 4];
+        std::int64_t* c = &sums[(size_t(j) * n + i) * 3];
         c[0] += toFixed(w);
         c[1] += toFixed(w * u(p, 0));
         c[2] += toFixed(w * u(p, 1));
-        c[3] += toFixed(mass * w);
       }
   Splat s = zeros(n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const std::int64_t* c = &sums[(size_t(j) * n + i) * 4];
+      const std::int64_t* c = &sums[(size_t(j) * n + i) * 3];
       s.weight(j, i) = float(double(c[0]) / kFixedScale);
       s.momentumU(j, i) = float(double(c[1]) / kFixedScale);
       s.momentumV(j, i) = float(double(c[2]) / kFixedScale);
-      s.density(j, i) = float(double(c[3]) / kFixedScale);
+      s.density(j, i) = mass * s.weight(j, i);  // as resolve.comp: every particle has mass m
     }
   return s;
 }

@@ -78,17 +78,20 @@ GridState normalise(const Splat& splat);
 // to a multiple of 1 / kFixedScale (int32 atomicAdd), the sum converted back to float.
 //   - error: a cell that K contributions reach is off by at most K / (2 kFixedScale) (half a
 //     unit each), plus the float conversion, |sum| 2^-24 relative;
-//   - overflow: every channel's sum must stay below kFixedLimit = 2^31 / kFixedScale = 32768 in
-//     magnitude (a weight of 32768: ~1600 particles per cell at l = 6; a momentum of 32768
-//     domain/s); the program keeps particles_per_cell and the speeds well inside it.
+//   - overflow: the weight and momentum sums must stay below kFixedLimit = 2^31 / kFixedScale
+//     = 32768 in magnitude. A region filled with ppc particles a cell has a weight of
+//     0.80 ppc l^2 (exponential), at most 0.80 * 16 * 36 = 460 with the parameters' limits, and
+//     a momentum of that times the speed: speeds below 70 domain units per second stay inside.
+//     The density is not summed in integers: it is m times the weight (every particle has mass
+//     m), made after the sum, so a heavy particle cannot overflow it.
 constexpr double kFixedScale = 65536.0;  // 2^16
 constexpr double kFixedLimit = 32768.0;  // 2^15
-// One contribution as the shader rounds it (round half away from zero, GLSL's round may
-// choose either way at exactly .5; the error bound holds for both).
+// One contribution as the shader rounds it: floor(value * kFixedScale + 0.5) in float, to the
+// nearest integer (halves upwards).
 std::int32_t toFixed(float value);
 float fromFixed(std::int32_t sum);
 // The direct sum done in those integers, contribution by contribution: what the fixed-point
-// atomics give, exactly (integer addition is exact and order-free).
+// atomics give, exactly (integer addition is exact and order-free); density = mass * weight.
 Splat splatFixed(const Points& positions, const Points& velocities, float mass, Kernel kernel, float l, int n);
 
 // [listing seed-cpu]

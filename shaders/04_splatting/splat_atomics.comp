@@ -1,6 +1,8 @@
 #version 430 core
 // The atomics splat (OpenGL 4.3): one invocation per particle adds its kernel into every cell of
-// its disk in a storage buffer of 4 values a cell (weight, momentum u, v, density), x fastest.
+// its disk in a storage buffer of 4 values a cell (weight, momentum u, v; the fourth is left for
+// resolve.comp, which makes the density m * weight: one atomic fewer a cell, and no overflow of
+// a heavy particle's density in fixed point), x fastest.
 // FIXED_POINT 0: float atomicAdd (GL_NV_shader_atomic_float). FIXED_POINT 1: each contribution
 // rounded to a multiple of 1 / FIXED_SCALE and added as an int32 (splatting_cpu.h: the error
 // and the overflow bound). The order of float additions is whatever the threads make it: the
@@ -21,7 +23,6 @@ layout(std430, binding = 4) buffer Sums { int sums[]; };
 uniform int u_count;
 uniform int u_cells;
 uniform float u_radius;
-uniform float u_mass;
 uniform int u_kernel;
 
 void add(int index, float value) {
@@ -48,6 +49,5 @@ void main() {
             add(cell, w);
             add(cell + 1, w * u.x);
             add(cell + 2, w * u.y);
-            add(cell + 3, u_mass * w);
         }
 }

@@ -105,7 +105,8 @@ TEST_P(TwinTest, SplatMatchesTheDirectSum) {
     const Grid* q[] = {&fixedCpu.weight, &fixedCpu.momentumU, &fixedCpu.momentumV, &fixedCpu.density};
     const Grid K = contributions(x, sim->kernel(), sim->radius(), n);
     for (int k = 0; k < 4; ++k) {
-      EXPECT_TRUE(((*g[k] - *q[k]).abs() <= K / 65536.0f + 1e-6f).all()) << names[k] << ": GPU integers against the twin's";
+      // (The density is mass times the weight on both sides: its float product may round apart, 2e-6 relative.)
+      EXPECT_TRUE(((*g[k] - *q[k]).abs() <= K / 65536.0f + 2e-6f * q[k]->abs() + 1e-6f).all()) << names[k] << ": GPU integers against the twin's";
       // The stated quantisation bound, on the twin: the integer sum against the float one.
       EXPECT_TRUE(((*q[k] - *e[k]).abs() <= K / 131072.0f + 2e-6f * e[k]->abs() + 1e-6f).all()) << names[k] << ": the bound of splatting_cpu.h";
     }
