@@ -15,13 +15,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
               "semi-lagrangian: one pass, smears; maccormack, bfecc: 3 or 4 passes, sharper").rebuilds();
   p.addBool("limiter", true, "clamp maccormack/bfecc to the range of the cells at the departure point (no new extremes)");
-  p.addChoice("flow", "rotation", {"translation", "rotation", "vortex", "deformation"},
-              "the prescribed velocity: uniform, solid-body turn, LeVeque's vortex, the vortex reversing at T/2");
-  p.addFloat("period", 6.283185307179586, 0.1, 100, "s",
-             "T: one revolution (rotation), back to the start (deformation), a run's length (others)");
-  p.addFloat("translation_u", 0.5, -4, 4, "domain/s", "x velocity of the translation flow");
-  p.addFloat("translation_v", 0.25, -4, 4, "domain/s", "y velocity of the translation flow");
-  p.addFloat("cfl", 1, 0.05, 8, "cells/step", "largest |u| dt/dx; dt = T/N for the fewest steps N within it");
+  declareFlowParameters(p);
   p.addInt("resolution", 128, 16, 1024, "cells", "grid cells across the unit square").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addChoice("sampling", "bilinear", {"bilinear", "hardware"},
@@ -129,8 +123,7 @@ Advection::Advection(const sf::app::Setup& s)
 }
 
 FlowSpec Advection::flow() const {
-  return {Flow(params_.i("flow")), params_.number("period"), params_.number("translation_u"),
-          params_.number("translation_v")};
+  return flowFromParameters(params_);
 }
 
 int Advection::stepsPerPeriod() const {
@@ -140,6 +133,16 @@ int Advection::stepsPerPeriod() const {
 }
 
 double Advection::dt() const { return params_.number("period") / stepsPerPeriod(); }
+
+void fillFlowVelocity(const Program& velocityPass, Field& velocity, const FlowSpec& f, double t) {
+  velocityPass.use();
+  velocityPass.set("u_flow", int(f.kind));
+  velocityPass.set("u_time", float(t));
+  velocityPass.set("u_period", float(f.period));
+  velocityPass.set("u_translation", float(f.u), float(f.v));
+  velocityPass.set("u_cells", float(velocity.width()));
+  sf::gl::drawFullscreen(velocity);
+}
 
 std::string Advection::status() const {
   const int steps = stepsPerPeriod();
@@ -154,13 +157,7 @@ void Advection::fillVelocity(double t) {
   const FlowSpec f = flow();
   // A steady flow is filled once; the deformation changes every step.
   if (f == filledFlow_ && (f.kind != Flow::Deformation || t == filledTime_) && filledTime_ >= 0) return;
-  velocityPass_.use();
-  velocityPass_.set("u_flow", int(f.kind));
-  velocityPass_.set("u_time", float(t));
-  velocityPass_.set("u_period", float(f.period));
-  velocityPass_.set("u_translation", float(f.u), float(f.v));
-  velocityPass_.set("u_cells", float(n_));
-  sf::gl::drawFullscreen(velocity_);
+  fillFlowVelocity(velocityPass_, velocity_, f, t);
   filledFlow_ = f;
   filledTime_ = t;
 }
