@@ -12,6 +12,7 @@ row 0 at the bottom); the drawings put y up, so the SVG's y-down coordinates are
 """
 import math
 import os
+import random
 import sys
 
 INK = "#1d1d1f"
@@ -234,9 +235,126 @@ def ping_pong():
     return d
 
 
+def kernel_w(r, l):
+    """The paper's kernel [GV12, eq. 8], zero at and beyond r = l."""
+    return (math.exp(1 - r / l) - 1) / (math.e - 1) if r < l else 0.0
+
+
+def splat_support():
+    """One particle's support disc over the cell centres it reaches, with W at each, and the
+    square a rasterizer draws around it (every pixel of the square runs the fragment shader)."""
+    n, l = 9, 3.0
+    px, py = 4.3, 4.6
+    d = Drawing(0, -1.3, n + 4.4, n, unit=52, margin=16, title="One particle's support over the cell centres")
+    grid(d, n, n, fill="#fdfdfb")
+    # The point sprite: a square of side 2l centred on the particle, clipped to the cells it covers.
+    d.rect(px - l, py - l, 2 * l, 2 * l, fill="#f6e7c1", stroke=AMBER, width=1.5, extra='fill-opacity="0.45"')
+    d.items.append(f'<circle cx="{d.X(px)}" cy="{d.Y(py)}" r="{l * d.unit:.2f}" fill="#d6e4f2" fill-opacity="0.6" '
+                   f'stroke="{BLUE}" stroke-width="1.8"/>')
+    for i in range(n):
+        for j in range(n):
+            x, y = i + 0.5, j + 0.5
+            w = kernel_w(math.hypot(x - px, y - py), l)
+            if w > 0:
+                d.dot(x, y, r=2.5 + 4 * w, fill=RED)
+                d.text(x, y + 0.2, f"{w:.2f}", size=10)
+            else:
+                d.dot(x, y, r=2, fill=GRID)
+    touched = sum(kernel_w(math.hypot(i + 0.5 - px, j + 0.5 - py), l) > 0 for i in range(n) for j in range(n))
+    d.dot(px, py, r=5.5, fill=INK)
+    d.line(px, py, px + l * math.cos(0.5), py + l * math.sin(0.5), stroke=BLUE, width=1.5, arrow=True)
+    d.text(px + (l + 0.3) * math.cos(0.5), py + (l + 0.3) * math.sin(0.5), "l", size=16, fill=BLUE,
+           style='font-style="italic" font-weight="bold"')
+    x = n + 0.3
+    d.text(x, 8.3, "particle x_j at (4.3, 4.6)", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 7.9, "support radius l = 3 cells", size=12, anchor="start", fill=BLUE)
+    d.text(x, 7.3, "at each cell centre x_i:", size=12, anchor="start")
+    d.text(x, 6.9, "W(‖x_i − x_j‖, l) =", size=12, anchor="start", fill=RED)
+    d.text(x, 6.5, "(e^(1 − r/l) − 1) / (e − 1)", size=12, anchor="start", fill=RED)
+    d.text(x, 6.1, "(grey: r ≥ l, W = 0)", size=12, anchor="start")
+    d.text(x, 5.3, "the rasterizer's square", size=12, anchor="start", fill=AMBER, style='font-weight="bold"')
+    d.text(x, 4.9, "(2l × 2l): every cell in it", size=12, anchor="start")
+    d.text(x, 4.5, "runs the fragment shader;", size=12, anchor="start")
+    d.text(x, 4.1, "those outside the disc", size=12, anchor="start")
+    d.text(x, 3.7, "add 0 (1 − π/4 ≈ 21 %)", size=12, anchor="start")
+    d.text(n / 2, -0.5, f"{touched} cell centres here, about π l² ≈ 28: a splat's cost grows with l²", size=12)
+    d.text(n / 2, -1.0, "(the values are rounded to two digits)", size=11, fill=GRID)
+    return d
+
+
+def scatter_gather():
+    """Scatter (each particle adds to the cells around it) against gather (each cell sums the
+    particles around it, found through bins of a counting sort)."""
+    n, l, side = 9, 1.8, 2  # cells a panel, the support radius, a bin's side (>= l) in cells
+    d = Drawing(0, -1.9, 2 * n + 1.4, n + 0.5, unit=36, margin=14, title="Scatter against gather")
+    rng = random.Random(4)
+    particles = [(round(rng.uniform(0.2, n - 0.2), 2), round(rng.uniform(0.2, n - 0.2), 2)) for _ in range(30)]
+
+    def panel(x0, title, lines):
+        for i in range(n):
+            for j in range(n):
+                d.rect(x0 + i, j, 1, 1, fill="#fdfdfb")
+        d.text(x0 + n / 2, -0.55, title, size=14, style='font-weight="bold"')
+        for k, line in enumerate(lines):
+            d.text(x0 + n / 2, -1.05 - 0.42 * k, line, size=11)
+
+    def disc(x, y, fill):
+        d.items.append(f'<circle cx="{d.X(x)}" cy="{d.Y(y)}" r="{l * d.unit:.2f}" fill="{fill}" fill-opacity="0.6" '
+                       f'stroke="{BLUE}" stroke-width="1.5"/>')
+
+    def arrow(xa, ya, xb, yb):  # from a to b, stopping short of b's dot
+        r = math.hypot(xb - xa, yb - ya)
+        d.line(xa, ya, xb - (xb - xa) * 0.14 / r, yb - (yb - ya) * 0.14 / r, stroke=RED, width=1.3, arrow=True)
+
+    # Scatter: one particle writes into every cell centre of its disc.
+    panel(0, "scatter (splat): particle → cells", ["each particle adds its W to the cells it covers;",
+                                                   "two particles may add to one cell at the same time"])
+    sx, sy = 4.3, 4.6
+    disc(sx, sy, "#d6e4f2")
+    for i in range(n):
+        for j in range(n):
+            x, y = i + 0.5, j + 0.5
+            inside = math.hypot(x - sx, y - sy) < l
+            if inside:
+                arrow(sx, sy, x, y)
+            d.dot(x, y, r=3 if inside else 2, fill=RED if inside else GRID)
+    for p in particles:
+        d.dot(*p, r=3.5, fill="#8a8f96")
+    d.dot(sx, sy, r=5, fill=INK)
+
+    # Gather: one cell centre reads every particle within l; it looks for them in the 3 x 3 bins
+    # around its own, so it tests every particle there and keeps those inside its disc.
+    x0 = n + 1.4
+    panel(x0, "gather: cell ← particles", ["each cell sums the particles within l, looked for in the",
+                                          "3 × 3 bins around its own (particles sorted into bins first)"])
+    cx, cy = 4.5, 4.5
+    b0 = (math.floor(cx / side) - 1) * side
+    d.rect(x0 + b0, b0, 3 * side, 3 * side, fill="#f6e7c1", stroke="none", extra='fill-opacity="0.5"')
+    for bx in range(0, n, side):
+        for by in range(0, n, side):
+            d.rect(x0 + bx, by, min(side, n - bx), min(side, n - by), stroke=AMBER, width=1.2, extra='stroke-dasharray="5 3"')
+    disc(x0 + cx, cy, "#dcefd8")
+    for i in range(n):
+        for j in range(n):
+            d.dot(x0 + i + 0.5, j + 0.5, r=2, fill=GRID)
+    for px, py in particles:
+        tested = b0 <= px < b0 + 3 * side and b0 <= py < b0 + 3 * side
+        if math.hypot(px - cx, py - cy) < l:
+            arrow(x0 + px, py, x0 + cx, cy)
+            d.dot(x0 + px, py, r=4, fill=INK)
+        elif tested:
+            d.items.append(f'<circle cx="{d.X(x0 + px)}" cy="{d.Y(py)}" r="3.5" fill="#fdfdfb" stroke="{INK}" stroke-width="1.3"/>')
+        else:
+            d.dot(x0 + px, py, r=3.5, fill="#c9ccd1")
+    d.dot(x0 + cx, cy, r=5, fill=RED)
+    d.text(x0 + n / 2, n + 0.25, "dashed: bins of 2 × 2 cells; open dots: tested, too far", size=11, fill=INK)
+    return d
+
+
 DIAGRAMS = {"stencil.svg": lambda: stencil(False), "stencil-weights.svg": lambda: stencil(True),
             "cell-centres.svg": cell_centres, "backtrace.svg": backtrace,
-            "bilinear.svg": bilinear, "ping-pong.svg": ping_pong}
+            "bilinear.svg": bilinear, "ping-pong.svg": ping_pong,
+            "splat-support.svg": splat_support, "scatter-gather.svg": scatter_gather}
 
 
 def main():
