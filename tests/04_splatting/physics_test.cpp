@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/paths.h"
 #include "splatting.h"
 #include "support/gl_environment.h"
 #include "support/solver_fixture.h"
@@ -53,12 +54,18 @@ struct Fixture : sf::test::SolverFixture<Splatting> {
   }
 };
 
-// Whether this context can run a way; the reason when it cannot.
+// Whether this context can run a way; the reason when it cannot, said once per test (llvmpipe
+// has all three: a context without them tests fewer, and says so).
 bool available(Splatting& sim, const Way& way, std::string* why) {
   if (way.method == Method::Rasterizer) return true;
-  if (!sim.atomics().compute) return *why = "no compute shaders: " + sim.atomics().why, false;
-  if (way.atomics == "float" && !sim.atomics().floatAdd) return *why = "no GL_NV_shader_atomic_float", false;
-  return true;
+  if (!sim.atomics().compute) *why = "no compute shaders: " + sim.atomics().why;
+  else if (way.atomics == "float" && !sim.atomics().floatAdd) *why = "no GL_NV_shader_atomic_float";
+  else return true;
+  static std::string said;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  if (said != test + way.label) std::printf("[   NOTE   ] %s not tested here: %s\n", way.label.c_str(), why->c_str());
+  said = test + way.label;
+  return false;
 }
 
 // The splat of `x`, `u` by `way`, with the solver's parameters as they are.
@@ -78,15 +85,20 @@ struct Expected {
 Expected expectedSums(const Points& x, const Points& u, const std::string& kernel, double l) {
   Expected e;
   for (auto* v : {&e.weight, &e.momentumU, &e.momentumV, &e.reach}) v->assign(size_t(kN) * kN, 0.0);
-  for (int p = 0; p < x.rows(); ++p)
-    for (int j = 0; j < kN; ++j)
-      for (int i = 0; i < kN; ++i) {
-        const double r = std::hypot(i + 0.5 - double(x(p, 0)) * kN, j + 0.5 - double(x(p, 1)) * kN);
+  for (int p = 0; p < x.rows(); ++p) {
+    const double px = double(x(p, 0)) * kN, py = double(x(p, 1)) * kN;  // in cells
+    // Only the cells within l + 1 of the particle can be reached (the rest would add W = 0).
+    const int i0 = int(std::max(0.0, std::floor(px - l - 1))), i1 = int(std::min(kN - 1.0, std::ceil(px + l + 1)));
+    const int j0 = int(std::max(0.0, std::floor(py - l - 1))), j1 = int(std::min(kN - 1.0, std::ceil(py + l + 1)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const double r = std::hypot(i + 0.5 - px, j + 0.5 - py);
         const double w = formulaW(kernel, r, l);
         if (w <= 0) continue;
         const size_t k = size_t(j) * kN + i;
         e.weight[k] += w, e.momentumU[k] += w * u(p, 0), e.momentumV[k] += w * u(p, 1), e.reach[k] += 1;
       }
+  }
   return e;
 }
 
@@ -274,7 +286,7 @@ TEST(SplatPhysics, UniformVelocityIsReproducedAboveTheGuardAndZeroBelow) {
   randomParticles(300, 0.3, 0.6, 5, &x, &unused);  // a patch of 19 x 19 cells and empty cells around it
   for (const auto& [u0, v0] : {std::pair<float, float>{0.5f, -0.25f}, {0.3f, -0.45f}}) {
     const Points u = constantVelocity(x.rows(), u0, v0);
-    Fixture f({"kernel=exponential", "radius=2"});
+    Fixture f({"kernel=exponential", "radius=2", "mass=0.3"});  // m != 1: a velocity divided by the density is wrong
     auto sim = f.make();
     const Expected e = expectedSums(x, u, "exponential", 2);
     for (const Way& way : kWays) {
@@ -383,18 +395,93 @@ TEST(SplatPhysics, ParticlesOutsideOnTheEdgesAndInOneCellSplatOnlyInside) {
   }
 }
 
+// ---- fixed point: the stated error ----------------------------------------------------------------
+
+// Fixed point rounds each contribution to the nearest multiple of 1/S (S = 65536, the header's
+// kFixedScale): one particle's splat is then within half a unit, 1/(2S) = 7.6e-6, of W, at every
+// cell. The particle sits at (20.25, 30.75) cells, exact in fp32 in domain units and in cells, so
+// the shader's own W is good to ~1e-7 (exp of an argument below 1, distances below 4): 1e-6 is
+// allowed on top. Truncating instead of rounding errs by up to a whole unit, 1.5e-5, and a
+// coarser scale by more: both break the bound that the first test's 2e-5 would let through.
+TEST(SplatPhysics, FixedPointIsWithinHalfAUnitOfTheKernel) {
+  const Points x = inCells({{20.25, 30.75}});
+  const Points u = constantVelocity(1, 0.25f, -0.5f);
+  Fixture f({"kernel=exponential", "radius=3", "mass=0.75"});
+  auto sim = f.make();
+  const Way fixed = kWays[2];
+  std::string why;
+  if (!available(*sim, fixed, &why)) GTEST_SKIP() << why;
+  Splat s;
+  splatBy(f, *sim, fixed, x, u, &s);
+  const double unit = 1.0 / 65536, allowed = unit / 2 + 1e-6;
+  double worst = 0;
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      const double w = paperW(std::hypot(i + 0.5 - 20.25, j + 0.5 - 30.75), 3);
+      worst = std::max({worst, std::abs(s.weight(j, i) - w), std::abs(s.momentumU(j, i) - 0.25 * w),
+                        std::abs(s.momentumV(j, i) + 0.5 * w), std::abs(s.density(j, i) - 0.75 * w)});
+    }
+  EXPECT_LE(worst, allowed) << "fixed point is off by more than half of its unit 1/65536";
+  // ...and it is fixed point: values are multiples of the unit (a float method would not be).
+  const double scaled = s.weight(30, 21) * 65536.0;
+  EXPECT_EQ(scaled, std::round(scaled)) << "the weight " << s.weight(30, 21) << " is not a multiple of 1/65536";
+}
+
+// ---- seeding: particles per cell, inside the shapes, jittered ---------------------------------
+
+// The dam scene's box ([0, 0.4] x [0, 0.6]) at 64^2, three particles a cell: every particle lies
+// inside the box; each cell wholly inside it (25 x 38 of them) holds exactly three, no cell more;
+// and inside its cell a particle is uniform and independent in x and y (mean 1/2, variance
+// 1/12, no correlation: over 2850 particles the standard errors are 0.005, 0.002 and 0.02, so
+// 0.03, 0.01 and 0.1 are allowed). Particles at the cell centres, the same random number for x
+// and y, or one particle a cell all fail.
+TEST(SeedingPhysics, ParticlesPerCellJitteredInsideTheShapes) {
+  Fixture f({"particles_per_cell=3"});
+  f.scene = sf::app::Scene::load(sf::sourceRoot() / "chapters/04_splatting/scenes/dam.toml");
+  auto sim = f.make(3);
+  const Points x = sim->particles().positions();
+  std::vector<int> count(size_t(kN) * kN, 0);
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  int interior = 0;
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    const double px = x(p, 0), py = x(p, 1);
+    ASSERT_TRUE(px >= 0 && px <= 0.4 && py >= 0 && py <= 0.6) << "particle " << p << " at (" << px << ", " << py << ") is outside the box";
+    const int i = int(px * kN), j = int(py * kN);
+    ++count[size_t(j) * kN + i];
+    if (i >= 25 || j >= 38) continue;
+    const double fx = px * kN - i - 0.5, fy = py * kN - j - 0.5;  // the offset from the cell centre
+    ++interior, sx += fx, sy += fy, sxx += fx * fx, syy += fy * fy, sxy += fx * fy;
+  }
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      if (i < 25 && j < 38) {
+        EXPECT_EQ(count[size_t(j) * kN + i], 3) << "cell (" << i << ", " << j << ") is inside the box";
+      } else {
+        EXPECT_LE(count[size_t(j) * kN + i], 3) << "cell (" << i << ", " << j << ")";
+      }
+    }
+  ASSERT_EQ(interior, 25 * 38 * 3);
+  const double n = interior;
+  EXPECT_NEAR(sx / n, 0.0, 0.03) << "mean x offset from the cell centre";
+  EXPECT_NEAR(sy / n, 0.0, 0.03) << "mean y offset from the cell centre";
+  EXPECT_NEAR(sxx / n, 1.0 / 12, 0.01) << "variance of x in its cell (uniform: 1/12)";
+  EXPECT_NEAR(syy / n, 1.0 / 12, 0.01) << "variance of y in its cell (uniform: 1/12)";
+  EXPECT_NEAR(sxy / n / (1.0 / 12), 0.0, 0.1) << "correlation of x and y in their cell";
+}
+
 // ---- determinism ----------------------------------------------------------------------------------
 
 // A fixed seed gives the same particles and the same splat: two solvers built with seed 7 from
-// the chapter's default scene agree bit for bit (the rasterizer blends in primitive order, and
+// the dam scene's shapes agree bit for bit (the rasterizer blends in primitive order, and
 // fixed point adds integers, whose sum does not depend on the order); seed 8 gives other
 // particles. Float atomics add in the order threads arrive, so there two runs may differ in
 // the last bits: within 1e-5 of the largest weight.
 TEST(SplatDeterminism, AFixedSeedGivesTheSameSplat) {
   Fixture f({"kernel=exponential", "radius=3", "particles_per_cell=2"});
+  f.scene = sf::app::Scene::load(sf::sourceRoot() / "chapters/04_splatting/scenes/dam.toml");  // its shapes; the fixture's params
   auto first = f.make(7), second = f.make(7), other = f.make(8);
   const Points x1 = first->particles().positions(), x2 = second->particles().positions(), x3 = other->particles().positions();
-  ASSERT_GT(x1.rows(), 100) << "the default scene seeds particles";
+  ASSERT_GT(x1.rows(), 1000) << "the dam's box seeds 0.24 x 64^2 x 2 particles";
   ASSERT_EQ(x1.rows(), x2.rows());
   EXPECT_TRUE((x1 == x2).all()) << "seed 7 twice: the same positions";
   EXPECT_FALSE(x1.rows() == x3.rows() && (x1 == x3).all()) << "seed 8: other positions";
@@ -444,7 +531,8 @@ TEST(SplatDeterminism, FixedPointDoesNotDependOnTheParticleOrder) {
     }
     // The rasterizer adds in the order it is given: reordered, some float sum must change in its
     // last bits, or this test could not tell integer sums from float ones.
-    if (way.method == Method::Rasterizer)
+    if (way.method == Method::Rasterizer) {
       EXPECT_FALSE((a.weight == b.weight).all()) << "the shuffle reordered no float addition";
+    }
   }
 }
