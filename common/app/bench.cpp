@@ -177,11 +177,15 @@ int run(int argc, char** argv, const Info& info, const std::function<Table(Bench
           << "# gl_version " << gl.version << " (" << gl.platform << ")\n"
           << "# timing median of " << o.repeats << " runs after " << o.warmup << " warm-up runs"
           << (o.quick ? ", quick" : "") << "\n";
+    for (const std::string& line : table.notes()) about << "# note " << line << "\n";
     std::cout << "bench " << info.id << ": " << info.title << "\n"
               << "renderer: " << gl.renderer << ", OpenGL " << gl.version << " (" << gl.platform << ")\n"
               << "median of " << o.repeats << " runs after " << o.warmup << " warm-up runs" << (o.quick ? " (quick)" : "")
               << "\n\n"
-              << table.text() << std::flush;
+              << table.text();
+    if (!table.notes().empty()) std::cout << "\n";
+    for (const std::string& line : table.notes()) std::cout << line << "\n";
+    std::cout << std::flush;
     if (!o.out.empty()) {
       const auto file = o.out / (info.id + ".csv");
       writeFileAtomically(file, about.str() + table.csv());

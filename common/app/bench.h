@@ -31,6 +31,11 @@ class Table {
   const std::vector<std::string>& columns() const { return columns_; }
   const std::vector<std::vector<Cell>>& rows() const { return rows_; }
 
+  // A finding worked out from the rows ("from radius 3 on, the rasterizer is the fastest"), one
+  // line of text: printed under the table and written as a '# note ' line above the CSV's header.
+  void note(std::string line) { notes_.push_back(std::move(line)); }
+  const std::vector<std::string>& notes() const { return notes_; }
+
   // Aligned plain text for the terminal: numbers to 4 significant digits, right-aligned.
   std::string text() const;
   // CSV: a header line of the column names, then the rows, numbers to 6 significant digits (%g).
@@ -39,6 +44,7 @@ class Table {
  private:
   std::vector<std::string> columns_;
   std::vector<std::vector<Cell>> rows_;
+  std::vector<std::string> notes_;
 };
 
 struct Options {
