@@ -6,3 +6,7 @@ target_link_libraries(ch04 PUBLIC ch01)  # chapter 01's flows, velocity pass and
 
 add_executable(ch04_splatting main.cpp)
 target_link_libraries(ch04_splatting PRIVATE ch04)
+
+# Its benchmark: what a splat costs, each method against radius and particle count (./course bench 04).
+add_executable(bench04_splatting bench.cpp)
+target_link_libraries(bench04_splatting PRIVATE ch04)

@@ -1,0 +1,203 @@
+// Chapter 04's benchmark: what a splat costs, by method, radius and particle count.
+//
+// One splat is the accumulation pass of a method — every particle's kernel added into the
+// "splat" field — timed alone (GL_TIME_ELAPSED, median of several runs); the normalise pass
+// after it is a full-grid pass whose cost does not depend on the particles, timed once per grid
+// and reported beside it (normalise_ms). The methods:
+//   rasterizer     a geometry-shader quad of (2l + 1)^2 cells per particle, additive blending:
+//                  bounded by fill rate, the fragments shaded and blended (~(2l + 1)^2 N)
+//   atomics-float  a compute invocation per particle, float atomicAdd into every cell of its disk
+//   atomics-fixed  the same with int32 atomics (fixed point, 1/65536): order-free sums
+// Atomics are bounded by the atomic adds (4 per cell reached, ~pi l^2 N) and by contention:
+// invocations that add to the same cell at once wait for each other, so a dense clump of
+// particles costs more than the same number spread out. The `layout` column says which:
+//   uniform   particles uniform over the whole domain (N / n^2 per cell on average)
+//   clump     the same number in a disk of radius 0.1 at the centre (~32 a cell at 65,536)
+//
+//   ./course bench 04            256^2; radius 1 to 5 at 16k, 65k, 262k and 1M particles
+//   ./course bench 04 --quick    256^2; radius 1 to 5 at 16k particles, radius 3 at 65k, and
+//                                the median of 3 runs: a quarter of a minute on llvmpipe
+//
+// The notes under the table say, for each particle count, which method is the fastest at each
+// radius and where one overtakes another, and the time of the paper's configuration (65,536
+// particles at radius 3 on 256^2) against chapter 05's budget of 15 ms a splat, which lets the
+// liquid run at 30 steps a second. A target, measured here and never asserted by a test.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/bench.h"
+#include "splatting.h"
+
+namespace bench = sf::app::bench;
+using splatting::Points;
+
+namespace {
+
+constexpr int kGrid = 256;             // the paper's 2D liquid grid
+constexpr double kBudgetMs = 15;       // chapter 05's splat budget at 30 steps a second
+constexpr int kPaperParticles = 65536; // the paper's 2D liquid: 65k particles, radius 3
+constexpr double kPaperRadius = 3;
+
+struct Way {
+  std::string name;  // the `method` column
+  splatting::Method method;
+  std::string atomics;  // the `atomics` parameter ("" for the rasterizer)
+};
+
+// The chapter's solver, as `./course run 04` builds it, with no scene: the benchmark gives it its
+// particles (setParticles) and calls the accumulation pass of the method alone.
+struct Solver {
+  sf::app::Registry params;
+  sf::app::Scene scene;
+  std::unique_ptr<splatting::Splatting> sim;
+
+  Solver(bench::Bench& b, const Way& way) {
+    splatting::declareParameters(params);
+    params.setNumber("resolution", kGrid);
+    params.set("motion", "still");
+    params.set("method", splatting::name(way.method));
+    if (!way.atomics.empty()) params.set("atomics", way.atomics);
+    sim = std::make_unique<splatting::Splatting>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+  }
+  const sf::gl::Pass& accumulate() const {
+    return bench::findPass(sim->passes(), sim->method() == splatting::Method::Rasterizer ? "splat rasterizer" : "splat atomics");
+  }
+};
+
+// N particles from a fixed generator: uniform over the domain, or in a disk of radius 0.1 about
+// the centre; velocities uniform in [-1, 1) (they cost the same whatever they are).
+void particles(const std::string& layout, int n, Points* x, Points* u) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> unit(0, 1), speed(-1, 1);
+  *x = Points(n, 2), *u = Points(n, 2);
+  for (int p = 0; p < n; ++p) {
+    if (layout == "uniform") {
+      (*x)(p, 0) = unit(rng), (*x)(p, 1) = unit(rng);
+    } else {  // uniform in the disk: radius sqrt(uniform) keeps the density flat
+      const float r = 0.1f * std::sqrt(unit(rng)), a = 6.2831853f * unit(rng);
+      (*x)(p, 0) = 0.5f + r * std::cos(a), (*x)(p, 1) = 0.5f + r * std::sin(a);
+    }
+    (*u)(p, 0) = speed(rng), (*u)(p, 1) = speed(rng);
+  }
+}
+
+struct Row {
+  std::string way, layout;
+  int count;
+  double radius, ms;
+};
+
+// For each count (uniform layout), the fastest method at each radius, and the radii where the
+// fastest changes: "65536 particles: atomics-fixed fastest at radius 1-2, rasterizer from 3 on".
+void noteCrossovers(bench::Table& table, const std::vector<Row>& rows) {
+  std::map<int, std::map<double, std::pair<std::string, double>>> fastest;  // count -> radius -> (way, ms)
+  for (const Row& r : rows) {
+    if (r.layout != "uniform") continue;
+    auto& best = fastest[r.count][r.radius];
+    if (best.first.empty() || r.ms < best.second) best = {r.way, r.ms};
+  }
+  for (const auto& [count, byRadius] : fastest) {
+    std::string line = std::to_string(count) + " particles, fastest:";
+    std::string current;
+    double from = 0, last = 0;
+    auto close = [&] {
+      char span[64];
+      if (from == last) std::snprintf(span, sizeof span, " %s at radius %g;", current.c_str(), from);
+      else std::snprintf(span, sizeof span, " %s at radius %g-%g;", current.c_str(), from, last);
+      line += span;
+    };
+    for (const auto& [radius, best] : byRadius) {
+      if (best.first != current) {
+        if (!current.empty()) close();
+        current = best.first, from = radius;
+      }
+      last = radius;
+    }
+    close();
+    line.pop_back();
+    table.note(line);
+  }
+}
+
+// The paper's configuration against the budget: the fastest method's time, and every method's.
+void noteBudget(bench::Table& table, const std::vector<Row>& rows) {
+  std::string each, best;
+  double bestMs = 0;
+  for (const Row& r : rows) {
+    if (r.layout != "uniform" || r.count != kPaperParticles || r.radius != kPaperRadius) continue;
+    char ms[64];
+    std::snprintf(ms, sizeof ms, "%s%s %.3g ms", each.empty() ? "" : ", ", r.way.c_str(), r.ms);
+    each += ms;
+    if (best.empty() || r.ms < bestMs) best = r.way, bestMs = r.ms;
+  }
+  if (best.empty()) return;
+  char line[320];
+  std::snprintf(line, sizeof line, "65536 particles at radius 3 on 256^2: fastest %s, %.3g ms a splat, %s the %g ms budget (%s)",
+                best.c_str(), bestMs, bestMs <= kBudgetMs ? "within" : "over", kBudgetMs, each.c_str());
+  table.note(line);
+}
+
+bench::Table measureAll(bench::Bench& b) {
+  bench::Table table({"method", "layout", "particles", "radius", "grid", "splat_ms", "splat_wall_ms", "ns_per_particle",
+                      "normalise_ms"});
+  const bool quick = b.options.quick;
+  // The uniform layout: every radius at every count (quick: at 16k, and the paper's radius at
+  // 65k); the clump at the paper's count and radius, where contention shows.
+  std::vector<std::tuple<std::string, int, double>> cases;
+  for (int count : quick ? std::vector<int>{16384} : std::vector<int>{16384, 65536, 262144, 1048576})
+    for (double radius : {1, 2, 3, 4, 5}) cases.push_back({"uniform", count, radius});
+  if (quick) cases.push_back({"uniform", kPaperParticles, kPaperRadius});
+  cases.push_back({"clump", kPaperParticles, kPaperRadius});
+
+  std::vector<Way> ways = {{"rasterizer", splatting::Method::Rasterizer, ""}};
+  const splatting::AtomicsSupport atomics = splatting::atomicsSupport(b.context.info());
+  if (atomics.floatAdd) ways.push_back({"atomics-float", splatting::Method::Atomics, "float"});
+  if (atomics.compute) ways.push_back({"atomics-fixed", splatting::Method::Atomics, "fixed"});
+  if (!atomics.compute) std::printf("bench04: no atomics rows: %s\n", atomics.why.c_str());
+
+  std::vector<Row> rows;
+  for (const Way& way : ways) {
+    Solver solver(b, way);
+    splatting::Splatting& sim = *solver.sim;
+
+    int loaded = -1;
+    std::string loadedLayout;
+    double normaliseMs = 0;
+    for (const auto& [layout, count, radius] : cases) {
+      if (count != loaded || layout != loadedLayout) {
+        Points x, u;
+        particles(layout, count, &x, &u);
+        sim.setParticles(x, u);
+        loaded = count, loadedLayout = layout;
+        normaliseMs = bench::measure(bench::findPass(sim.passes(), "normalise").run, b.options).gpuMs;  // ~1 ms: cheap
+      }
+      solver.params.setNumber("radius", radius);
+      // A million particles at radius 5 take seconds a splat on a CPU renderer: the largest
+      // counts are timed fewer times (the median of 5 after 1 warm-up run) to keep the full run
+      // within minutes, and quick mode takes the median of 3. Splats that long vary little.
+      bench::Options options = b.options;
+      if (count > kPaperParticles) options.repeats = std::min(options.repeats, 5), options.warmup = std::min(options.warmup, 1);
+      if (quick) options.repeats = std::min(options.repeats, 3);
+      const bench::Timing t = bench::measure(solver.accumulate().run, options);
+      rows.push_back({way.name, layout, count, radius, t.gpuMs});
+      table.add({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs});
+    }
+  }
+  noteCrossovers(table, rows);
+  noteBudget(table, rows);
+  return table;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run(argc, argv, {"04", "chapter 04, what a splat costs: each method against radius and particle count"},
+                    measureAll);
+}

@@ -1,0 +1,56 @@
+// The chapter 04 benchmark runs, names the device, writes a row for every method at every radius
+// and particle count of its quick mode, and notes the crossovers and the paper's configuration
+// against the budget. Timings are written, never judged: only that each is a positive number.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "support/csv.h"
+#include "support/run_command.h"
+
+TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
+  const std::string dir = sf::test::scratchDir();
+  const auto r = sf::test::runCommand(sf::test::program("bench04_splatting") + " --quick --warmup 0 --repeats 1 --out " + dir);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string csv = sf::test::readText(dir + "/04.csv");
+  const sf::test::Csv table = sf::test::parseCsv(csv);
+  const auto method = table.text("method"), layout = table.text("layout");
+  const auto particles = table.numbers("particles"), radius = table.numbers("radius"), ms = table.numbers("splat_ms");
+
+  const bool renderer = std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
+  EXPECT_TRUE(renderer) << csv;
+  // llvmpipe has compute shaders and float atomics: all three methods. A context without them
+  // has fewer, and the benchmark says so on its output.
+  const std::set<std::string> methods(method.begin(), method.end());
+  EXPECT_TRUE(methods.count("rasterizer")) << csv;
+  if (r.output.find("no atomics rows") == std::string::npos) {
+    EXPECT_TRUE(methods.count("atomics-fixed")) << csv;
+  }
+
+  std::set<std::tuple<std::string, double, double>> uniform;  // (method, particles, radius)
+  for (size_t k = 0; k < method.size(); ++k) {
+    EXPECT_TRUE(std::isfinite(ms[k]) && ms[k] > 0) << "row " << k << ": splat_ms " << ms[k];
+    if (layout[k] == "uniform") uniform.insert({method[k], particles[k], radius[k]});
+  }
+  // Quick mode: the cost against radius at 16k particles, and the paper's 65k at radius 3.
+  for (const std::string& m : methods) {
+    for (double l : {1.0, 2.0, 3.0, 4.0, 5.0}) EXPECT_TRUE(uniform.count({m, 16384.0, l})) << m << ", radius " << l << "\n" << csv;
+    EXPECT_TRUE(uniform.count({m, 65536.0, 3.0})) << m << ", 65536 particles at radius 3\n" << csv;
+  }
+  EXPECT_TRUE(std::find(layout.begin(), layout.end(), "clump") != layout.end()) << "the clumped layout, where contention shows";
+
+  // The notes: the fastest method per count, and the paper's configuration against 15 ms.
+  auto noted = [&](const std::string& start) {
+    return std::any_of(table.comments.begin(), table.comments.end(), [&](const std::string& c) { return c.rfind("note " + start, 0) == 0; });
+  };
+  EXPECT_TRUE(noted("16384 particles, fastest: ")) << csv;
+  EXPECT_TRUE(noted("65536 particles, fastest: ")) << csv;
+  EXPECT_TRUE(noted("65536 particles at radius 3 on 256^2: fastest ")) << csv;
+  EXPECT_NE(r.output.find("ms budget"), std::string::npos) << "the budget is printed too:\n" << r.output;
+}
+
+TEST(Bench04, BadFlagIsUsageError) {
+  EXPECT_EQ(sf::test::runCommand(sf::test::program("bench04_splatting") + " --warmup -1").exitCode, 2);
+}
