@@ -242,13 +242,15 @@ def kernel_w(r, l):
 
 def splat_support():
     """One particle's support disc over the cell centres it reaches, with W at each, and the
-    square a rasterizer draws around it (every pixel of the square runs the fragment shader)."""
+    square the chapter's geometry shader draws around it, of half side l + 1/2 (every cell of the
+    square runs the fragment shader)."""
     n, l = 9, 3.0
     px, py = 4.3, 4.6
     d = Drawing(0, -1.3, n + 4.4, n, unit=52, margin=16, title="One particle's support over the cell centres")
     grid(d, n, n, fill="#fdfdfb")
-    # The point sprite: a square of side 2l centred on the particle, clipped to the cells it covers.
-    d.rect(px - l, py - l, 2 * l, 2 * l, fill="#f6e7c1", stroke=AMBER, width=1.5, extra='fill-opacity="0.45"')
+    # The geometry shader's quad: half side l + 1/2 about the particle (splat.geom).
+    half = l + 0.5
+    d.rect(px - half, py - half, 2 * half, 2 * half, fill="#f6e7c1", stroke=AMBER, width=1.5, extra='fill-opacity="0.45"')
     d.items.append(f'<circle cx="{d.X(px)}" cy="{d.Y(py)}" r="{l * d.unit:.2f}" fill="#d6e4f2" fill-opacity="0.6" '
                    f'stroke="{BLUE}" stroke-width="1.8"/>')
     for i in range(n):
@@ -272,11 +274,12 @@ def splat_support():
     d.text(x, 6.9, "W(‖x_i − x_j‖, l) =", size=12, anchor="start", fill=RED)
     d.text(x, 6.5, "(e^(1 − r/l) − 1) / (e − 1)", size=12, anchor="start", fill=RED)
     d.text(x, 6.1, "(grey: r ≥ l, W = 0)", size=12, anchor="start")
-    d.text(x, 5.3, "the rasterizer's square", size=12, anchor="start", fill=AMBER, style='font-weight="bold"')
-    d.text(x, 4.9, "(2l × 2l): every cell in it", size=12, anchor="start")
-    d.text(x, 4.5, "runs the fragment shader;", size=12, anchor="start")
-    d.text(x, 4.1, "those outside the disc", size=12, anchor="start")
-    d.text(x, 3.7, "add 0 (1 − π/4 ≈ 21 %)", size=12, anchor="start")
+    shaded = sum(abs(i + 0.5 - px) < half and abs(j + 0.5 - py) < half for i in range(n) for j in range(n))
+    d.text(x, 5.3, "the rasterizer's quad", size=12, anchor="start", fill=AMBER, style='font-weight="bold"')
+    d.text(x, 4.9, "half side l + ½: every cell", size=12, anchor="start")
+    d.text(x, 4.5, f"in it runs the fragment", size=12, anchor="start")
+    d.text(x, 4.1, f"shader ({shaded} here); those", size=12, anchor="start")
+    d.text(x, 3.7, "outside the disc add 0", size=12, anchor="start")
     d.text(n / 2, -0.5, f"{touched} cell centres here, about π l² ≈ 28: a splat's cost grows with l²", size=12)
     d.text(n / 2, -1.0, "(the values are rounded to two digits)", size=11, fill=GRID)
     return d
@@ -284,8 +287,8 @@ def splat_support():
 
 def scatter_gather():
     """Scatter (each particle adds to the cells around it) against gather (each cell sums the
-    particles around it, found through bins of a counting sort)."""
-    n, l, side = 9, 1.8, 2  # cells a panel, the support radius, a bin's side (>= l) in cells
+    particles around it, found through the bins of a counting sort, one bin a cell)."""
+    n, l = 9, 1.8  # cells a panel, the support radius in cells
     d = Drawing(0, -1.9, 2 * n + 1.4, n + 0.5, unit=36, margin=14, title="Scatter against gather")
     rng = random.Random(4)
     particles = [(round(rng.uniform(0.2, n - 0.2), 2), round(rng.uniform(0.2, n - 0.2), 2)) for _ in range(30)]
@@ -322,23 +325,23 @@ def scatter_gather():
         d.dot(*p, r=3.5, fill="#8a8f96")
     d.dot(sx, sy, r=5, fill=INK)
 
-    # Gather: one cell centre reads every particle within l; it looks for them in the 3 x 3 bins
-    # around its own, so it tests every particle there and keeps those inside its disc.
+    # Gather: one cell centre reads every particle within l. The particles are binned by the cell
+    # they are in (a counting sort), and the cell tests every particle of the square of bins that
+    # can hold one within l of its centre: |c - b| < l + 1/2 along each axis (gather_sum.comp).
     x0 = n + 1.4
     panel(x0, "gather: cell ← particles", ["each cell sums the particles within l, looked for in the",
-                                          "3 × 3 bins around its own (particles sorted into bins first)"])
+                                          "bins (cells) around its own, after a counting sort"])
     cx, cy = 4.5, 4.5
-    b0 = (math.floor(cx / side) - 1) * side
-    d.rect(x0 + b0, b0, 3 * side, 3 * side, fill="#f6e7c1", stroke="none", extra='fill-opacity="0.5"')
-    for bx in range(0, n, side):
-        for by in range(0, n, side):
-            d.rect(x0 + bx, by, min(side, n - bx), min(side, n - by), stroke=AMBER, width=1.2, extra='stroke-dasharray="5 3"')
+    reach = math.ceil(l + 0.5) - 1
+    b0 = math.floor(cx) - reach
+    side = 2 * reach + 1
+    d.rect(x0 + b0, b0, side, side, fill="#f6e7c1", stroke=AMBER, width=1.8, extra='fill-opacity="0.5"')
     disc(x0 + cx, cy, "#dcefd8")
     for i in range(n):
         for j in range(n):
             d.dot(x0 + i + 0.5, j + 0.5, r=2, fill=GRID)
     for px, py in particles:
-        tested = b0 <= px < b0 + 3 * side and b0 <= py < b0 + 3 * side
+        tested = b0 <= px < b0 + side and b0 <= py < b0 + side
         if math.hypot(px - cx, py - cy) < l:
             arrow(x0 + px, py, x0 + cx, cy)
             d.dot(x0 + px, py, r=4, fill=INK)
@@ -347,7 +350,7 @@ def scatter_gather():
         else:
             d.dot(x0 + px, py, r=3.5, fill="#c9ccd1")
     d.dot(x0 + cx, cy, r=5, fill=RED)
-    d.text(x0 + n / 2, n + 0.25, "dashed: bins of 2 × 2 cells; open dots: tested, too far", size=11, fill=INK)
+    d.text(x0 + n / 2, n + 0.25, f"shaded: the {side} × {side} bins searched; open dots: tested, too far", size=11, fill=INK)
     return d
 
 

@@ -6,7 +6,7 @@ set ylabel 'W(r, l)'
 set xrange [0:1.15]
 set yrange [-0.02:1.05]
 set samples 400
-set key top right
+set key bottom left
 set arrow from 1, graph 0 to 1, graph 1 nohead dashtype 2 linecolor rgb '#9aa0a6'
 set label 'r = l' at 1.01, 0.5 left textcolor rgb '#6b6f76'
 exponential(s) = s < 1 ? (exp(1 - s) - 1) / (exp(1) - 1) : 0
