@@ -20,4 +20,5 @@ set arrow from graph 0, first 15 to graph 1, first 15 nohead dashtype 2 linecolo
 set label "15 ms budget" at graph 0.98, first 15 right offset 0, 0.7 textcolor rgb "#555555"
 plot bench.'/04.csv' using (column('particles')):(at('rasterizer')) with linespoints linetype 1 title 'rasterizer', \
      '' using (column('particles')):(at('atomics-float')) with linespoints linetype 2 title 'float atomics', \
-     '' using (column('particles')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics'
+     '' using (column('particles')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics', \
+     '' using (column('particles')):(at('gather')) with linespoints linetype 4 title 'gather (sort included)'

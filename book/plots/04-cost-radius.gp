@@ -18,4 +18,5 @@ set xtics 1
 set key top left
 plot bench.'/04.csv' using (column('radius')):(at('rasterizer')) with linespoints linetype 1 title 'rasterizer', \
      '' using (column('radius')):(at('atomics-float')) with linespoints linetype 2 title 'float atomics', \
-     '' using (column('radius')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics'
+     '' using (column('radius')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics', \
+     '' using (column('radius')):(at('gather')) with linespoints linetype 4 title 'gather (sort included)'

@@ -8,9 +8,12 @@
 //                  bounded by fill rate, the fragments shaded and blended (~(2l + 1)^2 N)
 //   atomics-float  a compute invocation per particle, float atomicAdd into every cell of its disk
 //   atomics-fixed  the same with int32 atomics (fixed point, 1/65536): order-free sums
+//   gather         a counting sort of the particles into bins (one a cell), then an invocation
+//                  per cell summing the particles of the (2 ceil(l + 1/2) - 1)^2 bins around it
 // Atomics are bounded by the atomic adds (4 per cell reached, ~pi l^2 N) and by contention:
 // invocations that add to the same cell at once wait for each other, so a dense clump of
-// particles costs more than the same number spread out. The `layout` column says which:
+// particles may cost more than the same number spread out. The gather pays for its sort at
+// every radius, and tests ~(2l + 1)^2 particles a cell for the ~pi l^2 that count. The `layout` column says which:
 //   uniform   particles uniform over the whole domain (N / n^2 per cell on average)
 //   clump     the same number in a disk of radius 0.1 at the centre (~32 a cell at 65,536)
 //
@@ -66,9 +69,7 @@ struct Solver {
     if (!way.atomics.empty()) params.set("atomics", way.atomics);
     sim = std::make_unique<splatting::Splatting>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
   }
-  const sf::gl::Pass& accumulate() const {
-    return bench::findPass(sim->passes(), sim->method() == splatting::Method::Rasterizer ? "splat rasterizer" : "splat atomics");
-  }
+  const sf::gl::Pass& accumulate() const { return bench::findPass(sim->passes(), std::string("splat ") + splatting::name(sim->method())); }
 };
 
 // N particles from a fixed generator: uniform over the domain, or in a disk of radius 0.1 about
@@ -160,7 +161,8 @@ bench::Table measureAll(bench::Bench& b) {
   const splatting::AtomicsSupport atomics = splatting::atomicsSupport(b.context.info());
   if (atomics.floatAdd) ways.push_back({"atomics-float", splatting::Method::Atomics, "float"});
   if (atomics.compute) ways.push_back({"atomics-fixed", splatting::Method::Atomics, "fixed"});
-  if (!atomics.compute) std::printf("bench04: no atomics rows: %s\n", atomics.why.c_str());
+  if (atomics.compute) ways.push_back({"gather", splatting::Method::Gather, ""});
+  if (!atomics.compute) std::printf("bench04: no atomics or gather rows: %s\n", atomics.why.c_str());
 
   std::vector<Row> rows;
   for (const Way& way : ways) {

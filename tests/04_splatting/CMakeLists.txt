@@ -8,10 +8,10 @@ add_dependencies(test_04_physics bench04_splatting)  # the smoke test runs the b
 # The check from outside the program: a --dump of a run splatted again in Python (standard
 # library only) from the paper's formulas, and compared with the density, weight and velocity the
 # program dumped. Zalesak's particles after 3 steps of the rotation at 64^2, by the rasterizer
-# with the paper's kernel, and by fixed-point atomics with the cubic spline. --guard is
+# and by the gather with the paper's kernel, and by fixed-point atomics with the cubic spline. --guard is
 # splatting::kWeightGuard (splatting_cpu.h).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(variant IN ITEMS "rasterizer;exponential;rasterizer;auto" "atomics-fixed;cubic;atomics;fixed")
+foreach(variant IN ITEMS "rasterizer;exponential;rasterizer;auto" "atomics-fixed;cubic;atomics;fixed" "gather;exponential;gather;auto")
   list(GET variant 0 label)
   list(GET variant 1 kernel)
   list(GET variant 2 method)

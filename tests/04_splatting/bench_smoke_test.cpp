@@ -21,12 +21,13 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
 
   const bool renderer = std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
   EXPECT_TRUE(renderer) << csv;
-  // llvmpipe has compute shaders and float atomics: all three methods. A context without them
+  // llvmpipe has compute shaders and float atomics: all four methods. A context without them
   // has fewer, and the benchmark says so on its output.
   const std::set<std::string> methods(method.begin(), method.end());
   EXPECT_TRUE(methods.count("rasterizer")) << csv;
-  if (r.output.find("no atomics rows") == std::string::npos) {
+  if (r.output.find("no atomics or gather rows") == std::string::npos) {
     EXPECT_TRUE(methods.count("atomics-fixed")) << csv;
+    EXPECT_TRUE(methods.count("gather")) << csv;
   }
 
   std::set<std::tuple<std::string, double, double>> uniform;  // (method, particles, radius)

@@ -3,7 +3,7 @@
 // centres done here in double, the velocity a weighted average must reproduce, the integral of
 // W over the plane, and what integer addition promises that float addition does not. The CPU
 // twin (splatting_test.cpp) checks that the GPU does what the CPU does; these check the physics
-// of both, for every method: the rasterizer, float atomics and fixed-point atomics.
+// of both, for every method: the rasterizer, float atomics, fixed-point atomics and the gather.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,7 +44,8 @@ struct Way {
 };
 const std::vector<Way> kWays = {{"rasterizer", Method::Rasterizer, ""},
                                 {"float atomics", Method::Atomics, "float"},
-                                {"fixed-point atomics", Method::Atomics, "fixed"}};
+                                {"fixed-point atomics", Method::Atomics, "fixed"},
+                                {"gather", Method::Gather, ""}};
 
 struct Fixture : sf::test::SolverFixture<Splatting> {
   explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, withStill(sets)) {}
@@ -58,7 +59,7 @@ struct Fixture : sf::test::SolverFixture<Splatting> {
 // has all three: a context without them tests fewer, and says so).
 bool available(Splatting& sim, const Way& way, std::string* why) {
   if (way.method == Method::Rasterizer) return true;
-  if (!sim.atomics().compute) *why = "no compute shaders: " + sim.atomics().why;
+  if (!sim.atomics().compute) *why = "no compute shaders: " + sim.atomics().why;  // atomics and gather
   else if (way.atomics == "float" && !sim.atomics().floatAdd) *why = "no GL_NV_shader_atomic_float";
   else return true;
   static std::string said;
@@ -472,9 +473,9 @@ TEST(SeedingPhysics, ParticlesPerCellJitteredInsideTheShapes) {
 // ---- determinism ----------------------------------------------------------------------------------
 
 // A fixed seed gives the same particles and the same splat: two solvers built with seed 7 from
-// the dam scene's shapes agree bit for bit (the rasterizer blends in primitive order, and
-// fixed point adds integers, whose sum does not depend on the order); seed 8 gives other
-// particles. Float atomics add in the order threads arrive, so there two runs may differ in
+// the dam scene's shapes agree bit for bit (the rasterizer blends in primitive order, fixed
+// point adds integers, whose sum does not depend on the order, and the gather adds each cell's
+// particles in a fixed order); seed 8 gives other particles. Float atomics add in the order threads arrive, so there two runs may differ in
 // the last bits: within 1e-5 of the largest weight.
 TEST(SplatDeterminism, AFixedSeedGivesTheSameSplat) {
   Fixture f({"kernel=exponential", "radius=3", "particles_per_cell=2"});
@@ -502,9 +503,9 @@ TEST(SplatDeterminism, AFixedSeedGivesTheSameSplat) {
 }
 
 // The order of the particles: fixed-point sums are the same integers in any order (integer
-// addition is associative), so shuffling the particles changes nothing, to the bit. The
-// rasterizer's float sums change by rounding only (relative 1e-6), which shows the shuffle
-// did reorder the additions it made.
+// addition is associative), so shuffling the particles changes nothing, to the bit. The float
+// sums of the other methods change by rounding only (relative 1e-6); the rasterizer's must
+// change somewhere, which shows the shuffle did reorder the additions it made.
 TEST(SplatDeterminism, FixedPointDoesNotDependOnTheParticleOrder) {
   Points x, u;
   randomParticles(3000, 0.25, 0.75, 21, &x, &u);
