@@ -18,8 +18,9 @@
 //   clump     the same number in a disk of radius 0.1 at the centre (~32 a cell at 65,536)
 //
 //   ./course bench 04            256^2; radius 1 to 5 at 16k, 65k, 262k and 1M particles
-//   ./course bench 04 --quick    256^2; radius 1 to 5 at 16k particles, radius 3 at 65k, and
-//                                the median of 3 runs: a quarter of a minute on llvmpipe
+//   ./course bench 04 --quick    256^2; radius 1, 3 and 5 at 16k particles, radius 3 at 65k,
+//                                the gather at 65k only (its sort makes it by far the slowest
+//                                on llvmpipe), the median of 3 runs: under a minute on llvmpipe
 //
 // The notes under the table say, for each particle count, which method is the fastest at each
 // radius and where one overtakes another, and the time of the paper's configuration (65,536
@@ -151,11 +152,16 @@ bench::Table measureAll(bench::Bench& b) {
   const bool quick = b.options.quick;
   // The uniform layout: every radius at every count (quick: at 16k, and the paper's radius at
   // 65k); the clump at the paper's count and radius, where contention shows.
-  std::vector<std::tuple<std::string, int, double>> cases;
-  for (int count : quick ? std::vector<int>{16384} : std::vector<int>{16384, 65536, 262144, 1048576})
-    for (double radius : {1, 2, 3, 4, 5}) cases.push_back({"uniform", count, radius});
-  if (quick) cases.push_back({"uniform", kPaperParticles, kPaperRadius});
-  cases.push_back({"clump", kPaperParticles, kPaperRadius});
+  auto casesFor = [&](const Way& way) {
+    std::vector<std::tuple<std::string, int, double>> cases;
+    if (!quick || way.method != splatting::Method::Gather)
+      for (int count : quick ? std::vector<int>{16384} : std::vector<int>{16384, 65536, 262144, 1048576})
+        for (double radius : quick ? std::vector<double>{1, 3, 5} : std::vector<double>{1, 2, 3, 4, 5})
+          cases.push_back({"uniform", count, radius});
+    if (quick) cases.push_back({"uniform", kPaperParticles, kPaperRadius});
+    cases.push_back({"clump", kPaperParticles, kPaperRadius});
+    return cases;
+  };
 
   std::vector<Way> ways = {{"rasterizer", splatting::Method::Rasterizer, ""}};
   const splatting::AtomicsSupport atomics = splatting::atomicsSupport(b.context.info());
@@ -172,7 +178,8 @@ bench::Table measureAll(bench::Bench& b) {
     int loaded = -1;
     std::string loadedLayout;
     double normaliseMs = 0;
-    for (const auto& [layout, count, radius] : cases) {
+    bool first = true;  // quick mode warms up once a method: its shaders compile on the first run
+    for (const auto& [layout, count, radius] : casesFor(way)) {
       if (count != loaded || layout != loadedLayout) {
         Points x, u;
         particles(layout, count, &x, &u);
@@ -186,7 +193,8 @@ bench::Table measureAll(bench::Bench& b) {
       // within minutes, and quick mode takes the median of 3. Splats that long vary little.
       bench::Options options = b.options;
       if (count > kPaperParticles) options.repeats = std::min(options.repeats, 5), options.warmup = std::min(options.warmup, 1);
-      if (quick) options.repeats = std::min(options.repeats, 3);
+      if (quick) options.repeats = std::min(options.repeats, 3), options.warmup = first ? options.warmup : 0;
+      first = false;
       const bench::Timing t = bench::measure(solver.accumulate().run, options);
       rows.push_back({way.name, layout, count, radius, t.gpuMs});
       table.add({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs});

@@ -35,9 +35,12 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
     EXPECT_TRUE(std::isfinite(ms[k]) && ms[k] > 0) << "row " << k << ": splat_ms " << ms[k];
     if (layout[k] == "uniform") uniform.insert({method[k], particles[k], radius[k]});
   }
-  // Quick mode: the cost against radius at 16k particles, and the paper's 65k at radius 3.
+  // Quick mode: the cost against radius at 16k particles (not for the gather, whose sort makes
+  // it slow on llvmpipe), and the paper's 65k at radius 3 for every method.
   for (const std::string& m : methods) {
-    for (double l : {1.0, 2.0, 3.0, 4.0, 5.0}) EXPECT_TRUE(uniform.count({m, 16384.0, l})) << m << ", radius " << l << "\n" << csv;
+    if (m != "gather") {
+      for (double l : {1.0, 3.0, 5.0}) EXPECT_TRUE(uniform.count({m, 16384.0, l})) << m << ", radius " << l << "\n" << csv;
+    }
     EXPECT_TRUE(uniform.count({m, 65536.0, 3.0})) << m << ", 65536 particles at radius 3\n" << csv;
   }
   EXPECT_TRUE(std::find(layout.begin(), layout.end(), "clump") != layout.end()) << "the clumped layout, where contention shows";
@@ -46,7 +49,7 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
   auto noted = [&](const std::string& start) {
     return std::any_of(table.comments.begin(), table.comments.end(), [&](const std::string& c) { return c.rfind("note " + start, 0) == 0; });
   };
-  EXPECT_TRUE(noted("16384 particles, fastest: ")) << csv;
+  EXPECT_TRUE(noted("16384 particles, fastest: ")) << csv;  // of the methods timed at that count
   EXPECT_TRUE(noted("65536 particles, fastest: ")) << csv;
   EXPECT_TRUE(noted("65536 particles at radius 3 on 256^2: fastest ")) << csv;
   EXPECT_NE(r.output.find("ms budget"), std::string::npos) << "the budget is printed too:\n" << r.output;
