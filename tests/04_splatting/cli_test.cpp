@@ -50,7 +50,9 @@ TEST(Cli, DumpedDensityAndVelocityAreTheSplatOfTheDumpedParticles) {
         worstRho = std::max(worstRho, std::abs(density.at(size_t(j), size_t(i)) - m * w));
         // Where the weight is well above the guard (1e-3), u = sum W u / sum W.
         if (w > 1e-2) worstU = std::max({worstU, std::abs(vu.at(size_t(j), size_t(i)) - wu / w), std::abs(vv.at(size_t(j), size_t(i)) - wv / w)});
-        else if (w == 0) EXPECT_TRUE(vu.at(size_t(j), size_t(i)) == 0 && vv.at(size_t(j), size_t(i)) == 0) << i << "," << j;
+        else if (w == 0) {
+          EXPECT_TRUE(vu.at(size_t(j), size_t(i)) == 0 && vv.at(size_t(j), size_t(i)) == 0) << i << "," << j;
+        }
       }
     // float32 sums of up to ~40 terms against double: ~1e-6 of the peak density (~5 here).
     // A velocity is a quotient of two such sums; where w > 1e-2 it is within 1e-4 of the exact.

@@ -62,7 +62,9 @@ TEST_P(WrongKernel, IsRejected) {
   const auto r = runCheck("splat-kernel", with("04_splatting/kernel.glsl", kernel(w.body)));
   ASSERT_FALSE(r.passed) << w.name << " passed:\n" << r.report;
   EXPECT_EQ(r.report.find("does not build"), std::string::npos) << r.report;
-  if (w.mustSay) EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "should say '" << w.mustSay << "':\n" << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "should say '" << w.mustSay << "':\n" << r.report;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -102,7 +104,9 @@ TEST_P(WrongNormalise, IsRejected) {
   const auto r = runCheck("velocity-normalisation", with("04_splatting/normalise.glsl", normalise(w.body)));
   ASSERT_FALSE(r.passed) << w.name << " passed:\n" << r.report;
   EXPECT_EQ(r.report.find("does not build"), std::string::npos) << r.report;
-  if (w.mustSay) EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "should say '" << w.mustSay << "':\n" << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "should say '" << w.mustSay << "':\n" << r.report;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
