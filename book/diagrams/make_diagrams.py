@@ -234,9 +234,98 @@ def ping_pong():
     return d
 
 
+def checkerboard():
+    """The odd-even mode on a collocated grid: the central difference reads two cells of the same
+    colour, so it sees no slope at all."""
+    d = Drawing(-0.2, -3.5, 10.8, 5.4, unit=52, margin=16, title="The checkerboard the central gradient cannot see")
+    nx, ny = 7, 5
+    plus, minus = "#f3d9e0", "#d6e4f2"
+    for i in range(nx):
+        for j in range(ny):
+            even = (i + j) % 2 == 0
+            d.rect(i, j, 1, 1, fill=plus if even else minus)
+            d.text(i + 0.5, j + 0.4, "+1" if even else "−1", size=12, fill=GRID)
+    ci, cj = 3, 3
+    d.rect(ci, cj, 1, 1, fill=plus, stroke=INK, width=2)
+    d.text(ci + 0.5, cj + 0.4, "+1", size=14, style='font-weight="bold"')
+    for i, j in ((ci - 1, cj), (ci + 1, cj), (ci, cj - 1), (ci, cj + 1)):
+        d.rect(i, j, 1, 1, fill=minus, stroke=RED, width=2)
+        d.text(i + 0.5, j + 0.4, "−1", size=14, fill=RED, style='font-weight="bold"')
+    x = nx + 0.25
+    d.text(x, 4.4, "p = (−1)^(i+j)", size=13, anchor="start", style='font-weight="bold"')
+    d.text(x, 3.9, "the central difference", size=12, anchor="start")
+    d.text(x, 3.5, "at the black cell reads", size=12, anchor="start")
+    d.text(x, 3.1, "only the red ones:", size=12, anchor="start")
+    d.text(x, 2.5, "(p(i+1) − p(i−1)) / 2Δx", size=12, anchor="start", fill=RED)
+    d.text(x, 2.1, "= (−1 − (−1)) / 2Δx = 0", size=12, anchor="start", fill=RED)
+    d.text(x, 1.4, "and so at every cell:", size=12, anchor="start")
+    d.text(x, 1.0, "∇p = 0, no force", size=12, anchor="start", style='font-weight="bold"')
+    # Below: one row of the same field as a profile, and the "slope" the stencil takes.
+    base, amp = -1.7, 0.9
+    d.line(-0.1, base, nx + 0.1, base, stroke=GRID)
+    pts = [(i + 0.5, base + amp * (1 if (i + cj) % 2 == 0 else -1)) for i in range(nx)]
+    path = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in pts)
+    d.items.append(f'<polyline points="{path}" fill="none" stroke="{INK}" stroke-width="1.2"/>')
+    for k, (x_, y_) in enumerate(pts):
+        d.line(x_, base, x_, y_, stroke=GRID, dash="2 3")
+        d.dot(x_, y_, r=4.5, fill=RED if k in (ci - 1, ci + 1) else (INK if k == ci else GRID))
+    d.line(pts[ci - 1][0], pts[ci - 1][1], pts[ci + 1][0], pts[ci + 1][1], stroke=RED, width=2.2, dash="6 3")
+    d.text(5.3, base - amp - 0.6, "the row j of the black cell: the zigzag is as steep as a grid can make it,", size=12)
+    d.text(5.3, base - amp - 1.0, "yet the red chord from i−1 to i+1 is flat", size=12)
+    d.text(x, base + 0.15, "a 5-point Laplacian", size=12, anchor="start", fill=BLUE)
+    d.text(x, base - 0.25, "sees it: −8/Δx² × p", size=12, anchor="start", fill=BLUE)
+    return d
+
+
+def pulse_ring():
+    """A density bump rings out: the front moves at the sound speed c, so it lies c·Δt further out
+    at a later time."""
+    d = Drawing(0, -0.9, 11.4, 5.2, unit=56, margin=14, title="The pulse's ring travels at the sound speed")
+    cx, cy, r1, r2 = 2.5, 2.5, 1.1, 2.05
+    d.rect(0, 0, 5, 5, fill=CELL, stroke=INK, width=1.2)
+    for r, colour, dash, label in ((r1, BLUE, "5 3", "front at t₁"), (r2, RED, "", "front at t₂")):
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        d.items.append(f'<circle cx="{d.X(cx)}" cy="{d.Y(cy)}" r="{r * d.unit:.2f}" fill="none" stroke="{colour}" '
+                       f'stroke-width="2.4"{extra}/>')
+    d.items.append(f'<circle cx="{d.X(cx)}" cy="{d.Y(cy)}" r="{0.35 * d.unit:.2f}" fill="{AMBER}" fill-opacity="0.55"/>')
+    d.text(cx, cy - 0.1, "bump", size=11)
+    angle = math.radians(35)
+    d.line(cx + r1 * math.cos(angle), cy + r1 * math.sin(angle), cx + r2 * math.cos(angle), cy + r2 * math.sin(angle),
+           stroke=INK, width=1.6, arrow=True)
+    d.text(cx + 1.75 * math.cos(angle) - 0.15, cy + 1.75 * math.sin(angle) + 0.2, "c·(t₂ − t₁)", size=12, anchor="end")
+    d.text(cx, r1 + cy + 0.12 - 2 * r1, "t₁", size=12, fill=BLUE)
+    d.text(cx, cy - r2 + 0.12, "t₂", size=12, fill=RED)
+    d.text(2.5, -0.5, "closed box, ρ = ρ0 + bump at t = 0, u = 0", size=12)
+    # Right: the radial profile of ρ − ρ0 at the two times.
+    ox, oy, w, h = 5.8, 1.2, 5.3, 2.9
+    d.line(ox, oy, ox + w, oy, stroke=INK, width=1.2, arrow=True)
+    d.line(ox, oy - 0.6, ox, oy + h, stroke=INK, width=1.2, arrow=True)
+    d.text(ox + w, oy - 0.35, "r", size=13, anchor="end")
+    d.text(ox + 0.12, oy + h - 0.15, "ρ − ρ0", size=12, anchor="start")
+    scale = w / 3.0
+
+    def profile(rf, amp):  # a front of width 0.28 at rf, with the 2D wake behind it
+        pts = []
+        for k in range(161):
+            r = 3.0 * k / 160
+            y = amp * math.exp(-((r - rf) / 0.28) ** 2) - 0.35 * amp * math.exp(-((r - rf + 0.45) / 0.35) ** 2)
+            pts.append((ox + r * scale, oy + y))
+        return " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in pts)
+
+    for rf, amp, colour, dash in ((r1, 1.9, BLUE, ' stroke-dasharray="5 3"'), (r2, 1.4, RED, "")):
+        d.items.append(f'<polyline points="{profile(rf, amp)}" fill="none" stroke="{colour}" stroke-width="2"{dash}/>')
+        d.line(ox + rf * scale, oy, ox + rf * scale, oy + amp, stroke=colour, dash="2 3")
+        d.text(ox + rf * scale, oy - 0.35, "r₁" if rf == r1 else "r₂", size=12, fill=colour)
+    d.line(ox + r1 * scale, oy + 2.35, ox + r2 * scale, oy + 2.35, stroke=INK, width=1.4, arrow=True)
+    d.text((ox + (r1 + r2) / 2 * scale), oy + 2.5, "r₂ − r₁ = c (t₂ − t₁)", size=12)
+    d.text(ox + w / 2, -0.5, "the peak of the front, measured at two times", size=12)
+    return d
+
+
 DIAGRAMS = {"stencil.svg": lambda: stencil(False), "stencil-weights.svg": lambda: stencil(True),
             "cell-centres.svg": cell_centres, "backtrace.svg": backtrace,
-            "bilinear.svg": bilinear, "ping-pong.svg": ping_pong}
+            "bilinear.svg": bilinear, "ping-pong.svg": ping_pong,
+            "checkerboard.svg": checkerboard, "pulse-ring.svg": pulse_ring}
 
 
 def main():
