@@ -6,3 +6,8 @@ target_link_libraries(ch02 PUBLIC ch01)  # chapter 01's advection of the velocit
 
 add_executable(ch02_density_pressure main.cpp)
 target_link_libraries(ch02_density_pressure PRIVATE ch02)
+
+# Its benchmark: what divergence-free costs, Jacobi iterations against CG, linear against Tait,
+# advective against conservative continuity (./course bench 02).
+add_executable(bench02_density_pressure bench.cpp)
+target_link_libraries(bench02_density_pressure PRIVATE ch02)

@@ -1,0 +1,155 @@
+// Chapter 02's benchmark: what a divergence-free velocity costs, and what the cheap choices cost
+// in accuracy.
+//
+// Three groups of rows (the `config` column), each on a stirred bump: a dense bump (30 % above
+// rho0, radius 0.2) off centre in an unbalanced Taylor-Green stir at Mach 0.2, so that the gas
+// both rings and turns, with no clamp (the shipped jet scene needs the density clamp to survive,
+// which would blur what the rows compare):
+//
+//   explicit, jacobi-5 ... jacobi-160   after 0.1 s of the explicit gas, one step with that many Jacobi
+//           iterations after the explicit pressure (explicit = 0), at each size: step_ms (GPU,
+//           the whole step) and divergence_l2, the L2 of D u after the step. Every row starts
+//           from the same state and runs the same passes before the projection, so the rows
+//           differ only by the iterations.
+//   cg      the same step's velocity before any projection (the explicit row's), projected
+//           exactly by the CPU twin's sparse conjugate gradient (Eigen, double precision):
+//           divergence_l2 after it, its CPU time in cpu_ms and its iterations in cg_iterations.
+//   linear, tait-7                 1000 steps of the stirred bump at 128^2 (quick: 64^2) with the linear law and with
+//   advective, conservative        Tait's gamma = 7 (the same k), or with each continuity form:
+//           mass_drift after the 1000 steps, density_max (the largest rho/rho0 seen), the dt
+//           the auto step chose, and step_ms. No density clamp, so the drift is the scheme's.
+//
+// Timings are llvmpipe's on the machine at hand unless a GPU is there; the table prints ratios
+// to read, never a verdict.
+//
+//   ./course bench 02            128^2 and 256^2; writes build/bench/02.csv
+//   ./course bench 02 --quick    the same sizes with 5 timed runs, the 1000-step runs at 64^2
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/bench.h"
+#include "density_pressure.h"
+#include "gl/paths.h"
+
+namespace bench = sf::app::bench;
+using density_pressure::DensityPressure;
+using density_pressure::Velocity;
+
+namespace {
+
+// The chapter's solver with its defaults and `sets`, started on the stirred bump.
+struct Solver {
+  sf::app::Registry params;
+  sf::app::Scene scene;  // empty: the state is set below
+  std::unique_ptr<DensityPressure> sim;
+
+  Solver(bench::Bench& b, int n, const std::vector<std::string>& sets) {
+    density_pressure::declareParameters(params);
+    params.setNumber("resolution", n);
+    params.set("density_clamp", "false");
+    for (const auto& s : sets) params.assign(s);
+    sim = std::make_unique<DensityPressure>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+    density_pressure::GasScene stirred;
+    stirred.bumps.push_back({0.35, 0.6, 0.2, 0.3});
+    stirred.taylorGreen.present = true;
+    stirred.taylorGreen.amplitude = 0.2;
+    stirred.taylorGreen.balanced = false;
+    const density_pressure::GasState start = density_pressure::initialState(stirred, n, sim->equationOfState());
+    sim->setState(start.density, start.velocity);
+  }
+};
+
+Velocity velocityOf(DensityPressure& sim) {
+  const auto c = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);
+  return {c[0], c[1]};
+}
+
+// A whole step under one GPU timer: every pass's run function in order (PassList::run would start
+// a timer per pass, and GL timer queries do not nest).
+bench::Timing timeStep(DensityPressure& sim, const bench::Options& options) {
+  return bench::measure(
+      [&] {
+        for (const auto& pass : sim.passes().passes()) pass.run();
+      },
+      options);
+}
+
+const std::vector<std::string> kColumns = {"config", "size", "jacobi", "steps", "dt", "step_ms", "step_wall_ms",
+                                           "divergence_l2", "mass_drift", "density_max", "cpu_ms", "cg_iterations"};
+
+// The Jacobi rows and the CG row at one size.
+void projections(bench::Bench& b, int n, bench::Table& table) {
+  const double developTime = 0.1;
+  Solver developing(b, n, {"jacobi=0"});
+  while (developing.sim->time() < developTime) developing.sim->step();
+  const sf::cpu::Grid rho = developing.sim->density().downloadChannel(0);
+  const Velocity u = velocityOf(*developing.sim);
+
+  Velocity beforeProjection;
+  for (int m : {0, 5, 10, 20, 40, 80, 160}) {
+    Solver s(b, n, {"jacobi=" + std::to_string(m)});
+    s.sim->setState(rho, u);
+    s.sim->step();
+    const double divergence = s.sim->diagnose().divergence_l2;
+    if (m == 0) beforeProjection = velocityOf(*s.sim);
+    const double dt = s.sim->dt();
+    const bench::Timing t = timeStep(*s.sim, b.options);
+    table.add({m == 0 ? std::string("explicit") : "jacobi-" + std::to_string(m), double(n), double(m), 1.0, dt, t.gpuMs,
+               t.wallMs, divergence, "-", "-", "-", "-"});
+  }
+
+  // [listing cg-reference]
+  // The exact projection of the same velocity, on the CPU: Eigen's sparse CG on L = D G.
+  std::vector<double> ms;
+  density_pressure::ExactProjection exact;
+  for (int k = 0; k < std::max(1, std::min(b.options.repeats, 3)); ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    exact = density_pressure::projectExact(beforeProjection, float(1.0 / n), 1e-6);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  const double divergence = density_pressure::divergenceL2(exact.velocity, float(1.0 / n));
+  // [/listing]
+  table.add({std::string("cg"), double(n), "-", 1.0, "-", "-", "-", divergence, "-", "-", bench::median(ms),
+             double(exact.iterations)});
+}
+
+// 1000 steps of one configuration: the mass it lost or gained, the densest it got, its step.
+void longRun(bench::Bench& b, const std::string& config, const std::vector<std::string>& sets, bench::Table& table) {
+  const int n = b.options.quick ? 64 : 128, steps = 1000;
+  Solver s(b, n, sets);
+  const double m0 = s.sim->diagnose().mass;
+  double densityMax = 0;
+  for (int k = 0; k < steps; ++k) {
+    s.sim->step();
+    if (k % 20 == 19) densityMax = std::max(densityMax, double(s.sim->density().downloadChannel(0).maxCoeff()));
+  }
+  const sf::cpu::Diagnostics d = s.sim->diagnose();
+  const double rho0 = s.params.number("rho0");
+  const bench::Timing t = timeStep(*s.sim, b.options);
+  table.add({config, double(n), 0.0, double(steps), s.sim->dt(), t.gpuMs, t.wallMs, d.divergence_l2, d.mass / m0 - 1,
+             densityMax / rho0, "-", "-"});
+}
+
+bench::Table measureAll(bench::Bench& b) {
+  bench::Table table(kColumns);
+  for (int n : {128, 256}) projections(b, n, table);
+  longRun(b, "linear", {"gamma=1"}, table);
+  longRun(b, "tait-7", {"gamma=7"}, table);
+  longRun(b, "advective", {"continuity=advective"}, table);
+  longRun(b, "conservative", {"continuity=conservative"}, table);
+  return table;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run(argc, argv,
+                    {"02", "chapter 02, what divergence-free costs: Jacobi iterations against CG, linear against Tait, "
+                           "advective against conservative continuity"},
+                    measureAll);
+}
