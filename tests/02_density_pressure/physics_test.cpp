@@ -474,6 +474,57 @@ TEST(ViscosityPhysics, TaylorGreenDecaysAtTwoNuPiSquaredPlusTheSchemesOwn) {
   EXPECT_LT(numerical["maccormack"], numerical["semi-lagrangian"]);
 }
 
+// ---- the walls and the jet, by their rules ------------------------------------------------
+
+// GCE11's wall rule: after every step the edge cells carry no velocity into their wall, while
+// the tangential component is left as it is (free slip: the Taylor-Green's tangential velocity
+// at the walls is its largest, A cos(pi dx/2), and must still be there). A jet holds its
+// velocity in its disk: every cell whose centre lies within the radius has exactly the jet's
+// (u, v) after a step, and the ring of cells more than a cell outside it has not.
+TEST(WallPhysics, EdgeCellsCarryNoNormalVelocityButKeepTheTangential) {
+  const int n = 64;
+  Fixture f({"nu=0.001"}, "[taylor_green]\namplitude = 0.1\nmodes = 1\n");
+  auto sim = f.make();
+  for (int s = 0; s < 20; ++s) sim->step();
+  const Velocity u = velocityOf(*sim);
+  EXPECT_EQ((u.u.col(0) != 0.0f).count() + (u.u.col(n - 1) != 0.0f).count(), 0) << "u at the west or east wall";
+  EXPECT_EQ((u.v.row(0) != 0.0f).count() + (u.v.row(n - 1) != 0.0f).count(), 0) << "v at the south or north wall";
+  // Free slip: the tangential velocity along the west wall is still the vortex's,
+  // v = -A cos(pi x) sin(pi y) at the edge cells' centres, to within 10 % (measured 1-4 % low
+  // after 20 steps: viscosity, the scheme's own smearing and the sound the start sends out). A
+  // no-slip wall would hold it at 0.
+  for (int j : {n / 8, n / 2, 3 * n / 4}) {
+    const double expected = -0.1 * std::cos(kPi * 0.5 / n) * std::sin(kPi * (j + 0.5) / n);
+    std::printf("west wall, row %d: v %.5f, the vortex's %.5f\n", j, u.v(j, 0), expected);
+    EXPECT_NEAR(u.v(j, 0), expected, 0.1 * std::abs(expected)) << "row " << j;
+  }
+}
+
+TEST(JetPhysics, TheJetHoldsItsVelocityInsideItsDisk) {
+  const int n = 64;
+  const double x0 = 0.3, y0 = 0.55, radius = 0.08, ju = 0.4, jv = -0.15;
+  char scene[160];
+  std::snprintf(scene, sizeof scene, "[[jet]]\nx = %g\ny = %g\nradius = %g\nu = %g\nv = %g\n", x0, y0, radius, ju, jv);
+  Fixture f({"k=1"}, scene);
+  auto sim = f.make();
+  for (int s = 0; s < 5; ++s) sim->step();
+  const Velocity u = velocityOf(*sim);
+  long inside = 0, heldOutside = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double r = std::hypot((i + 0.5) / n - x0, (j + 0.5) / n - y0);
+      if (r <= radius * (1 - 1e-6)) {
+        ++inside;
+        EXPECT_EQ(u.u(j, i), float(ju)) << "cell (" << i << ", " << j << ")";
+        EXPECT_EQ(u.v(j, i), float(jv)) << "cell (" << i << ", " << j << ")";
+      } else if (r > radius + 1.5 / n && r < radius + 3.0 / n) {
+        heldOutside += u.u(j, i) == float(ju) && u.v(j, i) == float(jv);
+      }
+    }
+  EXPECT_GT(inside, 60);  // pi (0.08 x 64)^2 = 82 cells
+  EXPECT_EQ(heldOutside, 0) << "cells beyond the disk held at the jet's velocity";
+}
+
 // ---- the time step ---------------------------------------------------------------------------
 
 // The three limits from their formulas, for the state the solver starts with: acoustic dx/c,
