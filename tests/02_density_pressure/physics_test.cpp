@@ -195,25 +195,23 @@ double massDrift(const std::string& continuity, int steps) {
 
 }  // namespace
 
-// Both forms conserve the total exactly, up to fp32 rounding, and for the same reason. Summed
-// along a row, the conservative form's central differences of F = rho u telescope to the two
-// terms beyond the walls, and the advective form's u D rho + rho D u telescopes too: it is the
-// difference of the face terms F(i+1/2) = u_i rho_(i+1) + rho_i u_(i+1) (its product rule is
-// exact on the grid). The mirror rule (rho_(-1) = rho_0, u_(-1) = -u_0) makes the wall's face
-// term zero in both. So what is left is rounding: 4096 cells near 1 rounded at each of 300
-// steps, a random walk of about sqrt(300) x 6e-8 relative (measured -8.7e-9 and 5.1e-9); 1e-5
-// is ten times the walk. A one-sided difference, a lost factor or a wall that leaks would
-// change the total at first order in dt.
+// The conservative form's donor-cell fluxes leave one cell and enter its neighbour, and the
+// mirror rule makes the face velocity at a wall exactly zero, so the total changes only by fp32
+// rounding: 4096 cells near 1 rounded at each of 300 steps, a random walk of about
+// sqrt(300) x 6e-8 relative (measured 6e-9); 1e-5 is ten times the walk. The advective form
+// carries rho with chapter 01's semi-Lagrangian step, whose interpolation does not keep the
+// total: it drifts, by 1.3e-4 here (measured), which the book states; 1e-3 bounds it. A lost
+// factor, a wrong sign or a wall that leaks changes either at first order in dt.
 TEST(MassPhysics, ClosedBoxKeepsItsMassInEachContinuityForm) {
   const double conservative = massDrift("conservative", 300), advective = massDrift("advective", 300);
   std::printf("mass drift after 300 steps at 64^2, stirred bump: conservative %.3g, advective %.3g\n", conservative,
               advective);
   EXPECT_LT(std::abs(conservative), 1e-5);
-  EXPECT_LT(std::abs(advective), 1e-5);
+  EXPECT_LT(std::abs(advective), 1e-3);
 }
 
-// GCE11's density clamp is the one part that does not conserve mass, and by exactly what it
-// cuts: from rest the continuity step changes nothing, so one step of a bump that peaks at
+// GCE11's density clamp does not conserve mass either, and changes it by exactly what it cuts:
+// from rest the continuity step changes nothing, so one step of a bump that peaks at
 // 4 rho0 loses sum max(rho - 3 rho0, 0) dx^2 and nothing else, and a hole down to 0.2 rho0 gains
 // sum max(0.5 rho0 - rho, 0) dx^2. fp32 sums of 4096 values near 1: 1e-6 relative to the mass.
 TEST(MassPhysics, DensityClampChangesTheMassByWhatItCuts) {
@@ -300,17 +298,19 @@ double crestRadius(const sf::test::Npy& rho, double cx, double cy, double from) 
 // at the centre of the box, at rest. Its crest is measured from the dumps at two times, when it
 // has travelled 0.2 and 0.38 box widths (before it reaches a wall): (r2 - r1) / (t2 - t1) must
 // be c = sqrt(k gamma / rho0) within 10 %, for two stiffnesses (c = 1 and c = 2, with rho0 = 1.5
-// and gamma = 3 for the second, so that all three of k, gamma and rho0 enter). Measuring the
+// and gamma = 3 for the second, so that all three of k, gamma and rho0 enter; the first in the
+// advective continuity form, the second in the conservative one). Measuring the
 // crest twice cancels the time the bump takes to become a ring. Measured 0.986 c and 0.987 c.
 TEST(SoundPhysics, PulseFrontTravelsAtTheSoundSpeed) {
   const std::string scene = "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.1\namplitude = 0.01\n";
   struct Gas {
     double k, rho0;
     int gamma;
+    std::string continuity;
   };
-  for (const Gas& gas : {Gas{1.0, 1.0, 1}, Gas{2.0, 1.5, 3}}) {
+  for (const Gas& gas : {Gas{1.0, 1.0, 1, "advective"}, Gas{2.0, 1.5, 3, "conservative"}}) {
     const double c = std::sqrt(gas.k * gas.gamma / gas.rho0);
-    const std::vector<std::string> sets = {"resolution=128", "nu=0", "density_clamp=false", "pressure_clamp=false",
+    const std::vector<std::string> sets = {"resolution=128", "nu=0", "density_clamp=false", "pressure_clamp=false", "continuity=" + gas.continuity,
                                            "k=" + std::to_string(gas.k), "rho0=" + std::to_string(gas.rho0),
                                            "gamma=" + std::to_string(gas.gamma)};
     const Dump a = dumpAt(scene, sets, 0.2 / c), b = dumpAt(scene, sets, 0.38 / c);
@@ -318,7 +318,7 @@ TEST(SoundPhysics, PulseFrontTravelsAtTheSoundSpeed) {
     const double speed = (r2 - r1) / (b.t - a.t);
     std::printf("pulse, c = %.4g: crest at r = %.4f (t = %.4f) and %.4f (t = %.4f): speed %.4g, %.3g c\n", c, r1, a.t,
                 r2, b.t, speed, speed / c);
-    EXPECT_NEAR(speed, c, 0.1 * c) << "k " << gas.k << ", rho0 " << gas.rho0 << ", gamma " << gas.gamma;
+    EXPECT_NEAR(speed, c, 0.1 * c) << "k " << gas.k << ", rho0 " << gas.rho0 << ", gamma " << gas.gamma << ", " << gas.continuity;
   }
 }
 
@@ -505,10 +505,11 @@ TEST(JetPhysics, TheJetHoldsItsVelocityInsideItsDisk) {
   const double x0 = 0.3, y0 = 0.55, radius = 0.08, ju = 0.4, jv = -0.15;
   char scene[160];
   std::snprintf(scene, sizeof scene, "[[jet]]\nx = %g\ny = %g\nradius = %g\nu = %g\nv = %g\n", x0, y0, radius, ju, jv);
-  Fixture f({"k=1"}, scene);
+  Fixture f({"k=1", "rho0=1.3"}, scene);
   auto sim = f.make();
   for (int s = 0; s < 5; ++s) sim->step();
   const Velocity u = velocityOf(*sim);
+  const Grid rho = sim->density().downloadChannel(0);
   long inside = 0, heldOutside = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -517,6 +518,7 @@ TEST(JetPhysics, TheJetHoldsItsVelocityInsideItsDisk) {
         ++inside;
         EXPECT_EQ(u.u(j, i), float(ju)) << "cell (" << i << ", " << j << ")";
         EXPECT_EQ(u.v(j, i), float(jv)) << "cell (" << i << ", " << j << ")";
+        EXPECT_EQ(rho(j, i), 1.3f) << "cell (" << i << ", " << j << ")";
       } else if (r > radius + 1.5 / n && r < radius + 3.0 / n) {
         heldOutside += u.u(j, i) == float(ju) && u.v(j, i) == float(jv);
       }
@@ -600,16 +602,18 @@ void report(const std::string& what, const Outcome& o) {
 
 }  // namespace
 
-// Each hard case at 64^2 under dt = auto (the chapter's defaults otherwise: advective continuity,
-// no clamps but where said), judged from its stats rows. Bounds from the physics: c = sqrt(k gamma/rho0) sets the speeds
-// the pressure can produce (a 10:1 density step releases a flow of about c ln 10 ~ 2.3 c in an
-// isothermal gas; an explicit scheme's overshoot is allowed another factor 2), densities stay
-// positive, and no NaN ever. Without the density clamp the mass is kept to rounding (measured
-// <= 6e-8; 1e-6), with it (the jet) it is what the clamp cut.
+// Each hard case at 64^2 under dt = auto, with the chapter's defaults otherwise (advective
+// continuity, no clamps), judged from its stats rows. Bounds from the physics: c = sqrt(k gamma /
+// rho0) sets the speeds the pressure can produce (a 10:1 density step releases a flow of about
+// c ln 10 ~ 2.3 c in an isothermal gas), densities stay positive, and no NaN ever. The mass
+// drifts by what the advective form's semi-Lagrangian transport loses (measured per case, each
+// bound about three times it, as the book states); in the conservative form only by rounding,
+// which the 10x step, the hardest on mass, checks too. A jet is a nozzle fed at rho0: its drift
+// is the gas it lets in, not an error.
 TEST(HardCases, StayFiniteAndBoundedUnderAutoDt) {
   const int n = 64;
   {  // k large: c = 31.6, the acoustic limit 500 times smaller than the flow's.
-    Fixture f({"k=1000", "density_clamp=false"}, "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.15\namplitude = 0.2\n");
+    Fixture f({"k=1000"}, "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.15\namplitude = 0.2\n");
     auto sim = f.make();
     const Outcome o = runHard(*sim, 300);
     report("k = 1000, pulse of 20 %", o);
@@ -617,10 +621,10 @@ TEST(HardCases, StayFiniteAndBoundedUnderAutoDt) {
     EXPECT_LT(o.maxSpeed, 2 * 0.2 * sim->soundSpeed());  // a 20 % pulse makes at most ~0.2 c
     EXPECT_GT(o.densityMin, 0.5);
     EXPECT_LT(o.densityMax, 1.5);
-    EXPECT_LT(o.massDrift, 1e-6);  // no clamp: both forms conserve to rounding (MassPhysics)
+    EXPECT_LT(o.massDrift, 5e-4);  // measured 1.2e-4
   }
   {  // gamma = 7: Tait's stiff law, a strong compression (50 %).
-    Fixture f({"gamma=7", "k=1", "density_clamp=false"}, "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.15\namplitude = 0.5\n");
+    Fixture f({"gamma=7", "k=1"}, "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.15\namplitude = 0.5\n");
     auto sim = f.make();
     const Outcome o = runHard(*sim, 300);
     report("gamma = 7, pulse of 50 %", o);
@@ -628,37 +632,33 @@ TEST(HardCases, StayFiniteAndBoundedUnderAutoDt) {
     EXPECT_LT(o.maxSpeed, 2 * sim->soundSpeed());
     EXPECT_GT(o.densityMin, 0.3);
     EXPECT_LT(o.densityMax, 2.0);
-    EXPECT_LT(o.massDrift, 1e-6);  // no clamp: both forms conserve to rounding (MassPhysics)
+    EXPECT_LT(o.massDrift, 1e-2);  // measured 3.4e-3
   }
-  {  // a jet at Mach 0.5 from the left wall, with GCE11's density clamp [0.5, 3] rho0. Without
-     // it the jet blows up (measured at 64^2: rho < 0 after 0.13 s, max|u| 1e8 by 0.24 s, the
-     // shipped Mach 0.3 jet too): the held disk drains the cells it pulls gas from, nothing
-     // refills them fast enough, rho goes to 0 and below, and -grad(P)/rho diverges. GCE11 run
-     // with the clamp; the book says why. The clamp acts, so the mass is not kept: bounded here.
-    Fixture f({"k=1", "density_clamp=true"}, "[[jet]]\nx = 0.06\ny = 0.5\nradius = 0.05\nu = 0.5\nv = 0\n");
+  {  // a jet at Mach 0.5 from the left wall (a nozzle fed at rho0).
+    Fixture f({"k=1"}, "[[jet]]\nx = 0.06\ny = 0.5\nradius = 0.05\nu = 0.5\nv = 0\n");
     auto sim = f.make();
     const Outcome o = runHard(*sim, 400);
-    report("jet at Mach 0.5, density clamp", o);
+    report("jet at Mach 0.5", o);
     EXPECT_EQ(o.nans, 0);
     EXPECT_LT(o.maxSpeed, 2 * 0.5);  // the jet's speed, with room for the compression it drives
-    EXPECT_GE(o.densityMin, 0.5 * (1 - 1e-6));
-    EXPECT_LE(o.densityMax, 3.0 * (1 + 1e-6));
-    EXPECT_LT(o.massDrift, 0.03);  // measured 0.013 after 400 steps
+    EXPECT_GT(o.densityMin, 0.3);
+    EXPECT_LT(o.densityMax, 2.0);
+    EXPECT_LT(o.massDrift, 0.15);  // the gas the nozzle let in: measured 0.053 after 400 steps
   }
-  {  // a 10x density step: the left third at 10 rho0 (a shock tube), without the density clamp
-    Fixture f({"k=1", "density_clamp=false"});
+  for (const std::string continuity : {"advective", "conservative"}) {  // a 10x density step: a shock tube
+    Fixture f({"k=1", "continuity=" + continuity});
     auto sim = f.make();
     sim->setState(sampled(n, [](double x, double) { return x < 1.0 / 3 ? 10.0 : 1.0; }), {Grid::Zero(n, n), Grid::Zero(n, n)});
     const Outcome o = runHard(*sim, 300);
-    report("10x density step", o);
+    report("10x density step, " + continuity, o);
     EXPECT_EQ(o.nans, 0);
     EXPECT_LT(o.maxSpeed, 2 * std::log(10.0) * sim->soundSpeed());
     EXPECT_GT(o.densityMin, 0);
     EXPECT_LT(o.densityMax, 10 * 1.5);
-    EXPECT_LT(o.massDrift, 1e-6);  // no clamp: both forms conserve to rounding (MassPhysics)
+    EXPECT_LT(o.massDrift, continuity == "conservative" ? 1e-5 : 0.1);  // measured 0.032 advective
   }
   {  // a velocity spike: one cell at 2 c, the rest at rest. Its energy spreads; nothing may exceed it.
-    Fixture f({"k=1", "density_clamp=false"});
+    Fixture f({"k=1"});
     auto sim = f.make();
     Velocity u{Grid::Zero(n, n), Grid::Zero(n, n)};
     u.u(n / 2, n / 2) = 2.0f;
@@ -669,7 +669,7 @@ TEST(HardCases, StayFiniteAndBoundedUnderAutoDt) {
     EXPECT_LE(o.maxSpeed, 2.0 * 1.05);
     EXPECT_GT(o.densityMin, 0.2);
     EXPECT_LT(o.densityMax, 3.0);
-    EXPECT_LT(o.massDrift, 1e-6);  // no clamp: both forms conserve to rounding (MassPhysics)
+    EXPECT_LT(o.massDrift, 2e-4);  // measured 3.7e-5
   }
 }
 
