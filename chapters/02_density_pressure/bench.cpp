@@ -18,6 +18,9 @@
 //   advective, conservative        Tait's gamma = 7 (the same k), or with each continuity form:
 //           mass_drift after the 1000 steps, density_max (the largest rho/rho0 seen), the dt
 //           the auto step chose, and step_ms. No density clamp, so the drift is the scheme's.
+// and, in a file of its own (OUT/02-pulse.csv), the crest of a small pulse (1 % of rho0)
+// against time: `t`, `front_radius` (the crest's radius, measured from the density field) and
+// `sound_speed`, for the book's plot of the front against c t.
 //
 // Timings are llvmpipe's on the machine at hand unless a GPU is there; the table prints ratios
 // to read, never a verdict.
@@ -27,12 +30,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/bench.h"
+#include "app/files.h"
 #include "density_pressure.h"
 #include "gl/paths.h"
 
@@ -135,6 +141,52 @@ void longRun(bench::Bench& b, const std::string& config, const std::vector<std::
              densityMax / rho0, "-", "-"});
 }
 
+// [listing crest-radius]
+// The radius of the pulse's crest: the density excess averaged over rings one cell wide about
+// the centre, its largest ring beyond r = 0.05, refined by a parabola through it and its two
+// neighbours (the same measure as the chapter's sound test, on the downloaded field).
+double crestRadius(const sf::cpu::Grid& rho) {
+  const int n = int(rho.cols()), rings = n / 2;
+  const double dx = 1.0 / n, mean = rho.cast<double>().mean();
+  std::vector<double> sum(rings, 0), count(rings, 0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int ring = int(std::hypot((i + 0.5) * dx - 0.5, (j + 0.5) * dx - 0.5) / dx);
+      if (ring < rings) sum[ring] += rho(j, i) - mean, count[ring] += 1;
+    }
+  auto at = [&](int k) { return sum[k] / count[k]; };
+  int best = int(0.05 / dx) + 1;
+  for (int k = best; k < rings - 1; ++k)
+    if (at(k) > at(best)) best = k;
+  if (best >= rings - 1) return std::nan("");
+  const double shift = 0.5 * (at(best - 1) - at(best + 1)) / (at(best - 1) - 2 * at(best) + at(best + 1));
+  return (best + 0.5 + shift) * dx;
+}
+// [/listing]
+
+// The pulse's crest against time: a bump of 1 % (radius 0.1) at the centre of a gas at rest,
+// c = 1, no viscosity, 128^2, its crest measured every four steps until it nears the walls.
+bench::Table pulseFront(bench::Bench& b) {
+  bench::Table table({"t", "front_radius", "sound_speed", "size", "dt"});
+  const int n = 128;
+  sf::app::Registry params;
+  density_pressure::declareParameters(params);
+  params.setNumber("resolution", n);
+  params.assign("nu=0");
+  sf::app::Scene scene;
+  DensityPressure sim(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+  density_pressure::GasScene pulse;
+  pulse.bumps.push_back({0.5, 0.5, 0.1, 0.01});
+  const density_pressure::GasState start = density_pressure::initialState(pulse, n, sim.equationOfState());
+  sim.setState(start.density, start.velocity);
+  while (sim.time() < 0.4 / sim.soundSpeed()) {
+    for (int k = 0; k < 4; ++k) sim.step();
+    const double r = crestRadius(sim.density().downloadChannel(0));
+    if (sim.time() >= 0.05 / sim.soundSpeed()) table.add({sim.time(), r, sim.soundSpeed(), double(n), sim.dt()});
+  }
+  return table;
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(kColumns);
   for (int n : {128, 256}) projections(b, n, table);
@@ -142,6 +194,15 @@ bench::Table measureAll(bench::Bench& b) {
   longRun(b, "tait-7", {"gamma=7"}, table);
   longRun(b, "advective", {"continuity=advective"}, table);
   longRun(b, "conservative", {"continuity=conservative"}, table);
+
+  // The sound measurement has columns of its own: OUT/02-pulse.csv beside OUT/02.csv.
+  const bench::Table pulse = pulseFront(b);
+  std::printf("the pulse's crest (OUT/02-pulse.csv):\n%s\n", pulse.text().c_str());
+  if (!b.options.out.empty()) {
+    std::filesystem::create_directories(b.options.out);
+    sf::app::writeFileAtomically(b.options.out / "02-pulse.csv",
+                                 "# chapter 02: the crest of a 1 % pulse at 128^2 against time, measured from the density\n" + pulse.csv());
+  }
   return table;
 }
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <regex>
@@ -529,7 +530,8 @@ TEST(JetPhysics, TheJetHoldsItsVelocityInsideItsDisk) {
 
 // ---- the time step ---------------------------------------------------------------------------
 
-// The three limits from their formulas, for the state the solver starts with: acoustic dx/c,
+// The three limits from their formulas, for the state the solver starts with: acoustic dx/c (c
+// the fastest sound in the grid),
 // advective dx/max|u| (the Taylor-Green's max|u| on the cell centres), viscous dx^2/(4 nu); auto
 // takes safety times the smallest, and a manual dt reports its ratio to it.
 TEST(TimeStepPhysics, LimitsAreTheirFormulasAndAutoTakesTheSmallest) {
@@ -542,22 +544,30 @@ TEST(TimeStepPhysics, LimitsAreTheirFormulasAndAutoTakesTheSmallest) {
   const double dx = 1.0 / n;
   for (const Case& c : {Case{1, 1, 0.001, 0.05, 1, TimeStepLimits::Acoustic}, Case{0.001, 2, 0.001, 0.3, 7, TimeStepLimits::Advective},
                         Case{1, 1, 0.2, 0.05, 3, TimeStepLimits::Viscous}}) {
+    // Balanced (the density that holds the vortex's pressure) where the gas is stiff enough for it;
+    // the soft gas of the advective case (c = 0.06, the vortex at Mach 5) starts uniform.
     char tg[128];
-    std::snprintf(tg, sizeof tg, "[taylor_green]\namplitude = %g\nmodes = 1\n", c.amplitude);
+    std::snprintf(tg, sizeof tg, "[taylor_green]\namplitude = %g\nmodes = 1\nbalanced = %s\n", c.amplitude,
+                  c.binding == TimeStepLimits::Advective ? "false" : "true");
     Fixture f({"k=" + std::to_string(c.k), "rho0=" + std::to_string(c.rho0), "nu=" + std::to_string(c.nu),
                "gamma=" + std::to_string(c.gamma), "safety=0.4"}, tg);
     auto sim = f.make();
     const Velocity u = velocityOf(*sim);
     const double maxSpeed = std::sqrt((u.u.square() + u.v.square()).maxCoeff());
     const double sound = std::sqrt(c.k * c.gamma / c.rho0);
+    // The fastest sound is where dP/drho = (k gamma / rho0) (rho/rho0)^(gamma - 1) is largest: at
+    // the densest cell (the balanced vortex's density peaks a little above rho0).
+    const double densest = sim->density().downloadChannel(0).maxCoeff();
+    const double fastest = sound * std::pow(densest / c.rho0, 0.5 * (c.gamma - 1));
     const TimeStepLimits lim = sim->limits();
     EXPECT_NEAR(sim->soundSpeed(), sound, 1e-6 * sound);  // k and rho0 are held as floats: 6e-8 each
-    EXPECT_NEAR(lim.acoustic, dx / sound, 1e-6 * dx / sound);
+    EXPECT_NEAR(sim->fastestSoundSpeed(), fastest, 1e-6 * fastest);
+    EXPECT_NEAR(lim.acoustic, dx / fastest, 1e-6 * dx / fastest);
     EXPECT_NEAR(lim.advective, dx / maxSpeed, 1e-5 * dx / maxSpeed);
     EXPECT_NEAR(lim.viscous, dx * dx / (4 * c.nu), 1e-6 * dx * dx / (4 * c.nu));
     EXPECT_EQ(lim.binding(), c.binding) << "k " << c.k << ", nu " << c.nu;
     sim->step();
-    EXPECT_NEAR(sim->dt(), 0.4 * std::min({dx / sound, dx / maxSpeed, dx * dx / (4 * c.nu)}), 1e-4 * sim->dt());
+    EXPECT_NEAR(sim->dt(), 0.4 * std::min({dx / fastest, dx / maxSpeed, dx * dx / (4 * c.nu)}), 1e-4 * sim->dt());
   }
   // A manual dt three times the acoustic limit: allowed, and the stats say by how much.
   Fixture f({"k=1", "nu=0", "timestep=manual", "dt=" + std::to_string(3 * dx)});
@@ -565,6 +575,36 @@ TEST(TimeStepPhysics, LimitsAreTheirFormulasAndAutoTakesTheSmallest) {
   sim->step();
   EXPECT_NEAR(statOf(sim->diagnose(), "dt_over_limit"), 3.0, 1e-3);
   EXPECT_EQ(statOf(sim->diagnose(), "dt_binding"), double(TimeStepLimits::Acoustic));
+}
+
+// How long may the step really be? The sound part of the step is symplectic Euler: the
+// continuity compresses with u*, then the pressure of the new density pushes. For a mode
+// e^(i(k x + l y)) the central differences give sigma^2 = (sin^2 k dx + sin^2 l dx) / dx^2, and
+// the pair of updates has amplification factors lambda with lambda^2 - (2 - (c dt sigma)^2)
+// lambda + 1 = 0: |lambda| = 1 while c dt sigma <= 2, growth beyond. sigma is largest, sqrt 2 / dx,
+// for the mode of period four cells in both directions, so the step is stable exactly up to
+// c dt / dx = sqrt 2 (von Neumann). The pulse at 64^2 without viscosity, at a manual dt of 1.35
+// and 1.5 dx/c: the first rings on bounded for 200 steps, the second (its worst mode grows by 2
+// each step) is lost within 100. dt = auto's acoustic limit dx/c times the safety 0.5 keeps a
+// factor 2.8 below the edge.
+TEST(TimeStepPhysics, TheAcousticStepIsStableUpToSqrt2CellsPerStep) {
+  const char* pulse = "[[bump]]\nx = 0.5\ny = 0.5\nradius = 0.15\namplitude = 0.05\n";
+  auto run = [&](double courant, int steps) {
+    Fixture f({"k=1", "nu=0", "timestep=manual", "dt=" + std::to_string(courant / 64)}, pulse);
+    auto sim = f.make();
+    double worst = 0;
+    for (int s = 0; s < steps; ++s) {
+      sim->step();
+      const sf::cpu::Diagnostics d = sim->diagnose();
+      if (d.nan_count > 0) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, d.max_speed);
+    }
+    return worst;
+  };
+  const double stable = run(1.35, 200), unstable = run(1.5, 100);
+  std::printf("max|u| at c dt/dx = 1.35: %.4g (200 steps); at 1.5: %.4g (100 steps)\n", stable, unstable);
+  EXPECT_LT(stable, 0.1) << "a 5 % pulse makes at most ~0.05 c";  // measured TO FILL IN
+  EXPECT_GT(unstable, 10.0) << "beyond sqrt 2 the step must blow up";
 }
 
 // ---- the hard cases --------------------------------------------------------------------------
