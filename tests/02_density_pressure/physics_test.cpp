@@ -644,8 +644,11 @@ void report(const std::string& what, const Outcome& o) {
 
 // Each hard case at 64^2 under dt = auto, with the chapter's defaults otherwise (advective
 // continuity, no clamps), judged from its stats rows. Bounds from the physics: c = sqrt(k gamma /
-// rho0) sets the speeds the pressure can produce (a 10:1 density step releases a flow of about
-// c ln 10 ~ 2.3 c in an isothermal gas), densities stay positive, and no NaN ever. The mass
+// rho0) sets the speeds the pressure can produce, densities stay positive, and no NaN ever. A
+// 10:1 density step of the linear law (an isothermal gas) is a shock tube whose exact flow
+// behind the rarefaction is u* = c ln(10 / 3.07) = 1.18 c; the scheme's first step kicks the cell
+// beside the step to dt (P_l - P_r) / (2 dx rho) = safety x 9/2 c = 2.25 c (measured 2.236),
+// and from there it can only spread: 2 ln 10 c = 4.6 c bounds it. The mass
 // drifts by what the advective form's semi-Lagrangian transport loses (measured per case, each
 // bound about three times it, as the book states); in the conservative form only by rounding,
 // which the 10x step, the hardest on mass, checks too. A jet is a nozzle fed at rho0: its drift
