@@ -3,29 +3,31 @@
 //
 // Three groups of rows (the `config` column), each on a stirred bump: a dense bump (30 % above
 // rho0, radius 0.2) off centre in an unbalanced Taylor-Green stir at Mach 0.2, so that the gas
-// both rings and turns, with no clamp (the shipped jet scene needs the density clamp to survive,
-// which would blur what the rows compare):
+// both rings and turns, with no clamp:
 //
-//   explicit, jacobi-5 ... jacobi-160   after 0.1 s of the explicit gas, one step with that many Jacobi
-//           iterations after the explicit pressure (explicit = 0), at each size: step_ms (GPU,
-//           the whole step) and divergence_l2, the L2 of D u after the step. Every row starts
-//           from the same state and runs the same passes before the projection, so the rows
-//           differ only by the iterations.
+//   explicit, jacobi-5 ... jacobi-160
+//           after 0.1 s of the explicit gas, one step with that many Jacobi iterations after
+//           the explicit pressure (explicit = 0), at each size: step_ms (GPU, the whole step)
+//           and divergence_l2, the L2 of D u after the step. Every row starts from the same
+//           state and runs the same passes before the projection, so the rows differ only by
+//           the iterations.
 //   cg      the same step's velocity before any projection (the explicit row's), projected
 //           exactly by the CPU twin's sparse conjugate gradient (Eigen, double precision):
 //           divergence_l2 after it, its CPU time in cpu_ms and its iterations in cg_iterations.
-//   linear, tait-7                 1000 steps of the stirred bump at 128^2 (quick: 64^2) with the linear law and with
-//   advective, conservative        Tait's gamma = 7 (the same k), or with each continuity form:
-//           mass_drift after the 1000 steps, density_max (the largest rho/rho0 seen), the dt
-//           the auto step chose, and step_ms. No density clamp, so the drift is the scheme's.
-// and, in a file of its own (OUT/02-pulse.csv), the crest of a small pulse (1 % of rho0)
+//   linear, tait-7, advective, conservative
+//           1000 steps of the stirred bump at 128^2 (quick: 64^2) with the linear law or
+//           Tait's gamma = 7 (the same k), or with each continuity form: mass_drift after the
+//           1000 steps, density_max (the largest rho/rho0 seen), the dt the auto step chose,
+//           and step_ms. No density clamp, so the drift is the scheme's.
+//
+// And, in a file of its own (OUT/02-pulse.csv), the crest of a small pulse (1 % of rho0)
 // against time: `t`, `front_radius` (the crest's radius, measured from the density field) and
 // `sound_speed`, for the book's plot of the front against c t.
 //
 // Timings are llvmpipe's on the machine at hand unless a GPU is there; the table prints ratios
 // to read, never a verdict.
 //
-//   ./course bench 02            128^2 and 256^2; writes build/bench/02.csv
+//   ./course bench 02            128^2 and 256^2; writes build/bench/02.csv and 02-pulse.csv
 //   ./course bench 02 --quick    the same sizes with 5 timed runs, the 1000-step runs at 64^2
 
 #include <algorithm>
