@@ -86,6 +86,15 @@ GasScene readGasScene(const sf::app::Scene& scene) {
     checkInside(scene, t, "bump", b.x, b.y);
     return b;
   });
+  g.boxes = readList<DensityBox>(scene, "box", [&](const toml::table& t) {
+    scene.checkKeys(t, {"x", "y", "width", "height", "amplitude"});
+    DensityBox b;
+    b.x = scene.number(t, "x", b.x), b.y = scene.number(t, "y", b.y);
+    b.width = scene.positive(t, "width", b.width), b.height = scene.positive(t, "height", b.height);
+    b.amplitude = scene.number(t, "amplitude", b.amplitude);
+    checkInside(scene, t, "box", b.x, b.y);
+    return b;
+  });
   g.jets = readList<Jet>(scene, "jet", [&](const toml::table& t) {
     scene.checkKeys(t, {"x", "y", "radius", "u", "v"});
     Jet j;
@@ -124,6 +133,8 @@ GasState initialState(const GasScene& scene, int n, const EquationOfState& eos) 
         const double w = std::max(0.0, 1.0 - (std::pow(x - b.x, 2) + std::pow(y - b.y, 2)) / (b.radius * b.radius));
         rho += eos.rho0 * b.amplitude * w * w;
       }
+      for (const DensityBox& b : scene.boxes)
+        if (std::abs(x - b.x) <= b.width / 2 && std::abs(y - b.y) <= b.height / 2) rho += eos.rho0 * b.amplitude;
       const TaylorGreen& tg = scene.taylorGreen;
       if (tg.present) {
         const double a = tg.modes * pi, U = tg.amplitude;
@@ -147,7 +158,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     : params_(s.params),
       n_(s.params.i("resolution")),
       scheme_(VelocityScheme(s.params.i("velocity_scheme"))),
-      continuity_form_(Continuity(s.params.i("continuity"))),
+      continuityForm_(Continuity(s.params.i("continuity"))),
       jacobi_(s.params.i("jacobi")),
       scene_(readGasScene(s.scene)) {
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
@@ -173,7 +184,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   build(walls_, "02_density_pressure/walls.frag");
   build(stir_, "02_density_pressure/stir.frag");
   build(display_, "lib/display.frag");
-  if (continuity_form_ == Continuity::Advective) {
+  if (continuityForm_ == Continuity::Advective) {
     transported_ = Field(spec(1, "density transported"));
     build(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
   }
@@ -230,7 +241,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
       velocity_.swap();
     });
   }
-  if (continuity_form_ == Continuity::Advective) {
+  if (continuityForm_ == Continuity::Advective) {
     passes_.add("continuity: transport", [=] {
       transport_.use();
       transport_.texture("u_field", 0, density_.read().texture());
@@ -241,11 +252,11 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   }
   passes_.add("continuity", [=] {
     continuity_.use();
-    continuity_.texture("u_density", 0, (continuity_form_ == Continuity::Advective ? transported_ : density_.read()).texture());
+    continuity_.texture("u_density", 0, (continuityForm_ == Continuity::Advective ? transported_ : density_.read()).texture());
     continuity_.texture("u_velocity", 1, velocity_.read().texture());
     continuity_.set("u_dt", float(stepDt_));
     continuity_.set("u_dx", dx);
-    continuity_.set("u_conservative", int(continuity_form_ == Continuity::Conservative));
+    continuity_.set("u_conservative", int(continuityForm_ == Continuity::Conservative));
     continuity_.set("u_clamp", int(params_.b("density_clamp")));
     continuity_.set("u_rho0", params_.f("rho0"));
     sf::gl::drawFullscreen(density_.write());
@@ -382,11 +393,13 @@ std::string DensityPressure::status() const {
   char tail[200];
   const double dt = chooseDt();
   if (params_.choice("timestep") == "auto") {
-    std::snprintf(tail, sizeof tail, "dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g)", params_.number("safety"),
+    std::snprintf(tail, sizeof tail, "dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g; GCE11's step is 0.17)", params_.number("safety"),
                   name(l.binding()), dt, soundSpeed() * dt / dx());
     return s + tail;
   }
-  std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g)", dt, soundSpeed() * dt / dx());
+  // A dt <= 0 is refused when the solver is built; set in the panel later, it only stops the gas.
+  if (!(dt > 0)) return s + "dt = " + params_.param("dt").text() + " s manual: nothing moves (a manual step must be > 0)";
+  std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g; GCE11's step is 0.17)", dt, soundSpeed() * dt / dx());
   s += tail;
   std::string over;
   for (auto w : {TimeStepLimits::Acoustic, TimeStepLimits::Advective, TimeStepLimits::Viscous})
@@ -399,13 +412,9 @@ std::string DensityPressure::status() const {
 }
 
 size_t DensityPressure::textureBytes() const {
-  auto bytes = [](const Field& f) {
-    return f.texture() ? f.texelCount() * f.channels() * (f.spec().precision == sf::gl::Precision::F16 ? 2 : 4) : 0;
-  };
-  auto& self = const_cast<DensityPressure&>(*this);  // PingPong's const read() has no write()
-  return bytes(self.velocity_.read()) + bytes(self.velocity_.write()) + bytes(self.density_.read()) +
-         bytes(self.density_.write()) + bytes(pressure_) + bytes(transported_) + bytes(forward_) + bytes(backward_) + bytes(divergence_) +
-         (jacobi_ > 0 ? bytes(self.phi_.read()) + bytes(self.phi_.write()) : 0);
+  // A ping-pong pair is two fields of one spec; an empty Field (a pass not built) counts 0.
+  return 2 * velocity_.read().bytes() + 2 * density_.read().bytes() + pressure_.bytes() + transported_.bytes() +
+         forward_.bytes() + backward_.bytes() + divergence_.bytes() + 2 * phi_.read().bytes();
 }
 
 void DensityPressure::paint(const sf::app::Brush& b) {
@@ -473,7 +482,7 @@ sf::app::Chapter chapter() {
   return {"02_density_pressure", "density-based pressure: a weakly compressible gas, its sound speed, and the Poisson alternative",
           declareParameters,
           [](const sf::app::Setup& s) { return std::make_unique<DensityPressure>(s); },
-          {"bump", "jet", "taylor_green"}};
+          {"bump", "box", "jet", "taylor_green"}};
 }
 
 }  // namespace density_pressure

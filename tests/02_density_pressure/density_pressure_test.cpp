@@ -344,3 +344,64 @@ TEST(Twin, StirringMatchesItsTwin) {
     EXPECT_GT(maxAbsDiff(gpu.u, s.velocity.u), erase ? 0.1f : 0.5f);
   }
 }
+
+// What is not needed is not allocated: jacobi = 0 allocates no divergence or phi, semi-Lagrangian
+// no MacCormack fields, the conservative form no transported density.
+TEST(Fields, OnlyTheChosenPassesAllocate) {
+  const size_t cell = 64 * 64 * 4;  // one fp32 channel of the 64^2 test grid, in bytes
+  auto bytes = [](std::vector<std::string> sets) { return Fixture(sets).make()->textureBytes(); };
+  // velocity 2 x 2 channels, density 2, pressure 1, transported density 1
+  EXPECT_EQ(bytes({"continuity=advective"}), (4 + 2 + 1 + 1) * cell);
+  EXPECT_EQ(bytes({"continuity=conservative"}), (4 + 2 + 1) * cell);
+  EXPECT_EQ(bytes({"continuity=conservative", "jacobi=1"}), (4 + 2 + 1 + 1 + 2) * cell) << "+ divergence, 2 x phi";
+  EXPECT_EQ(bytes({"continuity=conservative", "velocity_scheme=maccormack"}), (4 + 2 + 1 + 4) * cell) << "+ 2 x 2 channels";
+  EXPECT_EQ(bytes({"continuity=conservative", "precision=fp16"}), (4 + 2 + 1) * cell / 2);
+}
+
+// The acoustic limit is real. Linearised about rest, the step is the forward-backward scheme
+// rho' = rho - dt rho0 D u, u' = u - dt (c^2/rho0) G rho'; a mode of the central differences has
+// frequency w = c sqrt(sin^2 kx dx + sin^2 ky dx) / dx <= c sqrt(2) / dx, and the scheme is stable
+// while w dt <= 2, that is dt <= sqrt(2) dx / c (von Neumann). dx/c, the cell-a-step rule the
+// limits report, lies inside that with a margin; 1.3 dx/c still runs, 1.6 dx/c blows up (within
+// 20 steps: 120 are enough to tell).
+TEST(Discretisation, PulseBlowsUpPastSqrtTwoTimesTheAcousticLimitAndNotBefore) {
+  for (double factor : {1.3, 1.6}) {
+    Fixture f({"resolution=32", "timestep=manual", "dt=" + std::to_string(factor / 32), "nu=0"});
+    auto sim = f.make();  // the pulse, c = 1 domain/s
+    long nan = 0;
+    for (int step = 0; step < 120 && nan == 0; ++step) {
+      sim->step();
+      if (step % 20 == 19) nan = sim->diagnose().nan_count;
+    }
+    if (factor < std::sqrt(2.0)) {
+      EXPECT_EQ(nan, 0) << factor << " dx/c is inside the bound";
+      EXPECT_LT(sim->diagnose().max_speed, 0.1) << "and the pulse's speed stays that of a weak sound wave";
+    } else {
+      EXPECT_GT(nan, 0) << factor << " dx/c is past sqrt(2) dx/c: the fastest modes grow every step";
+    }
+  }
+}
+
+TEST(Scene, BumpsAndBoxesAddToTheRestDensityAndTaylorGreenIsFreeSlip) {
+  GasScene scene;
+  scene.boxes.push_back({0.25, 0.25, 0.25, 0.25, 9});    // a 10x step over cells 4..11 of 32
+  scene.bumps.push_back({0.75, 0.75, 0.1, 0.5});
+  const GasState s = initialState(scene, 32, {1, 2, 1, false});
+  EXPECT_FLOAT_EQ(s.density(8, 8), 20.0f) << "10 rho0 inside the box";
+  EXPECT_FLOAT_EQ(s.density(8, 12), 2.0f) << "rho0 just outside it";
+  EXPECT_FLOAT_EQ(s.density(16, 16), 2.0f);
+  EXPECT_GT(s.density(23, 23), 2.0f * 1.4f) << "the bump's peak, near 1.5 rho0";
+  EXPECT_EQ(s.velocity.u.abs().maxCoeff(), 0.0f);
+
+  GasScene tg;
+  tg.taylorGreen = {true, 0.2, 1, true};
+  const GasState v = initialState(tg, 32, {1, 1, 1, false});
+  // u = U sin(pi x) cos(pi y): largest in the cells nearest x = 1/2 along the south and north
+  // walls, and the flow through each wall vanishes (the edge cells' normal velocity is
+  // U sin(pi dx/2), small).
+  const double pi = 3.14159265358979;
+  EXPECT_NEAR(v.velocity.u.abs().maxCoeff(), 0.2 * std::sin(pi * 15.5 / 32) * std::cos(pi * 0.5 / 32), 1e-6);
+  EXPECT_LT(v.velocity.u.col(0).abs().maxCoeff(), 0.2 * 0.05);
+  // Balanced: the density is highest where the pressure of the vortex is, at the corners.
+  EXPECT_GT(v.density(0, 0), v.density(16, 16));
+}
