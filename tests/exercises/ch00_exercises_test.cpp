@@ -17,11 +17,7 @@ const std::string kCheck = "diffusion-stencil";
 const std::string kStub = "exercises/00_hello_grid/diffusion_stencil.glsl";
 
 // A library whose 00_hello_grid/diffusion_stencil.glsl is `body`, everything else from shaders/.
-ShaderLibrary withStencil(const std::string& body) {
-  const fs::path root = sf::test::scratchDir();
-  sf::test::writeText(root / "00_hello_grid/diffusion_stencil.glsl", body);
-  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
-}
+ShaderLibrary withStencil(const std::string& body) { return sf::test::libraryWith("00_hello_grid/diffusion_stencil.glsl", body); }
 
 // The function around a body that computes `result` from u, east, west, north, south.
 std::string stencil(const std::string& fetch, const std::string& result) {

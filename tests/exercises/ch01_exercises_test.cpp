@@ -21,11 +21,7 @@ const std::string kAdvectStub = "exercises/01_advection/advect.glsl";
 const std::string kMacCormackStub = "exercises/01_advection/maccormack.glsl";
 
 // A library whose 01_advection/<file> is `text`, everything else from shaders/.
-ShaderLibrary with(const std::string& file, const std::string& text) {
-  const fs::path root = sf::test::scratchDir();
-  sf::test::writeText(root / "01_advection" / file, text);
-  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
-}
+ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("01_advection/" + file, text); }
 
 // advect.glsl with the given bodies of sampleField() and backtrace(); advect() as the chapter's.
 std::string advectFile(const std::string& sample, const std::string& trace) {

@@ -19,11 +19,7 @@ const std::string kJacobi = "jacobi-iteration";
 const std::string kStateStub = "exercises/02_density_pressure/equation_of_state.glsl";
 const std::string kJacobiStub = "exercises/02_density_pressure/jacobi.glsl";
 
-ShaderLibrary with(const std::string& file, const std::string& text) {
-  const fs::path root = sf::test::scratchDir();
-  sf::test::writeText(root / "02_density_pressure" / file, text);
-  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
-}
+ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("02_density_pressure/" + file, text); }
 
 const std::string kRightPressure =
     "    float r = rho / rho0, power = r;\n    for (int n = 1; n < gamma; ++n) power *= r;\n"

@@ -14,11 +14,7 @@ using sf::gl::ShaderLibrary;
 namespace {
 
 // A library whose `file` (below shaders/) is `body`, everything else from shaders/.
-ShaderLibrary with(const std::string& file, const std::string& body) {
-  const fs::path root = sf::test::scratchDir();
-  sf::test::writeText(root / file, body);
-  return ShaderLibrary({root, sf::sourceRoot() / "shaders"});
-}
+ShaderLibrary with(const std::string& file, const std::string& body) { return sf::test::libraryWith(file, body); }
 
 struct Wrong {
   const char* name;

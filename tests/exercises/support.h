@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl/paths.h"
+#include "gl/shader.h"
 #include "support/run_command.h"
 
 namespace sf::test {
@@ -17,6 +18,15 @@ inline bool editedSinceCommit(const std::string& file) {
   const std::string git = "git -C '" + sourceRoot().string() + "' ";
   if (runCommand(git + "rev-parse --is-inside-work-tree").exitCode != 0) return false;
   return runCommand(git + "diff --quiet HEAD -- '" + file + "'").exitCode != 0;
+}
+
+// The shader library a learner's checks see: `file` (relative to shaders/, such as
+// "01_advection/advect.glsl") reads `text` from a fresh scratch root standing in front of
+// shaders/, as exercises/ does; every other file comes from shaders/.
+inline gl::ShaderLibrary libraryWith(const std::string& file, const std::string& text) {
+  const std::filesystem::path root = scratchDir();
+  writeText(root / file, text);
+  return gl::ShaderLibrary({root, sourceRoot() / "shaders"});
 }
 
 }  // namespace sf::test
