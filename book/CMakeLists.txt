@@ -99,6 +99,7 @@ add_test(NAME book.fails_on_exercise_answer_pasted_into_page
 
 get_property(book_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${book_tests} PROPERTIES LABELS book TIMEOUT 120)
-# The whole book runs every figure command and benchmark: about a minute on two idle cores, and
-# a shared machine under load has taken twice that. The limit is a guard against a hang only.
-set_tests_properties(book.builds PROPERTIES TIMEOUT 300)
+# The whole book runs every figure command and benchmark (chapters 00, 01, 02 and 04): 91 s in a
+# fresh clone on two cores, and a shared machine under load has taken four minutes. The limit is a
+# guard against a hang only.
+set_tests_properties(book.builds PROPERTIES TIMEOUT 600)
