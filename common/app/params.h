@@ -22,6 +22,9 @@ struct Param {
   // Changing it means building the solver again (a resolution, a precision, a scheme that
   // changes the pass list): the state is reset. Others are read live, every step.
   bool rebuild = false;
+  // "" for a chapter's own parameters; "effects" for an effect's switch; an effect's name for
+  // that effect's parameters (app/effects.h), which the panel shows under its checkbox.
+  std::string group;
 
   std::string text() const;  // the value as --set would write it
   std::string rangeText() const;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/effects.h"
 #include "app/params.h"
 #include "app/scene.h"
 #include "cpu/diagnostics.h"
@@ -69,6 +70,10 @@ struct Chapter {
   std::function<void(Registry&)> declare;
   std::function<std::unique_ptr<Simulation>(const Setup&)> create;
   std::vector<std::string> sceneSections;  // top-level scene tables the chapter reads
+  // The effects it offers (app/effects.h), in the order their passes run; empty for the chapters
+  // before 03. The framework declares their switches, reads a scene's `effects` list, shows them
+  // in the panel and names the running ones in --describe.
+  std::vector<EffectSpec> effects;
 };
 
 }  // namespace sf::app

@@ -15,6 +15,10 @@ namespace sf::gl {
 // Draws one triangle that covers the 2D target (lib/fullscreen.vert); the fragment shader of
 // the program in use runs once per texel.
 void drawFullscreen(Field& target);
+// Draw calls and compute dispatches issued by drawFullscreen, drawFullscreenBound and
+// dispatchCompute since the program started: a test takes the difference across a step to count
+// the draws a solver makes (chapter 03's one pass is one draw).
+long drawCount();
 // Draws into the framebuffer that is already bound (the window, or a PNG buffer).
 void drawFullscreenBound();
 // The display pass of every chapter (lib/display.frag, built by the chapter so that it hot

@@ -1,0 +1,79 @@
+// Effects: the small units a solver is assembled from (buoyancy, vorticity, fire, obstacles...).
+// A chapter lists the effects it offers; a scene names the ones it calls for; the solver builds
+// the passes and allocates the fields of those alone. How it works, from the learner's side:
+//
+//   - Each effect is switched on or off by a Bool parameter of its own name (`vorticity`), which
+//     rebuilds the solver, so the panel's checkbox, --set vorticity=true and [params] all work.
+//   - A scene's top-level `effects = ["smoke", "buoyancy"]` switches on exactly the effects it
+//     lists and every other one off; without the key the chapter's defaults stand. [params] and
+//     --set come after it, so they can still change one.
+//   - An effect may need others (fire needs smoke and temperature): the effects that run are the
+//     ones switched on and everything they need, in the chapter's order (activeEffects).
+//   - An effect's own parameters are declared whether it is on or not (so a scene or --set that
+//     names one never fails because of the effect list); Param::group names their effect, and
+//     the panel shows them under its checkbox.
+//
+// What a built effect does is the chapter's: an Effect below makes its fields and programs when
+// it is constructed, frees them when destroyed, and adds its passes at the stages of a step the
+// chapter defines. The solver asks every running effect for every stage in order, so "no fire"
+// means no fuel field and no combustion pass, with no `if` in the solver.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/params.h"
+#include "app/scene.h"
+#include "gl/pass.h"
+
+namespace sf::app {
+
+struct Brush;
+
+struct EffectSpec {
+  std::string name;                // as scenes, --set and the panel name it: "vorticity"
+  std::string help;                // one line: what it adds and what it costs
+  std::vector<std::string> needs;  // effects it cannot run without; they run with it
+  bool onByDefault = false;        // without a scene's `effects` list
+  // Its own parameters (declared whether it is on or off); may be empty.
+  std::function<void(Registry&)> declareParameters;
+};
+
+// Declares, for each effect in order, its switch (a Bool named after it, that rebuilds, with
+// Param::group "effects") and then its parameters (Param::group = its name). Throws
+// std::logic_error when an effect needs one that is not in the list or comes after it.
+void declareEffects(Registry& params, const std::vector<EffectSpec>& effects);
+
+// The scene's `effects` array: its effects on, every other off. An entry that is not a string,
+// or names no effect, fails at its line (file:line:column) with the list of known effects.
+// Without the key, nothing changes.
+void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params);
+
+// The effects that run: those switched on and those they need (transitively), in list order.
+std::vector<std::string> activeEffects(const std::vector<EffectSpec>& effects, const Registry& params);
+
+// For the panel and --describe: the running effects that pulled `name` in although its switch
+// is off ("buoyancy, fire"), or "" when it runs because it is switched on (or does not run).
+std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& params, const std::string& name);
+
+// One effect as built into a solver. It owns what it made (fields, programs): destroying it frees
+// them. `stage` is the chapter's enum of the parts of a step, as an int.
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  // Adds this effect's passes that run at `stage`, in order (most effects add at one stage only).
+  virtual void addPasses(int stage, gl::PassList& passes) = 0;
+  // The mouse: an effect that holds something paintable paints it (smoke, heat).
+  virtual void paint(const Brush&) {}
+  // Its programs, for hot reload.
+  virtual std::vector<gl::Program*> programs() { return {}; }
+};
+
+// Builds every stage's passes of the running effects, stage 0 first and, within a stage, in the
+// order of `effects` (the order of activeEffects): the one place a solver's pass list is
+// assembled from its effects.
+void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>& effects);
+
+}  // namespace sf::app
