@@ -52,7 +52,7 @@ class Host {
   // (u, v, rho, 0), so a force pass must write .zw back unchanged; split: chapter 02's velocity.
   virtual sf::gl::PingPong& velocity() = 0;
   virtual int cells() const = 0;        // velocity grid cells across (the domain is [0, 1]^2)
-  virtual int scalarCells() const = 0;  // smoke grid cells across: a multiple of cells()
+  virtual int scalarCells() const = 0;  // smoke grid cells across: at least cells()
   virtual sf::gl::Precision precision() const = 0;
   virtual double dt() const = 0;        // of the step being taken
   // The passive scalars the effects made, by name ("smoke", "temperature", "fuel"), so that one
