@@ -43,34 +43,6 @@ void declareParameters(sf::app::Registry& p) {
 
 // ---- the scene ------------------------------------------------------------------------------
 
-namespace {
-
-void checkInside(const sf::app::Scene& scene, const toml::table& t, const char* what, double x, double y) {
-  if (x < 0 || x > 1 || y < 0 || y > 1) {
-    std::ostringstream s;
-    s << what << " centre (" << x << ", " << y << ") lies outside the box [0, 1] x [0, 1]";
-    const toml::node* at = (x < 0 || x > 1) ? t.get("x") : t.get("y");
-    scene.fail(at ? *at : static_cast<const toml::node&>(t), s.str());
-  }
-}
-
-template <class Item, class Read>
-std::vector<Item> readList(const sf::app::Scene& scene, const char* key, Read read) {
-  std::vector<Item> out;
-  const toml::node* node = scene.table().get(key);
-  if (!node) return out;
-  const toml::array* list = node->as_array();
-  if (!list) scene.fail(*node, std::string("'") + key + "' must be an array of tables: [[" + key + "]]");
-  for (const auto& item : *list) {
-    const toml::table* t = item.as_table();
-    if (!t) scene.fail(item, std::string("each [[") + key + "]] must be a table");
-    out.push_back(read(*t));
-  }
-  return out;
-}
-
-}  // namespace
-
 GasScene readGasScene(const sf::app::Scene& scene) {
   GasScene g;
   if (scene.empty()) {  // the program run without --scene: the pulse (scenes/pulse.toml)

@@ -39,6 +39,7 @@
 // with the walls' mirror rule; not common/'s clamped one).
 #pragma once
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,34 @@ struct GasScene {
   TaylorGreen taylorGreen;
 };
 GasScene readGasScene(const sf::app::Scene& scene);
+
+// Reading a scene's tables (chapter 03 reads its [[emitter]]s with them too): a centre outside the
+// unit box fails at its x or y; readList reads every [[key]] table with `read`, failing at a
+// `key` that is not an array of tables.
+inline void checkInside(const sf::app::Scene& scene, const toml::table& t, const char* what, double x, double y) {
+  if (x < 0 || x > 1 || y < 0 || y > 1) {
+    std::ostringstream s;
+    s << what << " centre (" << x << ", " << y << ") lies outside the box [0, 1] x [0, 1]";
+    const toml::node* at = (x < 0 || x > 1) ? t.get("x") : t.get("y");
+    scene.fail(at ? *at : static_cast<const toml::node&>(t), s.str());
+  }
+}
+
+template <class Item, class Read>
+std::vector<Item> readList(const sf::app::Scene& scene, const char* key, Read read) {
+  std::vector<Item> out;
+  const toml::node* node = scene.table().get(key);
+  if (!node) return out;
+  const toml::array* list = node->as_array();
+  if (!list) scene.fail(*node, std::string("'") + key + "' must be an array of tables: [[" + key + "]]");
+  for (const auto& item : *list) {
+    const toml::table* t = item.as_table();
+    if (!t) scene.fail(item, std::string("each [[") + key + "]] must be a table");
+    out.push_back(read(*t));
+  }
+  return out;
+}
+
 // The state at t = 0 on an n x n grid: rho0 plus the bumps and boxes, and the Taylor-Green velocity.
 struct GasState {
   Grid density;
@@ -123,6 +152,7 @@ class DensityPressure final : public sf::app::Simulation {
 
   // For tests and the benchmark.
   sf::gl::Field& velocity() { return velocity_.read(); }
+  sf::gl::PingPong& velocityPair() { return velocity_; }  // chapter 03 lends it to its effects
   sf::gl::Field& density() { return density_.read(); }
   sf::gl::Field& pressureField() { return pressure_; }
   sf::gl::Field& divergenceField() { return divergence_; }  // jacobi > 0 only

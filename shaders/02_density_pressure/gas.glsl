@@ -7,17 +7,22 @@ int mirrorIndex(int k, int n) {
     return k < 0 ? -1 - k : (k >= n ? 2 * n - 1 - k : k);
 }
 
+// The texel of the cell a stencil reads for c: c itself inside, its mirror image beyond a wall.
+vec4 mirroredTexel(sampler2D field, ivec2 c) {
+    ivec2 n = textureSize(field, 0);
+    return texelFetch(field, ivec2(mirrorIndex(c.x, n.x), mirrorIndex(c.y, n.y)), 0);
+}
+
 // A scalar (density, pressure, phi): the mirrored cell as it is, so no gradient crosses a wall.
 float scalarAt(sampler2D field, ivec2 c) {
-    ivec2 n = textureSize(field, 0);
-    return texelFetch(field, ivec2(mirrorIndex(c.x, n.x), mirrorIndex(c.y, n.y)), 0).r;
+    return mirroredTexel(field, c).r;
 }
 
 // The velocity: the component normal to the wall crossed changes sign (no flow through the
 // wall face), the tangential one does not (free slip).
 vec2 velocityAt(sampler2D velocity, ivec2 c) {
     ivec2 n = textureSize(velocity, 0);
-    vec2 u = texelFetch(velocity, ivec2(mirrorIndex(c.x, n.x), mirrorIndex(c.y, n.y)), 0).xy;
+    vec2 u = mirroredTexel(velocity, c).xy;
     if (c.x < 0 || c.x >= n.x) u.x = -u.x;
     if (c.y < 0 || c.y >= n.y) u.y = -u.y;
     return u;

@@ -8,12 +8,13 @@ uniform float u_radius;
 uniform float u_gain;
 uniform bool u_erase;
 uniform float u_cells;
-out vec2 value;
+out vec4 value;  // .zw passed through: chapter 03 stirs its (u, v, rho, 0) state with it
 
 void main() {
-    vec2 u = texelFetch(u_velocity, ivec2(gl_FragCoord.xy), 0).xy;
+    vec4 texel = texelFetch(u_velocity, ivec2(gl_FragCoord.xy), 0);
+    vec2 u = texel.xy;
     vec2 d = (gl_FragCoord.xy / u_cells - u_center) / u_radius;
     float s = max(0.0, 1.0 - dot(d, d));
     float w = s * s;
-    value = u_erase ? u * (1.0 - w) : u + u_gain * w * u_motion;
+    value = vec4(u_erase ? u * (1.0 - w) : u + u_gain * w * u_motion, texel.zw);
 }

@@ -1,0 +1,80 @@
+#include "one_pass_cpu.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace one_pass_smoke {
+
+using density_pressure::scalarAt;
+using density_pressure::Vec2f;
+using density_pressure::velocityAt;
+
+// [listing one-pass-update-cpu]
+float densityStep(float rho, float u, float v, float gradX, float gradY, float divU, float dt) {
+  return rho - dt * ((u * gradX + v * gradY) + rho * divU);
+}
+
+void pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0, float dx, float& ax, float& ay) {
+  const float guard = std::max(rho, 1e-6f * rho0);
+  ax = -((pe - pw) / (2.0f * dx)) / guard;
+  ay = -((pn - ps) / (2.0f * dx)) / guard;
+}
+// [/listing]
+
+// [listing one-pass-cpu]
+GasState onePassStep(const GasState& in, const OnePassConstants& c) {
+  const Grid& rho = in.density;
+  const Velocity& vel = in.velocity;
+  const int ny = int(rho.rows()), nx = int(rho.cols());
+  const float h = c.dt / c.dx, alpha = c.nu * c.dt / (c.dx * c.dx), rho0 = c.eos.rho0;
+  // The velocity carried to each cell from x - dt u: chapter 01's semi-Lagrangian step.
+  const Velocity carried = {advection::semiLagrangian(vel.u, vel, h), advection::semiLagrangian(vel.v, vel, h)};
+  GasState out{Grid(ny, nx), {Grid(ny, nx), Grid(ny, nx)}};
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2f u = velocityAt(vel, i, j);
+      const Vec2f ue = velocityAt(vel, i + 1, j), uw = velocityAt(vel, i - 1, j);
+      const Vec2f un = velocityAt(vel, i, j + 1), us = velocityAt(vel, i, j - 1);
+      const float re = scalarAt(rho, i + 1, j), rw = scalarAt(rho, i - 1, j);
+      const float rn = scalarAt(rho, i, j + 1), rs = scalarAt(rho, i, j - 1);
+
+      const float gradX = (re - rw) / (2.0f * c.dx), gradY = (rn - rs) / (2.0f * c.dx);
+      const float divU = (ue.x - uw.x + un.y - us.y) / (2.0f * c.dx);
+      float next = densityStep(rho(j, i), u.x, u.y, gradX, gradY, divU, c.dt);
+      if (c.densityClamp)
+        next = std::clamp(next, density_pressure::kDensityClampLow * rho0, density_pressure::kDensityClampHigh * rho0);
+
+      float ax, ay;
+      pressureForce(density_pressure::pressureOf(re, c.eos), density_pressure::pressureOf(rw, c.eos),
+                    density_pressure::pressureOf(rn, c.eos), density_pressure::pressureOf(rs, c.eos), next, rho0, c.dx,
+                    ax, ay);
+      const float lapX = ue.x + uw.x + un.x + us.x - 4.0f * u.x, lapY = ue.y + uw.y + un.y + us.y - 4.0f * u.y;
+      out.density(j, i) = next;
+      out.velocity.u(j, i) = carried.u(j, i) + alpha * lapX + c.dt * ax;
+      out.velocity.v(j, i) = carried.v(j, i) + alpha * lapY + c.dt * ay;
+    }
+  out.velocity = density_pressure::walls(out.velocity);
+  return out;
+}
+// [/listing]
+
+std::complex<double> acousticEigenvalue(double courant, double viscous, double k, double dx) {
+  const double s = std::sin(k * dx), l = 2 - 2 * std::cos(k * dx);
+  // G = [[1, -C s], [C s, 1 - a l]]: trace 2 - a l, determinant 1 - a l + C^2 s^2.
+  const double trace = 2 - viscous * l, det = 1 - viscous * l + courant * courant * s * s;
+  return 0.5 * (trace + std::sqrt(std::complex<double>(trace * trace - 4 * det)));
+}
+
+double enstrophy(const Velocity& u, float dx) {
+  double sum = 0;
+  for (int j = 0; j < int(u.u.rows()); ++j)
+    for (int i = 0; i < int(u.u.cols()); ++i) {
+      const Vec2f e = velocityAt(u, i + 1, j), w = velocityAt(u, i - 1, j);
+      const Vec2f n = velocityAt(u, i, j + 1), s = velocityAt(u, i, j - 1);
+      const double curl = (double(e.y) - w.y) / (2.0 * dx) - (double(n.x) - s.x) / (2.0 * dx);
+      sum += 0.5 * curl * curl * dx * dx;
+    }
+  return sum;
+}
+
+}  // namespace one_pass_smoke

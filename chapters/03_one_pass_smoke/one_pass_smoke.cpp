@@ -1,0 +1,390 @@
+#include "one_pass_smoke.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "app/errors.h"
+#include "one_pass_cpu.h"
+
+namespace one_pass_smoke {
+
+using sf::gl::Field;
+using sf::gl::Program;
+
+namespace {
+
+// A chapter 02 parameter whose default chapter 03 changes (the value follows: nothing is set yet).
+void redefault(sf::app::Registry& p, const std::string& name, double value) {
+  for (sf::app::Param& q : p.all())
+    if (q.name == name) q.value = q.defaultValue = value;
+}
+
+}  // namespace
+
+void declareParameters(sf::app::Registry& p) {
+  density_pressure::declareParameters(p);
+  // Chapter 03's defaults. 256 velocity cells: the paper's 2D smoke grid. The gas is softer
+  // (k = 0.1, c = 0.32 domain/s) so that a plume rises a third of the box in a few hundred steps
+  // (a step moves sound c dt/dx ~ 0.25 cells, and the smoke a fraction of that); the viscosity
+  // is large enough to damp the one pass's forward-Euler sound (nu dt/dx^2 >= (c dt/dx)^2, see
+  // one_pass_cpu.h): nu = 6e-4 gives nu dt/dx^2 = 0.12 against (c dt/dx)^2 = 0.06 at dt = auto.
+  // GCE11 clamps the density to [0.5, 3] rho0: on, so that a step past the limits stays bounded.
+  redefault(p, "resolution", 256);
+  redefault(p, "k", 0.1);
+  redefault(p, "nu", 6e-4);
+  redefault(p, "density_clamp", 1);
+  for (sf::app::Param& q : p.all())
+    if (q.name == "show") {
+      q.choices = {"smoke", "temperature", "fuel", "fire", "density", "speed", "u", "v"};
+      q.value = q.defaultValue = 0;
+      q.help = "the picture: an effect's field (smoke, temperature, fuel, fire) or the gas's; an effect that is off shows density";
+    } else if (q.name == "display_range") {
+      q.help = "colour range of density: rho0 (1 +- r)";
+    }
+  p.addChoice("solver", "one-pass", {"one-pass", "split", "split-jacobi"},
+              "one-pass: GCE11's single draw; split: chapter 02's passes; split-jacobi: those and `jacobi` Poisson iterations")
+      .rebuilds();
+  p.addInt("smoke_resolution", 512, 16, 2048, "cells", "smoke grid cells across (smoke, temperature, fuel): at least resolution")
+      .rebuilds();
+  p.addChoice("scalar_scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
+              "transport of the passive scalars: chapter 01's schemes")
+      .rebuilds();
+  p.addBool("scalar_limiter", true, "clamp MacCormack's and BFECC's scalars to the cells they were interpolated from");
+  p.addFloat("speed_range", 0.5, 1e-4, 100, "domain/s", "colour range of speed (0 .. r) and of u, v (+-r)");
+  p.addFloat("brush_amount", 5, 0, 1000, "per second", "what the mouse adds to the smoke and heat under it, per second");
+}
+
+Solver solverOf(const sf::app::Registry& params) { return Solver(params.i("solver")); }
+
+// ---- the scene ------------------------------------------------------------------------------
+
+SmokeScene readSmokeScene(const sf::app::Scene& scene) {
+  SmokeScene s;
+  if (scene.empty()) {  // without --scene: scenes/plume.toml's emitter, bottom centre
+    s.emitters.push_back(Emitter{0.5, 0.08, 0.05, 1, 1, 0, 0, 0});
+    return s;
+  }
+  s.gas = density_pressure::readGasScene(scene);
+  s.emitters = density_pressure::readList<Emitter>(scene, "emitter", [&](const toml::table& t) {
+    scene.checkKeys(t, {"x", "y", "radius", "smoke", "temperature", "fuel", "u", "v"});
+    Emitter e;
+    e.x = scene.number(t, "x", e.x), e.y = scene.number(t, "y", e.y);
+    e.radius = scene.positive(t, "radius", e.radius);
+    for (auto [key, rate] : {std::pair{"smoke", &e.smoke}, {"temperature", &e.temperature}, {"fuel", &e.fuel}}) {
+      *rate = scene.number(t, key, *rate);
+      if (*rate < 0)
+        scene.fail(*t.get(key), std::string("emitter ") + key + " rate " + std::to_string(*rate) +
+                                    " is negative: an emitter adds, per second, a rate >= 0");
+    }
+    e.u = scene.number(t, "u", e.u), e.v = scene.number(t, "v", e.v);
+    density_pressure::checkInside(scene, t, "emitter", e.x, e.y);
+    return e;
+  });
+  if (int(s.emitters.size()) > kMaxEmitters)
+    scene.fail(*scene.table().get("emitter"), "at most 8 [[emitter]]s (emit_velocity.frag's MAX_EMITTERS)");
+  return s;
+}
+
+// ---- the core as an effect ------------------------------------------------------------------
+
+// The solver's own passes, added at their stages like any effect's: the emitters that push the
+// flow (Sources) and the step of the gas (Flow).
+class OnePassSmoke::Core final : public sf::app::Effect {
+ public:
+  explicit Core(OnePassSmoke& s) : s_(s) {}
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage == Sources) s_.addEmitterVelocity(passes);
+    if (stage == Flow) s_.solver_ == Solver::OnePass ? s_.addOnePass(passes) : s_.addSplit(passes);
+  }
+
+ private:
+  OnePassSmoke& s_;
+};
+
+// ---- the solver -----------------------------------------------------------------------------
+
+OnePassSmoke::OnePassSmoke(const sf::app::Setup& s)
+    : params_(s.params),
+      shaders_(s.shaders),
+      n_(s.params.i("resolution")),
+      scalarN_(s.params.i("smoke_resolution")),
+      precision_(sf::gl::parsePrecision(s.params.choice("precision"))),
+      solver_(solverOf(s.params)),
+      scene_(readSmokeScene(s.scene)) {
+  using sf::app::UsageError;
+  if (scalarN_ < n_)
+    throw UsageError("smoke_resolution = " + std::to_string(scalarN_) + " is below resolution = " + std::to_string(n_) +
+                     ": the smoke grid must be at least as fine as the velocity grid");
+  const int jacobi = params_.i("jacobi");
+  if (solver_ != Solver::SplitJacobi && jacobi > 0)
+    throw UsageError("jacobi = " + std::to_string(jacobi) + " with solver = " + params_.choice("solver") +
+                     ": the Jacobi iterations run with solver = split-jacobi only (set it, or jacobi = 0)");
+  if (solver_ == Solver::SplitJacobi && jacobi == 0)
+    throw UsageError("solver = split-jacobi with jacobi = 0: give it iterations (jacobi >= 1), or use solver = split");
+  if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
+    throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
+  if (solver_ == Solver::OnePass && !scene_.gas.jets.empty())
+    throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
+                     "[[emitter]] with u, v (or solver = split)");
+
+  auto build = [&](Program& p, const char* fragment) {
+    p = Program::fullscreen(s.shaders, fragment);
+    programs_.push_back(&p);
+  };
+  // The core's fields first, then the effects' (each makes its own when built).
+  const density_pressure::GasState start = density_pressure::initialState(scene_.gas, n_, equationOfState());
+  if (solver_ == Solver::OnePass) {
+    state_ = sf::gl::PingPong(sf::gl::FieldSpec{n_, n_, 1, 4, precision_, sf::gl::Filter::Nearest, "state"});
+    build(onePass_, "03_one_pass_smoke/one_pass.frag");
+  } else {
+    split_ = std::make_unique<density_pressure::DensityPressure>(s);
+  }
+  setState(start.density, start.velocity);
+  build(display_, "lib/display.frag");
+  build(speed_, "03_one_pass_smoke/speed.frag");
+  build(stir_, "02_density_pressure/stir.frag");
+  if (std::any_of(scene_.emitters.begin(), scene_.emitters.end(), [](const Emitter& e) { return e.u != 0 || e.v != 0; }))
+    build(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
+  stepDt_ = chooseDt();
+
+  effectNames_ = sf::app::activeEffects(effectSpecs(), params_);
+  for (const std::string& name : effectNames_) effects_.push_back(makeEffect(name, *this));
+  core_ = std::make_unique<Core>(*this);
+
+  // [listing assemble]
+  // Every stage, in order: the effects' passes in list order, then the core's.
+  std::vector<sf::app::Effect*> all;
+  for (auto& e : effects_) all.push_back(e.get());
+  all.push_back(core_.get());
+  sf::app::assemblePasses(passes_, kStages, all);
+  // [/listing]
+}
+
+OnePassSmoke::~OnePassSmoke() = default;
+
+void OnePassSmoke::addEmitterVelocity(sf::gl::PassList& passes) {
+  if (!emitVelocity_.id()) return;  // no emitter pushes
+  passes.add("emitters: velocity", [this] {
+    emitVelocity_.use();
+    emitVelocity_.set("u_count", int(scene_.emitters.size()));
+    emitVelocity_.set("u_cells", float(n_));
+    for (size_t k = 0; k < scene_.emitters.size(); ++k) {
+      const Emitter& e = scene_.emitters[k];
+      const std::string disk = "u_disk[" + std::to_string(k) + "]", speed = "u_speed[" + std::to_string(k) + "]";
+      emitVelocity_.set(disk.c_str(), float(e.x), float(e.y), float(e.radius));
+      emitVelocity_.set(speed.c_str(), float(e.u), float(e.v));
+    }
+    sf::gl::PingPong& field = velocity();
+    emitVelocity_.texture("u_field", 0, field.read().texture());
+    sf::gl::drawFullscreen(field.write());
+    field.swap();
+  });
+}
+
+void OnePassSmoke::addOnePass(sf::gl::PassList& passes) {
+  // [listing one-pass-host]
+  passes.add("one pass", [this] {
+    const density_pressure::EquationOfState eos = equationOfState();
+    const float dx = float(1.0 / n_), dt = float(stepDt_);
+    onePass_.use();
+    onePass_.texture("u_state", 0, state_.read().texture());
+    onePass_.set("u_dt", dt);
+    onePass_.set("u_dx", dx);
+    onePass_.set("u_alpha", params_.f("nu") * dt / (dx * dx));  // as onePassStep() computes it
+    onePass_.set("u_k", eos.k);
+    onePass_.set("u_rho0", eos.rho0);
+    onePass_.set("u_gamma", eos.gamma);
+    onePass_.set("u_pressureClamp", int(eos.clamp));
+    onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
+    sf::gl::drawFullscreen(state_.write());
+    state_.swap();
+  });
+  // [/listing]
+}
+
+void OnePassSmoke::addSplit(sf::gl::PassList& passes) {
+  // Chapter 02's passes as they are: their closures step split_'s own fields.
+  for (const sf::gl::Pass& p : split_->passes().passes()) passes.add(p.name, p.run);
+}
+
+density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
+  return {params_.f("k"), params_.f("rho0"), std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
+}
+
+double OnePassSmoke::soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
+
+namespace {
+// The one pass's limits, from the parameters alone (one_pass_smoke.h): acoustic dx/c_max, viscous
+// dx^2/(4 nu), damping nu/c_max^2 (the viscosity must out-damp forward Euler's sound).
+struct OnePassLimits {
+  double acoustic, viscous, damping;
+  double smallest() const { return std::min({acoustic, viscous, damping}); }
+};
+OnePassLimits onePassLimits(const density_pressure::EquationOfState& eos, double dx, double nu) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double c = density_pressure::soundSpeedAt(eos, density_pressure::kDensityClampHigh * eos.rho0);
+  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (4 * nu) : inf, c > 0 ? nu / (c * c) : inf};
+}
+}  // namespace
+
+double OnePassSmoke::chooseDt() const {
+  if (params_.choice("timestep") == "manual") return params_.number("dt");
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  return params_.number("safety") * l.smallest();
+}
+
+double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
+
+void OnePassSmoke::step() {
+  if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own
+  passes_.run();
+  time_ += dt();
+}
+
+sf::gl::PingPong& OnePassSmoke::velocity() { return split_ ? split_->velocityPair() : state_; }
+
+sf::gl::PingPong* OnePassSmoke::scalar(const std::string& name) {
+  for (auto& [n, f] : scalars_)
+    if (n == name) return f;
+  return nullptr;
+}
+
+void OnePassSmoke::addScalar(const std::string& name, sf::gl::PingPong& field) {
+  for (auto& [n, f] : scalars_)
+    if (n == name) {
+      f = &field;
+      return;
+    }
+  scalars_.emplace_back(name, &field);
+}
+
+GasEffect* OnePassSmoke::effect(const std::string& name) {
+  for (size_t k = 0; k < effectNames_.size(); ++k)
+    if (effectNames_[k] == name) return effects_[k].get();
+  return nullptr;
+}
+
+Field& OnePassSmoke::state() { return split_ ? split_->velocity() : state_.read(); }
+
+Grid OnePassSmoke::density() { return split_ ? split_->density().downloadChannel(0) : state_.read().downloadChannel(2); }
+
+Velocity OnePassSmoke::flow() {
+  const Field& f = state();
+  const auto channels = sf::cpu::splitChannels(f.download(), n_, n_, f.channels());
+  return {channels[0], channels[1]};
+}
+
+void OnePassSmoke::setState(const Grid& density, const Velocity& velocity) {
+  if (split_) {
+    split_->setState(density, velocity);
+    return;
+  }
+  state_.read().upload(std::vector<const Grid*>{&velocity.u, &velocity.v, &density});
+}
+
+size_t OnePassSmoke::textureBytes() const {
+  return split_ ? split_->textureBytes() : 2 * state_.read().bytes();
+}
+
+// ---- what the user sees ---------------------------------------------------------------------
+
+void OnePassSmoke::paint(const sf::app::Brush& b) {
+  for (auto& e : effects_) e->paint(b);
+  // The core stirs the flow with the brush's motion (chapter 02's stir pass; it keeps .zw).
+  sf::gl::PingPong& field = velocity();
+  stir_.use();
+  stir_.texture("u_velocity", 0, field.read().texture());
+  stir_.set("u_center", b.x, b.y);
+  stir_.set("u_motion", b.dx, b.dy);
+  stir_.set("u_radius", params_.f("brush_radius"));
+  stir_.set("u_gain", params_.f("stir_gain"));
+  stir_.set("u_erase", int(b.erase));
+  stir_.set("u_cells", float(n_));
+  sf::gl::drawFullscreen(field.write());
+  field.swap();
+}
+
+std::string OnePassSmoke::mouseHelp() const {
+  return "left-drag adds smoke and heat and pushes the gas, right-drag stills it";
+}
+
+void OnePassSmoke::draw() {
+  const std::string show = params_.choice("show");
+  showNote_.clear();
+  for (auto& e : effects_)
+    if (e->draw(show)) return;
+  const float r = params_.f("display_range"), rho0 = params_.f("rho0"), speed = params_.f("speed_range");
+  const Field& vel = state();
+  if (show == "speed") return sf::gl::drawColormap(speed_, vel, 0, 0, speed, 0);
+  if (show == "u" || show == "v") return sf::gl::drawColormap(display_, vel, show == "u" ? 0 : 1, -speed, speed, 2);
+  if (show != "density") showNote_ = "show = " + show + " but no effect running draws it: showing density";
+  const Field& rho = split_ ? split_->density() : state_.read();
+  sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2);
+}
+
+std::string OnePassSmoke::status() const {
+  std::string effects;
+  for (const std::string& e : effectNames_) effects += (effects.empty() ? "" : ", ") + e;
+  const std::string tail = "; effects: " + (effects.empty() ? std::string("none") : effects) +
+                           (showNote_.empty() ? "" : "; " + showNote_);
+  if (split_) return params_.choice("solver") + " (chapter 02's passes): " + split_->status() + tail;
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  const double dt = chooseDt(), c = soundSpeed();
+  const double courant = c * dt / dx(), viscous = params_.number("nu") * dt / (dx() * dx());
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s; "
+                "dt = %s %.3g s: acoustic Courant c dt/dx = %.3g, nu dt/dx^2 = %.3g %s (c dt/dx)^2 = %.3g%s",
+                c, l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt, courant, viscous,
+                viscous >= courant * courant ? ">=" : "<", courant * courant,
+                dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "");
+  return b + tail;
+}
+
+std::string OnePassSmoke::reloadShaders() {
+  std::vector<Program*> all = programs_;
+  for (auto& e : effects_)
+    for (Program* p : e->programs()) all.push_back(p);
+  std::string errors = sf::gl::reloadChanged(all);
+  if (split_) errors += split_->reloadShaders();
+  return errors;
+}
+
+std::vector<sf::cpu::NamedArray> OnePassSmoke::fields() {
+  const Velocity u = flow();
+  std::vector<sf::cpu::NamedArray> out = {sf::cpu::NamedArray::fromGrid("density", density()),
+                                          sf::cpu::NamedArray::fromGrid("u", u.u),
+                                          sf::cpu::NamedArray::fromGrid("v", u.v)};
+  for (auto& e : effects_) e->fields(out);
+  return out;
+}
+
+sf::cpu::Diagnostics OnePassSmoke::diagnose() {
+  const Grid rho = density();
+  const Velocity u = flow();
+  sf::cpu::Diagnostics d = sf::cpu::diagnose(rho, &u.u, &u.v, dx());
+  d.kinetic_energy = sf::cpu::kineticEnergy(u.u, u.v, &rho, dx());
+  d.divergence_l2 = density_pressure::divergenceL2(u, float(dx()));
+  const double rho0 = params_.number("rho0"), c = soundSpeed(), step = dt();
+  d.extra = {{"sound_speed", c},
+             {"courant_acoustic", c * step / dx()},
+             {"viscous_number", params_.number("nu") * step / (dx() * dx())},
+             {"density_min", rho.minCoeff() / rho0},
+             {"density_max", rho.maxCoeff() / rho0},
+             {"enstrophy", enstrophy(u, float(dx()))}};
+  for (auto& e : effects_) e->diagnose(d);
+  return d;
+}
+
+sf::app::Chapter chapter() {
+  return {"03_one_pass_smoke",
+          "one-pass smoke and fire: the gas in one draw a step, and only the effects a scene calls for",
+          declareParameters,
+          [](const sf::app::Setup& s) { return std::make_unique<OnePassSmoke>(s); },
+          {"emitter", "bump", "box", "jet", "taylor_green"},
+          effectSpecs()};
+}
+
+}  // namespace one_pass_smoke

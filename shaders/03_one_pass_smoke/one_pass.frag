@@ -1,0 +1,55 @@
+#version 410 core
+// One step of the weakly compressible gas in one draw (Guay, Colin & Egli 2011; the paper's
+// §3.3). The state texel is (u, v, rho, 0); every value on a right-hand side is the step's input.
+//   1. the four neighbours, mirrored at the walls (chapter 02's gas.glsl)
+//   2. continuity: rho' = rho - dt (u.grad rho + rho div u), then GCE11's clamp [0.5, 3] rho0
+//   3. u fetched semi-Lagrangian at x - dt u (chapter 01's advect.glsl, RK2 backtrace)
+//   4. u' = u(x - dt u) + nu dt lap(u) - dt grad(P) / rho', P chapter 02's equation of state
+//   5. walls: no velocity into a wall in the edge cells
+#include "01_advection/advect.glsl"
+#include "02_density_pressure/equation_of_state.glsl"
+#include "03_one_pass_smoke/one_pass_update.glsl"
+
+uniform sampler2D u_state;  // (u, v, rho, 0), domain/s and units of rho0
+uniform float u_dt;
+uniform float u_dx;
+uniform float u_alpha;      // nu dt / dx^2, as the host computes it
+uniform float u_k;
+uniform float u_rho0;
+uniform int u_gamma;
+uniform bool u_pressureClamp;
+uniform bool u_densityClamp;
+out vec4 value;
+
+void main() {
+    ivec2 c = ivec2(gl_FragCoord.xy);
+    // [listing one-pass-stencil]
+    vec4 here = texelFetch(u_state, c, 0);
+    vec2 u = here.xy;
+    float rho = here.z;
+    vec2 ue = velocityAt(u_state, c + EAST), uw = velocityAt(u_state, c + WEST);
+    vec2 un = velocityAt(u_state, c + NORTH), us = velocityAt(u_state, c + SOUTH);
+    float re = mirroredTexel(u_state, c + EAST).z, rw = mirroredTexel(u_state, c + WEST).z;
+    float rn = mirroredTexel(u_state, c + NORTH).z, rs = mirroredTexel(u_state, c + SOUTH).z;
+    // [/listing]
+
+    // [listing one-pass-step]
+    vec2 gradRho = vec2(re - rw, rn - rs) / (2.0 * u_dx);
+    float divU = (ue.x - uw.x + un.y - us.y) / (2.0 * u_dx);
+    float rhoNext = densityStep(rho, u, gradRho, divU, u_dt);
+    if (u_densityClamp) rhoNext = clamp(rhoNext, 0.5 * u_rho0, 3.0 * u_rho0);
+
+    float pe = pressureOf(re, u_k, u_rho0, u_gamma, u_pressureClamp);
+    float pw = pressureOf(rw, u_k, u_rho0, u_gamma, u_pressureClamp);
+    float pn = pressureOf(rn, u_k, u_rho0, u_gamma, u_pressureClamp);
+    float ps = pressureOf(rs, u_k, u_rho0, u_gamma, u_pressureClamp);
+    vec2 carried = advect(u_state, u_state, gl_FragCoord.xy, u_dt / u_dx).xy;
+    vec2 laplacian = ue + uw + un + us - 4.0 * u;
+    vec2 next = carried + u_alpha * laplacian + u_dt * pressureForce(pe, pw, pn, ps, rhoNext, u_rho0, u_dx);
+
+    ivec2 last = textureSize(u_state, 0) - 1;
+    if (c.x == 0 || c.x == last.x) next.x = 0.0;
+    if (c.y == 0 || c.y == last.y) next.y = 0.0;
+    // [/listing]
+    value = vec4(next, rhoNext, 0.0);
+}
