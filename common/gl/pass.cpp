@@ -7,6 +7,8 @@
 namespace sf::gl {
 
 namespace {
+long g_drawCount = 0;  // one per glDrawArrays / glDispatchCompute issued below
+
 void bindEmptyVertexArray() {
   Context* c = Context::current();
   if (!c) throw std::logic_error("drawFullscreen without a current context");
@@ -14,15 +16,17 @@ void bindEmptyVertexArray() {
 }
 }  // namespace
 
+long drawCount() { return g_drawCount; }
+
 void drawFullscreen(Field& target) {
   target.bindAsTarget();
-  bindEmptyVertexArray();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  drawFullscreenBound();
 }
 
 void drawFullscreenBound() {
   bindEmptyVertexArray();
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  ++g_drawCount;
 }
 
 namespace {
@@ -44,6 +48,7 @@ void drawColormap(const Program& display, const Field& field, int channel, float
 
 void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
   glDispatchCompute(GLuint((width + lx - 1) / lx), GLuint((height + ly - 1) / ly), GLuint((depth + lz - 1) / lz));
+  ++g_drawCount;
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
 }

@@ -1,0 +1,107 @@
+#include "app/effects.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace sf::app {
+
+namespace {
+
+std::vector<std::string> namesOf(const std::vector<EffectSpec>& effects) {
+  std::vector<std::string> names;
+  for (const auto& e : effects) names.push_back(e.name);
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// The index of `name` in the list, or -1.
+int indexOf(const std::vector<EffectSpec>& effects, const std::string& name) {
+  for (size_t k = 0; k < effects.size(); ++k)
+    if (effects[k].name == name) return int(k);
+  return -1;
+}
+
+// Marks effect k and, through its needs, everything it cannot run without.
+void markWithNeeds(const std::vector<EffectSpec>& effects, int k, std::vector<bool>& running) {
+  if (running[size_t(k)]) return;
+  running[size_t(k)] = true;
+  for (const auto& need : effects[size_t(k)].needs) {
+    const int n = indexOf(effects, need);
+    if (n >= 0) markWithNeeds(effects, n, running);
+  }
+}
+
+}  // namespace
+
+void declareEffects(Registry& params, const std::vector<EffectSpec>& effects) {
+  for (size_t k = 0; k < effects.size(); ++k) {
+    const EffectSpec& e = effects[k];
+    if (params.has(e.name)) throw std::logic_error("effect " + e.name + ": a parameter of that name is already declared");
+    for (const auto& need : e.needs) {
+      const int n = indexOf(effects, need);
+      // A need listed first is built first, so its fields exist when the effect that needs them is made.
+      if (n < 0) throw std::logic_error("effect " + e.name + " needs '" + need + "', which is not one of the effects: " + joined(namesOf(effects)));
+      if (size_t(n) >= k) throw std::logic_error("effect " + e.name + " needs " + need + ", listed after it: list a need before what needs it");
+    }
+    params.addBool(e.name, e.onByDefault, e.help).rebuilds();
+    params.all().back().group = "effects";
+    if (!e.declareParameters) continue;
+    const size_t before = params.all().size();
+    e.declareParameters(params);
+    for (size_t p = before; p < params.all().size(); ++p) params.all()[p].group = e.name;
+  }
+}
+
+void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params) {
+  const toml::node* node = scene.table().get("effects");
+  if (!node) return;
+  if (effects.empty())
+    scene.fail(*node, "'effects': this chapter has no effects to choose from (chapters offer them from 03 on); remove the key");
+  const std::vector<std::string> known = namesOf(effects);
+  const std::string list = "this chapter's effects: " + joined(known);
+  const toml::array* entries = node->as_array();
+  if (!entries) scene.fail(*node, "'effects' must be an array of effect names, e.g. effects = [\"" + known.front() + "\"]; " + list);
+  std::vector<bool> on(effects.size(), false);
+  for (const toml::node& entry : *entries) {
+    const auto* name = entry.as_string();
+    if (!name) scene.fail(entry, "an entry of 'effects' must be an effect's name in quotes; " + list);
+    const int k = indexOf(effects, name->get());
+    if (k < 0) scene.fail(entry, "unknown effect '" + name->get() + "' (did you mean '" + nearest(name->get(), known) + "'?); " + list);
+    on[size_t(k)] = true;
+  }
+  // Exactly the listed ones: every effect not named is switched off, whatever its default.
+  for (size_t k = 0; k < effects.size(); ++k) params.setNumber(effects[k].name, on[k] ? 1 : 0);
+}
+
+std::vector<std::string> activeEffects(const std::vector<EffectSpec>& effects, const Registry& params) {
+  std::vector<bool> running(effects.size(), false);
+  for (size_t k = 0; k < effects.size(); ++k)
+    if (params.b(effects[k].name)) markWithNeeds(effects, int(k), running);
+  std::vector<std::string> out;
+  for (size_t k = 0; k < effects.size(); ++k)
+    if (running[k]) out.push_back(effects[k].name);
+  return out;
+}
+
+std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& params, const std::string& name) {
+  if (params.b(name)) return "";
+  const std::vector<std::string> running = activeEffects(effects, params);
+  std::vector<std::string> by;
+  for (const auto& e : effects) {
+    const bool runs = std::find(running.begin(), running.end(), e.name) != running.end();
+    if (runs && std::find(e.needs.begin(), e.needs.end(), name) != e.needs.end()) by.push_back(e.name);
+  }
+  return joined(by);
+}
+
+void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>& effects) {
+  for (int stage = 0; stage < stages; ++stage)
+    for (Effect* e : effects) e->addPasses(stage, passes);
+}
+
+}  // namespace sf::app
