@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "app/errors.h"
 #include "one_pass_cpu.h"
@@ -37,9 +38,9 @@ void declareParameters(sf::app::Registry& p) {
   redefault(p, "density_clamp", 1);
   for (sf::app::Param& q : p.all())
     if (q.name == "show") {
-      q.choices = {"smoke", "temperature", "fuel", "fire", "density", "speed", "u", "v"};
+      q.choices = {"smoke", "temperature", "fuel", "fire", "curl", "density", "speed", "u", "v"};
       q.value = q.defaultValue = 0;
-      q.help = "the picture: an effect's field (smoke, temperature, fuel, fire) or the gas's; an effect that is off shows density";
+      q.help = "the picture: an effect's field (smoke, temperature, fuel, fire, curl) or the gas's; an effect that is off shows density";
     } else if (q.name == "display_range") {
       q.help = "colour range of density: rho0 (1 +- r)";
     }
@@ -74,9 +75,11 @@ SmokeScene readSmokeScene(const sf::app::Scene& scene) {
     e.radius = scene.positive(t, "radius", e.radius);
     for (auto [key, rate] : {std::pair{"smoke", &e.smoke}, {"temperature", &e.temperature}, {"fuel", &e.fuel}}) {
       *rate = scene.number(t, key, *rate);
-      if (*rate < 0)
-        scene.fail(*t.get(key), std::string("emitter ") + key + " rate " + std::to_string(*rate) +
-                                    " is negative: an emitter adds, per second, a rate >= 0");
+      if (*rate < 0) {
+        std::ostringstream m;
+        m << "emitter " << key << " rate " << *rate << " is negative: an emitter adds, per second, a rate >= 0";
+        scene.fail(*t.get(key), m.str());
+      }
     }
     e.u = scene.number(t, "u", e.u), e.v = scene.number(t, "v", e.v);
     density_pressure::checkInside(scene, t, "emitter", e.x, e.y);

@@ -64,8 +64,8 @@ using density_pressure::Velocity;
 // Chapter 02's parameters (so split reads the same names), with chapter 03's defaults, and:
 //   solver (one-pass|split|split-jacobi, rebuilds), smoke_resolution (cells, rebuilds, >= resolution),
 //   scalar_scheme (semi-lagrangian|maccormack|bfecc, rebuilds), scalar_limiter,
-//   show (smoke|temperature|fuel|fire|density|speed|u|v), display_range, speed_range,
-//   smoke_range, temperature_range, brush_radius, brush_amount, stir_gain.
+//   show (smoke|temperature|fuel|fire|curl|density|speed|u|v), display_range, speed_range,
+//   brush_radius, brush_amount, stir_gain (the effects draw their pictures and declare their ranges).
 // The effects' switches and parameters are declared by the framework (Chapter::effects).
 void declareParameters(sf::app::Registry& params);
 
