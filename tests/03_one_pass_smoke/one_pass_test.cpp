@@ -288,6 +288,31 @@ TEST(OnePass, StandingSoundWaveTurnsAsTheSchemesEigenvalue) {
     std::printf("period %.3f steps (eigenvalue %.3f), kept %.4f (eigenvalue %.4f)\n", period, expectedPeriod, kept, expectedKept);
 }
 
+TEST(OnePass, AutoStepKeepsTheViscosityAheadOfTheSound) {
+  // dt = auto takes the damping limit nu/c^2 (one_pass_cpu.h): with little viscosity it binds,
+  // and nu dt/dx^2 >= (c dt/dx)^2 holds. The rough state then rings down rather than up, with no
+  // density clamp to hide a growth: its acoustic energy, sum (rho0 |u|^2 + c^2 (rho - rho0)^2 /
+  // rho0) / 2 (what the linearised step's modes carry), is lower after 300 steps than at the start.
+  Fixture f({"k=1", "nu=1e-4", "density_clamp=false"});
+  auto sim = f.make();
+  const GasState start = testState(sim->width(), 1, 0.05f, false);
+  sim->setState(start.density, start.velocity);
+  sim->step();
+  const sf::cpu::Diagnostics d = sim->diagnose();
+  double courant = 0, viscous = 0;
+  for (const auto& [name, value] : d.extra) {
+    if (name == "courant_acoustic") courant = value;
+    if (name == "viscous_number") viscous = value;
+  }
+  EXPECT_GE(viscous, courant * courant) << "c dt/dx = " << courant << ", nu dt/dx^2 = " << viscous;
+  const auto energy = [](const GasState& g) {  // k = 1, rho0 = 1: c^2 = 1
+    return 0.5 * double((g.velocity.u.square() + g.velocity.v.square() + (g.density - 1.0f).square()).sum());
+  };
+  const double first = energy(start);
+  for (int k = 0; k < 300; ++k) sim->step();
+  EXPECT_LT(energy(read(*sim)), first) << "acoustic energy after 300 steps at dt = auto";
+}
+
 TEST(OnePass, OnePassAndSplitAgreeOnASmoothFlow) {
   // The Taylor-Green vortex (scenes/taylor_green.toml: 64^2, amplitude U = 0.05, no effects) run
   // to t = 0.2 s by both solvers with the same manual dt = 2.5e-3 s (c dt/dx = 0.05). They
