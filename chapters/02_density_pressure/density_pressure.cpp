@@ -389,18 +389,20 @@ size_t DensityPressure::textureBytes() const {
          forward_.bytes() + backward_.bytes() + divergence_.bytes() + 2 * phi_.read().bytes();
 }
 
-void DensityPressure::paint(const sf::app::Brush& b) {
-  stir_.use();
-  stir_.texture("u_velocity", 0, velocity_.read().texture());
-  stir_.set("u_center", b.x, b.y);
-  stir_.set("u_motion", b.dx, b.dy);
-  stir_.set("u_radius", params_.f("brush_radius"));
-  stir_.set("u_gain", params_.f("stir_gain"));
-  stir_.set("u_erase", int(b.erase));
-  stir_.set("u_cells", float(n_));
-  sf::gl::drawFullscreen(velocity_.write());
-  velocity_.swap();
+void stirVelocity(const Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& b, const sf::app::Registry& params) {
+  stir.use();
+  stir.texture("u_velocity", 0, velocity.read().texture());
+  stir.set("u_center", b.x, b.y);
+  stir.set("u_motion", b.dx, b.dy);
+  stir.set("u_radius", params.f("brush_radius"));
+  stir.set("u_gain", params.f("stir_gain"));
+  stir.set("u_erase", int(b.erase));
+  stir.set("u_cells", float(velocity.read().width()));
+  sf::gl::drawFullscreen(velocity.write());
+  velocity.swap();
 }
+
+void DensityPressure::paint(const sf::app::Brush& b) { stirVelocity(stir_, velocity_, b, params_); }
 
 void DensityPressure::draw() {
   const std::string show = params_.choice("show");

@@ -196,6 +196,11 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::PassList passes_;
 };
 
+// The mouse's stir (stir.frag, built into `stir`) on a velocity pair, brush_radius and stir_gain
+// from `params`; the pass keeps .zw, so chapter 03 stirs its (u, v, rho, 0) state with it too.
+void stirVelocity(const sf::gl::Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& brush,
+                  const sf::app::Registry& params);
+
 // For main.cpp and the tests: the chapter as the framework runs it.
 sf::app::Chapter chapter();
 

@@ -295,18 +295,7 @@ size_t OnePassSmoke::textureBytes() const {
 
 void OnePassSmoke::paint(const sf::app::Brush& b) {
   for (auto& e : effects_) e->paint(b);
-  // The core stirs the flow with the brush's motion (chapter 02's stir pass; it keeps .zw).
-  sf::gl::PingPong& field = velocity();
-  stir_.use();
-  stir_.texture("u_velocity", 0, field.read().texture());
-  stir_.set("u_center", b.x, b.y);
-  stir_.set("u_motion", b.dx, b.dy);
-  stir_.set("u_radius", params_.f("brush_radius"));
-  stir_.set("u_gain", params_.f("stir_gain"));
-  stir_.set("u_erase", int(b.erase));
-  stir_.set("u_cells", float(n_));
-  sf::gl::drawFullscreen(field.write());
-  field.swap();
+  density_pressure::stirVelocity(stir_, velocity(), b, params_);  // the core stirs the flow
 }
 
 std::string OnePassSmoke::mouseHelp() const {
