@@ -211,6 +211,7 @@ bool haveDisplay() {
 int run(int argc, char** argv, const Chapter& chapter) {
   Registry params;
   chapter.declare(params);
+  if (!chapter.effects.empty()) declareEffects(params, chapter.effects);  // after: a chapter's own come first in the panel
   Options o;
   CLI::App cli{chapter.id + " — " + chapter.title};
   cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");
@@ -248,7 +249,12 @@ int run(int argc, char** argv, const Chapter& chapter) {
 
   return exitCodeOf([&] {
     Scene scene = o.scene.empty() ? Scene() : Scene::load(o.scene);
-    scene.checkSections(chapter.sceneSections);
+    // Declared defaults, then the scene's `effects` list, then its [params], then --set: each
+    // later one can change what an earlier one chose.
+    std::vector<std::string> sections = chapter.sceneSections;
+    if (!chapter.effects.empty()) sections.push_back("effects");
+    applySceneEffects(scene, chapter.effects, params);  // a chapter without effects: says it has none
+    scene.checkSections(sections);
     scene.applyParams(params);
     for (const auto& s : o.sets) params.assign(s);
     if (o.listParams) {  // after the scene and --set: it shows the values this run would use

@@ -118,6 +118,20 @@ std::string Session::describe() const {
   const auto& passes = sim_->passes().passes();
   for (size_t k = 0; k < passes.size(); ++k) s << "  " << k + 1 << ". " << passes[k].name << "\n";
   if (passes.empty()) s << "  (none)\n";
+  if (!chapter_.effects.empty()) {
+    // Which effects those passes come from, and which are left out (app/effects.h).
+    const std::vector<std::string> active = activeEffects(chapter_.effects, params_);
+    std::string running, off;
+    for (const EffectSpec& e : chapter_.effects) {
+      if (std::find(active.begin(), active.end(), e.name) == active.end()) {
+        off += (off.empty() ? "" : ", ") + e.name;
+        continue;
+      }
+      const std::string by = neededBy(chapter_.effects, params_, e.name);
+      running += (running.empty() ? "" : ", ") + e.name + (by.empty() ? "" : " (needed by " + by + ")");
+    }
+    s << "\neffects running: " << (running.empty() ? "(none)" : running) << "\neffects off: " << (off.empty() ? "(none)" : off) << "\n";
+  }
 
   const std::vector<gl::LiveField> fields = solverFields();
   size_t total = 0, nameWidth = 4;
