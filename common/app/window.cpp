@@ -251,73 +251,120 @@ void Window::drawPanel() {
     }
   }
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters();
+  if (!session_.chapter().effects.empty() && ImGui::CollapsingHeader("Effects", ImGuiTreeNodeFlags_DefaultOpen)) drawEffects();
   ImGui::End();
 }
 
 // [listing panel-parameters]
-// One widget per parameter, chosen by its type; the registry is the only copy of the values.
+// The chapter's own parameters, one widget each; the registry is the only copy of the values.
+// An effect's switch and parameters (Param::group) are drawn by drawEffects instead.
 void Window::drawParameters() {
   Registry& params = session_.params();
-  const float width = kPanelWidth * 0.5f;
-  for (Param& p : params.all()) {
-    ImGui::PushID(p.name.c_str());
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float h = ImGui::GetFrameHeight();
-    widgetRects_[p.name] = {at.x, at.y, at.x + (p.type == ParamType::Bool ? h : width), at.y + h};
-    ImGui::SetNextItemWidth(width);
-    double value = p.value;
-    bool changed = false;
-    switch (p.type) {
-      case ParamType::Float: {
-        const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
-        changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &p.min, &p.max, "%.3g", flags);
-        break;
-      }
-      case ParamType::Int: {
-        int v = int(p.value);
-        const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
-        changed = ImGui::SliderInt("##v", &v, int(p.min), int(p.max), "%d", flags);
-        value = v;
-        break;
-      }
-      case ParamType::Bool: {
-        bool v = p.value != 0;
-        changed = ImGui::Checkbox("##v", &v);
-        value = v ? 1 : 0;
-        break;
-      }
-      case ParamType::Choice: {
-        int v = int(p.value);
-        changed = ImGui::Combo(
-            "##v", &v,
-            [](void* data, int k, const char** text) {
-              *text = (*static_cast<const std::vector<std::string>*>(data))[size_t(k)].c_str();
-              return true;
-            },
-            &p.choices, int(p.choices.size()));
-        value = v;
-        break;
-      }
-    }
-    // A parameter that rebuilds is applied when the slider is let go, not at every pixel of the drag.
-    const bool apply = p.rebuild ? (changed && !ImGui::IsItemActive()) || ImGui::IsItemDeactivatedAfterEdit() : changed;
-    bool hovered = ImGui::IsItemHovered();
-    ImGui::SameLine();
-    ImGui::TextUnformatted(p.name.c_str());
-    hovered |= ImGui::IsItemHovered();
-    if (p.rebuild) {
-      ImGui::SameLine();
-      ImGui::TextColored(kAmber, "resets");
-      hovered |= ImGui::IsItemHovered();
-    }
-    if (hovered) tooltip(p);
-    if (changed) params.setNumber(p.name, value);
-    if (apply && p.rebuild) rebuildRequested_ = true;
-    ImGui::PopID();
-  }
+  for (Param& p : params.all())
+    if (p.group.empty()) drawParameter(p);
   if (ImGui::Button("Reset to defaults")) {
     params.resetToDefaults();
     rebuildRequested_ = true;  // a clean start from the declared defaults
+  }
+}
+
+// One widget, chosen by the parameter's type, with its name and tooltip.
+void Window::drawParameter(Param& p) {
+  Registry& params = session_.params();
+  const float width = kPanelWidth * 0.5f;
+  ImGui::PushID(p.name.c_str());
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetFrameHeight();
+  widgetRects_[p.name] = {at.x, at.y, at.x + (p.type == ParamType::Bool ? h : width), at.y + h};
+  ImGui::SetNextItemWidth(width);
+  double value = p.value;
+  bool changed = false;
+  switch (p.type) {
+    case ParamType::Float: {
+      const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
+      changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &p.min, &p.max, "%.3g", flags);
+      break;
+    }
+    case ParamType::Int: {
+      int v = int(p.value);
+      const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic(p) ? ImGuiSliderFlags_Logarithmic : 0);
+      changed = ImGui::SliderInt("##v", &v, int(p.min), int(p.max), "%d", flags);
+      value = v;
+      break;
+    }
+    case ParamType::Bool: {
+      bool v = p.value != 0;
+      changed = ImGui::Checkbox("##v", &v);
+      value = v ? 1 : 0;
+      break;
+    }
+    case ParamType::Choice: {
+      int v = int(p.value);
+      changed = ImGui::Combo(
+          "##v", &v,
+          [](void* data, int k, const char** text) {
+            *text = (*static_cast<const std::vector<std::string>*>(data))[size_t(k)].c_str();
+            return true;
+          },
+          &p.choices, int(p.choices.size()));
+      value = v;
+      break;
+    }
+  }
+  // A parameter that rebuilds is applied when the slider is let go, not at every pixel of the drag.
+  const bool apply = p.rebuild ? (changed && !ImGui::IsItemActive()) || ImGui::IsItemDeactivatedAfterEdit() : changed;
+  bool hovered = ImGui::IsItemHovered();
+  ImGui::SameLine();
+  ImGui::TextUnformatted(p.name.c_str());
+  hovered |= ImGui::IsItemHovered();
+  if (p.rebuild) {
+    ImGui::SameLine();
+    ImGui::TextColored(kAmber, "resets");
+    hovered |= ImGui::IsItemHovered();
+  }
+  if (hovered) tooltip(p);
+  if (changed) params.setNumber(p.name, value);
+  if (apply && p.rebuild) rebuildRequested_ = true;
+  ImGui::PopID();
+}
+// [/listing]
+
+// [listing panel-effects]
+// A checkbox per effect (its switch); under each running effect, its own parameters. An effect
+// that runs only because another needs it shows checked and greyed: unticking it would change
+// nothing while the one that needs it runs.
+void Window::drawEffects() {
+  Registry& params = session_.params();
+  const std::vector<EffectSpec>& effects = session_.chapter().effects;
+  const std::vector<std::string> running = activeEffects(effects, params);
+  ImGui::TextDisabled("ticking or unticking one rebuilds the solver:");
+  ImGui::TextDisabled("its passes and fields come or go, the state restarts");
+  for (const EffectSpec& e : effects) {
+    Param& sw = const_cast<Param&>(params.param(e.name));  // the registry is ours to change here
+    const std::string by = neededBy(effects, params, e.name);
+    if (by.empty()) {
+      drawParameter(sw);
+    } else {
+      ImGui::PushID(e.name.c_str());
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      const float h = ImGui::GetFrameHeight();
+      widgetRects_[e.name] = {at.x, at.y, at.x + h, at.y + h};
+      bool on = true;
+      ImGui::BeginDisabled();
+      ImGui::Checkbox("##v", &on);
+      ImGui::SameLine();
+      ImGui::TextUnformatted(e.name.c_str());
+      ImGui::EndDisabled();
+      ImGui::SameLine();
+      ImGui::TextColored(kAmber, "needed by %s", by.c_str());
+      if (ImGui::IsItemHovered()) tooltip(sw);
+      ImGui::PopID();
+    }
+    if (std::find(running.begin(), running.end(), e.name) == running.end()) continue;
+    ImGui::Indent();
+    for (Param& p : params.all())
+      if (p.group == e.name) drawParameter(p);
+    ImGui::Unindent();
   }
 }
 // [/listing]

@@ -14,6 +14,7 @@ struct ImGuiIO;
 namespace sf::app {
 
 class Session;
+struct Param;
 
 // A rectangle in window coordinates: pixels from the top-left corner, y down, as GLFW and
 // ImGui report the mouse.
@@ -68,6 +69,8 @@ class Window {
   void handleMouse();
   void drawPanel();
   void drawParameters();
+  void drawParameter(Param& p);
+  void drawEffects();
   void drawField(int framebufferWidth, int framebufferHeight);
   void rebuild();
 
