@@ -184,6 +184,7 @@ void Window::drawField(int fw, int fh) {
 }
 
 void Window::drawPanel() {
+  widgetRects_.clear();  // this frame's widgets only: a hidden one (an effect's, while it is off) has none
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kPanelWidth, 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y));

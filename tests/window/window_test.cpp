@@ -20,6 +20,7 @@
 #include "gl/paths.h"
 #include "advection.h"
 #include "hello_grid.h"
+#include "../common/effects_probe.h"
 
 namespace fs = std::filesystem;
 using sf::app::Registry;
@@ -43,6 +44,7 @@ class WindowTest : public ::testing::Test {
  protected:
   void start(std::vector<std::string> sets = {}, sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference()) {
     chapter.declare(params);
+    if (!chapter.effects.empty()) sf::app::declareEffects(params, chapter.effects);  // as run() does
     params.assign("resolution=64");  // small grids keep every frame cheap on llvmpipe
     for (const auto& s : sets) params.assign(s);
     session = std::make_unique<Session>(chapter, params, sf::app::Scene(), std::move(shaders), 1, *g_window);
@@ -459,4 +461,47 @@ TEST_F(WindowTest, SwitchingTheAdvectionSchemeChangesThePassList) {
   EXPECT_GT(names.size(), 2u);
   EXPECT_NE(std::find(names.begin(), names.end(), "compensate"), names.end()) << "BFECC's passes";
   for (const auto& p : session->sim().passes().passes()) EXPECT_GT(p.ms, 0.0) << p.name << " has a GPU time to show";
+}
+
+// The Effects section, on the framework's fake chapter (tests/common/effects_probe.h): ticking an
+// effect rebuilds the solver with its passes and those of the effects it needs; an effect that
+// another pulls in is greyed and cannot be unticked; an effect's parameters show while it runs.
+TEST_F(WindowTest, TickingAnEffectChangesThePassListAfterTheRebuild) {
+  chapter = effects_probe::chapter();
+  start();
+  frames(3);
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(session->sim().passes().names(), (Names{"flow", "alpha"})) << "the defaults: alpha on";
+  EXPECT_EQ(window->widgetRects().count("alpha_gain"), 1u) << "alpha runs: its parameter shows under it";
+  EXPECT_EQ(window->widgetRects().count("delta_rate"), 0u) << "delta is off: its parameter is hidden";
+
+  const ScreenRect gamma = widget("gamma");
+  click(gamma.centerX(), gamma.centerY());
+  EXPECT_TRUE(params.b("gamma"));
+  frames(2);
+  EXPECT_EQ(session->sim().passes().names(), (Names{"flow", "gamma", "alpha", "beta"})) << "gamma and beta, which it needs";
+  for (const auto& p : session->sim().passes().passes()) EXPECT_GT(p.ms, 0.0) << p.name << " has a GPU time to show";
+
+  // beta runs only because gamma needs it: its box is greyed, a click there changes nothing.
+  const ScreenRect beta = widget("beta");
+  click(beta.centerX(), beta.centerY());
+  frames(1);
+  EXPECT_FALSE(params.b("beta"));
+  EXPECT_EQ(session->sim().passes().names(), (Names{"flow", "gamma", "alpha", "beta"}));
+
+  const ScreenRect delta = widget("delta");
+  click(delta.centerX(), delta.centerY());
+  frames(2);
+  EXPECT_TRUE(params.b("delta"));
+  EXPECT_EQ(window->widgetRects().count("delta_rate"), 1u);
+  EXPECT_EQ(session->sim().passes().names(), (Names{"flow", "gamma", "delta", "alpha", "beta"}));
+
+  const ScreenRect gammaNow = widget("gamma");  // lower now: the pass table above has a row more
+  click(gammaNow.centerX(), gammaNow.centerY());
+  frames(2);
+  EXPECT_FALSE(params.b("gamma"));
+  EXPECT_EQ(session->sim().passes().names(), (Names{"flow", "delta", "alpha"})) << "unticked: gamma's and beta's passes are gone";
+  size_t effectFields = 0;
+  for (const auto& f : session->solverFields()) effectFields += f.name.find("_field") != std::string::npos;
+  EXPECT_EQ(effectFields, 2u) << "delta's and alpha's fields only";
 }
