@@ -3,3 +3,4 @@
 add_library(ch03 STATIC smoke_effects.cpp)
 target_include_directories(ch03 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ch03 PUBLIC ch02)  # chapter 02's split passes, its equation of state and CPU twins
+target_sources(ch03 PRIVATE smoke_effects_cpu.cpp)  # the effects' CPU twins (effects helper)

@@ -23,7 +23,7 @@ long drawCount();
 void drawFullscreenBound();
 // The display pass of every chapter (lib/display.frag, built by the chapter so that it hot
 // reloads with its other programs): one channel of `field` through colormap `colormap` (0
-// viridis, 1 grey, 2 diverging), min at the bottom of the map and max at the top, into the
+// viridis, 1 grey, 2 diverging, 3 black body), min at the bottom of the map and max at the top, into the
 // framebuffer that is bound.
 void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
 // The range and colormap of the last drawColormap call, so that a picture of the field can be
