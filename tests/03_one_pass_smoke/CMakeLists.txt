@@ -1,0 +1,4 @@
+# Chapter 03's tests (label ch03). Each part of the chapter appends its own lines in its section.
+
+# ---- effects: each effect's passes against their CPU twins and their independent answers ----
+sf_add_test(test_03_effects LABELS ch03 SOURCES effects_test.cpp LIBS ch03)
