@@ -468,36 +468,40 @@ TEST(EffectsPhysics, ConfinementIsZeroForUniformVorticity) {
 }
 
 // Around a vortex core the force is across the gradient of |w| (tangential), turns the way
-// the vortex turns, has the size epsilon dx |w| (N is a unit vector), and raises the enstrophy.
+// the vortex turns (anticlockwise for w > 0, clockwise for w < 0: it is |w| that peaks at the
+// core), has the size epsilon dx |w| (N is a unit vector), and raises the enstrophy.
 TEST(EffectsPhysics, ConfinementTurnsWithTheVortexAcrossTheGradientAndRaisesEnstrophy) {
   const int n = 64;
-  TestHost host(n, n);
-  host.params_.assign("confinement=2");
-  host.dt_ = 0.01;
-  const Velocity start = lambOseen(n, 0.2, 0.08);
-  host.setVelocity(start);
-  auto fx = build(host, {"vorticity"});
-  runStage(fx[0], Forces);
-  const Velocity out = host.velocityGrids();
-  const Grid w = curl(start, float(n));
-  const float dx = 1.0f / n;
-  int checked = 0;
-  for (int j = 4; j < n - 4; ++j)
-    for (int i = 4; i < n - 4; ++i) {
-      const double x = (i + 0.5) / n - 0.5, y = (j + 0.5) / n - 0.5, r = std::hypot(x, y);
-      if (r < 2.0 / n || r > 0.15) continue;  // the core's flat top; the far field, where dt f is near u's rounding
-      const double fx_ = (out.u(j, i) - start.u(j, i)) / host.dt_, fy = (out.v(j, i) - start.v(j, i)) / host.dt_;
-      const double f = std::hypot(fx_, fy), radial = (fx_ * x + fy * y) / r, turning = (-fx_ * y + fy * x) / r;
-      const double size = 2.0 * dx * std::abs(w(j, i));
-      ASSERT_GT(turning, 0.98 * f) << "cell " << i << "," << j << ": not along the vortex's turn";
-      ASSERT_LT(std::abs(radial), 0.1 * f) << "cell " << i << "," << j << ": not across the gradient";
-      ASSERT_NEAR(f, size, 0.02 * size) << "cell " << i << "," << j << ": not epsilon dx |w|";
-      ++checked;
-    }
-  EXPECT_GT(checked, 250);  // pi (0.15^2 - ...) 64^2: about 280 cells
-  const double before = enstrophy(w), after = enstrophy(curl(out, float(n)));
-  std::printf("confinement: enstrophy %.6g -> %.6g after one step\n", before, after);
-  EXPECT_GT(after, before * (1 + 1e-4));
+  for (double gamma : {0.2, -0.2}) {
+    TestHost host(n, n);
+    host.params_.assign("confinement=2");
+    host.dt_ = 0.01;
+    const Velocity start = lambOseen(n, gamma, 0.08);
+    host.setVelocity(start);
+    auto fx = build(host, {"vorticity"});
+    runStage(fx[0], Forces);
+    const Velocity out = host.velocityGrids();
+    const Grid w = curl(start, float(n));
+    const float dx = 1.0f / n;
+    const double sense = gamma > 0 ? 1 : -1;
+    int checked = 0;
+    for (int j = 4; j < n - 4; ++j)
+      for (int i = 4; i < n - 4; ++i) {
+        const double x = (i + 0.5) / n - 0.5, y = (j + 0.5) / n - 0.5, r = std::hypot(x, y);
+        if (r < 2.0 / n || r > 0.15) continue;  // the core's flat top; the far field, where dt f is near u's rounding
+        const double fx_ = (out.u(j, i) - start.u(j, i)) / host.dt_, fy = (out.v(j, i) - start.v(j, i)) / host.dt_;
+        const double f = std::hypot(fx_, fy), radial = (fx_ * x + fy * y) / r, turning = sense * (-fx_ * y + fy * x) / r;
+        const double size = 2.0 * dx * std::abs(w(j, i));
+        ASSERT_GT(turning, 0.98 * f) << "cell " << i << "," << j << ", gamma " << gamma << ": not along the vortex's turn";
+        ASSERT_LT(std::abs(radial), 0.1 * f) << "cell " << i << "," << j << ", gamma " << gamma << ": not across the gradient";
+        ASSERT_NEAR(f, size, 0.02 * size) << "cell " << i << "," << j << ", gamma " << gamma << ": not epsilon dx |w|";
+        ++checked;
+      }
+    EXPECT_GT(checked, 250);  // the ring 2 dx < r < 0.15: about 280 cells
+    const double before = enstrophy(w), after = enstrophy(curl(out, float(n)));
+    std::printf("confinement, gamma %+.1f: enstrophy %.6g -> %.6g after one step\n", gamma, before, after);
+    EXPECT_GT(after, before * (1 + 1e-3));
+  }
 }
 
 // Above ignition the fuel decays as exp(-rate t); every unit burned is heat_per_fuel of heat and
