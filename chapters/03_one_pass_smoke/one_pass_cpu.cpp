@@ -29,6 +29,7 @@ GasState onePassStep(const GasState& in, const OnePassConstants& c) {
   const float h = c.dt / c.dx, alpha = c.nu * c.dt / (c.dx * c.dx), rho0 = c.eos.rho0;
   // The velocity carried to each cell from x - dt u: chapter 01's semi-Lagrangian step.
   const Velocity carried = {advection::semiLagrangian(vel.u, vel, h), advection::semiLagrangian(vel.v, vel, h)};
+  const Grid carriedRho = advection::semiLagrangian(rho, vel, h);
   GasState out{Grid(ny, nx), {Grid(ny, nx), Grid(ny, nx)}};
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -38,9 +39,10 @@ GasState onePassStep(const GasState& in, const OnePassConstants& c) {
       const float re = scalarAt(rho, i + 1, j), rw = scalarAt(rho, i - 1, j);
       const float rn = scalarAt(rho, i, j + 1), rs = scalarAt(rho, i, j - 1);
 
-      const float gradX = (re - rw) / (2.0f * c.dx), gradY = (rn - rs) / (2.0f * c.dx);
       const float divU = (ue.x - uw.x + un.y - us.y) / (2.0f * c.dx);
-      float next = densityStep(rho(j, i), u.x, u.y, gradX, gradY, divU, c.dt);
+      float next = c.centredTransport
+                       ? densityStep(rho(j, i), u.x, u.y, (re - rw) / (2.0f * c.dx), (rn - rs) / (2.0f * c.dx), divU, c.dt)
+                       : densityStep(carriedRho(j, i), u.x, u.y, 0.0f, 0.0f, divU, c.dt);
       if (c.densityClamp)
         next = std::clamp(next, density_pressure::kDensityClampLow * rho0, density_pressure::kDensityClampHigh * rho0);
 

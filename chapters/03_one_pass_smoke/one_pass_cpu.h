@@ -5,8 +5,13 @@
 // One step, every right-hand side the input (rho^n, u^n), dt the step, h = dt/dx:
 //   neighbours  e, w, n, s of each cell, mirrored beyond the walls (chapter 02's velocityAt and
 //               scalarAt: the normal velocity flips, the tangential and rho do not)
-//   continuity  rho' = rho - dt (u.G rho + rho D.u), G and D the centred differences over two
-//               cells; with densityClamp, clamp(rho', 0.5 rho0, 3 rho0) (GCE11)
+//   continuity  centredTransport (GCE11 as written): rho' = rho - dt (u.G rho + rho D.u), G and D
+//               the centred differences over two cells; otherwise (the default) rho' = rho* - dt
+//               rho* D.u with rho* = rho^n(x - h u), the density of the same fetch as the velocity
+//               (as chapter 02's advective continuity); then with densityClamp,
+//               clamp(rho', 0.5 rho0, 3 rho0) (GCE11). Centred transport with an explicit step
+//               amplifies a wave of wavenumber k by 1 + (|u| dt sin(k dx)/dx)^2 a step (forward
+//               Euler again), and nothing on rho damps it: a plume at Mach ~1 blows up.
 //   velocity    u' = u^n(x - h u) + alpha (u_e + u_w + u_n + u_s - 4 u) - dt G P / max(rho', 1e-6 rho0)
 //               the fetch chapter 01's RK2 semi-Lagrangian step, alpha = nu dt/dx^2, P = P(rho^n)
 //               of the neighbours (chapter 02's equation of state)
@@ -41,6 +46,7 @@ struct OnePassConstants {
   float dt = 0.001f, dx = 1.0f / 64, nu = 0;
   EquationOfState eos;
   bool densityClamp = true;
+  bool centredTransport = false;  // density_transport = centred
 };
 
 // One step of the one pass, as the GPU takes it.

@@ -28,11 +28,16 @@ void declareParameters(sf::app::Registry& p) {
   density_pressure::declareParameters(p);
   // Chapter 03's defaults. 256 velocity cells: the paper's 2D smoke grid. The gas is softer
   // (k = 0.1, c = 0.32 domain/s) so that a plume rises a third of the box in a few hundred steps
-  // (a step moves sound c dt/dx ~ 0.25 cells, and the smoke a fraction of that); the viscosity
-  // is large enough to damp the one pass's forward-Euler sound (nu dt/dx^2 >= (c dt/dx)^2, see
-  // one_pass_cpu.h): nu = 6e-4 gives nu dt/dx^2 = 0.12 against (c dt/dx)^2 = 0.06 at dt = auto.
+  // (a step moves sound c dt/dx ~ 0.4 cells, and the smoke Mach times that); the viscosity is
+  // large enough to damp the one pass's forward-Euler sound (nu dt/dx^2 >= (c dt/dx)^2, see
+  // one_pass_cpu.h): nu = 6e-4 ~ c dx / 2, where the viscous and damping limits meet (at
+  // c dt/dx = 1/2), gives nu dt/dx^2 = 0.19 against (c dt/dx)^2 = 0.15 at dt = auto.
   // GCE11 clamps the density to [0.5, 3] rho0: on, so that a step past the limits stays bounded.
+  // safety 0.8 (chapter 02: 0.5): the one pass's limits leave no reading back to go wrong, and a
+  // step moves the smoke Mach x c dt/dx cells, so at c dt/dx = 0.39 the plume rises a fifth of
+  // the box in 300 steps (1.4 s).
   redefault(p, "resolution", 256);
+  redefault(p, "safety", 0.8);
   redefault(p, "k", 0.1);
   redefault(p, "nu", 6e-4);
   redefault(p, "density_clamp", 1);
@@ -47,6 +52,9 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("solver", "one-pass", {"one-pass", "split", "split-jacobi"},
               "one-pass: GCE11's single draw; split: chapter 02's passes; split-jacobi: those and `jacobi` Poisson iterations")
       .rebuilds();
+  p.addChoice("density_transport", "semi-lagrangian", {"semi-lagrangian", "centred"},
+              "one pass: u.grad(rho) by the fetch that carries u (stable) or by centred differences (GCE11 as written; "
+              "grows at high Mach)");
   p.addInt("smoke_resolution", 512, 16, 2048, "cells", "smoke grid cells across (smoke, temperature, fuel): at least resolution")
       .rebuilds();
   p.addChoice("scalar_scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
@@ -201,6 +209,7 @@ void OnePassSmoke::addOnePass(sf::gl::PassList& passes) {
     onePass_.set("u_gamma", eos.gamma);
     onePass_.set("u_pressureClamp", int(eos.clamp));
     onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
+    onePass_.set("u_centredTransport", int(params_.choice("density_transport") == "centred"));
     sf::gl::drawFullscreen(state_.write());
     state_.swap();
   });

@@ -5,9 +5,11 @@
 // The flow. `solver` picks how the velocity and the gas density are stepped (the Flow stage):
 //   one-pass      one draw over the state texture (u, v, rho, 0) (shaders/03_one_pass_smoke/
 //                 one_pass.frag): centred differences of u, v, rho from the four neighbours
-//                 with chapter 02's wall mirror; rho -= dt (u.grad rho + rho div u) [clamped to
-//                 [0.5, 3] rho0 with density_clamp]; u fetched semi-Lagrangian at x - dt u
-//                 (chapter 01's advect.glsl); u += dt (nu lap u - grad P / rho), P chapter 02's
+//                 with chapter 02's wall mirror; the state fetched semi-Lagrangian at x - dt u
+//                 (chapter 01's advect.glsl); rho -= dt (u.grad rho + rho div u), u.grad rho by
+//                 that fetch (density_transport = semi-lagrangian, the default) or by centred
+//                 differences (= centred, GCE11 as written, unstable for a fast plume) [clamped
+//                 to [0.5, 3] rho0 with density_clamp]; u += dt (nu lap u - grad P / rho), P chapter 02's
 //                 equation of state; the normal velocity of the edge cells zeroed. Everything on
 //                 the right-hand sides reads the step's input (rho in 1/rho is the new one).
 //   split         chapter 02's passes (a density_pressure::DensityPressure built from the same
@@ -62,7 +64,8 @@ using density_pressure::Grid;
 using density_pressure::Velocity;
 
 // Chapter 02's parameters (so split reads the same names), with chapter 03's defaults, and:
-//   solver (one-pass|split|split-jacobi, rebuilds), smoke_resolution (cells, rebuilds, >= resolution),
+//   solver (one-pass|split|split-jacobi, rebuilds), density_transport (semi-lagrangian|centred),
+//   smoke_resolution (cells, rebuilds, >= resolution),
 //   scalar_scheme (semi-lagrangian|maccormack|bfecc, rebuilds), scalar_limiter,
 //   show (smoke|temperature|fuel|fire|curl|density|speed|u|v), display_range, speed_range,
 //   brush_radius, brush_amount, stir_gain (the effects draw their pictures and declare their ranges).

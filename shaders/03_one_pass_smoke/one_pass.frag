@@ -2,8 +2,12 @@
 // One step of the weakly compressible gas in one draw (Guay, Colin & Egli 2011; the paper's
 // §3.3). The state texel is (u, v, rho, 0); every value on a right-hand side is the step's input.
 //   1. the four neighbours, mirrored at the walls (chapter 02's gas.glsl)
-//   2. continuity: rho' = rho - dt (u.grad rho + rho div u), then GCE11's clamp [0.5, 3] rho0
-//   3. u fetched semi-Lagrangian at x - dt u (chapter 01's advect.glsl, RK2 backtrace)
+//   2. the state fetched semi-Lagrangian at x - dt u (chapter 01's advect.glsl, RK2 backtrace)
+//   3. continuity: rho' = rho - dt (u.grad rho + rho div u) by centred differences (GCE11 as
+//      written, density_transport = centred), or rho' = rho* - dt rho* div u with rho* the
+//      fetched density (semi-lagrangian, the default: centred transport with an explicit step
+//      amplifies every wave by (|u| dt/dx)^2 a step, and a fast plume blows up), then GCE11's
+//      clamp [0.5, 3] rho0
 //   4. u' = u(x - dt u) + nu dt lap(u) - dt grad(P) / rho', P chapter 02's equation of state
 //   5. walls: no velocity into a wall in the edge cells
 #include "01_advection/advect.glsl"
@@ -19,6 +23,7 @@ uniform float u_rho0;
 uniform int u_gamma;
 uniform bool u_pressureClamp;
 uniform bool u_densityClamp;
+uniform bool u_centredTransport;  // density_transport = centred
 out vec4 value;
 
 void main() {
@@ -34,18 +39,21 @@ void main() {
     // [/listing]
 
     // [listing one-pass-step]
-    vec2 gradRho = vec2(re - rw, rn - rs) / (2.0 * u_dx);
+    // The state fetched from x - dt u: its velocity is the carried u, its density the carried rho.
+    vec4 carried = advect(u_state, u_state, gl_FragCoord.xy, u_dt / u_dx);
     float divU = (ue.x - uw.x + un.y - us.y) / (2.0 * u_dx);
-    float rhoNext = densityStep(rho, u, gradRho, divU, u_dt);
+    // Centred (GCE11 as written): rho - dt (u.grad rho + rho div u). Semi-Lagrangian: the carried
+    // rho already holds the transport, rho* - dt (0 + rho* div u).
+    float rhoNext = u_centredTransport ? densityStep(rho, u, vec2(re - rw, rn - rs) / (2.0 * u_dx), divU, u_dt)
+                                       : densityStep(carried.z, u, vec2(0.0), divU, u_dt);
     if (u_densityClamp) rhoNext = clamp(rhoNext, 0.5 * u_rho0, 3.0 * u_rho0);
 
     float pe = pressureOf(re, u_k, u_rho0, u_gamma, u_pressureClamp);
     float pw = pressureOf(rw, u_k, u_rho0, u_gamma, u_pressureClamp);
     float pn = pressureOf(rn, u_k, u_rho0, u_gamma, u_pressureClamp);
     float ps = pressureOf(rs, u_k, u_rho0, u_gamma, u_pressureClamp);
-    vec2 carried = advect(u_state, u_state, gl_FragCoord.xy, u_dt / u_dx).xy;
     vec2 laplacian = ue + uw + un + us - 4.0 * u;
-    vec2 next = carried + u_alpha * laplacian + u_dt * pressureForce(pe, pw, pn, ps, rhoNext, u_rho0, u_dx);
+    vec2 next = carried.xy + u_alpha * laplacian + u_dt * pressureForce(pe, pw, pn, ps, rhoNext, u_rho0, u_dx);
 
     ivec2 last = textureSize(u_state, 0) - 1;
     if (c.x == 0 || c.x == last.x) next.x = 0.0;

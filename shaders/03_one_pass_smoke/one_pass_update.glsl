@@ -4,7 +4,9 @@
 
 // [listing one-pass-continuity]
 // The continuity equation, one explicit step: d rho/dt = -(u.grad(rho) + rho div(u)).
-// gradRho and divU are centred differences of the step's input; so are rho and u.
+// divU and (centred transport) gradRho are centred differences of the step's input, rho the
+// cell's density; with the semi-Lagrangian transport rho is the density fetched from x - dt u,
+// which has been carried already, and gradRho is 0.
 float densityStep(float rho, vec2 u, vec2 gradRho, float divU, float dt) {
     return rho - dt * (dot(u, gradRho) + rho * divU);
 }

@@ -68,7 +68,8 @@ GasState testState(int n, float rho0, float speed, bool extremes) {
 GasState read(OnePassSmoke& sim) { return {sim.density(), sim.flow()}; }
 
 OnePassConstants constantsOf(const OnePassSmoke& sim, const sf::app::Registry& p) {
-  return {float(sim.dt()), float(sim.dx()), p.f("nu"), sim.equationOfState(), p.b("density_clamp")};
+  return {float(sim.dt()), float(sim.dx()), p.f("nu"), sim.equationOfState(), p.b("density_clamp"),
+          p.choice("density_transport") == "centred"};
 }
 
 // Both sides do the same fp32 operations in the same order from the same input; the GPU may fuse
@@ -111,6 +112,7 @@ void compareWithTwin(const std::vector<std::string>& sets, bool extremes, const 
 TEST(OnePass, MatchesTwinFp32) {
   // rho0 = 1.3 so that 1/rho and rho div u are not their linearised selves; dt gives c dt/dx = 0.22.
   compareWithTwin({"rho0=1.3", "k=2", "nu=2e-3", "dt=0.003"}, false, "fp32");
+  compareWithTwin({"rho0=1.3", "k=2", "nu=2e-3", "dt=0.003", "density_transport=centred"}, false, "fp32 centred");
 }
 
 TEST(OnePass, MatchesTwinWithClampsAndStiffGas) {
@@ -317,29 +319,35 @@ TEST(OnePass, OnePassAndSplitAgreeOnASmoothFlow) {
   // The Taylor-Green vortex (scenes/taylor_green.toml: 64^2, amplitude U = 0.05, no effects) run
   // to t = 0.2 s by both solvers with the same manual dt = 2.5e-3 s (c dt/dx = 0.05). They
   // discretise the same equations with the same centred stencils and the same semi-Lagrangian
-  // fetch of u, but split carries rho semi-Lagrangian (bilinear: a numerical diffusion of about
-  // |u| dx / 2 that does not shrink with dt) where the one pass takes centred differences, and
-  // orders the terms differently (an O(dt) difference). Measured: 1.2e-4 at dt = 2.5e-3 and
-  // 1.5e-4 at 5e-3 (the dt-independent part dominates). The tolerance, 1 % of U (5e-4), is
-  // 4x that.
-  std::vector<GasState> results;
-  for (const char* solver : {"one-pass", "split"}) {
-    Fixture f;
-    f.scene = sf::app::Scene::load(sf::sourceRoot() / "chapters/03_one_pass_smoke/scenes/taylor_green.toml");
-    f.scene.applyParams(f.params);
-    for (const std::string& s : {std::string("solver=") + solver, std::string("timestep=manual"), std::string("dt=2.5e-3")})
-      f.params.assign(s);
-    auto sim = f.make();
-    for (int k = 0; k < 80; ++k) sim->step();
-    results.push_back(read(*sim));
+  // fetch of u, but order the terms differently (split: transport, compression, then the
+  // pressure of the new density; the one pass: everything from the old state), a difference of
+  // first order in dt; with density_transport = centred the one pass also carries rho without
+  // the bilinear fetch's numerical diffusion (about |u| dx / 2, whatever dt). Measured at
+  // 64^2: u within 3.1e-5 (semi-lagrangian) and 1.2e-4 (centred); rho within 2.1e-4 and 1.1e-3.
+  // The tolerances, 1 % of U (5e-4) for u and 1e-3 / 3e-3 for rho (the vortex's density varies
+  // by +-1.25e-2), are 3x or more the measured differences.
+  for (const std::string transport : {"semi-lagrangian", "centred"}) {
+    std::vector<GasState> results;
+    for (const char* solver : {"one-pass", "split"}) {
+      Fixture f;
+      f.scene = sf::app::Scene::load(sf::sourceRoot() / "chapters/03_one_pass_smoke/scenes/taylor_green.toml");
+      f.scene.applyParams(f.params);
+      for (const std::string& s : {std::string("solver=") + solver, std::string("timestep=manual"), std::string("dt=2.5e-3"),
+                                   "density_transport=" + transport})
+        f.params.assign(s);
+      auto sim = f.make();
+      for (int k = 0; k < 80; ++k) sim->step();
+      results.push_back(read(*sim));
+    }
+    const double du = maxAbsDiff(results[0].velocity.u, results[1].velocity.u);
+    const double dv = maxAbsDiff(results[0].velocity.v, results[1].velocity.v);
+    const double drho = maxAbsDiff(results[0].density, results[1].density);
+    if (std::getenv("SF_PRINT_TWIN"))
+      std::printf("one-pass (%s) vs split: |du| %.3g, |dv| %.3g, |drho| %.3g\n", transport.c_str(), du, dv, drho);
+    EXPECT_LE(std::max(du, dv), 0.01 * 0.05) << transport << ": max |u difference| after t = 0.2 s (amplitude 0.05)";
+    EXPECT_LE(drho, transport == "centred" ? 3e-3 : 1e-3) << transport << ": max |rho difference|";
+    EXPECT_GT(maxAbs(results[0].velocity.u), 0.04f) << "the vortex is still there";
   }
-  const double du = maxAbsDiff(results[0].velocity.u, results[1].velocity.u);
-  const double dv = maxAbsDiff(results[0].velocity.v, results[1].velocity.v);
-  const double drho = maxAbsDiff(results[0].density, results[1].density);
-  if (std::getenv("SF_PRINT_TWIN")) std::printf("one-pass vs split: |du| %.3g, |dv| %.3g, |drho| %.3g\n", du, dv, drho);
-  EXPECT_LE(std::max(du, dv), 0.01 * 0.05) << "one-pass and split, max |u difference| after t = 0.2 s (amplitude 0.05)";
-  EXPECT_LE(drho, 3e-3) << "one-pass and split, max |rho difference| (measured 1.1e-3; the vortex's density varies by +-1.25e-2)";
-  EXPECT_GT(maxAbs(results[0].velocity.u), 0.04f) << "the vortex is still there";
 }
 
 // ---- refusals ------------------------------------------------------------------------------------
