@@ -37,9 +37,16 @@
 //                                    mode by |G|^2 = 1 + (c dt k)^2 - ...; the viscosity must
 //                                    take away at least as much: nu dt k^2 >= (c dt k)^2,
 //                                    i.e. nu dt/dx^2 >= (c dt/dx)^2 (one_pass_cpu.h works it out).
-// There is no advective limit (the fetch is semi-Lagrangian); the centred u.grad rho grows at
-// (|u| dt/dx)^2 a step, which the clamp bounds. Split with auto takes chapter 02's dt (its "dt
-// limits" pass reads max|u| back). status() gives the acoustic Courant number c dt/dx.
+// There is no advective limit (the fetch is semi-Lagrangian, and reading max|u| back each step
+// would cost what the one pass saves), but the flow still bounds the step: the pressure and
+// divergence are taken where the cell is while the fetch brings u from upstream, and that
+// mismatch grows waves once the gas moves a good part of a cell a step. Measured at 256^2,
+// dt = auto (c dt/dx = 0.39): the default plume (emitter temperature 1/s) stays bounded for
+// 300 steps (max|u| 0.28 domain/s, 0.34 cells a step), and at 128^2 for 1000 (max|u| 0.42,
+// 0.26 cells a step); an emitter twice as hot blew up near step 220 (max|u| 0.33 -> 50) with
+// vorticity confinement on, not with it off, nor with safety = 0.5. With density_transport =
+// centred, u.grad rho also grows at (|u| dt/dx)^2 a step. Split with auto takes chapter 02's dt
+// (its "dt limits" pass reads max|u| back). status() gives the acoustic Courant number c dt/dx.
 //
 // Fields (FieldSpec::name) of the core: one-pass "state" (RGBA, ping-pong); split: chapter 02's.
 // The effects add theirs (smoke_effects.h). Dumps (--dump, [y, x], float32): "density", "u", "v",
