@@ -616,6 +616,27 @@ TEST(EffectsBuild, EachEffectMakesItsOwnFieldsAndNoOthers) {
   }
 }
 
+// Left-drag adds to each scalar effect's own field (chapter 00's brush: brush_amount at the
+// centre, brush_radius in domain units, on the smoke grid); right-drag erases, never below 0.
+TEST(EffectsBuild, TheBrushPaintsAndErasesEachScalar) {
+  TestHost host(16, 64);
+  host.params_.assign("brush_radius=0.1"), host.params_.assign("brush_amount=0.5");
+  auto fx = build(host, {"smoke", "temperature", "buoyancy", "vorticity", "fire"});
+  sf::app::Brush brush;
+  brush.x = 0.25f, brush.y = 0.75f;
+  for (auto& e : fx.effects) e->paint(brush);
+  for (const char* name : {"smoke", "temperature", "fuel"}) {
+    const Grid g = read(*host.scalar(name));
+    EXPECT_NEAR(g(47, 15), 0.5f * std::pow(1 - 2 * std::pow(0.5 / 6.4, 2), 2), 1e-5) << name << " at the brush";
+    EXPECT_EQ(g(10, 50), 0.0f) << name << " far from the brush";
+    EXPECT_NEAR(total(g), 0.5 * kPi * 0.1 * 0.1 / 3, 0.02 * 0.5 * kPi * 0.01 / 3) << name << ": the bump's integral";
+  }
+  brush.erase = true;
+  for (int k = 0; k < 2; ++k)
+    for (auto& e : fx.effects) e->paint(brush);
+  for (const char* name : {"smoke", "temperature", "fuel"}) EXPECT_EQ(maxAbs(read(*host.scalar(name))), 0.0f) << name;
+}
+
 TEST(EffectsBuild, EffectsDrawTheirOwnPictures) {
   TestHost host(16, 32);
   auto fx = build(host, {"smoke", "temperature", "buoyancy", "vorticity", "fire"});
