@@ -43,34 +43,6 @@ void declareParameters(sf::app::Registry& p) {
 
 // ---- the scene ------------------------------------------------------------------------------
 
-namespace {
-
-void checkInside(const sf::app::Scene& scene, const toml::table& t, const char* what, double x, double y) {
-  if (x < 0 || x > 1 || y < 0 || y > 1) {
-    std::ostringstream s;
-    s << what << " centre (" << x << ", " << y << ") lies outside the box [0, 1] x [0, 1]";
-    const toml::node* at = (x < 0 || x > 1) ? t.get("x") : t.get("y");
-    scene.fail(at ? *at : static_cast<const toml::node&>(t), s.str());
-  }
-}
-
-template <class Item, class Read>
-std::vector<Item> readList(const sf::app::Scene& scene, const char* key, Read read) {
-  std::vector<Item> out;
-  const toml::node* node = scene.table().get(key);
-  if (!node) return out;
-  const toml::array* list = node->as_array();
-  if (!list) scene.fail(*node, std::string("'") + key + "' must be an array of tables: [[" + key + "]]");
-  for (const auto& item : *list) {
-    const toml::table* t = item.as_table();
-    if (!t) scene.fail(item, std::string("each [[") + key + "]] must be a table");
-    out.push_back(read(*t));
-  }
-  return out;
-}
-
-}  // namespace
-
 GasScene readGasScene(const sf::app::Scene& scene) {
   GasScene g;
   if (scene.empty()) {  // the program run without --scene: the pulse (scenes/pulse.toml)
@@ -417,18 +389,20 @@ size_t DensityPressure::textureBytes() const {
          forward_.bytes() + backward_.bytes() + divergence_.bytes() + 2 * phi_.read().bytes();
 }
 
-void DensityPressure::paint(const sf::app::Brush& b) {
-  stir_.use();
-  stir_.texture("u_velocity", 0, velocity_.read().texture());
-  stir_.set("u_center", b.x, b.y);
-  stir_.set("u_motion", b.dx, b.dy);
-  stir_.set("u_radius", params_.f("brush_radius"));
-  stir_.set("u_gain", params_.f("stir_gain"));
-  stir_.set("u_erase", int(b.erase));
-  stir_.set("u_cells", float(n_));
-  sf::gl::drawFullscreen(velocity_.write());
-  velocity_.swap();
+void stirVelocity(const Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& b, const sf::app::Registry& params) {
+  stir.use();
+  stir.texture("u_velocity", 0, velocity.read().texture());
+  stir.set("u_center", b.x, b.y);
+  stir.set("u_motion", b.dx, b.dy);
+  stir.set("u_radius", params.f("brush_radius"));
+  stir.set("u_gain", params.f("stir_gain"));
+  stir.set("u_erase", int(b.erase));
+  stir.set("u_cells", float(velocity.read().width()));
+  sf::gl::drawFullscreen(velocity.write());
+  velocity.swap();
 }
+
+void DensityPressure::paint(const sf::app::Brush& b) { stirVelocity(stir_, velocity_, b, params_); }
 
 void DensityPressure::draw() {
   const std::string show = params_.choice("show");

@@ -2,3 +2,6 @@
 
 # ---- effects: each effect's passes against their CPU twins and their independent answers ----
 sf_add_test(test_03_effects LABELS ch03 SOURCES effects_test.cpp LIBS ch03)
+
+# ---- the one pass (core) ----
+sf_add_test(test_03_one_pass LABELS ch03 SOURCES one_pass_test.cpp LIBS ch03)
