@@ -427,8 +427,8 @@ void declareVorticity(Registry& p) {
 void declareFire(Registry& p) {
   p.addFloat("burn_rate", 4, 0, 1000, "1/s", "fuel above the ignition temperature burns as fuel exp(-burn_rate t)");
   p.addFloat("ignition", 0.2, 0, 1000, "1", "temperature (above ambient) below which fuel does not burn");
-  p.addFloat("heat_per_fuel", 2, 0, 1000, "1", "temperature a unit of burned fuel adds");
-  p.addFloat("soot_per_fuel", 0.5, 0, 1000, "1", "smoke density a unit of burned fuel adds");
+  p.addFloat("heat_per_fuel", 0.5, 0, 1000, "1", "temperature a unit of burned fuel adds");
+  p.addFloat("soot_per_fuel", 0.2, 0, 1000, "1", "smoke density a unit of burned fuel adds");
   p.addFloat("fuel_display", 1, 1e-3, 1e3, "1", "fuel shown at the top of the map (show = fuel)");
   p.addFloat("soot_darkening", 2, 0, 100, "1", "fire picture: the flame's light is dimmed by exp(-soot_darkening s)");
 }
