@@ -1,0 +1,257 @@
+// Chapter 03's benchmark: what the one pass saves, what it gives up, and what each effect costs.
+//
+// Rows of OUT/03.csv (the `config` column), every solver built as the program builds it (its
+// Session), on the velocity grid of `size` cells (`smoke_size` the smoke grid's):
+//
+//   one-pass, split, jacobi-10, jacobi-20, jacobi-40
+//           the gas alone (no effects) on a balanced Taylor-Green vortex (a smooth flow, Mach
+//           0.16), fp32 and fp16: step_ms (GPU, the whole step), step_wall_ms, passes and draws
+//           in a step; then a fixed run of `run_time` s (run_steps steps of the auto dt) from
+//           the vortex: ke_retained and enstrophy_retained (kinetic energy and enstrophy at the
+//           end over the start) and divergence_l2 at the end. The one pass is GCE11's single
+//           draw; split is chapter 02's passes; jacobi-N adds N Poisson iterations to them.
+//   copy, stencil-5
+//           the yardsticks, over the one pass's own RGBA state texture: lib/copy.frag (one fetch
+//           and one write a texel: the memory limit) and chapter 00's five-point diffusion pass
+//           (shaders/00_hello_grid/diffuse.frag: five fetches, the one pass's stencil without its
+//           arithmetic).
+//   +smoke, +temperature, +buoyancy, +vorticity, +fire
+//           the bare one pass (fp32, 256^2 velocity, 512^2 smoke, the default plume emitter)
+//           with that one effect switched on (and what it needs: buoyancy and fire pull in smoke
+//           and temperature): step_ms, and effect_ms = step_ms - the bare one pass's.
+//   smoke-scene
+//           256^2 velocity + 512^2 smoke with smoke, temperature, buoyancy and vorticity (the
+//           default plume): step_ms and steps_per_s = 1000 / step_wall_ms.
+//
+// Columns: config, size, smoke_size, precision, effects (the ones running, '+'-joined, '-' for
+// none), passes, draws, texture_bytes (Session::solverFields() total), step_ms, step_wall_ms,
+// steps_per_s, effect_ms, run_time, run_steps, ke_retained, enstrophy_retained, divergence_l2.
+// A cell that does not apply is '-'.
+//
+// And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
+// (config, size, precision, pass, pass_ms), for the book's per-pass table.
+//
+// The targets are printed as notes (ratios, never asserted): one-pass / stencil-5 at 256^2
+// <= 2, smoke-scene >= 60 steps/s, jacobi-40 / one-pass at 256^2 >= 10. On llvmpipe the GPU
+// timer measures its CPU threads.
+//
+//   ./course bench 03            128^2 and 256^2; fixed runs of 0.5 s; writes build/bench/03.csv
+//   ./course bench 03 --quick    the same rows with 5 timed runs and fixed runs of 0.1 s at 128^2
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/bench.h"
+#include "app/files.h"
+#include "app/session.h"
+#include "one_pass_cpu.h"
+#include "one_pass_smoke.h"
+
+namespace bench = sf::app::bench;
+using one_pass_smoke::OnePassSmoke;
+
+namespace {
+
+const std::vector<std::string> kColumns = {"config",  "size",        "smoke_size",         "precision",    "effects",
+                                           "passes",  "draws",       "texture_bytes",      "step_ms",      "step_wall_ms",
+                                           "steps_per_s", "effect_ms", "run_time",         "run_steps",    "ke_retained",
+                                           "enstrophy_retained", "divergence_l2"};
+const std::string kNone = "-";
+
+// A chapter 03 solver as its program builds it: the chapter's parameters (the effects' switches
+// included) at their defaults, all effects off unless listed, then `sets`.
+struct Solver {
+  sf::app::Chapter chapter = one_pass_smoke::chapter();
+  sf::app::Registry params;
+  std::unique_ptr<sf::app::Session> session;
+
+  Solver(bench::Bench& b, int n, const std::vector<std::string>& effects, const std::vector<std::string>& sets) {
+    chapter.declare(params);
+    sf::app::declareEffects(params, chapter.effects);
+    for (const auto& e : chapter.effects)
+      params.set(e.name, std::find(effects.begin(), effects.end(), e.name) != effects.end() ? "true" : "false");
+    params.setNumber("resolution", n);
+    for (const auto& s : sets) params.assign(s);
+    session = std::make_unique<sf::app::Session>(chapter, params, sf::app::Scene(), b.shaders, 1, b.context);
+  }
+  OnePassSmoke& sim() { return static_cast<OnePassSmoke&>(session->sim()); }
+
+  size_t textureBytes() const {
+    size_t total = 0;
+    for (const auto& f : session->solverFields()) total += f.bytes;
+    return total;
+  }
+  std::string effects() {
+    std::string s;
+    for (const auto& e : sim().effectNames()) s += (s.empty() ? "" : "+") + e;
+    return s.empty() ? kNone : s;
+  }
+  // The balanced Taylor-Green vortex (chapter 02's scene table), U = 0.05 domain/s: Mach 0.16
+  // at the chapter's c = 0.32, a flow the one pass and the split passes both resolve.
+  void startVortex() {
+    density_pressure::GasScene vortex;
+    vortex.taylorGreen.present = true;
+    vortex.taylorGreen.amplitude = 0.05;
+    const density_pressure::GasState s = density_pressure::initialState(vortex, sim().width(), sim().equationOfState());
+    sim().setState(s.density, s.velocity);
+  }
+};
+
+double extra(const sf::cpu::Diagnostics& d, const std::string& name) {
+  for (const auto& [key, value] : d.extra)
+    if (key == name) return value;
+  throw std::logic_error("bench03: the solver's stats have no column " + name);
+}
+
+// A whole step under one GPU timer: every pass's run function in order (PassList::run would start
+// a timer per pass, and GL timer queries do not nest). Steps the solver's time too little to matter.
+bench::Timing timeStep(OnePassSmoke& sim, const bench::Options& options) {
+  return bench::measure(
+      [&] {
+        for (const auto& pass : sim.passes().passes()) pass.run();
+      },
+      options);
+}
+
+long drawsInAStep(OnePassSmoke& sim) {
+  const long before = sf::gl::drawCount();
+  for (const auto& pass : sim.passes().passes()) pass.run();
+  return sf::gl::drawCount() - before;
+}
+
+// Each pass timed alone, into the per-pass table.
+void timePasses(OnePassSmoke& sim, const std::string& config, const std::string& precision, const bench::Options& options,
+                bench::Table& perPass) {
+  for (const auto& pass : sim.passes().passes())
+    perPass.add({config, double(sim.width()), precision, pass.name, bench::measure(pass.run, options).gpuMs});
+}
+
+struct GasRow {
+  std::string config, solver;
+  int jacobi;
+};
+
+// The gas alone: timing, then the retained energy and enstrophy of a fixed run from the vortex.
+double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precision, double runTime, bench::Table& table,
+              bench::Table& perPass) {
+  Solver s(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision});
+  s.startVortex();
+  const long draws = drawsInAStep(s.sim());
+  s.startVortex();
+  const bench::Timing t = timeStep(s.sim(), b.options);
+  timePasses(s.sim(), g.config, precision, b.options, perPass);
+
+  // The fixed run, from the vortex again, as Session::step takes it (the auto dt of each solver).
+  Solver r(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision});
+  r.startVortex();
+  const sf::cpu::Diagnostics d0 = r.sim().diagnose();
+  long steps = 0;
+  while (r.sim().time() < runTime) r.session->step(), ++steps;
+  const sf::cpu::Diagnostics d1 = r.sim().diagnose();
+  table.add({g.config, double(n), double(s.sim().scalarCells()), precision, s.effects(), double(s.sim().passes().passes().size()),
+             double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, r.sim().time(), double(steps),
+             d1.kinetic_energy / d0.kinetic_energy, extra(d1, "enstrophy") / extra(d0, "enstrophy"), d1.divergence_l2});
+  return t.gpuMs;
+}
+
+// copy and stencil-5 over the one pass's RGBA state texture of that size and precision.
+std::map<std::string, double> yardsticks(bench::Bench& b, int n, const std::string& precision, bench::Table& table) {
+  Solver s(b, n, {}, {"precision=" + precision});
+  s.startVortex();
+  sf::gl::Field& state = s.sim().state();
+  sf::gl::Field target(state.spec());
+  const sf::gl::Program copy = sf::gl::Program::fullscreen(b.shaders, "lib/copy.frag");
+  const sf::gl::Program stencil = sf::gl::Program::fullscreen(b.shaders, "00_hello_grid/diffuse.frag");
+  std::map<std::string, double> ms;
+  for (const auto& [config, program] : {std::pair<std::string, const sf::gl::Program*>{"copy", &copy}, {"stencil-5", &stencil}}) {
+    const sf::gl::Program& p = *program;
+    const bench::Timing t = bench::measure(
+        [&] {
+          p.use();
+          p.texture("u_field", 0, state.texture());
+          p.set("u_alpha", 0.2f);  // chapter 00's stable diffusion number; unread by the copy
+          sf::gl::drawFullscreen(target);
+        },
+        b.options);
+    ms[config] = t.gpuMs;
+    table.add({config, double(n), kNone, precision, kNone, 1.0, 1.0, double(state.bytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
+               kNone, kNone, kNone, kNone, kNone, kNone});
+  }
+  return ms;
+}
+
+// The bare one pass with each effect, and the smoke scene, at 256^2 velocity and 512^2 smoke.
+void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, double* smokeSceneStepsPerS) {
+  const int n = 256;
+  auto row = [&](const std::string& config, const std::vector<std::string>& effects, double bare) {
+    Solver s(b, n, effects, {"smoke_resolution=512"});
+    for (int k = 0; k < 20; ++k) s.session->step();  // the plume under way: fields not all zero
+    const long draws = drawsInAStep(s.sim());
+    const bench::Timing t = timeStep(s.sim(), b.options);
+    if (config == "smoke-scene") timePasses(s.sim(), config, "fp32", b.options, perPass);
+    table.add({config, double(n), double(s.sim().scalarCells()), "fp32", s.effects(), double(s.sim().passes().passes().size()),
+               double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
+               bare > 0 ? bench::Cell(t.gpuMs - bare) : bench::Cell(kNone), kNone, kNone, kNone, kNone, kNone});
+    return t;
+  };
+  const double bare = row("bare", {}, 0).gpuMs;
+  for (const auto& e : one_pass_smoke::effectSpecs()) row("+" + e.name, {e.name}, bare);
+  *smokeSceneStepsPerS = 1000 / row("smoke-scene", {"smoke", "temperature", "buoyancy", "vorticity"}, bare).wallMs;
+}
+
+std::string verdict(bool met) { return met ? "met" : "MISSED"; }
+
+bench::Table measureAll(bench::Bench& b) {
+  bench::Table table(kColumns);
+  bench::Table perPass({"config", "size", "precision", "pass", "pass_ms"});
+  const double runTime = b.options.quick ? 0.1 : 0.5;
+  const std::vector<GasRow> gas = {
+      {"one-pass", "one-pass", 0}, {"split", "split", 0}, {"jacobi-10", "split-jacobi", 10},
+      {"jacobi-20", "split-jacobi", 20}, {"jacobi-40", "split-jacobi", 40}};
+  std::map<std::string, double> at256;  // config -> step_ms, fp32 at 256^2
+  for (int n : {128, 256})
+    for (const std::string precision : {"fp32", "fp16"}) {
+      for (const GasRow& g : gas) {
+        // The fixed runs at 128^2 only in quick mode: the 256^2 jacobi-40 run is most of the time.
+        const double t = (b.options.quick && n > 128) ? 0.01 : runTime;
+        const double ms = gasRow(b, g, n, precision, t, table, perPass);
+        if (n == 256 && precision == "fp32") at256[g.config] = ms;
+      }
+      for (const auto& [config, ms] : yardsticks(b, n, precision, table))
+        if (n == 256 && precision == "fp32") at256[config] = ms;
+    }
+  double stepsPerS = 0;
+  effectRows(b, table, perPass, &stepsPerS);
+
+  char line[200];
+  const double stencilRatio = at256["one-pass"] / at256["stencil-5"], jacobiRatio = at256["jacobi-40"] / at256["one-pass"];
+  std::snprintf(line, sizeof line, "target one-pass / stencil-5 at 256^2 <= 2: %.3g, %s", stencilRatio, verdict(stencilRatio <= 2).c_str());
+  table.note(line);
+  std::snprintf(line, sizeof line, "target smoke-scene (256^2 + 512^2 smoke) >= 60 steps/s: %.3g steps/s, %s", stepsPerS,
+                verdict(stepsPerS >= 60).c_str());
+  table.note(line);
+  std::snprintf(line, sizeof line, "target jacobi-40 / one-pass at 256^2 >= 10: %.3g, %s", jacobiRatio, verdict(jacobiRatio >= 10).c_str());
+  table.note(line);
+
+  std::printf("each pass alone (OUT/03-passes.csv):\n%s\n", perPass.text().c_str());
+  if (!b.options.out.empty()) {
+    std::filesystem::create_directories(b.options.out);
+    sf::app::writeFileAtomically(b.options.out / "03-passes.csv",
+                                 "# chapter 03: each pass of a step timed alone (GPU ms, median)\n" + perPass.csv());
+  }
+  return table;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run(argc, argv,
+                    {"03", "chapter 03, one pass against split passes and Jacobi, the yardsticks, and the cost of each effect"},
+                    measureAll);
+}
