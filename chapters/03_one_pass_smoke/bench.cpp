@@ -23,7 +23,7 @@
 //           256^2 velocity + 512^2 smoke with smoke, temperature, buoyancy and vorticity (the
 //           default plume): step_ms and steps_per_s = 1000 / step_wall_ms.
 //
-// Columns: config, size, smoke_size, precision, effects (the ones running, '+'-joined, '-' for
+// Columns: config, size, smoke_size (- where no field is on the smoke grid), precision, effects (the ones running, '+'-joined, '-' for
 // none), passes, draws, texture_bytes (Session::solverFields() total), step_ms, step_wall_ms,
 // steps_per_s, effect_ms, run_time, run_steps, ke_retained, enstrophy_retained, divergence_l2.
 // A cell that does not apply is '-'.
@@ -36,7 +36,7 @@
 // timer measures its CPU threads.
 //
 //   ./course bench 03            128^2 and 256^2; fixed runs of 0.5 s; writes build/bench/03.csv
-//   ./course bench 03 --quick    the same rows with 5 timed runs and fixed runs of 0.1 s at 128^2
+//   ./course bench 03 --quick    the same rows, 5 timed runs, fixed runs of 0.05 s at 128^2 only
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -137,26 +137,32 @@ struct GasRow {
   int jacobi;
 };
 
-// The gas alone: timing, then the retained energy and enstrophy of a fixed run from the vortex.
+// The gas alone: timing, then the retained energy and enstrophy of a fixed run from the vortex
+// (runTime 0: no run, its cells '-').
 double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precision, double runTime, bench::Table& table,
               bench::Table& perPass) {
   Solver s(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision});
   s.startVortex();
   const long draws = drawsInAStep(s.sim());
-  s.startVortex();
   const bench::Timing t = timeStep(s.sim(), b.options);
   timePasses(s.sim(), g.config, precision, b.options, perPass);
 
   // The fixed run, from the vortex again, as Session::step takes it (the auto dt of each solver).
-  Solver r(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision});
-  r.startVortex();
-  const sf::cpu::Diagnostics d0 = r.sim().diagnose();
-  long steps = 0;
-  while (r.sim().time() < runTime) r.session->step(), ++steps;
-  const sf::cpu::Diagnostics d1 = r.sim().diagnose();
-  table.add({g.config, double(n), double(s.sim().scalarCells()), precision, s.effects(), double(s.sim().passes().passes().size()),
-             double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, r.sim().time(), double(steps),
-             d1.kinetic_energy / d0.kinetic_energy, extra(d1, "enstrophy") / extra(d0, "enstrophy"), d1.divergence_l2});
+  std::vector<bench::Cell> run(5, kNone);
+  if (runTime > 0) {
+    s.startVortex();
+    const sf::cpu::Diagnostics d0 = s.sim().diagnose();
+    const double t0 = s.sim().time();
+    long steps = 0;
+    while (s.sim().time() - t0 < runTime) s.session->step(), ++steps;
+    const sf::cpu::Diagnostics d1 = s.sim().diagnose();
+    run = {s.sim().time() - t0, double(steps), d1.kinetic_energy / d0.kinetic_energy,
+           extra(d1, "enstrophy") / extra(d0, "enstrophy"), d1.divergence_l2};
+  }
+  std::vector<bench::Cell> row = {g.config, double(n), kNone, precision, s.effects(), double(s.sim().passes().passes().size()),
+                                  double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone};
+  row.insert(row.end(), run.begin(), run.end());
+  table.add(row);
   return t.gpuMs;
 }
 
@@ -210,7 +216,7 @@ std::string verdict(bool met) { return met ? "met" : "MISSED"; }
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(kColumns);
   bench::Table perPass({"config", "size", "precision", "pass", "pass_ms"});
-  const double runTime = b.options.quick ? 0.1 : 0.5;
+  const double runTime = b.options.quick ? 0.05 : 0.5;
   const std::vector<GasRow> gas = {
       {"one-pass", "one-pass", 0}, {"split", "split", 0}, {"jacobi-10", "split-jacobi", 10},
       {"jacobi-20", "split-jacobi", 20}, {"jacobi-40", "split-jacobi", 40}};
@@ -218,8 +224,8 @@ bench::Table measureAll(bench::Bench& b) {
   for (int n : {128, 256})
     for (const std::string precision : {"fp32", "fp16"}) {
       for (const GasRow& g : gas) {
-        // The fixed runs at 128^2 only in quick mode: the 256^2 jacobi-40 run is most of the time.
-        const double t = (b.options.quick && n > 128) ? 0.01 : runTime;
+        // Quick: the fixed runs at 128^2 only (the 256^2 jacobi-40 run would be most of the time).
+        const double t = (b.options.quick && n > 128) ? 0 : runTime;
         const double ms = gasRow(b, g, n, precision, t, table, perPass);
         if (n == 256 && precision == "fp32") at256[g.config] = ms;
       }
