@@ -1,0 +1,227 @@
+// Chapter 03 against answers that do not come from its code: the one pass and chapter 02's split
+// passes agree on a smooth flow (the splitting error is O(dt): halving dt halves it); each
+// effect builds its documented passes and fields and nothing else (the fields' bytes worked out
+// from their documented sizes); with no effects a step is exactly one draw; passive smoke keeps
+// its mass without sources; vorticity confinement puts swirl back; the hard cases stay finite and
+// inside bounds that follow from the maximum principle of the transport and the density clamp.
+// The CPU twins (one_pass_test.cpp, effects_test.cpp) check that the GPU does what the CPU does;
+// these check the physics and the bookkeeping.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/session.h"
+#include "one_pass_smoke.h"
+#include "support/gl_environment.h"
+#include "support/moments.h"
+#include "support/run_command.h"
+
+using namespace one_pass_smoke;
+using sf::cpu::Grid;
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+// Chapter 03 as its program runs it: the chapter's parameters and effects declared, then the
+// scene's `effects` list and [params], then `sets` (as --set), then the solver (a Session).
+// `effects` is written into the scene as its top-level list, so only those (and their needs) run.
+struct Smoke {
+  sf::app::Chapter chapter = one_pass_smoke::chapter();
+  sf::app::Registry params;
+  sf::app::Scene scene;
+  std::unique_ptr<sf::app::Session> session;
+
+  Smoke(const std::vector<std::string>& effects, const std::string& sceneTables, const std::vector<std::string>& sets) {
+    chapter.declare(params);
+    sf::app::declareEffects(params, chapter.effects);
+    params.assign("resolution=64");
+    params.assign("smoke_resolution=64");
+    std::string list = "effects = [";
+    for (size_t k = 0; k < effects.size(); ++k) list += (k ? ", \"" : "\"") + effects[k] + "\"";
+    scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", list + "]\n" + sceneTables));
+    sf::app::applySceneEffects(scene, chapter.effects, params);
+    scene.applyParams(params);
+    for (const auto& s : sets) params.assign(s);
+    session = std::make_unique<sf::app::Session>(chapter, params, scene, sf::gl::ShaderLibrary::reference(), 1,
+                                                 sf::test::context());
+  }
+  OnePassSmoke& sim() { return static_cast<OnePassSmoke&>(session->sim()); }
+  void run(int steps) {
+    for (int k = 0; k < steps; ++k) session->step();
+  }
+  // A dumped field by name ([y, x]); fails the test when the solver has none of that name.
+  Grid field(const std::string& name) {
+    for (const auto& f : sim().fields())
+      if (f.name == name) return Eigen::Map<const Grid>(f.data.data(), Eigen::Index(f.shape[0]), Eigen::Index(f.shape[1]));
+    ADD_FAILURE() << "no field " << name;
+    return Grid();
+  }
+  double stat(const std::string& name) {
+    for (const auto& [key, value] : sim().diagnose().extra)
+      if (key == name) return value;
+    ADD_FAILURE() << "no stats column " << name;
+    return std::nan("");
+  }
+};
+
+// One emitter of everything near the bottom (scenes/plume.toml's place), at rest.
+const char* kPlume = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.06\nsmoke = 1\ntemperature = 1\nfuel = 1\n";
+
+// f on the cell centres of an n x n grid.
+template <class F>
+Grid sampled(int n, F f) {
+  Grid g(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) g(j, i) = float(f((i + 0.5) / n, (j + 0.5) / n));
+  return g;
+}
+
+long nonFinite(const std::vector<sf::cpu::NamedArray>& fields) {
+  long bad = 0;
+  for (const auto& f : fields)
+    for (float v : f.data) bad += !std::isfinite(v);
+  return bad;
+}
+
+}  // namespace
+
+// ---- only the effects a scene calls for ---------------------------------------------------
+
+namespace {
+
+// What each effect documents (smoke_effects.cpp's table) that it makes, with the default
+// semi-Lagrangian transport: its fields (a ping-pong is two) and the prefixes of its passes.
+// A field's bytes are its cells x channels x 4 (fp32): one channel each.
+struct Owned {
+  std::vector<std::string> fields;
+  bool onSmokeGrid;
+  std::vector<std::string> passPrefixes;
+};
+const std::map<std::string, Owned> kOwned = {
+    {"smoke", {{"smoke", "smoke"}, true, {"smoke:"}}},
+    {"temperature", {{"temperature", "temperature"}, true, {"temperature:"}}},
+    {"buoyancy", {{}, false, {"buoyancy"}}},
+    {"vorticity", {{"curl"}, false, {"vorticity:"}}},
+    {"fire", {{"fuel", "fuel"}, true, {"fire:", "fuel:"}}},
+};
+
+bool ownedPass(const std::string& pass, const Owned& o) {
+  for (const auto& p : o.passPrefixes)
+    if (pass.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+struct Built {
+  std::vector<std::string> passes, effects;
+  std::multiset<std::string> fields;
+  size_t bytes = 0;
+};
+
+Built build(const std::vector<std::string>& effects, int n, int m) {
+  Smoke s(effects, kPlume, {"resolution=" + std::to_string(n), "smoke_resolution=" + std::to_string(m)});
+  Built b;
+  b.passes = s.sim().passes().names();
+  b.effects = s.sim().effectNames();
+  for (const auto& f : s.session->solverFields()) b.fields.insert(f.name), b.bytes += f.bytes;
+  return b;
+}
+
+// The effects that need `name`, directly or through another (they would pull it in).
+bool needs(const std::vector<sf::app::EffectSpec>& specs, const std::string& effect, const std::string& name) {
+  for (const auto& s : specs)
+    if (s.name == effect)
+      for (const auto& n : s.needs)
+        if (n == name || needs(specs, n, name)) return true;
+  return false;
+}
+
+}  // namespace
+
+// With no effects the solver holds the one pass's state and nothing else: a ping-pong of RGBA
+// fp32 texels, 2 x n^2 x 16 bytes, and its pass list is the one pass alone (the plume's
+// emitter has no velocity, so the core adds no emitter pass).
+TEST(EffectsPhysics, NoEffectsIsTheStateTextureAndOnePass) {
+  const int n = 32;
+  const Built b = build({}, n, 64);
+  EXPECT_TRUE(b.effects.empty());
+  EXPECT_EQ(b.passes, std::vector<std::string>{"one pass"});
+  EXPECT_EQ(b.fields, (std::multiset<std::string>{"state", "state"}));
+  EXPECT_EQ(b.bytes, size_t(2 * n * n * 16));
+}
+
+// For every effect: the scene with every other effect that does not need it, against the same
+// scene with it. The difference is exactly its documented passes and fields, their bytes are
+// what the documented sizes give (smoke grid m^2, velocity grid n^2, 4 bytes a texel), and the
+// scene without it holds none of them. n != m, so a field on the wrong grid shows in the bytes.
+TEST(EffectsPhysics, EachEffectBuildsItsPassesAndFieldsAndNoSceneWithoutItDoes) {
+  const int n = 32, m = 48;
+  const auto specs = effectSpecs();
+  ASSERT_EQ(specs.size(), kOwned.size()) << "an effect without its row in kOwned";
+  for (const auto& spec : specs) {
+    SCOPED_TRACE("effect " + spec.name);
+    const Owned& own = kOwned.at(spec.name);
+    std::vector<std::string> others;
+    for (const auto& s : specs)
+      if (s.name != spec.name && !needs(specs, s.name, spec.name)) others.push_back(s.name);
+    std::vector<std::string> with = others;
+    with.push_back(spec.name);
+    const Built without = build(others, n, m), withIt = build(with, n, m);
+
+    EXPECT_EQ(std::count(without.effects.begin(), without.effects.end(), spec.name), 0);
+    EXPECT_EQ(std::count(withIt.effects.begin(), withIt.effects.end(), spec.name), 1);
+    for (const auto& p : without.passes) EXPECT_FALSE(ownedPass(p, own)) << "pass '" << p << "' without the effect";
+    for (const auto& f : own.fields) EXPECT_EQ(without.fields.count(f), 0u) << "field '" << f << "' without the effect";
+
+    // The passes it adds: all its own, at least one, and the others' passes unchanged in order.
+    std::vector<std::string> added, kept;
+    for (const auto& p : withIt.passes) (ownedPass(p, own) ? added : kept).push_back(p);
+    EXPECT_FALSE(added.empty());
+    EXPECT_EQ(kept, without.passes) << "the effect changed the other passes";
+    // The fields it adds, by name, and their bytes from the documented sizes.
+    std::multiset<std::string> addedFields = withIt.fields;
+    for (const auto& f : without.fields) addedFields.erase(addedFields.find(f));
+    EXPECT_EQ(addedFields, std::multiset<std::string>(own.fields.begin(), own.fields.end()));
+    const size_t cells = own.onSmokeGrid ? size_t(m) * m : size_t(n) * n;
+    EXPECT_EQ(withIt.bytes - without.bytes, own.fields.size() * cells * 4);
+  }
+}
+
+// A need runs with what needs it, in the chapter's order, switched on or not; and the fields it
+// brings are the need's own: buoyancy alone is smoke + temperature + one force pass, no field.
+TEST(EffectsPhysics, AnEffectPullsInWhatItNeeds) {
+  const int n = 32, m = 48;
+  const Built buoyancy = build({"buoyancy"}, n, m), fire = build({"fire"}, n, m), vorticity = build({"vorticity"}, n, m);
+  EXPECT_EQ(buoyancy.effects, (std::vector<std::string>{"smoke", "temperature", "buoyancy"}));
+  EXPECT_EQ(fire.effects, (std::vector<std::string>{"smoke", "temperature", "fire"}));
+  EXPECT_EQ(vorticity.effects, std::vector<std::string>{"vorticity"});
+  const size_t state = 2 * size_t(n) * n * 16, scalar = 2 * size_t(m) * m * 4;
+  EXPECT_EQ(buoyancy.bytes, state + 2 * scalar) << "smoke and temperature, and buoyancy holds nothing";
+  EXPECT_EQ(fire.bytes, state + 3 * scalar) << "smoke, temperature and fuel";
+  EXPECT_EQ(vorticity.bytes, state + size_t(n) * n * 4) << "the curl on the velocity grid";
+}
+
+// gl::drawCount() across steps: the one pass with no effects draws once a step, whatever the
+// step (10 steps, 10 draws); an emitter that pushes adds its pass (2 a step); chapter 02's split
+// passes take 7 (its dt pass reads back and draws nothing).
+TEST(EffectsPhysics, WithNoEffectsTheOnePassIsOneDrawAStep) {
+  auto drawsIn = [](Smoke& s, int steps) {
+    s.run(1);  // first use of each program out of the way
+    const long before = sf::gl::drawCount();
+    s.run(steps);
+    return sf::gl::drawCount() - before;
+  };
+  Smoke bare({}, kPlume, {});
+  EXPECT_EQ(drawsIn(bare, 10), 10);
+  Smoke pushing({}, "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.05\nv = 0.2\n", {});
+  EXPECT_EQ(drawsIn(pushing, 10), 20);
+  Smoke split({}, kPlume, {"solver=split"});
+  EXPECT_EQ(drawsIn(split, 10), 70);
+}
