@@ -91,6 +91,9 @@ long nonFinite(const std::vector<sf::cpu::NamedArray>& fields) {
   return bad;
 }
 
+// The mean of a field over the domain: its total times dx^2, in double.
+double meanOf(const Grid& g) { return g.cast<double>().sum() / double(g.size()); }
+
 }  // namespace
 
 // ---- only the effects a scene calls for ---------------------------------------------------
@@ -224,4 +227,117 @@ TEST(EffectsPhysics, WithNoEffectsTheOnePassIsOneDrawAStep) {
   EXPECT_EQ(drawsIn(pushing, 10), 20);
   Smoke split({}, kPlume, {"solver=split"});
   EXPECT_EQ(drawsIn(split, 10), 70);
+}
+
+// ---- one pass against the split passes -------------------------------------------------------
+
+namespace {
+
+const char* kVortex = "[taylor_green]\namplitude = 0.05\nmodes = 1\nbalanced = true\n";
+
+struct GasFlow {
+  Grid u, v, rho;
+};
+GasFlow flowAfter(const std::string& solver, double dt, double duration) {
+  char step[64];
+  std::snprintf(step, sizeof step, "dt=%.17g", dt);
+  Smoke s({}, kVortex, {"solver=" + solver, "timestep=manual", step});
+  const int steps = int(std::lround(duration / dt));
+  s.run(steps);
+  const Velocity u = s.sim().flow();
+  return {u.u, u.v, s.sim().density()};
+}
+double relativeDifference(const GasFlow& a, const GasFlow& b) {
+  const double diff = (a.u - b.u).cast<double>().square().sum() + (a.v - b.v).cast<double>().square().sum();
+  const double norm = a.u.cast<double>().square().sum() + a.v.cast<double>().square().sum();
+  return std::sqrt(diff / norm);
+}
+
+}  // namespace
+
+// The one pass is the split step's operators applied at once, every right-hand side reading the
+// step's input: the difference from chapter 02's passes (which apply them in sequence) is a
+// splitting error of O(dt) per unit time, plus what their discretisations differ by at any dt
+// (chapter 02 carries rho semi-Lagrangian before it compresses; the one pass differences it
+// centred). On the balanced Taylor-Green vortex at Mach 0.16, 64^2, 0.2 s, the same manual dt:
+//   - the velocities agree within 1e-3 (relative L2; measured 2.6e-4 at dt 0.004), far less than
+//     the flow itself changed over the run (9.4e-3: the agreement is not two solvers that did
+//     nothing);
+//   - the densities within 1e-3 rho0 (measured 3.0e-4, of a balanced deviation of 6e-3);
+//   - halving dt shrinks the difference, and as a first-order error does: the drop from dt to
+//     dt/2 is 1.3-4 times the drop from dt/2 to dt/4 (first order: 2; measured 2.8). The part
+//     that stays at any dt (1.4e-4) is the discretisations' difference.
+TEST(SplitPhysics, OnePassAndSplitAgreeOnASmoothFlowToTheSplittingError) {
+  std::vector<double> difference;
+  for (double dt : {0.004, 0.002, 0.001}) {
+    const GasFlow one = flowAfter("one-pass", dt, 0.2), split = flowAfter("split", dt, 0.2);
+    difference.push_back(relativeDifference(one, split));
+    const double rho = double((one.rho - split.rho).abs().maxCoeff());
+    std::printf("one pass against split, dt %g: velocity %.4g (relative L2), density %.4g rho0 (max)\n", dt,
+                difference.back(), rho);
+    EXPECT_LT(difference.back(), 1e-3) << "dt " << dt;
+    EXPECT_LT(rho, 1e-3) << "dt " << dt;
+    if (dt == 0.004) {
+      const GasFlow start = flowAfter("one-pass", dt, 0);
+      const double changed = relativeDifference(start, one);
+      std::printf("  the flow itself changed by %.4g over the run\n", changed);
+      EXPECT_GT(changed, 3 * difference.back()) << "the run must move the flow more than the solvers differ";
+    }
+  }
+  EXPECT_GT(difference[0], difference[1]);
+  EXPECT_GT(difference[1], difference[2]);
+  const double order = (difference[0] - difference[1]) / (difference[1] - difference[2]);
+  EXPECT_GT(order, 1.3) << "the dt-dependent part of the difference does not shrink like dt";
+  EXPECT_LT(order, 4.0);
+}
+
+// ---- passive smoke keeps its mass --------------------------------------------------------------
+
+// A disk of smoke (radius 0.15, density 1, a sharp edge) in the Taylor-Green vortex at 0.1
+// domain/s for 200 steps (0.6 s, the disk turned about a third of the way round and sheared),
+// no emitter: the total may change only by what each transport scheme's interpolation does
+// not keep. Bilinear semi-Lagrangian is not conservative and loses most at the sharp edge
+// (measured -3.7e-3 at 32^2 velocity, 64^2 smoke; bound 1e-2). MacCormack and BFECC cancel that
+// first-order error, and their limiter, which clips the corrected value back into the range of
+// the cells it came from, is what moves their total (measured +7.3e-4 and +7.6e-4; bound 3e-3);
+// MacCormack without the limiter keeps the total better (measured -3.7e-4; bound 3e-3) but not
+// the range: it overshoots at the edge (measured -0.49 .. 1.5), which the book shows. The
+// limited schemes and semi-Lagrangian keep the maximum principle exactly (every value a convex
+// combination of the previous ones, or clipped to one): 0 <= s <= 1. A transport that drops a
+// weight, a backtrace to the wrong grid or a wall that leaks changes the total at first order.
+TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
+  struct Scheme {
+    std::vector<std::string> sets;
+    double bound;
+    bool bounded;  // keeps 0 <= s <= 1
+  };
+  const std::vector<Scheme> schemes = {{{"scalar_scheme=semi-lagrangian"}, 1e-2, true},
+                                       {{"scalar_scheme=maccormack", "scalar_limiter=true"}, 3e-3, true},
+                                       {{"scalar_scheme=maccormack", "scalar_limiter=false"}, 3e-3, false},
+                                       {{"scalar_scheme=bfecc", "scalar_limiter=true"}, 3e-3, true}};
+  const int m = 64;
+  const Grid disk = sampled(m, [](double x, double y) { return std::hypot(x - 0.5, y - 0.3) < 0.15 ? 1.0 : 0.0; });
+  for (const Scheme& scheme : schemes) {
+    std::string what;
+    for (const auto& s : scheme.sets) what += s + " ";
+    std::vector<std::string> sets = scheme.sets;
+    sets.push_back("resolution=32");
+    sets.push_back("smoke_resolution=" + std::to_string(m));
+    Smoke s({"smoke"}, "[taylor_green]\namplitude = 0.1\nmodes = 1\nbalanced = true\n", sets);
+    ASSERT_TRUE(s.sim().emitters().empty()) << "a scene without [[emitter]] has no sources";
+    s.sim().scalar("smoke")->read().upload(std::vector<const Grid*>{&disk});
+    const double m0 = meanOf(s.field("smoke"));
+    ASSERT_GT(m0, 0.05);
+    s.run(200);
+    const Grid after = s.field("smoke");
+    const double drift = meanOf(after) / m0 - 1;
+    std::printf("smoke mass drift after 200 steps, %s: %.3g (range %.3g .. %.3g)\n", what.c_str(), drift,
+                double(after.minCoeff()), double(after.maxCoeff()));
+    EXPECT_LT(std::abs(drift), scheme.bound) << what;
+    EXPECT_GT(std::abs(drift), 0.0) << what << ": no drift at all is suspect for an interpolating transport";
+    if (scheme.bounded) {
+      EXPECT_GE(after.minCoeff(), 0.0f) << what;
+      EXPECT_LE(after.maxCoeff(), 1.0f + 1e-6f) << what;
+    }
+  }
 }
