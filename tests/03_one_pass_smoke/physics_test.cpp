@@ -341,3 +341,155 @@ TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
     }
   }
 }
+
+// ---- vorticity confinement ---------------------------------------------------------------------
+
+// The plume (smoke, temperature, buoyancy) for 250 steps at 64^2, with and without vorticity
+// confinement: the enstrophy (sum 1/2 w^2 dx^2, the solver's stats, measured on the velocity
+// read back) must be higher with it; confinement = 0 must change nothing at all (the curl pass
+// runs, the force it adds is an exact 0), so the rise is the force's. Measured +8 % after 300
+// steps; 3 % asks for under half of it. A force along N instead of N x w, or with its sign
+// flipped, damps the swirl instead.
+TEST(VorticityPhysics, ConfinementRaisesTheEnstrophy) {
+  auto enstrophyAfter = [](bool vorticity, const std::string& confinement) {
+    std::vector<std::string> effects = {"smoke", "temperature", "buoyancy"};
+    if (vorticity) effects.push_back("vorticity");
+    Smoke s(effects, kPlume, {"confinement=" + confinement});
+    s.run(250);
+    return s.stat("enstrophy");
+  };
+  const double without = enstrophyAfter(false, "0.5"), with = enstrophyAfter(true, "0.5"), zero = enstrophyAfter(true, "0");
+  std::printf("enstrophy after 250 steps: without confinement %.5g, with %.5g (x%.4g), with epsilon 0 %.5g\n", without, with,
+              with / without, zero);
+  EXPECT_GT(with, 1.03 * without);
+  EXPECT_NEAR(zero, without, 1e-6 * without) << "confinement = 0 must be no force";
+}
+
+// ---- hard cases: finite and bounded ------------------------------------------------------------
+
+namespace {
+
+struct HardCase {
+  std::string name;
+  std::vector<std::string> effects;
+  std::string scene;
+  std::vector<std::string> sets;
+  int steps;
+  double smokeRate, heatRate;  // per second, the most any cell can gain (emitters, burning fuel)
+  bool withinLimits;           // dt within the one pass's limits: the gas moves under a cell a step
+};
+
+// Runs a hard case and checks what every case must keep, whatever it does:
+//   - every value of every field finite (the fields read back, and the stats' nan_count);
+//   - the density within GCE11's clamp, [0.5, 3] rho0 (density_clamp is on by default);
+//   - the smoke and the temperature within [0, rate t]: the emitters add at most rate dt to a
+//     cell a step (coverage <= 1), burning fuel adds at most its heat and soot per fuel of what
+//     was emitted, cooling only lowers, and the semi-Lagrangian transport takes convex
+//     combinations (no new maximum): so no cell can hold more than rate x the time run;
+//   - within the time-step limits, max|u| dt/dx <= 1: the gas moves less than a cell a step,
+//     the range the semi-Lagrangian fetch and the centred differences are written for.
+// Returns the largest speed seen (checked every 25 steps).
+double checkHardCase(const HardCase& c) {
+  SCOPED_TRACE(c.name);
+  Smoke s(c.effects, c.scene, c.sets);
+  double fastest = 0;
+  for (int k = 0; k < c.steps; ++k) {
+    s.session->step();
+    if (k % 25 == 24) fastest = std::max(fastest, s.sim().diagnose().max_speed);
+  }
+  const sf::cpu::Diagnostics d = s.sim().diagnose();
+  const double t = s.session->time(), slack = 1 + 1e-3;  // fp16 rounds to 1 part in 2048
+  const Grid smoke = s.field("smoke"), heat = s.field("temperature");
+  std::printf("%-22s t %.3g s, dt %.3g s: max|u| %.4g domain/s (%.3g cells a step; most seen %.4g), rho [%.4g, %.4g] rho0, "
+              "smoke max %.4g (bound %.4g), temperature max %.4g (bound %.4g)\n",
+              c.name.c_str(), t, s.sim().dt(), d.max_speed, d.max_speed * s.sim().dt() / s.sim().dx(), fastest,
+              s.stat("density_min"), s.stat("density_max"), double(smoke.maxCoeff()), c.smokeRate * t,
+              double(heat.maxCoeff()), c.heatRate * t);
+  EXPECT_EQ(nonFinite(s.sim().fields()), 0);
+  EXPECT_EQ(d.nan_count, 0);
+  EXPECT_GE(s.stat("density_min"), 0.5 / slack);
+  EXPECT_LE(s.stat("density_max"), 3 * slack);
+  EXPECT_GE(smoke.minCoeff(), 0.0f);
+  EXPECT_GE(heat.minCoeff(), 0.0f);
+  EXPECT_LE(smoke.maxCoeff(), c.smokeRate * t * slack);
+  EXPECT_LE(heat.maxCoeff(), c.heatRate * t * slack);
+  EXPECT_GT(smoke.maxCoeff(), 0.0f) << "the emitter emitted nothing";
+  if (c.withinLimits) {
+    EXPECT_LE(fastest * s.sim().dt() / s.sim().dx(), 1.0);
+  }
+  return fastest;
+}
+
+const std::vector<std::string> kGas = {"smoke", "temperature", "buoyancy", "vorticity"};
+const char* kSmallPlume = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.08\nsmoke = 1\ntemperature = 1\n";
+
+}  // namespace
+
+// Ten times the default lift (buoyancy_beta 10): the plume shoots up at Mach 3 (measured 0.95
+// domain/s, 0.18 cells a step at 64^2) and hits the top wall, where the density reaches the clamp.
+TEST(HardPhysics, BuoyancyTenTimesTheDefault) {
+  checkHardCase({"buoyancy x10", kGas, kSmallPlume, {"resolution=32", "smoke_resolution=64", "buoyancy_beta=10"}, 300, 1, 1, true});
+}
+
+// A stiff gas: k = 10, a hundred times the chapter's (c = 3.2 domain/s). dt = auto follows the
+// sound (dt <= nu/c^2), so nu is raised to 0.05 to keep the step near the default's.
+TEST(HardPhysics, LargeStiffness) {
+  checkHardCase({"k x100", kGas, kSmallPlume, {"resolution=32", "smoke_resolution=64", "k=10", "nu=0.05"}, 300, 1, 1, true});
+}
+
+// A manual dt of 1.5 x the acoustic limit dx/c. No viscosity can make the one pass stable there:
+// damping needs nu dt/dx^2 >= (c dt/dx)^2 = 2.25 and the viscosity's own limit is 1/4
+// (one_pass_cpu.h), so sound grows. FINDING (reported to the lead): the velocity grows far past
+// the sound speed and stays there (measured 5.3 domain/s = 17 c, 21 cells a step, at 32^2; 5000
+// domain/s at 64^2 with the plume and dt 0.074); only the density clamp bounds the gas. What is checked is what "bounded" can mean here: every value
+// finite, the density inside the clamp, the scalars inside their maximum-principle bounds.
+TEST(HardPhysics, TimeStepAboveTheAcousticLimit) {
+  const double dx = 1.0 / 32, c = std::sqrt(0.1);  // the chapter's k = 0.1, rho0 = 1
+  char dt[64];
+  std::snprintf(dt, sizeof dt, "dt=%.9g", 1.5 * dx / c);
+  const double fastest = checkHardCase(
+      {"dt 1.5 x acoustic", kGas, kSmallPlume, {"resolution=32", "smoke_resolution=64", "timestep=manual", dt}, 300, 1, 1, false});
+  std::printf("  past the acoustic limit the speed reached %.3g c\n", fastest / c);
+}
+
+// fp16 textures with temperatures of hundreds (an emitter of 1000 a second; the lift per unit
+// temperature cut to 0.001, so the force is the default plume's): nothing may overflow (65504)
+// and the bounds above hold. And the heat must still be mostly there against the fp32 run:
+// FINDING (reported to the lead): on llvmpipe the fp16 run ends with 11 % less heat (measured
+// 13.18 against 14.85), and as much less smoke at a rate of 1 (-10.8 %, -8 % with MacCormack):
+// it is not the size of the values (floating point is scale-free) but a store that rounds
+// towards zero. Such a store loses on average half an ulp, 2^-12 .. 2^-11 of the value, at each
+// of the two stores a step (emit, advect): after 300 steps 1 - (1 - 2^-11)^600 = 25 % at most,
+// the bound checked; a store that rounds to nearest loses nothing on average.
+TEST(HardPhysics, HalfPrecisionWithLargeTemperatures) {
+  const char* hot = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.08\nsmoke = 1\ntemperature = 1000\n";
+  const std::vector<std::string> sets = {"resolution=32", "smoke_resolution=64", "buoyancy_beta=0.001"};
+  std::vector<std::string> half = sets;
+  half.push_back("precision=fp16");
+  checkHardCase({"fp16, 1000/s of heat", kGas, hot, half, 300, 1, 1000, true});
+  auto heatTotal = [&](const std::vector<std::string>& s) {
+    Smoke run(kGas, hot, s);
+    run.run(300);
+    return meanOf(run.field("temperature"));
+  };
+  const double h16 = heatTotal(half), h32 = heatTotal(sets);
+  std::printf("  mean temperature after 300 steps: fp16 %.5g, fp32 %.5g\n", h16, h32);
+  EXPECT_LT(h16, h32) << "the loss is a bias: a store that rounds to nearest would not lose heat";
+  EXPECT_NEAR(h16, h32, 0.25 * h32);
+}
+
+// An emitter centred on the bottom-left corner, blowing into it (u = v = -0.2 domain/s): the
+// walls must hold the push and the smoke piled against them.
+TEST(HardPhysics, EmitterInACornerAgainstTwoWalls) {
+  checkHardCase({"corner emitter", kGas,
+                 "[[emitter]]\nx = 0.0\ny = 0.0\nradius = 0.1\nsmoke = 1\ntemperature = 1\nu = -0.2\nv = -0.2\n",
+                 {"resolution=32", "smoke_resolution=64"}, 300, 1, 1, true});
+}
+
+// 1000 steps of fire (3 s) at 32^2: fuel burning into heat and soot, lifted by buoyancy and
+// swirled by confinement. What a cell can gain a second: the emitter's smoke (1) and heat (1)
+// and, from burning its fuel (1 a second), soot_per_fuel = 0.5 and heat_per_fuel = 2.
+TEST(HardPhysics, ThousandStepsOfFire) {
+  checkHardCase({"fire, 1000 steps", {"fire", "buoyancy", "vorticity"}, kPlume, {"resolution=32", "smoke_resolution=32"}, 1000,
+                 1 + 0.5 * 1, 1 + 2 * 1, true});
+}
