@@ -23,9 +23,12 @@
 //           256^2 velocity + 512^2 smoke with smoke, temperature, buoyancy and vorticity (the
 //           default plume): step_ms and steps_per_s = 1000 / step_wall_ms.
 //
-// Columns: config, size, smoke_size (- where no field is on the smoke grid), precision, effects (the ones running, '+'-joined, '-' for
-// none), passes, draws, texture_bytes (Session::solverFields() total), step_ms, step_wall_ms,
-// steps_per_s, effect_ms, run_time, run_steps, ke_retained, enstrophy_retained, divergence_l2.
+// Columns: config, size, smoke_size ('-' where no field is on the smoke grid), precision,
+// effects (the ones running, '+'-joined, '-' for none), passes, draws (in one step),
+// texture_bytes (Session::solverFields() total, written whole: %g would round it; the
+// yardsticks: the texture they read), step_ms,
+// step_wall_ms, steps_per_s, effect_ms, run_time, run_steps, ke_retained, enstrophy_retained,
+// divergence_l2.
 // A cell that does not apply is '-'.
 //
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
@@ -160,7 +163,7 @@ double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precis
            extra(d1, "enstrophy") / extra(d0, "enstrophy"), d1.divergence_l2};
   }
   std::vector<bench::Cell> row = {g.config, double(n), kNone, precision, s.effects(), double(s.sim().passes().passes().size()),
-                                  double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone};
+                                  double(draws), std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone};
   row.insert(row.end(), run.begin(), run.end());
   table.add(row);
   return t.gpuMs;
@@ -186,7 +189,7 @@ std::map<std::string, double> yardsticks(bench::Bench& b, int n, const std::stri
         },
         b.options);
     ms[config] = t.gpuMs;
-    table.add({config, double(n), kNone, precision, kNone, 1.0, 1.0, double(state.bytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
+    table.add({config, double(n), kNone, precision, kNone, 1.0, 1.0, std::to_string(state.bytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
                kNone, kNone, kNone, kNone, kNone, kNone});
   }
   return ms;
@@ -197,12 +200,12 @@ void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, dou
   const int n = 256;
   auto row = [&](const std::string& config, const std::vector<std::string>& effects, double bare) {
     Solver s(b, n, effects, {"smoke_resolution=512"});
-    for (int k = 0; k < 20; ++k) s.session->step();  // the plume under way: fields not all zero
+    for (int k = 0; k < (b.options.quick ? 3 : 20); ++k) s.session->step();  // the plume under way: fields not all zero
     const long draws = drawsInAStep(s.sim());
     const bench::Timing t = timeStep(s.sim(), b.options);
     if (config == "smoke-scene") timePasses(s.sim(), config, "fp32", b.options, perPass);
     table.add({config, double(n), double(s.sim().scalarCells()), "fp32", s.effects(), double(s.sim().passes().passes().size()),
-               double(draws), double(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
+               double(draws), std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
                bare > 0 ? bench::Cell(t.gpuMs - bare) : bench::Cell(kNone), kNone, kNone, kNone, kNone, kNone});
     return t;
   };

@@ -1,0 +1,99 @@
+// The chapter 03 benchmark runs, names the device, has the rows and columns the book's table reads
+// and prints the three targets; what it counts is checked against what the solver must be (one
+// pass is one draw, jacobi-N adds N draws to split's, a yardstick is one draw, the texture bytes
+// of the state), and its accuracy columns are those of a flow that barely decays in 0.05 s.
+// Timings are written, never judged.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "support/csv.h"
+#include "support/run_command.h"
+
+TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
+  const std::string dir = sf::test::scratchDir();
+  const auto r = sf::test::runCommand(sf::test::program("bench03_one_pass_smoke") + " --quick --warmup 0 --repeats 1 --out " + dir);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string text = sf::test::readText(dir + "/03.csv");
+  const sf::test::Csv csv = sf::test::parseCsv(text);
+  for (const char* column : {"config", "size", "smoke_size", "precision", "effects", "passes", "draws", "texture_bytes", "step_ms",
+                             "step_wall_ms", "steps_per_s", "effect_ms", "run_time", "run_steps", "ke_retained",
+                             "enstrophy_retained", "divergence_l2"})
+    ASSERT_TRUE(csv.has(column)) << column << " missing:\n" << text;
+  const bool renderer = std::any_of(csv.comments.begin(), csv.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
+  EXPECT_TRUE(renderer) << text;
+  for (const char* target : {"one-pass / stencil-5 at 256^2 <= 2", "smoke-scene (256^2 + 512^2 smoke) >= 60 steps/s",
+                             "jacobi-40 / one-pass at 256^2 >= 10"})
+    EXPECT_NE(text.find(target), std::string::npos) << target << "\n" << text;
+
+  const auto config = csv.text("config"), size = csv.text("size"), precision = csv.text("precision"), draws = csv.text("draws"),
+             stepMs = csv.text("step_ms"), bytes = csv.text("texture_bytes"), ke = csv.text("ke_retained"),
+             enstrophy = csv.text("enstrophy_retained"), smokeSize = csv.text("smoke_size"), effects = csv.text("effects"),
+             effectMs = csv.text("effect_ms");
+  std::map<std::string, size_t> row;  // "config/size/precision" -> row
+  for (size_t k = 0; k < config.size(); ++k) {
+    const std::string key = config[k] + "/" + size[k] + "/" + precision[k];
+    ASSERT_FALSE(row.count(key)) << "two rows " << key << "\n" << text;
+    row[key] = k;
+    EXPECT_GT(std::stod(stepMs[k]), 0) << key;
+  }
+  auto at = [&](const std::string& key) {
+    EXPECT_TRUE(row.count(key)) << key << " missing\n" << text;
+    return row.count(key) ? row.at(key) : 0;
+  };
+  for (const std::string n : {"128", "256"})
+    for (const std::string p : {"fp32", "fp16"}) {
+      const std::string tail = "/" + n + "/" + p;
+      const double cells = std::stod(n) * std::stod(n), texel = p == "fp32" ? 16 : 8;  // RGBA
+      EXPECT_EQ(std::stod(draws[at("one-pass" + tail)]), 1) << tail;
+      EXPECT_EQ(std::stod(bytes[at("one-pass" + tail)]), 2 * cells * texel) << "the state ping-pong" << tail;
+      for (const char* yardstick : {"copy", "stencil-5"}) {
+        EXPECT_EQ(std::stod(draws[at(yardstick + tail)]), 1) << yardstick << tail;
+        EXPECT_EQ(std::stod(bytes[at(yardstick + tail)]), cells * texel) << yardstick << " reads one state texture" << tail;
+      }
+      const double split = std::stod(draws[at("split" + tail)]);
+      for (int m : {10, 20, 40})
+        EXPECT_EQ(std::stod(draws[at("jacobi-" + std::to_string(m) + tail)]), split + m + 2)
+            << "split's draws, a divergence, m iterations and a projection" << tail;
+    }
+  // The fixed runs (quick: 0.05 s at 128^2): a smooth vortex at nu = 6e-4 keeps its energy to
+  // exp(-4 nu pi^2 t) = 0.9988 (exact decay), less what each scheme's numerical viscosity takes,
+  // and fp16 rounding: between 0.9 and 1 for every solver (measured 0.96-0.997).
+  for (const std::string c : {"one-pass", "split", "jacobi-10", "jacobi-20", "jacobi-40"})
+    for (const std::string p : {"fp32", "fp16"}) {
+      const size_t k = at(c + "/128/" + p);
+      for (const auto* column : {&ke, &enstrophy}) {
+        const double retained = std::stod((*column)[k]);
+        EXPECT_GT(retained, 0.9) << c << " " << p;
+        EXPECT_LE(retained, 1.0 + 1e-6) << c << " " << p << ": a closed box at rest on its walls makes no energy";
+      }
+      EXPECT_EQ(smokeSize[k], "-") << "the gas alone has no smoke grid";
+      EXPECT_EQ(effects[k], "-");
+    }
+  // The effect rows: each its own effect and what it needs, on the 512^2 smoke grid, with its cost.
+  const std::map<std::string, std::string> running = {{"+smoke", "smoke"},
+                                                      {"+temperature", "temperature"},
+                                                      {"+buoyancy", "smoke+temperature+buoyancy"},
+                                                      {"+vorticity", "vorticity"},
+                                                      {"+fire", "smoke+temperature+fire"},
+                                                      {"smoke-scene", "smoke+temperature+buoyancy+vorticity"}};
+  for (const auto& [c, names] : running) {
+    const size_t k = at(c + "/256/fp32");
+    EXPECT_EQ(effects[k], names) << c;
+    EXPECT_EQ(smokeSize[k], "512") << c;
+    EXPECT_NE(effectMs[k], "-") << c;
+  }
+  EXPECT_EQ(std::stod(draws[at("bare/256/fp32")]), 1);
+
+  const sf::test::Csv passes = sf::test::readCsv(dir + "/03-passes.csv");
+  for (const char* column : {"config", "size", "precision", "pass", "pass_ms"}) EXPECT_TRUE(passes.has(column)) << column;
+  const auto passNames = passes.text("pass");
+  EXPECT_NE(std::find(passNames.begin(), passNames.end(), "one pass"), passNames.end());
+  EXPECT_NE(std::find(passNames.begin(), passNames.end(), "jacobi"), passNames.end());
+}
+
+TEST(Bench03, BadFlagIsUsageError) {
+  EXPECT_EQ(sf::test::runCommand(sf::test::program("bench03_one_pass_smoke") + " --repeats 0").exitCode, 2);
+}
