@@ -1,3 +1,11 @@
+# Chapter 03's tests (label ch03). Each part of the chapter appends its own lines in its section.
+
+# ---- effects: each effect's passes against their CPU twins and their independent answers ----
+sf_add_test(test_03_effects LABELS ch03 SOURCES effects_test.cpp LIBS ch03)
+
+# ---- the one pass (core) ----
+sf_add_test(test_03_one_pass LABELS ch03 SOURCES one_pass_test.cpp LIBS ch03)
+
 # ---- physics helper: the independent answers and hard cases (test_03_physics); the program's bad
 # input, --describe, a headless run, and the benchmark's quick run (test_03_cli)
 sf_add_test(test_03_physics LABELS ch03 SOURCES physics_test.cpp LIBS ch03)
