@@ -15,9 +15,9 @@
 //           and one write a texel: the memory limit) and chapter 00's five-point diffusion pass
 //           (shaders/00_hello_grid/diffuse.frag: five fetches, the one pass's stencil without its
 //           arithmetic).
-//   +smoke, +temperature, +buoyancy, +vorticity, +fire
-//           the bare one pass (fp32, 256^2 velocity, 512^2 smoke, the default plume emitter)
-//           with that one effect switched on (and what it needs: buoyancy and fire pull in smoke
+//   bare, +smoke, +temperature, +buoyancy, +vorticity, +fire
+//           the bare one pass (fp32, 256^2 velocity, 512^2 smoke, the default plume emitter),
+//           then the same with one effect switched on (and what it needs: buoyancy and fire pull in smoke
 //           and temperature): step_ms, and effect_ms = step_ms - the bare one pass's.
 //   smoke-scene
 //           256^2 velocity + 512^2 smoke with smoke, temperature, buoyancy and vorticity (the
@@ -26,10 +26,8 @@
 // Columns: config, size, smoke_size ('-' where no field is on the smoke grid), precision,
 // effects (the ones running, '+'-joined, '-' for none), passes, draws (in one step),
 // texture_bytes (Session::solverFields() total, written whole: %g would round it; the
-// yardsticks: the texture they read), step_ms,
-// step_wall_ms, steps_per_s, effect_ms, run_time, run_steps, ke_retained, enstrophy_retained,
-// divergence_l2.
-// A cell that does not apply is '-'.
+// yardsticks: the texture they read), step_ms, step_wall_ms, steps_per_s, effect_ms, run_time,
+// run_steps, ke_retained, enstrophy_retained, divergence_l2. A cell that does not apply is '-'.
 //
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
 // (config, size, precision, pass, pass_ms), for the book's per-pass table.
@@ -53,7 +51,6 @@
 #include "app/bench.h"
 #include "app/files.h"
 #include "app/session.h"
-#include "one_pass_cpu.h"
 #include "one_pass_smoke.h"
 
 namespace bench = sf::app::bench;

@@ -28,8 +28,6 @@ using sf::cpu::Grid;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-
 // Chapter 03 as its program runs it: the chapter's parameters and effects declared, then the
 // scene's `effects` list and [params], then `sets` (as --set), then the solver (a Session).
 // `effects` is written into the scene as its top-level list, so only those (and their needs) run.
@@ -74,15 +72,6 @@ struct Smoke {
 
 // One emitter of everything near the bottom (scenes/plume.toml's place), at rest.
 const char* kPlume = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.06\nsmoke = 1\ntemperature = 1\nfuel = 1\n";
-
-// f on the cell centres of an n x n grid.
-template <class F>
-Grid sampled(int n, F f) {
-  Grid g(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) g(j, i) = float(f((i + 0.5) / n, (j + 0.5) / n));
-  return g;
-}
 
 long nonFinite(const std::vector<sf::cpu::NamedArray>& fields) {
   long bad = 0;
@@ -316,7 +305,9 @@ TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
                                        {{"scalar_scheme=maccormack", "scalar_limiter=false"}, 3e-3, false},
                                        {{"scalar_scheme=bfecc", "scalar_limiter=true"}, 3e-3, true}};
   const int m = 64;
-  const Grid disk = sampled(m, [](double x, double y) { return std::hypot(x - 0.5, y - 0.3) < 0.15 ? 1.0 : 0.0; });
+  Grid disk(m, m);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) disk(j, i) = std::hypot((i + 0.5) / m - 0.5, (j + 0.5) / m - 0.3) < 0.15 ? 1.0f : 0.0f;
   for (const Scheme& scheme : schemes) {
     std::string what;
     for (const auto& s : scheme.sets) what += s + " ";
