@@ -209,25 +209,47 @@ TEST(OnePass, WallsLetNothingIn) {
   EXPECT_FLOAT_EQ(u.v(n / 2, n / 2), 0.1f);
 }
 
-TEST(OnePass, TheFetchCarriesTheVelocityDownstream) {
-  // A thin stripe of u (a Gaussian in y, uniform in x) in a uniform upward flow V: the
-  // semi-Lagrangian fetch carries it up by V t. Sound from the top and bottom walls, where the
-  // uniform V piles gas up, travels c t = 0.13 in this time and does not reach the stripe.
-  Fixture f({"timestep=manual", "dt=0.002", "k=0.25", "nu=2e-4"});
-  auto sim = f.make();
-  const int n = sim->width();
-  const float V = 0.5f;
-  GasState s{Grid::Constant(n, n, 1), {Grid(n, n), Grid::Constant(n, n, V)}};
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) s.velocity.u(j, i) = float(0.01 * std::exp(-std::pow(((j + 0.5) / n - 0.4) / 0.06, 2)));
-  sim->setState(s.density, s.velocity);
-  const int steps = 130;  // t = 0.26, V t = 0.13
-  for (int k = 0; k < steps; ++k) sim->step();
-  const Velocity u = sim->flow();
-  double weight = 0, moment = 0;
-  for (int j = 0; j < n; ++j) weight += u.u(j, n / 2), moment += u.u(j, n / 2) * (j + 0.5) / n;
-  const double centre = moment / weight, expected = 0.4 + V * steps * 0.002;
-  EXPECT_NEAR(centre, expected, 0.15 * V * steps * 0.002) << "the stripe's centre in y after t = " << steps * 0.002;
+TEST(OnePass, TheStepCarriesVelocityAndDensityDownstream) {
+  // A thin stripe (a Gaussian in y at 0.4, uniform in x, amplitude 0.01) of u, or of rho - rho0,
+  // in a uniform upward flow V = 0.5: after t = 0.16 s the stripe's centre in y has moved up by
+  // V t = 0.08. For u the fetch carries it; for rho the fetch (semi-lagrangian) or u.grad(rho)
+  // (centred). A density stripe also rings as sound, two halves running at V + c and V - c
+  // (c = 1), whose centre still moves at V. The uniform V itself piles gas against the lid and
+  // thins it at the floor: the same run without the stripe is subtracted, which leaves the
+  // stripe (the scheme is linear in so small a stripe to within its square, 1e-4). Measured: the
+  // centre within 2e-4 of 0.48 in all three cases; checked to 5 % of the shift (4e-3).
+  struct Case {
+    const char* what;
+    bool density;
+    std::string transport;
+  };
+  for (const Case& k : {Case{"u", false, "semi-lagrangian"}, Case{"rho", true, "semi-lagrangian"}, Case{"rho", true, "centred"}}) {
+    const int steps = 80;  // t = 0.16
+    const float V = 0.5f;
+    std::vector<GasState> runs;
+    for (float amplitude : {0.01f, 0.0f}) {
+      Fixture f({"timestep=manual", "dt=0.002", "k=1", "nu=4e-3", "density_clamp=false", "density_transport=" + k.transport});
+      auto sim = f.make();
+      const int n = sim->width();
+      GasState s{Grid::Constant(n, n, 1), {Grid::Zero(n, n), Grid::Constant(n, n, V)}};
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const float stripe = amplitude * float(std::exp(-std::pow(((j + 0.5) / n - 0.4) / 0.06, 2)));
+          (k.density ? s.density(j, i) : s.velocity.u(j, i)) += stripe;
+        }
+      sim->setState(s.density, s.velocity);
+      for (int step = 0; step < steps; ++step) sim->step();
+      runs.push_back(read(*sim));
+    }
+    const Grid stripe = k.density ? Grid(runs[0].density - runs[1].density) : Grid(runs[0].velocity.u - runs[1].velocity.u);
+    const int n = int(stripe.rows());
+    double weight = 0, moment = 0;
+    for (int j = 0; j < n; ++j) weight += stripe(j, n / 2), moment += stripe(j, n / 2) * (j + 0.5) / n;
+    const double centre = moment / weight, expected = 0.4 + V * steps * 0.002;
+    EXPECT_NEAR(centre, expected, 0.05 * V * steps * 0.002)
+        << "the stripe of " << k.what << " (" << k.transport << "): its centre in y after t = " << steps * 0.002;
+    if (std::getenv("SF_PRINT_TWIN")) std::printf("stripe of %s (%s): centre %.4f, expected %.4f\n", k.what, k.transport.c_str(), centre, expected);
+  }
 }
 
 TEST(OnePass, StandingSoundWaveTurnsAsTheSchemesEigenvalue) {
