@@ -442,11 +442,138 @@ def pulse_ring():
     return d
 
 
+def smoke_grid():
+    """Chapter 03's two grids: one velocity cell under 2 x 2 smoke cells. A smoke cell's centre is
+    traced back through the velocity, read bilinearly between the coarse centres."""
+    d = Drawing(-0.3, -0.9, 11.0, 4.4, unit=70, margin=14, title="A velocity cell over 2 x 2 smoke cells")
+    n = 3  # velocity cells across the drawing; the smoke grid has 2n
+    for i in range(2 * n):
+        for j in range(2 * n):
+            d.rect(i / 2, j / 2, 0.5, 0.5, fill="#f6f0e0", stroke="#d8cfb8", width=0.8)
+    for i in range(n):
+        for j in range(n):
+            d.rect(i, j, 1, 1, fill="none", stroke=INK, width=1.6)
+            d.dot(i + 0.5, j + 0.5, r=4.5, fill=BLUE)
+    for i in range(2 * n):
+        for j in range(2 * n):
+            d.dot(i / 2 + 0.25, j / 2 + 0.25, r=2.2, fill=AMBER)
+    # The middle velocity cell: its four smoke cells, one of them traced back.
+    d.rect(1, 1, 1, 1, fill="none", stroke=RED, width=2.4)
+    sx, sy = 1.75, 1.75
+    ux, uy = 0.55, 0.85
+    xd, yd = sx - ux, sy - uy
+    d.dot(sx, sy, r=5, fill=INK)
+    d.line(sx, sy, xd + 0.05, yd + 0.08, stroke=RED, width=2, arrow=True)
+    d.dot(xd, yd, r=5, fill=RED)
+    # The velocity at the smoke centre comes from the four coarse centres around it.
+    for cx, cy in ((1.5, 1.5), (2.5, 1.5), (1.5, 2.5), (2.5, 2.5)):
+        d.line(sx, sy, cx, cy, stroke=BLUE, width=1, dash="3 3")
+    d.text(0, -0.4, "3 × 3 velocity cells (Δx), 6 × 6 smoke cells (Δx/2)", size=12, anchor="start")
+    x = 3.4
+    d.dot(x + 0.1, 3.55, r=4.5, fill=BLUE)
+    d.text(x + 0.3, 3.5, "velocity and gas density ρ: one centre per cell", size=12, anchor="start")
+    d.dot(x + 0.1, 3.1, r=2.5, fill=AMBER)
+    d.text(x + 0.3, 3.05, "smoke, temperature, fuel: four centres per velocity cell", size=12, anchor="start")
+    d.dot(x + 0.1, 2.55, r=5, fill=INK)
+    d.text(x + 0.3, 2.5, "a smoke centre: its velocity is read bilinearly", size=12, anchor="start")
+    d.text(x + 0.3, 2.15, "from the four velocity centres around it (dashed)", size=12, anchor="start")
+    d.dot(x + 0.1, 1.65, r=5, fill=RED)
+    d.text(x + 0.3, 1.6, "its departure point x − Δt u, where the smoke grid", size=12, anchor="start")
+    d.text(x + 0.3, 1.25, "is read bilinearly in turn, between smoke centres", size=12, anchor="start")
+    d.text(x + 0.3, 0.7, "the smoke's edges are twice as sharp, its memory four times", size=12, anchor="start")
+    d.text(x + 0.3, 0.35, "the velocity's, and the flow solver never sees it", size=12, anchor="start")
+    return d
+
+
+def one_pass_stencil():
+    """What one fragment of the one-pass shader reads: its own texel and its four neighbours for
+    the centred differences, and the four texels around its departure point for the transport."""
+    d = Drawing(-0.2, -0.6, 12.2, 5.3, unit=60, margin=14, title="What one fragment of the one-pass step reads")
+    grid(d, 6, 5)
+    ci, cj = 3, 2
+    for i, j in ((ci + 1, cj), (ci - 1, cj), (ci, cj + 1), (ci, cj - 1)):
+        d.rect(i, j, 1, 1, fill="#d6e4f2", stroke=BLUE, width=1.6)
+    d.rect(ci, cj, 1, 1, fill="#f6e7c1", stroke=INK, width=2.2)
+    d.text(ci + 0.5, cj + 0.42, "(u,v,ρ)", size=11)
+    for name, (i, j) in (("E", (ci + 1, cj)), ("W", (ci - 1, cj)), ("N", (ci, cj + 1)), ("S", (ci, cj - 1))):
+        d.text(i + 0.5, j + 0.42, name, size=13, fill=BLUE, style='font-weight="bold"')
+    px, py = ci + 0.5, cj + 0.5
+    xd, yd = 1.3, 3.7
+    d.line(px, py, xd + 0.08, yd - 0.08, stroke=RED, width=2, arrow=True)
+    i0, j0 = math.floor(xd - 0.5), math.floor(yd - 0.5)
+    d.rect(i0 + 0.5, j0 + 0.5, 1, 1, fill="none", stroke=RED, width=1.2, extra='stroke-dasharray="4 3"')
+    for di in (0, 1):
+        for dj in (0, 1):
+            d.dot(i0 + 0.5 + di, j0 + 0.5 + dj, r=4.5, fill=AMBER)
+    d.dot(xd, yd, r=5, fill=RED)
+    d.text(xd, yd + 0.55, "x − Δt u", size=12, fill=RED)
+    x = 6.5
+    lines = [("one fragment, one texel written:", INK, True),
+             ("1. reads its texel and E, W, N, S", BLUE, False),
+             ("   ∇ρ and ∇·u by centred differences", BLUE, False),
+             ("2. continuity: ρ moves by −Δt (u·∇ρ + ρ ∇·u)", INK, False),
+             ("3. reads the 4 texels around x − Δt u:", RED, False),
+             ("   the transported velocity", RED, False),
+             ("4. viscosity from the same neighbours,", INK, False),
+             ("   the push of the pressure, from ∇ρ,", INK, False),
+             ("   the walls: no normal velocity", INK, False),
+             ("it needs nothing another fragment writes", INK, True),
+             ("in this step: no second pass", INK, True)]
+    for k, (s, colour, bold) in enumerate(lines):
+        d.text(x, 4.6 - 0.45 * k, s, size=12, anchor="start", fill=colour, style='font-weight="bold"' if bold else "")
+    return d
+
+
+def confinement(with_force):
+    """Vorticity confinement [FSJ01]: a blob of vorticity, N pointing up the slope of |ω| towards
+    its centre; with `with_force`, the force across N that spins the blob up (exercise 03.2's answer,
+    so the page shows that version inside the solution)."""
+    d = Drawing(-3.2, -3.4, 3.2 + (5.4 if not with_force else 5.4), 3.2, unit=62, margin=14,
+                title="Vorticity confinement" + (": the force" if with_force else ": the vector N"))
+    # |ω| as rings of a Gaussian blob turning counter-clockwise (ω > 0).
+    for r, shade in ((2.6, "#f5eef6"), (2.0, "#ecdcef"), (1.4, "#dfc3e4"), (0.8, "#cfa6d6"), (0.35, "#b985c3")):
+        d.items.append(f'<circle cx="{d.X(0)}" cy="{d.Y(0)}" r="{r * d.unit:.2f}" fill="{shade}" stroke="none"/>')
+    d.text(0, -0.12, "ω > 0", size=12, style='font-weight="bold"')
+    # The turning sense, an arc with an arrow.
+    arc = [(0.55 * math.cos(a), 0.55 * math.sin(a)) for a in [math.radians(20 + 6 * k) for k in range(46)]]
+    path = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in arc)
+    d.items.append(f'<polyline points="{path}" fill="none" stroke="{INK}" stroke-width="1.4" marker-end="url(#arrow)"/>')
+    for k in range(8):
+        a = 2 * math.pi * k / 8 + 0.3
+        r0 = 1.9
+        x0, y0 = r0 * math.cos(a), r0 * math.sin(a)
+        nx, ny = -math.cos(a), -math.sin(a)  # N: up the slope of |ω|, to the centre
+        d.dot(x0, y0, r=3, fill=INK)
+        d.line(x0, y0, x0 + 0.7 * nx, y0 + 0.7 * ny, stroke=BLUE, width=2, arrow=True)
+        if with_force:
+            fx, fy = ny, -nx  # N × ω ẑ with ω > 0: (N_y, −N_x) ω
+            d.line(x0, y0, x0 + 0.8 * fx, y0 + 0.8 * fy, stroke=RED, width=2.2, arrow=True)
+    x = 3.2
+    d.text(x, 2.6, "the curl ω = ∂v/∂x − ∂u/∂y", size=12, anchor="start")
+    d.text(x, 2.2, "(shaded: |ω|, largest at the centre)", size=12, anchor="start")
+    d.line(x, 1.6, x + 0.6, 1.6, stroke=BLUE, width=2, arrow=True)
+    d.text(x + 0.75, 1.55, "N = ∇|ω| / |∇|ω||, a unit vector", size=12, anchor="start", fill=BLUE)
+    d.text(x + 0.75, 1.2, "pointing to the vortex's centre", size=12, anchor="start", fill=BLUE)
+    if with_force:
+        d.line(x, 0.5, x + 0.6, 0.5, stroke=RED, width=2.2, arrow=True)
+        d.text(x + 0.75, 0.45, "f = ε Δx (N × ω): across N,", size=12, anchor="start", fill=RED)
+        d.text(x + 0.75, 0.1, "turning the way the vortex turns", size=12, anchor="start", fill=RED)
+        d.text(x, -0.7, "the force spins the gas around the blob", size=12, anchor="start")
+        d.text(x, -1.05, "and so concentrates its vorticity;", size=12, anchor="start")
+        d.text(x, -1.4, "along N it would only squeeze it", size=12, anchor="start")
+    else:
+        d.text(x, 0.4, "The force is built from N and ω:", size=12, anchor="start")
+        d.text(x, 0.05, "which way it points is exercise 03.2", size=12, anchor="start")
+    return d
+
+
 DIAGRAMS = {"stencil.svg": lambda: stencil(False), "stencil-weights.svg": lambda: stencil(True),
             "cell-centres.svg": cell_centres, "backtrace.svg": backtrace,
             "bilinear.svg": bilinear, "ping-pong.svg": ping_pong,
             "checkerboard.svg": checkerboard, "pulse-ring.svg": pulse_ring,
-            "splat-support.svg": splat_support, "scatter-gather.svg": scatter_gather}
+            "splat-support.svg": splat_support, "scatter-gather.svg": scatter_gather,
+            "smoke-grid.svg": smoke_grid, "one-pass-stencil.svg": one_pass_stencil,
+            "confinement-n.svg": lambda: confinement(False), "confinement-force.svg": lambda: confinement(True)}
 
 
 def main():
