@@ -1,5 +1,8 @@
 #include "check.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -167,6 +170,25 @@ cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
   cpu::Grid g(ny, nx);
   for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
   return g;
+}
+
+WithReferenceFiles::WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names) {
+  static std::atomic<int> made{0};  // one folder each, should two be alive at once
+  root_ = std::filesystem::temp_directory_path() /
+          ("sf-check-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
+  const gl::ShaderLibrary reference = gl::ShaderLibrary::reference();
+  for (const std::string& name : names) {
+    std::filesystem::create_directories((root_ / name).parent_path());
+    std::filesystem::copy_file(reference.find(name), root_ / name, std::filesystem::copy_options::overwrite_existing);
+  }
+  std::vector<std::filesystem::path> roots{root_};
+  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+  library_ = gl::ShaderLibrary(roots);
+}
+
+WithReferenceFiles::~WithReferenceFiles() {
+  std::error_code ignored;
+  std::filesystem::remove_all(root_, ignored);
 }
 
 }  // namespace sf::exercises

@@ -72,6 +72,23 @@ std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std
 // neighbours, so every wrong weight in a stencil shows.
 cpu::Grid noiseGrid(int nx, int ny, unsigned seed);
 
+// A library like `shaders`, except that the files `names` (such as "01_advection/advect.glsl")
+// are the course's own: for a check whose pass also #includes another exercise's file, so that
+// this exercise does not fail because that one is not solved yet. A scratch folder holding only
+// those files, searched first; removed when this goes.
+class WithReferenceFiles {
+ public:
+  WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names);
+  ~WithReferenceFiles();
+  WithReferenceFiles(const WithReferenceFiles&) = delete;
+  WithReferenceFiles& operator=(const WithReferenceFiles&) = delete;
+  const gl::ShaderLibrary& library() const { return library_; }
+
+ private:
+  std::filesystem::path root_;
+  gl::ShaderLibrary library_;
+};
+
 // One [[exercise]] of exercises/exercises.toml.
 struct Exercise {
   std::string id;         // "00.1": chapter, then its number within the chapter

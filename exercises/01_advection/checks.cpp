@@ -7,8 +7,6 @@
 // check compares cell by cell with the chapter's twin, which uses the midpoint rule (an exact
 // comparison names every mistake; a convergence-order check that accepted any RK2 would be
 // slower and looser). exercises/01_advection/README.md explains the choice to the learner.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -18,8 +16,6 @@
 #include "check.h"
 #include "gl/field.h"
 #include "gl/pass.h"
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -321,33 +317,6 @@ CheckResult checkBacktrace(const sf::gl::ShaderLibrary& shaders) {
 
 // ---- 01.2: maccormack() -------------------------------------------------------------------
 
-// A library like `shaders`, except that 01_advection/advect.glsl is the course's: maccormack.frag
-// calls backtrace() too (for the limiter's range), and 01.2 must not fail because 01.1 is not
-// solved yet. A folder holding only that file, searched first, removed when done.
-class WithReferenceBacktrace {
- public:
-  explicit WithReferenceBacktrace(const sf::gl::ShaderLibrary& shaders)
-      : root_(fs::temp_directory_path() / ("sf-check-01-" + std::to_string(::getpid()))) {
-    const std::string name = "01_advection/advect.glsl";
-    fs::create_directories(root_ / "01_advection");
-    fs::copy_file(sf::gl::ShaderLibrary::reference().find(name), root_ / name, fs::copy_options::overwrite_existing);
-    std::vector<fs::path> roots{root_};
-    roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
-    library_ = sf::gl::ShaderLibrary(roots);
-  }
-  ~WithReferenceBacktrace() {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-  WithReferenceBacktrace(const WithReferenceBacktrace&) = delete;
-  WithReferenceBacktrace& operator=(const WithReferenceBacktrace&) = delete;
-  const sf::gl::ShaderLibrary& library() const { return library_; }
-
- private:
-  fs::path root_;
-  sf::gl::ShaderLibrary library_;
-};
-
 // The limiter's range is not continuous: it comes from the four cells around floor(departure
 // point - 0.5), and where that lands within a rounding error of a whole number, a GPU that
 // rounds the backtrace a little differently takes the next four cells, a correct answer that
@@ -412,7 +381,9 @@ std::vector<Mistake> correctionMistakes(const Velocity& vel, float h, bool limit
 
 // [listing check-maccormack]
 CheckResult checkMacCormack(const sf::gl::ShaderLibrary& shaders) {
-  const WithReferenceBacktrace isolated(shaders);
+  // maccormack.frag calls backtrace() too (for the limiter's range): 01.2 must not fail because
+  // 01.1 is not solved yet, so its advect.glsl is the course's.
+  const sf::exercises::WithReferenceFiles isolated(shaders, {"01_advection/advect.glsl"});
   const Program semi = Program::fullscreen(isolated.library(), "01_advection/semi_lagrangian.frag");
   const Program correct = Program::fullscreen(isolated.library(), "01_advection/maccormack.frag");
   // Sharp edges with the limiter on (without it the correction overshoots) and off (clamping
