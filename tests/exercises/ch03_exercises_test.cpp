@@ -1,0 +1,165 @@
+// Chapter 03's exercises, 03.1 (the continuity and pressure lines of the one pass) and 03.2 (the
+// vorticity confinement force): the reference passes each check, the shipped stub fails it, and
+// so does every trivial or nearly-right answer, written into a temporary root that stands in
+// front of shaders/ as exercises/ does for a learner. Where the check can name the mistake, the
+// test asks that it does.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kUpdate = "one-pass-update";
+const std::string kConfinement = "confinement-force";
+const std::string kUpdateStub = "exercises/03_one_pass_smoke/one_pass_update.glsl";
+const std::string kConfinementStub = "exercises/03_one_pass_smoke/confinement_force.glsl";
+
+ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("03_one_pass_smoke/" + file, text); }
+
+const std::string kRightDensity = "    return rho - dt * (dot(u, gradRho) + rho * divU);\n";
+const std::string kRightPush = "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / max(rho, 1e-6 * rho0);\n";
+
+std::string updateFile(const std::string& density, const std::string& push) {
+  return "float densityStep(float rho, vec2 u, vec2 gradRho, float divU, float dt) {\n" + density + "}\n"
+         "vec2 pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0, float dx) {\n" + push + "}\n";
+}
+
+const std::string kRightForce = "    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * dx * curl * vec2(n.y, -n.x);\n";
+
+std::string forceFile(const std::string& body) {
+  return "vec2 confinementForce(vec2 gradient, float curl, float epsilon, float dx) {\n" + body + "}\n";
+}
+
+struct Wrong {
+  const char* name;
+  std::string file;
+  const char* mustSay;  // nullptr: no guess required
+};
+void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
+
+void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
+  const auto r = runCheck(check, with(file, w.file));
+  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
+  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
+  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
+}
+
+class WrongUpdate : public ::testing::TestWithParam<Wrong> {};
+class WrongForce : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+// ---- 03.1 ---------------------------------------------------------------------------------
+
+TEST(Exercise03_1, ReferencePasses) {
+  const auto r = runCheck(kUpdate, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+TEST(Exercise03_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kUpdateStub)) GTEST_SKIP() << kUpdateStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kUpdate, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << "the stub's density never changes:\n" << r.report;
+}
+
+// The check must not depend on chapters 01 and 02's exercises: the stubs of advect.glsl and
+// equation_of_state.glsl (learner roots) with a right 03.1 still pass.
+TEST(Exercise03_1, RightAnswerPassesWithTheOtherChaptersStubs) {
+  const std::filesystem::path root = sf::test::scratchDir();
+  sf::test::writeText(root / "03_one_pass_smoke/one_pass_update.glsl", updateFile(kRightDensity, kRightPush));
+  const ShaderLibrary learner = ShaderLibrary::learner();
+  std::vector<std::filesystem::path> roots{root};
+  roots.insert(roots.end(), learner.roots().begin(), learner.roots().end());
+  const auto r = runCheck(kUpdate, ShaderLibrary(roots));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST(Exercise03_1, AnotherCorrectWritingPasses) {
+  // The terms subtracted one by one, the push as a gradient times 1/rho.
+  const std::string density = "    float transport = u.x * gradRho.x + u.y * gradRho.y;\n"
+                              "    return rho - dt * transport - dt * rho * divU;\n";
+  const std::string push = "    vec2 g = vec2(pe - pw, pn - ps) * (0.5 / dx);\n    return -g * (1.0 / max(rho, 1e-6 * rho0));\n";
+  const auto r = runCheck(kUpdate, with("one_pass_update.glsl", updateFile(density, push)));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// A trivial answer: the density right, no push at all.
+TEST(Exercise03_1, NoPushFails) {
+  const auto r = runCheck(kUpdate, with("one_pass_update.glsl", updateFile(kRightDensity, "    return vec2(0.0);\n")));
+  EXPECT_FALSE(r.passed) << r.report;
+}
+
+TEST_P(WrongUpdate, IsRejected) { expectRejected(GetParam(), kUpdate, "one_pass_update.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise03_1, WrongUpdate,
+    ::testing::Values(
+        Wrong{"CompressionSign", updateFile("    return rho - dt * (dot(u, gradRho) - rho * divU);\n", kRightPush), "compression term"},
+        Wrong{"TransportSign", updateFile("    return rho - dt * (-dot(u, gradRho) + rho * divU);\n", kRightPush), "transport term"},
+        Wrong{"BothSigns", updateFile("    return rho + dt * (dot(u, gradRho) + rho * divU);\n", kRightPush), "both terms"},
+        Wrong{"NoCompression", updateFile("    return rho - dt * dot(u, gradRho);\n", kRightPush), "compression term rho div(u) missing"},
+        Wrong{"NoTransport", updateFile("    return rho - dt * rho * divU;\n", kRightPush), "transport term u . grad(rho) missing"},
+        Wrong{"DivergenceNotTimesRho", updateFile("    return rho - dt * (dot(u, gradRho) + divU);\n", kRightPush), "not multiplied by rho"},
+        Wrong{"NoDt", updateFile("    return rho - (dot(u, gradRho) + rho * divU);\n", kRightPush), "dt missing"},
+        Wrong{"PushWrongSign", updateFile(kRightDensity, "    return vec2(pe - pw, pn - ps) / (2.0 * dx) / max(rho, 1e-6 * rho0);\n"),
+              "wrong sign"},
+        Wrong{"PushWithoutOneOverRho", updateFile(kRightDensity, "    return -vec2(pe - pw, pn - ps) / (2.0 * dx);\n"), "1/rho missing"},
+        Wrong{"PushOverRho0", updateFile(kRightDensity, "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / rho0;\n"), "divided by rho0"},
+        Wrong{"PushOverDx", updateFile(kRightDensity, "    return -vec2(pe - pw, pn - ps) / dx / max(rho, 1e-6 * rho0);\n"), "2 dx apart"},
+        Wrong{"PushUnguarded", updateFile(kRightDensity, "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / rho;\n"), "not a number"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 03.2 ---------------------------------------------------------------------------------
+
+TEST(Exercise03_2, ReferencePasses) {
+  const auto r = runCheck(kConfinement, ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+TEST(Exercise03_2, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kConfinementStub)) GTEST_SKIP() << kConfinementStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kConfinement, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
+}
+
+TEST(Exercise03_2, AnotherCorrectWritingPasses) {
+  // N x w written as the cross product of 3D vectors.
+  const std::string body = "    vec2 n = gradient / (length(gradient) + 1e-5);\n"
+                           "    return (epsilon * dx) * cross(vec3(n, 0.0), vec3(0.0, 0.0, curl)).xy;\n";
+  const auto r = runCheck(kConfinement, with("confinement_force.glsl", forceFile(body)));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// A trivial answer: a force of the right size that always points the same way.
+TEST(Exercise03_2, FixedDirectionFails) {
+  const auto r = runCheck(kConfinement, with("confinement_force.glsl", forceFile("    return epsilon * dx * curl * vec2(1.0, 0.0);\n")));
+  EXPECT_FALSE(r.passed) << r.report;
+}
+
+TEST_P(WrongForce, IsRejected) { expectRejected(GetParam(), kConfinement, "confinement_force.glsl"); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise03_2, WrongForce,
+    ::testing::Values(
+        Wrong{"NotNormalised", forceFile("    return epsilon * dx * curl * vec2(gradient.y, -gradient.x);\n"), "N not normalised"},
+        Wrong{"AlongN", forceFile("    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * dx * curl * n;\n"), "along N"},
+        Wrong{"AgainstTheVortex", forceFile("    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * dx * curl * vec2(-n.y, n.x);\n"),
+              "against the vortex"},
+        Wrong{"AbsoluteCurl", forceFile("    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * dx * abs(curl) * vec2(n.y, -n.x);\n"),
+              "|w| in place of w"},
+        Wrong{"NoDx", forceFile("    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * curl * vec2(n.y, -n.x);\n"), "dx missing"},
+        Wrong{"Unguarded", forceFile("    vec2 n = gradient / length(gradient);\n    return epsilon * dx * curl * vec2(n.y, -n.x);\n"),
+              "not a number"}),
+    [](const auto& info) { return std::string(info.param.name); });
