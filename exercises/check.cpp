@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -135,6 +136,15 @@ CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cp
        format("%.4f", e) + " (the CPU reference), your shader gave " + format("%.4f", g);
   if (input && input->rows() == ny && input->cols() == nx) r += guess(*input, expected, got, tolerance, g);
   return {false, r};
+}
+
+float scaledTolerance(const cpu::Grid& expected, float relative) {
+  return relative * std::max(1.0f, expected.abs().maxCoeff());
+}
+
+void append(CheckResult& all, const CheckResult& one) {
+  all.passed = all.passed && one.passed;
+  all.report += one.report + "\n";
 }
 
 std::filesystem::path manifestPath() { return app::manifestPath(); }

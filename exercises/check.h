@@ -54,6 +54,12 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
 
+// A tolerance for `expected`: `relative` of its scale (its largest magnitude, at least 1).
+float scaledTolerance(const cpu::Grid& expected, float relative);
+
+// Adds one case's result to a check's: it passes only if every case did, one report line each.
+void append(CheckResult& all, const CheckResult& one);
+
 // A common mistake a check can recognise: what one step from `before` gives when it is made, and
 // the words that name it for the learner ("a single Euler step, ...": what the code probably
 // does, and the way out).

@@ -20,6 +20,7 @@ namespace {
 using density_pressure::EquationOfState;
 using density_pressure::Grid;
 using density_pressure::Velocity;
+using sf::exercises::append;
 using sf::exercises::CheckResult;
 using sf::exercises::Mistake;
 using sf::gl::Field;
@@ -29,7 +30,8 @@ using sf::gl::Program;
 // reciprocal, a few ulps of the largest value involved (~1e-7 relative). pow() in place of the
 // repeated product is also right and differs by ~1e-6 relative. So 1e-5 of the field's scale;
 // every mistake below is off by 1e-2 of the scale or more in most cells.
-float toleranceFor(const Grid& expected) { return 1e-5f * std::max(1.0f, expected.abs().maxCoeff()); }
+constexpr float kRelativeTolerance = 1e-5f;
+float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
 
 // A mistake is recognised when it gives the learner's result in 99 % of the cells.
 constexpr double kMistakeShare = 0.99;
@@ -43,11 +45,6 @@ Field upload(const Velocity& u) {
   Field f({int(u.u.cols()), int(u.u.rows()), 1, 2, sf::gl::Precision::F32});
   f.upload(std::vector<const Grid*>{&u.u, &u.v});
   return f;
-}
-
-void append(CheckResult& all, const CheckResult& one) {
-  all.passed = all.passed && one.passed;
-  all.report += one.report + "\n";
 }
 
 std::string format(const char* fmt, double a, double b = 0, double c = 0) {

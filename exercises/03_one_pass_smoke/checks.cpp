@@ -22,6 +22,7 @@ using one_pass_smoke::GasState;
 using one_pass_smoke::Grid;
 using one_pass_smoke::OnePassConstants;
 using one_pass_smoke::Velocity;
+using sf::exercises::append;
 using sf::exercises::CheckResult;
 using sf::exercises::Mistake;
 using sf::gl::Field;
@@ -31,15 +32,11 @@ using sf::gl::Program;
 // divide through a reciprocal: a few ulps of the largest value involved (~1e-7 relative), and a
 // learner's other correct writing (the two terms subtracted one by one) about as much. So 1e-5 of
 // the field's scale; every mistake below is off by 1e-3 of the scale or more in most cells.
-float toleranceFor(const Grid& expected) { return 1e-5f * std::max(1.0f, expected.abs().maxCoeff()); }
+constexpr float kRelativeTolerance = 1e-5f;
+float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
 
 // A mistake is recognised when it gives the learner's result in 99 % of the cells.
 constexpr double kMistakeShare = 0.99;
-
-void append(CheckResult& all, const CheckResult& one) {
-  all.passed = all.passed && one.passed;
-  all.report += one.report + "\n";
-}
 
 std::string format(const char* fmt, double a, double b = 0) {
   char buf[200];

@@ -50,22 +50,7 @@ const std::string kHelpers =
     "float zeroAt(sampler2D f, ivec2 c) { return all(greaterThanEqual(c, ivec2(0))) && all(lessThan(c, textureSize(f, 0))) ? "
     "texelFetch(f, c, 0).r : 0.0; }\n";
 
-struct Wrong {
-  const char* name;
-  std::string file;
-  const char* mustSay;  // nullptr: no guess required
-};
-void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
-
-void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
-  const auto r = runCheck(check, with(file, w.file));
-  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
-  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
-  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
-  if (w.mustSay) {
-    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
-  }
-}
+using Wrong = sf::test::WrongAnswer;
 
 class WrongState : public ::testing::TestWithParam<Wrong> {};
 class WrongJacobi : public ::testing::TestWithParam<Wrong> {};
@@ -74,11 +59,7 @@ class WrongJacobi : public ::testing::TestWithParam<Wrong> {};
 
 // ---- 02.1 ---------------------------------------------------------------------------------
 
-TEST(Exercise02_1, ReferencePasses) {
-  const auto r = runCheck(kState, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise02_1, ReferencePasses) { sf::test::expectReferencePasses(kState); }
 
 TEST(Exercise02_1, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kStateStub)) GTEST_SKIP() << kStateStub << " differs from the committed stub (your solution)";
@@ -105,7 +86,7 @@ TEST(Exercise02_1, TrivialAnswerFails) {
   EXPECT_FALSE(r.passed) << r.report;
 }
 
-TEST_P(WrongState, IsRejected) { expectRejected(GetParam(), kState, "equation_of_state.glsl"); }
+TEST_P(WrongState, IsRejected) { sf::test::expectRejected(GetParam(), kState, with("equation_of_state.glsl", GetParam().file)); }
 
 INSTANTIATE_TEST_SUITE_P(
     Exercise02_1, WrongState,
@@ -150,11 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---- 02.2 ---------------------------------------------------------------------------------
 
-TEST(Exercise02_2, ReferencePasses) {
-  const auto r = runCheck(kJacobi, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise02_2, ReferencePasses) { sf::test::expectReferencePasses(kJacobi); }
 
 TEST(Exercise02_2, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kJacobiStub)) GTEST_SKIP() << kJacobiStub << " differs from the committed stub (your solution)";
@@ -174,7 +151,7 @@ TEST(Exercise02_2, AnotherCorrectWritingPasses) {
   EXPECT_TRUE(r.passed) << r.report;
 }
 
-TEST_P(WrongJacobi, IsRejected) { expectRejected(GetParam(), kJacobi, "jacobi.glsl"); }
+TEST_P(WrongJacobi, IsRejected) { sf::test::expectRejected(GetParam(), kJacobi, with("jacobi.glsl", GetParam().file)); }
 
 INSTANTIATE_TEST_SUITE_P(
     Exercise02_2, WrongJacobi,

@@ -35,22 +35,7 @@ std::string forceFile(const std::string& body) {
   return "vec2 confinementForce(vec2 gradient, float curl, float epsilon, float dx) {\n" + body + "}\n";
 }
 
-struct Wrong {
-  const char* name;
-  std::string file;
-  const char* mustSay;  // nullptr: no guess required
-};
-void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
-
-void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
-  const auto r = runCheck(check, with(file, w.file));
-  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
-  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
-  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
-  if (w.mustSay) {
-    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
-  }
-}
+using Wrong = sf::test::WrongAnswer;
 
 class WrongUpdate : public ::testing::TestWithParam<Wrong> {};
 class WrongForce : public ::testing::TestWithParam<Wrong> {};
@@ -59,11 +44,7 @@ class WrongForce : public ::testing::TestWithParam<Wrong> {};
 
 // ---- 03.1 ---------------------------------------------------------------------------------
 
-TEST(Exercise03_1, ReferencePasses) {
-  const auto r = runCheck(kUpdate, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise03_1, ReferencePasses) { sf::test::expectReferencePasses(kUpdate); }
 
 TEST(Exercise03_1, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kUpdateStub)) GTEST_SKIP() << kUpdateStub << " differs from the committed stub (your solution)";
@@ -99,7 +80,7 @@ TEST(Exercise03_1, NoPushFails) {
   EXPECT_FALSE(r.passed) << r.report;
 }
 
-TEST_P(WrongUpdate, IsRejected) { expectRejected(GetParam(), kUpdate, "one_pass_update.glsl"); }
+TEST_P(WrongUpdate, IsRejected) { sf::test::expectRejected(GetParam(), kUpdate, with("one_pass_update.glsl", GetParam().file)); }
 
 INSTANTIATE_TEST_SUITE_P(
     Exercise03_1, WrongUpdate,
@@ -121,11 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---- 03.2 ---------------------------------------------------------------------------------
 
-TEST(Exercise03_2, ReferencePasses) {
-  const auto r = runCheck(kConfinement, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise03_2, ReferencePasses) { sf::test::expectReferencePasses(kConfinement); }
 
 TEST(Exercise03_2, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kConfinementStub)) GTEST_SKIP() << kConfinementStub << " differs from the committed stub (your solution)";
@@ -148,7 +125,7 @@ TEST(Exercise03_2, FixedDirectionFails) {
   EXPECT_FALSE(r.passed) << r.report;
 }
 
-TEST_P(WrongForce, IsRejected) { expectRejected(GetParam(), kConfinement, "confinement_force.glsl"); }
+TEST_P(WrongForce, IsRejected) { sf::test::expectRejected(GetParam(), kConfinement, with("confinement_force.glsl", GetParam().file)); }
 
 INSTANTIATE_TEST_SUITE_P(
     Exercise03_2, WrongForce,

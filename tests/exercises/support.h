@@ -1,11 +1,15 @@
 // Helpers shared by the exercise tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include "gl/paths.h"
+#include "check.h"
 #include "gl/shader.h"
 #include "support/run_command.h"
 
@@ -27,6 +31,35 @@ inline gl::ShaderLibrary libraryWith(const std::string& file, const std::string&
   const std::filesystem::path root = scratchDir();
   writeText(root / file, text);
   return gl::ShaderLibrary({root, sourceRoot() / "shaders"});
+}
+
+// The course's own shaders pass `check`, and its report has no failed case.
+inline void expectReferencePasses(const std::string& check) {
+  const auto r = exercises::runCheck(check, gl::ShaderLibrary::reference());
+  EXPECT_TRUE(r.passed) << r.report;
+  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
+}
+
+// A wrong answer that an exercise's check must reject: a name for the test, the learner's whole
+// file, and what the report must say about the mistake (nullptr: no guess required).
+struct WrongAnswer {
+  const char* name;
+  std::string file;
+  const char* mustSay;
+};
+inline void PrintTo(const WrongAnswer& w, std::ostream* os) { *os << w.name; }
+
+// `check` run on `library` (the wrong answer's file in front of shaders/) fails, for the
+// answer's sake and not because the file does not build, says what it expected, and names the
+// mistake when the answer says it must.
+inline void expectRejected(const WrongAnswer& w, const std::string& check, const gl::ShaderLibrary& library) {
+  const auto r = exercises::runCheck(check, library);
+  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
+  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
+  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
+  if (w.mustSay) {
+    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
+  }
 }
 
 }  // namespace sf::test
