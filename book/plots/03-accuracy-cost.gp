@@ -3,8 +3,8 @@
 # mode, the book's): each solver stepped the same balanced Taylor-Green vortex for the same time.
 #   left   the divergence left at the end (divergence_l2) against GPU ms per step, log-log
 #   right  the enstrophy kept (enstrophy_retained: at the end over the start) against GPU ms
-# Each point is labelled with its solver (jacobi-10 below its point and jacobi-20 above it, as the
-# Jacobi points can lie close together). Rows without a fixed run have '-' (missing): they drop out.
+# Each point is labelled with its solver (on the left one-pass above its point; on the right
+# jacobi-10 below and jacobi-20 above: those points can lie close together). Rows without a fixed run have '-' (missing): they drop out.
 
 gasRow(value) = (strcol('precision') eq 'fp32' && (strcol('config') eq 'one-pass' || strcol('config') eq 'split' || \
                  strstrt(strcol('config'), 'jacobi-') == 1)) ? value : NaN
@@ -22,8 +22,12 @@ set offsets graph 0.05, graph 0.35, graph 0.12, graph 0.12
 set logscale y
 set format y "10^{%T}"
 set ylabel "divergence L2 at the end of the run"
+left(name) = only(name, gasRow(column('divergence_l2')))
+jacobiDivergence(value) = strstrt(strcol('config'), 'jacobi-') == 1 ? gasRow(value) : NaN
 plot file using (gasRow(column('step_ms'))):(gasRow(column('divergence_l2'))) with points linetype 1 pointsize 1.4, \
-     ''   using (gasRow(column('step_ms'))):(gasRow(column('divergence_l2'))):(strcol('config')) with labels left offset 1,0
+     ''   using (only('one-pass', gasRow(column('step_ms')))):(left('one-pass')):(strcol('config')) with labels center offset 0,1.2, \
+     ''   using (only('split', gasRow(column('step_ms')))):(left('split')):(strcol('config')) with labels left offset 1,0, \
+     ''   using (jacobiDivergence(column('step_ms'))):(jacobiDivergence(column('divergence_l2'))):(strcol('config')) with labels left offset 1,0
 
 unset logscale y
 set format y "%g"
