@@ -76,12 +76,14 @@ GasState gpuStep(const Program& pass, const GasState& in, const OnePassConstants
   pass.set("u_gamma", c.eos.gamma);
   pass.set("u_pressureClamp", int(c.eos.clamp));
   pass.set("u_densityClamp", int(c.densityClamp));
+  pass.set("u_centredTransport", int(c.centredTransport));
   sf::gl::drawFullscreen(out);
   const auto channels = sf::cpu::splitChannels(out.download(), nx, ny, 4);
   return {channels[2], {channels[0], channels[1]}};
 }
 
-// The centred differences one_pass.frag hands densityStep, per cell (chapter 02's mirror rule).
+// The centred differences one_pass.frag hands densityStep with density_transport = centred, per
+// cell (chapter 02's mirror rule).
 struct Differences {
   Grid gradX, gradY, divU;
 };
@@ -176,8 +178,11 @@ GasState roughState(int nx, int ny, unsigned seed, float lo, float hi, float amp
 CheckResult checkAgainstTwin(const Program& pass, const std::string& name, const GasState& in, const OnePassConstants& c) {
   const GasState got = gpuStep(pass, in, c), expected = one_pass_smoke::onePassStep(in, c);
   CheckResult all{true, ""};
+  // The continuity mistakes are modelled on what the centred transport hands densityStep; the
+  // semi-Lagrangian one hands it the carried density and no gradient, so there the report only
+  // says what was expected.
   const CheckResult density = judge("density after one step, " + name, got.density, expected.density, in.density,
-                                    continuityMistakes(in, c));
+                                    c.centredTransport ? continuityMistakes(in, c) : std::vector<Mistake>{});
   append(all, density);
   // The velocity divides by the new density: with that one wrong, the velocity is too, and says
   // nothing more.
@@ -208,6 +213,7 @@ CheckResult checkClosedForms(const Program& pass) {
   c.nu = 0.01f;
   c.eos = EquationOfState{1.7f, 1.3f, 1, false};
   c.densityClamp = false;
+  c.centredTransport = true;  // the transport term is densityStep's (the carried slope below)
   const float rho0 = c.eos.rho0;
   auto xOf = [&](Eigen::Index i) { return (float(i) + 0.5f) * c.dx; };
   auto field = [&](std::function<float(float)> f) {
@@ -278,8 +284,11 @@ CheckResult checkOnePassUpdate(const sf::gl::ShaderLibrary& shaders) {
       shaders, {"01_advection/advect.glsl", "02_density_pressure/equation_of_state.glsl"});
   const Program pass = Program::fullscreen(isolated.library(), "03_one_pass_smoke/one_pass.frag");
   CheckResult all = checkClosedForms(pass);
-  // Rough fields, none of k, rho0, dx or dt 1, so that a formula missing one shows; Tait's law
-  // and the density clamp in the second, and cells the gas has left in the third (rho = 0:
+  // Rough fields, none of k, rho0, dx or dt 1, so that a formula missing one shows. The first
+  // two take the density's transport by centred differences (density_transport = centred,
+  // GCE11 as written), where densityStep sees both of its terms; Tait's law and the density
+  // clamp in the second. Then the chapter's default, the semi-Lagrangian transport, where it
+  // sees the carried density and the compression term; and cells the gas has left (rho = 0:
   // every cell divides by the guard).
   OnePassConstants c;
   c.dx = 1.0f / 48;
@@ -287,12 +296,15 @@ CheckResult checkOnePassUpdate(const sf::gl::ShaderLibrary& shaders) {
   c.nu = 0.02f;
   c.eos = EquationOfState{2.3f, 1.1f, 1, false};
   c.densityClamp = false;
-  append(all, checkAgainstTwin(pass, "rough fields 48x40, linear law", roughState(48, 40, 41, 0.7f, 1.5f, 0.4f), c));
+  c.centredTransport = true;
+  append(all, checkAgainstTwin(pass, "rough fields 48x40, linear law, centred transport", roughState(48, 40, 41, 0.7f, 1.5f, 0.4f), c));
   c.eos = EquationOfState{0.9f, 0.8f, 7, true};
   c.densityClamp = true;
-  append(all, checkAgainstTwin(pass, "rough fields 40x44, gamma 7, clamps on", roughState(40, 44, 47, 0.5f, 1.4f, 0.3f), c));
+  append(all, checkAgainstTwin(pass, "rough fields 40x44, gamma 7, clamps on, centred transport", roughState(40, 44, 47, 0.5f, 1.4f, 0.3f), c));
   c.eos = EquationOfState{2.3f, 1.1f, 1, false};
   c.densityClamp = false;
+  c.centredTransport = false;
+  append(all, checkAgainstTwin(pass, "rough fields 44x40, semi-Lagrangian transport", roughState(44, 40, 59, 0.7f, 1.5f, 0.4f), c));
   GasState empty = roughState(40, 40, 53, 0, 0, 0.3f);
   append(all, checkAgainstTwin(pass, "emptied cells (rho = 0)", empty, c));
   return all;
