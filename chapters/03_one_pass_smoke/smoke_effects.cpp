@@ -91,8 +91,10 @@ class Scalar {
     build(display_, "lib/display.frag");
   }
 
+  Scalar(const Scalar&) = delete;  // programs_ points into it
+  Scalar& operator=(const Scalar&) = delete;
+
   PingPong& field() { return field_; }
-  const std::string& name() const { return name_; }
 
   void addSources(PassList& passes) {
     if (!emits_ && cooling_.empty()) return;
