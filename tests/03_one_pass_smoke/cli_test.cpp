@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 #include <string>
 
 #include "support/npy.h"
@@ -94,6 +95,7 @@ namespace {
 struct Centre {
   double dump = 0, picture = 0;  // the smoke's centre of mass, y up, domain units
   double mass = 0;
+  double t = 0;  // the time the run reached (fields.json)
 };
 
 // Runs 300 steps of an emitter at (0.5, 0.08) at 64^2 (smoke 128^2) with `effects`; the
@@ -106,6 +108,10 @@ Centre plume(const std::string& effects) {
                             dir + "/scene.toml --png " + dir + "/smoke.png --dump " + dir + "/out");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   Centre c;
+  std::smatch m;
+  const std::string json = sf::test::readText(dir + "/out/fields.json");
+  if (std::regex_search(json, m, std::regex("\"t\": ([-+0-9.eE]+)"))) c.t = std::stod(m[1]);
+  EXPECT_GT(c.t, 0) << json;
   const sf::test::Npy s = sf::test::loadNpy(dir + "/out/smoke.npy");
   EXPECT_EQ(s.shape, (std::vector<size_t>{128, 128}));
   double sum = 0, sy = 0;
@@ -130,7 +136,8 @@ Centre plume(const std::string& effects) {
 // Without buoyancy the gas stays at rest, so the smoke stays where it is emitted: its centre of
 // mass is the emitter's disk's, y = 0.08 (within 1e-3: the disk's coverage on 128 cells). With
 // buoyancy (the default plume's effects) the hot gas rises and carries the smoke up: measured
-// 0.105 after 300 steps (0.9 s) at 64^2, so 0.095 asks for more than half of the rise. The PNG
+// 0.149 after 300 steps (1.44 s) at 64^2 (0.105 with the first dt, 0.9 s); 0.095 asks for more
+// than half of the smaller rise. The PNG
 // says the same as the dump (smoke drawn grey: brightness as weight), to within a cell.
 TEST(Cli03, HeadlessRunWritesAPictureInWhichTheSmokeRose) {
   const Centre still = plume("\"smoke\", \"temperature\""), rising = plume("\"smoke\", \"temperature\", \"buoyancy\", \"vorticity\"");
@@ -141,7 +148,8 @@ TEST(Cli03, HeadlessRunWritesAPictureInWhichTheSmokeRose) {
   EXPECT_NEAR(still.picture, still.dump, 1.0 / 64);
   EXPECT_NEAR(rising.picture, rising.dump, 1.0 / 64);
   EXPECT_GT(rising.picture, still.picture + 0.01);
-  // The emitter adds 1 a second over its disk, pi 0.05^2 = 7.85e-3 of the domain: 0.9 s of it is
-  // 7.07e-3 of smoke on average over the domain, at rest (nothing transported, nothing lost).
-  EXPECT_NEAR(still.mass, 0.9 * 3.141592653589793 * 0.05 * 0.05, 2e-2 * still.mass);
+  // The emitter adds 1 a second over its disk, pi 0.05^2 = 7.85e-3 of the domain: t of it is
+  // 7.85e-3 t of smoke on average over the domain, at rest (nothing transported, nothing lost);
+  // 2 % for the disk's rim on 128 cells (measured 0.25 %).
+  EXPECT_NEAR(still.mass, still.t * 3.141592653589793 * 0.05 * 0.05, 2e-2 * still.mass);
 }

@@ -246,16 +246,16 @@ double relativeDifference(const GasFlow& a, const GasFlow& b) {
 
 // The one pass is the split step's operators applied at once, every right-hand side reading the
 // step's input: the difference from chapter 02's passes (which apply them in sequence) is a
-// splitting error of O(dt) per unit time, plus what their discretisations differ by at any dt
-// (chapter 02 carries rho semi-Lagrangian before it compresses; the one pass differences it
-// centred). On the balanced Taylor-Green vortex at Mach 0.16, 64^2, 0.2 s, the same manual dt:
-//   - the velocities agree within 1e-3 (relative L2; measured 2.6e-4 at dt 0.004), far less than
+// splitting error of O(dt) per unit time (both carry rho and u semi-Lagrangian with the same
+// fetch, so little else differs). On the balanced Taylor-Green vortex at Mach 0.16, 64^2, 0.2 s,
+// the same manual dt:
+//   - the velocities agree within 5e-4 (relative L2; measured 1.8e-4 at dt 0.004), far less than
 //     the flow itself changed over the run (9.4e-3: the agreement is not two solvers that did
 //     nothing);
-//   - the densities within 1e-3 rho0 (measured 3.0e-4, of a balanced deviation of 6e-3);
-//   - halving dt shrinks the difference, and as a first-order error does: the drop from dt to
-//     dt/2 is 1.3-4 times the drop from dt/2 to dt/4 (first order: 2; measured 2.8). The part
-//     that stays at any dt (1.4e-4) is the discretisations' difference.
+//   - the densities within 5e-4 rho0 (measured 1.4e-4, of a balanced deviation of 6e-3);
+//   - halving dt halves the difference, as a first-order error does: each ratio between 1.6
+//     and 2.5 (measured 2.03 and 2.00). A discretisation that differed between the two (a
+//     centred density transport in one of them, say) leaves a part that stays at any dt.
 TEST(SplitPhysics, OnePassAndSplitAgreeOnASmoothFlowToTheSplittingError) {
   std::vector<double> difference;
   for (double dt : {0.004, 0.002, 0.001}) {
@@ -264,33 +264,33 @@ TEST(SplitPhysics, OnePassAndSplitAgreeOnASmoothFlowToTheSplittingError) {
     const double rho = double((one.rho - split.rho).abs().maxCoeff());
     std::printf("one pass against split, dt %g: velocity %.4g (relative L2), density %.4g rho0 (max)\n", dt,
                 difference.back(), rho);
-    EXPECT_LT(difference.back(), 1e-3) << "dt " << dt;
-    EXPECT_LT(rho, 1e-3) << "dt " << dt;
+    EXPECT_LT(difference.back(), 5e-4) << "dt " << dt;
+    EXPECT_LT(rho, 5e-4) << "dt " << dt;
     if (dt == 0.004) {
       const GasFlow start = flowAfter("one-pass", dt, 0);
       const double changed = relativeDifference(start, one);
       std::printf("  the flow itself changed by %.4g over the run\n", changed);
-      EXPECT_GT(changed, 3 * difference.back()) << "the run must move the flow more than the solvers differ";
+      EXPECT_GT(changed, 10 * difference.back()) << "the run must move the flow more than the solvers differ";
     }
   }
-  EXPECT_GT(difference[0], difference[1]);
-  EXPECT_GT(difference[1], difference[2]);
-  const double order = (difference[0] - difference[1]) / (difference[1] - difference[2]);
-  EXPECT_GT(order, 1.3) << "the dt-dependent part of the difference does not shrink like dt";
-  EXPECT_LT(order, 4.0);
+  for (size_t k = 0; k + 1 < difference.size(); ++k) {
+    const double ratio = difference[k] / difference[k + 1];
+    EXPECT_GT(ratio, 1.6) << "the difference does not shrink like dt (halving " << k + 1 << ")";
+    EXPECT_LT(ratio, 2.5) << "halving " << k + 1;
+  }
 }
 
 // ---- passive smoke keeps its mass --------------------------------------------------------------
 
 // A disk of smoke (radius 0.15, density 1, a sharp edge) in the Taylor-Green vortex at 0.1
-// domain/s for 200 steps (0.6 s, the disk turned about a third of the way round and sheared),
+// domain/s for 0.6 s (the disk turned about a third of the way round and sheared),
 // no emitter: the total may change only by what each transport scheme's interpolation does
 // not keep. Bilinear semi-Lagrangian is not conservative and loses most at the sharp edge
-// (measured -3.7e-3 at 32^2 velocity, 64^2 smoke; bound 1e-2). MacCormack and BFECC cancel that
+// (measured -3.6e-3 at 32^2 velocity, 64^2 smoke, 126 steps; bound 1e-2). MacCormack and BFECC cancel that
 // first-order error, and their limiter, which clips the corrected value back into the range of
-// the cells it came from, is what moves their total (measured +7.3e-4 and +7.6e-4; bound 3e-3);
-// MacCormack without the limiter keeps the total better (measured -3.7e-4; bound 3e-3) but not
-// the range: it overshoots at the edge (measured -0.49 .. 1.5), which the book shows. The
+// the cells it came from, is what moves their total (measured +8.1e-4 and +8.6e-4; bound 3e-3);
+// MacCormack without the limiter keeps the total better (measured -3.0e-4; bound 3e-3) but not
+// the range: it overshoots at the edge (measured -0.47 .. 1.5), which the book shows. The
 // limited schemes and semi-Lagrangian keep the maximum principle exactly (every value a convex
 // combination of the previous ones, or clipped to one): 0 <= s <= 1. A transport that drops a
 // weight, a backtrace to the wrong grid or a wall that leaks changes the total at first order.
@@ -319,10 +319,10 @@ TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
     s.sim().scalar("smoke")->read().upload(std::vector<const Grid*>{&disk});
     const double m0 = meanOf(s.field("smoke"));
     ASSERT_GT(m0, 0.05);
-    s.run(200);
+    while (s.session->time() < 0.6) s.session->step();
     const Grid after = s.field("smoke");
     const double drift = meanOf(after) / m0 - 1;
-    std::printf("smoke mass drift after 200 steps, %s: %.3g (range %.3g .. %.3g)\n", what.c_str(), drift,
+    std::printf("smoke mass drift after 0.6 s (%ld steps), %s: %.3g (range %.3g .. %.3g)\n", s.session->steps(), what.c_str(), drift,
                 double(after.minCoeff()), double(after.maxCoeff()));
     EXPECT_LT(std::abs(drift), scheme.bound) << what;
     EXPECT_GT(std::abs(drift), 0.0) << what << ": no drift at all is suspect for an interpolating transport";
@@ -339,7 +339,7 @@ TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
 // confinement: the enstrophy (sum 1/2 w^2 dx^2, the solver's stats, measured on the velocity
 // read back) must be higher with it; confinement = 0 must change nothing at all (the curl pass
 // runs, the force it adds is an exact 0), so the rise is the force's. Measured +8 % after 300
-// steps; 3 % asks for under half of it. A force along N instead of N x w, or with its sign
+// steps (+8.8 % after 250 at safety 0.8); 3 % asks for under half of it. A force along N instead of N x w, or with its sign
 // flipped, damps the swirl instead.
 TEST(VorticityPhysics, ConfinementRaisesTheEnstrophy) {
   auto enstrophyAfter = [](bool vorticity, const std::string& confinement) {
@@ -366,7 +366,7 @@ struct HardCase {
   std::string scene;
   std::vector<std::string> sets;
   int steps;
-  double smokeRate, heatRate;  // per second, the most any cell can gain (emitters, burning fuel)
+  double smokeRate, heatRate;  // per second, the emitters' (with fire, plus what their fuel burns into)
   bool withinLimits;           // dt within the one pass's limits: the gas moves under a cell a step
 };
 
@@ -383,6 +383,12 @@ struct HardCase {
 double checkHardCase(const HardCase& c) {
   SCOPED_TRACE(c.name);
   Smoke s(c.effects, c.scene, c.sets);
+  double smokeRate = c.smokeRate, heatRate = c.heatRate;
+  if (s.sim().effect("fire")) {  // burning a unit of fuel adds soot_per_fuel of smoke and heat_per_fuel of heat
+    double fuel = 0;
+    for (const Emitter& e : s.sim().emitters()) fuel = std::max(fuel, e.fuel);
+    smokeRate += s.params.number("soot_per_fuel") * fuel, heatRate += s.params.number("heat_per_fuel") * fuel;
+  }
   double fastest = 0;
   for (int k = 0; k < c.steps; ++k) {
     s.session->step();
@@ -394,16 +400,16 @@ double checkHardCase(const HardCase& c) {
   std::printf("%-22s t %.3g s, dt %.3g s: max|u| %.4g domain/s (%.3g cells a step; most seen %.4g), rho [%.4g, %.4g] rho0, "
               "smoke max %.4g (bound %.4g), temperature max %.4g (bound %.4g)\n",
               c.name.c_str(), t, s.sim().dt(), d.max_speed, d.max_speed * s.sim().dt() / s.sim().dx(), fastest,
-              s.stat("density_min"), s.stat("density_max"), double(smoke.maxCoeff()), c.smokeRate * t,
-              double(heat.maxCoeff()), c.heatRate * t);
+              s.stat("density_min"), s.stat("density_max"), double(smoke.maxCoeff()), smokeRate * t,
+              double(heat.maxCoeff()), heatRate * t);
   EXPECT_EQ(nonFinite(s.sim().fields()), 0);
   EXPECT_EQ(d.nan_count, 0);
   EXPECT_GE(s.stat("density_min"), 0.5 / slack);
   EXPECT_LE(s.stat("density_max"), 3 * slack);
   EXPECT_GE(smoke.minCoeff(), 0.0f);
   EXPECT_GE(heat.minCoeff(), 0.0f);
-  EXPECT_LE(smoke.maxCoeff(), c.smokeRate * t * slack);
-  EXPECT_LE(heat.maxCoeff(), c.heatRate * t * slack);
+  EXPECT_LE(smoke.maxCoeff(), smokeRate * t * slack);
+  EXPECT_LE(heat.maxCoeff(), heatRate * t * slack);
   EXPECT_GT(smoke.maxCoeff(), 0.0f) << "the emitter emitted nothing";
   if (c.withinLimits) {
     EXPECT_LE(fastest * s.sim().dt() / s.sim().dx(), 1.0);
@@ -416,8 +422,8 @@ const char* kSmallPlume = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.08\nsmoke =
 
 }  // namespace
 
-// Ten times the default lift (buoyancy_beta 10): the plume shoots up at Mach 3 (measured 0.95
-// domain/s, 0.18 cells a step at 64^2) and hits the top wall, where the density reaches the clamp.
+// Ten times the default lift (buoyancy_beta 10): the plume shoots up at Mach 3.5 (measured 1.13
+// domain/s, 0.17 cells a step at 32^2) and hits the top wall, where the density reaches the clamp.
 TEST(HardPhysics, BuoyancyTenTimesTheDefault) {
   checkHardCase({"buoyancy x10", kGas, kSmallPlume, {"resolution=32", "smoke_resolution=64", "buoyancy_beta=10"}, 300, 1, 1, true});
 }
@@ -431,7 +437,7 @@ TEST(HardPhysics, LargeStiffness) {
 // A manual dt of 1.5 x the acoustic limit dx/c. No viscosity can make the one pass stable there:
 // damping needs nu dt/dx^2 >= (c dt/dx)^2 = 2.25 and the viscosity's own limit is 1/4
 // (one_pass_cpu.h), so sound grows. FINDING (reported to the lead): the velocity grows far past
-// the sound speed and stays there (measured 5.3 domain/s = 17 c, 21 cells a step, at 32^2; 5000
+// the sound speed and stays there (measured 6.5 domain/s = 20 c, 19 cells a step, at 32^2; 5000
 // domain/s at 64^2 with the plume and dt 0.074); only the density clamp bounds the gas. What is checked is what "bounded" can mean here: every value
 // finite, the density inside the clamp, the scalars inside their maximum-principle bounds.
 TEST(HardPhysics, TimeStepAboveTheAcousticLimit) {
@@ -446,8 +452,8 @@ TEST(HardPhysics, TimeStepAboveTheAcousticLimit) {
 // fp16 textures with temperatures of hundreds (an emitter of 1000 a second; the lift per unit
 // temperature cut to 0.001, so the force is the default plume's): nothing may overflow (65504)
 // and the bounds above hold. And the heat must still be mostly there against the fp32 run:
-// FINDING (reported to the lead): on llvmpipe the fp16 run ends with 11 % less heat (measured
-// 13.18 against 14.85), and as much less smoke at a rate of 1 (-10.8 %, -8 % with MacCormack):
+// FINDING (reported to the lead): on llvmpipe the fp16 run ends with 12 % less heat (measured
+// 18.71 against 21.24), and as much less smoke at a rate of 1 (-10.8 %, -8 % with MacCormack):
 // it is not the size of the values (floating point is scale-free) but a store that rounds
 // towards zero. Such a store loses on average half an ulp, 2^-12 .. 2^-11 of the value, at each
 // of the two stores a step (emit, advect): after 300 steps 1 - (1 - 2^-11)^600 = 25 % at most,
@@ -477,10 +483,10 @@ TEST(HardPhysics, EmitterInACornerAgainstTwoWalls) {
                  {"resolution=32", "smoke_resolution=64"}, 300, 1, 1, true});
 }
 
-// 1000 steps of fire (3 s) at 32^2: fuel burning into heat and soot, lifted by buoyancy and
-// swirled by confinement. What a cell can gain a second: the emitter's smoke (1) and heat (1)
-// and, from burning its fuel (1 a second), soot_per_fuel = 0.5 and heat_per_fuel = 2.
+// 1000 steps of fire at 32^2: fuel burning into heat and soot, lifted by buoyancy and swirled by
+// confinement. What a cell can gain a second: the emitter's smoke (1) and heat (1) and, from
+// burning its fuel (1 a second), soot_per_fuel and heat_per_fuel of it (checkHardCase reads them).
 TEST(HardPhysics, ThousandStepsOfFire) {
   checkHardCase({"fire, 1000 steps", {"fire", "buoyancy", "vorticity"}, kPlume, {"resolution=32", "smoke_resolution=32"}, 1000,
-                 1 + 0.5 * 1, 1 + 2 * 1, true});
+                 1, 1, true});
 }
