@@ -476,11 +476,19 @@ TEST(HardPhysics, HalfPrecisionWithLargeTemperatures) {
 }
 
 // An emitter centred on the bottom-left corner, blowing into it (u = v = -0.2 domain/s): the
-// walls must hold the push and the smoke piled against them.
+// walls must hold the push and the smoke piled against them. And, in a gas at rest (smoke
+// alone, no push), the quarter of its disk inside the box is all it emits: rate pi R^2 / 4 a
+// second, so after t the smoke's mean over the domain is pi R^2 t / 4 (within 2 % for the rim on
+// 64 cells); an emitter that counted its whole disk, or wrapped it round, would give 4 times that.
 TEST(HardPhysics, EmitterInACornerAgainstTwoWalls) {
   checkHardCase({"corner emitter", kGas,
                  "[[emitter]]\nx = 0.0\ny = 0.0\nradius = 0.1\nsmoke = 1\ntemperature = 1\nu = -0.2\nv = -0.2\n",
                  {"resolution=32", "smoke_resolution=64"}, 300, 1, 1, true});
+  Smoke still({"smoke"}, "[[emitter]]\nx = 0.0\ny = 0.0\nradius = 0.1\nsmoke = 1\n", {"resolution=32", "smoke_resolution=64"});
+  still.run(100);
+  const double expected = 3.141592653589793 * 0.01 * still.session->time() / 4, mean = meanOf(still.field("smoke"));
+  std::printf("  corner emitter at rest: smoke %.5g against pi R^2 t / 4 = %.5g\n", mean, expected);
+  EXPECT_NEAR(mean, expected, 0.02 * expected);
 }
 
 // 1000 steps of fire at 32^2: fuel burning into heat and soot, lifted by buoyancy and swirled by
