@@ -1,5 +1,9 @@
 #include "check.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -134,6 +138,15 @@ CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cp
   return {false, r};
 }
 
+float scaledTolerance(const cpu::Grid& expected, float relative) {
+  return relative * std::max(1.0f, expected.abs().maxCoeff());
+}
+
+void append(CheckResult& all, const CheckResult& one) {
+  all.passed = all.passed && one.passed;
+  all.report += one.report + "\n";
+}
+
 std::filesystem::path manifestPath() { return app::manifestPath(); }
 
 std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
@@ -167,6 +180,25 @@ cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
   cpu::Grid g(ny, nx);
   for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
   return g;
+}
+
+WithReferenceFiles::WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names) {
+  static std::atomic<int> made{0};  // one folder each, should two be alive at once
+  root_ = std::filesystem::temp_directory_path() /
+          ("sf-check-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
+  const gl::ShaderLibrary reference = gl::ShaderLibrary::reference();
+  for (const std::string& name : names) {
+    std::filesystem::create_directories((root_ / name).parent_path());
+    std::filesystem::copy_file(reference.find(name), root_ / name, std::filesystem::copy_options::overwrite_existing);
+  }
+  std::vector<std::filesystem::path> roots{root_};
+  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+  library_ = gl::ShaderLibrary(roots);
+}
+
+WithReferenceFiles::~WithReferenceFiles() {
+  std::error_code ignored;
+  std::filesystem::remove_all(root_, ignored);
 }
 
 }  // namespace sf::exercises

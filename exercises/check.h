@@ -54,6 +54,12 @@ CheckResult runCheck(const std::string& name, const gl::ShaderLibrary& shaders);
 CheckResult compareGrids(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
                          const cpu::Grid* input = nullptr);
 
+// A tolerance for `expected`: `relative` of its scale (its largest magnitude, at least 1).
+float scaledTolerance(const cpu::Grid& expected, float relative);
+
+// Adds one case's result to a check's: it passes only if every case did, one report line each.
+void append(CheckResult& all, const CheckResult& one);
+
 // A common mistake a check can recognise: what one step from `before` gives when it is made, and
 // the words that name it for the learner ("a single Euler step, ...": what the code probably
 // does, and the way out).
@@ -71,6 +77,23 @@ std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std
 // Values uniform in [0, 1) on an nx x ny grid, the same for a seed: every cell differs from its
 // neighbours, so every wrong weight in a stencil shows.
 cpu::Grid noiseGrid(int nx, int ny, unsigned seed);
+
+// A library like `shaders`, except that the files `names` (such as "01_advection/advect.glsl")
+// are the course's own: for a check whose pass also #includes another exercise's file, so that
+// this exercise does not fail because that one is not solved yet. A scratch folder holding only
+// those files, searched first; removed when this goes.
+class WithReferenceFiles {
+ public:
+  WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names);
+  ~WithReferenceFiles();
+  WithReferenceFiles(const WithReferenceFiles&) = delete;
+  WithReferenceFiles& operator=(const WithReferenceFiles&) = delete;
+  const gl::ShaderLibrary& library() const { return library_; }
+
+ private:
+  std::filesystem::path root_;
+  gl::ShaderLibrary library_;
+};
 
 // One [[exercise]] of exercises/exercises.toml.
 struct Exercise {
