@@ -72,8 +72,7 @@ struct Solver {
   std::unique_ptr<sf::app::Session> session;
 
   Solver(bench::Bench& b, int n, const std::vector<std::string>& effects, const std::vector<std::string>& sets) {
-    chapter.declare(params);
-    sf::app::declareEffects(params, chapter.effects);
+    chapter.declareAll(params);
     for (const auto& e : chapter.effects)
       params.set(e.name, std::find(effects.begin(), effects.end(), e.name) != effects.end() ? "true" : "false");
     params.setNumber("resolution", n);

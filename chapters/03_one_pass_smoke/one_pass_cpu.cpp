@@ -67,16 +67,5 @@ std::complex<double> acousticEigenvalue(double courant, double viscous, double k
   return 0.5 * (trace + std::sqrt(std::complex<double>(trace * trace - 4 * det)));
 }
 
-double enstrophy(const Velocity& u, float dx) {
-  double sum = 0;
-  for (int j = 0; j < int(u.u.rows()); ++j)
-    for (int i = 0; i < int(u.u.cols()); ++i) {
-      const Vec2f e = velocityAt(u, i + 1, j), w = velocityAt(u, i - 1, j);
-      const Vec2f n = velocityAt(u, i, j + 1), s = velocityAt(u, i, j - 1);
-      const double curl = (double(e.y) - w.y) / (2.0 * dx) - (double(n.x) - s.x) / (2.0 * dx);
-      sum += 0.5 * curl * curl * dx * dx;
-    }
-  return sum;
-}
 
 }  // namespace one_pass_smoke

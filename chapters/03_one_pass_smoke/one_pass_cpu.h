@@ -61,8 +61,4 @@ void pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0
 // Its argument is the phase the wave turns a step, its modulus the amplitude kept a step.
 std::complex<double> acousticEigenvalue(double courant, double viscous, double k, double dx);
 
-// The enstrophy, sum 1/2 w^2 dx^2 with w = dv/dx - du/dy by centred differences and the
-// velocity's mirror rule: the swirl vorticity confinement puts back.
-double enstrophy(const Velocity& u, float dx);
-
 }  // namespace one_pass_smoke

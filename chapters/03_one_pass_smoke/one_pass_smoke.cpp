@@ -8,6 +8,7 @@
 
 #include "app/errors.h"
 #include "one_pass_cpu.h"
+#include "smoke_effects_cpu.h"
 
 namespace one_pass_smoke {
 
@@ -33,11 +34,12 @@ void declareParameters(sf::app::Registry& p) {
   // one_pass_cpu.h): nu = 6e-4 ~ c dx / 2, where the viscous and damping limits meet (at
   // c dt/dx = 1/2), gives nu dt/dx^2 = 0.19 against (c dt/dx)^2 = 0.15 at dt = auto.
   // GCE11 clamps the density to [0.5, 3] rho0: on, so that a step past the limits stays bounded.
-  // safety 0.8 (chapter 02: 0.5): the one pass's limits leave no reading back to go wrong, and a
-  // step moves the smoke Mach x c dt/dx cells, so at c dt/dx = 0.39 the plume rises a fifth of
-  // the box in 300 steps (1.4 s).
+  // safety 0.5, chapter 02's: the three limits are for a gas at rest, and a moving gas needs
+  // a margin. Measured at 256^2 with buoyancy_beta = 2 (400 steps): at safety 0.8 max|u| went
+  // from 0.34 to 28 between steps 200 and 250; at 0.5 it stays bounded (0.50 after 400 steps,
+  // and 0.71 with buoyancy_beta = 4). A step moves the smoke Mach x c dt/dx cells, so at
+  // c dt/dx = 0.24 the plume rises about a sixth of the box in 300 steps (0.9 s).
   redefault(p, "resolution", 256);
-  redefault(p, "safety", 0.8);
   redefault(p, "k", 0.1);
   redefault(p, "nu", 6e-4);
   redefault(p, "density_clamp", 1);
@@ -106,8 +108,9 @@ class OnePassSmoke::Core final : public sf::app::Effect {
  public:
   explicit Core(OnePassSmoke& s) : s_(s) {}
   void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage == Sources && s_.split_) s_.addSplit(passes, Sources);  // its dt, before anything uses it
     if (stage == Sources) s_.addEmitterVelocity(passes);
-    if (stage == Flow) s_.solver_ == Solver::OnePass ? s_.addOnePass(passes) : s_.addSplit(passes);
+    if (stage == Flow) s_.split_ ? s_.addSplit(passes, Flow) : s_.addOnePass(passes);
   }
 
  private:
@@ -216,9 +219,11 @@ void OnePassSmoke::addOnePass(sf::gl::PassList& passes) {
   // [/listing]
 }
 
-void OnePassSmoke::addSplit(sf::gl::PassList& passes) {
-  // Chapter 02's passes as they are: their closures step split_'s own fields.
-  for (const sf::gl::Pass& p : split_->passes().passes()) passes.add(p.name, p.run);
+void OnePassSmoke::addSplit(sf::gl::PassList& passes, int stage) {
+  // Chapter 02's passes as they are: their closures step split_'s own fields. Its "dt limits"
+  // sets the step's dt, which the effects' sources and forces use too: it runs first of all.
+  for (const sf::gl::Pass& p : split_->passes().passes())
+    if ((p.name == "dt limits") == (stage == Sources)) passes.add(p.name, p.run);
 }
 
 density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
@@ -374,7 +379,7 @@ sf::cpu::Diagnostics OnePassSmoke::diagnose() {
              {"viscous_number", params_.number("nu") * step / (dx() * dx())},
              {"density_min", rho.minCoeff() / rho0},
              {"density_max", rho.maxCoeff() / rho0},
-             {"enstrophy", enstrophy(u, float(dx()))}};
+             {"enstrophy", enstrophy(curl(u, float(n_)))}};
   for (auto& e : effects_) e->diagnose(d);
   return d;
 }

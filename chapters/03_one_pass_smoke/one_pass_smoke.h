@@ -19,11 +19,12 @@
 //   or jacobi = 0 with split-jacobi, is refused (UsageError, exit 2, saying which solver to pick).
 //
 // The pass list, stage by stage (smoke_effects.h's Stage; each running effect adds its own):
-//   Sources    "emitters: velocity" (the core's, only when an emitter has u or v): the velocity
+//   Sources    split: chapter 02's "dt limits" (the step's dt, which the sources and forces use);
+//              "emitters: velocity" (the core's, only when an emitter has u or v): the velocity
 //              held at (u, v) in the emitter's disk; then the effects' emitters
 //   Reactions  fire
 //   Forces     buoyancy, vorticity confinement
-//   Flow       "one pass" | chapter 02's passes ("dt limits", "advect velocity", ...)
+//   Flow       "one pass" | chapter 02's other passes ("advect velocity", ...)
 //   Transport  the passive scalars carried by the new velocity
 // With no effects and no moving emitter, one-pass's list is the single entry "one pass" and a
 // step is exactly one draw.
@@ -40,11 +41,12 @@
 // There is no advective limit (the fetch is semi-Lagrangian, and reading max|u| back each step
 // would cost what the one pass saves), but the flow still bounds the step: the pressure and
 // divergence are taken where the cell is while the fetch brings u from upstream, and that
-// mismatch grows waves once the gas moves a good part of a cell a step. Measured at 256^2,
-// dt = auto (c dt/dx = 0.39): the default plume (emitter temperature 1/s) stays bounded for
+// mismatch grows waves once the gas moves a good part of a cell a step. Measured at 256^2 with
+// safety 0.8 (c dt/dx = 0.39): the default plume (emitter temperature 1/s) stayed bounded for
 // 300 steps (max|u| 0.28 domain/s, 0.34 cells a step), and at 128^2 for 1000 (max|u| 0.42,
 // 0.26 cells a step); an emitter twice as hot blew up near step 220 (max|u| 0.33 -> 50) with
-// vorticity confinement on, not with it off, nor with safety = 0.5. With density_transport =
+// vorticity confinement on, not with it off. Hence the default safety 0.5 (c dt/dx = 0.24), at
+// which buoyancy_beta = 2 and 4 stay bounded for 400 steps (max|u| 0.50 and 0.71). With density_transport =
 // centred, u.grad rho also grows at (|u| dt/dx)^2 a step. Split with auto takes chapter 02's dt
 // (its "dt limits" pass reads max|u| back). status() gives the acoustic Courant number c dt/dx.
 //
@@ -140,10 +142,10 @@ class OnePassSmoke final : public sf::app::Simulation, public Host {
   density_pressure::DensityPressure* split() { return split_.get(); }  // split solvers only
 
  private:
-  class Core;  // the core as an effect: its Sources (moving emitters) and Flow stages
+  class Core;  // the core as an effect: its Sources (split's dt, moving emitters) and Flow stages
   double chooseDt() const;
   void addOnePass(sf::gl::PassList& passes);
-  void addSplit(sf::gl::PassList& passes);
+  void addSplit(sf::gl::PassList& passes, int stage);  // Sources: its "dt limits"; Flow: the rest
   void addEmitterVelocity(sf::gl::PassList& passes);
 
   const sf::app::Registry& params_;

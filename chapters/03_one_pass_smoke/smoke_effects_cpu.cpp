@@ -130,7 +130,7 @@ Velocity confine(const Velocity& vel, const Grid& w, float epsilon, float dx, fl
 
 double enstrophy(const Grid& w) {
   const double dx = 1.0 / double(w.cols());
-  return w.cast<double>().square().sum() * dx * dx;
+  return 0.5 * w.cast<double>().square().sum() * dx * dx;
 }
 
 float burned(float fuel, float temperature, float fraction, float ignition) {

@@ -55,7 +55,9 @@ Grid curl(const Velocity& vel, float cells);
 // confinement_force.glsl and confinement.frag.
 Vec2 confinementForce(Vec2 gradient, float curl, float epsilon, float dx);
 Velocity confine(const Velocity& vel, const Grid& w, float epsilon, float dx, float dt);
-// sum w^2 dx^2: what confinement raises.
+// The enstrophy 1/2 sum w^2 dx^2 of a curl w on the unit box: what confinement raises, and the
+// solver's "enstrophy" stat (curl() reads the walls as chapter 02's mirror does: for the curl the
+// two rules agree, as only tangential components cross a wall in it).
 double enstrophy(const Grid& w);
 
 // combustion.glsl and combustion.frag: fraction = 1 - exp(-burn_rate dt).

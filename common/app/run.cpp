@@ -210,8 +210,7 @@ bool haveDisplay() {
 
 int run(int argc, char** argv, const Chapter& chapter) {
   Registry params;
-  chapter.declare(params);
-  if (!chapter.effects.empty()) declareEffects(params, chapter.effects);  // after: a chapter's own come first in the panel
+  chapter.declareAll(params);
   Options o;
   CLI::App cli{chapter.id + " — " + chapter.title};
   cli.add_flag("--headless", o.headless, "run without a window (EGL), then write the outputs asked for");

@@ -74,6 +74,13 @@ struct Chapter {
   // before 03. The framework declares their switches, reads a scene's `effects` list, shows them
   // in the panel and names the running ones in --describe.
   std::vector<EffectSpec> effects;
+
+  // Every parameter the program has, as run() declares them: the chapter's own, then its effects'
+  // switches and parameters (after, so the chapter's own come first in the panel).
+  void declareAll(Registry& params) const {
+    declare(params);
+    declareEffects(params, effects);
+  }
 };
 
 }  // namespace sf::app

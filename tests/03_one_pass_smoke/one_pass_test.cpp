@@ -27,10 +27,7 @@ namespace {
 const double kPi = 3.14159265358979323846;
 
 // The chapter's parameters and its effects' switches, as the program declares them.
-void declareAll(sf::app::Registry& p) {
-  declareParameters(p);
-  sf::app::declareEffects(p, effectSpecs());
-}
+void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
 
 // The bare gas: every effect off (a scene's `effects = []`).
 std::vector<std::string> bare(std::vector<std::string> more = {}) {

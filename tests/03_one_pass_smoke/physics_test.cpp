@@ -38,8 +38,7 @@ struct Smoke {
   std::unique_ptr<sf::app::Session> session;
 
   Smoke(const std::vector<std::string>& effects, const std::string& sceneTables, const std::vector<std::string>& sets) {
-    chapter.declare(params);
-    sf::app::declareEffects(params, chapter.effects);
+    chapter.declareAll(params);
     params.assign("resolution=64");
     params.assign("smoke_resolution=64");
     std::string list = "effects = [";
@@ -286,11 +285,11 @@ TEST(SplitPhysics, OnePassAndSplitAgreeOnASmoothFlowToTheSplittingError) {
 // domain/s for 0.6 s (the disk turned about a third of the way round and sheared),
 // no emitter: the total may change only by what each transport scheme's interpolation does
 // not keep. Bilinear semi-Lagrangian is not conservative and loses most at the sharp edge
-// (measured -3.6e-3 at 32^2 velocity, 64^2 smoke, 126 steps; bound 1e-2). MacCormack and BFECC cancel that
+// (measured -3.6e-3 at 32^2 velocity, 64^2 smoke, 201 steps; bound 1e-2). MacCormack and BFECC cancel that
 // first-order error, and their limiter, which clips the corrected value back into the range of
-// the cells it came from, is what moves their total (measured +8.1e-4 and +8.6e-4; bound 3e-3);
+// the cells it came from, is what moves their total (measured +8.0e-4 and +8.3e-4; bound 3e-3);
 // MacCormack without the limiter keeps the total better (measured -3.0e-4; bound 3e-3) but not
-// the range: it overshoots at the edge (measured -0.47 .. 1.5), which the book shows. The
+// the range: it overshoots at the edge (measured -0.49 .. 1.5), which the book shows. The
 // limited schemes and semi-Lagrangian keep the maximum principle exactly (every value a convex
 // combination of the previous ones, or clipped to one): 0 <= s <= 1. A transport that drops a
 // weight, a backtrace to the wrong grid or a wall that leaks changes the total at first order.
@@ -338,8 +337,8 @@ TEST(MassPhysics, PassiveSmokeKeepsItsMassWithoutSources) {
 // The plume (smoke, temperature, buoyancy) for 250 steps at 64^2, with and without vorticity
 // confinement: the enstrophy (sum 1/2 w^2 dx^2, the solver's stats, measured on the velocity
 // read back) must be higher with it; confinement = 0 must change nothing at all (the curl pass
-// runs, the force it adds is an exact 0), so the rise is the force's. Measured +8 % after 300
-// steps (+8.8 % after 250 at safety 0.8); 3 % asks for under half of it. A force along N instead of N x w, or with its sign
+// runs, the force it adds is an exact 0), so the rise is the force's. Measured +7.5 % after 250
+// steps (+8.8 % at safety 0.8); 3 % asks for under half of it. A force along N instead of N x w, or with its sign
 // flipped, damps the swirl instead.
 TEST(VorticityPhysics, ConfinementRaisesTheEnstrophy) {
   auto enstrophyAfter = [](bool vorticity, const std::string& confinement) {

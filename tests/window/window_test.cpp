@@ -43,8 +43,7 @@ struct Input {
 class WindowTest : public ::testing::Test {
  protected:
   void start(std::vector<std::string> sets = {}, sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference()) {
-    chapter.declare(params);
-    if (!chapter.effects.empty()) sf::app::declareEffects(params, chapter.effects);  // as run() does
+    chapter.declareAll(params);  // as run() does
     params.assign("resolution=64");  // small grids keep every frame cheap on llvmpipe
     for (const auto& s : sets) params.assign(s);
     session = std::make_unique<Session>(chapter, params, sf::app::Scene(), std::move(shaders), 1, *g_window);
