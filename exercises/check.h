@@ -73,6 +73,10 @@ struct Mistake {
 // ("\n      it looks like ..."); "" when none does.
 std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
                         float tolerance, double share = 1.0);
+// The share the chapters' checks pass: a mistake is recognised when it gives the learner's
+// result in 99 % of the cells (a few cells may differ by rounding, where nearest-cell reads jump
+// from one cell to the next).
+constexpr double kMistakeShare = 0.99;
 
 // Values uniform in [0, 1) on an nx x ny grid, the same for a seed: every cell differs from its
 // neighbours, so every wrong weight in a stencil shows.

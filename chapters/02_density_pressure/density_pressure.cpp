@@ -265,15 +265,8 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   if (!scene_.jets.empty()) {
     passes_.add("jet", [this] {
       jet_.use();
-      jet_.set("u_count", int(scene_.jets.size()));
-      jet_.set("u_cells", float(n_));
+      setDisks(jet_, scene_.jets, n_);
       jet_.set("u_rho0", params_.f("rho0"));
-      for (size_t k = 0; k < scene_.jets.size(); ++k) {
-        const Jet& j = scene_.jets[k];
-        const std::string disk = "u_disk[" + std::to_string(k) + "]", speed = "u_speed[" + std::to_string(k) + "]";
-        jet_.set(disk.c_str(), float(j.x), float(j.y), float(j.radius));
-        jet_.set(speed.c_str(), float(j.u), float(j.v));
-      }
       for (sf::gl::PingPong* field : {&velocity_, &density_}) {
         jet_.set("u_density", int(field == &density_));
         jet_.texture("u_field", 0, field->read().texture());

@@ -95,6 +95,20 @@ struct GasScene {
 };
 GasScene readGasScene(const sf::app::Scene& scene);
 
+// The uniforms of a pass that holds the velocity in disks (jet.frag; chapter 03's
+// emit_velocity.frag), for the program in use: u_count, u_cells, and u_disk[k] = (x, y, radius),
+// u_speed[k] = (u, v) of each of `disks` (Jets, or anything with those members).
+template <class Disk>
+void setDisks(const sf::gl::Program& pass, const std::vector<Disk>& disks, int cells) {
+  pass.set("u_count", int(disks.size()));
+  pass.set("u_cells", float(cells));
+  for (size_t k = 0; k < disks.size(); ++k) {
+    const std::string disk = "u_disk[" + std::to_string(k) + "]", speed = "u_speed[" + std::to_string(k) + "]";
+    pass.set(disk.c_str(), float(disks[k].x), float(disks[k].y), float(disks[k].radius));
+    pass.set(speed.c_str(), float(disks[k].u), float(disks[k].v));
+  }
+}
+
 // Reading a scene's tables (chapter 03 reads its [[emitter]]s with them too): a centre outside the
 // unit box fails at its x or y; readList reads every [[key]] table with `read`, failing at a
 // `key` that is not an array of tables.

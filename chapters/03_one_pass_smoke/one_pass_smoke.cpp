@@ -182,14 +182,7 @@ void OnePassSmoke::addEmitterVelocity(sf::gl::PassList& passes) {
   if (!emitVelocity_.id()) return;  // no emitter pushes
   passes.add("emitters: velocity", [this] {
     emitVelocity_.use();
-    emitVelocity_.set("u_count", int(scene_.emitters.size()));
-    emitVelocity_.set("u_cells", float(n_));
-    for (size_t k = 0; k < scene_.emitters.size(); ++k) {
-      const Emitter& e = scene_.emitters[k];
-      const std::string disk = "u_disk[" + std::to_string(k) + "]", speed = "u_speed[" + std::to_string(k) + "]";
-      emitVelocity_.set(disk.c_str(), float(e.x), float(e.y), float(e.radius));
-      emitVelocity_.set(speed.c_str(), float(e.u), float(e.v));
-    }
+    density_pressure::setDisks(emitVelocity_, scene_.emitters, n_);
     sf::gl::PingPong& field = velocity();
     emitVelocity_.texture("u_field", 0, field.read().texture());
     sf::gl::drawFullscreen(field.write());

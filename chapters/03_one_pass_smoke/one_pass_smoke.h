@@ -93,7 +93,6 @@ struct SmokeScene {
   std::vector<Emitter> emitters;
 };
 SmokeScene readSmokeScene(const sf::app::Scene& scene);
-constexpr int kMaxEmitters = 8;
 
 class OnePassSmoke final : public sf::app::Simulation, public Host {
  public:

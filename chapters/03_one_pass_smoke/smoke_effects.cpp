@@ -44,8 +44,6 @@ using sf::gl::Program;
 
 namespace {
 
-constexpr int kMaxEmitters = 8;  // emit.frag's uniform array
-
 // ---- a passive scalar on the smoke grid: what smoke, temperature and fuel share -----------
 
 // Its field, its sources pass, its transport passes, its brush and its picture. `rate` is the
@@ -72,9 +70,6 @@ class Scalar {
       programs_.push_back(&p);
     };
     for (const Emitter& e : host.emitters()) emits_ = emits_ || e.*rate_ > 0;
-    if (host.emitters().size() > size_t(kMaxEmitters))
-      throw sf::app::UsageError("the scene has " + std::to_string(host.emitters().size()) + " emitters; at most " +
-                                std::to_string(kMaxEmitters) + " are drawn");
     if (emits_ || !cooling_.empty()) build(emit_, "03_one_pass_smoke/emit.frag");
     build(advect_, "03_one_pass_smoke/advect_scalar.frag");
     if (scheme_ != ScalarScheme::SemiLagrangian) {

@@ -40,6 +40,9 @@ struct Emitter {
   double smoke = 1, temperature = 1, fuel = 0;  // per second, >= 0
   double u = 0, v = 0;                          // domain/s
 };
+// The most emitters a scene may have: the uniform arrays of emit.frag and emit_velocity.frag
+// (readSmokeScene refuses more).
+constexpr int kMaxEmitters = 8;
 
 // What the solver lends its effects, while they are built and while they run.
 class Host {

@@ -119,11 +119,8 @@ void semiLagrangian(const Program& pass, const Field& in, const Field& velocity,
 
 // ---- what wrong answers give, to name the mistake -----------------------------------------
 
+using sf::exercises::kMistakeShare;
 using sf::exercises::Mistake;
-
-// A mistake is recognised when it gives the learner's result in 99 % of the cells: a few cells may
-// differ by rounding where nearest-cell reads jump from one cell to the next.
-constexpr double kMistakeShare = 0.99;
 
 // Cells left out of a comparison (true = not compared).
 using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

@@ -22,6 +22,7 @@ using density_pressure::Grid;
 using density_pressure::Velocity;
 using sf::exercises::append;
 using sf::exercises::CheckResult;
+using sf::exercises::kMistakeShare;
 using sf::exercises::Mistake;
 using sf::gl::Field;
 using sf::gl::Program;
@@ -32,9 +33,6 @@ using sf::gl::Program;
 // every mistake below is off by 1e-2 of the scale or more in most cells.
 constexpr float kRelativeTolerance = 1e-5f;
 float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
-
-// A mistake is recognised when it gives the learner's result in 99 % of the cells.
-constexpr double kMistakeShare = 0.99;
 
 Field upload(const Grid& g) {
   Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32});

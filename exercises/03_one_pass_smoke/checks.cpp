@@ -24,6 +24,7 @@ using one_pass_smoke::OnePassConstants;
 using one_pass_smoke::Velocity;
 using sf::exercises::append;
 using sf::exercises::CheckResult;
+using sf::exercises::kMistakeShare;
 using sf::exercises::Mistake;
 using sf::gl::Field;
 using sf::gl::Program;
@@ -34,9 +35,6 @@ using sf::gl::Program;
 // the field's scale; every mistake below is off by 1e-3 of the scale or more in most cells.
 constexpr float kRelativeTolerance = 1e-5f;
 float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
-
-// A mistake is recognised when it gives the learner's result in 99 % of the cells.
-constexpr double kMistakeShare = 0.99;
 
 std::string format(const char* fmt, double a, double b = 0) {
   char buf[200];
