@@ -1,0 +1,110 @@
+// The splat as a part other solvers hold: particles in, the "splat" sums and the normalised
+// "grid" out, by any of the three methods of splatting.h. Chapter 04's Splatting runs one; chapter
+// 05's liquid runs one each step on its own particles. Everything the methods need (the atomics
+// SSBO, the gather's bins, their programs) is made the first time that method runs, so a run
+// that never switches to atomics never allocates their buffer.
+//
+// Fields (both n x n RGBA at `precision`, Filter::Nearest), as splatting.h names them:
+//   "splat"  the sums: 0 weight sum W, 1 and 2 momentum sum W u and sum W v, 3 density sum m W
+//   "grid"   0 density, 1 u, 2 v, 3 weight; u = v = 0 where the weight is below kWeightGuard
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/params.h"
+#include "app/scene.h"
+#include "gl/context.h"
+#include "gl/field.h"
+#include "gl/particles.h"
+#include "gl/shader.h"
+#include "splatting_cpu.h"
+
+namespace splatting {
+
+// In the order of the `method` parameter's choices (moved here from splatting.h, which includes this).
+enum class Method { Rasterizer, Atomics, Gather };
+const char* name(Method m);
+
+// What the context offers the atomics method.
+struct AtomicsSupport {
+  bool compute = false;      // OpenGL 4.3 compute shaders and SSBOs (else: no atomics or gather method)
+  bool floatAdd = false;     // GL_NV_shader_atomic_float (else: fixed point)
+  std::string why;           // when !compute: the message the program gives
+};
+AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info);
+
+// The splat's own parameters, declared once for chapter 04 and for every chapter that splats:
+// method, quads, atomics, radius, kernel, particles_per_cell (as splatting.h lists them).
+void declareSplatParameters(sf::app::Registry& params);
+
+// How one splat is done (from those parameters, or set by a test).
+struct SplatOptions {
+  Method method = Method::Rasterizer;
+  Kernel kernel = Kernel::Exponential;
+  float radius = 3;         // l, cells
+  float mass = 1;           // m of every particle
+  bool fixedPoint = false;  // atomics: int32 adds (else float atomics)
+  bool geometryQuads = false;  // rasterizer: quads made by the geometry shader (else instanced strips)
+};
+// The options the parameters say now (mass passed in: each chapter says what its mass is); an
+// atomics=float choice where float atomics are missing gives fixed point (the caller's notice).
+SplatOptions splatOptions(const sf::app::Registry& params, const AtomicsSupport& atomics, float mass);
+
+class Splatter {
+ public:
+  Splatter() = default;
+  Splatter(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision precision, const AtomicsSupport& atomics);
+  ~Splatter();
+  Splatter(Splatter&&) noexcept;
+  Splatter& operator=(Splatter&&) noexcept;
+  Splatter(const Splatter&) = delete;
+  Splatter& operator=(const Splatter&) = delete;
+
+  // Sums every particle of the read side of `particles` into "splat" (cleared first). Throws
+  // sf::app::UsageError for a method the context cannot run.
+  void accumulate(const sf::gl::ParticleSet& particles, const SplatOptions& options);
+  // "splat" -> "grid".
+  void normalise();
+  // Both, the one call a solver's "splat" + "normalise" passes make when timed together.
+  void splat(const sf::gl::ParticleSet& particles, const SplatOptions& options) {
+    accumulate(particles, options);
+    normalise();
+  }
+
+  sf::gl::Field& splatField() { return splat_; }
+  sf::gl::Field& gridField() { return grid_; }
+  const sf::gl::Field& gridField() const { return grid_; }
+  Splat readSplat() const;     // "splat" read back
+  GridState readGrid() const;  // "grid" read back
+  int cells() const { return n_; }
+  // GPU memory of what it allocated: the two fields, the atomics SSBO and the gather's buffers.
+  size_t bytes() const;
+  // The programs built so far, for hot reload.
+  std::vector<sf::gl::Program*> programs();
+
+ private:
+  void accumulateRasterizer(const sf::gl::ParticleSet& particles, const SplatOptions& o);
+  void accumulateAtomics(const sf::gl::ParticleSet& particles, const SplatOptions& o);
+  void accumulateGather(const sf::gl::ParticleSet& particles, const SplatOptions& o);
+  void release();
+
+  const sf::gl::ShaderLibrary* shaders_ = nullptr;
+  int n_ = 0;
+  bool compute_ = false;  // the context runs the atomics and gather methods
+  std::string noCompute_; // why not, when it does not
+  sf::gl::Field splat_, grid_;
+  GLuint accumulator_ = 0;
+  GLuint gatherBuffers_[4] = {0, 0, 0, 0};
+  size_t gatherCapacity_ = 0;
+  sf::gl::Program rasterize_, rasterizeGeometry_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
+  sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;
+};
+
+// Particles for the scene's [[shape]]s (chapter 01's shapes): `perCell` in every cell of the
+// n x n grid whose jittered position is inside a shape (seedParticles). A shape reaching outside
+// the unit square fails at its line; more than `limit` particles is a UsageError naming the
+// count, the per-cell number and the resolution.
+Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit);
+
+}  // namespace splatting

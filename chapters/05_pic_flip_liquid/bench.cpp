@@ -1,0 +1,2 @@
+// Placeholder: the benchmark (helper "splatter") replaces this file.
+int main() { return 1; }

@@ -1,0 +1,2 @@
+// Placeholder: the program (helper "core") replaces this file.
+int main() { return 1; }

@@ -1,0 +1,129 @@
+// Chapter 05's solver: the PIC/FLIP liquid of the paper's §3.4 on the GPU. The particles are the
+// liquid; each step they are splatted to a grid (chapter 04's Splatter), the grid takes the
+// forces (the weakly compressible pressure of chapter 02, read as the paper writes it for
+// liquids, and gravity), and the particles take the grid's change back and move through it.
+// pic_flip_cpu.h writes every pass out as its CPU twin.
+//
+// Passes, in order (only those the parameters and effects need are built):
+//   dt limits     reads the grid back (after the last step's splat): max|u| and max rho, the
+//                 advective and acoustic limits; sets the step's dt (timestep = auto)
+//   splat <method> + normalise   chapter 04's Splatter on the particles: grid u^n
+//   forces        u^{n+1} = u^n + dt (-k grad(rho + rho_walls) + g)  (pressure = paper), or
+//                 chapter 02's -grad(P)/rho (pressure = eos); rho_walls only with wall_density
+//   walls         chapter 02's walls.frag on u^{n+1}
+//   jacobi        effect `projection`: chapter 02's divergence, jacobi and project passes
+//   blend         transform feedback over the particles: picFlipBlend (pic_flip_blend.glsl)
+//   move          transform feedback: moveParticle (move_particle.glsl), rk2 | euler
+//   emit          effect `emitter`, only when the scene has [[emitter]]s: new particles appended
+//
+// Effects (app/effects.h), in this order:
+//   wall_density  (on by default) rho_walls, the density the walls stand in for (pic_flip_cpu.h):
+//                 off, a liquid at rest is sucked into the walls; costs one texture, made once
+//   projection    (off) `jacobi` iterations of chapter 02's projection after the forces, air
+//                 included: the paper's right-most figure
+//   emitter       (on by default) the scene's [[emitter]]s pour particles until the buffer
+//                 (max_particles) is full; with no [[emitter]] in the scene it builds nothing
+//
+// Fields: the Splatter's "splat" and "grid"; "velocity new" (2 channels, u^{n+1}, ping-pong for
+// walls); "wall density" (wall_density only); chapter 02's "divergence", "phi" (projection only);
+// "speed" and "surface" (only once display needs them). Particle set "particles" (position,
+// velocity), capacity = the seeded count, or max_particles when the scene has emitters.
+//
+// Scenes (scenes/*.toml): chapter 01's [[shape]]s (box, disk, ...) seed the liquid, with
+// optional u, v (domain/s) for the particles seeded in that shape; [[emitter]] x, y, radius, u,
+// v, rate (pic_flip::Emitter). A shape reaching outside the box fails at its line (exit 2).
+//
+// Dumps (--dump): "density", "u", "v", "weight" (the splat's grid, [y, x]), "u_new", "v_new"
+// (u^{n+1}), "particles_x", "particles_u" ([N, 2]: domain units, domain/s).
+// Stats columns after the common ones (Diagnostics::extra):
+//   particles, particles_in_domain, particles_per_cell_max
+//   rho0                   the rest density in use (initial: measured from the first splat)
+//   sound_speed            c at rho0 (pic_flip::soundSpeed), domain/s
+//   dt_acoustic, dt_advective   chapter 02's limits, s
+//   particle_kinetic_energy, potential_energy   1/2 m sum |u_p|^2, m g sum y_p
+//   front_x                surgeFront(particles, kFrontBand), domain units
+// mass = sum rho dx^2 of the splat (rho_walls not counted): the particles' mass the grid sees.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/simulation.h"
+#include "gl/field.h"
+#include "gl/particles.h"
+#include "pic_flip_cpu.h"
+#include "splatter.h"
+
+namespace pic_flip {
+
+// The chapter's parameters, declared once for the panel, --set, scenes and --list-params:
+//   chapter 04's splat parameters (declareSplatParameters; particles_per_cell default 1, scenes
+//   set 4 or 8), resolution (16-1024, rebuilds), precision (rebuilds), pressure (paper|eos),
+//   k, gamma, pressure_clamp (eos only), rest_density (initial|manual), rho0 (manual),
+//   gravity (domain/s^2), timestep (auto|manual), dt, safety, r (0..1), integrator (rk2|euler),
+//   max_particles (the buffer when the scene pours, rebuilds), display (particles|density|
+//   surface|speed), surface_threshold, colormap, display_max, brush_radius.
+void declareParameters(sf::app::Registry& params);
+std::vector<sf::app::EffectSpec> effects();
+
+// The band surgeFront looks in for the stats column front_x: a quarter of the dam break's a = 0.25.
+constexpr double kFrontBand = 0.0625;
+
+class PicFlip final : public sf::app::Simulation {
+ public:
+  // Throws sf::app::UsageError for a shape outside the box, more particles than the buffer,
+  // a manual dt <= 0, or a splat method the context lacks.
+  explicit PicFlip(const sf::app::Setup& setup);
+  ~PicFlip() override;
+
+  void step() override;
+  double dt() const override { return stepDt_; }
+  double dx() const override { return 1.0 / n_; }
+  int width() const override { return n_; }
+  int height() const override { return n_; }
+  void draw() override;
+  sf::gl::PassList& passes() override { return passes_; }
+  std::vector<sf::cpu::NamedArray> fields() override;
+  sf::cpu::Diagnostics diagnose() override;
+  void paint(const sf::app::Brush& brush) override;  // drag pushes the particles under the brush
+  std::string mouseHelp() const override { return "left-drag pushes the liquid"; }
+  std::string reloadShaders() override;
+  // "65160 particles on 256^2, splat rasterizer, r = 0.05, c = 14.1 domain/s, dt = auto 1.4e-4 s";
+  // with an emitter that filled the buffer: "...; the emitter stopped at step 812 (t = 0.11 s):
+  // the particle buffer (max_particles 131072) is full".
+  std::string status() const override;
+
+  // For tests and the benchmark.
+  sf::gl::ParticleSet& particles() { return particles_; }
+  void setParticles(const Points& positions, const Points& velocities);  // within capacity
+  splatting::Splatter& splatter() { return splatter_; }
+  GridState readGrid() const;      // the splat's grid of this step (u^n)
+  Velocity readNewVelocity() const;  // u^{n+1} of this step (walls and projection applied)
+  Grid wallDensity() const;        // rho_walls as uploaded (zero when wall_density is off)
+  float mass() const;              // liquidMass for the parameters now
+  float restDensity() const { return rho0_; }
+  Forces forces() const;           // as the parameters say now
+  double time() const { return time_; }
+  long stepsTaken() const { return steps_; }
+  bool emitterFull() const { return fullAtStep_ >= 0; }
+  size_t textureBytes() const;
+
+ private:
+  // ... the implementation's (pic_flip.cpp)
+  const sf::app::Registry& params_;
+  const sf::gl::ShaderLibrary& shaders_;
+  int n_;
+  double time_ = 0, stepDt_ = 0;
+  long steps_ = 0;
+  long fullAtStep_ = -1;
+  float rho0_ = 1;
+  sf::gl::ParticleSet particles_;
+  splatting::Splatter splatter_;
+  sf::gl::PassList passes_;
+};
+
+// For main.cpp and the tests: the chapter as the framework runs it.
+sf::app::Chapter chapter();
+
+}  // namespace pic_flip

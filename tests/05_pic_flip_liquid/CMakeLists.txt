@@ -1,0 +1,9 @@
+# Chapter 05's tests (label ch05). Each part of the chapter appends its own lines in its section.
+
+# ---- twin: the CPU twins against independent answers (no GL) ----
+
+# ---- core: GPU passes against their CPU twins, the program's bad input ----
+
+# ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
+
+# ---- splatter: the benchmark's quick run ----
