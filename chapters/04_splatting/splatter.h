@@ -92,6 +92,7 @@ class Splatter {
   const sf::gl::ShaderLibrary* shaders_ = nullptr;
   int n_ = 0;
   bool compute_ = false;  // the context runs the atomics and gather methods
+  bool floatAdd_ = false; // and float atomics (else only fixed point)
   std::string noCompute_; // why not, when it does not
   sf::gl::Field splat_, grid_;
   GLuint accumulator_ = 0;

@@ -33,6 +33,7 @@
 #include "flows.h"  // chapter 01's flows and their velocity pass
 #include "gl/field.h"
 #include "gl/particles.h"
+#include "splatter.h"  // the splat itself, its methods and parameters
 #include "splatting_cpu.h"
 
 namespace splatting {
@@ -45,28 +46,16 @@ namespace splatting {
 //   (particles|density|velocity), colormap, display_max.
 void declareParameters(sf::app::Registry& params);
 
-// In the order of the `method` parameter's choices.
-enum class Method { Rasterizer, Atomics, Gather };
-const char* name(Method m);
-
 // The most particles a run may have: buffers of 2 x 2 x 2 floats a particle (both sides of
 // position and velocity) are 64 MiB at this count. A scene that seeds more is bad input.
 constexpr size_t kMaxParticles = size_t(1) << 21;  // 2,097,152
-
-// What the context offers the atomics method.
-struct AtomicsSupport {
-  bool compute = false;      // OpenGL 4.3 compute shaders and SSBOs (else: no atomics or gather method)
-  bool floatAdd = false;     // GL_NV_shader_atomic_float (else: fixed point)
-  std::string why;           // when !compute: the message the program gives
-};
-AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info);
 
 class Splatting final : public sf::app::Simulation {
  public:
   // Throws sf::app::UsageError for a shape outside the domain, more than kMaxParticles
   // particles, or method=atomics|gather (atomics=float) where the context lacks it.
   explicit Splatting(const sf::app::Setup& setup);
-  ~Splatting() override;  // the atomics accumulator
+  ~Splatting() override;
 
   void step() override;
   double dt() const override;
@@ -96,8 +85,8 @@ class Splatting final : public sf::app::Simulation {
   void splat(Method method);
   Splat readSplat() const;      // the "splat" field read back (its channels as named above)
   GridState readGrid() const;   // the "grid" field read back
-  sf::gl::Field& splatField() { return splat_; }
-  sf::gl::Field& gridField() { return grid_; }
+  sf::gl::Field& splatField() { return splatter_.splatField(); }
+  sf::gl::Field& gridField() { return splatter_.gridField(); }
   sf::gl::Field& velocityField() { return velocity_; }   // the flow the last move used (motion=flow)
   Method method() const { return method_; }              // what step() splats with
   const AtomicsSupport& atomics() const { return atomics_; }
@@ -110,10 +99,7 @@ class Splatting final : public sf::app::Simulation {
 
  private:
   void buildPasses();  // from method_ and motion_
-  void accumulateRasterizer();
-  void accumulateAtomics();
-  void accumulateGather();
-  void normalisePass();
+  SplatOptions options(Method m) const;  // the splat parameters as set now, with method m
   void fillVelocity(double t);
 
   const sf::app::Registry& params_;
@@ -127,16 +113,12 @@ class Splatting final : public sf::app::Simulation {
   double stepDt_ = 0;
 
   sf::gl::ParticleSet particles_;
-  sf::gl::Field velocity_, splat_, grid_, speed_;
-  GLuint accumulator_ = 0;  // the atomics method's SSBO: 4 x n x n floats or int32s
-  // The gather method's SSBOs (gather.glsl): counts, offsets, each particle's bin, the sorted indices.
-  GLuint gatherBuffers_[4] = {0, 0, 0, 0};
-  size_t gatherCapacity_ = 0;  // particles the last two hold
+  Splatter splatter_;  // "splat" and "grid", and the methods' buffers and programs
+  sf::gl::Field velocity_, speed_;
   // Built when first needed: a live switch of method or motion builds the programs it needs then.
-  sf::gl::Program velocityPass_, move_, push_, rasterize_, rasterizeGeometry_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
-  sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;
+  sf::gl::Program velocityPass_, move_, push_;
   sf::gl::Program display_, points_, speedPass_;
-  std::vector<sf::gl::Program*> programs_;  // the ones built
+  std::vector<sf::gl::Program*> programs_;  // the ones built here (the splatter lists its own)
   sf::gl::PassList passes_;
   advection::FlowSpec filledFlow_;
   double filledTime_ = -1;

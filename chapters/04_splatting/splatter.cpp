@@ -1,0 +1,280 @@
+#include "splatter.h"
+
+#include <cstdio>
+#include <map>
+#include <utility>
+
+#include "app/errors.h"
+#include "gl/pass.h"  // drawFullscreen, dispatchCompute
+#include "shapes.h"  // chapter 01's scene shapes
+
+namespace splatting {
+
+using sf::app::UsageError;
+using sf::gl::Field;
+using sf::gl::Program;
+
+const char* name(Method m) {
+  switch (m) {
+    case Method::Rasterizer: return "rasterizer";
+    case Method::Atomics: return "atomics";
+    case Method::Gather: return "gather";
+  }
+  return "?";
+}
+
+AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info) {
+  AtomicsSupport a;
+  a.compute = info.hasCompute();
+  a.floatAdd = a.compute && epoxy_has_gl_extension("GL_NV_shader_atomic_float");
+  if (!a.compute) a.why = "the atomics and gather methods need OpenGL 4.3 compute shaders; this context has " + info.version;
+  return a;
+}
+
+void declareSplatParameters(sf::app::Registry& p) {
+  p.addChoice("method", "rasterizer", {"rasterizer", "atomics", "gather"},
+              "rasterizer: quads and additive blending (GL 4.1, the paper's); atomics: compute with atomicAdd (GL 4.3); "
+              "gather: bin by cell, each cell sums its neighbours (GL 4.3, deterministic)");
+  p.addChoice("quads", "instanced", {"instanced", "geometry"},
+              "how the rasterizer makes each particle's quad: instanced 4-vertex strips, or a geometry shader (the paper's)");
+  p.addChoice("atomics", "auto", {"auto", "float", "fixed"},
+              "the atomics method's adds: float (GL_NV_shader_atomic_float), fixed (int32, 1/65536 steps), auto: float where there");
+  p.addFloat("radius", 3, 1, 6, "cells", "l: the splat radius; each particle reaches the cells whose centres are nearer than l");
+  p.addChoice("kernel", "exponential", {"exponential", "cubic"},
+              "W(r, l): the paper's (e^(1 - r/l) - 1)/(e - 1), or the cubic B-spline; both 1 at r = 0 and 0 from r = l");
+  p.addInt("particles_per_cell", 1, 1, 16, "", "particles seeded in each cell of the scene's shapes, jittered within the cell").rebuilds();
+}
+
+SplatOptions splatOptions(const sf::app::Registry& params, const AtomicsSupport& atomics, float mass) {
+  SplatOptions o;
+  o.method = Method(params.i("method"));
+  o.kernel = Kernel(params.i("kernel"));
+  o.radius = params.f("radius");
+  o.mass = mass;
+  // atomics=float where float atomics are missing adds in fixed point (the caller says so).
+  o.fixedPoint = params.choice("atomics") == "fixed" || !atomics.floatAdd;
+  o.geometryQuads = params.choice("quads") == "geometry";
+  return o;
+}
+
+Splatter::Splatter(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision precision, const AtomicsSupport& atomics)
+    : shaders_(&shaders), n_(n), compute_(atomics.compute), floatAdd_(atomics.floatAdd), noCompute_(atomics.why) {
+  splat_ = Field({n_, n_, 1, 4, precision, sf::gl::Filter::Nearest, "splat"});
+  grid_ = Field({n_, n_, 1, 4, precision, sf::gl::Filter::Nearest, "grid"});
+  normalise_ = Program::fullscreen(shaders, "04_splatting/normalise.frag", {{"WEIGHT_GUARD", std::to_string(kWeightGuard)}});
+}
+
+Splatter::~Splatter() { release(); }
+
+void Splatter::release() {
+  if (accumulator_) glDeleteBuffers(1, &accumulator_);
+  if (gatherBuffers_[0]) glDeleteBuffers(4, gatherBuffers_);
+  accumulator_ = 0;
+  for (GLuint& b : gatherBuffers_) b = 0;
+  gatherCapacity_ = 0;
+}
+
+Splatter::Splatter(Splatter&& o) noexcept { *this = std::move(o); }
+
+Splatter& Splatter::operator=(Splatter&& o) noexcept {
+  if (this == &o) return *this;
+  release();
+  shaders_ = o.shaders_;
+  n_ = o.n_;
+  compute_ = o.compute_;
+  floatAdd_ = o.floatAdd_;
+  noCompute_ = std::move(o.noCompute_);
+  splat_ = std::move(o.splat_);
+  grid_ = std::move(o.grid_);
+  // The buffers change hands: `o` must not delete them.
+  accumulator_ = std::exchange(o.accumulator_, 0);
+  for (int k = 0; k < 4; ++k) gatherBuffers_[k] = std::exchange(o.gatherBuffers_[k], 0);
+  gatherCapacity_ = std::exchange(o.gatherCapacity_, 0);
+  Program* mine[] = {&rasterize_, &rasterizeGeometry_, &atomicFloat_, &atomicFixed_, &resolveFloat_, &resolveFixed_, &normalise_,
+                     &gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_};
+  Program* theirs[] = {&o.rasterize_, &o.rasterizeGeometry_, &o.atomicFloat_, &o.atomicFixed_, &o.resolveFloat_, &o.resolveFixed_,
+                       &o.normalise_, &o.gatherCount_, &o.gatherScan_, &o.gatherScatter_, &o.gatherOrder_, &o.gatherSum_};
+  for (int k = 0; k < 12; ++k) *mine[k] = std::move(*theirs[k]);
+  return *this;
+}
+
+void Splatter::accumulate(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  if (o.method != Method::Rasterizer && !compute_) throw UsageError(std::string("method=") + name(o.method) + ": " + noCompute_);
+  if (o.method == Method::Atomics && !o.fixedPoint && !floatAdd_)
+    throw UsageError("atomics=float: this context lacks GL_NV_shader_atomic_float; use atomics=fixed or auto");
+  if (o.method == Method::Rasterizer) accumulateRasterizer(particles, o);
+  if (o.method == Method::Atomics) accumulateAtomics(particles, o);
+  if (o.method == Method::Gather) accumulateGather(particles, o);
+}
+
+void Splatter::accumulateRasterizer(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  Program& rasterize = o.geometryQuads ? rasterizeGeometry_ : rasterize_;
+  if (!rasterize.id())
+    rasterize = o.geometryQuads
+                    ? Program(*shaders_, {"04_splatting/splat.vert", "04_splatting/splat.frag", "04_splatting/splat.geom", "", {}, {}})
+                    : Program(*shaders_, {"04_splatting/splat_quad.vert", "04_splatting/splat.frag", "", "", {}, {}});
+  splat_.bindAsTarget();
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);  // every fragment adds: the sum over particles
+  rasterize.use();
+  rasterize.set("u_cells", float(n_));
+  rasterize.set("u_radius", o.radius);
+  rasterize.set("u_mass", o.mass);
+  rasterize.set("u_kernel", int(o.kernel));
+  if (o.geometryQuads) particles.drawPoints();  // splat.geom makes each point a quad
+  else particles.drawQuads();
+  glDisable(GL_BLEND);
+}
+
+void Splatter::accumulateAtomics(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  const bool fixed = o.fixedPoint;
+  Program& add = fixed ? atomicFixed_ : atomicFloat_;
+  Program& resolve = fixed ? resolveFixed_ : resolveFloat_;
+  if (!add.id()) {
+    std::map<std::string, std::string> defines = {{"FIXED_POINT", fixed ? "1" : "0"}, {"FIXED_SCALE", "65536.0"}};
+    add = Program::compute(*shaders_, "04_splatting/splat_atomics.comp", defines);
+    defines["IMAGE_FORMAT"] = splat_.spec().precision == sf::gl::Precision::F16 ? "rgba16f" : "rgba32f";
+    resolve = Program::compute(*shaders_, "04_splatting/resolve.comp", defines);
+  }
+  if (!accumulator_) {  // 4 x n x n floats or int32s
+    glGenBuffers(1, &accumulator_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(4) * n_ * n_ * 4), nullptr, GL_DYNAMIC_COPY);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_);
+  const GLuint zero = 0;  // 0.0f and int 0 have the same bits
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  particles.bindStorage(0);  // position 0, velocity 1 (the write side, 2 and 3, unused)
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, accumulator_);
+  add.use();
+  add.set("u_count", int(particles.size()));
+  add.set("u_cells", n_);
+  add.set("u_radius", o.radius);
+  add.set("u_kernel", int(o.kernel));
+  sf::gl::dispatchCompute(int(particles.size()), 1, 1, 64);
+  resolve.use();
+  resolve.set("u_cells", n_);
+  resolve.set("u_mass", o.mass);
+  splat_.bindImage(0, GL_WRITE_ONLY);
+  sf::gl::dispatchCompute(n_, n_, 1, 8, 8);
+}
+
+void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  if (!gatherSum_.id()) {
+    const std::map<std::string, std::string> defines = {
+        {"IMAGE_FORMAT", splat_.spec().precision == sf::gl::Precision::F16 ? "rgba16f" : "rgba32f"}};
+    Program* built[] = {&gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_};
+    const char* files[] = {"count", "scan", "scatter", "order", "sum"};
+    for (int k = 0; k < 5; ++k) *built[k] = Program::compute(*shaders_, std::string("04_splatting/gather_") + files[k] + ".comp", defines);
+  }
+  // gather.glsl's SSBOs: counts, offsets, each particle's bin, the sorted indices.
+  const size_t cells = size_t(n_) * n_;
+  if (!gatherBuffers_[0]) {
+    glGenBuffers(4, gatherBuffers_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(cells * 4), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[1]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr((cells + 1) * 4), nullptr, GL_DYNAMIC_COPY);
+  }
+  if (gatherCapacity_ < particles.capacity()) {
+    gatherCapacity_ = particles.capacity();
+    for (int k : {2, 3}) {
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k]);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(gatherCapacity_ * 4), nullptr, GL_DYNAMIC_COPY);
+    }
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+  const GLuint zero = 0;
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  particles.bindStorage(0);
+  for (int k = 0; k < 4; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[k]);
+  const int count = int(particles.size());
+  auto run = [&](Program& p, int width, int height, int local) {
+    p.use();
+    p.set("u_count", count);
+    p.set("u_cells", n_);
+    sf::gl::dispatchCompute(width, height, 1, local, local == 8 ? 8 : 1);
+  };
+  run(gatherCount_, count, 1, 64);
+  run(gatherScan_, 256, 1, 256);  // one work group
+  run(gatherScatter_, count, 1, 64);
+  run(gatherOrder_, n_, n_, 8);
+  gatherSum_.use();
+  gatherSum_.set("u_radius", o.radius);
+  gatherSum_.set("u_mass", o.mass);
+  gatherSum_.set("u_kernel", int(o.kernel));
+  splat_.bindImage(0, GL_WRITE_ONLY);
+  run(gatherSum_, n_, n_, 8);
+}
+
+void Splatter::normalise() {
+  normalise_.use();
+  normalise_.texture("u_splat", 0, splat_.texture());
+  sf::gl::drawFullscreen(grid_);
+}
+
+namespace {
+// The four channels of a 2D RGBA field, in the order the header gives them.
+std::vector<Grid> channelsOf(const Field& f) { return sf::cpu::splitChannels(f.download(), f.width(), f.height(), 4); }
+}  // namespace
+
+Splat Splatter::readSplat() const {
+  const auto c = channelsOf(splat_);
+  return {c[0], c[1], c[2], c[3]};
+}
+
+GridState Splatter::readGrid() const {
+  const auto c = channelsOf(grid_);
+  return {c[0], c[1], c[2], c[3]};
+}
+
+size_t Splatter::bytes() const {
+  const size_t cells = size_t(n_) * n_;
+  return splat_.bytes() + grid_.bytes() + (accumulator_ ? 16 * cells : 0) +
+         (gatherBuffers_[0] ? 4 * (2 * cells + 1) + 8 * gatherCapacity_ : 0);
+}
+
+std::vector<Program*> Splatter::programs() {
+  std::vector<Program*> built;
+  for (Program* p : {&rasterize_, &rasterizeGeometry_, &atomicFloat_, &atomicFixed_, &resolveFloat_, &resolveFixed_, &normalise_,
+                     &gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_})
+    if (p->id()) built.push_back(p);
+  return built;
+}
+
+namespace {
+
+// A scene shape must lie in the unit square: the particles seeded in it start on the grid.
+void checkShapesInDomain(const sf::app::Scene& scene, const std::vector<advection::Shape>& shapes) {
+  const toml::array* list = scene.table().get("shape") ? scene.table().get("shape")->as_array() : nullptr;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    const advection::Shape& s = shapes[k];
+    const bool box = s.kind == advection::Shape::Box;
+    const double hx = box ? s.width / 2 : s.radius, hy = box ? s.height / 2 : s.radius;
+    const double eps = 1e-9;
+    if (s.x - hx >= -eps && s.x + hx <= 1 + eps && s.y - hy >= -eps && s.y + hy <= 1 + eps) continue;
+    char what[240];
+    std::snprintf(what, sizeof what, "shape %zu reaches outside the domain [0, 1] x [0, 1] (x from %g to %g, y from %g to %g): "
+                  "its particles would start off the grid", k + 1, s.x - hx, s.x + hx, s.y - hy, s.y + hy);
+    if (list && k < list->size()) scene.fail(*list->get(k), what);
+    throw UsageError(what);
+  }
+}
+
+}  // namespace
+
+Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit) {
+  const std::vector<advection::Shape> shapes = advection::readShapes(scene);
+  checkShapesInDomain(scene, shapes);
+  const Points x = seedParticles([&](double px, double py) { return advection::dyeAt(shapes, px, py) > 0; }, n, perCell, seed, limit);
+  if (size_t(x.rows()) > limit)
+    throw UsageError("the scene's shapes hold more than " + std::to_string(limit) + " particles (the buffer limit) at " +
+                     std::to_string(perCell) + " per cell on " + std::to_string(n) + "^2: lower particles_per_cell or resolution");
+  return x;
+}
+
+}  // namespace splatting
