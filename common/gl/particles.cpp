@@ -123,6 +123,36 @@ void ParticleSet::upload(int q, const cpu::Points& values) {
   checkError("ParticleSet::upload");
 }
 
+void ParticleSet::append(const cpu::Points& positions, const cpu::Points& velocities) {
+  const size_t n = size_t(positions.rows());
+  const int d = spec_.dimensions;
+  if (positions.cols() != d || velocities.cols() != d || size_t(velocities.rows()) != n)
+    throw std::invalid_argument("ParticleSet::append: positions and velocities must both be N x " + std::to_string(d) + ", got " +
+                                std::to_string(positions.rows()) + " x " + std::to_string(positions.cols()) + " and " +
+                                std::to_string(velocities.rows()) + " x " + std::to_string(velocities.cols()));
+  if (n > spec_.capacity - size_)  // size_ <= capacity always: no wrap
+    throw std::invalid_argument("particle set '" + spec_.name + "': appending " + std::to_string(n) + " particles to " +
+                                std::to_string(size_) + " passes its capacity " + std::to_string(spec_.capacity));
+  if (n == 0) return;
+  // Quantity q of particle i starts at float i * components(q): the new ones start at size_.
+  auto write = [&](int q, const float* values) {
+    const size_t c = size_t(components(q));
+    glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(size_ * c * sizeof(float)), GLsizeiptr(n * c * sizeof(float)), values);
+  };
+  write(0, positions.data());
+  write(1, velocities.data());
+  for (int q = 2; q < quantityCount(); ++q) {
+    // An update() copies the quantities it does not write over only size_ particles, so the
+    // slots past size_ may hold an older particle's values: the new ones start from zero.
+    const std::vector<float> zeros(n * size_t(components(q)), 0.0f);
+    write(q, zeros.data());
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  checkError("ParticleSet::append");
+  size_ += n;
+}
+
 cpu::Points ParticleSet::download(int q) const {
   cpu::Points out(Eigen::Index(size_), components(q));
   // A compute pass's storage writes reach a read-back only after a barrier (GL 4.2 and later).

@@ -64,6 +64,11 @@ class ParticleSet {
               const std::vector<const cpu::Points*>& attributes = {});
   // One quantity of the read side; `values` must have size() rows.
   void upload(int quantity, const cpu::Points& values);
+  // Adds N = positions.rows() particles after the size() in use, on the read side (an emitter's
+  // new particles): positions and velocities N x dimensions, their attributes zero; size() += N.
+  // The particles already there are not touched. Throws std::invalid_argument for a wrong shape
+  // or when size() + N would pass capacity(), before writing anything: a full set stays as it is.
+  void append(const cpu::Points& positions, const cpu::Points& velocities);
   // The read side of one quantity: size() x components(quantity).
   cpu::Points download(int quantity) const;
   cpu::Points positions() const { return download(0); }

@@ -182,3 +182,77 @@ TEST(Particles, ComputeSeesTheStorageLayoutOfTheHeader) {
   }
   checkError("particle storage test");
 }
+
+TEST(Particles, AppendAddsAfterTheOnesInUseAndLeavesThemAlone) {
+  sf::test::context();
+  ParticleSet set({40, 2, {{"mass", 1}}, "test"});
+  // First fill 30 slots with masses, then shrink to 20: slots 20..29 hold stale masses that
+  // the appended particles must not inherit (their attributes are zero).
+  const Points stale = randomPoints(30, 1, 10) + 1.0f;
+  set.upload(randomPoints(30, 2, 8), randomPoints(30, 2, 9), {&stale});
+  const Points x = randomPoints(20, 2, 11), u = randomPoints(20, 2, 12), m = randomPoints(20, 1, 13) + 1.0f;
+  set.upload(x, u, {&m});
+  const Points xa = randomPoints(15, 2, 14), ua = randomPoints(15, 2, 15);
+  set.append(xa, ua);
+  ASSERT_EQ(set.size(), 35u);
+  const Points x2 = set.positions(), u2 = set.velocities(), m2 = set.download(2);
+  ASSERT_EQ(x2.rows(), 35);
+  // No arithmetic on the way: bit for bit.
+  EXPECT_TRUE((x2.topRows(20) == x).all()) << "the particles already there are intact";
+  EXPECT_TRUE((u2.topRows(20) == u).all());
+  EXPECT_TRUE((m2.topRows(20) == m).all());
+  EXPECT_TRUE((x2.bottomRows(15) == xa).all()) << "the new ones follow them, in order";
+  EXPECT_TRUE((u2.bottomRows(15) == ua).all());
+  EXPECT_TRUE((m2.bottomRows(15) == 0.0f).all()) << "a new particle's attributes are zero";
+  checkError("particle append test");
+}
+
+TEST(Particles, AppendWritesTheReadSideAfterAnUpdate) {
+  sf::test::context();
+  ProgramSources src;
+  src.vertex = "particles_step.vert";
+  src.feedback = {"newPosition", "newVelocity"};
+  Program step(testShaders(), src);
+  ParticleSet set({16, 2, {}, "test"});
+  set.upload(randomPoints(6, 2, 16), randomPoints(6, 2, 17));
+  step.use();
+  step.set("u_dt", 0.5f);
+  set.update(step);  // the read side is now the other buffers
+  const Points moved = set.positions();
+  const Points xa = randomPoints(4, 2, 18), ua = randomPoints(4, 2, 19);
+  set.append(xa, ua);
+  ASSERT_EQ(set.size(), 10u);
+  EXPECT_TRUE((set.positions().topRows(6) == moved).all());
+  EXPECT_TRUE((set.positions().bottomRows(4) == xa).all()) << "appended where the next pass reads";
+  // The next update moves all ten, the appended ones included.
+  set.update(step);
+  const Points x3 = set.positions();
+  for (int p = 0; p < 4; ++p) {
+    // One float multiply-add of values below 1.5: within 1e-6.
+    EXPECT_NEAR(x3(6 + p, 0), xa(p, 0) + 0.5f * ua(p, 0), 1e-6f) << p;
+    EXPECT_NEAR(x3(6 + p, 1), xa(p, 1) + 0.5f * ua(p, 1), 1e-6f) << p;
+  }
+  checkError("particle append after update test");
+}
+
+TEST(Particles, AppendBeyondCapacityThrowsAndWritesNothing) {
+  sf::test::context();
+  ParticleSet set({10, 2, {}, "test"});
+  const Points x = randomPoints(8, 2, 20), u = randomPoints(8, 2, 21);
+  set.upload(x, u);
+  EXPECT_THROW(set.append(randomPoints(3, 2, 22), randomPoints(3, 2, 23)), std::invalid_argument);
+  EXPECT_EQ(set.size(), 8u) << "a refused append leaves the count";
+  EXPECT_THROW(set.append(randomPoints(2, 2, 24), randomPoints(3, 2, 25)), std::invalid_argument) << "counts differ";
+  EXPECT_THROW(set.append(randomPoints(2, 3, 24), randomPoints(2, 3, 25)), std::invalid_argument) << "3 components in 2D";
+  EXPECT_EQ(set.size(), 8u);
+  set.append(Points(0, 2), Points(0, 2));  // nothing to add: fine
+  const Points xa = randomPoints(2, 2, 26), ua = randomPoints(2, 2, 27);
+  set.append(xa, ua);  // exactly to the capacity
+  EXPECT_EQ(set.size(), 10u);
+  EXPECT_THROW(set.append(randomPoints(1, 2, 28), randomPoints(1, 2, 29)), std::invalid_argument) << "a full set takes no more";
+  EXPECT_EQ(set.size(), 10u);
+  const Points x2 = set.positions();
+  EXPECT_TRUE((x2.topRows(8) == x).all());
+  EXPECT_TRUE((x2.bottomRows(2) == xa).all()) << "the refused appends wrote nothing";
+  checkError("particle append capacity test");
+}
