@@ -1,2 +1,583 @@
 #include "pic_flip.h"
-// Placeholder: the GPU solver (helper "core") replaces this file.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "app/errors.h"
+#include "density_pressure.h"  // chapter 02: readList, checkInside
+
+namespace pic_flip {
+
+using sf::app::UsageError;
+using sf::gl::Field;
+using sf::gl::Program;
+
+// The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
+enum Stage : int {
+  Limits,      // dt limits
+  Splat,       // splat <method>, normalise
+  ForceStage,  // forces, walls
+  Projection,  // the projection effect's divergence, jacobi, project
+  Particles,   // blend, move
+  EmitStage,   // the emitter effect's emit
+  kStages
+};
+
+void declareParameters(sf::app::Registry& p) {
+  splatting::declareSplatParameters(p);
+  p.addInt("resolution", 256, 16, 1024, "cells", "grid cells across the unit square (the paper's liquid: 256)").rebuilds();
+  p.addChoice("precision", "fp32", {"fp32", "fp16"}, "the grids' storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
+  p.addChoice("pressure", "paper", {"paper", "eos"},
+              "paper: a = -k grad(rho + rho_walls) (the paper's liquid); eos: chapter 02's -grad(P)/rho, P = k((rho/rho0)^gamma - 1)");
+  p.addFloat("k", 200, 1e-3, 1e5, "(domain/s)^2",
+             "stiffness; the paper's form has the sound speed c = sqrt(k rho) (200: c ~ 14 domain/s at rho 1)");
+  p.addChoice("gamma", "1", {"1", "3", "5", "7"}, "eos only: the exponent of P = k((rho/rho0)^gamma - 1)");
+  p.addBool("pressure_clamp", false, "eos only: P = max(P, 0), thin liquid does not pull");
+  p.addChoice("rest_density", "initial", {"initial", "manual"},
+              "rho0: initial measures it from the first splat (the liquid as seeded), manual takes the rho0 parameter")
+      .rebuilds();
+  p.addFloat("rho0", 1, 1e-3, 1e3, "density", "the rest density when rest_density = manual (a uniform fill splats 1)");
+  p.addFloat("gravity", 9.81, -100, 100, "domain/s^2", "downward acceleration (the domain is 1 m across: 9.81 is Earth's)");
+  p.addChoice("timestep", "auto", {"auto", "manual"}, "auto: dt = safety x min(dx/c, dx/max|u|), chapter 02's limits");
+  p.addFloat("dt", 1e-4, 0, 1, "s", "the time step when timestep = manual (must be > 0)");
+  p.addFloat("safety", 0.5, 0.01, 1, "", "dt = auto takes this fraction of the smallest limit");
+  p.addFloat("r", 0.05, 0, 1, "", "PIC share of the blend: 1 pure PIC (smooth, loses energy), 0 pure FLIP; the paper's liquid 0.05");
+  p.addChoice("integrator", "rk2", {"rk2", "euler"}, "the particles' move through u^{n+1}: the midpoint rule or one Euler step");
+  p.addInt("max_particles", 131072, 1, 1 << 21, "particles",
+           "the particle buffer: the most a scene may seed, and what an emitter fills before it stops")
+      .rebuilds();
+  p.addChoice("display", "particles", {"particles", "density", "surface", "speed"},
+              "what is drawn: the particles coloured by speed, the splatted density, the liquid's surface, the grid's speed");
+  p.addFloat("surface_threshold", 0.5, 0.01, 10, "", "surface display: the density (units of a uniform fill) that is liquid");
+  p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
+  p.addFloat("display_max", 3, 1e-3, 100, "", "the top of the colormap: speed in domain/s, density in units of a uniform fill");
+  p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush that pushes the liquid");
+}
+
+namespace {
+
+void declareProjection(sf::app::Registry& p) {
+  p.addInt("jacobi", 20, 1, 200, "iterations", "Jacobi iterations of chapter 02's projection of u^{n+1}, air included").rebuilds();
+}
+
+// The scene's [[emitter]]s: a centre outside the box, or a disk reaching past a wall (its
+// particles would start off the grid), fails at its line; so does a negative rate.
+std::vector<Emitter> readEmitters(const sf::app::Scene& scene) {
+  if (scene.empty()) return {};
+  return density_pressure::readList<Emitter>(scene, "emitter", [&](const toml::table& t) {
+    scene.checkKeys(t, {"x", "y", "radius", "u", "v", "rate"});
+    Emitter e;
+    e.x = scene.number(t, "x", e.x), e.y = scene.number(t, "y", e.y);
+    e.radius = scene.positive(t, "radius", e.radius);
+    e.u = scene.number(t, "u", e.u), e.v = scene.number(t, "v", e.v);
+    e.rate = scene.number(t, "rate", e.rate);
+    density_pressure::checkInside(scene, t, "emitter", e.x, e.y);
+    if (e.x - e.radius < 0 || e.x + e.radius > 1 || e.y - e.radius < 0 || e.y + e.radius > 1) {
+      std::ostringstream m;
+      m << "emitter disk (centre (" << e.x << ", " << e.y << "), radius " << e.radius
+        << ") reaches outside the box [0, 1] x [0, 1]: its particles would start off the grid";
+      scene.fail(t.get("radius") ? *t.get("radius") : static_cast<const toml::node&>(t), m.str());
+    }
+    if (e.rate < 0) scene.fail(*t.get("rate"), "emitter rate must be >= 0 particles per second");
+    return e;
+  });
+}
+
+std::string seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, std::isinf(s) ? "inf" : "%.3g s", s);
+  return b;
+}
+
+}  // namespace
+
+std::vector<sf::app::EffectSpec> effects() {
+  return {
+      {"wall_density", "rho_walls: the density the walls stand in for, so the liquid is not sucked into them (a texture, made once)",
+       {}, true, nullptr},
+      {"projection", "`jacobi` iterations of chapter 02's projection after the forces, air included (3 passes, jacobi draws)", {},
+       false, declareProjection},
+      {"emitter", "the scene's [[emitter]]s pour particles until the buffer (max_particles) is full (builds nothing without one)",
+       {}, true, nullptr},
+  };
+}
+
+// ---- the effects ------------------------------------------------------------------------------
+
+// rho_walls: made once (it depends on the kernel and radius as built, and on rho0) and lent to
+// the forces pass; it has no pass of its own.
+class PicFlip::WallDensityEffect final : public sf::app::Effect {
+ public:
+  explicit WallDensityEffect(PicFlip& s) : s_(s) {
+    field_ = Field({s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall density"});
+    const Kernel kernel = Kernel(s.params_.i("kernel"));
+    field_.upload(pic_flip::wallDensity(s.n_, kernel, s.params_.f("radius"), s.rho0_));
+    s.walls_ = &field_;
+  }
+  ~WallDensityEffect() override { s_.walls_ = nullptr; }
+  void addPasses(int, sf::gl::PassList&) override {}
+
+ private:
+  PicFlip& s_;
+  Field field_;
+};
+
+// Chapter 02's projection of u^{n+1}: its divergence, jacobi and project shaders.
+class PicFlip::ProjectionEffect final : public sf::app::Effect {
+ public:
+  explicit ProjectionEffect(PicFlip& s) : s_(s), iterations_(s.params_.i("jacobi")) {
+    const auto spec = [&](const char* name) { return sf::gl::FieldSpec{s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, name}; };
+    divergence_ = Field(spec("divergence"));
+    phi_ = sf::gl::PingPong(spec("phi"));
+    divergencePass_ = Program::fullscreen(s.shaders_, "02_density_pressure/divergence.frag");
+    jacobiPass_ = Program::fullscreen(s.shaders_, "02_density_pressure/jacobi.frag");
+    project_ = Program::fullscreen(s.shaders_, "02_density_pressure/project.frag");
+  }
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage != Projection) return;
+    const float dx = float(s_.dx());
+    passes.add("divergence", [this, dx] {
+      divergencePass_.use();
+      divergencePass_.texture("u_velocity", 0, s_.velocityNew_.read().texture());
+      divergencePass_.set("u_dx", dx);
+      sf::gl::drawFullscreen(divergence_);
+    });
+    passes.add("jacobi", [this, dx] {  // all the iterations, timed as one pass
+      phi_.read().fill(0);
+      jacobiPass_.use();
+      jacobiPass_.texture("u_divergence", 1, divergence_.texture());
+      jacobiPass_.set("u_dx", dx);
+      for (int k = 0; k < iterations_; ++k) {
+        jacobiPass_.texture("u_phi", 0, phi_.read().texture());
+        sf::gl::drawFullscreen(phi_.write());
+        phi_.swap();
+      }
+    });
+    passes.add("project", [this, dx] {
+      sf::gl::PingPong& u = s_.velocityNew_;
+      project_.use();
+      project_.texture("u_velocity", 0, u.read().texture());
+      project_.texture("u_phi", 1, phi_.read().texture());
+      project_.set("u_dx", dx);
+      sf::gl::drawFullscreen(u.write());
+      u.swap();
+    });
+  }
+  std::vector<Program*> programs() override { return {&divergencePass_, &jacobiPass_, &project_}; }
+
+ private:
+  PicFlip& s_;
+  int iterations_;
+  Field divergence_;
+  sf::gl::PingPong phi_;
+  Program divergencePass_, jacobiPass_, project_;
+};
+
+// The scene's emitters: each step the particles they owe (pic_flip::emit on the CPU) are
+// appended, up to the buffer's capacity and never past it; the first step that finds no room
+// says so once and emitting stops.
+class PicFlip::EmitterEffect final : public sf::app::Effect {
+ public:
+  explicit EmitterEffect(PicFlip& s) : s_(s) { s.owed_.assign(s.emitters_.size(), 0.0); }
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage != EmitStage || s_.emitters_.empty()) return;
+    passes.add("emit", [this] {
+      if (s_.fullAtStep_ >= 0) return;  // stopped
+      const size_t room = s_.particles_.capacity() - s_.particles_.size();
+      const Emission e = emit(s_.emitters_, s_.owed_, s_.stepDt_, room, s_.rng_);
+      if (e.positions.rows() > 0) s_.addParticles(e.positions, e.velocities);
+      if (e.full) {
+        s_.fullAtStep_ = s_.steps_ + 1;
+        s_.fullAtTime_ = s_.time_ + s_.stepDt_;
+        std::fprintf(stderr, "emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full\n",
+                     s_.fullAtStep_, s_.fullAtTime_, s_.particles_.capacity());
+      }
+    });
+  }
+
+ private:
+  PicFlip& s_;
+};
+
+// The solver's own passes, added at their stages like an effect's.
+class PicFlip::Core final : public sf::app::Effect {
+ public:
+  explicit Core(PicFlip& s) : s_(s) {}
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    PicFlip& s = s_;
+    const float dx = float(s.dx()), cells = float(s.n_);
+    // [listing pass-list]
+    if (stage == Limits) {
+      // max|u| and max rho of the last splat: the advective and acoustic limits, and dt from them.
+      passes.add("dt limits", [&s] {
+        if (s.params_.choice("timestep") == "auto") s.measureLimits();
+        s.stepDt_ = s.chooseDt();
+      });
+    }
+    if (stage == Splat) {
+      // Chapter 04's splat of the particles as they are: the grid u^n.
+      passes.add(std::string("splat ") + splatting::name(s.method_), [&s] { s.splatter_.accumulate(s.particles_, s.splatOptions()); });
+      passes.add("normalise", [&s] { s.splatter_.normalise(); });
+    }
+    if (stage == ForceStage) {
+      passes.add("forces", [&s, dx] {
+        const Forces f = s.forces();
+        Program& p = s.forces_;
+        p.use();
+        p.texture("u_grid", 0, s.splatter_.gridField().texture());
+        p.texture("u_walls", 1, (s.walls_ ? *s.walls_ : s.splatter_.gridField()).texture());
+        p.set("u_wallDensity", int(s.walls_ != nullptr));
+        p.set("u_pressure", int(f.pressure));
+        p.set("u_k", f.k);
+        p.set("u_rho0", f.eos.rho0);
+        p.set("u_gamma", f.eos.gamma);
+        p.set("u_pressureClamp", int(f.eos.clamp));
+        p.set("u_gravity", f.gravity);
+        p.set("u_dt", float(s.stepDt_));
+        p.set("u_dx", dx);
+        sf::gl::drawFullscreen(s.velocityNew_.write());
+        s.velocityNew_.swap();
+      });
+      passes.add("walls", [&s] {  // chapter 02's pass: no velocity into a wall in the edge cells
+        s.wallsPass_.use();
+        s.wallsPass_.texture("u_velocity", 0, s.velocityNew_.read().texture());
+        sf::gl::drawFullscreen(s.velocityNew_.write());
+        s.velocityNew_.swap();
+      });
+    }
+    if (stage == Particles) {
+      passes.add("blend", [&s, cells] {
+        s.blend_.use();
+        s.blend_.texture("u_grid", 0, s.splatter_.gridField().texture());
+        s.blend_.texture("u_velocity", 1, s.velocityNew_.read().texture());
+        s.blend_.set("u_cells", cells);
+        s.blend_.set("u_r", s.params_.f("r"));
+        s.particles_.update(s.blend_);
+      });
+      passes.add("move", [&s, cells] {
+        s.move_.use();
+        s.move_.texture("u_velocity", 0, s.velocityNew_.read().texture());
+        s.move_.set("u_dt", float(s.stepDt_));
+        s.move_.set("u_cells", cells);
+        s.move_.set("u_integrator", s.params_.i("integrator"));
+        s.particles_.update(s.move_);
+      });
+    }
+    // [/listing]
+  }
+
+ private:
+  PicFlip& s_;
+};
+
+// ---- the solver -------------------------------------------------------------------------------
+
+namespace {
+sf::gl::ProgramSources particlePass(const char* vertex) {
+  sf::gl::ProgramSources src;
+  src.vertex = vertex;
+  src.feedback = {"newPosition", "newVelocity"};
+  // The gap as the CPU twin has it: a float literal GLSL reads (kWallGap, cells).
+  char gap[32];
+  std::snprintf(gap, sizeof gap, "%.9g", double(kWallGap));
+  src.defines = {{"WALL_GAP", std::string(gap).find('.') == std::string::npos ? std::string(gap) + ".0" : gap}};
+  return src;
+}
+}  // namespace
+
+PicFlip::PicFlip(const sf::app::Setup& s)
+    : params_(s.params),
+      shaders_(s.shaders),
+      n_(s.params.i("resolution")),
+      atomics_(splatting::atomicsSupport(s.gl)),
+      method_(splatting::Method(s.params.i("method"))),
+      emitters_(readEmitters(s.scene)),
+      rng_(s.seed) {
+  if (method_ != splatting::Method::Rasterizer && !atomics_.compute)
+    throw UsageError(std::string("method=") + splatting::name(method_) + ": " + atomics_.why + "; use method=rasterizer");
+  if (method_ == splatting::Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd)
+    throw UsageError("atomics=float: this context lacks GL_NV_shader_atomic_float; use atomics=fixed or auto");
+  if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
+    throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s (or timestep=auto)");
+
+  // The liquid: the scene's shapes seeded at particles_per_cell (a shape outside the box fails
+  // at its line). Without a scene, the dam break's column.
+  const size_t limit = size_t(params_.i("max_particles"));
+  const int perCell = params_.i("particles_per_cell");
+  const Points x = s.scene.empty()
+                       ? splatting::seedSceneParticles(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_,
+                                                       perCell, s.seed, limit)
+                       : splatting::seedSceneParticles(s.scene, n_, perCell, s.seed, limit);
+  const bool pours = !emitters_.empty() && params_.b("emitter");
+  const size_t capacity = pours ? limit : std::max<size_t>(1, size_t(x.rows()));
+  particles_ = sf::gl::ParticleSet({capacity, 2, {}, "particles"});
+  particles_.upload(x, Points::Zero(x.rows(), 2));
+
+  const sf::gl::Precision precision = sf::gl::parsePrecision(params_.choice("precision"));
+  splatter_ = splatting::Splatter(shaders_, n_, precision, atomics_);
+  velocityNew_ = sf::gl::PingPong({n_, n_, 1, 2, precision, sf::gl::Filter::Nearest, "velocity new"});
+  velocityNew_.read().fill(0);
+
+  auto keep = [this](Program& p) { programs_.push_back(&p); };
+  forces_ = Program::fullscreen(shaders_, "05_pic_flip_liquid/forces.frag");
+  wallsPass_ = Program::fullscreen(shaders_, "02_density_pressure/walls.frag");
+  blend_ = Program(shaders_, particlePass("05_pic_flip_liquid/blend.vert"));
+  move_ = Program(shaders_, particlePass("05_pic_flip_liquid/move.vert"));
+  display_ = Program::fullscreen(shaders_, "lib/display.frag");
+  for (Program* p : {&forces_, &wallsPass_, &blend_, &move_, &display_}) keep(*p);
+
+  // The first splat: the grid of the liquid as seeded, from which the rest density is measured.
+  splatter_.splat(particles_, splatOptions());
+  if (params_.choice("rest_density") == "manual") {
+    rho0_ = params_.f("rho0");
+  } else {
+    const Grid walls = params_.b("wall_density") ? pic_flip::wallDensity(n_, Kernel(params_.i("kernel")), params_.f("radius"), 1.0f)
+                                                 : Grid::Zero(n_, n_);
+    rho0_ = restDensityOf(splatter_.readGrid().density, walls);
+    if (!(rho0_ > 0)) rho0_ = 1;  // no liquid seeded (an emitter scene): a uniform fill's density
+  }
+
+  effectNames_ = sf::app::activeEffects(effects(), params_);
+  for (const std::string& name : effectNames_) {
+    if (name == "wall_density") effects_.push_back(std::make_unique<WallDensityEffect>(*this));
+    if (name == "projection") effects_.push_back(std::make_unique<ProjectionEffect>(*this));
+    if (name == "emitter") effects_.push_back(std::make_unique<EmitterEffect>(*this));
+  }
+  core_ = std::make_unique<Core>(*this);
+  measureLimits();
+  stepDt_ = chooseDt();
+  buildPasses();
+}
+
+PicFlip::~PicFlip() = default;
+
+void PicFlip::buildPasses() {
+  // [listing assemble]
+  // Every stage in order: the core's passes, then the running effects' (in the chapter's order).
+  passes_.clear();
+  std::vector<sf::app::Effect*> all = {core_.get()};
+  for (auto& e : effects_) all.push_back(e.get());
+  sf::app::assemblePasses(passes_, kStages, all);
+  // [/listing]
+}
+
+splatting::SplatOptions PicFlip::splatOptions() const {
+  splatting::SplatOptions o = splatting::splatOptions(params_, atomics_, mass());
+  o.method = method_;
+  return o;
+}
+
+float PicFlip::mass() const {
+  return liquidMass(Kernel(params_.i("kernel")), params_.f("radius"), params_.i("particles_per_cell"));
+}
+
+Forces PicFlip::forces() const {
+  Forces f;
+  f.pressure = Pressure(params_.i("pressure"));
+  f.k = params_.f("k");
+  f.gravity = params_.f("gravity");
+  f.eos = {f.k, rho0_, std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
+  return f;
+}
+
+void PicFlip::measureLimits() {
+  const GridState g = splatter_.readGrid();
+  maxSpeed_ = sf::cpu::maxSpeed(g.u, g.v);
+  maxDensity_ = walls_ ? (g.density + walls_->downloadChannel(0)).maxCoeff() : g.density.maxCoeff();
+}
+
+double PicFlip::chooseDt() const {
+  if (params_.choice("timestep") == "manual") return params_.number("dt");
+  const double c = soundSpeed(forces(), std::max(maxDensity_, double(rho0_)));
+  return params_.number("safety") * density_pressure::timeStepLimits(dx(), c, maxSpeed_, 0).smallest();
+}
+
+void PicFlip::step() {
+  // The splat method switches live, as in chapter 04; one the context lacks is refused with a
+  // notice and the one running goes on.
+  splatting::Method wanted = splatting::Method(params_.i("method"));
+  notice_.clear();
+  if (wanted != splatting::Method::Rasterizer && !atomics_.compute) {
+    notice_ = std::string("method=") + splatting::name(wanted) + " is off: " + atomics_.why;
+    wanted = method_;
+  }
+  if (wanted != method_) {
+    method_ = wanted;
+    buildPasses();
+  }
+  passes_.run();
+  time_ += stepDt_;
+  ++steps_;
+}
+
+void PicFlip::addParticles(const Points& x, const Points& u) {
+  // Within capacity by construction (emit's `room`); the buffer is read back, grown and
+  // written again: the set's read side keeps the old particles first, the new ones after.
+  const size_t total = particles_.size() + size_t(x.rows());
+  if (total > particles_.capacity()) throw std::logic_error("addParticles: past the particle buffer's capacity");
+  Points px(total, 2), pu(total, 2);
+  const Eigen::Index old = Eigen::Index(particles_.size());
+  if (old > 0) px.topRows(old) = particles_.positions(), pu.topRows(old) = particles_.velocities();
+  px.bottomRows(x.rows()) = x, pu.bottomRows(u.rows()) = u;
+  particles_.upload(px, pu);
+}
+
+void PicFlip::setParticles(const Points& positions, const Points& velocities) {
+  if (size_t(positions.rows()) > particles_.capacity())
+    throw std::invalid_argument(std::to_string(positions.rows()) + " particles: more than the buffer's " +
+                                std::to_string(particles_.capacity()));
+  particles_.upload(positions, velocities);
+}
+
+GridState PicFlip::readGrid() const { return splatter_.readGrid(); }
+
+Velocity PicFlip::readNewVelocity() const {
+  const Field& f = velocityNew_.read();
+  const auto c = sf::cpu::splitChannels(f.download(), n_, n_, 2);
+  return {c[0], c[1]};
+}
+
+Grid PicFlip::wallDensity() const { return walls_ ? walls_->downloadChannel(0) : Grid::Zero(n_, n_); }
+
+size_t PicFlip::textureBytes() const {
+  size_t b = splatter_.bytes() + 2 * velocityNew_.read().bytes() + speed_.bytes() + (walls_ ? walls_->bytes() : 0);
+  for (const sf::gl::LiveField& f : sf::gl::liveFields())
+    if (f.name == "divergence" || f.name == "phi") b += f.bytes;  // the projection's, when it runs
+  return b;
+}
+
+// ---- what the user sees -----------------------------------------------------------------------
+
+Program& PicFlip::program(Program& p, const sf::gl::ProgramSources& sources) {
+  if (!p.id()) {
+    p = Program(shaders_, sources);
+    programs_.push_back(&p);
+  }
+  return p;
+}
+
+void PicFlip::paint(const sf::app::Brush& b) {
+  if (b.dx == 0 && b.dy == 0) return;
+  Program& push = program(push_, particlePass("05_pic_flip_liquid/push.vert"));
+  push.use();
+  push.set("u_brush", b.x, b.y);
+  push.set("u_motion", b.dx, b.dy);
+  push.set("u_brushRadius", params_.f("brush_radius"));
+  push.set("u_dt", float(std::max(stepDt_, 1e-6)));
+  push.set("u_cells", float(n_));
+  particles_.update(push);
+}
+
+void PicFlip::draw() {
+  const std::string& what = params_.choice("display");
+  const int colormap = int(params_.number("colormap"));
+  const float top = params_.f("display_max");
+  if (what == "particles") {
+    Program& points = program(points_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glClearColor(0.05f, 0.05f, 0.08f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    points.use();
+    points.set("u_pointSize", std::max(1.0f, 0.6f * float(viewport[2]) / float(n_)));
+    points.set("u_speedMax", top);
+    points.set("u_colormap", colormap);
+    particles_.drawPoints();
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    return;
+  }
+  if (what == "speed") {
+    Program& speed = program(speedPass_, {"lib/fullscreen.vert", "04_splatting/speed.frag", "", "", {}, {}});
+    if (!speed_.texture()) speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
+    GLint framebuffer = 0, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    speed.use();
+    speed.texture("u_grid", 0, splatter_.gridField().texture());
+    sf::gl::drawFullscreen(speed_);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    sf::gl::drawColormap(display_, speed_, 0, 0.0f, top, colormap);
+    return;
+  }
+  if (what == "surface") {
+    Program& surface = program(surface_, {"lib/fullscreen.vert", "05_pic_flip_liquid/surface.frag", "", "", {}, {}});
+    surface.use();
+    surface.texture("u_grid", 0, splatter_.gridField().texture());
+    surface.set("u_threshold", params_.f("surface_threshold"));
+    surface.set("u_densityMax", std::max(top, params_.f("surface_threshold")));
+    sf::gl::drawFullscreenBound();
+    return;
+  }
+  sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap);  // density: 1 is a uniform fill
+}
+
+std::vector<sf::cpu::NamedArray> PicFlip::fields() {
+  const GridState g = readGrid();
+  const Velocity u = readNewVelocity();
+  return {sf::cpu::NamedArray::fromGrid("density", g.density), sf::cpu::NamedArray::fromGrid("u", g.u),
+          sf::cpu::NamedArray::fromGrid("v", g.v), sf::cpu::NamedArray::fromGrid("weight", g.weight),
+          sf::cpu::NamedArray::fromGrid("u_new", u.u), sf::cpu::NamedArray::fromGrid("v_new", u.v),
+          sf::cpu::namedPoints("particles_x", particles_.positions()), sf::cpu::namedPoints("particles_u", particles_.velocities())};
+}
+
+sf::cpu::Diagnostics PicFlip::diagnose() {
+  const GridState g = readGrid();
+  sf::cpu::Diagnostics d = sf::cpu::diagnose(g.density, &g.u, &g.v, dx());
+  d.divergence_l2 = density_pressure::divergenceL2(readNewVelocity(), float(dx()));
+  const Points x = particles_.positions(), u = particles_.velocities();
+  d.nan_count += long((!x.isFinite()).count() + (!u.isFinite()).count());
+  const Forces f = forces();
+  const double c = soundSpeed(f, rho0_);
+  const density_pressure::TimeStepLimits l =
+      density_pressure::timeStepLimits(dx(), soundSpeed(f, std::max(maxDensity_, double(rho0_))), maxSpeed_, 0);
+  d.extra = {{"particles", double(x.rows())},
+             {"particles_in_domain", double(splatting::particlesInDomain(x))},
+             {"particles_per_cell_max", double(splatting::particlesPerCellMax(x, n_))},
+             {"rho0", rho0_},
+             {"sound_speed", c},
+             {"dt_acoustic", l.acoustic},
+             {"dt_advective", l.advective},
+             {"particle_kinetic_energy", particleKineticEnergy(u, mass())},
+             {"potential_energy", potentialEnergy(x, mass(), f.gravity)},
+             {"front_x", surgeFront(x, kFrontBand)}};
+  return d;
+}
+
+std::string PicFlip::reloadShaders() {
+  std::vector<Program*> all = programs_;
+  for (Program* p : splatter_.programs()) all.push_back(p);
+  for (auto& e : effects_)
+    for (Program* p : e->programs()) all.push_back(p);
+  return sf::gl::reloadChanged(all);
+}
+
+std::string PicFlip::status() const {
+  char b[400];
+  const double c = soundSpeed(forces(), rho0_);
+  std::snprintf(b, sizeof b, "%zu particles on %d^2, splat %s, r = %g, c = %.3g domain/s, dt = %s %s", particles_.size(), n_,
+                splatting::name(method_), params_.number("r"), c, params_.choice("timestep").c_str(), seconds(chooseDt()).c_str());
+  std::string s = b;
+  if (fullAtStep_ >= 0) {
+    std::snprintf(b, sizeof b, "; the emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full",
+                  fullAtStep_, fullAtTime_, particles_.capacity());
+    s += b;
+  }
+  if (!notice_.empty()) s += "; " + notice_;
+  return s;
+}
+
+sf::app::Chapter chapter() {
+  return {"05_pic_flip_liquid",
+          "the PIC/FLIP liquid: particles splatted to a grid, explicit density pressure, the grid's change blended back",
+          declareParameters,
+          [](const sf::app::Setup& s) { return std::make_unique<PicFlip>(s); },
+          {"shape", "emitter"},
+          effects()};
+}
+
+}  // namespace pic_flip

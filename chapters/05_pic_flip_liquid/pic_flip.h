@@ -46,6 +46,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -110,16 +111,43 @@ class PicFlip final : public sf::app::Simulation {
   size_t textureBytes() const;
 
  private:
-  // ... the implementation's (pic_flip.cpp)
+  // The effects as built (pic_flip.cpp), and the solver's own passes as one more effect.
+  class Core;
+  class WallDensityEffect;
+  class ProjectionEffect;
+  class EmitterEffect;
+  void buildPasses();       // from the effects and the splat method; again when the method changes
+  void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls)
+  double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
+  splatting::SplatOptions splatOptions() const;
+  sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
+  void addParticles(const Points& positions, const Points& velocities);  // the emitter's, within capacity
+
   const sf::app::Registry& params_;
   const sf::gl::ShaderLibrary& shaders_;
   int n_;
+  splatting::AtomicsSupport atomics_;
+  splatting::Method method_ = splatting::Method::Rasterizer;
+  std::vector<Emitter> emitters_;  // the scene's [[emitter]]s
+  std::vector<double> owed_;       // each emitter's fraction of a particle carried to the next step
+  std::uint64_t rng_ = 1;          // the emitters' generator (from --seed)
   double time_ = 0, stepDt_ = 0;
   long steps_ = 0;
   long fullAtStep_ = -1;
+  double fullAtTime_ = 0;
   float rho0_ = 1;
+  double maxSpeed_ = 0, maxDensity_ = 0;  // of the splat's grid, for dt = auto
+  std::string notice_;                    // a live method switch that was refused, for status()
   sf::gl::ParticleSet particles_;
   splatting::Splatter splatter_;
+  sf::gl::PingPong velocityNew_;       // "velocity new": u^{n+1}
+  const sf::gl::Field* walls_ = nullptr;  // the wall_density effect's field, when it runs
+  sf::gl::Field speed_;                // display = speed only
+  sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
+  std::vector<sf::gl::Program*> programs_;  // the ones built
+  std::vector<std::string> effectNames_;
+  std::vector<std::unique_ptr<sf::app::Effect>> effects_;
+  std::unique_ptr<Core> core_;
   sf::gl::PassList passes_;
 };
 
