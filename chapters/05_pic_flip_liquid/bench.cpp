@@ -1,2 +1,266 @@
-// Placeholder: the benchmark (helper "splatter") replaces this file.
-int main() { return 1; }
+// Chapter 05's benchmark: steps per second of the paper's 2D liquid, the 65,536-particle dam break
+// on 256^2 (scenes/dam_break.toml: 8 particles a cell in the a x 2a column, splat radius 3), split
+// by pass and by splat method, and what r, the splat radius, the particles per cell and the
+// Jacobi iterations cost.
+//
+// Each row is a fresh solver built as `./course run 05 --scene dam_break` builds it (the chapter's
+// parameters and effects at their defaults, the scene's [params], then the row's settings), run
+// `warmup` steps, then `repeats` steps timed one by one: step_wall_ms is the median wall-clock time
+// of PicFlip::step() up to glFinish (the dt limits pass reads the grid back, so this is what a run
+// pays), step_ms the median of the GPU time its passes' own timers give (the PassList's, as the
+// panel shows them), each <pass>_ms the median of that pass alone, and steps_per_s = 1000 /
+// step_wall_ms. The liquid moves while it is timed: a few steps from the column at rest, where
+// every particle is still in the column.
+//
+// Rows (the `config` column):
+//   dam-break-65k                 the fastest splat method at the scene's settings: the row
+//   splat-<method>                the other methods (rasterizer-instanced, rasterizer-geometry,
+//                                 atomics-float or atomics-fixed, gather: those the context has)
+//   r-<r>                         the blend's PIC share r = 0, 1 (0.05 is dam-break-65k)
+//   radius-<l>                    the splat radius l = 1, 2, 4, 5, 6 cells (3 is dam-break-65k)
+//   ppc-<n>                       1, 2, 4 particles a cell in the same column (8 is dam-break-65k)
+//   jacobi-<n>                    the projection effect with 10, 40 iterations (off is dam-break-65k)
+// All sweeps use the fastest method. Columns: config, method, particles, grid, radius,
+// particles_per_cell, r, jacobi (0: the projection off), steps (timed), texture_bytes, step_ms,
+// step_wall_ms, steps_per_s, then dt_limits_ms, splat_ms (the accumulation of whichever method),
+// normalise_ms, forces_ms, walls_ms, projection_ms (its divergence, jacobi and project passes;
+// '-' when off), blend_ms, move_ms.
+//
+// The target, dam-break-65k at 30 steps/s or more on llvmpipe, is printed as met or
+// missed under the table, never asserted (on llvmpipe the GPU timer measures its CPU threads).
+//
+//   ./course bench 05            every row above; 3 warm-up and 20 timed steps a row (--warmup, --repeats)
+//   ./course bench 05 --quick    the methods (atomics in one kind only), r 1, radius 1 and 6, ppc 1,
+//                                jacobi 10; 3 warm-up and 5 timed steps a row: seconds on llvmpipe
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/bench.h"
+#include "app/scene.h"
+#include "gl/paths.h"
+#include "pic_flip.h"
+
+namespace bench = sf::app::bench;
+
+namespace {
+
+const char* kScene = "chapters/05_pic_flip_liquid/scenes/dam_break.toml";
+constexpr double kTargetStepsPerS = 30;  // the issue's, on llvmpipe
+const std::string kNone = "-";
+
+// The per-pass columns, in pass order, and which passes each sums.
+const std::vector<std::string> kPassColumns = {"dt_limits_ms", "splat_ms", "normalise_ms", "forces_ms",
+                                               "walls_ms",     "projection_ms", "blend_ms", "move_ms"};
+std::string passColumn(const std::string& pass) {
+  if (pass == "dt limits") return "dt_limits_ms";
+  if (pass.rfind("splat ", 0) == 0) return "splat_ms";
+  if (pass == "normalise" || pass == "forces" || pass == "walls" || pass == "blend" || pass == "move") return pass + "_ms";
+  if (pass == "divergence" || pass == "jacobi" || pass == "project") return "projection_ms";
+  // A pass the table has no column for would vanish from the split unseen: say so instead.
+  throw std::logic_error("bench05: no column for the pass '" + pass + "'");
+}
+
+struct Method {
+  std::string name;                 // the `method` column
+  std::vector<std::string> sets;    // its parameters
+};
+
+// One row's solver: chapter 05 as its program builds it for the dam-break scene.
+struct Solver {
+  sf::app::Chapter chapter = pic_flip::chapter();
+  sf::app::Registry params;
+  sf::app::Scene scene;
+  std::unique_ptr<pic_flip::PicFlip> sim;
+
+  Solver(bench::Bench& b, const std::vector<std::string>& sets) : scene(sf::app::Scene::load(sf::sourceRoot() / kScene)) {
+    chapter.declareAll(params);
+    scene.applyParams(params);
+    for (const auto& s : sets) params.assign(s);
+    sim = std::make_unique<pic_flip::PicFlip>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+  }
+};
+
+struct StepTiming {
+  double gpuMs = 0, wallMs = 0;
+  std::map<std::string, double> passMs;  // column -> median ms
+  int steps = 0;
+};
+
+// Whole steps, each under the PassList's own per-pass timers (bench::measure would open a timer
+// around them, and GL timer queries do not nest): the medians over the timed steps.
+StepTiming timeSteps(pic_flip::PicFlip& sim, int warmup, int repeats) {
+  for (int k = 0; k < warmup; ++k) sim.step();
+  glFinish();
+  std::vector<double> gpu, wall;
+  std::map<std::string, std::vector<double>> perColumn;
+  for (int k = 0; k < repeats; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    sim.step();
+    glFinish();  // GL calls only queue work: the step is done when the GPU is
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    sim.passes().collect(true);
+    std::map<std::string, double> step;
+    for (const auto& p : sim.passes().passes()) step[passColumn(p.name)] += p.ms;
+    for (const auto& [column, ms] : step) perColumn[column].push_back(ms);
+    gpu.push_back(sim.passes().totalMs());
+  }
+  StepTiming t;
+  t.gpuMs = bench::median(gpu);
+  t.wallMs = bench::median(wall);
+  t.steps = repeats;
+  for (const auto& [column, values] : perColumn) t.passMs[column] = bench::median(values);
+  return t;
+}
+
+struct Row {
+  std::string config, method;
+  double particles = 0, radius = 0, perCell = 0, r = 0;
+  int jacobi = 0;
+  StepTiming t;
+};
+
+std::vector<std::string> columns() {
+  std::vector<std::string> c = {"config", "method", "particles", "grid", "radius", "particles_per_cell", "r", "jacobi",
+                                "steps",  "texture_bytes", "step_ms", "step_wall_ms", "steps_per_s"};
+  c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
+  return c;
+}
+
+Row measureRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets,
+               bench::Table& table) {
+  std::vector<std::string> all = method.sets;
+  all.insert(all.end(), sets.begin(), sets.end());
+  Solver s(b, all);
+  Row row{config, method.name};
+  row.t = timeSteps(*s.sim, b.options.warmup, b.options.repeats);
+  row.particles = double(s.sim->particles().size());
+  row.radius = s.params.number("radius");
+  row.perCell = s.params.number("particles_per_cell");
+  row.r = s.params.number("r");
+  row.jacobi = s.params.b("projection") ? s.params.i("jacobi") : 0;
+
+  std::vector<bench::Cell> cells = {config, method.name, row.particles, double(s.sim->width()), row.radius, row.perCell, row.r,
+                                    double(row.jacobi), double(row.t.steps),
+                                    std::to_string(s.sim->textureBytes()),  // whole: %g would round it
+                                    row.t.gpuMs, row.t.wallMs, 1000 / row.t.wallMs};
+  for (const std::string& c : kPassColumns) {
+    const auto it = row.t.passMs.find(c);
+    cells.push_back(it == row.t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
+  }
+  table.add(cells);
+  return row;
+}
+
+std::string fmt(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+// "label v1 / v2 / v3: step a / b / c ms" over the rows of one sweep, the base row among them.
+void noteSweep(bench::Table& table, const std::string& what, std::vector<std::pair<double, const Row*>> rows, const char* extra) {
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string values, wall, gpu, split;
+  for (const auto& [v, row] : rows) {
+    const bool first = values.empty();
+    values += (first ? "" : " / ") + fmt("%g", v);
+    wall += (first ? "" : " / ") + fmt("%.3g", row->t.wallMs);
+    gpu += (first ? "" : " / ") + fmt("%.3g", row->t.gpuMs);
+    if (extra) {
+      const auto it = row->t.passMs.find(extra);
+      split += (first ? "" : " / ") + (it == row->t.passMs.end() ? kNone : fmt("%.3g", it->second));
+    }
+  }
+  std::string line = what + " " + values + ": step " + wall + " ms wall, " + gpu + " ms GPU";
+  if (extra) line += ", " + std::string(extra) + " " + split;
+  table.note(line);
+}
+
+bench::Table measureAll(bench::Bench& b) {
+  bench::Table table(columns());
+  const bool quick = b.options.quick;
+
+  std::vector<Method> methods = {{"rasterizer-instanced", {"method=rasterizer", "quads=instanced"}},
+                                 {"rasterizer-geometry", {"method=rasterizer", "quads=geometry"}}};
+  const splatting::AtomicsSupport atomics = splatting::atomicsSupport(b.context.info());
+  if (atomics.floatAdd) methods.push_back({"atomics-float", {"method=atomics", "atomics=float"}});
+  // Fixed point where float atomics are missing; beside them in the full run.
+  if (atomics.compute && (!atomics.floatAdd || !quick)) methods.push_back({"atomics-fixed", {"method=atomics", "atomics=fixed"}});
+  if (atomics.compute) methods.push_back({"gather", {"method=gather"}});
+  if (!atomics.compute) std::printf("bench05: no atomics or gather rows: %s\n", atomics.why.c_str());
+
+  // The methods at the scene's settings; the fastest (by wall time: what a run sees) is the
+  // issue's dam-break-65k. Rows are added as measured, then the fastest's renamed.
+  std::vector<Row> byMethod;
+  for (const Method& m : methods) byMethod.push_back(measureRow(b, "splat-" + m.name, m, {}, table));
+  size_t fastest = 0;
+  for (size_t k = 1; k < byMethod.size(); ++k)
+    if (byMethod[k].t.wallMs < byMethod[fastest].t.wallMs) fastest = k;
+  byMethod[fastest].config = "dam-break-65k";
+  bench::Table renamed(columns());
+  for (size_t k = 0; k < table.rows().size(); ++k) {
+    std::vector<bench::Cell> cells = table.rows()[k];
+    if (k == fastest) cells[0] = std::string("dam-break-65k");
+    renamed.add(cells);
+  }
+  table = renamed;
+  const Method& best = methods[fastest];
+  const Row& base = byMethod[fastest];
+
+  // The sweeps, each against the base row.
+  std::vector<Row> rs, radii, counts, jacobis;
+  for (double r : quick ? std::vector<double>{1} : std::vector<double>{0, 1})
+    rs.push_back(measureRow(b, "r-" + fmt("%g", r), best, {"r=" + fmt("%g", r)}, table));
+  for (int l : quick ? std::vector<int>{1, 6} : std::vector<int>{1, 2, 4, 5, 6})
+    radii.push_back(measureRow(b, "radius-" + std::to_string(l), best, {"radius=" + std::to_string(l)}, table));
+  for (int n : quick ? std::vector<int>{1} : std::vector<int>{1, 2, 4})
+    counts.push_back(measureRow(b, "ppc-" + std::to_string(n), best, {"particles_per_cell=" + std::to_string(n)}, table));
+  for (int j : quick ? std::vector<int>{10} : std::vector<int>{10, 40})
+    jacobis.push_back(measureRow(b, "jacobi-" + std::to_string(j), best, {"projection=true", "jacobi=" + std::to_string(j)}, table));
+
+  // The target, and where the step's time goes.
+  const double stepsPerS = 1000 / base.t.wallMs;
+  const bool llvmpipe = b.context.info().renderer.find("llvmpipe") != std::string::npos;
+  table.note("target dam-break-65k >= 30 steps/s on llvmpipe: " + fmt("%.3g", stepsPerS) + " steps/s (" + base.method + ", " +
+             fmt("%.0f", base.particles) + " particles on 256^2), " + (stepsPerS >= kTargetStepsPerS ? "met" : "missed") +
+             (llvmpipe ? "" : " (measured on " + b.context.info().renderer + ", not llvmpipe)"));
+  std::string split;
+  for (const std::string& c : kPassColumns) {
+    const auto it = base.t.passMs.find(c);
+    if (it == base.t.passMs.end()) continue;
+    split += (split.empty() ? "" : ", ") + c.substr(0, c.size() - 3) + " " + fmt("%.3g", it->second);
+  }
+  table.note("dam-break-65k by pass (GPU ms): " + split + "; wall " + fmt("%.3g", base.t.wallMs) + " ms a step");
+  std::string each;
+  for (const Row& m : byMethod)
+    each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +
+            fmt("%.3g", m.t.passMs.count("splat_ms") ? m.t.passMs.at("splat_ms") : 0) + " ms)";
+  table.note("steps/s by splat method: " + each);
+
+  auto sweep = [&](const std::vector<Row>& rows, double baseValue, double Row::*value) {
+    std::vector<std::pair<double, const Row*>> v = {{baseValue, &base}};
+    for (const Row& row : rows) v.push_back({row.*value, &row});
+    return v;
+  };
+  noteSweep(table, "r", sweep(rs, base.r, &Row::r), "blend_ms");
+  noteSweep(table, "radius", sweep(radii, base.radius, &Row::radius), "splat_ms");
+  noteSweep(table, "particles per cell", sweep(counts, base.perCell, &Row::perCell), "splat_ms");
+  std::vector<std::pair<double, const Row*>> j = {{0.0, &base}};
+  for (const Row& row : jacobis) j.push_back({double(row.jacobi), &row});
+  noteSweep(table, "jacobi", j, "projection_ms");
+  return table;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run(argc, argv, {"05", "chapter 05, the PIC/FLIP liquid: steps per second of the 65k dam break, by pass, splat "
+                                       "method, r, radius, particles per cell and Jacobi iterations"},
+                    measureAll);
+}

@@ -8,3 +8,5 @@ sf_add_test(test_05_twin LABELS ch05 SOURCES twin_test.cpp LIBS ch05)
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
 
 # ---- splatter: the benchmark's quick run ----
+sf_add_test(test_05_bench LABELS ch05 SOURCES bench_smoke_test.cpp LIBS ch05)
+add_dependencies(test_05_bench bench05_pic_flip_liquid)  # the smoke test runs the benchmark
