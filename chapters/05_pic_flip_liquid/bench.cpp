@@ -30,8 +30,10 @@
 // missed under the table, never asserted (on llvmpipe the GPU timer measures its CPU threads).
 //
 //   ./course bench 05            every row above; 3 warm-up and 20 timed steps a row (--warmup, --repeats)
-//   ./course bench 05 --quick    the methods (atomics in one kind only), r 1, radius 1 and 6, ppc 1,
-//                                jacobi 10; 3 warm-up and 5 timed steps a row: seconds on llvmpipe
+//   ./course bench 05 --quick    the methods (atomics in one kind only), then the cheaper end of each
+//                                sweep: r 1, radius 1, ppc 1, jacobi 10 (a 65k step takes about half a
+//                                second on a loaded 2-core llvmpipe); 1 warm-up and 5 timed steps a
+//                                row, --warmup 0 --repeats 1 for a smoke run of seconds
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -217,7 +219,7 @@ bench::Table measureAll(bench::Bench& b) {
   std::vector<Row> rs, radii, counts, jacobis;
   for (double r : quick ? std::vector<double>{1} : std::vector<double>{0, 1})
     rs.push_back(measureRow(b, "r-" + fmt("%g", r), best, {"r=" + fmt("%g", r)}, table));
-  for (int l : quick ? std::vector<int>{1, 6} : std::vector<int>{1, 2, 4, 5, 6})
+  for (int l : quick ? std::vector<int>{1} : std::vector<int>{1, 2, 4, 5, 6})
     radii.push_back(measureRow(b, "radius-" + std::to_string(l), best, {"radius=" + std::to_string(l)}, table));
   for (int n : quick ? std::vector<int>{1} : std::vector<int>{1, 2, 4})
     counts.push_back(measureRow(b, "ppc-" + std::to_string(n), best, {"particles_per_cell=" + std::to_string(n)}, table));

@@ -38,8 +38,9 @@ TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
     EXPECT_TRUE(row.emplace(config[k], k).second) << "config " << config[k] << " twice\n" << csv;
     EXPECT_TRUE(std::isfinite(stepMs[k]) && stepMs[k] > 0) << config[k] << ": step_ms " << stepMs[k];
     EXPECT_TRUE(std::isfinite(wallMs[k]) && wallMs[k] > 0) << config[k] << ": step_wall_ms " << wallMs[k];
-    // steps_per_s is 1000 / step_wall_ms (6 significant digits in the CSV each).
-    EXPECT_NEAR(stepsPerS[k] * wallMs[k], 1000, 1e-3) << config[k];
+    // steps_per_s is 1000 / step_wall_ms. The CSV rounds each to 6 significant digits, at most
+    // half a unit of the sixth, 5e-6 relative: the product is within 1e-5 relative, 0.01 of 1000.
+    EXPECT_NEAR(stepsPerS[k] * wallMs[k], 1000, 0.011) << config[k];
     EXPECT_EQ(grid[k], 256) << config[k];
   }
 
@@ -75,7 +76,7 @@ TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
     std::string config;
     double particles, radius, perCell, r, jacobi;
   };
-  for (const Sweep& s : {Sweep{"r-1", 65536, 3, 8, 1, 0}, Sweep{"radius-1", 65536, 1, 8, 0.05, 0}, Sweep{"radius-6", 65536, 6, 8, 0.05, 0},
+  for (const Sweep& s : {Sweep{"r-1", 65536, 3, 8, 1, 0}, Sweep{"radius-1", 65536, 1, 8, 0.05, 0},
                          Sweep{"ppc-1", 8192, 3, 1, 0.05, 0}, Sweep{"jacobi-10", 65536, 3, 8, 0.05, 10}}) {
     ASSERT_TRUE(row.count(s.config)) << s.config << "\n" << csv;
     const size_t k = row[s.config];
