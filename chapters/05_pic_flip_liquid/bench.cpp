@@ -9,7 +9,9 @@
 // of PicFlip::step() up to glFinish (the dt limits pass reads the grid back, so this is what a run
 // pays), step_ms the median of the GPU time its passes' own timers give (the PassList's, as the
 // panel shows them), each <pass>_ms the median of that pass alone, and steps_per_s = 1000 /
-// step_wall_ms. The liquid moves while it is timed: a few steps from the column at rest, where
+// step_wall_ms. step_cpu_ms is the CPU time the process spent in the step, all its threads: on
+// llvmpipe, whose rendering threads are the process's, the step's work whatever else the machine
+// runs; on a shared machine the wall time grows with the load and this does not. The liquid moves while it is timed: a few steps from the column at rest, where
 // every particle is still in the column.
 //
 // Rows (the `config` column):
@@ -22,7 +24,7 @@
 //   jacobi-<n>                    the projection effect with 10, 40 iterations (off is dam-break-65k)
 // All sweeps use the fastest method. Columns: config, method, particles, grid, radius,
 // particles_per_cell, r, jacobi (0: the projection off), steps (timed), texture_bytes, step_ms,
-// step_wall_ms, steps_per_s, then dt_limits_ms, splat_ms (the accumulation of whichever method),
+// step_wall_ms, step_cpu_ms, steps_per_s, then dt_limits_ms, splat_ms (the accumulation of whichever method),
 // normalise_ms, forces_ms, walls_ms, projection_ms (its divergence, jacobi and project passes;
 // '-' when off), blend_ms, move_ms.
 //
@@ -37,6 +39,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -88,8 +91,16 @@ struct Solver {
   }
 };
 
+// CPU time of the whole process, every thread: on llvmpipe its rendering threads are ours, so this
+// is the step's work whatever else the machine runs (the wall time grows with the machine's load).
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 struct StepTiming {
-  double gpuMs = 0, wallMs = 0;
+  double gpuMs = 0, wallMs = 0, cpuMs = 0;
   std::map<std::string, double> passMs;  // column -> median ms
   int steps = 0;
 };
@@ -99,13 +110,15 @@ struct StepTiming {
 StepTiming timeSteps(pic_flip::PicFlip& sim, int warmup, int repeats) {
   for (int k = 0; k < warmup; ++k) sim.step();
   glFinish();
-  std::vector<double> gpu, wall;
+  std::vector<double> gpu, wall, cpu;
   std::map<std::string, std::vector<double>> perColumn;
   for (int k = 0; k < repeats; ++k) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = processCpuMs();
     sim.step();
     glFinish();  // GL calls only queue work: the step is done when the GPU is
     wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    cpu.push_back(processCpuMs() - cpuStart);
     sim.passes().collect(true);
     std::map<std::string, double> step;
     for (const auto& p : sim.passes().passes()) step[passColumn(p.name)] += p.ms;
@@ -115,6 +128,7 @@ StepTiming timeSteps(pic_flip::PicFlip& sim, int warmup, int repeats) {
   StepTiming t;
   t.gpuMs = bench::median(gpu);
   t.wallMs = bench::median(wall);
+  t.cpuMs = bench::median(cpu);
   t.steps = repeats;
   for (const auto& [column, values] : perColumn) t.passMs[column] = bench::median(values);
   return t;
@@ -129,7 +143,7 @@ struct Row {
 
 std::vector<std::string> columns() {
   std::vector<std::string> c = {"config", "method", "particles", "grid", "radius", "particles_per_cell", "r", "jacobi",
-                                "steps",  "texture_bytes", "step_ms", "step_wall_ms", "steps_per_s"};
+                                "steps",  "texture_bytes", "step_ms", "step_wall_ms", "step_cpu_ms", "steps_per_s"};
   c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
   return c;
 }
@@ -150,7 +164,7 @@ Row measureRow(bench::Bench& b, const std::string& config, const Method& method,
   std::vector<bench::Cell> cells = {config, method.name, row.particles, double(s.sim->width()), row.radius, row.perCell, row.r,
                                     double(row.jacobi), double(row.t.steps),
                                     std::to_string(s.sim->textureBytes()),  // whole: %g would round it
-                                    row.t.gpuMs, row.t.wallMs, 1000 / row.t.wallMs};
+                                    row.t.gpuMs, row.t.wallMs, row.t.cpuMs, 1000 / row.t.wallMs};
   for (const std::string& c : kPassColumns) {
     const auto it = row.t.passMs.find(c);
     cells.push_back(it == row.t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
@@ -238,7 +252,8 @@ bench::Table measureAll(bench::Bench& b) {
     if (it == base.t.passMs.end()) continue;
     split += (split.empty() ? "" : ", ") + c.substr(0, c.size() - 3) + " " + fmt("%.3g", it->second);
   }
-  table.note("dam-break-65k by pass (GPU ms): " + split + "; wall " + fmt("%.3g", base.t.wallMs) + " ms a step");
+  table.note("dam-break-65k by pass (GPU ms): " + split + "; wall " + fmt("%.3g", base.t.wallMs) + " ms a step, process CPU " +
+             fmt("%.3g", base.t.cpuMs) + " ms");
   std::string each;
   for (const Row& m : byMethod)
     each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +

@@ -33,11 +33,13 @@ TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
   const auto particles = table.numbers("particles"), grid = table.numbers("grid"), radius = table.numbers("radius");
   const auto perCell = table.numbers("particles_per_cell"), rs = table.numbers("r"), jacobi = table.numbers("jacobi");
   const auto stepMs = table.numbers("step_ms"), wallMs = table.numbers("step_wall_ms"), stepsPerS = table.numbers("steps_per_s");
+  const auto cpuMs = table.numbers("step_cpu_ms");
   std::map<std::string, size_t> row;  // config -> its row
   for (size_t k = 0; k < config.size(); ++k) {
     EXPECT_TRUE(row.emplace(config[k], k).second) << "config " << config[k] << " twice\n" << csv;
     EXPECT_TRUE(std::isfinite(stepMs[k]) && stepMs[k] > 0) << config[k] << ": step_ms " << stepMs[k];
     EXPECT_TRUE(std::isfinite(wallMs[k]) && wallMs[k] > 0) << config[k] << ": step_wall_ms " << wallMs[k];
+    EXPECT_TRUE(std::isfinite(cpuMs[k]) && cpuMs[k] >= 0) << config[k] << ": step_cpu_ms " << cpuMs[k];
     // steps_per_s is 1000 / step_wall_ms. The CSV rounds each to 6 significant digits, at most
     // half a unit of the sixth, 5e-6 relative: the product is within 1e-5 relative, 0.01 of 1000.
     EXPECT_NEAR(stepsPerS[k] * wallMs[k], 1000, 0.011) << config[k];
