@@ -76,7 +76,8 @@ Grid wallFraction(int n, Kernel kernel, float radius);
 Grid wallDensity(int n, Kernel kernel, float radius, float rho0);
 
 // The rest density measured from a splat (rest_density = initial): the mean of rho + rho_walls
-// over the cells where it is at least half its largest value (the cells inside the liquid).
+// over the cells where it is at least half its largest value (the cells inside the liquid);
+// 1 (a uniform fill's density in these units) when nothing is splatted yet (a scene that pours).
 float restDensityOf(const Grid& density, const Grid& wallDensity);
 
 struct Forces {
@@ -112,8 +113,9 @@ struct Emitter {
   double x = 0.5, y = 0.9, radius = 0.03, u = 0, v = 0, rate = 2000;
 };
 // The particles emitters add in one step, at most `room` in all (what the buffer has left):
-// `owed` carries each emitter's fraction between steps. `full` is set when some were due and
-// there was no room for them (the program then says when, and stops emitting).
+// `owed` carries each emitter's fraction between steps (resized to one entry per emitter, new
+// ones 0). `full` is set when some were due and there was no room for them (those are dropped;
+// the program then says when, and stops emitting). `rng` is a splitmix64 state: a seed reproduces.
 struct Emission {
   Points positions, velocities;
   bool full = false;
