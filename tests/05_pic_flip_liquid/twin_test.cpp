@@ -58,10 +58,10 @@ TEST(Blend, PicIsTheNewGridVelocityFlipAddsTheChange) {
   EXPECT_EQ(pic.x, after.x);
   EXPECT_EQ(pic.y, after.y);
   const Vec2 flip = picFlipBlend(up, before, after, 0.0f);
-  // u_p + (u^{n+1} - u^n): 0.3 - 0.5 and -1.25 - 1.25, exact in binary floats
+  // u_p + (u^{n+1} - u^n) = (0.3 - 0.5, -1.25 - 1.25): -2.5 exactly, -0.2 to an ulp or two
   EXPECT_FLOAT_EQ(flip.x, 0.3f - 0.5f);
   EXPECT_FLOAT_EQ(flip.y, -2.5f);
-  // linear in r between the two ends (6 ulps of the operands: three roundings each)
+  // linear in r between the two ends: a few roundings of values below 3 (1e-6 is 4 ulps there)
   for (float r : {0.05f, 0.25f, 0.5f, 0.9f}) {
     const Vec2 b = picFlipBlend(up, before, after, r);
     EXPECT_NEAR(b.x, r * pic.x + (1 - r) * flip.x, 1e-6) << "r = " << r;
@@ -485,7 +485,7 @@ TEST(Step, ALoneParticleFallsFreelyAndLands) {
       const int steps = 100;  // 0.2 s: 0.196 domain units down
       for (int s = 0; s < steps; ++s) step(x, u, Grid::Zero(n, n), o, n);
       const double g = o.forces.gravity, dt = o.dt;
-      // float sums of 100 steps: 1e-5 relative
+      // 100 float steps, each rounding at 1e-7 relative: 1e-5 at most; 1e-4 allowed
       EXPECT_NEAR(u(0, 1), -g * steps * dt, 1e-4) << "r " << r;
       EXPECT_NEAR(x(0, 1), 0.9 - g * dt * dt * steps * (steps + 1) / 2, 1e-4) << "r " << r;
       EXPECT_NEAR(x(0, 0), 0.4, 1e-6);
