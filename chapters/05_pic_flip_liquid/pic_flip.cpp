@@ -307,10 +307,14 @@ PicFlip::PicFlip(const sf::app::Setup& s)
   // at its line). Without a scene, the dam break's column.
   const size_t limit = size_t(params_.i("max_particles"));
   const int perCell = params_.i("particles_per_cell");
-  const Points x = s.scene.empty()
-                       ? splatting::seedSceneParticles(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_,
-                                                       perCell, s.seed, limit)
-                       : splatting::seedSceneParticles(s.scene, n_, perCell, s.seed, limit);
+  // A scene without [[shape]]s (a pour into an empty box) seeds none: chapter 01's reader would
+  // give it Zalesak's disk.
+  Points x(0, 2);
+  if (s.scene.empty())
+    x = splatting::seedSceneParticles(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_, perCell, s.seed,
+                                      limit);
+  else if (s.scene.table().get("shape"))
+    x = splatting::seedSceneParticles(s.scene, n_, perCell, s.seed, limit);
   const bool pours = !emitters_.empty() && params_.b("emitter");
   const size_t capacity = pours ? limit : std::max<size_t>(1, size_t(x.rows()));
   particles_ = sf::gl::ParticleSet({capacity, 2, {}, "particles"});
@@ -333,12 +337,12 @@ PicFlip::PicFlip(const sf::app::Setup& s)
   splatter_.splat(particles_, splatOptions());
   if (params_.choice("rest_density") == "manual") {
     rho0_ = params_.f("rho0");
-  } else {
+  } else if (particles_.size() > 0) {
     const Grid walls = params_.b("wall_density") ? pic_flip::wallDensity(n_, Kernel(params_.i("kernel")), params_.f("radius"), 1.0f)
                                                  : Grid::Zero(n_, n_);
     rho0_ = restDensityOf(splatter_.readGrid().density, walls);
-    if (!(rho0_ > 0)) rho0_ = 1;  // no liquid seeded (an emitter scene): a uniform fill's density
   }
+  if (!(rho0_ > 0)) rho0_ = 1;  // no liquid seeded (an emitter scene): a uniform fill's density
 
   effectNames_ = sf::app::activeEffects(effects(), params_);
   for (const std::string& name : effectNames_) {
@@ -426,9 +430,11 @@ void PicFlip::addParticles(const Points& x, const Points& u) {
 }
 
 void PicFlip::setParticles(const Points& positions, const Points& velocities) {
-  if (size_t(positions.rows()) > particles_.capacity())
-    throw std::invalid_argument(std::to_string(positions.rows()) + " particles: more than the buffer's " +
-                                std::to_string(particles_.capacity()));
+  // A larger set than the scene seeded is given a larger buffer, up to max_particles.
+  const size_t limit = size_t(params_.i("max_particles"));
+  if (size_t(positions.rows()) > limit)
+    throw std::invalid_argument(std::to_string(positions.rows()) + " particles: more than max_particles " + std::to_string(limit));
+  if (size_t(positions.rows()) > particles_.capacity()) particles_ = sf::gl::ParticleSet({size_t(positions.rows()), 2, {}, "particles"});
   particles_.upload(positions, velocities);
 }
 

@@ -97,7 +97,9 @@ class PicFlip final : public sf::app::Simulation {
 
   // For tests and the benchmark.
   sf::gl::ParticleSet& particles() { return particles_; }
-  void setParticles(const Points& positions, const Points& velocities);  // within capacity
+  // Replaces the particles (N x 2 each); a buffer too small grows, up to max_particles
+  // (std::invalid_argument beyond).
+  void setParticles(const Points& positions, const Points& velocities);
   splatting::Splatter& splatter() { return splatter_; }
   GridState readGrid() const;      // the splat's grid of this step (u^n)
   Velocity readNewVelocity() const;  // u^{n+1} of this step (walls and projection applied)

@@ -4,6 +4,7 @@
 sf_add_test(test_05_twin LABELS ch05 SOURCES twin_test.cpp LIBS ch05)
 
 # ---- core: GPU passes against their CPU twins, the program's bad input ----
+sf_add_test(test_05_pic_flip LABELS ch05 SOURCES pic_flip_test.cpp LIBS ch05)
 
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
 
