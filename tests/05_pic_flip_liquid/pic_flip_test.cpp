@@ -227,30 +227,30 @@ TEST(PicFlip, SetParticlesIsTheStateAStepStartsFrom) {
 // ---- the emitter ------------------------------------------------------------------------------
 
 TEST(PicFlip, EmitterFillsTheBufferAndStops) {
-  // pour_small: max_particles 3000 at 20,000 a second. The buffer fills, never overflows, the
+  // pour_small: max_particles 2000 at 30,000 a second. The buffer fills, never overflows, the
   // solver says when, and the emitted particles are where the emitter is or were moved from there.
   Fixture f({}, "pour_small.toml");
   auto sim = f.make();
   ASSERT_EQ(sim->particles().size(), 0u) << "an empty box: no [[shape]]";
-  ASSERT_EQ(sim->particles().capacity(), 3000u);
+  ASSERT_EQ(sim->particles().capacity(), 2000u);
   size_t last = 0;
   bool grew = false;
   for (int s = 0; s < 400 && !sim->emitterFull(); ++s) {
     sim->step();
     const size_t now = sim->particles().size();
-    EXPECT_LE(now, 3000u);
+    EXPECT_LE(now, 2000u);
     EXPECT_GE(now, last);
     grew = grew || now > last;
     last = now;
   }
   EXPECT_TRUE(grew);
-  ASSERT_TRUE(sim->emitterFull()) << "20,000 a second fills 3000 in ~0.15 s";
-  EXPECT_EQ(sim->particles().size(), 3000u) << "emit fills the last room before it says full";
+  ASSERT_TRUE(sim->emitterFull()) << "30,000 a second fills 2000 in ~0.07 s";
+  EXPECT_EQ(sim->particles().size(), 2000u) << "emit fills the last room before it says full";
   EXPECT_NE(sim->status().find("the emitter stopped at step"), std::string::npos) << sim->status();
   for (int s = 0; s < 10; ++s) sim->step();
-  EXPECT_EQ(sim->particles().size(), 3000u);
+  EXPECT_EQ(sim->particles().size(), 2000u);
   const Points x = sim->particles().positions();
-  EXPECT_EQ(splatting::particlesInDomain(x), 3000);
+  EXPECT_EQ(splatting::particlesInDomain(x), 2000);
 }
 
 // ---- what is built ---------------------------------------------------------------------------
