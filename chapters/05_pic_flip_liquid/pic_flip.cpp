@@ -8,6 +8,7 @@
 
 #include "app/errors.h"
 #include "density_pressure.h"  // chapter 02: readList, checkInside
+#include "shapes.h"            // chapter 01: the scene's shapes
 
 namespace pic_flip {
 
@@ -84,6 +85,37 @@ std::vector<Emitter> readEmitters(const sf::app::Scene& scene) {
     if (e.rate < 0) scene.fail(*t.get("rate"), "emitter rate must be >= 0 particles per second");
     return e;
   });
+}
+
+// The liquid the scene's [[shape]]s seed (splatting::seedSceneParticles: a shape outside the box
+// fails at its line), with each particle's velocity the optional u, v (domain/s) of the last
+// shape it lies in. Chapter 01's shape reader refuses keys it does not know, so when a shape has
+// u or v the shapes are seeded from a fresh copy of the scene file with those keys taken out.
+Points seedLiquid(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit, Points* velocities) {
+  const toml::array* list = scene.table().get("shape") ? scene.table().get("shape")->as_array() : nullptr;
+  std::vector<std::pair<double, double>> speeds;
+  bool moving = false;
+  if (list)
+    for (const auto& item : *list) {
+      const toml::table* t = item.as_table();
+      speeds.emplace_back(t ? scene.number(*t, "u", 0) : 0.0, t ? scene.number(*t, "v", 0) : 0.0);
+      moving = moving || (t && (t->get("u") || t->get("v")));
+    }
+  sf::app::Scene copy = moving ? sf::app::Scene::load(scene.file()) : scene;
+  if (moving)  // the copy's table is this function's own, freshly read
+    for (auto& item : *const_cast<toml::table&>(copy.table()).get("shape")->as_array())
+      if (toml::table* t = item.as_table()) t->erase("u"), t->erase("v");
+  const Points x = splatting::seedSceneParticles(copy, n, perCell, seed, limit);
+  *velocities = Points::Zero(x.rows(), 2);
+  if (!moving) return x;
+  const std::vector<advection::Shape> shapes = advection::readShapes(copy);
+  for (Eigen::Index p = 0; p < x.rows(); ++p)
+    for (size_t k = shapes.size(); k-- > 0;)
+      if (advection::dyeAt({shapes[k]}, x(p, 0), x(p, 1)) > 0) {
+        (*velocities)(p, 0) = float(speeds[k].first), (*velocities)(p, 1) = float(speeds[k].second);
+        break;
+      }
+  return x;
 }
 
 std::string seconds(double s) {
@@ -309,16 +341,15 @@ PicFlip::PicFlip(const sf::app::Setup& s)
   const int perCell = params_.i("particles_per_cell");
   // A scene without [[shape]]s (a pour into an empty box) seeds none: chapter 01's reader would
   // give it Zalesak's disk.
-  Points x(0, 2);
+  Points x(0, 2), u(0, 2);
   if (s.scene.empty())
-    x = splatting::seedSceneParticles(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_, perCell, s.seed,
-                                      limit);
+    x = seedLiquid(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_, perCell, s.seed, limit, &u);
   else if (s.scene.table().get("shape"))
-    x = splatting::seedSceneParticles(s.scene, n_, perCell, s.seed, limit);
+    x = seedLiquid(s.scene, n_, perCell, s.seed, limit, &u);
   const bool pours = !emitters_.empty() && params_.b("emitter");
   const size_t capacity = pours ? limit : std::max<size_t>(1, size_t(x.rows()));
   particles_ = sf::gl::ParticleSet({capacity, 2, {}, "particles"});
-  particles_.upload(x, Points::Zero(x.rows(), 2));
+  particles_.upload(x, u);
 
   const sf::gl::Precision precision = sf::gl::parsePrecision(params_.choice("precision"));
   splatter_ = splatting::Splatter(shaders_, n_, precision, atomics_);
@@ -418,15 +449,8 @@ void PicFlip::step() {
 }
 
 void PicFlip::addParticles(const Points& x, const Points& u) {
-  // Within capacity by construction (emit's `room`); the buffer is read back, grown and
-  // written again: the set's read side keeps the old particles first, the new ones after.
-  const size_t total = particles_.size() + size_t(x.rows());
-  if (total > particles_.capacity()) throw std::logic_error("addParticles: past the particle buffer's capacity");
-  Points px(total, 2), pu(total, 2);
-  const Eigen::Index old = Eigen::Index(particles_.size());
-  if (old > 0) px.topRows(old) = particles_.positions(), pu.topRows(old) = particles_.velocities();
-  px.bottomRows(x.rows()) = x, pu.bottomRows(u.rows()) = u;
-  particles_.upload(px, pu);
+  // Within capacity by construction (emit's `room`); append refuses more before it writes.
+  particles_.append(x, u);
 }
 
 void PicFlip::setParticles(const Points& positions, const Points& velocities) {

@@ -7,7 +7,8 @@
 // Passes, in order (only those the parameters and effects need are built):
 //   dt limits     reads the grid back (after the last step's splat): max|u| and max rho, the
 //                 advective and acoustic limits; sets the step's dt (timestep = auto)
-//   splat <method> + normalise   chapter 04's Splatter on the particles: grid u^n
+//   splat <method>, normalise    chapter 04's Splatter on the particles (two entries, as in
+//                 chapter 04, so the panel shows each's cost): grid u^n
 //   forces        u^{n+1} = u^n + dt (-k grad(rho + rho_walls) + g)  (pressure = paper), or
 //                 chapter 02's -grad(P)/rho (pressure = eos); rho_walls only with wall_density
 //   walls         chapter 02's walls.frag on u^{n+1}
@@ -26,7 +27,7 @@
 //
 // Fields: the Splatter's "splat" and "grid"; "velocity new" (2 channels, u^{n+1}, ping-pong for
 // walls); "wall density" (wall_density only); chapter 02's "divergence", "phi" (projection only);
-// "speed" and "surface" (only once display needs them). Particle set "particles" (position,
+// "speed" (only once display = speed needs it; display = surface draws from "grid" directly). Particle set "particles" (position,
 // velocity), capacity = the seeded count, or max_particles when the scene has emitters.
 //
 // Scenes (scenes/*.toml): chapter 01's [[shape]]s (box, disk, ...) seed the liquid, with

@@ -15,6 +15,7 @@
 #include "pic_flip.h"
 #include "pic_flip_cpu.h"
 #include "support/gl_environment.h"
+#include "support/run_command.h"
 #include "support/solver_fixture.h"
 
 using namespace pic_flip;
@@ -26,7 +27,7 @@ struct Fixture : sf::test::SolverFixture<PicFlip> {
   explicit Fixture(std::vector<std::string> sets = {}, const std::string& sceneFile = "")
       : SolverFixture(declareAll, {}) {
     if (!sceneFile.empty()) {
-      scene = sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/" + sceneFile);
+      scene = sf::app::Scene::load(sceneFile[0] == '/' ? sceneFile : "chapters/05_pic_flip_liquid/scenes/" + sceneFile);
       sf::app::applySceneEffects(scene, effects(), params);
       scene.applyParams(params);
     }
@@ -222,6 +223,31 @@ TEST(PicFlip, SetParticlesIsTheStateAStepStartsFrom) {
   // As the pass-by-pass test, plus the splat's order (1e-6 of the density) through one step.
   EXPECT_LT(maxAbsDiff(sim->particles().velocities(), u), 1e-4f);
   EXPECT_LT(maxAbsDiff(sim->particles().positions(), x), 1e-6f);
+}
+
+TEST(PicFlip, ShapesGiveTheirParticlesTheirVelocity) {
+  // A pool at rest and a disk above it thrown down and to the right: u, v of a [[shape]] are its
+  // particles' velocity (chapter 01's reader knows neither key; the solver reads them alongside).
+  const std::string file = sf::test::scratchFile("moving.toml",
+                                                 "[params]\nresolution = 32\nparticles_per_cell = 2\n\n"
+                                                 "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.1\nwidth = 1.0\nheight = 0.2\n\n"
+                                                 "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.6\nradius = 0.1\nu = 0.5\nv = -3\n");
+  Fixture f({}, file);
+  auto sim = f.make();
+  const Points x = sim->particles().positions(), u = sim->particles().velocities();
+  long inDisk = 0, inPool = 0;
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    const bool disk = std::hypot(x(p, 0) - 0.5f, x(p, 1) - 0.6f) <= 0.1f;
+    EXPECT_EQ(u(p, 0), disk ? 0.5f : 0.0f) << p;
+    EXPECT_EQ(u(p, 1), disk ? -3.0f : 0.0f) << p;
+    (disk ? inDisk : inPool) += 1;
+  }
+  EXPECT_GT(inDisk, 40);   // pi 0.1^2 x 32^2 x 2 ~ 64
+  EXPECT_GT(inPool, 300);  // 0.2 x 32^2 x 2 ~ 410
+  // A misspelt key on a moving shape is still refused at its line.
+  const std::string typo = sf::test::scratchFile("typo.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\nu = 1\nvv = 2\n");
+  Fixture g({"resolution=32"}, typo);
+  EXPECT_THROW(g.make(), sf::app::UsageError);
 }
 
 // ---- the emitter ------------------------------------------------------------------------------
