@@ -226,24 +226,28 @@ TEST(PicFlip, SetParticlesIsTheStateAStepStartsFrom) {
 }
 
 TEST(PicFlip, ShapesGiveTheirParticlesTheirVelocity) {
-  // A pool at rest and a disk above it thrown down and to the right: u, v of a [[shape]] are its
-  // particles' velocity (chapter 01's reader knows neither key; the solver reads them alongside).
+  // A pool at rest and a disk thrown down and to the right, reaching into the pool's top: u, v of
+  // a [[shape]] are its particles' velocity (chapter 01's reader knows neither key; the solver
+  // reads them alongside), the last shape's where two overlap.
   const std::string file = sf::test::scratchFile("moving.toml",
                                                  "[params]\nresolution = 32\nparticles_per_cell = 2\n\n"
                                                  "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.1\nwidth = 1.0\nheight = 0.2\n\n"
-                                                 "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.6\nradius = 0.1\nu = 0.5\nv = -3\n");
+                                                 "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.25\nradius = 0.1\nu = 0.5\nv = -3\n");
   Fixture f({}, file);
   auto sim = f.make();
   const Points x = sim->particles().positions(), u = sim->particles().velocities();
   long inDisk = 0, inPool = 0;
   for (Eigen::Index p = 0; p < x.rows(); ++p) {
-    const bool disk = std::hypot(x(p, 0) - 0.5f, x(p, 1) - 0.6f) <= 0.1f;
+    const bool disk = std::hypot(x(p, 0) - 0.5f, x(p, 1) - 0.25f) <= 0.1f;
     EXPECT_EQ(u(p, 0), disk ? 0.5f : 0.0f) << p;
     EXPECT_EQ(u(p, 1), disk ? -3.0f : 0.0f) << p;
     (disk ? inDisk : inPool) += 1;
   }
   EXPECT_GT(inDisk, 40);   // pi 0.1^2 x 32^2 x 2 ~ 64
-  EXPECT_GT(inPool, 300);  // 0.2 x 32^2 x 2 ~ 410
+  EXPECT_GT(inPool, 300);  // 0.2 x 32^2 x 2 ~ 410, less the disk's part
+  long overlap = 0;        // the disk's particles inside the pool too: the disk's velocity
+  for (Eigen::Index p = 0; p < x.rows(); ++p) overlap += x(p, 1) <= 0.2f && std::hypot(x(p, 0) - 0.5f, x(p, 1) - 0.25f) <= 0.1f;
+  EXPECT_GT(overlap, 5);
   // A misspelt key on a moving shape is still refused at its line.
   const std::string typo = sf::test::scratchFile("typo.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\nu = 1\nvv = 2\n");
   Fixture g({"resolution=32"}, typo);
