@@ -31,12 +31,18 @@ void declareParameters(sf::app::Registry& p) {
   splatting::declareSplatParameters(p);
   p.addInt("resolution", 256, 16, 1024, "cells", "grid cells across the unit square (the paper's liquid: 256)").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "the grids' storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
-  p.addChoice("pressure", "paper", {"paper", "eos"},
-              "paper: a = -k grad(rho + rho_walls) (the paper's liquid); eos: chapter 02's -grad(P)/rho, P = k((rho/rho0)^gamma - 1)");
+  // The default is chapter 02's clamped equation of state, not the paper's literal form: with
+  // a = -k grad(rho) nothing marks a rest density, so the thin free surface is pushed out at
+  // about the sound speed and the liquid spreads through the box as a heavy gas (pool.toml's
+  // comment has the figures; the book's page 05 shows it). The clamp lets the surface, where the
+  // splat is thinner than rho0, feel no pressure, so gravity holds it.
+  p.addChoice("pressure", "eos", {"paper", "eos"},
+              "paper: a = -k grad(rho + rho_walls), the paper's form as written (a heavy gas: its surface flies off); "
+              "eos: chapter 02's -grad(P)/rho, P = k((rho/rho0)^gamma - 1) (with pressure_clamp: a liquid)");
   p.addFloat("k", 200, 1e-3, 1e5, "(domain/s)^2",
-             "stiffness; the paper's form has the sound speed c = sqrt(k rho) (200: c ~ 14 domain/s at rho 1)");
+             "stiffness: the sound speed is c = sqrt(k gamma / rho0) (eos) or sqrt(k rho) (paper); 200: c ~ 14 domain/s");
   p.addChoice("gamma", "1", {"1", "3", "5", "7"}, "eos only: the exponent of P = k((rho/rho0)^gamma - 1)");
-  p.addBool("pressure_clamp", false, "eos only: P = max(P, 0), thin liquid does not pull");
+  p.addBool("pressure_clamp", true, "eos only: P = max(P, 0), so the thin liquid at the surface does not pull (off: it does, and the 1/rho blows up there)");
   p.addChoice("rest_density", "initial", {"initial", "manual"},
               "rho0: initial measures it from the first splat (the liquid as seeded), manual takes the rho0 parameter")
       .rebuilds();

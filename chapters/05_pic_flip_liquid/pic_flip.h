@@ -9,8 +9,10 @@
 //                 advective and acoustic limits; sets the step's dt (timestep = auto)
 //   splat <method>, normalise    chapter 04's Splatter on the particles (two entries, as in
 //                 chapter 04, so the panel shows each's cost): grid u^n
-//   forces        u^{n+1} = u^n + dt (-k grad(rho + rho_walls) + g)  (pressure = paper), or
-//                 chapter 02's -grad(P)/rho (pressure = eos); rho_walls only with wall_density
+//   forces        u^{n+1} = u^n + dt (-grad(P)/rho + g), P chapter 02's clamped equation of state of
+//                 rho + rho_walls (pressure = eos, the default), or the paper's literal
+//                 u^n + dt (-k grad(rho + rho_walls) + g) (pressure = paper: a heavy gas, see
+//                 pic_flip.cpp); rho_walls only with wall_density
 //   walls         chapter 02's walls.frag on u^{n+1}
 //   jacobi        effect `projection`: chapter 02's divergence, jacobi and project passes
 //   blend         transform feedback over the particles: picFlipBlend (pic_flip_blend.glsl)

@@ -71,7 +71,7 @@ float restDensityOf(const Grid& density, const Grid& wallDensity) {
   double sum = 0;
   long cells = 0;
   for (Eigen::Index k = 0; k < total.size(); ++k)
-    if (total.data()[k] >= 0.5f * top) sum += total.data()[k], ++cells;
+    if (total.data()[k] >= 0.9f * top) sum += total.data()[k], ++cells;
   return float(sum / double(cells));
 }
 

@@ -76,12 +76,14 @@ Grid wallFraction(int n, Kernel kernel, float radius);
 Grid wallDensity(int n, Kernel kernel, float radius, float rho0);
 
 // The rest density measured from a splat (rest_density = initial): the mean of rho + rho_walls
-// over the cells where it is at least half its largest value (the cells inside the liquid);
+// over the cells where it is at least 0.9 of its largest value: the liquid's interior. (Half the
+// largest would count the cells under the surface, which the kernel reaches only in part: 4 %
+// low at 64^2, and the liquid would start squeezed above its rest density.)
 // 1 (a uniform fill's density in these units) when nothing is splatted yet (a scene that pours).
 float restDensityOf(const Grid& density, const Grid& wallDensity);
 
 struct Forces {
-  Pressure pressure = Pressure::Paper;
+  Pressure pressure = Pressure::Paper;  // (the chapter's parameter defaults to eos: pic_flip.cpp says why)
   float k = 200;         // paper: (domain/s)^2 per unit density; eos: the EOS's k
   float gravity = 9.81f; // domain/s^2, downward
   density_pressure::EquationOfState eos;  // eos only: k (= k above), rho0, gamma, clamp

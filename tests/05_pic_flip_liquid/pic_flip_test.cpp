@@ -350,7 +350,7 @@ TEST(PicFlip, FieldsAndStatsColumns) {
   const double total = double(x.rows()) * sim->mass() * 9.0 * splatting::kernelIntegral(Kernel::Exponential) * dx * dx;
   EXPECT_LT(d.mass, total);
   EXPECT_GT(d.mass, 0.85 * total);
-  EXPECT_NEAR(d.extra[4].second, std::sqrt(200.0 * sim->restDensity()), 1e-3);
+  EXPECT_NEAR(d.extra[4].second, std::sqrt(200.0 / sim->restDensity()), 1e-3) << "the default eos, gamma 1: c = sqrt(k gamma / rho0)";
   EXPECT_NEAR(d.extra[9].second, surgeFront(x, kFrontBand), 1e-12);
 }
 

@@ -359,13 +359,26 @@ TEST(RestDensity, TheMeanOverTheCellsInsideTheLiquid) {
   Grid rho = Grid::Zero(n, n), walls = Grid::Zero(n, n);
   rho.block(0, 0, 2, 4).setConstant(1.0f);  // 8 cells at 1, with 0.5 walls under half of them
   walls.block(0, 0, 1, 4).setConstant(0.5f);
-  rho(5, 5) = 0.7f;                        // at least half the top (1.5): counted
-  rho(6, 6) = 0.74f;                       // below half: not counted
-  // cells >= 0.75: four at 1.5, four at 1.0, and the 0.7 is not (0.7 < 0.75): (6 + 4) / 8
-  EXPECT_FLOAT_EQ(restDensityOf(rho, walls), 10.0f / 8);
-  rho(5, 5) = 0.8f;  // now counted: (10 + 0.8) / 9
-  EXPECT_FLOAT_EQ(restDensityOf(rho, walls), 10.8f / 9);
+  rho(5, 5) = 1.4f;                        // at least 0.9 of the top (1.5 x 0.9 = 1.35): counted
+  rho(6, 6) = 1.3f;                        // below it: not counted, nor the four cells at 1.0
+  EXPECT_FLOAT_EQ(restDensityOf(rho, walls), (4 * 1.5f + 1.4f) / 5);
+  rho(6, 6) = 1.36f;  // now counted
+  EXPECT_FLOAT_EQ(restDensityOf(rho, walls), (4 * 1.5f + 1.4f + 1.36f) / 6);
   EXPECT_EQ(restDensityOf(Grid::Zero(n, n), Grid::Zero(n, n)), 1.0f);  // nothing splatted yet
+}
+
+// The independent answer: the units make a uniform fill splat 1 (liquidMass), so the rest
+// density measured from the dam break's seeded column (jittered, 8 a cell, 64^2, radius 3) must be
+// 1 to within the seeding's noise. Measured: 0.9997 (the 0.5-of-the-top rule gave 0.958: the cells
+// under the surface, which the kernel reaches only in part, pulled it down 4 %, and the liquid then
+// started squeezed 4 % above its rest density and burst outwards). 2 % allowed.
+TEST(RestDensity, TheSeededColumnSplatsTheUnitsRestDensity) {
+  const int n = 64, perCell = 8;
+  const float l = 3;
+  const Points x = splatting::seedParticles([](double px, double py) { return px < 0.25 && py < 0.5; }, n, perCell, 1, 1 << 20);
+  const splatting::Splat s = splatting::splatDirect(x, Points::Zero(x.rows(), 2), liquidMass(Kernel::Exponential, l, perCell),
+                                                    Kernel::Exponential, l, n);
+  EXPECT_NEAR(restDensityOf(s.density, wallDensity(n, Kernel::Exponential, l, 1.0f)), 1.0, 0.02);
 }
 
 // ---- the blend over the particles and the move's order -----------------------------------------
