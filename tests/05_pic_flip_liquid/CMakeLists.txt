@@ -5,5 +5,6 @@
 # ---- core: GPU passes against their CPU twins, the program's bad input ----
 
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
+sf_add_test(test_05_physics LABELS ch05 SOURCES physics_test.cpp LIBS ch05)
 
 # ---- splatter: the benchmark's quick run ----

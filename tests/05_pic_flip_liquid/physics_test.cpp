@@ -1,0 +1,363 @@
+// Chapter 05 against answers that do not come from its code: a pool at rest stays at rest, the
+// particles stay in the box whatever is thrown at them, the grid's mass is the particles' mass,
+// PIC loses more energy than FLIP, density pressure keeps particles from clumping, a seed
+// reproduces a run, and the dam break's surge front follows Martin & Moyce's experiment (1952).
+// The twin tests check that the GPU does what pic_flip_cpu.cpp does; these check the physics of
+// both, so a mistake made alike in a pass and its twin (mutants.toml, section "physics") is
+// caught here.
+//
+// Every measure is computed here from the particles read back (positions, velocities), not from
+// the chapter's stats, except where a test checks that a stat agrees with it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/session.h"
+#include "pic_flip.h"
+#include "support/gl_environment.h"
+#include "support/run_command.h"
+
+using namespace pic_flip;
+
+namespace {
+
+constexpr double kG = 9.81;  // the chapter's default gravity, domain/s^2
+
+// Chapter 05 as its program runs it: parameters and effects declared, the scene (a file of the
+// chapter's, or the text given) with its `effects` and [params], then `sets` as --set would.
+struct Liquid {
+  sf::app::Chapter chapter = pic_flip::chapter();
+  sf::app::Registry params;
+  sf::app::Scene scene;
+  std::unique_ptr<sf::app::Session> session;
+
+  Liquid(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1) {
+    chapter.declareAll(params);
+    if (sceneText.rfind("file:", 0) == 0) scene = sf::app::Scene::load(sceneText.substr(5));
+    else scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
+    sf::app::applySceneEffects(scene, chapter.effects, params);
+    scene.applyParams(params);
+    for (const auto& s : sets) params.assign(s);
+    session = std::make_unique<sf::app::Session>(chapter, params, scene, sf::gl::ShaderLibrary::reference(), seed,
+                                                 sf::test::context());
+  }
+  PicFlip& sim() { return static_cast<PicFlip&>(session->sim()); }
+  int n() { return sim().width(); }
+  void step() { session->step(); }
+  // Steps until the solver's clock reaches t (the step that passes it is the last).
+  void runUntil(double t) {
+    while (sim().time() < t) step();
+  }
+  Points x() { return sim().particles().positions(); }
+  Points u() { return sim().particles().velocities(); }
+  double stat(const std::string& name) {
+    for (const auto& [key, value] : sim().diagnose().extra)
+      if (key == name) return value;
+    ADD_FAILURE() << "no stats column " << name;
+    return std::nan("");
+  }
+};
+
+std::string chapterScene(const std::string& name) { return "file:chapters/05_pic_flip_liquid/scenes/" + name; }
+
+double meanHeight(const Points& x) { return x.col(1).cast<double>().mean(); }
+double maxSpeed(const Points& u) {
+  return u.rows() ? std::sqrt(double((u.col(0).square() + u.col(1).square()).maxCoeff())) : 0.0;
+}
+// The most particles in one cell, counted here (cells of 1/n).
+long mostInOneCell(const Points& x, int n) {
+  std::vector<long> count(size_t(n) * n, 0);
+  long most = 0;
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    const int i = std::clamp(int(std::floor(double(x(p, 0)) * n)), 0, n - 1);
+    const int j = std::clamp(int(std::floor(double(x(p, 1)) * n)), 0, n - 1);
+    most = std::max(most, ++count[size_t(j) * n + i]);
+  }
+  return most;
+}
+// Mechanical energy per unit particle mass, summed over particles: 1/2 |u|^2 + g y. Written here
+// (not particleKineticEnergy / potentialEnergy), so a gravity changed alike in the forces and in
+// the twin's energies would still show.
+double energyPerMass(const Points& x, const Points& u, double g) {
+  double e = 0;
+  for (Eigen::Index p = 0; p < x.rows(); ++p) e += 0.5 * (double(u(p, 0)) * u(p, 0) + double(u(p, 1)) * u(p, 1)) + g * x(p, 1);
+  return e;
+}
+// The 99th percentile (nearest rank) of x over the particles lower than `band`: the surge front,
+// written here from its definition (surgeFront's comment), to check the chapter's measure too.
+double frontHere(const Points& x, double band) {
+  std::vector<double> low;
+  for (Eigen::Index p = 0; p < x.rows(); ++p)
+    if (x(p, 1) < band) low.push_back(x(p, 0));
+  if (low.empty()) return 0;
+  std::sort(low.begin(), low.end());
+  const size_t rank = size_t(std::ceil(0.99 * double(low.size())));
+  return low[std::max<size_t>(rank, 1) - 1];
+}
+
+// What every step of a hard case must keep: all particles there, inside [0, 1]^2, finite, and no
+// faster than `speedBound`. Returns the fastest speed seen.
+double checkEveryStep(Liquid& l, int steps, double speedBound, const std::string& what) {
+  const Eigen::Index n0 = Eigen::Index(l.sim().particles().size());
+  double fastest = 0;
+  for (int s = 0; s < steps; ++s) {
+    l.step();
+    const Points x = l.x(), u = l.u();
+    EXPECT_EQ(x.rows(), n0) << what << ": step " << s;
+    const bool inside = ((x.col(0) >= 0.0f) && (x.col(0) <= 1.0f) && (x.col(1) >= 0.0f) && (x.col(1) <= 1.0f)).all();
+    const bool finite = x.isFinite().all() && u.isFinite().all() && std::isfinite(l.sim().dt());
+    const double v = maxSpeed(u);
+    fastest = std::max(fastest, v);
+    if (!inside || !finite || !(v <= speedBound)) {
+      ADD_FAILURE() << what << ": at step " << s << " (t = " << l.sim().time() << " s) " << (inside ? "" : "a particle left the box; ")
+                    << (finite ? "" : "non-finite values; ") << "max speed " << v << " (bound " << speedBound << ")";
+      return fastest;
+    }
+    // The chapter's own count agrees (checked every 50 steps: diagnose reads the grid back too).
+    if (s % 50 == 0) {
+      EXPECT_EQ(l.stat("particles_in_domain"), double(n0)) << what << ": step " << s;
+    }
+  }
+  return fastest;
+}
+
+}  // namespace
+
+// ---- a pool at rest ---------------------------------------------------------------------------
+
+namespace {
+// A pool of depth H = 0.25 over the whole floor, 32^2, 8 particles a cell (2,048 particles).
+constexpr double kPoolDepth = 0.25;
+const char* kPool = "[params]\nresolution = 32\nparticles_per_cell = 8\n"
+                    "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.125\nwidth = 1.0\nheight = 0.25\n";
+}  // namespace
+
+// Seeded at rest with uniform density, the pool first squeezes itself to its hydrostatic state
+// (the bottom denser by g H / k ~ 1.2 %) and rings with sound waves that the PIC share damps.
+// After 1.5 s of settling it must be still: the fastest particle below 0.05 sqrt(g H) (the
+// speed scale of any gravity wave on this pool; its sound waves at rest amplitude move particles
+// at well under 1 % of it, measured: see the figures printed), and its mean height must not
+// drift: the mean over [1.5, 2] s and over [2, 2.5] s within 0.1 % of H of each other (a pool that
+// leaks into the walls, or sinks by losing its pressure, drifts by whole cells, 12 % of H here).
+// Over the last window, no cell holds more than 2 particles_per_cell particles: the density
+// pressure pushes clumps apart (a pool with k = 0 or the wrong sign collapses into the bottom cells).
+TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
+  Liquid l(kPool, {});
+  const double scale = std::sqrt(kG * kPoolDepth);
+  const int ppc = int(l.params.number("particles_per_cell"));
+  const size_t n0 = l.sim().particles().size();
+  l.runUntil(1.5);
+  double sumA = 0, sumB = 0, fastest = 0;
+  long countA = 0, countB = 0, clump = 0;
+  while (l.sim().time() < 2.5) {
+    l.step();
+    const Points x = l.x(), u = l.u();
+    const double h = meanHeight(x);
+    if (l.sim().time() < 2.0) sumA += h, ++countA;
+    else sumB += h, ++countB;
+    fastest = std::max(fastest, maxSpeed(u));
+    clump = std::max(clump, mostInOneCell(x, l.n()));
+  }
+  ASSERT_GT(countA, 0);
+  ASSERT_GT(countB, 0);
+  const double drift = sumB / countB - sumA / countA;
+  std::printf("[   INFO   ] settled pool: max speed %.3g (%.3g sqrt(gH)), mean height %.6f -> %.6f (drift %.3g H), "
+              "most in a cell %ld (%d per cell seeded)\n",
+              fastest, fastest / scale, sumA / countA, sumB / countB, drift / kPoolDepth, clump, ppc);
+  EXPECT_LT(fastest, 0.05 * scale) << "the settled pool still moves";
+  EXPECT_LT(std::abs(drift), 1e-3 * kPoolDepth) << "the settled pool's mean height drifts";
+  EXPECT_LE(clump, 2 * ppc) << "particles clump";
+  EXPECT_EQ(l.sim().particles().size(), n0);
+  EXPECT_EQ(long(l.stat("particles_per_cell_max")), mostInOneCell(l.x(), l.n())) << "the stats column counts otherwise";
+}
+
+// ---- hard cases: nothing leaves the box -------------------------------------------------------
+
+// A drop thrown down at 10 domain/s (0.3 s to cross the whole box) into a pool 3 cells deep,
+// 5,000 steps at 32^2 (about 5 s: the splash, the sloshing, the settling). Speed bound: the
+// fastest a particle could be with all the drop's kinetic energy and its fall converted to one
+// particle's motion is not a bound (energy may concentrate), so the bound is the sound speed at
+// 10 x rest density (sqrt(10 k) = 45 domain/s), far above any flow speed here (the impact's
+// ~10.6 domain/s) and well below what an unstable step gives (growing without bound).
+TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.05\nwidth = 1.0\nheight = 0.1\n"
+           "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.7\nradius = 0.12\nu = 0\nv = -10\n",
+           {});
+  const double bound = std::sqrt(10 * l.params.number("k"));
+  const double fastest = checkEveryStep(l, 5000, bound, "fast drop");
+  std::printf("[   INFO   ] fast drop: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g)\n", l.sim().stepsTaken(),
+              l.sim().time(), fastest, bound);
+}
+
+// The step at the acoustic limit itself (safety 1: dt = dx / c, c at the densest cell): the
+// dam break of 32^2 for 2,000 steps. Bound as above.
+TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
+           {"safety=1"});
+  const double bound = std::sqrt(10 * l.params.number("k"));
+  const double fastest = checkEveryStep(l, 2000, bound, "safety 1");
+  std::printf("[   INFO   ] safety 1: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
+}
+
+// Gravity 10 x (98.1 domain/s^2) on the same dam break: the column hits the far wall in about
+// 0.1 s. 2,000 steps. Bound: sqrt(10 k) again; the free fall over the whole box, sqrt(2 g) =
+// 14 domain/s, is within it.
+TEST(PicFlipPhysics, HardCaseTenTimesGravity) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
+           {"gravity=98.1"});
+  const double bound = std::sqrt(10 * l.params.number("k"));
+  const double fastest = checkEveryStep(l, 2000, bound, "gravity 10x");
+  std::printf("[   INFO   ] gravity 10x: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
+}
+
+// 512 particles in one cell (64 times the fill, rest density set to that of a uniform fill):
+// the splat sees a spike of density 64 / (cells the kernel covers) ... the pressure throws them
+// apart at up to about the sound speed of the spike, and the auto step follows that speed. They
+// must spread, stay in the box and finite. Bound: the sound speed of the spike's splatted density
+// (sqrt(k rho_max) from the first splat), times 2 (a rarefaction into empty space runs ahead of
+// the sound speed; measured: see the figure printed).
+TEST(PicFlipPhysics, HardCaseAllParticlesInOneCell) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\nrest_density = \"manual\"\nrho0 = 1\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.5\nwidth = 0.25\nheight = 0.25\n",
+           {});
+  const int n = l.n();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> in(0, 1);
+  Points x(512, 2), u = Points::Zero(512, 2);
+  for (int p = 0; p < 512; ++p) x(p, 0) = (16 + in(rng)) / float(n), x(p, 1) = (16 + in(rng)) / float(n);
+  l.sim().setParticles(x, u);
+  l.step();
+  const double rhoMax = double(l.sim().readGrid().density.maxCoeff());
+  const double bound = 2 * std::sqrt(l.params.number("k") * rhoMax) + std::sqrt(2 * kG);
+  const double fastest = checkEveryStep(l, 2000, bound, "one cell");
+  const long most = mostInOneCell(l.x(), n);
+  std::printf("[   INFO   ] one cell: rho_max %.3g, t = %.3f s, fastest %.3g domain/s (bound %.3g), most in a cell at the end %ld\n",
+              rhoMax, l.sim().time(), fastest, bound, most);
+  // They spread: after 2,000 steps no cell holds a quarter of them.
+  EXPECT_LT(most, 128) << "the clump did not spread";
+}
+
+// ---- mass -------------------------------------------------------------------------------------
+
+// A drop in mid-air (disk of radius 0.15 at y = 0.65, 64^2, 8 a cell): until its bottom comes
+// within the kernel's radius (3 cells) of the floor, no splat is cut by a wall, and the grid's
+// mass sum rho dx^2 is the particles' mass, N m (kernel integral) dx^2 = N dx^2 / particles_per_
+// cell, up to the lattice's quadrature of each particle's kernel (sum over cell centres of W
+// against its integral: at radius 3 within 0.5 %; 1 % allowed), and the particle count is exact.
+// Near a wall the splat loses the share of each disk outside the box (a pool on the floor loses
+// about the 1.5 cells' worth of its depth (measured: printed)); rho_walls stands in for that
+// share in the forces only, so it is not the particles' mass and is not counted.
+TEST(PicFlipPhysics, SplattedMassIsTheParticlesMassAwayFromWalls) {
+  Liquid l("[params]\nresolution = 64\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.65\nradius = 0.15\n",
+           {});
+  const int n = l.n();
+  const double dx = 1.0 / n;
+  const size_t n0 = l.sim().particles().size();
+  const double expected = double(n0) * dx * dx / l.params.number("particles_per_cell");
+  // The fall from y = 0.5 to 3 cells above the floor: sqrt(2 (0.5 - 3 dx) / g) = 0.30 s.
+  const double tEnd = std::sqrt(2 * (0.5 - 3 * dx - dx) / kG);
+  double worst = 0;
+  while (l.sim().time() < tEnd) {
+    l.step();
+    const double gridMass = l.sim().readGrid().density.cast<double>().sum() * dx * dx;
+    worst = std::max(worst, std::abs(gridMass / expected - 1));
+    ASSERT_EQ(l.sim().particles().size(), n0);
+  }
+  EXPECT_LT(worst, 0.01) << "the grid's mass is not the particles' mass";
+  EXPECT_EQ(l.stat("particles_in_domain"), double(n0));
+  EXPECT_NEAR(l.sim().diagnose().mass / expected, 1, 0.01) << "the stats' mass";
+  std::printf("[   INFO   ] mid-air drop: %zu particles, grid mass within %.3g of N dx^2 / ppc over %.3f s\n", n0, worst,
+              l.sim().time());
+  // Resting on the floor, the wall cuts: the mass the pool shows, for the comment above.
+  Liquid pool(kPool, {});
+  pool.step();
+  const double pdx = 1.0 / pool.n();
+  const double poolMass = pool.sim().readGrid().density.cast<double>().sum() * pdx * pdx;
+  const double poolExpected = double(pool.sim().particles().size()) * pdx * pdx / pool.params.number("particles_per_cell");
+  std::printf("[   INFO   ] pool on the floor: grid mass %.4f of the particles' %.4f (%.2f cells of depth missing)\n", poolMass,
+              poolExpected, (poolExpected - poolMass) / pdx);
+  EXPECT_LT(poolMass, poolExpected) << "a splat cut by the walls cannot hold all the particles' mass";
+}
+
+// ---- PIC against FLIP -------------------------------------------------------------------------
+
+// The dam break of 64^2 (dam_break_small) for 0.6 s (the surge hits the far wall and climbs it):
+// the mechanical energy per unit mass, sum 1/2 |u_p|^2 + g y_p, lost by pure PIC (r = 1) against
+// the paper's r = 0.05. PIC replaces every particle's velocity by the grid's, averaged over the
+// kernel's disk each step: a numerical viscosity FLIP mostly avoids. Both lose energy (the
+// splat's smoothing and the walls' clamp), so the check is relative: PIC's loss at least 1.5
+// times r = 0.05's (measured: printed; a swapped blend makes r = 0.05 behave like 0.95, nearly
+// PIC, and the two losses alike).
+TEST(PicFlipPhysics, PurePicLosesMoreEnergyThanFlip) {
+  double loss[2];
+  const char* rs[2] = {"r=1", "r=0.05"};
+  for (int k = 0; k < 2; ++k) {
+    Liquid l(chapterScene("dam_break_small.toml"), {rs[k]});
+    const double e0 = energyPerMass(l.x(), l.u(), kG);
+    l.runUntil(0.6);
+    loss[k] = (e0 - energyPerMass(l.x(), l.u(), kG)) / e0;
+  }
+  std::printf("[   INFO   ] energy lost over 0.6 s: pure PIC %.4f, r = 0.05 %.4f of the initial\n", loss[0], loss[1]);
+  EXPECT_GT(loss[1], 0) << "r = 0.05 gained energy";
+  EXPECT_GT(loss[0], 1.5 * loss[1]) << "pure PIC did not lose measurably more than r = 0.05";
+}
+
+// ---- determinism --------------------------------------------------------------------------------
+
+// The rasterizer splat adds in primitive order (the blending order GL defines), so a run is a
+// function of its seed: the same seed gives the same positions bit for bit after 100 steps, a
+// different seed (another jitter of the seeding) does not.
+TEST(PicFlipPhysics, FixedSeedReproducesARunBitForBit) {
+  const std::vector<std::string> sets = {"method=rasterizer", "resolution=32"};
+  auto run = [&](std::uint64_t seed) {
+    Liquid l(chapterScene("dam_break_small.toml"), sets, seed);
+    for (int s = 0; s < 100; ++s) l.step();
+    return l.x();
+  };
+  const Points a = run(11), b = run(11), c = run(12);
+  ASSERT_EQ(a.rows(), b.rows());
+  EXPECT_TRUE((a == b).all()) << "the same seed gave another run";
+  EXPECT_FALSE(a.rows() == c.rows() && (a == c).all()) << "another seed gave the same run";
+}
+
+// ---- the dam break against Martin & Moyce (1952) ------------------------------------------------
+
+namespace {
+// Their figure 3 for n^2 = 2 (validation.md): T = t sqrt(2 g / a), Z = x_front / a. The box is 4a
+// wide, so only the points with Z < 3.5 (the front half a column short of the far wall, before
+// it piles up there) are compared.
+struct MartinMoyce {
+  double T, Z;
+};
+const MartinMoyce kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995}, {3.345, 4.134}};
+constexpr double kA = 0.25;  // dam_break_small's column: width a, height 2a
+}  // namespace
+
+// dam_break_small (64^2, a = 0.25, 8 particles a cell), stepped to each of the table's times; the
+// front measured as the chapter documents it (surgeFront, band a/4) and here from its definition.
+// Tolerance: see the comment at the assertion.
+TEST(PicFlipPhysics, DamBreakFrontFollowsMartinAndMoyce) {
+  Liquid l(chapterScene("dam_break_small.toml"), {});
+  ASSERT_EQ(l.n(), 64);
+  const double scale = std::sqrt(2 * l.params.number("gravity") / kA);
+  for (const auto& m : kMartinMoyce) {
+    if (m.Z > 3.5) continue;
+    l.runUntil(m.T / scale);
+    const Points x = l.x();
+    const double T = l.sim().time() * scale;
+    const double z = frontHere(x, kA / 4) / kA;
+    EXPECT_NEAR(surgeFront(x, kA / 4), frontHere(x, kA / 4), 1e-6) << "surgeFront is not the 99th percentile";
+    std::printf("[   INFO   ] dam break: T = %.3f  Z = %.3f  (Martin & Moyce %.3f, %+.1f %%)\n", T, z, m.Z, 100 * (z / m.Z - 1));
+    EXPECT_NEAR(z, m.Z, 0.2 * m.Z) << "at T = " << T;
+  }
+}
