@@ -101,6 +101,12 @@ double frontHere(const Points& x, double band) {
   return low[std::max<size_t>(rank, 1) - 1];
 }
 
+// Every particle strictly inside the box: none beyond a wall, none on one (where half its splat
+// would fall outside the grid; the move keeps them kWallGap cells off).
+bool strictlyInside(const Points& x) {
+  return ((x.col(0) > 0.0f) && (x.col(0) < 1.0f) && (x.col(1) > 0.0f) && (x.col(1) < 1.0f)).all();
+}
+
 // What every step of a hard case must keep: all particles there, inside [0, 1]^2, finite, and no
 // faster than `speedBound`. Returns the fastest speed seen.
 double checkEveryStep(Liquid& l, int steps, double speedBound, const std::string& what) {
@@ -110,7 +116,7 @@ double checkEveryStep(Liquid& l, int steps, double speedBound, const std::string
     l.step();
     const Points x = l.x(), u = l.u();
     EXPECT_EQ(x.rows(), n0) << what << ": step " << s;
-    const bool inside = ((x.col(0) >= 0.0f) && (x.col(0) <= 1.0f) && (x.col(1) >= 0.0f) && (x.col(1) <= 1.0f)).all();
+    const bool inside = strictlyInside(x);
     const bool finite = x.isFinite().all() && u.isFinite().all() && std::isfinite(l.sim().dt());
     const double v = maxSpeed(u);
     fastest = std::max(fastest, v);
@@ -171,6 +177,11 @@ TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
               "most in a cell %ld (%d per cell seeded)\n",
               fastest, fastest / scale, sumA / countA, sumB / countB, drift / kPoolDepth, clump, ppc);
   EXPECT_LT(fastest, 0.05 * scale) << "the settled pool still moves";
+  // Its mean height against the seeding's, H / 2: the hydrostatic squeeze lowers it by about
+  // g H / (2 k) of H / 2 ... a few tenths of a per cent with k = 200 (1 % allowed). A pool drawn
+  // into the floor (no rho_walls) or compressed by a wrong pressure sits lower by a cell or more
+  // (1/32 = 12 % of H).
+  EXPECT_NEAR(sumB / countB, kPoolDepth / 2, 0.01 * kPoolDepth / 2) << "the settled pool is not at its hydrostatic height";
   EXPECT_LT(std::abs(drift), 1e-3 * kPoolDepth) << "the settled pool's mean height drifts";
   EXPECT_LE(clump, 2 * ppc) << "particles clump";
   EXPECT_EQ(l.sim().particles().size(), n0);
@@ -244,6 +255,65 @@ TEST(PicFlipPhysics, HardCaseAllParticlesInOneCell) {
               rhoMax, l.sim().time(), fastest, bound, most);
   // They spread: after 2,000 steps no cell holds a quarter of them.
   EXPECT_LT(most, 128) << "the clump did not spread";
+}
+
+// Particles placed on the walls and in the corners (the limit of what setParticles accepts),
+// thrown at the walls at 20 domain/s: after one step each is off the wall, strictly inside the
+// box (the move's clamp keeps kWallGap cells; a clamp to [0, 1] itself would leave them on it).
+TEST(PicFlipPhysics, ParticlesOnTheWallsAreMovedOffThem) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\nrest_density = \"manual\"\nrho0 = 1\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.5\nwidth = 0.25\nheight = 0.25\n",
+           {});
+  const float on[8][4] = {{0, 0.5f, -20, 0}, {1, 0.5f, 20, 0}, {0.5f, 0, 0, -20}, {0.5f, 1, 0, 20},
+                          {0, 0, -20, -20},  {1, 1, 20, 20},   {0, 1, -20, 20},   {1, 0, 20, -20}};
+  Points x(8, 2), u(8, 2);
+  for (int p = 0; p < 8; ++p) x(p, 0) = on[p][0], x(p, 1) = on[p][1], u(p, 0) = on[p][2], u(p, 1) = on[p][3];
+  l.sim().setParticles(x, u);
+  for (int s = 0; s < 3; ++s) {
+    l.step();
+    const Points after = l.x();
+    ASSERT_EQ(after.rows(), 8);
+    for (int p = 0; p < 8; ++p)
+      EXPECT_TRUE(after(p, 0) > 0 && after(p, 0) < 1 && after(p, 1) > 0 && after(p, 1) < 1)
+          << "step " << s << ": particle " << p << " from (" << on[p][0] << ", " << on[p][1] << ") is at (" << after(p, 0) << ", "
+          << after(p, 1) << ")";
+  }
+}
+
+// ---- the move: the midpoint rule ------------------------------------------------------------
+
+// The box filled (32^2, 8 a cell), no gravity, every particle given a solid rotation about the
+// centre, omega = 100 rad/s, and one step of dt = 0.002 s (omega dt = a = 0.2): the splat of a
+// linear velocity is that velocity (up to the seeding's jitter, which averages out over the
+// ring), the uniform fill has no pressure gradient away from the walls, so each particle moves
+// through a solid rotation. Exactly, a rotation keeps every radius. Euler's step x + dt u(x)
+// multiplies r^2 by 1 + a^2 (+4 %); the midpoint rule's by 1 + a^4 / 4 (+0.04 %). Over the
+// ring 0.1 < r < 0.3 (its splat 3 cells from the walls), the mean of r'^2 / r^2 - 1 must be below
+// 1 % (a quarter of Euler's growth, 25 x the midpoint's: room for the splat's noise).
+TEST(PicFlipPhysics, TheMoveFollowsASolidRotationToSecondOrder) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.5\nwidth = 1.0\nheight = 1.0\n",
+           {"gravity=0", "timestep=manual", "dt=0.002"});
+  const double omega = 100, a = omega * 0.002;
+  const Points x0 = l.x();
+  Points u(x0.rows(), 2);
+  for (Eigen::Index p = 0; p < x0.rows(); ++p) u(p, 0) = float(-omega * (x0(p, 1) - 0.5)), u(p, 1) = float(omega * (x0(p, 0) - 0.5));
+  l.sim().setParticles(x0, u);
+  l.step();
+  ASSERT_NEAR(l.sim().dt(), 0.002, 1e-9);
+  const Points x1 = l.x();
+  double growth = 0;
+  long ring = 0;
+  for (Eigen::Index p = 0; p < x0.rows(); ++p) {
+    const double r0 = std::hypot(x0(p, 0) - 0.5, x0(p, 1) - 0.5);
+    if (r0 < 0.1 || r0 > 0.3) continue;
+    growth += (std::pow(x1(p, 0) - 0.5, 2) + std::pow(x1(p, 1) - 0.5, 2)) / (r0 * r0) - 1, ++ring;
+  }
+  ASSERT_GT(ring, 1000);
+  growth /= double(ring);
+  std::printf("[   INFO   ] solid rotation, one step of omega dt = %.2f: mean r^2 grew by %.3g (midpoint %.3g, Euler %.3g)\n", a, growth,
+              std::pow(a, 4) / 4, a * a);
+  EXPECT_LT(std::abs(growth), 0.01) << "the move is not second order (Euler's growth is " << a * a << ")";
 }
 
 // ---- mass -------------------------------------------------------------------------------------
