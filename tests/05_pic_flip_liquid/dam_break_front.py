@@ -67,9 +67,14 @@ def load_npy(path):
 
 
 def experiment_at(T):
-    """Martin & Moyce's Z at T, linear between their points; None outside the table."""
-    for (t0, z0), (t1, z1) in zip(MARTIN_MOYCE, MARTIN_MOYCE[1:]):
-        if t0 <= T <= t1:
+    """Martin & Moyce's Z at T, linear between their points (and along the end segments for a T
+    at most 0.05 beyond the table: a run stops within a step of the time it was asked for);
+    None farther out."""
+    pairs = list(zip(MARTIN_MOYCE, MARTIN_MOYCE[1:]))
+    for k, ((t0, z0), (t1, z1)) in enumerate(pairs):
+        lo = t0 - (0.05 if k == 0 else 0)
+        hi = t1 + (0.05 if k == len(pairs) - 1 else 0)
+        if lo <= T <= hi:
             return z0 + (z1 - z0) * (T - t0) / (t1 - t0)
     return None
 
