@@ -168,15 +168,25 @@ const char* kPool = "[params]\nresolution = 32\nparticles_per_cell = 8\n"
                     "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.125\nwidth = 1.0\nheight = 0.25\n";
 }  // namespace
 
-// Seeded at rest with uniform density, the pool first squeezes itself to its hydrostatic state
-// (the bottom denser by g H / k ~ 1.2 %) and rings with sound waves that the PIC share damps.
-// After 1.5 s of settling it must be still: the fastest particle below 0.05 sqrt(g H) (the
-// speed scale of any gravity wave on this pool; its sound waves at rest amplitude move particles
-// at well under 1 % of it, measured: see the figures printed), and its mean height must not
-// drift: the mean over [1.5, 2] s and over [2, 2.5] s within 0.1 % of H of each other (a pool that
-// leaks into the walls, or sinks by losing its pressure, drifts by whole cells, 12 % of H here).
-// Over the last window, no cell holds more than 2 particles_per_cell particles: the density
-// pressure pushes clumps apart (a pool with k = 0 or the wrong sign collapses into the bottom cells).
+// Seeded at rest with uniform density, the pool squeezes itself to its hydrostatic state and
+// rings with sound waves that the PIC share damps. After 1 s it must be still, judged over the
+// next 0.5 s (measured values printed; those of this code in the comments):
+//  - the grid's velocity where the liquid is, below 0.1 sqrt(g H): a gravity wave one cell high
+//    moves the liquid at about (dx / H) sqrt(g H) = 0.125 sqrt(g H) here (measured 0.05);
+//  - every particle's own velocity below 0.25 sqrt(g H): a FLIP particle keeps a noise of its
+//    own (each step adds the grid's change to it; only the 5 % PIC share pulls it back to the
+//    grid's), measured at most 0.18, median 0.03 sqrt(g H);
+//  - its mean height within 2 % of the seeding's H / 2: the hydrostatic squeeze (g H / (2 c^2)
+//    = 0.6 % with c^2 = k / rho0 = 200) and the surface cells below rho0, where the clamped
+//    pressure lets the particles close up, lower it (measured -1.3 %); without rho_walls the
+//    pool is drawn into the floor and sits 24 % lower;
+//  - no drift: the mean heights over [1, 1.25) s and [1.25, 1.5) s within 0.1 % of H of each
+//    other (measured 2e-5 H; a pool that leaks into the walls or loses its pressure sinks by
+//    cells, 12 % of H each);
+//  - no clumping: no cell holds more than 3 particles_per_cell. At 8 a cell the largest of 256
+//    Poisson counts is about 16 (2 ppc); the clamp leaves the surface layer, below rho0, with no
+//    pressure to spread them further (measured 20, one cell under the surface); without rho_walls
+//    47, packed along the floor.
 TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
   Liquid l(kPool, {});
   const double scale = std::sqrt(kG * kPoolDepth);
@@ -217,10 +227,10 @@ TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
 // ---- hard cases: nothing leaves the box -------------------------------------------------------
 
 // A drop thrown down at 10 domain/s (0.06 s to reach the pool) into a pool 3 cells deep, 5,000
-// steps at 32^2 (about 5 s: the splash, the sloshing, the settling). Speed bound: the sound
-// speed at 10 x rest density, sqrt(10 k) = 45 domain/s, four times the impact's speed
-// (sqrt(10^2 + 2 g 0.5) = 10.5 domain/s) and far below what an unstable step reaches (it grows
-// without bound within a few steps).
+// steps at 32^2 (about 5 s: the splash, the sloshing, the settling). Speed bound sqrt(10 k) = 45
+// domain/s: three times the sound speed sqrt(k / rho0) = 14 and four times the impact's speed
+// (sqrt(10^2 + 2 g 0.5) = 10.5), far below what an unstable step reaches (it grows without
+// bound within a few steps). Measured: 13.5.
 TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
   Liquid l("[params]\nresolution = 32\nparticles_per_cell = 4\n"
            "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.05\nwidth = 1.0\nheight = 0.1\n"
@@ -239,7 +249,8 @@ TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
 }
 
 // The step at the acoustic limit itself (safety 1: dt = dx / c, c at the densest cell): the
-// dam break of 32^2 for 600 steps (0.7 s: the surge reaches the far wall). Bound as above.
+// dam break of 32^2 for 600 steps (0.7 s: the surge reaches the far wall). Bound as above
+// (measured 6.3).
 TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) {
   Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
            "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
@@ -251,7 +262,7 @@ TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) {
 
 // Gravity 10 x (98.1 domain/s^2) on the same dam break: the column hits the far wall in about
 // 0.1 s. 600 steps (0.3 s). Bound: sqrt(10 k) again; the free fall over the whole box, sqrt(2 g) =
-// 14 domain/s, is within it.
+// 14 domain/s, is within it (measured 16).
 TEST(PicFlipPhysics, HardCaseTenTimesGravity) {
   Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
            "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
@@ -261,12 +272,12 @@ TEST(PicFlipPhysics, HardCaseTenTimesGravity) {
   std::printf("[   INFO   ] gravity 10x: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
 }
 
-// 512 particles in one cell (64 times the fill, rest density set to that of a uniform fill):
-// the splat sees a spike of density 64 / (cells the kernel covers) ... the pressure throws them
-// apart at up to about the sound speed of the spike, and the auto step follows that speed. They
-// must spread, stay in the box and finite. Bound: the sound speed of the spike's splatted density
-// (sqrt(k rho_max) from the first splat), times 2 (a rarefaction into empty space runs ahead of
-// the sound speed; measured: see the figure printed).
+// 512 particles in one cell (64 times the fill; rho0 = 1): the splat sees a spike of density
+// rho_max ~ 7 that the pressure throws apart, and the auto step follows. They must spread, stay
+// in the box and finite. Bound: the EOS (gamma = 1) is that of an isothermal gas down to rho0,
+// where the clamp stops pushing, and a gas expanding from rho_max to rho0 reaches c ln(rho_max /
+// rho0) (the simple rarefaction wave; c = sqrt(k / rho0) = 14: 28 domain/s for rho_max = 7.25,
+// measured 31); twice that plus the free fall through the box, sqrt(2 g).
 TEST(PicFlipPhysics, HardCaseAllParticlesInOneCell) {
   Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\nrest_density = \"manual\"\nrho0 = 1\n"
            "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.5\nwidth = 0.25\nheight = 0.25\n",
@@ -279,7 +290,8 @@ TEST(PicFlipPhysics, HardCaseAllParticlesInOneCell) {
   l.sim().setParticles(x, u);
   l.step();
   const double rhoMax = double(l.sim().readGrid().density.maxCoeff());
-  const double bound = 2 * std::sqrt(l.params.number("k") * rhoMax) + std::sqrt(2 * kG);
+  const double c = std::sqrt(l.params.number("k") / l.params.number("rho0"));
+  const double bound = 2 * c * std::log(rhoMax / l.params.number("rho0")) + std::sqrt(2 * kG);
   const double fastest = checkEveryStep(l, 600, bound, "one cell");
   const long most = mostInOneCell(l.x(), n);
   std::printf("[   INFO   ] one cell: rho_max %.3g, t = %.3f s, fastest %.3g domain/s (bound %.3g), most in a cell at the end %ld\n",
@@ -352,11 +364,13 @@ TEST(PicFlipPhysics, TheMoveFollowsASolidRotationToSecondOrder) {
 // A drop in mid-air (disk of radius 0.15 at y = 0.65, 32^2, 8 a cell): until its bottom comes
 // within the kernel's radius (3 cells) of the floor, no splat is cut by a wall, and the grid's
 // mass sum rho dx^2 is the particles' mass, N m (kernel integral) dx^2 = N dx^2 / particles_per_
-// cell, up to the lattice's quadrature of each particle's kernel (sum over cell centres of W
-// against its integral: at radius 3 within 0.5 %; 1 % allowed), and the particle count is exact.
-// Near a wall the splat loses the share of each disk outside the box (a pool on the floor loses
-// about the 1.5 cells' worth of its depth (measured: printed)); rho_walls stands in for that
-// share in the forces only, so it is not the particles' mass and is not counted.
+// cell, up to the lattice's quadrature of each particle's kernel (the sum of W over the cell
+// centres against its integral: within 0.7 % at radius 3 wherever the particle sits in its cell,
+// and these errors average over the particles; 1 % allowed, measured 1.3e-4). The particle count
+// is exact. Near a wall the splat loses each disk's share outside the box: a pool 8 cells deep
+// on the floor splats 0.2305 of its particles' 0.25 (0.63 cells of its depth, printed). rho_walls
+// stands in for that share in the forces only (so the walls push as the missing liquid would);
+// no particle carries it, so it is not the liquid's mass and is not counted.
 TEST(PicFlipPhysics, SplattedMassIsTheParticlesMassAwayFromWalls) {
   Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
            "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.65\nradius = 0.15\n",
