@@ -197,6 +197,7 @@ TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
   long countA = 0, countB = 0, clump = 0;
   while (l.sim().time() < 1.5) {
     l.step();
+    if (l.sim().stepsTaken() % 5) continue;  // every 5th step (5 ms apart): the read-backs cost more than the steps
     const Points x = l.x(), u = l.u();
     const double h = meanHeight(x);
     if (l.sim().time() < 1.25) sumA += h, ++countA;
