@@ -1,0 +1,152 @@
+// Chapter 05's exercises, 05.1 (the PIC/FLIP blend) and 05.2 (the RK2 move and its domain clamp):
+// the reference passes each check, the shipped stub fails it, and so does every trivial or
+// nearly-right answer, written into a temporary root that stands in front of shaders/ as
+// exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kBlend = "pic-flip-blend";
+const std::string kMove = "rk2-move-clamp";
+const std::string kBlendStub = "exercises/05_pic_flip_liquid/pic_flip_blend.glsl";
+const std::string kMoveStub = "exercises/05_pic_flip_liquid/move_particle.glsl";
+
+ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("05_pic_flip_liquid/" + file, text); }
+
+std::string blendFile(const std::string& body) { return "vec2 picFlipBlend(vec2 up, vec2 oldGrid, vec2 newGrid, float r) {\n" + body + "}\n"; }
+
+// The move file with a given clamp and a given moveParticle body (velocityAtPoint as shipped).
+const std::string kRightClamp = "    float gap = WALL_GAP / cells;\n    return clamp(x, vec2(gap), vec2(1.0 - gap));\n";
+const std::string kRightMove =
+    "    if (integrator == 1) return clampToDomain(x + dt * velocityAtPoint(velocity, x, cells), cells);\n"
+    "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
+    "    return clampToDomain(x + dt * velocityAtPoint(velocity, mid, cells), cells);\n";
+std::string moveFile(const std::string& clampBody, const std::string& moveBody) {
+  return "#include \"01_advection/advect.glsl\"\n"
+         "vec2 clampToDomain(vec2 x, float cells) {\n" + clampBody + "}\n"
+         "vec2 velocityAtPoint(sampler2D velocity, vec2 x, float cells) {\n    return sampleField(velocity, x * cells).xy;\n}\n"
+         "vec2 moveParticle(sampler2D velocity, vec2 x, float dt, float cells, int integrator) {\n" + moveBody + "}\n";
+}
+
+using Wrong = sf::test::WrongAnswer;
+class WrongBlend : public ::testing::TestWithParam<Wrong> {};
+class WrongMove : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+// ---- 05.1 ---------------------------------------------------------------------------------
+
+TEST(Exercise05_1, ReferencePasses) { sf::test::expectReferencePasses(kBlend); }
+
+TEST(Exercise05_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kBlendStub)) GTEST_SKIP() << kBlendStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kBlend, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("keeps its own velocity"), std::string::npos) << r.report;
+}
+
+TEST(Exercise05_1, AnotherCorrectWritingPasses) {
+  // FLIP plus r times the gap between PIC and FLIP, through mix(): the same numbers to rounding.
+  const auto r = runCheck(kBlend, with("pic_flip_blend.glsl", blendFile("    return mix(up + newGrid - oldGrid, newGrid, r);\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST_P(WrongBlend, IsRejected) {
+  sf::test::expectRejected(GetParam(), kBlend, with("pic_flip_blend.glsl", GetParam().file));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise05_1, WrongBlend,
+    ::testing::Values(
+        Wrong{"Zero", blendFile("    return vec2(0.0);\n"), nullptr},
+        Wrong{"OwnVelocity", blendFile("    return up;\n"), "keeps its own velocity"},
+        Wrong{"GridVelocity", blendFile("    return newGrid;\n"), "pure PIC"},
+        Wrong{"PureFlip", blendFile("    return up + (newGrid - oldGrid);\n"), "pure FLIP"},
+        Wrong{"SharesExchanged", blendFile("    return (1.0 - r) * newGrid + r * (up + newGrid - oldGrid);\n"), "exchanged"},
+        Wrong{"ChangeSubtracted", blendFile("    return r * newGrid + (1.0 - r) * (up - (newGrid - oldGrid));\n"), "subtracts"},
+        Wrong{"NewNotChange", blendFile("    return r * newGrid + (1.0 - r) * (up + newGrid);\n"), "not its change"},
+        Wrong{"PicFromOld", blendFile("    return r * oldGrid + (1.0 - r) * (up + newGrid - oldGrid);\n"), "old velocity"},
+        Wrong{"ComponentsSwapped", blendFile("    return (r * newGrid + (1.0 - r) * (up + newGrid - oldGrid)).yx;\n"), nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 05.2 ---------------------------------------------------------------------------------
+
+TEST(Exercise05_2, ReferencePasses) { sf::test::expectReferencePasses(kMove); }
+
+TEST(Exercise05_2, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kMoveStub)) GTEST_SKIP() << kMoveStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kMove, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("do not move"), std::string::npos) << r.report;
+}
+
+TEST(Exercise05_2, AnotherCorrectWritingPasses) {
+  // min/max for the clamp, the midpoint's velocity in a variable, Euler in the else branch.
+  const auto r = runCheck(
+      kMove, with("move_particle.glsl",
+                  moveFile("    float gap = WALL_GAP / cells;\n    return max(vec2(gap), min(x, vec2(1.0 - gap)));\n",
+                           "    vec2 u0 = velocityAtPoint(velocity, x, cells);\n"
+                           "    if (integrator != 0) return clampToDomain(x + dt * u0, cells);\n"
+                           "    vec2 u1 = velocityAtPoint(velocity, clampToDomain(x + (0.5 * dt) * u0, cells), cells);\n"
+                           "    return clampToDomain(x + dt * u1, cells);\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// Chapter 01's exercise file (advect.glsl) as shipped must not make a right 05.2 fail.
+TEST(Exercise05_2, RightAnswerPassesWithChapter01sStub) {
+  const std::filesystem::path root = sf::test::scratchDir();
+  sf::test::writeText(root / "05_pic_flip_liquid/move_particle.glsl", moveFile(kRightClamp, kRightMove));
+  const ShaderLibrary library({root, sf::sourceRoot() / "exercises", sf::sourceRoot() / "shaders"});
+  const auto r = runCheck(kMove, library);
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST_P(WrongMove, IsRejected) { sf::test::expectRejected(GetParam(), kMove, with("move_particle.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise05_2, WrongMove,
+    ::testing::Values(
+        Wrong{"Still", moveFile(kRightClamp, "    return x;\n"), "do not move"},
+        Wrong{"EulerForRk2", moveFile(kRightClamp, "    return clampToDomain(x + dt * velocityAtPoint(velocity, x, cells), cells);\n"),
+              "one Euler step"},
+        Wrong{"Rk2ForEuler",
+              moveFile(kRightClamp,
+                       "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    return clampToDomain(x + dt * velocityAtPoint(velocity, mid, cells), cells);\n"),
+              "integrator 1 runs the midpoint rule"},
+        Wrong{"MidpointNotClamped",
+              moveFile(kRightClamp,
+                       "    if (integrator == 1) return clampToDomain(x + dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    vec2 mid = x + 0.5 * dt * velocityAtPoint(velocity, x, cells);\n"
+                       "    return clampToDomain(x + dt * velocityAtPoint(velocity, mid, cells), cells);\n"),
+              "midpoint is not clamped"},
+        Wrong{"EndNotClamped",
+              moveFile(kRightClamp,
+                       "    if (integrator == 1) return x + dt * velocityAtPoint(velocity, x, cells);\n"
+                       "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    return x + dt * velocityAtPoint(velocity, mid, cells);\n"),
+              "end of the step is not clamped"},
+        Wrong{"NoClampAtAll", moveFile("    return x;\n", kRightMove), "nothing is clamped"},
+        Wrong{"ClampOnTheWalls", moveFile("    return clamp(x, vec2(0.0), vec2(1.0));\n", kRightMove), "in [0, 1], on the walls"},
+        Wrong{"GapInDomainUnits", moveFile("    return clamp(x, vec2(WALL_GAP), vec2(1.0 - WALL_GAP));\n", kRightMove),
+              "WALL_GAP in domain units"},
+        Wrong{"StepFromMidpoint",
+              moveFile(kRightClamp,
+                       "    if (integrator == 1) return clampToDomain(x + dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    return clampToDomain(mid + dt * velocityAtPoint(velocity, mid, cells), cells);\n"),
+              "from the midpoint"},
+        Wrong{"HalfStepTwice",
+              moveFile(kRightClamp,
+                       "    if (integrator == 1) return clampToDomain(x + dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
+                       "    return clampToDomain(mid + 0.5 * dt * velocityAtPoint(velocity, mid, cells), cells);\n"),
+              nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
