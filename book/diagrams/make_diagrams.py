@@ -576,6 +576,173 @@ DIAGRAMS = {"stencil.svg": lambda: stencil(False), "stencil-weights.svg": lambda
             "confinement-n.svg": lambda: confinement(False), "confinement-force.svg": lambda: confinement(True)}
 
 
+# ---- chapter 05 ---------------------------------------------------------------------------------
+
+def arrow(d, x, y, u, v, colour, width=2.0, dash=""):
+    d.line(x, y, x + u, y + v, stroke=colour, width=width, arrow=True, dash=dash)
+
+
+def pic_flip_transfer():
+    """One step of the liquid for one particle: its velocity splatted to the grid (u^n), the grid's
+    forces (u^{n+1}), and the two ways back: PIC takes u^{n+1}(x_p), FLIP adds the change."""
+    n = 4  # cells a panel
+    gap = 1.3
+    d = Drawing(0, -2.3, 3 * n + 2 * gap + 0.8, n + 0.9, unit=46, margin=14, title="PIC and FLIP: particle, grid, change, particle")
+    px, py = 1.7, 2.25
+    up = (0.9, 0.55)                      # the particle's own velocity
+    rng = random.Random(5)
+    others = [(rng.uniform(0.3, n - 0.3), rng.uniform(0.3, n - 0.3)) for _ in range(9)]
+    # the grid's velocity before the forces: a smooth average, not the particle's own
+    def before(i, j):
+        return (0.55 + 0.06 * (j - 1.5), 0.35 - 0.05 * (i - 1.5))
+    def after(i, j):
+        u, v = before(i, j)
+        return (u - 0.08 * (i - 1.5), v - 0.75)   # gravity (and a little pressure) in one step
+    titles = ["1. splat: particles → grid uⁿ", "2. forces: uⁿ⁺¹ = uⁿ + dt a", "3. back to the particle"]
+    for k in range(3):
+        x0 = k * (n + gap)
+        for i in range(n):
+            for j in range(n):
+                if k < 2:
+                    d.rect(x0 + i, j, 1, 1, fill="#fdfdfb")
+        d.text(x0 + n / 2, n + 0.45, titles[k], size=13, style='font-weight="bold"')
+    # 1: the particles with their velocities, the grid's averaged velocity at the centres
+    for (x, y) in others:
+        d.dot(x, y, r=3, fill=GRID)
+    d.dot(px, py, r=5.5, fill=INK)
+    arrow(d, px, py, up[0], up[1], INK, width=2.4)
+    d.text(px + up[0] + 0.1, py + up[1] + 0.1, "uₚ", size=13, anchor="start")
+    for i in range(n):
+        for j in range(n):
+            u, v = before(i, j)
+            arrow(d, i + 0.5, j + 0.5, 0.5 * u, 0.5 * v, BLUE, width=1.4)
+    # 2: the grid after the forces, the old velocity dashed
+    x0 = n + gap
+    for i in range(n):
+        for j in range(n):
+            u, v = before(i, j)
+            arrow(d, x0 + i + 0.5, j + 0.5, 0.5 * u, 0.5 * v, BLUE, width=1.0, dash="3 2")
+            u, v = after(i, j)
+            arrow(d, x0 + i + 0.5, j + 0.5, 0.5 * u, 0.5 * v, RED, width=1.6)
+    d.text(x0 + n / 2, -0.45, "dashed uⁿ, solid uⁿ⁺¹: gravity, pressure", size=12)
+    # 3: at the particle: its own velocity, u^{n+1}(x_p) (PIC), u_p - du (FLIP) and the blend
+    x0 = 2 * (n + gap)
+    cx, cy = x0 + 0.5, 1.9
+    upp = (0.3, 0.9)         # drawn steeper than panel 1's, so that the arrows stand apart
+    old = (0.55, 0.35)
+    new = (0.53, -0.40)
+    flip = (upp[0] + new[0] - old[0], upp[1] + new[1] - old[1])
+    r = 0.4  # drawn larger than the liquid's 0.05, so that the blend stands apart from FLIP
+    blend = (r * new[0] + (1 - r) * flip[0], r * new[1] + (1 - r) * flip[1])
+    s = 3.0
+    d.dot(cx, cy, r=5.5, fill=INK)
+    arrow(d, cx, cy, 2 * upp[0], 2 * upp[1], INK, width=1.4, dash="4 3")
+    d.text(cx + 2 * upp[0] + 0.1, cy + 2 * upp[1], "uₚ (carried)", size=11, anchor="start")
+    d.line(cx + 2 * upp[0], cy + 2 * upp[1], cx + s * flip[0], cy + s * flip[1], stroke=AMBER, width=1.2, dash="2 2")
+    d.text(cx + 0.5 * (2 * upp[0] + s * flip[0]) + 0.12, cy + 0.5 * (2 * upp[1] + s * flip[1]), "− Δu", size=11, anchor="start", fill="#8a6a1c")
+    for vec, colour, label, fill in ((new, RED, "PIC: uⁿ⁺¹(xₚ)", RED), (flip, AMBER, "FLIP: uₚ − Δu", "#8a6a1c"),
+                                      (blend, BLUE, "the blend", BLUE)):
+        arrow(d, cx, cy, s * vec[0], s * vec[1], colour, width=2.4 if colour == BLUE else 2.0)
+        d.text(cx + s * vec[0] + 0.12, cy + s * vec[1] - 0.12, label, size=11, anchor="start", fill=fill)
+    d.text(x0 + n / 2, -0.45, "Δu = uⁿ(xₚ) − uⁿ⁺¹(xₚ), sampled at xₚ", size=12)
+    d.text((3 * n + 2 * gap) / 2, -1.2, "uₚ ← r · uⁿ⁺¹(xₚ) + (1 − r) · (uₚ − Δu)     (r drawn as 0.4; the liquid's is 0.05)", size=13)
+    d.text((3 * n + 2 * gap) / 2, -1.8, "PIC forgets uₚ and keeps only the grid's smoothed velocity; FLIP keeps uₚ and adds what the forces did", size=12)
+    return d
+
+
+def wall_density():
+    """The splat's disc around a cell near the floor, cut by it: the share outside (wallFraction)
+    is what the walls' density stands in for."""
+    d = Drawing(-1.0, -3.6, 13.2, 5.2, unit=44, margin=14, title="The walls' density: the kernel's disc cut by a wall")
+    l = 3.0
+    # the box's floor at y = 0; cells above, the wall (hatched) below
+    for i in range(-1, 8):
+        for j in range(0, 5):
+            d.rect(i, j, 1, 1, fill="#d6e4f2" if j < 3 else "#fdfdfb")
+    d.rect(-1, -3.4, 9, 3.4, fill="#e4e2dc", stroke="none")
+    for k in range(-1, 8):
+        d.line(k, -3.4, k + 0.9, -0.1, stroke="#b9b5aa", width=1)
+    d.line(-1, 0, 8, 0, stroke=INK, width=2.5)
+    cx, cy = 3.5, 1.5  # the cell's centre, 1.5 cells above the floor
+    # the disc: the part inside the box blue, outside amber
+    steps = 90
+    top = [(cx + l * math.cos(math.pi * k / steps), cy + l * math.sin(math.pi * k / steps)) for k in range(steps + 1)]
+    ang = math.asin(-cy / l)  # where the circle meets y = 0
+    arc_in = [(cx + l * math.cos(a), cy + l * math.sin(a)) for a in
+              [ang + (math.pi - 2 * ang) * k / steps for k in range(steps + 1)]]
+    arc_out = [(cx + l * math.cos(a), cy + l * math.sin(a)) for a in
+               [math.pi - ang + (math.pi + 2 * ang) * k / steps for k in range(steps + 1)]]
+    pts = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in arc_in)
+    d.items.append(f'<polygon points="{pts}" fill="{BLUE}" fill-opacity="0.18" stroke="{BLUE}" stroke-width="1.8"/>')
+    pts = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in arc_out)
+    d.items.append(f'<polygon points="{pts}" fill="{AMBER}" fill-opacity="0.45" stroke="{AMBER}" stroke-width="1.8" stroke-dasharray="5 3"/>')
+    d.dot(cx, cy, r=5, fill=INK)
+    d.line(cx, cy, cx + l * math.cos(2.3), cy + l * math.sin(2.3), stroke=BLUE, width=1.5, arrow=True)
+    d.text(cx + 0.55 * l * math.cos(2.3) - 0.2, cy + 0.55 * l * math.sin(2.3), "l", size=15, fill=BLUE,
+           style='font-style="italic" font-weight="bold"')
+    d.text(cx, -2.2, "outside the box: no particle can be here", size=12)
+    d.text(cx, -2.65, "share of W outside = wallFraction", size=12, fill="#8a6a1c", style='font-weight="bold"')
+    d.text(8.3, 4.4, "a liquid at rest fills", size=12, anchor="start")
+    d.text(8.3, 4.0, "the blue part only:", size=12, anchor="start")
+    d.text(8.3, 3.4, "ρ = ρ0 (1 − wallFraction)", size=12, anchor="start", fill=BLUE)
+    d.text(8.3, 2.6, "the walls add what the", size=12, anchor="start")
+    d.text(8.3, 2.2, "cut-away part would give:", size=12, anchor="start")
+    d.text(8.3, 1.6, "ρ_walls = ρ0 · wallFraction", size=12, anchor="start", fill="#8a6a1c")
+    d.text(8.3, 0.8, "so ρ + ρ_walls = ρ0 at", size=12, anchor="start")
+    d.text(8.3, 0.4, "the floor as in the bulk:", size=12, anchor="start")
+    d.text(8.3, 0.0, "no gradient, no pull", size=12, anchor="start")
+    d.text(8.3, -0.4, "into the wall", size=12, anchor="start")
+    d.text(3.5, -3.15, "the cell centre 1.5 cells above the floor, l = 3 cells", size=11)
+    return d
+
+
+def rk2_clamp():
+    """The midpoint rule near a wall: the half step leaves the box, the midpoint is clamped back
+    inside, the velocity is read there, and the whole step from x is clamped too."""
+    d = Drawing(0, -1.2, 10.0, 5.6, unit=52, margin=14, title="RK2 with a clamp at the wall")
+    wall = 6.0
+    for i in range(6):
+        for j in range(5):
+            d.rect(i, j, 1, 1, fill="#fdfdfb")
+    d.rect(wall, 0, 1.6, 5, fill="#e4e2dc", stroke="none")
+    for k in range(-4, 5):
+        d.line(wall, max(0, k), wall + 1.6, min(5, k + 1.6 + max(0, -k)), stroke="#b9b5aa", width=1)
+    d.line(wall, 0, wall, 5, stroke=INK, width=2.5)
+    d.text(wall + 0.8, 5.15, "wall", size=12)
+    gap = 0.12  # drawn larger than the chapter's 0.01 cells
+    x = (3.0, 1.2)
+    u0 = (6.4, 1.2)          # velocity at x, times dt (cells)
+    mid_free = (x[0] + 0.5 * u0[0], x[1] + 0.5 * u0[1])      # beyond the wall
+    mid = (min(mid_free[0], wall - gap), mid_free[1])
+    u1 = (3.4, 2.2)          # the velocity read at the clamped midpoint, times dt
+    end_free = (x[0] + u1[0], x[1] + u1[1])
+    end = (min(end_free[0], wall - gap), end_free[1])
+    d.dot(*x, r=5.5, fill=INK)
+    d.text(x[0] - 0.15, x[1] - 0.35, "x", size=14, style='font-style="italic"')
+    arrow(d, x[0], x[1], 0.5 * u0[0], 0.5 * u0[1], GRID, width=1.6, dash="4 3")
+    d.items.append(f'<circle cx="{d.X(mid_free[0])}" cy="{d.Y(mid_free[1])}" r="5" fill="none" stroke="{RED}" stroke-width="2"/>')
+    d.text(mid_free[0] + 0.2, mid_free[1] - 0.45, "x + ½dt u(x):", size=11, anchor="start", fill=RED)
+    d.text(mid_free[0] + 0.2, mid_free[1] - 0.8, "beyond the wall,", size=11, anchor="start", fill=RED)
+    d.text(mid_free[0] + 0.2, mid_free[1] - 1.15, "no velocity there", size=11, anchor="start", fill=RED)
+    d.line(mid_free[0], mid_free[1], mid[0], mid[1], stroke=RED, width=1.4, arrow=True)
+    d.dot(*mid, r=5, fill=BLUE)
+    d.text(4.6, 0.45, "the clamped midpoint x_mid", size=11, fill=BLUE)
+    d.line(4.9, 0.65, mid[0] - 0.08, mid[1] - 0.1, stroke=BLUE, width=0.8)
+    arrow(d, mid[0], mid[1], 0.35 * u1[0], 0.35 * u1[1], BLUE, width=2)
+    d.text(mid[0] + 0.35 * u1[0] + 0.1, mid[1] + 0.35 * u1[1] + 0.1, "u(x_mid)", size=11, anchor="start", fill=BLUE)
+    arrow(d, x[0], x[1], u1[0] * 0.97, u1[1] * 0.97, INK, width=1.2, dash="2 2")
+    d.items.append(f'<circle cx="{d.X(end_free[0])}" cy="{d.Y(end_free[1])}" r="5" fill="none" stroke="{RED}" stroke-width="2"/>')
+    d.line(end_free[0], end_free[1], end[0], end[1], stroke=RED, width=1.4, arrow=True)
+    d.dot(*end, r=5.5, fill=INK)
+    d.text(end[0] - 0.2, end[1] + 0.3, "x′ = C(x + dt u(x_mid))", size=12, anchor="end")
+    d.text(5.0, -0.5, "every stage is clamped: C keeps a position WALL_GAP cells inside the walls (drawn wider)", size=12)
+    d.text(5.0, -0.95, "the whole step starts from x, with the velocity read at the clamped midpoint", size=12)
+    return d
+
+
+DIAGRAMS.update({"pic-flip-transfer.svg": pic_flip_transfer, "wall-density.svg": wall_density, "rk2-clamp.svg": rk2_clamp})
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)
