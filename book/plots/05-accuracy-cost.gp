@@ -1,5 +1,5 @@
 # Chapter 05: accuracy against cost. For each run of the small dam break (data/05-dam-*.csv: 64^2
-# with 8, 4 and 2 particles a cell, and 32^2 with 8), the error is the mean of |Z - Z_MM| over
+# with 8 and 4 particles a cell, and 32^2 with 8), the error is the mean of |Z - Z_MM| over
 # Martin & Moyce's points with T <= 3 (before the far wall), Z the run's front averaged over its
 # rows within 0.05 of each T; the cost is the median GPU ms of its steps (gpu_ms, step 0 left out).
 a = 0.25
@@ -9,11 +9,11 @@ experiment = '< awk -f book/plots/05-martin-moyce.awk book/reference/validation.
 stats experiment using (column('T')) nooutput prefix 'mm'
 points = int(mm_records)
 
-runs = "r0.05 ppc4 ppc2 res32"
-names = "'64², 8 a cell' '64², 4 a cell' '64², 2 a cell' '32², 8 a cell'"
+runs = "r0.05 ppc4 res32"
+names = "'64², 8 a cell' '64², 4 a cell' '32², 8 a cell'"
 set print $accuracy
 print "run,gpu_ms,error"
-do for [k = 1:4] {
+do for [k = 1:words(runs)] {
   file = data.'/05-dam-'.word(runs, k).'.csv'
   stats file every ::1 using (column('gpu_ms')) nooutput prefix 'cost'
   sum = 0

@@ -4,7 +4,7 @@
 set xlabel "t (s)"
 set ylabel "E(t) / E(0)"
 set key top left
-set xrange [0:0.35]
+set xrange [0:0.3]
 set yrange [0:*]
 runs = "0 0.05 0.5 1"
 names = "'r = 0 (FLIP)' 'r = 0.05 (the paper)' 'r = 0.5' 'r = 1 (PIC)'"
