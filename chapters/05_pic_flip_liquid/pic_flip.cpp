@@ -8,9 +8,13 @@
 
 #include "app/errors.h"
 #include "density_pressure.h"  // chapter 02: readList, checkInside
+#include "gl/paths.h"
 #include "shapes.h"            // chapter 01: the scene's shapes
 
 namespace pic_flip {
+
+// What `./course run 05` runs without --scene: the paper's 65k dam break, its [params] included.
+const char* const kMainScene = "chapters/05_pic_flip_liquid/scenes/dam_break.toml";
 
 using sf::app::UsageError;
 using sf::gl::Field;
@@ -348,8 +352,8 @@ PicFlip::PicFlip(const sf::app::Setup& s)
   // A scene without [[shape]]s (a pour into an empty box) seeds none: chapter 01's reader would
   // give it Zalesak's disk.
   Points x(0, 2), u(0, 2);
-  if (s.scene.empty())
-    x = seedLiquid(sf::app::Scene::load("chapters/05_pic_flip_liquid/scenes/dam_break.toml"), n_, perCell, s.seed, limit, &u);
+  if (s.scene.empty())  // a solver made without a scene (the program loads kMainScene itself)
+    x = seedLiquid(sf::app::Scene::load((sf::sourceRoot() / kMainScene).string()), n_, perCell, s.seed, limit, &u);
   else if (s.scene.table().get("shape"))
     x = seedLiquid(s.scene, n_, perCell, s.seed, limit, &u);
   const bool pours = !emitters_.empty() && params_.b("emitter");
@@ -613,7 +617,8 @@ sf::app::Chapter chapter() {
           declareParameters,
           [](const sf::app::Setup& s) { return std::make_unique<PicFlip>(s); },
           {"shape", "emitter"},
-          effects()};
+          effects(),
+          kMainScene};
 }
 
 }  // namespace pic_flip

@@ -18,6 +18,7 @@
 #include "app/session.h"
 #include "app/window.h"
 #include "gl/gl.h"
+#include "gl/paths.h"
 
 namespace fs = std::filesystem;
 
@@ -247,7 +248,10 @@ int run(int argc, char** argv, const Chapter& chapter) {
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
   return exitCodeOf([&] {
-    Scene scene = o.scene.empty() ? Scene() : Scene::load(o.scene);
+    // Without --scene, the chapter's own main scene when it names one (its shapes and [params]).
+    Scene scene = !o.scene.empty()                ? Scene::load(o.scene)
+                  : !chapter.defaultScene.empty() ? Scene::load((sourceRoot() / chapter.defaultScene).string())
+                                                  : Scene();
     // Declared defaults, then the scene's `effects` list, then its [params], then --set: each
     // later one can change what an earlier one chose.
     std::vector<std::string> sections = chapter.sceneSections;

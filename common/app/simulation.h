@@ -74,6 +74,9 @@ struct Chapter {
   // before 03. The framework declares their switches, reads a scene's `effects` list, shows them
   // in the panel and names the running ones in --describe.
   std::vector<EffectSpec> effects;
+  // The scene a run without --scene loads, relative to the course folder (sourceRoot()), e.g.
+  // "chapters/05_pic_flip_liquid/scenes/dam_break.toml"; empty: the solver's own initial state.
+  std::string defaultScene;
 
   // Every parameter the program has, as run() declares them: the chapter's own, then its effects'
   // switches and parameters (after, so the chapter's own come first in the panel).

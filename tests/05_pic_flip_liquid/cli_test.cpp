@@ -107,3 +107,12 @@ TEST(Cli, ListParamsNamesTheChaptersKnobs) {
     EXPECT_NE(r.output.find(std::string(name) + " "), std::string::npos) << name << " in:\n" << r.output;
   EXPECT_NE(r.output.find("r "), std::string::npos);
 }
+
+// Without --scene the program runs the chapter's main scene, the paper's dam break with its
+// [params] (256^2, 8 a cell: 65,536 particles), from any working directory: the scene is found
+// through the course folder, not the current one.
+TEST(Cli, WithoutASceneItRunsTheDamBreakFromAnyFolder) {
+  const auto r = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("65536 particles on 256^2"), std::string::npos) << r.output;
+}
