@@ -1,7 +1,7 @@
 # What ./course demo shows (sourced by ./course): the newest chapter at its best.
-# Chapter 04: Zalesak's slotted disk as particles, four a cell, turning once and splatted each
-# step by the paper's rasterizer into the density drawn (drag to push the particles).
-showcase_chapter=04
-showcase_flags=(--scene chapters/04_splatting/scenes/zalesak.toml --set particles_per_cell=4)
-# Without a display: one whole revolution, a frame every 50 steps.
-showcase_headless=(--until 6.283185307179586 --every 50)
+# Chapter 05: the paper's dam break, 65,536 particles on 256^2 (chapter 05's main scene), the
+# particles coloured by their speed (drag to push the liquid).
+showcase_chapter=05
+showcase_flags=(--scene chapters/05_pic_flip_liquid/scenes/dam_break.toml)
+# Without a display: the first 0.2 s of the collapse (about 1,450 steps), a frame every 100 steps.
+showcase_headless=(--until 0.2 --every 100)
