@@ -22,45 +22,13 @@ with x_i the cell centres ((i + 1/2) dx, (j + 1/2) dx) and r, l in cells. Only t
 library (NumPy is not a dependency of the course). Exit code 0 when the program's fields match,
 1 when they do not (printing the worst cell), 2 when the dump cannot be read.
 """
-import ast
 import json
 import math
-import struct
 import sys
-from array import array
 from pathlib import Path
 
-
-class BadDump(Exception):
-    pass
-
-
-def load_npy(path):
-    """(shape, values): a float32 .npy file of version 1, 2 or 3, C order."""
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as e:
-        raise BadDump(f"{path}: {e.strerror}")
-    if raw[:6] != b"\x93NUMPY":
-        raise BadDump(f"{path}: not a .npy file (no magic)")
-    major = raw[6]
-    if major == 1:
-        (header_len,), start = struct.unpack("<H", raw[8:10]), 10
-    elif major in (2, 3):
-        (header_len,), start = struct.unpack("<I", raw[8:12]), 12
-    else:
-        raise BadDump(f"{path}: .npy version {major} unknown")
-    header = ast.literal_eval(raw[start:start + header_len].decode("latin1"))
-    if header.get("descr") != "<f4" or header.get("fortran_order"):
-        raise BadDump(f"{path}: expected little-endian float32 in C order, found {header}")
-    shape = tuple(header["shape"])
-    values = array("f")
-    values.frombytes(raw[start + header_len:])
-    if sys.byteorder != "little":
-        values.byteswap()
-    if len(values) != math.prod(shape):
-        raise BadDump(f"{path}: {len(values)} values for shape {shape}")
-    return shape, values
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
+from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
 
 
 def kernel(name, r, l):

@@ -19,12 +19,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(ch05_front_dumps "")
 foreach(t IN ITEMS 0.0939 0.2875)
   set(dump ${CMAKE_CURRENT_BINARY_DIR}/dam_break_front_${t})
-  string(APPEND ch05_front_runs "rm -rf '${dump}' && '$<TARGET_FILE:ch05_pic_flip_liquid>' --headless --scene '${PROJECT_SOURCE_DIR}/chapters/05_pic_flip_liquid/scenes/dam_break_small.toml' --set pressure=eos --set pressure_clamp=true --set rest_density=manual --set rho0=1 --until ${t} --dump '${dump}' >/dev/null && ")
+  string(APPEND ch05_front_runs "rm -rf '${dump}' && '$<TARGET_FILE:ch05_pic_flip_liquid>' --headless --scene '${PROJECT_SOURCE_DIR}/chapters/05_pic_flip_liquid/scenes/dam_break_small.toml' --until ${t} --dump '${dump}' >/dev/null && ")
   list(APPEND ch05_front_dumps "'${dump}'")
 endforeach()
 list(JOIN ch05_front_dumps " " ch05_front_dumps)
 add_test(NAME ch05.dam_break_front_martin_moyce
-  COMMAND bash -c "${ch05_front_runs}'${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/dam_break_front.py' --a 0.25 --tolerance 0.1 ${ch05_front_dumps}")
+  COMMAND bash -c "${ch05_front_runs}'${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/dam_break_front.py' --a 0.25 --tolerance 0.1 --table '${PROJECT_SOURCE_DIR}/book/reference/validation.md' ${ch05_front_dumps}")
 set_tests_properties(ch05.dam_break_front_martin_moyce PROPERTIES LABELS ch05 TIMEOUT 180)
 
 # ---- splatter: the benchmark's quick run ----

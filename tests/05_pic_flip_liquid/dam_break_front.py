@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The dam break's surge front, measured from outside the program, against Martin & Moyce (1952).
 
-    dam_break_front.py --a A --tolerance F DUMP_DIR [DUMP_DIR ...]
+    dam_break_front.py --a A --tolerance F --table VALIDATION_MD DUMP_DIR [DUMP_DIR ...]
 
 Each DUMP_DIR is what `ch05_pic_flip_liquid --headless --scene dam_break_small.toml --until t
 --dump DUMP_DIR` wrote: particles_x.npy ([N, 2] float32, positions in domain units, one row per
@@ -9,68 +9,53 @@ particle) and fields.json, whose "t" is the time the run reached and whose "para
 gravity. A is the column's width in domain units (the scene's, 0.25: the one number this check
 takes from the scene rather than from the dump). F is the relative tolerance on Z.
 
-Nothing here comes from the course's code. The .npy reader follows the format's description
-(magic, version, header length, a Python dict literal, raw little-endian data). The front is the
+Nothing here comes from the course's code. The .npy reader (tests/support/npy_reader.py) follows
+the format's description, not the course's writer. The front is the
 99th percentile (nearest rank) of x over the particles below a/4, and
     T = t sqrt(2 g / a),   Z = x_front / a
 is compared with the experiment's Z at T, interpolated linearly between the points of their
-figure 3 (the table below, from validation.md). Only the standard library.
+figure 3 (the table of book/reference/validation.md, --table). Only the standard library.
 
 Exit code 0 when every dump's Z is within F Z_exp of the experiment, 1 when one is not (each
 printed), 2 when a dump cannot be read or its T is outside the table.
 """
 import argparse
-import ast
 import json
 import math
-import struct
 import sys
-from array import array
 from pathlib import Path
 
-# Martin & Moyce (1952), figure 3, n^2 = 2: (T, Z).
-MARTIN_MOYCE = [(0.832, 1.217), (1.219, 1.474), (1.997, 2.292), (2.547, 2.995), (3.345, 4.134),
-                (4.034, 4.944), (4.418, 5.881), (5.091, 6.980), (5.685, 7.945), (6.306, 8.966),
-                (6.822, 9.986), (7.439, 10.963), (8.031, 11.977), (8.633, 13.005), (9.237, 13.970)]
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
+from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
 
 
-class BadDump(Exception):
-    pass
-
-
-def load_npy(path):
-    """(shape, values): a float32 .npy file of version 1, 2 or 3, C order."""
+def read_martin_moyce(path):
+    """Martin & Moyce's (T, Z) pairs from the table under the heading that names them in the
+    course's validation notes (book/reference/validation.md), where the data is written once."""
+    pairs, inside = [], False
     try:
-        raw = Path(path).read_bytes()
+        lines = Path(path).read_text().splitlines()
     except OSError as e:
         raise BadDump(f"{path}: {e.strerror}")
-    if raw[:6] != b"\x93NUMPY":
-        raise BadDump(f"{path}: not a .npy file (no magic)")
-    major = raw[6]
-    if major == 1:
-        (header_len,), start = struct.unpack("<H", raw[8:10]), 10
-    elif major in (2, 3):
-        (header_len,), start = struct.unpack("<I", raw[8:12]), 12
-    else:
-        raise BadDump(f"{path}: .npy version {major} unknown")
-    header = ast.literal_eval(raw[start:start + header_len].decode("latin1"))
-    if header.get("descr") != "<f4" or header.get("fortran_order"):
-        raise BadDump(f"{path}: expected little-endian float32 in C order, found {header}")
-    shape = tuple(header["shape"])
-    values = array("f")
-    values.frombytes(raw[start + header_len:])
-    if sys.byteorder != "little":
-        values.byteswap()
-    if len(values) != math.prod(shape):
-        raise BadDump(f"{path}: {len(values)} values for shape {shape}")
-    return shape, values
+    for line in lines:
+        if line.startswith("#"):
+            inside = "Martin & Moyce" in line
+        elif inside and line.startswith("|"):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            try:
+                pairs.append((float(cells[0]), float(cells[1])))
+            except (ValueError, IndexError):
+                pass  # the header and its rule
+    if len(pairs) < 2:
+        raise BadDump(f"{path}: no Martin & Moyce table found")
+    return pairs
 
 
-def experiment_at(T):
+def experiment_at(table, T):
     """Martin & Moyce's Z at T, linear between their points (and along the end segments for a T
     at most 0.05 beyond the table: a run stops within a step of the time it was asked for);
     None farther out."""
-    pairs = list(zip(MARTIN_MOYCE, MARTIN_MOYCE[1:]))
+    pairs = list(zip(table, table[1:]))
     for k, ((t0, z0), (t1, z1)) in enumerate(pairs):
         lo = t0 - (0.05 if k == 0 else 0)
         hi = t1 + (0.05 if k == len(pairs) - 1 else 0)
@@ -93,10 +78,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--a", type=float, required=True, help="the column's width, domain units")
     parser.add_argument("--tolerance", type=float, required=True, help="relative tolerance on Z")
+    parser.add_argument("--table", required=True, help="the validation notes holding Martin & Moyce's table")
     parser.add_argument("dumps", nargs="+")
     args = parser.parse_args()
     failed = False
     try:
+        table = read_martin_moyce(args.table)
         for d in args.dumps:
             try:
                 meta = json.loads((Path(d) / "fields.json").read_text())
@@ -106,7 +93,7 @@ def main():
             g = float(meta["params"]["gravity"])
             shape, xs = load_npy(Path(d) / "particles_x.npy")
             T = t * math.sqrt(2 * g / args.a)
-            z_exp = experiment_at(T)
+            z_exp = experiment_at(table, T)
             if z_exp is None:
                 raise BadDump(f"{d}: T = {T:.3f} is outside Martin & Moyce's table")
             z = front(shape, xs, args.a / 4) / args.a
