@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/window.h"
+#include "gl/paths.h"
 #include "support/png.h"
 #include "support/run_command.h"
 
@@ -36,14 +37,23 @@ void region(const sf::test::Png& image, int x0, int y0, int x1, int y1, double m
   *distinct = colours.size();
 }
 
-class Screenshot : public ::testing::TestWithParam<const char*> {};
+// A chapter program and what it runs: its own default, or a scene whose liquid lies in the
+// middle of the box (chapter 05's default dam break leans on the left wall, out of the region
+// the test looks at).
+struct ChapterRun {
+  const char* program;
+  const char* scene;  // relative to the course folder; "" for the chapter's default
+};
+class Screenshot : public ::testing::TestWithParam<ChapterRun> {};
 
 }  // namespace
 
 TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   const fs::path dir = sf::test::scratchDir();
   const fs::path png = dir / "out.png";
-  const auto r = runCommand(sf::test::program(GetParam()) + " --set resolution=64 --steps 5 --screenshot " + png.string());
+  const std::string scene = *GetParam().scene ? " --scene " + (sf::sourceRoot() / GetParam().scene).string() : "";
+  const auto r =
+      runCommand(sf::test::program(GetParam().program) + scene + " --set resolution=64 --steps 5 --screenshot " + png.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("5 steps, wrote " + png.string()), std::string::npos) << r.output;
 
@@ -66,7 +76,8 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   // letters adding more; a panel that was not drawn would be the one clear colour.
   EXPECT_GT(panelColours, 10u) << "the panel region looks empty";
   // The two regions are different pictures: the colormapped field (chapter 00's and 01's
-  // default scenes fill the middle with mid-range viridis: green, blue, yellow) against the
+  // default scenes fill the middle with mid-range viridis: green, blue, yellow; chapter 05's drop
+  // is particles coloured by speed on a dark ground) against the
   // near-black panel. 20 of 255 per channel on average is far above what antialiasing moves.
   const double difference = std::abs(fieldMean[0] - panelMean[0]) + std::abs(fieldMean[1] - panelMean[1]) +
                             std::abs(fieldMean[2] - panelMean[2]);
@@ -75,7 +86,11 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   EXPECT_GT(fieldColours, 1u) << "the field region is one flat colour: was the field drawn?";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryChapter, Screenshot, ::testing::Values("ch00_hello_grid", "ch01_advection", "ch02_density_pressure"));
+INSTANTIATE_TEST_SUITE_P(EveryChapter, Screenshot,
+                         ::testing::Values(ChapterRun{"ch00_hello_grid", ""}, ChapterRun{"ch01_advection", ""},
+                                           ChapterRun{"ch02_density_pressure", ""}, ChapterRun{"ch04_splatting", ""},
+                                           ChapterRun{"ch05_pic_flip_liquid",
+                                                      "chapters/05_pic_flip_liquid/scenes/drop.toml"}));
 
 TEST(ScreenshotInput, HeadlessIsBadInputAndWritesNothing) {
   const fs::path png = fs::path(sf::test::scratchDir()) / "out.png";
