@@ -126,6 +126,44 @@ GasState initialState(const GasScene& scene, int n, const EquationOfState& eos) 
 
 // ---- the solver ------------------------------------------------------------------------------
 
+JacobiProjection::JacobiProjection(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision precision, int iterations)
+    : iterations_(iterations) {
+  const auto spec = [&](const char* name) { return sf::gl::FieldSpec{n, n, 1, 1, precision, sf::gl::Filter::Nearest, name}; };
+  divergence_ = Field(spec("divergence"));
+  phi_ = sf::gl::PingPong(spec("phi"));
+  divergencePass_ = Program::fullscreen(shaders, "02_density_pressure/divergence.frag");
+  jacobiPass_ = Program::fullscreen(shaders, "02_density_pressure/jacobi.frag");
+  project_ = Program::fullscreen(shaders, "02_density_pressure/project.frag");
+}
+
+void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& velocity, float dx) {
+  passes.add("divergence", [this, &velocity, dx] {
+    divergencePass_.use();
+    divergencePass_.texture("u_velocity", 0, velocity.read().texture());
+    divergencePass_.set("u_dx", dx);
+    sf::gl::drawFullscreen(divergence_);
+  });
+  passes.add("jacobi", [this, dx] {  // all the iterations, timed as one pass
+    phi_.read().fill(0);
+    jacobiPass_.use();
+    jacobiPass_.texture("u_divergence", 1, divergence_.texture());
+    jacobiPass_.set("u_dx", dx);
+    for (int k = 0; k < iterations_; ++k) {
+      jacobiPass_.texture("u_phi", 0, phi_.read().texture());
+      sf::gl::drawFullscreen(phi_.write());
+      phi_.swap();
+    }
+  });
+  passes.add("project", [this, &velocity, dx] {
+    project_.use();
+    project_.texture("u_velocity", 0, velocity.read().texture());
+    project_.texture("u_phi", 1, phi_.read().texture());
+    project_.set("u_dx", dx);
+    sf::gl::drawFullscreen(velocity.write());
+    velocity.swap();
+  });
+}
+
 DensityPressure::DensityPressure(const sf::app::Setup& s)
     : params_(s.params),
       n_(s.params.i("resolution")),
@@ -167,11 +205,8 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     build(correct_, "02_density_pressure/velocity_maccormack.frag");
   }
   if (jacobi_ > 0) {
-    divergence_ = Field(spec(1, "divergence"));
-    phi_ = sf::gl::PingPong(spec(1, "phi"));
-    build(divergencePass_, "02_density_pressure/divergence.frag");
-    build(jacobiPass_, "02_density_pressure/jacobi.frag");
-    build(project_, "02_density_pressure/project.frag");
+    projection_ = JacobiProjection(s.shaders, n_, precision, jacobi_);
+    for (Program* p : projection_.programs()) programs_.push_back(p);
   }
 
   const GasState start = initialState(scene_, n_, equationOfState());
@@ -281,33 +316,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     sf::gl::drawFullscreen(velocity_.write());
     velocity_.swap();
   });
-  if (jacobi_ > 0) {
-    passes_.add("divergence", [=] {
-      divergencePass_.use();
-      divergencePass_.texture("u_velocity", 0, velocity_.read().texture());
-      divergencePass_.set("u_dx", dx);
-      sf::gl::drawFullscreen(divergence_);
-    });
-    passes_.add("jacobi", [=] {  // all the iterations, timed as one pass
-      phi_.read().fill(0);
-      jacobiPass_.use();
-      jacobiPass_.texture("u_divergence", 1, divergence_.texture());
-      jacobiPass_.set("u_dx", dx);
-      for (int k = 0; k < jacobi_; ++k) {
-        jacobiPass_.texture("u_phi", 0, phi_.read().texture());
-        sf::gl::drawFullscreen(phi_.write());
-        phi_.swap();
-      }
-    });
-    passes_.add("project", [=] {
-      project_.use();
-      project_.texture("u_velocity", 0, velocity_.read().texture());
-      project_.texture("u_phi", 1, phi_.read().texture());
-      project_.set("u_dx", dx);
-      sf::gl::drawFullscreen(velocity_.write());
-      velocity_.swap();
-    });
-  }
+  if (jacobi_ > 0) projection_.addPasses(passes_, velocity_, dx);  // divergence, jacobi, project
   // [/listing]
 }
 
@@ -379,7 +388,7 @@ std::string DensityPressure::status() const {
 size_t DensityPressure::textureBytes() const {
   // A ping-pong pair is two fields of one spec; an empty Field (a pass not built) counts 0.
   return 2 * velocity_.read().bytes() + 2 * density_.read().bytes() + pressure_.bytes() + transported_.bytes() +
-         forward_.bytes() + backward_.bytes() + divergence_.bytes() + 2 * phi_.read().bytes();
+         forward_.bytes() + backward_.bytes() + projection_.bytes();
 }
 
 void stirVelocity(const Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& b, const sf::app::Registry& params) {

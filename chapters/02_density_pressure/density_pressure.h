@@ -143,6 +143,29 @@ struct GasState {
 };
 GasState initialState(const GasScene& scene, int n, const EquationOfState& eos);
 
+// The Jacobi projection on the GPU as a part other solvers hold too (chapter 05 projects its
+// liquid's u^{n+1} with it): the fields "divergence" and "phi" (ping-pong), n x n at `precision`,
+// the divergence, jacobi and project programs, and their three passes (the CPU twins: divergence,
+// jacobiStep, subtractGradient of density_pressure_cpu.h).
+class JacobiProjection {
+ public:
+  JacobiProjection() = default;
+  JacobiProjection(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision precision, int iterations);
+  // Adds "divergence" (D u of `velocity`), "jacobi" (phi from 0, all the iterations timed as one
+  // pass) and "project" (u - G phi, written back into `velocity`).
+  void addPasses(sf::gl::PassList& passes, sf::gl::PingPong& velocity, float dx);
+  sf::gl::Field& divergence() { return divergence_; }
+  sf::gl::Field& phi() { return phi_.read(); }
+  size_t bytes() const { return divergence_.bytes() + 2 * phi_.read().bytes(); }
+  std::vector<sf::gl::Program*> programs() { return {&divergencePass_, &jacobiPass_, &project_}; }
+
+ private:
+  int iterations_ = 0;
+  sf::gl::Field divergence_;
+  sf::gl::PingPong phi_;
+  sf::gl::Program divergencePass_, jacobiPass_, project_;
+};
+
 class DensityPressure final : public sf::app::Simulation {
  public:
   explicit DensityPressure(const sf::app::Setup& setup);
@@ -169,8 +192,8 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::PingPong& velocityPair() { return velocity_; }  // chapter 03 lends it to its effects
   sf::gl::Field& density() { return density_.read(); }
   sf::gl::Field& pressureField() { return pressure_; }
-  sf::gl::Field& divergenceField() { return divergence_; }  // jacobi > 0 only
-  sf::gl::Field& phi() { return phi_.read(); }               // jacobi > 0 only
+  sf::gl::Field& divergenceField() { return projection_.divergence(); }  // jacobi > 0 only
+  sf::gl::Field& phi() { return projection_.phi(); }                     // jacobi > 0 only
   EquationOfState equationOfState() const;  // as the parameters say now
   double soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
   // The limits for the state now (max|u| and max rho as measured at the start of the last step,
@@ -201,11 +224,10 @@ class DensityPressure final : public sf::app::Simulation {
   sf::gl::PingPong velocity_, density_;
   sf::gl::Field pressure_;
   sf::gl::Field forward_, backward_;  // MacCormack only
-  sf::gl::Field divergence_;          // jacobi > 0 only
-  sf::gl::PingPong phi_;              // jacobi > 0 only
+  JacobiProjection projection_;       // jacobi > 0 only
   sf::gl::Field transported_;         // continuity = advective only: rho*
   sf::gl::Program advect_, transport_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
-      divergencePass_, jacobiPass_, project_, stir_, display_;
+      stir_, display_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   sf::gl::PassList passes_;
 };

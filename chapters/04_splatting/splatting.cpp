@@ -168,6 +168,33 @@ void Splatting::paint(const sf::app::Brush& b) {
   particles_.update(push_);
 }
 
+void drawParticles(const Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap) {
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glClearColor(0.05f, 0.05f, 0.08f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  points.use();
+  points.set("u_pointSize", std::max(1.0f, 0.6f * float(viewport[2]) / float(cells)));  // about a cell across
+  points.set("u_speedMax", speedMax);
+  points.set("u_colormap", colormap);
+  particles.drawPoints();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+}
+
+void drawGridSpeed(const Program& speedPass, Field& speed, const Field& grid, const Program& display, float speedMax, int colormap) {
+  // The speed pass draws into its own field, so the window's framebuffer and viewport are put back after.
+  GLint framebuffer = 0, viewport[4];
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  speedPass.use();
+  speedPass.texture("u_grid", 0, grid.texture());
+  sf::gl::drawFullscreen(speed);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap);
+}
+
 void Splatting::draw() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
@@ -176,17 +203,7 @@ void Splatting::draw() {
       points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
       programs_.push_back(&points_);
     }
-    GLint viewport[4];
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    glClearColor(0.05f, 0.05f, 0.08f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    points_.use();
-    points_.set("u_pointSize", std::max(1.0f, 0.6f * float(viewport[2]) / float(n_)));
-    points_.set("u_speedMax", params_.f("display_max"));
-    points_.set("u_colormap", colormap);
-    particles_.drawPoints();
-    glDisable(GL_PROGRAM_POINT_SIZE);
+    drawParticles(points_, particles_, n_, params_.f("display_max"), colormap);
     return;
   }
   if (what == "velocity") {
@@ -195,15 +212,7 @@ void Splatting::draw() {
       programs_.push_back(&speedPass_);
       speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
     }
-    GLint framebuffer = 0, viewport[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    speedPass_.use();
-    speedPass_.texture("u_grid", 0, splatter_.gridField().texture());
-    sf::gl::drawFullscreen(speed_);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    sf::gl::drawColormap(display_, speed_, 0, 0.0f, params_.f("display_max"), colormap);
+    drawGridSpeed(speedPass_, speed_, splatter_.gridField(), display_, params_.f("display_max"), colormap);
     return;
   }
   // Density in units of a region filled uniformly: 1 is "as dense as the seeding".

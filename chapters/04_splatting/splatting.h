@@ -126,6 +126,14 @@ class Splatting final : public sf::app::Simulation {
   mutable double peak_ = -1;
 };
 
+// The displays chapter 04 shares with the later particle chapters, drawn into the bound
+// framebuffer: the particles as points coloured by their speed (points.vert/frag; speedMax at the
+// top of the colormap), and the grid's speed |u| (speed.frag into `speed`, an n x n field the
+// caller allocates, then through the colormap with `display`).
+void drawParticles(const sf::gl::Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap);
+void drawGridSpeed(const sf::gl::Program& speedPass, sf::gl::Field& speed, const sf::gl::Field& grid, const sf::gl::Program& display,
+                   float speedMax, int colormap);
+
 // For main.cpp and the tests: the chapter as the framework runs it.
 sf::app::Chapter chapter();
 

@@ -10,6 +10,7 @@
 #include "density_pressure.h"  // chapter 02: readList, checkInside
 #include "gl/paths.h"
 #include "shapes.h"            // chapter 01: the scene's shapes
+#include "splatting.h"         // chapter 04: its particle and speed displays
 
 namespace pic_flip {
 
@@ -167,55 +168,19 @@ class PicFlip::WallDensityEffect final : public sf::app::Effect {
   Field field_;
 };
 
-// Chapter 02's projection of u^{n+1}: its divergence, jacobi and project shaders.
+// Chapter 02's projection of u^{n+1}: its divergence, jacobi and project passes.
 class PicFlip::ProjectionEffect final : public sf::app::Effect {
  public:
-  explicit ProjectionEffect(PicFlip& s) : s_(s), iterations_(s.params_.i("jacobi")) {
-    const auto spec = [&](const char* name) { return sf::gl::FieldSpec{s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, name}; };
-    divergence_ = Field(spec("divergence"));
-    phi_ = sf::gl::PingPong(spec("phi"));
-    divergencePass_ = Program::fullscreen(s.shaders_, "02_density_pressure/divergence.frag");
-    jacobiPass_ = Program::fullscreen(s.shaders_, "02_density_pressure/jacobi.frag");
-    project_ = Program::fullscreen(s.shaders_, "02_density_pressure/project.frag");
-  }
+  explicit ProjectionEffect(PicFlip& s)
+      : s_(s), projection_(s.shaders_, s.n_, sf::gl::Precision::F32, s.params_.i("jacobi")) {}
   void addPasses(int stage, sf::gl::PassList& passes) override {
-    if (stage != Projection) return;
-    const float dx = float(s_.dx());
-    passes.add("divergence", [this, dx] {
-      divergencePass_.use();
-      divergencePass_.texture("u_velocity", 0, s_.velocityNew_.read().texture());
-      divergencePass_.set("u_dx", dx);
-      sf::gl::drawFullscreen(divergence_);
-    });
-    passes.add("jacobi", [this, dx] {  // all the iterations, timed as one pass
-      phi_.read().fill(0);
-      jacobiPass_.use();
-      jacobiPass_.texture("u_divergence", 1, divergence_.texture());
-      jacobiPass_.set("u_dx", dx);
-      for (int k = 0; k < iterations_; ++k) {
-        jacobiPass_.texture("u_phi", 0, phi_.read().texture());
-        sf::gl::drawFullscreen(phi_.write());
-        phi_.swap();
-      }
-    });
-    passes.add("project", [this, dx] {
-      sf::gl::PingPong& u = s_.velocityNew_;
-      project_.use();
-      project_.texture("u_velocity", 0, u.read().texture());
-      project_.texture("u_phi", 1, phi_.read().texture());
-      project_.set("u_dx", dx);
-      sf::gl::drawFullscreen(u.write());
-      u.swap();
-    });
+    if (stage == Projection) projection_.addPasses(passes, s_.velocityNew_, float(s_.dx()));
   }
-  std::vector<Program*> programs() override { return {&divergencePass_, &jacobiPass_, &project_}; }
+  std::vector<Program*> programs() override { return projection_.programs(); }
 
  private:
   PicFlip& s_;
-  int iterations_;
-  Field divergence_;
-  sf::gl::PingPong phi_;
-  Program divergencePass_, jacobiPass_, project_;
+  density_pressure::JacobiProjection projection_;
 };
 
 // The scene's emitters: each step the particles they owe (pic_flip::emit on the CPU) are
@@ -517,31 +482,13 @@ void PicFlip::draw() {
   const float top = params_.f("display_max");
   if (what == "particles") {
     Program& points = program(points_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
-    GLint viewport[4];
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    glClearColor(0.05f, 0.05f, 0.08f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    points.use();
-    points.set("u_pointSize", std::max(1.0f, 0.6f * float(viewport[2]) / float(n_)));
-    points.set("u_speedMax", top);
-    points.set("u_colormap", colormap);
-    particles_.drawPoints();
-    glDisable(GL_PROGRAM_POINT_SIZE);
+    splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
     return;
   }
   if (what == "speed") {
     Program& speed = program(speedPass_, {"lib/fullscreen.vert", "04_splatting/speed.frag", "", "", {}, {}});
     if (!speed_.texture()) speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
-    GLint framebuffer = 0, viewport[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    speed.use();
-    speed.texture("u_grid", 0, splatter_.gridField().texture());
-    sf::gl::drawFullscreen(speed_);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    sf::gl::drawColormap(display_, speed_, 0, 0.0f, top, colormap);
+    splatting::drawGridSpeed(speed, speed_, splatter_.gridField(), display_, top, colormap);  // chapter 04's
     return;
   }
   if (what == "surface") {
