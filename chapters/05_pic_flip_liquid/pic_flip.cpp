@@ -157,14 +157,17 @@ class PicFlip::WallDensityEffect final : public sf::app::Effect {
   explicit WallDensityEffect(PicFlip& s) : s_(s) {
     field_ = Field({s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall density"});
     const Kernel kernel = Kernel(s.params_.i("kernel"));
-    field_.upload(pic_flip::wallDensity(s.n_, kernel, s.params_.f("radius"), s.rho0_));
+    grid_ = pic_flip::wallDensity(s.n_, kernel, s.params_.f("radius"), s.rho0_);
+    field_.upload(grid_);
     s.walls_ = &field_;
+    s.wallGrid_ = &grid_;  // the same values on the CPU: the dt limits read them every step
   }
-  ~WallDensityEffect() override { s_.walls_ = nullptr; }
+  ~WallDensityEffect() override { s_.walls_ = nullptr, s_.wallGrid_ = nullptr; }
   void addPasses(int, sf::gl::PassList&) override {}
 
  private:
   PicFlip& s_;
+  Grid grid_;
   Field field_;
 };
 
@@ -396,7 +399,7 @@ Forces PicFlip::forces() const {
 void PicFlip::measureLimits() {
   const GridState g = splatter_.readGrid();
   maxSpeed_ = sf::cpu::maxSpeed(g.u, g.v);
-  maxDensity_ = walls_ ? (g.density + walls_->downloadChannel(0)).maxCoeff() : g.density.maxCoeff();
+  maxDensity_ = wallGrid_ ? (g.density + *wallGrid_).maxCoeff() : g.density.maxCoeff();
 }
 
 double PicFlip::chooseDt() const {
@@ -445,7 +448,7 @@ Velocity PicFlip::readNewVelocity() const {
   return {c[0], c[1]};
 }
 
-Grid PicFlip::wallDensity() const { return walls_ ? walls_->downloadChannel(0) : Grid::Zero(n_, n_); }
+Grid PicFlip::wallDensity() const { return wallGrid_ ? *wallGrid_ : Grid::Zero(n_, n_); }
 
 size_t PicFlip::textureBytes() const {
   size_t b = splatter_.bytes() + 2 * velocityNew_.read().bytes() + speed_.bytes() + (walls_ ? walls_->bytes() : 0);

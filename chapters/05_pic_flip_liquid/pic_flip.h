@@ -147,6 +147,7 @@ class PicFlip final : public sf::app::Simulation {
   splatting::Splatter splatter_;
   sf::gl::PingPong velocityNew_;       // "velocity new": u^{n+1}
   const sf::gl::Field* walls_ = nullptr;  // the wall_density effect's field, when it runs
+  const Grid* wallGrid_ = nullptr;        // and its values on the CPU (what was uploaded)
   sf::gl::Field speed_;                // display = speed only
   sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
