@@ -1,0 +1,2 @@
+// Chapter 07's benchmark (the bench part writes it).
+int main() { return 1; }

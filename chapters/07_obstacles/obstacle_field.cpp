@@ -1,0 +1,1 @@
+#include "obstacle_field.h"

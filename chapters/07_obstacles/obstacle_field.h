@@ -1,0 +1,95 @@
+// Chapter 07's obstacles on the GPU: the scene's shapes as signed distance functions evaluated by
+// the shaders (shaders/07_obstacles/obstacles.glsl reads the shapes from uniforms), the obstacle
+// field on the grid, and the three boundary passes the solvers call (obstacles.h wires them into
+// chapter 03's smoke and chapter 05's liquid). obstacles_cpu.h holds the conventions, the shapes
+// and every pass's CPU twin.
+//
+// The field "obstacle" (RGBA, F32, n x n, a PingPong when the gradient is taken by differences):
+//   (phi, d phi/dx, d phi/dy, rho_obstacle) at the cell centres, obstacles_cpu.h's obstacleField;
+// "obstacle velocity" (RG): the obstacle's velocity at each cell, allocated only when a shape
+// moves (a path or drag); without it the passes read zero.
+// Passes (the solvers add them through the methods below, under these names):
+//   "mask distance"      once, when built, only with a mask: the jump flood (log2 n draws) into
+//                        the masks' distance texture ("mask distance", R)
+//   "obstacle field"     the field at time t: every step when a shape moves, else once
+//   "obstacle gradient"  gradient = fd only: centred differences of phi
+//   "obstacle boundary"  smoke: chapter 03's state (u, v, rho, 0); liquid: u^{n+1} (RG)
+//   "push out"           the liquid's particles (transform feedback): obstacles_cpu.h's pushOut,
+//                        evaluated from the shapes themselves (exact for the analytic ones)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/params.h"
+#include "gl/field.h"
+#include "gl/particles.h"
+#include "gl/pass.h"
+#include "gl/shader.h"
+#include "obstacles_cpu.h"
+
+namespace obstacles {
+
+// The obstacle effect's parameters (Param::group "obstacles"), for both fluids:
+//   obstacle_gradient (analytic|fd), drag_speed_max (domain/s: the drag's velocity is clamped to
+//   it), show_obstacle (bool: the outline drawn over the picture).
+void declareObstacleParameters(sf::app::Registry& params);
+
+class ObstacleField {
+ public:
+  // Builds the field's textures and programs for `shapes` (readObstacles) on n x n cells. The
+  // masks' distance is the jump flood's, run here. rho0 and radiusCells feed rho_obstacle (the
+  // liquid's; the smoke passes 1 and its own values, and ignores it).
+  ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<Shape> shapes, int n, GradientMode mode, float rho0,
+                float radiusCells);
+  ObstacleField(ObstacleField&&) noexcept;
+  ObstacleField& operator=(ObstacleField&&) noexcept;
+  ~ObstacleField();
+
+  // Moves the shapes to time t (their paths and drags) and makes the field there: the
+  // "obstacle field" (and "obstacle gradient") draws when anything moved since the last call,
+  // nothing otherwise.
+  void update(double t);
+  // The mouse (obstacles.h routes the window's brush here): the draggable shape nearest to (x, y)
+  // within `reach` moves by (dx, dy); its velocity is (dx, dy) / dt, clamped to maxSpeed. False
+  // when no draggable shape is within reach.
+  bool drag(float x, float y, float dx, float dy, double dt, float maxSpeed, float reach);
+  // After a step: the drags' velocities decay to zero (a shape the mouse let go stops).
+  void endStep();
+
+  // The boundary passes (obstacles_cpu.h's twins: smokeBoundary, liquidBoundary, pushOut).
+  void smokeBoundary(sf::gl::PingPong& state, float rho0);
+  void liquidBoundary(sf::gl::PingPong& velocity);
+  // Writes back position, velocity and, when the set has it, the attribute "pushed" (1 for a
+  // particle moved this step, else 0).
+  void pushOut(sf::gl::ParticleSet& particles);
+
+  // Draws the obstacles' outline (phi = 0) and a grey fill over the bound framebuffer, blended.
+  void drawOutline();
+
+  const sf::gl::Field& field() const;       // "obstacle" as last made
+  const sf::gl::Field* velocity() const;    // "obstacle velocity", nullptr when nothing moves
+  const std::vector<Shape>& shapes() const { return shapes_; }
+  double time() const { return time_; }
+  bool moves() const;                       // a shape has a path or drag
+  float fastestSpeed() const;               // the largest obstacle speed now (for dt), domain/s
+  Field download() const;                   // the field as the CPU twin's struct (tests, --dump)
+  const Grid& maskDistance() const;         // the jump flood's phi of the masks (empty without one)
+  std::vector<sf::gl::Program*> programs(); // for hot reload
+  size_t textureBytes() const;
+
+ private:
+  void bindShapes(const sf::gl::Program& p) const;  // the shapes' uniforms at time_
+  std::vector<Shape> shapes_;
+  int n_;
+  GradientMode mode_;
+  float rho0_, radiusCells_;
+  double time_ = -1;
+  bool made_ = false;
+  sf::gl::PingPong field_;
+  sf::gl::Field velocity_, maskDistance_;
+  Grid maskGrid_;
+  sf::gl::Program fieldPass_, gradientPass_, jumpFlood_, smokePass_, liquidPass_, push_, outline_;
+};
+
+}  // namespace obstacles

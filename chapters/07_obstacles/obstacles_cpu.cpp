@@ -1,0 +1,1 @@
+#include "obstacles_cpu.h"
