@@ -4,7 +4,7 @@
 // chapter 03's smoke and chapter 05's liquid). obstacles_cpu.h holds the conventions, the shapes
 // and every pass's CPU twin.
 //
-// The field "obstacle" (RGBA, F32, n x n, a PingPong when the gradient is taken by differences):
+// The field "obstacle" (RGBA, F32, n x n; with fd a second one holds phi for the differences):
 //   (phi, d phi/dx, d phi/dy, rho_obstacle) at the cell centres, obstacles_cpu.h's obstacleField;
 // "obstacle velocity" (RG): the obstacle's velocity at each cell, allocated only when a shape
 // moves (a path or drag); without it the passes read zero.
@@ -80,16 +80,25 @@ class ObstacleField {
 
  private:
   void bindShapes(const sf::gl::Program& p) const;  // the shapes' uniforms at time_
+  void makeField();                                 // "obstacle field" (and "obstacle gradient")
+  void runJumpFlood(const sf::gl::ShaderLibrary& shaders);
+  const sf::gl::Program& pushProgram(bool withPushed);
   std::vector<Shape> shapes_;
   int n_;
   GradientMode mode_;
   float rho0_, radiusCells_;
   double time_ = -1;
   bool made_ = false;
-  sf::gl::PingPong field_;
+  bool dirty_ = false;  // a drag or its end changed a shape since the field was made
+  // The field always ends in field_ (a solver may keep a pointer to it); with fd the field pass
+  // writes phi into phi_ and the gradient pass reads it.
+  sf::gl::Field field_, phi_;
   sf::gl::Field velocity_, maskDistance_;
+  GLuint targets_ = 0;  // the field pass's framebuffer: the field and, when a shape moves, the velocity
   Grid maskGrid_;
-  sf::gl::Program fieldPass_, gradientPass_, jumpFlood_, smokePass_, liquidPass_, push_, outline_;
+  sf::gl::ShaderLibrary shaders_;
+  sf::gl::Program fieldPass_, gradientPass_, smokePass_, liquidPass_, outline_;
+  sf::gl::Program push_, pushFlagged_;  // without and with the attribute "pushed" (built when first used)
 };
 
 }  // namespace obstacles

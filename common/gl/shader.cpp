@@ -324,6 +324,17 @@ void Program::set(const char* n, float x, float y, float z) const { glUniform3f(
 void Program::set(const char* n, float x, float y, float z, float w) const { glUniform4f(location(n), x, y, z, w); }
 void Program::setInts(const char* n, int x, int y) const { glUniform2i(location(n), x, y); }
 
+void Program::set(const char* n, const float* values, int count, int components) const {
+  switch (components) {
+    case 1: glUniform1fv(location(n), count, values); break;
+    case 2: glUniform2fv(location(n), count, values); break;
+    case 3: glUniform3fv(location(n), count, values); break;
+    case 4: glUniform4fv(location(n), count, values); break;
+    default: throw std::invalid_argument(std::string("Program::set: ") + n + " needs 1 to 4 components");
+  }
+}
+void Program::setInts(const char* n, const int* values, int count) const { glUniform1iv(location(n), count, values); }
+
 void Program::texture(const char* name, int unit, GLuint tex, GLenum target) const {
   glActiveTexture(GL_TEXTURE0 + unit);
   glBindTexture(target, tex);

@@ -108,6 +108,10 @@ class Program {
   void set(const char* name, float x, float y, float z) const;
   void set(const char* name, float x, float y, float z, float w) const;
   void setInts(const char* name, int x, int y) const;
+  // A uniform array: `count` elements of `components` (1..4) floats each (float[], vec2[], ...),
+  // or `count` ints (int[]), from the start of the array.
+  void set(const char* name, const float* values, int count, int components) const;
+  void setInts(const char* name, const int* values, int count) const;
   // Binds a texture to `unit` and points the sampler uniform at it.
   void texture(const char* name, int unit, GLuint texture, GLenum target = GL_TEXTURE_2D) const;
 
