@@ -16,13 +16,14 @@
 //   metaballs  balls = [[dx, dy, r], ...] about (x, y), threshold T (default 1):
 //              f(p) = sum r_i^2 / |p - c_i|^2, inside where f >= T; phi = (T - f) / |grad f|,
 //              a distance estimate exact to first order at the surface (f = T), not beyond it
+//              (guards: each |p - c_i|^2 at least 1e-12, |grad f| at least 1e-6)
 //   terrain    heights = [h_0 .. h_{m-1}] at x_k = k / (m - 1): the polyline between them; the
 //              solid is below it; phi = +-distance to the polyline (exact)
 //   mask       image = "file.png" (relative to the scene file): pixels darker than half are
 //              solid; the image is sampled at each cell centre (nearest pixel, the image
 //              stretched over the unit square, its top row at y = 1); phi at the cell centres by
 //              a distance transform (below), between them bilinear. A mask does not move.
-// Algebra, in the scene's order: `operation = "union"` (the default) phi = min(phi, phi_shape);
+// Where no shape is (an empty list), phi = 1e30. Algebra, in the scene's order: `operation = "union"` (the default) phi = min(phi, phi_shape);
 // `"subtract"` phi = max(phi, -phi_shape) carves the shape out of the obstacles listed before it.
 // Each shape's velocity goes with its distance: where the union takes a shape's phi (or the
 // subtraction takes -phi_shape), the obstacle velocity there is that shape's.
@@ -155,7 +156,9 @@ Field obstacleField(const std::vector<Shape>& shapes, int n, double t, GradientM
 // The exact transform: phi at each cell centre, from the distance between cell centres of
 // different kinds: for a fluid cell, the distance to the nearest solid cell's centre less half a
 // cell; for a solid one, minus (the distance to the nearest fluid cell's centre less half a
-// cell). Brute force over the boundary cells (an independent answer for the jump flood).
+// cell). In domain units (dx = 1 / mask.cols()); a mask of one kind only: +-2 everywhere
+// (farther than anything in the unit square). Brute force over the boundary cells (an
+// independent answer for the jump flood).
 Grid exactDistance(const Grid& mask);
 // The jump flood (Rong & Tan 2006) exactly as the GPU runs it: each cell keeps the nearest seed
 // of either kind it has seen; steps n/2, n/4, ..., 1 look at the 8 cells that far away (and the
