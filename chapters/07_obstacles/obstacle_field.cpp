@@ -152,8 +152,11 @@ void ObstacleField::bindShapes(const Program& p) const {
     kind[&s - shapes_.data()] = int(s.kind);
     operation[&s - shapes_.data()] = int(s.operation);
     const Vec2 at = positionAt(s, time_), v = velocityAt(s, time_);
-    const float radians = s.angle * float(M_PI) / 180.0f;
-    place.insert(place.end(), {at.x, at.y, std::cos(radians), std::sin(radians)});
+    const float radians = s.angle * float(3.14159265358979323846 / 180);  // as obstacles_cpu.cpp turns it
+    if (s.kind == Kind::Terrain)  // the heights are in the domain's frame: only how far it moved
+      place.insert(place.end(), {at.x - s.x, at.y - s.y, 1, 0});
+    else
+      place.insert(place.end(), {at.x, at.y, std::cos(radians), std::sin(radians)});
     velocity.insert(velocity.end(), {v.x, v.y});
     switch (s.kind) {
       case Kind::Circle: size.insert(size.end(), {s.radius, 0, 0, 0}); break;

@@ -8,7 +8,7 @@ uniform float u_dx;
 out float phi;
 
 const float NONE = -1.0;
-const float FAR = 1e30;  // no cell of the other kind anywhere
+const float FAR = 2.0;  // no cell of the other kind anywhere: beyond any distance in the unit square
 
 float distanceTo(vec2 seed, ivec2 c) {
     if (seed.x == NONE) return FAR;

@@ -17,7 +17,7 @@
 uniform int u_shapeCount;
 uniform int u_kind[MAX_SHAPES];
 uniform int u_operation[MAX_SHAPES];  // 0 union, 1 subtract
-uniform vec4 u_place[MAX_SHAPES];     // the reference point at time t and (cos, sin) of the angle
+uniform vec4 u_place[MAX_SHAPES];     // the reference point at time t (terrain: how far it moved) and (cos, sin) of the angle
 uniform vec2 u_shapeVelocity[MAX_SHAPES];
 // circle (r); box (half width, half height); capsule (length, r); metaballs (threshold, first
 // ball, balls); terrain (first height, heights)
@@ -29,47 +29,52 @@ uniform sampler2D u_maskDistance;     // the mask's phi at the cell centres (the
 // (phi, d phi/dx, d phi/dy) of each kind, in the shape's own frame.
 vec3 circleDistance(vec2 p, float r) {
     float d = length(p);
-    return vec3(d - r, d > 0.0 ? p / d : vec2(0.0));
+    if (d == 0.0) return vec3(-r, 0.0, 1.0);  // the centre: any direction is the nearest
+    return vec3(d - r, p / d);
 }
 
 vec3 capsuleDistance(vec2 p, float len, float r) {
-    vec2 away = p - vec2(clamp(p.x, -0.5 * len, 0.5 * len), 0.0);  // from the nearest point of the segment
-    float d = length(away);
-    return vec3(d - r, d > 0.0 ? away / d : vec2(0.0));
+    return circleDistance(p - vec2(clamp(p.x, -0.5 * len, 0.5 * len), 0.0), r);  // from the segment's nearest point
 }
 
-// f = sum r^2 / |p - c|^2 is the blend; phi = (T - f) / |grad f| its distance estimate.
+// f = sum r^2 / |p - c|^2 is the blend; phi = (T - f) / |grad f| its distance estimate. Guards:
+// |p - c|^2 at least 1e-12 (a ball's own centre), |grad f| at least 1e-6 (a saddle).
 vec3 metaballDistance(vec2 p, float threshold, int first, int count) {
     float f = 0.0;
     vec2 gradF = vec2(0.0);
     for (int k = first; k < first + count; ++k) {
         vec2 d = p - u_balls[k].xy;
-        float d2 = dot(d, d), r2 = u_balls[k].z * u_balls[k].z;
-        f += r2 / d2;
-        gradF -= 2.0 * r2 * d / (d2 * d2);
+        float d2 = max(dot(d, d), 1e-12);
+        float w = u_balls[k].z * u_balls[k].z / d2;
+        f += w;
+        gradF -= 2.0 * w * d / d2;
     }
-    float g = length(gradF);
-    return vec3((threshold - f) / g, -gradF / g);
+    float g = max(length(gradF), 1e-6);
+    return vec3((threshold - f) / g, -gradF / g);  // f falls outwards: the outward normal is -grad f
 }
 
-// The polyline through (k / (m - 1), h_k); the solid is below it.
+// The polyline through (k / (m - 1), h_k); the solid is below it. The sign from the line's
+// height over p.x (clamped into [0, 1]), the gradient from the nearest point.
 vec3 terrainDistance(vec2 p, int first, int count) {
+    int segments = count - 1;
     float best = 1e30;
-    vec2 nearest = p;
-    float step = 1.0 / float(count - 1);
-    for (int k = 0; k + 1 < count; ++k) {
-        vec2 a = vec2(float(k) * step, u_heights[first + k]), b = vec2(float(k + 1) * step, u_heights[first + k + 1]);
-        vec2 ab = b - a;
-        vec2 q = a + clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0) * ab;
-        float d = distance(p, q);
-        if (d < best) { best = d; nearest = q; }
+    vec2 away = vec2(0.0, 1.0);
+    for (int k = 0; k < segments; ++k) {
+        vec2 a = vec2(float(k) / float(segments), u_heights[first + k]);
+        vec2 ab = vec2(float(k + 1) / float(segments), u_heights[first + k + 1]) - a, ap = p - a;
+        vec2 d = ap - clamp(dot(ap, ab) / dot(ab, ab), 0.0, 1.0) * ab;  // from the nearest point to p
+        float dist = length(d);
+        if (dist < best) {
+            best = dist;
+            away = dist > 0.0 ? d / dist : vec2(-ab.y, ab.x) / length(ab);
+        }
     }
-    // below the line where it passes over p (clamped to the ends)
-    float s = clamp(p.x, 0.0, 1.0) / step;
-    int k = min(int(s), count - 2);
-    float height = mix(u_heights[first + k], u_heights[first + k + 1], s - float(k));
-    float side = p.y < height ? -1.0 : 1.0;
-    return vec3(side * best, best > 0.0 ? side * (p - nearest) / best : vec2(0.0));
+    float x = clamp(p.x, 0.0, 1.0) * float(segments);
+    int k = min(int(x), segments - 1);
+    float height = u_heights[first + k] + (x - float(k)) * (u_heights[first + k + 1] - u_heights[first + k]);
+    bool below = p.y < height;
+    if (below && best > 0.0) away = -away;  // inside: the outward normal points to the line
+    return vec3(below ? -best : best, away);
 }
 
 // The mask: its phi between the cell centres bilinearly, the gradient by centred differences a
@@ -86,7 +91,7 @@ vec3 maskDistance(vec2 p) {
 // Shape i at p: its position and rotation applied, the gradient turned back into the domain.
 vec3 shapeDistance(int i, vec2 p) {
     int kind = u_kind[i];
-    if (kind == KIND_TERRAIN) return terrainDistance(p, int(u_size[i].x), int(u_size[i].y));
+    if (kind == KIND_TERRAIN) return terrainDistance(p - u_place[i].xy, int(u_size[i].x), int(u_size[i].y));
     if (kind == KIND_MASK) return maskDistance(p);
     vec2 c = u_place[i].zw;  // (cos, sin)
     vec2 d = p - u_place[i].xy;

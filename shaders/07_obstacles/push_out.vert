@@ -23,14 +23,19 @@ void main() {
     ObstacleSample o = sampleObstacles(x);
     bool pushed = o.phi < margin;
     if (pushed) {
-        for (int k = 0; k < PUSH_ITERATIONS && o.phi < margin; ++k) {
-            x += (margin - o.phi) * normalize(o.gradient);
+        for (int k = 0; k < PUSH_ITERATIONS && o.phi < margin; ++k) {  // Newton along n
+            float g = length(o.gradient);
+            if (g == 0.0) break;
+            x = clampToDomain(x + (margin - o.phi) / g * o.gradient, u_cells);
             o = sampleObstacles(x);
         }
-        vec2 n = normalize(o.gradient);
-        float approach = dot(u - o.velocity, n);
-        if (approach < 0.0) u -= approach * n;
-        x = clampToDomain(x, u_cells);
+        // no velocity into the obstacle, relative to it, at the point it now sits
+        float g = length(o.gradient);
+        if (g > 0.0) {
+            vec2 n = o.gradient / g;
+            float approach = dot(u - o.velocity, n);
+            if (approach < 0.0) u -= approach * n;
+        }
     }
     newPosition = x;
     newVelocity = u;
