@@ -417,16 +417,27 @@ Grid exactDistance(const Grid& mask) {
 //   seeds   a seed is a cell index, index = j * w + i; "no seed" is -1. Every cell holds two:
 //           the nearest solid cell and the nearest fluid cell it has seen. At the start a solid
 //           cell holds (itself, -1), a fluid cell (-1, itself).
-//   passes  step k = w / 2, then k / 2 (integer division) ... down to 1 (w = 64: 32, 16, 8, 4,
-//           2, 1; w = 48: 24, 12, 6, 3, 1). Each pass reads the previous pass's seeds only
-//           (ping-pong) and, for each kind separately, looks at the cells (i + dx, j + dy) for
-//           (dy, dx) in (-k, -k), (-k, 0), (-k, k), (0, -k), (0, 0), (0, k), (k, -k), (k, 0),
-//           (k, k), in that order, skipping those outside the grid; starting from "no seed", a
-//           neighbour's seed replaces the best so far only when it is strictly nearer (squared
-//           distance between the cells' centres in whole cells), so ties keep the first found.
-//   phi     after the last pass, as exactDistance: for a solid cell -(|its fluid seed| - 0.5)
-//           dx, for a fluid cell |its solid seed| - 0.5 dx (domain units, dx = 1 / w), and
-//           -+kNoOther where the seed is still -1 (a mask of one kind only).
+//   passes  the steps k of jumpFloodSteps(w), in order (w = 64: 32, 16, 8, 4, 2, 1, 2, 1).
+//           Each pass reads the previous pass's seeds only (ping-pong). For each kind on its
+//           own, a cell looks at the cells (i + dx, j + dy) for (dy, dx) = (-k, -k), (-k, 0),
+//           (-k, k), (0, -k), (0, 0), (0, k), (k, -k), (k, 0), (k, k), in that order, skipping
+//           those outside the grid; starting from "no seed", a neighbour's seed replaces the best
+//           so far only when it is strictly nearer (the squared distance between the two cells'
+//           centres, in whole cells: exact integers), so a tie keeps the first found.
+//   phi     after the last pass, as exactDistance: with r the distance in cells from the cell's
+//           centre to its seed of the other kind's, phi = (r - 0.5) dx for a fluid cell,
+//           -(r - 0.5) dx for a solid one (dx = 1 / w), and +-kNoOther (2) where that seed is
+//           still -1 (a mask of one kind only).
+std::vector<int> jumpFloodSteps(int n) {
+  std::vector<int> steps;
+  for (int k = std::max(n / 2, 1);; k = (k + 1) / 2) {
+    steps.push_back(k);
+    if (k == 1) break;
+  }
+  steps.insert(steps.end(), {2, 1});  // JFA+2
+  return steps;
+}
+
 Grid jumpFloodDistance(const Grid& mask) {
   const int h = int(mask.rows()), w = int(mask.cols());
   auto solid = [&](int i, int j) { return mask(j, i) > 0.5f; };
@@ -440,7 +451,7 @@ Grid jumpFloodDistance(const Grid& mask) {
     const int a = seed % w - i, b = seed / w - j;
     return a * a + b * b;
   };
-  for (int k = w / 2; k >= 1; k /= 2) {
+  for (int k : jumpFloodSteps(w)) {
     std::vector<int> nextSolid(seedSolid.size()), nextFluid(seedFluid.size());
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {

@@ -161,10 +161,17 @@ Field obstacleField(const std::vector<Shape>& shapes, int n, double t, GradientM
 // independent answer for the jump flood).
 Grid exactDistance(const Grid& mask);
 // The jump flood (Rong & Tan 2006) exactly as the GPU runs it: each cell keeps the nearest seed
-// of either kind it has seen; steps n/2, n/4, ..., 1 look at the 8 cells that far away (and the
-// cell itself), keep the nearest seed of each kind; then phi as exactDistance computes it from
+// of either kind it has seen; rounds of the steps jumpFloodSteps(n) look at the 8 cells that far
+// away (and the cell itself), keep the nearest seed of each kind (obstacles_cpu.cpp says the
+// order and the seeds' encoding); then phi as exactDistance computes it from
 // the seeds found. Not always the nearest seed (a few cells may be off by a fraction of a cell).
 Grid jumpFloodDistance(const Grid& mask);
+// The rounds' steps on an n-cell grid: n/2, then halving rounded up, down to 1 (n = 64: 32, 16,
+// 8, 4, 2, 1; n = 48: 24, 12, 6, 3, 2, 1, where halving down would skip 2), then 2 and 1 again
+// (Rong & Tan's "JFA+2": two more rounds mend most cells the first missed; measured on
+// twin_test.cpp's discs at n = 64, 96, 128: 0.53, 0.40, 0.23 cells at most off without them,
+// 0, 0.04, 0 with).
+std::vector<int> jumpFloodSteps(int n);
 
 // ---- the boundary passes' twins -----------------------------------------------------------------
 

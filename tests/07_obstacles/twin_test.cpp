@@ -444,3 +444,337 @@ TEST(TwinScene, ObstaclesCoveringTheDomainAreRefused) {
                                     }()},
                                    16));
 }
+
+// ---- the gradient ------------------------------------------------------------------------------
+
+namespace {
+
+// The largest |fd - analytic| over the cells whose stencil lies more than 0.05 into the fluid:
+// away from the kinks (a distance's medial axis lies inside) and from the corners, where the
+// level sets curve at 1 / distance; there they curve at most 20. Not the domain's edge cells
+// (one-sided there).
+double fdError(const std::vector<Shape>& shapes, int n) {
+  const Field fd = obstacleField(shapes, n, 0, GradientMode::FiniteDifference, 1, 2);
+  const Field exact = obstacleField(shapes, n, 0, GradientMode::Analytic, 1, 2);
+  double worst = 0;
+  for (int j = 1; j + 1 < n; ++j)
+    for (int i = 1; i + 1 < n; ++i)
+      if (std::min({exact.phi(j, i - 1), exact.phi(j, i + 1), exact.phi(j - 1, i), exact.phi(j + 1, i)}) > 0.05f)
+        worst = std::max({worst, std::abs(double(fd.gradX(j, i)) - exact.gradX(j, i)),
+                          std::abs(double(fd.gradY(j, i)) - exact.gradY(j, i))});
+  return worst;
+}
+
+}  // namespace
+
+Shape capsule(float x, float y, float length, float r, float angle) {
+  Shape s;
+  s.kind = Kind::Capsule, s.x = x, s.y = y, s.length = length, s.radius = r, s.angle = angle;
+  return s;
+}
+
+TEST(TwinGradient, AnalyticIsUnitWhereTheDistanceIsExact) {
+  Shape terrain;
+  terrain.kind = Kind::Terrain, terrain.heights = {0.1f, 0.2f, 0.05f};
+  const std::vector<Shape> shapes = {circle(0.3f, 0.7f, 0.1f), box(0.7f, 0.6f, 0.1f, 0.05f, 20),
+                                     capsule(0.4f, 0.4f, 0.2f, 0.04f, -30), terrain};
+  const Field f = obstacleField(shapes, 64, 0, GradientMode::Analytic, 1, 2);
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(std::hypot(f.gradX(j, i), f.gradY(j, i)), 1, 1e-5) << i << ", " << j;
+}
+
+TEST(TwinGradient, FiniteDifferencesConvergeToTheAnalyticGradient) {
+  // Measured (n = 64, 128, 256): circle 6.5e-4, 1.8e-4, 4.8e-5 (second order: the centred
+  // difference of a smooth distance); the box turned 25 degrees 0.043, 0.027, 0.011 and the
+  // capsule 0.013, 0.0095, 0.0045 (first order: their distance is only C1 where a face's
+  // region meets a corner's, its curvature jumping from 0 to 1 / distance).
+  const std::vector<Shape> round = {circle(0.5f, 0.5f, 0.2f)};
+  const std::vector<Shape> turnedBox = {box(0.5f, 0.5f, 0.2f, 0.1f, 25)};
+  const std::vector<Shape> turnedCapsule = {capsule(0.5f, 0.5f, 0.3f, 0.08f, 60)};
+  EXPECT_LT(fdError(round, 64), 1e-3);
+  EXPECT_LT(fdError(round, 128) / fdError(round, 64), 0.3) << "second order: a quarter per doubling";
+  for (const auto& shapes : {turnedBox, turnedCapsule}) {
+    EXPECT_LT(fdError(shapes, 64), 0.06);
+    EXPECT_LT(fdError(shapes, 256) / fdError(shapes, 64), 0.5) << "first order: a quarter over two doublings";
+  }
+}
+
+// ---- the field ----------------------------------------------------------------------------------
+
+TEST(TwinField, ObstacleDensityIsHalfAtTheSurfaceWholeARadiusInAndGrowsDeeper) {
+  const float dx = 1.0f / 32, l = 1.5f;  // a splat radius of 1.5 cells
+  EXPECT_NEAR(obstacleDensity(0, 2, l, dx), 1, 1e-6);
+  EXPECT_NEAR(obstacleDensity(-l * dx, 2, l, dx), 2, 1e-6);
+  EXPECT_NEAR(obstacleDensity(-3 * l * dx, 2, l, dx), 4, 1e-5);
+  EXPECT_NEAR(obstacleDensity(0.5f * l * dx, 2, l, dx), 0.5, 1e-6);
+  EXPECT_EQ(obstacleDensity(l * dx, 2, l, dx), 0);
+  EXPECT_EQ(obstacleDensity(3 * l * dx, 2, l, dx), 0) << "none in the fluid beyond a radius";
+}
+
+TEST(TwinField, HoldsTheSamplesAtTheCellCentres) {
+  Shape moving = circle(0.3f, 0.4f, 0.12f);
+  moving.path = Path::Circular, moving.pathRadius = 0.1f, moving.period = 4;
+  const std::vector<Shape> shapes = {moving, box(0.75f, 0.6f, 0.1f, 0.2f)};
+  const int n = 32;
+  const double t = 1.3;
+  const Field f = obstacleField(shapes, n, t, GradientMode::Analytic, 1.5f, 2);
+  const double a = 2 * kPi * t / 4, cx = 0.3 + 0.1 * std::cos(a), cy = 0.4 + 0.1 * std::sin(a);
+  const double speed = 2 * kPi * 0.1 / 4;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      const double toCircle = std::hypot(x - cx, y - cy) - 0.12;
+      const double toBox = boxDistance({float(x - 0.75), float(y - 0.6)}, 0.1f, 0.2f).phi;
+      ASSERT_NEAR(f.phi(j, i), std::min(toCircle, toBox), 1e-6);
+      EXPECT_NEAR(f.density(j, i), std::max(0.0, 1.5 * (2.0 / n - f.phi(j, i)) / (2 * 2.0 / n)), 1e-5);
+      const bool circles = toCircle < toBox;
+      EXPECT_NEAR(f.velocity.u(j, i), circles ? -speed * std::sin(a) : 0, 1e-6);
+      EXPECT_NEAR(f.velocity.v(j, i), circles ? speed * std::cos(a) : 0, 1e-6);
+    }
+}
+
+TEST(TwinField, FiniteDifferencesAreOneSidedAtTheDomainsEdge) {
+  // a flat terrain: phi = y - 0.3 exactly, so every difference, edge cells included, is (0, 1)
+  Shape flat;
+  flat.kind = Kind::Terrain, flat.heights = {0.3f, 0.3f};
+  const Field f = obstacleField({flat}, 16, 0, GradientMode::FiniteDifference, 1, 2);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      ASSERT_NEAR(f.gradX(j, i), 0, 1e-5) << i << ", " << j;
+      ASSERT_NEAR(f.gradY(j, i), 1, 1e-4) << i << ", " << j;
+    }
+}
+
+// ---- motion -------------------------------------------------------------------------------------
+
+TEST(TwinMotion, LinearIsATriangleWaveAndCircularGoesAnticlockwise) {
+  Shape line = circle(0.2f, 0.3f, 0.05f);
+  line.path = Path::Linear, line.travelX = 0.4f, line.travelY = 0.2f, line.period = 2;
+  auto near = [](Vec2 a, double x, double y) { return std::hypot(a.x - x, a.y - y) < 1e-6; };
+  EXPECT_TRUE(near(positionAt(line, 0), 0.2, 0.3));
+  EXPECT_TRUE(near(positionAt(line, 0.5), 0.4, 0.4)) << "half way out at a quarter period";
+  EXPECT_TRUE(near(positionAt(line, 1), 0.6, 0.5)) << "there at half the period";
+  EXPECT_TRUE(near(positionAt(line, 1.5), 0.4, 0.4));
+  EXPECT_TRUE(near(positionAt(line, 2), 0.2, 0.3)) << "back at the period";
+  EXPECT_TRUE(near(positionAt(line, 4.5), 0.4, 0.4)) << "and again";
+  Shape round = circle(0.5f, 0.5f, 0.05f);
+  round.path = Path::Circular, round.pathRadius = 0.2f, round.period = 4;
+  EXPECT_TRUE(near(positionAt(round, 0), 0.7, 0.5)) << "starts at angle 0";
+  EXPECT_TRUE(near(positionAt(round, 1), 0.5, 0.7)) << "a quarter turn anticlockwise: up";
+  EXPECT_TRUE(near(positionAt(round, 2), 0.3, 0.5));
+  // the velocity is the position's derivative (away from the linear path's turns)
+  for (const Shape& s : {line, round})
+    for (double t : {0.2, 0.7, 1.3, 1.9, 3.1}) {
+      const double h = 1e-3;
+      const Vec2 a = positionAt(s, t - h), b = positionAt(s, t + h), v = velocityAt(s, t);
+      EXPECT_NEAR(v.x, (b.x - a.x) / (2 * h), 1e-3) << t;
+      EXPECT_NEAR(v.y, (b.y - a.y) / (2 * h), 1e-3) << t;
+    }
+  // a drag adds its offset and its velocity; a shape without a path stays
+  Shape dragged = round;
+  dragged.dragX = 0.05f, dragged.dragY = -0.1f, dragged.dragU = 0.3f, dragged.dragV = 0.4f;
+  EXPECT_TRUE(near(positionAt(dragged, 1), 0.55, 0.6));
+  EXPECT_NEAR(velocityAt(dragged, 1).x, velocityAt(round, 1).x + 0.3, 1e-6);
+  EXPECT_NEAR(velocityAt(dragged, 1).y, velocityAt(round, 1).y + 0.4, 1e-6);
+  EXPECT_TRUE(near(positionAt(circle(0.1f, 0.2f, 0.05f), 7), 0.1, 0.2));
+  EXPECT_TRUE(near(velocityAt(circle(0.1f, 0.2f, 0.05f), 7), 0, 0));
+  // a moving shape's distance moves with it
+  EXPECT_NEAR(shapeDistance(round, {0.5f, 0.7f}, 1).phi, -0.05, 1e-6);
+}
+
+// ---- the mask's transforms ------------------------------------------------------------------------
+
+namespace {
+
+Grid discs(int n) {  // three overlapping and separate discs and a thin bar, in cells
+  Grid m = Grid::Zero(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      if (std::hypot(x - 0.3, y - 0.3) < 0.15 || std::hypot(x - 0.42, y - 0.4) < 0.1 || std::hypot(x - 0.75, y - 0.7) < 0.08 ||
+          (std::abs(x - 0.6) < 0.02 && y > 0.1 && y < 0.5))
+        m(j, i) = 1;
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(TwinTransform, ExactDistanceKnowsASingleCellAndAHalfPlane) {
+  const int n = 16;
+  const float dx = 1.0f / n;
+  Grid one = Grid::Zero(n, n);
+  one(5, 9) = 1;
+  const Grid d = exactDistance(one);
+  EXPECT_NEAR(d(5, 9), -0.5 * dx, 1e-7) << "half a cell to its fluid neighbour's centre";
+  EXPECT_NEAR(d(5, 10), 0.5 * dx, 1e-7);
+  EXPECT_NEAR(d(9, 12), (5 - 0.5) * dx, 1e-6) << "a 3-4-5 triangle away";
+  EXPECT_NEAR(d(0, 0), (std::hypot(9, 5) - 0.5) * dx, 1e-6);
+  // solid left of x = 6 cells: phi is the signed distance to that line, on both sides
+  Grid half = Grid::Zero(n, n);
+  half.leftCols(6) = 1;
+  const Grid h = exactDistance(half);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) ASSERT_NEAR(h(j, i), (i + 0.5 - 6) * dx, 1e-6) << i << ", " << j;
+  EXPECT_EQ(exactDistance(Grid::Zero(4, 4))(2, 1), 2) << "no solid: farther than the domain";
+  EXPECT_EQ(exactDistance(Grid::Ones(4, 4))(2, 1), -2);
+  // and the jump flood finds these exactly
+  EXPECT_TRUE(jumpFloodDistance(one).isApprox(d, 1e-6f));
+  EXPECT_TRUE(jumpFloodDistance(half).isApprox(h, 1e-6f));
+}
+
+TEST(TwinTransform, JumpFloodHasTheSignEverywhereAndIsNearlyExact) {
+  // Measured: 0 cells off at n = 48 and 64, 1 cell off by 0.04 cells at n = 96 (without JFA+2's
+  // two rounds: up to 0.53 cells off).
+  EXPECT_EQ(jumpFloodSteps(64), (std::vector<int>{32, 16, 8, 4, 2, 1, 2, 1}));
+  EXPECT_EQ(jumpFloodSteps(48), (std::vector<int>{24, 12, 6, 3, 2, 1, 2, 1}));
+  for (int n : {48, 64, 96}) {
+    const Grid mask = discs(n);
+    const Grid exact = exactDistance(mask), flood = jumpFloodDistance(mask);
+    int off = 0;
+    double worst = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(flood(j, i) < 0, mask(j, i) > 0.5f) << i << ", " << j;
+        worst = std::max(worst, std::abs(double(flood(j, i) - exact(j, i))) * n);  // in cells
+        off += flood(j, i) != exact(j, i);
+      }
+    EXPECT_LT(worst, 0.1) << "n = " << n << ": " << off << " cells off";
+    EXPECT_LE(off, 5) << "n = " << n;
+  }
+}
+
+// ---- the boundary passes ------------------------------------------------------------------------
+
+TEST(TwinBoundary, BoundaryVelocityZeroesTheRelativeNormalPartOnly) {
+  const Vec2 n = {0.6f, 0.8f}, tangent = {-0.8f, 0.6f};
+  const Vec2 u = {1.5f, -0.7f}, uo = {0.3f, 0.2f};
+  const Vec2 w = boundaryVelocity(u, uo, n);
+  EXPECT_NEAR((w.x - uo.x) * n.x + (w.y - uo.y) * n.y, 0, 1e-6) << "no flow through the wall, relative to it";
+  EXPECT_NEAR(w.x * tangent.x + w.y * tangent.y, u.x * tangent.x + u.y * tangent.y, 1e-6) << "free slip";
+  // still fluid against a wall moving along n: carried with it
+  const Vec2 pushed = boundaryVelocity({0, 0}, {0.5f, 0}, {1, 0});
+  EXPECT_NEAR(pushed.x, 0.5, 1e-7);
+  EXPECT_NEAR(pushed.y, 0, 1e-7);
+}
+
+TEST(TwinBoundary, SmokeAndLiquidTreatInsideBandAndRestApart) {
+  const int n = 32;
+  const float dx = 1.0f / n;
+  Shape c = circle(0.5f, 0.45f, 0.2f);
+  c.path = Path::Linear, c.travelX = 0.1f, c.period = 1;  // moving at 0.2 domain/s to the right
+  const Field f = obstacleField({c}, n, 0.1, GradientMode::FiniteDifference, 1, 2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> any(-1, 1);
+  Velocity u{Grid(n, n), Grid(n, n)};
+  Grid rho(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) u.u(j, i) = any(rng), u.v(j, i) = any(rng), rho(j, i) = 0.5f + 0.3f * any(rng);
+  Velocity smoke = u, liquid = u;
+  Grid smokeRho = rho;
+  smokeBoundary(smoke, smokeRho, f, 1.25f);
+  liquidBoundary(liquid, f);
+  const double cx = 0.5 + 0.02, cy = 0.45;  // at t = 0.1 it has travelled 0.02
+  int inside = 0, band = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, phi = std::hypot(x - cx, y - cy) - 0.2;
+      for (const Velocity* w : {&smoke, &liquid}) {
+        if (phi < 0) {
+          EXPECT_NEAR(w->u(j, i), 0.2, 1e-6);
+          EXPECT_NEAR(w->v(j, i), 0, 1e-6);
+        } else if (phi < dx) {
+          const Vec2 g = {f.gradX(j, i), f.gradY(j, i)};
+          const float len = std::hypot(g.x, g.y);
+          const Vec2 nn = {g.x / len, g.y / len};
+          EXPECT_NEAR((w->u(j, i) - 0.2) * nn.x + w->v(j, i) * nn.y, 0, 1e-5);
+          EXPECT_NEAR(-w->u(j, i) * nn.y + w->v(j, i) * nn.x, -u.u(j, i) * nn.y + u.v(j, i) * nn.x, 1e-5) << "tangent kept";
+        } else {
+          EXPECT_EQ(w->u(j, i), u.u(j, i));
+          EXPECT_EQ(w->v(j, i), u.v(j, i));
+        }
+      }
+      EXPECT_EQ(smokeRho(j, i), phi < 0 ? 1.25f : rho(j, i)) << "rho0 inside, the density kept elsewhere";
+      inside += phi < 0, band += phi >= 0 && phi < dx;
+    }
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(band, 20);
+}
+
+// ---- the push-out -------------------------------------------------------------------------------
+
+namespace {
+
+// Particles uniform in [0.05, 0.95]^2 with velocities in [-1, 1]^2.
+void scatter(int count, Points& x, Points& u, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> at(0.05f, 0.95f), any(-1, 1);
+  x.resize(count, 2), u.resize(count, 2);
+  for (int k = 0; k < count; ++k) x(k, 0) = at(rng), x(k, 1) = at(rng), u(k, 0) = any(rng), u(k, 1) = any(rng);
+}
+
+}  // namespace
+
+TEST(TwinPushOut, EveryParticleEndsOutsideWithNoInwardVelocity) {
+  const int n = 32;
+  const float dx = 1.0f / n, margin = kPushMargin * dx;
+  Shape moving = box(0.5f, 0.5f, 0.2f, 0.12f, 20);
+  moving.dragU = 0.5f, moving.dragV = -0.25f;
+  Shape thin = box(0.5f, 0.5f, 0.3f, dx, -10);  // two cells thick
+  thin.path = Path::Circular, thin.pathRadius = 0.05f, thin.period = 1;
+  const std::vector<std::vector<Shape>> scenes = {{circle(0.45f, 0.55f, 0.2f)}, {moving}, {thin},
+                                                  {metaballs({{-0.1f, 0, 0.12f}, {0.1f, 0.03f, 0.1f}})}};
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    const auto& shapes = scenes[k];
+    const double t = 0.3;
+    Points x, u;
+    scatter(4000, x, u, unsigned(k + 1));
+    const bool metaball = shapes[0].kind == Kind::Metaballs;
+    // Metaballs: the estimate is good near the surface only (deep inside, phi tends to 0 again
+    // at a ball's centre), so its Newton steps start from particles that came in about a cell at
+    // most (as a step moves them): f < 2, sqrt(2) times nearer a lone ball's centre than its
+    // surface, about 0.3 r in.
+    if (metaball)
+      for (int p = 0; p < x.rows(); ++p) {
+        double f = 0;
+        for (const Ball& b : shapes[0].balls)
+          f += b.r * b.r / (std::pow(x(p, 0) - 0.5 - b.dx, 2) + std::pow(x(p, 1) - 0.5 - b.dy, 2));
+        if (f >= 2) x(p, 0) = x(p, 1) = 0.05f;
+      }
+    const Points x0 = x, u0 = u;
+    int below = 0;
+    for (int p = 0; p < x.rows(); ++p) below += sampleObstacles(shapes, {x(p, 0), x(p, 1)}, t).d.phi < margin;
+    const int moved = pushOut(x, u, shapes, t, n);
+    EXPECT_EQ(moved, below) << "scene " << k;
+    EXPECT_GT(moved, 100) << "scene " << k;
+    EXPECT_EQ(particlesInside(x, shapes, t), 0) << "scene " << k;
+    for (int p = 0; p < x.rows(); ++p) {
+      const Sample s = sampleObstacles(shapes, {x(p, 0), x(p, 1)}, t);
+      ASSERT_GE(s.d.phi, margin - 1e-6) << "scene " << k << ", particle " << p;
+      if (x(p, 0) == x0(p, 0) && x(p, 1) == x0(p, 1)) {  // not moved: velocity untouched
+        EXPECT_EQ(u(p, 0), u0(p, 0));
+        continue;
+      }
+      const float len = std::hypot(s.d.gradient.x, s.d.gradient.y);
+      const double approach = ((u(p, 0) - s.velocity.x) * s.d.gradient.x + (u(p, 1) - s.velocity.y) * s.d.gradient.y) / len;
+      EXPECT_GE(approach, -1e-5) << "nothing inward, relative to the obstacle";
+      const double before = ((u0(p, 0) - s.velocity.x) * s.d.gradient.x + (u0(p, 1) - s.velocity.y) * s.d.gradient.y) / len;
+      if (before > 0) EXPECT_EQ(u(p, 0), u0(p, 0)) << "outward velocity kept";
+    }
+  }
+}
+
+TEST(TwinPushOut, ACircleSendsAParticleRadiallyToTheMargin) {
+  const int n = 32;
+  Points x(2, 2), u(2, 2);
+  x << 0.55f, 0.5f, 0.9f, 0.9f;
+  u << -1.0f, 0.5f, 0.1f, 0.1f;
+  const int moved = pushOut(x, u, {circle(0.5f, 0.5f, 0.1f)}, 0, n);
+  EXPECT_EQ(moved, 1);
+  EXPECT_NEAR(x(0, 0), 0.5 + 0.1 + kPushMargin / n, 1e-6);
+  EXPECT_NEAR(x(0, 1), 0.5, 1e-7);
+  EXPECT_NEAR(u(0, 0), 0, 1e-7) << "the inward part gone";
+  EXPECT_NEAR(u(0, 1), 0.5, 1e-7) << "the tangential part kept";
+  EXPECT_EQ(x(1, 0), 0.9f);
+  EXPECT_EQ(u(1, 0), 0.1f);
+}
