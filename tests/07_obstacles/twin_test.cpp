@@ -534,15 +534,20 @@ TEST(TwinField, HoldsTheSamplesAtTheCellCentres) {
 }
 
 TEST(TwinField, FiniteDifferencesAreOneSidedAtTheDomainsEdge) {
-  // a flat terrain: phi = y - 0.3 exactly, so every difference, edge cells included, is (0, 1)
-  Shape flat;
-  flat.kind = Kind::Terrain, flat.heights = {0.3f, 0.3f};
-  const Field f = obstacleField({flat}, 16, 0, GradientMode::FiniteDifference, 1, 2);
+  // The top face of a huge box turned 20 degrees crosses the domain: phi = n . (p - c) - h is
+  // linear there, so every difference, edge cells included, is n = (-sin 20, cos 20).
+  const Shape plane = box(0.5f, -10, 100, 10.4f, 20);
+  const Field f = obstacleField({plane}, 16, 0, GradientMode::FiniteDifference, 1, 2);
+  const double a = 20 * kPi / 180;
+  int inside = 0;
   for (int j = 0; j < 16; ++j)
     for (int i = 0; i < 16; ++i) {
-      ASSERT_NEAR(f.gradX(j, i), 0, 1e-5) << i << ", " << j;
-      ASSERT_NEAR(f.gradY(j, i), 1, 1e-4) << i << ", " << j;
+      ASSERT_NEAR(f.gradX(j, i), -std::sin(a), 2e-4) << i << ", " << j;
+      ASSERT_NEAR(f.gradY(j, i), std::cos(a), 2e-4) << i << ", " << j;
+      inside += f.phi(j, i) < 0;
     }
+  EXPECT_GT(inside, 0) << "the face crosses the domain";
+  EXPECT_LT(inside, 16 * 16);
 }
 
 // ---- motion -------------------------------------------------------------------------------------
