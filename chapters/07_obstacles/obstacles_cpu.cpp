@@ -238,7 +238,8 @@ std::vector<Shape> readObstacles(const sf::app::Scene& scene, int n) {
     if (!kindNode) scene.fail(t, "an [[obstacle]] needs a kind (the kinds: " + knownKinds() + ")");
     const std::string kind = scene.string(t, "kind", "");
     const auto found = std::find(kindNames().begin(), kindNames().end(), kind);
-    if (found == kindNames().end()) scene.fail(*kindNode, "unknown obstacle kind '" + kind + "' (the kinds: " + knownKinds() + ")");
+    if (found == kindNames().end())
+      scene.fail(*kindNode, "unknown obstacle kind '" + kind + "' (the kinds: " + knownKinds() + ")");
     s.kind = Kind(found - kindNames().begin());
 
     // The keys: the kind's own, the algebra's, and the motion's that its path uses.
@@ -293,7 +294,8 @@ std::vector<Shape> readObstacles(const sf::app::Scene& scene, int n) {
         if (s.heights.size() < 2) scene.fail(*t.get("heights"), "terrain needs at least 2 heights (its two ends)");
         heights += int(s.heights.size());
         if (heights > kMaxHeights)
-          scene.fail(*t.get("heights"), "at most " + std::to_string(kMaxHeights) + " heights in all the terrains (obstacles.glsl's arrays)");
+          scene.fail(*t.get("heights"),
+                     "at most " + std::to_string(kMaxHeights) + " heights in all the terrains (obstacles.glsl's arrays)");
         break;
       }
       case Kind::Mask:

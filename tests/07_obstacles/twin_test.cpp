@@ -275,9 +275,10 @@ TEST(TwinScene, ReadsEveryKindAndItsKeys) {
   const std::string dir = sf::test::scratchDir();
   std::vector<std::uint8_t> rgba;
   for (int y = 0; y < 4; ++y)  // bottom-up: the bottom row black (solid), the rest white
-    for (int x = 0; x < 4; ++x)
-      for (std::uint8_t c : {std::uint8_t(y == 0 ? 0 : 255), std::uint8_t(y == 0 ? 0 : 255), std::uint8_t(y == 0 ? 0 : 255), std::uint8_t(255)})
-        rgba.push_back(c);
+    for (int x = 0; x < 4; ++x) {
+      const std::uint8_t grey = y == 0 ? 0 : 255;
+      rgba.insert(rgba.end(), {grey, grey, grey, 255});
+    }
   sf::app::writePng(dir + "/floor.png", 4, 4, rgba);
   sf::test::writeText(dir + "/scene.toml", R"(fluid = "liquid"
 [[obstacle]]
@@ -390,6 +391,16 @@ TEST(TwinScene, BadInputSaysWhatAndWhere) {
   e = usageError(balls + balls);
   EXPECT_NE(e.find("at most 16 balls"), std::string::npos) << e;
   EXPECT_EQ(usageError(balls), "") << "nine are fine";
+  // and more heights, in all: 40 + 30 > 64
+  auto terrain = [](int count) {
+    std::string t = "[[obstacle]]\nkind = \"terrain\"\nheights = [";
+    for (int k = 0; k < count; ++k) t += std::string(k ? ", " : "") + "0.1";
+    return t + "]\n";
+  };
+  e = usageError(terrain(40) + terrain(30));
+  EXPECT_NE(e.find("scene.toml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 64 heights"), std::string::npos) << e;
+  EXPECT_EQ(usageError(terrain(40) + terrain(24)), "") << "64 are fine";
 }
 
 TEST(TwinScene, AMaskMustBeAReadablePngThatStaysPut) {
@@ -418,7 +429,8 @@ TEST(TwinScene, AMaskMustBeAReadablePngThatStaysPut) {
   }
   EXPECT_NE(e.find("moving.toml:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("does not move"), std::string::npos) << e;
-  sf::test::writeText(dir + "/two.toml", "[[obstacle]]\nkind = \"mask\"\nimage = \"ok.png\"\n[[obstacle]]\nkind = \"mask\"\nimage = \"ok.png\"\n");
+  const std::string mask = "[[obstacle]]\nkind = \"mask\"\nimage = \"ok.png\"\n";
+  sf::test::writeText(dir + "/two.toml", mask + mask);
   e.clear();
   try {
     readObstacles(sf::app::Scene::load(dir + "/two.toml"), 16);
