@@ -107,7 +107,8 @@ ObstacleField::~ObstacleField() {
 // ---- the mask's distance: the jump flood ---------------------------------------------------------
 
 // [listing jump-flood]
-// Seeds from the mask, rounds of step n/2, n/4, ..., 1, then phi from the seeds found.
+// Seeds from the mask, a round for each step of jumpFloodSteps (the twin's), then phi from the
+// seeds found.
 void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
   const Shape& mask = *std::find_if(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
   if (mask.mask.rows() != n_ || mask.mask.cols() != n_)
@@ -123,7 +124,7 @@ void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
   sf::gl::drawFullscreen(seeds.write());
   seeds.swap();
   round.use();
-  for (int step = n_ / 2; step >= 1; step /= 2) {
+  for (int step : jumpFloodSteps(n_)) {
     round.texture("u_seeds", 0, seeds.read().texture());
     round.set("u_step", step);
     sf::gl::drawFullscreen(seeds.write());

@@ -1,7 +1,8 @@
 #version 410 core
 // One round of the jump flood (Rong & Tan 2006): a cell looks at itself and the 8 cells u_step
 // away and keeps, of each kind, the nearest seed they know. Rounds of step n/2, n/4, ..., 1
-// find the nearest seed almost everywhere in log2 n draws, where a brute force looks at all.
+// (and 2, 1 again: obstacles_cpu.h's jumpFloodSteps) find the nearest seed almost everywhere in
+// about log2 n draws, where a brute force looks at every cell.
 uniform sampler2D u_seeds;
 uniform int u_step;
 out vec4 seeds;

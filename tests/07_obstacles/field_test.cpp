@@ -226,21 +226,10 @@ TEST(FieldJumpFlood, EqualsTheTwinsFlood) {
     const Grid cpu = jumpFloodDistance(m.mask);
     ASSERT_EQ(field.maskDistance().rows(), n);
     EXPECT_LE((field.maskDistance() - cpu).abs().maxCoeff(), 1e-6f) << n;
-    // Against the exact transform: the seed a flood finds is never nearer than the nearest, and
-    // within 1.5 cells of the surface it is the nearest (farther out the flood may miss it: on
-    // this mask by up to 1.5 cells at 64^2, 30 cells from the obstacle).
-    const Grid exact = exactDistance(m.mask);
-    int near = 0;
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const float flood = field.maskDistance()(j, i);
-        EXPECT_GE(std::abs(flood), std::abs(exact(j, i)) - 1e-6f) << n << " cell " << i << ", " << j;
-        if (std::abs(exact(j, i)) < 1.5f / n) {
-          EXPECT_NEAR(flood, exact(j, i), 1e-6f) << n << " cell " << i << ", " << j;
-          ++near;
-        }
-      }
-    EXPECT_GT(near, 4 * n) << "the cells near the surface were checked";
+    // Against the exact transform (brute force): with the twin's two extra rounds (JFA+2) the
+    // flood finds the nearest cell everywhere on this mask at 48^2 and 64^2 (without them, a few
+    // cells 30 away were 1.5 cells off at 64^2).
+    EXPECT_LE((field.maskDistance() - exactDistance(m.mask)).abs().maxCoeff(), 1e-6f) << n;
   }
   // A mask with no solid cell: +2 everywhere (obstacles_cpu.h), on both sides.
   Shape empty = mask(32);
