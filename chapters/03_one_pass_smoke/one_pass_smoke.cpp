@@ -119,9 +119,10 @@ class OnePassSmoke::Core final : public sf::app::Effect {
 
 // ---- the solver -----------------------------------------------------------------------------
 
-OnePassSmoke::OnePassSmoke(const sf::app::Setup& s)
+OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     : params_(s.params),
       shaders_(s.shaders),
+      catalogue_(std::move(effects)),
       n_(s.params.i("resolution")),
       scalarN_(s.params.i("smoke_resolution")),
       precision_(sf::gl::parsePrecision(s.params.choice("precision"))),
@@ -163,8 +164,8 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s)
     build(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
   stepDt_ = chooseDt();
 
-  effectNames_ = sf::app::activeEffects(effectSpecs(), params_);
-  for (const std::string& name : effectNames_) effects_.push_back(makeEffect(name, *this));
+  effectNames_ = sf::app::activeEffects(catalogue_.specs, params_);
+  for (const std::string& name : effectNames_) effects_.push_back(catalogue_.make(name, *this));
   core_ = std::make_unique<Core>(*this);
 
   // [listing assemble]
@@ -301,7 +302,10 @@ size_t OnePassSmoke::textureBytes() const {
 // ---- what the user sees ---------------------------------------------------------------------
 
 void OnePassSmoke::paint(const sf::app::Brush& b) {
-  for (auto& e : effects_) e->paint(b);
+  // The effect built last is asked first (it lies over the gas: chapter 07's obstacle); the
+  // first one that takes the stroke ends it.
+  for (auto e = effects_.rbegin(); e != effects_.rend(); ++e)
+    if ((*e)->paint(b)) return;
   density_pressure::stirVelocity(stir_, velocity(), b, params_);  // the core stirs the flow
 }
 
@@ -310,6 +314,11 @@ std::string OnePassSmoke::mouseHelp() const {
 }
 
 void OnePassSmoke::draw() {
+  drawPicture();
+  for (auto& e : effects_) e->drawOver();  // what the effects show over any picture
+}
+
+void OnePassSmoke::drawPicture() {
   const std::string show = params_.choice("show");
   showNote_.clear();
   for (auto& e : effects_)

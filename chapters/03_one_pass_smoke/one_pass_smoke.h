@@ -25,6 +25,7 @@
 //   Reactions  fire
 //   Forces     buoyancy, vorticity confinement
 //   Flow       "one pass" | chapter 02's other passes ("advect velocity", ...)
+//   Boundaries none of chapter 03's: a later chapter's effect (07: the obstacles' boundary)
 //   Transport  the passive scalars carried by the new velocity
 // With no effects and no moving emitter, one-pass's list is the single entry "one pass" and a
 // step is exactly one draw.
@@ -96,7 +97,8 @@ SmokeScene readSmokeScene(const sf::app::Scene& scene);
 
 class OnePassSmoke final : public sf::app::Simulation, public Host {
  public:
-  explicit OnePassSmoke(const sf::app::Setup& setup);
+  // `effects`: the effects it may build (those switched on run); a later chapter adds its own.
+  explicit OnePassSmoke(const sf::app::Setup& setup, EffectCatalogue effects = chapterEffects());
   ~OnePassSmoke() override;
 
   // sf::app::Simulation
@@ -135,7 +137,7 @@ class OnePassSmoke final : public sf::app::Simulation, public Host {
   void setState(const Grid& density, const Velocity& velocity);
   density_pressure::EquationOfState equationOfState() const;
   double soundSpeed() const;  // at rest density
-  double time() const { return time_; }
+  double time() const override { return time_; }  // also Host::time()
   size_t textureBytes() const;  // the core's fields (the effects' are in sf::gl::liveFields())
   sf::gl::Field& state();       // one-pass: the RGBA state; split: chapter 02's velocity
   density_pressure::DensityPressure* split() { return split_.get(); }  // split solvers only
@@ -143,12 +145,14 @@ class OnePassSmoke final : public sf::app::Simulation, public Host {
  private:
   class Core;  // the core as an effect: its Sources (split's dt, moving emitters) and Flow stages
   double chooseDt() const;
+  void drawPicture();  // the picture `show` asks for (draw() adds the effects' drawOver)
   void addOnePass(sf::gl::PassList& passes);
   void addSplit(sf::gl::PassList& passes, int stage);  // Sources: its "dt limits"; Flow: the rest
   void addEmitterVelocity(sf::gl::PassList& passes);
 
   const sf::app::Registry& params_;
   const sf::gl::ShaderLibrary& shaders_;
+  EffectCatalogue catalogue_;
   int n_, scalarN_;
   sf::gl::Precision precision_;
   Solver solver_;

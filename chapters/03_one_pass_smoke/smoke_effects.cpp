@@ -206,7 +206,10 @@ class SmokeEffect final : public GasEffect {
     if (stage == Sources) smoke_.addSources(passes);
     if (stage == Transport) smoke_.addTransport(passes);
   }
-  void paint(const sf::app::Brush& b) override { smoke_.paint(b); }
+  bool paint(const sf::app::Brush& b) override {
+    smoke_.paint(b);
+    return false;  // the other scalars and the stir go on
+  }
   std::vector<Program*> programs() override { return smoke_.programs(); }
   void fields(std::vector<sf::cpu::NamedArray>& out) override { smoke_.fields(out); }
   void diagnose(sf::cpu::Diagnostics& d) override { d.extra.emplace_back("smoke_mass", smoke_.mass()); }
@@ -224,7 +227,10 @@ class TemperatureEffect final : public GasEffect {
     if (stage == Sources) heat_.addSources(passes);
     if (stage == Transport) heat_.addTransport(passes);
   }
-  void paint(const sf::app::Brush& b) override { heat_.paint(b); }
+  bool paint(const sf::app::Brush& b) override {
+    heat_.paint(b);
+    return false;  // the other scalars and the stir go on
+  }
   std::vector<Program*> programs() override { return heat_.programs(); }
   void fields(std::vector<sf::cpu::NamedArray>& out) override { heat_.fields(out); }
   void diagnose(sf::cpu::Diagnostics& d) override { d.extra.emplace_back("temperature_max", double(heat_.grid().maxCoeff())); }
@@ -338,7 +344,10 @@ class FireEffect final : public GasEffect {
     if (stage == Reactions) passes.add("fire: burn", [this] { burn(); });
     if (stage == Transport) fuel_.addTransport(passes);
   }
-  void paint(const sf::app::Brush& b) override { fuel_.paint(b); }
+  bool paint(const sf::app::Brush& b) override {
+    fuel_.paint(b);
+    return false;  // the other scalars and the stir go on
+  }
   std::vector<Program*> programs() override {
     std::vector<Program*> all = fuel_.programs();
     all.push_back(&burn_);
@@ -455,5 +464,7 @@ std::unique_ptr<GasEffect> makeEffect(const std::string& name, Host& host) {
   if (name == "fire") return std::make_unique<FireEffect>(host);
   throw std::logic_error("makeEffect: chapter 03 has no effect '" + name + "'");
 }
+
+EffectCatalogue chapterEffects() { return {effectSpecs(), makeEffect}; }
 
 }  // namespace one_pass_smoke

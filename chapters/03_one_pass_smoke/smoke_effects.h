@@ -11,6 +11,7 @@
 //   fire         fuel, a third scalar, burning into heat and soot; needs smoke and temperature
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,11 +26,12 @@ namespace one_pass_smoke {
 
 // The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
 enum Stage : int {
-  Sources,    // emitters put smoke, heat, fuel and push into the fields
-  Reactions,  // fire: fuel burns into heat and soot
-  Forces,     // buoyancy, vorticity confinement: u += dt f
-  Flow,       // the solver's own step (one pass, or chapter 02's split passes)
-  Transport,  // the passive scalars advected by the new velocity
+  Sources,     // emitters put smoke, heat, fuel and push into the fields
+  Reactions,   // fire: fuel burns into heat and soot
+  Forces,      // buoyancy, vorticity confinement: u += dt f
+  Flow,        // the solver's own step (one pass, or chapter 02's split passes)
+  Boundaries,  // what the new velocity must obey inside the domain (chapter 07's obstacles)
+  Transport,   // the passive scalars advected by the new velocity
   kStages
 };
 
@@ -58,6 +60,7 @@ class Host {
   virtual int scalarCells() const = 0;  // smoke grid cells across: at least cells()
   virtual sf::gl::Precision precision() const = 0;
   virtual double dt() const = 0;        // of the step being taken
+  virtual double time() const = 0;      // at the start of the step being taken, s
   // The passive scalars the effects made, by name ("smoke", "temperature", "fuel"), so that one
   // effect reads or writes another's; nullptr when none of that name was built.
   virtual sf::gl::PingPong* scalar(const std::string& name) = 0;
@@ -75,11 +78,21 @@ class GasEffect : public sf::app::Effect {
   // Draws `show` (the parameter's value) into the bound framebuffer if it is this effect's
   // picture, and says whether it did.
   virtual bool draw(const std::string& show) { (void)show; return false; }
+  // Draws over the picture, whatever it shows (an obstacle's outline), blended.
+  virtual void drawOver() {}
 };
 
 // The effects the chapter offers, in order (for sf::app::Chapter::effects).
 std::vector<sf::app::EffectSpec> effectSpecs();
 // Builds the effect `name` (one of effectSpecs()) into the solver that `host` describes.
 std::unique_ptr<GasEffect> makeEffect(const std::string& name, Host& host);
+
+// The effects a solver is built with: their specs, in order, and how to make each. A later
+// chapter passes chapter 03's with its own added (chapter 07: "obstacles").
+struct EffectCatalogue {
+  std::vector<sf::app::EffectSpec> specs;
+  std::function<std::unique_ptr<GasEffect>(const std::string&, Host&)> make;
+};
+EffectCatalogue chapterEffects();  // chapter 03's own: effectSpecs(), makeEffect
 
 }  // namespace one_pass_smoke

@@ -21,17 +21,6 @@ using sf::app::UsageError;
 using sf::gl::Field;
 using sf::gl::Program;
 
-// The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
-enum Stage : int {
-  Limits,      // dt limits
-  Splat,       // splat <method>, normalise
-  ForceStage,  // forces, walls
-  Projection,  // the projection effect's divergence, jacobi, project
-  Particles,   // blend, move
-  EmitStage,   // the emitter effect's emit
-  kStages
-};
-
 void declareParameters(sf::app::Registry& p) {
   splatting::declareSplatParameters(p);
   p.addInt("resolution", 256, 16, 1024, "cells", "grid cells across the unit square (the paper's liquid: 256)").rebuilds();
@@ -152,7 +141,7 @@ std::vector<sf::app::EffectSpec> effects() {
 
 // rho_walls: made once (it depends on the kernel and radius as built, and on rho0) and lent to
 // the forces pass; it has no pass of its own.
-class PicFlip::WallDensityEffect final : public sf::app::Effect {
+class PicFlip::WallDensityEffect final : public LiquidEffect {
  public:
   explicit WallDensityEffect(PicFlip& s) : s_(s) {
     field_ = Field({s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall density"});
@@ -172,7 +161,7 @@ class PicFlip::WallDensityEffect final : public sf::app::Effect {
 };
 
 // Chapter 02's projection of u^{n+1}: its divergence, jacobi and project passes.
-class PicFlip::ProjectionEffect final : public sf::app::Effect {
+class PicFlip::ProjectionEffect final : public LiquidEffect {
  public:
   explicit ProjectionEffect(PicFlip& s)
       : s_(s), projection_(s.shaders_, s.n_, sf::gl::Precision::F32, s.params_.i("jacobi")) {}
@@ -189,7 +178,7 @@ class PicFlip::ProjectionEffect final : public sf::app::Effect {
 // The scene's emitters: each step the particles they owe (pic_flip::emit on the CPU) are
 // appended, up to the buffer's capacity and never past it; the first step that finds no room
 // says so once and emitting stops.
-class PicFlip::EmitterEffect final : public sf::app::Effect {
+class PicFlip::EmitterEffect final : public LiquidEffect {
  public:
   explicit EmitterEffect(PicFlip& s) : s_(s) { s.owed_.assign(s.emitters_.size(), 0.0); }
   void addPasses(int stage, sf::gl::PassList& passes) override {
@@ -213,7 +202,7 @@ class PicFlip::EmitterEffect final : public sf::app::Effect {
 };
 
 // The solver's own passes, added at their stages like an effect's.
-class PicFlip::Core final : public sf::app::Effect {
+class PicFlip::Core final : public LiquidEffect {
  public:
   explicit Core(PicFlip& s) : s_(s) {}
   void addPasses(int stage, sf::gl::PassList& passes) override {
@@ -240,6 +229,9 @@ class PicFlip::Core final : public sf::app::Effect {
         p.texture("u_grid", 0, s.splatter_.gridField().texture());
         p.texture("u_walls", 1, (s.walls_ ? *s.walls_ : s.splatter_.gridField()).texture());
         p.set("u_wallDensity", int(s.walls_ != nullptr));
+        p.texture("u_extra", 2, (s.extra_ ? *s.extra_ : s.splatter_.gridField()).texture());
+        p.set("u_extraDensity", int(s.extra_ != nullptr));
+        p.set("u_extraChannel", s.extraChannel_);
         p.set("u_pressure", int(f.pressure));
         p.set("u_k", f.k);
         p.set("u_rho0", f.eos.rho0);
@@ -306,14 +298,16 @@ void moveParticles(const Program& move, sf::gl::ParticleSet& particles, const Fi
 }
 // [/listing]
 
-PicFlip::PicFlip(const sf::app::Setup& s)
+PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
     : params_(s.params),
       shaders_(s.shaders),
       n_(s.params.i("resolution")),
       atomics_(splatting::atomicsSupport(s.gl)),
       method_(splatting::Method(s.params.i("method"))),
       emitters_(readEmitters(s.scene)),
-      rng_(s.seed) {
+      rng_(s.seed),
+      attributes_(extra.attributes),
+      extraEffects_(std::move(extra)) {
   if (method_ != splatting::Method::Rasterizer && !atomics_.compute)
     throw UsageError(std::string("method=") + splatting::name(method_) + ": " + atomics_.why + "; use method=rasterizer");
   if (method_ == splatting::Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd)
@@ -332,9 +326,10 @@ PicFlip::PicFlip(const sf::app::Setup& s)
     x = seedLiquid(sf::app::Scene::load((sf::sourceRoot() / kMainScene).string()), n_, perCell, s.seed, limit, &u);
   else if (s.scene.table().get("shape"))
     x = seedLiquid(s.scene, n_, perCell, s.seed, limit, &u);
+  if (extraEffects_.filterSeeds) extraEffects_.filterSeeds(x, u);  // a later chapter's (07: none inside obstacles)
   const bool pours = !emitters_.empty() && params_.b("emitter");
   const size_t capacity = pours ? limit : std::max<size_t>(1, size_t(x.rows()));
-  particles_ = sf::gl::ParticleSet({capacity, 2, {}, "particles"});
+  particles_ = sf::gl::ParticleSet({capacity, 2, attributes_, "particles"});
   particles_.upload(x, u);
 
   const sf::gl::Precision precision = sf::gl::parsePrecision(params_.choice("precision"));
@@ -361,11 +356,14 @@ PicFlip::PicFlip(const sf::app::Setup& s)
   }
   if (!(rho0_ > 0)) rho0_ = 1;  // no liquid seeded (an emitter scene): a uniform fill's density
 
-  effectNames_ = sf::app::activeEffects(effects(), params_);
+  std::vector<sf::app::EffectSpec> specs = effects();
+  specs.insert(specs.end(), extraEffects_.specs.begin(), extraEffects_.specs.end());
+  effectNames_ = sf::app::activeEffects(specs, params_);
   for (const std::string& name : effectNames_) {
     if (name == "wall_density") effects_.push_back(std::make_unique<WallDensityEffect>(*this));
-    if (name == "projection") effects_.push_back(std::make_unique<ProjectionEffect>(*this));
-    if (name == "emitter") effects_.push_back(std::make_unique<EmitterEffect>(*this));
+    else if (name == "projection") effects_.push_back(std::make_unique<ProjectionEffect>(*this));
+    else if (name == "emitter") effects_.push_back(std::make_unique<EmitterEffect>(*this));
+    else effects_.push_back(extraEffects_.make(name, *this));  // a later chapter's
   }
   core_ = std::make_unique<Core>(*this);
   measureLimits();
@@ -407,13 +405,23 @@ Forces PicFlip::forces() const {
 void PicFlip::measureLimits() {
   const GridState g = splatter_.readGrid();
   maxSpeed_ = sf::cpu::maxSpeed(g.u, g.v);
-  maxDensity_ = wallGrid_ ? (g.density + *wallGrid_).maxCoeff() : g.density.maxCoeff();
+  Grid total = wallGrid_ ? Grid(g.density + *wallGrid_) : g.density;
+  if (extra_) total += extra_->downloadChannel(extraChannel_);  // what the forces see
+  maxDensity_ = total.maxCoeff();
 }
+
+void PicFlip::setExtraDensity(const Field* field, int channel) {
+  extra_ = field;
+  extraChannel_ = channel;
+}
+
+// The advective limit's speed: the grid's, or a faster boundary's (a moving obstacle).
+double PicFlip::limitSpeed() const { return std::max(maxSpeed_, boundarySpeed_); }
 
 double PicFlip::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
   const double c = soundSpeed(forces(), std::max(maxDensity_, double(rho0_)));
-  return params_.number("safety") * density_pressure::timeStepLimits(dx(), c, maxSpeed_, 0).smallest();
+  return params_.number("safety") * density_pressure::timeStepLimits(dx(), c, limitSpeed(), 0).smallest();
 }
 
 void PicFlip::step() {
@@ -444,7 +452,8 @@ void PicFlip::setParticles(const Points& positions, const Points& velocities) {
   const size_t limit = size_t(params_.i("max_particles"));
   if (size_t(positions.rows()) > limit)
     throw std::invalid_argument(std::to_string(positions.rows()) + " particles: more than max_particles " + std::to_string(limit));
-  if (size_t(positions.rows()) > particles_.capacity()) particles_ = sf::gl::ParticleSet({size_t(positions.rows()), 2, {}, "particles"});
+  if (size_t(positions.rows()) > particles_.capacity())
+    particles_ = sf::gl::ParticleSet({size_t(positions.rows()), 2, attributes_, "particles"});
   particles_.upload(positions, velocities);
 }
 
@@ -476,6 +485,10 @@ Program& PicFlip::program(Program& p, const sf::gl::ProgramSources& sources) {
 }
 
 void PicFlip::paint(const sf::app::Brush& b) {
+  // A later chapter's effect built last is asked first (chapter 07's obstacle, dragged); the
+  // first that takes the stroke ends it.
+  for (auto e = effects_.rbegin(); e != effects_.rend(); ++e)
+    if ((*e)->paint(b)) return;
   if (b.dx == 0 && b.dy == 0) return;
   Program& push = program(push_, particlePass("05_pic_flip_liquid/push.vert"));
   push.use();
@@ -488,6 +501,11 @@ void PicFlip::paint(const sf::app::Brush& b) {
 }
 
 void PicFlip::draw() {
+  drawPicture();
+  for (auto& e : effects_) e->drawOver();  // what the effects show over any picture
+}
+
+void PicFlip::drawPicture() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
   const float top = params_.f("display_max");
@@ -517,10 +535,13 @@ void PicFlip::draw() {
 std::vector<sf::cpu::NamedArray> PicFlip::fields() {
   const GridState g = readGrid();
   const Velocity u = readNewVelocity();
-  return {sf::cpu::NamedArray::fromGrid("density", g.density), sf::cpu::NamedArray::fromGrid("u", g.u),
-          sf::cpu::NamedArray::fromGrid("v", g.v), sf::cpu::NamedArray::fromGrid("weight", g.weight),
-          sf::cpu::NamedArray::fromGrid("u_new", u.u), sf::cpu::NamedArray::fromGrid("v_new", u.v),
-          sf::cpu::namedPoints("particles_x", particles_.positions()), sf::cpu::namedPoints("particles_u", particles_.velocities())};
+  std::vector<sf::cpu::NamedArray> out = {
+      sf::cpu::NamedArray::fromGrid("density", g.density), sf::cpu::NamedArray::fromGrid("u", g.u),
+      sf::cpu::NamedArray::fromGrid("v", g.v), sf::cpu::NamedArray::fromGrid("weight", g.weight),
+      sf::cpu::NamedArray::fromGrid("u_new", u.u), sf::cpu::NamedArray::fromGrid("v_new", u.v),
+      sf::cpu::namedPoints("particles_x", particles_.positions()), sf::cpu::namedPoints("particles_u", particles_.velocities())};
+  for (auto& e : effects_) e->fields(out);
+  return out;
 }
 
 sf::cpu::Diagnostics PicFlip::diagnose() {
@@ -532,7 +553,7 @@ sf::cpu::Diagnostics PicFlip::diagnose() {
   const Forces f = forces();
   const double c = soundSpeed(f, rho0_);
   const density_pressure::TimeStepLimits l =
-      density_pressure::timeStepLimits(dx(), soundSpeed(f, std::max(maxDensity_, double(rho0_))), maxSpeed_, 0);
+      density_pressure::timeStepLimits(dx(), soundSpeed(f, std::max(maxDensity_, double(rho0_))), limitSpeed(), 0);
   d.extra = {{"particles", double(x.rows())},
              {"particles_in_domain", double(splatting::particlesInDomain(x))},
              {"particles_per_cell_max", double(splatting::particlesPerCellMax(x, n_))},
@@ -543,6 +564,7 @@ sf::cpu::Diagnostics PicFlip::diagnose() {
              {"particle_kinetic_energy", particleKineticEnergy(u, mass())},
              {"potential_energy", potentialEnergy(x, mass(), f.gravity)},
              {"front_x", surgeFront(x, kFrontBand)}};
+  for (auto& e : effects_) e->diagnose(d);
   return d;
 }
 

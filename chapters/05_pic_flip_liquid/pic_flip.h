@@ -18,6 +18,8 @@
 //   blend         transform feedback over the particles: picFlipBlend (pic_flip_blend.glsl)
 //   move          transform feedback: moveParticle (move_particle.glsl), rk2 | euler
 //   emit          effect `emitter`, only when the scene has [[emitter]]s: new particles appended
+// (Stage below). A later chapter's effects (LiquidEffects) add theirs at the stages Boundaries
+// (on u^{n+1}, after the walls) and Correction (on the particles, after their move).
 //
 // Effects (app/effects.h), in this order:
 //   wall_density  (on by default) rho_walls, the density the walls stand in for (pic_flip_cpu.h):
@@ -49,6 +51,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,6 +74,44 @@ namespace pic_flip {
 void declareParameters(sf::app::Registry& params);
 std::vector<sf::app::EffectSpec> effects();
 
+// The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
+enum Stage : int {
+  Limits,      // dt limits
+  Splat,       // splat <method>, normalise
+  ForceStage,  // forces, walls
+  Boundaries,  // what u^{n+1} must obey inside the domain (chapter 07's obstacles)
+  Projection,  // the projection effect's divergence, jacobi, project
+  Particles,   // blend, move
+  Correction,  // the particles put right after their move (chapter 07's push out)
+  EmitStage,   // the emitter effect's emit
+  kStages
+};
+
+class PicFlip;
+
+// A liquid effect: what it makes and its passes (sf::app::Effect), and what it adds to the
+// readbacks, the stats and the picture.
+class LiquidEffect : public sf::app::Effect {
+ public:
+  // Its fields for --dump and the tests, appended to `out`.
+  virtual void fields(std::vector<sf::cpu::NamedArray>& out) { (void)out; }
+  // Its stats columns (Diagnostics::extra), appended.
+  virtual void diagnose(sf::cpu::Diagnostics& d) { (void)d; }
+  // Draws over the picture, whatever it shows (an obstacle's outline), blended.
+  virtual void drawOver() {}
+};
+
+// Effects a later chapter adds to the liquid (chapter 07: "obstacles"), after chapter 05's own:
+// their specs, how to build each into the solver, the particle attributes they need (made with
+// the particle set), and a filter of the seeded particles (positions, velocities; N x 2 each)
+// run before they are uploaded (it may remove some). Empty: chapter 05 alone.
+struct LiquidEffects {
+  std::vector<sf::app::EffectSpec> specs;
+  std::function<std::unique_ptr<LiquidEffect>(const std::string&, PicFlip&)> make;
+  std::vector<sf::gl::ParticleQuantity> attributes;
+  std::function<void(Points&, Points&)> filterSeeds;
+};
+
 // The band surgeFront looks in for the stats column front_x: a quarter of the dam break's a = 0.25.
 constexpr double kFrontBand = 0.0625;
 
@@ -78,7 +119,8 @@ class PicFlip final : public sf::app::Simulation {
  public:
   // Throws sf::app::UsageError for a shape outside the box, more particles than the buffer,
   // a manual dt <= 0, or a splat method the context lacks.
-  explicit PicFlip(const sf::app::Setup& setup);
+  // `extra`: a later chapter's effects (they run when switched on, like chapter 05's own).
+  explicit PicFlip(const sf::app::Setup& setup, LiquidEffects extra = {});
   ~PicFlip() override;
 
   void step() override;
@@ -115,6 +157,16 @@ class PicFlip final : public sf::app::Simulation {
   bool emitterFull() const { return fullAtStep_ >= 0; }
   size_t textureBytes() const;
 
+  // What an effect of a later chapter works with.
+  const sf::app::Registry& params() const { return params_; }
+  const sf::gl::ShaderLibrary& shaders() const { return shaders_; }
+  sf::gl::PingPong& velocityNew() { return velocityNew_; }  // u^{n+1}, after the forces and walls
+  // A density the forces add to rho + rho_walls (channel `channel` of `field`, n x n; its
+  // gradient by the forces' centred differences), and the dt limits' max density; nullptr: none.
+  void setExtraDensity(const sf::gl::Field* field, int channel);
+  // The fastest boundary (domain/s): the advective limit takes max(max|u|, speed).
+  void setBoundarySpeed(double speed) { boundarySpeed_ = speed; }
+
  private:
   // The effects as built (pic_flip.cpp), and the solver's own passes as one more effect.
   class Core;
@@ -124,6 +176,8 @@ class PicFlip final : public sf::app::Simulation {
   void buildPasses();       // from the effects and the splat method; again when the method changes
   void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls)
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
+  double limitSpeed() const;  // the advective limit's speed: max(max|u|, the boundary speed)
+  void drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
   splatting::SplatOptions splatOptions() const;
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
   void addParticles(const Points& positions, const Points& velocities);  // the emitter's, within capacity
@@ -147,12 +201,17 @@ class PicFlip final : public sf::app::Simulation {
   splatting::Splatter splatter_;
   sf::gl::PingPong velocityNew_;       // "velocity new": u^{n+1}
   const sf::gl::Field* walls_ = nullptr;  // the wall_density effect's field, when it runs
+  const sf::gl::Field* extra_ = nullptr;  // setExtraDensity's field, and its channel
+  int extraChannel_ = 0;
+  double boundarySpeed_ = 0;              // setBoundarySpeed's
+  std::vector<sf::gl::ParticleQuantity> attributes_;  // the particle set's, from the effects
   const Grid* wallGrid_ = nullptr;        // and its values on the CPU (what was uploaded)
   sf::gl::Field speed_;                // display = speed only
   sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
   std::vector<sf::gl::Program*> programs_;  // the ones built
   std::vector<std::string> effectNames_;
-  std::vector<std::unique_ptr<sf::app::Effect>> effects_;
+  LiquidEffects extraEffects_;
+  std::vector<std::unique_ptr<LiquidEffect>> effects_;
   std::unique_ptr<Core> core_;
   sf::gl::PassList passes_;
 };

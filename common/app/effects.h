@@ -65,8 +65,10 @@ class Effect {
   virtual ~Effect() = default;
   // Adds this effect's passes that run at `stage`, in order (most effects add at one stage only).
   virtual void addPasses(int stage, gl::PassList& passes) = 0;
-  // The mouse: an effect that holds something paintable paints it (smoke, heat).
-  virtual void paint(const Brush&) {}
+  // The mouse: an effect that holds something paintable paints it (smoke, heat), and says
+  // whether it took the stroke: a solver stops at the first effect that does (a dragged obstacle
+  // is not also painted with smoke). Painting a field does not take it: the others paint too.
+  virtual bool paint(const Brush&) { return false; }
   // Its programs, for hot reload.
   virtual std::vector<gl::Program*> programs() { return {}; }
 };

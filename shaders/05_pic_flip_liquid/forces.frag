@@ -1,8 +1,8 @@
 #version 410 core
 // The forces on the splatted grid (the paper's §3.4): u^{n+1} = u^n + dt (a + g) in every cell,
 // air included, with the pressure's acceleration a from rho_t = rho + rho_walls (the density the
-// walls stand in for, when the wall_density effect runs), read with chapter 02's mirror beyond
-// the walls:
+// walls stand in for, when the wall_density effect runs) + rho_extra (a later chapter's: chapter
+// 07's obstacles, when set), read with chapter 02's mirror beyond the walls:
 //   u_pressure 0 (paper)  a = -k grad(rho_t)                      the paper's form for liquids
 //   u_pressure 1 (eos)    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0)   chapter 02's P
 // Central differences over two cells. pic_flip_cpu.h's applyForces is the twin.
@@ -11,6 +11,9 @@
 uniform sampler2D u_grid;   // the splat's grid: density, u, v, weight
 uniform sampler2D u_walls;  // rho_walls (channel 0), read when u_wallDensity
 uniform bool u_wallDensity;
+uniform sampler2D u_extra;  // rho_extra (channel u_extraChannel), read when u_extraDensity
+uniform bool u_extraDensity;
+uniform int u_extraChannel;
 uniform int u_pressure;
 uniform float u_k;
 uniform float u_rho0;
@@ -23,7 +26,9 @@ out vec2 value;
 
 float totalDensity(ivec2 c) {
     float rho = scalarAt(u_grid, c);
-    return u_wallDensity ? rho + scalarAt(u_walls, c) : rho;
+    if (u_wallDensity) rho += scalarAt(u_walls, c);
+    if (u_extraDensity) rho += mirroredTexel(u_extra, c)[u_extraChannel];
+    return rho;
 }
 
 // What the pressure form sees of rho_t: rho_t itself (paper) or its pressure (eos).

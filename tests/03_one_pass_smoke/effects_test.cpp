@@ -51,6 +51,7 @@ class TestHost : public Host {
   int scalarCells() const override { return m_; }
   sf::gl::Precision precision() const override { return precision_; }
   double dt() const override { return dt_; }
+  double time() const override { return 0; }  // the effects of chapter 03 do not read it
   PingPong* scalar(const std::string& name) override {
     auto it = scalars_.find(name);
     return it == scalars_.end() ? nullptr : it->second;
