@@ -82,6 +82,7 @@ ObstacleField& ObstacleField::operator=(ObstacleField&& o) noexcept {
     time_ = o.time_;
     made_ = o.made_;
     dirty_ = o.dirty_;
+    gradientOwed_ = o.gradientOwed_;
     field_ = std::move(o.field_);
     phi_ = std::move(o.phi_);
     velocity_ = std::move(o.velocity_);
@@ -192,13 +193,25 @@ bool ObstacleField::moves() const {
   return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None || s.drag; });
 }
 
-void ObstacleField::update(double t) {
+bool ObstacleField::updateField(double t) {
   const bool pathMoved = t != time_ && std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None; });
   time_ = t;
-  if (made_ && !dirty_ && !pathMoved) return;
+  if (made_ && !dirty_ && !pathMoved) return false;
   makeField();
   made_ = true;
   dirty_ = false;
+  gradientOwed_ = mode_ == GradientMode::FiniteDifference;
+  return true;
+}
+
+void ObstacleField::updateGradient() {
+  if (!gradientOwed_) return;
+  gradientPass_.use();
+  gradientPass_.texture("u_field", 0, phi_.texture());
+  gradientPass_.set("u_dx", 1.0f / float(n_));
+  sf::gl::drawFullscreen(field_);
+  gradientOwed_ = false;
+  sf::gl::checkError("ObstacleField::updateGradient");
 }
 
 void ObstacleField::makeField() {
@@ -217,13 +230,7 @@ void ObstacleField::makeField() {
   fieldPass_.set("u_rho0", rho0_);
   fieldPass_.set("u_radiusCells", radiusCells_);
   sf::gl::drawFullscreenBound();
-  if (mode_ == GradientMode::FiniteDifference) {
-    gradientPass_.use();
-    gradientPass_.texture("u_field", 0, phi_.texture());
-    gradientPass_.set("u_dx", dx);
-    sf::gl::drawFullscreen(field_);
-  }
-  sf::gl::checkError("ObstacleField::update");
+  sf::gl::checkError("ObstacleField::updateField");
 }
 
 // ---- the mouse -----------------------------------------------------------------------------------

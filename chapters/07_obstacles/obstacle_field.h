@@ -49,7 +49,15 @@ class ObstacleField {
   // Moves the shapes to time t (their paths and drags) and makes the field there: the
   // "obstacle field" (and "obstacle gradient") draws when anything moved since the last call,
   // nothing otherwise.
-  void update(double t);
+  void update(double t) {
+    updateField(t);
+    updateGradient();
+  }
+  // The same in two steps, so that a solver's pass list times each as its own pass: updateField
+  // is "obstacle field" (it says whether it drew), updateGradient "obstacle gradient" (fd only;
+  // it draws when the last updateField did).
+  bool updateField(double t);
+  void updateGradient();
   // The mouse (obstacles.h routes the window's brush here): the draggable shape nearest to (x, y)
   // within `reach` moves by (dx, dy); its velocity is (dx, dy) / dt, clamped to maxSpeed. False
   // when no draggable shape is within reach.
@@ -80,7 +88,7 @@ class ObstacleField {
 
  private:
   void bindShapes(const sf::gl::Program& p) const;  // the shapes' uniforms at time_
-  void makeField();                                 // "obstacle field" (and "obstacle gradient")
+  void makeField();                                 // "obstacle field"
   void runJumpFlood(const sf::gl::ShaderLibrary& shaders);
   const sf::gl::Program& pushProgram(bool withPushed);
   std::vector<Shape> shapes_;
@@ -89,6 +97,7 @@ class ObstacleField {
   float rho0_, radiusCells_;
   double time_ = -1;
   bool made_ = false;
+  bool gradientOwed_ = false;  // fd: updateField drew phi, updateGradient has not yet differenced it
   bool dirty_ = false;  // a drag or its end changed a shape since the field was made
   // The field always ends in field_ (a solver may keep a pointer to it); with fd the field pass
   // writes phi into phi_ and the gradient pass reads it.

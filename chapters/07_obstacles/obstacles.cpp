@@ -54,6 +54,11 @@ void obstacleFields(const ObstacleField& field, std::vector<sf::cpu::NamedArray>
   out.push_back(sf::cpu::NamedArray::fromGrid("obstacle_grad_y", f.gradY));
 }
 
+// With obstacle_gradient = fd, the differences of the phi "obstacle field" drew (when it drew).
+void addGradientPass(ObstacleField& field, const sf::app::Registry& params, sf::gl::PassList& passes) {
+  if (gradientOf(params) == GradientMode::FiniteDifference) passes.add("obstacle gradient", [&field] { field.updateGradient(); });
+}
+
 // The mouse, for both fluids: a left-drag near a draggable shape moves it (and takes the stroke).
 bool dragObstacle(ObstacleField& field, const sf::app::Brush& b, const sf::app::Registry& params, double dt) {
   if (b.erase) return false;
@@ -81,8 +86,10 @@ class SmokeObstacles final : public one_pass_smoke::GasEffect {
   }
 
   void addPasses(int stage, sf::gl::PassList& passes) override {
-    if (stage == one_pass_smoke::Sources)
-      passes.add("obstacle field", [this] { field_.update(host_.time() + host_.dt()); });
+    if (stage == one_pass_smoke::Sources) {
+      passes.add("obstacle field", [this] { field_.updateField(host_.time() + host_.dt()); });
+      addGradientPass(field_, host_.params(), passes);
+    }
     if (stage == one_pass_smoke::Boundaries)
       passes.add("obstacle boundary", [this] {
         field_.smokeBoundary(host_.velocity(), rho0_);
@@ -141,11 +148,13 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
   }
 
   void addPasses(int stage, sf::gl::PassList& passes) override {
-    if (stage == pic_flip::Limits)  // after "dt limits": the step's dt is known
+    if (stage == pic_flip::Limits) {  // after "dt limits": the step's dt is known
       passes.add("obstacle field", [this] {
-        field_.update(sim_.time() + sim_.dt());
+        field_.updateField(sim_.time() + sim_.dt());
         sim_.setBoundarySpeed(field_.fastestSpeed());  // for the next step's dt
       });
+      addGradientPass(field_, sim_.params(), passes);
+    }
     if (stage == pic_flip::Boundaries)
       passes.add("obstacle boundary", [this] { field_.liquidBoundary(sim_.velocityNew()); });
     if (stage == pic_flip::Correction)
