@@ -1,3 +1,66 @@
 // The wake behind a cylinder (scenes/smoke_past_cylinder.toml): the shedding frequency from a
-// probe's signal and the Strouhal number St = f D / U it gives (the bench part writes this).
+// probe's signal and the Strouhal number St = f D / U it gives.
+//
+// The probe. Chapter 03's box is closed, so the scene moves the cylinder through still gas at
+// speed U rather than blowing gas past it; in the cylinder's frame that is the wind tunnel's
+// flow (Galilean invariance). The probe rides with the cylinder a few diameters behind it, on its
+// axis, and records the transverse velocity there (v for a cylinder moving along x). Without
+// shedding the wake is symmetric and that velocity stays near zero; with a von Karman street the
+// vortices of alternate sign pass the probe and it swings at the shedding frequency f.
+//
+// The frequency. After the start-up (the street needs some diameters of travel to form), f from
+// the signal's zero crossings about its mean: n crossings at times t_1 < ... < t_n (each
+// interpolated linearly between the two samples around it) span (n - 1) half periods, so
+// f = (n - 1) / (2 (t_n - t_1)). A second estimate, the peak of the signal's spectrum (the
+// Hann-windowed Fourier sum evaluated on a fine grid of frequencies), says whether the signal
+// is one clear tone: the two agree when it is.
 #pragma once
+
+#include <vector>
+
+#include "advection_cpu.h"  // chapter 01: Vec2, Velocity, sampleBilinear
+
+namespace wake {
+
+using advection::Vec2;
+
+// A probe's record: the times and the values there, in step order.
+struct Signal {
+  std::vector<double> t, value;
+  void add(double time, double v) {
+    t.push_back(time);
+    value.push_back(v);
+  }
+};
+
+// The samples from tStart on, less their mean.
+Signal afterStart(const Signal& s, double tStart);
+
+// The zero crossings of `s` (already centred: afterStart), at their interpolated times.
+std::vector<double> zeroCrossings(const Signal& s);
+// f = (n - 1) / (2 (t_n - t_1)) from those crossings; 0 with fewer than 3 (not one period).
+double crossingFrequency(const Signal& s);
+// The frequency in [fMin, fMax] at which |sum_k w_k x_k exp(-2 pi i f t_k)| is largest (w the
+// Hann window over the record), searched on `points` frequencies; 0 for an empty record.
+double spectralPeak(const Signal& s, double fMin, double fMax, int points = 2000);
+
+// St = f D / U.
+inline double strouhal(double frequency, double diameter, double speed) { return frequency * diameter / speed; }
+
+// Reynolds numbers of the run: U D / nu with the physical viscosity alone, and with the
+// semi-Lagrangian fetch's numerical viscosity added (linear interpolation at a fraction C of a
+// cell smears like a diffusion of U dx (1 - C) / 2, C = U dt / dx, at the speed U of the
+// cylinder's neighbourhood: an upper bound on what the fetch adds there).
+struct Reynolds {
+  double physical = 0, effective = 0;
+};
+Reynolds reynolds(double speed, double diameter, double nu, double dx, double dt);
+
+// Where the probe is: `distance` behind `centre` against the direction of `velocity` (the
+// centre itself when the velocity is zero).
+Vec2 probePoint(Vec2 centre, Vec2 velocity, double distance);
+// The velocity component across the motion at p (domain units), bilinear between cell centres
+// of the n x n grid u: (-v_y, v_x) / |v| . u(p), v the cylinder's velocity.
+double transverseVelocity(const advection::Velocity& u, Vec2 p, Vec2 velocity);
+
+}  // namespace wake

@@ -17,3 +17,5 @@ sf_add_test(test_07_physics LABELS ch07 SOURCES physics_test.cpp LIBS ch07)
 # ---- bench: the benchmark's quick run ----
 sf_add_test(test_07_bench LABELS ch07 SOURCES bench_smoke_test.cpp LIBS ch07)
 add_dependencies(test_07_bench bench07_obstacles)  # the smoke test runs the benchmark
+# the wake's frequency and Strouhal number on signals whose frequency is known (no GL)
+sf_add_test(test_07_wake LABELS ch07 SOURCES wake_test.cpp LIBS ch07)
