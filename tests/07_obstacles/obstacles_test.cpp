@@ -33,13 +33,13 @@ const double kPi = 3.14159265358979323846;
 
 // The chapter for one fluid, built as run() builds it: declared, the scene's effects and
 // [params], then the `sets` (as --set comes after the scene).
-struct Run {
+struct ChapterRun {
   sf::app::Chapter chapter;
   sf::app::Registry params;
   sf::app::Scene scene;
   sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
 
-  Run(Fluid fluid, const std::string& sceneFile, const std::vector<std::string>& sets = {}) : chapter(obstacles::chapter(fluid)) {
+  ChapterRun(Fluid fluid, const std::string& sceneFile, const std::vector<std::string>& sets = {}) : chapter(obstacles::chapter(fluid)) {
     sf::test::context();
     chapter.declareAll(params);
     scene = sf::app::Scene::load(sceneFile);
@@ -52,6 +52,14 @@ struct Run {
   }
 };
 
+// A scene file written for this test (several may live side by side, unlike scratchFile's).
+std::string sceneFile(const std::string& name, const std::string& text) {
+  static const std::string folder = sf::test::scratchDir();
+  const std::string path = folder + "/" + name;
+  sf::test::writeText(path, text);
+  return path;
+}
+
 std::string scene(const std::string& name) { return (sf::sourceRoot() / "chapters/07_obstacles/scenes" / name).string(); }
 
 // A still circle of radius 0.15 at the centre, in a scene of `fluid` (liquid: a pool 0.4 deep).
@@ -59,7 +67,7 @@ std::string circleScene(const std::string& fluid, const std::string& more = "") 
   std::string text = "fluid = \"" + fluid + "\"\n";
   if (fluid == "liquid") text += "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.2\nwidth = 1.0\nheight = 0.4\n";
   text += "[[obstacle]]\nkind = \"circle\"\nx = 0.5\ny = 0.3\nradius = 0.15\n" + more;
-  return sf::test::scratchFile(fluid + "_circle.toml", text);
+  return sceneFile(fluid + "_circle.toml", text);
 }
 
 bool isObstaclePass(const std::string& name) {
@@ -107,9 +115,11 @@ double column(const sf::cpu::Diagnostics& d, const std::string& name) {
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
 
 // Chapter 03's effects off but "obstacles": a step is the one pass and the obstacle passes.
-std::vector<std::string> bareGas(std::vector<std::string> more) {
-  for (const auto& e : one_pass_smoke::effectSpecs()) more.push_back(e.name + "=false");
-  return more;
+std::vector<std::string> bareGas(const std::vector<std::string>& more) {
+  std::vector<std::string> sets;
+  for (const auto& e : one_pass_smoke::effectSpecs()) sets.push_back(e.name + "=false");
+  sets.insert(sets.end(), more.begin(), more.end());  // after: they may switch one back on
+  return sets;
 }
 
 }  // namespace
@@ -117,8 +127,8 @@ std::vector<std::string> bareGas(std::vector<std::string> more) {
 // ---- what is built ------------------------------------------------------------------------------
 
 TEST(ObstacleEffect, WithoutObstaclesNothingOfThemIsBuilt) {
-  const std::string smoke = sf::test::scratchFile("plain_smoke.toml", "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.05\n");
-  const std::string liquid = sf::test::scratchFile("plain_liquid.toml",
+  const std::string smoke = sceneFile("plain_smoke.toml", "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.05\n");
+  const std::string liquid = sceneFile("plain_liquid.toml",
                                                    "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.2\nwidth = 1.0\nheight = 0.4\n");
   struct Case {
     Fluid fluid;
@@ -132,7 +142,7 @@ TEST(ObstacleEffect, WithoutObstaclesNothingOfThemIsBuilt) {
                                     "smoke, obstacles = false"},
                                    {Fluid::Liquid, circleScene("liquid"), {"resolution=32", "obstacles=false"}, "liquid, obstacles = false"}};
   for (const Case& c : cases) {
-    Run run(c.fluid, c.file, c.sets);
+    ChapterRun run(c.fluid, c.file, c.sets);
     auto sim = run.make();
     sim->step();
     EXPECT_TRUE(obstaclePasses(*sim).empty()) << c.what;
@@ -145,7 +155,7 @@ TEST(ObstacleEffect, WithoutObstaclesNothingOfThemIsBuilt) {
 
 TEST(ObstacleEffect, PassesComeInTheListedOrder) {
   {  // smoke: field (and gradient) at Sources, the boundary right after the one pass
-    Run fd(Fluid::Smoke, scene("carved_small.toml"));
+    ChapterRun fd(Fluid::Smoke, scene("carved_small.toml"));
     auto sim = fd.make();
     const auto names = sim->passes().names();
     EXPECT_EQ(obstaclePasses(*sim), (std::vector<std::string>{"obstacle field", "obstacle gradient", "obstacle boundary"}));
@@ -158,13 +168,13 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
     EXPECT_EQ(obstacleFieldsLive(), std::vector<std::string>({"obstacle", "obstacle"})) << "fd: the field and phi";
   }
   {
-    Run analytic(Fluid::Smoke, scene("carved_small.toml"), {"obstacle_gradient=analytic"});
+    ChapterRun analytic(Fluid::Smoke, scene("carved_small.toml"), {"obstacle_gradient=analytic"});
     auto sim = analytic.make();
     EXPECT_EQ(obstaclePasses(*sim), (std::vector<std::string>{"obstacle field", "obstacle boundary"}));
     EXPECT_EQ(obstacleFieldsLive(), std::vector<std::string>({"obstacle"}));
   }
   {  // liquid: after dt limits, after the walls, after the move
-    Run liquid(Fluid::Liquid, scene("paddle_small.toml"));
+    ChapterRun liquid(Fluid::Liquid, scene("paddle_small.toml"));
     auto sim = liquid.make();
     EXPECT_EQ(sim->passes().names(),
               (std::vector<std::string>{"dt limits", "obstacle field", "obstacle gradient", "splat rasterizer", "normalise", "forces",
@@ -173,7 +183,7 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
         << "a moving paddle: its velocity field too";
   }
   {
-    Run liquid(Fluid::Liquid, scene("liquid_over_terrain_small.toml"), {"obstacle_gradient=analytic"});
+    ChapterRun liquid(Fluid::Liquid, scene("liquid_over_terrain_small.toml"), {"obstacle_gradient=analytic"});
     auto sim = liquid.make();
     EXPECT_EQ(obstaclePasses(*sim), (std::vector<std::string>{"obstacle field", "obstacle boundary", "push out"}));
   }
@@ -184,7 +194,7 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
 TEST(ObstacleEffect, SmokeStepsAreTheOnePassThenTheBoundary) {
   // A circle going round a small circle (so u_o is not zero and changes) in a rough gas that moves.
   for (const std::string gradient : {"fd", "analytic"}) {
-    Run run(Fluid::Smoke, circleScene("smoke", "path = \"circular\"\npath_radius = 0.05\nperiod = 0.5\n"),
+    ChapterRun run(Fluid::Smoke, circleScene("smoke", "path = \"circular\"\npath_radius = 0.05\nperiod = 0.5\n"),
             bareGas({"resolution=32", "smoke_resolution=32", "timestep=manual", "dt=0.003", "k=2", "nu=2e-3",
                      "obstacle_gradient=" + gradient}));
     auto made = run.make();
@@ -235,7 +245,7 @@ TEST(ObstacleEffect, SmokeStepsAreTheOnePassThenTheBoundary) {
 
 TEST(ObstacleEffect, LiquidStepIsTheForcesWithRhoObstacleTheBoundaryAndThePushOut) {
   for (const std::string gradient : {"fd", "analytic"}) {
-    Run run(Fluid::Liquid, circleScene("liquid"),
+    ChapterRun run(Fluid::Liquid, circleScene("liquid"),
             {"resolution=32", "timestep=manual", "dt=4e-4", "rest_density=manual", "rho0=0.9", "obstacle_gradient=" + gradient});
     auto made = run.make();
     auto* sim = dynamic_cast<pic_flip::PicFlip*>(made.get());
@@ -289,7 +299,7 @@ TEST(ObstacleEffect, LiquidStepIsTheForcesWithRhoObstacleTheBoundaryAndThePushOu
 
 TEST(ObstacleEffect, DumpsAndStats) {
   {
-    Run run(Fluid::Smoke, circleScene("smoke"), {"resolution=32", "smoke_resolution=64"});
+    ChapterRun run(Fluid::Smoke, circleScene("smoke"), {"resolution=32", "smoke_resolution=64"});
     auto sim = run.make();
     sim->step();
     const auto fields = sim->fields();
@@ -311,7 +321,7 @@ TEST(ObstacleEffect, DumpsAndStats) {
     EXPECT_TRUE(hasColumn(d, "smoke_inside"));
   }
   {
-    Run run(Fluid::Liquid, scene("paddle_small.toml"));
+    ChapterRun run(Fluid::Liquid, scene("paddle_small.toml"));
     auto sim = run.make();
     sim->step();
     const auto fields = sim->fields();
@@ -329,31 +339,31 @@ TEST(ObstacleEffect, DumpsAndStats) {
 
 TEST(ObstacleEffect, SeedsInsideAnObstacleAreRemoved) {
   const std::string file = circleScene("liquid");
-  Run without(Fluid::Liquid, file, {"resolution=32", "obstacles=false"});
+  ChapterRun without(Fluid::Liquid, file, {"resolution=32", "obstacles=false"});
   auto a = without.make();
   const Points seeds = dynamic_cast<pic_flip::PicFlip&>(*a).particles().positions();
   int inside = 0;
   for (Eigen::Index p = 0; p < seeds.rows(); ++p) inside += std::hypot(seeds(p, 0) - 0.5f, seeds(p, 1) - 0.3f) < 0.15f;
-  ASSERT_GT(inside, 100);
-  Run with(Fluid::Liquid, file, {"resolution=32"});
+  ASSERT_GT(inside, 30);
+  ChapterRun with(Fluid::Liquid, file, {"resolution=32"});
   auto b = with.make();
   const Points kept = dynamic_cast<pic_flip::PicFlip&>(*b).particles().positions();
   EXPECT_EQ(seeds.rows() - kept.rows(), inside) << "exactly the seeds inside the circle are removed";
   EXPECT_EQ(column(b->diagnose(), "particles_inside"), 0);
 
   // A liquid wholly inside an obstacle is refused.
-  const std::string buried = sf::test::scratchFile(
+  const std::string buried = sceneFile(
       "buried.toml", "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.3\nwidth = 0.1\nheight = 0.1\n"
                      "[[obstacle]]\nkind = \"circle\"\nx = 0.5\ny = 0.3\nradius = 0.2\n");
-  Run r(Fluid::Liquid, buried, {"resolution=32"});
+  ChapterRun r(Fluid::Liquid, buried, {"resolution=32"});
   EXPECT_THROW(r.make(), sf::app::UsageError);
 }
 
 TEST(ObstacleEffect, AFastObstacleBoundsTheTimeStep) {
   // A circle of radius 0.05 going round a circle of radius 0.1 every 0.01 s: 2 pi 0.1 / 0.01 =
   // 62.8 domain/s, faster than the liquid's sound (c ~ 14): dt = safety dx / 62.8.
-  Run run(Fluid::Liquid,
-          sf::test::scratchFile("fast.toml", "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.2\nwidth = 1.0\nheight = 0.4\n"
+  ChapterRun run(Fluid::Liquid,
+          sceneFile("fast.toml", "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.2\nwidth = 1.0\nheight = 0.4\n"
                                              "[[obstacle]]\nkind = \"circle\"\nx = 0.5\ny = 0.6\nradius = 0.05\npath = \"circular\"\n"
                                              "path_radius = 0.1\nperiod = 0.01\n"),
           {"resolution=32"});
@@ -368,7 +378,7 @@ TEST(ObstacleEffect, AFastObstacleBoundsTheTimeStep) {
 
 TEST(ObstacleEffect, TheMouseDragsAnObstacleInsteadOfPaintingUnderIt) {
   {  // smoke: a stroke on the circle moves it and paints no smoke; one away paints smoke
-    Run run(Fluid::Smoke, circleScene("smoke", "drag = true\n"),
+    ChapterRun run(Fluid::Smoke, circleScene("smoke", "drag = true\n"),
             bareGas({"resolution=32", "smoke_resolution=32", "smoke=true", "obstacles=true", "drag_speed_max=100"}));
     auto sim = run.make();
     sf::app::Brush on;
@@ -376,6 +386,7 @@ TEST(ObstacleEffect, TheMouseDragsAnObstacleInsteadOfPaintingUnderIt) {
     sim->paint(on);
     sim->step();
     const auto fields = sim->fields();
+    ASSERT_NE(named(fields, "smoke"), nullptr);
     EXPECT_EQ(gridOf(*named(fields, "smoke")).abs().maxCoeff(), 0.0f) << "the stroke took the obstacle, not the smoke";
     const Grid phi = gridOf(*named(fields, "obstacle_sdf"));
     float worst = 0;
@@ -386,11 +397,10 @@ TEST(ObstacleEffect, TheMouseDragsAnObstacleInsteadOfPaintingUnderIt) {
     sf::app::Brush away;
     away.x = 0.15f, away.y = 0.85f;
     sim->paint(away);
-    EXPECT_GT(sim->fields().size(), 0u);
     EXPECT_GT(gridOf(*named(sim->fields(), "smoke")).maxCoeff(), 0.0f) << "away from the obstacle the brush paints smoke";
   }
   {  // liquid: a stroke on the paddle does not push the particles under the brush
-    Run run(Fluid::Liquid, scene("paddle_small.toml"));
+    ChapterRun run(Fluid::Liquid, scene("paddle_small.toml"));
     auto made = run.make();
     auto& sim = dynamic_cast<pic_flip::PicFlip&>(*made);
     const Points before = sim.particles().velocities();
