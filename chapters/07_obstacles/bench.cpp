@@ -23,7 +23,7 @@
 // analytic gradient (obstacles_cpu.h's sampleObstacles; for the mask, the disk's exact normal).
 // The cylinder row (the full run only): scenes/smoke_past_cylinder.toml run until the cylinder
 // has gone its way (half a period of a linear path, one period of a circular one), every step
-// timed, the probe (wake.h) read every step a few diameters behind the cylinder; after the
+// timed, the probe (wake.h) read every kProbeEvery steps a few diameters behind the cylinder; after the
 // start-up (kStartupDiameters of travel) the shedding frequency from the probe's zero crossings,
 // St = f D / U (and the spectrum's peak as a cross-check), the Reynolds number U D / nu and with
 // the fetch's numerical viscosity (wake::reynolds), the Mach number U / c.
@@ -69,6 +69,7 @@ namespace {
 const char* kCylinderScene = "chapters/07_obstacles/scenes/smoke_past_cylinder.toml";
 constexpr double kStartupDiameters = 10;  // the street needs this much travel to form
 constexpr double kProbeDiameters = 3;     // the probe rides this far behind the cylinder
+constexpr long kProbeEvery = 10;          // steps between its readings
 constexpr long kMostSteps = 200000;       // a cylinder run that has not ended by then is reported as it is
 const std::string kNone = "-";
 
@@ -310,12 +311,14 @@ Cylinder cylinderRun(bench::Bench& b) {
   r.duration = cyl.path == obstacles::Path::Linear ? cyl.period / 2 : cyl.period;
   r.tStart = kStartupDiameters * r.diameter / r.speed;
   // The probe sits where the cylinder was kProbeDiameters ago, on its path: behind it whether the
-  // path is straight or round. Read before each step (the state the last step left).
+  // path is straight or round. Read before every kProbeEvery-th step (the state the last step
+  // left): a period of the street is thousands of steps, and a read-back costs.
   const double lag = kProbeDiameters * r.diameter / r.speed;
   wake::Signal probe;
+  long asked = 0;
   auto sample = [&] {
     const double t = smoke.time();
-    if (t > lag) {
+    if (t > lag && asked++ % kProbeEvery == 0) {
       const obstacles::Vec2 p = obstacles::positionAt(cyl, t - lag), v = obstacles::velocityAt(cyl, t - lag);
       probe.add(t, wake::transverseVelocity(smoke.flow(), p, v));
     }
