@@ -82,6 +82,7 @@ ObstacleField& ObstacleField::operator=(ObstacleField&& o) noexcept {
     time_ = o.time_;
     made_ = o.made_;
     dirty_ = o.dirty_;
+    gradientOwed_ = o.gradientOwed_;
     field_ = std::move(o.field_);
     phi_ = std::move(o.phi_);
     velocity_ = std::move(o.velocity_);
@@ -152,8 +153,11 @@ void ObstacleField::bindShapes(const Program& p) const {
     kind[&s - shapes_.data()] = int(s.kind);
     operation[&s - shapes_.data()] = int(s.operation);
     const Vec2 at = positionAt(s, time_), v = velocityAt(s, time_);
-    const float radians = s.angle * float(M_PI) / 180.0f;
-    place.insert(place.end(), {at.x, at.y, std::cos(radians), std::sin(radians)});
+    const float radians = s.angle * float(3.14159265358979323846 / 180);  // as obstacles_cpu.cpp turns it
+    if (s.kind == Kind::Terrain)  // the heights are in the domain's frame: only how far it moved
+      place.insert(place.end(), {at.x - s.x, at.y - s.y, 1, 0});
+    else
+      place.insert(place.end(), {at.x, at.y, std::cos(radians), std::sin(radians)});
     velocity.insert(velocity.end(), {v.x, v.y});
     switch (s.kind) {
       case Kind::Circle: size.insert(size.end(), {s.radius, 0, 0, 0}); break;
@@ -189,13 +193,25 @@ bool ObstacleField::moves() const {
   return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None || s.drag; });
 }
 
-void ObstacleField::update(double t) {
+bool ObstacleField::updateField(double t) {
   const bool pathMoved = t != time_ && std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None; });
   time_ = t;
-  if (made_ && !dirty_ && !pathMoved) return;
+  if (made_ && !dirty_ && !pathMoved) return false;
   makeField();
   made_ = true;
   dirty_ = false;
+  gradientOwed_ = mode_ == GradientMode::FiniteDifference;
+  return true;
+}
+
+void ObstacleField::updateGradient() {
+  if (!gradientOwed_) return;
+  gradientPass_.use();
+  gradientPass_.texture("u_field", 0, phi_.texture());
+  gradientPass_.set("u_dx", 1.0f / float(n_));
+  sf::gl::drawFullscreen(field_);
+  gradientOwed_ = false;
+  sf::gl::checkError("ObstacleField::updateGradient");
 }
 
 void ObstacleField::makeField() {
@@ -214,13 +230,7 @@ void ObstacleField::makeField() {
   fieldPass_.set("u_rho0", rho0_);
   fieldPass_.set("u_radiusCells", radiusCells_);
   sf::gl::drawFullscreenBound();
-  if (mode_ == GradientMode::FiniteDifference) {
-    gradientPass_.use();
-    gradientPass_.texture("u_field", 0, phi_.texture());
-    gradientPass_.set("u_dx", dx);
-    sf::gl::drawFullscreen(field_);
-  }
-  sf::gl::checkError("ObstacleField::update");
+  sf::gl::checkError("ObstacleField::updateField");
 }
 
 // ---- the mouse -----------------------------------------------------------------------------------
