@@ -14,6 +14,26 @@ add_dependencies(test_07_cli ch07_obstacles)  # the CLI tests run the program
 # ---- physics: no smoke or particle inside, rest stays at rest, mass kept, moving and thin obstacles ----
 sf_add_test(test_07_physics LABELS ch07 SOURCES physics_test.cpp LIBS ch07)
 
+# No particle inside an obstacle, checked from outside the program (the issue's check):
+# no_particle_inside.py runs ch07 headless on the paddle and terrain scenes' small versions with
+# --dump, reads particles_x.npy and the scene's [[obstacle]] tables itself and decides with its
+# own distance of each shape (the box on its path at the dump's t, the terrain's polyline) that
+# no particle's centre is inside. The second test proves the check bites: the same scenes with
+# the effect off (--set obstacles=false: nothing keeps the liquid out, the seeding included) must
+# have particles inside, and --expect-inside succeeds only when it finds them.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(ch07_inside_check "'${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/no_particle_inside.py' --program '$<TARGET_FILE:ch07_obstacles>'")
+set(ch07_scenes "${PROJECT_SOURCE_DIR}/chapters/07_obstacles/scenes")
+set(ch07_inside_runs "rc=0; ")
+set(ch07_bites_runs "rc=0; ")
+foreach(scene IN ITEMS paddle_small liquid_over_terrain_small)
+  string(APPEND ch07_inside_runs "${ch07_inside_check} --scene '${ch07_scenes}/${scene}.toml' --until 0.4 --work '${CMAKE_CURRENT_BINARY_DIR}/no_particle_inside_${scene}' || rc=1; ")
+  string(APPEND ch07_bites_runs "${ch07_inside_check} --scene '${ch07_scenes}/${scene}.toml' --until 0.05 --set obstacles=false --expect-inside --work '${CMAKE_CURRENT_BINARY_DIR}/particle_inside_${scene}' || rc=1; ")
+endforeach()
+add_test(NAME ch07.no_particle_inside COMMAND bash -c "${ch07_inside_runs}exit $rc")
+add_test(NAME ch07.no_particle_inside_bites COMMAND bash -c "${ch07_bites_runs}exit $rc")
+set_tests_properties(ch07.no_particle_inside ch07.no_particle_inside_bites PROPERTIES LABELS ch07 TIMEOUT 120)
+
 # ---- bench: the benchmark's quick run ----
 sf_add_test(test_07_bench LABELS ch07 SOURCES bench_smoke_test.cpp LIBS ch07)
 add_dependencies(test_07_bench bench07_obstacles)  # the smoke test runs the benchmark
