@@ -276,6 +276,20 @@ TEST(SmokePhysics, NoSmokeInsideAStaticObstacleAfterAThousandSteps) {
       if (phi > 0 && phi < 2 * dx) near = std::max(near, double(smoke(j, i)));
     }
   EXPECT_GT(near, 0.1 * outside) << "the plume never came near the obstacles: the test shows nothing";
+  // The cells inside hold what the design says, (u_o, rho0) = (0, rho0) (cells within 1e-3 of a
+  // cell of the surface left out: there the field's float phi and this exact one may disagree).
+  const Grid rho = r.smoke().density();
+  const auto u = r.smoke().flow();
+  const double rho0 = r.params.number("rho0");
+  double rhoOff = 0, speedInside = 0;
+  for (Eigen::Index j = 0; j < rho.rows(); ++j)
+    for (Eigen::Index i = 0; i < rho.cols(); ++i)
+      if (phiOf(kSmokeObstacles, (i + 0.5) * dx, (j + 0.5) * dx, r.time()) < -1e-3 * dx) {
+        rhoOff = std::max(rhoOff, std::abs(double(rho(j, i)) - rho0));
+        speedInside = std::max(speedInside, std::hypot(double(u.u(j, i)), double(u.v(j, i))));
+      }
+  EXPECT_LT(rhoOff, 1e-6 * rho0) << "the obstacle cells do not hold rho0";
+  EXPECT_LT(speedInside, 1e-6) << "the gas inside a static obstacle moves";
 }
 
 // ---- smoke: rest stays at rest, mass kept ---------------------------------------------------------
@@ -361,6 +375,16 @@ TEST(SmokePhysics, AMovingObstacleCarriesTheGasAlong) {
         px += double(rho(j, i)) * u.u(j, i) * dx * dx, py += double(rho(j, i)) * u.v(j, i) * dx * dx;
         ke += 0.5 * double(rho(j, i)) * (u.u(j, i) * u.u(j, i) + u.v(j, i) * u.v(j, i)) * dx * dx;
       }
+  // Inside (more than 1e-3 of a cell in), the gas moves with the circle: u_o from its path.
+  double uo, vo, worstInside = 0;
+  shapes[0].velocityAt(r.time(), uo, vo);
+  long insideCells = 0;
+  for (Eigen::Index j = 0; j < rho.rows(); ++j)
+    for (Eigen::Index i = 0; i < rho.cols(); ++i)
+      if (phiOf(shapes, (i + 0.5) * dx, (j + 0.5) * dx, r.time()) < -1e-3 * dx)
+        worstInside = std::max(worstInside, std::hypot(u.u(j, i) - uo, u.v(j, i) - vo)), ++insideCells;
+  ASSERT_GT(insideCells, 20);
+  EXPECT_LT(worstInside, 1e-3 * shapes[0].speed()) << "the gas inside the moving obstacle does not move with it";
   const double displaced = kPi * 0.1 * 0.1 * shapes[0].speed();
   std::printf("[   INFO   ] moving circle at %.2f domain/s after %.3f s: gas momentum (%.4g, %.4g), rho0 pi r^2 U = %.4g, kinetic energy %.3g\n",
               shapes[0].speed(), r.time(), px, py, displaced, ke);
@@ -458,33 +482,37 @@ TEST(LiquidPhysics, NoParticleInsideAStaticBoxAnyStep) {
   EXPECT_GT(((x.col(0) > 0.45f) && (x.col(1) > 0.2f)).count() + (x.col(0) > 0.65f).count(), 20) << "the liquid never met the box";
 }
 
-// A box (0.1 x 0.2) on a linear path through a pool 0.3 deep, 1.6 domain/s each way (travel 0.4
-// in 0.25 s), 32^2. The auto step takes the obstacle's speed into its advective limit (dx / max(
-// max|u|, obstacle speed), times safety 0.5), so the box moves at most half a cell a step: that is
-// as fast a step as the chapter allows (a faster one would outrun the pressure too), measured and
-// printed, and checked to be above a quarter of a cell (the limit really binds at this speed). A
-// push-out skipped for moving shapes, or taken at the step's start instead of its end, leaves the
-// particles the box swept over inside it.
+// A box (0.1 x 0.2) on a linear path through a pool 0.3 deep, 16 domain/s each way (travel 0.4 in
+// 0.025 s), 32^2, 200 steps (about 0.1 s: two round trips). The auto step takes the obstacle's
+// speed into the advective limit, dt = safety dx / max(max|u|, obstacle speed, c) with c =
+// sqrt(k / rho0) = 14 domain/s, so no obstacle can move several cells a step: the most it can is
+// `safety` cells, and with safety = 1 (the limit itself, which chapter 05's hard cases run) and a
+// box faster than sound, the box moves a whole cell a step: as fast as the dt limit allows. That
+// is measured here from the path over each step's dt (printed) and must be above 0.75 cells (the
+// limit binds) and not above 1 (the limit holds). A push-out skipped for moving shapes, or taken
+// where the box was at the step's start rather than its end, leaves the particles the box swept
+// over inside it.
 TEST(LiquidPhysics, NoParticleInsideAFastMovingBoxAnyStep) {
-  const std::vector<Obstacle> shapes = {onPath(box(0.3, 0.15, 0.05, 0.1), 0.4, 0, 0.5)};
-  Flow r(obstacles::Fluid::Liquid, liquidScene(pool(0.3), shapes), {});
-  const double cells = checkNoneInsideEveryStep(r, shapes, 300, "fast box");
+  const std::vector<Obstacle> shapes = {onPath(box(0.3, 0.15, 0.05, 0.1), 0.4, 0, 0.05)};
+  Flow r(obstacles::Fluid::Liquid, liquidScene(pool(0.3), shapes), {"safety=1"});
+  const double cells = checkNoneInsideEveryStep(r, shapes, 200, "fast box");
   std::printf("[   INFO   ] fast box at %.2f domain/s: t = %.3f s, the box moved up to %.3f cells a step\n", shapes[0].speed(), r.time(), cells);
-  EXPECT_GT(cells, 0.25) << "the box is not fast for its steps";
-  EXPECT_LE(cells, 0.5 + 1e-3) << "the dt limit does not take the obstacle's speed";
-  EXPECT_GT(r.time(), 0.5) << "the box has not been there and back";
+  EXPECT_GT(cells, 0.75) << "the box is not fast for its steps";
+  EXPECT_LE(cells, 1 + 1e-3) << "the dt limit does not take the obstacle's speed";
 }
 
 // A wall two cells thick (half width one cell, 1/32) and 0.3 high standing in a pool 0.35 deep,
-// swept across the tank and back at 2.4 domain/s (travel 0.6 in 0.25 s), 32^2: the thinnest
-// obstacle the field resolves, at a speed the step limits to half a cell. A push-out that moves a
-// particle the wrong way through a thin wall, or not far enough, leaves it inside.
+// swept across the tank and back at 16 domain/s (travel 0.6 in 0.0375 s), 32^2, 300 steps at the
+// default safety 0.5: half a cell a step, the thinnest obstacle the field resolves at the
+// fastest the default step lets it go. A push-out that moves a particle the wrong way through
+// a thin wall, or not far enough, leaves it inside.
 TEST(LiquidPhysics, NoParticleInsideAThinFastWallAnyStep) {
-  const std::vector<Obstacle> shapes = {onPath(box(0.2, 0.2, 1.0 / 32, 0.15), 0.6, 0, 0.5)};
+  const std::vector<Obstacle> shapes = {onPath(box(0.2, 0.2, 1.0 / 32, 0.15), 0.6, 0, 0.075)};
   Flow r(obstacles::Fluid::Liquid, liquidScene(pool(0.35), shapes), {});
-  const double cells = checkNoneInsideEveryStep(r, shapes, 400, "thin wall");
+  const double cells = checkNoneInsideEveryStep(r, shapes, 300, "thin wall");
   std::printf("[   INFO   ] thin wall at %.2f domain/s: t = %.3f s, up to %.3f cells a step\n", shapes[0].speed(), r.time(), cells);
-  EXPECT_GT(cells, 0.25);
+  EXPECT_GT(cells, 0.4) << "the wall is not fast for its steps";
+  EXPECT_LE(cells, 0.5 + 1e-3) << "the dt limit does not take the obstacle's speed";
 }
 
 // ---- the liquid: rest stays at rest, mass kept, the paddle pushes ----------------------------------
@@ -500,6 +528,8 @@ TEST(LiquidPhysics, LiquidAtRestWithABoxOnTheFloorSettlesAndStays) {
   const double H = 0.3, g = 9.81;
   auto settle = [&](const std::vector<Obstacle>& shapes, double& worst, long& pushed) {
     Flow r(obstacles::Fluid::Liquid, liquidScene(pool(H), shapes), {});
+    // The seeding left none inside the box (those it put there were removed).
+    EXPECT_EQ(particlesInside(r.liquid().particles().positions(), shapes, 0, r.dx()).count, 0) << "seeded particles inside the box";
     while (r.time() < 1.0) r.step();
     worst = 0, pushed = 0;
     const Eigen::Index n = Eigen::Index(r.liquid().particles().size());
