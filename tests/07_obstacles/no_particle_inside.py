@@ -134,8 +134,9 @@ def position(shape, t):
 
 def shape_phi(shape, px, py, t):
     kind = shape.get("kind")
-    if kind == "terrain":
-        return terrain(px, py, shape["heights"])
+    if kind == "terrain":  # it has no position of its own: a path moves it by its offset
+        ox, oy = position(shape, t)
+        return terrain(px - (ox - shape.get("x", 0.5)), py - (oy - shape.get("y", 0.5)), shape["heights"])
     if kind == "mask":
         raise BadScene("a mask obstacle (a PNG) is not evaluated by this check")
     cx, cy = position(shape, t)
