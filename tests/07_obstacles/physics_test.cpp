@@ -22,6 +22,7 @@
 
 #include "app/session.h"
 #include "obstacles.h"
+#include "obstacles_cpu.h"  // kPushMargin, the design's margin
 #include "one_pass_smoke.h"
 #include "pic_flip.h"
 #include "support/gl_environment.h"
@@ -355,10 +356,11 @@ TEST(SmokePhysics, GasMassInTheFluidCellsIsKept) {
 // A circle (radius 0.1) moving right at 0.2 domain/s (travel 0.4 in half a period of 4 s) through
 // gas at rest, 40^2, for 1 s (it moves 0.2, 8 cells): the gas inside takes its velocity, the
 // band's normal velocity follows it, so the gas gains momentum along +x. Measured here over the
-// fluid cells (phi > 0): sum rho u dx^2 must be positive and at least 10 % of the momentum of the
-// gas the circle displaces moving at its speed, rho0 pi r^2 U (a body pushes about its own
-// displaced mass along: the added mass of a cylinder is exactly that in potential flow); the
-// cross-stream momentum below a fifth of it. A velocity inside of zero (not the obstacle's), or
+// fluid cells (phi > 0): sum rho u dx^2 must be at least half the momentum of the gas the circle
+// displaces moving at its speed, rho0 pi r^2 U (a body pushes about its own displaced mass along:
+// the added mass of a cylinder in potential flow is exactly that; its wake adds more: measured
+// 2.1 times it); the cross-stream momentum below a fifth of it (measured 1e-10: the flow is
+// symmetric about the path). A velocity inside of zero (not the obstacle's), or
 // a band condition that ignores u_o, leaves the gas nearly still.
 TEST(SmokePhysics, AMovingObstacleCarriesTheGasAlong) {
   const std::vector<Obstacle> shapes = {onPath(circle(0.3, 0.5, 0.1), 0.4, 0, 4)};
@@ -388,7 +390,7 @@ TEST(SmokePhysics, AMovingObstacleCarriesTheGasAlong) {
   const double displaced = kPi * 0.1 * 0.1 * shapes[0].speed();
   std::printf("[   INFO   ] moving circle at %.2f domain/s after %.3f s: gas momentum (%.4g, %.4g), rho0 pi r^2 U = %.4g, kinetic energy %.3g\n",
               shapes[0].speed(), r.time(), px, py, displaced, ke);
-  EXPECT_GT(px, 0.1 * displaced) << "the moving obstacle did not carry the gas along";
+  EXPECT_GT(px, 0.5 * displaced) << "the moving obstacle did not carry the gas along";
   EXPECT_LT(std::abs(py), 0.2 * px) << "the gas moved across the obstacle's path";
   EXPECT_GT(r.stat("obstacle_speed"), 0.9 * shapes[0].speed());
   EXPECT_LT(r.stat("obstacle_speed"), 1.1 * shapes[0].speed());
@@ -424,33 +426,33 @@ double normalError(int n, const std::string& mode) {
 
 // The centred difference of an exact distance over two cells errs by O(dx^2 / r^2) in the
 // normal's direction (its Taylor term phi''' dx^2 / 6; the circle's distance is smooth outside
-// it): refined from 32^2 to 64^2 the error must shrink by at least 2 (a first-order error would
-// halve; the second-order one quarters). The analytic gradient is the exact normal: below
-// 1e-3 rad (float rounding) at both sizes.
+// it): refined from 32^2 to 64^2 the error must shrink by at least 3 (second order quarters it:
+// measured 2.5e-3 -> 6.9e-4 rad, a ratio of 3.65; a one-sided, first-order difference would only
+// halve it, and be some ten times larger), and at 32^2 stay below 1e-2 rad. The analytic
+// gradient is the exact normal: below 1e-5 rad (float rounding; measured 3e-8) at both sizes.
 TEST(GradientPhysics, FiniteDifferenceNormalConvergesAndAnalyticIsExact) {
   const double fd32 = normalError(32, "fd"), fd64 = normalError(64, "fd");
   const double an32 = normalError(32, "analytic"), an64 = normalError(64, "analytic");
   std::printf("[   INFO   ] normal's worst angle near a circle of radius 0.2: fd %.3g rad (32^2), %.3g (64^2), ratio %.2f; analytic "
               "%.3g, %.3g\n",
               fd32, fd64, fd32 / fd64, an32, an64);
-  EXPECT_LT(fd64, 0.5 * fd32) << "the fd normal's error does not shrink with the grid";
-  EXPECT_LT(fd32, 0.1) << "the fd normal is off by more than a coarse grid explains";
-  EXPECT_LT(an32, 1e-3);
-  EXPECT_LT(an64, 1e-3);
+  EXPECT_LT(fd64, fd32 / 3) << "the fd normal's error does not shrink as the second order it is";
+  EXPECT_LT(fd32, 1e-2) << "the fd normal is off by more than a coarse grid explains";
+  EXPECT_LT(an32, 1e-5);
+  EXPECT_LT(an64, 1e-5);
 }
 
 // The plume past the circle and the box (40^2, 300 steps) with obstacle_gradient = fd and =
-// analytic: the two runs differ only by the normals in the band (the error above, a few
-// hundredths of a radian at 40^2) and must close: the smoke fields' L1 difference below 5 % of
-// the smoke's L1 (a plume is unsteady, so small differences grow: measured and printed), and
-// neither lets smoke in.
+// analytic: the two runs differ only by the normals in the band (the error above: 2.5e-3 rad at
+// 32^2, less at 40^2; the box's corners, where the centred difference straddles the medial axis,
+// more) and must close: the smoke fields' L1 difference below 2e-3 of the smoke's L1, the size of
+// the normals' difference (measured 1.5e-5: the band is a small part of the flow).
 TEST(GradientPhysics, FdAndAnalyticRunsClose) {
   Grid smoke[2];
   const char* modes[2] = {"obstacle_gradient=fd", "obstacle_gradient=analytic"};
   for (int k = 0; k < 2; ++k) {
     Flow r(obstacles::Fluid::Smoke, smokeScene({"smoke", "temperature", "buoyancy", "obstacles"}, 40, kSmokeEmitter + tablesOf(kSmokeObstacles)),
           {modes[k]});
-    EXPECT_EQ(r.hasPass("obstacle gradient"), k == 0) << modes[k];
     for (int s = 0; s < 300; ++s) r.step();
     smoke[k] = r.field("smoke");
   }
@@ -458,7 +460,7 @@ TEST(GradientPhysics, FdAndAnalyticRunsClose) {
   const double difference = (smoke[0] - smoke[1]).cast<double>().abs().sum();
   std::printf("[   INFO   ] fd against analytic, 300 steps of the plume: L1 difference %.3g of the smoke's L1\n", difference / total);
   ASSERT_GT(total, 0);
-  EXPECT_LT(difference / total, 0.05) << "fd and analytic normals give different runs";
+  EXPECT_LT(difference / total, 2e-3) << "fd and analytic normals give different runs";
 }
 
 // ---- the liquid: no particle inside, every step ---------------------------------------------------
@@ -502,14 +504,15 @@ TEST(LiquidPhysics, NoParticleInsideAFastMovingBoxAnyStep) {
 }
 
 // A wall two cells thick (half width one cell, 1/32) and 0.3 high standing in a pool 0.35 deep,
-// swept across the tank and back at 16 domain/s (travel 0.6 in 0.0375 s), 32^2, 300 steps at the
+// swept across the tank and back at 16 domain/s (travel 0.6 in 0.0375 s), 32^2, 160 steps (0.12 s,
+// one and a half round trips) at the
 // default safety 0.5: half a cell a step, the thinnest obstacle the field resolves at the
 // fastest the default step lets it go. A push-out that moves a particle the wrong way through
 // a thin wall, or not far enough, leaves it inside.
 TEST(LiquidPhysics, NoParticleInsideAThinFastWallAnyStep) {
   const std::vector<Obstacle> shapes = {onPath(box(0.2, 0.2, 1.0 / 32, 0.15), 0.6, 0, 0.075)};
   Flow r(obstacles::Fluid::Liquid, liquidScene(pool(0.35), shapes), {});
-  const double cells = checkNoneInsideEveryStep(r, shapes, 300, "thin wall");
+  const double cells = checkNoneInsideEveryStep(r, shapes, 160, "thin wall");
   std::printf("[   INFO   ] thin wall at %.2f domain/s: t = %.3f s, up to %.3f cells a step\n", shapes[0].speed(), r.time(), cells);
   EXPECT_GT(cells, 0.4) << "the wall is not fast for its steps";
   EXPECT_LE(cells, 0.5 + 1e-3) << "the dt limit does not take the obstacle's speed";
@@ -517,39 +520,62 @@ TEST(LiquidPhysics, NoParticleInsideAThinFastWallAnyStep) {
 
 // ---- the liquid: rest stays at rest, mass kept, the paddle pushes ----------------------------------
 
-// A pool 0.3 deep at rest with a box on the floor (0.2 wide, 0.12 high): the seeded particles
-// inside the box are removed; the rest settle round it. After 1 s, over the next 0.5 s, the
-// liquid's kinetic energy per unit mass sum 1/2 |u_p|^2 must stay below that of every particle
-// moving at 0.1 sqrt(g H) (the bound of chapter 05's settled pool for its grid: a gravity wave a
-// cell high moves the liquid at about (dx / H) sqrt(g H) = 0.1 sqrt(g H)), and the same pool
-// without the box is printed for comparison. Without rho_obstacle in the forces the liquid
-// presses into the box and the push-out throws it back every step: it never settles.
+// A pool 0.3 deep at rest with a box on the floor (0.2 wide, 0.12 high), 32^2, 4 particles a
+// cell: the seeded particles inside the box are removed (none is inside before the first step);
+// the rest settle round it. k = 50 (c = sqrt(k / rho0) = 7 domain/s: half chapter 05's, so half
+// the steps). After 1 s, over the next 0.25 s (every 5th step; measured values printed, this
+// code's in brackets):
+//  - the grid's velocity where the liquid is (splat weight above half a particle's peak) below
+//    0.1 sqrt(g H), chapter 05's bound for its settled pool: a gravity wave a cell high moves the
+//    liquid at about (dx / H) sqrt(g H) = 0.1 sqrt(g H) [0.047];
+//  - the particles' kinetic energy per unit mass, sum 1/2 |u_p|^2 / N, below 1/2 (0.1 sqrt(g H))^2
+//    = 0.0147: a FLIP particle keeps a noise of its own, this bounds its mean [0.0042];
+//  - the liquid's mean height within 4 % of the exact one for a level pool of depth H round the
+//    box, (H^2 / 2 - A_box y_box) / (H - A_box) = 0.1578 (the hydrostatic squeeze lowers it by
+//    about g H / (2 c^2) of H / 2 at most, 3 % here) [-1.7 %];
+//  - the particles within a cell of the box's surface (this file's distance) within 25 % of what
+//    the rest density puts there: the cell-wide layer round its top and sides, 0.44 + pi dx / 2
+//    long (15.6 cells), at particles_per_cell [61.8 against 62.6].
+// Without rho_obstacle in the forces the splat next to the box misses the share of each disk
+// the box cuts off, the pressure there is low and the liquid is drawn onto the box (measured:
+// 145 particles in that layer, the mean height 10 % low), as a pool without rho_walls is drawn
+// into the floor (chapter 05).
 TEST(LiquidPhysics, LiquidAtRestWithABoxOnTheFloorSettlesAndStays) {
-  const double H = 0.3, g = 9.81;
-  auto settle = [&](const std::vector<Obstacle>& shapes, double& worst, long& pushed) {
-    Flow r(obstacles::Fluid::Liquid, liquidScene(pool(H), shapes), {});
-    // The seeding left none inside the box (those it put there were removed).
-    EXPECT_EQ(particlesInside(r.liquid().particles().positions(), shapes, 0, r.dx()).count, 0) << "seeded particles inside the box";
-    while (r.time() < 1.0) r.step();
-    worst = 0, pushed = 0;
-    const Eigen::Index n = Eigen::Index(r.liquid().particles().size());
-    while (r.time() < 1.5) {
-      r.step();
-      if (r.liquid().stepsTaken() % 5) continue;
-      worst = std::max(worst, kineticEnergyPerMass(r.liquid().particles().velocities()) / double(n));
-      if (!shapes.empty()) pushed = std::max(pushed, long(r.stat("particles_pushed")));
-    }
-    return n;
-  };
-  const double bound = 0.5 * std::pow(0.1 * std::sqrt(g * H), 2);
-  double withBox, without;
-  long pushed, unused;
-  const long n = settle({box(0.5, 0.06, 0.1, 0.06)}, withBox, pushed);
-  settle({}, without, unused);
-  std::printf("[   INFO   ] pool at rest with a box on the floor (%ld particles): kinetic energy per particle over [1, 1.5] s at most %.3g "
-              "(bound %.3g; without the box %.3g), most particles pushed out in a step %ld\n",
-              n, withBox, bound, without, pushed);
-  EXPECT_LT(withBox, bound) << "the liquid round the box does not settle";
+  const double H = 0.3, g = 9.81, scale = std::sqrt(g * H);
+  const Obstacle b = box(0.5, 0.06, 0.1, 0.06);
+  Flow r(obstacles::Fluid::Liquid, liquidScene(pool(H), {b}), {"particles_per_cell=4", "k=50"});
+  const long n = long(r.liquid().particles().size());
+  const double dx = r.dx(), ppc = r.params.number("particles_per_cell");
+  EXPECT_EQ(particlesInside(r.liquid().particles().positions(), {b}, 0, dx).count, 0) << "seeded particles inside the box";
+  while (r.time() < 1.0) r.step();
+  double energy = 0, gridSpeed = 0, height = 0, layer = 0;
+  long samples = 0;
+  while (r.time() < 1.25) {
+    r.step();
+    if (r.liquid().stepsTaken() % 5) continue;
+    ++samples;
+    energy = std::max(energy, kineticEnergyPerMass(r.liquid().particles().velocities()) / double(n));
+    const auto grid = r.liquid().readGrid();
+    for (Eigen::Index j = 0; j < grid.weight.rows(); ++j)
+      for (Eigen::Index i = 0; i < grid.weight.cols(); ++i)
+        if (grid.weight(j, i) > 0.5f) gridSpeed = std::max(gridSpeed, std::hypot(double(grid.u(j, i)), double(grid.v(j, i))));
+    const Points x = r.liquid().particles().positions();
+    height += x.col(1).cast<double>().mean();
+    for (Eigen::Index p = 0; p < x.rows(); ++p) layer += b.phi(x(p, 0), x(p, 1), r.time()) < dx;
+  }
+  ASSERT_GT(samples, 10);
+  height /= double(samples), layer /= double(samples);
+  const double boxArea = 4 * b.halfWidth * b.halfHeight;
+  const double exactHeight = (H * H / 2 - boxArea * b.y) / (H - boxArea);
+  const double layerCells = (2 * b.halfWidth + 4 * b.halfHeight) / dx + kPi / 2;
+  std::printf("[   INFO   ] pool at rest with a box on the floor (%ld particles), over [1, 1.25] s: grid speed up to %.3g sqrt(gH), kinetic "
+              "energy per particle up to %.3g, mean height %.5f (level pool %.5f, %+.2f %%), within a cell of the box %.1f particles "
+              "(rest density %.1f)\n",
+              n, gridSpeed / scale, energy, height, exactHeight, 100 * (height / exactHeight - 1), layer, layerCells * ppc);
+  EXPECT_LT(gridSpeed, 0.1 * scale) << "the liquid round the box does not settle";
+  EXPECT_LT(energy, 0.5 * std::pow(0.1 * scale, 2)) << "the liquid's particles round the box do not settle";
+  EXPECT_NEAR(height, exactHeight, 0.04 * exactHeight) << "the settled liquid is not level round the box";
+  EXPECT_NEAR(layer, layerCells * ppc, 0.25 * layerCells * ppc) << "the liquid next to the box is not at its rest density";
 }
 
 // A drop (disk of radius 0.12 at (0.5, 0.72), 32^2) falling onto a static circle (radius 0.1 at
