@@ -44,3 +44,5 @@ set_tests_properties(ch07.no_particle_inside ch07.no_particle_inside_bites PROPE
 # ---- bench: the benchmark's quick run ----
 sf_add_test(test_07_bench LABELS ch07 SOURCES bench_smoke_test.cpp LIBS ch07)
 add_dependencies(test_07_bench bench07_obstacles)  # the smoke test runs the benchmark
+# the wake's frequency and Strouhal number on signals whose frequency is known (no GL)
+sf_add_test(test_07_wake LABELS ch07 SOURCES wake_test.cpp LIBS ch07)
