@@ -26,11 +26,11 @@ set(ch07_inside_check "'${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/no_p
 set(ch07_scenes "${PROJECT_SOURCE_DIR}/chapters/07_obstacles/scenes")
 set(ch07_inside_runs "rc=0; ")
 set(ch07_bites_runs "rc=0; ")
-# The times: the paddle at t = 0.25 s has swept 0.2 of its travel at its full speed (0.8
+# The times: the paddle at t = 0.15 s has swept 0.12 of its travel (6 cells) at its full speed (0.8
 # domain/s); the terrain's dam has fallen onto the slope by 0.1 s and runs down it until 0.4 s.
 # With the effect off, the paddle's seeding fills the box at once (0.05 s is enough) and the dam
 # falls into the terrain by 0.25 s.
-foreach(run IN ITEMS "paddle_small;0.25;0.05" "liquid_over_terrain_small;0.4;0.25")
+foreach(run IN ITEMS "paddle_small;0.15;0.05" "liquid_over_terrain_small;0.4;0.25")
   list(GET run 0 scene)
   list(GET run 1 until)
   list(GET run 2 until_off)
