@@ -67,7 +67,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kCylinderScene = "chapters/07_obstacles/scenes/smoke_past_cylinder.toml";
-constexpr double kStartupDiameters = 10;  // the street needs this much travel to form
+constexpr double kStartupDiameters = 8;   // the street needs this much travel to form (of the scene's 17)
 constexpr double kProbeDiameters = 3;     // the probe rides this far behind the cylinder
 constexpr long kProbeEvery = 10;          // steps between its readings
 constexpr long kMostSteps = 200000;       // a cylinder run that has not ended by then is reported as it is
