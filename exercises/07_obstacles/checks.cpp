@@ -1,0 +1,304 @@
+// Chapter 07's checks, each running the learner's function at every texel of inputs the check
+// uploads (the passes in check/, a fragment a case), against the CPU twins of
+// chapters/07_obstacles/obstacles_cpu.h:
+//   07.1  boxDistance() (box_sdf.glsl): phi and its gradient at points inside, beside the faces,
+//         beyond the corners and far out of a wide box and a tall one, against obstacles::boxDistance
+//   07.2  boundaryVelocity() (boundary_velocity.glsl): the fluid's velocity at a wall for random
+//         velocities and normals, beside a moving obstacle and a still one, against
+//         obstacles::boundaryVelocity
+// No box is square and no point sits on an axis or where two faces are equally near, so that
+// neither the axes nor a tie can hide a mistake. When a result is wrong, the report also says
+// which common mistake it matches, if any.
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "check.h"
+#include "gl/field.h"
+#include "gl/pass.h"
+#include "gl/paths.h"
+#include "obstacles_cpu.h"
+
+namespace {
+
+using obstacles::Vec2;
+using sf::cpu::Grid;
+using sf::exercises::CheckResult;
+using sf::exercises::Mistake;
+using sf::gl::Field;
+using sf::gl::Program;
+
+// The check's own passes (exercises/07_obstacles/check/) in front of the learner's roots: they
+// #include the learner's box_sdf.glsl or boundary_velocity.glsl through `shaders`.
+sf::gl::ShaderLibrary withCheckPasses(const sf::gl::ShaderLibrary& shaders) {
+  std::vector<std::filesystem::path> roots{sf::sourceRoot() / "exercises/07_obstacles/check"};
+  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+  return sf::gl::ShaderLibrary(roots);
+}
+
+Field upload(const std::vector<const Grid*>& channels, const char* name) {
+  Field f({int(channels[0]->cols()), int(channels[0]->rows()), 1, int(channels.size()) == 3 ? 4 : int(channels.size()),
+           sf::gl::Precision::F32, sf::gl::Filter::Nearest, name});
+  f.upload(channels);
+  return f;
+}
+
+// A result of several components (phi and the gradient's x and y; a velocity's x and y), one
+// grid each. A mistake says what it gives in the components it is about (`which`; empty: all),
+// so that a wrong sign inside is recognised whatever the gradient does.
+using Components = std::vector<Grid>;
+struct Guess {
+  std::string words;
+  std::function<Components()> made;
+  std::vector<int> which;
+};
+
+Grid stacked(const Components& parts, const std::vector<int>& which) {
+  std::vector<int> chosen = which;
+  if (chosen.empty())
+    for (int c = 0; c < int(parts.size()); ++c) chosen.push_back(c);
+  const Eigen::Index rows = parts[0].rows();
+  Grid all(Eigen::Index(chosen.size()) * rows, parts[0].cols());
+  for (size_t k = 0; k < chosen.size(); ++k) all.middleRows(Eigen::Index(k) * rows, rows) = parts[size_t(chosen[k])];
+  return all;
+}
+
+// Each component of `out` against the twin's, and for a failure the first mistake that gives
+// the learner's answer in every component it is about.
+CheckResult compareComponents(const std::string& what, const std::vector<std::string>& names, const Field& out,
+                              const Components& expected, const std::vector<Guess>& mistakes, float tolerance) {
+  CheckResult all{true, ""};
+  Components got;
+  for (size_t c = 0; c < expected.size(); ++c) {
+    got.push_back(out.downloadChannel(int(c)).unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; }));
+    sf::exercises::append(all, sf::exercises::compareGrids(what + ", " + names[c], got[c], expected[c], tolerance));
+  }
+  if (all.passed) return all;
+  for (const Guess& m : mistakes) {
+    const Mistake one{m.words, [&m](const Grid&) { return stacked(m.made(), m.which); }};
+    const std::string guess = sf::exercises::nameMistake(stacked(got, m.which), Grid(), {one}, tolerance, sf::exercises::kMistakeShare);
+    if (guess.empty()) continue;
+    all.report.insert(all.report.size() - 1, guess);  // under the last line, before its newline
+    break;
+  }
+  return all;
+}
+
+// ---- 07.1 the box's distance ----------------------------------------------------------------
+
+// Points around a box of half sizes (hx, hy): a jittered grid reaching well beyond the box on
+// every side, so that it holds points inside, beside each face, beyond each corner. A point too
+// near an axis (whose quadrant a rounding could flip) or where two faces are nearly equally near
+// (the inside gradient jumps there from one face's normal to the other's) is moved off it.
+struct Points {
+  Grid x, y;
+};
+Points pointsAround(float hx, float hy, int nx, int ny, unsigned seed) {
+  const Grid jitterX = sf::exercises::noiseGrid(nx, ny, seed), jitterY = sf::exercises::noiseGrid(nx, ny, seed + 1);
+  const float reachX = hx + 0.15f, reachY = hy + 0.12f;
+  Points p{Grid(ny, nx), Grid(ny, nx)};
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      float x = -reachX + 2 * reachX * (i + jitterX(j, i)) / nx, y = -reachY + 2 * reachY * (j + jitterY(j, i)) / ny;
+      if (std::abs(x) < 2e-3f) x += 5e-3f;
+      if (std::abs(y) < 2e-3f) y += 5e-3f;
+      const float qx = std::abs(x) - hx, qy = std::abs(y) - hy;
+      if (qx < 0 && qy < 0 && std::abs(qx - qy) < 2e-3f) x *= (std::abs(x) + 5e-3f) / std::abs(x);
+      p.x(j, i) = x, p.y(j, i) = y;
+    }
+  return p;
+}
+
+// What a box distance gives at every point, made by `at` (phi and gradient at one point).
+Components eachPoint(const Points& p, const std::function<obstacles::Distance(Vec2)>& at) {
+  Components c{Grid(p.x.rows(), p.x.cols()), Grid(p.x.rows(), p.x.cols()), Grid(p.x.rows(), p.x.cols())};
+  for (Eigen::Index k = 0; k < p.x.size(); ++k) {
+    const obstacles::Distance d = at({p.x.data()[k], p.y.data()[k]});
+    c[0].data()[k] = d.phi, c[1].data()[k] = d.gradient.x, c[2].data()[k] = d.gradient.y;
+  }
+  return c;
+}
+
+// The pieces a box distance is made of, at p: q per axis (how far beyond each face), the
+// quadrant's signs, and the nearest face inside.
+struct BoxParts {
+  float qx, qy, sx, sy;
+  bool outside() const { return qx > 0 || qy > 0; }
+  bool xFaceNearer() const { return qx > qy; }
+};
+BoxParts partsAt(Vec2 p, float hx, float hy) {
+  return {std::abs(p.x) - hx, std::abs(p.y) - hy, p.x < 0 ? -1.0f : 1.0f, p.y < 0 ? -1.0f : 1.0f};
+}
+
+CheckResult checkBoxOn(const Program& pass, const std::string& name, float hx, float hy, unsigned seed) {
+  const Points p = pointsAround(hx, hy, 48, 40, seed);
+  Field points = upload({&p.x, &p.y}, "points");
+  Field out({48, 40, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "distance"});
+  pass.use();
+  pass.texture("u_points", 0, points.texture());
+  pass.set("u_half_size", hx, hy);
+  sf::gl::drawFullscreen(out);
+
+  const Components expected = eachPoint(p, [=](Vec2 q) { return obstacles::boxDistance(q, hx, hy); });
+  // Each mistake as the learner would make it, from the same pieces.
+  auto as = [&](std::function<obstacles::Distance(const BoxParts&, Vec2)> wrong) {
+    return [=, &p]() { return eachPoint(p, [=](Vec2 q) { return wrong(partsAt(q, hx, hy), q); }); };
+  };
+  const auto right = [=](Vec2 q) { return obstacles::boxDistance(q, hx, hy); };
+  const std::vector<int> phiOnly{0}, gradientOnly{1, 2};
+  const std::vector<Guess> mistakes = {
+      {"every point is 1 away with no gradient: the box is nowhere. Measure how far p is beyond each face first.",
+       as([](const BoxParts&, Vec2) { return obstacles::Distance{1, {0, 0}}; }), {}},
+      {"phi is 0 inside: that is the distance from p to the box's nearest point, which inside is p itself.\n"
+       "      Inside, phi is minus the distance to the nearest face, and the solvers need it to tell how deep a cell is.",
+       as([](const BoxParts& b, Vec2) { return obstacles::Distance{std::hypot(std::max(b.qx, 0.0f), std::max(b.qy, 0.0f)), {0, 0}}; }),
+       phiOnly},
+      {"phi is positive inside: inside is where phi < 0. The nearest face is -max(q.x, q.y) away, and phi is\n"
+       "      minus that distance.",
+       as([=](const BoxParts&, Vec2 q) { return obstacles::Distance{std::abs(right(q).phi), {0, 0}}; }), phiOnly},
+      {"inside, phi measures to the farther face (min(q.x, q.y)): the nearest face is the one q is largest for.",
+       as([=](const BoxParts& b, Vec2 q) { return obstacles::Distance{b.outside() ? right(q).phi : std::min(b.qx, b.qy), {0, 0}}; }),
+       phiOnly},
+      {"the half sizes are swapped: halfSize.x is the box's half width, along x.",
+       as([=](const BoxParts&, Vec2 q) { return obstacles::boxDistance(q, hy, hx); }), {}},
+      {"the gradient outside is not normalised: max(q, 0) (with p's signs) points the right way, but it is\n"
+       "      phi long, not 1. Divide it by phi.",
+       as([=](const BoxParts& b, Vec2 q) {
+         return b.outside() ? obstacles::Distance{0, {b.sx * std::max(b.qx, 0.0f), b.sy * std::max(b.qy, 0.0f)}} : right(q);
+       }),
+       gradientOnly},
+      {"beyond a corner the gradient is (+-1, +-1): not a unit vector, and not the direction from the corner to p.\n"
+       "      There the nearest point of the box is the corner itself.",
+       as([=](const BoxParts& b, Vec2 q) {
+         return b.outside() ? obstacles::Distance{0, {b.qx > 0 ? b.sx : 0.0f, b.qy > 0 ? b.sy : 0.0f}} : right(q);
+       }),
+       gradientOnly},
+      {"beyond a corner the gradient is a face's normal: there the nearest point of the box is the corner, and\n"
+       "      the gradient points from the corner to p (normalised).",
+       as([=](const BoxParts& b, Vec2 q) {
+         return b.qx > 0 && b.qy > 0 ? obstacles::Distance{0, b.qx > b.qy ? Vec2{b.sx, 0} : Vec2{0, b.sy}} : right(q);
+       }),
+       gradientOnly},
+      {"the gradient inside points into the box: it is the nearest face's outward normal, as phi grows towards the face.",
+       as([=](const BoxParts& b, Vec2 q) {
+         const obstacles::Distance d = right(q);
+         return b.outside() ? d : obstacles::Distance{0, {-d.gradient.x, -d.gradient.y}};
+       }),
+       gradientOnly},
+      {"the gradient forgets p's quadrant: it always points to +x and +y. Give each axis the sign of p's coordinate.",
+       as([=](const BoxParts&, Vec2 q) {
+         const obstacles::Distance d = right(q);
+         return obstacles::Distance{0, {std::abs(d.gradient.x), std::abs(d.gradient.y)}};
+       }),
+       gradientOnly},
+  };
+  // Both sides compute abs, a subtraction, a max and a length in fp32 (the GPU may fuse or take
+  // an approximate square root): a few ulps of values up to about 0.5. 1e-5; every mistake is
+  // off by 1e-2 or more (phi) or by a unit vector's worth (the gradient) in its region.
+  return compareComponents("the box distance " + name, {"phi", "gradient x", "gradient y"}, out, expected, mistakes, 1e-5f);
+}
+
+// [listing check-box-sdf]
+CheckResult checkBoxDistance(const sf::gl::ShaderLibrary& shaders) {
+  const Program pass = Program::fullscreen(withCheckPasses(shaders), "box_sdf_check.frag");
+  CheckResult all{true, ""};
+  // A wide box and a tall one, so that neither half size can stand in for the other.
+  sf::exercises::append(all, checkBoxOn(pass, "of a wide box, half sizes 0.23 x 0.11", 0.23f, 0.11f, 71));
+  sf::exercises::append(all, checkBoxOn(pass, "of a tall box, half sizes 0.07 x 0.19", 0.07f, 0.19f, 72));
+  return all;
+}
+// [/listing]
+
+// ---- 07.2 the boundary velocity -------------------------------------------------------------
+
+// Random cases: the fluid's velocity u and the obstacle's (domain/s, both up to 1 in each
+// component, every case unlike its neighbours), and unit normals in every direction.
+struct Cases {
+  Grid u, v, obstacleU, obstacleV, normalX, normalY;
+};
+Cases randomCases(int nx, int ny, unsigned seed, bool obstacleMoves) {
+  auto uniform = [&](unsigned s) { return (2.0f * sf::exercises::noiseGrid(nx, ny, s) - 1.0f).eval(); };
+  const Grid angle = 6.2831853f * sf::exercises::noiseGrid(nx, ny, seed + 4);
+  const Grid still = Grid::Zero(ny, nx);
+  return {uniform(seed), uniform(seed + 1), obstacleMoves ? Grid(0.8f * uniform(seed + 2)) : still,
+          obstacleMoves ? Grid(0.8f * uniform(seed + 3)) : still, angle.cos(), angle.sin()};
+}
+
+CheckResult checkWallOn(const Program& pass, const std::string& name, const Cases& c) {
+  Field velocities = upload({&c.u, &c.v, &c.obstacleU, &c.obstacleV}, "velocities");
+  Field normals = upload({&c.normalX, &c.normalY}, "normals");
+  Field out({int(c.u.cols()), int(c.u.rows()), 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "velocity"});
+  pass.use();
+  pass.texture("u_velocities", 0, velocities.texture());
+  pass.texture("u_normals", 1, normals.texture());
+  sf::gl::drawFullscreen(out);
+
+  // What a boundary condition gives for every case, made by `at` (u, u_o, n -> the new u).
+  auto each = [&c](std::function<Vec2(Vec2, Vec2, Vec2)> at) {
+    return [at, &c]() {
+      Components r{Grid(c.u.rows(), c.u.cols()), Grid(c.u.rows(), c.u.cols())};
+      for (Eigen::Index k = 0; k < c.u.size(); ++k) {
+        const Vec2 w = at({c.u.data()[k], c.v.data()[k]}, {c.obstacleU.data()[k], c.obstacleV.data()[k]},
+                          {c.normalX.data()[k], c.normalY.data()[k]});
+        r[0].data()[k] = w.x, r[1].data()[k] = w.y;
+      }
+      return r;
+    };
+  };
+  auto dot = [](Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; };
+  // u less k times the normal part of (u - base) along `along`.
+  auto minus = [dot](Vec2 u, Vec2 base, Vec2 along, float k) {
+    const float part = dot({u.x - base.x, u.y - base.y}, along);
+    return Vec2{u.x - k * part * along.x, u.y - k * part * along.y};
+  };
+  const Components expected = each(obstacles::boundaryVelocity)();
+  const std::vector<Guess> mistakes = {
+      {"the fluid keeps its velocity: it flows into the obstacle as if it were not there. Remove the part of\n"
+       "      its velocity, relative to the obstacle, that crosses the wall.",
+       each([](Vec2 u, Vec2, Vec2) { return u; }), {}},
+      {"the fluid takes the obstacle's velocity: that is a wall the fluid sticks to (no slip). The condition only\n"
+       "      forbids crossing the wall: the fluid keeps sliding along it.",
+       each([](Vec2, Vec2 uo, Vec2) { return uo; }), {}},
+      {"the normal velocity is zeroed, not the normal velocity relative to the obstacle: a moving wall must push\n"
+       "      the fluid ahead of it and draw it behind. Zero (u - obstacleVelocity) . normal.",
+       each([minus](Vec2 u, Vec2, Vec2 n) { return minus(u, {0, 0}, n, 1); }), {}},
+      {"the tangential part is gone: what is left is the obstacle's normal velocity alone. The wall does not\n"
+       "      hold the fluid back along it: keep u's part along the surface.",
+       each([dot](Vec2, Vec2 uo, Vec2 n) { return Vec2{dot(uo, n) * n.x, dot(uo, n) * n.y}; }), {}},
+      {"the normal part has the wrong sign: it is doubled instead of removed. Subtract it.",
+       each([minus](Vec2 u, Vec2 uo, Vec2 n) { return minus(u, uo, n, -1); }), {}},
+      {"the answer is the velocity relative to the obstacle: add the obstacle's velocity back, the fluid's\n"
+       "      velocity is asked for in the domain's frame.",
+       each([minus](Vec2 u, Vec2 uo, Vec2 n) {
+         const Vec2 w = minus(u, uo, n, 1);
+         return Vec2{w.x - uo.x, w.y - uo.y};
+       }), {}},
+      {"only fluid approaching the wall is corrected: fluid leaving it keeps its velocity. The condition is an\n"
+       "      equality, (u - obstacleVelocity) . normal = 0: the fluid beside a wall neither enters nor leaves it.",
+       each([minus, dot](Vec2 u, Vec2 uo, Vec2 n) { return dot({u.x - uo.x, u.y - uo.y}, n) < 0 ? minus(u, uo, n, 1) : u; }), {}},
+      {"the part along the surface is removed instead of the part across it: normal is perpendicular to the\n"
+       "      surface, so the part to remove is the one along normal.",
+       each([minus](Vec2 u, Vec2 uo, Vec2 n) { return minus(u, uo, {-n.y, n.x}, 1); }), {}},
+  };
+  // A dot product, a multiplication and a subtraction in fp32 on values up to about 2: a few
+  // ulps. 1e-5; every mistake is off by 0.1 or more in most cases.
+  return compareComponents("the velocity " + name, {"x component", "y component"}, out, expected, mistakes, 1e-5f);
+}
+
+// [listing check-boundary-velocity]
+CheckResult checkBoundaryVelocity(const sf::gl::ShaderLibrary& shaders) {
+  const Program pass = Program::fullscreen(withCheckPasses(shaders), "boundary_velocity_check.frag");
+  CheckResult all{true, ""};
+  // A moving obstacle, where the normal velocity relative to it is not the normal velocity, and a
+  // still one, where it is.
+  sf::exercises::append(all, checkWallOn(pass, "beside a moving obstacle, 40x32 cases", randomCases(40, 32, 81, true)));
+  sf::exercises::append(all, checkWallOn(pass, "beside a still obstacle, 40x32 cases", randomCases(40, 32, 91, false)));
+  return all;
+}
+// [/listing]
+
+const bool registeredBox = sf::exercises::registerCheck("box-distance", checkBoxDistance);
+const bool registeredWall = sf::exercises::registerCheck("boundary-velocity", checkBoundaryVelocity);
+
+}  // namespace

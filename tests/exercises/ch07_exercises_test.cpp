@@ -1,0 +1,133 @@
+// Chapter 07's exercises, 07.1 (the box's signed distance and gradient) and 07.2 (the velocity
+// at a moving wall): the reference passes each check, the shipped stub fails it, and so does
+// every trivial or nearly-right answer, written into a temporary root that stands in front of
+// shaders/ as exercises/ does for a learner. Where the check can name the mistake, the test asks
+// that it does.
+#include <gtest/gtest.h>
+
+#include "check.h"
+#include "support.h"
+#include "support/gl_environment.h"
+
+using sf::exercises::runCheck;
+using sf::gl::ShaderLibrary;
+
+namespace {
+
+const std::string kBox = "box-distance";
+const std::string kWall = "boundary-velocity";
+const std::string kBoxStub = "exercises/07_obstacles/box_sdf.glsl";
+const std::string kWallStub = "exercises/07_obstacles/boundary_velocity.glsl";
+
+ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("07_obstacles/" + file, text); }
+
+std::string boxFile(const std::string& body) { return "vec3 boxDistance(vec2 p, vec2 halfSize) {\n" + body + "}\n"; }
+std::string wallFile(const std::string& body) {
+  return "vec2 boundaryVelocity(vec2 u, vec2 obstacleVelocity, vec2 normal) {\n" + body + "}\n";
+}
+
+// The pieces most answers start from: how far beyond each face, p's quadrant, the part outside.
+const std::string kQ =
+    "    vec2 q = abs(p) - halfSize;\n"
+    "    vec2 s = vec2(p.x < 0.0 ? -1.0 : 1.0, p.y < 0.0 ? -1.0 : 1.0);\n"
+    "    vec2 beyond = max(q, 0.0);\n"
+    "    float outside = length(beyond);\n"
+    "    float inside = max(q.x, q.y);\n"
+    "    vec2 face = q.x > q.y ? vec2(s.x, 0.0) : vec2(0.0, s.y);\n";
+// A body that is right everywhere but for the outside's phi/gradient or the inside's.
+std::string boxWith(const std::string& outsideReturn, const std::string& insideReturn) {
+  return boxFile(kQ + "    if (q.x > 0.0 || q.y > 0.0) return " + outsideReturn + ";\n    return " + insideReturn + ";\n");
+}
+const std::string kRightOutside = "vec3(outside, s * beyond / outside)";
+const std::string kRightInside = "vec3(inside, face)";
+
+const std::string kApproach = "    float approach = dot(u - obstacleVelocity, normal);\n";
+
+using Wrong = sf::test::WrongAnswer;
+class WrongBoxDistance : public ::testing::TestWithParam<Wrong> {};
+class WrongBoundaryVelocity : public ::testing::TestWithParam<Wrong> {};
+
+}  // namespace
+
+// ---- 07.1 ---------------------------------------------------------------------------------
+
+TEST(Exercise07_1, ReferencePasses) { sf::test::expectReferencePasses(kBox); }
+
+TEST(Exercise07_1, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kBoxStub)) GTEST_SKIP() << kBoxStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kBox, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the box is nowhere"), std::string::npos) << r.report;
+}
+
+TEST(Exercise07_1, AnotherCorrectWritingPasses) {
+  // Inigo Quilez's one-line distance, the outside and inside parts added, and the gradient from
+  // normalize() and step(): the same numbers to rounding.
+  const auto r = runCheck(kBox, with("box_sdf.glsl",
+                                     boxFile("    vec2 q = abs(p) - halfSize;\n"
+                                             "    float phi = length(max(q, 0.0)) + min(max(q.x, q.y), 0.0);\n"
+                                             "    vec2 g = phi > 0.0 ? normalize(max(q, 0.0)) : (q.x > q.y ? vec2(1.0, 0.0) : vec2(0.0, 1.0));\n"
+                                             "    return vec3(phi, g * vec2(p.x < 0.0 ? -1.0 : 1.0, p.y < 0.0 ? -1.0 : 1.0));\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST_P(WrongBoxDistance, IsRejected) { sf::test::expectRejected(GetParam(), kBox, with("box_sdf.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise07_1, WrongBoxDistance,
+    ::testing::Values(
+        Wrong{"Nowhere", boxFile("    return vec3(1.0, 0.0, 0.0);\n"), "the box is nowhere"},
+        Wrong{"Zero", boxFile("    return vec3(0.0);\n"), nullptr},
+        Wrong{"Circle", boxFile("    return vec3(length(p) - min(halfSize.x, halfSize.y), normalize(p));\n"), nullptr},
+        Wrong{"ClampedPointOnly", boxWith(kRightOutside, "vec3(length(p - clamp(p, -halfSize, halfSize)), face)"), "phi is 0 inside"},
+        Wrong{"PositiveInside", boxWith(kRightOutside, "vec3(-inside, face)"), "phi is positive inside"},
+        Wrong{"FartherFace", boxWith(kRightOutside, "vec3(min(q.x, q.y), face)"), "farther face"},
+        Wrong{"HalfSizesSwapped",
+              boxFile("    halfSize = halfSize.yx;\n" + kQ +
+                      "    if (q.x > 0.0 || q.y > 0.0) return vec3(outside, s * beyond / outside);\n    return vec3(inside, face);\n"),
+              "half sizes are swapped"},
+        Wrong{"NotNormalised", boxWith("vec3(outside, s * beyond)", kRightInside), "not normalised"},
+        Wrong{"CornerSigns", boxWith("vec3(outside, s * step(0.0, q))", kRightInside), "(+-1, +-1)"},
+        Wrong{"CornerFaceNormal", boxWith("vec3(outside, q.x > 0.0 && q.y > 0.0 ? face : s * beyond / outside)", kRightInside),
+              "a face's normal"},
+        Wrong{"InwardInside", boxWith(kRightOutside, "vec3(inside, -face)"), "points into the box"},
+        Wrong{"NoQuadrant", boxWith("vec3(outside, beyond / outside)", "vec3(inside, abs(face))"), "quadrant"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 07.2 ---------------------------------------------------------------------------------
+
+TEST(Exercise07_2, ReferencePasses) { sf::test::expectReferencePasses(kWall); }
+
+TEST(Exercise07_2, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kWallStub)) GTEST_SKIP() << kWallStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kWall, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("flows into the obstacle"), std::string::npos) << r.report;
+}
+
+TEST(Exercise07_2, AnotherCorrectWritingPasses) {
+  // The fluid's own normal part taken out and the obstacle's put in: the same vector.
+  const auto r = runCheck(kWall, with("boundary_velocity.glsl",
+                                      wallFile("    return u - dot(u, normal) * normal + dot(obstacleVelocity, normal) * normal;\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+TEST_P(WrongBoundaryVelocity, IsRejected) {
+  sf::test::expectRejected(GetParam(), kWall, with("boundary_velocity.glsl", GetParam().file));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise07_2, WrongBoundaryVelocity,
+    ::testing::Values(
+        Wrong{"Unchanged", wallFile("    return u;\n"), "flows into the obstacle"},
+        Wrong{"Zero", wallFile("    return vec2(0.0);\n"), nullptr},
+        Wrong{"ObstacleVelocity", wallFile("    return obstacleVelocity;\n"), "no slip"},
+        Wrong{"AbsoluteNormal", wallFile("    return u - dot(u, normal) * normal;\n"), "not the normal velocity relative"},
+        Wrong{"TangentialRemoved", wallFile("    return dot(obstacleVelocity, normal) * normal;\n"), "tangential part is gone"},
+        Wrong{"WrongSign", wallFile(kApproach + "    return u + approach * normal;\n"), "wrong sign"},
+        Wrong{"ObstacleFrame", wallFile(kApproach + "    return u - obstacleVelocity - approach * normal;\n"), "relative to the obstacle"},
+        Wrong{"OnlyApproaching", wallFile(kApproach + "    return approach < 0.0 ? u - approach * normal : u;\n"), "only fluid approaching"},
+        Wrong{"AlongTheSurface",
+              wallFile("    vec2 t = vec2(-normal.y, normal.x);\n    return u - dot(u - obstacleVelocity, t) * t;\n"), "along the surface"},
+        Wrong{"HalfRemoved", wallFile(kApproach + "    return u - 0.5 * approach * normal;\n"), nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
