@@ -908,6 +908,288 @@ def mesh_normal_idea():
 DIAGRAMS.update({"wall-correction.svg": wall_correction, "depth-average.svg": depth_average, "mesh-normal.svg": mesh_normal_idea})
 
 
+# ---- chapter 07: obstacles as signed distance functions ------------------------------------
+
+def lattice(phi, box, n):
+    """phi at the corners of an n x m lattice over box = (x0, y0, x1, y1), m as the box's shape."""
+    x0, y0, x1, y1 = box
+    m = max(2, round(n * (y1 - y0) / (x1 - x0)))
+    hx, hy = (x1 - x0) / n, (y1 - y0) / m
+    return box, hx, hy, [[phi(x0 + i * hx, y0 + j * hy) for i in range(n + 1)] for j in range(m + 1)]
+
+
+def contour_lines(lat, level):
+    """The level set phi = level of a lattice by marching squares, its segments chained into
+    polylines (so that a dashed line's dashes run on)."""
+    (x0, y0, _, _), hx, hy, vals = lat
+    segs = []
+    for j in range(len(vals) - 1):
+        for i in range(len(vals[0]) - 1):
+            corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+            pts = []
+            for k in range(4):
+                (ia, ja), (ib, jb) = corners[k], corners[(k + 1) % 4]
+                va, vb = vals[ja][ia] - level, vals[jb][ib] - level
+                if (va < 0) != (vb < 0):
+                    t = va / (va - vb)
+                    pts.append((round(x0 + (ia + t * (ib - ia)) * hx, 6), round(y0 + (ja + t * (jb - ja)) * hy, 6)))
+            segs += [pts[:2], pts[2:]] if len(pts) == 4 else ([pts] if len(pts) == 2 else [])
+    ends = {}
+    for k, (a, b) in enumerate(segs):
+        ends.setdefault(a, []).append(k)
+        ends.setdefault(b, []).append(k)
+    used, lines = set(), []
+    for k in range(len(segs)):
+        if k in used:
+            continue
+        used.add(k)
+        line = list(segs[k])
+        for forward in (True, False):
+            while True:
+                tip = line[-1] if forward else line[0]
+                nxt = [q for q in ends[tip] if q not in used]
+                if not nxt:
+                    break
+                used.add(nxt[0])
+                a, b = segs[nxt[0]]
+                other = b if a == tip else a
+                line.append(other) if forward else line.insert(0, other)
+        lines.append(line)
+    return lines
+
+
+def contour(d, lat, level, colour, width=1.4, dash="", opacity=1.0):
+    dashes = f' stroke-dasharray="{dash}"' if dash else ""
+    path = "".join("M" + "L".join(f"{d.X(x)},{d.Y(y)}" for x, y in line) for line in contour_lines(lat, level))
+    d.items.append(f'<path d="{path}" fill="none" stroke="{colour}" stroke-width="{width}"{dashes} '
+                   f'stroke-opacity="{opacity}" stroke-linecap="round" stroke-linejoin="round"/>')
+
+
+def capsule_phi(x, y, ax, ay, bx, by, r):
+    """The signed distance to a capsule: the segment a-b, thickened by r."""
+    vx, vy = bx - ax, by - ay
+    t = max(0.0, min(1.0, ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy)))
+    return math.hypot(x - ax - t * vx, y - ay - t * vy) - r
+
+
+def sdf_level_sets():
+    """A capsule's distance function: its outline phi = 0, the level sets inside and out, and the
+    gradient (the normal) at a few points: perpendicular to the level sets, unit length."""
+    d = Drawing(0, -1.0, 13.8, 6.2, unit=46, margin=14, title="A signed distance function: level sets and normal")
+    ax, ay, bx, by, r = 2.6, 2.4, 6.4, 3.6, 1.0
+    phi = lambda x, y: capsule_phi(x, y, ax, ay, bx, by, r)
+    box = (0.0, 0.0, 9.0, 6.0)
+    # the solid, shaded: a thick round-capped line is exactly a capsule
+    d.items.append(f'<line x1="{d.X(ax)}" y1="{d.Y(ay)}" x2="{d.X(bx)}" y2="{d.Y(by)}" stroke="#e4e2dc" '
+                   f'stroke-width="{2 * r * d.unit:.2f}" stroke-linecap="round"/>')
+    lat = lattice(phi, box, 90)
+    contour(d, lat, -0.5, GRID, width=1.2, dash="4 3")
+    for level in (0.5, 1.0, 1.5, 2.0):
+        contour(d, lat, level, BLUE, width=1.2)
+    contour(d, lat, 0.0, INK, width=2.4)
+    d.text(4.5, 3.05, "φ < 0", size=14, style='font-weight="bold"')
+    d.text(4.5, 2.55, "inside", size=12)
+    labels = {0.5: "φ = 0.5", 1.0: "1", 1.5: "1.5", 2.0: "2"}
+    for level, s in labels.items():  # on the line from the segment's middle, straight down-right
+        nx, ny = 0.287, -0.958       # the unit normal of the segment, pointing down and right
+        mx, my = (ax + bx) / 2 + nx * (r + level), (ay + by) / 2 + ny * (r + level)
+        d.text(mx + 0.12, my - 0.05, s, size=11, anchor="start", fill=BLUE)
+    d.text(6.2, 3.5, "−0.5", size=11, fill=GRID)
+    # the normal at a few points: grad phi, a unit vector, from the nearest point of the segment
+    e = 1e-5
+    for (x, y) in ((4.2, 5.1), (1.0, 1.4), (7.9, 4.6), (6.9, 1.9), (3.0, 0.6)):
+        gx = (phi(x + e, y) - phi(x - e, y)) / (2 * e)
+        gy = (phi(x, y + e) - phi(x, y - e)) / (2 * e)
+        d.dot(x, y, r=3.5, fill=RED)
+        d.line(x, y, x + 0.9 * gx, y + 0.9 * gy, stroke=RED, width=2.2, arrow=True)
+    d.text(9.5, 5.6, "φ(x): the distance from x to", size=12, anchor="start")
+    d.text(9.5, 5.2, "the outline, negative inside", size=12, anchor="start")
+    d.text(9.5, 4.5, "black: φ = 0, the surface", size=12, anchor="start")
+    d.text(9.5, 4.1, "blue: φ = 0.5, 1, 1.5, 2", size=12, anchor="start", fill=BLUE)
+    d.text(9.5, 3.7, "grey dashed: φ = −0.5", size=12, anchor="start", fill=GRID)
+    d.text(9.5, 3.0, "red: n = ∇φ, |∇φ| = 1,", size=12, anchor="start", fill=RED)
+    d.text(9.5, 2.6, "across the level sets,", size=12, anchor="start", fill=RED)
+    d.text(9.5, 2.2, "away from the obstacle", size=12, anchor="start", fill=RED)
+    d.text(9.5, 1.5, "equal steps of φ, equal", size=12, anchor="start")
+    d.text(9.5, 1.1, "gaps: an exact distance", size=12, anchor="start")
+    d.text(6.9, -0.55, "a capsule: the segment, thickened by r = 1 (every level set is a wider or thinner capsule)", size=12)
+    return d
+
+
+def union_true_distance(circle, rect, samples=240):
+    """The exact signed distance to the union of a circle (cx, cy, r) and an axis-aligned box
+    (x0, y0, x1, y1), by brute force over points of the union's outline."""
+    cx, cy, r = circle
+    x0, y0, x1, y1 = rect
+    inside_c = lambda x, y: math.hypot(x - cx, y - cy) < r - 1e-9
+    inside_b = lambda x, y: x0 + 1e-9 < x < x1 - 1e-9 and y0 + 1e-9 < y < y1 - 1e-9
+    outline = []
+    for k in range(samples):
+        a = 2 * math.pi * k / samples
+        p = (cx + r * math.cos(a), cy + r * math.sin(a))
+        if not inside_b(*p):
+            outline.append(p)
+    per_side = samples // 4
+    for k in range(per_side):
+        t = k / per_side
+        for p in ((x0 + t * (x1 - x0), y0), (x1, y0 + t * (y1 - y0)), (x1 - t * (x1 - x0), y1), (x0, y1 - t * (y1 - y0))):
+            if not inside_c(*p):
+                outline.append(p)
+    def phi(x, y):
+        dist = min(math.hypot(x - px, y - py) for px, py in outline)
+        return -dist if (inside_c(x, y) or inside_b(x, y)) else dist
+    return phi
+
+
+def sdf_algebra():
+    """Two shapes, their union min(a, b) and the circle less the box max(a, -b); in the union, the
+    level set phi = -0.45 of min(a, b) against the true distance's: exact outside, not inside."""
+    w, gap = 4.6, 0.6
+    d = Drawing(0, -1.6, 3 * w + 2 * gap, 4.6, unit=50, margin=14, title="The algebra of distance functions: union and subtraction")
+    circle = (1.8, 1.9, 1.25)
+    rect = (2.2, 0.7, 3.9, 2.5)
+    a = lambda x, y: math.hypot(x - circle[0], y - circle[1]) - circle[2]
+    def b(x, y):
+        qx = abs(x - (rect[0] + rect[2]) / 2) - (rect[2] - rect[0]) / 2
+        qy = abs(y - (rect[1] + rect[3]) / 2) - (rect[3] - rect[1]) / 2
+        return math.hypot(max(qx, 0), max(qy, 0)) + min(max(qx, qy), 0)
+    titles = ["a (circle), b (box)", "union: min(a, b)", "subtraction: max(a, −b)"]
+    for k in range(3):
+        x0 = k * (w + gap)
+        d.rect(x0, 0, w, 3.8, fill="#fdfdfb", stroke=GRID)
+        d.text(x0 + w / 2, 4.15, titles[k], size=13, style='font-weight="bold"')
+    def circle_el(dx, fill, stroke, dash=""):
+        dashes = f' stroke-dasharray="{dash}"' if dash else ""
+        d.items.append(f'<circle cx="{d.X(circle[0] + dx)}" cy="{d.Y(circle[1])}" r="{circle[2] * d.unit:.2f}" '
+                       f'fill="{fill}" stroke="{stroke}" stroke-width="1.6"{dashes}/>')
+    def rect_el(dx, fill, stroke, dash=""):
+        extra = f'stroke-dasharray="{dash}"' if dash else ""
+        d.rect(rect[0] + dx, rect[1], rect[2] - rect[0], rect[3] - rect[1], fill=fill, stroke=stroke, width=1.6, extra=extra)
+    # 1: the two shapes, each its own outline
+    circle_el(0, "#d6e4f2", BLUE)
+    rect_el(0, "#f6e7c1", AMBER)
+    d.items[-1] = d.items[-1].replace('fill="#f6e7c1"', 'fill="#f6e7c1" fill-opacity="0.75"')
+    d.text(1.0, 1.8, "a < 0", size=12, fill=BLUE)
+    d.text(3.35, 1.05, "b < 0", size=12, fill="#8a6a1c")
+    # 2: the union, its outline from min(a, b); inside, min's level set against the true one
+    dx = w + gap
+    u = lambda x, y: min(a(x - dx, y), b(x - dx, y))
+    circle_el(dx, "#e4e2dc", "none")
+    rect_el(dx, "#e4e2dc", "none")
+    true = union_true_distance(circle, rect, samples=160)
+    contour(d, lattice(lambda x, y: true(x - dx, y), (dx + 0.3, 0.4, dx + 4.2, 3.4), 56), -0.45, AMBER, width=3.2, opacity=0.8)
+    lat = lattice(u, (dx, 0, dx + w, 3.8), 90)
+    contour(d, lat, -0.45, BLUE, width=1.6, dash="5 3")
+    contour(d, lat, 0.0, INK, width=2.2)
+    contour(d, lat, 0.35, BLUE, width=1.2)
+    d.text(dx + w / 2, -0.4, "outside (φ = 0.35, blue): exact", size=11, fill=BLUE)
+    d.text(dx + w / 2, -0.8, "inside, φ = −0.45: min(a, b) dashed,", size=11, fill=BLUE)
+    d.text(dx + w / 2, -1.2, "the true distance amber: not the same", size=11, fill="#8a6a1c")
+    # 3: the circle less the box: draw the circle, then the box over it in the background colour
+    dx = 2 * (w + gap)
+    circle_el(dx, "#e4e2dc", "none")
+    rect_el(dx, "#fdfdfb", "none")
+    s = lambda x, y: max(a(x - dx, y), -b(x - dx, y))
+    contour(d, lattice(s, (dx, 0, dx + w, 3.8), 90), 0.0, INK, width=2.2)
+    rect_el(dx, "none", AMBER, dash="4 3")
+    d.text(dx + w / 2, -0.4, "b carves its shape out of a", size=11)
+    d.text(dx + w / 2, -0.8, "(dashed: where b was)", size=11, fill="#8a6a1c")
+    return d
+
+
+def boundary_band():
+    """The grid around a circular obstacle: the cells inside (phi < 0), the band of fluid cells whose
+    centre is within a cell of the surface (0 <= phi < dx), and the normal at the band's centres."""
+    nx, ny = 13, 9
+    d = Drawing(0, -1.2, nx + 5.2, ny + 0.3, unit=40, margin=14, title="The boundary cells on the grid")
+    cx, cy, r = 5.6, 4.3, 2.45
+    phi = lambda x, y: math.hypot(x - cx, y - cy) - r
+    for i in range(nx):
+        for j in range(ny):
+            p = phi(i + 0.5, j + 0.5)
+            fill = "#c9c6bd" if p < 0 else ("#f6e7c1" if p < 1 else "#fdfdfb")
+            d.rect(i, j, 1, 1, fill=fill)
+    d.items.append(f'<circle cx="{d.X(cx)}" cy="{d.Y(cy)}" r="{r * d.unit:.2f}" fill="none" stroke="{INK}" stroke-width="2.2"/>')
+    for i in range(nx):
+        for j in range(ny):
+            x, y = i + 0.5, j + 0.5
+            p = phi(x, y)
+            if p < 0:
+                d.dot(x, y, r=2.5, fill="#6d6a62")
+            elif p < 1:
+                g = ((x - cx) / (p + r), (y - cy) / (p + r))
+                d.dot(x, y, r=2.5, fill=INK)
+                d.line(x, y, x + 0.55 * g[0], y + 0.55 * g[1], stroke=RED, width=1.7, arrow=True)
+            else:
+                d.dot(x, y, r=1.8, fill=GRID)
+    x = nx + 0.4
+    d.rect(x, 7.6, 0.6, 0.6, fill="#c9c6bd")
+    d.text(x + 0.8, 7.75, "inside, φ < 0:", size=12, anchor="start")
+    d.text(x + 0.8, 7.3, "the obstacle's velocity", size=12, anchor="start")
+    d.text(x + 0.8, 6.9, "(smoke: and ρ0)", size=12, anchor="start")
+    d.rect(x, 5.6, 0.6, 0.6, fill="#f6e7c1")
+    d.text(x + 0.8, 5.75, "the band, 0 ≤ φ < Δx:", size=12, anchor="start")
+    d.text(x + 0.8, 5.3, "the normal velocity", size=12, anchor="start")
+    d.text(x + 0.8, 4.9, "relative to it removed", size=12, anchor="start")
+    d.rect(x, 3.6, 0.6, 0.6, fill="#fdfdfb")
+    d.text(x + 0.8, 3.75, "the rest: untouched", size=12, anchor="start")
+    d.line(x, 2.5, x + 0.6, 2.5, stroke=RED, width=1.7, arrow=True)
+    d.text(x + 0.8, 2.4, "n = ∇φ / |∇φ|", size=12, anchor="start", fill=RED)
+    d.text(x + 0.8, 2.0, "at the band's centres", size=12, anchor="start", fill=RED)
+    d.text((nx + 5) / 2, -0.6, "each cell is judged by φ at its centre; the outline (black) cuts through cells", size=12)
+    return d
+
+
+def moving_wall():
+    """The velocity at a moving wall: the fluid's u, the obstacle's u_o, the relative velocity
+    u - u_o split along the normal and the surface; the normal part goes, u keeps the rest."""
+    d = Drawing(-0.4, -1.3, 13.0, 5.6, unit=48, margin=14, title="The boundary condition at a moving wall")
+    # the obstacle: below the line y = 0.8, moving right and up-ish (u_o)
+    d.rect(-0.4, -0.2, 8.4, 1.0, fill="#e4e2dc", stroke="none")
+    for k in range(8):
+        d.line(-0.4 + k, -0.2, 0.4 + k, 0.78, stroke="#b9b5aa", width=1)
+    d.line(-0.4, 0.8, 8.0, 0.8, stroke=INK, width=2.5)
+    d.text(0.2, 0.1, "obstacle", size=12, anchor="start")
+    p = (2.4, 2.5)                     # the cell centre, in the band
+    n = (0.0, 1.0)
+    u = (3.0, -2.0)                    # the fluid, heading into the wall
+    uo = (1.6, 1.2)                    # the obstacle there: moving right, and up into the fluid
+    rel = (u[0] - uo[0], u[1] - uo[1])
+    approach = rel[0] * n[0] + rel[1] * n[1]
+    new = (u[0] - approach * n[0], u[1] - approach * n[1])
+    d.dot(*p, r=5, fill=INK)
+    arrow(d, p[0], p[1], 0, 1.2, INK, width=2.0)
+    d.text(p[0] - 0.15, p[1] + 1.1, "n", size=14, anchor="end", style='font-weight="bold"')
+    arrow(d, p[0], p[1], *u, BLUE, width=2.4)
+    d.text(p[0] + u[0] + 0.1, p[1] + u[1] + 0.05, "u", size=14, anchor="start", fill=BLUE, style='font-weight="bold"')
+    arrow(d, p[0], p[1], *uo, RED, width=2.0, dash="5 3")
+    d.text(p[0] + uo[0] + 0.1, p[1] + uo[1] + 0.05, "u_o", size=13, anchor="start", fill=RED)
+    arrow(d, p[0], p[1], *new, AMBER, width=2.8)
+    d.text(p[0] + new[0] + 0.1, p[1] + new[1] + 0.15, "u′", size=14, anchor="start", fill="#8a6a1c", style='font-weight="bold"')
+    d.line(p[0] + u[0], p[1] + u[1], p[0] + new[0], p[1] + new[1], stroke=GRID, width=1.2, dash="2 2")
+    d.text(p[0] + u[0] + 0.15, p[1] + 0.5 * (u[1] + new[1]), "− ((u − u_o)·n) n", size=12, anchor="start", fill=GRID)
+    arrow(d, 6.2, -0.1, 0.5 * uo[0], 0.5 * uo[1], RED, width=2.4)
+    d.text(6.2 + 0.5 * uo[0] + 0.1, 0.0, "u_o", size=12, anchor="start", fill=RED)
+    x = 8.5
+    d.text(x, 4.9, "in the obstacle's frame the", size=12, anchor="start")
+    d.text(x, 4.5, "fluid moves at u − u_o; it", size=12, anchor="start")
+    d.text(x, 4.1, "may slide along the wall,", size=12, anchor="start")
+    d.text(x, 3.7, "not cross it:", size=12, anchor="start")
+    d.text(x, 3.1, "(u′ − u_o) · n = 0", size=13, anchor="start", style='font-weight="bold"')
+    d.text(x, 2.4, "u′ keeps u's part along", size=12, anchor="start", fill="#8a6a1c")
+    d.text(x, 2.0, "the wall and takes the", size=12, anchor="start", fill="#8a6a1c")
+    d.text(x, 1.6, "wall's normal speed", size=12, anchor="start", fill="#8a6a1c")
+    d.text(x, 0.9, "here the wall advances into", size=12, anchor="start", fill=RED)
+    d.text(x, 0.5, "the fluid: u′ is pushed", size=12, anchor="start", fill=RED)
+    d.text(x, 0.1, "ahead of it, upwards", size=12, anchor="start", fill=RED)
+    d.text(6.2, -0.95, "a cell of the band above a wall moving right and up (u_o); its normal n points into the fluid", size=12)
+    return d
+
+
+DIAGRAMS.update({"sdf-level-sets.svg": sdf_level_sets, "sdf-algebra.svg": sdf_algebra,
+                 "boundary-band.svg": boundary_band, "moving-wall.svg": moving_wall})
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)
