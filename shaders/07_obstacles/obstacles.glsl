@@ -37,6 +37,7 @@ vec3 capsuleDistance(vec2 p, float len, float r) {
     return circleDistance(p - vec2(clamp(p.x, -0.5 * len, 0.5 * len), 0.0), r);  // from the segment's nearest point
 }
 
+// [listing metaballs]
 // f = sum r^2 / |p - c|^2 is the blend; phi = (T - f) / |grad f| its distance estimate. Guards:
 // |p - c|^2 at least 1e-12 (a ball's own centre), |grad f| at least 1e-6 (a saddle).
 vec3 metaballDistance(vec2 p, float threshold, int first, int count) {
@@ -52,6 +53,7 @@ vec3 metaballDistance(vec2 p, float threshold, int first, int count) {
     float g = max(length(gradF), 1e-6);
     return vec3((threshold - f) / g, -gradF / g);  // f falls outwards: the outward normal is -grad f
 }
+// [/listing]
 
 // The polyline through (k / (m - 1), h_k); the solid is below it. The sign from the line's
 // height over p.x (clamped into [0, 1]), the gradient from the nearest point.
@@ -105,6 +107,7 @@ vec3 shapeDistance(int i, vec2 p) {
     return vec3(s.x, c.x * s.y - c.y * s.z, c.y * s.y + c.x * s.z);
 }
 
+// [listing obstacle-algebra]
 // All the obstacles at p, in the scene's order: union min(phi, phi_s), subtraction
 // max(phi, -phi_s); the gradient and velocity are those of the shape whose phi was taken.
 struct ObstacleSample {
@@ -125,3 +128,4 @@ ObstacleSample sampleObstacles(vec2 p) {
     }
     return o;
 }
+// [/listing]
