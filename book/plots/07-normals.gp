@@ -10,7 +10,7 @@ set logscale xy
 set format y "10^{%L}"
 set xtics ("32" 32, "64" 64, "128" 128)
 set xrange [26:156]
-set key top right
+set key right center
 plot normals('fd') using (column('n')):(column('mean_deg')) with linespoints linetype 1 title "fd, mean over the band", \
      normals('fd') using (column('n')):(column('max_deg')) with linespoints linetype 1 dashtype 2 pointtype 6 title "fd, largest", \
      normals('analytic') using (column('n')):(column('mean_deg')) with linespoints linetype 2 title "analytic, mean", \
