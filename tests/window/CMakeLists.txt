@@ -31,6 +31,6 @@ endforeach()
 add_executable(test_window_screenshot screenshot_test.cpp)
 target_link_libraries(test_window_screenshot PRIVATE sf_test_support)
 add_dependencies(test_window_screenshot ch00_hello_grid ch01_advection ch02_density_pressure ch04_splatting ch05_pic_flip_liquid
-                 ch06_shallow_water)
+                 ch06_shallow_water ch07_obstacles)
 add_test(NAME window.screenshot COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_screenshot>)
 set_tests_properties(window.screenshot PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
