@@ -78,7 +78,7 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   // The two regions are different pictures: the colormapped field (chapter 00's and 01's
   // default scenes fill the middle with mid-range viridis: green, blue, yellow; chapter 05's drop
   // is particles coloured by speed on a dark ground; chapter 06's waves are the shaded mesh beside
-  // the height's colormap; chapter 07's cylinder is outlined on the curl's light middle) against the
+  // the height's colormap; chapter 07's carved capsule is grey and outlined in the middle of the smoke) against the
   // near-black panel. 20 of 255 per channel on average is far above what antialiasing moves.
   const double difference = std::abs(fieldMean[0] - panelMean[0]) + std::abs(fieldMean[1] - panelMean[1]) +
                             std::abs(fieldMean[2] - panelMean[2]);
@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(EveryChapter, Screenshot,
                                            ChapterRun{"ch02_density_pressure", ""}, ChapterRun{"ch04_splatting", ""},
                                            ChapterRun{"ch05_pic_flip_liquid",
                                                       "chapters/05_pic_flip_liquid/scenes/drop.toml"},
-                                           ChapterRun{"ch06_shallow_water", ""}, ChapterRun{"ch07_obstacles", ""}));
+                                           ChapterRun{"ch06_shallow_water", ""}, ChapterRun{"ch07_obstacles", "chapters/07_obstacles/scenes/carved.toml"}));
 
 TEST(ScreenshotInput, HeadlessIsBadInputAndWritesNothing) {
   const fs::path png = fs::path(sf::test::scratchDir()) / "out.png";
