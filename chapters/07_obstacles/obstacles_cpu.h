@@ -193,12 +193,13 @@ void liquidBoundary(Velocity& u, const Field& field);
 
 // The particles' safety net, after their move: a particle with phi(x) < margin (phi from
 // sampleObstacles at time t: exact for the analytic shapes) moves along n to phi = margin, up to
-// kPushIterations Newton steps x += (margin - phi) n (one is exact for a true distance; metaballs
-// need more), and its velocity's inward part relative to the obstacle is removed
+// kPushIterations Newton steps x += (margin - phi) n (one is exact for a true distance; near a
+// metaball's centre, at d from it, the estimate is about -d/2, so a step takes the particle only
+// from d to 1.5 d: one at a hundredth of a radius needs about a dozen), and its velocity's inward part relative to the obstacle is removed
 // ((u - u_o) . n < 0 -> u -= ((u - u_o) . n) n). Returns how many particles it moved.
 // margin = kPushMargin cells. Positions stay inside the domain (chapter 05's kWallGap).
 constexpr float kPushMargin = 0.05f;  // cells
-constexpr int kPushIterations = 4;
+constexpr int kPushIterations = 16;
 int pushOut(Points& positions, Points& velocities, const std::vector<Shape>& shapes, double t, int n);
 
 // Particles whose centre is inside an obstacle (phi < 0 by sampleObstacles at t): what the tests

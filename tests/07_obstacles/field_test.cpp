@@ -346,9 +346,9 @@ TEST(FieldPushOut, MatchesTheTwinForCircleThinBoxAndMetaballs) {
       const Points gx = particles.positions(), gu = particles.velocities();
       EXPECT_LE((gx - cx).abs().maxCoeff(), 1e-5f) << what;
       EXPECT_LE((gu - cu).abs().maxCoeff(), 1e-4f) << what;
-      // exact distances: one Newton step reaches the margin (the metaballs' estimate, deep in a
-      // ball, may need more than kPushIterations: the twin's test and the physics judge those)
-      if (c != 2) EXPECT_EQ(particlesInside(gx, field.shapes(), 0.15), 0) << what;
+      // exact distances: one Newton step reaches the margin; near a metaball's centre the
+      // estimate takes up to kPushIterations steps (obstacles_cpu.h)
+      EXPECT_EQ(particlesInside(gx, field.shapes(), 0.15), 0) << what;
       if (!flagged) continue;
       // pushed: 1 exactly for the particles the twin moved (those that started within the margin)
       const Points pushed = particles.download(2);

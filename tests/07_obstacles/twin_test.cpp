@@ -776,7 +776,9 @@ TEST(TwinPushOut, EveryParticleEndsOutsideWithNoInwardVelocity) {
       const double approach = ((u(p, 0) - s.velocity.x) * s.d.gradient.x + (u(p, 1) - s.velocity.y) * s.d.gradient.y) / len;
       EXPECT_GE(approach, -1e-5) << "nothing inward, relative to the obstacle";
       const double before = ((u0(p, 0) - s.velocity.x) * s.d.gradient.x + (u0(p, 1) - s.velocity.y) * s.d.gradient.y) / len;
-      if (before > 0) EXPECT_EQ(u(p, 0), u0(p, 0)) << "outward velocity kept";
+      if (before > 0) {
+        EXPECT_EQ(u(p, 0), u0(p, 0)) << "outward velocity kept";
+      }
     }
   }
 }
