@@ -12,6 +12,32 @@ void cellRange(const Grid& g, Vec2 p, float& lo, float& hi) {
   hi = std::max(std::max(a, b), std::max(d, e));
 }
 
+// The weights in GLSL's order of operations (catmullRomWeights), then each row summed left to
+// right and the rows bottom to top, as sampleCatmullRom does.
+float sampleCatmullRom(const Grid& g, Vec2 p) {
+  const float qx = p.x - 0.5f, qy = p.y - 0.5f;
+  const float bx = std::floor(qx), by = std::floor(qy);
+  const int i = int(bx), j = int(by);
+  auto weights = [](float f, float w[4]) {
+    const float f2 = f * f, f3 = f2 * f;
+    w[0] = 0.5f * (-f + 2.0f * f2 - f3);
+    w[1] = 0.5f * (2.0f - 5.0f * f2 + 3.0f * f3);
+    w[2] = 0.5f * (f + 4.0f * f2 - 3.0f * f3);
+    w[3] = 0.5f * (f3 - f2);
+  };
+  float wx[4], wy[4];
+  weights(qx - bx, wx);
+  weights(qy - by, wy);
+  float sum = 0.0f;
+  for (int r = 0; r < 4; ++r) {
+    const int row = j + r - 1;
+    const float value = wx[0] * fetchClamped(g, i - 1, row) + wx[1] * fetchClamped(g, i, row) +
+                        wx[2] * fetchClamped(g, i + 1, row) + wx[3] * fetchClamped(g, i + 2, row);
+    sum += wy[r] * value;
+  }
+  return sum;
+}
+
 namespace {
 Vec2 centre(Eigen::Index i, Eigen::Index j) { return {float(i) + 0.5f, float(j) + 0.5f}; }
 }  // namespace

@@ -38,6 +38,11 @@ inline float sampleBilinear(const Grid& g, Vec2 p) {
 // The smallest and largest of the four cells sampleBilinear(g, p) blends (cellRange in GLSL).
 void cellRange(const Grid& g, Vec2 p, float& lo, float& hi);
 
+// The Catmull-Rom cubic through the 4 x 4 cells around p (sampleCatmullRom in GLSL): exact for a
+// quadratic, third order for a smooth field, where bilinear is second order; it can overshoot the
+// cells around p (cellRange clamps it back).
+float sampleCatmullRom(const Grid& g, Vec2 p);
+
 // A cell-centred velocity field in domain units per second.
 struct Velocity {
   Grid u, v;

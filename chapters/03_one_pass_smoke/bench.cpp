@@ -9,7 +9,10 @@
 //           in a step; then a fixed run of `run_time` s (run_steps steps of the auto dt) from
 //           the vortex: ke_retained and enstrophy_retained (kinetic energy and enstrophy at the
 //           end over the start) and divergence_l2 at the end. The one pass is GCE11's single
-//           draw; split is chapter 02's passes; jacobi-N adds N Poisson iterations to them.
+//           draw; one-pass-cubic the same with state_fetch = cubic; split is chapter 02's
+//           passes; jacobi-N adds N Poisson iterations to them. The vortex's kinetic energy
+//           decays as exp(-4 pi^2 nu t) (|k|^2 = 2 pi^2): a note sets ke_retained against that,
+//           and the viscosity each row's decay implies against nu.
 //   copy, stencil-5
 //           the yardsticks, over the one pass's own RGBA state texture: lib/copy.frag (one fetch
 //           and one write a texel: the memory limit) and chapter 00's five-point diffusion pass
@@ -134,13 +137,20 @@ void timePasses(OnePassSmoke& sim, const std::string& config, const std::string&
 struct GasRow {
   std::string config, solver;
   int jacobi;
+  std::string fetch = "bilinear";  // state_fetch (the one pass's only)
+};
+
+// What a gas row measured: its GPU step and, after a fixed run, the viscosity its energy's decay
+// implies (0 without a run).
+struct GasResult {
+  double gpuMs = 0, nuImplied = 0;
 };
 
 // The gas alone: timing, then the retained energy and enstrophy of a fixed run from the vortex
 // (runTime 0: no run, its cells '-').
-double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precision, double runTime, bench::Table& table,
+GasResult gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precision, double runTime, bench::Table& table,
               bench::Table& perPass) {
-  Solver s(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision});
+  Solver s(b, n, {}, {"solver=" + g.solver, "jacobi=" + std::to_string(g.jacobi), "precision=" + precision, "state_fetch=" + g.fetch});
   s.startVortex();
   const long draws = drawsInAStep(s.sim());
   const bench::Timing t = timeStep(s.sim(), b.options);
@@ -148,6 +158,7 @@ double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precis
 
   // The fixed run, from the vortex again, as Session::step takes it (the auto dt of each solver).
   std::vector<bench::Cell> run(5, kNone);
+  GasResult result{t.gpuMs, 0};
   if (runTime > 0) {
     s.startVortex();
     const sf::cpu::Diagnostics d0 = s.sim().diagnose();
@@ -157,12 +168,14 @@ double gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& precis
     const sf::cpu::Diagnostics d1 = s.sim().diagnose();
     run = {s.sim().time() - t0, double(steps), d1.kinetic_energy / d0.kinetic_energy,
            extra(d1, "enstrophy") / extra(d0, "enstrophy"), d1.divergence_l2};
+    const double pi = 3.14159265358979323846;
+    result.nuImplied = -std::log(d1.kinetic_energy / d0.kinetic_energy) / (4 * pi * pi * (s.sim().time() - t0));
   }
   std::vector<bench::Cell> row = {g.config, double(n), kNone, precision, s.effects(), double(s.sim().passes().passes().size()),
                                   double(draws), std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone};
   row.insert(row.end(), run.begin(), run.end());
   table.add(row);
-  return t.gpuMs;
+  return result;
 }
 
 // copy and stencil-5 over the one pass's RGBA state texture of that size and precision.
@@ -217,16 +230,19 @@ bench::Table measureAll(bench::Bench& b) {
   bench::Table perPass({"config", "size", "precision", "pass", "pass_ms"});
   const double runTime = b.options.quick ? 0.05 : 0.5;
   const std::vector<GasRow> gas = {
-      {"one-pass", "one-pass", 0}, {"split", "split", 0}, {"jacobi-10", "split-jacobi", 10},
+      {"one-pass", "one-pass", 0}, {"one-pass-cubic", "one-pass", 0, "cubic"}, {"split", "split", 0}, {"jacobi-10", "split-jacobi", 10},
       {"jacobi-20", "split-jacobi", 20}, {"jacobi-40", "split-jacobi", 40}};
   std::map<std::string, double> at256;  // config -> step_ms, fp32 at 256^2
+  std::string implied;                  // the viscosity each fp32 run's decay implies
   for (int n : {128, 256})
     for (const std::string precision : {"fp32", "fp16"}) {
       for (const GasRow& g : gas) {
         // Quick: the fixed runs at 128^2 only (the 256^2 jacobi-40 run would be most of the time).
         const double t = (b.options.quick && n > 128) ? 0 : runTime;
-        const double ms = gasRow(b, g, n, precision, t, table, perPass);
-        if (n == 256 && precision == "fp32") at256[g.config] = ms;
+        const GasResult r = gasRow(b, g, n, precision, t, table, perPass);
+        if (n == 256 && precision == "fp32") at256[g.config] = r.gpuMs;
+        if (r.nuImplied > 0 && precision == "fp32")
+          implied += (implied.empty() ? "" : ", ") + g.config + " " + std::to_string(n) + "^2 " + bench::fmt("%.3g", r.nuImplied);
       }
       for (const auto& [config, ms] : yardsticks(b, n, precision, table))
         if (n == 256 && precision == "fp32") at256[config] = ms;
@@ -243,6 +259,9 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(line);
   std::snprintf(line, sizeof line, "target jacobi-40 / one-pass at 256^2 >= 10: %.3g, %s", jacobiRatio, verdict(jacobiRatio >= 10).c_str());
   table.note(line);
+  Solver defaults(b, 16, {}, {});
+  table.note("viscosity the vortex's energy decay implies, -ln(ke_retained) / (4 pi^2 run_time), against nu = " +
+             bench::fmt("%.3g", defaults.params.number("nu")) + ": " + implied);
 
   std::printf("each pass alone (OUT/03-passes.csv):\n%s\n", perPass.text().c_str());
   if (!b.options.out.empty()) {

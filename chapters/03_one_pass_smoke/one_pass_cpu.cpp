@@ -21,15 +21,31 @@ void pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0
 }
 // [/listing]
 
+namespace {
+Grid fetchState(const Grid& field, const Velocity& vel, float h, bool cubic) {
+  if (!cubic) return advection::semiLagrangian(field, vel, h);
+  Grid out(field.rows(), field.cols());
+  for (Eigen::Index j = 0; j < field.rows(); ++j)
+    for (Eigen::Index i = 0; i < field.cols(); ++i) {
+      const advection::Vec2 from = advection::backtrace(vel, {float(i) + 0.5f, float(j) + 0.5f}, h);
+      float lo, hi;
+      advection::cellRange(field, from, lo, hi);
+      out(j, i) = std::clamp(advection::sampleCatmullRom(field, from), lo, hi);
+    }
+  return out;
+}
+}  // namespace
+
 // [listing one-pass-cpu]
 GasState onePassStep(const GasState& in, const OnePassConstants& c) {
   const Grid& rho = in.density;
   const Velocity& vel = in.velocity;
   const int ny = int(rho.rows()), nx = int(rho.cols());
   const float h = c.dt / c.dx, alpha = c.nu * c.dt / (c.dx * c.dx), rho0 = c.eos.rho0;
-  // The velocity carried to each cell from x - dt u: chapter 01's semi-Lagrangian step.
-  const Velocity carried = {advection::semiLagrangian(vel.u, vel, h), advection::semiLagrangian(vel.v, vel, h)};
-  const Grid carriedRho = advection::semiLagrangian(rho, vel, h);
+  // The state carried to each cell from x - dt u: chapter 01's semi-Lagrangian step, or (cubic
+  // fetch) the same backtrace read by the limited Catmull-Rom cubic.
+  const Velocity carried = {fetchState(vel.u, vel, h, c.cubicFetch), fetchState(vel.v, vel, h, c.cubicFetch)};
+  const Grid carriedRho = fetchState(rho, vel, h, c.cubicFetch);
   GasState out{Grid(ny, nx), {Grid(ny, nx), Grid(ny, nx)}};
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {

@@ -47,6 +47,7 @@ struct OnePassConstants {
   EquationOfState eos;
   bool densityClamp = true;
   bool centredTransport = false;  // density_transport = centred
+  bool cubicFetch = false;        // state_fetch = cubic
 };
 
 // One step of the one pass, as the GPU takes it.

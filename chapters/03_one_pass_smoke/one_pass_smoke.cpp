@@ -57,6 +57,9 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("density_transport", "semi-lagrangian", {"semi-lagrangian", "centred"},
               "one pass: u.grad(rho) by the fetch that carries u (stable) or by centred differences (GCE11 as written; "
               "grows at high Mach)");
+  p.addChoice("state_fetch", "bilinear", {"bilinear", "cubic"},
+              "one pass: the state at x - dt u read bilinear (GCE11; adds a viscosity ~ |u| dx/2) or by a limited "
+              "Catmull-Rom cubic (16 reads for 4, far less viscosity)");
   p.addInt("smoke_resolution", 512, 16, 2048, "cells", "smoke grid cells across (smoke, temperature, fuel): at least resolution")
       .rebuilds();
   p.addChoice("scalar_scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack", "bfecc"},
@@ -207,6 +210,7 @@ void OnePassSmoke::addOnePass(sf::gl::PassList& passes) {
     onePass_.set("u_pressureClamp", int(eos.clamp));
     onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
     onePass_.set("u_centredTransport", int(params_.choice("density_transport") == "centred"));
+    onePass_.set("u_cubicFetch", int(params_.choice("state_fetch") == "cubic"));
     sf::gl::drawFullscreen(state_.write());
     state_.swap();
   });

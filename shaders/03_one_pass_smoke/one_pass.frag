@@ -2,7 +2,9 @@
 // One step of the weakly compressible gas in one draw (Guay, Colin & Egli 2011; the paper's
 // §3.3). The state texel is (u, v, rho, 0); every value on a right-hand side is the step's input.
 //   1. the four neighbours, mirrored at the walls (chapter 02's gas.glsl)
-//   2. the state fetched semi-Lagrangian at x - dt u (chapter 01's advect.glsl, RK2 backtrace)
+//   2. the state fetched semi-Lagrangian at x - dt u (chapter 01's advect.glsl, RK2 backtrace),
+//      read bilinear, or (state_fetch = cubic) by the Catmull-Rom cubic clamped to the four
+//      cells bilinear blends (lib/sampling.glsl)
 //   3. continuity: rho' = rho - dt (u.grad rho + rho div u) by centred differences (GCE11 as
 //      written, density_transport = centred), or rho' = rho* - dt rho* div u with rho* the
 //      fetched density (semi-lagrangian, the default: centred transport with an explicit step
@@ -24,6 +26,7 @@ uniform int u_gamma;
 uniform bool u_pressureClamp;
 uniform bool u_densityClamp;
 uniform bool u_centredTransport;  // density_transport = centred
+uniform bool u_cubicFetch;        // state_fetch = cubic
 out vec4 value;
 
 void main() {
@@ -40,7 +43,14 @@ void main() {
 
     // [listing one-pass-step]
     // The state fetched from x - dt u: its velocity is the carried u, its density the carried rho.
-    vec4 carried = advect(u_state, u_state, gl_FragCoord.xy, u_dt / u_dx);
+    // Bilinear (GCE11), or the cubic kept within the four cells bilinear would blend (state_fetch).
+    vec2 from = backtrace(u_state, gl_FragCoord.xy, u_dt / u_dx);
+    vec4 carried = sampleField(u_state, from);
+    if (u_cubicFetch) {
+        vec4 lo, hi;
+        cellRange(u_state, from, lo, hi);
+        carried = clamp(sampleCatmullRom(u_state, from), lo, hi);
+    }
     float divU = (ue.x - uw.x + un.y - us.y) / (2.0 * u_dx);
     // Centred (GCE11 as written): rho - dt (u.grad rho + rho div u). Semi-Lagrangian: the carried
     // rho already holds the transport, rho* - dt (0 + rho* div u).

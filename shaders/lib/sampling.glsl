@@ -42,3 +42,31 @@ void cellRange(sampler2D field, vec2 p, out vec4 lo, out vec4 hi) {
     lo = min(min(a, b), min(d, e));
     hi = max(max(a, b), max(d, e));
 }
+
+// [listing catmull-rom]
+// The four weights of a Catmull-Rom cubic at fraction f between the two middle samples: it passes
+// through the samples, takes the slope of the centred difference at each, and reproduces a
+// quadratic exactly (Catmull & Rom 1974). The weights sum to 1 and two of them are negative, so it
+// can overshoot: a limiter clamps it to cellRange.
+vec4 catmullRomWeights(float f) {
+    float f2 = f * f, f3 = f2 * f;
+    return 0.5 * vec4(-f + 2.0 * f2 - f3, 2.0 - 5.0 * f2 + 3.0 * f3, f + 4.0 * f2 - 3.0 * f3, f3 - f2);
+}
+
+// The cubic through the 4 x 4 cells around p, one row at a time (x), then the rows (y): 16
+// texelFetch to sampleBilinear's 4. `p` is a position in cells, cells beyond the grid clamped.
+vec4 sampleCatmullRom(sampler2D field, vec2 p) {
+    vec2 q = p - 0.5;
+    vec2 base = floor(q);
+    vec2 f = q - base;
+    ivec2 c = ivec2(base);
+    vec4 wx = catmullRomWeights(f.x), wy = catmullRomWeights(f.y);
+    vec4 sum = vec4(0.0);
+    for (int j = 0; j < 4; ++j) {
+        vec4 row = wx.x * fetchClamped(field, c + ivec2(-1, j - 1)) + wx.y * fetchClamped(field, c + ivec2(0, j - 1))
+                 + wx.z * fetchClamped(field, c + ivec2(1, j - 1)) + wx.w * fetchClamped(field, c + ivec2(2, j - 1));
+        sum += wy[j] * row;
+    }
+    return sum;
+}
+// [/listing]

@@ -353,3 +353,44 @@ TEST(AdvectionPhysics, BrushPaintsTheDocumentedBumpWhereItIsPointed) {
   EXPECT_LT((sim->dye().downloadChannel(0) - expected).abs().maxCoeff(), 2e-6f);
 }
 
+
+// ---- the cubic sampler (chapter 03's state_fetch = cubic) ---------------------------------------
+
+namespace {
+
+// The largest error of sampleCatmullRom against f at points between the cell centres of an n x n
+// grid of f's samples (cell size 1/n), away from the clamped edge cells.
+double catmullRomError(int n, double (*f)(double, double)) {
+  Grid g(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) g(j, i) = float(f((i + 0.5) / n, (j + 0.5) / n));
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {  // scattered points (a fixed sequence), 3 cells clear of the edges
+    const double px = 3 + (n - 6) * std::fmod(0.6180339887 * k + 0.13, 1.0);
+    const double py = 3 + (n - 6) * std::fmod(0.7548776662 * k + 0.41, 1.0);
+    const double value = sampleCatmullRom(g, {float(px), float(py)});
+    worst = std::max(worst, std::abs(value - f(px / n, py / n)));
+  }
+  return worst;
+}
+
+double quadratic(double x, double y) { return 0.3 + 2 * x - y + 1.5 * x * x - 2 * x * y + 0.7 * y * y; }
+double wave(double x, double y) { return std::sin(5 * x + 1) * std::cos(4 * y - 0.5); }
+
+}  // namespace
+
+// Catmull-Rom's weights make it exact for every quadratic (its error is a third derivative's) and
+// so third order on a smooth field: halving the cell divides the error by 8 (bilinear's by 4).
+// Measured: the wave 5.9e-5 -> 7.5e-6 -> 9.7e-7 at 32^2, 64^2, 128^2: ratios 7.85 and 7.67 (bounds
+// 6.5-9.5); the quadratic to float rounding (bound 2e-6). Weights that miss one term
+// of the cubic lose the quadratic exactness or the order.
+TEST(CubicSampling, CatmullRomIsExactForQuadraticsAndThirdOrder) {
+  EXPECT_LT(catmullRomError(32, quadratic), 2e-6) << "a quadratic must be reproduced exactly (to float rounding)";
+  const double e32 = catmullRomError(32, wave), e64 = catmullRomError(64, wave), e128 = catmullRomError(128, wave);
+  std::printf("Catmull-Rom error on the wave: %.3g, %.3g, %.3g at 32^2, 64^2, 128^2 (ratios %.3g, %.3g)\n", e32, e64, e128,
+              e32 / e64, e64 / e128);
+  for (double ratio : {e32 / e64, e64 / e128}) {
+    EXPECT_GT(ratio, 6.5) << "the error should fall by 8 when the cell halves";
+    EXPECT_LT(ratio, 9.5);
+  }
+}

@@ -66,7 +66,7 @@ GasState read(OnePassSmoke& sim) { return {sim.density(), sim.flow()}; }
 
 OnePassConstants constantsOf(const OnePassSmoke& sim, const sf::app::Registry& p) {
   return {float(sim.dt()), float(sim.dx()), p.f("nu"), sim.equationOfState(), p.b("density_clamp"),
-          p.choice("density_transport") == "centred"};
+          p.choice("density_transport") == "centred", p.choice("state_fetch") == "cubic"};
 }
 
 // Both sides do the same fp32 operations in the same order from the same input; the GPU may fuse
@@ -116,6 +116,12 @@ TEST(OnePass, MatchesTwinWithClampsAndStiffGas) {
   compareWithTwin({"rho0=0.8", "k=0.5", "gamma=3", "pressure_clamp=true", "density_clamp=true", "nu=1e-3", "dt=0.002"}, true,
                   "clamps, gamma 3");
   compareWithTwin({"density_clamp=false", "nu=0", "dt=0.002"}, true, "no clamp, no viscosity");
+}
+
+TEST(OnePass, MatchesTwinWithTheCubicFetch) {
+  compareWithTwin({"rho0=1.3", "k=2", "nu=2e-3", "dt=0.003", "state_fetch=cubic"}, false, "fp32 cubic");
+  compareWithTwin({"density_clamp=false", "nu=0", "dt=0.002", "state_fetch=cubic", "density_transport=centred"}, true,
+                  "cubic, centred, no clamp");
 }
 
 TEST(OnePass, MatchesTwinFp16) {
@@ -204,6 +210,49 @@ TEST(OnePass, WallsLetNothingIn) {
   }
   EXPECT_FLOAT_EQ(u.u(n / 2, n / 2), 0.2f);
   EXPECT_FLOAT_EQ(u.v(n / 2, n / 2), 0.1f);
+}
+
+TEST(OnePass, TheCubicFetchMakesNoNewExtrema) {
+  // A density jump (1 to 1.5 across a line at 30 degrees) and a velocity jump (u 0.1 to 0.3 across
+  // another) in a flow that moves a third of a cell a step: the cubic alone overshoots a jump by
+  // up to ~7 % of its height either side (two of its weights are negative); the limiter keeps
+  // each fetched value within the four cells bilinear would blend. With the pressure all but off
+  // (k at its least) and no viscosity, the interior after one step (3 cells clear of the walls, where the normal
+  // velocity is zeroed and div u is not 0) stays inside [1, 1.5] and [0.1, 0.3]. The jumps sit
+  // along no grid line, so every fraction of a cell is sampled. Measured: the limited fetch's rho
+  // exactly 1 .. 1.5, u 0.099992 .. 0.3 (the pressure's push); the unlimited cubic's rho 0.977 ..
+  // 1.502, u 0.0986 .. 0.3024.
+  Fixture f({"timestep=manual", "dt=0.005", "k=1e-4", "nu=0", "density_clamp=false", "state_fetch=cubic"});
+  auto sim = f.make();
+  const int n = sim->width();
+  GasState s{Grid(n, n), {Grid(n, n), Grid::Constant(n, n, 0.05f)}};
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
+      s.density(j, i) = x + 0.58 * y < 0.8 ? 1.0f : 1.5f;
+      s.velocity.u(j, i) = 0.7 * x - y < 0.1 ? 0.1f : 0.3f;
+    }
+  // u in [0.1, 0.3] constant along its jump's lines, v uniform: div u is 0 away from the jump (it
+  // is u's x-derivative there); a cell on the jump has div u of the jump over two cells, which the
+  // continuity line scales by dt: 0.2 / (2 dx) x 0.005 = 0.03 of rho. Those cells are left out.
+  sim->setState(s.density, s.velocity);
+  sim->step();
+  const GasState out = read(*sim);
+  float rhoLo = 10, rhoHi = -10, uLo = 10, uHi = -10;
+  for (int j = 3; j < n - 3; ++j)
+    for (int i = 3; i < n - 3; ++i) {
+      bool nearJump = false;
+      for (int dj = -2; dj <= 2; ++dj)
+        for (int di = -2; di <= 2; ++di) nearJump |= s.velocity.u(j + dj, i + di) != s.velocity.u(j, i);
+      if (!nearJump) rhoLo = std::min(rhoLo, out.density(j, i)), rhoHi = std::max(rhoHi, out.density(j, i));
+      uLo = std::min(uLo, out.velocity.u(j, i)), uHi = std::max(uHi, out.velocity.u(j, i));
+    }
+  if (std::getenv("SF_PRINT_TWIN")) std::printf("cubic fetch: rho %.6g .. %.6g, u %.6g .. %.6g\n", rhoLo, rhoHi, uLo, uHi);
+  const float slack = 2e-5f;  // the pressure's push with k = 1e-4 (its least): 8e-6 at the density jump
+  EXPECT_GE(rhoLo, 1.0f - slack) << "the cubic fetch undershot the density jump (is the limiter on?)";
+  EXPECT_LE(rhoHi, 1.5f + slack) << "the cubic fetch overshot the density jump";
+  EXPECT_GE(uLo, 0.1f - slack) << "the cubic fetch undershot the velocity jump";
+  EXPECT_LE(uHi, 0.3f + slack) << "the cubic fetch overshot the velocity jump";
 }
 
 TEST(OnePass, TheStepCarriesVelocityAndDensityDownstream) {

@@ -279,6 +279,77 @@ TEST(SplitPhysics, OnePassAndSplitAgreeOnASmoothFlowToTheSplittingError) {
   }
 }
 
+// ---- the fetch's own viscosity ------------------------------------------------------------------
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+// The viscosity a run's energy decay implies: the Taylor-Green vortex of one mode has |k|^2 = 2
+// pi^2, so its velocity decays as exp(-2 pi^2 nu t) and sum |u|^2 as exp(-4 pi^2 nu t).
+double impliedViscosity(const std::string& fetch, double amplitude, double nu, double duration) {
+  char vortex[160], viscosity[64];
+  std::snprintf(vortex, sizeof vortex, "[taylor_green]\namplitude = %.17g\nmodes = 1\nbalanced = true\n", amplitude);
+  std::snprintf(viscosity, sizeof viscosity, "nu=%.17g", nu);
+  Smoke s({}, vortex, {"state_fetch=" + fetch, viscosity});
+  auto energy = [&] {
+    const Velocity u = s.sim().flow();
+    return u.u.cast<double>().square().sum() + u.v.cast<double>().square().sum();
+  };
+  const double e0 = energy(), t0 = s.sim().time();
+  while (s.sim().time() - t0 < duration) s.run(1);
+  return -std::log(energy() / e0) / (4 * kPi * kPi * (s.sim().time() - t0));
+}
+
+// What bilinear's smearing adds, by its modified equation: interpolating at a fraction C of a cell
+// along an axis diffuses along that axis by D = (1 - C) |u_axis| dx / 2 (C ~ 0.003 here: D =
+// |u_axis| dx / 2), so the energy decays at 2 sum D |d_axis u|^2 for 2 nu |grad u|^2: the
+// viscosity that would do the same is the ratio of their integrals over the vortex, sampled here.
+double bilinearViscosity(double amplitude, double dx) {
+  const int n = 200;
+  double smear = 0, gradient = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = kPi * (i + 0.5) / n, y = kPi * (j + 0.5) / n, a = amplitude;
+      const double u = a * std::sin(x) * std::cos(y), v = -a * std::cos(x) * std::sin(y);
+      const double ux = kPi * a * std::cos(x) * std::cos(y), uy = -kPi * a * std::sin(x) * std::sin(y);
+      const double vx = -uy, vy = -ux;
+      smear += std::abs(u) * dx / 2 * (ux * ux + vx * vx) + std::abs(v) * dx / 2 * (uy * uy + vy * vy);
+      gradient += ux * ux + uy * uy + vx * vx + vy * vy;
+    }
+  return smear / gradient;
+}
+
+}  // namespace
+
+// The fetch's viscosity grows with the speed; the rest of the scheme's extra decay (its walls,
+// which zero the normal velocity of the edge cells, and its sound) does not. So halving the
+// vortex's amplitude and taking the difference of the implied viscosities isolates the fetch's
+// share. On the vortex at 64^2 (U = 0.05 and 0.025, Mach 0.16 and 0.08), nu = 3e-4, 1 s:
+//   bilinear  5.44e-4 and 4.56e-4 (measured): a share of 8.8e-5, the modified equation's
+//             7.0e-5 x 1.25 (bounds 0.8-1.6 x: the equation leaves out the RK2 backtrace's
+//             curved path and the (1 - C));
+//   cubic     3.64e-4 and 3.65e-4 (measured): a share of -1.7e-6, 2 % of bilinear's (bound 10 %).
+// Both keep some 6.5e-5 that is not the fetch's: it does not change with the amplitude (the
+// cubic's 6.4e-5 and 6.5e-5) and halves with dx (3.1e-5 at 128^2). A cubic not wired to the shader, a limiter
+// that clipped everywhere or a fetch that smeared as bilinear does fail the second; a bilinear
+// with wrong weights fails the first.
+TEST(FetchPhysics, TheCubicFetchAddsAlmostNoneOfBilinearsViscosity) {
+  const double nu = 3e-4, dx = 1.0 / 64, speed = 0.05;
+  auto share = [&](const std::string& fetch) {
+    const double fast = impliedViscosity(fetch, speed, nu, 1.0), slow = impliedViscosity(fetch, speed / 2, nu, 1.0);
+    std::printf("%-8s implied viscosity at U %g: %.4g, at U/2: %.4g; the fetch's share %.3g\n", fetch.c_str(), speed, fast, slow,
+                fast - slow);
+    return fast - slow;
+  };
+  const double predicted = bilinearViscosity(speed, dx) - bilinearViscosity(speed / 2, dx);
+  const double bilinear = share("bilinear"), cubic = share("cubic");
+  std::printf("bilinear's share by its modified equation: %.3g\n", predicted);
+  EXPECT_GT(bilinear, 0.8 * predicted) << "bilinear should smear as its modified equation says";
+  EXPECT_LT(bilinear, 1.6 * predicted);
+  EXPECT_LT(std::abs(cubic), 0.1 * bilinear) << "the cubic fetch should add almost none of bilinear's viscosity";
+}
+
 // ---- passive smoke keeps its mass --------------------------------------------------------------
 
 // A disk of smoke (radius 0.15, density 1, a sharp edge) in the Taylor-Green vortex at 0.1

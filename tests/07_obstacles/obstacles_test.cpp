@@ -215,7 +215,8 @@ TEST(ObstacleEffect, SmokeStepsAreTheOnePassThenTheBoundary) {
     const std::vector<Shape> shapes = readObstacles(run.scene, n);
     const GradientMode mode = gradient == "fd" ? GradientMode::FiniteDifference : GradientMode::Analytic;
     const one_pass_smoke::OnePassConstants constants{float(sim->dt()), float(sim->dx()), run.params.f("nu"), sim->equationOfState(),
-                                                     run.params.b("density_clamp"), false};
+                                                     run.params.b("density_clamp"), false,
+                                                     run.params.choice("state_fetch") == "cubic"};
     for (int step = 0; step < 3; ++step) {
       one_pass_smoke::GasState cpu{sim->density(), sim->flow()};
       const double t = sim->time() + sim->dt();
