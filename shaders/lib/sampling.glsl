@@ -56,9 +56,8 @@ vec4 catmullRomWeights(float f) {
 // The cubic through the 4 x 4 cells around p, one row at a time (x), then the rows (y): 16
 // texelFetch to sampleBilinear's 4. `p` is a position in cells, cells beyond the grid clamped.
 vec4 sampleCatmullRom(sampler2D field, vec2 p) {
-    vec2 q = p - 0.5;
-    vec2 base = floor(q);
-    vec2 f = q - base;
+    vec2 base = floor(p - 0.5);  // the cell centre below and left of p, as in sampleBilinear
+    vec2 f = p - 0.5 - base;
     ivec2 c = ivec2(base);
     vec4 wx = catmullRomWeights(f.x), wy = catmullRomWeights(f.y);
     vec4 sum = vec4(0.0);
