@@ -32,7 +32,9 @@
 // step_wall_ms, step_cpu_ms, steps_per_s, fluid_ms (every pass of the fluid's own), mask_distance_ms,
 // obstacle_field_ms, obstacle_gradient_ms, obstacle_boundary_ms, push_out_ms ('-' where a row has
 // no such pass), band_cells, normal_err_mean_deg, normal_err_max_deg, reynolds, reynolds_eff,
-// mach, shedding_hz, strouhal, strouhal_spectral ('-' outside the cylinder row).
+// mach, shedding_hz, strouhal, strouhal_spectral ('-' outside the cylinder row). And OUT/07-street.csv:
+// the probe's whole record (t, transverse_velocity, measured: 1 after the start-up), for the
+// book's plot of the street.
 //
 //   ./course bench 07            every row above at 256^2 (smoke) and 128^2 (liquid); 3 warm-up and
 //                                20 timed steps a row; then the cylinder (minutes on llvmpipe)
@@ -67,7 +69,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kCylinderScene = "chapters/07_obstacles/scenes/smoke_past_cylinder.toml";
-constexpr double kStartupDiameters = 8;   // the street needs this much travel to form (of the scene's 17)
+constexpr double kStartupDiameters = 15;  // the street needs this much travel to form (of the scene's 44)
 constexpr double kProbeDiameters = 3;     // the probe rides this far behind the cylinder
 constexpr long kProbeEvery = 10;          // steps between its readings
 constexpr long kMostSteps = 200000;       // a cylinder run that has not ended by then is reported as it is
@@ -286,6 +288,7 @@ struct Cylinder {
   wake::Reynolds re;
   double f = 0, fSpectral = 0;
   int crossings = 0;
+  wake::Signal probe;  // the whole record, start-up included
   double textureBytes = 0, obstacleBytes = 0;
   int grid = 0;
 };
@@ -307,14 +310,14 @@ Cylinder cylinderRun(bench::Bench& b) {
   r.dx = smoke.dx();
   r.dt = smoke.dt();
   r.c = smoke.soundSpeed();
-  r.re = wake::reynolds(r.speed, r.diameter, r.nu, r.dx, r.dt);
+  r.re = wake::reynolds(r.speed, r.diameter, r.nu, r.dx, r.dt, s.params.choice("state_fetch") == "cubic");
   r.duration = cyl.path == obstacles::Path::Linear ? cyl.period / 2 : cyl.period;
   r.tStart = kStartupDiameters * r.diameter / r.speed;
   // The probe sits where the cylinder was kProbeDiameters ago, on its path: behind it whether the
   // path is straight or round. Read before every kProbeEvery-th step (the state the last step
   // left): a period of the street is thousands of steps, and a read-back costs.
   const double lag = kProbeDiameters * r.diameter / r.speed;
-  wake::Signal probe;
+  wake::Signal& probe = r.probe;
   long asked = 0;
   auto sample = [&] {
     const double t = smoke.time();
@@ -419,6 +422,14 @@ bench::Table measureAll(bench::Bench& b) {
   }
   const Cylinder c = cylinderRun(b);
   addCylinderRow(table, c);
+  if (!b.options.out.empty()) {  // the probe's record, for the book's plot of the street
+    std::string csv = "# bench 07: the cylinder's probe, " + fmt("%g", kProbeDiameters) +
+                      " diameters behind it: time (s), velocity across its path (domain/s), 1 where St is read (after the "
+                      "start-up, t >= " + fmt("%.4g", c.tStart) + " s)\nt,transverse_velocity,measured\n";
+    for (size_t k = 0; k < c.probe.t.size(); ++k)
+      csv += fmt("%.6g", c.probe.t[k]) + "," + fmt("%.6g", c.probe.value[k]) + (c.probe.t[k] >= c.tStart ? ",1\n" : ",0\n");
+    sf::app::writeFileAtomically(b.options.out / "07-street.csv", csv);
+  }
   const double st = wake::strouhal(c.f, c.diameter, c.speed);
   std::string against = c.re.effective > 49 && c.re.effective < 178 ? "Williamson 1988 at Re_eff: " + fmt("%.3f", williamson(c.re.effective))
                                                                     : "Re_eff outside Williamson's laminar range 49-178";

@@ -52,9 +52,9 @@ double spectralPeak(const Signal& s, double fMin, double fMax, int points) {
   return best;
 }
 
-Reynolds reynolds(double speed, double diameter, double nu, double dx, double dt) {
+Reynolds reynolds(double speed, double diameter, double nu, double dx, double dt, bool cubicFetch) {
   const double courant = std::min(1.0, speed * dt / dx);
-  const double numerical = speed * dx * (1 - courant) / 2;
+  const double numerical = cubicFetch ? 0 : speed * dx * (1 - courant) / 2;
   return {speed * diameter / nu, speed * diameter / (nu + numerical)};
 }
 

@@ -48,13 +48,15 @@ double spectralPeak(const Signal& s, double fMin, double fMax, int points = 2000
 inline double strouhal(double frequency, double diameter, double speed) { return frequency * diameter / speed; }
 
 // Reynolds numbers of the run: U D / nu with the physical viscosity alone, and with the
-// semi-Lagrangian fetch's numerical viscosity added (linear interpolation at a fraction C of a
+// semi-Lagrangian fetch's numerical viscosity added (bilinear interpolation at a fraction C of a
 // cell smears like a diffusion of U dx (1 - C) / 2, C = U dt / dx, at the speed U of the
-// cylinder's neighbourhood: an upper bound on what the fetch adds there).
+// cylinder's neighbourhood: an upper bound on what the fetch adds there). With chapter 03's
+// cubic fetch (state_fetch = cubic) the fetch adds about 2 % of that (chapter 03's
+// FetchPhysics test), taken as none: effective = physical.
 struct Reynolds {
   double physical = 0, effective = 0;
 };
-Reynolds reynolds(double speed, double diameter, double nu, double dx, double dt);
+Reynolds reynolds(double speed, double diameter, double nu, double dx, double dt, bool cubicFetch);
 
 // Where the probe is: `distance` behind `centre` against the direction of `velocity` (the
 // centre itself when the velocity is zero).

@@ -59,9 +59,12 @@ TEST(Wake, TooFewCrossingsReadNoFrequency) {
 TEST(Wake, ReynoldsAddsTheFetchsViscosity) {
   // U = 0.1, D = 0.0625, nu = 1e-4, dx = 1/256, dt = 0.005: C = U dt/dx = 0.128,
   // nu_fetch = U dx (1 - C)/2 = 1.703125e-4.
-  const wake::Reynolds re = wake::reynolds(0.1, 0.0625, 1e-4, 1.0 / 256, 0.005);
+  const wake::Reynolds re = wake::reynolds(0.1, 0.0625, 1e-4, 1.0 / 256, 0.005, false);
   EXPECT_NEAR(re.physical, 62.5, 1e-9);
   EXPECT_NEAR(re.effective, 0.1 * 0.0625 / (1e-4 + 1.703125e-4), 1e-9);
+  // The cubic fetch: no numerical viscosity counted.
+  const wake::Reynolds cubic = wake::reynolds(0.1, 0.0625, 1e-4, 1.0 / 256, 0.005, true);
+  EXPECT_NEAR(cubic.effective, cubic.physical, 1e-9);
 }
 
 TEST(Wake, ProbeRidesBehindAndReadsAcross) {
