@@ -143,7 +143,7 @@ struct GasRow {
 // What a gas row measured: its GPU step and, after a fixed run, the viscosity its energy's decay
 // implies (0 without a run).
 struct GasResult {
-  double gpuMs = 0, nuImplied = 0;
+  double gpuMs = 0, nuImplied = 0, nu = 0;  // nu: the parameter's
 };
 
 // The gas alone: timing, then the retained energy and enstrophy of a fixed run from the vortex
@@ -158,7 +158,7 @@ GasResult gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& pre
 
   // The fixed run, from the vortex again, as Session::step takes it (the auto dt of each solver).
   std::vector<bench::Cell> run(5, kNone);
-  GasResult result{t.gpuMs, 0};
+  GasResult result{t.gpuMs, 0, s.params.number("nu")};
   if (runTime > 0) {
     s.startVortex();
     const sf::cpu::Diagnostics d0 = s.sim().diagnose();
@@ -234,6 +234,7 @@ bench::Table measureAll(bench::Bench& b) {
       {"jacobi-20", "split-jacobi", 20}, {"jacobi-40", "split-jacobi", 40}};
   std::map<std::string, double> at256;  // config -> step_ms, fp32 at 256^2
   std::string implied;                  // the viscosity each fp32 run's decay implies
+  double nu = 0;
   for (int n : {128, 256})
     for (const std::string precision : {"fp32", "fp16"}) {
       for (const GasRow& g : gas) {
@@ -241,6 +242,7 @@ bench::Table measureAll(bench::Bench& b) {
         const double t = (b.options.quick && n > 128) ? 0 : runTime;
         const GasResult r = gasRow(b, g, n, precision, t, table, perPass);
         if (n == 256 && precision == "fp32") at256[g.config] = r.gpuMs;
+        nu = r.nu;
         if (r.nuImplied > 0 && precision == "fp32")
           implied += (implied.empty() ? "" : ", ") + g.config + " " + std::to_string(n) + "^2 " + bench::fmt("%.3g", r.nuImplied);
       }
@@ -259,9 +261,8 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(line);
   std::snprintf(line, sizeof line, "target jacobi-40 / one-pass at 256^2 >= 10: %.3g, %s", jacobiRatio, verdict(jacobiRatio >= 10).c_str());
   table.note(line);
-  Solver defaults(b, 16, {}, {});
   table.note("viscosity the vortex's energy decay implies, -ln(ke_retained) / (4 pi^2 run_time), against nu = " +
-             bench::fmt("%.3g", defaults.params.number("nu")) + ": " + implied);
+             bench::fmt("%.3g", nu) + ": " + implied);
 
   std::printf("each pass alone (OUT/03-passes.csv):\n%s\n", perPass.text().c_str());
   if (!b.options.out.empty()) {

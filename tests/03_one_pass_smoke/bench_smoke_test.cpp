@@ -47,8 +47,10 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
     for (const std::string p : {"fp32", "fp16"}) {
       const std::string tail = "/" + n + "/" + p;
       const double cells = std::stod(n) * std::stod(n), texel = p == "fp32" ? 16 : 8;  // RGBA
-      EXPECT_EQ(std::stod(draws[at("one-pass" + tail)]), 1) << tail;
-      EXPECT_EQ(std::stod(bytes[at("one-pass" + tail)]), 2 * cells * texel) << "the state ping-pong" << tail;
+      for (const char* onePass : {"one-pass", "one-pass-cubic"}) {  // the cubic fetch: the same draw and state
+        EXPECT_EQ(std::stod(draws[at(onePass + tail)]), 1) << onePass << tail;
+        EXPECT_EQ(std::stod(bytes[at(onePass + tail)]), 2 * cells * texel) << "the state ping-pong" << tail;
+      }
       for (const char* yardstick : {"copy", "stencil-5"}) {
         EXPECT_EQ(std::stod(draws[at(yardstick + tail)]), 1) << yardstick << tail;
         EXPECT_EQ(std::stod(bytes[at(yardstick + tail)]), cells * texel) << yardstick << " reads one state texture" << tail;
@@ -61,7 +63,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   // The fixed runs (quick: 0.05 s at 128^2): a smooth vortex at nu = 6e-4 keeps its energy to
   // exp(-4 nu pi^2 t) = 0.9988 (exact decay), less what each scheme's numerical viscosity takes,
   // and fp16 rounding: between 0.9 and 1 for every solver (measured 0.96-0.997).
-  for (const std::string c : {"one-pass", "split", "jacobi-10", "jacobi-20", "jacobi-40"})
+  for (const std::string c : {"one-pass", "one-pass-cubic", "split", "jacobi-10", "jacobi-20", "jacobi-40"})
     for (const std::string p : {"fp32", "fp16"}) {
       const size_t k = at(c + "/128/" + p);
       for (const auto* column : {&ke, &enstrophy}) {
@@ -72,6 +74,13 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
       EXPECT_EQ(smokeSize[k], "-") << "the gas alone has no smoke grid";
       EXPECT_EQ(effects[k], "-");
     }
+  // The cubic fetch smears less than bilinear, so the vortex keeps more of its energy (measured
+  // 0.99877 against 0.99859 in fp32 over 0.05 s: the viscosity its decay implies 6.1e-4 against
+  // bilinear's 7.0e-4, for nu = 6e-4).
+  EXPECT_GT(std::stod(ke[at("one-pass-cubic/128/fp32")]), std::stod(ke[at("one-pass/128/fp32")]))
+      << "the cubic fetch should keep more of the vortex's energy than bilinear";
+  EXPECT_NE(text.find("viscosity the vortex's energy decay implies"), std::string::npos) << text;
+
   // The effect rows: each its own effect and what it needs, on the 512^2 smoke grid, with its cost.
   const std::map<std::string, std::string> running = {{"+smoke", "smoke"},
                                                       {"+temperature", "temperature"},
