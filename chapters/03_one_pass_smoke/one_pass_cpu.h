@@ -13,7 +13,8 @@
 //               amplifies a wave of wavenumber k by 1 + (|u| dt sin(k dx)/dx)^2 a step (forward
 //               Euler again), and nothing on rho damps it: a plume at Mach ~1 blows up.
 //   velocity    u' = u^n(x - h u) + alpha (u_e + u_w + u_n + u_s - 4 u) - dt G P / max(rho', 1e-6 rho0)
-//               the fetch chapter 01's RK2 semi-Lagrangian step, alpha = nu dt/dx^2, P = P(rho^n)
+//               the fetch chapter 01's RK2 semi-Lagrangian step (cubicFetch: its backtrace read by
+//               sampleCatmullRom, clamped to cellRange), alpha = nu dt/dx^2, P = P(rho^n)
 //               of the neighbours (chapter 02's equation of state)
 //   walls       the normal component of u' zeroed in the edge cells
 //

@@ -6,7 +6,8 @@
 //   one-pass      one draw over the state texture (u, v, rho, 0) (shaders/03_one_pass_smoke/
 //                 one_pass.frag): centred differences of u, v, rho from the four neighbours
 //                 with chapter 02's wall mirror; the state fetched semi-Lagrangian at x - dt u
-//                 (chapter 01's advect.glsl); rho -= dt (u.grad rho + rho div u), u.grad rho by
+//                 (chapter 01's backtrace; read bilinear, or with state_fetch = cubic by the
+//                 Catmull-Rom cubic limited to bilinear's four cells); rho -= dt (u.grad rho + rho div u), u.grad rho by
 //                 that fetch (density_transport = semi-lagrangian, the default) or by centred
 //                 differences (= centred, GCE11 as written, unstable for a fast plume) [clamped
 //                 to [0.5, 3] rho0 with density_clamp]; u += dt (nu lap u - grad P / rho), P chapter 02's
@@ -75,6 +76,7 @@ using density_pressure::Velocity;
 
 // Chapter 02's parameters (so split reads the same names), with chapter 03's defaults, and:
 //   solver (one-pass|split|split-jacobi, rebuilds), density_transport (semi-lagrangian|centred),
+//   state_fetch (bilinear|cubic: how the one pass reads the state at x - dt u, live),
 //   smoke_resolution (cells, rebuilds, >= resolution),
 //   scalar_scheme (semi-lagrangian|maccormack|bfecc, rebuilds), scalar_limiter,
 //   show (smoke|temperature|fuel|fire|curl|density|speed|u|v), display_range, speed_range,
