@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <map>
 #include <stdexcept>
-#include <utility>
 
 #include "app/errors.h"
 #include "gl/pass.h"  // drawFullscreen, dispatchCompute
@@ -72,41 +71,6 @@ Splatter::Splatter(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precisio
   splat_ = Field({n_, n_, 1, 4, precision, sf::gl::Filter::Nearest, "splat"});
   grid_ = Field({n_, n_, 1, 4, precision, sf::gl::Filter::Nearest, "grid"});
   normalise_ = Program::fullscreen(shaders, "04_splatting/normalise.frag", {{"WEIGHT_GUARD", std::to_string(kWeightGuard)}});
-}
-
-Splatter::~Splatter() { release(); }
-
-void Splatter::release() {
-  if (accumulator_) glDeleteBuffers(1, &accumulator_);
-  if (gatherBuffers_[0]) glDeleteBuffers(4, gatherBuffers_);
-  accumulator_ = 0;
-  for (GLuint& b : gatherBuffers_) b = 0;
-  gatherCapacity_ = 0;
-}
-
-Splatter::Splatter(Splatter&& o) noexcept { *this = std::move(o); }
-
-Splatter& Splatter::operator=(Splatter&& o) noexcept {
-  if (this == &o) return *this;
-  release();
-  shaders_ = o.shaders_;
-  n_ = o.n_;
-  compute_ = o.compute_;
-  floatAdd_ = o.floatAdd_;
-  noCompute_ = std::move(o.noCompute_);
-  splat_ = std::move(o.splat_);
-  grid_ = std::move(o.grid_);
-  // The buffers change hands: `o` must not delete them.
-  accumulator_ = std::exchange(o.accumulator_, 0);
-  for (int k = 0; k < 4; ++k) gatherBuffers_[k] = std::exchange(o.gatherBuffers_[k], 0);
-  gatherCapacity_ = std::exchange(o.gatherCapacity_, 0);
-  for (int k = 0; k < 5; ++k) builtFor_[k] = o.builtFor_[k];
-  Program* mine[] = {&rasterize_, &rasterizeGeometry_, &atomicFloat_, &atomicFixed_, &resolveFloat_, &resolveFixed_, &normalise_,
-                     &gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_};
-  Program* theirs[] = {&o.rasterize_, &o.rasterizeGeometry_, &o.atomicFloat_, &o.atomicFixed_, &o.resolveFloat_, &o.resolveFixed_,
-                       &o.normalise_, &o.gatherCount_, &o.gatherScan_, &o.gatherScatter_, &o.gatherOrder_, &o.gatherSum_};
-  for (int k = 0; k < 12; ++k) *mine[k] = std::move(*theirs[k]);
-  return *this;
 }
 
 namespace {
@@ -182,17 +146,17 @@ void Splatter::accumulateAtomics(const sf::gl::ParticleSet& particles, const Spl
     builtFor = o.massQuantity;
   }
   if (!accumulator_) {  // 4 x n x n floats or int32s
-    glGenBuffers(1, &accumulator_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_);
+    accumulator_ = sf::gl::Buffer::make();
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(4) * n_ * n_ * 4), nullptr, GL_DYNAMIC_COPY);
   }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
   const GLuint zero = 0;  // 0.0f and int 0 have the same bits
   glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   particles.bindStorage(0);  // position 0, velocity 1 (the write side unused)
   bindMasses(particles, o.massQuantity);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, accumulator_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, accumulator_.id());
   add.use();
   add.set("u_count", int(particles.size()));
   add.set("u_cells", n_);
@@ -222,26 +186,27 @@ void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const Spla
   // gather.glsl's SSBOs: counts, offsets, each particle's bin, the sorted indices.
   const size_t cells = size_t(n_) * n_;
   if (!gatherBuffers_[0]) {
-    glGenBuffers(4, gatherBuffers_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+    for (sf::gl::Buffer& b : gatherBuffers_) b = sf::gl::Buffer::make();
+    gatherCapacity_ = 0;  // the particles' two are sized below
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(cells * 4), nullptr, GL_DYNAMIC_COPY);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[1]);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[1].id());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr((cells + 1) * 4), nullptr, GL_DYNAMIC_COPY);
   }
   if (gatherCapacity_ < particles.capacity()) {
     gatherCapacity_ = particles.capacity();
     for (int k : {2, 3}) {
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k]);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k].id());
       glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(gatherCapacity_ * 4), nullptr, GL_DYNAMIC_COPY);
     }
   }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0]);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
   const GLuint zero = 0;
   glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   particles.bindStorage(0);
   bindMasses(particles, o.massQuantity);
-  for (int k = 0; k < 4; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[k]);
+  for (int k = 0; k < 4; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());
   const int count = int(particles.size());
   auto run = [&](Program& p, int width, int height, int local) {
     p.use();

@@ -10,6 +10,7 @@
 //   "grid"   0 density, 1 u, 2 v, 3 weight; u = v = 0 where the weight is below kWeightGuard
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "app/scene.h"
 #include "gl/context.h"
 #include "gl/field.h"
+#include "gl/handle.h"
 #include "gl/particles.h"
 #include "gl/shader.h"
 #include "splatting_cpu.h"
@@ -71,11 +73,6 @@ class Splatter {
  public:
   Splatter() = default;
   Splatter(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision precision, const AtomicsSupport& atomics);
-  ~Splatter();
-  Splatter(Splatter&&) noexcept;
-  Splatter& operator=(Splatter&&) noexcept;
-  Splatter(const Splatter&) = delete;
-  Splatter& operator=(const Splatter&) = delete;
 
   // Sums every particle of the read side of `particles` into "splat" (cleared first). Throws
   // sf::app::UsageError for a method the context cannot run, std::invalid_argument for a
@@ -104,7 +101,6 @@ class Splatter {
   void accumulateRasterizer(const sf::gl::ParticleSet& particles, const SplatOptions& o);
   void accumulateAtomics(const sf::gl::ParticleSet& particles, const SplatOptions& o);
   void accumulateGather(const sf::gl::ParticleSet& particles, const SplatOptions& o);
-  void release();
 
   const sf::gl::ShaderLibrary* shaders_ = nullptr;
   int n_ = 0;
@@ -112,8 +108,8 @@ class Splatter {
   bool floatAdd_ = false; // and float atomics (else only fixed point)
   std::string noCompute_; // why not, when it does not
   sf::gl::Field splat_, grid_;
-  GLuint accumulator_ = 0;
-  GLuint gatherBuffers_[4] = {0, 0, 0, 0};
+  sf::gl::Buffer accumulator_;                  // atomics: the sums, 4 x n x n
+  std::array<sf::gl::Buffer, 4> gatherBuffers_;  // gather: counts, offsets, bins, sorted indices
   size_t gatherCapacity_ = 0;
   sf::gl::Program rasterize_, rasterizeGeometry_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
   sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;

@@ -63,46 +63,10 @@ ObstacleField::ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<S
   smokePass_ = Program::fullscreen(shaders_, "07_obstacles/smoke_boundary.frag", defines);
   liquidPass_ = Program::fullscreen(shaders_, "07_obstacles/liquid_boundary.frag", defines);
   outline_ = Program::fullscreen(shaders_, "07_obstacles/outline.frag");
-  glGenFramebuffers(1, &targets_);
+  targets_ = sf::gl::Framebuffer::make();
   const bool hasMask = std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
   if (hasMask) runJumpFlood(shaders_);
   sf::gl::checkError("ObstacleField");
-}
-
-ObstacleField::ObstacleField(ObstacleField&& o) noexcept { *this = std::move(o); }
-
-ObstacleField& ObstacleField::operator=(ObstacleField&& o) noexcept {
-  if (this != &o) {
-    if (targets_) glDeleteFramebuffers(1, &targets_);
-    shapes_ = std::move(o.shapes_);
-    n_ = o.n_;
-    mode_ = o.mode_;
-    rho0_ = o.rho0_;
-    radiusCells_ = o.radiusCells_;
-    time_ = o.time_;
-    made_ = o.made_;
-    dirty_ = o.dirty_;
-    gradientOwed_ = o.gradientOwed_;
-    field_ = std::move(o.field_);
-    phi_ = std::move(o.phi_);
-    velocity_ = std::move(o.velocity_);
-    maskDistance_ = std::move(o.maskDistance_);
-    targets_ = std::exchange(o.targets_, 0);
-    maskGrid_ = std::move(o.maskGrid_);
-    shaders_ = std::move(o.shaders_);
-    fieldPass_ = std::move(o.fieldPass_);
-    gradientPass_ = std::move(o.gradientPass_);
-    smokePass_ = std::move(o.smokePass_);
-    liquidPass_ = std::move(o.liquidPass_);
-    outline_ = std::move(o.outline_);
-    push_ = std::move(o.push_);
-    pushFlagged_ = std::move(o.pushFlagged_);
-  }
-  return *this;
-}
-
-ObstacleField::~ObstacleField() {
-  if (targets_) glDeleteFramebuffers(1, &targets_);
 }
 
 // ---- the mask's distance: the jump flood ---------------------------------------------------------
@@ -219,7 +183,7 @@ void ObstacleField::makeField() {
   const float dx = 1.0f / float(n_);
   GlField& first = mode_ == GradientMode::FiniteDifference ? phi_ : field_;
   // The field pass renders into `first` and, when a shape moves, the velocity (two targets).
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_.id());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, first.texture(), 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, velocity_.texture(), 0);
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};

@@ -23,6 +23,7 @@
 
 #include "app/params.h"
 #include "gl/field.h"
+#include "gl/handle.h"
 #include "gl/particles.h"
 #include "gl/pass.h"
 #include "gl/shader.h"
@@ -42,9 +43,6 @@ class ObstacleField {
   // liquid's; the smoke passes 1 and its own values, and ignores it).
   ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<Shape> shapes, int n, GradientMode mode, float rho0,
                 float radiusCells);
-  ObstacleField(ObstacleField&&) noexcept;
-  ObstacleField& operator=(ObstacleField&&) noexcept;
-  ~ObstacleField();
 
   // Moves the shapes to time t (their paths and drags) and makes the field there: the
   // "obstacle field" (and "obstacle gradient") draws when anything moved since the last call,
@@ -103,7 +101,7 @@ class ObstacleField {
   // writes phi into phi_ and the gradient pass reads it.
   sf::gl::Field field_, phi_;
   sf::gl::Field velocity_, maskDistance_;
-  GLuint targets_ = 0;  // the field pass's framebuffer: the field and, when a shape moves, the velocity
+  sf::gl::Framebuffer targets_;  // the field pass's framebuffer: the field and, when a shape moves, the velocity
   Grid maskGrid_;
   sf::gl::ShaderLibrary shaders_;
   sf::gl::Program fieldPass_, gradientPass_, smokePass_, liquidPass_, outline_;

@@ -6,26 +6,25 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl/gl.h"
+#include "gl/handle.h"
 
 namespace sf::gl {
 
 class Canvas {
  public:
   Canvas(int width, int height, bool depth = false);
-  ~Canvas();
-  Canvas(const Canvas&) = delete;
-  Canvas& operator=(const Canvas&) = delete;
 
   void bind();  // as the draw framebuffer, viewport covering it, cleared to black (depth to 1)
   std::vector<std::uint8_t> read();  // rows bottom-up
   int width() const { return width_; }
   int height() const { return height_; }
-  GLuint framebuffer() const { return framebuffer_; }
+  GLuint framebuffer() const { return framebuffer_.id(); }
 
  private:
   int width_, height_;
-  GLuint texture_ = 0, depth_ = 0, framebuffer_ = 0;
+  Texture texture_;
+  Renderbuffer depth_;  // only with depth
+  Framebuffer framebuffer_;
 };
 
 }  // namespace sf::gl

@@ -94,7 +94,6 @@ Field::Field(const FieldSpec& spec) : spec_(spec) {
 }
 
 Field::~Field() {
-  if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
   if (texture_) {
     glDeleteTextures(1, &texture_);
     std::lock_guard<std::mutex> lock(registryMutex);
@@ -104,7 +103,6 @@ Field::~Field() {
 
 Field& Field::operator=(Field&& o) noexcept {
   if (this != &o) {
-    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
     std::lock_guard<std::mutex> lock(registryMutex);
     if (texture_) {
       glDeleteTextures(1, &texture_);
@@ -112,7 +110,7 @@ Field& Field::operator=(Field&& o) noexcept {
     }
     spec_ = o.spec_;
     texture_ = std::exchange(o.texture_, 0);
-    framebuffer_ = std::exchange(o.framebuffer_, 0);
+    framebuffer_ = std::move(o.framebuffer_);
     serial_ = std::exchange(o.serial_, 0);
     // The texture moved here keeps its place in the registry, now under this Field.
     if (texture_) std::replace(registry().begin(), registry().end(), static_cast<const Field*>(&o), static_cast<const Field*>(this));
@@ -187,13 +185,13 @@ void Field::bindImage(GLuint unit, GLenum access) const {
 
 GLuint Field::framebuffer() {
   if (!framebuffer_) {
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    framebuffer_ = Framebuffer::make();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, texture_, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("a field cannot be rendered into (framebuffer incomplete)");
   }
-  return framebuffer_;
+  return framebuffer_.id();
 }
 
 void Field::bindAsTarget() {

@@ -9,6 +9,7 @@
 
 #include "cpu/grid.h"
 #include "gl/gl.h"
+#include "gl/handle.h"
 
 namespace sf::gl {
 
@@ -82,7 +83,7 @@ class Field {
  private:
   FieldSpec spec_;
   GLuint texture_ = 0;
-  GLuint framebuffer_ = 0;
+  Framebuffer framebuffer_;  // made when first rendered into
   std::uint64_t serial_ = 0;  // in the registry while texture_ is not 0
 };
 

@@ -1,0 +1,67 @@
+// GL object handles (gl/handle.h): a moved-from handle holds 0, the object lives as long as the
+// handle that holds it, and a handle moved over deletes the object it held.
+#include <gtest/gtest.h>
+
+#include "gl/handle.h"
+#include "support/gl_environment.h"
+
+using namespace sf::gl;
+
+namespace {
+
+// A name from glGen* is an object only once bound; glIsFramebuffer says whether it still is one.
+bool isFramebuffer(GLuint id) { return glIsFramebuffer(id) == GL_TRUE; }
+GLuint bound(const Framebuffer& f) {
+  glBindFramebuffer(GL_FRAMEBUFFER, f.id());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return f.id();
+}
+
+}  // namespace
+
+TEST(Handle, AnEmptyOneHoldsNothing) {
+  const Framebuffer none;
+  EXPECT_EQ(none.id(), 0u);
+  EXPECT_FALSE(none);
+}
+
+TEST(Handle, AMoveHandsTheObjectOverAndLeavesZero) {
+  Framebuffer a = Framebuffer::make();
+  const GLuint id = bound(a);
+  ASSERT_NE(id, 0u);
+  Framebuffer b = std::move(a);
+  EXPECT_EQ(a.id(), 0u) << "the moved-from handle must hold nothing, or both would delete the object";
+  EXPECT_EQ(b.id(), id);
+  EXPECT_TRUE(isFramebuffer(id)) << "a move must not delete the object";
+}
+
+TEST(Handle, TheObjectIsDeletedWithItsHandle) {
+  GLuint id = 0;
+  {
+    const Framebuffer f = Framebuffer::make();
+    id = bound(f);
+    ASSERT_TRUE(isFramebuffer(id));
+  }
+  EXPECT_FALSE(isFramebuffer(id)) << "framebuffer " << id << " outlived its handle";
+}
+
+TEST(Handle, AHandleMovedOverDeletesWhatItHeld) {
+  Framebuffer kept = Framebuffer::make(), other = Framebuffer::make();
+  const GLuint old = bound(kept), taken = bound(other);
+  kept = std::move(other);
+  EXPECT_FALSE(isFramebuffer(old)) << "the object a handle held before a move into it must be deleted";
+  EXPECT_TRUE(isFramebuffer(taken));
+  EXPECT_EQ(kept.id(), taken);
+}
+
+TEST(Handle, BuffersAreDeletedWithTheirHandles) {
+  GLuint id = 0;
+  {
+    const Buffer b = Buffer::make();
+    glBindBuffer(GL_ARRAY_BUFFER, b.id());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    id = b.id();
+    ASSERT_TRUE(glIsBuffer(id));
+  }
+  EXPECT_FALSE(glIsBuffer(id)) << "buffer " << id << " outlived its handle";
+}
