@@ -22,13 +22,12 @@ with x_i the cell centres ((i + 1/2) dx, (j + 1/2) dx) and r, l in cells. Only t
 library (NumPy is not a dependency of the course). Exit code 0 when the program's fields match,
 1 when they do not (printing the worst cell), 2 when the dump cannot be read.
 """
-import json
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
-from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
+from npy_reader import BadDump, load_meta, load_npy  # noqa: E402  (the shared reader, tests/support/)
 
 
 def kernel(name, r, l):
@@ -80,10 +79,7 @@ def main(argv):
     dump = Path(argv[1])
     try:
         guard = float(argv[3])
-        try:
-            meta = json.loads((dump / "fields.json").read_text())
-        except (OSError, ValueError) as e:
-            raise BadDump(f"{dump / 'fields.json'}: {e}")
+        meta = load_meta(dump)
         params = meta["params"]
         dx = float(meta["dx"])
         l = float(param(params, "radius", "the splat radius"))

@@ -20,13 +20,12 @@ Exit code 0 when every dump's Z is within F Z_exp of the experiment, 1 when one 
 printed), 2 when a dump cannot be read or its T is outside the table.
 """
 import argparse
-import json
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
-from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
+from npy_reader import BadDump, load_meta, load_npy  # noqa: E402  (the shared reader, tests/support/)
 
 
 def read_martin_moyce(path):
@@ -85,10 +84,7 @@ def main():
     try:
         table = read_martin_moyce(args.table)
         for d in args.dumps:
-            try:
-                meta = json.loads((Path(d) / "fields.json").read_text())
-            except (OSError, ValueError) as e:
-                raise BadDump(f"{d}/fields.json: {e}")
+            meta = load_meta(d)
             t = float(meta["t"])
             g = float(meta["params"]["gravity"])
             shape, xs = load_npy(Path(d) / "particles_x.npy")

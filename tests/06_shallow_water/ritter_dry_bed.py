@@ -39,15 +39,13 @@ do not make a Ritter dam break inside the box at T (the rarefaction must not hav
 left wall, nor the front the right one), or the program or its dump fails.
 """
 import argparse
-import json
 import math
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
-from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
+from npy_reader import BadDump, load_npy, run_and_dump  # noqa: E402  (the shared reader, tests/support/)
 
 WET = 0.01  # the front: where the height falls to this share of h0
 
@@ -134,16 +132,8 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     scene, dump = work / "ritter.toml", work / "dump"
     scene.write_text(scene_text(args))
-    run = subprocess.run([args.program, "--headless", "--scene", str(scene), "--until", repr(args.t), "--dump", str(dump)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if run.returncode != 0:
-        print(f"ritter_dry_bed.py: {args.program} exited {run.returncode}:\n{run.stderr}", file=sys.stderr)
-        return 2
     try:
-        try:
-            meta = json.loads((dump / "fields.json").read_text())
-        except (OSError, ValueError) as e:
-            raise BadDump(f"{dump}/fields.json: {e}")
+        meta = run_and_dump([args.program, "--headless", "--scene", scene, "--until", repr(args.t)], dump)
         t = float(meta["t"])
         shape, values = load_npy(dump / "height.npy")
         profile = middle_profile(shape, values)

@@ -6,7 +6,7 @@
 
 It runs
 
-    BIN --headless --scene SCENE.toml --until T --dump DIR/dump [--set ...]
+    BIN --headless --scene SCENE.toml --until T [--set ...] --dump DIR/dump
 
 reads the particles' positions the program dumped (particles_x.npy, [N, 2] float32, domain
 units) and the time the run reached (fields.json's "t"), reads the scene's [[obstacle]] tables
@@ -39,15 +39,13 @@ Nothing here comes from the course's code but the program being checked: the .np
 tests/support/npy_reader.py (written from the format's description), the distances are above.
 """
 import argparse
-import json
 import math
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "support"))
-from npy_reader import BadDump, load_npy  # noqa: E402  (the shared reader, tests/support/)
+from npy_reader import BadDump, load_npy, run_and_dump  # noqa: E402  (the shared reader, tests/support/)
 
 try:
     import tomllib
@@ -191,19 +189,12 @@ def main():
     work = Path(args.work) if args.work else Path(tempfile.mkdtemp(prefix="no_particle_inside_"))
     work.mkdir(parents=True, exist_ok=True)
     dump = work / "dump"
-    command = [args.program, "--headless", "--scene", args.scene, "--dump", str(dump)]
+    command = [args.program, "--headless", "--scene", args.scene]
     command += ["--until", repr(args.until)] if args.until is not None else ["--steps", str(args.steps or 100)]
     for s in args.set:
         command += ["--set", s]
-    run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if run.returncode != 0:
-        print(f"no_particle_inside.py: {' '.join(command)} exited {run.returncode}:\n{run.stderr}", file=sys.stderr)
-        return 2
     try:
-        try:
-            meta = json.loads((dump / "fields.json").read_text())
-        except (OSError, ValueError) as e:
-            raise BadDump(f"{dump}/fields.json: {e}")
+        meta = run_and_dump(command, dump)
         t, dx = float(meta["t"]), float(meta["dx"])
         shape, xy = load_npy(dump / "particles_x.npy")
         if len(shape) != 2 or shape[1] != 2 or shape[0] == 0:
