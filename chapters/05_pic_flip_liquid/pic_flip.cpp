@@ -210,7 +210,8 @@ class PicFlip::Core final : public LiquidEffect {
     const float dx = float(s.dx()), cells = float(s.n_);
     // [listing pass-list]
     if (stage == Limits) {
-      // max|u| and max rho of the last splat: the advective and acoustic limits, and dt from them.
+      // max|u| and the liquid's largest density (acousticDensity) of the last splat: the
+      // advective and acoustic limits, and dt from them.
       passes.add("dt limits", [&s] {
         if (s.params_.choice("timestep") == "auto") s.measureLimits();
         s.stepDt_ = s.chooseDt();
@@ -405,14 +406,18 @@ Forces PicFlip::forces() const {
 void PicFlip::measureLimits() {
   const GridState g = splatter_.readGrid();
   maxSpeed_ = sf::cpu::maxSpeed(g.u, g.v);
-  Grid total = wallGrid_ ? Grid(g.density + *wallGrid_) : g.density;
-  if (extra_) total += extra_->downloadChannel(extraChannel_);  // what the forces see
-  maxDensity_ = total.maxCoeff();
+  if (extra_ && extraChanged_) {  // read back only after the effect redrew it, not every step
+    extraGrid_ = extra_->downloadChannel(extraChannel_);
+    extraChanged_ = false;
+    ++extraReads_;
+  }
+  maxDensity_ = acousticDensity(g.density, wallGrid_ ? *wallGrid_ : Grid(), extra_ ? extraGrid_ : Grid());
 }
 
 void PicFlip::setExtraDensity(const Field* field, int channel) {
   extra_ = field;
   extraChannel_ = channel;
+  extraChanged_ = true;
 }
 
 // The advective limit's speed: the grid's, or a faster boundary's (a moving obstacle).

@@ -5,8 +5,9 @@
 // pic_flip_cpu.h writes every pass out as its CPU twin.
 //
 // Passes, in order (only those the parameters and effects need are built):
-//   dt limits     reads the grid back (after the last step's splat): max|u| and max rho, the
-//                 advective and acoustic limits; sets the step's dt (timestep = auto)
+//   dt limits     reads the grid back (after the last step's splat): max|u| and the largest
+//                 density where the liquid is (acousticDensity), the advective and acoustic
+//                 limits; sets the step's dt (timestep = auto)
 //   splat <method>, normalise    chapter 04's Splatter on the particles (two entries, as in
 //                 chapter 04, so the panel shows each's cost): grid u^n
 //   forces        u^{n+1} = u^n + dt (-grad(P)/rho + g), P chapter 02's clamped equation of state of
@@ -162,8 +163,12 @@ class PicFlip final : public sf::app::Simulation {
   const sf::gl::ShaderLibrary& shaders() const { return shaders_; }
   sf::gl::PingPong& velocityNew() { return velocityNew_; }  // u^{n+1}, after the forces and walls
   // A density the forces add to rho + rho_walls (channel `channel` of `field`, n x n; its
-  // gradient by the forces' centred differences), and the dt limits' max density; nullptr: none.
+  // gradient by the forces' centred differences), and the dt limits' (acousticDensity); nullptr:
+  // none. The dt limits read it back once, then again only after extraDensityChanged: the
+  // effect that draws it says when it did.
   void setExtraDensity(const sf::gl::Field* field, int channel);
+  void extraDensityChanged() { extraChanged_ = true; }
+  long extraDensityReads() const { return extraReads_; }  // read-backs so far (tests)
   // The fastest boundary (domain/s): the advective limit takes max(max|u|, speed).
   void setBoundarySpeed(double speed) { boundarySpeed_ = speed; }
 
@@ -174,7 +179,7 @@ class PicFlip final : public sf::app::Simulation {
   class ProjectionEffect;
   class EmitterEffect;
   void buildPasses();       // from the effects and the splat method; again when the method changes
-  void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls)
+  void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls, the extra density)
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
   double limitSpeed() const;  // the advective limit's speed: max(max|u|, the boundary speed)
   void drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
@@ -195,7 +200,7 @@ class PicFlip final : public sf::app::Simulation {
   long fullAtStep_ = -1;
   double fullAtTime_ = 0;
   float rho0_ = 1;
-  double maxSpeed_ = 0, maxDensity_ = 0;  // of the splat's grid, for dt = auto
+  double maxSpeed_ = 0, maxDensity_ = 0;  // of the splat's grid (maxDensity_: acousticDensity), for dt = auto
   std::string notice_;                    // a live method switch that was refused, for status()
   sf::gl::ParticleSet particles_;
   splatting::Splatter splatter_;
@@ -203,6 +208,9 @@ class PicFlip final : public sf::app::Simulation {
   const sf::gl::Field* walls_ = nullptr;  // the wall_density effect's field, when it runs
   const sf::gl::Field* extra_ = nullptr;  // setExtraDensity's field, and its channel
   int extraChannel_ = 0;
+  Grid extraGrid_;                        // its values as last read back
+  bool extraChanged_ = false;             // redrawn since
+  long extraReads_ = 0;
   double boundarySpeed_ = 0;              // setBoundarySpeed's
   std::vector<sf::gl::ParticleQuantity> attributes_;  // the particle set's, from the effects
   const Grid* wallGrid_ = nullptr;        // and its values on the CPU (what was uploaded)

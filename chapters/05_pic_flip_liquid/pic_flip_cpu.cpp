@@ -248,6 +248,13 @@ double soundSpeed(const Forces& forces, double rho) {
   return density_pressure::soundSpeedAt(eosOf(forces), rho);
 }
 
+double acousticDensity(const Grid& density, const Grid& walls, const Grid& extra) {
+  Grid total = density;
+  if (walls.size()) total += walls;
+  if (extra.size()) total += extra;
+  return density.size() ? double((density > 0).select(total, 0.0f).maxCoeff()) : 0.0;
+}
+
 // ---- measures ---------------------------------------------------------------------------------
 
 double particleKineticEnergy(const Points& velocities, float mass) {

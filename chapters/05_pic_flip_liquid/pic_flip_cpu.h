@@ -147,6 +147,13 @@ StepResult step(Points& positions, Points& velocities, const Grid& wallDensity, 
 // acoustic limit dx/c (c = soundSpeed below at the densest cell) and advective limit dx/max|u|.
 // paper: c = sqrt(k rho); eos: chapter 02's soundSpeedAt.
 double soundSpeed(const Forces& forces, double rho);
+// The density that c is taken at: the largest rho + rho_walls + rho_extra (chapter 07's
+// rho_obstacle) over the cells the liquid's splat reaches (rho > 0), the only cells whose
+// pressure moves liquid. Over the whole grid it would see rho_obstacle deep inside an obstacle,
+// where it grows without bound and no liquid goes, and dt would shrink with the obstacle's
+// depth; where the liquid reaches (a splat radius into it) rho_obstacle is at most rho0.
+// walls, extra: empty grids for none. 0 with no liquid.
+double acousticDensity(const Grid& density, const Grid& walls, const Grid& extra);
 
 // ---- what the tests and the book measure ----------------------------------------------------
 

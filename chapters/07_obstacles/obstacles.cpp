@@ -150,7 +150,7 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
   void addPasses(int stage, sf::gl::PassList& passes) override {
     if (stage == pic_flip::Limits) {  // after "dt limits": the step's dt is known
       passes.add("obstacle field", [this] {
-        field_.updateField(sim_.time() + sim_.dt());
+        if (field_.updateField(sim_.time() + sim_.dt())) sim_.extraDensityChanged();  // the next dt reads it back
         sim_.setBoundarySpeed(field_.fastestSpeed());  // for the next step's dt
       });
       addGradientPass(field_, sim_.params(), passes);

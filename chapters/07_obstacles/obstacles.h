@@ -17,7 +17,8 @@
 // Liquid (pic_flip::PicFlip with the effect "obstacles"): the seeded particles inside an obstacle
 // are removed; rho_obstacle joins rho + rho_walls in chapter 05's forces (its centred
 // differences: -k grad(rho + rho_obstacle), or the eos form of it); the obstacles' speed joins
-// the advective dt limit. Passes:
+// the advective dt limit; the acoustic one sees rho_obstacle only where the liquid reaches
+// (pic_flip_cpu.h's acousticDensity), read back only when the field was redrawn. Passes:
 //   Limits      "obstacle field" (and "obstacle gradient"), after "dt limits": the shapes at t + dt
 //   Boundaries  "obstacle boundary" on u^{n+1}, after chapter 02's walls
 //   Correction  "push out": the particles that the move left inside are put back on the

@@ -352,6 +352,17 @@ TEST(Forces, WallDensityAndSoundSpeedInBothForms) {
   EXPECT_NEAR(soundSpeed(eos, 3.0), 1.5 * std::sqrt(300.0), 1e-9);
 }
 
+TEST(Twin, AcousticDensityCountsOnlyTheCellsTheLiquidReaches) {
+  Grid rho = Grid::Zero(4, 4), walls = Grid::Constant(4, 4, 0.25f), extra = Grid::Zero(4, 4);
+  rho(1, 1) = 1.0f;
+  rho(1, 2) = 0.5f;
+  extra(1, 2) = 0.75f;  // where the liquid is: counted
+  extra(3, 3) = 9.0f;   // deep in an obstacle, no liquid: not
+  EXPECT_FLOAT_EQ(float(acousticDensity(rho, walls, extra)), 1.5f) << "0.5 + 0.25 + 0.75 at (1, 2)";
+  EXPECT_FLOAT_EQ(float(acousticDensity(rho, Grid(), Grid())), 1.0f) << "no walls, no extra";
+  EXPECT_EQ(acousticDensity(Grid::Zero(4, 4), walls, extra), 0.0) << "no liquid: nothing";
+}
+
 // ---- the rest density -------------------------------------------------------------------------
 
 TEST(RestDensity, TheMeanOverTheCellsInsideTheLiquid) {

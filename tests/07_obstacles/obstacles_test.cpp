@@ -376,6 +376,52 @@ TEST(ObstacleEffect, AFastObstacleBoundsTheTimeStep) {
   }
 }
 
+// A pool against a wall of obstacle at x = 0.6 reaching `right` (past the domain's edge), far
+// taller than the domain: the deeper wall has the same surface and band, only its inside differs.
+std::string wallScene(const std::string& name, double right) {
+  const double width = right - 0.6;
+  return sceneFile(name, "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.3\ny = 0.2\nwidth = 0.6\nheight = 0.4\n"
+                         "[[obstacle]]\nkind = \"box\"\nx = " + std::to_string(0.6 + width / 2) + "\ny = 0.5\nhalf_width = " +
+                             std::to_string(width / 2) + "\nhalf_height = 1.5\n");
+}
+
+TEST(ObstacleEffect, TheLiquidsDtDoesNotDependOnHowDeepAStaticObstacleIs) {
+  // rho_obstacle grows with the depth: 0.2 deep (the wall to x = 1.0) it is about 1.6 rho0, 0.4 deep
+  // (to x = 1.4) about 2.6 rho0. The acoustic limit sees only the cells the liquid reaches, where
+  // both walls are alike, so both runs take the same steps. pressure = paper: c = sqrt(k rho)
+  // depends on the density (eos with gamma = 1 does not).
+  const std::vector<std::string> sets = {"resolution=32", "pressure=paper"};
+  ChapterRun shallowRun(Fluid::Liquid, wallScene("wall_shallow.toml", 1.0), sets);
+  ChapterRun deepRun(Fluid::Liquid, wallScene("wall_deep.toml", 1.4), sets);
+  auto shallow = shallowRun.make();
+  auto deep = deepRun.make();
+  const float shallowPhi = gridOf(*named(shallow->fields(), "obstacle_sdf")).minCoeff();
+  const float deepPhi = gridOf(*named(deep->fields(), "obstacle_sdf")).minCoeff();
+  ASSERT_LT(deepPhi, shallowPhi - 0.1f) << "the deep wall must reach deeper than the shallow one, or the test shows nothing";
+  for (int k = 0; k < 5; ++k) {
+    shallow->step();
+    deep->step();
+    // Alike to float rounding: the two boxes' faces come from different centres and half-widths
+    // (4.5e-8 of dt seen); over the whole grid the deep wall's 2.6 rho0 would make it some 10 % shorter.
+    EXPECT_NEAR(deep->dt(), shallow->dt(), 1e-6 * shallow->dt()) << "step " << k + 1 << ": dt follows the obstacle's inside";
+  }
+}
+
+TEST(ObstacleEffect, TheLiquidReadsRhoObstacleBackOnlyAfterARedraw) {
+  // Static: read once, when the solver is built; the field is never drawn again. Moving (a circle
+  // on a path): drawn every step, read back by the next step's dt limits.
+  ChapterRun still(Fluid::Liquid, wallScene("wall_still.toml", 1.0), {"resolution=32"});
+  ChapterRun moving(Fluid::Liquid, circleScene("liquid", "path = \"circular\"\npath_radius = 0.05\nperiod = 0.5\n"), {"resolution=32"});
+  auto stillSim = still.make();
+  auto movingSim = moving.make();
+  auto* a = dynamic_cast<pic_flip::PicFlip*>(stillSim.get());
+  auto* b = dynamic_cast<pic_flip::PicFlip*>(movingSim.get());
+  ASSERT_TRUE(a && b);
+  for (int k = 0; k < 5; ++k) a->step(), b->step();
+  EXPECT_EQ(a->extraDensityReads(), 1) << "a static obstacle's density read back on steps where nothing was redrawn";
+  EXPECT_EQ(b->extraDensityReads(), 5) << "a moving obstacle's density: once when built, then after each of the first 4 steps' redraws";
+}
+
 TEST(ObstacleEffect, TheMouseDragsAnObstacleInsteadOfPaintingUnderIt) {
   {  // smoke: a stroke on the circle moves it and paints no smoke; one away paints smoke
     ChapterRun run(Fluid::Smoke, circleScene("smoke", "drag = true\n"),
