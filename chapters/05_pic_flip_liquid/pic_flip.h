@@ -77,6 +77,7 @@ std::vector<sf::app::EffectSpec> effects();
 
 // The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
 enum Stage : int {
+  Prepare,     // what the dt limits read, made before them (chapter 07's mask distance, on the first step)
   Limits,      // dt limits
   Splat,       // splat <method>, normalise
   ForceStage,  // forces, walls

@@ -64,8 +64,13 @@ ObstacleField::ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<S
   liquidPass_ = Program::fullscreen(shaders_, "07_obstacles/liquid_boundary.frag", defines);
   outline_ = Program::fullscreen(shaders_, "07_obstacles/outline.frag");
   targets_ = sf::gl::Framebuffer::make();
-  const bool hasMask = std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
-  if (hasMask) runJumpFlood(shaders_);
+  if (hasMask()) {  // its distance texture now, its jump flood in the pass "mask distance"
+    const Shape& mask = *std::find_if(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
+    if (mask.mask.rows() != n_ || mask.mask.cols() != n_)
+      throw std::invalid_argument("ObstacleField: the mask must be sampled on the field's n x n cells");
+    maskDistance_ = GlField(spec(n_, 1, "mask distance"));
+    maskOwed_ = true;
+  }
   sf::gl::checkError("ObstacleField");
 }
 
@@ -73,17 +78,16 @@ ObstacleField::ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<S
 
 // [listing jump-flood]
 // Seeds from the mask, a round for each step of jumpFloodSteps (the twin's), then phi from the
-// seeds found.
-void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
+// seeds found. Once: a mask does not change, so the pass finds nothing owed after its first run.
+bool ObstacleField::updateMaskDistance() {
+  if (!maskOwed_) return false;
   const Shape& mask = *std::find_if(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
-  if (mask.mask.rows() != n_ || mask.mask.cols() != n_)
-    throw std::invalid_argument("ObstacleField: the mask must be sampled on the field's n x n cells");
   GlField solid(spec(n_, 1, "mask"));
   solid.upload(mask.mask);
   sf::gl::PingPong seeds(spec(n_, 4, "jump flood seeds"));  // (nearest solid seed, nearest fluid seed)
-  Program init = Program::fullscreen(shaders, "07_obstacles/jump_flood_init.frag");
-  Program round = Program::fullscreen(shaders, "07_obstacles/jump_flood.frag");
-  Program finish = Program::fullscreen(shaders, "07_obstacles/jump_flood_finish.frag");
+  Program init = Program::fullscreen(shaders_, "07_obstacles/jump_flood_init.frag");
+  Program round = Program::fullscreen(shaders_, "07_obstacles/jump_flood.frag");
+  Program finish = Program::fullscreen(shaders_, "07_obstacles/jump_flood_finish.frag");
   init.use();
   init.texture("u_mask", 0, solid.texture());
   sf::gl::drawFullscreen(seeds.write());
@@ -95,7 +99,6 @@ void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
     sf::gl::drawFullscreen(seeds.write());
     seeds.swap();
   }
-  maskDistance_ = GlField(spec(n_, 1, "mask distance"));
   finish.use();
   finish.texture("u_seeds", 0, seeds.read().texture());
   finish.texture("u_mask", 1, solid.texture());
@@ -105,6 +108,9 @@ void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
   // The shapes the CPU twins are given carry the GPU's distance, so that they see the same mask.
   for (Shape& s : shapes_)
     if (s.kind == Kind::Mask) s.maskDistance = maskGrid_;
+  maskOwed_ = false;
+  sf::gl::checkError("ObstacleField::updateMaskDistance");
+  return true;
 }
 // [/listing]
 
@@ -154,6 +160,10 @@ void ObstacleField::bindShapes(const Program& p) const {
   p.texture("u_maskDistance", 7, maskDistance_.texture() ? maskDistance_.texture() : field_.texture());
 }
 
+bool ObstacleField::hasMask() const {
+  return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
+}
+
 bool ObstacleField::moves() const {
   return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None || s.drag; });
 }
@@ -161,6 +171,7 @@ bool ObstacleField::moves() const {
 bool ObstacleField::updateField(double t) {
   const bool pathMoved = t != time_ && std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None; });
   time_ = t;
+  if (maskOwed_) throw std::logic_error("ObstacleField::updateField: the mask's distance first (updateMaskDistance)");
   if (made_ && !dirty_ && !pathMoved) return false;
   makeField();
   made_ = true;
@@ -292,6 +303,7 @@ void ObstacleField::pushOut(sf::gl::ParticleSet& particles) {
 // ---- the picture ---------------------------------------------------------------------------------
 
 void ObstacleField::drawOutline() {
+  if (!made_) return;  // nothing to outline before the field is first made
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   outline_.use();

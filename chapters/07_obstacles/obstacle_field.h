@@ -9,8 +9,8 @@
 // "obstacle velocity" (RG): the obstacle's velocity at each cell, allocated only when a shape
 // moves (a path or drag); without it the passes read zero.
 // Passes (the solvers add them through the methods below, under these names):
-//   "mask distance"      once, when built, only with a mask: the jump flood (log2 n draws) into
-//                        the masks' distance texture ("mask distance", R)
+//   "mask distance"      only with a mask: the jump flood (log2 n draws) into the masks' distance
+//                        texture ("mask distance", R), on the first step; nothing after
 //   "obstacle field"     the field at time t: every step when a shape moves, else once
 //   "obstacle gradient"  gradient = fd only: centred differences of phi
 //   "obstacle boundary"  smoke: chapter 03's state (u, v, rho, 0); liquid: u^{n+1} (RG)
@@ -38,22 +38,27 @@ void declareObstacleParameters(sf::app::Registry& params);
 
 class ObstacleField {
  public:
-  // Builds the field's textures and programs for `shapes` (readObstacles) on n x n cells. The
-  // masks' distance is the jump flood's, run here. rho0 and radiusCells feed rho_obstacle (the
-  // liquid's; the smoke passes 1 and its own values, and ignores it).
+  // Builds the field's textures and programs for `shapes` (readObstacles) on n x n cells; draws
+  // nothing. rho0 and radiusCells feed rho_obstacle (the liquid's; the smoke passes 1 and its
+  // own values, and ignores it).
   ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<Shape> shapes, int n, GradientMode mode, float rho0,
                 float radiusCells);
 
   // Moves the shapes to time t (their paths and drags) and makes the field there: the
-  // "obstacle field" (and "obstacle gradient") draws when anything moved since the last call,
-  // nothing otherwise.
-  void update(double t) {
-    updateField(t);
+  // "mask distance" when still owed, the "obstacle field" (and "obstacle gradient") when
+  // anything moved since the last call, nothing otherwise. True when the field was drawn.
+  bool update(double t) {
+    updateMaskDistance();
+    const bool drawn = updateField(t);
     updateGradient();
+    return drawn;
   }
-  // The same in two steps, so that a solver's pass list times each as its own pass: updateField
-  // is "obstacle field" (it says whether it drew), updateGradient "obstacle gradient" (fd only;
-  // it draws when the last updateField did).
+  // The same in steps, so that a solver's pass list times each as its own pass:
+  // updateMaskDistance is "mask distance" (the jump flood when the mask's distance is owed: the
+  // first time only; true when it ran), updateField "obstacle field" (it says whether it drew;
+  // std::logic_error while the mask's distance is owed), updateGradient "obstacle gradient" (fd
+  // only; it draws when the last updateField did).
+  bool updateMaskDistance();
   bool updateField(double t);
   void updateGradient();
   // The mouse (obstacles.h routes the window's brush here): the draggable shape nearest to (x, y)
@@ -70,7 +75,8 @@ class ObstacleField {
   // particle moved this step, else 0).
   void pushOut(sf::gl::ParticleSet& particles);
 
-  // Draws the obstacles' outline (phi = 0) and a grey fill over the bound framebuffer, blended.
+  // Draws the obstacles' outline (phi = 0) and a grey fill over the bound framebuffer, blended
+  // (nothing before the field is first made).
   void drawOutline();
 
   const sf::gl::Field& field() const;       // "obstacle" as last made
@@ -78,16 +84,16 @@ class ObstacleField {
   const std::vector<Shape>& shapes() const { return shapes_; }
   double time() const { return time_; }
   bool moves() const;                       // a shape has a path or drag
+  bool hasMask() const;                     // a shape is a mask: the pass "mask distance" is needed
   float fastestSpeed() const;               // the largest obstacle speed now (for dt), domain/s
   Field download() const;                   // the field as the CPU twin's struct (tests, --dump)
-  const Grid& maskDistance() const;         // the jump flood's phi of the masks (empty without one)
+  const Grid& maskDistance() const;         // the jump flood's phi of the masks (empty without one, or before it ran)
   std::vector<sf::gl::Program*> programs(); // for hot reload
   size_t textureBytes() const;
 
  private:
   void bindShapes(const sf::gl::Program& p) const;  // the shapes' uniforms at time_
   void makeField();                                 // "obstacle field"
-  void runJumpFlood(const sf::gl::ShaderLibrary& shaders);
   const sf::gl::Program& pushProgram(bool withPushed);
   std::vector<Shape> shapes_;
   int n_;
@@ -95,6 +101,7 @@ class ObstacleField {
   float rho0_, radiusCells_;
   double time_ = -1;
   bool made_ = false;
+  bool maskOwed_ = false;      // a mask whose jump flood has not run yet
   bool gradientOwed_ = false;  // fd: updateField drew phi, updateGradient has not yet differenced it
   bool dirty_ = false;  // a drag or its end changed a shape since the field was made
   // The field always ends in field_ (a solver may keep a pointer to it); with fd the field pass

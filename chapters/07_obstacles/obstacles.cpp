@@ -46,12 +46,16 @@ std::vector<Shape> shapesOf(const sf::app::Setup& s) {
   return shapes;
 }
 
-// The dumps both fluids add: phi and its gradient at the cell centres, [y, x].
-void obstacleFields(const ObstacleField& field, std::vector<sf::cpu::NamedArray>& out) {
+// The dumps both fluids add: phi and its gradient at the cell centres, [y, x], at time t (the
+// solver's now). A dump before the first step makes the field here (its passes have not run);
+// true when that drew it.
+bool obstacleFields(ObstacleField& field, double t, std::vector<sf::cpu::NamedArray>& out) {
+  const bool drawn = field.update(t);
   const Field f = field.download();
   out.push_back(sf::cpu::NamedArray::fromGrid("obstacle_sdf", f.phi));
   out.push_back(sf::cpu::NamedArray::fromGrid("obstacle_grad_x", f.gradX));
   out.push_back(sf::cpu::NamedArray::fromGrid("obstacle_grad_y", f.gradY));
+  return drawn;
 }
 
 // With obstacle_gradient = fd, the differences of the phi "obstacle field" drew (when it drew).
@@ -81,12 +85,12 @@ class SmokeObstacles final : public one_pass_smoke::GasEffect {
   SmokeObstacles(one_pass_smoke::Host& host, std::vector<Shape> shapes)
       : host_(host),
         rho0_(host.params().f("rho0")),
-        field_(host.shaders(), std::move(shapes), host.cells(), gradientOf(host.params()), rho0_, 1.0f) {
-    field_.update(0);  // the field exists before the first step (dumps at step 0)
-  }
+        field_(host.shaders(), std::move(shapes), host.cells(), gradientOf(host.params()), rho0_, 1.0f) {}
+  // Nothing is drawn before the first step: its Sources make the field before the one pass reads it.
 
   void addPasses(int stage, sf::gl::PassList& passes) override {
     if (stage == one_pass_smoke::Sources) {
+      if (field_.hasMask()) passes.add("mask distance", [this] { field_.updateMaskDistance(); });  // the first step only
       passes.add("obstacle field", [this] { field_.updateField(host_.time() + host_.dt()); });
       addGradientPass(field_, host_.params(), passes);
     }
@@ -98,7 +102,7 @@ class SmokeObstacles final : public one_pass_smoke::GasEffect {
   }
   bool paint(const sf::app::Brush& b) override { return dragObstacle(field_, b, host_.params(), host_.dt()); }
   std::vector<sf::gl::Program*> programs() override { return field_.programs(); }
-  void fields(std::vector<sf::cpu::NamedArray>& out) override { obstacleFields(field_, out); }
+  void fields(std::vector<sf::cpu::NamedArray>& out) override { obstacleFields(field_, host_.time(), out); }
   void diagnose(sf::cpu::Diagnostics& d) override {
     d.extra.emplace_back("obstacle_speed", double(field_.fastestSpeed()));
     if (sf::gl::PingPong* smoke = host_.scalar("smoke")) d.extra.emplace_back("smoke_inside", smokeInside(*smoke));
@@ -138,7 +142,9 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
       : sim_(sim),
         field_(sim.shaders(), std::move(shapes), sim.width(), gradientOf(sim.params()), sim.restDensity(),
                sim.params().f("radius")) {
-    field_.update(0);
+    // The first step's dt reads rho_obstacle at t = 0: made now, or with a mask by the pass
+    // "mask distance" before the dt limits.
+    if (!field_.hasMask()) field_.update(0);
     sim.setExtraDensity(&field_.field(), 3);  // (phi, grad, rho_obstacle): channel 3
     sim.setBoundarySpeed(field_.fastestSpeed());
   }
@@ -148,6 +154,10 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
   }
 
   void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage == pic_flip::Prepare && field_.hasMask())  // the first step only: the flood, and the field at t with it
+      passes.add("mask distance", [this] {
+        if (field_.updateMaskDistance() && field_.update(sim_.time())) sim_.extraDensityChanged();
+      });
     if (stage == pic_flip::Limits) {  // after "dt limits": the step's dt is known
       passes.add("obstacle field", [this] {
         if (field_.updateField(sim_.time() + sim_.dt())) sim_.extraDensityChanged();  // the next dt reads it back
@@ -165,7 +175,9 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
   }
   bool paint(const sf::app::Brush& b) override { return dragObstacle(field_, b, sim_.params(), sim_.dt()); }
   std::vector<sf::gl::Program*> programs() override { return field_.programs(); }
-  void fields(std::vector<sf::cpu::NamedArray>& out) override { obstacleFields(field_, out); }
+  void fields(std::vector<sf::cpu::NamedArray>& out) override {
+    if (obstacleFields(field_, sim_.time(), out)) sim_.extraDensityChanged();
+  }
   void diagnose(sf::cpu::Diagnostics& d) override {
     sf::gl::ParticleSet& particles = sim_.particles();
     const Points pushed = particles.download(particles.quantity("pushed"));

@@ -10,8 +10,9 @@
 //
 // Smoke (one_pass_smoke::OnePassSmoke with the effect "obstacles"; solver = one-pass only, other
 // solvers are refused with exit 2). Passes it adds:
-//   Sources     "obstacle field" (and "obstacle gradient" with obstacle_gradient = fd): the shapes
-//               at time t + dt, drawn when something moved
+//   Sources     "mask distance" (only with a mask: its jump flood, on the first step), "obstacle
+//               field" (and "obstacle gradient" with obstacle_gradient = fd): the shapes at time
+//               t + dt, drawn when something moved
 //   Boundaries  "obstacle boundary": inside, (u_o, rho0): the paper's re-injection of the density
 //               numerical diffusion loses; in the band, (u - u_o) . n = 0
 // Liquid (pic_flip::PicFlip with the effect "obstacles"): the seeded particles inside an obstacle
@@ -19,6 +20,8 @@
 // differences: -k grad(rho + rho_obstacle), or the eos form of it); the obstacles' speed joins
 // the advective dt limit; the acoustic one sees rho_obstacle only where the liquid reaches
 // (pic_flip_cpu.h's acousticDensity), read back only when the field was redrawn. Passes:
+//   Prepare     "mask distance" (only with a mask): its jump flood and the field at t, on the
+//               first step, before "dt limits" (which reads rho_obstacle)
 //   Limits      "obstacle field" (and "obstacle gradient"), after "dt limits": the shapes at t + dt
 //   Boundaries  "obstacle boundary" on u^{n+1}, after chapter 02's walls
 //   Correction  "push out": the particles that the move left inside are put back on the

@@ -223,6 +223,13 @@ TEST(FieldJumpFlood, EqualsTheTwinsFlood) {
   for (int n : {48, 64}) {  // 48: steps 24, 12, 6, 3, 1
     const Shape m = mask(n);
     ObstacleField field(shaders(), {m}, n, GradientMode::Analytic, kRho0, kRadiusCells);
+    EXPECT_EQ(field.maskDistance().size(), 0) << "built, the field has not flooded yet: that is the pass \"mask distance\"";
+    const long before = sf::gl::drawCount();
+    ASSERT_TRUE(field.updateMaskDistance()) << "the first call floods";
+    EXPECT_EQ(sf::gl::drawCount() - before, long(jumpFloodSteps(n).size()) + 2) << "seeds, a draw a round, phi";
+    const long after = sf::gl::drawCount();
+    EXPECT_FALSE(field.updateMaskDistance()) << "the mask has not changed: nothing owed";
+    EXPECT_EQ(sf::gl::drawCount(), after) << "a second call drew";
     const Grid cpu = jumpFloodDistance(m.mask);
     ASSERT_EQ(field.maskDistance().rows(), n);
     EXPECT_LE((field.maskDistance() - cpu).abs().maxCoeff(), 1e-6f) << n;
@@ -235,6 +242,7 @@ TEST(FieldJumpFlood, EqualsTheTwinsFlood) {
   Shape empty = mask(32);
   empty.mask.setZero();
   ObstacleField field(shaders(), {empty, circle(0.5f, 0.5f, 0.1f)}, 32, GradientMode::Analytic, kRho0, kRadiusCells);
+  field.update(0);  // the flood, then the field
   EXPECT_EQ((field.maskDistance() - jumpFloodDistance(empty.mask)).abs().maxCoeff(), 0);
 }
 

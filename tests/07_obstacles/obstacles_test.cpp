@@ -189,6 +189,74 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
   }
 }
 
+// A liquid pool 0.5 deep round mask.png's letters (the mask scene's picture).
+std::string liquidMaskScene() {
+  const std::string png = (sf::sourceRoot() / "chapters/07_obstacles/scenes/mask.png").string();
+  return sceneFile("liquid_mask.toml", "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.25\nwidth = 1.0\nheight = 0.5\n"
+                                       "[[obstacle]]\nkind = \"mask\"\nimage = \"" + png + "\"\n");
+}
+
+const sf::gl::Pass* passNamed(sf::app::Simulation& sim, const std::string& name) {
+  for (const auto& p : sim.passes().passes())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+TEST(ObstacleEffect, TheMasksJumpFloodIsAPassThatWorksOnTheFirstStepOnly) {
+  struct Case {
+    Fluid fluid;
+    std::string file;
+    std::vector<std::string> sets;
+    const char* before;  // the pass it must come before
+  };
+  const std::vector<Case> cases = {{Fluid::Smoke, scene("mask.toml"), {"resolution=64", "smoke_resolution=64"}, "obstacle field"},
+                                   {Fluid::Liquid, liquidMaskScene(), {"resolution=64"}, "dt limits"}};
+  for (const Case& c : cases) {
+    ChapterRun run(c.fluid, c.file, c.sets);
+    auto sim = run.make();
+    const auto names = sim->passes().names();
+    const auto flood = std::find(names.begin(), names.end(), "mask distance");
+    ASSERT_NE(flood, names.end()) << c.file << ": no pass \"mask distance\" in the list (so not in --describe or the timings)";
+    EXPECT_LT(flood, std::find(names.begin(), names.end(), c.before)) << c.file;
+    // Its work: the flood's draws (and the liquid's field at t) the first time, none after.
+    const sf::gl::Pass& pass = *passNamed(*sim, "mask distance");
+    long before = sf::gl::drawCount();
+    sim->step();
+    long stepDraws = sf::gl::drawCount() - before;
+    before = sf::gl::drawCount();
+    pass.run();
+    EXPECT_EQ(sf::gl::drawCount() - before, 0) << c.file << ": the flood ran again after the first step";
+    before = sf::gl::drawCount();
+    sim->step();
+    EXPECT_GE(stepDraws - (sf::gl::drawCount() - before), 8) << c.file << ": the first step must hold the flood's 8 or more draws (64^2), the second none";
+    // The obstacle the flood found: the dumps see the letters (phi < 0 somewhere).
+    EXPECT_LT(gridOf(*named(sim->fields(), "obstacle_sdf")).minCoeff(), 0.0f) << c.file;
+  }
+  // A dump before the first step still has the mask's distance: made for it.
+  ChapterRun run(Fluid::Smoke, scene("mask.toml"), {"resolution=64", "smoke_resolution=64"});
+  auto sim = run.make();
+  EXPECT_LT(gridOf(*named(sim->fields(), "obstacle_sdf")).minCoeff(), 0.0f) << "a dump at step 0";
+}
+
+TEST(ObstacleEffect, WithAMaskTheLiquidsFirstDtSeesRhoObstacle) {
+  // The pool touches the letters: rho_obstacle in their band makes the liquid there denser than
+  // anywhere without them, so the first step's dt (pressure = paper: c = sqrt(k rho)) is shorter
+  // than with the effect off, as the later steps' are.
+  const std::vector<std::string> sets = {"resolution=64", "pressure=paper"};
+  ChapterRun with(Fluid::Liquid, liquidMaskScene(), sets);
+  std::vector<std::string> off = sets;
+  off.push_back("obstacles=false");
+  ChapterRun without(Fluid::Liquid, liquidMaskScene(), off);
+  auto a = with.make();
+  auto b = without.make();
+  a->step();
+  b->step();
+  EXPECT_LT(a->dt(), 0.97 * b->dt()) << "the first step's dt did not see the mask's rho_obstacle";
+  const double first = a->dt();
+  a->step();
+  EXPECT_NEAR(a->dt(), first, 0.02 * first) << "the second step's dt, which does see it";
+}
+
 // ---- whole steps against the CPU ------------------------------------------------------------------
 
 TEST(ObstacleEffect, SmokeStepsAreTheOnePassThenTheBoundary) {
