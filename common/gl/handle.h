@@ -60,9 +60,20 @@ struct TextureKind {
   static void remove(GLuint id) { glDeleteTextures(1, &id); }
 };
 
+struct VertexArrayKind {
+  static void make(GLuint& id) { glGenVertexArrays(1, &id); }
+  static void remove(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
+struct TransformFeedbackKind {
+  static void make(GLuint& id) { glGenTransformFeedbacks(1, &id); }
+  static void remove(GLuint id) { glDeleteTransformFeedbacks(1, &id); }
+};
+
 using Framebuffer = Handle<FramebufferKind>;
 using Buffer = Handle<BufferKind>;
 using Renderbuffer = Handle<RenderbufferKind>;
 using Texture = Handle<TextureKind>;
+using VertexArray = Handle<VertexArrayKind>;
+using TransformFeedback = Handle<TransformFeedbackKind>;
 
 }  // namespace sf::gl

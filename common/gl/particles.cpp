@@ -1,7 +1,6 @@
 #include "gl/particles.h"
 
 #include <stdexcept>
-#include <utility>
 
 #include "gl/context.h"
 
@@ -14,12 +13,11 @@ ParticleSet::ParticleSet(const ParticleSpec& spec) : spec_(spec) {
     if (a.components < 1 || a.components > 4 || a.name.empty() || a.name == "position" || a.name == "velocity")
       throw std::invalid_argument("particle attribute '" + a.name + "': a new name and 1 to 4 components");
   for (Side& side : sides_) {
-    side.buffers.resize(size_t(quantityCount()));
-    glGenBuffers(GLsizei(side.buffers.size()), side.buffers.data());
-    glGenVertexArrays(1, &side.vertexArray);
-    glBindVertexArray(side.vertexArray);
+    for (int q = 0; q < quantityCount(); ++q) side.buffers.push_back(Buffer::make());
+    side.vertexArray = VertexArray::make();
+    glBindVertexArray(side.vertexArray.id());
     for (int q = 0; q < quantityCount(); ++q) {
-      glBindBuffer(GL_ARRAY_BUFFER, side.buffers[size_t(q)]);
+      glBindBuffer(GL_ARRAY_BUFFER, side.buffers[size_t(q)].id());
       // Zero-filled, so that a quantity never uploaded reads as zero rather than as garbage.
       const std::vector<float> zeros(spec.capacity * size_t(components(q)), 0.0f);
       glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(zeros.size() * sizeof(float)), zeros.data(), GL_DYNAMIC_DRAW);
@@ -29,46 +27,18 @@ ParticleSet::ParticleSet(const ParticleSpec& spec) : spec_(spec) {
   }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glGenTransformFeedbacks(1, &feedback_);
+  feedback_ = TransformFeedback::make();
   // A draw needs a complete framebuffer even when nothing is rasterised, and a headless
   // (surfaceless) context has none by default: update() draws into this 1 x 1 one.
-  glGenRenderbuffers(1, &updateColour_);
-  glBindRenderbuffer(GL_RENDERBUFFER, updateColour_);
+  updateColour_ = Renderbuffer::make();
+  glBindRenderbuffer(GL_RENDERBUFFER, updateColour_.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, 1, 1);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glGenFramebuffers(1, &updateTarget_);
-  glBindFramebuffer(GL_FRAMEBUFFER, updateTarget_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, updateColour_);
+  updateTarget_ = Framebuffer::make();
+  glBindFramebuffer(GL_FRAMEBUFFER, updateTarget_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, updateColour_.id());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkError("ParticleSet()");
-}
-
-ParticleSet::~ParticleSet() { release(); }
-
-void ParticleSet::release() {
-  for (Side& side : sides_) {
-    if (!side.buffers.empty()) glDeleteBuffers(GLsizei(side.buffers.size()), side.buffers.data());
-    if (side.vertexArray) glDeleteVertexArrays(1, &side.vertexArray);
-    side = Side{};
-  }
-  if (feedback_) glDeleteTransformFeedbacks(1, &feedback_);
-  if (updateTarget_) glDeleteFramebuffers(1, &updateTarget_);
-  if (updateColour_) glDeleteRenderbuffers(1, &updateColour_);
-  feedback_ = updateTarget_ = updateColour_ = 0;
-}
-
-ParticleSet& ParticleSet::operator=(ParticleSet&& o) noexcept {
-  if (this != &o) {
-    release();
-    spec_ = std::move(o.spec_);
-    size_ = std::exchange(o.size_, 0);
-    for (int s = 0; s < 2; ++s) sides_[s] = std::exchange(o.sides_[s], Side{});
-    flipped_ = std::exchange(o.flipped_, false);
-    feedback_ = std::exchange(o.feedback_, 0);
-    updateTarget_ = std::exchange(o.updateTarget_, 0);
-    updateColour_ = std::exchange(o.updateColour_, 0);
-  }
-  return *this;
 }
 
 int ParticleSet::components(int q) const {
@@ -92,7 +62,7 @@ size_t ParticleSet::bytes() const {
 
 GLuint ParticleSet::buffer(int q, bool writeSide) const {
   components(q);  // range check
-  return (writeSide ? write() : read()).buffers[size_t(q)];
+  return (writeSide ? write() : read()).buffers[size_t(q)].id();
 }
 
 void ParticleSet::upload(const cpu::Points& positions, const cpu::Points& velocities,
@@ -117,7 +87,7 @@ void ParticleSet::upload(int q, const cpu::Points& values) {
     throw std::invalid_argument("ParticleSet::upload: quantity " + std::to_string(q) + " needs " + std::to_string(size_) + " x " +
                                 std::to_string(components(q)) + " values, got " + std::to_string(values.rows()) + " x " +
                                 std::to_string(values.cols()));
-  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)].id());
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(values.size() * sizeof(float)), values.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   checkError("ParticleSet::upload");
@@ -137,7 +107,7 @@ void ParticleSet::append(const cpu::Points& positions, const cpu::Points& veloci
   // Quantity q of particle i starts at float i * components(q): the new ones start at size_.
   auto write = [&](int q, const float* values) {
     const size_t c = size_t(components(q));
-    glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+    glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)].id());
     glBufferSubData(GL_ARRAY_BUFFER, GLintptr(size_ * c * sizeof(float)), GLsizeiptr(n * c * sizeof(float)), values);
   };
   write(0, positions.data());
@@ -157,7 +127,7 @@ cpu::Points ParticleSet::download(int q) const {
   cpu::Points out(Eigen::Index(size_), components(q));
   // A compute pass's storage writes reach a read-back only after a barrier (GL 4.2 and later).
   if (const Context* c = Context::current(); c && c->info().atLeast(4, 2)) glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)]);
+  glBindBuffer(GL_ARRAY_BUFFER, read().buffers[size_t(q)].id());
   glGetBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(out.size() * sizeof(float)), out.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   checkError("ParticleSet::download");
@@ -165,13 +135,13 @@ cpu::Points ParticleSet::download(int q) const {
 }
 
 void ParticleSet::drawPoints() const {
-  glBindVertexArray(read().vertexArray);
+  glBindVertexArray(read().vertexArray.id());
   glDrawArrays(GL_POINTS, 0, GLsizei(size_));
   glBindVertexArray(0);
 }
 
 void ParticleSet::drawQuads() const {
-  glBindVertexArray(read().vertexArray);
+  glBindVertexArray(read().vertexArray.id());
   for (int q = 0; q < quantityCount(); ++q) glVertexAttribDivisor(GLuint(q), 1);  // one particle per instance
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(size_));
   for (int q = 0; q < quantityCount(); ++q) glVertexAttribDivisor(GLuint(q), 0);
@@ -186,18 +156,18 @@ void ParticleSet::update(const Program& program) {
                            " varyings (ProgramSources::feedback), not " + std::to_string(written));
   // The quantities the program leaves alone keep their values on the other side too.
   for (int q = written; q < quantityCount(); ++q) {
-    glBindBuffer(GL_COPY_READ_BUFFER, read().buffers[size_t(q)]);
-    glBindBuffer(GL_COPY_WRITE_BUFFER, write().buffers[size_t(q)]);
+    glBindBuffer(GL_COPY_READ_BUFFER, read().buffers[size_t(q)].id());
+    glBindBuffer(GL_COPY_WRITE_BUFFER, write().buffers[size_t(q)].id());
     glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0, GLsizeiptr(size_ * size_t(components(q)) * sizeof(float)));
   }
   GLint framebuffer = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, updateTarget_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, updateTarget_.id());
   program.use();
-  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback_);
-  for (int q = 0; q < written; ++q) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(q), write().buffers[size_t(q)]);
+  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback_.id());
+  for (int q = 0; q < written; ++q) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(q), write().buffers[size_t(q)].id());
   glEnable(GL_RASTERIZER_DISCARD);
-  glBindVertexArray(read().vertexArray);
+  glBindVertexArray(read().vertexArray.id());
   glBeginTransformFeedback(GL_POINTS);
   glDrawArrays(GL_POINTS, 0, GLsizei(size_));
   glEndTransformFeedback();
@@ -212,8 +182,8 @@ void ParticleSet::update(const Program& program) {
 
 void ParticleSet::bindStorage(GLuint base) const {
   for (int q = 0; q < quantityCount(); ++q) {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(q), read().buffers[size_t(q)]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(quantityCount() + q), write().buffers[size_t(q)]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(q), read().buffers[size_t(q)].id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, base + GLuint(quantityCount() + q), write().buffers[size_t(q)].id());
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include "cpu/points.h"
 #include "gl/gl.h"
+#include "gl/handle.h"
 #include "gl/shader.h"
 
 namespace sf::gl {
@@ -42,11 +43,6 @@ class ParticleSet {
  public:
   ParticleSet() = default;
   explicit ParticleSet(const ParticleSpec& spec);  // throws std::invalid_argument for a bad spec
-  ~ParticleSet();
-  ParticleSet(ParticleSet&& o) noexcept { *this = std::move(o); }
-  ParticleSet& operator=(ParticleSet&& o) noexcept;
-  ParticleSet(const ParticleSet&) = delete;
-  ParticleSet& operator=(const ParticleSet&) = delete;
 
   const ParticleSpec& spec() const { return spec_; }
   size_t size() const { return size_; }  // particles in use, <= capacity
@@ -99,19 +95,19 @@ class ParticleSet {
 
  private:
   struct Side {
-    std::vector<GLuint> buffers;  // one per quantity
-    GLuint vertexArray = 0;       // its buffers as vertex attributes
+    std::vector<Buffer> buffers;  // one per quantity
+    VertexArray vertexArray;      // its buffers as vertex attributes
   };
   const Side& read() const { return sides_[flipped_ ? 1 : 0]; }
   const Side& write() const { return sides_[flipped_ ? 0 : 1]; }
-  void release();
 
   ParticleSpec spec_;
   size_t size_ = 0;
   Side sides_[2];
   bool flipped_ = false;
-  GLuint feedback_ = 0;  // the transform feedback object of update()
-  GLuint updateTarget_ = 0, updateColour_ = 0;  // the 1 x 1 framebuffer update() draws into
+  TransformFeedback feedback_;  // the transform feedback object of update()
+  Renderbuffer updateColour_;   // the 1 x 1 framebuffer update() draws into, and its colour
+  Framebuffer updateTarget_;
 };
 
 }  // namespace sf::gl

@@ -65,3 +65,19 @@ TEST(Handle, BuffersAreDeletedWithTheirHandles) {
   }
   EXPECT_FALSE(glIsBuffer(id)) << "buffer " << id << " outlived its handle";
 }
+
+TEST(Handle, VertexArraysAndTransformFeedbacksAreDeletedWithTheirHandles) {
+  GLuint vao = 0, feedback = 0;
+  {
+    const VertexArray a = VertexArray::make();
+    const TransformFeedback f = TransformFeedback::make();
+    glBindVertexArray(a.id());
+    glBindVertexArray(0);
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, f.id());
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+    vao = a.id(), feedback = f.id();
+    ASSERT_TRUE(glIsVertexArray(vao) && glIsTransformFeedback(feedback));
+  }
+  EXPECT_FALSE(glIsVertexArray(vao)) << "vertex array " << vao << " outlived its handle";
+  EXPECT_FALSE(glIsTransformFeedback(feedback)) << "transform feedback " << feedback << " outlived its handle";
+}
