@@ -63,63 +63,31 @@ ObstacleField::ObstacleField(const sf::gl::ShaderLibrary& shaders, std::vector<S
   smokePass_ = Program::fullscreen(shaders_, "07_obstacles/smoke_boundary.frag", defines);
   liquidPass_ = Program::fullscreen(shaders_, "07_obstacles/liquid_boundary.frag", defines);
   outline_ = Program::fullscreen(shaders_, "07_obstacles/outline.frag");
-  glGenFramebuffers(1, &targets_);
-  const bool hasMask = std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
-  if (hasMask) runJumpFlood(shaders_);
-  sf::gl::checkError("ObstacleField");
-}
-
-ObstacleField::ObstacleField(ObstacleField&& o) noexcept { *this = std::move(o); }
-
-ObstacleField& ObstacleField::operator=(ObstacleField&& o) noexcept {
-  if (this != &o) {
-    if (targets_) glDeleteFramebuffers(1, &targets_);
-    shapes_ = std::move(o.shapes_);
-    n_ = o.n_;
-    mode_ = o.mode_;
-    rho0_ = o.rho0_;
-    radiusCells_ = o.radiusCells_;
-    time_ = o.time_;
-    made_ = o.made_;
-    dirty_ = o.dirty_;
-    gradientOwed_ = o.gradientOwed_;
-    field_ = std::move(o.field_);
-    phi_ = std::move(o.phi_);
-    velocity_ = std::move(o.velocity_);
-    maskDistance_ = std::move(o.maskDistance_);
-    targets_ = std::exchange(o.targets_, 0);
-    maskGrid_ = std::move(o.maskGrid_);
-    shaders_ = std::move(o.shaders_);
-    fieldPass_ = std::move(o.fieldPass_);
-    gradientPass_ = std::move(o.gradientPass_);
-    smokePass_ = std::move(o.smokePass_);
-    liquidPass_ = std::move(o.liquidPass_);
-    outline_ = std::move(o.outline_);
-    push_ = std::move(o.push_);
-    pushFlagged_ = std::move(o.pushFlagged_);
+  targets_ = sf::gl::Framebuffer::make();
+  if (hasMask()) {  // its distance texture now, its jump flood in the pass "mask distance"
+    const Shape& mask = *std::find_if(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
+    if (mask.mask.rows() != n_ || mask.mask.cols() != n_)
+      throw std::invalid_argument("ObstacleField: the mask must be sampled on the field's n x n cells");
+    maskDistance_ = GlField(spec(n_, 1, "mask distance"));
+    maskOwed_ = true;
   }
-  return *this;
-}
-
-ObstacleField::~ObstacleField() {
-  if (targets_) glDeleteFramebuffers(1, &targets_);
+  sf::gl::checkError("ObstacleField");
 }
 
 // ---- the mask's distance: the jump flood ---------------------------------------------------------
 
 // [listing jump-flood]
 // Seeds from the mask, a round for each step of jumpFloodSteps (the twin's), then phi from the
-// seeds found.
-void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
+// seeds found. Once: a mask does not change, so the pass finds nothing owed after its first run.
+bool ObstacleField::updateMaskDistance() {
+  if (!maskOwed_) return false;
   const Shape& mask = *std::find_if(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
-  if (mask.mask.rows() != n_ || mask.mask.cols() != n_)
-    throw std::invalid_argument("ObstacleField: the mask must be sampled on the field's n x n cells");
   GlField solid(spec(n_, 1, "mask"));
   solid.upload(mask.mask);
   sf::gl::PingPong seeds(spec(n_, 4, "jump flood seeds"));  // (nearest solid seed, nearest fluid seed)
-  Program init = Program::fullscreen(shaders, "07_obstacles/jump_flood_init.frag");
-  Program round = Program::fullscreen(shaders, "07_obstacles/jump_flood.frag");
-  Program finish = Program::fullscreen(shaders, "07_obstacles/jump_flood_finish.frag");
+  Program init = Program::fullscreen(shaders_, "07_obstacles/jump_flood_init.frag");
+  Program round = Program::fullscreen(shaders_, "07_obstacles/jump_flood.frag");
+  Program finish = Program::fullscreen(shaders_, "07_obstacles/jump_flood_finish.frag");
   init.use();
   init.texture("u_mask", 0, solid.texture());
   sf::gl::drawFullscreen(seeds.write());
@@ -131,7 +99,6 @@ void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
     sf::gl::drawFullscreen(seeds.write());
     seeds.swap();
   }
-  maskDistance_ = GlField(spec(n_, 1, "mask distance"));
   finish.use();
   finish.texture("u_seeds", 0, seeds.read().texture());
   finish.texture("u_mask", 1, solid.texture());
@@ -141,6 +108,9 @@ void ObstacleField::runJumpFlood(const sf::gl::ShaderLibrary& shaders) {
   // The shapes the CPU twins are given carry the GPU's distance, so that they see the same mask.
   for (Shape& s : shapes_)
     if (s.kind == Kind::Mask) s.maskDistance = maskGrid_;
+  maskOwed_ = false;
+  sf::gl::checkError("ObstacleField::updateMaskDistance");
+  return true;
 }
 // [/listing]
 
@@ -190,6 +160,10 @@ void ObstacleField::bindShapes(const Program& p) const {
   p.texture("u_maskDistance", 7, maskDistance_.texture() ? maskDistance_.texture() : field_.texture());
 }
 
+bool ObstacleField::hasMask() const {
+  return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.kind == Kind::Mask; });
+}
+
 bool ObstacleField::moves() const {
   return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None || s.drag; });
 }
@@ -197,6 +171,7 @@ bool ObstacleField::moves() const {
 bool ObstacleField::updateField(double t) {
   const bool pathMoved = t != time_ && std::any_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return s.path != Path::None; });
   time_ = t;
+  if (maskOwed_) throw std::logic_error("ObstacleField::updateField: the mask's distance first (updateMaskDistance)");
   if (made_ && !dirty_ && !pathMoved) return false;
   makeField();
   made_ = true;
@@ -219,7 +194,7 @@ void ObstacleField::makeField() {
   const float dx = 1.0f / float(n_);
   GlField& first = mode_ == GradientMode::FiniteDifference ? phi_ : field_;
   // The field pass renders into `first` and, when a shape moves, the velocity (two targets).
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_.id());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, first.texture(), 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, velocity_.texture(), 0);
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
@@ -328,6 +303,7 @@ void ObstacleField::pushOut(sf::gl::ParticleSet& particles) {
 // ---- the picture ---------------------------------------------------------------------------------
 
 void ObstacleField::drawOutline() {
+  if (!made_) return;  // nothing to outline before the field is first made
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   outline_.use();

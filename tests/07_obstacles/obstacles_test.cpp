@@ -189,6 +189,74 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
   }
 }
 
+// A liquid pool 0.5 deep round mask.png's letters (the mask scene's picture).
+std::string liquidMaskScene() {
+  const std::string png = (sf::sourceRoot() / "chapters/07_obstacles/scenes/mask.png").string();
+  return sceneFile("liquid_mask.toml", "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.25\nwidth = 1.0\nheight = 0.5\n"
+                                       "[[obstacle]]\nkind = \"mask\"\nimage = \"" + png + "\"\n");
+}
+
+const sf::gl::Pass* passNamed(sf::app::Simulation& sim, const std::string& name) {
+  for (const auto& p : sim.passes().passes())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+TEST(ObstacleEffect, TheMasksJumpFloodIsAPassThatWorksOnTheFirstStepOnly) {
+  struct Case {
+    Fluid fluid;
+    std::string file;
+    std::vector<std::string> sets;
+    const char* before;  // the pass it must come before
+  };
+  const std::vector<Case> cases = {{Fluid::Smoke, scene("mask.toml"), {"resolution=64", "smoke_resolution=64"}, "obstacle field"},
+                                   {Fluid::Liquid, liquidMaskScene(), {"resolution=64"}, "dt limits"}};
+  for (const Case& c : cases) {
+    ChapterRun run(c.fluid, c.file, c.sets);
+    auto sim = run.make();
+    const auto names = sim->passes().names();
+    const auto flood = std::find(names.begin(), names.end(), "mask distance");
+    ASSERT_NE(flood, names.end()) << c.file << ": no pass \"mask distance\" in the list (so not in --describe or the timings)";
+    EXPECT_LT(flood, std::find(names.begin(), names.end(), c.before)) << c.file;
+    // Its work: the flood's draws (and the liquid's field at t) the first time, none after.
+    const sf::gl::Pass& pass = *passNamed(*sim, "mask distance");
+    long before = sf::gl::drawCount();
+    sim->step();
+    long stepDraws = sf::gl::drawCount() - before;
+    before = sf::gl::drawCount();
+    pass.run();
+    EXPECT_EQ(sf::gl::drawCount() - before, 0) << c.file << ": the flood ran again after the first step";
+    before = sf::gl::drawCount();
+    sim->step();
+    EXPECT_GE(stepDraws - (sf::gl::drawCount() - before), 8) << c.file << ": the first step must hold the flood's 8 or more draws (64^2), the second none";
+    // The obstacle the flood found: the dumps see the letters (phi < 0 somewhere).
+    EXPECT_LT(gridOf(*named(sim->fields(), "obstacle_sdf")).minCoeff(), 0.0f) << c.file;
+  }
+  // A dump before the first step still has the mask's distance: made for it.
+  ChapterRun run(Fluid::Smoke, scene("mask.toml"), {"resolution=64", "smoke_resolution=64"});
+  auto sim = run.make();
+  EXPECT_LT(gridOf(*named(sim->fields(), "obstacle_sdf")).minCoeff(), 0.0f) << "a dump at step 0";
+}
+
+TEST(ObstacleEffect, WithAMaskTheLiquidsFirstDtSeesRhoObstacle) {
+  // The pool touches the letters: rho_obstacle in their band makes the liquid there denser than
+  // anywhere without them, so the first step's dt (pressure = paper: c = sqrt(k rho)) is shorter
+  // than with the effect off, as the later steps' are.
+  const std::vector<std::string> sets = {"resolution=64", "pressure=paper"};
+  ChapterRun with(Fluid::Liquid, liquidMaskScene(), sets);
+  std::vector<std::string> off = sets;
+  off.push_back("obstacles=false");
+  ChapterRun without(Fluid::Liquid, liquidMaskScene(), off);
+  auto a = with.make();
+  auto b = without.make();
+  a->step();
+  b->step();
+  EXPECT_LT(a->dt(), 0.97 * b->dt()) << "the first step's dt did not see the mask's rho_obstacle";
+  const double first = a->dt();
+  a->step();
+  EXPECT_NEAR(a->dt(), first, 0.02 * first) << "the second step's dt, which does see it";
+}
+
 // ---- whole steps against the CPU ------------------------------------------------------------------
 
 TEST(ObstacleEffect, SmokeStepsAreTheOnePassThenTheBoundary) {
@@ -375,6 +443,52 @@ TEST(ObstacleEffect, AFastObstacleBoundsTheTimeStep) {
     EXPECT_NEAR(column(sim->diagnose(), "obstacle_speed"), speed, 1e-3 * speed);
     EXPECT_LE(sim->dt(), run.params.number("safety") * sim->dx() / speed * (1 + 1e-6)) << "step " << k + 1;
   }
+}
+
+// A pool against a wall of obstacle at x = 0.6 reaching `right` (past the domain's edge), far
+// taller than the domain: the deeper wall has the same surface and band, only its inside differs.
+std::string wallScene(const std::string& name, double right) {
+  const double width = right - 0.6;
+  return sceneFile(name, "fluid = \"liquid\"\n[[shape]]\nkind = \"box\"\nx = 0.3\ny = 0.2\nwidth = 0.6\nheight = 0.4\n"
+                         "[[obstacle]]\nkind = \"box\"\nx = " + std::to_string(0.6 + width / 2) + "\ny = 0.5\nhalf_width = " +
+                             std::to_string(width / 2) + "\nhalf_height = 1.5\n");
+}
+
+TEST(ObstacleEffect, TheLiquidsDtDoesNotDependOnHowDeepAStaticObstacleIs) {
+  // rho_obstacle grows with the depth: 0.2 deep (the wall to x = 1.0) it is about 1.6 rho0, 0.4 deep
+  // (to x = 1.4) about 2.6 rho0. The acoustic limit sees only the cells the liquid reaches, where
+  // both walls are alike, so both runs take the same steps. pressure = paper: c = sqrt(k rho)
+  // depends on the density (eos with gamma = 1 does not).
+  const std::vector<std::string> sets = {"resolution=32", "pressure=paper"};
+  ChapterRun shallowRun(Fluid::Liquid, wallScene("wall_shallow.toml", 1.0), sets);
+  ChapterRun deepRun(Fluid::Liquid, wallScene("wall_deep.toml", 1.4), sets);
+  auto shallow = shallowRun.make();
+  auto deep = deepRun.make();
+  const float shallowPhi = gridOf(*named(shallow->fields(), "obstacle_sdf")).minCoeff();
+  const float deepPhi = gridOf(*named(deep->fields(), "obstacle_sdf")).minCoeff();
+  ASSERT_LT(deepPhi, shallowPhi - 0.1f) << "the deep wall must reach deeper than the shallow one, or the test shows nothing";
+  for (int k = 0; k < 5; ++k) {
+    shallow->step();
+    deep->step();
+    // Alike to float rounding: the two boxes' faces come from different centres and half-widths
+    // (4.5e-8 of dt seen); over the whole grid the deep wall's 2.6 rho0 would make it some 10 % shorter.
+    EXPECT_NEAR(deep->dt(), shallow->dt(), 1e-6 * shallow->dt()) << "step " << k + 1 << ": dt follows the obstacle's inside";
+  }
+}
+
+TEST(ObstacleEffect, TheLiquidReadsRhoObstacleBackOnlyAfterARedraw) {
+  // Static: read once, when the solver is built; the field is never drawn again. Moving (a circle
+  // on a path): drawn every step, read back by the next step's dt limits.
+  ChapterRun still(Fluid::Liquid, wallScene("wall_still.toml", 1.0), {"resolution=32"});
+  ChapterRun moving(Fluid::Liquid, circleScene("liquid", "path = \"circular\"\npath_radius = 0.05\nperiod = 0.5\n"), {"resolution=32"});
+  auto stillSim = still.make();
+  auto movingSim = moving.make();
+  auto* a = dynamic_cast<pic_flip::PicFlip*>(stillSim.get());
+  auto* b = dynamic_cast<pic_flip::PicFlip*>(movingSim.get());
+  ASSERT_TRUE(a && b);
+  for (int k = 0; k < 5; ++k) a->step(), b->step();
+  EXPECT_EQ(a->extraDensityReads(), 1) << "a static obstacle's density read back on steps where nothing was redrawn";
+  EXPECT_EQ(b->extraDensityReads(), 5) << "a moving obstacle's density: once when built, then after each of the first 4 steps' redraws";
 }
 
 TEST(ObstacleEffect, TheMouseDragsAnObstacleInsteadOfPaintingUnderIt) {
