@@ -17,7 +17,7 @@
 #
 # A plot line `plot: figures/NN-name.svg: book/plots/NN-name.gp` draws an SVG with gnuplot, once
 # the figures and the benchmarks have written their CSVs:
-#   gnuplot -e "bench='OUT/bench'; data='OUT/data'; out='OUT/figures/NN-name.svg'" \
+#   gnuplot -e "bench='OUT/bench'; data='OUT/data'; measured='OUT/measured'; out='OUT/figures/NN-name.svg'" \
 #           book/plots/style.gp book/plots/NN-name.gp
 # style.gp sets the terminal, the output and the CSV format, so a script only plots (see its
 # header). A script that fails, reads a file that is not there, names a column no header has,
@@ -30,7 +30,10 @@
 # A Markdown link in a page names the *source* file ([notes](reference/validation.md)), so it
 # also works when the sources are read on their own; the filter points it at the built page,
 # and stops the build on a local link to anything that is neither a page nor a file of the book.
-# The diagrams (book/diagrams/*.svg, checked in) are copied to OUT/diagrams/.
+# The diagrams (book/diagrams/*.svg, checked in) are copied to OUT/diagrams/, and so are the
+# measurements too long to make while the book builds (book/measured/*: a run of the course's own
+# programs that takes minutes on llvmpipe, each file saying in book/measured/README.md which
+# command made it) to OUT/measured/; a plot reads them as measured.'/name.csv'.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -74,7 +77,8 @@ mkdir -p "$(dirname "$out")"
 out="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
 tmp="$out.tmp$$"
 rm -rf "$tmp"
-mkdir -p "$tmp/figures" "$tmp/bench" "$tmp/diagrams"
+mkdir -p "$tmp/figures" "$tmp/bench" "$tmp/diagrams" "$tmp/measured"
+cp "$here"/measured/*.png "$here"/measured/*.csv "$tmp/measured/"
 trap 'rm -rf "$tmp"' EXIT
 log="$tmp/.log"
 
@@ -151,7 +155,7 @@ for entry in "${plots[@]}"; do
   IFS=$'\t' read -r page lineno svg script <<<"$entry"
   at="$(basename "$page"), line $lineno"
   mkdir -p "$(dirname "$tmp/$svg")"
-  if ! (cd "$root" && gnuplot -e "bench='$tmp/bench'; data='$tmp/data'; out='$tmp/$svg'" \
+  if ! (cd "$root" && gnuplot -e "bench='$tmp/bench'; data='$tmp/data'; measured='$tmp/measured'; out='$tmp/$svg'" \
           "$here/plots/style.gp" "$script") >"$log" 2>&1; then
     cat "$log" >&2
     die "$at: the plot script $script for '$svg' failed (gnuplot's message above)"

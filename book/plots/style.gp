@@ -1,10 +1,11 @@
 # The common look of the book's plots, loaded before every book/plots/NN-name.gp by book/build.sh:
 #
-#   gnuplot -e "bench='OUT/bench'; data='OUT/data'; out='OUT/figures/NN-name.svg'" \
+#   gnuplot -e "bench='OUT/bench'; data='OUT/data'; measured='OUT/measured'; out='OUT/figures/NN-name.svg'" \
 #           book/plots/style.gp book/plots/NN-name.gp
 #
 # A plot script therefore never sets the terminal or the output. It reads a chapter's benchmark
-# as bench.'/NN.csv' and a figure's data file as data.'/name.csv', and names columns by their
+# as bench.'/NN.csv', a figure's data file as data.'/name.csv' and a checked-in measurement (one
+# too long for the book build, book/measured/) as measured.'/name.csv', and names columns by their
 # header: using (column('step_ms')):(column('l1_error')). The CSVs' leading '#' lines (what made
 # them) are comments to gnuplot; the first other line is the header. That holds for every file
 # and datablock: a script that builds its own ($points, with `set print $points`) prints a header

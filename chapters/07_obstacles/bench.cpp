@@ -353,9 +353,6 @@ void addCylinderRow(bench::Table& table, const Cylinder& r) {
   table.add(cells);
 }
 
-// Williamson (1988)'s fit of the laminar range, 49 < Re < 178 (book/reference/validation.md).
-double williamson(double re) { return -3.3265 / re + 0.1816 + 1.6e-4 * re; }
-
 // ---- the table ------------------------------------------------------------------------------
 
 double passMs(const Row& row, const std::string& column) {
@@ -431,7 +428,7 @@ bench::Table measureAll(bench::Bench& b) {
     sf::app::writeFileAtomically(b.options.out / "07-street.csv", csv);
   }
   const double st = wake::strouhal(c.f, c.diameter, c.speed);
-  std::string against = c.re.effective > 49 && c.re.effective < 178 ? "Williamson 1988 at Re_eff: " + fmt("%.3f", williamson(c.re.effective))
+  std::string against = c.re.effective > 49 && c.re.effective < 178 ? "Williamson 1988 at Re_eff: " + fmt("%.3f", wake::williamson1988(c.re.effective))
                                                                     : "Re_eff outside Williamson's laminar range 49-178";
   table.note("cylinder D " + fmt("%.3g", c.diameter / c.dx) + " cells, U " + fmt("%.3g", c.speed) + " domain/s (Mach " + fmt("%.2f", c.speed / c.c) +
              "), Re " + fmt("%.0f", c.re.physical) + " (" + fmt("%.0f", c.re.effective) + " with the fetch's viscosity): " +

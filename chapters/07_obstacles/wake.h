@@ -47,6 +47,10 @@ double spectralPeak(const Signal& s, double fMin, double fMax, int points = 2000
 // St = f D / U.
 inline double strouhal(double frequency, double diameter, double speed) { return frequency * diameter / speed; }
 
+// The measured St(Re) it is held against: Williamson (1988)'s fit of the laminar range,
+// 49 < Re < 178 (book/reference/validation.md).
+inline double williamson1988(double re) { return -3.3265 / re + 0.1816 + 1.6e-4 * re; }
+
 // Reynolds numbers of the run: U D / nu with the physical viscosity alone, and with the
 // semi-Lagrangian fetch's numerical viscosity added (bilinear interpolation at a fraction C of a
 // cell smears like a diffusion of U dx (1 - C) / 2, C = U dt / dx, at the speed U of the

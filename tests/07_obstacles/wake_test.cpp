@@ -1,11 +1,18 @@
 // The wake's measurement (chapters/07_obstacles/wake.h) on signals whose frequency is known: a
 // sine after a start-up of another tone, about a non-zero mean, sampled at a step that does not
 // divide its period; the Reynolds numbers against the numbers worked by hand; the probe behind
-// the cylinder and the velocity across its motion on a field whose value is known everywhere.
+// the cylinder and the velocity across its motion on a field whose value is known everywhere;
+// Williamson's fit against the validation notes' table; and the street the book shows, the
+// probe's record checked in from a run too long for the tests (book/measured/07-street.csv).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "app/scene.h"
+#include "gl/paths.h"
+#include "obstacles_cpu.h"
+#include "support/csv.h"
 #include "wake.h"
 
 namespace {
@@ -85,4 +92,43 @@ TEST(Wake, ProbeRidesBehindAndReadsAcross) {
   EXPECT_NEAR(wake::transverseVelocity(u, p, {-0.2f, 0}), -(2 * 0.5 + 0.75), 1e-5);
   // Across +y is -x: the reading is -u(p).
   EXPECT_NEAR(wake::transverseVelocity(u, p, {0, 0.3f}), -0.75, 1e-5);
+}
+
+TEST(Wake, WilliamsonsFitIsTheValidationNotesTable) {
+  // book/reference/validation.md's table, to its three digits.
+  EXPECT_NEAR(wake::williamson1988(50), 0.123, 5e-4);
+  EXPECT_NEAR(wake::williamson1988(100), 0.164, 5e-4);
+  EXPECT_NEAR(wake::williamson1988(150), 0.183, 5e-4);
+}
+
+// The measurement the book shows (book/measured/07-street.csv, the full benchmark's cylinder row
+// on the default scene): the wake sheds, and at the laminar curve's frequency. Read again here
+// from the record with the scene's own D, U and nu: at least 8 crossings after the start-up (the
+// run: 10), and St within 10 % of Williamson's fit at U D / nu (the run: 0.166 against 0.164;
+// the validation notes expect 10-20 % from a coarse grid in a closed box). It fails when the record
+// shows no street, when it is not the default scene's (another D or U moves St), or when the
+// record was cut short.
+TEST(Wake, TheBooksStreetShedsOnTheLaminarCurve) {
+  const sf::test::Csv record = sf::test::readCsv(sf::sourceRoot() / "book/measured/07-street.csv");
+  const std::vector<double> t = record.numbers("t"), v = record.numbers("transverse_velocity"), in = record.numbers("measured");
+  wake::Signal measured;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (in[k] == 1) measured.add(t[k], v[k]);
+  ASSERT_GT(measured.t.size(), 100u) << "the record has no measured part";
+  const wake::Signal centred = wake::afterStart(measured, measured.t.front());
+
+  const sf::app::Scene scene = sf::app::Scene::load(sf::sourceRoot() / "chapters/07_obstacles/scenes/smoke_past_cylinder.toml");
+  const std::vector<obstacles::Shape> shapes = obstacles::readObstacles(scene, 256);
+  ASSERT_EQ(shapes.size(), 1u);
+  const obstacles::Shape& cylinder = shapes[0];
+  const obstacles::Vec2 velocity = obstacles::velocityAt(cylinder, 0);
+  const double d = 2 * cylinder.radius, u = std::hypot(velocity.x, velocity.y);
+  const double re = u * d / scene.table()["params"]["nu"].value_or(0.0);
+  const double st = wake::strouhal(wake::crossingFrequency(centred), d, u);
+  const size_t crossings = wake::zeroCrossings(centred).size();
+  std::printf("the book's street: %zu crossings, St %.4f at Re %.1f (Williamson %.4f)\n", crossings, st, re, wake::williamson1988(re));
+  EXPECT_GE(crossings, 8u) << "the record should show the street shedding for several periods";
+  EXPECT_NEAR(st, wake::williamson1988(re), 0.1 * wake::williamson1988(re)) << "the street's Strouhal number at Re " << re;
+  // The record ends where the scene's turn does (a record cut short would read fewer periods).
+  EXPECT_NEAR(t.back(), cylinder.period, 0.01 * cylinder.period);
 }
