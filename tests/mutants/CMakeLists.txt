@@ -15,6 +15,6 @@ endforeach()
 set_tests_properties(mutants.refuses_missing_text PROPERTIES
   PASS_REGULAR_EXPRESSION "diffusion_stencil.glsl: the text to replace occurs 0 times, not once")
 set_tests_properties(mutants.refuses_ambiguous_text PROPERTIES
-  PASS_REGULAR_EXPRESSION "sampling.glsl: the text to replace occurs [2-9][0-9]* times, not once")
+  PASS_REGULAR_EXPRESSION "sampling.glsl: the text to replace occurs ([2-9]|[1-9][0-9]+) times, not once")
 set_tests_properties(mutants.catalogues_apply mutants.refuses_missing_text mutants.refuses_ambiguous_text
   PROPERTIES LABELS mutants)
