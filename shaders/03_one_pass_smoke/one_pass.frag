@@ -45,11 +45,13 @@ void main() {
     // The state fetched from x - dt u: its velocity is the carried u, its density the carried rho.
     // Bilinear (GCE11), or the cubic kept within the four cells bilinear would blend (state_fetch).
     vec2 from = backtrace(u_state, gl_FragCoord.xy, u_dt / u_dx);
-    vec4 carried = sampleField(u_state, from);
+    vec4 carried;
     if (u_cubicFetch) {
         vec4 lo, hi;
         cellRange(u_state, from, lo, hi);
         carried = clamp(sampleCatmullRom(u_state, from), lo, hi);
+    } else {
+        carried = sampleField(u_state, from);
     }
     float divU = (ue.x - uw.x + un.y - us.y) / (2.0 * u_dx);
     // Centred (GCE11 as written): rho - dt (u.grad rho + rho div u). Semi-Lagrangian: the carried
