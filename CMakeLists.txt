@@ -11,6 +11,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ccache, where installed (tools/setup-debian.sh installs it), keeps every object it compiled:
+# another folder built from the same sources (a fresh clone, a worktree) compiles only what
+# differs. Paths are hashed relative to this folder. -DSF_CCACHE=OFF compiles without it.
+option(SF_CCACHE "compile through ccache when it is installed" ON)
+find_program(SF_CCACHE_PROGRAM ccache)
+if(SF_CCACHE AND SF_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true ${SF_CCACHE_PROGRAM})
+  endforeach()
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # Every dependency comes from Debian's packages (tools/setup-debian.sh installs them).

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake pkg-config git
+  # a cache of compiled objects: a second build of the same sources compiles only what differs
+  ccache
   # libraries (headers + shared objects)
   libeigen3-dev libepoxy-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev
   libcli11-dev libtomlplusplus-dev libgtest-dev

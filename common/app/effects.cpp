@@ -104,4 +104,19 @@ void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>
     for (Effect* e : effects) e->addPasses(stage, passes);
 }
 
+Step& Step::pass(std::string name, std::function<void()> run) {
+  passes_.setBy("");
+  passes_.add(std::move(name), std::move(run));
+  return *this;
+}
+
+Step& Step::effects(int stage) {
+  for (const Named& e : effects_) {
+    passes_.setBy(e.name);
+    e.effect->addPasses(stage, passes_);
+  }
+  passes_.setBy("");
+  return *this;
+}
+
 }  // namespace sf::app

@@ -78,4 +78,38 @@ class Effect {
 // assembled from its effects.
 void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>& effects);
 
+// A solver's step as its .cpp writes it, top to bottom in one function: its own passes, one line
+// each, and the places where the running effects add theirs. The pass list is rebuilt from it, so
+// --describe, the panel and the bench list the passes in the order the function names them, each
+// with the effect that added it (Pass::by).
+//
+//   sf::app::Step step(passes_, effectNames_, effects_);
+//   step.pass("dt limits", [this] { limitDt(); });
+//   step.effects(Boundaries);   // obstacles: obstacle velocity
+class Step {
+ public:
+  // Clears `passes`. `names[k]` is the name of `effects[k]`, the running effects in the chapter's order.
+  template <class E>
+  Step(gl::PassList& passes, const std::vector<std::string>& names, const std::vector<std::unique_ptr<E>>& effects)
+      : passes_(passes) {
+    passes_.clear();
+    for (size_t k = 0; k < effects.size(); ++k) effects_.push_back({names.at(k), effects[k].get()});
+  }
+  // A solver without effects.
+  explicit Step(gl::PassList& passes) : passes_(passes) { passes_.clear(); }
+
+  // One of the solver's own passes, here in the step.
+  Step& pass(std::string name, std::function<void()> run);
+  // Here each running effect adds its passes of `stage`, in the chapter's order of effects.
+  Step& effects(int stage);
+
+ private:
+  struct Named {
+    std::string name;
+    Effect* effect;
+  };
+  gl::PassList& passes_;
+  std::vector<Named> effects_;
+};
+
 }  // namespace sf::app

@@ -116,7 +116,8 @@ std::string Session::describe() const {
   std::ostringstream s;
   s << chapter_.id << ": the solver these parameters and this scene build\n\npasses, in the order each step runs them:\n";
   const auto& passes = sim_->passes().passes();
-  for (size_t k = 0; k < passes.size(); ++k) s << "  " << k + 1 << ". " << passes[k].name << "\n";
+  for (size_t k = 0; k < passes.size(); ++k)
+    s << "  " << k + 1 << ". " << passes[k].name << (passes[k].by.empty() ? "" : "  (" + passes[k].by + ")") << "\n";
   if (passes.empty()) s << "  (none)\n";
   if (!chapter_.effects.empty()) {
     // Which effects those passes come from, and which are left out (app/effects.h).

@@ -126,7 +126,7 @@ double GpuTimer::waitMs() {
 }
 
 void PassList::add(std::string name, std::function<void()> run) {
-  passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0});
+  passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0, by_});
 }
 
 void PassList::run() {

@@ -68,13 +68,17 @@ struct Pass {
   std::string name;
   std::function<void()> run;
   GpuTimer timer;
-  double ms = 0;  // latest GPU time of this pass, summed over repeats within one step
+  double ms = 0;   // latest GPU time of this pass, summed over repeats within one step
+  std::string by;  // the effect that added it ("" for the solver's own), for --describe and the panel
 };
 
 class PassList {
  public:
-  void clear() { passes_.clear(); }
+  void clear() { passes_.clear(), by_.clear(); }
+  // Adds a pass at the end, marked as added by `by()` (app::Step sets it around an effect's passes).
   void add(std::string name, std::function<void()> run);
+  void setBy(std::string effect) { by_ = std::move(effect); }
+  const std::string& by() const { return by_; }
   // Runs every pass in order, each inside its timer.
   void run();
   // Collects the timers' latest results (waiting for them if `wait`).
@@ -85,6 +89,7 @@ class PassList {
 
  private:
   std::vector<Pass> passes_;
+  std::string by_;
 };
 
 }  // namespace sf::gl
