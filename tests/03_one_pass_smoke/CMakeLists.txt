@@ -8,6 +8,6 @@ sf_add_test(test_03_one_pass LABELS ch03 SOURCES one_pass_test.cpp LIBS ch03)
 
 # ---- physics helper: the independent answers and hard cases (test_03_physics); the program's bad
 # input, --describe, a headless run, and the benchmark's quick run (test_03_cli)
-sf_add_test(test_03_physics LABELS ch03 SOURCES physics_test.cpp LIBS ch03)
+sf_add_test(test_03_physics LABELS ch03 SOURCES physics_test.cpp dt_limits_test.cpp LIBS ch03)
 sf_add_test(test_03_cli LABELS ch03 SOURCES cli_test.cpp bench_smoke_test.cpp LIBS ch03)
 add_dependencies(test_03_cli ch03_one_pass_smoke bench03_one_pass_smoke)  # these tests run the programs
