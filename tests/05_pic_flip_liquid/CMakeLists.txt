@@ -9,7 +9,7 @@ sf_add_test(test_05_cli LABELS ch05 SOURCES cli_test.cpp LIBS ch05)
 add_dependencies(test_05_cli ch05_pic_flip_liquid)  # the CLI tests run the program
 
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
-sf_add_test(test_05_physics LABELS ch05 SOURCES physics_test.cpp LIBS ch05)
+sf_add_test(test_05_physics LABELS ch05 SOURCES physics_test.cpp dt_limits_test.cpp LIBS ch05)
 
 # The dam break measured from outside the program: dam_break_small dumped at two of Martin &
 # Moyce's times (T = 0.832 and 2.547: t = T / sqrt(2 g / a)), its particles' front read from
