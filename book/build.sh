@@ -13,7 +13,9 @@
 # display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
 # runs in --quick mode into OUT/bench/, then the blocks' plot lines are drawn, then pandoc turns
 # every page into HTML through book/filters/book.lua, which pulls in the listings and tables and
-# fails on anything missing. Works offline: MathML, local CSS, local images.
+# fails on anything missing. Works offline: MathML, local CSS, local images. A page's ```{.adds}
+# block, just under its title, is the box "what this chapter adds", made from the build's own
+# lists and the chapter programs (step 4 below).
 #
 # A plot line `plot: figures/NN-name.svg: book/plots/NN-name.gp` draws an SVG with gnuplot, once
 # the figures and the benchmarks have written their CSVs:
@@ -169,7 +171,36 @@ for entry in "${plots[@]}"; do
   if [ -s "$log" ]; then sed "s|^|book: $script: |" "$log" >&2; fi  # other warnings: shown, not fatal
 done
 
-# 4. The pages, then the index that lists them.
+# 4. The data of the boxes "what this chapter adds" (a page's ```{.adds} block, rendered by
+# book/filters/book.lua), gathered when some page has one: for every chapter the build
+# configured, CMake's lists of what it declares (build/chapters/NN_name/adds.txt, written by
+# chapters/CMakeLists.txt) as OUT/.adds/NN.build, and what its program says of itself,
+# --list-params as NN.params and the default scene's --describe as NN.describe. A chapter whose
+# program is not built gets no .params or .describe; a page asking for its box then fails, naming
+# the page and what is missing.
+adds="$tmp/.adds"
+mkdir -p "$adds"
+if grep -qE '^```+ *\{ *\.adds( |\})' "${page_files[@]}"; then
+  for listed in "$build"/chapters/[0-9][0-9]_*/adds.txt; do
+    [ -f "$listed" ] || continue
+    nn="$(basename "$(dirname "$listed")" | cut -c1-2)"
+    cp "$listed" "$adds/$nn.build"
+    name="$(sed -n 's/^program \([^ ]*\).*/\1/p' "$listed")"
+    program="$build/bin/$name"
+    [ -n "$name" ] && [ -x "$program" ] || continue
+    for query in params describe; do
+      flags=(--list-params)
+      [ "$query" = describe ] && flags=(--headless --describe)
+      if ! (cd "$root" && "$program" "${flags[@]}") >"$adds/$nn.$query" 2>"$log"; then
+        cat "$log" >&2
+        die "the box of what chapter $nn adds: $name ${flags[*]} failed"
+      fi
+    done
+  done
+fi
+export BOOK_ADDS="$adds"
+
+# 5. The pages, then the index that lists them.
 cp "$here/style/book.css" "$tmp/book.css"
 cp "$here"/diagrams/*.svg "$tmp/diagrams/"
 # The title: the YAML header's, else the first level-1 heading (the exercise READMEs).
@@ -237,7 +268,7 @@ done
 } >"$tmp/.index.md"
 pandoc_page "$tmp/.index.md" "$tmp/index.html" || die "the index did not build"
 
-rm -f "$tmp"/.log "$tmp"/.nav.html "$tmp"/.index.md
+rm -rf "$tmp"/.log "$tmp"/.nav.html "$tmp"/.index.md "$tmp"/.adds
 mkdir -p "$out"
 if [ -f "$out/.sf-book" ]; then
   while IFS= read -r entry; do

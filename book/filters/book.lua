@@ -54,6 +54,17 @@
 --       must exist in the output folder: a picture nothing made stops the build. The diagrams
 --       are book/diagrams/*.svg, which book/build.sh copies there.
 --
+--   ```{.adds}
+--   ```
+--       just under a chapter page's title, becomes the box "what this chapter adds": the
+--       chapters it builds on (those its library chNN links), its code, shaders and scenes (all
+--       of chapters/NN_name/ and shaders/NN_name/ is its own), and the passes of its default
+--       scene, the effects and the parameters that none of the chapters before it has, with the
+--       parameters whose value or range it changes. The chapter is the page's NN (another with
+--       chapter="NN"). book/build.sh gathered the data into BOOK_ADDS: NN.build (CMake's lists,
+--       build/chapters/NN_name/adds.txt), NN.params (--list-params), NN.describe (--describe);
+--       any of them missing, for the chapter or one it builds on, stops the build.
+--
 --   [the validation notes](reference/validation.md)
 --       a link to a source file that is a page of the book (a chapter, an exercise README, a
 --       reference note: BOOK_PAGES) is pointed at that page; any other local link must name a
@@ -61,7 +72,7 @@
 --
 -- book/build.sh sets the environment: BOOK_ROOT (the source tree), BOOK_OUT (the folder being
 -- written), BOOK_BIN_SHOWN and BOOK_OUT_SHOWN (how those folders are named for the reader),
--- BOOK_PAGES (lines `SOURCE=PAGE.html`, SOURCE relative to BOOK_ROOT).
+-- BOOK_PAGES (lines `SOURCE=PAGE.html`, SOURCE relative to BOOK_ROOT), BOOK_ADDS (the boxes' data).
 
 local root = os.getenv("BOOK_ROOT") or "."
 local out = os.getenv("BOOK_OUT") or "."
@@ -94,6 +105,12 @@ local function exists(path)
   local f = io.open(path, "r")
   if f then f:close() end
   return f ~= nil
+end
+
+local built_page = {}  -- source file (relative to root) -> page
+for line in (os.getenv("BOOK_PAGES") or ""):gmatch("[^\n]+") do
+  local source, html = line:match("^(.*)=([^=]+)$")
+  if source then built_page[source] = html end
 end
 
 local function trim(s) return (s:gsub("^%s+", ""):gsub("%s+$", "")) end
@@ -451,6 +468,268 @@ local function figures(block)
 end
 
 ------------------------------------------------------------------------------------------
+-- The box "what this chapter adds"
+
+local adds_dir = os.getenv("BOOK_ADDS") or (out .. "/.adds")
+
+-- Parameters, as `--list-params` prints them: a line per parameter,
+--   name (type) = value  default D  range R unit  [rebuilds]  [effect: switches E on or off]
+-- (or `[effect E's parameter]`), then its help indented. `value` is what the chapter runs with
+-- (its default scene's), `range` is kept with its unit.
+local function parse_params(lines)
+  local list = {}
+  for _, line in ipairs(lines) do
+    local name, rest = line:match("^(%S+) %b() = (.*)$")
+    if name then
+      list[#list + 1] = {
+        name = name,
+        value = rest:match("^(.-)  default ") or rest,
+        range = rest:match("  range (.-)  %[") or rest:match("  range (.-)%s*$") or "",
+        switches = rest:match("%[effect: switches (%S+) on or off%]"),
+        effect = rest:match("%[effect (%S+)'s parameter%]"),
+        help = "",
+      }
+    elseif list[#list] and line:match("^%s") then
+      list[#list].help = trim(list[#list].help .. " " .. line)
+    end
+  end
+  return list
+end
+
+-- Passes and effects, as `--describe` prints them: a numbered line per pass (the effect that
+-- adds it in parentheses after two spaces), then `effects running: a, b` and `effects off: c`.
+local function parse_describe(lines)
+  local passes, running, off = {}, {}, {}
+  for _, line in ipairs(lines) do
+    local pass = line:match("^%s+%d+%.%s+(.-)%s*$")
+    local list, names = nil, line:match("^effects running: (.*)$")
+    if names then list = running else names = line:match("^effects off: (.*)$"); list = off end
+    if pass then
+      local name, by = pass:match("^(.-)  +%((.-)%)$")
+      passes[#passes + 1] = { name = name or pass, by = by }
+    elseif names and names ~= "(none)" then
+      for _, effect in ipairs(split(names, ",")) do list[#list + 1] = effect end
+    end
+  end
+  return passes, running, off
+end
+
+-- A chapter's data (book/build.sh gathered it into BOOK_ADDS): CMake's lists (NN.build, lines
+-- `key value...`) and what its program printed (NN.params, NN.describe). Missing data fails.
+local chapter_data = {}
+local function adds_data(nn)
+  if chapter_data[nn] then return chapter_data[nn] end
+  local missing = "no data for the box of what chapter " .. nn .. " adds: "
+  local build = read_lines(adds_dir .. "/" .. nn .. ".build")
+  if not build then
+    fail(missing .. "the build has no chapters/" .. nn .. "_*/adds.txt (chapters/CMakeLists.txt writes one for each chapter" ..
+         " folder with a library ch" .. nn .. "; configure and build first: ./course build)")
+  end
+  local d = {}
+  for _, line in ipairs(build) do
+    local key, values = line:match("^(%S+)%s*(.*)$")
+    if key then d[key] = split(values, " ") end
+    if d[key] and d[key][1] == "" then d[key] = {} end
+  end
+  local program = (d.program or {})[1] or ("ch" .. nn .. "_*")
+  for _, query in ipairs({ "params", "describe" }) do
+    d[query] = read_lines(adds_dir .. "/" .. nn .. "." .. query)
+    if not d[query] then
+      fail(missing .. bin_shown .. "/" .. program .. " answered no --" .. (query == "params" and "list-params" or "describe") ..
+           " (is it built? ./course build)")
+    end
+  end
+  d.nn, d.name = nn, (d.chapter or {})[1] or nn
+  d.params = parse_params(d.params)
+  d.passes, d.running, d.off = parse_describe(d.describe)
+  chapter_data[nn] = d
+  return d
+end
+
+-- The chapters `d` builds on, nearest first: those its library links, then theirs, each once.
+local function ancestors(d)
+  local list, seen, k = {}, { [d.nn] = true }, 0
+  local queue = { d }
+  while k < #queue do
+    k = k + 1
+    for _, nn in ipairs(queue[k].builds_on or {}) do
+      if not seen[nn] then
+        seen[nn] = true
+        list[#list + 1] = adds_data(nn)
+        queue[#queue + 1] = list[#list]
+      end
+    end
+  end
+  return list
+end
+
+-- `items` as inlines, each made by `show`, separated by commas (or `separator`).
+local function joined(items, show, separator)
+  local inlines = {}
+  for k, item in ipairs(items) do
+    if k > 1 then inlines[#inlines + 1] = pandoc.Str(separator or ", ") end
+    for _, x in ipairs(show(item)) do inlines[#inlines + 1] = x end
+  end
+  return inlines
+end
+local function code(text) return { pandoc.Code(text) } end
+
+-- The page of chapter `nn` (a link to it, titled as it is), or its folder's name when the book
+-- being built has no such page.
+local function chapter_link(d)
+  for source, html in pairs(built_page) do
+    if html:match("^" .. d.nn .. "%-.*%.html$") then
+      local path = source:sub(1, 1) == "/" and source or (root .. "/" .. source)
+      for _, line in ipairs(read_lines(path) or {}) do
+        local title = line:match('^title: *"?(.-)"? *$')
+        if title then return { pandoc.Link({ pandoc.Str(title) }, html) } end
+      end
+    end
+  end
+  return code(d.name)
+end
+
+local function adds(block)
+  local nn = block.attributes.chapter or page():match("([^/]*)$"):match("^(%d%d)%-")
+  if not nn then fail("a ```{.adds} block on a page that is not NN-name.md must say which chapter: {.adds chapter=\"NN\"}") end
+  local d = adds_data(nn)
+  local before = ancestors(d)
+  local rows = {}
+  local function row(term, inlines) rows[#rows + 1] = { { pandoc.Str(term) }, { { pandoc.Plain(inlines) } } } end
+
+  -- Builds on: the chapters its library links.
+  if #(d.builds_on or {}) == 0 then
+    row("Builds on", { pandoc.Str("nothing: the course starts here") })
+  else
+    local direct = {}
+    for _, x in ipairs(before) do
+      for _, parent in ipairs(d.builds_on) do if x.nn == parent then direct[#direct + 1] = x end end
+    end
+    local inlines = joined(direct, chapter_link)
+    local linked = {}
+    for _, parent in ipairs(d.builds_on) do linked[#linked + 1] = "ch" .. parent end
+    for _, x in ipairs({ pandoc.Str(" (its library links "), pandoc.Code(table.concat(linked, " ")), pandoc.Str(")") }) do inlines[#inlines + 1] = x end
+    row("Builds on", inlines)
+  end
+
+  -- Files: everything in its folders is its own.
+  local folder = "chapters/" .. d.name .. "/"
+  local files = { pandoc.Code(folder), pandoc.Str(": ") }
+  -- "library `ch05` (a.cpp, b.cpp)": a target (the first word of its line) and its sources.
+  local function add_files(label, entry)
+    if not entry or #entry == 0 then return end
+    if #files > 2 then files[#files + 1] = pandoc.Str("; ") end
+    files[#files + 1] = pandoc.Str(label .. " ")
+    local names = { table.unpack(entry) }
+    if label ~= "headers" then
+      files[#files + 1] = pandoc.Code(table.remove(names, 1))
+      files[#files + 1] = pandoc.Str(" (")
+    end
+    for _, x in ipairs(joined(names, code)) do files[#files + 1] = x end
+    if label ~= "headers" then files[#files + 1] = pandoc.Str(")") end
+  end
+  add_files("library", d.library)
+  add_files("program", d.program)
+  add_files("benchmark", d.benchmark)
+  add_files("headers", d.headers)
+  row("Code", files)
+  if #(d.shaders or {}) > 0 then
+    local shaders = { pandoc.Code("shaders/" .. d.name .. "/"), pandoc.Str(": ") }
+    for _, x in ipairs(joined(d.shaders, code)) do shaders[#shaders + 1] = x end
+    row("Shaders", shaders)
+  end
+  if #(d.scenes or {}) > 0 then
+    local scenes = {}
+    for _, s in ipairs(d.scenes) do scenes[#scenes + 1] = (s:gsub("^scenes/", "")) end
+    local inlines = { pandoc.Code(folder .. "scenes/"), pandoc.Str(": ") }
+    for _, x in ipairs(joined(scenes, code)) do inlines[#inlines + 1] = x end
+    row("Scenes", inlines)
+  end
+
+  -- Passes of the default scene that none of the chapters before it has.
+  local known = {}
+  for _, x in ipairs(before) do for _, p in ipairs(x.passes) do known[p.name] = true end end
+  local passes = {}
+  for _, p in ipairs(d.passes) do if not known[p.name] then passes[#passes + 1] = p end end
+  local pass_inlines = joined(passes, function(p)
+    local shown = { pandoc.Str(p.name) }
+    if p.by then shown[2] = pandoc.Span({ pandoc.Str(" (" .. p.by .. ")") }, pandoc.Attr("", { "by" })) end
+    return shown
+  end)
+  if #passes == 0 then pass_inlines = { pandoc.Str("none new: its default scene runs passes of the chapters before it") } end
+  row("Passes (default scene)", pass_inlines)
+
+  -- Effects it declares that no chapter before it has, each with its parameters.
+  local known_effects = {}
+  for _, x in ipairs(before) do
+    for _, e in ipairs(x.running) do known_effects[e] = true end
+    for _, e in ipairs(x.off) do known_effects[e] = true end
+  end
+  local function effect_row(term, list)
+    local new = {}
+    for _, e in ipairs(list) do if not known_effects[e] then new[#new + 1] = e end end
+    if #new == 0 then return end
+    row(term, joined(new, function(e)
+      local shown = { pandoc.Strong({ pandoc.Str(e) }) }
+      local own = {}
+      for _, p in ipairs(d.params) do if p.effect == e then own[#own + 1] = p end end
+      if #own > 0 then
+        shown[#shown + 1] = pandoc.Str(" (")
+        for _, x in ipairs(joined(own, function(p) return { pandoc.Code(p.name, pandoc.Attr("", {}, { { "title", p.help } })) } end)) do shown[#shown + 1] = x end
+        shown[#shown + 1] = pandoc.Str(")")
+      end
+      return shown
+    end))
+  end
+  effect_row("Effects", d.running)
+  effect_row("Effects, off by default", d.off)
+
+  -- Parameters: the new ones (an effect's are with it above), and those whose value in its
+  -- default scene or whose range differs from the nearest chapter before it that has them.
+  local earlier = {}
+  for _, x in ipairs(before) do
+    for _, p in ipairs(x.params) do if not earlier[p.name] then earlier[p.name] = p end end
+  end
+  local new, changed = {}, {}
+  for _, p in ipairs(d.params) do
+    local e = earlier[p.name]
+    if not e then
+      if not p.effect and not p.switches then new[#new + 1] = p end
+    elseif e.value ~= p.value or e.range ~= p.range then
+      changed[#changed + 1] = { p = p, was = e }
+    end
+  end
+  if #new > 0 then
+    row("Parameters", joined(new, function(p) return { pandoc.Code(p.name, pandoc.Attr("", {}, { { "title", p.help } })) } end))
+  end
+  if #changed > 0 then
+    row("Parameters changed", joined(changed, function(c)
+      local shown = { pandoc.Code(c.p.name), pandoc.Str(" ") }
+      if c.was.value ~= c.p.value then shown[#shown + 1] = pandoc.Str(c.was.value .. " → " .. c.p.value) end
+      if c.was.range ~= c.p.range then
+        if c.was.value ~= c.p.value then shown[#shown + 1] = pandoc.Str(", ") end
+        shown[#shown + 1] = pandoc.Str("range " .. c.was.range .. " → " .. c.p.range)
+      end
+      return shown
+    end, "; "))
+  end
+
+  local program = d.program[1]
+  local names = {}
+  for _, x in ipairs(before) do names[#names + 1] = x.nn end
+  local source = { pandoc.Str("From the build: "), pandoc.Code("chapters/CMakeLists.txt"), pandoc.Str("'s lists, "),
+                   pandoc.Code(program .. " --list-params"), pandoc.Str(" and "), pandoc.Code(program .. " --describe"),
+                   pandoc.Str(" (its default scene)") }
+  if #names > 0 then source[#source + 1] = pandoc.Str(", less what chapters " .. table.concat(names, ", ") .. " have") end
+  source[#source + 1] = pandoc.Str(".")
+  local title = (nn == page():match("([^/]*)$"):sub(1, 2)) and "What this chapter adds" or ("What chapter " .. nn .. " adds")
+  return pandoc.Div({ pandoc.Div({ pandoc.Plain({ pandoc.Str(title) }) }, pandoc.Attr("", { "adds-title" })),
+                      pandoc.DefinitionList(rows),
+                      pandoc.Div({ pandoc.Plain(source) }, pandoc.Attr("", { "adds-source" })) },
+                    pandoc.Attr(block.identifier, { "adds" }))
+end
+
+------------------------------------------------------------------------------------------
 
 -- Top down, so that a solution block is seen before what it holds: what is inside one is shown
 -- as it is (listings without a stub, no answer refused), and nothing inside is visited again.
@@ -475,6 +754,7 @@ function CodeBlock(block)
   if block.attributes.include then return listing(block), false end
   if block.classes:includes("csv-table") then return csv_table(block), false end
   if block.classes:includes("figures") then return figures(block), false end
+  if block.classes:includes("adds") then return adds(block), false end
   if block.attributes.region then fail("a code block has region=\"" .. block.attributes.region .. "\" but no include=\"file\"") end
   refuse_answers(block.text, "a code block")
 end
@@ -508,11 +788,6 @@ local function normalize(path)
   return (path:sub(1, 1) == "/" and "/" or "") .. table.concat(parts, "/")
 end
 
-local built_page = {}  -- source file (relative to root) -> page
-for line in (os.getenv("BOOK_PAGES") or ""):gmatch("[^\n]+") do
-  local source, html = line:match("^(.*)=([^=]+)$")
-  if source then built_page[source] = html end
-end
 
 function Link(link)
   local target = link.target
