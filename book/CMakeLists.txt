@@ -96,6 +96,17 @@ add_test(NAME book.fails_on_exercise_answer_listed_openly
 add_test(NAME book.fails_on_exercise_answer_pasted_into_page
   COMMAND ${run_fixture} ${fixtures}/answer-pasted-into-page.md fail
     "a code block shows the answer of exercise 00.1 (the diffusion stencil) openly: `return u + alpha * (east + west + north + south - 4.0 * u);` is from shaders/00_hello_grid/diffusion_stencil.glsl")
+# The box "what this chapter adds" (```{.adds}): chapter 05's, from this build's lists and
+# programs, holds what 05 declares and none of what 04 and 02 already had (radius, rho0); a page
+# whose chapter the build does not have stops the build, naming the page.
+add_test(NAME book.fixture_adds_box_renders
+  COMMAND ${run_fixture} ${fixtures}/adds.md pass
+    "<div class=\"adds\">" "What chapter 05 adds" "<code>ch02 ch04</code>" "<code>pic_flip.cpp</code>"
+    "<dt>Passes (default scene)</dt>" ">gravity</code>" "<dt>Parameters changed</dt>"
+    "!>radius</code>" "!>rho0</code>")
+add_test(NAME book.fails_on_missing_adds_data
+  COMMAND ${run_fixture} ${fixtures}/adds-missing-data.md fail
+    "99-fixture.md: no data for the box of what chapter 99 adds: the build has no chapters/99_*/adds.txt")
 
 get_property(book_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${book_tests} PROPERTIES LABELS book TIMEOUT 120)

@@ -2,6 +2,7 @@
 # Builds a one-page book from a fixture page and checks the outcome, for ctest (book/CMakeLists.txt).
 #
 #   run-fixture.sh BUILD_DIR FIXTURE.md pass TEXT...   the build succeeds and its page holds every TEXT
+#                                                      (a TEXT written !TEXT: the page must not hold it)
 #   run-fixture.sh BUILD_DIR FIXTURE.md fail TEXT      the build fails, says TEXT, and writes no book
 #
 # Checking the message, not just the exit code, makes sure the build failed for the reason the
@@ -29,7 +30,11 @@ case "$expect" in
     page="$work/book/99-fixture.html"
     [ -f "$page" ] || fail "no $page"
     for text in "$@"; do
-      grep -qF -- "$text" "$page" || fail "the page does not contain: $text"
+      if [[ "$text" == !* ]]; then
+        if grep -qF -- "${text#!}" "$page"; then fail "the page should not contain: ${text#!}"; fi
+      else
+        grep -qF -- "$text" "$page" || fail "the page does not contain: $text"
+      fi
     done
     if grep -qF '[listing' "$page"; then fail "a listing marker leaked into the page"; fi
     ;;
