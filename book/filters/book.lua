@@ -660,7 +660,8 @@ local function adds(block)
   row("Passes (default scene)", pass_inlines)
 
   -- Effects it declares that no chapter before it has, each with its parameters.
-  local known_effects = {}
+  local function parameter(p) return { pandoc.Code(p.name, pandoc.Attr("", {}, { { "title", p.help } })) } end
+  local known_effects, listed_effects = {}, {}
   for _, x in ipairs(before) do
     for _, e in ipairs(x.running) do known_effects[e] = true end
     for _, e in ipairs(x.off) do known_effects[e] = true end
@@ -669,13 +670,14 @@ local function adds(block)
     local new = {}
     for _, e in ipairs(list) do if not known_effects[e] then new[#new + 1] = e end end
     if #new == 0 then return end
+    for _, e in ipairs(new) do listed_effects[e] = true end
     row(term, joined(new, function(e)
       local shown = { pandoc.Strong({ pandoc.Str(e) }) }
       local own = {}
       for _, p in ipairs(d.params) do if p.effect == e then own[#own + 1] = p end end
       if #own > 0 then
         shown[#shown + 1] = pandoc.Str(" (")
-        for _, x in ipairs(joined(own, function(p) return { pandoc.Code(p.name, pandoc.Attr("", {}, { { "title", p.help } })) } end)) do shown[#shown + 1] = x end
+        for _, x in ipairs(joined(own, parameter)) do shown[#shown + 1] = x end
         shown[#shown + 1] = pandoc.Str(")")
       end
       return shown
@@ -684,7 +686,7 @@ local function adds(block)
   effect_row("Effects", d.running)
   effect_row("Effects, off by default", d.off)
 
-  -- Parameters: the new ones (an effect's are with it above), and those whose value in its
+  -- Parameters: the new ones (a new effect's are with it above), and those whose value in its
   -- default scene or whose range differs from the nearest chapter before it that has them.
   local earlier = {}
   for _, x in ipairs(before) do
@@ -694,13 +696,13 @@ local function adds(block)
   for _, p in ipairs(d.params) do
     local e = earlier[p.name]
     if not e then
-      if not p.effect and not p.switches then new[#new + 1] = p end
+      if not listed_effects[p.effect or p.switches or ""] then new[#new + 1] = p end
     elseif e.value ~= p.value or e.range ~= p.range then
       changed[#changed + 1] = { p = p, was = e }
     end
   end
   if #new > 0 then
-    row("Parameters", joined(new, function(p) return { pandoc.Code(p.name, pandoc.Attr("", {}, { { "title", p.help } })) } end))
+    row("Parameters", joined(new, parameter))
   end
   if #changed > 0 then
     row("Parameters changed", joined(changed, function(c)
