@@ -4,7 +4,7 @@
 sf_add_test(test_07_twin LABELS ch07 SOURCES twin_test.cpp LIBS ch07)
 
 # ---- field: the GPU obstacle field, jump flood and boundary passes against their CPU twins ----
-sf_add_test(test_07_field LABELS ch07 SOURCES field_test.cpp LIBS ch07)
+sf_add_test(test_07_field LABELS ch07 SOURCES field_test.cpp mask_gradient_test.cpp LIBS ch07)
 
 # ---- solvers: the effect in both fluids (what is built and what is not), the program's bad input ----
 sf_add_test(test_07_obstacles LABELS ch07 SOURCES obstacles_test.cpp LIBS ch07)
