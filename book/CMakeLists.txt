@@ -46,7 +46,10 @@ set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures)
 add_test(NAME book.fixture_with_everything_builds
   COMMAND ${run_fixture} ${fixtures}/good.md pass
     "Neighbours beyond the grid are the cell itself" "src=\"figures/99-small.png\""
-    "diffusion_stencil.glsl</code>, lines" "<code>mass</code>" "src=\"figures/99-mass.svg\"")
+    "diffusion_stencil.glsl</code>, lines" "<code>mass</code>" "src=\"figures/99-mass.svg\""
+    # the plot's real command (not its figure line), and a long command wrapped before an option
+    "book/plots/style.gp book/tests/fixtures/plots/99-stats-mass.gp" "!build/bin/figures/"
+    "display_max=2 <span class=\"dt\">\\</span>" "    <span class=\"at\">--set</span> colormap=gray")
 add_test(NAME book.fails_on_missing_listing_region
   COMMAND ${run_fixture} ${fixtures}/missing-region.md fail
     "no region 'no-such-region' in shaders/00_hello_grid/diffusion_stencil.glsl")

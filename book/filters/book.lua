@@ -450,16 +450,59 @@ end
 ------------------------------------------------------------------------------------------
 -- The figure commands, shown as a reader would type them
 
+-- A command longer than a line of the page, broken before an option (` --`, ` -e`) with a
+-- shell continuation, so that it reads without a scroll bar and still pastes as one command.
+local kCommandWidth = 96
+local function wrapped(command)
+  if #command <= kCommandWidth then return command end
+  local lines, line = {}, ""
+  for word in command:gmatch("%S+") do
+    local starts_option = word:match("^%-") ~= nil
+    if line ~= "" and #line + 1 + #word > kCommandWidth - 2 and starts_option then
+      lines[#lines + 1] = line .. " \\"
+      line = "    " .. word
+    else
+      line = line == "" and word or line .. " " .. word
+    end
+  end
+  lines[#lines + 1] = line
+  return table.concat(lines, "\n")
+end
+
+-- The line that draws a plot, as book/build.sh runs it (from the repository root).
+local function plot_command(svg, script)
+  return "gnuplot -e \"bench='" .. out_shown .. "/bench'; data='" .. out_shown .. "/data'; measured='" .. out_shown ..
+         "/measured'; out='" .. out_shown .. "/" .. svg .. "'\" book/plots/style.gp " .. script
+end
+
+-- The page's benchmark, when the page reads its CSV (a table or a plot of bench/NN.csv).
+local function bench_command(page_text, nn)
+  if not nn or not page_text:find("bench/" .. nn .. "[^/]*%.csv") then return nil end
+  return bin_shown .. "/bench" .. nn .. "_* --quick --out " .. out_shown .. "/bench"
+end
+
 local function figures(block)
-  local commands = {}
+  local commands, plots = {}, {}
   for line in (block.text .. "\n"):gmatch("(.-)\n") do
     if line:find("%S") and not line:match("^%s*#") then
       line = line:gsub("^%s*window%s*:", "")  -- a reader with a display types it as it is
-      local file, command = line:match("^%s*([^:%s]+)%s*:%s*(.+)$")
-      if not file then fail("figure line '" .. line .. "' is not `OUTPUT: program args`") end
-      command = command:gsub("{out}", out_shown .. "/" .. file)
-      commands[#commands + 1] = bin_shown .. "/" .. trim(command)
+      local svg, script = line:match("^%s*plot%s*:%s*([^:%s]+)%s*:%s*(%S+)%s*$")
+      if svg then
+        plots[#plots + 1] = wrapped(plot_command(svg, script))
+      else
+        local file, command = line:match("^%s*([^:%s]+)%s*:%s*(.+)$")
+        if not file then fail("figure line '" .. line .. "' is not `OUTPUT: program args`") end
+        command = command:gsub("{out}", out_shown .. "/" .. file)
+        commands[#commands + 1] = wrapped(bin_shown .. "/" .. trim(command))
+      end
     end
+  end
+  local source = table.concat(read_lines((PANDOC_STATE.input_files or {})[1] or "") or {}, "\n")
+  local bench = bench_command(source, page():match("([0-9][0-9])%-[^/]*%.md$"))
+  if bench then commands[#commands + 1] = "# the chapter's benchmark, quick (its CSV feeds the tables and plots)\n" .. bench end
+  if #plots > 0 then
+    commands[#commands + 1] = "# then the plots, from the CSVs above"
+    for _, p in ipairs(plots) do commands[#commands + 1] = p end
   end
   local intro = pandoc.Plain({ pandoc.Str("The figures and data of this page were made by these commands, run from the repository root by "),
                                pandoc.Code("./course book"), pandoc.Str(":") })
