@@ -49,7 +49,9 @@ add_test(NAME book.fixture_with_everything_builds
     "diffusion_stencil.glsl</code>, lines" "<code>mass</code>" "src=\"figures/99-mass.svg\""
     # the plot's real command (not its figure line), and a long command wrapped before an option
     "book/plots/style.gp book/tests/fixtures/plots/99-stats-mass.gp" "!build/bin/figures/"
-    "display_max=2 <span class=\"dt\">\\</span>" "    <span class=\"at\">--set</span> colormap=gray")
+    "display_max=2 <span class=\"dt\">\\</span>" "    <span class=\"at\">--set</span> colormap=gray"
+    # a figure in the prose from the run's data, not its reference
+    "mass is 0." ", read from the run" "!{csv:")
 add_test(NAME book.fails_on_missing_listing_region
   COMMAND ${run_fixture} ${fixtures}/missing-region.md fail
     "no region 'no-such-region' in shaders/00_hello_grid/diffusion_stencil.glsl")
@@ -58,6 +60,10 @@ add_test(NAME book.fails_on_missing_listing_file
     "listing file 'shaders/00_hello_grid/no_such_file.glsl' not found")
 add_test(NAME book.fails_on_missing_figure
   COMMAND ${run_fixture} ${fixtures}/missing-figure.md fail "image 'figures/99-never-made.png' does not exist")
+add_test(NAME book.fails_on_a_prose_figure_without_its_row
+  COMMAND ${run_fixture} ${fixtures}/figure-missing-row.md fail "figure {csv:data/99-stats.csv:step=99:mass}: data/99-stats.csv has no row whose step is 99")
+add_test(NAME book.fails_on_a_prose_figure_without_its_column
+  COMMAND ${run_fixture} ${fixtures}/figure-missing-column.md fail "figure {csv:data/99-stats.csv:step=2:weight}: data/99-stats.csv has no column 'weight'")
 add_test(NAME book.fails_on_missing_csv
   COMMAND ${run_fixture} ${fixtures}/missing-csv.md fail "table file 'bench/99.csv' was not produced")
 add_test(NAME book.fails_on_broken_link

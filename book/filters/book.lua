@@ -376,9 +376,8 @@ local function show(cell, digits)
   return cell
 end
 
-local function csv_table(block)
-  local file = block.attributes.file
-  if not file then fail("a csv-table needs file=\"...\"") end
+-- A CSV the book made (OUT/file): its comment lines, its header and its rows of cells.
+local function read_csv(file)
   local lines = read_lines(out .. "/" .. file)
   if not lines then
     fail("table file '" .. file .. "' was not produced (looked for " .. out_shown .. "/" .. file ..
@@ -392,6 +391,13 @@ local function csv_table(block)
     end
   end
   if not header then fail("table file '" .. file .. "' has no header line") end
+  return notes, header, rows
+end
+
+local function csv_table(block)
+  local file = block.attributes.file
+  if not file then fail("a csv-table needs file=\"...\"") end
+  local notes, header, rows = read_csv(file)
 
   -- columns="a,b": those columns, in that order; every name must exist.
   local index = {}
@@ -445,6 +451,54 @@ local function csv_table(block)
     parts[2] = pandoc.Div({ pandoc.Plain(note) }, pandoc.Attr("", { "table-note" }))
   end
   return pandoc.Div(parts, pandoc.Attr(block.identifier, { "csv-table" }))
+end
+
+------------------------------------------------------------------------------------------
+-- Numbers in the prose, from the data: a page never types a measured figure, it names it.
+--   {bench:NN:CONFIG:COLUMN}     bench/NN.csv, the row whose `config` is CONFIG
+--   {csv:FILE:KEY=VALUE:COLUMN}  OUT/FILE (e.g. data/05-dam-r0.05.csv), the row whose KEY is
+--                                VALUE (numbers compared as numbers)
+-- The value is shown as the tables show it (3 significant digits). A missing file, row or
+-- column stops the build, naming the reference.
+
+local kProseDigits = 3
+
+local function figure_value(reference)
+  local kind, rest = reference:match("^(%a+):(.+)$")
+  local file, key, wanted, column
+  if kind == "bench" then
+    local nn
+    nn, wanted, column = rest:match("^(%d%d):([^:]+):([^:]+)$")
+    if not nn then fail("figure {" .. reference .. "}: write it {bench:NN:CONFIG:COLUMN}") end
+    file, key = "bench/" .. nn .. ".csv", "config"
+  elseif kind == "csv" then
+    file, key, wanted, column = rest:match("^([^:]+):([^:=]+)=([^:]+):([^:]+)$")
+    if not file then fail("figure {" .. reference .. "}: write it {csv:FILE:KEY=VALUE:COLUMN}") end
+  else
+    fail("figure {" .. reference .. "}: unknown kind '" .. tostring(kind) .. "' (bench or csv)")
+  end
+  local _, header, rows = read_csv(file)
+  local index = {}
+  for k, name in ipairs(header) do index[name] = k end
+  for _, name in ipairs({ key, column }) do
+    if not index[name] then fail("figure {" .. reference .. "}: " .. file .. " has no column '" .. name .. "' (it has: " .. table.concat(header, ", ") .. ")") end
+  end
+  for _, row in ipairs(rows) do
+    local cell = row[index[key]] or ""
+    local same = cell == wanted or (is_number(cell) and is_number(wanted) and tonumber(cell) == tonumber(wanted))
+    if same then
+      local value = row[index[column]] or ""
+      if value == "" then fail("figure {" .. reference .. "}: the row's " .. column .. " is empty") end
+      return show(value, kProseDigits)
+    end
+  end
+  fail("figure {" .. reference .. "}: " .. file .. " has no row whose " .. key .. " is " .. wanted)
+end
+
+function Str(el)
+  if not el.text:find("{%a+:") then return nil end
+  local text = el.text:gsub("{(%a+:[^{}%s]+)}", figure_value)
+  return pandoc.Str(text)
 end
 
 ------------------------------------------------------------------------------------------
