@@ -91,10 +91,12 @@ class EglContext final : public Context {
   }
 
   // An EGL display is one per device and process, and eglTerminate ends every context on it:
-  // count the contexts that use it and terminate with the last.
+  // count the contexts that use it and terminate with the last. The count is never destroyed:
+  // a context kept in a static elsewhere (the exercise runner keeps one) is destroyed at exit
+  // after this function's statics, and its release() must still find the count.
   static std::map<EGLDisplay, int>& users() {
-    static std::map<EGLDisplay, int> count;
-    return count;
+    static auto* count = new std::map<EGLDisplay, int>;
+    return *count;
   }
   static void release(EGLDisplay display) {
     if (--users()[display] == 0) eglTerminate(display);
