@@ -16,6 +16,9 @@ struct UsageError : std::runtime_error {
 };
 
 constexpr int kExitUsage = 2;
+// A headless run whose state went non-finite (a blow-up), after writing what was asked
+// (--allow-nonfinite runs on and exits 0).
+constexpr int kExitNonFinite = 3;
 
 // Runs a program's body and turns what it throws into "error: ..." on stderr and an exit code:
 // 2 for bad input (UsageError; a shader that is missing or does not compile, which in this

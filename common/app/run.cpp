@@ -40,6 +40,7 @@ struct Options {
   bool listParams = false;
   bool describe = false;
   bool learner = false;
+  bool allowNonFinite = false;
 };
 
 std::string jsonString(const std::string& s) {
@@ -160,9 +161,12 @@ int runHeadless(Session& session, const Options& o) {
     std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
-  for (long n = 1; more(); ++n) {
+  bool blewUp = false;  // the run went non-finite (Session::watch): it ends at that step
+  for (long n = 1; more() && !blewUp; ++n) {
     session.step();
-    if (!o.stats.empty()) stats += session.statsRow();
+    const bool found = o.stats.empty() ? session.watch() : (stats += session.statsRow(), !session.nonFinite().empty());
+    if (found && !o.allowNonFinite) blewUp = true;
+    if (found) std::fprintf(stderr, "%s%s: %s\n", progress ? "\n" : "", session.chapter().id.c_str(), session.nonFinite().c_str());
     if (!o.frames.empty() && n % o.every == 0) frame(n);
     if (progress && (n % 10 == 0 || !more())) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -186,6 +190,11 @@ int runHeadless(Session& session, const Options& o) {
   std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), list.c_str());
   if (wrote.empty())
     std::fprintf(stderr, "%s: nothing written; ask for --png FILE, --stats FILE, --dump DIR or --frames DIR\n", session.chapter().id.c_str());
+  if (blewUp) {
+    std::fprintf(stderr, "%s: stopped at step %ld, where it went non-finite (exit code %d; --allow-nonfinite runs on)\n",
+                 session.chapter().id.c_str(), session.steps(), kExitNonFinite);
+    return kExitNonFinite;
+  }
   return 0;
 }
 
@@ -245,6 +254,8 @@ int run(int argc, char** argv, const Chapter& chapter) {
       ->excludes("--stats")
       ->excludes("--dump");
   cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones (named when the run starts)");
+  cli.add_flag("--allow-nonfinite", o.allowNonFinite,
+               "a run that goes non-finite runs on to the end and exits 0 (without it, it stops there and exits 3)");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
   return exitCodeOf([&] {

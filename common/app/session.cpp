@@ -1,6 +1,7 @@
 #include "app/session.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -25,14 +26,53 @@ void Session::rebuild() {
   lastSolverField_ = gl::fieldsMadeSoFar();
   steps_ = 0;
   time_ = 0;
-  mass0_ = sim_->diagnose().mass;
+  nonFinite_.clear();
+  finiteAt_ = 0;
+  lookEvery_ = 1;
+  const cpu::Diagnostics d = sim_->diagnose();
+  mass0_ = d.mass;
+  note(d);  // a start that is already non-finite (a value too large for the texture)
 }
 
 void Session::step() {
+  const auto start = std::chrono::steady_clock::now();
   sim_->step();
   time_ += sim_->dt();  // the step just taken: a solver may choose its dt in step() (dt = auto)
   ++steps_;
   sim_->passes().collect(false);
+  stepSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool Session::watch() {
+  if (!nonFinite_.empty() || steps_ - finiteAt_ < lookEvery_) return false;
+  const auto start = std::chrono::steady_clock::now();
+  const cpu::Diagnostics d = sim_->diagnose();
+  const double look = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Look every step while a look costs under a twentieth of a step; otherwise as often as that
+  // budget allows.
+  lookEvery_ = std::max(1L, long(std::ceil(20 * look / std::max(stepSeconds_, 1e-9))));
+  return note(d);
+}
+
+bool Session::note(const cpu::Diagnostics& d) {
+  if (!nonFinite_.empty()) return false;
+  if (d.nan_count == 0) {
+    finiteAt_ = steps_;
+    return false;
+  }
+  // Which fields, and how many of their values: the dumps hold every field the solver has.
+  std::string where;
+  for (const cpu::NamedArray& a : sim_->fields()) {
+    const long bad = long(std::count_if(a.data.begin(), a.data.end(), [](float v) { return !std::isfinite(v); }));
+    if (bad > 0) where += (where.empty() ? "" : ", ") + std::to_string(bad) + (where.empty() ? " values of " : " of ") + a.name;
+  }
+  if (where.empty()) where = std::to_string(d.nan_count) + " values";
+  std::ostringstream s;
+  s << "step " << steps_ << ": the run went non-finite (" << where << ")";
+  if (finiteAt_ < steps_ - 1) s << "; it was finite at step " << finiteAt_;
+  s << ": see the stability notes on this chapter's book page";
+  nonFinite_ = s.str();
+  return true;
 }
 
 int Session::defaultScale() const { return std::max(1, int(std::ceil(512.0 / sim_->width()))); }
@@ -93,6 +133,7 @@ std::string Session::statsHeader() {
 
 std::string Session::statsRow() {
   const cpu::Diagnostics d = sim_->diagnose();
+  note(d);
   sim_->passes().collect(true);  // exact timings for the row (the read-back stalled anyway)
   const double drift = mass0_ != 0 ? (d.mass - mass0_) / mass0_ : d.mass - mass0_;
   std::ostringstream s;

@@ -44,9 +44,19 @@ class Session {
   // A PNG scale that makes small grids at least 512 pixels across.
   int defaultScale() const;
 
-  // One stats row (and the header, from the same names, so they cannot disagree).
+  // One stats row (and the header, from the same names, so they cannot disagree). A row also
+  // watches the state (below): it has just read it back.
   std::string statsHeader();
   std::string statsRow();
+
+  // Watching for a blow-up. watch() looks at the state (the solver's diagnostics, a read-back)
+  // after a step, and says once, at the first step it finds a non-finite value, which fields hold
+  // how many: nonFinite() is that message from then on ("" while the run is finite). A look
+  // costs a read-back, so watch() looks every step while that costs less than a twentieth of a
+  // step, and every K-th step otherwise; the message then says the last step found finite.
+  // Returns true at the step it first finds one.
+  bool watch();
+  const std::string& nonFinite() const { return nonFinite_; }
 
   // The fields the solver made while it was built and still holds (gl::liveFields() made
   // between the start and the end of its construction), in the order it made them. Display
@@ -64,9 +74,14 @@ class Session {
   std::uint64_t seed_;
   gl::Context& context_;
   std::unique_ptr<Simulation> sim_;
+  bool note(const cpu::Diagnostics& d);  // the watch, on diagnostics just computed
   long steps_ = 0;
   double time_ = 0;
   double mass0_ = 0;
+  std::string nonFinite_;
+  long finiteAt_ = 0;       // the last step the watch found finite
+  long lookEvery_ = 1;      // steps between the watch's looks
+  double stepSeconds_ = 0;  // the wall time of the last step
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
   std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for --colorbar, made when first needed
 };

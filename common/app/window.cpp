@@ -89,7 +89,10 @@ bool Window::frame() {
   if (rebuildRequested_) rebuild();
   if (!solverMissing_) {
     handleMouse();
-    if (!paused_ || stepOnce_) session_.step();
+    if (!paused_ || stepOnce_) {
+      session_.step();
+      if (session_.watch()) paused_ = true;  // a blow-up: stop there and say so (Space goes on)
+    }
   }
   stepOnce_ = false;
 
@@ -205,6 +208,12 @@ void Window::drawPanel() {
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) ImGui::TextWrapped("%s", s.c_str());
+  if (!session_.nonFinite().empty())
+  {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.3f, 0.3f, 1.0f));
+    ImGui::TextWrapped("%s", session_.nonFinite().c_str());
+    ImGui::PopStyleColor();
+  }
   if (ImGui::Button(paused_ ? "Resume" : "Pause")) paused_ = !paused_;
   ImGui::SameLine();
   if (ImGui::Button("Step") && paused_) stepOnce_ = true;

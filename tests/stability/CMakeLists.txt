@@ -1,0 +1,23 @@
+# A run that blows up says so (common/app/session.h, Session::watch): one known unstable setting
+# of each chapter that has one, run headless; it must name the step and the fields, write what
+# was asked, and exit 3 (or, with --allow-nonfinite, run on and exit 0). Chapters 01, 04 and 05
+# have no setting within their parameters' ranges that goes non-finite: semi-Lagrangian transport
+# is unconditionally stable, chapter 04's particles follow a prescribed flow, and chapter 05's
+# liquid is held by its pressure clamp and its particles' clamp to the box.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_nonfinite.sh)
+set(scenes ${PROJECT_SOURCE_DIR}/chapters)
+function(sf_blowup name label mode program)
+  add_test(NAME stability.${name} COMMAND ${expect} ${mode} $<TARGET_FILE:${program}> --headless ${ARGN})
+  set_tests_properties(stability.${name} PROPERTIES LABELS "stability;${label}" TIMEOUT 180)
+endfunction()
+# alpha = D dt / dx^2 = 1 with the substeps off: the checkerboard grows 7x a step.
+sf_blowup(ch00_unprotected_diffusion ch00 stop ch00_hello_grid --set resolution=32 --set substeps=off --set dt=0.1 --set diffusivity=0.01 --steps 200)
+# The pulse at a manual dt of 3 dx/c: the explicit pressure's sound beyond its limit.
+sf_blowup(ch02_pulse_beyond_the_acoustic_limit ch02 stop ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 60)
+sf_blowup(ch02_allow_nonfinite_runs_on ch02 run-on ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 20 --allow-nonfinite)
+# The one pass at a manual dt far beyond its viscous and damping limits.
+sf_blowup(ch03_one_pass_beyond_its_limits ch03 stop ch03_one_pass_smoke --set resolution=64 --set smoke_resolution=64 --set timestep=manual --set dt=0.5 --steps 150)
+# The Eulerian shallow water at a manual dt of several times its wave's limit.
+sf_blowup(ch06_eulerian_beyond_the_wave_limit ch06 stop ch06_shallow_water --scene ${scenes}/06_shallow_water/scenes/dam_break_dry.toml --set solver=eulerian --set resolution=64 --set timestep=manual --set dt=0.05 --steps 100)
+# The smoke past the cylinder at a manual dt far beyond the one pass's limits.
+sf_blowup(ch07_smoke_past_cylinder_beyond_its_limits ch07 stop ch07_obstacles --scene ${scenes}/07_obstacles/scenes/smoke_past_cylinder_small.toml --set timestep=manual --set dt=0.5 --steps 150)
