@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <random>
 
 #include "app/manifest.h"
+#include "gl/paths.h"
 
 namespace sf::exercises {
 
@@ -20,12 +20,6 @@ namespace {
 std::map<std::string, Check>& registry() {
   static std::map<std::string, Check> checks;
   return checks;
-}
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
 }
 
 // A guess at what went wrong, from the field the step started with. Each guess must hold for
@@ -145,6 +139,93 @@ float scaledTolerance(const cpu::Grid& expected, float relative) {
 void append(CheckResult& all, const CheckResult& one) {
   all.passed = all.passed && one.passed;
   all.report += one.report + "\n";
+}
+
+gl::Field upload(const std::vector<const cpu::Grid*>& channels, const std::string& name) {
+  const int count = channels.size() == 3 ? 4 : int(channels.size());
+  gl::Field f({int(channels[0]->cols()), int(channels[0]->rows()), 1, count, gl::Precision::F32, gl::Filter::Nearest, name});
+  f.upload(channels);
+  return f;
+}
+
+Draw& Draw::input(const char* sampler, const gl::Field& field) {
+  inputs_.emplace_back(sampler, &field);
+  return *this;
+}
+
+Draw& Draw::input(const char* sampler, const std::vector<const cpu::Grid*>& channels) {
+  return input(sampler, uploaded_.emplace_back(upload(channels, sampler)));
+}
+
+void Draw::into(gl::Field& target) {
+  pass_.use();
+  for (size_t unit = 0; unit < inputs_.size(); ++unit)
+    pass_.texture(inputs_[unit].first, int(unit), inputs_[unit].second->texture());
+  gl::drawFullscreen(target);
+}
+
+std::vector<cpu::Grid> Draw::read(int nx, int ny, int channels) {
+  gl::Field target({nx, ny, 1, channels, gl::Precision::F32, gl::Filter::Nearest, "check result"});
+  into(target);
+  return cpu::splitChannels(target.download(), nx, ny, channels);
+}
+
+cpu::Grid finite(const cpu::Grid& got) {
+  return got.unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; });
+}
+
+CheckResult judge(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
+                  const std::vector<Mistake>& mistakes, const cpu::Grid* before, double share) {
+  CheckResult r = compareGrids(what, got, expected, tolerance, before);
+  if (!r.passed) r.report += nameMistake(finite(got), before ? *before : cpu::Grid(), mistakes, tolerance, share);
+  return r;
+}
+
+namespace {
+
+// The components `which` (empty: all) one above the other in one grid, so that a mistake is
+// recognised in all of them at once (one component alone of a mistake may look like another's).
+cpu::Grid stacked(const Components& parts, const std::vector<int>& which) {
+  std::vector<int> chosen = which;
+  if (chosen.empty())
+    for (int c = 0; c < int(parts.size()); ++c) chosen.push_back(c);
+  const Eigen::Index rows = parts[0].rows();
+  cpu::Grid all(Eigen::Index(chosen.size()) * rows, parts[0].cols());
+  for (size_t k = 0; k < chosen.size(); ++k) all.middleRows(Eigen::Index(k) * rows, rows) = parts[size_t(chosen[k])];
+  return all;
+}
+
+}  // namespace
+
+CheckResult judgeComponents(const std::string& what, const std::vector<std::string>& names, const Components& got,
+                            const Components& expected, float tolerance, const std::vector<ComponentMistake>& mistakes) {
+  CheckResult all{true, ""};
+  Components comparable;
+  for (size_t c = 0; c < expected.size(); ++c) {
+    append(all, compareGrids(what + ", " + names[c], got[c], expected[c], tolerance));
+    comparable.push_back(finite(got[c]));
+  }
+  if (all.passed) return all;
+  for (const ComponentMistake& m : mistakes) {
+    const Mistake one{m.looksLike, [&m](const cpu::Grid&) { return stacked(m.gives(), m.which); }};
+    const std::string guess = nameMistake(stacked(comparable, m.which), cpu::Grid(), {one}, tolerance, kMistakeShare);
+    if (guess.empty()) continue;
+    all.report.insert(all.report.size() - 1, guess);  // under the last line, before its newline
+    break;
+  }
+  return all;
+}
+
+CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note) {
+  CheckResult all{true, note.empty() ? "" : note + "\n"};
+  for (const CheckResult& c : cases) append(all, c);
+  return all;
+}
+
+gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::string& folder) {
+  std::vector<std::filesystem::path> roots{sourceRoot() / "exercises" / folder / "check"};
+  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+  return gl::ShaderLibrary(roots);
 }
 
 std::filesystem::path manifestPath() { return app::manifestPath(); }

@@ -3,7 +3,9 @@
 //
 // Adding an exercise to chapter NN: put the stub at exercises/NN_name/<same path as in shaders/>,
 // write its check in exercises/NN_name/checks.cpp (CMake finds that file and links it with the
-// chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern), explain the task in
+// chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern, written with the
+// harness below: a check is its inputs, the CPU reference, a tolerance and the
+// mistakes it names, nothing else), explain the task in
 // exercises/NN_name/README.md (the idea, not the answer: the book links it), and add an
 // [[exercise]] to exercises.toml with hints in tiers (idea, formula, code). Mark the part the
 // learner writes with the reference's `// [listing NAME]` markers in the stub, so that the book
@@ -15,10 +17,15 @@
 
 #include <filesystem>
 #include <functional>
+#include <list>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "app/text.h"
 #include "cpu/grid.h"
+#include "gl/field.h"
+#include "gl/pass.h"
 #include "gl/shader.h"
 
 namespace sf::exercises {
@@ -98,6 +105,82 @@ class WithReferenceFiles {
   std::filesystem::path root_;
   gl::ShaderLibrary library_;
 };
+
+// ---- The harness: what a chapter's checks are written with ---------------------------------
+//
+// A case of a check reads top to bottom: the inputs go up, the chapter's pass runs, the result
+// comes back and is judged against the CPU reference, naming the mistake when one fits:
+//   const Components got = Draw(pass).input("u_surface", {&s}).set("u_dx", dx).read(nx, ny, 2);
+//   append(all, judge("the force, x component", got[0], expected.u, tolerance, mistakes));
+
+using app::format;  // report lines: format(" (k %.2f, gamma %.0f)", k, gamma)
+
+// A float texture holding `channels` (grids of one size, one a channel; three make a
+// four-channel field, as float RGB is not always renderable), for a pass to read.
+gl::Field upload(const std::vector<const cpu::Grid*>& channels, const std::string& name = "");
+
+// One draw of a full-screen fragment pass: its inputs bound to texture units 0, 1, ... in the
+// order given, its uniforms, then its target. The pass is `use`d by every call.
+class Draw {
+ public:
+  explicit Draw(const gl::Program& pass) : pass_(pass) {}
+  // The sampler named `sampler` reads `field` (which must outlive the draw), or `channels`
+  // uploaded for this draw.
+  Draw& input(const char* sampler, const gl::Field& field);
+  Draw& input(const char* sampler, const std::vector<const cpu::Grid*>& channels);
+  template <class... Values>
+  Draw& set(const char* uniform, Values... values) {
+    pass_.use();
+    pass_.set(uniform, values...);
+    return *this;
+  }
+  // Draws into `target` (a field of the caller's: a ping-pong's write side).
+  void into(gl::Field& target);
+  // Draws into a fresh float target of nx x ny texels and reads all its `channels` back.
+  std::vector<cpu::Grid> read(int nx, int ny, int channels);
+
+ private:
+  const gl::Program& pass_;
+  std::vector<std::pair<const char*, const gl::Field*>> inputs_;
+  std::list<gl::Field> uploaded_;  // a list: the inputs point into it
+};
+
+// `got` with NaN and both infinities as one large number (1e30), so that a mistake that divides
+// by zero, made finite the same way, can be recognised.
+cpu::Grid finite(const cpu::Grid& got);
+
+// One case: compareGrids, and for a failure the first of `mistakes` that gives `got` (made
+// finite) in `share` of the cells. `before`, when given, is the field the step started from:
+// compareGrids guesses from it, and each mistake's step starts from it.
+CheckResult judge(const std::string& what, const cpu::Grid& got, const cpu::Grid& expected, float tolerance,
+                  const std::vector<Mistake>& mistakes = {}, const cpu::Grid* before = nullptr,
+                  double share = kMistakeShare);
+
+// A result with several components a cell (a vector: the force's x and y, phi and its
+// gradient), one grid each, and a mistake made in such a result: what it gives, computed only
+// when needed, in the components it is about (`which`; empty: all of them), so that a mistake
+// in phi is recognised whatever the gradient does.
+using Components = std::vector<cpu::Grid>;
+struct ComponentMistake {
+  std::string looksLike;
+  std::function<Components()> gives;
+  std::vector<int> which = {};
+};
+
+// Each component of `got` against `expected`, one report line each ("what, names[c]"); for a
+// failure, the first mistake that gives the learner's answer (made finite) in every component
+// it is about, in 99 % of the cells, named under the last line.
+CheckResult judgeComponents(const std::string& what, const std::vector<std::string>& names, const Components& got,
+                            const Components& expected, float tolerance, const std::vector<ComponentMistake>& mistakes);
+
+// A check's cases as one result: it passes only if every case did; `note`, when given, is the
+// report's first line.
+CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note = "");
+
+// A library like `shaders` with the check's own passes (exercises/<folder>/check/, such as
+// "06_shallow_water") in front: passes that run one of the learner's functions at every texel,
+// #including the learner's file through `shaders`.
+gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::string& folder);
 
 // One [[exercise]] of exercises/exercises.toml.
 struct Exercise {

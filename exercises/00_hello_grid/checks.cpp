@@ -1,16 +1,14 @@
-// Chapter 00's check: the learner's diffusion stencil, run through the chapter's own pass
-// (diffuse.frag), against the CPU twin hello::diffuseStep.
-#include <random>
-
+// Chapter 00's check, the pattern of every chapter's (check.h's harness does the GPU's part):
+//   00.1  diffuse() (diffusion_stencil.glsl) through the chapter's own pass (diffuse.frag), a few
+//         steps on noise and on a field with structure only along the walls, against the CPU
+//         twin hello::diffuseStep; a wrong step names the wrong walls it matches.
 #include "check.h"
 #include "diffusion_cpu.h"
-#include "gl/field.h"
-#include "gl/pass.h"
 
+namespace sf::exercises {
 namespace {
 
 using hello::Grid;
-using sf::exercises::CheckResult;
 
 // Both sides compute the same five-point sum in fp32; the GPU may fuse multiply-adds or add in
 // another order, so the two differ by rounding only: a few ulps (~1e-7) of values <= 1 per step.
@@ -48,7 +46,7 @@ Grid stepWithWalls(const Grid& u, float alpha, Outside outside) {
 }
 
 // The walls done wrong, each as one step with `alpha` and the words that name it.
-std::vector<sf::exercises::Mistake> wallMistakes(float alpha) {
+std::vector<Mistake> wallMistakes(float alpha) {
   auto zero = [](const Grid&, Eigen::Index, Eigen::Index) { return 0.0f; };
   auto wrapped = [](const Grid& g, Eigen::Index i, Eigen::Index j) {
     const Eigen::Index nx = g.cols(), ny = g.rows();
@@ -67,48 +65,37 @@ std::vector<sf::exercises::Mistake> wallMistakes(float alpha) {
 
 // kSteps steps on the GPU (the pass reads its own last output, as in the chapter) and on the
 // CPU, compared after each step; the first wrong step is reported.
-CheckResult compareSteps(const std::string& name, sf::gl::Program& pass, const Grid& start, float alpha) {
-  sf::gl::PingPong state({int(start.cols()), int(start.rows()), 1, 1, sf::gl::Precision::F32});
+CheckResult compareSteps(const std::string& name, const gl::Program& pass, const Grid& start, float alpha) {
+  gl::PingPong state({int(start.cols()), int(start.rows()), 1, 1, gl::Precision::F32});
   state.read().upload(start);
   Grid cpu = start;
   const std::string what = name + " " + std::to_string(start.cols()) + "x" + std::to_string(start.rows()) +
                            " field, alpha " + std::to_string(alpha).substr(0, 4);
   CheckResult result;
   for (int step = 1; step <= kSteps; ++step) {
-    pass.use();
-    pass.set("u_alpha", alpha);
-    pass.texture("u_field", 0, state.read().texture());
-    sf::gl::drawFullscreen(state.write());
+    Draw(pass).input("u_field", state.read()).set("u_alpha", alpha).into(state.write());
     state.swap();
     const Grid before = cpu;
     cpu = hello::diffuseStep(cpu, alpha);
-    const Grid got = state.read().downloadChannel(0);
-    result = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), got,
-                                         cpu, kTolerance, &before);
-    if (result.passed) continue;
-    result.report += sf::exercises::nameMistake(got, before, wallMistakes(alpha), kTolerance);
-    return result;
+    // A mistake must give the learner's result in every cell (share 1).
+    result = judge(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), state.read().downloadChannel(0),
+                   cpu, kTolerance, wallMistakes(alpha), &before, 1.0);
+    if (!result.passed) return result;
   }
-  return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0),
-                                     cpu, kTolerance);
+  return compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0), cpu, kTolerance);
 }
 
 // [listing check-diffusion-stencil]
-CheckResult checkDiffusionStencil(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkDiffusionStencil(const gl::ShaderLibrary& shaders) {
   // The chapter's pass, which #includes 00_hello_grid/diffusion_stencil.glsl from `shaders`.
-  sf::gl::Program pass = sf::gl::Program::fullscreen(shaders, "00_hello_grid/diffuse.frag");
+  const gl::Program pass = gl::Program::fullscreen(shaders, "00_hello_grid/diffuse.frag");
   // Two alphas, so that a stencil with a number in place of alpha fails one of them.
-  const CheckResult cases[] = {compareSteps("random", pass, sf::exercises::noiseGrid(48, 40, 7) /* non-square: swapped axes show */, 0.23f),
-                               compareSteps("walls", pass, wallField(40, 48), 0.1f)};
-  CheckResult all{true, ""};
-  for (const auto& c : cases) {
-    all.passed = all.passed && c.passed;
-    all.report += c.report + "\n";
-  }
-  return all;
+  return combine({compareSteps("random", pass, noiseGrid(48, 40, 7) /* non-square: swapped axes show */, 0.23f),
+                  compareSteps("walls", pass, wallField(40, 48), 0.1f)});
 }
 // [/listing]
 
-const bool registered = sf::exercises::registerCheck("diffusion-stencil", checkDiffusionStencil);
+const bool registered = registerCheck("diffusion-stencil", checkDiffusionStencil);
 
 }  // namespace
+}  // namespace sf::exercises

@@ -1,30 +1,26 @@
-// Chapter 01's checks, each run through the chapter's own passes on fields that expose the usual
-// mistakes, against the CPU twins of chapters/01_advection/advection_cpu.h:
-//   01.1  backtrace() and sampleField() (advect.glsl) through semi_lagrangian.frag
-//   01.2  maccormack() (maccormack.glsl) through the forward, backward and correct passes
+// Chapter 01's checks, each run through the chapter's own passes a few steps on a swirl (every
+// step from the GPU's last result), against the CPU twins of chapters/01_advection/advection_cpu.h:
+//   01.1  backtrace() and sampleField() (advect.glsl) through semi_lagrangian.frag, sharp shapes
+//         and noise, a step forward and one backward
+//   01.2  maccormack() (maccormack.glsl) through the forward, backward and correct passes, with
+//         the limiter on and off
 // When a result is wrong, the report also says which common mistake it matches, if any.
 // Heun's rule in place of the midpoint rule is rejected on purpose, and the report says why: the
 // check compares cell by cell with the chapter's twin, which uses the midpoint rule (an exact
 // comparison names every mistake; a convergence-order check that accepted any RK2 would be
 // slower and looser). exercises/01_advection/README.md explains the choice to the learner.
 #include <cmath>
-#include <cstdio>
 #include <functional>
-#include <random>
 
 #include "advection_cpu.h"
 #include "check.h"
-#include "gl/field.h"
-#include "gl/pass.h"
 
+namespace sf::exercises {
 namespace {
 
 using advection::Grid;
 using advection::Vec2;
 using advection::Velocity;
-using sf::exercises::CheckResult;
-using sf::gl::Field;
-using sf::gl::Program;
 
 // Both sides do the same fp32 arithmetic in the same order; the GPU may fuse multiply-adds, which
 // moves a departure point (up to ~60 cells from the origin here) by an ulp or so, ~4e-6 cells.
@@ -76,7 +72,7 @@ Grid shapes(int nx, int ny) {
 }
 
 // Noise (noiseGrid): every wrong weight shows, and the limiter clamps in many cells.
-Grid noise(int nx, int ny) { return sf::exercises::noiseGrid(nx, ny, 11); }
+Grid noise(int nx, int ny) { return noiseGrid(nx, ny, 11); }
 
 struct Case {
   std::string name;
@@ -88,39 +84,17 @@ struct Case {
 // "shapes 56x40, h 2.50, up to 4.3 cells a step"
 std::string describe(const Case& c, const Velocity& vel) {
   const float cells = std::sqrt((vel.u.square() + vel.v.square()).maxCoeff()) * std::abs(c.h);
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s %dx%d, h %.2f, up to %.1f cells a step", c.name.c_str(), int(c.dye.cols()),
-                int(c.dye.rows()), c.h, cells);
-  return buf;
+  return format("%s %dx%d, h %.2f, up to %.1f cells a step", c.name.c_str(), int(c.dye.cols()), int(c.dye.rows()), c.h, cells);
 }
 
 // ---- the GPU side -------------------------------------------------------------------------
 
-Field upload(const Grid& g) {
-  Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32});
-  f.upload(g);
-  return f;
-}
-
-Field upload(const Velocity& vel) {
-  Field f({int(vel.u.cols()), int(vel.u.rows()), 1, 2, sf::gl::Precision::F32});
-  f.upload(std::vector<const Grid*>{&vel.u, &vel.v});
-  return f;
-}
-
 // One semi-Lagrangian step from `in` into `out`, as the chapter's solver runs it.
-void semiLagrangian(const Program& pass, const Field& in, const Field& velocity, float h, Field& out) {
-  pass.use();
-  pass.texture("u_field", 0, in.texture());
-  pass.texture("u_velocity", 1, velocity.texture());
-  pass.set("u_h", h);
-  sf::gl::drawFullscreen(out);
+void semiLagrangian(const gl::Program& pass, const gl::Field& in, const gl::Field& velocity, float h, gl::Field& out) {
+  Draw(pass).input("u_field", in).input("u_velocity", velocity).set("u_h", h).into(out);
 }
 
 // ---- what wrong answers give, to name the mistake -----------------------------------------
-
-using sf::exercises::kMistakeShare;
-using sf::exercises::Mistake;
 
 // Cells left out of a comparison (true = not compared).
 using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -129,10 +103,10 @@ using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
 // step `cpuStep` from the same input (what the GPU gave the step before), so that a mistake
 // shows at the step it happens and a cell that differs does not spread to its neighbours. On
 // the first wrong step, names the mistake that step matches. Cells in `leaveOut` count as equal.
-CheckResult compareSteps(const Case& c, const Velocity& vel, const std::function<void(sf::gl::PingPong&)>& gpuStep,
+CheckResult compareSteps(const Case& c, const Velocity& vel, const std::function<void(gl::PingPong&)>& gpuStep,
                          const std::function<Grid(const Grid&)>& cpuStep, const std::vector<Mistake>& mistakes,
                          const Mask* leaveOut = nullptr) {
-  sf::gl::PingPong dye({int(c.dye.cols()), int(c.dye.rows()), 1, 1, sf::gl::Precision::F32});
+  gl::PingPong dye({int(c.dye.cols()), int(c.dye.rows()), 1, 1, gl::Precision::F32});
   dye.read().upload(c.dye);
   std::string what = describe(c, vel);
   if (leaveOut && leaveOut->count() > 0)
@@ -145,26 +119,13 @@ CheckResult compareSteps(const Case& c, const Velocity& vel, const std::function
     const Grid expected = cpuStep(before);
     Grid got = dye.read().downloadChannel(0);
     if (leaveOut) got = leaveOut->select(expected, got);
-    CheckResult r = sf::exercises::compareGrids(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps),
-                                                got, expected, kTolerance, &before);
-    if (r.passed) {
-      const float diff = (got - expected).abs().maxCoeff();
-      if (diff > worst) worst = diff, worstGot = got, worstExpected = expected;
-      continue;
-    }
-    r.report += sf::exercises::nameMistake(got, before, mistakes, kTolerance, kMistakeShare);
-    return r;
+    const CheckResult r = judge(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), got, expected,
+                                kTolerance, mistakes, &before);
+    if (!r.passed) return r;
+    const float diff = (got - expected).abs().maxCoeff();
+    if (diff > worst) worst = diff, worstGot = got, worstExpected = expected;
   }
-  return sf::exercises::compareGrids(what + ", " + std::to_string(kSteps) + " steps", worstGot, worstExpected, kTolerance);
-}
-
-CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note = "") {
-  CheckResult all{true, note.empty() ? "" : note + "\n"};
-  for (const auto& c : cases) {
-    all.passed = all.passed && c.passed;
-    all.report += c.report + "\n";
-  }
-  return all;
+  return compareGrids(what + ", " + std::to_string(kSteps) + " steps", worstGot, worstExpected, kTolerance);
 }
 
 // ---- 01.1: backtrace() and sampleField() --------------------------------------------------
@@ -292,16 +253,16 @@ std::vector<Mistake> tracingMistakes(const Velocity& vel, float h) {
 }
 
 // [listing check-backtrace]
-CheckResult checkBacktrace(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkBacktrace(const gl::ShaderLibrary& shaders) {
   // The chapter's semi-Lagrangian pass, which #includes 01_advection/advect.glsl from `shaders`.
-  const Program pass = Program::fullscreen(shaders, "01_advection/semi_lagrangian.frag");
+  const gl::Program pass = gl::Program::fullscreen(shaders, "01_advection/semi_lagrangian.frag");
   // Non-square grids; a forward step and a backward one (h < 0), both more than a cell long.
   const Case cases[] = {{"shapes", shapes(56, 40), 2.5f}, {"noise", noise(40, 56), -1.6f}};
   std::vector<CheckResult> results;
   for (const Case& c : cases) {
     const Velocity vel = swirl(int(c.dye.cols()), int(c.dye.rows()));
-    const Field velocity = upload(vel);
-    auto gpu = [&](sf::gl::PingPong& dye) {
+    const gl::Field velocity = upload({&vel.u, &vel.v});
+    auto gpu = [&](gl::PingPong& dye) {
       semiLagrangian(pass, dye.read(), velocity, c.h, dye.write());
       dye.swap();
     };
@@ -377,12 +338,12 @@ std::vector<Mistake> correctionMistakes(const Velocity& vel, float h, bool limit
 }
 
 // [listing check-maccormack]
-CheckResult checkMacCormack(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkMacCormack(const gl::ShaderLibrary& shaders) {
   // maccormack.frag calls backtrace() too (for the limiter's range): 01.2 must not fail because
   // 01.1 is not solved yet, so its advect.glsl is the course's.
-  const sf::exercises::WithReferenceFiles isolated(shaders, {"01_advection/advect.glsl"});
-  const Program semi = Program::fullscreen(isolated.library(), "01_advection/semi_lagrangian.frag");
-  const Program correct = Program::fullscreen(isolated.library(), "01_advection/maccormack.frag");
+  const WithReferenceFiles isolated(shaders, {"01_advection/advect.glsl"});
+  const gl::Program semi = gl::Program::fullscreen(isolated.library(), "01_advection/semi_lagrangian.frag");
+  const gl::Program correct = gl::Program::fullscreen(isolated.library(), "01_advection/maccormack.frag");
   // Sharp edges with the limiter on (without it the correction overshoots) and off (clamping
   // anyway cuts the overshoot), and noise, whose many extremes keep the limiter busy.
   const Case cases[] = {{"shapes, limiter on,", shapes(56, 40), 2.5f, true},
@@ -391,19 +352,19 @@ CheckResult checkMacCormack(const sf::gl::ShaderLibrary& shaders) {
   std::vector<CheckResult> results;
   for (const Case& c : cases) {
     const Velocity vel = swirl(int(c.dye.cols()), int(c.dye.rows()));
-    const Field velocity = upload(vel);
-    Field forward = upload(c.dye), backward = upload(c.dye);  // scratch fields of the dye's size
-    auto gpu = [&](sf::gl::PingPong& dye) {
+    const gl::Field velocity = upload({&vel.u, &vel.v});
+    gl::Field forward = upload({&c.dye}), backward = upload({&c.dye});  // scratch fields of the dye's size
+    auto gpu = [&](gl::PingPong& dye) {
       semiLagrangian(semi, dye.read(), velocity, c.h, forward);  // phi_hat
       semiLagrangian(semi, forward, velocity, -c.h, backward);   // phi_back
-      correct.use();
-      correct.texture("u_field", 0, dye.read().texture());
-      correct.texture("u_forward", 1, forward.texture());
-      correct.texture("u_backward", 2, backward.texture());
-      correct.texture("u_velocity", 3, velocity.texture());
-      correct.set("u_h", c.h);
-      correct.set("u_limiter", int(c.limiter));
-      sf::gl::drawFullscreen(dye.write());
+      Draw(correct)
+          .input("u_field", dye.read())
+          .input("u_forward", forward)
+          .input("u_backward", backward)
+          .input("u_velocity", velocity)
+          .set("u_h", c.h)
+          .set("u_limiter", int(c.limiter))
+          .into(dye.write());
       dye.swap();
     };
     auto cpu = [&](const Grid& phi) { return advection::macCormack(phi, vel, c.h, c.limiter); };
@@ -414,7 +375,8 @@ CheckResult checkMacCormack(const sf::gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = sf::exercises::registerCheck("backtrace-bilinear", checkBacktrace) &&
-                        sf::exercises::registerCheck("maccormack-correction", checkMacCormack);
+const bool registered =
+    registerCheck("backtrace-bilinear", checkBacktrace) && registerCheck("maccormack-correction", checkMacCormack);
 
 }  // namespace
+}  // namespace sf::exercises

@@ -1,61 +1,36 @@
-// Chapter 02's checks, each run through the chapter's own passes on fields that expose the usual
+// Chapter 02's checks, each run through the chapter's own passes on noise that exposes the usual
 // mistakes, against the CPU twins of chapters/02_density_pressure/density_pressure_cpu.h:
 //   02.1  pressureOf() and pressureAcceleration() (equation_of_state.glsl) through
-//         equation_of_state.frag and pressure_gradient.frag
-//   02.2  jacobiStep() (jacobi.glsl) through jacobi.frag, a few iterations
+//         equation_of_state.frag (three laws) and pressure_gradient.frag (rough fields, and cells
+//         the gas has left)
+//   02.2  jacobiStep() (jacobi.glsl) through jacobi.frag, a few iterations on two grids
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <tuple>
 
 #include "check.h"
 #include "density_pressure_cpu.h"
-#include "gl/field.h"
-#include "gl/pass.h"
 
+namespace sf::exercises {
 namespace {
 
 using density_pressure::EquationOfState;
 using density_pressure::Grid;
 using density_pressure::Velocity;
-using sf::exercises::append;
-using sf::exercises::CheckResult;
-using sf::exercises::kMistakeShare;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
 
 // Both sides do the same fp32 operations; the GPU may fuse a multiply-add or divide through a
 // reciprocal, a few ulps of the largest value involved (~1e-7 relative). pow() in place of the
 // repeated product is also right and differs by ~1e-6 relative. So 1e-5 of the field's scale;
 // every mistake below is off by 1e-2 of the scale or more in most cells.
 constexpr float kRelativeTolerance = 1e-5f;
-float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
-
-Field upload(const Grid& g) {
-  Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32});
-  f.upload(g);
-  return f;
-}
-Field upload(const Velocity& u) {
-  Field f({int(u.u.cols()), int(u.u.rows()), 1, 2, sf::gl::Precision::F32});
-  f.upload(std::vector<const Grid*>{&u.u, &u.v});
-  return f;
-}
-
-std::string format(const char* fmt, double a, double b = 0, double c = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
 
 // ---- 02.1: the equation of state ----------------------------------------------------------
 
 // Noise of density between lo and hi, with a block of cells exactly at rho0 (where P must be 0).
 Grid densityField(int nx, int ny, unsigned seed, float lo, float hi, float rho0) {
-  Grid g = lo + (hi - lo) * sf::exercises::noiseGrid(nx, ny, seed);
+  Grid g = lo + (hi - lo) * noiseGrid(nx, ny, seed);
   g.block(2, 2, 6, 9) = rho0;
   return g;
 }
@@ -66,9 +41,9 @@ Grid pressureWith(const Grid& rho, const std::function<float(float)>& law) {
   return p;
 }
 
-std::vector<Mistake> pressureMistakes(const EquationOfState& e) {
+std::vector<Mistake> pressureMistakes(const Grid& rho, const EquationOfState& e) {
   auto power = [](float r, int n) { return std::pow(r, float(n)); };
-  auto law = [](std::function<float(float)> f) { return [f](const Grid& rho) { return pressureWith(rho, f); }; };
+  auto law = [&rho](std::function<float(float)> f) { return [f, &rho](const Grid&) { return pressureWith(rho, f); }; };
   return {
       {"k (rho - rho0): the density not divided by rho0 before the power (the law is in rho / rho0)",
        law([=](float rho) { float p = e.k * (power(rho, e.gamma) - power(e.rho0, e.gamma)); return e.clamp ? std::max(p, 0.0f) : p; })},
@@ -83,23 +58,22 @@ std::vector<Mistake> pressureMistakes(const EquationOfState& e) {
   };
 }
 
-CheckResult checkPressure(const Program& pass, const std::string& name, const Grid& rho, const EquationOfState& eos) {
-  Field in = upload(rho), out({int(rho.cols()), int(rho.rows()), 1, 1, sf::gl::Precision::F32});
-  pass.use();
-  pass.texture("u_density", 0, in.texture());
-  pass.set("u_k", eos.k);
-  pass.set("u_rho0", eos.rho0);
-  pass.set("u_gamma", eos.gamma);
-  pass.set("u_clamp", int(eos.clamp));
-  sf::gl::drawFullscreen(out);
-  const Grid got = out.downloadChannel(0), expected = density_pressure::pressure(rho, eos);
-  const std::string what = "pressure, " + name + format(" (k %.2f, rho0 %.2f, gamma %.0f", eos.k, eos.rho0, eos.gamma) +
+CheckResult checkPressure(const gl::Program& pass, const std::string& name, const Grid& rho, const EquationOfState& eos) {
+  const Grid got = Draw(pass)
+                       .input("u_density", {&rho})
+                       .set("u_k", eos.k)
+                       .set("u_rho0", eos.rho0)
+                       .set("u_gamma", eos.gamma)
+                       .set("u_clamp", int(eos.clamp))
+                       .read(int(rho.cols()), int(rho.rows()), 1)[0];
+  const Grid expected = density_pressure::pressure(rho, eos);
+  const std::string what = "pressure, " + name + format(" (k %.2f, rho0 %.2f, gamma %d", eos.k, eos.rho0, eos.gamma) +
                            (eos.clamp ? ", clamped)" : ")");
-  const float tolerance = toleranceFor(expected);
-  CheckResult r = sf::exercises::compareGrids(what, got, expected, tolerance);
-  if (r.passed) return r;
-  if (got.abs().maxCoeff() == 0.0f) r.report += "\n      the pressure is 0 everywhere: is pressureOf still the stub?";
-  else r.report += sf::exercises::nameMistake(got, rho, pressureMistakes(eos), tolerance, kMistakeShare);
+  // A pressure of 0 everywhere is the stub's, and said so rather than matched against the mistakes.
+  const bool stub = got.abs().maxCoeff() == 0.0f;
+  CheckResult r = judge(what, got, expected, scaledTolerance(expected, kRelativeTolerance),
+                        stub ? std::vector<Mistake>{} : pressureMistakes(rho, eos));
+  if (!r.passed && stub) r.report += "\n      the pressure is 0 everywhere: is pressureOf still the stub?";
   return r;
 }
 
@@ -143,42 +117,36 @@ std::vector<Mistake> gradientMistakes(const Velocity& u, const Grid& p, const Gr
   };
 }
 
-CheckResult checkGradient(const Program& pass, const std::string& name, const Velocity& u, const Grid& p, const Grid& rho,
+CheckResult checkGradient(const gl::Program& pass, const std::string& name, const Velocity& u, const Grid& p, const Grid& rho,
                           float dt, float dx, float rho0) {
-  Field fu = upload(u), fp = upload(p), frho = upload(rho);
-  Field out({int(p.cols()), int(p.rows()), 1, 2, sf::gl::Precision::F32});
-  pass.use();
-  pass.texture("u_velocity", 0, fu.texture());
-  pass.texture("u_pressure", 1, fp.texture());
-  pass.texture("u_density", 2, frho.texture());
-  pass.set("u_dt", dt);
-  pass.set("u_dx", dx);
-  pass.set("u_rho0", rho0);
-  sf::gl::drawFullscreen(out);
-  const auto got = sf::cpu::splitChannels(out.download(), int(p.cols()), int(p.rows()), 2);
+  const Components got = Draw(pass)
+                             .input("u_velocity", {&u.u, &u.v})
+                             .input("u_pressure", {&p})
+                             .input("u_density", {&rho})
+                             .set("u_dt", dt)
+                             .set("u_dx", dx)
+                             .set("u_rho0", rho0)
+                             .read(int(p.cols()), int(p.rows()), 2);
   const Velocity expected = density_pressure::pressureGradientStep(u, p, rho, dt, dx, rho0);
   CheckResult all{true, ""};
   for (int c = 0; c < 2; ++c) {
     const Grid& e = c == 0 ? expected.u : expected.v;
     const Grid& before = c == 0 ? u.u : u.v;
-    const float tolerance = toleranceFor(e);
-    CheckResult r = sf::exercises::compareGrids("velocity after the pressure push, " + name + (c == 0 ? ", u" : ", v"), got[c], e,
-                                                tolerance, &before);
+    const float tolerance = scaledTolerance(e, kRelativeTolerance);
     // A result that is its input has a name already (compareGrids: "unchanged input?"); a
     // mistake close to no change (the unguarded division with the small dt) must not claim it.
     const bool unchanged = (got[c] - before).abs().maxCoeff() <= tolerance;
-    if (!r.passed && !unchanged)
-      r.report += sf::exercises::nameMistake(got[c], before, gradientMistakes(u, p, rho, dt, dx, rho0, c), tolerance, kMistakeShare);
-    append(all, r);
+    append(all, judge("velocity after the pressure push, " + name + (c == 0 ? ", u" : ", v"), got[c], e, tolerance,
+                      unchanged ? std::vector<Mistake>{} : gradientMistakes(u, p, rho, dt, dx, rho0, c), &before));
   }
   return all;
 }
 
 // [listing check-equation-of-state]
-CheckResult checkEquationOfState(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkEquationOfState(const gl::ShaderLibrary& shaders) {
   // The chapter's passes, which #include 02_density_pressure/equation_of_state.glsl from `shaders`.
-  const Program state = Program::fullscreen(shaders, "02_density_pressure/equation_of_state.frag");
-  const Program gradient = Program::fullscreen(shaders, "02_density_pressure/pressure_gradient.frag");
+  const gl::Program state = gl::Program::fullscreen(shaders, "02_density_pressure/equation_of_state.frag");
+  const gl::Program gradient = gl::Program::fullscreen(shaders, "02_density_pressure/pressure_gradient.frag");
   CheckResult all{true, ""};
   // Three laws, none with k = 1 or rho0 = 1, so that a formula missing either shows.
   append(all, checkPressure(state, "the paper's linear law", densityField(40, 48, 3, 0.3f, 2.6f, 1.3f), {2.7f, 1.3f, 1, false}));
@@ -188,9 +156,9 @@ CheckResult checkEquationOfState(const sf::gl::ShaderLibrary& shaders) {
   // the gas is gone (rho = 0 everywhere, so every cell divides by the guard 1e-6 rho0; dt is
   // small enough to keep the result near 1).
   const int nx = 48, ny = 40;
-  const Grid p = 3.0f * sf::exercises::noiseGrid(nx, ny, 21) - 1.0f;
-  const Grid rho = 0.5f + 1.5f * sf::exercises::noiseGrid(nx, ny, 22);
-  const Velocity u{sf::exercises::noiseGrid(nx, ny, 23) - 0.5f, sf::exercises::noiseGrid(nx, ny, 24) - 0.5f};
+  const Grid p = 3.0f * noiseGrid(nx, ny, 21) - 1.0f;
+  const Grid rho = 0.5f + 1.5f * noiseGrid(nx, ny, 22);
+  const Velocity u{noiseGrid(nx, ny, 23) - 0.5f, noiseGrid(nx, ny, 24) - 0.5f};
   append(all, checkGradient(gradient, "rough fields 48x40", u, p, rho, 0.013f, 1.0f / 48, 1.2f));
   append(all, checkGradient(gradient, "emptied cells (rho = 0)", u, p, Grid::Zero(ny, nx), 2e-8f, 1.0f / 48, 1.2f));
   return all;
@@ -232,7 +200,7 @@ std::vector<Mistake> jacobiMistakes(const Grid& div, float dx) {
       {"the compact five-point stencil, dx^2 div / 4: the neighbours must be two cells apart (README)",
        with(1, 1, 0.25f, mirrored)},
       {"the divergence term with the wrong sign", with(2, -1, 1, mirrored)},
-      {"the divergence term divided by 4 as well: only the neighbours' sum is", with(2, 1, 0.25f, mirrored)},
+      {"the divergence term divided by 4 as well: only the neighbours' sum is divided by 4", with(2, 1, 0.25f, mirrored)},
       {"dx^2 missing from the divergence term", with(2, 1, 1 / (dx * dx), mirrored)},
       {"the cells beyond a wall clamped to the edge cell (fetchClamped): two cells beyond the wall is the\n"
        "      second cell, in the mirror; read phi with scalarAt",
@@ -243,33 +211,26 @@ std::vector<Mistake> jacobiMistakes(const Grid& div, float dx) {
 }
 
 // [listing check-jacobi]
-CheckResult checkJacobi(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(shaders, "02_density_pressure/jacobi.frag");
+CheckResult checkJacobi(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(shaders, "02_density_pressure/jacobi.frag");
   CheckResult all{true, ""};
   for (const auto& [nx, ny, seed] : {std::tuple{48, 40, 31u}, std::tuple{36, 44, 32u}}) {  // non-square: swapped axes show
     const float dx = 1.0f / float(nx);
-    const Grid div = 40.0f * (sf::exercises::noiseGrid(nx, ny, seed) - 0.5f);  // ~ a rough velocity's D u
-    sf::gl::PingPong phi({nx, ny, 1, 1, sf::gl::Precision::F32});
-    phi.read().upload(Grid(0.01f * (sf::exercises::noiseGrid(nx, ny, seed + 100) - 0.5f)));
-    Field divergence = upload(div);
-    const std::string what = format("phi %.0fx%.0f", nx, ny);
+    const Grid div = 40.0f * (noiseGrid(nx, ny, seed) - 0.5f);  // ~ a rough velocity's D u
+    gl::PingPong phi({nx, ny, 1, 1, gl::Precision::F32});
+    phi.read().upload(Grid(0.01f * (noiseGrid(nx, ny, seed + 100) - 0.5f)));
+    const gl::Field divergence = upload({&div});
+    const std::string what = format("phi %dx%d", nx, ny);
     CheckResult last;
     for (int k = 1; k <= kIterations; ++k) {
       const Grid before = phi.read().downloadChannel(0);
-      pass.use();
-      pass.texture("u_phi", 0, phi.read().texture());
-      pass.texture("u_divergence", 1, divergence.texture());
-      pass.set("u_dx", dx);
-      sf::gl::drawFullscreen(phi.write());
+      Draw(pass).input("u_phi", phi.read()).input("u_divergence", divergence).set("u_dx", dx).into(phi.write());
       phi.swap();
-      const Grid got = phi.read().downloadChannel(0), expected = density_pressure::jacobiStep(before, div, dx);
-      const float tolerance = toleranceFor(expected) * 0.01f;  // phi ~ 1e-2: 1e-5 of its own scale
-      last = sf::exercises::compareGrids(what + ", iteration " + std::to_string(k) + " of " + std::to_string(kIterations), got,
-                                         expected, tolerance, &before);
-      if (!last.passed) {
-        last.report += sf::exercises::nameMistake(got, before, jacobiMistakes(div, dx), tolerance, kMistakeShare);
-        break;
-      }
+      const Grid expected = density_pressure::jacobiStep(before, div, dx);
+      const float tolerance = scaledTolerance(expected, kRelativeTolerance) * 0.01f;  // phi ~ 1e-2: 1e-5 of its own scale
+      last = judge(what + ", iteration " + std::to_string(k) + " of " + std::to_string(kIterations),
+                   phi.read().downloadChannel(0), expected, tolerance, jacobiMistakes(div, dx), &before);
+      if (!last.passed) break;
     }
     append(all, last);
   }
@@ -277,7 +238,8 @@ CheckResult checkJacobi(const sf::gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = sf::exercises::registerCheck("equation-of-state", checkEquationOfState) &&
-                        sf::exercises::registerCheck("jacobi-iteration", checkJacobi);
+const bool registered =
+    registerCheck("equation-of-state", checkEquationOfState) && registerCheck("jacobi-iteration", checkJacobi);
 
 }  // namespace
+}  // namespace sf::exercises

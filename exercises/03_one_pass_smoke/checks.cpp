@@ -6,15 +6,13 @@
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 #include "check.h"
-#include "gl/field.h"
-#include "gl/pass.h"
 #include "one_pass_cpu.h"
 #include "smoke_effects_cpu.h"
 
+namespace sf::exercises {
 namespace {
 
 using density_pressure::EquationOfState;
@@ -22,35 +20,21 @@ using one_pass_smoke::GasState;
 using one_pass_smoke::Grid;
 using one_pass_smoke::OnePassConstants;
 using one_pass_smoke::Velocity;
-using sf::exercises::append;
-using sf::exercises::CheckResult;
-using sf::exercises::kMistakeShare;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
 
 // Both sides do the same fp32 operations in the same order; the GPU may fuse a multiply-add or
 // divide through a reciprocal: a few ulps of the largest value involved (~1e-7 relative), and a
 // learner's other correct writing (the two terms subtracted one by one) about as much. So 1e-5 of
 // the field's scale; every mistake below is off by 1e-3 of the scale or more in most cells.
 constexpr float kRelativeTolerance = 1e-5f;
-float toleranceFor(const Grid& expected) { return sf::exercises::scaledTolerance(expected, kRelativeTolerance); }
-
-std::string format(const char* fmt, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
 
 // A case's comparison, with the mistakes named when it fails (and the result is not its input,
 // which compareGrids names already). A closed form's report says that the expected values are
 // the closed form's, not the CPU twin's.
-CheckResult judge(const std::string& what, const Grid& got, const Grid& expected, const Grid& before,
-                  const std::vector<Mistake>& mistakes, bool closedForm = false) {
-  const float tolerance = toleranceFor(expected);
-  CheckResult r = sf::exercises::compareGrids(what, got, expected, tolerance, &before);
+CheckResult judgeStep(const std::string& what, const Grid& got, const Grid& expected, const Grid& before,
+                      const std::vector<Mistake>& mistakes, bool closedForm = false) {
+  const float tolerance = scaledTolerance(expected, kRelativeTolerance);
   const bool unchanged = (got - before).abs().maxCoeff() <= tolerance;
-  if (!r.passed && !unchanged) r.report += sf::exercises::nameMistake(got, before, mistakes, tolerance, kMistakeShare);
+  CheckResult r = judge(what, got, expected, tolerance, unchanged ? std::vector<Mistake>{} : mistakes, &before);
   const std::string twin = "(the CPU reference)";
   if (const auto at = r.report.find(twin); closedForm && at != std::string::npos) r.report.replace(at, twin.size(), "(the closed form)");
   return r;
@@ -59,25 +43,22 @@ CheckResult judge(const std::string& what, const Grid& got, const Grid& expected
 // ---- 03.1: the continuity and pressure lines ------------------------------------------------
 
 // One step of the one pass on the GPU: the state (u, v, rho, 0) in, the same out.
-GasState gpuStep(const Program& pass, const GasState& in, const OnePassConstants& c) {
+GasState gpuStep(const gl::Program& pass, const GasState& in, const OnePassConstants& c) {
   const int nx = int(in.density.cols()), ny = int(in.density.rows());
   const Grid zero = Grid::Zero(ny, nx);
-  Field state({nx, ny, 1, 4, sf::gl::Precision::F32}), out({nx, ny, 1, 4, sf::gl::Precision::F32});
-  state.upload(std::vector<const Grid*>{&in.velocity.u, &in.velocity.v, &in.density, &zero});
-  pass.use();
-  pass.texture("u_state", 0, state.texture());
-  pass.set("u_dt", c.dt);
-  pass.set("u_dx", c.dx);
-  pass.set("u_alpha", c.nu * c.dt / (c.dx * c.dx));
-  pass.set("u_k", c.eos.k);
-  pass.set("u_rho0", c.eos.rho0);
-  pass.set("u_gamma", c.eos.gamma);
-  pass.set("u_pressureClamp", int(c.eos.clamp));
-  pass.set("u_densityClamp", int(c.densityClamp));
-  pass.set("u_centredTransport", int(c.centredTransport));
-  sf::gl::drawFullscreen(out);
-  const auto channels = sf::cpu::splitChannels(out.download(), nx, ny, 4);
-  return {channels[2], {channels[0], channels[1]}};
+  const Components out = Draw(pass)
+                             .input("u_state", {&in.velocity.u, &in.velocity.v, &in.density, &zero})
+                             .set("u_dt", c.dt)
+                             .set("u_dx", c.dx)
+                             .set("u_alpha", c.nu * c.dt / (c.dx * c.dx))
+                             .set("u_k", c.eos.k)
+                             .set("u_rho0", c.eos.rho0)
+                             .set("u_gamma", c.eos.gamma)
+                             .set("u_pressureClamp", int(c.eos.clamp))
+                             .set("u_densityClamp", int(c.densityClamp))
+                             .set("u_centredTransport", int(c.centredTransport))
+                             .read(nx, ny, 4);
+  return {out[2], {out[0], out[1]}};
 }
 
 // The centred differences one_pass.frag hands densityStep with density_transport = centred, per
@@ -168,18 +149,17 @@ std::vector<Mistake> pressureMistakes(const GasState& s, const GasState& expecte
 
 // Noise of density in [lo, hi] and velocity in [-amp, amp]: every term of both lines shows.
 GasState roughState(int nx, int ny, unsigned seed, float lo, float hi, float amp) {
-  using sf::exercises::noiseGrid;
   return {lo + (hi - lo) * noiseGrid(nx, ny, seed),
           {amp * (2.0f * noiseGrid(nx, ny, seed + 1) - 1.0f), amp * (2.0f * noiseGrid(nx, ny, seed + 2) - 1.0f)}};
 }
 
-CheckResult checkAgainstTwin(const Program& pass, const std::string& name, const GasState& in, const OnePassConstants& c) {
+CheckResult checkAgainstTwin(const gl::Program& pass, const std::string& name, const GasState& in, const OnePassConstants& c) {
   const GasState got = gpuStep(pass, in, c), expected = one_pass_smoke::onePassStep(in, c);
   CheckResult all{true, ""};
   // The continuity mistakes are modelled on what the centred transport hands densityStep; the
   // semi-Lagrangian one hands it the carried density and no gradient, so there the report only
   // says what was expected.
-  const CheckResult density = judge("density after one step, " + name, got.density, expected.density, in.density,
+  const CheckResult density = judgeStep("density after one step, " + name, got.density, expected.density, in.density,
                                     c.centredTransport ? continuityMistakes(in, c) : std::vector<Mistake>{});
   append(all, density);
   // The velocity divides by the new density: with that one wrong, the velocity is too, and says
@@ -188,7 +168,7 @@ CheckResult checkAgainstTwin(const Program& pass, const std::string& name, const
   for (int k = 0; k < 2; ++k) {
     const Grid& e = k == 0 ? expected.velocity.u : expected.velocity.v;
     const Grid& g = k == 0 ? got.velocity.u : got.velocity.v;
-    append(all, judge("velocity after one step, " + name + (k == 0 ? ", u" : ", v"), g, e, k == 0 ? in.velocity.u : in.velocity.v,
+    append(all, judgeStep("velocity after one step, " + name + (k == 0 ? ", u" : ", v"), g, e, k == 0 ? in.velocity.u : in.velocity.v,
                       pressureMistakes(in, expected, c, k)));
   }
   return all;
@@ -202,7 +182,7 @@ Grid inside(const Grid& g) { return g.block(1, 1, g.rows() - 2, g.cols() - 2); }
 //   stretched     rho = rho0, u = (a (x - 1/2), 0): div u = a, grad rho = 0, so rho' = rho0 (1 - a dt)
 //   carried       u = (U, 0), rho = rho0 (1 + b x): div u = 0, so rho' = rho - dt U rho0 b
 //   pushed        u = 0, rho = rho0 (1 + b (x - 1/2)), P = k (rho/rho0 - 1): u' = -dt k b / rho
-CheckResult checkClosedForms(const Program& pass) {
+CheckResult checkClosedForms(const gl::Program& pass) {
   CheckResult all{true, ""};
   const int nx = 40, ny = 36;
   OnePassConstants c;
@@ -236,7 +216,7 @@ CheckResult checkClosedForms(const Program& pass) {
     const Grid got = inside(gpuStep(pass, s, c).density);
     const Grid expected = Grid::Constant(got.rows(), got.cols(), rho0 * (1 - a * c.dt));
     auto constant = [&](float v) { return [=, &got](const Grid&) { return Grid(Grid::Constant(got.rows(), got.cols(), v)); }; };
-    append(all, judge(format("closed form: a uniform gas stretched at div u = %.0f/s must thin to rho0 (1 - dt div u) (cells counted inside the walls)", a), got,
+    append(all, judgeStep(format("closed form: a uniform gas stretched at div u = %.0f/s must thin to rho0 (1 - dt div u) (cells counted inside the walls)", a), got,
                       expected, inside(rest),
                       {{"the density grew where the gas is stretched: the compression term rho div(u) has the wrong sign",
                         constant(rho0 * (1 + a * c.dt))},
@@ -250,7 +230,7 @@ CheckResult checkClosedForms(const Program& pass) {
     const Grid got = inside(gpuStep(pass, s, c).density);
     const Grid expected = inside(rho).array() - c.dt * U * rho0 * b;
     const Grid wrongWay = inside(rho).array() + c.dt * U * rho0 * b;
-    append(all, judge(format("closed form: a density slope carried at u = %.1f must move downstream, rho' = rho - dt u . grad(rho) (cells counted inside the walls)", U),
+    append(all, judgeStep(format("closed form: a density slope carried at u = %.1f must move downstream, rho' = rho - dt u . grad(rho) (cells counted inside the walls)", U),
                       got, expected, inside(rho),
                       {{"the density moved upstream: the transport term u . grad(rho) has the wrong sign",
                         [=](const Grid&) { return wrongWay; }}},
@@ -263,7 +243,7 @@ CheckResult checkClosedForms(const Program& pass) {
     const Grid got = inside(gpuStep(pass, s, c).velocity.u);
     const float push = c.dt * c.eos.k * b;  // dt |grad P|
     const Grid expected = -push / inside(rho).array();
-    append(all, judge("closed form: a density slope at rest, pushed down the pressure gradient, u' = -dt grad(P) / rho (cells counted inside the walls)", got,
+    append(all, judgeStep("closed form: a density slope at rest, pushed down the pressure gradient, u' = -dt grad(P) / rho (cells counted inside the walls)", got,
                       expected, Grid::Zero(got.rows(), got.cols()),
                       {{"pushed up the pressure gradient: the acceleration is -grad(P) / rho",
                         [=](const Grid&) { return Grid(push / inside(rho).array()); }},
@@ -275,12 +255,11 @@ CheckResult checkClosedForms(const Program& pass) {
 }
 
 // [listing check-one-pass-update]
-CheckResult checkOnePassUpdate(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkOnePassUpdate(const gl::ShaderLibrary& shaders) {
   // one_pass.frag #includes chapter 01's advect.glsl and chapter 02's equation_of_state.glsl too:
   // this check is about one_pass_update.glsl alone, so those are the course's own.
-  const sf::exercises::WithReferenceFiles isolated(
-      shaders, {"01_advection/advect.glsl", "02_density_pressure/equation_of_state.glsl"});
-  const Program pass = Program::fullscreen(isolated.library(), "03_one_pass_smoke/one_pass.frag");
+  const WithReferenceFiles isolated(shaders, {"01_advection/advect.glsl", "02_density_pressure/equation_of_state.glsl"});
+  const gl::Program pass = gl::Program::fullscreen(isolated.library(), "03_one_pass_smoke/one_pass.frag");
   CheckResult all = checkClosedForms(pass);
   // Rough fields, none of k, rho0, dx or dt 1, so that a formula missing one shows. The first
   // two take the density's transport by centred differences (density_transport = centred,
@@ -313,22 +292,17 @@ CheckResult checkOnePassUpdate(const sf::gl::ShaderLibrary& shaders) {
 
 // confinement.frag on the GPU: the velocity (as the one-pass state, u, v, rho, 0) and the curl in,
 // the velocity after dt of the force out.
-Velocity gpuConfine(const Program& pass, const Velocity& vel, const Grid& w, float epsilon, float dx, float dt) {
+Velocity gpuConfine(const gl::Program& pass, const Velocity& vel, const Grid& w, float epsilon, float dx, float dt) {
   const int nx = int(w.cols()), ny = int(w.rows());
   const Grid one = Grid::Ones(ny, nx), zero = Grid::Zero(ny, nx);
-  Field velocity({nx, ny, 1, 4, sf::gl::Precision::F32}), curl({nx, ny, 1, 1, sf::gl::Precision::F32});
-  Field out({nx, ny, 1, 4, sf::gl::Precision::F32});
-  velocity.upload(std::vector<const Grid*>{&vel.u, &vel.v, &one, &zero});
-  curl.upload(w);
-  pass.use();
-  pass.texture("u_velocity", 0, velocity.texture());
-  pass.texture("u_curl", 1, curl.texture());
-  pass.set("u_epsilon", epsilon);
-  pass.set("u_dx", dx);
-  pass.set("u_dt", dt);
-  sf::gl::drawFullscreen(out);
-  const auto channels = sf::cpu::splitChannels(out.download(), nx, ny, 4);
-  return {channels[0], channels[1]};
+  const Components out = Draw(pass)
+                             .input("u_velocity", {&vel.u, &vel.v, &one, &zero})
+                             .input("u_curl", {&w})
+                             .set("u_epsilon", epsilon)
+                             .set("u_dx", dx)
+                             .set("u_dt", dt)
+                             .read(nx, ny, 4);
+  return {out[0], out[1]};
 }
 
 // |grad |w||, as confinement.frag takes the gradient (half the differences of the neighbours,
@@ -366,12 +340,12 @@ std::vector<Mistake> confinementMistakes(const Velocity& vel, const Grid& w, flo
   };
 }
 
-CheckResult checkConfinementTwin(const Program& pass, const std::string& name, const Velocity& vel, const Grid& w,
+CheckResult checkConfinementTwin(const gl::Program& pass, const std::string& name, const Velocity& vel, const Grid& w,
                                  float epsilon, float dx, float dt) {
   const Velocity got = gpuConfine(pass, vel, w, epsilon, dx, dt), expected = one_pass_smoke::confine(vel, w, epsilon, dx, dt);
   CheckResult all{true, ""};
   for (int k = 0; k < 2; ++k)
-    append(all, judge("velocity after the force, " + name + (k == 0 ? ", u" : ", v"), k == 0 ? got.u : got.v,
+    append(all, judgeStep("velocity after the force, " + name + (k == 0 ? ", u" : ", v"), k == 0 ? got.u : got.v,
                       k == 0 ? expected.u : expected.v, k == 0 ? vel.u : vel.v, confinementMistakes(vel, w, epsilon, dx, dt, k)));
   return all;
 }
@@ -382,7 +356,7 @@ CheckResult checkConfinementTwin(const Program& pass, const std::string& name, c
 // so N = g/|g| and the force is epsilon dx w (N.y, -N.x): across N, turning with the vortex,
 // as large as epsilon dx |w| whatever the slope. Compared where |g| >= 0.1, where the 1e-5
 // guard changes the force by less than 1e-4 of itself.
-CheckResult checkVortex(const Program& pass, float W) {
+CheckResult checkVortex(const gl::Program& pass, float W) {
   const int n = 41, ci = 20, cj = 20;
   const float s = 6.0f, epsilon = 0.8f, dx = 1.0f / n, dt = 0.05f;
   Grid w(n, n), fx(n, n), fy(n, n), gx(n, n), gy(n, n);
@@ -412,25 +386,24 @@ CheckResult checkVortex(const Program& pass, float W) {
                            format(" vortex (w = %.0f at its centre)", W);
   auto fixed = [](Grid g) { return [g](const Grid&) { return g; }; };
   CheckResult all{true, ""};
-  append(all, judge(what + ", the force's u", got.u, expectedU, zero,
+  append(all, judgeStep(what + ", the force's u", got.u, expectedU, zero,
                     {{"the force turns against the vortex: it must spin the gas the way the vortex turns", fixed(againstU)},
                      {"the force along N, towards the vortex's centre: it must point across N", fixed(alongU)}},
                     true));
-  append(all, judge(what + ", the force's v", got.v, expectedV, zero, {}, true));
+  append(all, judgeStep(what + ", the force's v", got.v, expectedV, zero, {}, true));
   return all;
 }
 
 // [listing check-confinement]
-CheckResult checkConfinement(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(shaders, "03_one_pass_smoke/confinement.frag");
+CheckResult checkConfinement(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(shaders, "03_one_pass_smoke/confinement.frag");
   CheckResult all{true, ""};
   append(all, checkVortex(pass, 30.0f));
   append(all, checkVortex(pass, -30.0f));
   // Rough velocity and its curl (the twin's curl pass): vortices of both signs and every slope.
   const int nx = 48, ny = 40;
   const float dx = 1.0f / nx;
-  const Velocity vel{0.5f * (2.0f * sf::exercises::noiseGrid(nx, ny, 61) - 1.0f),
-                     0.5f * (2.0f * sf::exercises::noiseGrid(nx, ny, 62) - 1.0f)};
+  const Velocity vel{0.5f * (2.0f * noiseGrid(nx, ny, 61) - 1.0f), 0.5f * (2.0f * noiseGrid(nx, ny, 62) - 1.0f)};
   append(all, checkConfinementTwin(pass, "rough flow 48x40", vel, one_pass_smoke::curl(vel, float(nx)), 0.7f, dx, 0.05f));
   // A flat swirl: |w| the same everywhere, so grad|w| = 0: no force, and above all no NaN.
   append(all, checkConfinementTwin(pass, "uniform rotation (|w| flat)", vel, Grid::Constant(ny, nx, 12.0f), 0.7f, dx, 0.05f));
@@ -438,7 +411,8 @@ CheckResult checkConfinement(const sf::gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = sf::exercises::registerCheck("one-pass-update", checkOnePassUpdate) &&
-                        sf::exercises::registerCheck("confinement-force", checkConfinement);
+const bool registered =
+    registerCheck("one-pass-update", checkOnePassUpdate) && registerCheck("confinement-force", checkConfinement);
 
 }  // namespace
+}  // namespace sf::exercises

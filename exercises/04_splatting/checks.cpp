@@ -1,37 +1,22 @@
 // Chapter 04's checks, each run through the chapter's own shaders on inputs that expose the
 // usual mistakes, against the CPU twins of chapters/04_splatting/splatting_cpu.h:
 //   04.1  exponentialW() (kernel.glsl): on a table of distances and radii (kernel_table.frag),
-//         then through the rasterizer splat (splat.vert, splat.geom, splat.frag)
-//   04.2  normalisedVelocity() (normalise.glsl) through the normalise pass (normalise.frag)
+//         then through the rasterizer splat (splat.vert, splat.geom, splat.frag) of 60 particles
+//   04.2  normalisedVelocity() (normalise.glsl) through the normalise pass (normalise.frag), on
+//         splat sums from empty cells through the weight guard to heavy ones
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <cmath>
 #include <random>
 
 #include "check.h"
-#include "gl/field.h"
 #include "gl/particles.h"
-#include "gl/pass.h"
 #include "splatting_cpu.h"
 
+namespace sf::exercises {
 namespace {
 
 using splatting::Grid;
 using splatting::Points;
-using sf::exercises::CheckResult;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
-
-// The cases of a check as one result: passed when all passed, one report line each.
-CheckResult all(std::initializer_list<CheckResult> cases) {
-  CheckResult r{true, ""};
-  for (const auto& c : cases) r.passed = r.passed && c.passed, r.report += c.report + "\n";
-  return r;
-}
-
-// Non-finite values made comparable, so that a mistake that divides by zero can be recognised:
-// NaN and both infinities become one large number.
-Grid finite(Grid g) { return g.unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; }); }
 
 // ---- 04.1 the kernel -----------------------------------------------------------------------
 
@@ -71,27 +56,22 @@ std::vector<Mistake> kernelMistakes() {
   };
 }
 
-CheckResult checkKernelTable(const sf::gl::ShaderLibrary& shaders) {
-  Program table = Program::fullscreen(shaders, "04_splatting/kernel_table.frag", {{"WIDTH", std::to_string(kTableWidth)}});
-  Field out({kTableWidth, kTableRows, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "kernel table"});
-  table.use();
-  sf::gl::drawFullscreen(out);
-  const Grid got = out.downloadChannel(0);
+CheckResult checkKernelTable(const gl::ShaderLibrary& shaders) {
+  const gl::Program table = gl::Program::fullscreen(shaders, "04_splatting/kernel_table.frag", {{"WIDTH", std::to_string(kTableWidth)}});
+  const Grid got = Draw(table).read(kTableWidth, kTableRows, 1)[0];
   const Grid expected = kernelTable(splatting::exponentialW);
   // exp on the GPU is accurate to a few ulps; W <= 1, so the two differ by ~1e-7. The mistakes
-  // above are off by 0.05 or more in many cells.
-  const float tolerance = 1e-5f;
-  CheckResult r = sf::exercises::compareGrids("W(r, l) for r from 0 to 1.5 l (columns) and l from 1 to 6 cells (rows)", got, expected, tolerance);
-  if (!r.passed) r.report += sf::exercises::nameMistake(finite(got), Grid(), kernelMistakes(), tolerance);
-  return r;
+  // above are off by 0.05 or more in many cells, and one must match every cell (share 1).
+  return judge("W(r, l) for r from 0 to 1.5 l (columns) and l from 1 to 6 cells (rows)", got, expected, 1e-5f, kernelMistakes(),
+               nullptr, 1.0);
 }
 
 // The weight channel of a rasterizer splat of `x` with radius l, through the chapter's shaders.
-Grid rasterizedWeight(const sf::gl::ShaderLibrary& shaders, const Points& x, float l, int n) {
-  Program splat(shaders, {"04_splatting/splat.vert", "04_splatting/splat.frag", "04_splatting/splat.geom", "", {}, {}});
-  sf::gl::ParticleSet particles({size_t(x.rows()), 2, {}, "particles"});
+Grid rasterizedWeight(const gl::ShaderLibrary& shaders, const Points& x, float l, int n) {
+  gl::Program splat(shaders, {"04_splatting/splat.vert", "04_splatting/splat.frag", "04_splatting/splat.geom", "", {}, {}});
+  gl::ParticleSet particles({size_t(x.rows()), 2, {}, "particles"});
   particles.upload(x, Points::Zero(x.rows(), 2));
-  Field target({n, n, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "splat"});
+  gl::Field target({n, n, 1, 4, gl::Precision::F32, gl::Filter::Nearest, "splat"});
   target.bindAsTarget();
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE);
@@ -105,7 +85,7 @@ Grid rasterizedWeight(const sf::gl::ShaderLibrary& shaders, const Points& x, flo
   return target.downloadChannel(0);
 }
 
-CheckResult checkKernelSplat(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkKernelSplat(const gl::ShaderLibrary& shaders) {
   const int n = 40;
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> where(0.05f, 0.95f);
@@ -115,13 +95,13 @@ CheckResult checkKernelSplat(const sf::gl::ShaderLibrary& shaders) {
   const Grid got = rasterizedWeight(shaders, x, l, n);
   const Grid expected = splatting::splatDirect(x, Points::Zero(x.rows(), 2), 1.0f, splatting::Kernel::Exponential, l, n).weight;
   // Sums of up to ~10 kernel values in another order: within 1e-5 of values below ~5.
-  return sf::exercises::compareGrids("the rasterizer splat of 60 particles, radius 2.7 cells, on 40x40", got, expected, 1e-5f);
+  return compareGrids("the rasterizer splat of 60 particles, radius 2.7 cells, on 40x40", got, expected, 1e-5f);
 }
 
 // [listing check-kernel]
-CheckResult checkKernel(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkKernel(const gl::ShaderLibrary& shaders) {
   // The kernel alone, then in the chapter's splat (which #includes 04_splatting/kernel.glsl).
-  return all({checkKernelTable(shaders), checkKernelSplat(shaders)});
+  return combine({checkKernelTable(shaders), checkKernelSplat(shaders)});
 }
 // [/listing]
 
@@ -175,34 +155,27 @@ std::vector<Mistake> normaliseMistakes(const std::vector<Grid>& s, int channel) 
 }
 
 // [listing check-normalise]
-CheckResult checkNormalise(const sf::gl::ShaderLibrary& shaders) {
+CheckResult checkNormalise(const gl::ShaderLibrary& shaders) {
   const int nx = 48, ny = 40;
-  Program pass = Program::fullscreen(shaders, "04_splatting/normalise.frag", {{"WEIGHT_GUARD", std::to_string(splatting::kWeightGuard)}});
+  const gl::Program pass =
+      gl::Program::fullscreen(shaders, "04_splatting/normalise.frag", {{"WEIGHT_GUARD", std::to_string(splatting::kWeightGuard)}});
   const std::vector<Grid> sums = testSums(nx, ny);
-  Field splat({nx, ny, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "splat"});
-  splat.upload({&sums[0], &sums[1], &sums[2], &sums[3]});
-  Field grid({nx, ny, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "grid"});
-  pass.use();
-  pass.texture("u_splat", 0, splat.texture());
-  sf::gl::drawFullscreen(grid);
-  const auto got = sf::cpu::splitChannels(grid.download(), nx, ny, 4);
+  const Components got = Draw(pass).input("u_splat", {&sums[0], &sums[1], &sums[2], &sums[3]}).read(nx, ny, 4);
   const splatting::GridState expected = splatting::normalise({sums[0], sums[1], sums[2], sums[3]});
   // One float division each side (the GPU's may be a reciprocal and a multiply, ~2 ulps): within
-  // 1e-6 of velocities below 2. The mistakes differ by 1e-2 or more in many cells.
+  // 1e-6 of velocities below 2. The mistakes differ by 1e-2 or more in many cells; one must
+  // match 99.9 % of them.
   const float tolerance = 1e-5f;
-  CheckResult velocity[2];
-  const char* names[] = {"", "u", "v"};
-  for (int c : {1, 2}) {
-    CheckResult r = sf::exercises::compareGrids(std::string("the velocity's ") + names[c] + " from the sums of a 48x40 splat", finite(got[size_t(c)]),
-                                                c == 1 ? expected.u : expected.v, tolerance);
-    if (!r.passed) r.report += sf::exercises::nameMistake(finite(got[size_t(c)]), Grid(), normaliseMistakes(sums, c), tolerance, 0.999);
-    velocity[c - 1] = r;
-  }
-  return all({velocity[0], velocity[1]});
+  auto velocity = [&](int c, const char* name, const Grid& e) {
+    return judge(std::string("the velocity's ") + name + " from the sums of a 48x40 splat", finite(got[size_t(c)]), e, tolerance,
+                 normaliseMistakes(sums, c), nullptr, 0.999);
+  };
+  return combine({velocity(1, "u", expected.u), velocity(2, "v", expected.v)});
 }
 // [/listing]
 
-const bool registeredKernel = sf::exercises::registerCheck("splat-kernel", checkKernel);
-const bool registeredNormalise = sf::exercises::registerCheck("velocity-normalisation", checkNormalise);
+const bool registered =
+    registerCheck("splat-kernel", checkKernel) && registerCheck("velocity-normalisation", checkNormalise);
 
 }  // namespace
+}  // namespace sf::exercises

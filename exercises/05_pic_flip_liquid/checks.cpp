@@ -1,6 +1,5 @@
-// Chapter 05's checks, each running the learner's function in a small pass of its own (a
-// fragment per particle, written below into a scratch folder in front of the learner's roots)
-// on inputs that expose the usual mistakes, against the CPU twins of
+// Chapter 05's checks, each running the learner's function in a small pass of its own (check/,
+// a fragment per particle) on inputs that expose the usual mistakes, against the CPU twins of
 // chapters/05_pic_flip_liquid/pic_flip_cpu.h:
 //   05.1  picFlipBlend() (pic_flip_blend.glsl) on a table of particle and grid velocities and
 //         PIC shares r, pure FLIP and pure PIC among them
@@ -9,108 +8,21 @@
 //         integrators
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
-#include <unistd.h>
 
 #include "check.h"
-#include "gl/field.h"
-#include "gl/pass.h"
 #include "pic_flip_cpu.h"
 
+namespace sf::exercises {
 namespace {
 
 using advection::Vec2;
+using cpu::Grid;
 using pic_flip::Integrator;
-using sf::cpu::Grid;
-using sf::exercises::CheckResult;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
 
-namespace fs = std::filesystem;
-
-// ---- the check's own passes ------------------------------------------------------------------
-
-// Each particle a texel: the function under test, fed from textures, its answer a vec2.
-const char* kBlendPass = R"(#version 410 core
-// Exercise 05.1's check: picFlipBlend for every texel of two input textures.
-#include "05_pic_flip_liquid/pic_flip_blend.glsl"
-uniform sampler2D u_particle;  // (up.x, up.y, oldGrid.x, oldGrid.y)
-uniform sampler2D u_grid;      // (newGrid.x, newGrid.y, r, 0)
-out vec2 blended;
-void main() {
-    ivec2 c = ivec2(gl_FragCoord.xy);
-    vec4 a = texelFetch(u_particle, c, 0);
-    vec4 b = texelFetch(u_grid, c, 0);
-    blended = picFlipBlend(a.xy, a.zw, b.xy, b.z);
-}
-)";
-
-// The velocity beyond the walls is none of the grid's business: the chapter's sampler happens to
-// repeat the edge cell there, which would hide a midpoint left outside the box. This pass's
-// sampler answers any read outside the box with OUTSIDE_U, OUTSIDE_V, a velocity no cell holds,
-// so that such a read shows in the result. (A right answer reads only at clamped points.)
-const char* kMovePass = R"(#version 410 core
-// Exercise 05.2's check: moveParticle for every texel of a texture of positions.
-#include "01_advection/advect.glsl"
-vec4 probedField(sampler2D field, vec2 p) {
-    if (any(lessThan(p, vec2(0.0))) || any(greaterThan(p, vec2(textureSize(field, 0)))))
-        return vec4(OUTSIDE_U, OUTSIDE_V, 0.0, 0.0);
-    return sampleField(field, p);
-}
-#define sampleField probedField
-#include "05_pic_flip_liquid/move_particle.glsl"
-uniform sampler2D u_velocity;
-uniform sampler2D u_positions;
-uniform float u_dt;
-uniform float u_cells;
-uniform int u_integrator;
-out vec2 moved;
-void main() {
-    vec2 x = texelFetch(u_positions, ivec2(gl_FragCoord.xy), 0).xy;
-    moved = moveParticle(u_velocity, x, u_dt, u_cells, u_integrator);
-}
-)";
-
+// The velocity check/move_check.frag answers a read beyond the walls with.
 constexpr float kOutsideU = 23.0f, kOutsideV = -17.0f;  // domain/s: far from any cell's velocity
-
-// A scratch folder with the two passes above and the course's chapter 01 advect.glsl (so that
-// 05.2 does not fail because exercise 01.1 is not solved yet), in front of `shaders`' roots.
-class CheckPasses {
- public:
-  explicit CheckPasses(const sf::gl::ShaderLibrary& shaders) {
-    static std::atomic<int> made{0};
-    root_ = fs::temp_directory_path() / ("sf-check05-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
-    fs::create_directories(root_ / "05_check");
-    fs::create_directories(root_ / "01_advection");
-    std::ofstream(root_ / "05_check/blend.frag") << kBlendPass;
-    std::ofstream(root_ / "05_check/move.frag") << kMovePass;
-    fs::copy_file(sf::gl::ShaderLibrary::reference().find("01_advection/advect.glsl"), root_ / "01_advection/advect.glsl",
-                  fs::copy_options::overwrite_existing);
-    std::vector<fs::path> roots{root_};
-    roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
-    library_ = sf::gl::ShaderLibrary(roots);
-  }
-  ~CheckPasses() {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-  CheckPasses(const CheckPasses&) = delete;
-  CheckPasses& operator=(const CheckPasses&) = delete;
-  const sf::gl::ShaderLibrary& library() const { return library_; }
-
- private:
-  fs::path root_;
-  sf::gl::ShaderLibrary library_;
-};
-
-Field field(int nx, int ny, int channels, const char* name) {
-  return Field({nx, ny, 1, channels, sf::gl::Precision::F32, sf::gl::Filter::Nearest, name});
-}
 
 // The same function on every texel of the inputs, as one grid per component.
 using PerParticle = std::function<Vec2(int i, int j)>;
@@ -127,25 +39,19 @@ std::pair<Grid, Grid> tabulate(int nx, int ny, const PerParticle& f) {
 
 // One case per component: the learner's grid against the twin's, and for a failure the first of
 // the mistakes (each a function of the particle) that gives the learner's answer.
-CheckResult compareParticles(const std::string& what, const Field& out, const std::pair<Grid, Grid>& expected,
+CheckResult compareParticles(const std::string& what, const Components& got, const std::pair<Grid, Grid>& expected,
                              const std::vector<std::pair<std::string, PerParticle>>& mistakes, float tolerance) {
   CheckResult all{true, ""};
   const char* component[] = {"x", "y"};
   for (int c = 0; c < 2; ++c) {
-    const Grid got = out.downloadChannel(c);
     const Grid& want = c == 0 ? expected.first : expected.second;
-    CheckResult r = sf::exercises::compareGrids(what + ", " + component[c] + " component", got, want, tolerance);
-    if (!r.passed) {
-      std::vector<Mistake> named;
-      for (const auto& [words, f] : mistakes)
-        named.push_back({words, [&, f = f](const Grid&) {
-                           const auto t = tabulate(int(want.cols()), int(want.rows()), f);
-                           return c == 0 ? t.first : t.second;
-                         }});
-      const Grid finite = got.unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; });
-      r.report += sf::exercises::nameMistake(finite, Grid(), named, tolerance, sf::exercises::kMistakeShare);
-    }
-    sf::exercises::append(all, r);
+    std::vector<Mistake> named;
+    for (const auto& [words, f] : mistakes)
+      named.push_back({words, [&, f = f](const Grid&) {
+                         const auto t = tabulate(int(want.cols()), int(want.rows()), f);
+                         return c == 0 ? t.first : t.second;
+                       }});
+    append(all, judge(what + ", " + component[c] + " component", got[size_t(c)], want, tolerance, named));
   }
   return all;
 }
@@ -182,18 +88,13 @@ BlendInputs blendInputs() {
 }
 
 // [listing check-blend]
-CheckResult checkBlend(const sf::gl::ShaderLibrary& shaders) {
-  const CheckPasses passes(shaders);
-  const Program pass = Program::fullscreen(passes.library(), "05_check/blend.frag");
+CheckResult checkBlend(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "05_pic_flip_liquid"), "blend_check.frag");
   const BlendInputs in = blendInputs();
-  Field particle = field(kBlendW, kBlendH, 4, "particle velocities"), grid = field(kBlendW, kBlendH, 4, "grid velocities");
-  particle.upload(std::vector<const Grid*>{&in.up[0], &in.up[1], &in.oldGrid[0], &in.oldGrid[1]});
-  grid.upload(std::vector<const Grid*>{&in.newGrid[0], &in.newGrid[1], &in.r});
-  Field out = field(kBlendW, kBlendH, 2, "blended");
-  pass.use();
-  pass.texture("u_particle", 0, particle.texture());
-  pass.texture("u_grid", 1, grid.texture());
-  sf::gl::drawFullscreen(out);
+  const Components out = Draw(pass)
+                             .input("u_particle", {&in.up[0], &in.up[1], &in.oldGrid[0], &in.oldGrid[1]})
+                             .input("u_grid", {&in.newGrid[0], &in.newGrid[1], &in.r})
+                             .read(kBlendW, kBlendH, 2);
 
   // The particle (i, j)'s inputs, and the blend of them that each mistake makes.
   auto at = [&in](int i, int j, Vec2& up, Vec2& o, Vec2& n, float& r) {
@@ -287,8 +188,8 @@ std::pair<Grid, Grid> movePositions() {
   return {x, y};
 }
 
-// The learner's sampler as the check's pass sees it (kMovePass): the twin's bilinear read in the
-// box, the marker velocity outside it.
+// The learner's sampler as the check's pass sees it (check/move_check.frag): the twin's
+// bilinear read in the box, the marker velocity outside it.
 Vec2 probedVelocity(const advection::Velocity& u, Vec2 x) {
   const Vec2 p = {x.x * float(kCells), x.y * float(kCells)};
   if (p.x < 0 || p.y < 0 || p.x > float(kCells) || p.y > float(kCells)) return {kOutsideU, kOutsideV};
@@ -310,20 +211,16 @@ Vec2 moveAs(const MoveVariant& m, const advection::Velocity& u, Vec2 x) {
   return keep(step(m.endFromMid ? mid : x, probedVelocity(u, mid), kMoveDt), m.clampEnd);
 }
 
-CheckResult checkMoveWith(const Program& pass, Integrator integrator) {
+CheckResult checkMoveWith(const gl::Program& pass, Integrator integrator) {
   const advection::Velocity u = moveVelocity();
   const auto [px, py] = movePositions();
-  Field velocity = field(kCells, kCells, 2, "velocity"), positions = field(kMoveW, kMoveH, 2, "positions");
-  velocity.upload(std::vector<const Grid*>{&u.u, &u.v});
-  positions.upload(std::vector<const Grid*>{&px, &py});
-  Field out = field(kMoveW, kMoveH, 2, "moved");
-  pass.use();
-  pass.texture("u_velocity", 0, velocity.texture());
-  pass.texture("u_positions", 1, positions.texture());
-  pass.set("u_dt", kMoveDt);
-  pass.set("u_cells", float(kCells));
-  pass.set("u_integrator", integrator == Integrator::RK2 ? 0 : 1);
-  sf::gl::drawFullscreen(out);
+  const Components out = Draw(pass)
+                             .input("u_velocity", {&u.u, &u.v})
+                             .input("u_positions", {&px, &py})
+                             .set("u_dt", kMoveDt)
+                             .set("u_cells", float(kCells))
+                             .set("u_integrator", integrator == Integrator::RK2 ? 0 : 1)
+                             .read(kMoveW, kMoveH, 2);
 
   auto from = [&, px = px, py = py](std::function<Vec2(Vec2)> f) -> PerParticle {
     return [f, px, py](int i, int j) { return f({px(j, i), py(j, i)}); };
@@ -369,19 +266,21 @@ CheckResult checkMoveWith(const Program& pass, Integrator integrator) {
 }
 
 // [listing check-move]
-CheckResult checkMove(const sf::gl::ShaderLibrary& shaders) {
-  const CheckPasses passes(shaders);
-  const Program pass = Program::fullscreen(passes.library(), "05_check/move.frag",
-                                           {{"WALL_GAP", std::to_string(pic_flip::kWallGap)},
-                                            {"OUTSIDE_U", std::to_string(kOutsideU)},
-                                            {"OUTSIDE_V", std::to_string(kOutsideV)}});
+CheckResult checkMove(const gl::ShaderLibrary& shaders) {
+  // The move #includes chapter 01's advect.glsl for its sampler: 05.2 must not fail because 01.1
+  // is not solved yet, so that one is the course's.
+  const WithReferenceFiles isolated(shaders, {"01_advection/advect.glsl"});
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(isolated.library(), "05_pic_flip_liquid"), "move_check.frag",
+                                                   {{"WALL_GAP", std::to_string(pic_flip::kWallGap)},
+                                                    {"OUTSIDE_U", std::to_string(kOutsideU)},
+                                                    {"OUTSIDE_V", std::to_string(kOutsideV)}});
   CheckResult all = checkMoveWith(pass, Integrator::RK2);
-  sf::exercises::append(all, checkMoveWith(pass, Integrator::Euler));
+  append(all, checkMoveWith(pass, Integrator::Euler));
   return all;
 }
 // [/listing]
 
-const bool registeredBlend = sf::exercises::registerCheck("pic-flip-blend", checkBlend);
-const bool registeredMove = sf::exercises::registerCheck("rk2-move-clamp", checkMove);
+const bool registered = registerCheck("pic-flip-blend", checkBlend) && registerCheck("rk2-move-clamp", checkMove);
 
 }  // namespace
+}  // namespace sf::exercises

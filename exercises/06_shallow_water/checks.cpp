@@ -14,32 +14,12 @@
 #include <vector>
 
 #include "check.h"
-#include "gl/field.h"
-#include "gl/pass.h"
-#include "gl/paths.h"
 #include "shallow_water_cpu.h"
 
+namespace sf::exercises {
 namespace {
 
 using shallow_water::Grid;
-using sf::exercises::CheckResult;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
-
-// The check's own passes (exercises/06_shallow_water/check/) in front of the learner's roots:
-// they #include the learner's height_force.glsl or mesh_normal.glsl through `shaders`.
-sf::gl::ShaderLibrary withCheckPasses(const sf::gl::ShaderLibrary& shaders) {
-  std::vector<std::filesystem::path> roots{sf::sourceRoot() / "exercises/06_shallow_water/check"};
-  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
-  return sf::gl::ShaderLibrary(roots);
-}
-
-Field upload(const Grid& g) {
-  Field f({int(g.cols()), int(g.rows()), 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "surface"});
-  f.upload(g);
-  return f;
-}
 
 // ---- the slopes, right and wrong ------------------------------------------------------------
 
@@ -84,42 +64,15 @@ Slopes slopes(const Grid& s, float dx, Difference difference, Beyond beyond = Be
   return d;
 }
 
-// A result of several components (the force's x, y; the normal's x, y, z), one grid each.
-using Components = std::vector<Grid>;
-using Guess = std::pair<std::string, std::function<Components()>>;
-
-// The components one above the other in one grid: a mistake is recognised in all of them at once
-// (the y component alone of one mistake may look like another's).
-Grid stacked(const Components& parts) {
-  Grid all(Eigen::Index(parts.size()) * parts[0].rows(), parts[0].cols());
-  for (size_t c = 0; c < parts.size(); ++c) all.middleRows(Eigen::Index(c) * parts[0].rows(), parts[0].rows()) = parts[c];
-  return all;
-}
-
-// Each component of `out` against the twin's, and for a failure the first mistake that gives
-// the learner's answer in every component.
-CheckResult compareComponents(const std::string& what, const Field& out, const Components& expected,
-                              const std::vector<Guess>& mistakes, float tolerance) {
-  static const char* names[] = {"x", "y", "z"};
-  CheckResult all{true, ""};
-  Components got;
-  for (size_t c = 0; c < expected.size(); ++c) {
-    got.push_back(out.downloadChannel(int(c)));
-    sf::exercises::append(all, sf::exercises::compareGrids(what + ", " + names[c] + " component", got[c], expected[c], tolerance));
-  }
-  if (all.passed) return all;
-  std::vector<Mistake> named;
-  for (const auto& [words, made] : mistakes) named.push_back({words, [made = made](const Grid&) { return stacked(made()); }});
-  const Grid finite = stacked(got).unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; });
-  const std::string guess = sf::exercises::nameMistake(finite, Grid(), named, tolerance, sf::exercises::kMistakeShare);
-  if (!guess.empty()) all.report.insert(all.report.size() - 1, guess);  // under the last line, before its newline
-  return all;
-}
+// The components of a result (the force's x, y; the normal's x, y, z), as its report names them.
+// A mistake is recognised in all of them at once (the y component alone of one mistake may look
+// like another's).
+const std::vector<std::string> kComponents = {"x component", "y component", "z component"};
 
 // Surfaces (s = h + ground, domain units) that slope up to every wall, in nx x ny cells.
 // Rough: noise on a tilt, every cell unlike its neighbours, so that every wrong weight shows.
 Grid roughSurface(int nx, int ny, unsigned seed, float amplitude) {
-  Grid s = amplitude * sf::exercises::noiseGrid(nx, ny, seed);
+  Grid s = amplitude * noiseGrid(nx, ny, seed);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) s(j, i) += 0.3f + 0.15f * (i + 0.5f) / nx - 0.1f * (j + 0.5f) / ny;
   return s;
@@ -139,14 +92,9 @@ Grid smoothSurface(int nx, int ny) {
 
 // ---- 06.1 the height force ------------------------------------------------------------------
 
-CheckResult checkForceOn(const Program& pass, const std::string& name, const Grid& s, float gravity, float dx) {
-  Field surface = upload(s);
-  Field out({int(s.cols()), int(s.rows()), 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "force"});
-  pass.use();
-  pass.texture("u_surface", 0, surface.texture());
-  pass.set("u_gravity", gravity);
-  pass.set("u_dx", dx);
-  sf::gl::drawFullscreen(out);
+CheckResult checkForceOn(const gl::Program& pass, const std::string& name, const Grid& s, float gravity, float dx) {
+  const Components got =
+      Draw(pass).input("u_surface", {&s}).set("u_gravity", gravity).set("u_dx", dx).read(int(s.cols()), int(s.rows()), 2);
 
   // The twin's new velocity from rest over one second with no ground and no user's force: the
   // force itself.
@@ -158,7 +106,7 @@ CheckResult checkForceOn(const Program& pass, const std::string& name, const Gri
       return Components{factor * g.x, factor * g.y};
     };
   };
-  const std::vector<Guess> mistakes = {
+  const std::vector<ComponentMistake> mistakes = {
       {"no force at all: the water never feels gravity. The force is -g times the slope of the surface.",
        [&]() { return Components{zero, zero}; }},
       {"the wrong sign: the water is pushed up its own slope. Gravity pulls it down: -g grad(s).",
@@ -183,18 +131,16 @@ CheckResult checkForceOn(const Program& pass, const std::string& name, const Gri
   // Both sides do a subtraction, a division and a multiplication in fp32 (the GPU may fuse or
   // divide through a reciprocal): a few ulps of the force's scale. 1e-5 of it; every mistake is
   // off by a tenth of the scale or more in most cells (the wall mistakes in every edge cell).
-  const float tolerance = sf::exercises::scaledTolerance(pushed.u.abs().max(pushed.v.abs()), 1e-5f);
-  return compareComponents("the force on " + name, out, {pushed.u, pushed.v}, mistakes, tolerance);
+  const float tolerance = scaledTolerance(pushed.u.abs().max(pushed.v.abs()), 1e-5f);
+  return judgeComponents("the force on " + name, kComponents, got, {pushed.u, pushed.v}, tolerance, mistakes);
 }
 
 // [listing check-height-force]
-CheckResult checkHeightForce(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(withCheckPasses(shaders), "height_force_check.frag");
-  CheckResult all{true, ""};
+CheckResult checkHeightForce(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "06_shallow_water"), "height_force_check.frag");
   // g and dx other than 1 and than each other's, so that one missing or misplaced shows.
-  sf::exercises::append(all, checkForceOn(pass, "a rough surface, 48x40, g 9.81", roughSurface(48, 40, 61, 0.05f), 9.81f, 1.0f / 48));
-  sf::exercises::append(all, checkForceOn(pass, "waves on a tilt, 40x32, g 3.7", smoothSurface(40, 32), 3.7f, 1.0f / 40));
-  return all;
+  return combine({checkForceOn(pass, "a rough surface, 48x40, g 9.81", roughSurface(48, 40, 61, 0.05f), 9.81f, 1.0f / 48),
+                  checkForceOn(pass, "waves on a tilt, 40x32, g 3.7", smoothSurface(40, 32), 3.7f, 1.0f / 40)});
 }
 // [/listing]
 
@@ -223,14 +169,13 @@ Components normalsAs(const NormalRecipe& m, const Grid& s, float dx, float heigh
   return n;
 }
 
-CheckResult checkNormalOn(const Program& pass, const std::string& name, const Grid& s, float dx, float heightScale) {
-  Field surface = upload(s);
-  Field out({int(s.cols()), int(s.rows()), 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "normal"});
-  pass.use();
-  pass.texture("u_surface", 0, surface.texture());
-  pass.set("u_dx", dx);
-  pass.set("u_height_scale", heightScale);
-  sf::gl::drawFullscreen(out);
+CheckResult checkNormalOn(const gl::Program& pass, const std::string& name, const Grid& s, float dx, float heightScale) {
+  Components got = Draw(pass)
+                       .input("u_surface", {&s})
+                       .set("u_dx", dx)
+                       .set("u_height_scale", heightScale)
+                       .read(int(s.cols()), int(s.rows()), 4);
+  got.pop_back();  // (x, y, z, 0)
 
   Components expected{Grid(s.rows(), s.cols()), Grid(s.rows(), s.cols()), Grid(s.rows(), s.cols())};
   for (int j = 0; j < int(s.rows()); ++j)
@@ -252,7 +197,7 @@ CheckResult checkNormalOn(const Program& pass, const std::string& name, const Gr
   zeroBeyond.beyond = Beyond::Zero;
   ySign.ySign = -1.0f;
   const Grid zero = Grid::Zero(s.rows(), s.cols()), one = Grid::Ones(s.rows(), s.cols());
-  const std::vector<Guess> mistakes = {
+  const std::vector<ComponentMistake> mistakes = {
       {"every normal is (0, 0, 1): the mesh is lit as if it were flat. Tilt the normal by the surface's slopes.",
        [=]() { return Components{zero, zero, one}; }},
       {"the normal is not normalised: (-dz/dx, -dz/dy, 1) is perpendicular to the surface but longer than 1\n"
@@ -283,21 +228,19 @@ CheckResult checkNormalOn(const Program& pass, const std::string& name, const Gr
   // Components of a unit vector, a handful of fp32 operations and a square root: the GPU's
   // normalize() may go through an approximate inverse square root, a few 1e-6 on real hardware.
   // 2e-5; every mistake but the walls' is off by 1e-2 or more in most cells.
-  return compareComponents("the normals of " + name, out, expected, mistakes, 2e-5f);
+  return judgeComponents("the normals of " + name, kComponents, got, expected, 2e-5f, mistakes);
 }
 
 // [listing check-mesh-normal]
-CheckResult checkMeshNormal(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(withCheckPasses(shaders), "mesh_normal_check.frag");
-  CheckResult all{true, ""};
+CheckResult checkMeshNormal(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "06_shallow_water"), "mesh_normal_check.frag");
   // heightScale other than 1, slopes from gentle to steep (the normal far from vertical).
-  sf::exercises::append(all, checkNormalOn(pass, "a rough surface, 48x40, heightScale 0.6", roughSurface(48, 40, 62, 0.03f), 1.0f / 48, 0.6f));
-  sf::exercises::append(all, checkNormalOn(pass, "steep waves on a tilt, 40x32, heightScale 2.5", smoothSurface(40, 32), 1.0f / 40, 2.5f));
-  return all;
+  return combine({checkNormalOn(pass, "a rough surface, 48x40, heightScale 0.6", roughSurface(48, 40, 62, 0.03f), 1.0f / 48, 0.6f),
+                  checkNormalOn(pass, "steep waves on a tilt, 40x32, heightScale 2.5", smoothSurface(40, 32), 1.0f / 40, 2.5f)});
 }
 // [/listing]
 
-const bool registeredForce = sf::exercises::registerCheck("height-force", checkHeightForce);
-const bool registeredNormal = sf::exercises::registerCheck("mesh-normal", checkMeshNormal);
+const bool registered = registerCheck("height-force", checkHeightForce) && registerCheck("mesh-normal", checkMeshNormal);
 
 }  // namespace
+}  // namespace sf::exercises

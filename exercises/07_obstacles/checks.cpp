@@ -15,74 +15,18 @@
 #include <vector>
 
 #include "check.h"
-#include "gl/field.h"
-#include "gl/pass.h"
-#include "gl/paths.h"
 #include "obstacles_cpu.h"
 
+namespace sf::exercises {
 namespace {
 
+using cpu::Grid;
 using obstacles::Vec2;
-using sf::cpu::Grid;
-using sf::exercises::CheckResult;
-using sf::exercises::Mistake;
-using sf::gl::Field;
-using sf::gl::Program;
 
-// The check's own passes (exercises/07_obstacles/check/) in front of the learner's roots: they
-// #include the learner's box_sdf.glsl or boundary_velocity.glsl through `shaders`.
-sf::gl::ShaderLibrary withCheckPasses(const sf::gl::ShaderLibrary& shaders) {
-  std::vector<std::filesystem::path> roots{sf::sourceRoot() / "exercises/07_obstacles/check"};
-  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
-  return sf::gl::ShaderLibrary(roots);
-}
-
-Field upload(const std::vector<const Grid*>& channels, const char* name) {
-  Field f({int(channels[0]->cols()), int(channels[0]->rows()), 1, int(channels.size()) == 3 ? 4 : int(channels.size()),
-           sf::gl::Precision::F32, sf::gl::Filter::Nearest, name});
-  f.upload(channels);
-  return f;
-}
-
-// A result of several components (phi and the gradient's x and y; a velocity's x and y), one
-// grid each. A mistake says what it gives in the components it is about (`which`; empty: all),
-// so that a wrong sign inside is recognised whatever the gradient does.
-using Components = std::vector<Grid>;
-struct Guess {
-  std::string words;
-  std::function<Components()> made;
-  std::vector<int> which;
-};
-
-Grid stacked(const Components& parts, const std::vector<int>& which) {
-  std::vector<int> chosen = which;
-  if (chosen.empty())
-    for (int c = 0; c < int(parts.size()); ++c) chosen.push_back(c);
-  const Eigen::Index rows = parts[0].rows();
-  Grid all(Eigen::Index(chosen.size()) * rows, parts[0].cols());
-  for (size_t k = 0; k < chosen.size(); ++k) all.middleRows(Eigen::Index(k) * rows, rows) = parts[size_t(chosen[k])];
-  return all;
-}
-
-// Each component of `out` against the twin's, and for a failure the first mistake that gives
-// the learner's answer in every component it is about.
-CheckResult compareComponents(const std::string& what, const std::vector<std::string>& names, const Field& out,
-                              const Components& expected, const std::vector<Guess>& mistakes, float tolerance) {
-  CheckResult all{true, ""};
-  Components got;
-  for (size_t c = 0; c < expected.size(); ++c) {
-    got.push_back(out.downloadChannel(int(c)).unaryExpr([](float v) { return std::isfinite(v) ? v : 1e30f; }));
-    sf::exercises::append(all, sf::exercises::compareGrids(what + ", " + names[c], got[c], expected[c], tolerance));
-  }
-  if (all.passed) return all;
-  for (const Guess& m : mistakes) {
-    const Mistake one{m.words, [&m](const Grid&) { return stacked(m.made(), m.which); }};
-    const std::string guess = sf::exercises::nameMistake(stacked(got, m.which), Grid(), {one}, tolerance, sf::exercises::kMistakeShare);
-    if (guess.empty()) continue;
-    all.report.insert(all.report.size() - 1, guess);  // under the last line, before its newline
-    break;
-  }
-  return all;
+// The learner's result, every component made finite (NaN and infinities as 1e30), compared so.
+Components finiteEach(Components got) {
+  for (Grid& c : got) c = finite(c);
+  return got;
 }
 
 // ---- 07.1 the box's distance ----------------------------------------------------------------
@@ -95,7 +39,7 @@ struct Points {
   Grid x, y;
 };
 Points pointsAround(float hx, float hy, int nx, int ny, unsigned seed) {
-  const Grid jitterX = sf::exercises::noiseGrid(nx, ny, seed), jitterY = sf::exercises::noiseGrid(nx, ny, seed + 1);
+  const Grid jitterX = noiseGrid(nx, ny, seed), jitterY = noiseGrid(nx, ny, seed + 1);
   const float reachX = hx + 0.15f, reachY = hy + 0.12f;
   Points p{Grid(ny, nx), Grid(ny, nx)};
   for (int j = 0; j < ny; ++j)
@@ -131,14 +75,10 @@ BoxParts partsAt(Vec2 p, float hx, float hy) {
   return {std::abs(p.x) - hx, std::abs(p.y) - hy, p.x < 0 ? -1.0f : 1.0f, p.y < 0 ? -1.0f : 1.0f};
 }
 
-CheckResult checkBoxOn(const Program& pass, const std::string& name, float hx, float hy, unsigned seed) {
+CheckResult checkBoxOn(const gl::Program& pass, const std::string& name, float hx, float hy, unsigned seed) {
   const Points p = pointsAround(hx, hy, 48, 40, seed);
-  Field points = upload({&p.x, &p.y}, "points");
-  Field out({48, 40, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "distance"});
-  pass.use();
-  pass.texture("u_points", 0, points.texture());
-  pass.set("u_half_size", hx, hy);
-  sf::gl::drawFullscreen(out);
+  Components got = Draw(pass).input("u_points", {&p.x, &p.y}).set("u_half_size", hx, hy).read(48, 40, 4);
+  got.pop_back();  // (phi, gradient, 0)
 
   const Components expected = eachPoint(p, [=](Vec2 q) { return obstacles::boxDistance(q, hx, hy); });
   // Each mistake as the learner would make it, from the same pieces.
@@ -147,7 +87,7 @@ CheckResult checkBoxOn(const Program& pass, const std::string& name, float hx, f
   };
   const auto right = [=](Vec2 q) { return obstacles::boxDistance(q, hx, hy); };
   const std::vector<int> phiOnly{0}, gradientOnly{1, 2};
-  const std::vector<Guess> mistakes = {
+  const std::vector<ComponentMistake> mistakes = {
       {"every point is 1 away with no gradient: the box is nowhere. Measure how far p is beyond each face first.",
        as([](const BoxParts&, Vec2) { return obstacles::Distance{1, {0, 0}}; }), {}},
       {"phi is 0 inside: that is the distance from p to the box's nearest point, which inside is p itself.\n"
@@ -196,17 +136,16 @@ CheckResult checkBoxOn(const Program& pass, const std::string& name, float hx, f
   // Both sides compute abs, a subtraction, a max and a length in fp32 (the GPU may fuse or take
   // an approximate square root): a few ulps of values up to about 0.5. 1e-5; every mistake is
   // off by 1e-2 or more (phi) or by a unit vector's worth (the gradient) in its region.
-  return compareComponents("the box distance " + name, {"phi", "gradient x", "gradient y"}, out, expected, mistakes, 1e-5f);
+  return judgeComponents("the box distance " + name, {"phi", "gradient x", "gradient y"}, finiteEach(got), expected, 1e-5f,
+                         mistakes);
 }
 
 // [listing check-box-sdf]
-CheckResult checkBoxDistance(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(withCheckPasses(shaders), "box_sdf_check.frag");
-  CheckResult all{true, ""};
+CheckResult checkBoxDistance(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "07_obstacles"), "box_sdf_check.frag");
   // A wide box and a tall one, so that neither half size can stand in for the other.
-  sf::exercises::append(all, checkBoxOn(pass, "of a wide box, half sizes 0.23 x 0.11", 0.23f, 0.11f, 71));
-  sf::exercises::append(all, checkBoxOn(pass, "of a tall box, half sizes 0.07 x 0.19", 0.07f, 0.19f, 72));
-  return all;
+  return combine({checkBoxOn(pass, "of a wide box, half sizes 0.23 x 0.11", 0.23f, 0.11f, 71),
+                  checkBoxOn(pass, "of a tall box, half sizes 0.07 x 0.19", 0.07f, 0.19f, 72)});
 }
 // [/listing]
 
@@ -218,21 +157,18 @@ struct Cases {
   Grid u, v, obstacleU, obstacleV, normalX, normalY;
 };
 Cases randomCases(int nx, int ny, unsigned seed, bool obstacleMoves) {
-  auto uniform = [&](unsigned s) { return (2.0f * sf::exercises::noiseGrid(nx, ny, s) - 1.0f).eval(); };
-  const Grid angle = 6.2831853f * sf::exercises::noiseGrid(nx, ny, seed + 4);
+  auto uniform = [&](unsigned s) { return (2.0f * noiseGrid(nx, ny, s) - 1.0f).eval(); };
+  const Grid angle = 6.2831853f * noiseGrid(nx, ny, seed + 4);
   const Grid still = Grid::Zero(ny, nx);
   return {uniform(seed), uniform(seed + 1), obstacleMoves ? Grid(0.8f * uniform(seed + 2)) : still,
           obstacleMoves ? Grid(0.8f * uniform(seed + 3)) : still, angle.cos(), angle.sin()};
 }
 
-CheckResult checkWallOn(const Program& pass, const std::string& name, const Cases& c) {
-  Field velocities = upload({&c.u, &c.v, &c.obstacleU, &c.obstacleV}, "velocities");
-  Field normals = upload({&c.normalX, &c.normalY}, "normals");
-  Field out({int(c.u.cols()), int(c.u.rows()), 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "velocity"});
-  pass.use();
-  pass.texture("u_velocities", 0, velocities.texture());
-  pass.texture("u_normals", 1, normals.texture());
-  sf::gl::drawFullscreen(out);
+CheckResult checkWallOn(const gl::Program& pass, const std::string& name, const Cases& c) {
+  const Components got = Draw(pass)
+                             .input("u_velocities", {&c.u, &c.v, &c.obstacleU, &c.obstacleV})
+                             .input("u_normals", {&c.normalX, &c.normalY})
+                             .read(int(c.u.cols()), int(c.u.rows()), 2);
 
   // What a boundary condition gives for every case, made by `at` (u, u_o, n -> the new u).
   auto each = [&c](std::function<Vec2(Vec2, Vec2, Vec2)> at) {
@@ -253,7 +189,7 @@ CheckResult checkWallOn(const Program& pass, const std::string& name, const Case
     return Vec2{u.x - k * part * along.x, u.y - k * part * along.y};
   };
   const Components expected = each(obstacles::boundaryVelocity)();
-  const std::vector<Guess> mistakes = {
+  const std::vector<ComponentMistake> mistakes = {
       {"the fluid keeps its velocity: it flows into the obstacle as if it were not there. Remove the part of\n"
        "      its velocity, relative to the obstacle, that crosses the wall.",
        each([](Vec2 u, Vec2, Vec2) { return u; }), {}},
@@ -283,22 +219,21 @@ CheckResult checkWallOn(const Program& pass, const std::string& name, const Case
   };
   // A dot product, a multiplication and a subtraction in fp32 on values up to about 2: a few
   // ulps. 1e-5; every mistake is off by 0.1 or more in most cases.
-  return compareComponents("the velocity " + name, {"x component", "y component"}, out, expected, mistakes, 1e-5f);
+  return judgeComponents("the velocity " + name, {"x component", "y component"}, finiteEach(got), expected, 1e-5f, mistakes);
 }
 
 // [listing check-boundary-velocity]
-CheckResult checkBoundaryVelocity(const sf::gl::ShaderLibrary& shaders) {
-  const Program pass = Program::fullscreen(withCheckPasses(shaders), "boundary_velocity_check.frag");
-  CheckResult all{true, ""};
+CheckResult checkBoundaryVelocity(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "07_obstacles"), "boundary_velocity_check.frag");
   // A moving obstacle, where the normal velocity relative to it is not the normal velocity, and a
   // still one, where it is.
-  sf::exercises::append(all, checkWallOn(pass, "beside a moving obstacle, 40x32 cases", randomCases(40, 32, 81, true)));
-  sf::exercises::append(all, checkWallOn(pass, "beside a still obstacle, 40x32 cases", randomCases(40, 32, 91, false)));
-  return all;
+  return combine({checkWallOn(pass, "beside a moving obstacle, 40x32 cases", randomCases(40, 32, 81, true)),
+                  checkWallOn(pass, "beside a still obstacle, 40x32 cases", randomCases(40, 32, 91, false))});
 }
 // [/listing]
 
-const bool registeredBox = sf::exercises::registerCheck("box-distance", checkBoxDistance);
-const bool registeredWall = sf::exercises::registerCheck("boundary-velocity", checkBoundaryVelocity);
+const bool registered =
+    registerCheck("box-distance", checkBoxDistance) && registerCheck("boundary-velocity", checkBoundaryVelocity);
 
 }  // namespace
+}  // namespace sf::exercises
