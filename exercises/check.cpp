@@ -164,7 +164,7 @@ void Draw::into(gl::Field& target) {
   gl::drawFullscreen(target);
 }
 
-std::vector<cpu::Grid> Draw::read(int nx, int ny, int channels) {
+Components Draw::read(int nx, int ny, int channels) {
   gl::Field target({nx, ny, 1, channels, gl::Precision::F32, gl::Filter::Nearest, "check result"});
   into(target);
   return cpu::splitChannels(target.download(), nx, ny, channels);

@@ -3,16 +3,16 @@
 //
 // Adding an exercise to chapter NN: put the stub at exercises/NN_name/<same path as in shaders/>,
 // write its check in exercises/NN_name/checks.cpp (CMake finds that file and links it with the
-// chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern, written with the
-// harness below: a check is its inputs, the CPU reference, a tolerance and the
-// mistakes it names, nothing else), explain the task in
-// exercises/NN_name/README.md (the idea, not the answer: the book links it), and add an
-// [[exercise]] to exercises.toml with hints in tiers (idea, formula, code). Mark the part the
-// learner writes with the reference's `// [listing NAME]` markers in the stub, so that the book
-// shows the stub there and the reference behind a solution (book/filters/book.lua), and list in
-// `covers` any other region that prints the answer (a CPU twin). tests/exercises then checks that
-// the reference passes and the stub fails; add the wrong answers it must reject, and for each
-// common mistake a Mistake (below) that the check passes to nameMistake, so that its report names it.
+// chapter's library chNN; exercises/00_hello_grid/checks.cpp is the pattern) with the harness at
+// the end of this file, so that the check is its inputs, the CPU reference, a tolerance and the
+// mistakes it names, nothing else; explain the task in exercises/NN_name/README.md (the idea,
+// not the answer: the book links it), and add an [[exercise]] to exercises.toml with hints in
+// tiers (idea, formula, code). Mark the part the learner writes with the reference's
+// `// [listing NAME]` markers in the stub, so that the book shows the stub there and the
+// reference behind a solution (book/filters/book.lua), and list in `covers` any other region
+// that prints the answer (a CPU twin). tests/exercises then checks that the reference passes and
+// the stub fails; add the wrong answers it must reject, and for each common mistake a Mistake
+// (below) that the check passes to judge(), so that its report names it.
 #pragma once
 
 #include <filesystem>
@@ -106,6 +106,24 @@ class WithReferenceFiles {
   gl::ShaderLibrary library_;
 };
 
+// One [[exercise]] of exercises/exercises.toml.
+struct Exercise {
+  std::string id;         // "00.1": chapter, then its number within the chapter
+  std::string chapter;    // "00"
+  std::string title;
+  std::string file;       // what the learner edits, relative to the repository root
+  std::string reference;  // the real file it stands in for (shaders/...), same path below the root
+  std::string check;      // the registered check's name
+  std::vector<std::string> covers;  // other listing regions, "path#region", that hold the answer (the book hides them)
+  std::vector<std::string> hints;  // tiers, each giving away more: the idea, the formula, the code
+  std::string expected;   // one line: what a solution does
+};
+
+// Reads the manifest; throws app::UsageError "file:line:column: reason" when it is malformed.
+std::vector<Exercise> loadManifest(const std::filesystem::path& file);
+// exercises/exercises.toml of the source tree (sf::sourceRoot()).
+std::filesystem::path manifestPath();
+
 // ---- The harness: what a chapter's checks are written with ---------------------------------
 //
 // A case of a check reads top to bottom: the inputs go up, the chapter's pass runs, the result
@@ -113,7 +131,11 @@ class WithReferenceFiles {
 //   const Components got = Draw(pass).input("u_surface", {&s}).set("u_dx", dx).read(nx, ny, 2);
 //   append(all, judge("the force, x component", got[0], expected.u, tolerance, mistakes));
 
-using app::format;  // report lines: format(" (k %.2f, gamma %.0f)", k, gamma)
+using app::format;  // report lines: format("phi %dx%d", nx, ny)
+
+// A result with several components a cell (a vector: the force's x and y, phi and its
+// gradient), one grid each.
+using Components = std::vector<cpu::Grid>;
 
 // A float texture holding `channels` (grids of one size, one a channel; three make a
 // four-channel field, as float RGB is not always renderable), for a pass to read.
@@ -137,7 +159,7 @@ class Draw {
   // Draws into `target` (a field of the caller's: a ping-pong's write side).
   void into(gl::Field& target);
   // Draws into a fresh float target of nx x ny texels and reads all its `channels` back.
-  std::vector<cpu::Grid> read(int nx, int ny, int channels);
+  Components read(int nx, int ny, int channels);
 
  private:
   const gl::Program& pass_;
@@ -156,11 +178,9 @@ CheckResult judge(const std::string& what, const cpu::Grid& got, const cpu::Grid
                   const std::vector<Mistake>& mistakes = {}, const cpu::Grid* before = nullptr,
                   double share = kMistakeShare);
 
-// A result with several components a cell (a vector: the force's x and y, phi and its
-// gradient), one grid each, and a mistake made in such a result: what it gives, computed only
-// when needed, in the components it is about (`which`; empty: all of them), so that a mistake
-// in phi is recognised whatever the gradient does.
-using Components = std::vector<cpu::Grid>;
+// A mistake made in a result of several components: what it gives, computed only when needed,
+// in the components it is about (`which`; empty: all of them), so that a mistake in phi is
+// recognised whatever the gradient does.
 struct ComponentMistake {
   std::string looksLike;
   std::function<Components()> gives;
@@ -181,23 +201,5 @@ CheckResult combine(const std::vector<CheckResult>& cases, const std::string& no
 // "06_shallow_water") in front: passes that run one of the learner's functions at every texel,
 // #including the learner's file through `shaders`.
 gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::string& folder);
-
-// One [[exercise]] of exercises/exercises.toml.
-struct Exercise {
-  std::string id;         // "00.1": chapter, then its number within the chapter
-  std::string chapter;    // "00"
-  std::string title;
-  std::string file;       // what the learner edits, relative to the repository root
-  std::string reference;  // the real file it stands in for (shaders/...), same path below the root
-  std::string check;      // the registered check's name
-  std::vector<std::string> covers;  // other listing regions, "path#region", that hold the answer (the book hides them)
-  std::vector<std::string> hints;  // tiers, each giving away more: the idea, the formula, the code
-  std::string expected;   // one line: what a solution does
-};
-
-// Reads the manifest; throws app::UsageError "file:line:column: reason" when it is malformed.
-std::vector<Exercise> loadManifest(const std::filesystem::path& file);
-// exercises/exercises.toml of the source tree (sf::sourceRoot()).
-std::filesystem::path manifestPath();
 
 }  // namespace sf::exercises

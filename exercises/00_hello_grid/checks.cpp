@@ -71,15 +71,14 @@ CheckResult compareSteps(const std::string& name, const gl::Program& pass, const
   Grid cpu = start;
   const std::string what = name + " " + std::to_string(start.cols()) + "x" + std::to_string(start.rows()) +
                            " field, alpha " + std::to_string(alpha).substr(0, 4);
-  CheckResult result;
   for (int step = 1; step <= kSteps; ++step) {
     Draw(pass).input("u_field", state.read()).set("u_alpha", alpha).into(state.write());
     state.swap();
     const Grid before = cpu;
     cpu = hello::diffuseStep(cpu, alpha);
     // A mistake must give the learner's result in every cell (share 1).
-    result = judge(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps), state.read().downloadChannel(0),
-                   cpu, kTolerance, wallMistakes(alpha), &before, 1.0);
+    const CheckResult result = judge(what + ", step " + std::to_string(step) + " of " + std::to_string(kSteps),
+                                     state.read().downloadChannel(0), cpu, kTolerance, wallMistakes(alpha), &before, 1.0);
     if (!result.passed) return result;
   }
   return compareGrids(what + ", " + std::to_string(kSteps) + " steps", state.read().downloadChannel(0), cpu, kTolerance);

@@ -53,11 +53,7 @@ class TrivialAnswer : public ::testing::TestWithParam<Wrong> {};
 
 }  // namespace
 
-TEST(Exercise00_1, ReferencePasses) {
-  const auto r = runCheck(kCheck, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise00_1, ReferencePasses) { sf::test::expectReferencePasses(kCheck); }
 
 TEST(Exercise00_1, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kStub))

@@ -93,11 +93,7 @@ class WrongMacCormack : public ::testing::TestWithParam<Wrong> {};
 
 // ---- 01.1 ---------------------------------------------------------------------------------
 
-TEST(Exercise01_1, ReferencePasses) {
-  const auto r = runCheck(kBacktrace, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise01_1, ReferencePasses) { sf::test::expectReferencePasses(kBacktrace); }
 
 TEST(Exercise01_1, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kAdvectStub))
@@ -167,11 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---- 01.2 ---------------------------------------------------------------------------------
 
-TEST(Exercise01_2, ReferencePasses) {
-  const auto r = runCheck(kMacCormack, ShaderLibrary::reference());
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
-}
+TEST(Exercise01_2, ReferencePasses) { sf::test::expectReferencePasses(kMacCormack); }
 
 TEST(Exercise01_2, ShippedStubFails) {
   if (sf::test::editedSinceCommit(kMacCormackStub))
