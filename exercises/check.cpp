@@ -141,6 +141,62 @@ void append(CheckResult& all, const CheckResult& one) {
   all.report += one.report + "\n";
 }
 
+std::filesystem::path manifestPath() { return app::manifestPath(); }
+
+std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
+  // id, chapter, file and reference are read (and checked) by app::Manifest, the part the
+  // chapter programs' --learner needs too; the other keys here.
+  const app::Manifest manifest = app::Manifest::load(file);
+  std::vector<Exercise> out;
+  for (const auto& e : manifest.entries()) {
+    auto required = [&](const char* key) { return manifest.required(e, key); };
+    Exercise x{e.id,   e.chapter, required("title"), e.file, e.reference, required("check"),
+               coveredRegions(manifest.toml(), *e.table), hintTiers(manifest.toml(), *e.table), required("expected")};
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
+                        float tolerance, double share) {
+  for (const Mistake& m : mistakes) {
+    const cpu::Grid mistaken = m.step(before);
+    if (mistaken.rows() != got.rows() || mistaken.cols() != got.cols()) continue;
+    const auto same = ((got - mistaken).abs() <= tolerance).count();
+    if (double(same) >= share * double(got.size())) return "\n      it looks like " + m.looksLike;
+  }
+  return "";
+}
+
+cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  cpu::Grid g(ny, nx);
+  for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
+  return g;
+}
+
+WithReferenceFiles::WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names) {
+  static std::atomic<int> made{0};  // one folder each, should two be alive at once
+  root_ = std::filesystem::temp_directory_path() /
+          ("sf-check-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
+  const gl::ShaderLibrary reference = gl::ShaderLibrary::reference();
+  for (const std::string& name : names) {
+    std::filesystem::create_directories((root_ / name).parent_path());
+    std::filesystem::copy_file(reference.find(name), root_ / name, std::filesystem::copy_options::overwrite_existing);
+  }
+  std::vector<std::filesystem::path> roots{root_};
+  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
+  library_ = gl::ShaderLibrary(roots);
+}
+
+WithReferenceFiles::~WithReferenceFiles() {
+  std::error_code ignored;
+  std::filesystem::remove_all(root_, ignored);
+}
+
+// ---- the harness
+
 gl::Field upload(const std::vector<const cpu::Grid*>& channels, const std::string& name) {
   const int count = channels.size() == 3 ? 4 : int(channels.size());
   gl::Field f({int(channels[0]->cols()), int(channels[0]->rows()), 1, count, gl::Precision::F32, gl::Filter::Nearest, name});
@@ -226,60 +282,6 @@ gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::s
   std::vector<std::filesystem::path> roots{sourceRoot() / "exercises" / folder / "check"};
   roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
   return gl::ShaderLibrary(roots);
-}
-
-std::filesystem::path manifestPath() { return app::manifestPath(); }
-
-std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
-  // id, chapter, file and reference are read (and checked) by app::Manifest, the part the
-  // chapter programs' --learner needs too; the other keys here.
-  const app::Manifest manifest = app::Manifest::load(file);
-  std::vector<Exercise> out;
-  for (const auto& e : manifest.entries()) {
-    auto required = [&](const char* key) { return manifest.required(e, key); };
-    Exercise x{e.id,   e.chapter, required("title"), e.file, e.reference, required("check"),
-               coveredRegions(manifest.toml(), *e.table), hintTiers(manifest.toml(), *e.table), required("expected")};
-    out.push_back(std::move(x));
-  }
-  return out;
-}
-
-std::string nameMistake(const cpu::Grid& got, const cpu::Grid& before, const std::vector<Mistake>& mistakes,
-                        float tolerance, double share) {
-  for (const Mistake& m : mistakes) {
-    const cpu::Grid mistaken = m.step(before);
-    if (mistaken.rows() != got.rows() || mistaken.cols() != got.cols()) continue;
-    const auto same = ((got - mistaken).abs() <= tolerance).count();
-    if (double(same) >= share * double(got.size())) return "\n      it looks like " + m.looksLike;
-  }
-  return "";
-}
-
-cpu::Grid noiseGrid(int nx, int ny, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-  cpu::Grid g(ny, nx);
-  for (Eigen::Index k = 0; k < g.size(); ++k) g.data()[k] = uniform(rng);
-  return g;
-}
-
-WithReferenceFiles::WithReferenceFiles(const gl::ShaderLibrary& shaders, const std::vector<std::string>& names) {
-  static std::atomic<int> made{0};  // one folder each, should two be alive at once
-  root_ = std::filesystem::temp_directory_path() /
-          ("sf-check-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
-  const gl::ShaderLibrary reference = gl::ShaderLibrary::reference();
-  for (const std::string& name : names) {
-    std::filesystem::create_directories((root_ / name).parent_path());
-    std::filesystem::copy_file(reference.find(name), root_ / name, std::filesystem::copy_options::overwrite_existing);
-  }
-  std::vector<std::filesystem::path> roots{root_};
-  roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());
-  library_ = gl::ShaderLibrary(roots);
-}
-
-WithReferenceFiles::~WithReferenceFiles() {
-  std::error_code ignored;
-  std::filesystem::remove_all(root_, ignored);
 }
 
 }  // namespace sf::exercises
