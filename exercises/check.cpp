@@ -237,6 +237,12 @@ CheckResult judge(const std::string& what, const cpu::Grid& got, const cpu::Grid
   return r;
 }
 
+std::vector<Mistake> unlessUnchanged(const std::vector<Mistake>& mistakes, const cpu::Grid& got, const cpu::Grid& before,
+                                     float tolerance) {
+  if ((got - before).abs().maxCoeff() <= tolerance) return {};
+  return mistakes;
+}
+
 namespace {
 
 // The components `which` (empty: all) one above the other in one grid, so that a mistake is

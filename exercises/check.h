@@ -133,6 +133,12 @@ std::filesystem::path manifestPath();
 
 using app::format;  // report lines: format("phi %dx%d", nx, ny)
 
+// `mistakes`, or none when `got` is `before` within `tolerance`: a result that is its input is
+// named by compareGrids already ("unchanged input?"), and a mistake close to no change must not
+// claim it.
+std::vector<Mistake> unlessUnchanged(const std::vector<Mistake>& mistakes, const cpu::Grid& got, const cpu::Grid& before,
+                                     float tolerance);
+
 // A result with several components a cell (a vector: the force's x and y, phi and its
 // gradient), one grid each.
 using Components = std::vector<cpu::Grid>;

@@ -133,11 +133,10 @@ CheckResult checkGradient(const gl::Program& pass, const std::string& name, cons
     const Grid& e = c == 0 ? expected.u : expected.v;
     const Grid& before = c == 0 ? u.u : u.v;
     const float tolerance = scaledTolerance(e, kRelativeTolerance);
-    // A result that is its input has a name already (compareGrids: "unchanged input?"); a
-    // mistake close to no change (the unguarded division with the small dt) must not claim it.
-    const bool unchanged = (got[c] - before).abs().maxCoeff() <= tolerance;
-    append(all, judge("velocity after the pressure push, " + name + (c == 0 ? ", u" : ", v"), got[c], e, tolerance,
-                      unchanged ? std::vector<Mistake>{} : gradientMistakes(u, p, rho, dt, dx, rho0, c), &before));
+    // A mistake close to no change (the unguarded division with the small dt) must not claim a
+    // result that is its input.
+    const std::vector<Mistake> mistakes = unlessUnchanged(gradientMistakes(u, p, rho, dt, dx, rho0, c), got[c], before, tolerance);
+    append(all, judge("velocity after the pressure push, " + name + (c == 0 ? ", u" : ", v"), got[c], e, tolerance, mistakes, &before));
   }
   return all;
 }

@@ -33,8 +33,7 @@ constexpr float kRelativeTolerance = 1e-5f;
 CheckResult judgeStep(const std::string& what, const Grid& got, const Grid& expected, const Grid& before,
                       const std::vector<Mistake>& mistakes, bool closedForm = false) {
   const float tolerance = scaledTolerance(expected, kRelativeTolerance);
-  const bool unchanged = (got - before).abs().maxCoeff() <= tolerance;
-  CheckResult r = judge(what, got, expected, tolerance, unchanged ? std::vector<Mistake>{} : mistakes, &before);
+  CheckResult r = judge(what, got, expected, tolerance, unlessUnchanged(mistakes, got, before, tolerance), &before);
   const std::string twin = "(the CPU reference)";
   if (const auto at = r.report.find(twin); closedForm && at != std::string::npos) r.report.replace(at, twin.size(), "(the closed form)");
   return r;
