@@ -1,3 +1,16 @@
 # ./course itself: the build step in scratch course folders (a copy of the script, a stand-in
 # setup step, a one-file CMake project), so that nothing here compiles the course again.
 sf_add_test(test_course LABELS course SOURCES course_test.cpp)
+
+# ./course check NN and hint NN build chapter NN's runner alone (course: compile exercises_NN):
+# its link line holds its chapter's library and the chapters that one builds on, and no later
+# chapter's, so a change to a later chapter compiles nothing for them.
+add_test(NAME course.check_builds_only_its_chapter
+  COMMAND bash -c "set -e; cd '${CMAKE_BINARY_DIR}/exercises/CMakeFiles'
+    grep -q 'libch00.a' exercises_00.dir/link.txt
+    ! grep -Eq 'libch0[1-7].a' exercises_00.dir/link.txt
+    grep -q 'libch05.a' exercises_05.dir/link.txt
+    ! grep -Eq 'libch0[67].a' exercises_05.dir/link.txt
+    grep -q -- 'compile \"exercises_\$nn\"' '${PROJECT_SOURCE_DIR}/course'
+    grep -q -- 'compile \"ch\$folder\"' '${PROJECT_SOURCE_DIR}/course'")
+set_tests_properties(course.check_builds_only_its_chapter PROPERTIES LABELS course)
