@@ -1,6 +1,7 @@
 // The window loop: the field on the left, the ImGui panel on the right. See window.h.
 #include "app/window.h"
 
+
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/errors.h"
 #include "app/files.h"
 #include "app/manifest.h"
 #include "app/session.h"
@@ -406,13 +408,19 @@ int runWindow(Session& session, long maxSteps, const std::string& screenshot) {
     };
   }
   while (window.frame() && !shot) {
-    if (maxSteps >= 0 && session.steps() == maxSteps) {
+    // At step N, or where the run went non-finite before it (the window paused there itself).
+    if (maxSteps >= 0 && (session.steps() == maxSteps || !session.nonFinite().empty())) {
       window.setPaused(true);
       // The frame that reached step N drew the panel before stepping; the next one shows N in both.
       shoot = !screenshot.empty();
     }
   }
   if (shot) std::fprintf(stderr, "%s: %ld steps, wrote %s\n", session.chapter().id.c_str(), session.steps(), screenshot.c_str());
+  // A screenshot run that stopped at a blow-up ends as a headless one would.
+  if (shot && !session.nonFinite().empty()) {
+    std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), session.nonFinite().c_str());
+    return kExitNonFinite;
+  }
   return 0;
 }
 

@@ -221,6 +221,20 @@ TEST_F(WindowTest, SpacePausesNStepsRResets) {
   EXPECT_EQ(session->steps(), 3) << "the Space frame and two more";
 }
 
+TEST_F(WindowTest, ABlowUpPausesTheWindowAndSaysSoInThePanel) {
+  // Chapter 00 with its substeps off at alpha = D dt / dx^2 = 0.41: the checkerboard grows
+  // |1 - 8 alpha| = 2.3 times a step and overflows fp32 within a hundred steps.
+  start({"substeps=off", "dt=0.1", "diffusivity=0.001"});
+  for (int k = 0; k < 300 && !window->paused(); ++k) frame();
+  ASSERT_TRUE(window->paused()) << "the window ran on past the blow-up";
+  EXPECT_NE(session->nonFinite().find("the run went non-finite"), std::string::npos) << session->nonFinite();
+  const long at = session->steps();
+  frames(3);
+  EXPECT_EQ(session->steps(), at) << "paused at the step it went non-finite";
+  tap(GLFW_KEY_SPACE);
+  EXPECT_FALSE(window->paused()) << "Space goes on";
+}
+
 TEST_F(WindowTest, AShaderBrokenOnHotReloadKeepsTheLastGoodProgram) {
   // A private copy of the shaders, so the test can break one without touching the sources.
   const fs::path tmp = fs::temp_directory_path() / ("sf_window_test_" + std::to_string(::getpid()));
