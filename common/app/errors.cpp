@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/params.h"
+#include "gl/field.h"
 #include "gl/shader.h"
 
 namespace sf::app {
@@ -15,6 +16,9 @@ int exitCodeOf(const std::function<int()>& body) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitUsage;
   } catch (const gl::ShaderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const gl::LimitError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {

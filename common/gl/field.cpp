@@ -1,5 +1,7 @@
 #include "gl/field.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <mutex>
 #include <stdexcept>
@@ -70,9 +72,29 @@ GLenum pixelFormat(int channels) {
 }
 }  // namespace
 
+void checkMemory(size_t bytes, const std::string& what) {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0) return;  // unknown: the driver will say
+  const double machine = double(pages) * double(pageSize), mib = 1024.0 * 1024.0;
+  if (double(bytes) > 0.5 * machine)
+    throw LimitError(what + " would need " + std::to_string(long(double(bytes) / mib)) + " MiB, more than half of this machine's " +
+                     std::to_string(long(machine / mib)) + " MiB: choose a smaller size");
+}
+
 Field::Field(const FieldSpec& spec) : spec_(spec) {
   if (spec.channels < 1 || spec.channels > 4) throw std::invalid_argument("a field has 1 to 4 channels");
   if (spec.width < 1 || spec.height < 1 || spec.depth < 1) throw std::invalid_argument("a field needs a positive size");
+  const std::string what = "the field '" + (spec.name.empty() ? std::string("(unnamed)") : spec.name) + "' of " +
+                           std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                           (spec.depth > 1 ? " x " + std::to_string(spec.depth) : std::string()) + " cells";
+  GLint largest = 0;
+  glGetIntegerv(spec.depth > 1 ? GL_MAX_3D_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE, &largest);
+  if (largest > 0 && std::max({spec.width, spec.height, spec.depth}) > largest)
+    throw LimitError(what + " is larger than this context's textures: at most " + std::to_string(largest) + " cells a side" +
+                     (spec.depth > 1 ? " in 3D" : ""));
+  checkMemory(size_t(spec.width) * size_t(spec.height) * size_t(spec.depth) * size_t(spec.channels) *
+                  (spec.precision == Precision::F16 ? 2 : 4),
+              what);
   glGenTextures(1, &texture_);
   const GLenum t = target();
   glBindTexture(t, texture_);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,15 @@ int bytesPerTexel(int channels, Precision p);
 // exact bilinear from texelFetch, the default), LINEAR uses the hardware filter (faster, but
 // about 8-bit weights on real GPUs).
 enum class Filter { Nearest, Linear };
+
+// A field or a particle set larger than this context's textures or this machine's memory can
+// hold: refused before anything is allocated, naming the size it would need (bad input: exit 2).
+struct LimitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// Throws LimitError when `bytes` more of GPU memory would not fit in this machine's memory
+// (llvmpipe's textures live there; a GPU's own memory is smaller still). `what` names them.
+void checkMemory(size_t bytes, const std::string& what);
 
 struct FieldSpec {
   int width = 1, height = 1, depth = 1;  // depth > 1 makes a 3D texture

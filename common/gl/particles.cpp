@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "gl/context.h"
+#include "gl/field.h"
 
 namespace sf::gl {
 
@@ -12,6 +13,10 @@ ParticleSet::ParticleSet(const ParticleSpec& spec) : spec_(spec) {
   for (const auto& a : spec.attributes)
     if (a.components < 1 || a.components > 4 || a.name.empty() || a.name == "position" || a.name == "velocity")
       throw std::invalid_argument("particle attribute '" + a.name + "': a new name and 1 to 4 components");
+  size_t floatsPerParticle = 0;
+  for (int q = 0; q < quantityCount(); ++q) floatsPerParticle += size_t(components(q));
+  checkMemory(2 * spec.capacity * floatsPerParticle * sizeof(float),  // two sides: the ping-pong of transform feedback
+              "the particle set '" + spec.name + "' of " + std::to_string(spec.capacity) + " particles");
   for (Side& side : sides_) {
     for (int q = 0; q < quantityCount(); ++q) side.buffers.push_back(Buffer::make());
     side.vertexArray = VertexArray::make();
