@@ -68,6 +68,11 @@ struct TransformFeedbackKind {
   static void make(GLuint& id) { glGenTransformFeedbacks(1, &id); }
   static void remove(GLuint id) { glDeleteTransformFeedbacks(1, &id); }
 };
+// A query object (GL_TIME_ELAPSED and the like): a name until its first glBeginQuery.
+struct QueryKind {
+  static void make(GLuint& id) { glGenQueries(1, &id); }
+  static void remove(GLuint id) { glDeleteQueries(1, &id); }
+};
 
 using Framebuffer = Handle<FramebufferKind>;
 using Buffer = Handle<BufferKind>;
@@ -75,5 +80,6 @@ using Renderbuffer = Handle<RenderbufferKind>;
 using Texture = Handle<TextureKind>;
 using VertexArray = Handle<VertexArrayKind>;
 using TransformFeedback = Handle<TransformFeedbackKind>;
+using Query = Handle<QueryKind>;
 
 }  // namespace sf::gl

@@ -54,41 +54,24 @@ void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
 }
 
 GpuTimer::GpuTimer() {
-  glGenQueries(kRing, queries_.data());
+  for (Query& q : queries_) q = Query::make();
   // Mesa's llvmpipe (22.3) writes the start of a time query into every tile of the batch of
   // commands it was issued in, and each render thread overwrites it as it reaches a tile: work
-  // drawn in that same batch is timed by its last tiles only (a 512^2 copy read 0.015 ms
-  // against 0.9 ms of wall clock). A flush right after the start puts the query in a batch of
-  // its own. Real GPUs need none, and there a flush would add CPU submission time.
+  // drawn in that same batch is timed by its last tiles only. A flush right after the start puts
+  // the query in a batch of its own. Real GPUs need none, and there a flush would add CPU
+  // submission time.
   const Context* c = Context::current();
   flushAfterBegin_ = c && c->info().renderer.find("llvmpipe") != std::string::npos;
-}
-GpuTimer::~GpuTimer() {
-  if (queries_[0]) glDeleteQueries(kRing, queries_.data());
-}
-GpuTimer::GpuTimer(GpuTimer&& o) noexcept { *this = std::move(o); }
-GpuTimer& GpuTimer::operator=(GpuTimer&& o) noexcept {
-  if (this != &o) {
-    if (queries_[0]) glDeleteQueries(kRing, queries_.data());
-    queries_ = o.queries_;
-    o.queries_.fill(0);
-    pending_ = o.pending_;
-    next_ = o.next_;
-    latest_ = o.latest_;
-    ms_ = o.ms_;
-    flushAfterBegin_ = o.flushAfterBegin_;
-  }
-  return *this;
 }
 
 void GpuTimer::begin() {
   // A query still in flight in this slot is dropped: its frame is too old to matter.
   if (pending_[next_]) {
     GLuint64 ns = 0;
-    glGetQueryObjectui64v(queries_[next_], GL_QUERY_RESULT, &ns);
+    glGetQueryObjectui64v(queries_[next_].id(), GL_QUERY_RESULT, &ns);
     pending_[next_] = false;
   }
-  glBeginQuery(GL_TIME_ELAPSED, queries_[next_]);
+  glBeginQuery(GL_TIME_ELAPSED, queries_[next_].id());
   if (flushAfterBegin_) glFlush();
 }
 
@@ -105,10 +88,10 @@ double GpuTimer::ms() {
     int slot = (next_ + k) % kRing;
     if (!pending_[slot]) continue;
     GLint available = 0;
-    glGetQueryObjectiv(queries_[slot], GL_QUERY_RESULT_AVAILABLE, &available);
+    glGetQueryObjectiv(queries_[slot].id(), GL_QUERY_RESULT_AVAILABLE, &available);
     if (!available) continue;
     GLuint64 ns = 0;
-    glGetQueryObjectui64v(queries_[slot], GL_QUERY_RESULT, &ns);
+    glGetQueryObjectui64v(queries_[slot].id(), GL_QUERY_RESULT, &ns);
     pending_[slot] = false;
     ms_ = double(ns) * 1e-6;
   }
@@ -118,7 +101,7 @@ double GpuTimer::ms() {
 double GpuTimer::waitMs() {
   if (latest_ >= 0 && pending_[latest_]) {
     GLuint64 ns = 0;
-    glGetQueryObjectui64v(queries_[latest_], GL_QUERY_RESULT, &ns);
+    glGetQueryObjectui64v(queries_[latest_].id(), GL_QUERY_RESULT, &ns);
     pending_[latest_] = false;
     ms_ = double(ns) * 1e-6;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gl/field.h"
+#include "gl/handle.h"
 #include "gl/shader.h"
 
 namespace sf::gl {
@@ -39,15 +40,11 @@ const ColormapUse& lastColormap();
 void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);
 
 // GL_TIME_ELAPSED around a piece of GPU work. Results arrive a few frames later without
-// stalling the pipeline; ms() is the latest one available (0 before the first).
+// stalling the pipeline; ms() is the latest one available (0 before the first). Its queries are
+// handles, so a timer moves (a moved-from one holds none) and is never copied.
 class GpuTimer {
  public:
   GpuTimer();
-  ~GpuTimer();
-  GpuTimer(GpuTimer&&) noexcept;
-  GpuTimer& operator=(GpuTimer&&) noexcept;
-  GpuTimer(const GpuTimer&) = delete;
-  GpuTimer& operator=(const GpuTimer&) = delete;
 
   void begin();
   void end();
@@ -56,7 +53,7 @@ class GpuTimer {
 
  private:
   static constexpr int kRing = 4;
-  std::array<GLuint, kRing> queries_{};
+  std::array<Query, kRing> queries_;
   bool flushAfterBegin_ = false;  // llvmpipe only, see GpuTimer::GpuTimer
   std::array<bool, kRing> pending_{};
   int next_ = 0;

@@ -1,8 +1,12 @@
 // GL object handles (gl/handle.h): a moved-from handle holds 0, the object lives as long as the
-// handle that holds it, and a handle moved over deletes the object it held.
+// handle that holds it, and a handle moved over deletes the object it held. GpuTimer (gl/pass.h)
+// keeps its ring of queries in them, with the moves and destructor the compiler writes.
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include "gl/handle.h"
+#include "gl/pass.h"
 #include "support/gl_environment.h"
 
 using namespace sf::gl;
@@ -80,4 +84,41 @@ TEST(Handle, VertexArraysAndTransformFeedbacksAreDeletedWithTheirHandles) {
   }
   EXPECT_FALSE(glIsVertexArray(vao)) << "vertex array " << vao << " outlived its handle";
   EXPECT_FALSE(glIsTransformFeedback(feedback)) << "transform feedback " << feedback << " outlived its handle";
+}
+
+TEST(Handle, QueriesAreDeletedWithTheirHandles) {
+  GLuint id = 0;
+  {
+    const Query q = Query::make();
+    // A query's name becomes an object at its first glBeginQuery.
+    glBeginQuery(GL_TIME_ELAPSED, q.id());
+    glEndQuery(GL_TIME_ELAPSED);
+    id = q.id();
+    ASSERT_TRUE(glIsQuery(id));
+  }
+  EXPECT_FALSE(glIsQuery(id)) << "query " << id << " outlived its handle";
+}
+
+// A pass list is a vector of passes, each with its timer: growing it moves the timers, which must
+// neither throw (or the vector would copy, and a timer cannot be copied) nor lose their queries.
+static_assert(std::is_nothrow_move_constructible_v<GpuTimer> && std::is_nothrow_move_assignable_v<GpuTimer>);
+static_assert(!std::is_copy_constructible_v<GpuTimer> && !std::is_copy_assignable_v<GpuTimer>);
+
+TEST(Handle, AMovedGpuTimerKeepsTimingWithTheQueriesItWasGiven) {
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  GpuTimer timer;
+  {
+    GpuTimer first;
+    first.begin();
+    first.end();
+    timer = std::move(first);  // deletes timer's own queries; first goes with none
+  }
+  EXPECT_GE(timer.waitMs(), 0.0);
+  for (int frame = 0; frame < 6; ++frame) {  // more frames than the ring has queries
+    timer.begin();
+    timer.end();
+  }
+  EXPECT_GE(timer.waitMs(), 0.0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "the timer used a query that was deleted with the one it was moved from";
 }
