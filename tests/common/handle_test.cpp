@@ -112,7 +112,8 @@ TEST(Handle, AMovedGpuTimerKeepsTimingWithTheQueriesItWasGiven) {
     GpuTimer first;
     first.begin();
     first.end();
-    timer = std::move(first);  // deletes timer's own queries; first goes with none
+    GpuTimer second = std::move(first);  // first is left with no queries
+    timer = std::move(second);           // deletes timer's own queries; second is left with none
   }
   EXPECT_GE(timer.waitMs(), 0.0);
   for (int frame = 0; frame < 6; ++frame) {  // more frames than the ring has queries
@@ -120,5 +121,5 @@ TEST(Handle, AMovedGpuTimerKeepsTimingWithTheQueriesItWasGiven) {
     timer.end();
   }
   EXPECT_GE(timer.waitMs(), 0.0);
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "the timer used a query that was deleted with the one it was moved from";
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << "the timer used a query that was deleted with a timer it was moved from";
 }
