@@ -24,29 +24,35 @@ void declareBrushAndView(sf::app::Registry& p, const std::string& what) {
 }
 
 HelloGrid::HelloGrid(const sf::app::Setup& s)
-    : params_(s.params),
-      n_(s.params.i("resolution")),
-      state_({n_, n_, 1, 1, sf::gl::parsePrecision(s.params.choice("precision")), sf::gl::Filter::Nearest, "value"}),
-      diffuse_(Program::fullscreen(s.shaders, "00_hello_grid/diffuse.frag")),
-      paint_(Program::fullscreen(s.shaders, "00_hello_grid/paint.frag")),
-      display_(Program::fullscreen(s.shaders, "lib/display.frag")) {
+    : GridSolver(s, s.params.i("resolution")),
+      state_({n_, n_, 1, 1, sf::gl::parsePrecision(s.params.choice("precision")), sf::gl::Filter::Nearest, "value"}) {
+  fullscreen(diffuse_, "00_hello_grid/diffuse.frag");
+  fullscreen(paint_, "00_hello_grid/paint.frag");
+  fullscreen(display_, "lib/display.frag");
   state_.read().upload(initialField(s.scene, n_, s.seed));
-  // [listing pass-list]
-  // The solver is its pass list: here one pass, run as many times as the stability limit asks.
-  passes_.add("diffuse", [this] {
-    const Substeps sub = plannedSubsteps();
-    diffuse_.use();
-    diffuse_.set("u_alpha", sub.alpha);
-    for (int k = 0; k < sub.count; ++k) {
-      diffuse_.texture("u_field", 0, state_.read().texture());
-      sf::gl::drawFullscreen(state_.write());
-      state_.swap();
-    }
-  });
-  // [/listing]
+  buildStep();
 }
 
-void HelloGrid::step() { passes_.run(); }
+// [listing step]
+// The solver is its pass list: here one pass, run as many times as the stability limit asks.
+void HelloGrid::buildStep() {
+  sf::app::Step step(passes_);
+  step.pass("diffuse", [this] { diffuse(); });
+}
+// [/listing]
+
+// [listing diffuse]
+void HelloGrid::diffuse() {
+  const Substeps sub = plannedSubsteps();
+  diffuse_.use();
+  diffuse_.set("u_alpha", sub.alpha);
+  for (int k = 0; k < sub.count; ++k) {
+    diffuse_.texture("u_field", 0, state_.read().texture());
+    sf::gl::drawFullscreen(state_.write());
+    state_.swap();
+  }
+}
+// [/listing]
 
 Substeps HelloGrid::plannedSubsteps() const {
   const double diffusivity = params_.number("diffusivity");
@@ -84,8 +90,6 @@ sf::cpu::Diagnostics HelloGrid::diagnose() {
              {"substeps", plannedSubsteps().count}};
   return d;
 }
-
-std::string HelloGrid::reloadShaders() { return sf::gl::reloadChanged({&diffuse_, &paint_, &display_}); }
 
 sf::app::Chapter chapter() {
   return {"00_hello_grid", "hello grid: a field, a pass, a colormap",

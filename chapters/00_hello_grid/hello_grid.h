@@ -1,8 +1,9 @@
 // Chapter 00's solver: a scalar field (heat, dye) diffusing on the GPU, one fragment pass per
-// substep, painted with the mouse, shown through a colormap.
+// substep, painted with the mouse, shown through a colormap. Its step is buildStep() at the top
+// of hello_grid.cpp; the CPU twin of the pass and the substep rule are in diffusion_cpu.h.
 #pragma once
 
-#include "app/simulation.h"
+#include "app/grid_solver.h"
 #include "diffusion_cpu.h"
 #include "gl/field.h"
 
@@ -20,34 +21,27 @@ void declareBrushAndView(sf::app::Registry& params, const std::string& what);
 void paintBrush(const sf::gl::Program& paint, sf::gl::PingPong& field, const sf::app::Brush& brush,
                 const sf::app::Registry& params, int n);
 
-class HelloGrid final : public sf::app::Simulation {
+class HelloGrid final : public sf::app::GridSolver {
  public:
   explicit HelloGrid(const sf::app::Setup& setup);
 
-  void step() override;
-  double dt() const override { return params_.number("dt"); }
-  double dx() const override { return 1.0 / n_; }
-  int width() const override { return n_; }
-  int height() const override { return n_; }
+  double dt() const override { return params_.number("dt"); }  // the parameter, live
   void draw() override;
-  sf::gl::PassList& passes() override { return passes_; }
-  std::vector<sf::cpu::NamedArray> fields() override;
+  std::vector<sf::cpu::NamedArray> fields() override;  // "value" [y, x]
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;
-  std::string reloadShaders() override;
 
   // For tests and the benchmark: the field being diffused.
   sf::gl::Field& field() { return state_.read(); }
 
  private:
+  void buildStep();
+  void diffuse();
   // The passes of one step: substeps(), or with substeps=off a single pass of the whole alpha.
   Substeps plannedSubsteps() const;
 
-  const sf::app::Registry& params_;
-  int n_;
   sf::gl::PingPong state_;
   sf::gl::Program diffuse_, paint_, display_;
-  sf::gl::PassList passes_;
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.
