@@ -3,8 +3,9 @@
 #include "hello_grid.h"  // chapter 00's brush
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include "app/text.h"
 
 namespace advection {
 
@@ -23,9 +24,27 @@ void declareParameters(sf::app::Registry& p) {
   hello::declareBrushAndView(p, "dye");
 }
 
+// [listing step]
+// One step of the chosen scheme, a pass a line; only these passes and their fields are built.
+void Advection::buildStep() {
+  sf::app::Step step(passes_);
+  // The velocity of the step's middle time: RK2 along a time-dependent flow stays second order.
+  step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
+  if (scheme_ == Scheme::SemiLagrangian) step.pass("advect", [this] { advect(); });
+  if (scheme_ != Scheme::SemiLagrangian) {
+    step.pass("forward", [this] { forward(); });    // the dye one step on
+    step.pass("backward", [this] { backward(); });  // and back: the error of a round trip
+  }
+  if (scheme_ == Scheme::MacCormack) step.pass("correct", [this] { correct(); });
+  if (scheme_ == Scheme::Bfecc) {
+    step.pass("compensate", [this] { compensate(); });
+    step.pass("advect compensated", [this] { advectCompensated(); });
+  }
+}
+// [/listing]
+
 Advection::Advection(const sf::app::Setup& s)
-    : params_(s.params),
-      n_(s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution")),
       scheme_(Scheme(s.params.i("scheme"))),
       shapes_(readShapes(s.scene)),
       startFlow_(flow()) {
@@ -46,10 +65,7 @@ Advection::Advection(const sf::app::Setup& s)
   // Every program of the chosen scheme, reading fields through the chosen sampling.
   std::map<std::string, std::string> defines;
   if (hardware) defines["SF_HARDWARE_FILTER"] = "1";
-  auto build = [&](Program& p, const char* fragment) {
-    p = Program::fullscreen(s.shaders, fragment, defines);
-    programs_.push_back(&p);
-  };
+  auto build = [&](Program& p, const char* fragment) { keep(p = Program::fullscreen(shaders_, fragment, defines)); };
   build(velocityPass_, "01_advection/velocity.frag");
   build(semiLagrangian_, "01_advection/semi_lagrangian.frag");
   build(paint_, "00_hello_grid/paint.frag");  // chapter 00's brush
@@ -67,60 +83,64 @@ Advection::Advection(const sf::app::Setup& s)
 
   stepDt_ = dt();
   fillVelocity(0.5 * stepDt_);
-  // [listing pass-list]
-  // The velocity of the step's middle time: RK2 along a time-dependent flow stays second order.
-  passes_.add("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
-  // One semi-Lagrangian step from `in` into `out`; h < 0 steps forward in time (the backward pass).
-  auto semiLagrangian = [this](Field& in, Field& out, float h) {
-    semiLagrangian_.use();
-    semiLagrangian_.texture("u_field", 0, in.texture());
-    semiLagrangian_.texture("u_velocity", 1, velocity_.texture());
-    semiLagrangian_.set("u_h", h);
-    sf::gl::drawFullscreen(out);
-  };
-  const auto h = [this] { return float(stepDt_ / dx()); };
-  if (scheme_ == Scheme::SemiLagrangian) {
-    passes_.add("advect", [=] {
-      semiLagrangian(dye_.read(), dye_.write(), h());
-      dye_.swap();
-    });
-  } else {
-    passes_.add("forward", [=] { semiLagrangian(dye_.read(), forward_, h()); });
-    passes_.add("backward", [=] { semiLagrangian(forward_, backward_, -h()); });
-  }
-  if (scheme_ == Scheme::MacCormack) {
-    passes_.add("correct", [=] {
-      macCormack_.use();
-      macCormack_.texture("u_field", 0, dye_.read().texture());
-      macCormack_.texture("u_forward", 1, forward_.texture());
-      macCormack_.texture("u_backward", 2, backward_.texture());
-      macCormack_.texture("u_velocity", 3, velocity_.texture());
-      macCormack_.set("u_h", h());
-      macCormack_.set("u_limiter", int(params_.b("limiter")));
-      sf::gl::drawFullscreen(dye_.write());
-      dye_.swap();
-    });
-  }
-  if (scheme_ == Scheme::Bfecc) {
-    passes_.add("compensate", [this] {
-      compensate_.use();
-      compensate_.texture("u_field", 0, dye_.read().texture());
-      compensate_.texture("u_backward", 1, backward_.texture());
-      sf::gl::drawFullscreen(compensated_);
-    });
-    passes_.add("advect compensated", [=] {
-      bfeccAdvect_.use();
-      bfeccAdvect_.texture("u_field", 0, dye_.read().texture());
-      bfeccAdvect_.texture("u_compensated", 1, compensated_.texture());
-      bfeccAdvect_.texture("u_velocity", 2, velocity_.texture());
-      bfeccAdvect_.set("u_h", h());
-      bfeccAdvect_.set("u_limiter", int(params_.b("limiter")));
-      sf::gl::drawFullscreen(dye_.write());
-      dye_.swap();
-    });
-  }
-  // [/listing]
+  buildStep();
 }
+
+void Advection::beforeStep() {
+  stepDt_ = dt();
+  if (flow() != startFlow_) exactPossible_ = false;  // the closed form is for one flow from t = 0
+}
+
+// ---- the passes -----------------------------------------------------------------------------
+
+void Advection::semiLagrangian(const Field& in, Field& out, float h) {
+  semiLagrangian_.use();
+  semiLagrangian_.texture("u_field", 0, in.texture());
+  semiLagrangian_.texture("u_velocity", 1, velocity_.texture());
+  semiLagrangian_.set("u_h", h);
+  sf::gl::drawFullscreen(out);
+}
+
+void Advection::advect() {
+  semiLagrangian(dye_.read(), dye_.write(), cellsPerStep());
+  dye_.swap();
+}
+
+void Advection::forward() { semiLagrangian(dye_.read(), forward_, cellsPerStep()); }
+
+void Advection::backward() { semiLagrangian(forward_, backward_, -cellsPerStep()); }
+
+void Advection::correct() {
+  macCormack_.use();
+  macCormack_.texture("u_field", 0, dye_.read().texture());
+  macCormack_.texture("u_forward", 1, forward_.texture());
+  macCormack_.texture("u_backward", 2, backward_.texture());
+  macCormack_.texture("u_velocity", 3, velocity_.texture());
+  macCormack_.set("u_h", cellsPerStep());
+  macCormack_.set("u_limiter", int(params_.b("limiter")));
+  sf::gl::drawFullscreen(dye_.write());
+  dye_.swap();
+}
+
+void Advection::compensate() {
+  compensate_.use();
+  compensate_.texture("u_field", 0, dye_.read().texture());
+  compensate_.texture("u_backward", 1, backward_.texture());
+  sf::gl::drawFullscreen(compensated_);
+}
+
+void Advection::advectCompensated() {
+  bfeccAdvect_.use();
+  bfeccAdvect_.texture("u_field", 0, dye_.read().texture());
+  bfeccAdvect_.texture("u_compensated", 1, compensated_.texture());
+  bfeccAdvect_.texture("u_velocity", 2, velocity_.texture());
+  bfeccAdvect_.set("u_h", cellsPerStep());
+  bfeccAdvect_.set("u_limiter", int(params_.b("limiter")));
+  sf::gl::drawFullscreen(dye_.write());
+  dye_.swap();
+}
+
+// ---- the flow and its time step ---------------------------------------------------------------
 
 FlowSpec Advection::flow() const {
   return flowFromParameters(params_);
@@ -147,10 +167,8 @@ void fillFlowVelocity(const Program& velocityPass, Field& velocity, const FlowSp
 std::string Advection::status() const {
   const int steps = stepsPerPeriod();
   const FlowSpec f = flow();
-  char line[200];
-  std::snprintf(line, sizeof line, "%s flow, one period (T = %.6g s) = %d steps of dt = %.6g s (cfl %.3g, max |u| %.4g)",
-                name(f.kind), f.period, steps, f.period / steps, params_.number("cfl"), peak_);
-  return line;
+  return sf::app::format("%s flow, one period (T = %.6g s) = %d steps of dt = %.6g s (cfl %.3g, max |u| %.4g)", name(f.kind),
+                         f.period, steps, f.period / steps, params_.number("cfl"), peak_);
 }
 
 void Advection::fillVelocity(double t) {
@@ -160,13 +178,6 @@ void Advection::fillVelocity(double t) {
   fillFlowVelocity(velocityPass_, velocity_, f, t);
   filledFlow_ = f;
   filledTime_ = t;
-}
-
-void Advection::step() {
-  stepDt_ = dt();
-  if (flow() != startFlow_) exactPossible_ = false;  // the closed form is for one flow from t = 0
-  passes_.run();
-  time_ += stepDt_;
 }
 
 bool Advection::exact(Grid* out) const {
@@ -207,8 +218,6 @@ sf::cpu::Diagnostics Advection::diagnose() {
   d.extra = {{"min", dye.minCoeff()}, {"max", dye.maxCoeff()}, {"l1_error", l1}, {"period_steps", stepsPerPeriod()}};
   return d;
 }
-
-std::string Advection::reloadShaders() { return sf::gl::reloadChanged(programs_); }
 
 sf::app::Chapter chapter() {
   return {"01_advection", "advection: dye carried by a flow, semi-Lagrangian, MacCormack, BFECC",
