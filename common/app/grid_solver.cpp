@@ -11,11 +11,13 @@ void GridSolver::step() {
   ++steps_;
 }
 
-std::string GridSolver::reloadShaders() {
+std::vector<gl::Program*> GridSolver::programs() {
   std::vector<gl::Program*> all = programs_;
   for (gl::Program* p : morePrograms()) all.push_back(p);
-  return gl::reloadChanged(all);
+  return all;
 }
+
+std::string GridSolver::reloadShaders() { return gl::reloadChanged(programs()); }
 
 gl::Program& GridSolver::fullscreen(gl::Program& p, const char* fragment) {
   p = gl::Program::fullscreen(shaders_, fragment);

@@ -21,6 +21,9 @@ class GridSolver : public Simulation {
   gl::PassList& passes() final { return passes_; }
   // Recompiles the kept programs and morePrograms() whose files changed.
   std::string reloadShaders() final;
+  // Every program hot reload recompiles: the kept ones, then morePrograms() (a solver that runs
+  // another's passes, chapter 03's split, reloads that one's programs with its own).
+  std::vector<gl::Program*> programs();
 
   double time() const { return time_; }  // simulated seconds since the start
   long steps() const { return steps_; }  // steps taken
