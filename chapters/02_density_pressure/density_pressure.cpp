@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <sstream>
 
 #include "app/errors.h"
+#include "app/text.h"
 
 namespace density_pressure {
 
@@ -41,88 +40,31 @@ void declareParameters(sf::app::Registry& p) {
   p.addFloat("stir_gain", 20, 0, 1000, "1/s", "velocity added per domain unit the mouse moves (right button damps)");
 }
 
-// ---- the scene ------------------------------------------------------------------------------
+// ---- the step ------------------------------------------------------------------------------
 
-GasScene readGasScene(const sf::app::Scene& scene) {
-  GasScene g;
-  if (scene.empty()) {  // the program run without --scene: the pulse (scenes/pulse.toml)
-    g.bumps.push_back(Bump{0.5, 0.5, 0.08, 0.1});
-    return g;
+// [listing step]
+// One step, a pass a line in the order they run; a pass the parameters do not call for is not
+// built, nor its fields allocated.
+void DensityPressure::buildStep() {
+  sf::app::Step step(passes_);
+  step.pass("dt limits", [this] { limitDt(); });  // max|u|, max rho read back: the step's dt
+  // u.grad(u): chapter 01's semi-Lagrangian step, or its MacCormack, on the velocity.
+  if (scheme_ == VelocityScheme::SemiLagrangian) step.pass("advect velocity", [this] { advectVelocity(); });
+  if (scheme_ == VelocityScheme::MacCormack) {
+    step.pass("advect velocity: forward", [this] { carryVelocity(velocity_.read(), forward_, cellsPerStep()); });
+    step.pass("advect velocity: backward", [this] { carryVelocity(forward_, backward_, -cellsPerStep()); });
+    step.pass("advect velocity: correct", [this] { correctVelocity(); });
   }
-  g.bumps = readList<Bump>(scene, "bump", [&](const toml::table& t) {
-    scene.checkKeys(t, {"x", "y", "radius", "amplitude"});
-    Bump b;
-    b.x = scene.number(t, "x", b.x), b.y = scene.number(t, "y", b.y);
-    b.radius = scene.positive(t, "radius", b.radius);
-    b.amplitude = scene.number(t, "amplitude", b.amplitude);
-    checkInside(scene, t, "bump", b.x, b.y);
-    return b;
-  });
-  g.boxes = readList<DensityBox>(scene, "box", [&](const toml::table& t) {
-    scene.checkKeys(t, {"x", "y", "width", "height", "amplitude"});
-    DensityBox b;
-    b.x = scene.number(t, "x", b.x), b.y = scene.number(t, "y", b.y);
-    b.width = scene.positive(t, "width", b.width), b.height = scene.positive(t, "height", b.height);
-    b.amplitude = scene.number(t, "amplitude", b.amplitude);
-    checkInside(scene, t, "box", b.x, b.y);
-    return b;
-  });
-  g.jets = readList<Jet>(scene, "jet", [&](const toml::table& t) {
-    scene.checkKeys(t, {"x", "y", "radius", "u", "v"});
-    Jet j;
-    j.x = scene.number(t, "x", j.x), j.y = scene.number(t, "y", j.y);
-    j.radius = scene.positive(t, "radius", j.radius);
-    j.u = scene.number(t, "u", j.u), j.v = scene.number(t, "v", j.v);
-    checkInside(scene, t, "jet", j.x, j.y);
-    return j;
-  });
-  if (g.jets.size() > 8) scene.fail(*scene.table().get("jet"), "at most 8 [[jet]]s (jet.frag's MAX_JETS)");
-  if (const toml::node* node = scene.table().get("taylor_green")) {
-    const toml::table* t = node->as_table();
-    if (!t) scene.fail(*node, "'taylor_green' must be a table: [taylor_green]");
-    scene.checkKeys(*t, {"amplitude", "modes", "balanced"});
-    g.taylorGreen.present = true;
-    g.taylorGreen.amplitude = scene.number(*t, "amplitude", g.taylorGreen.amplitude);
-    const double modes = scene.positive(*t, "modes", g.taylorGreen.modes);
-    if (modes != std::floor(modes)) scene.fail(*t->get("modes"), "taylor_green modes must be a whole number");
-    g.taylorGreen.modes = int(modes);
-    if (const toml::node* b = t->get("balanced")) {
-      if (!b->is_boolean()) scene.fail(*b, "taylor_green balanced must be true or false");
-      g.taylorGreen.balanced = b->as_boolean()->get();
-    }
-  }
-  return g;
+  if (continuityForm_ == Continuity::Advective) step.pass("continuity: transport", [this] { transportDensity(); });
+  step.pass("continuity", [this] { continuity(); });
+  step.pass("equation of state", [this] { equationOfStatePass(); });
+  step.pass("pressure gradient", [this] { pressureGradient(); });
+  step.pass("viscosity", [this] { viscosity(); });
+  if (!scene_.jets.empty()) step.pass("jet", [this] { holdJets(); });  // u and rho held in the jets' disks
+  step.pass("walls", [this] { walls(); });
+  if (jacobi_ > 0) projection_.addPasses(passes_, velocity_, float(dx()));  // divergence, jacobi, project
 }
-
-GasState initialState(const GasScene& scene, int n, const EquationOfState& eos) {
-  GasState s{Grid::Constant(n, n, eos.rho0), {Grid::Zero(n, n), Grid::Zero(n, n)}};
-  const double pi = 3.14159265358979323846;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
-      double rho = eos.rho0;
-      for (const Bump& b : scene.bumps) {
-        const double w = std::max(0.0, 1.0 - (std::pow(x - b.x, 2) + std::pow(y - b.y, 2)) / (b.radius * b.radius));
-        rho += eos.rho0 * b.amplitude * w * w;
-      }
-      for (const DensityBox& b : scene.boxes)
-        if (std::abs(x - b.x) <= b.width / 2 && std::abs(y - b.y) <= b.height / 2) rho += eos.rho0 * b.amplitude;
-      const TaylorGreen& tg = scene.taylorGreen;
-      if (tg.present) {
-        const double a = tg.modes * pi, U = tg.amplitude;
-        s.velocity.u(j, i) = float(U * std::sin(a * x) * std::cos(a * y));
-        s.velocity.v(j, i) = float(-U * std::cos(a * x) * std::sin(a * y));
-        if (tg.balanced) {
-          // The pressure of the steady inviscid vortex, P = rho0 U^2/4 (cos 2ax + cos 2ay), and
-          // the density the equation of state gives it: (rho/rho0)^gamma = 1 + P/k.
-          const double p = eos.rho0 * U * U / 4 * (std::cos(2 * a * x) + std::cos(2 * a * y));
-          rho *= std::pow(std::max(1e-6, 1 + p / eos.k), 1.0 / eos.gamma);
-        }
-      }
-      s.density(j, i) = float(rho);
-    }
-  return s;
-}
+// [/listing]
 
 // ---- the solver ------------------------------------------------------------------------------
 
@@ -165,8 +107,7 @@ void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& vel
 }
 
 DensityPressure::DensityPressure(const sf::app::Setup& s)
-    : params_(s.params),
-      n_(s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution")),
       scheme_(VelocityScheme(s.params.i("velocity_scheme"))),
       continuityForm_(Continuity(s.params.i("continuity"))),
       jacobi_(s.params.i("jacobi")),
@@ -182,143 +123,140 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
   density_ = sf::gl::PingPong(spec(1, "density"));
   pressure_ = Field(spec(1, "pressure"));
 
-  auto build = [&](Program& p, const char* fragment) {
-    p = Program::fullscreen(s.shaders, fragment);
-    programs_.push_back(&p);
-  };
-  build(advect_, "02_density_pressure/advect_velocity.frag");
-  build(continuity_, "02_density_pressure/continuity.frag");
-  build(stateEquation_, "02_density_pressure/equation_of_state.frag");
-  build(gradient_, "02_density_pressure/pressure_gradient.frag");
-  build(viscosity_, "02_density_pressure/viscosity.frag");
-  build(walls_, "02_density_pressure/walls.frag");
-  build(stir_, "02_density_pressure/stir.frag");
-  build(display_, "lib/display.frag");
+  fullscreen(advect_, "02_density_pressure/advect_velocity.frag");
+  fullscreen(continuity_, "02_density_pressure/continuity.frag");
+  fullscreen(stateEquation_, "02_density_pressure/equation_of_state.frag");
+  fullscreen(gradient_, "02_density_pressure/pressure_gradient.frag");
+  fullscreen(viscosity_, "02_density_pressure/viscosity.frag");
+  fullscreen(walls_, "02_density_pressure/walls.frag");
+  fullscreen(stir_, "02_density_pressure/stir.frag");
+  fullscreen(display_, "lib/display.frag");
   if (continuityForm_ == Continuity::Advective) {
     transported_ = Field(spec(1, "density transported"));
-    build(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
+    fullscreen(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
   }
-  if (!scene_.jets.empty()) build(jet_, "02_density_pressure/jet.frag");
+  if (!scene_.jets.empty()) fullscreen(jet_, "02_density_pressure/jet.frag");
   if (scheme_ == VelocityScheme::MacCormack) {
     forward_ = Field(spec(2, "velocity forward"));
     backward_ = Field(spec(2, "velocity backward"));
-    build(correct_, "02_density_pressure/velocity_maccormack.frag");
+    fullscreen(correct_, "02_density_pressure/velocity_maccormack.frag");
   }
   if (jacobi_ > 0) {
     projection_ = JacobiProjection(s.shaders, n_, precision, jacobi_);
-    for (Program* p : projection_.programs()) programs_.push_back(p);
+    for (Program* p : projection_.programs()) keep(*p);
   }
 
   const GasState start = initialState(scene_, n_, equationOfState());
   setState(start.density, start.velocity);
   stepDt_ = chooseDt();
-
-  const float dx = float(1.0 / n_);
-  // [listing pass-list]
-  // max|u| and max rho for the advective and acoustic limits, and the step's dt from them.
-  passes_.add("dt limits", [this] {
-    measureLimits();
-    stepDt_ = chooseDt();
-  });
-  // u.grad(u): chapter 01's semi-Lagrangian step, or its MacCormack, on the velocity.
-  auto carry = [this](const Field& what, Field& out, float h) {
-    advect_.use();
-    advect_.texture("u_field", 0, what.texture());
-    advect_.texture("u_velocity", 1, velocity_.read().texture());
-    advect_.set("u_h", h);
-    sf::gl::drawFullscreen(out);
-  };
-  const auto h = [this, dx] { return float(stepDt_) / dx; };
-  if (scheme_ == VelocityScheme::SemiLagrangian) {
-    passes_.add("advect velocity", [=] {
-      carry(velocity_.read(), velocity_.write(), h());
-      velocity_.swap();
-    });
-  } else {
-    passes_.add("advect velocity: forward", [=] { carry(velocity_.read(), forward_, h()); });
-    passes_.add("advect velocity: backward", [=] { carry(forward_, backward_, -h()); });
-    passes_.add("advect velocity: correct", [=] {
-      correct_.use();
-      correct_.texture("u_field", 0, velocity_.read().texture());
-      correct_.texture("u_forward", 1, forward_.texture());
-      correct_.texture("u_backward", 2, backward_.texture());
-      correct_.set("u_h", h());
-      correct_.set("u_limiter", int(params_.b("limiter")));
-      sf::gl::drawFullscreen(velocity_.write());
-      velocity_.swap();
-    });
-  }
-  if (continuityForm_ == Continuity::Advective) {
-    passes_.add("continuity: transport", [=] {
-      transport_.use();
-      transport_.texture("u_field", 0, density_.read().texture());
-      transport_.texture("u_velocity", 1, velocity_.read().texture());
-      transport_.set("u_h", h());
-      sf::gl::drawFullscreen(transported_);
-    });
-  }
-  passes_.add("continuity", [=] {
-    continuity_.use();
-    continuity_.texture("u_density", 0, (continuityForm_ == Continuity::Advective ? transported_ : density_.read()).texture());
-    continuity_.texture("u_velocity", 1, velocity_.read().texture());
-    continuity_.set("u_dt", float(stepDt_));
-    continuity_.set("u_dx", dx);
-    continuity_.set("u_conservative", int(continuityForm_ == Continuity::Conservative));
-    continuity_.set("u_clamp", int(params_.b("density_clamp")));
-    continuity_.set("u_rho0", params_.f("rho0"));
-    sf::gl::drawFullscreen(density_.write());
-    density_.swap();
-  });
-  passes_.add("equation of state", [this] {
-    const EquationOfState eos = equationOfState();
-    stateEquation_.use();
-    stateEquation_.texture("u_density", 0, density_.read().texture());
-    stateEquation_.set("u_k", eos.k);
-    stateEquation_.set("u_rho0", eos.rho0);
-    stateEquation_.set("u_gamma", eos.gamma);
-    stateEquation_.set("u_clamp", int(eos.clamp));
-    sf::gl::drawFullscreen(pressure_);
-  });
-  passes_.add("pressure gradient", [=] {
-    gradient_.use();
-    gradient_.texture("u_velocity", 0, velocity_.read().texture());
-    gradient_.texture("u_pressure", 1, pressure_.texture());
-    gradient_.texture("u_density", 2, density_.read().texture());
-    gradient_.set("u_dt", float(stepDt_));
-    gradient_.set("u_dx", dx);
-    gradient_.set("u_rho0", params_.f("rho0"));
-    sf::gl::drawFullscreen(velocity_.write());
-    velocity_.swap();
-  });
-  passes_.add("viscosity", [=] {
-    viscosity_.use();
-    viscosity_.texture("u_velocity", 0, velocity_.read().texture());
-    viscosity_.set("u_alpha", params_.f("nu") * float(stepDt_) / (dx * dx));  // as viscosityStep() computes it
-    sf::gl::drawFullscreen(velocity_.write());
-    velocity_.swap();
-  });
-  if (!scene_.jets.empty()) {
-    passes_.add("jet", [this] {
-      jet_.use();
-      setDisks(jet_, scene_.jets, n_);
-      jet_.set("u_rho0", params_.f("rho0"));
-      for (sf::gl::PingPong* field : {&velocity_, &density_}) {
-        jet_.set("u_density", int(field == &density_));
-        jet_.texture("u_field", 0, field->read().texture());
-        sf::gl::drawFullscreen(field->write());
-        field->swap();
-      }
-    });
-  }
-  passes_.add("walls", [this] {
-    walls_.use();
-    walls_.texture("u_velocity", 0, velocity_.read().texture());
-    sf::gl::drawFullscreen(velocity_.write());
-    velocity_.swap();
-  });
-  if (jacobi_ > 0) projection_.addPasses(passes_, velocity_, dx);  // divergence, jacobi, project
-  // [/listing]
+  buildStep();
 }
+
+// ---- the passes -----------------------------------------------------------------------------
+
+void DensityPressure::limitDt() {
+  measureLimits();
+  stepDt_ = chooseDt();
+}
+
+void DensityPressure::carryVelocity(const Field& what, Field& out, float h) {
+  advect_.use();
+  advect_.texture("u_field", 0, what.texture());
+  advect_.texture("u_velocity", 1, velocity_.read().texture());
+  advect_.set("u_h", h);
+  sf::gl::drawFullscreen(out);
+}
+
+void DensityPressure::advectVelocity() {
+  carryVelocity(velocity_.read(), velocity_.write(), cellsPerStep());
+  velocity_.swap();
+}
+
+void DensityPressure::correctVelocity() {
+  correct_.use();
+  correct_.texture("u_field", 0, velocity_.read().texture());
+  correct_.texture("u_forward", 1, forward_.texture());
+  correct_.texture("u_backward", 2, backward_.texture());
+  correct_.set("u_h", cellsPerStep());
+  correct_.set("u_limiter", int(params_.b("limiter")));
+  sf::gl::drawFullscreen(velocity_.write());
+  velocity_.swap();
+}
+
+void DensityPressure::transportDensity() {
+  transport_.use();
+  transport_.texture("u_field", 0, density_.read().texture());
+  transport_.texture("u_velocity", 1, velocity_.read().texture());
+  transport_.set("u_h", cellsPerStep());
+  sf::gl::drawFullscreen(transported_);
+}
+
+void DensityPressure::continuity() {
+  const float dx = float(1.0 / n_);
+  continuity_.use();
+  continuity_.texture("u_density", 0, (continuityForm_ == Continuity::Advective ? transported_ : density_.read()).texture());
+  continuity_.texture("u_velocity", 1, velocity_.read().texture());
+  continuity_.set("u_dt", float(stepDt_));
+  continuity_.set("u_dx", dx);
+  continuity_.set("u_conservative", int(continuityForm_ == Continuity::Conservative));
+  continuity_.set("u_clamp", int(params_.b("density_clamp")));
+  continuity_.set("u_rho0", params_.f("rho0"));
+  sf::gl::drawFullscreen(density_.write());
+  density_.swap();
+}
+
+void DensityPressure::equationOfStatePass() {
+  const EquationOfState eos = equationOfState();
+  stateEquation_.use();
+  stateEquation_.texture("u_density", 0, density_.read().texture());
+  stateEquation_.set("u_k", eos.k);
+  stateEquation_.set("u_rho0", eos.rho0);
+  stateEquation_.set("u_gamma", eos.gamma);
+  stateEquation_.set("u_clamp", int(eos.clamp));
+  sf::gl::drawFullscreen(pressure_);
+}
+
+void DensityPressure::pressureGradient() {
+  gradient_.use();
+  gradient_.texture("u_velocity", 0, velocity_.read().texture());
+  gradient_.texture("u_pressure", 1, pressure_.texture());
+  gradient_.texture("u_density", 2, density_.read().texture());
+  gradient_.set("u_dt", float(stepDt_));
+  gradient_.set("u_dx", float(1.0 / n_));
+  gradient_.set("u_rho0", params_.f("rho0"));
+  sf::gl::drawFullscreen(velocity_.write());
+  velocity_.swap();
+}
+
+void DensityPressure::viscosity() {
+  const float dx = float(1.0 / n_);
+  viscosity_.use();
+  viscosity_.texture("u_velocity", 0, velocity_.read().texture());
+  viscosity_.set("u_alpha", params_.f("nu") * float(stepDt_) / (dx * dx));  // as viscosityStep() computes it
+  sf::gl::drawFullscreen(velocity_.write());
+  velocity_.swap();
+}
+
+void DensityPressure::holdJets() {
+  jet_.use();
+  setDisks(jet_, scene_.jets, n_);
+  jet_.set("u_rho0", params_.f("rho0"));
+  for (sf::gl::PingPong* field : {&velocity_, &density_}) {
+    jet_.set("u_density", int(field == &density_));
+    jet_.texture("u_field", 0, field->read().texture());
+    sf::gl::drawFullscreen(field->write());
+    field->swap();
+  }
+}
+
+void DensityPressure::walls() {
+  walls_.use();
+  walls_.texture("u_velocity", 0, velocity_.read().texture());
+  sf::gl::drawFullscreen(velocity_.write());
+  velocity_.swap();
+}
+
+// ---- the state and its time step ------------------------------------------------------------
 
 EquationOfState DensityPressure::equationOfState() const {
   return {params_.f("k"), params_.f("rho0"), std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
@@ -346,42 +284,24 @@ double DensityPressure::chooseDt() const {
   return params_.number("safety") * limits().smallest();
 }
 
-void DensityPressure::step() {
-  passes_.run();
-  time_ += stepDt_;
-}
-
 std::string DensityPressure::status() const {
+  using sf::app::format;
   const TimeStepLimits l = limits();
-  const auto seconds = [](double s) {
-    char b[32];
-    std::snprintf(b, sizeof b, std::isinf(s) ? "inf" : "%.3g s", s);
-    return std::string(b);
-  };
-  char head[160];
-  std::snprintf(head, sizeof head, "c = %.4g domain/s at rest (%.3g cells/s), fastest now %.4g; dt limits: ", soundSpeed(),
-                soundSpeed() / dx(), fastestSoundSpeed());
-  std::string s = head;
+  const auto seconds = [](double s) { return std::isinf(s) ? std::string("inf") : format("%.3g s", s); };
+  std::string s = format("c = %.4g domain/s at rest (%.3g cells/s), fastest now %.4g; dt limits: ", soundSpeed(),
+                         soundSpeed() / dx(), fastestSoundSpeed());
   s += "acoustic dx/c " + seconds(l.acoustic) + ", advective dx/max|u| " + seconds(l.advective) + ", viscous dx^2/(4nu) " +
        seconds(l.viscous) + "; " + name(l.binding()) + " binds; ";
-  char tail[200];
   const double dt = chooseDt();
-  if (params_.choice("timestep") == "auto") {
-    std::snprintf(tail, sizeof tail, "dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g; GCE11's step is 0.17)", params_.number("safety"),
-                  name(l.binding()), dt, soundSpeed() * dt / dx());
-    return s + tail;
-  }
+  if (params_.choice("timestep") == "auto")
+    return s + format("dt = auto = %.3g x %s = %.3g s (c dt/dx = %.3g; GCE11's step is 0.17)", params_.number("safety"),
+                      name(l.binding()), dt, soundSpeed() * dt / dx());
   // A dt <= 0 is refused when the solver is built; set in the panel later, it only stops the gas.
   if (!(dt > 0)) return s + "dt = " + params_.param("dt").text() + " s manual: nothing moves (a manual step must be > 0)";
-  std::snprintf(tail, sizeof tail, "dt = %.3g s manual (c dt/dx = %.3g; GCE11's step is 0.17)", dt, soundSpeed() * dt / dx());
-  s += tail;
+  s += format("dt = %.3g s manual (c dt/dx = %.3g; GCE11's step is 0.17)", dt, soundSpeed() * dt / dx());
   std::string over;
   for (auto w : {TimeStepLimits::Acoustic, TimeStepLimits::Advective, TimeStepLimits::Viscous})
-    if (dt > l.of(w)) {
-      char b[80];
-      std::snprintf(b, sizeof b, "%s%s limit by %.3gx", over.empty() ? "" : ", ", name(w), dt / l.of(w));
-      over += b;
-    }
+    if (dt > l.of(w)) over += format("%s%s limit by %.3gx", over.empty() ? "" : ", ", name(w), dt / l.of(w));
   return s + (over.empty() ? ", within every limit" : "; EXCEEDS the " + over);
 }
 
@@ -429,6 +349,9 @@ std::vector<sf::cpu::NamedArray> DensityPressure::fields() {
           sf::cpu::NamedArray::fromGrid("divergence", div)};
 }
 
+// The common columns: mass = sum rho dx^2 (mass_drift its relative change), kinetic_energy =
+// sum 1/2 rho |u|^2 dx^2, divergence_l2 = the L2 of D u (the divergence the projection removes,
+// with the walls' mirror rule; not common/'s clamped one); then the chapter's own below.
 sf::cpu::Diagnostics DensityPressure::diagnose() {
   const Grid rho = density_.read().downloadChannel(0), p = pressure_.downloadChannel(0);
   const auto vel = sf::cpu::splitChannels(velocity_.read().download(), n_, n_, 2);
@@ -438,21 +361,19 @@ sf::cpu::Diagnostics DensityPressure::diagnose() {
   d.nan_count += sf::cpu::nanCount(p);
   const TimeStepLimits l = limits();
   const double rho0 = params_.number("rho0");
-  d.extra = {{"sound_speed", soundSpeed()},
-             {"sound_speed_max", fastestSoundSpeed()},
-             {"dt_acoustic", l.acoustic},
-             {"dt_advective", l.advective},
-             {"dt_viscous", l.viscous},
-             {"dt_binding", double(l.binding())},
-             {"dt_over_limit", stepDt_ / l.smallest()},
-             {"density_min", rho.minCoeff() / rho0},
+  d.extra = {{"sound_speed", soundSpeed()},             // c = sqrt(k gamma / rho0) at rest density, domain/s
+             {"sound_speed_max", fastestSoundSpeed()},  // c (rho_max/rho0)^((gamma-1)/2), the fastest in the grid
+             {"dt_acoustic", l.acoustic},               // dx / sound_speed_max, s
+             {"dt_advective", l.advective},             // dx / max|u| (inf at rest), s
+             {"dt_viscous", l.viscous},                 // dx^2 / (4 nu) (inf when nu = 0), s
+             {"dt_binding", double(l.binding())},       // the smallest: 0 acoustic, 1 advective, 2 viscous
+             {"dt_over_limit", stepDt_ / l.smallest()}, // > 1: a manual dt beyond a limit
+             {"density_min", rho.minCoeff() / rho0},    // in units of rho0
              {"density_max", rho.maxCoeff() / rho0},
-             {"checkerboard_density", checkerboard(rho)},
+             {"checkerboard_density", checkerboard(rho)},  // density_pressure::checkerboard() of rho and P
              {"checkerboard_pressure", checkerboard(p)}};
   return d;
 }
-
-std::string DensityPressure::reloadShaders() { return sf::gl::reloadChanged(programs_); }
 
 sf::app::Chapter chapter() {
   return {"02_density_pressure", "density-based pressure: a weakly compressible gas, its sound speed, and the Poisson alternative",
