@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/errors.h"
+#include "app/text.h"
 #include "one_pass_cpu.h"
 #include "smoke_effects_cpu.h"
 
@@ -18,27 +19,27 @@ using sf::gl::Program;
 namespace {
 
 // A chapter 02 parameter whose default chapter 03 changes (the value follows: nothing is set yet).
+// A name chapter 02 does not declare is a mistake in this file: it throws rather than do nothing.
 void redefault(sf::app::Registry& p, const std::string& name, double value) {
   for (sf::app::Param& q : p.all())
-    if (q.name == name) q.value = q.defaultValue = value;
+    if (q.name == name) {
+      q.value = q.defaultValue = value;
+      return;
+    }
+  throw std::logic_error("redefault: chapter 02 declares no parameter '" + name + "'");
 }
 
 }  // namespace
 
 void declareParameters(sf::app::Registry& p) {
   density_pressure::declareParameters(p);
-  // Chapter 03's defaults. 256 velocity cells: the paper's 2D smoke grid. The gas is softer
-  // (k = 0.1, c = 0.32 domain/s) so that a plume rises a third of the box in a few hundred steps
-  // (a step moves sound c dt/dx ~ 0.4 cells, and the smoke Mach times that); the viscosity is
-  // large enough to damp the one pass's forward-Euler sound (nu dt/dx^2 >= (c dt/dx)^2, see
-  // one_pass_cpu.h): nu = 6e-4 ~ c dx / 2, where the viscous and damping limits meet (at
-  // c dt/dx = 1/2), gives nu dt/dx^2 = 0.19 against (c dt/dx)^2 = 0.15 at dt = auto.
+  // Chapter 03's defaults. 256 velocity cells: the paper's 2D smoke grid. The gas is softer than
+  // chapter 02's (smaller k, a slower sound) so that a plume rises visibly in a few hundred steps;
+  // the viscosity is large enough to damp the one pass's forward-Euler sound (nu dt/dx^2 >=
+  // (c dt/dx)^2, one_pass_cpu.h), near c dx / 2, where the viscous and damping limits meet.
   // GCE11 clamps the density to [0.5, 3] rho0: on, so that a step past the limits stays bounded.
-  // safety 0.5, chapter 02's: the three limits are for a gas at rest, and a moving gas needs
-  // a margin. Measured at 256^2 with buoyancy_beta = 2 (400 steps): at safety 0.8 max|u| went
-  // from 0.34 to 28 between steps 200 and 250; at 0.5 it stays bounded (0.50 after 400 steps,
-  // and 0.71 with buoyancy_beta = 4). A step moves the smoke Mach x c dt/dx cells, so at
-  // c dt/dx = 0.24 the plume rises about a sixth of the box in 300 steps (0.9 s).
+  // safety stays chapter 02's 0.5: the three limits are for a gas at rest, and a moving gas
+  // needs a margin (the book's chapter 03 says where a larger safety failed).
   redefault(p, "resolution", 256);
   redefault(p, "k", 0.1);
   redefault(p, "nu", 6e-4);
@@ -72,6 +73,27 @@ void declareParameters(sf::app::Registry& p) {
 
 Solver solverOf(const sf::app::Registry& params) { return Solver(params.i("solver")); }
 
+// ---- the step ------------------------------------------------------------------------------
+
+// [listing step]
+// One step, in order: the solver's own passes and, at each stage, the running effects' (in the
+// chapter's order of effects; a later chapter's effects add at the same stages).
+void OnePassSmoke::buildStep() {
+  sf::app::Step step(passes_, effectNames_, effects_);
+  step.effects(Sources);  // smoke, temperature, fire: emit (temperature: + cool); 07's obstacles: obstacle field
+  // split: chapter 02's "dt limits", the step's dt (the effects' sources above take the last step's).
+  if (split_) addSplit(step, SplitPart::DtLimits);
+  if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); });  // u held in the disks
+  step.effects(Reactions);  // fire: burn
+  step.effects(Forces);     // buoyancy; vorticity: curl, confinement
+  step.effects(Flow);       // none: the gas is the solver's own, next
+  if (split_) addSplit(step, SplitPart::Flow);  // chapter 02's passes after its "dt limits"
+  if (!split_) step.pass("one pass", [this] { onePass(); });
+  step.effects(Boundaries);  // none of chapter 03's; 07's obstacles: obstacle boundary
+  step.effects(Transport);   // smoke, temperature, fire's fuel: advect (by the scalar_scheme's passes)
+}
+// [/listing]
+
 // ---- the scene ------------------------------------------------------------------------------
 
 SmokeScene readSmokeScene(const sf::app::Scene& scene) {
@@ -103,30 +125,11 @@ SmokeScene readSmokeScene(const sf::app::Scene& scene) {
   return s;
 }
 
-// ---- the core as an effect ------------------------------------------------------------------
-
-// The solver's own passes, added at their stages like any effect's: the emitters that push the
-// flow (Sources) and the step of the gas (Flow).
-class OnePassSmoke::Core final : public sf::app::Effect {
- public:
-  explicit Core(OnePassSmoke& s) : s_(s) {}
-  void addPasses(int stage, sf::gl::PassList& passes) override {
-    if (stage == Sources && s_.split_) s_.addSplit(passes, Sources);  // its dt, before anything uses it
-    if (stage == Sources) s_.addEmitterVelocity(passes);
-    if (stage == Flow) s_.split_ ? s_.addSplit(passes, Flow) : s_.addOnePass(passes);
-  }
-
- private:
-  OnePassSmoke& s_;
-};
-
 // ---- the solver -----------------------------------------------------------------------------
 
 OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
-    : params_(s.params),
-      shaders_(s.shaders),
+    : GridSolver(s, s.params.i("resolution")),
       catalogue_(std::move(effects)),
-      n_(s.params.i("resolution")),
       scalarN_(s.params.i("smoke_resolution")),
       precision_(sf::gl::parsePrecision(s.params.choice("precision"))),
       solver_(solverOf(s.params)),
@@ -135,6 +138,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
   if (scalarN_ < n_)
     throw UsageError("smoke_resolution = " + std::to_string(scalarN_) + " is below resolution = " + std::to_string(n_) +
                      ": the smoke grid must be at least as fine as the velocity grid");
+  // `jacobi` counts for split-jacobi only.
   const int jacobi = params_.i("jacobi");
   if (solver_ != Solver::SplitJacobi && jacobi > 0)
     throw UsageError("jacobi = " + std::to_string(jacobi) + " with solver = " + params_.choice("solver") +
@@ -147,82 +151,81 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
                      "[[emitter]] with u, v (or solver = split)");
 
-  auto build = [&](Program& p, const char* fragment) {
-    p = Program::fullscreen(s.shaders, fragment);
-    programs_.push_back(&p);
-  };
   // The core's fields first, then the effects' (each makes its own when built).
   const density_pressure::GasState start = density_pressure::initialState(scene_.gas, n_, equationOfState());
   if (solver_ == Solver::OnePass) {
     state_ = sf::gl::PingPong(sf::gl::FieldSpec{n_, n_, 1, 4, precision_, sf::gl::Filter::Nearest, "state"});
-    build(onePass_, "03_one_pass_smoke/one_pass.frag");
+    fullscreen(onePass_, "03_one_pass_smoke/one_pass.frag");
   } else {
     split_ = std::make_unique<density_pressure::DensityPressure>(s);
   }
   setState(start.density, start.velocity);
-  build(display_, "lib/display.frag");
-  build(speed_, "03_one_pass_smoke/speed.frag");
-  build(stir_, "02_density_pressure/stir.frag");
+  fullscreen(display_, "lib/display.frag");
+  fullscreen(speed_, "03_one_pass_smoke/speed.frag");
+  fullscreen(stir_, "02_density_pressure/stir.frag");
   if (std::any_of(scene_.emitters.begin(), scene_.emitters.end(), [](const Emitter& e) { return e.u != 0 || e.v != 0; }))
-    build(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
+    fullscreen(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
   stepDt_ = chooseDt();
 
   effectNames_ = sf::app::activeEffects(catalogue_.specs, params_);
   for (const std::string& name : effectNames_) effects_.push_back(catalogue_.make(name, *this));
-  core_ = std::make_unique<Core>(*this);
-
-  // [listing assemble]
-  // Every stage, in order: the effects' passes in list order, then the core's.
-  std::vector<sf::app::Effect*> all;
-  for (auto& e : effects_) all.push_back(e.get());
-  all.push_back(core_.get());
-  sf::app::assemblePasses(passes_, kStages, all);
-  // [/listing]
+  buildStep();
 }
 
 OnePassSmoke::~OnePassSmoke() = default;
 
-void OnePassSmoke::addEmitterVelocity(sf::gl::PassList& passes) {
-  if (!emitVelocity_.id()) return;  // no emitter pushes
-  passes.add("emitters: velocity", [this] {
-    emitVelocity_.use();
-    density_pressure::setDisks(emitVelocity_, scene_.emitters, n_);
-    sf::gl::PingPong& field = velocity();
-    emitVelocity_.texture("u_field", 0, field.read().texture());
-    sf::gl::drawFullscreen(field.write());
-    field.swap();
-  });
+void OnePassSmoke::beforeStep() {
+  if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own
 }
 
-void OnePassSmoke::addOnePass(sf::gl::PassList& passes) {
-  // [listing one-pass-host]
-  passes.add("one pass", [this] {
-    const density_pressure::EquationOfState eos = equationOfState();
-    const float dx = float(1.0 / n_), dt = float(stepDt_);
-    onePass_.use();
-    onePass_.texture("u_state", 0, state_.read().texture());
-    onePass_.set("u_dt", dt);
-    onePass_.set("u_dx", dx);
-    onePass_.set("u_alpha", params_.f("nu") * dt / (dx * dx));  // as onePassStep() computes it
-    onePass_.set("u_k", eos.k);
-    onePass_.set("u_rho0", eos.rho0);
-    onePass_.set("u_gamma", eos.gamma);
-    onePass_.set("u_pressureClamp", int(eos.clamp));
-    onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
-    onePass_.set("u_centredTransport", int(params_.choice("density_transport") == "centred"));
-    onePass_.set("u_cubicFetch", int(params_.choice("state_fetch") == "cubic"));
-    sf::gl::drawFullscreen(state_.write());
-    state_.swap();
-  });
-  // [/listing]
+std::vector<Program*> OnePassSmoke::morePrograms() {
+  std::vector<Program*> all;
+  for (auto& e : effects_)
+    for (Program* p : e->programs()) all.push_back(p);
+  if (split_)
+    for (Program* p : split_->programs()) all.push_back(p);
+  return all;
 }
 
-void OnePassSmoke::addSplit(sf::gl::PassList& passes, int stage) {
-  // Chapter 02's passes as they are: their closures step split_'s own fields. Its "dt limits"
-  // sets the step's dt, which the effects' sources and forces use too: it runs first of all.
+// ---- the passes -----------------------------------------------------------------------------
+
+void OnePassSmoke::addSplit(sf::app::Step& step, SplitPart part) {
+  // Chapter 02's passes as they are: their closures step split_'s own fields.
   for (const sf::gl::Pass& p : split_->passes().passes())
-    if ((p.name == "dt limits") == (stage == Sources)) passes.add(p.name, p.run);
+    if ((p.name == "dt limits") == (part == SplitPart::DtLimits)) step.pass(p.name, p.run);
 }
+
+void OnePassSmoke::emitVelocity() {
+  emitVelocity_.use();
+  density_pressure::setDisks(emitVelocity_, scene_.emitters, n_);
+  sf::gl::PingPong& field = velocity();
+  emitVelocity_.texture("u_field", 0, field.read().texture());
+  sf::gl::drawFullscreen(field.write());
+  field.swap();
+}
+
+// [listing one-pass-host]
+void OnePassSmoke::onePass() {
+  const density_pressure::EquationOfState eos = equationOfState();
+  const float dx = float(1.0 / n_), dt = float(stepDt_);
+  onePass_.use();
+  onePass_.texture("u_state", 0, state_.read().texture());
+  onePass_.set("u_dt", dt);
+  onePass_.set("u_dx", dx);
+  onePass_.set("u_alpha", params_.f("nu") * dt / (dx * dx));  // as onePassStep() computes it
+  onePass_.set("u_k", eos.k);
+  onePass_.set("u_rho0", eos.rho0);
+  onePass_.set("u_gamma", eos.gamma);
+  onePass_.set("u_pressureClamp", int(eos.clamp));
+  onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
+  onePass_.set("u_centredTransport", int(params_.choice("density_transport") == "centred"));
+  onePass_.set("u_cubicFetch", int(params_.choice("state_fetch") == "cubic"));
+  sf::gl::drawFullscreen(state_.write());
+  state_.swap();
+}
+// [/listing]
+
+// ---- the gas and its time step --------------------------------------------------------------
 
 density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
   return {params_.f("k"), params_.f("rho0"), std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
@@ -251,12 +254,6 @@ double OnePassSmoke::chooseDt() const {
 }
 
 double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
-
-void OnePassSmoke::step() {
-  if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own
-  passes_.run();
-  time_ += dt();
-}
 
 sf::gl::PingPong& OnePassSmoke::velocity() { return split_ ? split_->velocityPair() : state_; }
 
@@ -345,25 +342,15 @@ std::string OnePassSmoke::status() const {
   const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
   const double dt = chooseDt(), c = soundSpeed();
   const double courant = c * dt / dx(), viscous = params_.number("nu") * dt / (dx() * dx());
-  char b[400];
-  std::snprintf(b, sizeof b,
-                "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s; "
-                "dt = %s %.3g s: acoustic Courant c dt/dx = %.3g, nu dt/dx^2 = %.3g %s (c dt/dx)^2 = %.3g%s",
-                c, l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt, courant, viscous,
-                viscous >= courant * courant ? ">=" : "<", courant * courant,
-                dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "");
-  return b + tail;
+  return sf::app::format(
+             "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s; "
+             "dt = %s %.3g s: acoustic Courant c dt/dx = %.3g, nu dt/dx^2 = %.3g %s (c dt/dx)^2 = %.3g%s",
+             c, l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt, courant, viscous,
+             viscous >= courant * courant ? ">=" : "<", courant * courant, dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "") +
+         tail;
 }
 
-std::string OnePassSmoke::reloadShaders() {
-  std::vector<Program*> all = programs_;
-  for (auto& e : effects_)
-    for (Program* p : e->programs()) all.push_back(p);
-  std::string errors = sf::gl::reloadChanged(all);
-  if (split_) errors += split_->reloadShaders();
-  return errors;
-}
-
+// The dumps ([y, x], float32): "density", "u", "v", then each running effect's.
 std::vector<sf::cpu::NamedArray> OnePassSmoke::fields() {
   const Velocity u = flow();
   std::vector<sf::cpu::NamedArray> out = {sf::cpu::NamedArray::fromGrid("density", density()),
@@ -380,13 +367,13 @@ sf::cpu::Diagnostics OnePassSmoke::diagnose() {
   d.kinetic_energy = sf::cpu::kineticEnergy(u.u, u.v, &rho, dx());
   d.divergence_l2 = density_pressure::divergenceL2(u, float(dx()));
   const double rho0 = params_.number("rho0"), c = soundSpeed(), step = dt();
-  d.extra = {{"sound_speed", c},
-             {"courant_acoustic", c * step / dx()},
-             {"viscous_number", params_.number("nu") * step / (dx() * dx())},
-             {"density_min", rho.minCoeff() / rho0},
+  d.extra = {{"sound_speed", c},                                                    // at rest density, domain/s
+             {"courant_acoustic", c * step / dx()},                                 // c dt/dx
+             {"viscous_number", params_.number("nu") * step / (dx() * dx())},       // nu dt/dx^2
+             {"density_min", rho.minCoeff() / rho0},                                // in units of rho0
              {"density_max", rho.maxCoeff() / rho0},
-             {"enstrophy", enstrophy(curl(u, float(n_)))}};
-  for (auto& e : effects_) e->diagnose(d);
+             {"enstrophy", enstrophy(curl(u, float(n_)))}};  // sum 1/2 w^2 dx^2, w the centred curl
+  for (auto& e : effects_) e->diagnose(d);  // then each running effect's columns
   return d;
 }
 
