@@ -80,7 +80,7 @@ Solver solverOf(const sf::app::Registry& params) { return Solver(params.i("solve
 // chapter's order of effects; a later chapter's effects add at the same stages).
 void OnePassSmoke::buildStep() {
   sf::app::Step step(passes_, effectNames_, effects_);
-  step.effects(Sources);  // smoke, temperature, fire: emit (temperature: + cool); 07's obstacles: obstacle field
+  step.effects(Sources);  // smoke, temperature, fire's fuel: emit (temperature also cools); 07's obstacles: mask distance, obstacle field
   // split: chapter 02's "dt limits", the step's dt (the effects' sources above take the last step's).
   if (split_) addSplit(step, SplitPart::DtLimits);
   if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); });  // u held in the disks
