@@ -1,70 +1,19 @@
 // Chapter 02's CPU twins: every GPU pass of the weakly compressible gas, as plain loops on Eigen
 // grids, in the same float arithmetic and order as the shaders (shaders/02_density_pressure/),
 // plus the exact projection (Eigen's sparse conjugate gradient) the Jacobi passes are judged by.
+// The passes below are numbered in the order DensityPressure::buildStep runs them.
 //
 // The discretisation, which the GPU passes share exactly:
-//
 //   Grid     n x n cells on the unit square, dx = 1/n, collocated: every field lives at the cell
 //            centres ((i + 0.5) dx, (j + 0.5) dx); grids are indexed g(j, i) (row j is y, j = 0 at
 //            the bottom), as in chapter 00.
 //   Units    length in domain units (the box is 1 across), time in seconds, velocity in domain/s,
-//            density in the units of rho0 (default 1), pressure P in the units of k. The
-//            stiffness k is in (domain/s)^2 times density, so the sound speed c = sqrt(k gamma / rho0)
-//            is in domain/s.
-//   Walls    the four sides of the box, at the outer faces of the edge cells: closed, free slip.
-//            A stencil that reaches beyond a wall reads the mirror image of the grid in that
-//            wall (mirror(): index -1 is cell 0, -2 is cell 1, n is n-1, n+1 is n-2). Scalars
-//            (rho, P, the Poisson unknown phi) read the mirrored cell as it is: zero normal
-//            gradient (Neumann). Velocity reads its tangential component as it is (free slip)
-//            and its normal component with the sign flipped, so the flow through the wall face,
-//            the average of a cell and its image, is zero. The walls pass also sets the normal
-//            component in the edge cells to zero (GCE11's rule), so nothing is pushed into a wall.
-//            Advection (chapter 01's passes) reads beyond the walls as chapter 01 does: the edge
-//            cell (clamped), which for the velocity's normal component is the zero the walls
-//            pass left there.
-//   Stencils central differences over two cells, d/dx f at i = (f[i+1] - f[i-1]) / (2 dx);
-//            the Laplacian of the viscosity is the five-point one, (f[i+1] + f[i-1] + f[j+1] +
-//            f[j-1] - 4 f) / dx^2.
-//
-// One step, in the order of the GPU's pass list (dt the step, h = dt/dx):
-//   1. advect velocity   u* = u^n carried by itself: chapter 01's semi-Lagrangian step (RK2
-//                        backtrace, bilinear) or its MacCormack (limited or not), each component.
-//   2. continuity        advective (paper eq. 1, transport as the paper's §3.3 does it):
-//                          rho* = rho carried by u* (chapter 01's semi-Lagrangian step), then
-//                          rho' = rho* - dt rho* div(u*)   (the pass "continuity: transport", then "continuity")
-//                        conservative (flux form, donor cell):
-//                          rho' = rho - dt (F_e - F_w + F_n - F_s) / dx, F = u_face rho_upwind,
-//                          u_face the mean of the two cells' normal velocity (0 at a wall by the mirror)
-//                        then, with density_clamp, rho' is clamped to [0.5, 3] rho0 (GCE11).
-//                        The conservative form's fluxes cancel between neighbours: the total mass
-//                        changes only by rounding. The advective form's semi-Lagrangian step does
-//                        not keep mass. (Central differences for the transport, as GCE11 writes
-//                        it, are unstable with an explicit step: a Mach 0.3 jet blows up.)
-//   3. equation of state P = k ((rho'/rho0)^gamma - 1), and with pressure_clamp max(P, 0).
-//                        gamma = 1 is the paper's eq. (4); 3, 5, 7 Becker & Teschner's (BT07).
-//   4. pressure gradient u = u* - dt grad(P) / rho'
-//   5. viscosity         u = u + dt nu lap(u)
-//   6. jet               inside each jet disk of the scene, u = the jet's velocity and rho = rho0:
-//                        a nozzle fed from a reservoir at rest density (gas flows in or out of
-//                        the disk as the box around is thinner or denser), so mass_drift is not
-//                        zero in a scene with jets.
-//   7. walls             normal velocity 0 in the edge cells.
-//   8. projection        only with jacobi > 0: div = D u; phi = 0, then `jacobi` iterations of
-//                        phi = (phi[i+2,j] + phi[i-2,j] + phi[i,j+2] + phi[i,j-2]) / 4 - dx^2 div;
-//                        then u = u - G phi.
-//
-// Why the projection's stencil reaches two cells: D (divergence) and G (gradient) are the
-// central differences above, and the Laplacian whose solution makes D(u - G phi) exactly zero is
-// L = D G, which on a collocated grid is the five-point stencil over cells two apart,
-// (phi[i+2] + phi[i-2] + phi[j+2] + phi[j-2] - 4 phi) / (4 dx^2), with the mirror rule at the
-// walls (D = -G^T under the mirror rule, so L is symmetric and CG applies). Its diagonal is
-// -1/dx^2 in every cell, even at the walls, so Jacobi's residual, which IS the divergence after
-// the projection, never grows: its L2 falls monotonically with the iterations. Cells two apart
-// couple only through the walls: that is the collocated grid's odd-even decoupling
-// (checkerboarding), which the stats measure (checkerboard()). The usual compact five-point
-// Laplacian over neighbours (Stam, GPU Gems) is not D G on this grid, so its exact solution
-// would still leave a divergence that D measures.
-//
+//            density in the units of rho0, pressure P in the units of k; the sound speed
+//            c = sqrt(k gamma / rho0) is in domain/s.
+//   Walls    the four sides of the box, closed and free slip: a stencil reaches beyond them
+//            through mirror() below.
+//   Stencils central differences over two cells, d/dx f at i = (f[i+1] - f[i-1]) / (2 dx); the
+//            viscosity's Laplacian is the five-point one over neighbours.
 // Gas at rest (rho = rho0, u = 0) stays exactly at rest: every difference of a uniform field is
 // an exact 0, (rho0/rho0)^gamma - 1 is an exact 0, and the projection of u = 0 is 0.
 #pragma once
@@ -80,7 +29,13 @@ using advection::Velocity;
 using sf::cpu::Grid;
 
 // The cell a stencil reads for index k on a row of n cells: k itself inside, its mirror image
-// in the wall outside (-1 -> 0, -2 -> 1, n -> n-1, n+1 -> n-2).
+// in the wall outside (-1 -> 0, -2 -> 1, n -> n-1, n+1 -> n-2). The walls lie at the outer faces
+// of the edge cells. Scalars (rho, P, the Poisson unknown phi) read the mirrored cell as it is:
+// zero normal gradient (Neumann). Velocity reads its tangential component as it is (free slip)
+// and its normal component with the sign flipped, so the flow through the wall face, the average
+// of a cell and its image, is zero. The walls pass also sets the normal component in the edge
+// cells to zero (GCE11's rule). Advection (chapter 01's passes) reads beyond the walls as chapter
+// 01 does: the edge cell, which for the normal component is the zero the walls pass left there.
 inline int mirror(int k, int n) { return k < 0 ? -1 - k : (k >= n ? 2 * n - 1 - k : k); }
 // A scalar at cell (i, j), mirrored beyond the walls (zero normal gradient).
 inline float scalarAt(const Grid& g, int i, int j) { return g(mirror(j, int(g.rows())), mirror(i, int(g.cols()))); }
@@ -160,6 +115,14 @@ Velocity walls(const Velocity& u);
 
 // 8. The projection. D u: the central divergence with the velocity's mirror rule; this is the
 //    divergence the stats report (divergence_l2) and the one the projection removes.
+//    Why its stencil reaches two cells: with D and G (the gradient) the central differences
+//    above, the Laplacian whose solution makes D(u - G phi) exactly zero is L = D G, on a
+//    collocated grid the five-point stencil over cells two apart, (phi[i+2] + phi[i-2] +
+//    phi[j+2] + phi[j-2] - 4 phi) / (4 dx^2), with the mirror rule at the walls (D = -G^T under
+//    it, so L is symmetric and CG applies). Its diagonal is -1/dx^2 in every cell, so Jacobi's
+//    residual, which is the divergence after the projection, never grows. Cells two apart couple
+//    only through the walls: the collocated grid's odd-even decoupling (checkerboard()). The
+//    compact five-point Laplacian over neighbours is not D G on this grid.
 Grid divergence(const Velocity& u, float dx);
 // One Jacobi iteration of L phi = div (L = D G, cells two apart, phi mirrored).
 Grid jacobiStep(const Grid& phi, const Grid& div, float dx);
