@@ -6,7 +6,7 @@ namespace advection {
 
 namespace {
 
-Shape readShape(const sf::app::Scene& scene, const toml::table& t) {
+Shape readShape(const sf::app::Scene& scene, const toml::table& t, const std::vector<std::string>& alsoAllowed) {
   Shape s;
   const toml::node* kindNode = t.get("kind");
   const std::string kind = scene.string(t, "kind", "");
@@ -16,13 +16,16 @@ Shape readShape(const sf::app::Scene& scene, const toml::table& t) {
   else if (kind == "slotted_disk") s.kind = Shape::SlottedDisk;
   else scene.fail(kindNode ? *kindNode : static_cast<const toml::node&>(t),
                   "shape kind must be \"disk\", \"box\", \"bump\" or \"slotted_disk\", not \"" + kind + "\"");
-  // The keys each kind reads: any other key is a typo, not something to ignore.
+  // The keys each kind reads (and the caller's own): any other key is a typo, not something to ignore.
+  std::vector<std::string> keys;
   switch (s.kind) {
     case Shape::Disk:
-    case Shape::Bump: scene.checkKeys(t, {"kind", "x", "y", "radius", "value"}); break;
-    case Shape::Box: scene.checkKeys(t, {"kind", "x", "y", "width", "height", "value"}); break;
-    case Shape::SlottedDisk: scene.checkKeys(t, {"kind", "x", "y", "radius", "slot_width", "slot_top", "value"}); break;
+    case Shape::Bump: keys = {"kind", "x", "y", "radius", "value"}; break;
+    case Shape::Box: keys = {"kind", "x", "y", "width", "height", "value"}; break;
+    case Shape::SlottedDisk: keys = {"kind", "x", "y", "radius", "slot_width", "slot_top", "value"}; break;
   }
+  keys.insert(keys.end(), alsoAllowed.begin(), alsoAllowed.end());
+  scene.checkKeys(t, keys);
   s.x = scene.number(t, "x", s.x);
   s.y = scene.number(t, "y", s.y);
   s.radius = scene.positive(t, "radius", s.radius);
@@ -53,7 +56,7 @@ double shapeAt(const Shape& s, double x, double y) {
 
 }  // namespace
 
-std::vector<Shape> readShapes(const sf::app::Scene& scene) {
+std::vector<Shape> readShapes(const sf::app::Scene& scene, const std::vector<std::string>& alsoAllowed) {
   const toml::node* shapes = scene.table().get("shape");
   if (!shapes) return {Shape{}};  // Zalesak's slotted disk
   const toml::array* list = shapes->as_array();
@@ -62,7 +65,7 @@ std::vector<Shape> readShapes(const sf::app::Scene& scene) {
   for (const auto& item : *list) {
     const toml::table* t = item.as_table();
     if (!t) scene.fail(item, "each [[shape]] must be a table");
-    out.push_back(readShape(scene, *t));
+    out.push_back(readShape(scene, *t, alsoAllowed));
   }
   return out;
 }

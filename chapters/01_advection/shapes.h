@@ -2,6 +2,7 @@
 // exact solution of a flow with a closed form is the same shapes read at the starting point.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "app/scene.h"
@@ -21,7 +22,9 @@ struct Shape {
 };
 
 // The [[shape]] list of a scene; without one, Zalesak's slotted disk. Errors name file:line:column.
-std::vector<Shape> readShapes(const sf::app::Scene& scene);
+// A key the shape's kind does not read is refused (a typo), unless `alsoAllowed` names it: the
+// keys a later chapter puts on its shapes and reads itself (chapter 05's u, v).
+std::vector<Shape> readShapes(const sf::app::Scene& scene, const std::vector<std::string>& alsoAllowed = {});
 
 // The sum of the shapes at a point of the domain.
 double dyeAt(const std::vector<Shape>& shapes, double x, double y);

@@ -282,8 +282,9 @@ void checkShapesInDomain(const sf::app::Scene& scene, const std::vector<advectio
 
 }  // namespace
 
-Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit) {
-  const std::vector<advection::Shape> shapes = advection::readShapes(scene);
+Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit,
+                          const std::vector<std::string>& alsoAllowed) {
+  const std::vector<advection::Shape> shapes = advection::readShapes(scene, alsoAllowed);
   checkShapesInDomain(scene, shapes);
   const Points x = seedParticles([&](double px, double py) { return advection::dyeAt(shapes, px, py) > 0; }, n, perCell, seed, limit);
   if (size_t(x.rows()) > limit)

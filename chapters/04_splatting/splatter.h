@@ -1,5 +1,5 @@
 // The splat as a part other solvers hold: particles in, the "splat" sums and the normalised
-// "grid" out, by any of the three methods of splatting.h. Chapter 04's Splatting runs one; chapter
+// "grid" out, by any of the three methods (Method; book/04-splatting.md says how each works). Chapter 04's Splatting runs one; chapter
 // 05's liquid runs one each step on its own particles. Everything the methods need (the atomics
 // SSBO, the gather's bins, their programs) is made the first time that method runs, so a run
 // that never switches to atomics never allocates their buffer.
@@ -122,7 +122,9 @@ class Splatter {
 // Particles for the scene's [[shape]]s (chapter 01's shapes): `perCell` in every cell of the
 // n x n grid whose jittered position is inside a shape (seedParticles). A shape reaching outside
 // the unit square fails at its line; more than `limit` particles is a UsageError naming the
-// count, the per-cell number and the resolution.
-Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit);
+// count, the per-cell number and the resolution. `alsoAllowed`: keys the caller reads on the
+// shapes itself (advection::readShapes).
+Points seedSceneParticles(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit,
+                          const std::vector<std::string>& alsoAllowed = {});
 
 }  // namespace splatting
