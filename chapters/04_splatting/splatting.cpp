@@ -1,11 +1,11 @@
 #include "splatting.h"
 
 #include <cmath>
-#include <cstdio>
-#include <sstream>
 
 #include "advection.h"  // chapter 01's velocity pass
+#include "app/effects.h"
 #include "app/errors.h"
+#include "app/text.h"
 
 namespace splatting {
 
@@ -28,10 +28,41 @@ void declareParameters(sf::app::Registry& p) {
              "the top of the colormap: density in units of a uniform region's (m ppc l^2 times the kernel's integral); speed in domain/s");
 }
 
+// The step, in order: one line a pass (only those the parameters need are built).
+void Splatting::buildStep() {
+  // [listing step]
+  sf::app::Step step(passes_);
+  if (moving_) {
+    step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });  // chapter 01's flow at the step's middle time
+    step.pass("move", [this] { moveParticles(); });  // every particle one RK2 step through it
+  }
+  step.pass(std::string("splat ") + name(method_), [this] { splatter_.accumulate(particles_, options(method_)); });
+  step.pass("normalise", [this] { splatter_.normalise(); });
+  // [/listing]
+}
+
+void Splatting::beforeStep() {
+  // method and motion switch live: the pass list changes, the particles stay. A method the
+  // context cannot run is refused with a notice (status()), and the one running goes on.
+  Method wanted = Method(params_.i("method"));
+  const bool moving = params_.choice("motion") == "flow";
+  notice_.clear();
+  if (wanted != Method::Rasterizer && !atomics_.compute) {
+    notice_ = std::string("method=") + name(wanted) + " is off: " + atomics_.why;
+    wanted = method_;
+  } else if (wanted == Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd) {
+    notice_ = "atomics=float is off: this context lacks GL_NV_shader_atomic_float; adding in fixed point";
+  }
+  if (wanted != method_ || moving != moving_) {
+    method_ = wanted;
+    moving_ = moving;
+    buildStep();
+  }
+  stepDt_ = flowDt();
+}
+
 Splatting::Splatting(const sf::app::Setup& s)
-    : params_(s.params),
-      shaders_(s.shaders),
-      n_(s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution")),
       atomics_(atomicsSupport(s.gl)),
       method_(Method(s.params.i("method"))),
       moving_(s.params.choice("motion") == "flow") {
@@ -47,10 +78,9 @@ Splatting::Splatting(const sf::app::Setup& s)
   splatter_ = Splatter(shaders_, n_, sf::gl::parsePrecision(params_.choice("precision")), atomics_);
   velocity_ = Field({n_, n_, 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "velocity"});
 
-  display_ = Program::fullscreen(shaders_, "lib/display.frag");
-  programs_.push_back(&display_);
-  stepDt_ = dt();
-  buildPasses();
+  fullscreen(display_, "lib/display.frag");
+  stepDt_ = flowDt();
+  buildStep();
   splat(method_);  // step 0 shows the splat of the particles as seeded
 }
 
@@ -69,45 +99,16 @@ SplatOptions Splatting::options(Method m) const {
   return o;
 }
 
-double Splatting::dt() const {
-  // As chapter 01: the fewest whole steps per period within the cfl. The peak speed costs a
-  // pass over the grid's cell centres, so it is remembered for the flow it was found for.
+double Splatting::flowDt() const {
+  // The peak speed costs a pass over the grid's cell centres, so it is remembered for the flow
+  // it was found for.
   const advection::FlowSpec f = flow();
   if (peak_ < 0 || f != peakFlow_) peak_ = advection::peakSpeed(f, n_), peakFlow_ = f;
   return f.period / advection::stepsFor(f.period, peak_, n_, params_.number("cfl"));
 }
 
-void Splatting::buildPasses() {
-  passes_.clear();
-  // [listing pass-list]
-  if (moving_) {
-    // Chapter 01's velocity pass, then every particle one RK2 step through that velocity.
-    passes_.add("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
-    passes_.add("move", [this] {
-      if (!move_.id()) {
-        sf::gl::ProgramSources src;
-        src.vertex = "04_splatting/move.vert";
-        src.feedback = {"newPosition", "newVelocity"};
-        move_ = Program(shaders_, src);
-        programs_.push_back(&move_);
-      }
-      move_.use();
-      move_.texture("u_velocity", 0, velocity_.texture());
-      move_.set("u_h", float(stepDt_ / dx()));
-      move_.set("u_cells", float(n_));
-      particles_.update(move_);
-    });
-  }
-  passes_.add(std::string("splat ") + name(method_), [this] { splatter_.accumulate(particles_, options(method_)); });
-  passes_.add("normalise", [this] { splatter_.normalise(); });
-  // [/listing]
-}
-
 void Splatting::fillVelocity(double t) {
-  if (!velocityPass_.id()) {
-    velocityPass_ = Program::fullscreen(shaders_, "01_advection/velocity.frag");
-    programs_.push_back(&velocityPass_);
-  }
+  if (!velocityPass_.id()) fullscreen(velocityPass_, "01_advection/velocity.frag");
   const advection::FlowSpec f = flow();
   if (f == filledFlow_ && (f.kind != advection::Flow::Deformation || t == filledTime_) && filledTime_ >= 0) return;
   advection::fillFlowVelocity(velocityPass_, velocity_, f, t);
@@ -115,29 +116,21 @@ void Splatting::fillVelocity(double t) {
   filledTime_ = t;
 }
 
-void Splatting::splat(Method m) { splatter_.splat(particles_, options(m)); }
-
-void Splatting::step() {
-  // method and motion switch live: the pass list changes, the particles stay. A method the
-  // context cannot run is refused with a notice (status()), and the one running goes on.
-  Method wanted = Method(params_.i("method"));
-  const bool moving = params_.choice("motion") == "flow";
-  notice_.clear();
-  if (wanted != Method::Rasterizer && !atomics_.compute) {
-    notice_ = std::string("method=") + name(wanted) + " is off: " + atomics_.why;
-    wanted = method_;
-  } else if (wanted == Method::Atomics && params_.choice("atomics") == "float" && !atomics_.floatAdd) {
-    notice_ = "atomics=float is off: this context lacks GL_NV_shader_atomic_float; adding in fixed point";
+void Splatting::moveParticles() {
+  if (!move_.id()) {
+    sf::gl::ProgramSources src;
+    src.vertex = "04_splatting/move.vert";
+    src.feedback = {"newPosition", "newVelocity"};
+    keep(move_ = Program(shaders_, src));
   }
-  if (wanted != method_ || moving != moving_) {
-    method_ = wanted;
-    moving_ = moving;
-    buildPasses();
-  }
-  stepDt_ = dt();
-  passes_.run();
-  time_ += stepDt_;
+  move_.use();
+  move_.texture("u_velocity", 0, velocity_.texture());
+  move_.set("u_h", float(stepDt_ / dx()));
+  move_.set("u_cells", float(n_));
+  particles_.update(move_);
 }
+
+void Splatting::splat(Method m) { splatter_.splat(particles_, options(m)); }
 
 void Splatting::setParticles(const Points& x, const Points& u) {
   if (size_t(x.rows()) > kMaxParticles)
@@ -157,14 +150,13 @@ void Splatting::paint(const sf::app::Brush& b) {
     sf::gl::ProgramSources src;
     src.vertex = "04_splatting/push.vert";
     src.feedback = {"newPosition", "newVelocity"};
-    push_ = Program(shaders_, src);
-    programs_.push_back(&push_);
+    keep(push_ = Program(shaders_, src));
   }
   push_.use();
   push_.set("u_brush", b.x, b.y);
   push_.set("u_motion", b.dx, b.dy);
   push_.set("u_brushRadius", params_.f("brush_radius"));
-  push_.set("u_dt", float(dt()));
+  push_.set("u_dt", float(flowDt()));
   particles_.update(push_);
 }
 
@@ -200,16 +192,14 @@ void Splatting::draw() {
   const int colormap = int(params_.number("colormap"));
   if (what == "particles") {
     if (!points_.id()) {
-      points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
-      programs_.push_back(&points_);
+      keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
     }
     drawParticles(points_, particles_, n_, params_.f("display_max"), colormap);
     return;
   }
   if (what == "velocity") {
     if (!speedPass_.id()) {
-      speedPass_ = Program::fullscreen(shaders_, "04_splatting/speed.frag");
-      programs_.push_back(&speedPass_);
+      fullscreen(speedPass_, "04_splatting/speed.frag");
       speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
     }
     drawGridSpeed(speedPass_, speed_, splatter_.gridField(), display_, params_.f("display_max"), colormap);
@@ -236,19 +226,12 @@ sf::cpu::Diagnostics Splatting::diagnose() {
   return d;
 }
 
-std::string Splatting::reloadShaders() {
-  std::vector<Program*> all = programs_;
-  for (Program* p : splatter_.programs()) all.push_back(p);
-  return sf::gl::reloadChanged(all);
-}
-
 std::string Splatting::status() const {
-  std::ostringstream s;
-  s << particles_.size() << " particles on " << n_ << "^2, splat " << name(method_);
-  if (method_ == Method::Atomics) s << (fixedPoint() ? " (fixed point, 1/65536)" : " (float atomics)");
-  s << ", radius " << radius() << " cells";
-  if (!notice_.empty()) s << "; " << notice_;
-  return s.str();
+  std::string s = sf::app::format("%zu particles on %d^2, splat %s", particles_.size(), n_, name(method_));
+  if (method_ == Method::Atomics) s += fixedPoint() ? " (fixed point, 1/65536)" : " (float atomics)";
+  s += sf::app::format(", radius %g cells", double(radius()));
+  if (!notice_.empty()) s += "; " + notice_;
+  return s;
 }
 
 sf::app::Chapter chapter() {

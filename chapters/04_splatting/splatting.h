@@ -1,35 +1,19 @@
-// Chapter 04's solver: particles splatted onto a grid (the paper's §4). Particles are seeded in
-// the scene's shapes, moved by one of chapter 01's flows (or pushed with the mouse), and each
-// step splatted into a density and a velocity grid by one of three methods, switchable live:
-//   rasterizer  (OpenGL 4.1, the paper's) each particle becomes a quad of half side l + 1/2
-//               cells, drawn as an instanced strip (quads=instanced) or made by a geometry shader
-//               (quads=geometry, as the paper); the fragment shader computes W from the cell
-//               centre's distance to the particle and additive blending sums every particle
-//               into a float target
-//   atomics     (OpenGL 4.3) a compute shader, one invocation a particle, adds W into every cell
-//               of its disk with atomicAdd: float atomics (GL_NV_shader_atomic_float) where the
-//               context has them, 32-bit fixed point otherwise (splatting_cpu.h: scale, bound)
-//   gather      (OpenGL 4.3) the neighbour search the paper avoids, as the measured counter-
-//               example: a counting sort bins the particles by cell, then each cell sums the
-//               particles of the bins around it in a fixed order (deterministic, no atomics on
-//               the sums)
-// All write the same accumulation field, then one pass normalises the velocity.
+// Chapter 04's solver: particles splatted onto a grid (the paper's §4; book/04-splatting.md).
+// Particles are seeded in the scene's [[shape]]s, moved by one of chapter 01's flows (or pushed
+// with the mouse), and each step splatted into a density and a velocity grid by one of three
+// methods, switchable live (splatter.h): the rasterizer (the paper's, OpenGL 4.1), atomics and
+// gather (both OpenGL 4.3, refused cleanly where the context lacks them).
 //
-// Passes, in order (only those the parameters need are built):
-//   velocity          chapter 01's velocity.frag: the flow at the step's middle time   (motion=flow)
-//   move              RK2 through that velocity, transform feedback over the particles  (motion=flow)
-//   splat rasterizer | splat atomics | splat gather
-//   normalise
-// Fields: "splat" (RGBA, the sums: channel 0 weight sum W, 1 and 2 momentum sum W u and sum W v,
-// 3 density sum m W) and "grid" (RGBA: 0 density, 1 u, 2 v, 3 weight; u = v = 0 where the weight
-// is below splatting::kWeightGuard), both n x n at the `precision` parameter, and the particle
-// set "particles" (position, velocity; capacity kMaxParticles at most). Units and cell centres:
-// splatting_cpu.h.
+// The step (buildStep in splatting.cpp, top to bottom): velocity and move (motion = flow only),
+// then splat <method> and normalise.
+// Fields: "splat" (RGBA sums: W, W u, W v, m W) and "grid" (RGBA: density, u, v, weight; u = v = 0
+// below splatting::kWeightGuard), n x n at `precision`; the particle set "particles" (position,
+// velocity; at most kMaxParticles). Units, cell centres and the CPU twins: splatting_cpu.h.
 #pragma once
 
 #include <string>
 
-#include "app/simulation.h"
+#include "app/grid_solver.h"
 #include "flows.h"  // chapter 01's flows and their velocity pass
 #include "gl/field.h"
 #include "gl/particles.h"
@@ -50,20 +34,14 @@ void declareParameters(sf::app::Registry& params);
 // position and velocity) are 64 MiB at this count. A scene that seeds more is bad input.
 constexpr size_t kMaxParticles = size_t(1) << 21;  // 2,097,152
 
-class Splatting final : public sf::app::Simulation {
+class Splatting final : public sf::app::GridSolver {
  public:
   // Throws sf::app::UsageError for a shape outside the domain, more than kMaxParticles
   // particles, or method=atomics|gather (atomics=float) where the context lacks it.
   explicit Splatting(const sf::app::Setup& setup);
   ~Splatting() override;
 
-  void step() override;
-  double dt() const override;
-  double dx() const override { return 1.0 / n_; }
-  int width() const override { return n_; }
-  int height() const override { return n_; }
   void draw() override;
-  sf::gl::PassList& passes() override { return passes_; }
   // "density", "u", "v", "weight" ([y, x], the "grid" field), "particles_x" and "particles_u"
   // ([N, 2], axes "particle,component": positions in domain units, velocities in domain/s).
   std::vector<sf::cpu::NamedArray> fields() override;
@@ -72,7 +50,6 @@ class Splatting final : public sf::app::Simulation {
   sf::cpu::Diagnostics diagnose() override;
   // Pushes the particles within brush_radius of the brush along its motion.
   void paint(const sf::app::Brush& brush) override;
-  std::string reloadShaders() override;
   // The particle count, the method in use and, when it was asked for and is missing, why not.
   std::string status() const override;
 
@@ -88,29 +65,27 @@ class Splatting final : public sf::app::Simulation {
   sf::gl::Field& splatField() { return splatter_.splatField(); }
   sf::gl::Field& gridField() { return splatter_.gridField(); }
   sf::gl::Field& velocityField() { return velocity_; }   // the flow the last move used (motion=flow)
-  Method method() const { return method_; }              // what step() splats with
+  Method method() const { return method_; }              // what a step splats with
   const AtomicsSupport& atomics() const { return atomics_; }
   bool fixedPoint() const;                               // the atomics method would use integers
   Kernel kernel() const;
   float radius() const;                                  // l, in cells
-  double time() const { return time_; }
   advection::FlowSpec flow() const;
   size_t textureBytes() const;
 
  private:
-  void buildPasses();  // from method_ and motion_
+  void buildStep();       // the pass list, from method_ and moving_
+  void beforeStep() override;  // the live switches of method and motion, and the step's dt
+  std::vector<sf::gl::Program*> morePrograms() override { return splatter_.programs(); }
+  double flowDt() const;  // as chapter 01: the fewest whole steps a period within the cfl
+  void fillVelocity(double t);  // the pass "velocity"
+  void moveParticles();         // the pass "move"
   SplatOptions options(Method m) const;  // the splat parameters as set now, with method m
-  void fillVelocity(double t);
 
-  const sf::app::Registry& params_;
-  const sf::gl::ShaderLibrary& shaders_;
-  int n_;
   AtomicsSupport atomics_;
   Method method_;
   bool moving_;
   std::string notice_;  // why a live switch was refused, for status()
-  double time_ = 0;
-  double stepDt_ = 0;
 
   sf::gl::ParticleSet particles_;
   Splatter splatter_;  // "splat" and "grid", and the methods' buffers and programs
@@ -118,11 +93,9 @@ class Splatting final : public sf::app::Simulation {
   // Built when first needed: a live switch of method or motion builds the programs it needs then.
   sf::gl::Program velocityPass_, move_, push_;
   sf::gl::Program display_, points_, speedPass_;
-  std::vector<sf::gl::Program*> programs_;  // the ones built here (the splatter lists its own)
-  sf::gl::PassList passes_;
   advection::FlowSpec filledFlow_;
   double filledTime_ = -1;
-  mutable advection::FlowSpec peakFlow_;  // the flow whose peak speed peak_ is (dt())
+  mutable advection::FlowSpec peakFlow_;  // the flow whose peak speed peak_ is (flowDt())
   mutable double peak_ = -1;
 };
 
