@@ -6,7 +6,9 @@
 #include <limits>
 #include <sstream>
 
+#include "app/effects.h"
 #include "app/errors.h"
+#include "app/text.h"
 #include "density_pressure.h"  // chapter 02: readList, checkInside
 #include "gl/paths.h"
 #include "shapes.h"            // chapter 01: the scene's shapes
@@ -20,6 +22,75 @@ const char* const kMainScene = "chapters/05_pic_flip_liquid/scenes/dam_break.tom
 using sf::app::UsageError;
 using sf::gl::Field;
 using sf::gl::Program;
+
+// The step, in the paper's order: one line a pass, and the places where the running effects add
+// theirs (Stage, pic_flip.h), each with the effects whose passes land there. Built again when the
+// splat method switches live.
+void PicFlip::buildStep() {
+  // [listing step]
+  sf::app::Step step(passes_, effectNames_, effects_);
+  step.effects(Prepare);     // obstacles: mask distance (the first step only)
+  step.pass("dt limits", [this] { limitDt(); });  // from the last splat's grid: the step's dt
+  step.effects(Limits);      // obstacles: obstacle field, obstacle gradient (the shapes at t + dt)
+  step.pass(std::string("splat ") + splatting::name(method_), [this] { splatter_.accumulate(particles_, splatOptions()); });
+  step.pass("normalise", [this] { splatter_.normalise(); });  // the grid: rho, u^n
+  step.effects(Splat);       // (none of the course's effects)
+  step.pass("forces", [this] { applyForces(); });  // u^{n+1} = u^n + dt (-grad(P)/rho + g)
+  step.pass("walls", [this] { applyWalls(); });
+  step.effects(ForceStage);  // (none: wall_density lends the forces its texture, it has no pass)
+  step.effects(Boundaries);  // obstacles: obstacle boundary
+  step.effects(Projection);  // projection: divergence, jacobi, project
+  step.pass("blend", [this] { blendGridIntoParticles(); });  // PIC/FLIP: u_p from u^n and u^{n+1}
+  step.pass("move", [this] { moveThroughGrid(); });  // RK2 through u^{n+1}, kept inside the box
+  step.effects(Particles);   // (none of the course's effects)
+  step.effects(Correction);  // obstacles: push out
+  step.effects(EmitStage);   // emitter: emit
+  // [/listing]
+}
+
+void PicFlip::limitDt() {
+  // max|u| and the liquid's largest density (acousticDensity) of the last splat: the advective
+  // and acoustic limits, and dt from them.
+  if (params_.choice("timestep") == "auto") measureLimits();
+  stepDt_ = chooseDt();
+}
+
+void PicFlip::applyForces() {
+  const Forces f = forces();
+  Program& p = forces_;
+  p.use();
+  p.texture("u_grid", 0, splatter_.gridField().texture());
+  p.texture("u_walls", 1, (walls_ ? *walls_ : splatter_.gridField()).texture());
+  p.set("u_wallDensity", int(walls_ != nullptr));
+  p.texture("u_extra", 2, (extra_ ? *extra_ : splatter_.gridField()).texture());
+  p.set("u_extraDensity", int(extra_ != nullptr));
+  p.set("u_extraChannel", extraChannel_);
+  p.set("u_pressure", int(f.pressure));
+  p.set("u_k", f.k);
+  p.set("u_rho0", f.eos.rho0);
+  p.set("u_gamma", f.eos.gamma);
+  p.set("u_pressureClamp", int(f.eos.clamp));
+  p.set("u_gravity", f.gravity);
+  p.set("u_dt", float(stepDt_));
+  p.set("u_dx", float(dx()));
+  sf::gl::drawFullscreen(velocityNew_.write());
+  velocityNew_.swap();
+}
+
+void PicFlip::applyWalls() {  // chapter 02's pass: no velocity into a wall in the edge cells
+  wallsPass_.use();
+  wallsPass_.texture("u_velocity", 0, velocityNew_.read().texture());
+  sf::gl::drawFullscreen(velocityNew_.write());
+  velocityNew_.swap();
+}
+
+void PicFlip::blendGridIntoParticles() {
+  blendParticles(blend_, particles_, splatter_.gridField(), velocityNew_.read(), float(n_), params_.f("r"));
+}
+
+void PicFlip::moveThroughGrid() {
+  moveParticles(move_, particles_, velocityNew_.read(), float(stepDt_), float(n_), params_.i("integrator"));
+}
 
 void declareParameters(sf::app::Registry& p) {
   splatting::declareSplatParameters(p);
@@ -89,26 +160,22 @@ std::vector<Emitter> readEmitters(const sf::app::Scene& scene) {
 
 // The liquid the scene's [[shape]]s seed (splatting::seedSceneParticles: a shape outside the box
 // fails at its line), with each particle's velocity the optional u, v (domain/s) of the last
-// shape it lies in. Chapter 01's shape reader refuses keys it does not know, so when a shape has
-// u or v the shapes are seeded from a fresh copy of the scene file with those keys taken out.
+// shape it lies in: keys chapter 01's shape reader is told to let through, read here.
 Points seedLiquid(const sf::app::Scene& scene, int n, int perCell, std::uint64_t seed, size_t limit, Points* velocities) {
-  const toml::array* list = scene.table().get("shape") ? scene.table().get("shape")->as_array() : nullptr;
+  const std::vector<std::string> velocityKeys = {"u", "v"};
+  const Points x = splatting::seedSceneParticles(scene, n, perCell, seed, limit, velocityKeys);
+  *velocities = Points::Zero(x.rows(), 2);
+  const toml::node* list = scene.table().get("shape");  // an array of tables: seedSceneParticles checked it
+  if (!list) return x;
   std::vector<std::pair<double, double>> speeds;
   bool moving = false;
-  if (list)
-    for (const auto& item : *list) {
-      const toml::table* t = item.as_table();
-      speeds.emplace_back(t ? scene.number(*t, "u", 0) : 0.0, t ? scene.number(*t, "v", 0) : 0.0);
-      moving = moving || (t && (t->get("u") || t->get("v")));
-    }
-  sf::app::Scene copy = moving ? sf::app::Scene::load(scene.file()) : scene;
-  if (moving)  // the copy's table is this function's own, freshly read
-    for (auto& item : *const_cast<toml::table&>(copy.table()).get("shape")->as_array())
-      if (toml::table* t = item.as_table()) t->erase("u"), t->erase("v");
-  const Points x = splatting::seedSceneParticles(copy, n, perCell, seed, limit);
-  *velocities = Points::Zero(x.rows(), 2);
+  for (const auto& item : *list->as_array()) {
+    const toml::table& t = *item.as_table();
+    speeds.emplace_back(scene.number(t, "u", 0), scene.number(t, "v", 0));
+    moving = moving || t.get("u") || t.get("v");
+  }
   if (!moving) return x;
-  const std::vector<advection::Shape> shapes = advection::readShapes(copy);
+  const std::vector<advection::Shape> shapes = advection::readShapes(scene, velocityKeys);
   for (Eigen::Index p = 0; p < x.rows(); ++p)
     for (size_t k = shapes.size(); k-- > 0;)
       if (advection::dyeAt({shapes[k]}, x(p, 0), x(p, 1)) > 0) {
@@ -118,11 +185,7 @@ Points seedLiquid(const sf::app::Scene& scene, int n, int perCell, std::uint64_t
   return x;
 }
 
-std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, std::isinf(s) ? "inf" : "%.3g s", s);
-  return b;
-}
+std::string seconds(double s) { return std::isinf(s) ? "inf" : sf::app::format("%.3g s", s); }
 
 }  // namespace
 
@@ -201,71 +264,6 @@ class PicFlip::EmitterEffect final : public LiquidEffect {
   PicFlip& s_;
 };
 
-// The solver's own passes, added at their stages like an effect's.
-class PicFlip::Core final : public LiquidEffect {
- public:
-  explicit Core(PicFlip& s) : s_(s) {}
-  void addPasses(int stage, sf::gl::PassList& passes) override {
-    PicFlip& s = s_;
-    const float dx = float(s.dx()), cells = float(s.n_);
-    // [listing pass-list]
-    if (stage == Limits) {
-      // max|u| and the liquid's largest density (acousticDensity) of the last splat: the
-      // advective and acoustic limits, and dt from them.
-      passes.add("dt limits", [&s] {
-        if (s.params_.choice("timestep") == "auto") s.measureLimits();
-        s.stepDt_ = s.chooseDt();
-      });
-    }
-    if (stage == Splat) {
-      // Chapter 04's splat of the particles as they are: the grid u^n.
-      passes.add(std::string("splat ") + splatting::name(s.method_), [&s] { s.splatter_.accumulate(s.particles_, s.splatOptions()); });
-      passes.add("normalise", [&s] { s.splatter_.normalise(); });
-    }
-    if (stage == ForceStage) {
-      passes.add("forces", [&s, dx] {
-        const Forces f = s.forces();
-        Program& p = s.forces_;
-        p.use();
-        p.texture("u_grid", 0, s.splatter_.gridField().texture());
-        p.texture("u_walls", 1, (s.walls_ ? *s.walls_ : s.splatter_.gridField()).texture());
-        p.set("u_wallDensity", int(s.walls_ != nullptr));
-        p.texture("u_extra", 2, (s.extra_ ? *s.extra_ : s.splatter_.gridField()).texture());
-        p.set("u_extraDensity", int(s.extra_ != nullptr));
-        p.set("u_extraChannel", s.extraChannel_);
-        p.set("u_pressure", int(f.pressure));
-        p.set("u_k", f.k);
-        p.set("u_rho0", f.eos.rho0);
-        p.set("u_gamma", f.eos.gamma);
-        p.set("u_pressureClamp", int(f.eos.clamp));
-        p.set("u_gravity", f.gravity);
-        p.set("u_dt", float(s.stepDt_));
-        p.set("u_dx", dx);
-        sf::gl::drawFullscreen(s.velocityNew_.write());
-        s.velocityNew_.swap();
-      });
-      passes.add("walls", [&s] {  // chapter 02's pass: no velocity into a wall in the edge cells
-        s.wallsPass_.use();
-        s.wallsPass_.texture("u_velocity", 0, s.velocityNew_.read().texture());
-        sf::gl::drawFullscreen(s.velocityNew_.write());
-        s.velocityNew_.swap();
-      });
-    }
-    if (stage == Particles) {
-      passes.add("blend", [&s, cells] {
-        blendParticles(s.blend_, s.particles_, s.splatter_.gridField(), s.velocityNew_.read(), cells, s.params_.f("r"));
-      });
-      passes.add("move", [&s, cells] {
-        moveParticles(s.move_, s.particles_, s.velocityNew_.read(), float(s.stepDt_), cells, s.params_.i("integrator"));
-      });
-    }
-    // [/listing]
-  }
-
- private:
-  PicFlip& s_;
-};
-
 // ---- the solver -------------------------------------------------------------------------------
 
 sf::gl::ProgramSources particlePass(const char* vertex) {
@@ -273,9 +271,8 @@ sf::gl::ProgramSources particlePass(const char* vertex) {
   src.vertex = vertex;
   src.feedback = {"newPosition", "newVelocity"};
   // The gap as the CPU twin has it: a float literal GLSL reads (kWallGap, cells).
-  char gap[32];
-  std::snprintf(gap, sizeof gap, "%.9g", double(kWallGap));
-  src.defines = {{"WALL_GAP", std::string(gap).find('.') == std::string::npos ? std::string(gap) + ".0" : gap}};
+  const std::string gap = sf::app::format("%.9g", double(kWallGap));
+  src.defines = {{"WALL_GAP", gap.find('.') == std::string::npos ? gap + ".0" : gap}};
   return src;
 }
 
@@ -300,9 +297,7 @@ void moveParticles(const Program& move, sf::gl::ParticleSet& particles, const Fi
 // [/listing]
 
 PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
-    : params_(s.params),
-      shaders_(s.shaders),
-      n_(s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution")),
       atomics_(splatting::atomicsSupport(s.gl)),
       method_(splatting::Method(s.params.i("method"))),
       emitters_(readEmitters(s.scene)),
@@ -338,13 +333,11 @@ PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
   velocityNew_ = sf::gl::PingPong({n_, n_, 1, 2, precision, sf::gl::Filter::Nearest, "velocity new"});
   velocityNew_.read().fill(0);
 
-  auto keep = [this](Program& p) { programs_.push_back(&p); };
-  forces_ = Program::fullscreen(shaders_, "05_pic_flip_liquid/forces.frag");
-  wallsPass_ = Program::fullscreen(shaders_, "02_density_pressure/walls.frag");
-  blend_ = Program(shaders_, particlePass("05_pic_flip_liquid/blend.vert"));
-  move_ = Program(shaders_, particlePass("05_pic_flip_liquid/move.vert"));
-  display_ = Program::fullscreen(shaders_, "lib/display.frag");
-  for (Program* p : {&forces_, &wallsPass_, &blend_, &move_, &display_}) keep(*p);
+  fullscreen(forces_, "05_pic_flip_liquid/forces.frag");
+  fullscreen(wallsPass_, "02_density_pressure/walls.frag");
+  keep(blend_ = Program(shaders_, particlePass("05_pic_flip_liquid/blend.vert")));
+  keep(move_ = Program(shaders_, particlePass("05_pic_flip_liquid/move.vert")));
+  fullscreen(display_, "lib/display.frag");
 
   // The first splat: the grid of the liquid as seeded, from which the rest density is measured.
   splatter_.splat(particles_, splatOptions());
@@ -366,23 +359,12 @@ PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
     else if (name == "emitter") effects_.push_back(std::make_unique<EmitterEffect>(*this));
     else effects_.push_back(extraEffects_.make(name, *this));  // a later chapter's
   }
-  core_ = std::make_unique<Core>(*this);
   measureLimits();
   stepDt_ = chooseDt();
-  buildPasses();
+  buildStep();
 }
 
 PicFlip::~PicFlip() = default;
-
-void PicFlip::buildPasses() {
-  // [listing assemble]
-  // Every stage in order: the core's passes, then the running effects' (in the chapter's order).
-  passes_.clear();
-  std::vector<sf::app::Effect*> all = {core_.get()};
-  for (auto& e : effects_) all.push_back(e.get());
-  sf::app::assemblePasses(passes_, kStages, all);
-  // [/listing]
-}
 
 splatting::SplatOptions PicFlip::splatOptions() const {
   splatting::SplatOptions o = splatting::splatOptions(params_, atomics_, mass());
@@ -429,7 +411,7 @@ double PicFlip::chooseDt() const {
   return params_.number("safety") * density_pressure::timeStepLimits(dx(), c, limitSpeed(), 0).smallest();
 }
 
-void PicFlip::step() {
+void PicFlip::beforeStep() {
   // The splat method switches live, as in chapter 04; one the context lacks is refused with a
   // notice and the one running goes on.
   splatting::Method wanted = splatting::Method(params_.i("method"));
@@ -440,11 +422,8 @@ void PicFlip::step() {
   }
   if (wanted != method_) {
     method_ = wanted;
-    buildPasses();
+    buildStep();
   }
-  passes_.run();
-  time_ += stepDt_;
-  ++steps_;
 }
 
 void PicFlip::addParticles(const Points& x, const Points& u) {
@@ -482,10 +461,7 @@ size_t PicFlip::textureBytes() const {
 // ---- what the user sees -----------------------------------------------------------------------
 
 Program& PicFlip::program(Program& p, const sf::gl::ProgramSources& sources) {
-  if (!p.id()) {
-    p = Program(shaders_, sources);
-    programs_.push_back(&p);
-  }
+  if (!p.id()) keep(p = Program(shaders_, sources));
   return p;
 }
 
@@ -573,25 +549,21 @@ sf::cpu::Diagnostics PicFlip::diagnose() {
   return d;
 }
 
-std::string PicFlip::reloadShaders() {
-  std::vector<Program*> all = programs_;
-  for (Program* p : splatter_.programs()) all.push_back(p);
+std::vector<Program*> PicFlip::morePrograms() {
+  std::vector<Program*> all = splatter_.programs();
   for (auto& e : effects_)
     for (Program* p : e->programs()) all.push_back(p);
-  return sf::gl::reloadChanged(all);
+  return all;
 }
 
 std::string PicFlip::status() const {
-  char b[400];
   const double c = soundSpeed(forces(), rho0_);
-  std::snprintf(b, sizeof b, "%zu particles on %d^2, splat %s, r = %g, c = %.3g domain/s, dt = %s %s", particles_.size(), n_,
-                splatting::name(method_), params_.number("r"), c, params_.choice("timestep").c_str(), seconds(chooseDt()).c_str());
-  std::string s = b;
-  if (fullAtStep_ >= 0) {
-    std::snprintf(b, sizeof b, "; the emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full",
-                  fullAtStep_, fullAtTime_, particles_.capacity());
-    s += b;
-  }
+  std::string s = sf::app::format("%zu particles on %d^2, splat %s, r = %g, c = %.3g domain/s, dt = %s %s", particles_.size(), n_,
+                                  splatting::name(method_), params_.number("r"), c, params_.choice("timestep").c_str(),
+                                  seconds(chooseDt()).c_str());
+  if (fullAtStep_ >= 0)
+    s += sf::app::format("; the emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full",
+                         fullAtStep_, fullAtTime_, particles_.capacity());
   if (!notice_.empty()) s += "; " + notice_;
   return s;
 }

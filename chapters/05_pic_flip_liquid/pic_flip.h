@@ -1,54 +1,19 @@
-// Chapter 05's solver: the PIC/FLIP liquid of the paper's §3.4 on the GPU. The particles are the
-// liquid; each step they are splatted to a grid (chapter 04's Splatter), the grid takes the
-// forces (the weakly compressible pressure of chapter 02, read as the paper writes it for
-// liquids, and gravity), and the particles take the grid's change back and move through it.
-// pic_flip_cpu.h writes every pass out as its CPU twin.
+// Chapter 05's solver: the PIC/FLIP liquid of the paper's §3.4 on the GPU (book/05-pic-flip-
+// liquid.md). The particles are the liquid; each step they are splatted to a grid (chapter 04's
+// Splatter), the grid takes the forces (chapter 02's weakly compressible pressure and gravity),
+// and the particles take the grid's change back and move through it. pic_flip_cpu.h writes every
+// pass out as its CPU twin.
 //
-// Passes, in order (only those the parameters and effects need are built):
-//   dt limits     reads the grid back (after the last step's splat): max|u| and the largest
-//                 density where the liquid is (acousticDensity), the advective and acoustic
-//                 limits; sets the step's dt (timestep = auto)
-//   splat <method>, normalise    chapter 04's Splatter on the particles (two entries, as in
-//                 chapter 04, so the panel shows each's cost): grid u^n
-//   forces        u^{n+1} = u^n + dt (-grad(P)/rho + g), P chapter 02's clamped equation of state of
-//                 rho + rho_walls (pressure = eos, the default), or the paper's literal
-//                 u^n + dt (-k grad(rho + rho_walls) + g) (pressure = paper: a heavy gas, see
-//                 pic_flip.cpp); rho_walls only with wall_density
-//   walls         chapter 02's walls.frag on u^{n+1}
-//   jacobi        effect `projection`: chapter 02's divergence, jacobi and project passes
-//   blend         transform feedback over the particles: picFlipBlend (pic_flip_blend.glsl)
-//   move          transform feedback: moveParticle (move_particle.glsl), rk2 | euler
-//   emit          effect `emitter`, only when the scene has [[emitter]]s: new particles appended
-// (Stage below). A later chapter's effects (LiquidEffects) add theirs at the stages Boundaries
-// (on u^{n+1}, after the walls) and Correction (on the particles, after their move).
+// The step (buildStep in pic_flip.cpp, top to bottom, one line a pass): dt limits, splat
+// <method>, normalise, forces, walls, blend, move, with the effects' passes at the stages below
+// (Stage): chapter 05's wall_density (a texture, no pass), projection (divergence, jacobi,
+// project) and emitter (emit), and a later chapter's (LiquidEffects: chapter 07's obstacles).
 //
-// Effects (app/effects.h), in this order:
-//   wall_density  (on by default) rho_walls, the density the walls stand in for (pic_flip_cpu.h):
-//                 off, a liquid at rest is sucked into the walls; costs one texture, made once
-//   projection    (off) `jacobi` iterations of chapter 02's projection after the forces, air
-//                 included: the paper's right-most figure
-//   emitter       (on by default) the scene's [[emitter]]s pour particles until the buffer
-//                 (max_particles) is full; with no [[emitter]] in the scene it builds nothing
-//
-// Fields: the Splatter's "splat" and "grid"; "velocity new" (2 channels, u^{n+1}, ping-pong for
-// walls); "wall density" (wall_density only); chapter 02's "divergence", "phi" (projection only);
-// "speed" (only once display = speed needs it; display = surface draws from "grid" directly). Particle set "particles" (position,
-// velocity), capacity = the seeded count, or max_particles when the scene has emitters.
-//
-// Scenes (scenes/*.toml): chapter 01's [[shape]]s (box, disk, ...) seed the liquid, with
-// optional u, v (domain/s) for the particles seeded in that shape; [[emitter]] x, y, radius, u,
-// v, rate (pic_flip::Emitter). A shape reaching outside the box fails at its line (exit 2).
-//
-// Dumps (--dump): "density", "u", "v", "weight" (the splat's grid, [y, x]), "u_new", "v_new"
-// (u^{n+1}), "particles_x", "particles_u" ([N, 2]: domain units, domain/s).
-// Stats columns after the common ones (Diagnostics::extra):
-//   particles, particles_in_domain, particles_per_cell_max
-//   rho0                   the rest density in use (initial: measured from the first splat)
-//   sound_speed            c at rho0 (pic_flip::soundSpeed), domain/s
-//   dt_acoustic, dt_advective   chapter 02's limits, s
-//   particle_kinetic_energy, potential_energy   1/2 m sum |u_p|^2, m g sum y_p
-//   front_x                surgeFront(particles, kFrontBand), domain units
-// mass = sum rho dx^2 of the splat (rho_walls not counted): the particles' mass the grid sees.
+// Fields: the Splatter's "splat" and "grid"; "velocity new" (u^{n+1}, ping-pong); "wall density"
+// (wall_density); chapter 02's "divergence", "phi" (projection); "speed" (display = speed). The
+// particle set "particles": the seeded count, or max_particles when the scene pours.
+// Scenes: chapter 01's [[shape]]s seed the liquid, with optional u, v (domain/s) for their
+// particles; [[emitter]] x, y, radius, u, v, rate (pic_flip::Emitter). Bad input exits 2.
 #pragma once
 
 #include <cstdint>
@@ -57,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.h"
+#include "app/grid_solver.h"
 #include "gl/field.h"
 #include "gl/particles.h"
 #include "pic_flip_cpu.h"
@@ -117,7 +82,7 @@ struct LiquidEffects {
 // The band surgeFront looks in for the stats column front_x: a quarter of the dam break's a = 0.25.
 constexpr double kFrontBand = 0.0625;
 
-class PicFlip final : public sf::app::Simulation {
+class PicFlip final : public sf::app::GridSolver {
  public:
   // Throws sf::app::UsageError for a shape outside the box, more particles than the buffer,
   // a manual dt <= 0, or a splat method the context lacks.
@@ -125,21 +90,19 @@ class PicFlip final : public sf::app::Simulation {
   explicit PicFlip(const sf::app::Setup& setup, LiquidEffects extra = {});
   ~PicFlip() override;
 
-  void step() override;
-  double dt() const override { return stepDt_; }
-  double dx() const override { return 1.0 / n_; }
-  int width() const override { return n_; }
-  int height() const override { return n_; }
   void draw() override;
-  sf::gl::PassList& passes() override { return passes_; }
+  // "density", "u", "v", "weight" (the splat's grid, [y, x]), "u_new", "v_new" (u^{n+1}),
+  // "particles_x", "particles_u" ([N, 2]: domain units, domain/s), then the effects'.
   std::vector<sf::cpu::NamedArray> fields() override;
+  // mass = sum rho dx^2 of the splat (rho_walls not counted). Extra columns: particles,
+  // particles_in_domain, particles_per_cell_max; rho0 (in use); sound_speed (c at rho0, domain/s);
+  // dt_acoustic, dt_advective (chapter 02's limits, s); particle_kinetic_energy (1/2 m sum
+  // |u_p|^2), potential_energy (m g sum y_p); front_x (surgeFront, kFrontBand); the effects'.
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;  // drag pushes the particles under the brush
   std::string mouseHelp() const override { return "left-drag pushes the liquid"; }
-  std::string reloadShaders() override;
-  // "65160 particles on 256^2, splat rasterizer, r = 0.05, c = 14.1 domain/s, dt = auto 1.4e-4 s";
-  // with an emitter that filled the buffer: "...; the emitter stopped at step 812 (t = 0.11 s):
-  // the particle buffer (max_particles 131072) is full".
+  // "65160 particles on 256^2, splat rasterizer, r = 0.05, c = 14.1 domain/s, dt = auto 1.4e-4 s",
+  // and when an emitter filled the buffer, at which step and time it stopped.
   std::string status() const override;
 
   // For tests and the benchmark.
@@ -148,14 +111,12 @@ class PicFlip final : public sf::app::Simulation {
   // (std::invalid_argument beyond).
   void setParticles(const Points& positions, const Points& velocities);
   splatting::Splatter& splatter() { return splatter_; }
-  GridState readGrid() const;      // the splat's grid of this step (u^n)
+  GridState readGrid() const;        // the splat's grid of this step (u^n)
   Velocity readNewVelocity() const;  // u^{n+1} of this step (walls and projection applied)
-  Grid wallDensity() const;        // rho_walls as uploaded (zero when wall_density is off)
-  float mass() const;              // liquidMass for the parameters now
+  Grid wallDensity() const;          // rho_walls as uploaded (zero when wall_density is off)
+  float mass() const;                // liquidMass for the parameters now
   float restDensity() const { return rho0_; }
-  Forces forces() const;           // as the parameters say now
-  double time() const { return time_; }
-  long stepsTaken() const { return steps_; }
+  Forces forces() const;             // as the parameters say now
   bool emitterFull() const { return fullAtStep_ >= 0; }
   size_t textureBytes() const;
 
@@ -174,12 +135,18 @@ class PicFlip final : public sf::app::Simulation {
   void setBoundarySpeed(double speed) { boundarySpeed_ = speed; }
 
  private:
-  // The effects as built (pic_flip.cpp), and the solver's own passes as one more effect.
-  class Core;
   class WallDensityEffect;
   class ProjectionEffect;
   class EmitterEffect;
-  void buildPasses();       // from the effects and the splat method; again when the method changes
+  void buildStep();         // the pass list, from the effects and the splat method
+  void beforeStep() override;  // the splat method's live switch
+  std::vector<sf::gl::Program*> morePrograms() override;  // the Splatter's and the effects'
+  // The solver's own passes (buildStep names them).
+  void limitDt();           // "dt limits": dt = auto from the last splat's grid, or manual
+  void applyForces();       // "forces": u^{n+1} from u^n
+  void applyWalls();        // "walls": chapter 02's pass on u^{n+1}
+  void blendGridIntoParticles();  // "blend": blendParticles below
+  void moveThroughGrid();         // "move": moveParticles below
   void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls, the extra density)
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
   double limitSpeed() const;  // the advective limit's speed: max(max|u|, the boundary speed)
@@ -188,16 +155,11 @@ class PicFlip final : public sf::app::Simulation {
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
   void addParticles(const Points& positions, const Points& velocities);  // the emitter's, within capacity
 
-  const sf::app::Registry& params_;
-  const sf::gl::ShaderLibrary& shaders_;
-  int n_;
   splatting::AtomicsSupport atomics_;
   splatting::Method method_ = splatting::Method::Rasterizer;
   std::vector<Emitter> emitters_;  // the scene's [[emitter]]s
   std::vector<double> owed_;       // each emitter's fraction of a particle carried to the next step
   std::uint64_t rng_ = 1;          // the emitters' generator (from --seed)
-  double time_ = 0, stepDt_ = 0;
-  long steps_ = 0;
   long fullAtStep_ = -1;
   double fullAtTime_ = 0;
   float rho0_ = 1;
@@ -205,8 +167,9 @@ class PicFlip final : public sf::app::Simulation {
   std::string notice_;                    // a live method switch that was refused, for status()
   sf::gl::ParticleSet particles_;
   splatting::Splatter splatter_;
-  sf::gl::PingPong velocityNew_;       // "velocity new": u^{n+1}
+  sf::gl::PingPong velocityNew_;          // "velocity new": u^{n+1}
   const sf::gl::Field* walls_ = nullptr;  // the wall_density effect's field, when it runs
+  const Grid* wallGrid_ = nullptr;        // and its values on the CPU (what was uploaded)
   const sf::gl::Field* extra_ = nullptr;  // setExtraDensity's field, and its channel
   int extraChannel_ = 0;
   Grid extraGrid_;                        // its values as last read back
@@ -214,15 +177,11 @@ class PicFlip final : public sf::app::Simulation {
   long extraReads_ = 0;
   double boundarySpeed_ = 0;              // setBoundarySpeed's
   std::vector<sf::gl::ParticleQuantity> attributes_;  // the particle set's, from the effects
-  const Grid* wallGrid_ = nullptr;        // and its values on the CPU (what was uploaded)
-  sf::gl::Field speed_;                // display = speed only
+  sf::gl::Field speed_;                   // display = speed only
   sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
-  std::vector<sf::gl::Program*> programs_;  // the ones built
   std::vector<std::string> effectNames_;
   LiquidEffects extraEffects_;
   std::vector<std::unique_ptr<LiquidEffect>> effects_;
-  std::unique_ptr<Core> core_;
-  sf::gl::PassList passes_;
 };
 
 // The particle passes, shared with chapter 06 (whose particles carry a height that rides along):

@@ -197,7 +197,7 @@ TEST(PicFlipPhysics, SettledPoolStaysSettledAndDoesNotClump) {
   long countA = 0, countB = 0, clump = 0;
   while (l.sim().time() < 1.5) {
     l.step();
-    if (l.sim().stepsTaken() % 5) continue;  // every 5th step (5 ms apart): the read-backs cost more than the steps
+    if (l.sim().steps() % 5) continue;  // every 5th step (5 ms apart): the read-backs cost more than the steps
     const Points x = l.x(), u = l.u();
     const double h = meanHeight(x);
     if (l.sim().time() < 1.25) sumA += h, ++countA;
@@ -245,7 +245,7 @@ TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
   l.sim().setParticles(x, u);
   const double bound = std::sqrt(10 * l.params.number("k"));
   const double fastest = checkEveryStep(l, 5000, bound, "fast drop");
-  std::printf("[   INFO   ] fast drop: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g)\n", l.sim().stepsTaken(),
+  std::printf("[   INFO   ] fast drop: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g)\n", l.sim().steps(),
               l.sim().time(), fastest, bound);
 }
 
