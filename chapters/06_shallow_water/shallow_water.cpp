@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <Eigen/Geometry>
 
+#include "app/effects.h"
 #include "app/errors.h"
+#include "app/text.h"
 #include "density_pressure.h"  // chapter 02: its parameters' enums
 #include "gl/canvas.h"
 #include "gl/context.h"
@@ -126,17 +127,14 @@ class ShallowWater::Impl {
   Field speed;                              // display = speed only
   Program surfacePass, forces, walls, dry, advect, correct, transport, continuityPass, blend, move;
   Program display, points, speedPass, meshPass;
-  std::vector<Program*> programs;           // the ones built
   // The mesh is drawn offscreen with a depth buffer, then copied into the framebuffer that was
   // bound (the window's, or a PNG canvas), which has none; made when a mesh is first drawn.
   std::unique_ptr<sf::gl::Canvas> meshCanvas;
 };
 
 ShallowWater::ShallowWater(const sf::app::Setup& s)
-    : impl_(std::make_unique<Impl>()),
-      params_(s.params),
-      shaders_(s.shaders),
-      n_(s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution")),
+      impl_(std::make_unique<Impl>()),
       variant_(Variant(s.params.i("solver"))) {
   Impl& m = *impl_;
   if (!(params_.number("gravity") > 0))
@@ -160,10 +158,7 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
   const auto spec = [&](int channels, const char* name) {
     return sf::gl::FieldSpec{n_, n_, 1, channels, precision, sf::gl::Filter::Nearest, name};
   };
-  auto build = [&](Program& p, const char* fragment) {
-    p = Program::fullscreen(shaders_, fragment);
-    m.programs.push_back(&p);
-  };
+  auto build = [this](Program& p, const char* fragment) { fullscreen(p, fragment); };
   m.ground = Field(sf::gl::FieldSpec{n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "ground"});
   m.ground.upload(groundGrid_);
   m.surface = Field(spec(2, "surface"));
@@ -185,8 +180,8 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
     m.velocity.read().fill(0);
     m.blend = Program(shaders_, pic_flip::particlePass("05_pic_flip_liquid/blend.vert"));
     m.move = Program(shaders_, pic_flip::particlePass("05_pic_flip_liquid/move.vert"));
-    m.programs.push_back(&m.blend);
-    m.programs.push_back(&m.move);
+    keep(m.blend);
+    keep(m.move);
     if (m.corrected) {
       m.correction = Field(sf::gl::FieldSpec{n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall correction"});
       updateCorrection();
@@ -215,113 +210,172 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
   computeSurface();  // the water as seeded, for the displays and stats before the first step
   measureLimits();
   stepDt_ = chooseDt();
-  buildPasses();
+  buildStep();
 }
 
 ShallowWater::~ShallowWater() = default;
 
-void ShallowWater::buildPasses() {
-  Impl& m = *impl_;
-  passes_.clear();
-  const float dx = float(1.0 / n_), cells = float(n_);
-  // [listing pass-list]
-  passes_.add("dt limits", [this] {
-    if (params_.choice("timestep") == "auto") measureLimits();
-    stepDt_ = chooseDt();
-  });
-  if (variant_ == Variant::Particles) {
-    // Chapter 04's splat, each particle's mass m h_p: the grid (h_raw, u^n, v^n, weight).
-    passes_.add(std::string("splat ") + splatting::name(m.method), [this, &m] { m.splatter.accumulate(particles_, splatOptions()); });
-    passes_.add("normalise", [&m] { m.splatter.normalise(); });
+// The step: one line a pass, the particles variant's (the paper's) and the eulerian one's (only
+// the passes the variant and its schemes need are built). Built again when the splat method
+// switches live.
+void ShallowWater::buildStep() {
+  const Impl& m = *impl_;
+  const bool particles = variant_ == Variant::Particles;
+  const bool advective = m.continuity == density_pressure::Continuity::Advective;
+  // [listing step]
+  sf::app::Step step(passes_);
+  step.pass("dt limits", [this] { limitDt(); });  // from the last step's max h and max|u|
+  if (particles) {  // chapter 04's splat, each particle's mass m h_p: the grid (h_raw, u^n, v^n, weight)
+    step.pass(std::string("splat ") + splatting::name(m.method), [this] { impl_->splatter.accumulate(particles_, splatOptions()); });
+    step.pass("normalise", [this] { impl_->splatter.normalise(); });
+  } else if (m.scheme == density_pressure::VelocityScheme::SemiLagrangian) {  // chapter 02's gas read as water
+    step.pass("advect velocity", [this] { advectVelocity(); });
   } else {
-    // Chapter 02's gas read as water: the velocity carried by itself, then the height by it.
-    const auto h = [this, dx] { return float(stepDt_) / dx; };
-    auto carry = [&m](const Field& what, Field& out, float ratio) {
-      m.advect.use();
-      m.advect.texture("u_field", 0, what.texture());
-      m.advect.texture("u_velocity", 1, m.velocity.read().texture());
-      m.advect.set("u_h", ratio);
-      sf::gl::drawFullscreen(out);
-    };
-    if (m.scheme == density_pressure::VelocityScheme::SemiLagrangian) {
-      passes_.add("advect velocity", [=, &m] {
-        carry(m.velocity.read(), m.velocity.write(), h());
-        m.velocity.swap();
-      });
-    } else {
-      passes_.add("advect velocity: forward", [=, &m] { carry(m.velocity.read(), m.forward, h()); });
-      passes_.add("advect velocity: backward", [=, &m] { carry(m.forward, m.backward, -h()); });
-      passes_.add("advect velocity: correct", [=, &m] {
-        m.correct.use();
-        m.correct.texture("u_field", 0, m.velocity.read().texture());
-        m.correct.texture("u_forward", 1, m.forward.texture());
-        m.correct.texture("u_backward", 2, m.backward.texture());
-        m.correct.set("u_h", h());
-        m.correct.set("u_limiter", int(params_.b("limiter")));
-        sf::gl::drawFullscreen(m.velocity.write());
-        m.velocity.swap();
-      });
-    }
-    const bool advective = m.continuity == density_pressure::Continuity::Advective;
-    if (advective) {
-      passes_.add("continuity: transport", [=, &m] {
-        m.transport.use();
-        m.transport.texture("u_field", 0, m.height.read().texture());
-        m.transport.texture("u_velocity", 1, m.velocity.read().texture());
-        m.transport.set("u_h", h());
-        sf::gl::drawFullscreen(m.transported);
-      });
-    }
-    passes_.add("continuity", [=, &m] {
-      m.continuityPass.use();
-      m.continuityPass.texture("u_density", 0, (advective ? m.transported : m.height.read()).texture());
-      m.continuityPass.texture("u_velocity", 1, m.velocity.read().texture());
-      m.continuityPass.set("u_dt", float(stepDt_));
-      m.continuityPass.set("u_dx", dx);
-      m.continuityPass.set("u_conservative", int(!advective));
-      m.continuityPass.set("u_clamp", 0);  // water has no rest density to clamp around
-      m.continuityPass.set("u_rho0", 1.0f);
-      sf::gl::drawFullscreen(m.height.write());
-      m.height.swap();
-    });
-    passes_.add("dry cells", [&m] {  // h >= 0
-      m.dry.use();
-      m.dry.texture("u_height", 0, m.height.read().texture());
-      sf::gl::drawFullscreen(m.height.write());
-      m.height.swap();
-    });
+    step.pass("advect velocity: forward", [this] { advectForward(); });
+    step.pass("advect velocity: backward", [this] { advectBackward(); });
+    step.pass("advect velocity: correct", [this] { correctVelocity(); });
   }
-  passes_.add("surface", [this] { computeSurface(); });  // (s, h): h_raw x the correction + h_ground
-  passes_.add("forces", [this, &m, dx] {  // u + dt (-g grad(h + h_ground) + f)
-    const bool particles = variant_ == Variant::Particles;
-    const Vec2 f = force();
-    m.forces.use();
-    m.forces.texture("u_velocity", 0, (particles ? m.splatter.gridField() : m.velocity.read()).texture());
-    m.forces.set("u_fromGrid", int(particles));
-    m.forces.texture("u_surface", 1, m.surface.texture());
-    m.forces.set("u_gravity", params_.f("gravity"));
-    m.forces.set("u_force", f.x, f.y);
-    m.forces.set("u_dt", float(stepDt_));
-    m.forces.set("u_dx", dx);
-    sf::gl::drawFullscreen(m.velocity.write());
-    m.velocity.swap();
-  });
-  passes_.add("walls", [&m] {  // chapter 02's pass: no velocity into a wall in the edge cells
-    m.walls.use();
-    m.walls.texture("u_velocity", 0, m.velocity.read().texture());
-    sf::gl::drawFullscreen(m.velocity.write());
-    m.velocity.swap();
-  });
-  if (variant_ == Variant::Particles) {
-    // Chapter 05's passes; the particles' heights ride along unchanged.
-    passes_.add("blend", [this, &m, cells] {
-      pic_flip::blendParticles(m.blend, particles_, m.splatter.gridField(), m.velocity.read(), cells, params_.f("r"));
-    });
-    passes_.add("move", [this, &m, cells] {
-      pic_flip::moveParticles(m.move, particles_, m.velocity.read(), float(stepDt_), cells, params_.i("integrator"));
-    });
+  if (!particles) {  // the height carried by the new velocity
+    if (advective) step.pass("continuity: transport", [this] { transportHeight(); });
+    step.pass("continuity", [this] { applyContinuity(); });
+    step.pass("dry cells", [this] { dryCells(); });
+  }
+  step.pass("surface", [this] { computeSurface(); });  // (s, h): h_raw x the correction + h_ground
+  step.pass("forces", [this] { applyForces(); });      // u + dt (-g grad(h + h_ground) + f)
+  step.pass("walls", [this] { applyWalls(); });
+  if (particles) {  // chapter 05's passes; the particles' heights ride along unchanged
+    step.pass("blend", [this] { blendGridIntoParticles(); });
+    step.pass("move", [this] { moveThroughGrid(); });
   }
   // [/listing]
+}
+
+void ShallowWater::beforeStep() {
+  if (variant_ != Variant::Particles) return;
+  updateCorrection();  // the kernel or the radius may have changed since the last step
+  // The splat method switches live, as in chapter 05 (one the context lacks stays refused).
+  const splatting::Method wanted = splatting::Method(params_.i("method"));
+  if (wanted != impl_->method && (wanted == splatting::Method::Rasterizer || impl_->atomics.compute)) {
+    impl_->method = wanted;
+    buildStep();
+  }
+}
+
+void ShallowWater::step() {
+  GridSolver::step();
+  dragHeld_ = false;  // the window calls paint() again before the next step while the button is held
+}
+
+// ---- the passes -------------------------------------------------------------------------------
+
+void ShallowWater::limitDt() {
+  if (params_.choice("timestep") == "auto") measureLimits();
+  stepDt_ = chooseDt();
+}
+
+namespace {
+// Chapter 02's advection of `what` by `velocity` into `out`, `ratio` = dt / dx (negative: backward).
+void carry(const Program& advect, const Field& what, const Field& velocity, Field& out, float ratio) {
+  advect.use();
+  advect.texture("u_field", 0, what.texture());
+  advect.texture("u_velocity", 1, velocity.texture());
+  advect.set("u_h", ratio);
+  sf::gl::drawFullscreen(out);
+}
+}  // namespace
+
+void ShallowWater::advectVelocity() {
+  Impl& m = *impl_;
+  carry(m.advect, m.velocity.read(), m.velocity.read(), m.velocity.write(), float(stepDt_ / dx()));
+  m.velocity.swap();
+}
+
+void ShallowWater::advectForward() {
+  Impl& m = *impl_;
+  carry(m.advect, m.velocity.read(), m.velocity.read(), m.forward, float(stepDt_ / dx()));
+}
+
+void ShallowWater::advectBackward() {
+  Impl& m = *impl_;
+  carry(m.advect, m.forward, m.velocity.read(), m.backward, -float(stepDt_ / dx()));
+}
+
+void ShallowWater::correctVelocity() {
+  Impl& m = *impl_;
+  m.correct.use();
+  m.correct.texture("u_field", 0, m.velocity.read().texture());
+  m.correct.texture("u_forward", 1, m.forward.texture());
+  m.correct.texture("u_backward", 2, m.backward.texture());
+  m.correct.set("u_h", float(stepDt_ / dx()));
+  m.correct.set("u_limiter", int(params_.b("limiter")));
+  sf::gl::drawFullscreen(m.velocity.write());
+  m.velocity.swap();
+}
+
+void ShallowWater::transportHeight() {
+  Impl& m = *impl_;
+  m.transport.use();
+  m.transport.texture("u_field", 0, m.height.read().texture());
+  m.transport.texture("u_velocity", 1, m.velocity.read().texture());
+  m.transport.set("u_h", float(stepDt_ / dx()));
+  sf::gl::drawFullscreen(m.transported);
+}
+
+void ShallowWater::applyContinuity() {
+  Impl& m = *impl_;
+  const bool advective = m.continuity == density_pressure::Continuity::Advective;
+  m.continuityPass.use();
+  m.continuityPass.texture("u_density", 0, (advective ? m.transported : m.height.read()).texture());
+  m.continuityPass.texture("u_velocity", 1, m.velocity.read().texture());
+  m.continuityPass.set("u_dt", float(stepDt_));
+  m.continuityPass.set("u_dx", float(dx()));
+  m.continuityPass.set("u_conservative", int(!advective));
+  m.continuityPass.set("u_clamp", 0);  // water has no rest density to clamp around
+  m.continuityPass.set("u_rho0", 1.0f);
+  sf::gl::drawFullscreen(m.height.write());
+  m.height.swap();
+}
+
+void ShallowWater::dryCells() {
+  Impl& m = *impl_;
+  m.dry.use();
+  m.dry.texture("u_height", 0, m.height.read().texture());
+  sf::gl::drawFullscreen(m.height.write());
+  m.height.swap();
+}
+
+void ShallowWater::applyForces() {
+  Impl& m = *impl_;
+  const bool particles = variant_ == Variant::Particles;
+  const Vec2 f = force();
+  m.forces.use();
+  m.forces.texture("u_velocity", 0, (particles ? m.splatter.gridField() : m.velocity.read()).texture());
+  m.forces.set("u_fromGrid", int(particles));
+  m.forces.texture("u_surface", 1, m.surface.texture());
+  m.forces.set("u_gravity", params_.f("gravity"));
+  m.forces.set("u_force", f.x, f.y);
+  m.forces.set("u_dt", float(stepDt_));
+  m.forces.set("u_dx", float(dx()));
+  sf::gl::drawFullscreen(m.velocity.write());
+  m.velocity.swap();
+}
+
+void ShallowWater::applyWalls() {  // chapter 02's pass: no velocity into a wall in the edge cells
+  Impl& m = *impl_;
+  m.walls.use();
+  m.walls.texture("u_velocity", 0, m.velocity.read().texture());
+  sf::gl::drawFullscreen(m.velocity.write());
+  m.velocity.swap();
+}
+
+void ShallowWater::blendGridIntoParticles() {
+  Impl& m = *impl_;
+  pic_flip::blendParticles(m.blend, particles_, m.splatter.gridField(), m.velocity.read(), float(n_), params_.f("r"));
+}
+
+void ShallowWater::moveThroughGrid() {
+  Impl& m = *impl_;
+  pic_flip::moveParticles(m.move, particles_, m.velocity.read(), float(stepDt_), float(n_), params_.i("integrator"));
 }
 
 void ShallowWater::updateCorrection() {
@@ -383,22 +437,6 @@ Vec2 ShallowWater::force() const {
   Vec2 f{params_.f("force_x") * schedule, params_.f("force_y") * schedule};
   if (dragHeld_) f = {f.x + drag_.x, f.y + drag_.y};
   return f;
-}
-
-void ShallowWater::step() {
-  if (variant_ == Variant::Particles) {
-    updateCorrection();  // the kernel or the radius may have changed since the last step
-    // The splat method switches live, as in chapter 05 (one the context lacks stays refused).
-    const splatting::Method wanted = splatting::Method(params_.i("method"));
-    if (wanted != impl_->method && (wanted == splatting::Method::Rasterizer || impl_->atomics.compute)) {
-      impl_->method = wanted;
-      buildPasses();
-    }
-  }
-  passes_.run();
-  time_ += stepDt_;
-  ++steps_;
-  dragHeld_ = false;  // the window calls paint() again before the next step while the button is held
 }
 
 // ---- for the tests ----------------------------------------------------------------------------
@@ -464,10 +502,7 @@ size_t ShallowWater::textureBytes() const {
 // ---- what the user sees -----------------------------------------------------------------------
 
 Program& ShallowWater::program(Program& p, const sf::gl::ProgramSources& sources) {
-  if (!p.id()) {
-    p = Program(shaders_, sources);
-    impl_->programs.push_back(&p);
-  }
+  if (!p.id()) keep(p = Program(shaders_, sources));
   return p;
 }
 
@@ -603,20 +638,16 @@ sf::cpu::Diagnostics ShallowWater::diagnose() {
   return d;
 }
 
-std::string ShallowWater::reloadShaders() {
-  std::vector<Program*> all = impl_->programs;
-  if (variant_ == Variant::Particles)
-    for (Program* p : impl_->splatter.programs()) all.push_back(p);
-  return sf::gl::reloadChanged(all);
+std::vector<Program*> ShallowWater::morePrograms() {
+  if (variant_ != Variant::Particles) return {};
+  return impl_->splatter.programs();
 }
 
 std::string ShallowWater::status() const {
-  char b[300];
   const double c = std::sqrt(params_.number("gravity") * std::max(maxHeight_, 0.0));
   const std::string what = variant_ == Variant::Particles ? std::to_string(particles_.size()) + " particles" : "eulerian";
-  std::snprintf(b, sizeof b, "%s on %d^2, c = %.3g domain/s, dt = %s %.2g s", what.c_str(), n_, c, params_.choice("timestep").c_str(),
-                chooseDt());
-  return b;
+  return sf::app::format("%s on %d^2, c = %.3g domain/s, dt = %s %.2g s", what.c_str(), n_, c, params_.choice("timestep").c_str(),
+                         chooseDt());
 }
 
 sf::app::Chapter chapter() {

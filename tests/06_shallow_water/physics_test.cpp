@@ -237,7 +237,7 @@ TEST(ShallowWaterPhysics, VolumeIsCarriedByTheParticlesAndShownByTheGrid) {
     EXPECT_NEAR(r.stat("volume"), gridVolume, 1e-5 * carried) << "the stats' volume";
     EXPECT_NEAR(r.sim().diagnose().mass, gridVolume, 1e-5 * carried) << "the stats' mass is the volume";
     std::printf("[   INFO   ] volume, particles: carried %.6f (scene %.6f), grid within %.3g of it over %ld steps\n", carried,
-                exactVolume, worst, r.sim().stepsTaken());
+                exactVolume, worst, r.sim().steps());
     EXPECT_LT(worst, 0.01) << "the grid's volume is not the particles'";
   }
   {
@@ -250,7 +250,7 @@ TEST(ShallowWaterPhysics, VolumeIsCarriedByTheParticlesAndShownByTheGrid) {
       worst = std::max(worst, std::abs(sumHeight(r.sim().readHeight(), r.dx()) / v0 - 1));
     }
     std::printf("[   INFO   ] volume, eulerian: %.6f (scene %.6f), within %.3g of it over %ld steps\n", v0, exactVolume, worst,
-                r.sim().stepsTaken());
+                r.sim().steps());
     EXPECT_NEAR(v0, exactVolume, 0.01 * exactVolume) << "the initial height's volume is not the scene's";
     EXPECT_LT(worst, 1e-5) << "the eulerian continuity loses or makes water";
   }
@@ -539,7 +539,7 @@ TEST(ShallowWaterPhysics, HardCaseSlopeDriesOut) {
     }
     std::printf("[   INFO   ] slope drying, %s: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g), particles %.3g, share of the water above x = 0.6 "
                 "at the end %.4f\n",
-                variantName(variant), r.sim().stepsTaken(), r.sim().time(), fastest.grid, bound, fastest.particles, high / all);
+                variantName(variant), r.sim().steps(), r.sim().time(), fastest.grid, bound, fastest.particles, high / all);
     EXPECT_LT(high / all, 0.05) << "the upper slope did not dry out";
   }
 }
@@ -573,7 +573,7 @@ TEST(ShallowWaterPhysics, HardCaseWallOfWaterHitsAWall) {
     const double bound = u0 + 2 * std::sqrt(kG * h0);
     const Fastest fastest = checkEveryStep(r, 600, bound, 3 * bound, std::string("wall of water, ") + variantName(variant));
     std::printf("[   INFO   ] wall of water, %s: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g), particles %.3g\n",
-                variantName(variant), r.sim().stepsTaken(), r.sim().time(), fastest.grid, bound, fastest.particles);
+                variantName(variant), r.sim().steps(), r.sim().time(), fastest.grid, bound, fastest.particles);
   }
 }
 
@@ -609,7 +609,7 @@ void largestForceFor2000Steps(Variant variant) {
   cx /= samples, cy /= samples;
   std::printf("[   INFO   ] largest force %.3g domain/s^2, %s: %ld steps to t = %.3f s, fastest %.3g domain/s (bound %.3g), particles %.3g; "
               "centre of the water over the last 1,000 steps (%.3f, %.3f)\n",
-              f, variantName(variant), r.sim().stepsTaken(), r.sim().time(), std::max(early.grid, late.grid), bound,
+              f, variantName(variant), r.sim().steps(), r.sim().time(), std::max(early.grid, late.grid), bound,
               std::max(early.particles, late.particles), cx, cy);
   EXPECT_GT(cx, 0.55) << "the water was not pushed along x";
   EXPECT_GT(cy, 0.55) << "the water was not pushed along y";
