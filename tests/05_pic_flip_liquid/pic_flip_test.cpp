@@ -14,6 +14,7 @@
 #include "gl/field.h"
 #include "pic_flip.h"
 #include "pic_flip_cpu.h"
+#include "shapes.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 #include "support/solver_fixture.h"
@@ -252,6 +253,33 @@ TEST(PicFlip, ShapesGiveTheirParticlesTheirVelocity) {
   const std::string typo = sf::test::scratchFile("typo.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\nu = 1\nvv = 2\n");
   Fixture g({"resolution=32"}, typo);
   EXPECT_THROW(g.make(), sf::app::UsageError);
+}
+
+TEST(PicFlip, ChapterOnesShapeReaderLetsThroughOnlyTheKeysItIsTold) {
+  // Chapter 01's reader refuses u on a shape, with its own message; told that u and v are the
+  // caller's, it reads the shape and still refuses a typo, its message listing them as valid.
+  const std::string file = sf::test::scratchFile("keys.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\nu = 1\n");
+  const sf::app::Scene scene = sf::app::Scene::load(file);
+  try {
+    advection::readShapes(scene);
+    ADD_FAILURE() << "chapter 01's reader took u";
+  } catch (const sf::app::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(":6:5: unknown key 'u' (did you mean"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("here the keys are: kind, x, y, radius, value"), std::string::npos) << e.what();
+  }
+  const std::vector<advection::Shape> shapes = advection::readShapes(scene, {"u", "v"});
+  ASSERT_EQ(shapes.size(), 1u);
+  EXPECT_EQ(shapes[0].kind, advection::Shape::Disk);
+  EXPECT_EQ(shapes[0].radius, 0.1);
+  const std::string typo = sf::test::scratchFile("keys_typo.toml", "[[shape]]\nkind = \"disk\"\nvv = 2\n");
+  try {
+    advection::readShapes(sf::app::Scene::load(typo), {"u", "v"});
+    ADD_FAILURE() << "a typo passed";
+  } catch (const sf::app::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'vv' (did you mean 'v'?); here the keys are: kind, x, y, radius, value, u, v"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // ---- the emitter ------------------------------------------------------------------------------
