@@ -1,21 +1,9 @@
 // Chapter 07's obstacles on the GPU: the scene's shapes as signed distance functions evaluated by
 // the shaders (shaders/07_obstacles/obstacles.glsl reads the shapes from uniforms), the obstacle
-// field on the grid, and the three boundary passes the solvers call (obstacles.h wires them into
-// chapter 03's smoke and chapter 05's liquid). obstacles_cpu.h holds the conventions, the shapes
-// and every pass's CPU twin.
-//
-// The field "obstacle" (RGBA, F32, n x n; with fd a second one holds phi for the differences):
-//   (phi, d phi/dx, d phi/dy, rho_obstacle) at the cell centres, obstacles_cpu.h's obstacleField;
-// "obstacle velocity" (RG): the obstacle's velocity at each cell, allocated only when a shape
-// moves (a path or drag); without it the passes read zero.
-// Passes (the solvers add them through the methods below, under these names):
-//   "mask distance"      only with a mask: the jump flood (log2 n draws) into the masks' distance
-//                        texture ("mask distance", R), on the first step; nothing after
-//   "obstacle field"     the field at time t: every step when a shape moves, else once
-//   "obstacle gradient"  gradient = fd only: centred differences of phi
-//   "obstacle boundary"  smoke: chapter 03's state (u, v, rho, 0); liquid: u^{n+1} (RG)
-//   "push out"           the liquid's particles (transform feedback): obstacles_cpu.h's pushOut,
-//                        evaluated from the shapes themselves (exact for the analytic ones)
+// field on the grid, and the boundary passes the solvers call, under the pass names "mask
+// distance", "obstacle field", "obstacle gradient", "obstacle boundary" and "push out"
+// (obstacles.cpp adds them at each fluid's stages). obstacles_cpu.h holds the conventions, the
+// shapes and every pass's CPU twin.
 #pragma once
 
 #include <string>
@@ -54,14 +42,14 @@ class ObstacleField {
     return drawn;
   }
   // The same in steps, so that a solver's pass list times each as its own pass:
-  // updateMaskDistance is "mask distance" (the jump flood when the mask's distance is owed: the
-  // first time only; true when it ran), updateField "obstacle field" (it says whether it drew;
+  // updateMaskDistance is "mask distance" (the jump flood, log2 n draws into the R texture "mask
+  // distance", when the mask's distance is owed: the first time only; true when it ran), updateField "obstacle field" (it says whether it drew;
   // std::logic_error while the mask's distance is owed), updateGradient "obstacle gradient" (fd
   // only; it draws when the last updateField did).
   bool updateMaskDistance();
   bool updateField(double t);
   void updateGradient();
-  // The mouse (obstacles.h routes the window's brush here): the draggable shape nearest to (x, y)
+  // The mouse (obstacles.cpp routes the window's brush here): the draggable shape nearest to (x, y)
   // within `reach` moves by (dx, dy); its velocity is (dx, dy) / dt, clamped to maxSpeed. False
   // when no draggable shape is within reach.
   bool drag(float x, float y, float dx, float dy, double dt, float maxSpeed, float reach);
@@ -71,6 +59,7 @@ class ObstacleField {
   // The boundary passes (obstacles_cpu.h's twins: smokeBoundary, liquidBoundary, pushOut).
   void smokeBoundary(sf::gl::PingPong& state, float rho0);
   void liquidBoundary(sf::gl::PingPong& velocity);
+  // Evaluated from the shapes themselves (exact for the analytic ones), not from the field.
   // Writes back position, velocity and, when the set has it, the attribute "pushed" (1 for a
   // particle moved this step, else 0).
   void pushOut(sf::gl::ParticleSet& particles);
@@ -79,8 +68,12 @@ class ObstacleField {
   // (nothing before the field is first made).
   void drawOutline();
 
-  const sf::gl::Field& field() const;       // "obstacle" as last made
-  const sf::gl::Field* velocity() const;    // "obstacle velocity", nullptr when nothing moves
+  // "obstacle" as last made (RGBA, F32, n x n): (phi, d phi/dx, d phi/dy, rho_obstacle) at the
+  // cell centres, obstacles_cpu.h's obstacleField.
+  const sf::gl::Field& field() const;
+  // "obstacle velocity" (RG): each cell's obstacle velocity, allocated only when a shape moves
+  // (a path or drag); nullptr otherwise, and the passes read zero.
+  const sf::gl::Field* velocity() const;
   const std::vector<Shape>& shapes() const { return shapes_; }
   double time() const { return time_; }
   bool moves() const;                       // a shape has a path or drag

@@ -1,5 +1,7 @@
 // Chapter 07's obstacle effect in both fluids (obstacles.h): the scene's shapes become an
-// ObstacleField (obstacle_field.h), whose passes each solver runs at its own stages.
+// ObstacleField (obstacle_field.h), whose passes each solver runs at its own stages. The mouse:
+// a left-drag on a draggable obstacle (drag = true) moves it, and its velocity enters the
+// boundary condition; elsewhere the stroke does what the fluid's chapter does with it.
 #include "obstacles.h"
 
 #include <algorithm>
@@ -78,8 +80,14 @@ class Idle final : public Base {
 
 // ---- smoke ----------------------------------------------------------------------------------
 
-// Chapter 03's gas past the obstacles. The field is made at t + dt at the Sources stage (the time
-// the flow's new state is at), and the boundary pass puts the one pass's new state right.
+// Chapter 03's gas past the obstacles (solver = one-pass only; the others are refused, exit 2).
+// Passes: at Sources, "mask distance" (a mask only: its jump flood, on the first step), "obstacle
+// field" (and "obstacle gradient" with obstacle_gradient = fd), the shapes at t + dt, the time
+// the flow's new state is at, drawn when something moved; at Boundaries, "obstacle boundary":
+// inside (u_o, rho0), the paper's re-injection of the density numerical diffusion loses, and in
+// the band (u - u_o) . n = 0. Dumps add obstacle_sdf, obstacle_grad_x, obstacle_grad_y (phi and
+// its gradient at the cell centres, [y, x]); stats add obstacle_speed (the fastest obstacle,
+// domain/s) and smoke_inside (the largest smoke density more than a cell inside an obstacle).
 class SmokeObstacles final : public one_pass_smoke::GasEffect {
  public:
   SmokeObstacles(one_pass_smoke::Host& host, std::vector<Shape> shapes)
@@ -134,8 +142,16 @@ class SmokeObstacles final : public one_pass_smoke::GasEffect {
 
 // ---- liquid ---------------------------------------------------------------------------------
 
-// Chapter 05's liquid round the obstacles: rho_obstacle joins the forces' density, u^{n+1} gets
-// the boundary condition after the walls, and the particles the move left inside are pushed out.
+// Chapter 05's liquid round the obstacles: the seeded particles inside are removed
+// (removeSeedsInside); rho_obstacle joins rho + rho_walls in the forces and, where the liquid
+// reaches, the acoustic dt limit (read back only when the field was redrawn); the obstacles'
+// speed joins the advective one. Passes: at Prepare, "mask distance" (a mask only: its flood and
+// the field at t, on the first step, before "dt limits" reads rho_obstacle); at Limits, "obstacle
+// field" (and "obstacle gradient"), the shapes at t + dt once dt is known; at Boundaries,
+// "obstacle boundary" on u^{n+1} after the walls; at Correction, "push out": the particles the
+// move left inside put back on the surface along n. Dumps as the smoke's; stats add
+// obstacle_speed, particles_pushed (this step) and particles_inside (after the step, by the
+// shapes' own distance: zero).
 class LiquidObstacles final : public pic_flip::LiquidEffect {
  public:
   LiquidObstacles(pic_flip::PicFlip& sim, std::vector<Shape> shapes)

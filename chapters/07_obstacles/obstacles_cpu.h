@@ -6,35 +6,7 @@
 // Conventions. The domain is the unit square, n x n cells of dx = 1/n, cell (i, j) centred at
 // ((i + 0.5) dx, (j + 0.5) dx), grids g(j, i) (chapter 01). phi < 0 inside an obstacle, > 0 in
 // the fluid, |grad phi| = 1 where phi is an exact distance; the normal n = grad phi / |grad phi|
-// points out of the obstacle, into the fluid.
-//
-// The shapes ([[obstacle]] kind = ...; position (x, y) and rotation `angle` in degrees, counter-
-// clockwise, for all but terrain and mask):
-//   circle     radius r                         phi = |p - c| - r
-//   box        half_width, half_height          exact box distance (Inigo Quilez's form)
-//   capsule    length (of the segment), radius  distance to the segment, less r
-//   metaballs  balls = [[dx, dy, r], ...] about (x, y), threshold T (default 1):
-//              f(p) = sum r_i^2 / |p - c_i|^2, inside where f >= T; phi = (T - f) / |grad f|,
-//              a distance estimate exact to first order at the surface (f = T), not beyond it
-//              (guards: each |p - c_i|^2 at least 1e-12, |grad f| at least 1e-6)
-//   terrain    heights = [h_0 .. h_{m-1}] at x_k = k / (m - 1): the polyline between them; the
-//              solid is below it; phi = +-distance to the polyline (exact)
-//   mask       image = "file.png" (relative to the scene file): pixels darker than half are
-//              solid; the image is sampled at each cell centre (nearest pixel, the image
-//              stretched over the unit square, its top row at y = 1); phi at the cell centres by
-//              a distance transform (below), between them bilinear. A mask does not move.
-// Where no shape is (an empty list), phi = 1e30. Algebra, in the scene's order: `operation = "union"` (the default) phi = min(phi, phi_shape);
-// `"subtract"` phi = max(phi, -phi_shape) carves the shape out of the obstacles listed before it.
-// Each shape's velocity goes with its distance: where the union takes a shape's phi (or the
-// subtraction takes -phi_shape), the obstacle velocity there is that shape's.
-//
-// Motion. `path = "none"` (default) | "linear" | "circular"; `period` (s):
-//   linear     travel = [dx, dy]: back and forth between (x, y) and (x, y) + travel at constant
-//              speed, there at t = period / 2 and back at t = period (a triangle wave)
-//   circular   path_radius R: the shape's reference point goes round the circle of radius R
-//              centred at (x, y), starting at angle 0 (x + R, y), counter-clockwise, one turn a period
-// `drag = true`: the mouse may drag it (obstacles.h). A moving shape translates; it does not turn.
-// Its velocity is the derivative of its path (at t), or the drag's motion over the step.
+// points out of the obstacle, into the fluid. The scene's keys: at Kind below.
 #pragma once
 
 #include <filesystem>
@@ -53,6 +25,34 @@ using advection::Velocity;
 using sf::cpu::Grid;
 using sf::cpu::Points;
 
+// A scene's [[obstacle]] tables (readObstacles below): kind = ...; position (x, y) and rotation
+// `angle` in degrees, counter-clockwise, for all but terrain and mask:
+//   circle     radius r                         phi = |p - c| - r
+//   box        half_width, half_height          exact box distance (Inigo Quilez's form)
+//   capsule    length (of the segment), radius  distance to the segment, less r
+//   metaballs  balls = [[dx, dy, r], ...] about (x, y), threshold T (default 1):
+//              f(p) = sum r_i^2 / |p - c_i|^2, inside where f >= T; phi = (T - f) / |grad f|,
+//              a distance estimate exact to first order at the surface (f = T), not beyond it
+//              (guards: each |p - c_i|^2 at least 1e-12, |grad f| at least 1e-6)
+//   terrain    heights = [h_0 .. h_{m-1}] at x_k = k / (m - 1): the polyline between them; the
+//              solid is below it; phi = +-distance to the polyline (exact)
+//   mask       image = "file.png" (relative to the scene file): pixels darker than half are
+//              solid; the image is sampled at each cell centre (nearest pixel, the image
+//              stretched over the unit square, its top row at y = 1); phi at the cell centres by
+//              a distance transform (below), between them bilinear. A mask does not move.
+// Where no shape is (an empty list), phi = 1e30. Algebra, in the scene's order: `operation =
+// "union"` (the default) phi = min(phi, phi_shape); `"subtract"` phi = max(phi, -phi_shape)
+// carves the shape out of the obstacles listed before it.
+// Each shape's velocity goes with its distance: where the union takes a shape's phi (or the
+// subtraction takes -phi_shape), the obstacle velocity there is that shape's.
+//
+// Motion. `path = "none"` (default) | "linear" | "circular"; `period` (s):
+//   linear     travel = [dx, dy]: back and forth between (x, y) and (x, y) + travel at constant
+//              speed, there at t = period / 2 and back at t = period (a triangle wave)
+//   circular   path_radius R: the shape's reference point goes round the circle of radius R
+//              centred at (x, y), starting at angle 0 (x + R, y), counter-clockwise, one turn a period
+// `drag = true`: the mouse may drag it (obstacles.cpp). A moving shape translates; it does not turn.
+// Its velocity is the derivative of its path (at t), or the drag's motion over the step.
 enum class Kind { Circle, Box, Capsule, Metaballs, Terrain, Mask };
 const std::vector<std::string>& kindNames();  // "circle", "box", ... in Kind's order
 enum class Operation { Union, Subtract };
@@ -80,7 +80,7 @@ struct Shape {
   float pathRadius = 0;            // circular
   float period = 1;                // linear, circular (s, > 0)
   bool drag = false;
-  float dragX = 0, dragY = 0;      // how far the mouse has moved it (obstacles.h adds to these)
+  float dragX = 0, dragY = 0;      // how far the mouse has moved it (obstacle_field.h adds to these)
   float dragU = 0, dragV = 0;      // and its velocity from the drag over the last step
 };
 
@@ -116,7 +116,7 @@ Sample sampleObstacles(const std::vector<Shape>& shapes, Vec2 p, double t);
 
 // ---- the scene ------------------------------------------------------------------------------
 
-// [[obstacle]] tables (the keys above; unknown keys fail at their line). Bad input is an
+// [[obstacle]] tables (the keys at Kind above; unknown keys fail at their line). Bad input is an
 // sf::app::UsageError (exit 2) at the file:line:column of the table or key: an unknown kind
 // (listing the known ones), a radius, size, length, period or threshold <= 0, a ball's r <= 0,
 // terrain with fewer than 2 heights, a mask whose image is missing or not a PNG (naming the

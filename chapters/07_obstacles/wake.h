@@ -1,19 +1,8 @@
-// The wake behind a cylinder (scenes/smoke_past_cylinder.toml): the shedding frequency from a
-// probe's signal and the Strouhal number St = f D / U it gives.
-//
-// The probe. Chapter 03's box is closed, so the scene moves the cylinder through still gas at
-// speed U rather than blowing gas past it; in the cylinder's frame that is the wind tunnel's
-// flow (Galilean invariance). The probe rides with the cylinder a few diameters behind it, on its
-// axis, and records the transverse velocity there (v for a cylinder moving along x). Without
-// shedding the wake is symmetric and that velocity stays near zero; with a von Karman street the
-// vortices of alternate sign pass the probe and it swings at the shedding frequency f.
-//
-// The frequency. After the start-up (the street needs some diameters of travel to form), f from
-// the signal's zero crossings about its mean: n crossings at times t_1 < ... < t_n (each
-// interpolated linearly between the two samples around it) span (n - 1) half periods, so
-// f = (n - 1) / (2 (t_n - t_1)). A second estimate, the peak of the signal's spectrum (the
-// Hann-windowed Fourier sum evaluated on a fine grid of frequencies), says whether the signal
-// is one clear tone: the two agree when it is.
+// The wake behind a cylinder (scenes/smoke_past_cylinder.toml; book/07-obstacles.md, "The von
+// Karman street"): the shedding frequency from a probe's signal and the Strouhal number St = f D / U
+// it gives. The probe rides a few diameters behind the cylinder, which moves through still gas
+// (the wind tunnel's flow seen from the cylinder), and records the velocity across its path: near
+// zero for a symmetric wake, swinging at the shedding frequency f once a street forms.
 #pragma once
 
 #include <vector>
@@ -36,12 +25,15 @@ struct Signal {
 // The samples from tStart on, less their mean.
 Signal afterStart(const Signal& s, double tStart);
 
-// The zero crossings of `s` (already centred: afterStart), at their interpolated times.
+// The zero crossings of `s` (already centred: afterStart), each interpolated linearly between
+// the two samples around it.
 std::vector<double> zeroCrossings(const Signal& s);
-// f = (n - 1) / (2 (t_n - t_1)) from those crossings; 0 with fewer than 3 (not one period).
+// f = (n - 1) / (2 (t_n - t_1)) from those crossings (n of them span n - 1 half periods); 0 with
+// fewer than 3 (not one period).
 double crossingFrequency(const Signal& s);
 // The frequency in [fMin, fMax] at which |sum_k w_k x_k exp(-2 pi i f t_k)| is largest (w the
-// Hann window over the record), searched on `points` frequencies; 0 for an empty record.
+// Hann window over the record), searched on `points` frequencies; 0 for an empty record. It says
+// whether the signal is one clear tone: then it agrees with crossingFrequency.
 double spectralPeak(const Signal& s, double fMin, double fMax, int points = 2000);
 
 // St = f D / U.

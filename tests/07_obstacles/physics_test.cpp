@@ -552,7 +552,7 @@ TEST(LiquidPhysics, LiquidAtRestWithABoxOnTheFloorSettlesAndStays) {
   long samples = 0;
   while (r.time() < 1.25) {
     r.step();
-    if (r.liquid().stepsTaken() % 5) continue;
+    if (r.liquid().steps() % 5) continue;
     ++samples;
     energy = std::max(energy, kineticEnergyPerMass(r.liquid().particles().velocities()) / double(n));
     const auto grid = r.liquid().readGrid();
