@@ -101,8 +101,9 @@ class PicFlip final : public sf::app::GridSolver {
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;  // drag pushes the particles under the brush
   std::string mouseHelp() const override { return "left-drag pushes the liquid"; }
-  // "65160 particles on 256^2, splat rasterizer, r = 0.05, c = 14.1 domain/s, dt = auto 1.4e-4 s",
-  // and when an emitter filled the buffer, at which step and time it stopped.
+  // The particle count, the grid, the splat method, r, the sound speed c and dt ("... on 256^2,
+  // splat rasterizer, r = 0.05, c = ... domain/s, dt = auto ... s"), when an emitter filled the
+  // buffer at which step and time it stopped, and a refused method switch.
   std::string status() const override;
 
   // For tests and the benchmark.

@@ -78,8 +78,8 @@ Grid wallDensity(int n, Kernel kernel, float radius, float rho0);
 
 // The rest density measured from a splat (rest_density = initial): the mean of rho + rho_walls
 // over the cells where it is at least 0.9 of its largest value: the liquid's interior. (Half the
-// largest would count the cells under the surface, which the kernel reaches only in part: 4 %
-// low at 64^2, and the liquid would start squeezed above its rest density.)
+// largest would count the cells under the surface, which the kernel reaches only in part: rho0
+// would come out low, and the liquid would start squeezed above its rest density.)
 // 1 (a uniform fill's density in these units) when nothing is splatted yet (a scene that pours).
 float restDensityOf(const Grid& density, const Grid& wallDensity);
 

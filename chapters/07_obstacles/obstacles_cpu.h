@@ -168,9 +168,8 @@ Grid exactDistance(const Grid& mask);
 Grid jumpFloodDistance(const Grid& mask);
 // The rounds' steps on an n-cell grid: n/2, then halving rounded up, down to 1 (n = 64: 32, 16,
 // 8, 4, 2, 1; n = 48: 24, 12, 6, 3, 2, 1, where halving down would skip 2), then 2 and 1 again
-// (Rong & Tan's "JFA+2": two more rounds mend most cells the first missed; measured on
-// twin_test.cpp's discs at n = 64, 96, 128: 0.53, 0.40, 0.23 cells at most off without them,
-// 0, 0.04, 0 with).
+// (Rong & Tan's "JFA+2": two more rounds mend most cells the first missed; twin_test.cpp's
+// TwinTransform.JumpFloodHasTheSignEverywhereAndIsNearlyExact holds what is left).
 std::vector<int> jumpFloodSteps(int n);
 
 // ---- the boundary passes' twins -----------------------------------------------------------------
