@@ -43,9 +43,10 @@ class ObstacleField {
   }
   // The same in steps, so that a solver's pass list times each as its own pass:
   // updateMaskDistance is "mask distance" (the jump flood, log2 n draws into the R texture "mask
-  // distance", when the mask's distance is owed: the first time only; true when it ran), updateField "obstacle field" (it says whether it drew;
-  // std::logic_error while the mask's distance is owed), updateGradient "obstacle gradient" (fd
-  // only; it draws when the last updateField did).
+  // distance", when the mask's distance is owed: the first time only; true when it ran),
+  // updateField "obstacle field" (it says whether it drew; std::logic_error while the mask's
+  // distance is owed), updateGradient "obstacle gradient" (fd only; it draws when the last
+  // updateField did).
   bool updateMaskDistance();
   bool updateField(double t);
   void updateGradient();
