@@ -17,18 +17,6 @@
 //               sampleCatmullRom, clamped to cellRange), alpha = nu dt/dx^2, P = P(rho^n)
 //               of the neighbours (chapter 02's equation of state)
 //   walls       the normal component of u' zeroed in the edge cells
-//
-// Its stability, at rest (linearised about rho0, u = 0, one Fourier mode of wavenumber
-// (kx, ky); C = c dt/dx the acoustic Courant number, a = nu dt/dx^2 the viscous number):
-//   the step is the matrix G = [[1, -C s], [C s, 1 - a l]] on (rho/rho0, u/c) along the mode,
-//   s = sin(kx dx) (the centred difference's symbol), l = 4 sin^2(kx dx/2) + 4 sin^2(ky dx/2)
-//   (the five-point Laplacian's). Its eigenvalues' squared modulus is det G = 1 - a l + C^2 s^2
-//   for an oscillating mode, and s^2 = l cos^2(k dx/2) in 1D: every mode is damped when
-//   a >= C^2 (nu dt/dx^2 >= (c dt/dx)^2, i.e. dt <= nu/c^2), and the checkerboard (s = 0, l = 8)
-//   when a <= 1/4. Without viscosity the one pass amplifies every sound wave: forward Euler on
-//   an oscillator. That is why chapter 03's nu is not small, and why dt = auto keeps dt <=
-//   safety x nu/c^2 (one_pass_smoke.h). acousticEigenvalue() below is that matrix's eigenvalue,
-//   the closed form the tests measure a standing wave against.
 #pragma once
 
 #include <complex>
@@ -61,6 +49,13 @@ void pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0
 // The eigenvalue of the linearised one pass for a standing wave along x of wavenumber k
 // (domain units: cos(k x) in rho, sin(k x) in u), at rest density: C = c dt/dx, a = nu dt/dx^2.
 // Its argument is the phase the wave turns a step, its modulus the amplitude kept a step.
+// Linearised about rho0, u = 0, one Fourier mode (kx, ky): the step is the matrix
+// G = [[1, -C s], [C s, 1 - a l]] on (rho/rho0, u/c) along the mode, s = sin(kx dx) (the centred
+// difference's symbol), l = 4 sin^2(kx dx/2) + 4 sin^2(ky dx/2) (the five-point Laplacian's). Its
+// eigenvalues' squared modulus is det G = 1 - a l + C^2 s^2 for an oscillating mode, and
+// s^2 = l cos^2(k dx/2) in 1D: every mode is damped when a >= C^2 (dt <= nu/c^2), and the
+// checkerboard (s = 0, l = 8) when a <= 1/4. Without viscosity the one pass amplifies every sound
+// wave (forward Euler on an oscillator): that is why dt = auto keeps dt <= safety x nu/c^2.
 std::complex<double> acousticEigenvalue(double courant, double viscous, double k, double dx);
 
 }  // namespace one_pass_smoke

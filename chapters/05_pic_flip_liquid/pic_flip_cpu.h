@@ -13,29 +13,9 @@
 // particles_per_cell has density 1: m = 1 / (ppc l^2 kernelIntegral(kernel)) (liquidMass). The
 // stiffness k is then a squared speed: the paper's pressure has the sound speed c = sqrt(k rho).
 //
-// One step, in the order of the GPU's pass list (dt the step):
-//   1. splat       chapter 04's splat of the particles (any method) and its normalise:
-//                  grid G^n = (rho, u^n, v^n, weight).
-//   2. forces      rho_t = rho + rho_walls (wallDensity below: the density the walls stand in
-//                  for, so a liquid at rest against a wall is not pulled into it), then in every cell
-//                    pressure = paper:  a = -k grad(rho_t)                 (the paper's form)
-//                    pressure = eos:    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0),
-//                                       P = chapter 02's pressureOf (k, rho0, gamma, pressure_clamp)
-//                  central differences over two cells, rho_t mirrored beyond the walls, and
-//                    u^{n+1} = u^n + dt (a + (0, -gravity)).
-//                  Empty cells too: there u^n = 0 and u^{n+1} = (0, -gravity dt), the fall the
-//                  particles at the surface sample.
-//   3. walls       chapter 02's walls pass: the normal component of u^{n+1} zero in the edge cells.
-//   4. jacobi      only with jacobi > 0: chapter 02's projection of u^{n+1} (projectJacobi), over
-//                  the whole box, air included: what it does to the surface is the book's figure.
-//   5. blend       each particle: u_p = r u^{n+1}(x_p) + (1 - r)(u_p - (u^n(x_p) - u^{n+1}(x_p)))
-//                  (picFlipBlend), both grids sampled bilinearly at x_p (chapter 01's
-//                  sampleBilinear: cell centres, the edge cell beyond the walls).
-//   6. move        each particle through u^{n+1}: rk2 (midpoint) or euler, the position clamped
-//                  into the domain after every stage (moveParticle). The particle's velocity is
-//                  not changed by the move.
-// Then, when the scene has emitters, new particles are appended (emit; at most up to the
-// buffer's capacity, never over it).
+// One step runs the passes in the order of PicFlip::buildStep (pic_flip.cpp); the functions
+// below are numbered in it: 1. splat (chapter 04's, with its normalise), 2. forces, 3. walls,
+// 4. jacobi (the projection effect), 5. blend, 6. move, then the emitters' new particles.
 #pragma once
 
 #include <cstdint>
@@ -91,6 +71,13 @@ struct Forces {
 };
 
 // 2. and 3.: u^{n+1} from the splat's grid, walls applied (the "forces" and "walls" passes).
+// rho_t = rho + rho_walls (the density the walls stand in for), then in every cell
+//   pressure = paper:  a = -k grad(rho_t)                       (the paper's form)
+//   pressure = eos:    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0), P chapter 02's pressureOf
+// with central differences over two cells, rho_t mirrored beyond the walls, and
+// u^{n+1} = u^n + dt (a + (0, -gravity)): empty cells too, where u^n = 0 and u^{n+1} is the fall
+// the particles at the surface sample. Then chapter 02's walls: the normal component zero in the
+// edge cells.
 Velocity applyForces(const GridState& grid, const Grid& wallDensity, const Forces& forces, float dt, float dx);
 
 // [listing blend-cpu]

@@ -16,27 +16,13 @@
 // splat of those volumes, chapter 04's density with a mass per particle,
 //   h_i = sum_p m h_p W(r_ip, l),   m = pic_flip::liquidMass(kernel, l, ppc),
 // ppc = dx^2 / A = (particles_across / n)^2 the particles a cell (0.63 for 203 on 256^2),
-// so a uniform fill of height H splats H. Where particles gather the height rises and where they
-// part it falls: that is eq. (5) with nothing integrated, and why the height never diffuses (the
-// paper: the divergence term is not applied to the particles).
+// so a uniform fill of height H splats H: eq. (5) with nothing integrated, and why the height
+// never diffuses (the paper: the divergence term is not applied to the particles).
 //
-// One step (variant particles), in the order of the GPU's pass list (dt the step):
-//   1. splat       chapter 04's splat with the particles' heights as masses, and its normalise:
-//                  G^n = (h_raw, u^n, v^n, weight).
-//   2. forces      h = h_raw * wallCorrection (effect wall_correction, else h_raw): the walls'
-//                  share of the kernel given back; s = h + b, mirrored beyond the walls; then in
-//                  every cell  u^{n+1} = u^n + dt (-g grad(s) + f), central differences over two
-//                  cells, f the user's force (domain/s^2, the same in every cell).
-//   3. walls       chapter 02's walls pass: the normal component of u^{n+1} zero in the edge cells.
-//   4. blend       chapter 05's picFlipBlend, r.
-//   5. move        chapter 05's moveParticle (rk2 | euler, clamped kWallGap inside the box).
-//
-// One step (variant eulerian: the height a field of the grid, chapter 02's gas read as water):
-//   1. advect velocity   chapter 02's advectVelocity (velocity_scheme, limiter)
-//   2. continuity        chapter 02's continuity of h with u* (advective: chapter 01's
-//                        semi-Lagrangian transport then h -= dt h div(u*); conservative: donor-cell
-//                        fluxes), no density clamp; then h = max(h, 0) (a cell may dry)
-//   3. forces, walls     as above, on u*, with h (no wall correction: a field has no kernel)
+// One step runs the passes in the order of ShallowWater::buildStep (shallow_water.cpp), for
+// either variant; the functions below are its passes' twins. The eulerian variant reads the
+// height as chapter 02's gas reads its density (its advection and continuity, no density clamp,
+// then h = max(h, 0) where a cell dries).
 #pragma once
 
 #include <cstdint>
