@@ -457,7 +457,8 @@ end
 -- Numbers in the prose, from the data: a page never types a measured figure, it names it.
 --   {bench:NN:CONFIG:COLUMN}     bench/NN.csv, the row whose `config` is CONFIG
 --   {csv:FILE:KEY=VALUE:COLUMN}  OUT/FILE (e.g. data/05-dam-r0.05.csv), the row whose KEY is
---                                VALUE (numbers compared as numbers)
+--                                VALUE (numbers compared as numbers); KEY=VALUE&KEY2=VALUE2 for
+--                                the row that has both
 -- The value is shown as the tables show it (3 significant digits). A missing file, row or
 -- column stops the build, naming the reference.
 
@@ -472,27 +473,38 @@ local function figure_value(reference)
     if not nn then fail("figure {" .. reference .. "}: write it {bench:NN:CONFIG:COLUMN}") end
     file, key = "bench/" .. nn .. ".csv", "config"
   elseif kind == "csv" then
-    file, key, wanted, column = rest:match("^([^:]+):([^:=]+)=([^:]+):([^:]+)$")
-    if not file then fail("figure {" .. reference .. "}: write it {csv:FILE:KEY=VALUE:COLUMN}") end
+    local conditions
+    file, conditions, column = rest:match("^([^:]+):([^:]+=[^:]+):([^:]+)$")
+    if not file then fail("figure {" .. reference .. "}: write it {csv:FILE:KEY=VALUE[&KEY=VALUE...]:COLUMN}") end
+    key, wanted = {}, {}
+    for k, v in conditions:gmatch("([^&=]+)=([^&]+)") do key[#key + 1], wanted[#wanted + 1] = k, v end
   else
     fail("figure {" .. reference .. "}: unknown kind '" .. tostring(kind) .. "' (bench or csv)")
   end
+  if type(key) == "string" then key, wanted = { key }, { wanted } end
   local _, header, rows = read_csv(file)
   local index = {}
   for k, name in ipairs(header) do index[name] = k end
-  for _, name in ipairs({ key, column }) do
+  local names = { column }
+  for _, k in ipairs(key) do names[#names + 1] = k end
+  for _, name in ipairs(names) do
     if not index[name] then fail("figure {" .. reference .. "}: " .. file .. " has no column '" .. name .. "' (it has: " .. table.concat(header, ", ") .. ")") end
   end
+  local function same(cell, value)
+    return cell == value or (is_number(cell) and is_number(value) and tonumber(cell) == tonumber(value))
+  end
   for _, row in ipairs(rows) do
-    local cell = row[index[key]] or ""
-    local same = cell == wanted or (is_number(cell) and is_number(wanted) and tonumber(cell) == tonumber(wanted))
-    if same then
+    local all = true
+    for k = 1, #key do all = all and same(row[index[key[k]]] or "", wanted[k]) end
+    if all then
       local value = row[index[column]] or ""
       if value == "" then fail("figure {" .. reference .. "}: the row's " .. column .. " is empty") end
       return show(value, kProseDigits)
     end
   end
-  fail("figure {" .. reference .. "}: " .. file .. " has no row whose " .. key .. " is " .. wanted)
+  local wanted_text = {}
+  for k = 1, #key do wanted_text[k] = key[k] .. " is " .. wanted[k] end
+  fail("figure {" .. reference .. "}: " .. file .. " has no row whose " .. table.concat(wanted_text, " and "))
 end
 
 function Str(el)

@@ -26,7 +26,7 @@ class HelloGrid final : public sf::app::GridSolver {
   explicit HelloGrid(const sf::app::Setup& setup);
 
   double dt() const override { return params_.number("dt"); }  // the parameter, live
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   std::vector<sf::cpu::NamedArray> fields() override;  // "value" [y, x]
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;

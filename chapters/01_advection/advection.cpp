@@ -194,8 +194,8 @@ void Advection::paint(const sf::app::Brush& b) {
   exactPossible_ = false;  // the scene's shapes no longer say what the dye is
 }
 
-void Advection::draw() {
-  sf::gl::drawColormap(display_, dye_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")));
+sf::gl::ColormapUse Advection::draw() {
+  return sf::gl::drawColormap(display_, dye_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")));
 }
 
 std::vector<sf::cpu::NamedArray> Advection::fields() {

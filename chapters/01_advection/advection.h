@@ -22,7 +22,7 @@ class Advection final : public sf::app::GridSolver {
   explicit Advection(const sf::app::Setup& setup);
 
   double dt() const override;  // one period of the flow in a whole number of steps, at the cfl asked
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   // "dye", "u", "v" ([y, x]; u and v are the velocity the last step used, at its middle time)
   // and, where the flow has a closed form at this time and nobody painted, "exact".
   std::vector<sf::cpu::NamedArray> fields() override;

@@ -326,17 +326,17 @@ void stirVelocity(const Program& stir, sf::gl::PingPong& velocity, const sf::app
 
 void DensityPressure::paint(const sf::app::Brush& b) { stirVelocity(stir_, velocity_, b, params_); }
 
-void DensityPressure::draw() {
+sf::gl::ColormapUse DensityPressure::draw() {
   const std::string show = params_.choice("show");
   const float r = params_.f("display_range");
   if (show == "density") {
     const float rho0 = params_.f("rho0");
-    sf::gl::drawColormap(display_, density_.read(), 0, rho0 * (1 - r), rho0 * (1 + r), 2);
+    return sf::gl::drawColormap(display_, density_.read(), 0, rho0 * (1 - r), rho0 * (1 + r), 2);
   } else if (show == "pressure") {
-    sf::gl::drawColormap(display_, pressure_, 0, -params_.f("k") * r, params_.f("k") * r, 2);
+    return sf::gl::drawColormap(display_, pressure_, 0, -params_.f("k") * r, params_.f("k") * r, 2);
   } else {
     const float c = float(soundSpeed());
-    sf::gl::drawColormap(display_, velocity_.read(), show == "u" ? 0 : 1, -c * r, c * r, 2);
+    return sf::gl::drawColormap(display_, velocity_.read(), show == "u" ? 0 : 1, -c * r, c * r, 2);
   }
 }
 

@@ -48,7 +48,7 @@ class DensityPressure final : public sf::app::GridSolver {
  public:
   explicit DensityPressure(const sf::app::Setup& setup);
 
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   // "density", "pressure", "u", "v" (domain/s), "divergence" (D u, the projection's), [y, x].
   std::vector<sf::cpu::NamedArray> fields() override;
   sf::cpu::Diagnostics diagnose() override;

@@ -147,6 +147,11 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     throw UsageError("solver = split-jacobi with jacobi = 0: give it iterations (jacobi >= 1), or use solver = split");
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
+  // Without viscosity the one pass amplifies every sound wave (acousticEigenvalue, one_pass_cpu.h):
+  // its damping limit nu / c^2 is 0, and dt = auto would take steps of no time at all.
+  if (solver_ == Solver::OnePass && params_.choice("timestep") == "auto" && !(params_.number("nu") > 0))
+    throw UsageError("nu = 0 with solver = one-pass and timestep = auto: the one pass needs viscosity to damp its sound "
+                     "(its damping limit nu/c^2 is 0 s); give nu > 0, or solver = split, or a manual dt");
   if (solver_ == Solver::OnePass && !scene_.gas.jets.empty())
     throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
                      "[[emitter]] with u, v (or solver = split)");
@@ -314,23 +319,24 @@ std::string OnePassSmoke::mouseHelp() const {
   return "left-drag adds smoke and heat and pushes the gas, right-drag stills it";
 }
 
-void OnePassSmoke::draw() {
-  drawPicture();
+sf::gl::ColormapUse OnePassSmoke::draw() {
+  const sf::gl::ColormapUse used = drawPicture();
   for (auto& e : effects_) e->drawOver();  // what the effects show over any picture
+  return used;
 }
 
-void OnePassSmoke::drawPicture() {
+sf::gl::ColormapUse OnePassSmoke::drawPicture() {
   const std::string show = params_.choice("show");
   showNote_.clear();
   for (auto& e : effects_)
-    if (e->draw(show)) return;
+    if (const std::optional<sf::gl::ColormapUse> used = e->draw(show)) return *used;
   const float r = params_.f("display_range"), rho0 = params_.f("rho0"), speed = params_.f("speed_range");
   const Field& vel = state();
   if (show == "speed") return sf::gl::drawColormap(speed_, vel, 0, 0, speed, 0);
   if (show == "u" || show == "v") return sf::gl::drawColormap(display_, vel, show == "u" ? 0 : 1, -speed, speed, 2);
   if (show != "density") showNote_ = "show = " + show + " but no effect running draws it: showing density";
   const Field& rho = split_ ? split_->density() : state_.read();
-  sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2);
+  return sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2);
 }
 
 std::string OnePassSmoke::status() const {

@@ -54,7 +54,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
 
   // sf::app::Simulation
   double dt() const override;  // split: chapter 02's, chosen by its "dt limits" pass; also Host::dt()
-  void draw() override;  // the picture `show` asks for, then what each effect draws over it
+  sf::gl::ColormapUse draw() override;  // the picture `show` asks for, then what each effect draws over it
   std::vector<sf::cpu::NamedArray> fields() override;  // "density", "u", "v", then the effects'
   sf::cpu::Diagnostics diagnose() override;
   // The effect built last is offered the stroke first; if none takes it, the core stirs the gas.
@@ -99,7 +99,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   void addSplit(sf::app::Step& step, SplitPart part);
   void emitVelocity();
   void onePass();
-  void drawPicture();  // the picture `show` asks for (draw() adds the effects' drawOver)
+  sf::gl::ColormapUse drawPicture();  // the picture `show` asks for (draw() adds the effects' drawOver)
 
   EffectCatalogue catalogue_;
   int scalarN_;

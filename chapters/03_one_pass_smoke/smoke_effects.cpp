@@ -168,10 +168,9 @@ class Scalar {
   }
   void fields(std::vector<sf::cpu::NamedArray>& out) const { out.push_back(sf::cpu::NamedArray::fromGrid(name_, grid())); }
 
-  bool draw(const std::string& show) {
-    if (show != name_) return false;
-    sf::gl::drawColormap(display_, field_.read(), 0, 0.0f, host_.params().f(displayMax_), colormap_);
-    return true;
+  std::optional<sf::gl::ColormapUse> draw(const std::string& show) {
+    if (show != name_) return std::nullopt;
+    return sf::gl::drawColormap(display_, field_.read(), 0, 0.0f, host_.params().f(displayMax_), colormap_);
   }
 
   const std::vector<Program*>& programs() const { return programs_; }
@@ -213,7 +212,7 @@ class SmokeEffect final : public GasEffect {
   std::vector<Program*> programs() override { return smoke_.programs(); }
   void fields(std::vector<sf::cpu::NamedArray>& out) override { smoke_.fields(out); }
   void diagnose(sf::cpu::Diagnostics& d) override { d.extra.emplace_back("smoke_mass", smoke_.mass()); }
-  bool draw(const std::string& show) override { return smoke_.draw(show); }
+  std::optional<sf::gl::ColormapUse> draw(const std::string& show) override { return smoke_.draw(show); }
 
  private:
   Scalar smoke_;
@@ -234,7 +233,7 @@ class TemperatureEffect final : public GasEffect {
   std::vector<Program*> programs() override { return heat_.programs(); }
   void fields(std::vector<sf::cpu::NamedArray>& out) override { heat_.fields(out); }
   void diagnose(sf::cpu::Diagnostics& d) override { d.extra.emplace_back("temperature_max", double(heat_.grid().maxCoeff())); }
-  bool draw(const std::string& show) override { return heat_.draw(show); }
+  std::optional<sf::gl::ColormapUse> draw(const std::string& show) override { return heat_.draw(show); }
 
  private:
   Scalar heat_;
@@ -319,11 +318,10 @@ class VorticityEffect final : public GasEffect {
   void diagnose(sf::cpu::Diagnostics& d) override {
     d.extra.emplace_back("curl_max", double(curl(velocityOf(host_), float(host_.cells())).abs().maxCoeff()));
   }
-  bool draw(const std::string& show) override {
-    if (show != "curl") return false;
+  std::optional<sf::gl::ColormapUse> draw(const std::string& show) override {
+    if (show != "curl") return std::nullopt;
     const float range = host_.params().f("curl_display");
-    sf::gl::drawColormap(display_, curl_, 0, -range, range, 2);
-    return true;
+    return sf::gl::drawColormap(display_, curl_, 0, -range, range, 2);
   }
 
  private:
@@ -363,7 +361,7 @@ class FireEffect final : public GasEffect {
     d.extra.emplace_back("fuel_mass", fuel_.mass());
     d.extra.emplace_back("burned", burnt * dx * dx);
   }
-  bool draw(const std::string& show) override {
+  std::optional<sf::gl::ColormapUse> draw(const std::string& show) override {
     if (show == "fire") {
       const Registry& p = host_.params();
       picture_.use();
@@ -372,7 +370,7 @@ class FireEffect final : public GasEffect {
       picture_.set("u_max", p.f("temperature_display"));
       picture_.set("u_darkening", p.f("soot_darkening"));
       sf::gl::drawFullscreenBound();
-      return true;
+      return sf::gl::ColormapUse{};  // drawn, by the blackbody ramp: no colormap of one field
     }
     return fuel_.draw(show);
   }

@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "app/params.h"
 #include "cpu/diagnostics.h"
 #include "gl/field.h"
+#include "gl/pass.h"
 #include "gl/shader.h"
 
 namespace one_pass_smoke {
@@ -76,8 +78,8 @@ class GasEffect : public sf::app::Effect {
   // Its stats columns (Diagnostics::extra), appended.
   virtual void diagnose(sf::cpu::Diagnostics& d) { (void)d; }
   // Draws `show` (the parameter's value) into the bound framebuffer if it is this effect's
-  // picture, and says whether it did.
-  virtual bool draw(const std::string& show) { (void)show; return false; }
+  // picture, and returns what it coloured by (nothing when the picture is not its own).
+  virtual std::optional<sf::gl::ColormapUse> draw(const std::string& show) { (void)show; return std::nullopt; }
   // Draws over the picture, whatever it shows (an obstacle's outline), blended.
   virtual void drawOver() {}
 };

@@ -174,7 +174,7 @@ void drawParticles(const Program& points, const sf::gl::ParticleSet& particles, 
   glDisable(GL_PROGRAM_POINT_SIZE);
 }
 
-void drawGridSpeed(const Program& speedPass, Field& speed, const Field& grid, const Program& display, float speedMax, int colormap) {
+sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const Field& grid, const Program& display, float speedMax, int colormap) {
   // The speed pass draws into its own field, so the window's framebuffer and viewport are put back after.
   GLint framebuffer = 0, viewport[4];
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
@@ -184,10 +184,10 @@ void drawGridSpeed(const Program& speedPass, Field& speed, const Field& grid, co
   sf::gl::drawFullscreen(speed);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap);
+  return sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap);
 }
 
-void Splatting::draw() {
+sf::gl::ColormapUse Splatting::draw() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
   if (what == "particles") {
@@ -195,19 +195,18 @@ void Splatting::draw() {
       keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
     }
     drawParticles(points_, particles_, n_, params_.f("display_max"), colormap);
-    return;
+    return {};
   }
   if (what == "velocity") {
     if (!speedPass_.id()) {
       fullscreen(speedPass_, "04_splatting/speed.frag");
       speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
     }
-    drawGridSpeed(speedPass_, speed_, splatter_.gridField(), display_, params_.f("display_max"), colormap);
-    return;
+    return drawGridSpeed(speedPass_, speed_, splatter_.gridField(), display_, params_.f("display_max"), colormap);
   }
   // Density in units of a region filled uniformly: 1 is "as dense as the seeding".
   const double uniform = params_.number("mass") * params_.i("particles_per_cell") * radius() * radius() * kernelIntegral(kernel());
-  sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap);
+  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap);
 }
 
 std::vector<sf::cpu::NamedArray> Splatting::fields() {

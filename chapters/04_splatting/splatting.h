@@ -41,7 +41,7 @@ class Splatting final : public sf::app::GridSolver {
   explicit Splatting(const sf::app::Setup& setup);
   ~Splatting() override;
 
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   // "density", "u", "v", "weight" ([y, x], the "grid" field), "particles_x" and "particles_u"
   // ([N, 2], axes "particle,component": positions in domain units, velocities in domain/s).
   std::vector<sf::cpu::NamedArray> fields() override;
@@ -104,7 +104,7 @@ class Splatting final : public sf::app::GridSolver {
 // top of the colormap), and the grid's speed |u| (speed.frag into `speed`, an n x n field the
 // caller allocates, then through the colormap with `display`).
 void drawParticles(const sf::gl::Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap);
-void drawGridSpeed(const sf::gl::Program& speedPass, sf::gl::Field& speed, const sf::gl::Field& grid, const sf::gl::Program& display,
+sf::gl::ColormapUse drawGridSpeed(const sf::gl::Program& speedPass, sf::gl::Field& speed, const sf::gl::Field& grid, const sf::gl::Program& display,
                    float speedMax, int colormap);
 
 // For main.cpp and the tests: the chapter as the framework runs it.

@@ -481,25 +481,25 @@ void PicFlip::paint(const sf::app::Brush& b) {
   particles_.update(push);
 }
 
-void PicFlip::draw() {
-  drawPicture();
+sf::gl::ColormapUse PicFlip::draw() {
+  const sf::gl::ColormapUse used = drawPicture();
   for (auto& e : effects_) e->drawOver();  // what the effects show over any picture
+  return used;
 }
 
-void PicFlip::drawPicture() {
+sf::gl::ColormapUse PicFlip::drawPicture() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
   const float top = params_.f("display_max");
   if (what == "particles") {
     Program& points = program(points_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
     splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
-    return;
+    return {};
   }
   if (what == "speed") {
     Program& speed = program(speedPass_, {"lib/fullscreen.vert", "04_splatting/speed.frag", "", "", {}, {}});
     if (!speed_.texture()) speed_ = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
-    splatting::drawGridSpeed(speed, speed_, splatter_.gridField(), display_, top, colormap);  // chapter 04's
-    return;
+    return splatting::drawGridSpeed(speed, speed_, splatter_.gridField(), display_, top, colormap);  // chapter 04's
   }
   if (what == "surface") {
     Program& surface = program(surface_, {"lib/fullscreen.vert", "05_pic_flip_liquid/surface.frag", "", "", {}, {}});
@@ -508,9 +508,9 @@ void PicFlip::drawPicture() {
     surface.set("u_threshold", params_.f("surface_threshold"));
     surface.set("u_densityMax", std::max(top, params_.f("surface_threshold")));
     sf::gl::drawFullscreenBound();
-    return;
+    return {};
   }
-  sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap);  // density: 1 is a uniform fill
+  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap);  // density: 1 is a uniform fill
 }
 
 std::vector<sf::cpu::NamedArray> PicFlip::fields() {

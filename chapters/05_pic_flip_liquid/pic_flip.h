@@ -90,7 +90,7 @@ class PicFlip final : public sf::app::GridSolver {
   explicit PicFlip(const sf::app::Setup& setup, LiquidEffects extra = {});
   ~PicFlip() override;
 
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   // "density", "u", "v", "weight" (the splat's grid, [y, x]), "u_new", "v_new" (u^{n+1}),
   // "particles_x", "particles_u" ([N, 2]: domain units, domain/s), then the effects'.
   std::vector<sf::cpu::NamedArray> fields() override;
@@ -151,7 +151,7 @@ class PicFlip final : public sf::app::GridSolver {
   void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls, the extra density)
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
   double limitSpeed() const;  // the advective limit's speed: max(max|u|, the boundary speed)
-  void drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
+  sf::gl::ColormapUse drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
   splatting::SplatOptions splatOptions() const;
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
   void addParticles(const Points& positions, const Points& velocities);  // the emitter's, within capacity

@@ -519,9 +519,9 @@ void ShallowWater::paint(const sf::app::Brush& b) {
   dragHeld_ = true;
 }
 
-void ShallowWater::drawHeight() {
+sf::gl::ColormapUse ShallowWater::drawHeight() {
   const int colormap = int(params_.number("colormap"));
-  sf::gl::drawColormap(impl_->display, impl_->surface, 1, 0.0f, params_.f("display_max"), colormap);
+  return sf::gl::drawColormap(impl_->display, impl_->surface, 1, 0.0f, params_.f("display_max"), colormap);
 }
 
 void ShallowWater::drawMesh() {
@@ -566,7 +566,7 @@ void ShallowWater::drawMesh() {
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
 }
 
-void ShallowWater::draw() {
+sf::gl::ColormapUse ShallowWater::draw() {
   Impl& m = *impl_;
   std::string what = params_.choice("display");
   if (what == "particles" && variant_ != Variant::Particles) what = "height";  // eulerian: none to draw
@@ -575,13 +575,18 @@ void ShallowWater::draw() {
   if (what == "particles") {
     Program& points = program(m.points, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
     splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
-  } else if (what == "speed") {
+    return {};
+  }
+  if (what == "speed") {
     Program& speed = program(m.speedPass, {"lib/fullscreen.vert", "06_shallow_water/speed.frag", "", "", {}, {}});
     if (!m.speed.texture()) m.speed = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});
-    splatting::drawGridSpeed(speed, m.speed, m.velocity.read(), m.display, top, colormap);  // chapter 04's
-  } else if (what == "mesh") {
+    return splatting::drawGridSpeed(speed, m.speed, m.velocity.read(), m.display, top, colormap);  // chapter 04's
+  }
+  if (what == "mesh") {
     drawMesh();
-  } else if (what == "split") {
+    return {};
+  }
+  if (what == "split") {
     // The mesh in the left half; the height's colormap in the right, square, centred.
     GLint v[4];
     glGetIntegerv(GL_VIEWPORT, v);
@@ -589,11 +594,11 @@ void ShallowWater::draw() {
     glViewport(v[0], v[1], half, v[3]);
     drawMesh();
     glViewport(v[0] + half + (v[2] - half - side) / 2, v[1] + (v[3] - side) / 2, side, side);
-    drawHeight();
+    const sf::gl::ColormapUse used = drawHeight();  // the bar is the height's
     glViewport(v[0], v[1], v[2], v[3]);
-  } else {
-    drawHeight();
+    return used;
   }
+  return drawHeight();
 }
 
 std::vector<sf::cpu::NamedArray> ShallowWater::fields() {

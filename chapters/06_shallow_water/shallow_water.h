@@ -40,7 +40,7 @@ class ShallowWater final : public sf::app::GridSolver {
 
   // The step's passes; a drag's force lasts the step it was painted before.
   void step() override;
-  void draw() override;
+  sf::gl::ColormapUse draw() override;
   // "height" (h as the forces saw it), "ground", "surface" (h + h_ground), "u", "v" (u^{n+1} of
   // the last step), all [y, x]; particles: "particles_x", "particles_u" ([N, 2]), "particles_h"
   // ([N, 1]: h_p).
@@ -99,7 +99,7 @@ class ShallowWater final : public sf::app::GridSolver {
   // across on 256^2: 0.63), so one particle a lattice cell of height H splats H.
   float mass() const;
   void drawMesh();
-  void drawHeight();
+  sf::gl::ColormapUse drawHeight();
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
 
   std::unique_ptr<Impl> impl_;

@@ -99,11 +99,6 @@ std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& par
   return joined(by);
 }
 
-void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>& effects) {
-  for (int stage = 0; stage < stages; ++stage)
-    for (Effect* e : effects) e->addPasses(stage, passes);
-}
-
 Step& Step::pass(std::string name, std::function<void()> run) {
   passes_.setBy("");
   passes_.add(std::move(name), std::move(run));

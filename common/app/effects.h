@@ -73,11 +73,6 @@ class Effect {
   virtual std::vector<gl::Program*> programs() { return {}; }
 };
 
-// Builds every stage's passes of the running effects, stage 0 first and, within a stage, in the
-// order of `effects` (the order of activeEffects): the one place a solver's pass list is
-// assembled from its effects.
-void assemblePasses(gl::PassList& passes, int stages, const std::vector<Effect*>& effects);
-
 // A solver's step as its .cpp writes it, top to bottom in one function: its own passes, one line
 // each, and the places where the running effects add theirs. The pass list is rebuilt from it, so
 // --describe, the panel and the bench list the passes in the order the function names them, each

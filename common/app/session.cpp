@@ -77,10 +77,11 @@ bool Session::note(const cpu::Diagnostics& d) {
 
 int Session::defaultScale() const { return std::max(1, int(std::ceil(512.0 / sim_->width()))); }
 
-std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* height) {
+std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* height, gl::ColormapUse* used) {
   gl::Canvas canvas(sim_->width() * scale, sim_->height() * scale);
   canvas.bind();
-  sim_->draw();
+  const gl::ColormapUse drawn = sim_->draw();
+  if (used) *used = drawn;
   *width = canvas.width();
   *height = canvas.height();
   return canvas.read();
@@ -94,11 +95,11 @@ void Session::checkPngOptions(const PngOptions& options, int scale) {
 
 void Session::writePng(const std::string& path, int scale, const PngOptions& options) {
   Picture picture;
-  picture.rgba = renderPixels(scale, &picture.width, &picture.height);
+  gl::ColormapUse used;
+  picture.rgba = renderPixels(scale, &picture.width, &picture.height, &used);
   if (options.cropped)
     picture = crop(picture, options.crop, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(), scale / sim_->dx(), "--crop");
   if (options.colorbar) {
-    const gl::ColormapUse used = gl::lastColormap();  // what renderPixels just drew with
     if (!used.drawn) throw std::logic_error("--colorbar: the chapter drew no colormap (gl::drawColormap)");
     // The bar is the display shader's own output for a ramp of values from min to max, one
     // per column of the picture, so it cannot disagree with the field's colours.

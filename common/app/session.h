@@ -34,8 +34,9 @@ class Session {
   long steps() const { return steps_; }
   double time() const { return time_; }
 
-  // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell.
-  std::vector<std::uint8_t> renderPixels(int scale, int* width, int* height);
+  // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell; `used`, when
+  // given, gets what the picture was coloured by (Simulation::draw).
+  std::vector<std::uint8_t> renderPixels(int scale, int* width, int* height, gl::ColormapUse* used = nullptr);
   // The current frame as a PNG; `options` can crop it to part of the domain and add a colour
   // bar (the colormap and range the chapter drew with, drawn by lib/display.frag itself).
   void writePng(const std::string& path, int scale, const PngOptions& options = {});

@@ -37,7 +37,9 @@ class Simulation {
   virtual int height() const = 0;
 
   // Draws the field through its colormap into the bound framebuffer, whose viewport is set.
-  virtual void draw() = 0;
+  // Returns what the picture was coloured by (gl::drawColormap's answer; drawn = false when it is
+  // not one field through a colormap), so that its colour bar says the same.
+  virtual gl::ColormapUse draw() = 0;
   virtual gl::PassList& passes() = 0;
 
   // Reads the state back: every field, for --dump and the tests (axes documented in each).

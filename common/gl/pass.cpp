@@ -29,14 +29,7 @@ void drawFullscreenBound() {
   ++g_drawCount;
 }
 
-namespace {
-ColormapUse g_lastColormap;
-}
-
-const ColormapUse& lastColormap() { return g_lastColormap; }
-
-void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap) {
-  g_lastColormap = {true, min, max, colormap};
+ColormapUse drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap) {
   display.use();
   display.texture("u_field", 0, field.texture());
   display.set("u_channel", channel);
@@ -44,6 +37,7 @@ void drawColormap(const Program& display, const Field& field, int channel, float
   display.set("u_max", max);
   display.set("u_colormap", colormap);
   drawFullscreenBound();
+  return {true, min, max, colormap};
 }
 
 void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {

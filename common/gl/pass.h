@@ -25,16 +25,15 @@ void drawFullscreenBound();
 // The display pass of every chapter (lib/display.frag, built by the chapter so that it hot
 // reloads with its other programs): one channel of `field` through colormap `colormap` (0
 // viridis, 1 grey, 2 diverging, 3 black body), min at the bottom of the map and max at the top, into the
-// framebuffer that is bound.
-void drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
-// The range and colormap of the last drawColormap call, so that a picture of the field can be
-// given its colour bar without asking the chapter again (app::Session::writePng).
+// framebuffer that is bound. Returns what it coloured by, for the picture's colour bar.
+// What a picture was coloured by: the colormap and its range. drawn = false for a picture that is
+// not one field through a colormap (particles, a mesh, fire): it has no colour bar of this kind.
 struct ColormapUse {
-  bool drawn = false;  // false until drawColormap was called
+  bool drawn = false;
   float min = 0, max = 1;
   int colormap = 0;
 };
-const ColormapUse& lastColormap();
+ColormapUse drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
 // Runs a compute program over width x height x depth invocations in groups of `local` and waits
 // for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).
 void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);

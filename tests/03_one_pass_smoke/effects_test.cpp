@@ -646,7 +646,7 @@ TEST(EffectsBuild, EffectsDrawTheirOwnPictures) {
   for (const auto& [show, k] : owner)
     for (size_t e = 0; e < fx.effects.size(); ++e) {
       target.bindAsTarget();
-      EXPECT_EQ(fx[e].draw(show), e == k) << "effect " << e << " drawing " << show;
+      EXPECT_EQ(fx[e].draw(show).has_value(), e == k) << "effect " << e << " drawing " << show;
     }
   // The fire picture of hot gas without soot is the black-body colour of T / temperature_display.
   host.scalar("temperature")->read().fill(1.0f);

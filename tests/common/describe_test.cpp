@@ -55,7 +55,7 @@ class FieldProbe final : public sf::app::Simulation {
   double dx() const override { return 0.2; }
   int width() const override { return 5; }
   int height() const override { return 3; }
-  void draw() override {}
+  sf::gl::ColormapUse draw() override { return {}; }
   sf::gl::PassList& passes() override { return passes_; }
   std::vector<sf::cpu::NamedArray> fields() override { return {}; }
   sf::cpu::Diagnostics diagnose() override { return {}; }

@@ -23,7 +23,7 @@
 
 namespace effects_probe {
 
-enum Stage : int { Early, Late, kStages };
+enum Stage : int { Early, Late };
 
 constexpr int kEffectCells = 8;  // each effect's field: 8x8, one fp32 channel, 256 bytes
 constexpr size_t kEffectFieldBytes = kEffectCells * kEffectCells * 4;
@@ -72,24 +72,24 @@ class ProbeSim final : public sf::app::Simulation {
         state_({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "state"}),
         scratch_({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "scratch"}),
         copy_(sf::gl::Program::fullscreen(s.shaders, "lib/copy.frag")) {
-    passes_.add("flow", [this] {
+    const std::vector<std::string> names = sf::app::activeEffects(specs(), s.params);
+    for (const std::string& name : names) effects_.push_back(std::make_unique<ProbeEffect>(name, s.shaders, state_));
+    // The step: the probe's own pass, then the effects' at each stage.
+    sf::app::Step step(passes_, names, effects_);
+    step.pass("flow", [this] {
       copy_.use();
       copy_.texture("u_field", 0, state_.texture());
       sf::gl::drawFullscreen(scratch_);
     });
-    std::vector<sf::app::Effect*> built;
-    for (const std::string& name : sf::app::activeEffects(specs(), s.params)) {
-      effects_.push_back(std::make_unique<ProbeEffect>(name, s.shaders, state_));
-      built.push_back(effects_.back().get());
-    }
-    sf::app::assemblePasses(passes_, kStages, built);
+    step.effects(Early);
+    step.effects(Late);
   }
   void step() override { passes_.run(); }
   double dt() const override { return 0.1; }
   double dx() const override { return 1.0 / n_; }
   int width() const override { return n_; }
   int height() const override { return n_; }
-  void draw() override {}
+  sf::gl::ColormapUse draw() override { return {}; }
   sf::gl::PassList& passes() override { return passes_; }
   std::vector<sf::cpu::NamedArray> fields() override { return {}; }
   sf::cpu::Diagnostics diagnose() override { return {}; }

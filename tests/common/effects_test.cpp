@@ -246,7 +246,9 @@ TEST(EffectsScene, TheListThenParamsThenSetAsTheProgramReadsThem) {
 
   // The same precedence reaches the solver: --describe lists the passes it built.
   ASSERT_EQ(runProbe({"--scene", scene, "--describe"}, &out), 0) << out;
-  EXPECT_NE(out.find("1. flow\n  2. gamma\n  3. delta\n  4. alpha\n  5. beta\n"), std::string::npos) << out;
+  // (each effect's pass marked with the effect that added it)
+  EXPECT_NE(out.find("1. flow\n  2. gamma  (gamma)\n  3. delta  (delta)\n  4. alpha  (alpha)\n  5. beta  (beta)\n"), std::string::npos)
+      << out;
 }
 
 TEST(EffectsScene, TheProgramExitsTwoOnABadListOrAKeyForAChapterWithoutEffects) {

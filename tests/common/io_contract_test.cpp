@@ -53,7 +53,7 @@ class Probe final : public sf::app::Simulation {
   int width() const override { return kWidth; }
   int height() const override { return kHeight; }
   // Grey (colormap 1) from -5 (black) to 9 (white): the start's coldest and hottest cells.
-  void draw() override { sf::gl::drawColormap(display_, field_, 0, -5.0f, 9.0f, 1); }
+  sf::gl::ColormapUse draw() override { return sf::gl::drawColormap(display_, field_, 0, -5.0f, 9.0f, 1); }
   sf::gl::PassList& passes() override { return passes_; }
   std::vector<sf::cpu::NamedArray> fields() override {
     // Three particles, so that a particle array's [N, 2] shape cannot pass for [2, N].

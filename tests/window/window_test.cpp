@@ -347,7 +347,7 @@ class BrushRecorder final : public sf::app::Simulation {
   double dx() const override { return 1.0 / 32; }
   int width() const override { return 32; }
   int height() const override { return 16; }
-  void draw() override {}
+  sf::gl::ColormapUse draw() override { return {}; }
   sf::gl::PassList& passes() override { return passes_; }
   std::vector<sf::cpu::NamedArray> fields() override { return {}; }
   sf::cpu::Diagnostics diagnose() override { return {}; }
