@@ -9,7 +9,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs
 file(COPY ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs DESTINATION ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
      FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
-add_test(NAME bad_input.table COMMAND ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bad_inputs)
+# (The test runs the script itself, not the wrapper: a tool that builds a test's programs by the
+# names in its command line, tools/mutants, would take the wrapper for a target.)
+add_test(NAME bad_input.table COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(bad_input.table PROPERTIES LABELS "bad_input;common" TIMEOUT 300)
 # A case whose expectation is wrong must fail the table: a copy of the cases with one message
 # changed, run alone.
