@@ -161,12 +161,16 @@ int runHeadless(Session& session, const Options& o) {
     std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
-  bool blewUp = false;  // the run went non-finite (Session::watch): it ends at that step
+  bool blewUp = false, said = false;  // the run went non-finite (Session::watch): said once; it ends there
   for (long n = 1; more() && !blewUp; ++n) {
     session.step();
-    const bool found = o.stats.empty() ? session.watch() : (stats += session.statsRow(), !session.nonFinite().empty());
-    if (found && !o.allowNonFinite) blewUp = true;
-    if (found) std::fprintf(stderr, "%s%s: %s\n", progress ? "\n" : "", session.chapter().id.c_str(), session.nonFinite().c_str());
+    if (o.stats.empty()) session.watch();
+    else stats += session.statsRow();  // the row's read-back watches too
+    if (!said && !session.nonFinite().empty()) {
+      said = true;
+      blewUp = !o.allowNonFinite;
+      std::fprintf(stderr, "%s%s: %s\n", progress ? "\n" : "", session.chapter().id.c_str(), session.nonFinite().c_str());
+    }
     if (!o.frames.empty() && n % o.every == 0) frame(n);
     if (progress && (n % 10 == 0 || !more())) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@ sf_blowup(ch00_unprotected_diffusion ch00 stop ch00_hello_grid --set resolution=
 # The pulse at a manual dt of 3 dx/c: the explicit pressure's sound beyond its limit.
 sf_blowup(ch02_pulse_beyond_the_acoustic_limit ch02 stop ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 60)
 sf_blowup(ch02_allow_nonfinite_runs_on ch02 run-on ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 20 --allow-nonfinite)
+sf_blowup(ch02_allow_nonfinite_with_stats_says_it_once ch02 run-on ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 20 --allow-nonfinite --stats {out}/stats.csv)
 # The one pass at a manual dt far beyond its viscous and damping limits.
 sf_blowup(ch03_one_pass_beyond_its_limits ch03 stop ch03_one_pass_smoke --set resolution=64 --set smoke_resolution=64 --set timestep=manual --set dt=0.5 --steps 150)
 # The Eulerian shallow water at a manual dt of several times its wave's limit.
