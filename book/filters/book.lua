@@ -471,7 +471,7 @@ local function figure_value(reference)
     local nn
     nn, wanted, column = rest:match("^(%d%d):([^:]+):([^:]+)$")
     if not nn then fail("figure {" .. reference .. "}: write it {bench:NN:CONFIG:COLUMN}") end
-    file, key = "bench/" .. nn .. ".csv", "config"
+    file, key, wanted = "bench/" .. nn .. ".csv", { "config" }, { wanted }
   elseif kind == "csv" then
     local conditions
     file, conditions, column = rest:match("^([^:]+):([^:]+=[^:]+):([^:]+)$")
@@ -481,7 +481,6 @@ local function figure_value(reference)
   else
     fail("figure {" .. reference .. "}: unknown kind '" .. tostring(kind) .. "' (bench or csv)")
   end
-  if type(key) == "string" then key, wanted = { key }, { wanted } end
   local _, header, rows = read_csv(file)
   local index = {}
   for k, name in ipairs(header) do index[name] = k end

@@ -173,14 +173,7 @@ void DensityPressure::advectVelocity() {
 }
 
 void DensityPressure::correctVelocity() {
-  correct_.use();
-  correct_.texture("u_field", 0, velocity_.read().texture());
-  correct_.texture("u_forward", 1, forward_.texture());
-  correct_.texture("u_backward", 2, backward_.texture());
-  correct_.set("u_h", cellsPerStep());
-  correct_.set("u_limiter", int(params_.b("limiter")));
-  sf::gl::drawFullscreen(velocity_.write());
-  velocity_.swap();
+  correctMacCormack(correct_, velocity_, forward_, backward_, cellsPerStep(), params_.b("limiter"));
 }
 
 void DensityPressure::transportDensity() {
@@ -249,12 +242,7 @@ void DensityPressure::holdJets() {
   }
 }
 
-void DensityPressure::walls() {
-  walls_.use();
-  walls_.texture("u_velocity", 0, velocity_.read().texture());
-  sf::gl::drawFullscreen(velocity_.write());
-  velocity_.swap();
-}
+void DensityPressure::walls() { applyWalls(walls_, velocity_); }
 
 // ---- the state and its time step ------------------------------------------------------------
 
@@ -309,6 +297,25 @@ size_t DensityPressure::textureBytes() const {
   // A ping-pong pair is two fields of one spec; an empty Field (a pass not built) counts 0.
   return 2 * velocity_.read().bytes() + 2 * density_.read().bytes() + pressure_.bytes() + transported_.bytes() +
          forward_.bytes() + backward_.bytes() + projection_.bytes();
+}
+
+void applyWalls(const Program& walls, sf::gl::PingPong& velocity) {
+  walls.use();
+  walls.texture("u_velocity", 0, velocity.read().texture());
+  sf::gl::drawFullscreen(velocity.write());
+  velocity.swap();
+}
+
+void correctMacCormack(const Program& correct, sf::gl::PingPong& velocity, const Field& forward, const Field& backward, float h,
+                       bool limiter) {
+  correct.use();
+  correct.texture("u_field", 0, velocity.read().texture());
+  correct.texture("u_forward", 1, forward.texture());
+  correct.texture("u_backward", 2, backward.texture());
+  correct.set("u_h", h);
+  correct.set("u_limiter", int(limiter));
+  sf::gl::drawFullscreen(velocity.write());
+  velocity.swap();
 }
 
 void stirVelocity(const Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& b, const sf::app::Registry& params) {

@@ -115,6 +115,16 @@ class DensityPressure final : public sf::app::GridSolver {
 void stirVelocity(const sf::gl::Program& stir, sf::gl::PingPong& velocity, const sf::app::Brush& brush,
                   const sf::app::Registry& params);
 
+// Chapter 02's walls pass (walls.frag, built into `walls`) on a velocity pair: the normal component
+// zero in the edge cells. Chapters 05 and 06 close their grids with it too.
+void applyWalls(const sf::gl::Program& walls, sf::gl::PingPong& velocity);
+
+// The MacCormack correction of a velocity pair (velocity_maccormack.frag, built into `correct`),
+// from its forward and backward semi-Lagrangian steps, h = dt / dx; chapter 06's eulerian water
+// corrects its velocity with it too.
+void correctMacCormack(const sf::gl::Program& correct, sf::gl::PingPong& velocity, const sf::gl::Field& forward,
+                       const sf::gl::Field& backward, float h, bool limiter);
+
 // For main.cpp and the tests: the chapter as the framework runs it.
 sf::app::Chapter chapter();
 

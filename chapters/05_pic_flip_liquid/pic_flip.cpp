@@ -78,10 +78,7 @@ void PicFlip::applyForces() {
 }
 
 void PicFlip::applyWalls() {  // chapter 02's pass: no velocity into a wall in the edge cells
-  wallsPass_.use();
-  wallsPass_.texture("u_velocity", 0, velocityNew_.read().texture());
-  sf::gl::drawFullscreen(velocityNew_.write());
-  velocityNew_.swap();
+  density_pressure::applyWalls(wallsPass_, velocityNew_);
 }
 
 void PicFlip::blendGridIntoParticles() {

@@ -300,16 +300,9 @@ void ShallowWater::advectBackward() {
   carry(m.advect, m.forward, m.velocity.read(), m.backward, -float(stepDt_ / dx()));
 }
 
-void ShallowWater::correctVelocity() {
+void ShallowWater::correctVelocity() {  // chapter 02's MacCormack correction, on the water's velocity
   Impl& m = *impl_;
-  m.correct.use();
-  m.correct.texture("u_field", 0, m.velocity.read().texture());
-  m.correct.texture("u_forward", 1, m.forward.texture());
-  m.correct.texture("u_backward", 2, m.backward.texture());
-  m.correct.set("u_h", float(stepDt_ / dx()));
-  m.correct.set("u_limiter", int(params_.b("limiter")));
-  sf::gl::drawFullscreen(m.velocity.write());
-  m.velocity.swap();
+  density_pressure::correctMacCormack(m.correct, m.velocity, m.forward, m.backward, float(stepDt_ / dx()), params_.b("limiter"));
 }
 
 void ShallowWater::transportHeight() {
@@ -361,11 +354,7 @@ void ShallowWater::applyForces() {
 }
 
 void ShallowWater::applyWalls() {  // chapter 02's pass: no velocity into a wall in the edge cells
-  Impl& m = *impl_;
-  m.walls.use();
-  m.walls.texture("u_velocity", 0, m.velocity.read().texture());
-  sf::gl::drawFullscreen(m.velocity.write());
-  m.velocity.swap();
+  density_pressure::applyWalls(impl_->walls, impl_->velocity);
 }
 
 void ShallowWater::blendGridIntoParticles() {
