@@ -11,12 +11,16 @@
 # In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
 # for OUT/OUTPUT; a line `window: OUTPUT: program args` runs the program in a window on a virtual
 # display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
-# runs in --quick mode into OUT/bench/, then the blocks' plot lines are drawn, then pandoc turns
+# runs in --quick mode into OUT/bench/, then the blocks' derive lines compute the figures the prose
+# cites and their plot lines are drawn, then pandoc turns
 # every page into HTML through book/filters/book.lua, which pulls in the listings and tables and
 # fails on anything missing. Works offline: MathML, local CSS, local images. A page's ```{.adds}
 # block, just under its title, is the box "what this chapter adds", made from the build's own
 # lists and the chapter programs (step 4 below).
 #
+# A derive line `derive: data/NN-figures.csv: book/plots/NN-figures.py` runs
+#   python3 book/plots/NN-figures.py --data OUT/data --bench OUT/bench --measured OUT/measured --out OUT/data/NN-figures.csv
+# for the figures a page's prose names as {fig:NN:NAME} (book/plots/prose.py has the helpers).
 # A plot line `plot: figures/NN-name.svg: book/plots/NN-name.gp` draws an SVG with gnuplot, once
 # the figures and the benchmarks have written their CSVs:
 #   gnuplot -e "bench='OUT/bench'; data='OUT/data'; measured='OUT/measured'; out='OUT/figures/NN-name.svg'" \
@@ -95,7 +99,8 @@ export SF_ROOT="$root"
 figure_lines() {
   awk '/^```+ *\{ *\.figures *\} *$/ { inside = 1; next } inside && /^```+ *$/ { inside = 0; next } inside { print NR "\t" $0 }' "$1"
 }
-plots=()  # "PAGE<TAB>LINE<TAB>SVG<TAB>SCRIPT", drawn in step 3 once every CSV is written
+plots=()    # "PAGE<TAB>LINE<TAB>SVG<TAB>SCRIPT", drawn in step 3 once every CSV is written
+derives=()  # "PAGE<TAB>LINE<TAB>CSV<TAB>SCRIPT", computed in step 3 before the plots
 for page in "${page_files[@]}"; do
   while IFS=$'\t' read -r lineno line; do
     [[ "$line" =~ ^[[:space:]]*(#|$) ]] && continue
@@ -109,6 +114,18 @@ for page in "${page_files[@]}"; do
         die "$at: plot '$svg' and its script '$script' must stay inside the book and the repository"
       [ -f "$root/$script" ] || die "$at: plot '$svg' needs the script $script, which does not exist"
       plots+=("$page"$'\t'"$lineno"$'\t'"$svg"$'\t'"$script")
+      continue
+    fi
+    # `derive: data/NN-figures.csv: book/plots/NN-figures.py`: figures computed from the CSVs
+    # the figures and benchmarks write (the numbers a page's prose cites as {fig:NN:NAME}).
+    if [[ "$line" =~ ^[[:space:]]*derive[[:space:]]*: ]]; then
+      [[ "$line" =~ ^[[:space:]]*derive[[:space:]]*:[[:space:]]*([A-Za-z0-9_./-]+\.csv)[[:space:]]*:[[:space:]]*([A-Za-z0-9_./-]+\.py)[[:space:]]*$ ]] ||
+        die "$at: derive line '$line' is not 'derive: data/NN-figures.csv: book/plots/NN-figures.py'"
+      csv="${BASH_REMATCH[1]}" script="${BASH_REMATCH[2]}"
+      [[ "$csv" != *..* && "$script" != *..* && "$script" != /* ]] ||
+        die "$at: derived '$csv' and its script '$script' must stay inside the book and the repository"
+      [ -f "$root/$script" ] || die "$at: derived '$csv' needs the script $script, which does not exist"
+      derives+=("$page"$'\t'"$lineno"$'\t'"$csv"$'\t'"$script")
       continue
     fi
     # `window: OUTPUT: program args`: the program needs a display (a window --screenshot).
@@ -149,7 +166,20 @@ for page in "${chapter_files[@]}"; do
   done
 done
 
-# 3. The plots, now that every CSV they read is written. gnuplot exits 0 when a file is missing
+# 3. The derived figures, then the plots, now that every CSV they read is written. A derive
+# script reads the data and writes a CSV `figure,value` (see book/plots/prose.py); one that
+# fails or writes nothing stops the build.
+for entry in "${derives[@]}"; do
+  IFS=$'\t' read -r page lineno csv script <<<"$entry"
+  at="$(basename "$page"), line $lineno"
+  mkdir -p "$(dirname "$tmp/$csv")"
+  if ! (cd "$root" && python3 "$script" --data "$tmp/data" --bench "$tmp/bench" --measured "$tmp/measured" --out "$tmp/$csv") >"$log" 2>&1; then
+    cat "$log" >&2
+    die "$at: the derive script $script for '$csv' failed (its message above)"
+  fi
+  [ -s "$tmp/$csv" ] || die "$at: the derive script $script ran but wrote nothing into $csv"
+done
+# The plots: gnuplot exits 0 when a file is missing
 # from a plot that has other data, or a column name matches no header (it only warns): those
 # warnings stop the build too, since the plot would silently lack its points.
 plot_faults='Cannot find or open file|no column with header|Skipping data file with no valid points|No data in plot'

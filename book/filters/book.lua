@@ -459,6 +459,8 @@ end
 --   {csv:FILE:KEY=VALUE:COLUMN}  OUT/FILE (e.g. data/05-dam-r0.05.csv), the row whose KEY is
 --                                VALUE (numbers compared as numbers); KEY=VALUE&KEY2=VALUE2 for
 --                                the row that has both
+--   {fig:NN:NAME}                data/NN-figures.csv (written by the page's derive line, from
+--                                the other CSVs), the row whose `figure` is NAME, its `value`
 -- The value is shown as the tables show it (3 significant digits). A missing file, row or
 -- column stops the build, naming the reference.
 
@@ -478,8 +480,13 @@ local function figure_value(reference)
     if not file then fail("figure {" .. reference .. "}: write it {csv:FILE:KEY=VALUE[&KEY=VALUE...]:COLUMN}") end
     key, wanted = {}, {}
     for k, v in conditions:gmatch("([^&=]+)=([^&]+)") do key[#key + 1], wanted[#wanted + 1] = k, v end
+  elseif kind == "fig" then
+    local nn
+    nn, wanted = rest:match("^(%d%d):([^:]+)$")
+    if not nn then fail("figure {" .. reference .. "}: write it {fig:NN:NAME}") end
+    file, key, wanted, column = "data/" .. nn .. "-figures.csv", { "figure" }, { wanted }, "value"
   else
-    fail("figure {" .. reference .. "}: unknown kind '" .. tostring(kind) .. "' (bench or csv)")
+    fail("figure {" .. reference .. "}: unknown kind '" .. tostring(kind) .. "' (bench, csv or fig)")
   end
   local _, header, rows = read_csv(file)
   local index = {}
@@ -546,14 +553,23 @@ local function bench_command(page_text, nn)
   return bin_shown .. "/bench" .. nn .. "_* --quick --out " .. out_shown .. "/bench"
 end
 
+-- The line that computes a page's derived figures, as book/build.sh runs it.
+local function derive_command(csv, script)
+  return "python3 " .. script .. " --data " .. out_shown .. "/data --bench " .. out_shown .. "/bench --measured " ..
+         out_shown .. "/measured --out " .. out_shown .. "/" .. csv
+end
+
 local function figures(block)
   local commands, plots = {}, {}
   for line in (block.text .. "\n"):gmatch("(.-)\n") do
     if line:find("%S") and not line:match("^%s*#") then
       line = line:gsub("^%s*window%s*:", "")  -- a reader with a display types it as it is
       local svg, script = line:match("^%s*plot%s*:%s*([^:%s]+)%s*:%s*(%S+)%s*$")
+      local derived, derive_script = line:match("^%s*derive%s*:%s*([^:%s]+)%s*:%s*(%S+)%s*$")
       if svg then
         plots[#plots + 1] = wrapped(plot_command(svg, script))
+      elseif derived then
+        plots[#plots + 1] = wrapped(derive_command(derived, derive_script))
       else
         local file, command = line:match("^%s*([^:%s]+)%s*:%s*(.+)$")
         if not file then fail("figure line '" .. line .. "' is not `OUTPUT: program args`") end
@@ -566,7 +582,7 @@ local function figures(block)
   local bench = bench_command(source, page():match("([0-9][0-9])%-[^/]*%.md$"))
   if bench then commands[#commands + 1] = "# the chapter's benchmark, quick (its CSV feeds the tables and plots)\n" .. bench end
   if #plots > 0 then
-    commands[#commands + 1] = "# then the plots, from the CSVs above"
+    commands[#commands + 1] = "# then the figures the text cites and the plots, from the CSVs above"
     for _, p in ipairs(plots) do commands[#commands + 1] = p end
   end
   local intro = pandoc.Plain({ pandoc.Str("The figures and data of this page were made by these commands, run from the repository root by "),

@@ -1,0 +1,72 @@
+"""Helpers of the derive scripts (book/plots/NN-figures.py): the figures a page's prose cites
+as {fig:NN:NAME}, computed from the CSVs the book's figure commands and benchmarks wrote, so
+that no measured number is typed into a page.
+
+A derive script is run by book/build.sh as
+    python3 book/plots/NN-figures.py --data OUT/data --bench OUT/bench --measured OUT/measured --out FILE
+and calls `figures()` for those folders, reads with `table()`, and ends with `write()`.
+"""
+import argparse
+import csv
+import math
+import sys
+
+
+class Figures:
+    def __init__(self, data, bench, measured, out):
+        self.data, self.bench, self.measured, self.out = data, bench, measured, out
+        self.rows = {}
+
+    def table(self, path):
+        """The rows of a CSV (the program's comment lines `# ...` skipped), numbers as floats."""
+        with open(path, newline="") as f:
+            lines = [line for line in f if not line.startswith("#")]
+        rows = list(csv.DictReader(lines))
+        if not rows:
+            sys.exit(f"{path}: no rows")
+        for row in rows:
+            for k, v in row.items():
+                try:
+                    row[k] = float(v)
+                except (TypeError, ValueError):
+                    pass
+        return rows
+
+    def add(self, name, value):
+        """One figure; a non-finite one stops the build (the prose would print nan)."""
+        if name in self.rows:
+            sys.exit(f"figure {name} given twice")
+        if isinstance(value, float) and not math.isfinite(value):
+            sys.exit(f"figure {name} is {value}")
+        self.rows[name] = value
+
+    def write(self):
+        with open(self.out, "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(["figure", "value"])
+            for name, value in self.rows.items():
+                w.writerow([name, value])
+
+
+def figures():
+    parser = argparse.ArgumentParser()
+    for name in ("data", "bench", "measured", "out"):
+        parser.add_argument("--" + name, required=True)
+    a = parser.parse_args()
+    return Figures(a.data, a.bench, a.measured, a.out)
+
+
+def at(rows, x_column, x, y):
+    """y at x_column = x, linear between the two rows around it (y a column name or a function
+    of a row); outside the rows' range it stops the build."""
+    value = y if callable(y) else (lambda row: row[y])
+    for before, after in zip(rows, rows[1:]):
+        x0, x1 = before[x_column], after[x_column]
+        if x0 <= x <= x1:
+            w = 0.0 if x1 == x0 else (x - x0) / (x1 - x0)
+            return (1 - w) * value(before) + w * value(after)
+    sys.exit(f"{x_column} = {x} is outside the rows ({rows[0][x_column]} to {rows[-1][x_column]})")
+
+
+def percent(fraction):
+    return 100.0 * fraction
