@@ -466,6 +466,17 @@ end
 
 local kProseDigits = 3
 
+-- A figure as the prose prints it: like the tables, but 1.98e-09 as 1.98×10⁻⁹.
+local kSuperscript = { ["-"] = "⁻", ["0"] = "⁰", ["1"] = "¹", ["2"] = "²", ["3"] = "³", ["4"] = "⁴",
+                       ["5"] = "⁵", ["6"] = "⁶", ["7"] = "⁷", ["8"] = "⁸", ["9"] = "⁹" }
+local function prose_number(cell)
+  local text = show(cell, kProseDigits)
+  local mantissa, exponent = text:match("^(-?[%d.]+)e([-+]%d+)$")
+  if not mantissa then return text end
+  exponent = tostring(tonumber(exponent))
+  return (mantissa == "1" and "" or mantissa .. "×") .. "10" .. exponent:gsub(".", kSuperscript)
+end
+
 local function figure_value(reference)
   local kind, rest = reference:match("^(%a+):(.+)$")
   local file, key, wanted, column
@@ -505,7 +516,7 @@ local function figure_value(reference)
     if all then
       local value = row[index[column]] or ""
       if value == "" then fail("figure {" .. reference .. "}: the row's " .. column .. " is empty") end
-      return show(value, kProseDigits)
+      return prose_number(value)
     end
   end
   local wanted_text = {}

@@ -1,0 +1,52 @@
+"""Chapter 06's figures cited in its prose ({fig:06:NAME}): how rough and how still the lake at
+rest is, as seeded and after 2 s; where the dry dam break's front stands against Ritter's; and the
+dry dam break's error and step cost at three resolutions. From the runs' stats and dumps
+(data/06-*), read through book/plots/06-profile.py as the plots read them."""
+import csv
+import importlib.util
+import math
+import statistics
+import subprocess
+
+from prose import figures
+
+f = figures()
+
+
+def profile(*args):
+    """06-profile.py's CSV for a dump, as rows of floats."""
+    text = subprocess.run(["python3", "book/plots/06-profile.py", *args], check=True, capture_output=True, text=True).stdout
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(text.splitlines())]
+
+
+# The lake at rest over a bump: roughness and the worst cell, as seeded and after 2 s.
+for variant in ("particles", "eulerian"):
+    stats = f.table(f"{f.data}/06-lake-{variant}-2.csv")
+    for when in ("0", "2"):
+        f.add(f"lake_{variant}_roughness_{when}", profile(f"{f.data}/06-lake-{variant}-{when}", "surface", "roughness")[0]["roughness"])
+    f.add(f"lake_{variant}_deviation_0", stats[0]["surface_deviation"])
+    f.add(f"lake_{variant}_deviation_2", stats[-1]["surface_deviation"])
+    f.add(f"lake_{variant}_speed_2", stats[-1]["max_speed"])
+spread = profile(f"{f.data}/06-lake-particles-2", "particles", "spread")[0]
+f.add("lake_spread_sd_2", spread["sd"])
+f.add("lake_spread_empty_percent_2", 100 * spread["empty"])
+
+# The dry dam break's front (the stats column front_x: where the depth first exceeds 1e-3) at
+# 0.15 s, and Ritter's by the same measure: the x beyond x0 where his depth falls to 1e-3 (the
+# scene's dam: h0 = 0.1, x0 = 0.5; g from the dump, as 06-profile.py reads it).
+spec = importlib.util.spec_from_file_location("profile", "book/plots/06-profile.py")
+ritter = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(ritter)
+h0, x0, threshold, t, g = 0.1, 0.5, 1e-3, 0.15, 9.81
+xi = 2 * math.sqrt(g * h0) - 2 * math.sqrt(threshold * 9 * g / 4)  # 4/(9g) (c0 - xi/2)^2 = threshold
+assert abs(ritter.ritter(xi, h0, g) - threshold) < 1e-9
+f.add("ritter_front", x0 + xi * t)
+for variant in ("particles", "eulerian"):
+    for size, suffix in (("32", "-32"), ("64", ""), ("128", "-128")):
+        run = f"06-dry-{variant}{suffix}"
+        stats = f.table(f"{f.data}/{run}.csv")
+        f.add(f"front_{variant}_{size}", stats[-1]["front_x"])
+        rows = profile(f"{f.data}/{run}", "height", "ritter", str(h0), str(x0))
+        f.add(f"error_{variant}_{size}", statistics.mean(abs(r["h"] - r["exact"]) for r in rows))
+        f.add(f"gpu_ms_{variant}_{size}", statistics.median(row["gpu_ms"] for row in stats[1:]))
+f.write()
