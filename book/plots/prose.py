@@ -38,6 +38,8 @@ class Figures:
             sys.exit(f"figure {name} given twice")
         if isinstance(value, float) and not math.isfinite(value):
             sys.exit(f"figure {name} is {value}")
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)  # a count reads 1365, not 1.36e+03
         self.rows[name] = value
 
     def write(self):
