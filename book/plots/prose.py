@@ -70,5 +70,11 @@ def at(rows, x_column, x, y):
     sys.exit(f"{x_column} = {x} is outside the rows ({rows[0][x_column]} to {rows[-1][x_column]})")
 
 
+def listed(words):
+    """An English list: "a", "a and b", "a, b and c"."""
+    words = list(words)
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
 def percent(fraction):
     return 100.0 * fraction

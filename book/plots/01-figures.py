@@ -1,0 +1,74 @@
+"""Chapter 01's figures cited in its prose ({fig:01:NAME}): the semi-Lagrangian blur against the
+step (one Zalesak revolution at three CFL numbers, and at twice the resolution), the deformation
+test's L1 error per scheme, the fp16 run's losses, and the benchmark's accuracy and cost per
+scheme (bench/01.csv: fp32, bilinear sampling, 128² and 256²)."""
+from prose import figures, listed, percent
+
+f = figures()
+last = lambda name: f.table(f"{f.data}/{name}.csv")[-1]
+
+# Larger steps blur less; a finer grid only slowly.
+for name, run in (("cfl4", "01-zalesak-cfl4"), ("cfl1", "01-zalesak-fp32"), ("cfl0.5", "01-zalesak-cfl0.5"), ("256", "01-zalesak-256")):
+    row = last(run)
+    f.add(f"zalesak_{name}_steps", row["step"])
+    f.add(f"zalesak_{name}_l1", row["l1_error"])
+
+for scheme in ("semi-lagrangian", "maccormack", "bfecc"):
+    f.add(f"deformation_{scheme}_l1", last(f"01-deformation-{scheme}")["l1_error"])
+    f.add(f"deformation_{scheme}_drift_percent", percent(last(f"01-deformation-{scheme}")["mass_drift"]))
+
+# fp16 against fp32, the same semi-Lagrangian revolution.
+fp32, fp16 = f.table(f"{f.data}/01-zalesak-fp32.csv"), f.table(f"{f.data}/01-zalesak-fp16.csv")
+f.add("fp32_l1", fp32[-1]["l1_error"])
+f.add("fp32_mass_drift_percent", percent(fp32[-1]["mass_drift"]))
+f.add("fp16_l1", fp16[-1]["l1_error"])
+f.add("fp16_mass_lost_percent", percent(-fp16[-1]["mass_drift"]))
+f.add("fp32_peak_end", fp32[-1]["max"])
+f.add("fp16_peak_end", fp16[-1]["max"])
+
+
+# The benchmark: one row per scheme (and limiter) at fp32 with bilinear sampling.
+def row(scheme, size=128, limiter=None, sampling="bilinear", precision="fp32"):
+    limiter = limiter or ("-" if scheme == "semi-lagrangian" else "on")
+    for r in f.table(f"{f.bench}/01.csv"):
+        if (r["scheme"], r["limiter"], r["precision"], r["sampling"], r["size"]) == (scheme, limiter, precision, sampling, size):
+            return r
+    raise SystemExit(f"bench/01.csv has no row {scheme} {limiter} {precision} {sampling} {size}")
+
+
+names = {"semi-lagrangian": "semi-Lagrangian", "maccormack": "MacCormack", "bfecc": "BFECC"}
+base = row("semi-lagrangian")
+for scheme in names:
+    r = row(scheme)
+    key = scheme.replace("-", "_")
+    f.add(f"bench_{key}_l1", r["l1_error"])
+    f.add(f"bench_{key}_area_percent", percent(r["area_ratio"]))
+    f.add(f"bench_{key}_peak_lost_percent", percent(r["peak_lost"]))
+    f.add(f"bench_{key}_ms", r["step_ms"])
+    f.add(f"bench_{key}_ms_256", row(scheme, 256)["step_ms"])
+    f.add(f"bench_{key}_cost", r["step_ms"] / base["step_ms"])
+corrected = [row(s) for s in ("maccormack", "bfecc")] + [row("maccormack", limiter="off")]
+f.add("bench_corrected_cost_least", min(r["step_ms"] for r in corrected) / base["step_ms"])
+f.add("bench_corrected_cost_most", max(r["step_ms"] for r in corrected) / base["step_ms"])
+# The points that no other point beats on both error and time (the Pareto front).
+points = [(names[s] + ("" if lim in ("-", "on") else " unlimited"), row(s, limiter=lim))
+          for s, lim in (("semi-lagrangian", "-"), ("maccormack", "on"), ("maccormack", "off"), ("bfecc", "on"))]
+front = [n for n, r in points if not any(o["l1_error"] <= r["l1_error"] and o["step_ms"] <= r["step_ms"] and o is not r
+                                         for _, o in points)]
+f.add("bench_front", listed(front))
+f.add("bench_front_count", len(front))
+# pass_ms: "velocity 0.0064 + forward 0.37 + ... + compensate 0.075 + advect compensated 0.48"
+passes = {name.strip(): float(ms) for name, ms in (p.rsplit(" ", 1) for p in row("bfecc")["pass_ms"].split(" + "))}
+f.add("bfecc_compensate_share", passes["compensate"] / passes["advect compensated"])
+off = row("maccormack", limiter="off")
+f.add("bench_unlimited_l1", off["l1_error"])
+f.add("bench_unlimited_overshoot_percent", percent(-off["peak_lost"]))
+f.add("bench_limiter_cost", row("maccormack")["step_ms"] / off["step_ms"])
+hardware = row("semi-lagrangian", sampling="hardware")
+f.add("bench_hardware_ms", hardware["step_ms"])
+f.add("bench_hardware_saves_percent", percent(1 - hardware["step_ms"] / base["step_ms"]))
+# Accuracy by scheme or by resolution: MacCormack at 128² against semi-Lagrangian at 256², a
+# revolution's GPU time (its steps times the benchmark's time a step).
+f.add("revolution_maccormack_128_s", row("maccormack")["zalesak_steps"] * row("maccormack")["step_ms"] / 1000)
+f.add("revolution_semi_lagrangian_256_s", last("01-zalesak-256")["step"] * row("semi-lagrangian", 256)["step_ms"] / 1000)
+f.write()
