@@ -1,0 +1,46 @@
+"""Chapter 03's figures cited in its prose ({fig:03:NAME}): the benchmark's solvers against one
+another at 128² in fp32 (step time, divergence, enstrophy kept over the fixed run), and each
+effect's cost and the memory it takes on the smoke scene's grids (bench/03.csv); and what
+vorticity confinement adds to the plume's enstrophy (data/03-plume-vorticity-*.csv)."""
+from prose import figures, percent
+
+f = figures()
+rows = f.table(f"{f.bench}/03.csv")
+
+
+def row(config, size=None, precision="fp32"):
+    for r in rows:
+        if r["config"] == config and (size is None or r["size"] == size) and r["precision"] == precision:
+            return r
+    raise SystemExit(f"bench/03.csv has no row {config} {size} {precision}")
+
+
+one, split = row("one-pass", 128), row("split", 128)
+f.add("one_pass_ms", one["step_ms"])
+f.add("split_ms", split["step_ms"])
+f.add("split_passes", split["passes"])
+f.add("split_draws", split["draws"])
+f.add("jacobi40_ms", row("jacobi-40", 128)["step_ms"])
+f.add("one_pass_divergence", one["divergence_l2"])
+f.add("split_divergence", split["divergence_l2"])
+for n in (10, 40):
+    f.add(f"jacobi{n}_divergence_cut", split["divergence_l2"] / row(f"jacobi-{n}", 128)["divergence_l2"])
+f.add("one_pass_enstrophy_kept", one["enstrophy_retained"])
+f.add("split_enstrophy_kept", split["enstrophy_retained"])
+f.add("fixed_run_time", one["run_time"])
+
+# The effects on the smoke scene's grids (256² velocity, 512² scalars).
+bare = row("bare")
+f.add("bare_ms", bare["step_ms"])
+for effect in ("smoke", "temperature", "buoyancy", "vorticity", "fire"):
+    f.add(f"{effect}_ms", row("+" + effect)["effect_ms"])
+mib = 1024 * 1024
+f.add("scalar_mib", (row("+smoke")["texture_bytes"] - bare["texture_bytes"]) / mib)
+f.add("state_mib_fp32", row("one-pass", 256)["texture_bytes"] / mib)
+f.add("state_mib_fp16", row("one-pass", 256, "fp16")["texture_bytes"] / mib)
+# Vorticity confinement: the plume's enstrophy after 250 steps with it and without.
+with_, without = (f.table(f"{f.data}/03-plume-vorticity-{v}.csv")[-1]["enstrophy"] for v in ("true", "false"))
+f.add("enstrophy_with", with_)
+f.add("enstrophy_without", without)
+f.add("confinement_raises_percent", percent(with_ / without - 1))
+f.write()
