@@ -1,17 +1,12 @@
 // The chapter 00 benchmark runs and writes its CSV with the device named (no timing is judged).
-#include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 
-#include "support/run_command.h"
+#include "support/bench.h"
 
 TEST(Bench00, QuickRunWritesTheTableWithTheRenderer) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench00_hello_grid") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string csv = sf::test::readText(dir + "/00.csv");
-  EXPECT_NE(csv.find("\n# renderer "), std::string::npos) << csv;
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench00_hello_grid", "00.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const std::string& csv = bench.text;
   EXPECT_NE(csv.find("\nsize,precision,diffuse_ms,copy_ms,ratio"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n128,fp16,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n256,fp32,"), std::string::npos) << csv;

@@ -119,36 +119,25 @@ TEST(Cli, ListParamsShowsRangesAndUnits) {
 }
 
 TEST(Cli, UnknownParameterSuggestsTheNearest) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --set difusivity=0.1");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("did you mean 'diffusivity'"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set difusivity=0.1", {"did you mean 'diffusivity'"});
 }
 
 TEST(Cli, OutOfRangeValueSaysTheRange) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --set resolution=5");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("out of range [16, 1024] cells"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set resolution=5", {"out of range [16, 1024] cells"});
 }
 
 TEST(Cli, MalformedSceneGivesFileLineColumn) {
   const fs::path scene = sf::test::scratchFile("bad.toml", "[params]\ndt = 0.01\n[[shape]]\nkind = \"disk\"\nradius = \n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene.string(), {scene.string() + ":5:"});
 }
 
 TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
   const fs::path scene = sf::test::scratchFile("shape.toml", "[[shape]]\nkind = \"triangle\"\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find(scene.string() + ":1:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("\"triangle\""), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene.string(), {scene.string() + ":1:", "\"triangle\""});
 }
 
 TEST(Cli, MissingSceneFileIsNamed) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene /nonexistent/scene.toml");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("/nonexistent/scene.toml"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene /nonexistent/scene.toml", {"/nonexistent/scene.toml"});
 }
 
 TEST(Cli, MissingShaderListsThePathsSearched) {
@@ -170,30 +159,20 @@ TEST(Cli, ShaderCompileErrorPointsIntoTheIncludedFile) {
   const int line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
   text.replace(at, good.size(), "    return u + alpah");
   std::ofstream(stencil) << text;
-  const auto r = runCommand("SF_ROOT=" + root.string() + " " + kProgram + " --headless --steps 1");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find(stencil.string() + ":" + std::to_string(line) + ":"), std::string::npos) << r.output;
+  sf::test::expectRefused("SF_ROOT=" + root.string() + " " + kProgram + " --headless --steps 1", {stencil.string() + ":" + std::to_string(line) + ":"});
 }
 
 TEST(Cli, UnknownFlagIsUsageErrorWithTheNearestFlag) {
-  const auto r = runCommand(kProgram + " --headles");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("--headles: did you mean --headless?"), std::string::npos) << r.output;
-  const auto value = runCommand(kProgram + " --headless --stpes=3");
-  EXPECT_EQ(value.exitCode, 2) << value.output;
-  EXPECT_NE(value.output.find("--stpes=3: did you mean --steps?"), std::string::npos) << value.output;
+  sf::test::expectRefused(kProgram + " --headles", {"--headles: did you mean --headless?"});
+  sf::test::expectRefused(kProgram + " --headless --stpes=3", {"--stpes=3: did you mean --steps?"});
 }
 
 TEST(Cli, UnwritableOutputPlaceIsBadInputFoundBeforeTheRun) {
   const fs::path dir = sf::test::scratchDir();
   // /proc exists and is a folder, but no file can be made in it, not even by root.
-  const auto r = runCommand(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png /proc/x.png");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("--png /proc/x.png: cannot write into the folder /proc"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png /proc/x.png", {"--png /proc/x.png: cannot write into the folder /proc"});
   EXPECT_FALSE(fs::exists(dir / "s.csv")) << "nothing is written when an output cannot be";
-  const auto frames = runCommand(kProgram + " --headless --steps 1 --frames /proc");
-  EXPECT_EQ(frames.exitCode, 2) << frames.output;
-  EXPECT_NE(frames.output.find("--frames /proc: cannot write into"), std::string::npos) << frames.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --frames /proc", {"--frames /proc: cannot write into"});
 }
 
 TEST(Cli, MissingSceneNamesEachPlaceSearchedOnce) {
@@ -210,9 +189,7 @@ TEST(Cli, MissingSceneNamesEachPlaceSearchedOnce) {
   EXPECT_EQ(count(here.output, root), 1u) << here.output;
   // From elsewhere, both.
   const std::string dir = sf::test::scratchDir();
-  const auto there = runCommand("cd " + dir + " && " + kProgram + " --headless --steps 1 --scene no_such_scene.toml");
-  EXPECT_EQ(there.exitCode, 2) << there.output;
-  EXPECT_NE(there.output.find("(looked in " + dir + " and " + root + ")"), std::string::npos) << there.output;
+  sf::test::expectRefused("cd " + dir + " && " + kProgram + " --headless --steps 1 --scene no_such_scene.toml", {"(looked in " + dir + " and " + root + ")"});
 }
 
 TEST(Cli, HeadlessRunWithoutOutputsSaysWhatItCouldWrite) {
@@ -228,9 +205,7 @@ TEST(Cli, HeadlessRunWithoutOutputsSaysWhatItCouldWrite) {
 TEST(Cli, OutputIntoAMissingPlaceFailsWithoutPartialFiles) {
   const fs::path dir = sf::test::scratchDir();
   fs::create_directories(dir / "blocker.png");  // the PNG path is a directory: cannot be written
-  const auto r = runCommand("cd " + dir.string() + " && " + kProgram + " --headless --steps 2 --png blocker.png");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("blocker.png"), std::string::npos) << r.output;
+  sf::test::expectRefused("cd " + dir.string() + " && " + kProgram + " --headless --steps 2 --png blocker.png", {"blocker.png"});
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "blocker.png");
 }
 
@@ -246,10 +221,7 @@ TEST(Cli, UntilRunsToTheStepNearestThatTime) {
 
 TEST(Cli, MisspeltShapeKeyIsReportedNotIgnored) {
   const fs::path scene = sf::test::scratchFile("typo.toml", "[[shape]]\nkind = \"disk\"\nradus = 0.3\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find(scene.string() + ":3:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("did you mean 'radius'"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene.string(), {scene.string() + ":3:", "did you mean 'radius'"});
 }
 
 TEST(Cli, SceneRelativeToTheSourceTreeIsFoundFromAnyFolder) {
@@ -274,12 +246,8 @@ TEST(Cli, DumpReplacesTheFieldsOfAnEarlierDump) {
 TEST(Cli, OutputPlacesThatCannotBeMadeAreBadInputFoundBeforeTheRun) {
   const fs::path dir = sf::test::scratchDir();
   std::ofstream(dir / "afile") << "x";
-  const auto dump = runCommand(kProgram + " --headless --steps 1 --dump " + (dir / "afile").string());
-  EXPECT_EQ(dump.exitCode, 2) << dump.output;
-  EXPECT_NE(dump.output.find("--dump"), std::string::npos) << dump.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --dump " + (dir / "afile").string(), {"--dump"});
   fs::create_directories(dir / "adir");
-  const auto png = runCommand(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png " + (dir / "adir").string());
-  EXPECT_EQ(png.exitCode, 2) << png.output;
-  EXPECT_NE(png.output.find("is a folder"), std::string::npos) << png.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png " + (dir / "adir").string(), {"is a folder"});
   EXPECT_FALSE(fs::exists(dir / "s.csv")) << "nothing is written when an output cannot be";
 }

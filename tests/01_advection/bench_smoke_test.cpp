@@ -4,23 +4,19 @@
 #include <gtest/gtest.h>
 #include <map>
 
-#include "support/csv.h"
-#include "support/run_command.h"
+#include "support/bench.h"
 
 TEST(Bench01, QuickRunOrdersTheSchemesByZalesakError) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench01_advection") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string csv = sf::test::readText(dir + "/01.csv");
-  const sf::test::Csv table = sf::test::parseCsv(csv);
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench01_advection", "01.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& table = bench.csv;
+  const std::string& csv = bench.text;
   const auto scheme = table.text("scheme"), limiter = table.text("limiter"), precision = table.text("precision"),
              sampling = table.text("sampling"), l1Error = table.text("l1_error"), areaRatio = table.text("area_ratio");
   std::map<std::string, std::pair<double, double>> accuracy;  // "scheme/limiter" -> (l1_error, area_ratio)
   for (size_t k = 0; k < scheme.size(); ++k)
     if (precision[k] == "fp32" && sampling[k] == "bilinear" && l1Error[k] != "-")
       accuracy[scheme[k] + "/" + limiter[k]] = {std::stod(l1Error[k]), std::stod(areaRatio[k])};
-  const bool renderer = std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
-  EXPECT_TRUE(renderer) << csv;
   ASSERT_TRUE(accuracy.count("semi-lagrangian/-")) << csv;
   ASSERT_TRUE(accuracy.count("maccormack/on")) << csv;
   ASSERT_TRUE(accuracy.count("bfecc/on")) << csv;

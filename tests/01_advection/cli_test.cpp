@@ -116,12 +116,8 @@ TEST(Cli, TranslationStatsAreTheSceneVelocity) {
 TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {
   const auto ok = runCommand(kProgram + " --headless --steps 2 --set scheme=bfecc --set resolution=32");
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
-  const auto bad = runCommand(kProgram + " --headless --steps 1 --set scheme=upwind");
-  EXPECT_EQ(bad.exitCode, 2) << bad.output;
-  EXPECT_NE(bad.output.find("maccormack"), std::string::npos) << "lists the choices: " << bad.output;
-  const auto range = runCommand(kProgram + " --headless --steps 1 --set cfl=20");
-  EXPECT_EQ(range.exitCode, 2) << range.output;
-  EXPECT_NE(range.output.find("cfl"), std::string::npos) << range.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set scheme=upwind", {"maccormack"});
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set cfl=20", {"cfl"});
 }
 
 TEST(Cli, DescribeListsTheSchemesPassesAndFieldsAndExitsZero) {
@@ -139,10 +135,7 @@ TEST(Cli, DescribeListsTheSchemesPassesAndFieldsAndExitsZero) {
 
 TEST(Cli, UnknownShapeKindIsReportedAtItsLine) {
   const fs::path scene = sf::test::scratchFile("shape.toml", "[params]\nflow = \"rotation\"\n\n[[shape]]\nkind = \"triangle\"\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene.string());
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find(scene.string() + ":5:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("slotted_disk"), std::string::npos) << "names the kinds there are: " << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene.string(), {scene.string() + ":5:", "slotted_disk"});
 }
 
 TEST(Cli, EveryShippedSceneRuns) {
@@ -179,10 +172,7 @@ TEST(Cli, LearnerTreeMissingAnExerciseFileExitsTwoNamingIt) {
   fs::remove(tree / "exercises/01_advection/maccormack.glsl");
   const std::string run = "SF_ROOT='" + tree.string() + "' " + kProgram + " --headless --learner --steps 1";
 
-  const auto r = runCommand(run + " --set scheme=maccormack");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find((tree / "exercises/01_advection/maccormack.glsl").string() + " is missing"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("exercise 01.2"), std::string::npos) << r.output;
+  sf::test::expectRefused(run + " --set scheme=maccormack", {(tree / "exercises/01_advection/maccormack.glsl").string() + " is missing", "exercise 01.2"});
   // Without MacCormack no program includes it: nothing stands in for it, and the run goes on.
   const auto semiLagrangian = runCommand(run);
   EXPECT_EQ(semiLagrangian.exitCode, 0) << semiLagrangian.output;

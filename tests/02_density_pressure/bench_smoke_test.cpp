@@ -8,19 +8,15 @@
 #include <cmath>
 #include <map>
 
-#include "support/csv.h"
-#include "support/run_command.h"
+#include "support/bench.h"
 
 TEST(Bench02, QuickRunOrdersTheProjectionsAndKeepsTheMass) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench02_density_pressure") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string text = sf::test::readText(dir + "/02.csv");
-  const sf::test::Csv csv = sf::test::parseCsv(text);
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench02_density_pressure", "02.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& csv = bench.csv;
+  const std::string& text = bench.text;
   for (const char* column : {"config", "size", "jacobi", "step_ms", "divergence_l2", "mass_drift", "cpu_ms"})
     ASSERT_TRUE(csv.has(column)) << column << " missing:\n" << text;
-  const bool renderer = std::any_of(csv.comments.begin(), csv.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
-  EXPECT_TRUE(renderer) << text;
 
   const auto config = csv.text("config"), size = csv.text("size"), divergence = csv.text("divergence_l2"),
              drift = csv.text("mass_drift"), stepMs = csv.text("step_ms"), cpuMs = csv.text("cpu_ms");

@@ -16,9 +16,7 @@ const std::string kProgram = sf::test::program("ch02_density_pressure");
 
 // Runs the program for one step with `args`, expecting exit 2 and `reason` in what it printed.
 void expectRefused(const std::string& args, const std::string& reason) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --set resolution=16 " + args);
-  EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(reason), std::string::npos) << args << ": the reason is missing from\n" << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set resolution=16 " + args, {reason});
 }
 }  // namespace
 

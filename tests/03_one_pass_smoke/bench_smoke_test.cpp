@@ -9,21 +9,17 @@
 #include <cmath>
 #include <map>
 
-#include "support/csv.h"
-#include "support/run_command.h"
+#include "support/bench.h"
 
 TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench03_one_pass_smoke") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string text = sf::test::readText(dir + "/03.csv");
-  const sf::test::Csv csv = sf::test::parseCsv(text);
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench03_one_pass_smoke", "03.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& csv = bench.csv;
+  const std::string& text = bench.text;
   for (const char* column : {"config", "size", "smoke_size", "precision", "effects", "passes", "draws", "texture_bytes", "step_ms",
                              "step_wall_ms", "steps_per_s", "effect_ms", "run_time", "run_steps", "ke_retained",
                              "enstrophy_retained", "divergence_l2"})
     ASSERT_TRUE(csv.has(column)) << column << " missing:\n" << text;
-  const bool renderer = std::any_of(csv.comments.begin(), csv.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
-  EXPECT_TRUE(renderer) << text;
   for (const char* target : {"one-pass / stencil-5 at 256^2 <= 2", "smoke-scene (256^2 + 512^2 smoke) >= 60 steps/s",
                              "jacobi-40 / one-pass at 256^2 >= 10"})
     EXPECT_NE(text.find(target), std::string::npos) << target << "\n" << text;
@@ -96,7 +92,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   }
   EXPECT_EQ(std::stod(draws[at("bare/256/fp32")]), 1);
 
-  const sf::test::Csv passes = sf::test::readCsv(dir + "/03-passes.csv");
+  const sf::test::Csv passes = sf::test::readCsv(bench.dir + "/03-passes.csv");
   for (const char* column : {"config", "size", "precision", "pass", "pass_ms"}) EXPECT_TRUE(passes.has(column)) << column;
   const auto passNames = passes.text("pass");
   EXPECT_NE(std::find(passNames.begin(), passNames.end(), "one pass"), passNames.end());

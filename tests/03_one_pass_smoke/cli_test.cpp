@@ -19,9 +19,7 @@ const std::string kProgram = sf::test::program("ch03_one_pass_smoke");
 
 // Runs the program for one step with `args` at a small size, expecting exit 2 and `reason`.
 void expectRefused(const std::string& args, const std::string& reason) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --set resolution=16 --set smoke_resolution=16 " + args);
-  EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(reason), std::string::npos) << args << ": the reason is missing from\n" << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --set resolution=16 --set smoke_resolution=16 " + args, {reason});
 }
 }  // namespace
 

@@ -7,20 +7,17 @@
 #include <cmath>
 #include <set>
 
-#include "support/csv.h"
-#include "support/run_command.h"
+#include "support/bench.h"
 
 TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench04_splatting") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string csv = sf::test::readText(dir + "/04.csv");
-  const sf::test::Csv table = sf::test::parseCsv(csv);
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench04_splatting", "04.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& table = bench.csv;
+  const std::string& csv = bench.text;
+  const auto& r = bench.run;
   const auto method = table.text("method"), layout = table.text("layout");
   const auto particles = table.numbers("particles"), radius = table.numbers("radius"), ms = table.numbers("splat_ms");
 
-  const bool renderer = std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
-  EXPECT_TRUE(renderer) << csv;
   // llvmpipe has compute shaders and float atomics: all four methods. A context without them
   // has fewer, and the benchmark says so on its output.
   const std::set<std::string> methods(method.begin(), method.end());

@@ -84,28 +84,19 @@ TEST(Cli, StatsCountParticlesInTheDomainAndTheFullestCell) {
 
 TEST(Cli, ZeroOrNegativeRadiusIsBadInput) {
   for (const char* radius : {"0", "-1", "0.5"}) {
-    const auto r = runCommand(kProgram + " --headless --steps 1 --set radius=" + radius);
-    EXPECT_EQ(r.exitCode, 2) << r.output;
-    EXPECT_NE(r.output.find("radius"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("[1, 6]"), std::string::npos) << "the range is named: " << r.output;
+    sf::test::expectRefused(kProgram + " --headless --steps 1 --set radius=" + radius, {"radius", "[1, 6]"});
   }
 }
 
 TEST(Cli, MoreParticlesThanTheBufferLimitIsBadInput) {
   // A box over the whole domain at 1024^2 and 4 per cell: 4.2 million, twice the limit.
   const std::string scene = sf::test::scratchFile("full.toml", "[[shape]]\nkind = \"box\"\nx = 0.5\ny = 0.5\nwidth = 1\nheight = 1\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene + " --set resolution=1024 --set particles_per_cell=4");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("2097152 particles (the buffer limit)"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene + " --set resolution=1024 --set particles_per_cell=4", {"2097152 particles (the buffer limit)"});
   // (A run within the limit at this size would splat a million particles: seconds, not a test's.)
 }
 
 TEST(Cli, AShapeOutsideTheDomainIsBadInputAtItsLine) {
   const std::string scene = sf::test::scratchFile(
       "outside.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\n\n[[shape]]\nkind = \"box\"\nx = 0.9\ny = 0.5\nwidth = 0.4\nheight = 0.2\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene);
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("outside.toml:7:"), std::string::npos) << "the second [[shape]]'s line: " << r.output;
-  EXPECT_NE(r.output.find("shape 2 reaches outside the domain"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("x from 0.7 to 1.1"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene, {"outside.toml:7:", "shape 2 reaches outside the domain", "x from 0.7 to 1.1"});
 }

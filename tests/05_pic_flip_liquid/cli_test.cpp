@@ -30,29 +30,18 @@ TEST(Cli, AShapeOutsideTheBoxFailsAtItsLine) {
                                                   "# a column reaching past the right wall\n"
                                                   "[params]\nresolution = 32\n\n"
                                                   "[[shape]]\nkind = \"box\"\nx = 0.9\ny = 0.25\nwidth = 0.4\nheight = 0.5\n");
-  const auto r = runCommand(kProgram + " --headless --steps 1 --scene " + scene);
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("outside.toml:5"), std::string::npos) << "file:line of the [[shape]]: " << r.output;
-  EXPECT_NE(r.output.find("outside the domain"), std::string::npos) << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene, {"outside.toml:5", "outside the domain"});  // file:line of the [[shape]]
 }
 
 TEST(Cli, ValuesOutOfRangeAndAZeroStepExitTwo) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 --set resolution=32 --set r=1.5");
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("r = 1.5 is out of range [0, 1]"), std::string::npos) << r.output;
-  const auto radius = runCommand(kProgram + " --headless --steps 1 --set resolution=32 --set radius=0");
-  EXPECT_EQ(radius.exitCode, 2) << radius.output;
-  EXPECT_NE(radius.output.find("radius = 0 is out of range [1, 6]"), std::string::npos) << radius.output;
-  const auto dt = runCommand(kProgram + " --headless --steps 1 --set resolution=32 --set timestep=manual --set dt=0");
-  EXPECT_EQ(dt.exitCode, 2) << dt.output;
-  EXPECT_NE(dt.output.find("a manual time step must be > 0"), std::string::npos) << dt.output;
+  const std::string run = kProgram + " --headless --steps 1 --set resolution=32 ";
+  sf::test::expectRefused(run + "--set r=1.5", {"r = 1.5 is out of range [0, 1]"});
+  sf::test::expectRefused(run + "--set radius=0", {"radius = 0 is out of range [1, 6]"});
+  sf::test::expectRefused(run + "--set timestep=manual --set dt=0", {"a manual time step must be > 0"});
   const std::string emitter = sf::test::scratchFile("emitter.toml",
                                                     "[params]\nresolution = 32\n\n"
                                                     "[[emitter]]\nx = 0.97\ny = 0.5\nradius = 0.05\nrate = 100\n");
-  const auto e = runCommand(kProgram + " --headless --steps 1 --scene " + emitter);
-  EXPECT_EQ(e.exitCode, 2) << e.output;
-  EXPECT_NE(e.output.find("emitter.toml:"), std::string::npos) << e.output;
-  EXPECT_NE(e.output.find("reaches outside the box"), std::string::npos) << e.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + emitter, {"emitter.toml:", "reaches outside the box"});
 }
 
 TEST(Cli, AnEmitterThatFillsTheBufferStopsOnceAndTheRunGoesOn) {

@@ -12,39 +12,20 @@
 #include <map>
 #include <set>
 
-#include "support/csv.h"
-#include "support/run_command.h"
-
-namespace {
-
-bool noted(const sf::test::Csv& table, const std::string& start) {
-  return std::any_of(table.comments.begin(), table.comments.end(), [&](const std::string& c) { return c.rfind("note " + start, 0) == 0; });
-}
-
-}  // namespace
+#include "support/bench.h"
 
 TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench06_shallow_water") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string csv = sf::test::readText(dir + "/06.csv");
-  const sf::test::Csv table = sf::test::parseCsv(csv);
-  const bool renderer = std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; });
-  EXPECT_TRUE(renderer) << csv;
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench06_shallow_water", "06.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& table = bench.csv;
+  const std::string& csv = bench.text;
 
   const auto config = table.text("config"), scene = table.text("scene"), solver = table.text("solver"), method = table.text("method");
   const auto particles = table.numbers("particles"), grid = table.numbers("grid"), radius = table.numbers("radius");
   const auto across = table.numbers("particles_across"), steps = table.numbers("steps");
-  const auto stepMs = table.numbers("step_ms"), wallMs = table.numbers("step_wall_ms"), stepsPerS = table.numbers("steps_per_s");
-  const auto cpuMs = table.numbers("step_cpu_ms");
-  std::map<std::string, size_t> row;  // config -> its row
+  std::map<std::string, size_t> row = sf::test::rowOfEachConfig(bench);
+  sf::test::expectTimedRows(bench);
   for (size_t k = 0; k < config.size(); ++k) {
-    EXPECT_TRUE(row.emplace(config[k], k).second) << "config " << config[k] << " twice\n" << csv;
-    EXPECT_TRUE(std::isfinite(stepMs[k]) && stepMs[k] > 0) << config[k] << ": step_ms " << stepMs[k];
-    EXPECT_TRUE(std::isfinite(wallMs[k]) && wallMs[k] > 0) << config[k] << ": step_wall_ms " << wallMs[k];
-    EXPECT_TRUE(std::isfinite(cpuMs[k]) && cpuMs[k] >= 0) << config[k] << ": step_cpu_ms " << cpuMs[k];
-    // steps_per_s is 1000 / step_wall_ms, each rounded to 6 significant digits in the CSV.
-    EXPECT_NEAR(stepsPerS[k] * wallMs[k], 1000, 0.011) << config[k];
     EXPECT_GE(steps[k], 1) << config[k];
     EXPECT_EQ(solver[k] == "particles", particles[k] > 0) << config[k] << ": particles only in the particles variant";
   }
@@ -61,21 +42,7 @@ TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
   EXPECT_EQ(across[base], 203);
 
   // Every method the context has, one row each; the fastest is waves-41k, the others splat-<method>.
-  std::set<std::string> methods;
-  for (size_t k = 0; k < config.size(); ++k)
-    if (config[k] == "waves-41k" || config[k].rfind("splat-", 0) == 0) {
-      EXPECT_TRUE(methods.insert(method[k]).second) << method[k] << " twice";
-      EXPECT_EQ(particles[k], particles[base]) << config[k];
-      if (config[k] != "waves-41k") {
-        EXPECT_EQ(config[k], "splat-" + method[k]);
-        EXPECT_LE(wallMs[base], wallMs[k]) << "waves-41k is the fastest method's row, not " << config[k];
-      }
-    }
-  EXPECT_TRUE(methods.count("rasterizer-instanced") && methods.count("rasterizer-geometry")) << csv;
-  if (r.output.find("no atomics or gather rows") == std::string::npos) {
-    EXPECT_TRUE(methods.count("atomics-float") || methods.count("atomics-fixed")) << csv;
-    EXPECT_TRUE(methods.count("gather")) << csv;
-  }
+  sf::test::expectOneRowPerSplatMethod(bench, "waves-41k");
 
   // The eulerian variant on the same scene and grid: no particles, no splat method.
   ASSERT_TRUE(row.count("waves-eulerian")) << csv;
@@ -136,13 +103,10 @@ TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
     }
 
   // The notes: the target with its verdict, the split by pass, by method, the variants, each sweep.
-  EXPECT_TRUE(noted(table, "target waves-41k >= 60 steps/s on llvmpipe: ")) << csv;
-  EXPECT_TRUE(r.output.find(" steps/s") != std::string::npos && (r.output.find(", met") != std::string::npos ||
-                                                                  r.output.find(", missed") != std::string::npos))
-      << "the target is printed with its verdict:\n" << r.output;
+  sf::test::expectTargetWithItsVerdict(bench, "target waves-41k >= 60 steps/s on llvmpipe: ");
   for (const std::string start : {"waves-41k by pass (GPU ms): ", "steps/s by splat method: ", "particles against eulerian: ",
                                   "radius ", "particles_across ", "resolution ", "eulerian resolution "})
-    EXPECT_TRUE(noted(table, start)) << start << "\n" << csv;
+    EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
 }
 
 TEST(Bench06, BadFlagIsUsageError) {

@@ -19,9 +19,7 @@ const std::string kProgram = sf::test::program("ch06_shallow_water");
 const std::string kScenes = (sf::sourceRoot() / "chapters/06_shallow_water/scenes").string() + "/";
 
 void expectUsageError(const std::string& args, const std::string& reason) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 " + args);
-  EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(reason), std::string::npos) << "the reason '" << reason << "' in:\n" << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 " + args, {reason});
 }
 }  // namespace
 

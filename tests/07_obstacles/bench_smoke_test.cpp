@@ -14,25 +14,13 @@
 #include <map>
 #include <set>
 
-#include "support/csv.h"
-#include "support/run_command.h"
-
-namespace {
-
-bool noted(const sf::test::Csv& table, const std::string& start) {
-  return std::any_of(table.comments.begin(), table.comments.end(), [&](const std::string& c) { return c.rfind("note " + start, 0) == 0; });
-}
-
-}  // namespace
+#include "support/bench.h"
 
 TEST(Bench07, QuickRunHasEveryKindGradientAndFluid) {
-  const std::string dir = sf::test::scratchDir();
-  const auto r = sf::test::runCommand(sf::test::program("bench07_obstacles") + " --quick --warmup 0 --repeats 1 --out " + dir);
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string csv = sf::test::readText(dir + "/07.csv");
-  const sf::test::Csv table = sf::test::parseCsv(csv);
-  EXPECT_TRUE(std::any_of(table.comments.begin(), table.comments.end(), [](const std::string& c) { return c.rfind("renderer ", 0) == 0; }))
-      << csv;
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench07_obstacles", "07.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const sf::test::Csv& table = bench.csv;
+  const std::string& csv = bench.text;
   for (const std::string c : {"config", "fluid", "kind", "gradient", "moving", "grid", "particles", "steps", "texture_bytes",
                               "obstacle_bytes", "step_ms", "step_wall_ms", "step_cpu_ms", "steps_per_s", "fluid_ms", "mask_distance_ms",
                               "obstacle_field_ms", "obstacle_gradient_ms", "obstacle_boundary_ms", "push_out_ms", "band_cells",
@@ -48,21 +36,15 @@ TEST(Bench07, QuickRunHasEveryKindGradientAndFluid) {
     expected.insert(fluid + "-circle-moving");
   }
   const auto config = table.text("config"), fluid = table.text("fluid"), kind = table.text("kind"), gradient = table.text("gradient");
-  std::map<std::string, size_t> row;
-  for (size_t k = 0; k < config.size(); ++k) EXPECT_TRUE(row.emplace(config[k], k).second) << config[k] << " twice";
+  std::map<std::string, size_t> row = sf::test::rowOfEachConfig(bench);
   EXPECT_EQ(std::set<std::string>(config.begin(), config.end()), expected) << csv;
 
   const auto moving = table.numbers("moving"), grid = table.numbers("grid"), particles = table.numbers("particles");
   const auto steps = table.numbers("steps"), bytes = table.numbers("texture_bytes"), obstacleBytes = table.numbers("obstacle_bytes");
-  const auto stepMs = table.numbers("step_ms"), wallMs = table.numbers("step_wall_ms"), cpuMs = table.numbers("step_cpu_ms");
-  const auto stepsPerS = table.numbers("steps_per_s");
+  sf::test::expectTimedRows(bench);
   for (size_t k = 0; k < config.size(); ++k) {
     EXPECT_EQ(grid[k], 64) << config[k];
     EXPECT_EQ(steps[k], 1) << config[k];
-    EXPECT_TRUE(std::isfinite(stepMs[k]) && stepMs[k] > 0) << config[k] << ": step_ms " << stepMs[k];
-    EXPECT_TRUE(std::isfinite(wallMs[k]) && wallMs[k] > 0) << config[k] << ": step_wall_ms " << wallMs[k];
-    EXPECT_TRUE(std::isfinite(cpuMs[k]) && cpuMs[k] >= 0) << config[k];
-    EXPECT_NEAR(stepsPerS[k] * wallMs[k], 1000, 0.011) << config[k];
     EXPECT_EQ(fluid[k] == "liquid", particles[k] > 0) << config[k] << ": particles only in the liquid";
     EXPECT_EQ(config[k].rfind(fluid[k] + "-" + kind[k], 0), 0u) << config[k] << ": fluid " << fluid[k] << ", kind " << kind[k];
     EXPECT_EQ(gradient[k], config[k].find("-analytic") != std::string::npos ? "analytic" : "fd") << config[k];
@@ -129,7 +111,7 @@ TEST(Bench07, QuickRunHasEveryKindGradientAndFluid) {
   for (const std::string start : {"smoke obstacle passes by kind", "liquid obstacle passes by kind", "smoke normal error in the band",
                                   "liquid normal error in the band", "smoke circle moving against still",
                                   "liquid circle moving against still", "cylinder: not run with --quick"})
-    EXPECT_TRUE(noted(table, start)) << start << "\n" << csv;
+    EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
 }
 
 TEST(Bench07, BadFlagIsUsageError) {

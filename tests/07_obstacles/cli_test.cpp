@@ -26,9 +26,7 @@ std::string smokeWith(const std::string& name, const std::string& obstacle, cons
 }
 
 void expectRefused(const std::string& args, const std::vector<std::string>& reasons) {
-  const auto r = runCommand(kProgram + " --headless --steps 1 " + args);
-  EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
-  for (const std::string& reason : reasons) EXPECT_NE(r.output.find(reason), std::string::npos) << "'" << reason << "' in: " << r.output;
+  sf::test::expectRefused(kProgram + " --headless --steps 1 " + args, reasons);
 }
 
 }  // namespace

@@ -23,6 +23,13 @@ CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+void expectRefused(const std::string& command, const std::vector<std::string>& reasons) {
+  const CommandResult r = runCommand(command);
+  EXPECT_EQ(r.exitCode, 2) << command << "\n" << r.output;
+  for (const std::string& reason : reasons)
+    EXPECT_NE(r.output.find(reason), std::string::npos) << command << ": the reason '" << reason << "' is missing from\n" << r.output;
+}
+
 std::string program(const std::string& name) { return std::string(SF_BIN_DIR) + "/" + name; }
 
 std::string scratchDir() {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sf::test {
 
@@ -13,6 +14,10 @@ struct CommandResult {
 };
 
 CommandResult runCommand(const std::string& command);
+
+// Runs `command` expecting a usage error: exit 2, and every one of `reasons` in what it printed
+// (the test fails naming the command and showing the output otherwise).
+void expectRefused(const std::string& command, const std::vector<std::string>& reasons);
 
 // A program of the build, e.g. program("ch00_hello_grid").
 std::string program(const std::string& name);
