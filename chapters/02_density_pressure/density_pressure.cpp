@@ -379,6 +379,10 @@ sf::cpu::Diagnostics DensityPressure::diagnose() {
              {"density_max", rho.maxCoeff() / rho0},
              {"checkerboard_density", checkerboard(rho)},  // density_pressure::checkerboard() of rho and P
              {"checkerboard_pressure", checkerboard(p)}};
+  const EquationOfState eos = equationOfState();
+  const Compressibility c = compressibility(rho, {vel[0], vel[1]}, rho0, [&](double r) { return soundSpeedAt(eos, r); });
+  d.extra.emplace_back("density_error", c.densityError);  // max |rho/rho0 - 1| over every cell
+  d.extra.emplace_back("mach", c.mach);                   // max |u| / c(rho)
   return d;
 }
 

@@ -26,6 +26,21 @@ double soundSpeedAt(const EquationOfState& eos, double rho) {
   return soundSpeed(eos) * std::pow(std::max(rho, 0.0) / eos.rho0, 0.5 * (eos.gamma - 1));
 }
 
+Compressibility compressibility(const Grid& rho, const Velocity& u, double rho0, const std::function<double(double)>& soundSpeedAt,
+                                const Grid& fluid, bool compressionOnly) {
+  Compressibility c;
+  const double restSound = soundSpeedAt(rho0);
+  for (Eigen::Index j = 0; j < rho.rows(); ++j)
+    for (Eigen::Index i = 0; i < rho.cols(); ++i) {
+      if (fluid.size() && fluid(j, i) == 0) continue;
+      const double r = rho(j, i), deviation = r / rho0 - 1;
+      c.densityError = std::max(c.densityError, compressionOnly ? deviation : std::abs(deviation));
+      const double sound = soundSpeedAt(r) > 0 ? soundSpeedAt(r) : restSound;
+      c.mach = std::max(c.mach, std::hypot(double(u.u(j, i)), double(u.v(j, i))) / sound);
+    }
+  return c;
+}
+
 Velocity advectVelocity(const Velocity& u, float h, VelocityScheme scheme, bool limiter) {
   if (scheme == VelocityScheme::MacCormack)
     return {advection::macCormack(u.u, u, h, limiter), advection::macCormack(u.v, u, h, limiter)};

@@ -18,6 +18,7 @@
 // an exact 0, (rho0/rho0)^gamma - 1 is an exact 0, and the projection of u = 0 is 0.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "advection_cpu.h"  // chapter 01: Grid, Velocity, semiLagrangian, macCormack
@@ -73,6 +74,18 @@ double soundSpeed(const EquationOfState& eos);
 // the gas is squeezed when gamma > 1 (0 below rho0 with the pressure clamp, where P is flat).
 // The acoustic limit takes it at the densest cell.
 double soundSpeedAt(const EquationOfState& eos, double rho);
+
+// What weak compressibility costs, the stats columns density_error and mach (chapters 02, 03, 05
+// and 07): over the cells `fluid` counts (its nonzero cells; every cell when it is empty), the
+// largest |rho/rho0 - 1| — or, with `compressionOnly` (a liquid, whose cells thinner than rho0
+// are its surface, not a rarefaction), the largest rho/rho0 - 1 above 0 — and the largest
+// |u| / c, c = `soundSpeedAt`(rho) at the cell's density, taken at rho0 where it is 0 there (a
+// cell thinner than rho0 under the pressure clamp, where P is flat).
+struct Compressibility {
+  double densityError = 0, mach = 0;
+};
+Compressibility compressibility(const Grid& rho, const Velocity& u, double rho0, const std::function<double(double)>& soundSpeedAt,
+                                const Grid& fluid = {}, bool compressionOnly = false);
 
 // ---- the passes, one function each ---------------------------------------------------------
 

@@ -379,6 +379,11 @@ sf::cpu::Diagnostics OnePassSmoke::diagnose() {
              {"density_min", rho.minCoeff() / rho0},                                // in units of rho0
              {"density_max", rho.maxCoeff() / rho0},
              {"enstrophy", enstrophy(curl(u, float(n_)))}};  // sum 1/2 w^2 dx^2, w the centred curl
+  const density_pressure::EquationOfState eos = equationOfState();
+  const density_pressure::Compressibility gas =
+      density_pressure::compressibility(rho, u, rho0, [&](double r) { return density_pressure::soundSpeedAt(eos, r); });
+  d.extra.emplace_back("density_error", gas.densityError);  // max |rho/rho0 - 1| over every cell
+  d.extra.emplace_back("mach", gas.mach);                   // max |u| / c(rho)
   for (auto& e : effects_) e->diagnose(d);  // then each running effect's columns
   return d;
 }

@@ -542,6 +542,14 @@ sf::cpu::Diagnostics PicFlip::diagnose() {
              {"particle_kinetic_energy", particleKineticEnergy(u, mass())},
              {"potential_energy", potentialEnergy(x, mass(), f.gravity)},
              {"front_x", surgeFront(x, kFrontBand)}};
+  // The liquid is where the splat (with the walls' share, as the pressure sees it) reaches
+  // surface_threshold; only its compression counts, its thin cells being the surface.
+  const Grid seen = g.density + wallDensity();
+  const Grid liquid = (seen >= float(params_.number("surface_threshold"))).cast<float>();
+  const density_pressure::Compressibility w =
+      density_pressure::compressibility(seen, {g.u, g.v}, rho0_, [&](double r) { return soundSpeed(f, r); }, liquid, true);
+  d.extra.emplace_back("density_error", w.densityError);  // max (rho + rho_walls)/rho0 - 1 above 0, over the liquid
+  d.extra.emplace_back("mach", w.mach);                   // max |u| / c(rho) over the liquid
   for (auto& e : effects_) e->diagnose(d);
   return d;
 }

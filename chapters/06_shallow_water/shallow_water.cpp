@@ -629,6 +629,14 @@ sf::cpu::Diagnostics ShallowWater::diagnose() {
              {"potential_energy", potentialEnergy(h, groundGrid_, g, dxf)},
              {"surface_deviation", level_ > 0 ? surfaceDeviation(h, groundGrid_, level_, kWet) : 0.0},
              {"front_x", frontX(h, kWet)}};
+  // The shallow water's Mach number: max |u| / sqrt(g h) over the wet cells, the Froude number
+  // (its waves play the part of sound). It has no density_error: the height is the unknown
+  // itself, nothing is compressed to gain a cheaper step.
+  double froude = 0;
+  for (Eigen::Index j = 0; j < h.rows(); ++j)
+    for (Eigen::Index i = 0; i < h.cols(); ++i)
+      if (h(j, i) > kWet) froude = std::max(froude, std::hypot(double(u.u(j, i)), double(u.v(j, i))) / std::sqrt(double(g) * h(j, i)));
+  d.extra.emplace_back("froude", froude);
   return d;
 }
 

@@ -16,6 +16,7 @@
 #include "app/files.h"
 #include "app/manifest.h"
 #include "app/session.h"
+#include "app/text.h"
 #include "app/window.h"
 #include "gl/gl.h"
 #include "gl/paths.h"
@@ -191,7 +192,11 @@ int runHeadless(Session& session, const Options& o) {
   if (!o.dump.empty()) wrote.push_back((fs::path(o.dump) / "").string());
   std::string list;
   for (const auto& w : wrote) list += (list.empty() ? " wrote " : ", ") + w;
-  std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), list.c_str());
+  // The realtime factor: simulated seconds per wall second of stepping (the stats' last
+  // realtime_factor), what the run would need to be multiplied by to keep up with the clock.
+  const std::string pace = session.steps() ? format(", %.3g simulated s per wall s", session.realtime().overall()) : "";
+  std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), pace.c_str(),
+               list.c_str());
   if (wrote.empty())
     std::fprintf(stderr, "%s: nothing written; ask for --png FILE, --stats FILE, --dump DIR or --frames DIR\n", session.chapter().id.c_str());
   if (blewUp) {

@@ -26,6 +26,7 @@ void Session::rebuild() {
   lastSolverField_ = gl::fieldsMadeSoFar();
   steps_ = 0;
   time_ = 0;
+  realtime_.reset();
   nonFinite_.clear();
   finiteAt_ = 0;
   lookEvery_ = 1;
@@ -41,6 +42,7 @@ void Session::step() {
   ++steps_;
   sim_->passes().collect(false);
   stepSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  realtime_.add(sim_->dt(), stepSeconds_);
 }
 
 bool Session::watch() {
@@ -118,7 +120,7 @@ void Session::writePng(const std::string& path, int scale, const PngOptions& opt
 
 namespace {
 const char* const kColumns[] = {"step", "t", "dt", "mass", "mass_drift", "max_speed", "cfl",
-                                "kinetic_energy", "divergence_l2", "nan_count", "gpu_ms"};
+                                "kinetic_energy", "divergence_l2", "nan_count", "gpu_ms", "realtime_factor"};
 }
 
 std::string Session::statsHeader() {
@@ -141,7 +143,7 @@ std::string Session::statsRow() {
   s.precision(9);
   s << steps_ << "," << time_ << "," << sim_->dt() << "," << d.mass << "," << drift << "," << d.max_speed << ","
     << d.max_speed * sim_->dt() / sim_->dx() << "," << d.kinetic_energy << "," << d.divergence_l2 << ","
-    << d.nan_count << "," << (steps_ ? sim_->passes().totalMs() : 0.0);
+    << d.nan_count << "," << (steps_ ? sim_->passes().totalMs() : 0.0) << "," << realtime_.overall();
   for (const auto& [name, value] : d.extra) s << "," << value;
   s << "\n";
   return s.str();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/picture.h"
+#include "app/realtime.h"
 #include "app/simulation.h"
 
 namespace sf::app {
@@ -33,6 +34,9 @@ class Session {
   void step();  // one step; the pass timings are collected without stalling
   long steps() const { return steps_; }
   double time() const { return time_; }
+  // Simulated seconds per wall second of stepping (the stats' realtime_factor: overall(); the
+  // window's: recent()). Only the steps count, not the pictures or the read-backs between them.
+  const RealtimeMeter& realtime() const { return realtime_; }
 
   // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell; `used`, when
   // given, gets what the picture was coloured by (Simulation::draw).
@@ -83,6 +87,7 @@ class Session {
   long finiteAt_ = 0;       // the last step the watch found finite
   long lookEvery_ = 1;      // steps between the watch's looks
   double stepSeconds_ = 0;  // the wall time of the last step
+  RealtimeMeter realtime_;
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
   std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for --colorbar, made when first needed
 };

@@ -208,6 +208,8 @@ void Window::drawPanel() {
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
+  // Simulated seconds per wall second of stepping over the last second: 1 is real time.
+  if (session_.steps() > 0) ImGui::Text("realtime factor %.3g", session_.realtime().recent());
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) ImGui::TextWrapped("%s", s.c_str());
   if (!session_.nonFinite().empty())

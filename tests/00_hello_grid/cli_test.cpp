@@ -44,7 +44,7 @@ TEST(Cli, HeadlessRunWritesPngStatsAndDumpThatTheCpuTwinReproduces) {
 
   const sf::test::Csv stats = sf::test::readCsv(dir / "stats.csv");
   const std::vector<std::string> contract = {"step", "t", "dt", "mass", "mass_drift", "max_speed", "cfl", "kinetic_energy",
-                                             "divergence_l2", "nan_count", "gpu_ms"};
+                                             "divergence_l2", "nan_count", "gpu_ms", "realtime_factor"};
   ASSERT_GE(stats.columns.size(), contract.size());
   EXPECT_EQ(std::vector<std::string>(stats.columns.begin(), stats.columns.begin() + long(contract.size())), contract)
       << "every chapter's columns first, in the documented order";

@@ -174,7 +174,7 @@ TEST_F(IoContract, StatsColumnsAgreeWithEachOtherAndWithTheKnownField) {
   const auto step = stats.numbers("step"), t = stats.numbers("t"), dt = stats.numbers("dt"), mass = stats.numbers("mass"),
              drift = stats.numbers("mass_drift"), speed = stats.numbers("max_speed"), cfl = stats.numbers("cfl"),
              energy = stats.numbers("kinetic_energy"), divergence = stats.numbers("divergence_l2"),
-             nans = stats.numbers("nan_count"), gpu = stats.numbers("gpu_ms");
+             nans = stats.numbers("nan_count"), gpu = stats.numbers("gpu_ms"), realtime = stats.numbers("realtime_factor");
   ASSERT_EQ(step.size(), size_t(kSteps + 1)) << "the initial state and one row per step";
   EXPECT_EQ(stats.comments.front(), "chapter probe");
   EXPECT_NE(std::find(stats.comments.begin(), stats.comments.end(), "param dt=0.01"), stats.comments.end());
@@ -201,6 +201,10 @@ TEST_F(IoContract, StatsColumnsAgreeWithEachOtherAndWithTheKnownField) {
     EXPECT_EQ(nans[n], 0);
   }
   EXPECT_EQ(gpu[0], 0) << "no passes have run at row 0";
+  // realtime_factor: simulated seconds per wall second of stepping so far: none at row 0, then
+  // positive and finite (how fast the machine is, the test cannot know).
+  EXPECT_EQ(realtime[0], 0) << "no step has run at row 0";
+  for (int n = 1; n <= kSteps; ++n) EXPECT_TRUE(std::isfinite(realtime[n]) && realtime[n] > 0) << "row " << n << ": " << realtime[n];
 }
 
 TEST(IoContractProbe, UnwritablePngIsBadInput) {
