@@ -22,3 +22,39 @@ sf_blowup(ch03_one_pass_beyond_its_limits ch03 stop ch03_one_pass_smoke --set re
 sf_blowup(ch06_eulerian_beyond_the_wave_limit ch06 stop ch06_shallow_water --scene ${scenes}/06_shallow_water/scenes/dam_break_dry.toml --set solver=eulerian --set resolution=64 --set timestep=manual --set dt=0.05 --steps 100)
 # The smoke past the cylinder at a manual dt far beyond the one pass's limits.
 sf_blowup(ch07_smoke_past_cylinder_beyond_its_limits ch07 stop ch07_obstacles --scene ${scenes}/07_obstacles/scenes/smoke_past_cylinder_small.toml --set timestep=manual --set dt=0.5 --steps 150)
+
+# The stability atlas (cases.toml, run by run_case.py): one test per case, labels `stability`
+# and the case's chapter; the list is read from the table when CMake configures (and again
+# whenever the table changes). The wrapper build/bin/stability_atlas runs the table on this
+# build's programs: the book's page reference/stability.md is made from its --csv and --picture.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(atlas ${CMAKE_CURRENT_SOURCE_DIR}/run_case.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases.toml ${atlas})
+execute_process(COMMAND ${Python3_EXECUTABLE} ${atlas} --list OUTPUT_VARIABLE atlas_cases RESULT_VARIABLE atlas_status
+                ERROR_VARIABLE atlas_error)
+if(NOT atlas_status EQUAL 0)
+  message(FATAL_ERROR "tests/stability/cases.toml: ${atlas_error}")
+endif()
+string(REPLACE "\n" ";" atlas_cases "${atlas_cases}")
+foreach(line IN LISTS atlas_cases)
+  if(line STREQUAL "")
+    continue()
+  endif()
+  string(REPLACE " " ";" fields "${line}")
+  list(GET fields 0 id)
+  list(GET fields 1 program)
+  string(SUBSTRING "${id}" 0 4 label)
+  # The program itself is on the command line (not only the folder), so a tool that builds a
+  # test's programs by the names in its command (tools/mutants) builds it.
+  add_test(NAME stability.atlas.${id} COMMAND ${Python3_EXECUTABLE} ${atlas} --program $<TARGET_FILE:${program}> ${id})
+  set_tests_properties(stability.atlas.${id} PROPERTIES LABELS "stability;${label}" TIMEOUT 120)
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stability_atlas
+     "#!/bin/sh\n# The stability atlas on the programs beside this script (tests/stability/run_case.py).\n"
+     "exec '${Python3_EXECUTABLE}' '${atlas}' --bin \"$(dirname \"$0\")\" \"$@\"\n")
+file(COPY ${CMAKE_CURRENT_BINARY_DIR}/stability_atlas DESTINATION ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# A case whose bound is wrong must fail: a copy of the table with one bound made impossible.
+add_test(NAME stability.atlas_a_broken_bound_fails
+  COMMAND bash -c "sed 's/^bounds = { density = \\[0, 0\\] }$/bounds = { density = [1, 1] }/' '${CMAKE_CURRENT_SOURCE_DIR}/cases.toml' > '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' && ! cmp -s '${CMAKE_CURRENT_SOURCE_DIR}/cases.toml' '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' && ! '${Python3_EXECUTABLE}' '${atlas}' --cases '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' --program $<TARGET_FILE:ch00_hello_grid> ch00_empty_scene")
+set_tests_properties(stability.atlas_a_broken_bound_fails PROPERTIES LABELS "stability;ch00" TIMEOUT 60)
