@@ -413,7 +413,7 @@ def main():
         tmp.parent.mkdir(parents=True, exist_ok=True)
         with open(tmp, "w", newline="") as f:
             f.write(f"# {len(results)} cases of tests/stability/cases.toml, {len(results) - len(failed)} within their bounds\n")
-            w = csv.DictWriter(f, fieldnames=fields)
+            w = csv.DictWriter(f, fieldnames=fields, lineterminator="\n")
             w.writeheader()
             for _, _, row in results:
                 w.writerow(row)
@@ -422,7 +422,7 @@ def main():
         if unexpressed:
             other = Path(a.csv).with_name(Path(a.csv).stem + "-not-expressible.csv")
             with open(other, "w", newline="") as f:
-                w = csv.DictWriter(f, fieldnames=["case", "chapters", "why"])
+                w = csv.DictWriter(f, fieldnames=["case", "chapters", "why"], lineterminator="\n")
                 w.writeheader()
                 for u in unexpressed:
                     w.writerow({"case": u["case"], "chapters": u["chapters"], "why": u["why"]})
