@@ -12,7 +12,7 @@ program and held to the bounds the table states for it.
 
 A case runs its program with its scene (a file under chapters/, or `scene_text` written to a
 scratch folder), its `set` values and its steps, with --stats and --dump, and must stay finite at
-every step; then each of its `bounds` is checked against the figure the run reached:
+every step (exit 0, no "went non-finite", a nan_count of 0 in every row); then each of its `bounds` is checked against the figure the run reached:
   max_speed      the largest max|u| of any step
   density        [lo, hi] the range of the chapter's density over the run: density_min and
                  density_max where the stats have them, the field's min and max in chapters 00
@@ -261,6 +261,9 @@ def run_case(case, program, keep_png=None):
             problems.append(f"the run failed (exit {status})" + (f": it went non-finite at step {blown.group(1)}" if blown else ""))
             report.append("\n".join("  | " + line for line in output.strip().splitlines()[-15:]))
         fig = figures_of(case, scratch)
+        nans = [r["nan_count"] for r in fig["rows"] if "nan_count" in r and not (r["nan_count"] == 0)]
+        if nans and not problems:
+            problems.append(f"the stats count non-finite values at {len(nans)} steps (nan_count)")
         if fig["steps"] != case["steps"] and not problems:
             problems.append(f"it ran {fig['steps']} steps, not {case['steps']}")
         broken, lines = check_bounds(case, fig)
