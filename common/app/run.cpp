@@ -162,15 +162,19 @@ int runHeadless(Session& session, const Options& o) {
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
   bool blewUp = false, said = false;  // the run went non-finite (Session::watch): said once; it ends there
+  auto sayBlowUp = [&] {
+    if (said || session.nonFinite().empty()) return;
+    said = true;
+    blewUp = !o.allowNonFinite;
+    std::fprintf(stderr, "%s%s: %s\n", progress ? "\n" : "", session.chapter().id.c_str(), session.nonFinite().c_str());
+  };
   for (long n = 1; more() && !blewUp; ++n) {
     session.step();
-    if (o.stats.empty()) session.watch();
+    // The watch looks every step, or every K-th when a look costs more than a twentieth of a step
+    // (a loaded machine); the last step is always looked at.
+    if (o.stats.empty()) session.watch(!more());
     else stats += session.statsRow();  // the row's read-back watches too
-    if (!said && !session.nonFinite().empty()) {
-      said = true;
-      blewUp = !o.allowNonFinite;
-      std::fprintf(stderr, "%s%s: %s\n", progress ? "\n" : "", session.chapter().id.c_str(), session.nonFinite().c_str());
-    }
+    sayBlowUp();
     if (!o.frames.empty() && n % o.every == 0) frame(n);
     if (progress && (n % 10 == 0 || !more())) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -43,8 +43,8 @@ void Session::step() {
   stepSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool Session::watch() {
-  if (!nonFinite_.empty() || steps_ - finiteAt_ < lookEvery_) return false;
+bool Session::watch(bool now) {
+  if (!nonFinite_.empty() || (!now && steps_ - finiteAt_ < lookEvery_)) return false;
   const auto start = std::chrono::steady_clock::now();
   const cpu::Diagnostics d = sim_->diagnose();
   const double look = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

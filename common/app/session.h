@@ -55,8 +55,9 @@ class Session {
   // how many: nonFinite() is that message from then on ("" while the run is finite). A look
   // costs a read-back, so watch() looks every step while that costs less than a twentieth of a
   // step, and every K-th step otherwise; the message then says the last step found finite.
-  // Returns true at the step it first finds one.
-  bool watch();
+  // watch(true) looks whatever the spacing (a run's last step: it must not end non-finite
+  // unsaid). Returns true at the step it first finds one.
+  bool watch(bool now = false);
   const std::string& nonFinite() const { return nonFinite_; }
 
   // The fields the solver made while it was built and still holds (gl::liveFields() made
