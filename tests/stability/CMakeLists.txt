@@ -13,6 +13,9 @@ function(sf_blowup name label mode program)
 endfunction()
 # alpha = D dt / dx^2 = 1 with the substeps off: the checkerboard grows 7x a step.
 sf_blowup(ch00_unprotected_diffusion ch00 stop ch00_hello_grid --set resolution=32 --set substeps=off --set dt=0.1 --set diffusivity=0.01 --steps 200)
+# The same blow-up on the run's last step (the noise at D dt/dx^2 = 5/2 first goes non-finite at
+# step 31): the watch, which spaces its looks out on a loaded machine, must look at the last one.
+sf_blowup(ch00_nonfinite_on_the_last_step_is_said ch00 stop ch00_hello_grid --scene ${scenes}/00_hello_grid/scenes/noise.toml --set resolution=64 --set substeps=off --set diffusivity=0.01 --set dt=0.06104 --steps 31)
 # The pulse at a manual dt of 3 dx/c: the explicit pressure's sound beyond its limit.
 sf_blowup(ch02_pulse_beyond_the_acoustic_limit ch02 stop ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 60)
 sf_blowup(ch02_allow_nonfinite_runs_on ch02 run-on ch02_density_pressure --scene ${scenes}/02_density_pressure/scenes/pulse.toml --set timestep=manual --set dt=0.0234 --steps 20 --allow-nonfinite)
