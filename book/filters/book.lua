@@ -426,7 +426,17 @@ local function csv_table(block)
     if #missing > 0 then fail("table file '" .. file .. "' has no row for step " .. table.concat(missing, ", ")) end
     rows = kept
   end
-  if #rows == 0 then fail("table file '" .. file .. "' has no rows") end
+  -- where="column=value": only the rows whose `column` holds `value` (the atlas's rows of one chapter).
+  if block.attributes.where then
+    local column, value = block.attributes.where:match("^([^=]+)=(.*)$")
+    if not column or not index[column] then fail("where=\"" .. block.attributes.where .. "\" names no column of '" .. file .. "'") end
+    local kept = {}
+    for _, row in ipairs(rows) do
+      if trim(row[index[column]] or "") == value then kept[#kept + 1] = row end
+    end
+    rows = kept
+  end
+  if #rows == 0 then fail("table file '" .. file .. "' has no rows" .. (block.attributes.where and (" where " .. block.attributes.where) or "")) end
 
   local digits = tonumber(block.attributes.digits or "4")
   local aligns, widths, head, body = {}, {}, {}, {}
