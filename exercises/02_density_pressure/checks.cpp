@@ -103,11 +103,15 @@ std::vector<Mistake> gradientMistakes(const Velocity& u, const Grid& p, const Gr
   auto wide = [=](float next, float, float last) { return (next - last) / dx; };
   auto divided = [](float r) { return r; };
   auto notDivided = [](float) { return 1.0f; };
+  auto byRestDensity = [=](float) { return rho0; };
   return {
       {"the wrong sign: the gas is pushed towards high pressure (the acceleration is -grad(P) / rho)",
        step(mirrored, central, divided, 1.0f)},
       {"not divided by rho: that is grad(P), the force on a unit volume, not the acceleration",
        step(mirrored, central, notDivided, -1.0f)},
+      {"divided by rho0, the rest density: the push is grad(P) / rho with the cell's own density (guarded),\n"
+       "      so that the same pressure difference moves thin gas faster than dense gas",
+       step(mirrored, central, byRestDensity, -1.0f)},
       {"a one-sided difference (P[i+1] - P[i]) / dx: the chapter's differences are central, over 2 dx",
        step(mirrored, oneSided, divided, -1.0f)},
       {"(P[i+1] - P[i-1]) / dx: the two neighbours are 2 dx apart",

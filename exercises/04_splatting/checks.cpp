@@ -50,6 +50,12 @@ std::vector<Mistake> kernelMistakes() {
       {"r and l are exchanged in the exponent: e^(1 - l/r). It is r / l, the distance as a share of the\n"
        "      radius, that runs from 0 at the centre to 1 at the edge.",
        table([](float r, float l) { return r < l && r > 0 ? (std::exp(1.0f - l / r) - 1.0f) / (kE - 1.0f) : 0.0f; })},
+      {"the exponential is not shifted: e^(-r/l) is 1 at the centre but 1/e = 0.37 at r = l, where W must\n"
+       "      reach 0, so the disk ends in a step. Shift it to e^(1 - r/l) - 1 and scale it back to 1 at the centre.",
+       table([](float r, float l) { return r < l ? std::exp(-r / l) : 0.0f; })},
+      {"the exponential is not shifted, and not cut at r = l: e^(-r/l) is 1/e = 0.37 at r = l, where W must\n"
+       "      reach 0, and goes on beyond. Shift it to e^(1 - r/l) - 1, scale it back to 1 at the centre, 0 from r = l.",
+       table([](float r, float l) { return std::exp(-r / l); })},
       {"a straight hat, 1 - r/l: the right ends, but not the paper's curve between them. Use the\n"
        "      exponential of eq. 8.",
        table([](float r, float l) { return r < l ? 1.0f - r / l : 0.0f; })},

@@ -100,6 +100,12 @@ CheckResult checkBoxOn(const gl::Program& pass, const std::string& name, float h
       {"inside, phi measures to the farther face (min(q.x, q.y)): the nearest face is the one q is largest for.",
        as([=](const BoxParts& b, Vec2 q) { return obstacles::Distance{b.outside() ? right(q).phi : std::min(b.qx, b.qy), {0, 0}}; }),
        phiOnly},
+      {"beyond a corner phi is max(q.x, q.y), the distance along one axis only (the Chebyshev distance): there\n"
+       "      the nearest point of the box is the corner, |max(q, 0)| away, farther than either axis says.",
+       as([=](const BoxParts& b, Vec2 q) {
+         return obstacles::Distance{b.outside() ? std::max(b.qx, b.qy) : right(q).phi, {0, 0}};
+       }),
+       phiOnly},
       {"the half sizes are swapped: halfSize.x is the box's half width, along x.",
        as([=](const BoxParts&, Vec2 q) { return obstacles::boxDistance(q, hy, hx); }), {}},
       {"the gradient outside is not normalised: max(q, 0) (with p's signs) points the right way, but it is\n"

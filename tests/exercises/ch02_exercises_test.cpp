@@ -109,6 +109,10 @@ INSTANTIATE_TEST_SUITE_P(
                                                "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
                                                "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
                                                "    return -vec2(pe - pw, pn - ps) / (2.0 * dx);\n"), "not divided by rho"},
+        Wrong{"PushByRestDensity", stateFile(kRightPressure,
+                                             "    float pe = scalarAt(pressure, c + EAST), pw = scalarAt(pressure, c + WEST);\n"
+                                             "    float pn = scalarAt(pressure, c + NORTH), ps = scalarAt(pressure, c + SOUTH);\n"
+                                             "    return -vec2(pe - pw, pn - ps) / (2.0 * dx) / rho0;\n"), "divided by rho0, the rest density"},
         Wrong{"PushOneSided", stateFile(kRightPressure,
                                         "    float p = scalarAt(pressure, c);\n"
                                         "    return -vec2(scalarAt(pressure, c + EAST) - p, scalarAt(pressure, c + NORTH) - p) / dx / max(rho, 1e-6 * rho0);\n"),

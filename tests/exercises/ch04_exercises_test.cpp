@@ -70,6 +70,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Wrong{"NoMinusOne", "    return r < l ? exp(1.0 - r / l) / (e - 1.0) : 0.0;", "'- 1' is missing"},
                       Wrong{"NotNormalised", "    return r < l ? exp(1.0 - r / l) - 1.0 : 0.0;", "division by (e - 1) is missing"},
                       Wrong{"Swapped", "    return r < l && r > 0.0 ? (exp(1.0 - l / r) - 1.0) / (e - 1.0) : 0.0;", "exchanged"},
+                      Wrong{"Unshifted", "    return r < l ? exp(-r / l) : 0.0;", "not shifted"},
+                      Wrong{"UnshiftedUncut", "    return exp(-r / l);", "not shifted, and not cut"},
                       Wrong{"Hat", "    return r < l ? 1.0 - r / l : 0.0;", "straight hat"},
                       Wrong{"CutAtHalf", "    return r < 0.5 * l ? (exp(1.0 - r / l) - 1.0) / (e - 1.0) : 0.0;", nullptr}),
     [](const auto& info) { return std::string(info.param.name); });

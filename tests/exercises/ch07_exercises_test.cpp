@@ -82,6 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
         Wrong{"ClampedPointOnly", boxWith(kRightOutside, "vec3(length(p - clamp(p, -halfSize, halfSize)), face)"), "phi is 0 inside"},
         Wrong{"PositiveInside", boxWith(kRightOutside, "vec3(-inside, face)"), "phi is positive inside"},
         Wrong{"FartherFace", boxWith(kRightOutside, "vec3(min(q.x, q.y), face)"), "farther face"},
+        Wrong{"ChebyshevBeyondCorners", boxWith("vec3(inside, s * beyond / outside)", kRightInside), "Chebyshev"},
         Wrong{"HalfSizesSwapped",
               boxFile("    halfSize = halfSize.yx;\n" + kQ +
                       "    if (q.x > 0.0 || q.y > 0.0) return vec3(outside, s * beyond / outside);\n    return vec3(inside, face);\n"),
