@@ -284,6 +284,39 @@ CheckResult combine(const std::vector<CheckResult>& cases, const std::string& no
   return all;
 }
 
+std::vector<float> evaluateAt(const gl::Program& pass, const std::vector<float>& inputs) {
+  cpu::Grid row(1, Eigen::Index(inputs.size()));
+  for (size_t k = 0; k < inputs.size(); ++k) row(0, Eigen::Index(k)) = inputs[k];
+  const cpu::Grid got = Draw(pass).input("u_inputs", {&row}).read(int(inputs.size()), 1, 1)[0];
+  return std::vector<float>(got.data(), got.data() + got.size());
+}
+
+CheckResult judgeFormula(const std::string& what, const std::vector<float>& inputs, const std::vector<float>& got,
+                         const std::function<double(double)>& right, double relative,
+                         const std::vector<FormulaMistake>& mistakes) {
+  auto near = [relative](double value, double wanted) {
+    return std::isfinite(value) && std::abs(value - wanted) <= relative * std::max(1e-6, std::abs(wanted));
+  };
+  CheckResult all{true, ""};
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    const double wanted = right(inputs[k]);
+    const bool ok = near(got[k], wanted);
+    all.passed = all.passed && ok;
+    if (k > 0) all.report += "\n";
+    all.report += (ok ? "ok    " : "FAIL  ") + what + format("(%g) = %.6g, expected %.6g", inputs[k], got[k], wanted);
+    if (!ok) all.report += format(" (to %.0e of it)", relative);
+  }
+  if (all.passed) return all;
+  for (const FormulaMistake& m : mistakes) {
+    bool same = true;
+    for (size_t k = 0; k < inputs.size() && same; ++k) same = near(got[k], m.gives(inputs[k]));
+    if (same) return {false, all.report + "\n      it looks like " + m.looksLike};
+  }
+  if (std::all_of(got.begin(), got.end(), [&](float g) { return g == got.front(); }))
+    all.report += "\n      your answer is the same whatever the input: the right one changes with it";
+  return all;
+}
+
 gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::string& folder) {
   std::vector<std::filesystem::path> roots{sourceRoot() / "exercises" / folder / "check"};
   roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());

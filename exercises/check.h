@@ -203,6 +203,30 @@ CheckResult judgeComponents(const std::string& what, const std::vector<std::stri
 // report's first line.
 CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note = "");
 
+// ---- Answers that are a derivation's result ----------------------------------------------
+//
+// Some exercises ask for a number the learner derives (the largest stable step, the share that
+// halves a noise), written as a GLSL function of one input so that no single constant passes.
+// A check pass (check/, a fragment an input) writes the function's value at each input; the
+// check compares it with the right formula and names the wrong derivations that give it.
+
+// The pass `pass` run once per input: the inputs uploaded as a row texture `u_inputs`, one
+// input a texel, and the pass's one output channel read back.
+std::vector<float> evaluateAt(const gl::Program& pass, const std::vector<float>& inputs);
+
+// A wrong derivation: the formula it gives, as a function of the input.
+struct FormulaMistake {
+  std::string looksLike;
+  std::function<double(double)> gives;
+};
+
+// One report line per input ("what(input) = yours, expected right"), each within `relative` of
+// the right value; for a failure, the first mistake that gives every answer within the same
+// tolerance, or a note that the answer does not change with the input when it does not.
+CheckResult judgeFormula(const std::string& what, const std::vector<float>& inputs, const std::vector<float>& got,
+                         const std::function<double(double)>& right, double relative,
+                         const std::vector<FormulaMistake>& mistakes);
+
 // A library like `shaders` with the check's own passes (exercises/<folder>/check/, such as
 // "06_shallow_water") in front: passes that run one of the learner's functions at every texel,
 // #including the learner's file through `shaders`.

@@ -4,10 +4,14 @@
 //         equation_of_state.frag (three laws) and pressure_gradient.frag (rough fields, and cells
 //         the gas has left)
 //   02.2  jacobiStep() (jacobi.glsl) through jacobi.frag, a few iterations on two grids
+//   02.3  acousticEdge() (acoustic_edge.glsl) through check/acoustic_edge_check.frag, for 1, 2
+//         and 3 dimensions against 2 / sqrt(dims), and what that edge does to the sound step
+//         measured on small periodic grids
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 #include <tuple>
 
 #include "check.h"
@@ -241,8 +245,79 @@ CheckResult checkJacobi(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered =
-    registerCheck("equation-of-state", checkEquationOfState) && registerCheck("jacobi-iteration", checkJacobi);
+// ---- 02.3: the edge of the sound step ------------------------------------------------------
+
+// The chapter's sound step, linearised about rest, on a periodic grid of `dims` dimensions and
+// `n` cells a side, in units where dx = c = rho0 = 1 and so dt = `courant`: the continuity first,
+// rho -= dt D u, then the push of the new density, u -= dt G rho, D and G central over the two
+// neighbours. How much the largest density disturbance grew in `steps` steps from noise.
+double soundGrowth(int dims, int n, double courant, int steps) {
+  size_t cells = 1;
+  std::vector<size_t> stride;
+  for (int axis = 0; axis < dims; ++axis) stride.push_back(cells), cells *= size_t(n);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
+  std::vector<double> rho(cells);
+  for (double& r : rho) r = noise(rng);
+  std::vector<std::vector<double>> u(size_t(dims), std::vector<double>(cells, 0.0));
+  // The neighbour of cell k one step along `axis` (+1 or -1), the grid wrapped around.
+  auto next = [&](size_t k, int axis, int step) {
+    const size_t s = stride[size_t(axis)], at = (k / s) % size_t(n), to = (at + size_t(n + step)) % size_t(n);
+    return k - at * s + to * s;
+  };
+  auto largest = [&] {
+    double m = 0;
+    for (double r : rho) m = std::max(m, std::abs(r));
+    return m;
+  };
+  const double start = largest();
+  for (int step = 0; step < steps; ++step) {
+    for (size_t k = 0; k < cells; ++k)  // reads u only: in place
+      for (int a = 0; a < dims; ++a) rho[k] -= courant * 0.5 * (u[size_t(a)][next(k, a, 1)] - u[size_t(a)][next(k, a, -1)]);
+    for (int a = 0; a < dims; ++a)  // reads the new rho only: in place
+      for (size_t k = 0; k < cells; ++k) u[size_t(a)][k] -= courant * 0.5 * (rho[next(k, a, 1)] - rho[next(k, a, -1)]);
+  }
+  return largest() / start;
+}
+
+// [listing check-acoustic-edge]
+CheckResult checkAcousticEdge(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "02_density_pressure"), "acoustic_edge_check.frag");
+  const std::vector<float> dims{1, 2, 3};
+  const std::vector<float> got = evaluateAt(pass, dims);
+  const std::vector<FormulaMistake> mistakes = {
+      {"the rule of thumb dt = dx / c: safe, but not the edge. The book's analysis of the step finds more room.",
+       [](double) { return 1.0; }},
+      {"the page's two-dimensional edge for every grid: the worst mode's sigma has a term for every axis.",
+       [](double) { return std::sqrt(2.0); }},
+      {"the one-dimensional edge for every grid: the worst mode's sigma has a term for every axis.",
+       [](double) { return 2.0; }},
+      {"2 / dims: sigma^2 sums a term per axis, so sigma grows as the square root of dims, not as dims.",
+       [](double d) { return 2.0 / d; }},
+      {"4 / dims: that is the edge of (c dt / dx)^2, the square root not taken.", [](double d) { return 4.0 / d; }},
+      {"1 / sqrt(dims): the roots stay on the unit circle while c dt sigma <= 2, not 1.",
+       [](double d) { return 1.0 / std::sqrt(d); }},
+      {"the ratio upside down: the edge falls as the dimensions add up, it does not grow.",
+       [](double d) { return std::sqrt(d) / 2.0; }},
+  };
+  // The answer is one division and a square root: fp32 rounding is 1e-7. Every mistake is off by
+  // 5 % or more for at least one of the three.
+  CheckResult r = judgeFormula("acousticEdge", dims, got, [](double d) { return 2.0 / std::sqrt(d); }, 1e-5, mistakes);
+  // What the learner's edge does: the sound step just below and just above it, from noise.
+  const int sides[] = {64, 32, 16}, steps = 200;
+  for (size_t k = 0; k < dims.size(); ++k) {
+    if (!(got[k] > 0.0f && got[k] < 100.0f)) continue;
+    const int d = int(dims[k]);
+    r.report += format("\n      measured, %dD periodic grid of %d cells a side, %d steps from noise: the sound grew x%.3g at", d,
+                       sides[k], steps, soundGrowth(d, sides[k], 0.98 * got[k], steps)) +
+                format(" 0.98 x your edge and x%.3g at 1.02 x", soundGrowth(d, sides[k], 1.02 * got[k], steps));
+  }
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("equation-of-state", checkEquationOfState) &&
+                        registerCheck("jacobi-iteration", checkJacobi) && registerCheck("acoustic-edge", checkAcousticEdge);
 
 }  // namespace
 }  // namespace sf::exercises
