@@ -6,7 +6,7 @@
 // [listing acoustic-edge]
 // The largest acoustic Courant number c dt / dx at which the chapter's sound step (the
 // continuity, then the push of the new density's pressure, central differences) stays stable on
-// a grid of `dims` dimensions (1, 2 or 3: chapter 08 runs the same step in 3D).
+// a grid of `dims` dimensions (1, 2 or 3: the same step on a line, a plane, a volume).
 //
 // TODO: derive it from the book's analysis of the step. As shipped: the rule of thumb dt = dx / c.
 float acousticEdge(int dims) {

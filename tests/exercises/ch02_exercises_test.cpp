@@ -1,5 +1,5 @@
-// Chapter 02's exercises, 02.1 (the equation of state and its push) and 02.2 (one Jacobi
-// iteration): the reference passes each check, the shipped stub fails it, and so does every
+// Chapter 02's exercises, 02.1 (the equation of state and its push), 02.2 (one Jacobi
+// iteration) and 02.3 (the edge of the sound step): the reference passes each check, the shipped stub fails it, and so does every
 // trivial or nearly-right answer, written into a temporary root that stands in front of shaders/
 // as exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
 #include <gtest/gtest.h>
@@ -18,6 +18,8 @@ const std::string kState = "equation-of-state";
 const std::string kJacobi = "jacobi-iteration";
 const std::string kStateStub = "exercises/02_density_pressure/equation_of_state.glsl";
 const std::string kJacobiStub = "exercises/02_density_pressure/jacobi.glsl";
+const std::string kEdge = "acoustic-edge";
+const std::string kEdgeStub = "exercises/02_density_pressure/acoustic_edge.glsl";
 
 ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("02_density_pressure/" + file, text); }
 
@@ -54,6 +56,9 @@ using Wrong = sf::test::WrongAnswer;
 
 class WrongState : public ::testing::TestWithParam<Wrong> {};
 class WrongJacobi : public ::testing::TestWithParam<Wrong> {};
+class WrongEdge : public ::testing::TestWithParam<Wrong> {};
+
+std::string edgeFile(const std::string& body) { return "float acousticEdge(int dims) {\n    float d = float(dims);\n" + body + "}\n"; }
 
 }  // namespace
 
@@ -167,4 +172,45 @@ INSTANTIATE_TEST_SUITE_P(
         Wrong{"NoDx", jacobiFile(farSum("scalarAt", 2) + "    return 0.25 * far - div;\n"), "dx^2 missing"},
         Wrong{"ClampedWalls", kHelpers + jacobiFile(farSum("clampedAt", 2) + "    return 0.25 * far - dx * dx * div;\n"), "clamped to the edge"},
         Wrong{"ZeroWalls", kHelpers + jacobiFile(farSum("zeroAt", 2) + "    return 0.25 * far - dx * dx * div;\n"), "read as 0"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 02.3 ---------------------------------------------------------------------------------
+
+TEST(Exercise02_3, ReferencePasses) { sf::test::expectReferencePasses(kEdge); }
+
+TEST(Exercise02_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kEdgeStub)) GTEST_SKIP() << kEdgeStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kEdge, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("rule of thumb"), std::string::npos) << r.report;
+}
+
+TEST(Exercise02_3, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kEdge, with("acoustic_edge.glsl", edgeFile("    return sqrt(4.0 / d);\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// The learner's edge is measured: the right one keeps the sound bounded just below it and lets
+// it explode just above it; the rule of thumb is stable on both sides.
+TEST(Exercise02_3, ReportMeasuresTheEdge) {
+  const auto r = runCheck(kEdge, ShaderLibrary::reference());
+  EXPECT_NE(r.report.find("measured, 3D periodic grid"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("e+"), std::string::npos) << "above the edge the sound must explode:\n" << r.report;
+  const auto stub = runCheck(kEdge, with("acoustic_edge.glsl", edgeFile("    return 1.0;\n")));
+  EXPECT_EQ(stub.report.find("e+"), std::string::npos) << "the rule of thumb is stable on both sides:\n" << stub.report;
+}
+
+TEST_P(WrongEdge, IsRejected) { sf::test::expectRejected(GetParam(), kEdge, with("acoustic_edge.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise02_3, WrongEdge,
+    ::testing::Values(Wrong{"RuleOfThumb", edgeFile("    return 1.0;\n"), "rule of thumb"},
+                      Wrong{"PagesValueEverywhere", edgeFile("    return sqrt(2.0);\n"), "two-dimensional edge for every grid"},
+                      Wrong{"OneDimensionalEverywhere", edgeFile("    return 2.0;\n"), "one-dimensional edge for every grid"},
+                      Wrong{"OverDims", edgeFile("    return 2.0 / d;\n"), "2 / dims"},
+                      Wrong{"NoSquareRoot", edgeFile("    return 4.0 / d;\n"), "square root not taken"},
+                      Wrong{"HalfTheEdge", edgeFile("    return 1.0 / sqrt(d);\n"), "not 1"},
+                      Wrong{"UpsideDown", edgeFile("    return sqrt(d) / 2.0;\n"), "upside down"},
+                      Wrong{"NearMiss", edgeFile("    return 1.41 / sqrt(d / 2.0);\n"), nullptr},
+                      Wrong{"Unstable", edgeFile("    return 2.05 / sqrt(d);\n"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
