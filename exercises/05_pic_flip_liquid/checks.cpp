@@ -6,6 +6,9 @@
 //   05.2  moveParticle() and clampToDomain() (move_particle.glsl) through a swirling, spreading
 //         grid velocity, particles everywhere and crowded against the four walls, both
 //         integrators
+//   05.3  picShareForHalfLife() (pic_share.glsl) through check/pic_share_check.frag, for half-lives
+//         of 1 to 200 steps against 1 - 2^(-1/steps), and what the learner's r does to a particle
+//         off the grid's velocity through pic_flip::picFlipBlend, step by step
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
 #include <cmath>
@@ -280,7 +283,62 @@ CheckResult checkMove(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = registerCheck("pic-flip-blend", checkBlend) && registerCheck("rk2-move-clamp", checkMove);
+// ---- 05.3 the PIC share for a half-life ----------------------------------------------------
+
+// A particle 1 m/s off the grid's velocity (both falling: the grid gains g dt every step) through
+// `steps` blends of the chapter's CPU twin with share r: how far off it is at the end.
+float differenceAfter(float r, int steps) {
+  const float gain = -9.81f * 0.01f;  // g dt, the same for the grid and, through FLIP, the particle
+  Vec2 grid{0.3f, -0.2f}, particle{grid.x + 0.6f, grid.y + 0.8f};
+  for (int n = 0; n < steps; ++n) {
+    const Vec2 before = grid;
+    grid.y += gain;
+    particle = pic_flip::picFlipBlend(particle, before, grid, r);
+  }
+  return std::hypot(particle.x - grid.x, particle.y - grid.y);
+}
+
+// [listing check-pic-share]
+CheckResult checkPicShare(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "05_pic_flip_liquid"), "pic_share_check.frag");
+  const std::vector<float> halfLives{1, 2, 5, 14, 40, 200};
+  const std::vector<float> got = evaluateAt(pass, halfLives);
+  const double ln2 = std::log(2.0);
+  const std::vector<FormulaMistake> mistakes = {
+      {"the paper's r = 0.05 whatever the half-life: that share halves the noise in about 13.5 steps only.",
+       [](double) { return 0.05; }},
+      {"ln 2 / steps: the small-r approximation. Each step keeps the share 1 - r of the difference, so\n"
+       "      after n steps (1 - r)^n of it is left: solve (1 - r)^n = 1/2 exactly.",
+       [=](double n) { return ln2 / n; }},
+      {"half the difference shared out evenly over the steps: each step removes a share of what is left,\n"
+       "      not a fixed amount, so the difference falls geometrically: (1 - r)^n = 1/2.",
+       [](double n) { return 0.5 / n; }},
+      {"1 / steps: the whole difference shared out over the steps. Each step keeps 1 - r of what is left.",
+       [](double n) { return 1.0 / n; }},
+      {"that is 1 - r, the FLIP share: the share of the difference each step keeps. r is the rest.",
+       [](double n) { return std::pow(0.5, 1.0 / n); }},
+      {"the exponent upside down: 1 - (1/2)^steps. (1 - r)^steps = 1/2 gives 1 - r = (1/2)^(1/steps).",
+       [](double n) { return 1.0 - std::pow(0.5, n); }},
+      {"the difference falls to 1/e in that many steps, not to 1/2.", [](double n) { return 1.0 - std::exp(-1.0 / n); }},
+  };
+  // pow or exp2 and a subtraction in fp32: for 200 steps r ~ 3e-3 is 1 - 0.9965, which loses
+  // about 5 bits, ~2e-5 relative. 1e-4; the nearest mistake (ln 2 / steps) is 1.7e-3 off at 200.
+  CheckResult r = judgeFormula("picShareForHalfLife", halfLives, got,
+                               [](double n) { return 1.0 - std::pow(0.5, 1.0 / n); }, 1e-4, mistakes);
+  // What the learner's shares do, through the chapter's own blend: 0.5 left each time, if right.
+  std::string left;
+  for (size_t k = 0; k < halfLives.size(); ++k)
+    if (got[k] >= 0.0f && got[k] <= 1.0f) left += format("%s %g steps %.3f", left.empty() ? "" : ",", halfLives[k],
+                                                          differenceAfter(got[k], int(halfLives[k])));
+  if (!left.empty())
+    r.report += "\n      measured through pic_flip::picFlipBlend, a particle 1 m/s off a falling grid's velocity, what is\n"
+                "      left of that 1 m/s after the steps with your r (0.5 asked each time):" + left;
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("pic-flip-blend", checkBlend) && registerCheck("rk2-move-clamp", checkMove) &&
+                        registerCheck("pic-share", checkPicShare);
 
 }  // namespace
 }  // namespace sf::exercises

@@ -1,4 +1,5 @@
-// Chapter 05's exercises, 05.1 (the PIC/FLIP blend) and 05.2 (the RK2 move and its domain clamp):
+// Chapter 05's exercises, 05.1 (the PIC/FLIP blend), 05.2 (the RK2 move and its domain clamp) and
+// 05.3 (the PIC share for a half-life of the noise):
 // the reference passes each check, the shipped stub fails it, and so does every trivial or
 // nearly-right answer, written into a temporary root that stands in front of shaders/ as
 // exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
@@ -17,6 +18,9 @@ const std::string kBlend = "pic-flip-blend";
 const std::string kMove = "rk2-move-clamp";
 const std::string kBlendStub = "exercises/05_pic_flip_liquid/pic_flip_blend.glsl";
 const std::string kMoveStub = "exercises/05_pic_flip_liquid/move_particle.glsl";
+const std::string kShare = "pic-share";
+const std::string kShareStub = "exercises/05_pic_flip_liquid/pic_share.glsl";
+std::string shareFile(const std::string& body) { return "float picShareForHalfLife(float steps) {\n" + body + "}\n"; }
 
 ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("05_pic_flip_liquid/" + file, text); }
 
@@ -149,4 +153,46 @@ INSTANTIATE_TEST_SUITE_P(
                        "    vec2 mid = clampToDomain(x + 0.5 * dt * velocityAtPoint(velocity, x, cells), cells);\n"
                        "    return clampToDomain(mid + 0.5 * dt * velocityAtPoint(velocity, mid, cells), cells);\n"),
               nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 05.3 ---------------------------------------------------------------------------------
+
+namespace {
+class WrongShare : public ::testing::TestWithParam<Wrong> {};
+}  // namespace
+
+TEST(Exercise05_3, ReferencePasses) { sf::test::expectReferencePasses(kShare); }
+
+TEST(Exercise05_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kShareStub)) GTEST_SKIP() << kShareStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kShare, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the paper's r = 0.05 whatever the half-life"), std::string::npos) << r.report;
+}
+
+TEST(Exercise05_3, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kShare, with("pic_share.glsl", shareFile("    return 1.0 - pow(0.5, 1.0 / steps);\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// The report measures the learner's shares through the chapter's blend: half is left each time
+// when they are right.
+TEST(Exercise05_3, ReportMeasuresTheHalfLife) {
+  const auto r = runCheck(kShare, ShaderLibrary::reference());
+  EXPECT_NE(r.report.find("5 steps 0.500, 14 steps 0.500, 40 steps 0.500, 200 steps 0.500"), std::string::npos) << r.report;
+}
+
+TEST_P(WrongShare, IsRejected) { sf::test::expectRejected(GetParam(), kShare, with("pic_share.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise05_3, WrongShare,
+    ::testing::Values(Wrong{"PapersShare", shareFile("    return 0.05;\n"), "whatever the half-life"},
+                      Wrong{"SmallShareApproximation", shareFile("    return log(2.0) / steps;\n"), "small-r approximation"},
+                      Wrong{"StraightLine", shareFile("    return 0.5 / steps;\n"), "geometrically"},
+                      Wrong{"WholeOverSteps", shareFile("    return 1.0 / steps;\n"), "1 / steps"},
+                      Wrong{"FlipShare", shareFile("    return pow(0.5, 1.0 / steps);\n"), "the FLIP share"},
+                      Wrong{"ExponentUpsideDown", shareFile("    return 1.0 - pow(0.5, steps);\n"), "upside down"},
+                      Wrong{"OverE", shareFile("    return 1.0 - exp(-1.0 / steps);\n"), "1/e"},
+                      Wrong{"NearMiss", shareFile("    return 1.0 - pow(0.5, 1.0 / (steps + 0.05));\n"), nullptr},
+                      Wrong{"Zero", shareFile("    return 0.0;\n"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
