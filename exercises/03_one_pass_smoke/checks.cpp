@@ -3,6 +3,9 @@
 // term shows, and closed forms that owe nothing to the chapter's code.
 //   03.1  densityStep() and pressureForce() (one_pass_update.glsl) through one_pass.frag
 //   03.2  confinementForce() (confinement_force.glsl) through confinement.frag
+//   03.3  stepsToDouble() (centred_growth.glsl) through check/centred_growth_check.frag, for
+//         Courant numbers 0.1 to 2 against 2 ln 2 / ln(1 + C^2), and the doubling measured with
+//         the chapter's continuity line (one_pass_smoke::densityStep) on a periodic row of cells
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <algorithm>
 #include <cmath>
@@ -410,8 +413,69 @@ CheckResult checkConfinement(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered =
-    registerCheck("one-pass-update", checkOnePassUpdate) && registerCheck("confinement-force", checkConfinement);
+// ---- 03.3 how fast the centred transport grows ----------------------------------------------
+
+// The wave of period four cells, of small amplitude on rho = 1, carried along a periodic row of
+// cells at Courant number `courant` by the chapter's continuity line as GCE11 writes it (the
+// centred gradient, one forward Euler step; dx = dt = 1, so u = courant): the first step after
+// which its amplitude has doubled (0 when it has not within `most` steps).
+int measuredDoubling(float courant, int most) {
+  const int n = 64;
+  std::vector<float> rho(n), next(n);
+  for (int i = 0; i < n; ++i) rho[size_t(i)] = 1.0f + 1e-3f * std::cos(1.5707963f * float(i));
+  auto amplitude = [&] {  // sqrt(2) x the rms of rho - 1: a single mode's amplitude, whatever its phase
+    double sum = 0;
+    for (float r : rho) sum += double(r - 1.0f) * double(r - 1.0f);
+    return std::sqrt(2.0 * sum / n);
+  };
+  const double start = amplitude();
+  for (int step = 1; step <= most; ++step) {
+    for (int i = 0; i < n; ++i) {
+      const float gradX = (rho[size_t((i + 1) % n)] - rho[size_t((i + n - 1) % n)]) / 2.0f;
+      next[size_t(i)] = one_pass_smoke::densityStep(rho[size_t(i)], courant, 0.0f, gradX, 0.0f, 0.0f, 1.0f);
+    }
+    rho.swap(next);
+    if (amplitude() >= 2.0 * start) return step;
+  }
+  return 0;
+}
+
+// [listing check-centred-growth]
+CheckResult checkCentredGrowth(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "03_one_pass_smoke"), "centred_growth_check.frag");
+  const std::vector<float> courants{0.1f, 0.25f, 0.5f, 1.0f, 2.0f};
+  const std::vector<float> got = evaluateAt(pass, courants);
+  const double ln2 = std::log(2.0);
+  const std::vector<FormulaMistake> mistakes = {
+      {"the wave never doubles: the centred transport stepped by forward Euler is stable. It is not: the\n"
+       "      book's page 03 says it grows at every step; by how much is for you to find.",
+       [](double) { return 1e9; }},
+      {"the doubling of the wave's energy, |G|^2 = 1 + C^2: the amplitude grows by |G| = sqrt(1 + C^2) a step.",
+       [=](double c) { return ln2 / std::log(1 + c * c); }},
+      {"the small-C approximation ln(1 + C^2) ~ C^2: fine for a small C, a good deal off at 1 and 2.",
+       [=](double c) { return 2 * ln2 / (c * c); }},
+      {"the small-C approximation of the energy's doubling, ln 2 / C^2: the amplitude grows by\n"
+       "      sqrt(1 + C^2) a step, and ln(1 + C^2) ~ C^2 only for a small C.",
+       [=](double c) { return ln2 / (c * c); }},
+      {"|G| = 1 + C: the growth is at right angles to the wave, G = 1 - i C sin(k dx), so |G|^2 = 1 + C^2 sin^2.",
+       [=](double c) { return ln2 / std::log(1 + c); }},
+      {"the centred difference taken over dx: its neighbours are 2 dx apart, so the worst wave has G = 1 - i C.",
+       [=](double c) { return 2 * ln2 / std::log(1 + 4 * c * c); }},
+  };
+  // Two logarithms and a division in fp32: ~1e-6 relative. 1e-4; the nearest mistake (the small-C
+  // approximation) is 0.25 % off at C = 0.1.
+  CheckResult r = judgeFormula("stepsToDouble", courants, got, [=](double c) { return 2 * ln2 / std::log(1 + c * c); }, 1e-4,
+                               mistakes);
+  std::string measured;
+  for (float c : courants) measured += format("%s C = %g: %d", measured.empty() ? "" : ",", c, measuredDoubling(c, 5000));
+  r.report += "\n      measured with the chapter's continuity line (centred), the step after which the worst wave had\n"
+              "      doubled (when your answer is right, the first whole step at or past it):" + measured;
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("one-pass-update", checkOnePassUpdate) &&
+                        registerCheck("confinement-force", checkConfinement) && registerCheck("centred-growth", checkCentredGrowth);
 
 }  // namespace
 }  // namespace sf::exercises

@@ -1,5 +1,5 @@
-// Chapter 03's exercises, 03.1 (the continuity and pressure lines of the one pass) and 03.2 (the
-// vorticity confinement force): the reference passes each check, the shipped stub fails it, and
+// Chapter 03's exercises, 03.1 (the continuity and pressure lines of the one pass), 03.2 (the
+// vorticity confinement force) and 03.3 (how fast the centred transport blows up): the reference passes each check, the shipped stub fails it, and
 // so does every trivial or nearly-right answer, written into a temporary root that stands in
 // front of shaders/ as exercises/ does for a learner. Where the check can name the mistake, the
 // test asks that it does.
@@ -139,4 +139,50 @@ INSTANTIATE_TEST_SUITE_P(
         Wrong{"NoDx", forceFile("    vec2 n = gradient / (length(gradient) + 1e-5);\n    return epsilon * curl * vec2(n.y, -n.x);\n"), "dx missing"},
         Wrong{"Unguarded", forceFile("    vec2 n = gradient / length(gradient);\n    return epsilon * dx * curl * vec2(n.y, -n.x);\n"),
               "not a number"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 03.3 ---------------------------------------------------------------------------------
+
+namespace {
+const std::string kGrowth = "centred-growth";
+const std::string kGrowthStub = "exercises/03_one_pass_smoke/centred_growth.glsl";
+std::string growthFile(const std::string& body) {
+  return "float stepsToDouble(float courant) {\n    float c = courant;\n" + body + "}\n";
+}
+class WrongGrowth : public ::testing::TestWithParam<Wrong> {};
+}  // namespace
+
+TEST(Exercise03_3, ReferencePasses) { sf::test::expectReferencePasses(kGrowth); }
+
+TEST(Exercise03_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kGrowthStub)) GTEST_SKIP() << kGrowthStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kGrowth, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the wave never doubles"), std::string::npos) << r.report;
+}
+
+TEST(Exercise03_3, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kGrowth, with("centred_growth.glsl", growthFile("    return log2(4.0) / log2(1.0 + c * c);\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// The report's measurement, made with the chapter's own continuity line, agrees with the answer:
+// the first whole step at or past it.
+TEST(Exercise03_3, ReportMeasuresTheDoubling) {
+  const auto r = runCheck(kGrowth, ShaderLibrary::reference());
+  EXPECT_NE(r.report.find("C = 0.1: 140, C = 0.25: 23, C = 0.5: 7, C = 1: 2, C = 2: 1"), std::string::npos) << r.report;
+}
+
+TEST_P(WrongGrowth, IsRejected) { sf::test::expectRejected(GetParam(), kGrowth, with("centred_growth.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise03_3, WrongGrowth,
+    ::testing::Values(Wrong{"Never", growthFile("    return 1e9;\n"), "never doubles"},
+                      Wrong{"EnergyDoubling", growthFile("    return log(2.0) / log(1.0 + c * c);\n"), "doubling of the wave's energy"},
+                      Wrong{"SmallCourant", growthFile("    return 2.0 * log(2.0) / (c * c);\n"), "small-C approximation ln"},
+                      Wrong{"SmallCourantEnergy", growthFile("    return log(2.0) / (c * c);\n"), "ln 2 / C^2"},
+                      Wrong{"InPhase", growthFile("    return log(2.0) / log(1.0 + c);\n"), "at right angles"},
+                      Wrong{"OverDx", growthFile("    return 2.0 * log(2.0) / log(1.0 + 4.0 * c * c);\n"), "2 dx apart"},
+                      Wrong{"NearMiss", growthFile("    return 2.0 * log(2.0) / log(1.0 + c * c) + 0.01;\n"), nullptr},
+                      Wrong{"Constant", growthFile("    return 2.0;\n"), "same whatever the input"}),
     [](const auto& info) { return std::string(info.param.name); });
