@@ -5,6 +5,8 @@
 //         tilted one, against shallow_water::heightForces
 //   06.2  meshNormal() (mesh_normal.glsl): the unit normal of z = heightScale s on a rough
 //         surface and on steep waves, against shallow_water::meshNormal
+//   06.3  sloshingPeriod() (sloshing_period.glsl) for four depths against 2 L / sqrt(g h), and
+//         the period measured on a linearised basin between two walls
 // Every surface slopes up to the walls, so a stencil that does not mirror there shows, and no
 // grid is square where the axes could hide each other. When a result is wrong, the report also
 // says which common mistake it matches, if any.
@@ -240,7 +242,60 @@ CheckResult checkMeshNormal(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = registerCheck("height-force", checkHeightForce) && registerCheck("mesh-normal", checkMeshNormal);
+// ---- 06.3 the sloshing period ----------------------------------------------------------------
+
+// Still water `depth` deep between two walls a box apart, its surface tilted along its slowest
+// mode, stepped by the linearised shallow-water equations (h_t = -depth u_x, u_t = -g h_x) on a
+// staggered row of cells, the velocity first: the time between the first and the third time the
+// water at the west wall passes its rest height, the period of the sloshing.
+double measuredPeriod(double depth, double gravity, double box) {
+  const int n = 128;
+  const double dx = box / n, dt = 0.1 * dx / std::sqrt(gravity * depth);
+  std::vector<double> h(n), u(n + 1, 0.0);  // u on the faces, 0 at the two walls
+  for (int i = 0; i < n; ++i) h[size_t(i)] = 0.01 * depth * std::cos(3.14159265358979 * (i + 0.5) / n);
+  std::vector<double> crossings;
+  double last = h[0];
+  for (long step = 1; crossings.size() < 3 && step < 200000; ++step) {
+    for (int f = 1; f < n; ++f) u[size_t(f)] -= dt * gravity * (h[size_t(f)] - h[size_t(f - 1)]) / dx;
+    for (int i = 0; i < n; ++i) h[size_t(i)] -= dt * depth * (u[size_t(i + 1)] - u[size_t(i)]) / dx;
+    if ((last > 0) != (h[0] > 0)) crossings.push_back((double(step) - h[0] / (h[0] - last)) * dt);  // between the steps
+    last = h[0];
+  }
+  return crossings.size() == 3 ? crossings[2] - crossings[0] : 0.0;
+}
+
+// [listing check-sloshing-period]
+CheckResult checkSloshingPeriod(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "06_shallow_water"), "sloshing_period_check.frag");
+  const double g = 9.81, box = 1.0;  // the stub's GRAVITY and BOX
+  const std::vector<float> depths{0.01f, 0.05f, 0.1f, 0.4f};
+  const std::vector<float> got = evaluateAt(pass, depths);
+  auto wave = [=](double h) { return std::sqrt(g * h); };
+  const std::vector<FormulaMistake> mistakes = {
+      {"the time a wave takes to cross the box once: the sloshing goes to the far wall and back.",
+       [=](double h) { return box / wave(h); }},
+      {"a quarter wavelength across the box: with a wall at each end the slowest wave has a crest at one\n"
+       "      and a trough at the other, half a wavelength across.",
+       [=](double h) { return 4 * box / wave(h); }},
+      {"2 pi L / c: the period is the wavelength over the speed, and the wavelength is twice the box.",
+       [=](double h) { return 2 * 3.14159265358979 * box / wave(h); }},
+      {"the square root is missing: a long wave runs at c = sqrt(g h).", [=](double h) { return 2 * box / (g * h); }},
+      {"gravity is missing: a long wave runs at c = sqrt(g h), not sqrt(h).", [=](double h) { return 2 * box / std::sqrt(h); }},
+      {"the speed over the length, upside down: the period is the wavelength over the speed.",
+       [=](double h) { return wave(h) / (2 * box); }},
+  };
+  // A division and a square root in fp32: ~1e-7 relative. 1e-5; the mistakes are off by factors.
+  CheckResult r = judgeFormula("sloshingPeriod", depths, got, [=](double h) { return 2 * box / wave(h); }, 1e-5, mistakes);
+  std::string measured;
+  for (float h : depths) measured += format("%s depth %g: %.4g s", measured.empty() ? "" : ",", h, measuredPeriod(h, g, box));
+  r.report += "\n      measured on a basin of 128 cells between two walls, the linearised equations from the slowest\n"
+              "      mode, its period:" + measured;
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("height-force", checkHeightForce) && registerCheck("mesh-normal", checkMeshNormal) &&
+                        registerCheck("sloshing-period", checkSloshingPeriod);
 
 }  // namespace
 }  // namespace sf::exercises

@@ -1,4 +1,5 @@
-// Chapter 06's exercises, 06.1 (the height-gradient force) and 06.2 (the mesh normal): the
+// Chapter 06's exercises, 06.1 (the height-gradient force), 06.2 (the mesh normal) and 06.3 (the
+// period of a lake's sloshing): the
 // reference passes each check, the shipped stub fails it, and so does every trivial or
 // nearly-right answer, written into a temporary root that stands in front of shaders/ as
 // exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
@@ -137,4 +138,51 @@ INSTANTIATE_TEST_SUITE_P(
               normalFile(kUnmirrored +
                          "    return normalize(vec3(-heightScale * (e - w) / (2.0 * dx), -heightScale * (n - s) / (2.0 * dx), 1.0));\n"),
               nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 06.3 ---------------------------------------------------------------------------------
+
+namespace {
+const std::string kPeriod = "sloshing-period";
+const std::string kPeriodStub = "exercises/06_shallow_water/sloshing_period.glsl";
+std::string periodFile(const std::string& body) {
+  return "const float BOX = 1.0;\nconst float GRAVITY = 9.81;\nfloat sloshingPeriod(float depth) {\n"
+         "    float c = sqrt(GRAVITY * depth);\n" + body + "}\n";
+}
+class WrongPeriod : public ::testing::TestWithParam<Wrong> {};
+}  // namespace
+
+TEST(Exercise06_3, ReferencePasses) { sf::test::expectReferencePasses(kPeriod); }
+
+TEST(Exercise06_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kPeriodStub)) GTEST_SKIP() << kPeriodStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kPeriod, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the same whatever the input"), std::string::npos) << r.report;
+}
+
+TEST(Exercise06_3, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kPeriod, with("sloshing_period.glsl", periodFile("    float wavelength = 2.0 * BOX;\n    return wavelength / c;\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// The basin the report measures sloshes with the period the answer gives (to its grid's
+// dispersion and the step's rounding, well inside the last digit printed).
+TEST(Exercise06_3, ReportMeasuresThePeriod) {
+  const auto r = runCheck(kPeriod, ShaderLibrary::reference());
+  EXPECT_NE(r.report.find("depth 0.01: 6.386 s, depth 0.05: 2.856 s, depth 0.1: 2.019 s"), std::string::npos) << r.report;
+}
+
+TEST_P(WrongPeriod, IsRejected) { sf::test::expectRejected(GetParam(), kPeriod, with("sloshing_period.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise06_3, WrongPeriod,
+    ::testing::Values(Wrong{"OneCrossing", periodFile("    return BOX / c;\n"), "cross the box once"},
+                      Wrong{"QuarterWave", periodFile("    return 4.0 * BOX / c;\n"), "quarter wavelength"},
+                      Wrong{"TwoPi", periodFile("    return 6.2831853 * BOX / c;\n"), "2 pi L / c"},
+                      Wrong{"NoSquareRoot", periodFile("    return 2.0 * BOX / (GRAVITY * depth);\n"), "square root is missing"},
+                      Wrong{"NoGravity", periodFile("    return 2.0 * BOX / sqrt(depth);\n"), "gravity is missing"},
+                      Wrong{"UpsideDown", periodFile("    return c / (2.0 * BOX);\n"), "upside down"},
+                      Wrong{"OneSecond", periodFile("    return 1.0;\n"), "the same whatever the input"},
+                      Wrong{"NearMiss", periodFile("    return 2.0 * BOX / sqrt(9.8 * depth);\n"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
