@@ -1,8 +1,8 @@
 // Chapter 06's exercises, 06.1 (the height-gradient force), 06.2 (the mesh normal) and 06.3 (the
-// period of a lake's sloshing): the
-// reference passes each check, the shipped stub fails it, and so does every trivial or
-// nearly-right answer, written into a temporary root that stands in front of shaders/ as
-// exercises/ does for a learner. Where the check can name the mistake, the test asks that it does.
+// period of a lake's sloshing): the reference passes each check, the shipped stub fails it, and
+// so does every trivial or nearly-right answer, written into a temporary root that stands in
+// front of shaders/ as exercises/ does for a learner. Where the check can name the mistake, the
+// test asks that it does.
 #include <gtest/gtest.h>
 
 #include "check.h"
