@@ -6,6 +6,8 @@
 //   07.2  boundaryVelocity() (boundary_velocity.glsl): the fluid's velocity at a wall for random
 //         velocities and normals, beside a moving obstacle and a still one, against
 //         obstacles::boundaryVelocity
+//   07.3  stiffnessToStop() (stopping_stiffness.glsl) for five speeds against (v^2 + 2 g l dx) / rho0,
+//         and how deep a drop goes with the learner's k, measured through obstacles::obstacleDensity
 // No box is square and no point sits on an axis or where two faces are equally near, so that
 // neither the axes nor a tie can hide a mistake. When a result is wrong, the report also says
 // which common mistake it matches, if any.
@@ -238,8 +240,70 @@ CheckResult checkBoundaryVelocity(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered =
-    registerCheck("box-distance", checkBoxDistance) && registerCheck("boundary-velocity", checkBoundaryVelocity);
+// ---- 07.3 the stiffness that stops a drop -----------------------------------------------------
+
+// The stub's constants.
+constexpr double kRadiusCells = 3.0, kCell = 1.0 / 128.0, kRestDensity = 1.0, kGravity = 9.81;
+
+// A lone drop falling at `speed` onto a flat obstacle, from the top of its density ramp: only
+// gravity and -k d(rho_Obstacle)/d(phi) along the normal act, rho_Obstacle the chapter's own
+// (obstacles::obstacleDensity), its slope read on the side the drop falls into (the ramp is
+// linear, and its kink at the top must not halve the first push). The lowest phi it reaches, in
+// cells (0: the surface, < 0: inside), or kThrough when it is still falling kThrough cells deep.
+constexpr double kThrough = -50.0;
+double deepestPhi(double k, double speed) {
+  auto density = [](double phi) { return double(obstacles::obstacleDensity(float(phi), kRestDensity, kRadiusCells, kCell)); };
+  const double step = 0.1 * kCell, dt = 1e-6;
+  double phi = kRadiusCells * kCell, v = -speed, lowest = phi;
+  for (int n = 0; n < 2000000 && v <= 0.0 && lowest > kThrough * kCell; ++n) {
+    const double slope = (density(phi) - density(phi - step)) / step;
+    v += dt * (-k * slope - kGravity);
+    phi += dt * v;
+    lowest = std::min(lowest, phi);
+  }
+  return std::max(lowest / kCell, kThrough);
+}
+
+// [listing check-stopping-stiffness]
+CheckResult checkStoppingStiffness(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "07_obstacles"), "stopping_stiffness_check.frag");
+  const std::vector<float> speeds{0.25f, 0.5f, 1.0f, 2.0f, 4.0f};
+  const std::vector<float> got = evaluateAt(pass, speeds);
+  const double ramp = kRadiusCells * kCell;  // l dx: where the ramp begins, outside the surface
+  const std::vector<FormulaMistake> mistakes = {
+      {"the chapter's default k whatever the speed: a fast drop needs a stiffer push than a slow one.",
+       [](double) { return 0.1; }},
+      {"gravity left out: it pulls the drop on while the push brakes it, all the way down the ramp.",
+       [](double v) { return v * v / kRestDensity; }},
+      {"gravity on the wrong side: it pulls the drop into the obstacle, against the push, not with it.",
+       [=](double v) { return (v * v - 2 * kGravity * ramp) / kRestDensity; }},
+      {"the ramp twice as steep as it is: rho_Obstacle rises by rho0 / 2 from a splat radius outside to the\n"
+       "      surface, a slope of rho0 / (2 l dx).",
+       [=](double v) { return (v * v + 2 * kGravity * ramp) / (2 * kRestDensity); }},
+      {"the drop stopped a splat radius inside, where rho_Obstacle is rho0: the question is the surface.",
+       [=](double v) { return (v * v + 4 * kGravity * ramp) / (2 * kRestDensity); }},
+      {"the kinetic energy without its 1/2: (k rho0 / (2 l dx) - g) l dx = v^2 / 2.",
+       [=](double v) { return (2 * v * v + 2 * kGravity * ramp) / kRestDensity; }},
+  };
+  // A few multiplications in fp32: ~1e-7 relative. 1e-5; the mistakes are off by 5 % or more.
+  CheckResult r = judgeFormula("stiffnessToStop", speeds, got,
+                               [=](double v) { return (v * v + 2 * kGravity * ramp) / kRestDensity; }, 1e-5, mistakes);
+  std::string measured;
+  for (size_t k = 0; k < speeds.size(); ++k)
+    if (got[k] > 0.0f && got[k] < 1e4f)
+      measured += format("%s %g domain/s: ", measured.empty() ? "" : ",", speeds[k]) +
+                  (deepestPhi(got[k], speeds[k]) <= kThrough ? std::string("never stops")
+                                                             : format("%.2f", deepestPhi(got[k], speeds[k])));
+  if (!measured.empty())
+    r.report += "\n      measured, a drop falling through the chapter's rho_Obstacle with your k, the lowest phi it reached\n"
+                "      in cells (0 is the surface, below 0 inside the obstacle):" + measured;
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("box-distance", checkBoxDistance) &&
+                        registerCheck("boundary-velocity", checkBoundaryVelocity) &&
+                        registerCheck("stopping-stiffness", checkStoppingStiffness);
 
 }  // namespace
 }  // namespace sf::exercises

@@ -1,9 +1,11 @@
-// Chapter 07's exercises, 07.1 (the box's signed distance and gradient) and 07.2 (the velocity
-// at a moving wall): the reference passes each check, the shipped stub fails it, and so does
+// Chapter 07's exercises, 07.1 (the box's signed distance and gradient), 07.2 (the velocity at a
+// moving wall) and 07.3 (the stiffness that stops a falling drop): the reference passes each check, the shipped stub fails it, and so does
 // every trivial or nearly-right answer, written into a temporary root that stands in front of
 // shaders/ as exercises/ does for a learner. Where the check can name the mistake, the test asks
 // that it does.
 #include <gtest/gtest.h>
+
+#include <regex>
 
 #include "check.h"
 #include "support.h"
@@ -131,4 +133,65 @@ INSTANTIATE_TEST_SUITE_P(
         Wrong{"AlongTheSurface",
               wallFile("    vec2 t = vec2(-normal.y, normal.x);\n    return u - dot(u - obstacleVelocity, t) * t;\n"), "along the surface"},
         Wrong{"HalfRemoved", wallFile(kApproach + "    return u - 0.5 * approach * normal;\n"), nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 07.3 ---------------------------------------------------------------------------------
+
+namespace {
+const std::string kStiffness = "stopping-stiffness";
+const std::string kStiffnessStub = "exercises/07_obstacles/stopping_stiffness.glsl";
+std::string stiffnessFile(const std::string& body) {
+  return "const float SPLAT_RADIUS = 3.0;\nconst float CELL = 1.0 / 128.0;\nconst float REST_DENSITY = 1.0;\n"
+         "const float GRAVITY = 9.81;\nfloat stiffnessToStop(float speed) {\n    float ramp = SPLAT_RADIUS * CELL;\n" +
+         body + "}\n";
+}
+class WrongStiffness : public ::testing::TestWithParam<Wrong> {};
+}  // namespace
+
+TEST(Exercise07_3, ReferencePasses) { sf::test::expectReferencePasses(kStiffness); }
+
+TEST(Exercise07_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kStiffnessStub)) GTEST_SKIP() << kStiffnessStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kStiffness, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the chapter's default k whatever the speed"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("never stops"), std::string::npos) << "k = 0.1 pushes less than gravity pulls:\n" << r.report;
+}
+
+TEST(Exercise07_3, AnotherCorrectWritingPasses) {
+  // Through the braking acceleration: the push k rho0 / (2 l dx) minus g must stop v over l dx.
+  const auto r = runCheck(kStiffness, with("stopping_stiffness.glsl",
+                                           stiffnessFile("    float braking = speed * speed / (2.0 * ramp) + GRAVITY;\n"
+                                                         "    return braking * 2.0 * ramp / REST_DENSITY;\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// The drop the report measures stops on the surface with the right k, and inside the obstacle
+// with a softer one.
+TEST(Exercise07_3, ReportMeasuresTheDepth) {
+  const auto right = runCheck(kStiffness, ShaderLibrary::reference());
+  EXPECT_EQ(right.report.find("never stops"), std::string::npos) << right.report;
+  EXPECT_FALSE(std::regex_search(right.report, std::regex(": -(0\\.0[1-9]|0\\.[1-9]|[1-9])")))
+      << "a drop went a hundredth of a cell or more inside with the right k:\n" << right.report;
+  const auto soft = runCheck(kStiffness, with("stopping_stiffness.glsl", stiffnessFile("    return speed * speed / REST_DENSITY;\n")));
+  EXPECT_NE(soft.report.find("1 domain/s: -"), std::string::npos) << "without gravity the drop goes in:\n" << soft.report;
+}
+
+TEST_P(WrongStiffness, IsRejected) {
+  sf::test::expectRejected(GetParam(), kStiffness, with("stopping_stiffness.glsl", GetParam().file));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise07_3, WrongStiffness,
+    ::testing::Values(Wrong{"DefaultK", stiffnessFile("    return 0.1;\n"), "default k whatever the speed"},
+                      Wrong{"NoGravity", stiffnessFile("    return speed * speed / REST_DENSITY;\n"), "gravity left out"},
+                      Wrong{"GravityHelps", stiffnessFile("    return (speed * speed - 2.0 * GRAVITY * ramp) / REST_DENSITY;\n"),
+                            "wrong side"},
+                      Wrong{"SteepRamp", stiffnessFile("    return (speed * speed + 2.0 * GRAVITY * ramp) / (2.0 * REST_DENSITY);\n"),
+                            "twice as steep"},
+                      Wrong{"StoppedTooDeep", stiffnessFile("    return (speed * speed + 4.0 * GRAVITY * ramp) / (2.0 * REST_DENSITY);\n"),
+                            "a splat radius inside"},
+                      Wrong{"NoHalf", stiffnessFile("    return (2.0 * speed * speed + 2.0 * GRAVITY * ramp) / REST_DENSITY;\n"),
+                            "without its 1/2"},
+                      Wrong{"NearMiss", stiffnessFile("    return (speed * speed + 2.0 * 9.8 * ramp) / REST_DENSITY;\n"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
