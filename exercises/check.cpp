@@ -317,6 +317,15 @@ CheckResult judgeFormula(const std::string& what, const std::vector<float>& inpu
   return all;
 }
 
+std::string measuredItems(const std::string& intro, const std::vector<float>& inputs, const std::vector<float>& got,
+                          const std::function<bool(float answer)>& applies,
+                          const std::function<std::string(float input, float answer)>& measure) {
+  std::string items;
+  for (size_t k = 0; k < inputs.size(); ++k)
+    if (applies(got[k])) items += (items.empty() ? " " : ", ") + measure(inputs[k], got[k]);
+  return items.empty() ? "" : "\n      " + intro + items;
+}
+
 gl::ShaderLibrary withCheckPasses(const gl::ShaderLibrary& shaders, const std::string& folder) {
   std::vector<std::filesystem::path> roots{sourceRoot() / "exercises" / folder / "check"};
   roots.insert(roots.end(), shaders.roots().begin(), shaders.roots().end());

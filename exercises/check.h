@@ -227,6 +227,13 @@ CheckResult judgeFormula(const std::string& what, const std::vector<float>& inpu
                          const std::function<double(double)>& right, double relative,
                          const std::vector<FormulaMistake>& mistakes);
 
+// What the learner's answers do, measured: for each input whose answer `applies` to it, the item
+// `measure(input, answer)`, all of them after `intro` (which may hold "\n      " to wrap) as
+// report lines to add under the answers; "" when none applies.
+std::string measuredItems(const std::string& intro, const std::vector<float>& inputs, const std::vector<float>& got,
+                          const std::function<bool(float answer)>& applies,
+                          const std::function<std::string(float input, float answer)>& measure);
+
 // A library like `shaders` with the check's own passes (exercises/<folder>/check/, such as
 // "06_shallow_water") in front: passes that run one of the learner's functions at every texel,
 // #including the learner's file through `shaders`.

@@ -4,6 +4,9 @@
 //         then through the rasterizer splat (splat.vert, splat.geom, splat.frag) of 60 particles
 //   04.2  normalisedVelocity() (normalise.glsl) through the normalise pass (normalise.frag), on
 //         splat sums from empty cells through the weight guard to heavy ones
+//   04.3  guardReach() (guard_reach.glsl) through check/guard_reach_check.frag, for guards from the
+//         chapter's 1e-3 to 0.9 against 1 - ln(1 + guard (e - 1)), and the chapter's kernel
+//         (splatting::exponentialW) at the learner's reach
 // When a result is wrong, the report also says which common mistake it matches, if any.
 #include <cmath>
 #include <random>
@@ -180,8 +183,43 @@ CheckResult checkNormalise(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered =
-    registerCheck("splat-kernel", checkKernel) && registerCheck("velocity-normalisation", checkNormalise);
+// ---- 04.3 the guard's reach -----------------------------------------------------------------
+
+// [listing check-guard-reach]
+CheckResult checkGuardReach(const gl::ShaderLibrary& shaders) {
+  const gl::Program pass = gl::Program::fullscreen(withCheckPasses(shaders, "04_splatting"), "guard_reach_check.frag");
+  const std::vector<float> guards{1e-3f, 0.01f, 0.1f, 0.5f, 0.9f};
+  const std::vector<float> got = evaluateAt(pass, guards);
+  const double e = std::exp(1.0);
+  const std::vector<FormulaMistake> mistakes = {
+      {"the whole radius whatever the guard: W reaches 0 at r = l, so it falls below any guard a little before.",
+       [](double) { return 1.0; }},
+      {"the straight hat's reach, 1 - guard: the paper's kernel is the shifted exponential of 04.1.",
+       [](double g) { return 1.0 - g; }},
+      {"the first-order approximation ln(1 + x) ~ x: close for the chapter's tiny guard, off for larger ones.",
+       [=](double g) { return 1.0 - g * (e - 1.0); }},
+      {"the kernel's '- 1' lost: W = guard means e^(1 - r/l) - 1 = guard (e - 1), then solve for r / l.",
+       [=](double g) { return 1.0 - std::log(g * (e - 1.0)); }},
+      {"the unshifted kernel e^(-r/l): the paper's is shifted and scaled to reach 0 at r = l.",
+       [](double g) { return -std::log(g); }},
+      {"how far inside the edge the guard is passed, ln(1 + guard (e - 1)): the reach is 1 minus that.",
+       [=](double g) { return std::log(1.0 + g * (e - 1.0)); }},
+  };
+  // A logarithm and a subtraction in fp32: ~1e-7 of values near 1, ~1e-6 relative at guard 0.9
+  // (reach 0.06). 1e-4; the nearest mistake (first order) is 1.5e-6 off at the chapter's guard but
+  // 4e-3 at 0.1.
+  CheckResult r = judgeFormula("guardReach", guards, got, [=](double g) { return 1.0 - std::log(1.0 + g * (e - 1.0)); }, 1e-4,
+                               mistakes);
+  r.report += measuredItems(
+      "measured, the chapter's kernel (splatting::exponentialW, l = 3 cells) at your reach, against each\n      guard:",
+      guards, got, [](float reach) { return reach >= 0.0f && reach <= 1.0f; },
+      [](float guard, float reach) { return format("guard %g: W = %.4g", guard, splatting::exponentialW(3.0f * reach, 3.0f)); });
+  return r;
+}
+// [/listing]
+
+const bool registered = registerCheck("splat-kernel", checkKernel) && registerCheck("velocity-normalisation", checkNormalise) &&
+                        registerCheck("guard-reach", checkGuardReach);
 
 }  // namespace
 }  // namespace sf::exercises

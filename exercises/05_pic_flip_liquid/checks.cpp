@@ -326,13 +326,11 @@ CheckResult checkPicShare(const gl::ShaderLibrary& shaders) {
   CheckResult r = judgeFormula("picShareForHalfLife", halfLives, got,
                                [](double n) { return 1.0 - std::pow(0.5, 1.0 / n); }, 1e-4, mistakes);
   // What the learner's shares do, through the chapter's own blend: 0.5 left each time, if right.
-  std::string left;
-  for (size_t k = 0; k < halfLives.size(); ++k)
-    if (got[k] >= 0.0f && got[k] <= 1.0f) left += format("%s %g steps %.3f", left.empty() ? "" : ",", halfLives[k],
-                                                          differenceAfter(got[k], int(halfLives[k])));
-  if (!left.empty())
-    r.report += "\n      measured through pic_flip::picFlipBlend, a particle 1 m/s off a falling grid's velocity, what is\n"
-                "      left of that 1 m/s after the steps with your r (0.5 asked each time):" + left;
+  r.report += measuredItems(
+      "measured through pic_flip::picFlipBlend, a particle 1 m/s off a falling grid's velocity, what is\n"
+      "      left of that 1 m/s after the steps with your r (0.5 asked each time):",
+      halfLives, got, [](float share) { return share >= 0.0f && share <= 1.0f; },
+      [](float steps, float share) { return format("%g steps %.3f", steps, differenceAfter(share, int(steps))); });
   return r;
 }
 // [/listing]

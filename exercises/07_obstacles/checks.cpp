@@ -288,15 +288,14 @@ CheckResult checkStoppingStiffness(const gl::ShaderLibrary& shaders) {
   // A few multiplications in fp32: ~1e-7 relative. 1e-5; the mistakes are off by 5 % or more.
   CheckResult r = judgeFormula("stiffnessToStop", speeds, got,
                                [=](double v) { return (v * v + 2 * kGravity * ramp) / kRestDensity; }, 1e-5, mistakes);
-  std::string measured;
-  for (size_t k = 0; k < speeds.size(); ++k)
-    if (got[k] > 0.0f && got[k] < 1e4f)
-      measured += format("%s %g domain/s: ", measured.empty() ? "" : ",", speeds[k]) +
-                  (deepestPhi(got[k], speeds[k]) <= kThrough ? std::string("never stops")
-                                                             : format("%.2f", deepestPhi(got[k], speeds[k])));
-  if (!measured.empty())
-    r.report += "\n      measured, a drop falling through the chapter's rho_Obstacle with your k, the lowest phi it reached\n"
-                "      in cells (0 is the surface, below 0 inside the obstacle):" + measured;
+  r.report += measuredItems(
+      "measured, a drop falling through the chapter's rho_Obstacle with your k, the lowest phi it reached\n"
+      "      in cells (0 is the surface, below 0 inside the obstacle):",
+      speeds, got, [](float k) { return k > 0.0f && k < 1e4f; },
+      [](float speed, float k) {
+        const double lowest = deepestPhi(k, speed);
+        return format("%g domain/s: ", speed) + (lowest <= kThrough ? std::string("never stops") : format("%.2f", lowest));
+      });
   return r;
 }
 // [/listing]

@@ -1,6 +1,7 @@
-// Chapter 04's exercises (04.1 the kernel, 04.2 the velocity normalisation): the references pass
-// their checks, the shipped stubs fail them, and so does every trivial or nearly-right answer,
-// each written into a temporary root in front of shaders/ as exercises/ stands for a learner.
+// Chapter 04's exercises (04.1 the kernel, 04.2 the velocity normalisation, 04.3 the guard's
+// reach): the references pass their checks, the shipped stubs fail them, and so does every
+// trivial or nearly-right answer, each written into a temporary root in front of shaders/ as
+// exercises/ stands for a learner.
 #include <gtest/gtest.h>
 
 #include "check.h"
@@ -116,4 +117,50 @@ INSTANTIATE_TEST_SUITE_P(
                       Wrong{"ByDensity", "    return sums.x >= WEIGHT_GUARD ? sums.yz / sums.w : vec2(0.0);", "divided by the density"},
                       Wrong{"Padded", "    return sums.yz / (sums.x + WEIGHT_GUARD);", "padded"},
                       Wrong{"SwappedComponents", "    return sums.x >= WEIGHT_GUARD ? sums.zy / sums.x : vec2(0.0);", nullptr}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---- 04.3 ---------------------------------------------------------------------------------
+
+namespace {
+const std::string kReach = "guard-reach";
+const std::string kReachStub = "exercises/04_splatting/guard_reach.glsl";
+std::string reachFile(const std::string& body) {
+  return "float guardReach(float guard) {\n    const float e = 2.718281828459045;\n" + body + "}\n";
+}
+using Answer = sf::test::WrongAnswer;  // the whole file, as support.h's expectRejected takes it
+class WrongReach : public ::testing::TestWithParam<Answer> {};
+}  // namespace
+
+TEST(Exercise04_3, ReferencePasses) { sf::test::expectReferencePasses(kReach); }
+
+TEST(Exercise04_3, ShippedStubFails) {
+  if (sf::test::editedSinceCommit(kReachStub)) GTEST_SKIP() << kReachStub << " differs from the committed stub (your solution)";
+  const auto r = runCheck(kReach, ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  EXPECT_NE(r.report.find("the whole radius whatever the guard"), std::string::npos) << r.report;
+}
+
+TEST(Exercise04_3, AnotherCorrectWritingPasses) {
+  const auto r = runCheck(kReach, with("04_splatting/guard_reach.glsl", reachFile("    return log(e / (1.0 + guard * (e - 1.0)));\n")));
+  EXPECT_TRUE(r.passed) << r.report;
+}
+
+// At the right reach the chapter's own kernel gives back each guard.
+TEST(Exercise04_3, ReportMeasuresTheKernel) {
+  const auto r = runCheck(kReach, ShaderLibrary::reference());
+  EXPECT_NE(r.report.find("guard 0.001: W = 0.001, guard 0.01: W = 0.01, guard 0.1: W = 0.1, guard 0.5: W = 0.5, guard 0.9: W = 0.9"),
+            std::string::npos) << r.report;
+}
+
+TEST_P(WrongReach, IsRejected) { sf::test::expectRejected(GetParam(), kReach, with("04_splatting/guard_reach.glsl", GetParam().file)); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Exercise04_3, WrongReach,
+    ::testing::Values(Answer{"WholeRadius", reachFile("    return 1.0;\n"), "the whole radius"},
+                      Answer{"Hat", reachFile("    return 1.0 - guard;\n"), "straight hat"},
+                      Answer{"FirstOrder", reachFile("    return 1.0 - guard * (e - 1.0);\n"), "first-order"},
+                      Answer{"MinusOneLost", reachFile("    return 1.0 - log(guard * (e - 1.0));\n"), "'- 1' lost"},
+                      Answer{"Unshifted", reachFile("    return -log(guard);\n"), "unshifted kernel"},
+                      Answer{"InsideTheEdge", reachFile("    return log(1.0 + guard * (e - 1.0));\n"), "1 minus that"},
+                      Answer{"NearMiss", reachFile("    return 1.0 - log(1.0 + guard * 1.7);\n"), nullptr}),
     [](const auto& info) { return std::string(info.param.name); });
