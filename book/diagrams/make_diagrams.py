@@ -625,7 +625,7 @@ def pic_flip_transfer():
             u, v = after(i, j)
             arrow(d, x0 + i + 0.5, j + 0.5, 0.5 * u, 0.5 * v, RED, width=1.6)
     d.text(x0 + n / 2, -0.45, "dashed uⁿ, solid uⁿ⁺¹: gravity, pressure", size=12)
-    # 3: at the particle: its own velocity, u^{n+1}(x_p) (PIC), u_p - du (FLIP) and the blend
+    # 3: at the particle: its own velocity, u^{n+1}(x_p) (PIC), u_p plus the grid's gain (FLIP), the blend
     x0 = 2 * (n + gap)
     cx, cy = x0 + 0.5, 1.9
     upp = (0.3, 0.9)         # drawn steeper than panel 1's, so that the arrows stand apart
@@ -639,13 +639,13 @@ def pic_flip_transfer():
     arrow(d, cx, cy, 2 * upp[0], 2 * upp[1], INK, width=1.4, dash="4 3")
     d.text(cx + 2 * upp[0] + 0.1, cy + 2 * upp[1], "uₚ (carried)", size=11, anchor="start")
     d.line(cx + 2 * upp[0], cy + 2 * upp[1], cx + s * flip[0], cy + s * flip[1], stroke=AMBER, width=1.2, dash="2 2")
-    d.text(cx + 0.5 * (2 * upp[0] + s * flip[0]) + 0.12, cy + 0.5 * (2 * upp[1] + s * flip[1]), "− Δu", size=11, anchor="start", fill="#8a6a1c")
-    for vec, colour, label, fill in ((new, RED, "PIC: uⁿ⁺¹(xₚ)", RED), (flip, AMBER, "FLIP: uₚ − Δu", "#8a6a1c"),
+    d.text(cx + 0.5 * (2 * upp[0] + s * flip[0]) + 0.12, cy + 0.5 * (2 * upp[1] + s * flip[1]), "+ gain", size=11, anchor="start", fill="#8a6a1c")
+    for vec, colour, label, fill in ((new, RED, "PIC: uⁿ⁺¹(xₚ)", RED), (flip, AMBER, "FLIP: uₚ + gain", "#8a6a1c"),
                                       (blend, BLUE, "the blend", BLUE)):
         arrow(d, cx, cy, s * vec[0], s * vec[1], colour, width=2.4 if colour == BLUE else 2.0)
         d.text(cx + s * vec[0] + 0.12, cy + s * vec[1] - 0.12, label, size=11, anchor="start", fill=fill)
-    d.text(x0 + n / 2, -0.45, "Δu = uⁿ(xₚ) − uⁿ⁺¹(xₚ), sampled at xₚ", size=12)
-    d.text((3 * n + 2 * gap) / 2, -1.2, "uₚ ← r · uⁿ⁺¹(xₚ) + (1 − r) · (uₚ − Δu)     (r drawn as 0.4; the liquid's is 0.05)", size=13)
+    d.text(x0 + n / 2, -0.45, "the grid's gain uⁿ⁺¹(xₚ) − uⁿ(xₚ), sampled at xₚ", size=12)
+    d.text((3 * n + 2 * gap) / 2, -1.2, "the blend: a share r of PIC, 1 − r of FLIP     (r drawn as 0.4; the liquid's is 0.05)", size=13)
     d.text((3 * n + 2 * gap) / 2, -1.8, "PIC forgets uₚ and keeps only the grid's smoothed velocity; FLIP keeps uₚ and adds what the forces did", size=12)
     return d
 
