@@ -12,7 +12,10 @@
 // reference behind a solution (book/filters/book.lua), and list in `covers` any other region
 // that prints the answer (a CPU twin). tests/exercises then checks that the reference passes and
 // the stub fails; add the wrong answers it must reject, and for each common mistake a Mistake
-// (below) that the check passes to judge(), so that its report names it.
+// (below) that the check passes to judge(), so that its report names it. An exercise that is a
+// derivation (NN.3 of chapters 02-07) has the learner write its result as a GLSL function of
+// one number, which a pass in exercises/NN_name/check/ evaluates at several inputs for
+// judgeFormula(), with the wrong derivations as FormulaMistakes and the consequence measured.
 #pragma once
 
 #include <filesystem>
