@@ -12,7 +12,10 @@
 // reference behind a solution (book/filters/book.lua), and list in `covers` any other region
 // that prints the answer (a CPU twin). tests/exercises then checks that the reference passes and
 // the stub fails; add the wrong answers it must reject, and for each common mistake a Mistake
-// (below) that the check passes to judge(), so that its report names it.
+// (below) that the check passes to judge(), so that its report names it. An exercise that is a
+// derivation (NN.3 of chapters 02-07) has the learner write its result as a GLSL function of
+// one number, which a pass in exercises/NN_name/check/ evaluates at several inputs for
+// judgeFormula(), with the wrong derivations as FormulaMistakes and the consequence measured.
 #pragma once
 
 #include <filesystem>
@@ -202,6 +205,37 @@ CheckResult judgeComponents(const std::string& what, const std::vector<std::stri
 // A check's cases as one result: it passes only if every case did; `note`, when given, is the
 // report's first line.
 CheckResult combine(const std::vector<CheckResult>& cases, const std::string& note = "");
+
+// ---- Answers that are a derivation's result ----------------------------------------------
+//
+// Some exercises ask for a number the learner derives (the largest stable step, the share that
+// halves a noise), written as a GLSL function of one input so that no single constant passes.
+// A check pass (check/, a fragment an input) writes the function's value at each input; the
+// check compares it with the right formula and names the wrong derivations that give it.
+
+// The pass `pass` run once per input: the inputs uploaded as a row texture `u_inputs`, one
+// input a texel, and the pass's one output channel read back.
+std::vector<float> evaluateAt(const gl::Program& pass, const std::vector<float>& inputs);
+
+// A wrong derivation: the formula it gives, as a function of the input.
+struct FormulaMistake {
+  std::string looksLike;
+  std::function<double(double)> gives;
+};
+
+// One report line per input ("what(input) = yours, expected right"), each within `relative` of
+// the right value; for a failure, the first mistake that gives every answer within the same
+// tolerance, or a note that the answer does not change with the input when it does not.
+CheckResult judgeFormula(const std::string& what, const std::vector<float>& inputs, const std::vector<float>& got,
+                         const std::function<double(double)>& right, double relative,
+                         const std::vector<FormulaMistake>& mistakes);
+
+// What the learner's answers do, measured: for each input whose answer `applies` to it, the item
+// `measure(input, answer)`, all of them after `intro` (which may hold "\n      " to wrap) as
+// report lines to add under the answers; "" when none applies.
+std::string measuredItems(const std::string& intro, const std::vector<float>& inputs, const std::vector<float>& got,
+                          const std::function<bool(float answer)>& applies,
+                          const std::function<std::string(float input, float answer)>& measure);
 
 // A library like `shaders` with the check's own passes (exercises/<folder>/check/, such as
 // "06_shallow_water") in front: passes that run one of the learner's functions at every texel,
