@@ -35,6 +35,10 @@ TEST(Compressibility, ABumpsDensityErrorIsItsAmplitudeAndAFlowsMachIsSpeedOverSo
   rho(10, 12) = float(rho0 * (1 + amplitude));
   rho(20, 5) = float(rho0 * (1 - amplitude / 2));  // a thinner cell, smaller than the bump
   EXPECT_NEAR(compressibility(rho, {u, v}, rho0, kSound(eos)).densityError, amplitude, 1e-6);
+  // A gas's rarefaction counts as much as its compression: a hole deeper than the bump is the error.
+  Grid holed = rho;
+  holed(3, 3) = float(rho0 * (1 - 1.5 * amplitude));
+  EXPECT_NEAR(compressibility(holed, {u, v}, rho0, kSound(eos)).densityError, 1.5 * amplitude, 1e-6);
 
   // A uniform flow (0.3, 0.4), |u| = 0.5: fastest relative to sound where the gas is thinnest
   // (gamma > 1 makes sound slower there).
