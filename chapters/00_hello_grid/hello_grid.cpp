@@ -75,7 +75,8 @@ void paintBrush(const Program& paint, sf::gl::PingPong& field, const sf::app::Br
 void HelloGrid::paint(const sf::app::Brush& b) { paintBrush(paint_, state_, b, params_, n_); }
 
 sf::gl::ColormapUse HelloGrid::draw() {
-  return sf::gl::drawColormap(display_, state_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")));
+  return sf::gl::drawColormap(display_, state_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")))
+      .labelled("value u (what diffuses; no unit)");
 }
 
 std::vector<sf::cpu::NamedArray> HelloGrid::fields() {

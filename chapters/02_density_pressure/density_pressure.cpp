@@ -338,12 +338,13 @@ sf::gl::ColormapUse DensityPressure::draw() {
   const float r = params_.f("display_range");
   if (show == "density") {
     const float rho0 = params_.f("rho0");
-    return sf::gl::drawColormap(display_, density_.read(), 0, rho0 * (1 - r), rho0 * (1 + r), 2);
+    return sf::gl::drawColormap(display_, density_.read(), 0, rho0 * (1 - r), rho0 * (1 + r), 2).labelled("density ρ/ρ0", rho0);
   } else if (show == "pressure") {
-    return sf::gl::drawColormap(display_, pressure_, 0, -params_.f("k") * r, params_.f("k") * r, 2);
+    return sf::gl::drawColormap(display_, pressure_, 0, -params_.f("k") * r, params_.f("k") * r, 2).labelled("pressure P / k", params_.f("k"));
   } else {
     const float c = float(soundSpeed());
-    return sf::gl::drawColormap(display_, velocity_.read(), show == "u" ? 0 : 1, -c * r, c * r, 2);
+    return sf::gl::drawColormap(display_, velocity_.read(), show == "u" ? 0 : 1, -c * r, c * r, 2)
+        .labelled("velocity " + show + " (domain/s)");
   }
 }
 

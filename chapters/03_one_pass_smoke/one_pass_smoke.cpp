@@ -332,11 +332,12 @@ sf::gl::ColormapUse OnePassSmoke::drawPicture() {
     if (const std::optional<sf::gl::ColormapUse> used = e->draw(show)) return *used;
   const float r = params_.f("display_range"), rho0 = params_.f("rho0"), speed = params_.f("speed_range");
   const Field& vel = state();
-  if (show == "speed") return sf::gl::drawColormap(speed_, vel, 0, 0, speed, 0);
-  if (show == "u" || show == "v") return sf::gl::drawColormap(display_, vel, show == "u" ? 0 : 1, -speed, speed, 2);
+  if (show == "speed") return sf::gl::drawColormap(speed_, vel, 0, 0, speed, 0).labelled("speed |u| (domain/s)");
+  if (show == "u" || show == "v")
+    return sf::gl::drawColormap(display_, vel, show == "u" ? 0 : 1, -speed, speed, 2).labelled("velocity " + show + " (domain/s)");
   if (show != "density") showNote_ = "show = " + show + " but no effect running draws it: showing density";
   const Field& rho = split_ ? split_->density() : state_.read();
-  return sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2);
+  return sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2).labelled("density ρ/ρ0", rho0);
 }
 
 std::string OnePassSmoke::status() const {

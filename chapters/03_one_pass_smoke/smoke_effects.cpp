@@ -29,6 +29,7 @@
 #include <stdexcept>
 
 #include "app/errors.h"
+#include "app/picture.h"
 #include "app/simulation.h"
 #include "gl/pass.h"
 #include "hello_grid.h"  // chapter 00's brush
@@ -43,6 +44,9 @@ using sf::gl::PingPong;
 using sf::gl::Program;
 
 namespace {
+
+// show = curl with curl_display = 0: the colormap's ends are +- this percentile of |curl|.
+constexpr double kCurlPercentile = 0.98;
 
 // ---- a passive scalar on the smoke grid: what smoke, temperature and fuel share -----------
 
@@ -170,7 +174,9 @@ class Scalar {
 
   std::optional<sf::gl::ColormapUse> draw(const std::string& show) {
     if (show != name_) return std::nullopt;
-    return sf::gl::drawColormap(display_, field_.read(), 0, 0.0f, host_.params().f(displayMax_), colormap_);
+    const std::string label = name_ == "smoke" ? "smoke density s (no unit)" : name_ == "temperature" ? "temperature T above the ambient (no unit)"
+                                                                                                    : name_ + " (no unit)";
+    return sf::gl::drawColormap(display_, field_.read(), 0, 0.0f, host_.params().f(displayMax_), colormap_).labelled(label);
   }
 
   const std::vector<Program*>& programs() const { return programs_; }
@@ -320,8 +326,15 @@ class VorticityEffect final : public GasEffect {
   }
   std::optional<sf::gl::ColormapUse> draw(const std::string& show) override {
     if (show != "curl") return std::nullopt;
+    // curl_display = 0: the range is taken from the field (a read-back of the curl just drawn),
+    // so that a calm flow is not washed out by a range chosen for a violent one.
     const float range = host_.params().f("curl_display");
-    return sf::gl::drawColormap(display_, curl_, 0, -range, range, 2);
+    if (range > 0) return sf::gl::drawColormap(display_, curl_, 0, -range, range, 2).labelled("curl (1/s)");
+    const Grid curl = curl_.downloadChannel(0);
+    const sf::app::ValueRange r = sf::app::percentileRange(curl.data(), size_t(curl.size()), kCurlPercentile, true);
+    return sf::gl::drawColormap(display_, curl_, 0, r.min, r.max, 2)
+        .labelled("curl (1/s)")
+        .rangeFrom(sf::app::percentileName(kCurlPercentile) + " of |curl|");
   }
 
  private:
@@ -370,7 +383,9 @@ class FireEffect final : public GasEffect {
       picture_.set("u_max", p.f("temperature_display"));
       picture_.set("u_darkening", p.f("soot_darkening"));
       sf::gl::drawFullscreenBound();
-      return sf::gl::ColormapUse{};  // drawn, by the blackbody ramp: no colormap of one field
+      // The flame is the temperature through the black-body map (3); soot in front greys it.
+      sf::gl::ColormapUse used{true, 0.0f, p.f("temperature_display"), 3};
+      return used.labelled("fire: temperature T through its soot (no unit)");
     }
     return fuel_.draw(show);
   }
@@ -425,7 +440,8 @@ void declareBuoyancy(Registry& p) {
 
 void declareVorticity(Registry& p) {
   p.addFloat("confinement", 0.5, 0, 100, "1", "epsilon of f = epsilon dx (N x w): how hard the swirls are pushed back");
-  p.addFloat("curl_display", 50, 1e-3, 1e5, "1/s", "|curl| at the ends of the diverging map (show = curl)");
+  p.addFloat("curl_display", 0, 0, 1e4, "1/s",
+             "|curl| at the ends of the diverging map (show = curl); 0: auto, the 98th percentile of |curl| over the grid");
 }
 
 void declareFire(Registry& p) {

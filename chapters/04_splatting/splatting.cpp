@@ -160,7 +160,7 @@ void Splatting::paint(const sf::app::Brush& b) {
   particles_.update(push_);
 }
 
-void drawParticles(const Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap) {
+sf::gl::ColormapUse drawParticles(const Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap) {
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   glClearColor(0.05f, 0.05f, 0.08f, 1);
@@ -170,8 +170,12 @@ void drawParticles(const Program& points, const sf::gl::ParticleSet& particles, 
   points.set("u_pointSize", std::max(1.0f, 0.6f * float(viewport[2]) / float(cells)));  // about a cell across
   points.set("u_speedMax", speedMax);
   points.set("u_colormap", colormap);
+  points.set("u_mapFrom", kParticleMapFrom);
   particles.drawPoints();
   glDisable(GL_PROGRAM_POINT_SIZE);
+  sf::gl::ColormapUse used{true, 0.0f, speedMax, colormap};
+  used.mapFrom = kParticleMapFrom;
+  return used.labelled("particle speed |u| (domain/s)");
 }
 
 sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const Field& grid, const Program& display, float speedMax, int colormap) {
@@ -184,7 +188,7 @@ sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const 
   sf::gl::drawFullscreen(speed);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  return sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap);
+  return sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap).labelled("speed |u| (domain/s)");
 }
 
 sf::gl::ColormapUse Splatting::draw() {
@@ -194,8 +198,7 @@ sf::gl::ColormapUse Splatting::draw() {
     if (!points_.id()) {
       keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
     }
-    drawParticles(points_, particles_, n_, params_.f("display_max"), colormap);
-    return {};
+    return drawParticles(points_, particles_, n_, params_.f("display_max"), colormap);
   }
   if (what == "velocity") {
     if (!speedPass_.id()) {
@@ -206,7 +209,8 @@ sf::gl::ColormapUse Splatting::draw() {
   }
   // Density in units of a region filled uniformly: 1 is "as dense as the seeding".
   const double uniform = params_.number("mass") * params_.i("particles_per_cell") * radius() * radius() * kernelIntegral(kernel());
-  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap);
+  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap)
+      .labelled("density (1: a uniform region's)", uniform);
 }
 
 std::vector<sf::cpu::NamedArray> Splatting::fields() {

@@ -102,8 +102,12 @@ class Splatting final : public sf::app::GridSolver {
 // The displays chapter 04 shares with the later particle chapters, drawn into the bound
 // framebuffer: the particles as points coloured by their speed (points.vert/frag; speedMax at the
 // top of the colormap), and the grid's speed |u| (speed.frag into `speed`, an n x n field the
-// caller allocates, then through the colormap with `display`).
-void drawParticles(const sf::gl::Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax, int colormap);
+// caller allocates, then through the colormap with `display`). Both return what they coloured by.
+// The points lie on a near-black background, so they take the colormap's bright part only, from
+// kParticleMapFrom up: a particle at rest is never as dark as the ground it lies on.
+constexpr float kParticleMapFrom = 0.35f;
+sf::gl::ColormapUse drawParticles(const sf::gl::Program& points, const sf::gl::ParticleSet& particles, int cells, float speedMax,
+                                  int colormap);
 sf::gl::ColormapUse drawGridSpeed(const sf::gl::Program& speedPass, sf::gl::Field& speed, const sf::gl::Field& grid, const sf::gl::Program& display,
                    float speedMax, int colormap);
 

@@ -490,8 +490,7 @@ sf::gl::ColormapUse PicFlip::drawPicture() {
   const float top = params_.f("display_max");
   if (what == "particles") {
     Program& points = program(points_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
-    splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
-    return {};
+    return splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
   }
   if (what == "speed") {
     Program& speed = program(speedPass_, {"lib/fullscreen.vert", "04_splatting/speed.frag", "", "", {}, {}});
@@ -505,9 +504,10 @@ sf::gl::ColormapUse PicFlip::drawPicture() {
     surface.set("u_threshold", params_.f("surface_threshold"));
     surface.set("u_densityMax", std::max(top, params_.f("surface_threshold")));
     sf::gl::drawFullscreenBound();
-    return {};
+    return sf::gl::noColormap("display = surface (the liquid's look: air, water and its depth in fixed colours)");
   }
-  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap);  // density: 1 is a uniform fill
+  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap)  // density: 1 is a uniform fill
+      .labelled("density (1: a uniform fill)");
 }
 
 std::vector<sf::cpu::NamedArray> PicFlip::fields() {

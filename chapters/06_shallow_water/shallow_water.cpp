@@ -510,7 +510,7 @@ void ShallowWater::paint(const sf::app::Brush& b) {
 
 sf::gl::ColormapUse ShallowWater::drawHeight() {
   const int colormap = int(params_.number("colormap"));
-  return sf::gl::drawColormap(impl_->display, impl_->surface, 1, 0.0f, params_.f("display_max"), colormap);
+  return sf::gl::drawColormap(impl_->display, impl_->surface, 1, 0.0f, params_.f("display_max"), colormap).labelled("depth h (domain)");
 }
 
 void ShallowWater::drawMesh() {
@@ -555,6 +555,8 @@ void ShallowWater::drawMesh() {
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
 }
 
+int ShallowWater::pictureWidth() const { return params_.choice("display") == "split" ? 2 * n_ : n_; }
+
 sf::gl::ColormapUse ShallowWater::draw() {
   Impl& m = *impl_;
   std::string what = params_.choice("display");
@@ -563,8 +565,7 @@ sf::gl::ColormapUse ShallowWater::draw() {
   const float top = params_.f("display_max");
   if (what == "particles") {
     Program& points = program(m.points, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
-    splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
-    return {};
+    return splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
   }
   if (what == "speed") {
     Program& speed = program(m.speedPass, {"lib/fullscreen.vert", "06_shallow_water/speed.frag", "", "", {}, {}});
@@ -573,17 +574,18 @@ sf::gl::ColormapUse ShallowWater::draw() {
   }
   if (what == "mesh") {
     drawMesh();
-    return {};
+    return sf::gl::noColormap("display = mesh (a lit surface: its shades are light and depth together)");
   }
   if (what == "split") {
-    // The mesh in the left half; the height's colormap in the right, square, centred.
+    // The picture is two squares side by side (pictureWidth): the mesh on the left, the depth's
+    // colormap on the right, each filling its half. The bar is the depth's, under the right half.
     GLint v[4];
     glGetIntegerv(GL_VIEWPORT, v);
-    const int half = v[2] / 2, side = std::min(v[2] - half, v[3]);
+    const int half = v[2] / 2;
     glViewport(v[0], v[1], half, v[3]);
     drawMesh();
-    glViewport(v[0] + half + (v[2] - half - side) / 2, v[1] + (v[3] - side) / 2, side, side);
-    const sf::gl::ColormapUse used = drawHeight();  // the bar is the height's
+    glViewport(v[0] + half, v[1], v[2] - half, v[3]);
+    const sf::gl::ColormapUse used = drawHeight().covering(0.5f, 1.0f);
     glViewport(v[0], v[1], v[2], v[3]);
     return used;
   }

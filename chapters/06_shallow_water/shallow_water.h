@@ -41,6 +41,7 @@ class ShallowWater final : public sf::app::GridSolver {
   // The step's passes; a drag's force lasts the step it was painted before.
   void step() override;
   sf::gl::ColormapUse draw() override;
+  int pictureWidth() const override;  // display = split: the mesh and the depth side by side, twice the grid's width
   // "height" (h as the forces saw it), "ground", "surface" (h + h_ground), "u", "v" (u^{n+1} of
   // the last step), all [y, x]; particles: "particles_x", "particles_u" ([N, 2]), "particles_h"
   // ([N, 1]: h_p).

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <regex>
+
+#include <imgui.h>
 
 #include "app/errors.h"
 
@@ -64,38 +67,127 @@ std::string colorbarLabel(float value) {
 
 namespace {
 
-// A 3 x 5 pixel font for the characters a number needs; each row is 3 bits, left bit first.
-const char* glyph(char c) {
-  switch (c) {
-    case '0': return "\7\5\5\5\7";
-    case '1': return "\2\6\2\2\7";
-    case '2': return "\7\1\7\4\7";
-    case '3': return "\7\1\7\1\7";
-    case '4': return "\5\5\7\1\1";
-    case '5': return "\7\4\7\1\7";
-    case '6': return "\7\4\7\5\7";
-    case '7': return "\7\1\1\1\1";
-    case '8': return "\7\5\7\5\7";
-    case '9': return "\7\5\7\1\7";
-    case '.': return "\0\0\0\0\2";
-    case '-': return "\0\0\7\0\0";
-    case 'e': return "\0\7\7\4\7";
-    case 'i': return "\2\0\2\2\2";  // "inf"
-    case 'n': return "\0\6\5\5\5";
-    case 'f': return "\3\2\7\2\2";
-    case 'a': return "\0\7\1\7\7";  // "nan"
-    default: return "\0\0\0\0\0";
+// ---- the bar's font --------------------------------------------------------------------------
+
+// ρ in the style of ProggyClean's lowercase (its 'p' with a round top): 5 x 9 pixels placed as
+// that font places 'p' (1 pixel in, 5 below the line's top), 7 across.
+struct ExtraGlyph {
+  ImWchar code;
+  const char* rows[9];
+};
+const ExtraGlyph kExtraGlyphs[] = {
+    {0x03C1, {".###.", "#...#", "#...#", "#...#", "#...#", "####.", "#....", "#....", "#...."}},
+};
+constexpr int kGlyphWidth = 5, kGlyphHeight = 9, kGlyphLeft = 1, kGlyphTop = 5, kGlyphAdvance = 7;
+
+// The font, built once: ImGui's atlas works without an ImGui context.
+struct LabelFont {
+  ImFontAtlas atlas;
+  ImFont* font = nullptr;
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  LabelFont() {
+    font = atlas.AddFontDefault();
+    std::vector<int> rects;
+    addLabelGlyphs(atlas, font, rects);
+    atlas.Build();
+    paintLabelGlyphs(atlas, rects);
+    atlas.GetTexDataAsAlpha8(&pixels, &width, &height);
+  }
+  static const LabelFont& get() {
+    static const LabelFont f;
+    return f;
+  }
+};
+
+// UTF-8 to code points (what a label holds: ASCII and a few Greek letters); a malformed byte is
+// taken as itself.
+std::vector<unsigned> codePoints(const std::string& text) {
+  std::vector<unsigned> out;
+  for (size_t k = 0; k < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[k]);
+    if (c >= 0xC0 && c < 0xE0 && k + 1 < text.size()) {
+      out.push_back((c & 0x1Fu) << 6 | (static_cast<unsigned char>(text[k + 1]) & 0x3Fu));
+      k += 2;
+    } else if (c >= 0xE0 && c < 0xF0 && k + 2 < text.size()) {
+      out.push_back((c & 0x0Fu) << 12 | (static_cast<unsigned char>(text[k + 1]) & 0x3Fu) << 6 |
+                    (static_cast<unsigned char>(text[k + 2]) & 0x3Fu));
+      k += 3;
+    } else {
+      out.push_back(c);
+      k += 1;
+    }
+  }
+  return out;
+}
+
+const ImFontGlyph* glyphOf(unsigned code) {
+  const LabelFont& f = LabelFont::get();
+  const ImFontGlyph* g = f.font->FindGlyphNoFallback(ImWchar(code));
+  return g ? g : f.font->FindGlyph(ImWchar('?'));
+}
+
+// Draws `text` with its top-left corner at (x, yFromTop) through `set`, `scale` pixels per font pixel.
+template <class Set>
+void drawLabel(const std::string& text, int x, int yFromTop, int scale, Set set) {
+  const LabelFont& f = LabelFont::get();
+  float pen = 0;
+  for (unsigned code : codePoints(text)) {
+    const ImFontGlyph* g = glyphOf(code);
+    const int u0 = int(std::lround(g->U0 * f.width)), v0 = int(std::lround(g->V0 * f.height));
+    const int gw = int(std::lround((g->U1 - g->U0) * f.width)), gh = int(std::lround((g->V1 - g->V0) * f.height));
+    for (int gy = 0; gy < gh; ++gy)
+      for (int gx = 0; gx < gw; ++gx)
+        if (f.pixels[size_t(v0 + gy) * f.width + u0 + gx] > 127)
+          for (int dy = 0; dy < scale; ++dy)
+            for (int dx = 0; dx < scale; ++dx)
+              set(x + int(std::lround((pen + g->X0 + gx) * scale)) + dx, yFromTop + int(std::lround((g->Y0 + gy) * scale)) + dy);
+    pen += g->AdvanceX;
   }
 }
 
 }  // namespace
 
-void appendColorbar(Picture& p, const std::vector<std::uint8_t>& bar, float min, float max) {
+void addLabelGlyphs(ImFontAtlas& atlas, ImFont* font, std::vector<int>& rects) {
+  for (const ExtraGlyph& g : kExtraGlyphs)
+    rects.push_back(atlas.AddCustomRectFontGlyph(font, g.code, kGlyphWidth, kGlyphHeight, float(kGlyphAdvance),
+                                                 ImVec2(float(kGlyphLeft), float(kGlyphTop))));
+}
+
+void paintLabelGlyphs(ImFontAtlas& atlas, const std::vector<int>& rects) {
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  atlas.GetTexDataAsAlpha8(&pixels, &width, &height);
+  for (size_t k = 0; k < rects.size() && k < std::size(kExtraGlyphs); ++k) {
+    const ImFontAtlasCustomRect* r = atlas.GetCustomRectByIndex(rects[k]);
+    for (int y = 0; y < kGlyphHeight; ++y)
+      for (int x = 0; x < kGlyphWidth; ++x)
+        pixels[size_t(r->Y + y) * width + r->X + x] = kExtraGlyphs[k].rows[y][x] == '#' ? 255 : 0;
+  }
+}
+
+int labelWidth(const std::string& text, int scale) {
+  float pen = 0;
+  for (unsigned code : codePoints(text)) pen += glyphOf(code)->AdvanceX;
+  return int(std::lround(pen * scale));
+}
+
+// ---- the bar ---------------------------------------------------------------------------------
+
+void appendColorbar(Picture& p, const std::vector<std::uint8_t>& bar, const ColorbarLegend& legend) {
   const int w = p.width;
+  const int left = std::clamp(legend.left, 0, w), right = legend.right < 0 ? w : std::clamp(legend.right, left + 1, w);
+  const int span = right - left;
   // Sizes grow with the picture, so that the labels stay readable next to a large figure.
-  const int dot = std::max(2, w / 128);  // one font pixel
-  const int gap = 3 * dot, barHeight = 6 * dot, tick = 2 * dot, textHeight = 5 * dot, margin = 2 * dot;
-  const int added = gap + barHeight + tick + dot + textHeight + margin;
+  const int dot = std::max(2, w / 128);   // the bar's and the ticks' unit
+  const int text = std::max(1, w / 320);  // screen pixels per font pixel
+  const int line = kLabelLineHeight * text;
+  const int gap = 3 * dot, barHeight = 6 * dot, tick = 2 * dot, margin = 2 * dot;
+  // The name line; the range's source goes on the same line when it fits, else on its own.
+  const std::string rangeText = legend.range.empty() ? "" : "range: " + legend.range;
+  const bool oneLine = rangeText.empty() || labelWidth(legend.label, text) + labelWidth("   " + rangeText, text) <= span;
+  const int nameLines = (legend.label.empty() && rangeText.empty()) ? 0 : oneLine ? 1 : 2;
+  const int added = gap + barHeight + tick + line + nameLines * line + margin;
   // Rows are bottom-up: the new rows go first, the picture above them.
   std::vector<std::uint8_t> out(size_t(w) * (p.height + added) * 4, 255);
   std::copy(p.rgba.begin(), p.rgba.end(), out.begin() + size_t(w) * added * 4);
@@ -105,30 +197,68 @@ void appendColorbar(Picture& p, const std::vector<std::uint8_t>& bar, float min,
     std::uint8_t* px = &out[(size_t(row) * w + x) * 4];
     px[0] = r, px[1] = g, px[2] = b, px[3] = 255;
   };
+  auto ink = [&](int x, int yFromTop) { set(x, yFromTop, 30, 30, 30); };
   for (int y = gap; y < gap + barHeight; ++y)
-    for (int x = 0; x < w; ++x) set(x, y, bar[4 * x], bar[4 * x + 1], bar[4 * x + 2]);
-  const int ticksAt[3] = {0, (w - dot) / 2, w - dot};
+    for (int x = 0; x < span && 4 * x + 2 < int(bar.size()); ++x) set(left + x, y, bar[4 * x], bar[4 * x + 1], bar[4 * x + 2]);
+  const int ticksAt[3] = {left, left + (span - dot) / 2, right - dot};
   for (int x : ticksAt)
     for (int y = gap + barHeight; y < gap + barHeight + tick; ++y)
       for (int d = 0; d < dot; ++d) set(x + d, y, 40, 40, 40);
-  const float values[3] = {min, 0.5f * (min + max), max};
+  const float values[3] = {legend.min, 0.5f * (legend.min + legend.max), legend.max};
+  const int numbersTop = gap + barHeight + tick;
   for (int k = 0; k < 3; ++k) {
     const std::string label = colorbarLabel(values[k]);
-    const int textWidth = int(label.size()) * 4 * dot - dot;
-    // The left label starts at the left edge, the right one ends at the right edge, the middle one is centred.
-    const int left = k == 0 ? 0 : k == 2 ? w - textWidth : ticksAt[1] + dot / 2 - textWidth / 2;
-    const int top = gap + barHeight + tick + dot;
-    for (size_t c = 0; c < label.size(); ++c) {
-      const char* rows = glyph(label[c]);
-      for (int gy = 0; gy < 5; ++gy)
-        for (int gx = 0; gx < 3; ++gx)
-          if (rows[gy] >> (2 - gx) & 1)
-            for (int dy = 0; dy < dot; ++dy)
-              for (int dx = 0; dx < dot; ++dx) set(left + int(c) * 4 * dot + gx * dot + dx, top + gy * dot + dy, 30, 30, 30);
-    }
+    const int textWidth = labelWidth(label, text);
+    // The left label starts at the bar's left end, the right one ends at its right end, the middle one is centred.
+    const int at = k == 0 ? left : k == 2 ? right - textWidth : ticksAt[1] + dot / 2 - textWidth / 2;
+    drawLabel(label, at, numbersTop, text, ink);
+  }
+  const int nameTop = numbersTop + line;
+  if (oneLine) {
+    drawLabel(legend.label, left, nameTop, text, ink);
+    if (!rangeText.empty()) drawLabel(rangeText, right - labelWidth(rangeText, text), nameTop, text, ink);
+  } else {
+    drawLabel(legend.label, left, nameTop, text, ink);
+    drawLabel(rangeText, left, nameTop + line, text, ink);
   }
   p.height += added;
   p.rgba = std::move(out);
+}
+
+// ---- a range from the field ------------------------------------------------------------------
+
+namespace {
+// The q-quantile (0..1) of sorted values, linear between order statistics.
+float quantile(const std::vector<float>& sorted, double q) {
+  const double at = q * double(sorted.size() - 1);
+  const size_t k = size_t(std::floor(at));
+  if (k + 1 >= sorted.size()) return sorted.back();
+  return float(sorted[k] + (at - double(k)) * (sorted[k + 1] - sorted[k]));
+}
+}  // namespace
+
+ValueRange percentileRange(const float* values, size_t count, double fraction, bool symmetric) {
+  std::vector<float> v;
+  v.reserve(count);
+  for (size_t k = 0; k < count; ++k)
+    if (std::isfinite(values[k])) v.push_back(symmetric ? std::fabs(values[k]) : values[k]);
+  if (v.empty()) return symmetric ? ValueRange{-1, 1} : ValueRange{0, 1};
+  std::sort(v.begin(), v.end());
+  if (symmetric) {
+    // A field that is zero but in a few cells (a plume's first swirls) has p = 0: its largest
+    // magnitude then, so that those cells still show.
+    const float p = quantile(v, fraction) > 0 ? quantile(v, fraction) : v.back();
+    return p > 0 ? ValueRange{-p, p} : ValueRange{-1, 1};
+  }
+  ValueRange r{quantile(v, 1 - fraction), quantile(v, fraction)};
+  if (!(r.max > r.min)) r = {r.min - 0.5f, r.min + 0.5f};
+  return r;
+}
+
+std::string percentileName(double fraction) {
+  char text[16];
+  std::snprintf(text, sizeof text, "p%g", 100 * fraction);
+  return text;
 }
 
 }  // namespace sf::app

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+struct ImFontAtlas;
+struct ImFont;
+
 namespace sf::app {
 
 struct Picture {
@@ -36,11 +39,45 @@ PixelRect pixelsOf(const DomainRect& rect, int width, int height, double domainW
 Picture crop(const Picture& picture, const DomainRect& rect, double domainWidth, double domainHeight,
              double pixelsPerUnit, const std::string& flag);
 
-// Appends a colour bar under the picture, as wide as it: a gap, the bar itself (`bar` holds the
-// colour of each of its columns, RGBA, `picture.width` of them: the colormap from min at the
-// left to max at the right), tick marks at both ends and the middle, and the three values
-// under them in a small built-in pixel font, dark on white.
-void appendColorbar(Picture& picture, const std::vector<std::uint8_t>& bar, float min, float max);
+// What the colour bar under a picture says: the numbers at its ends (in the units the label
+// names), the field and its unit, where the range came from when it is not a parameter ("p98
+// of |curl|"), and the pixel columns [left, right) of the picture it covers (right < 0: all).
+struct ColorbarLegend {
+  float min = 0, max = 1;
+  std::string label;
+  std::string range;
+  int left = 0, right = -1;
+};
+
+// Appends a colour bar under the picture: a gap, the bar itself under the columns it covers
+// (`bar` holds the colour of each of them, RGBA: the colormap from min at the left to max at the
+// right), tick marks at both ends and the middle with the three values under them, and a line
+// naming the field and its unit (and the range's source), dark on white.
+void appendColorbar(Picture& picture, const std::vector<std::uint8_t>& bar, const ColorbarLegend& legend);
+
+// The text of the bar (and of the window's panel): ImGui's built-in font (ProggyClean, 13 pixels
+// a line), UTF-8, with the Greek letters the labels use (ρ) drawn in its style, since the font
+// has none. Pixels of the text at `scale` screen pixels per font pixel: width and height.
+int labelWidth(const std::string& text, int scale);
+constexpr int kLabelLineHeight = 13;
+
+// The Greek letters for an ImGui font atlas (the window's): addLabelGlyphs before the atlas is
+// built, paintLabelGlyphs after (into its 8-bit texture, before the renderer takes it).
+void addLabelGlyphs(ImFontAtlas& atlas, ImFont* font, std::vector<int>& rects);
+void paintLabelGlyphs(ImFontAtlas& atlas, const std::vector<int>& rects);
+
+// A display range taken from the field (a readback), robust to a few extreme cells: the
+// percentiles 1 - fraction and fraction of its finite values ([p2, p98] for 0.98), or, for a
+// signed field (`symmetric`), -p .. p with p the `fraction` percentile of their magnitudes.
+// Linear interpolation between order statistics. A symmetric p of 0 (a field zero but in a few
+// cells) becomes the largest magnitude; a range of no width (a uniform field, all zero) widens
+// to its value +- 0.5 (+- 1 around 0), so that the colormap stays defined.
+struct ValueRange {
+  float min = 0, max = 1;
+};
+ValueRange percentileRange(const float* values, size_t count, double fraction, bool symmetric);
+// "p98": how the bar names a range taken at `fraction`.
+std::string percentileName(double fraction);
 
 // The number as the bar's labels print it: %.3g, with no "+" or leading zeros in the exponent.
 std::string colorbarLabel(float value);

@@ -141,8 +141,8 @@ int runHeadless(Session& session, const Options& o) {
   if (!o.crop.empty()) {
     picture.cropped = true;
     picture.crop = parseDomainRect(o.crop, "--crop");
-    session.checkPngOptions(picture, scale);  // before the run, not after it
   }
+  if (picture.cropped || picture.colorbar) session.checkPngOptions(picture, scale);  // before the run, not after it
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().width(), session.sim().height())) * scale > maxSize)
@@ -239,7 +239,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_option("--frames", o.frames, "write every K-th frame (see --every) as DIR/frame_NNNNNN.png");
   cli.add_option("--every", o.every, "K for --frames (default 10)")->check(atLeast(1));
   cli.add_option("--scale", o.scale, "PNG pixels per grid cell (default: at least 512 pixels across)")->check(atLeast(1));
-  cli.add_flag("--colorbar", o.colorbar, "PNGs get a colour bar under the field: the colormap from its min to its max, labelled");
+  cli.add_flag("--colorbar", o.colorbar, "PNGs get a colour bar under the picture: the colormap from its min to its max, the field and its unit (exit 2 for a display that colours by no value)");
   cli.add_option("--crop", o.crop, "PNGs show only this part of the domain, in domain units (the domain is [0, 1] across)")
       ->type_name("X0,Y0,X1,Y1");
   cli.add_option("--stats", o.stats, "write one CSV row per step (columns in book/00-hello-grid.md)");

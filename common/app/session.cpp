@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "app/errors.h"
 #include "app/files.h"
 #include "gl/canvas.h"
 
@@ -78,7 +79,7 @@ bool Session::note(const cpu::Diagnostics& d) {
 int Session::defaultScale() const { return std::max(1, int(std::ceil(512.0 / sim_->width()))); }
 
 std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* height, gl::ColormapUse* used) {
-  gl::Canvas canvas(sim_->width() * scale, sim_->height() * scale);
+  gl::Canvas canvas(sim_->pictureWidth() * scale, sim_->pictureHeight() * scale);
   canvas.bind();
   const gl::ColormapUse drawn = sim_->draw();
   if (used) *used = drawn;
@@ -88,9 +89,46 @@ std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* heig
 }
 
 void Session::checkPngOptions(const PngOptions& options, int scale) {
+  if (options.colorbar) {
+    // The picture as the run would end on, drawn once now: a display that colours by no value
+    // has no bar, and the user hears it before the run rather than after it.
+    int width = 0, height = 0;
+    gl::ColormapUse used;
+    renderPixels(scale, &width, &height, &used);
+    if (!used.drawn) throw UsageError(noColorbar(used));
+  }
   if (!options.cropped) return;
   pixelsOf(options.crop, sim_->width() * scale, sim_->height() * scale, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(),
            scale / sim_->dx(), "--crop");
+}
+
+std::string Session::noColorbar(const gl::ColormapUse& used) {
+  return "--colorbar: " + (used.look.empty() ? std::string("this picture") : used.look) +
+         " colours by no one value, so it has no colour bar; choose a display that does (--list-params lists them)";
+}
+
+void Session::drawColorbarRamp(const gl::ColormapUse& used, int columns) {
+  if (!colorbarDisplay_) colorbarDisplay_ = std::make_unique<gl::Program>(gl::Program::fullscreen(shaders_, "lib/display.frag"));
+  if (!colorbarRamp_ || colorbarRamp_->spec().width != columns) colorbarRamp_ = std::make_unique<gl::Field>(gl::FieldSpec{columns, 1});
+  std::vector<float> values(static_cast<size_t>(columns));
+  for (int x = 0; x < columns; ++x) values[size_t(x)] = used.min + (used.max - used.min) * (x + 0.5f) / columns;
+  colorbarRamp_->upload(values);
+  // A picture that used the colormap's [mapFrom, 1] only: the same values reach the same colours
+  // when the map's bottom is moved below min by mapFrom / (1 - mapFrom) of the range.
+  const float below = used.mapFrom > 0 ? (used.max - used.min) * used.mapFrom / (1 - used.mapFrom) : 0.0f;
+  gl::drawColormap(*colorbarDisplay_, *colorbarRamp_, 0, used.min - below, used.max, used.colormap);
+}
+
+ColorbarLegend Session::legendOf(const gl::ColormapUse& used, int pictureWidth) {
+  ColorbarLegend legend;
+  const double unit = used.unit != 0 ? used.unit : 1;
+  legend.min = float(used.min / unit);
+  legend.max = float(used.max / unit);
+  legend.label = used.label;
+  legend.range = used.range;
+  legend.left = int(std::lround(used.left * pictureWidth));
+  legend.right = std::max(legend.left + 1, int(std::lround(used.right * pictureWidth)));
+  return legend;
 }
 
 void Session::writePng(const std::string& path, int scale, const PngOptions& options) {
@@ -100,18 +138,15 @@ void Session::writePng(const std::string& path, int scale, const PngOptions& opt
   if (options.cropped)
     picture = crop(picture, options.crop, sim_->width() * sim_->dx(), sim_->height() * sim_->dx(), scale / sim_->dx(), "--crop");
   if (options.colorbar) {
-    if (!used.drawn) throw std::logic_error("--colorbar: the chapter drew no colormap (gl::drawColormap)");
+    if (!used.drawn) throw UsageError(noColorbar(used));  // checkPngOptions says it before the run
     // The bar is the display shader's own output for a ramp of values from min to max, one
-    // per column of the picture, so it cannot disagree with the field's colours.
-    if (!colorbarDisplay_) colorbarDisplay_ = std::make_unique<gl::Program>(gl::Program::fullscreen(shaders_, "lib/display.frag"));
-    gl::Field ramp(gl::FieldSpec{picture.width, 1});
-    std::vector<float> values(size_t(picture.width));
-    for (int x = 0; x < picture.width; ++x) values[size_t(x)] = used.min + (used.max - used.min) * (x + 0.5f) / picture.width;
-    ramp.upload(values);
-    gl::Canvas canvas(picture.width, 1);
+    // per column it covers, so it cannot disagree with the field's colours.
+    const ColorbarLegend legend = legendOf(used, picture.width);
+    const int columns = legend.right - legend.left;
+    gl::Canvas canvas(columns, 1);
     canvas.bind();
-    gl::drawColormap(*colorbarDisplay_, ramp, 0, used.min, used.max, used.colormap);
-    appendColorbar(picture, canvas.read(), used.min, used.max);
+    drawColorbarRamp(used, columns);
+    appendColorbar(picture, canvas.read(), legend);
   }
   app::writePng(path, picture.width, picture.height, picture.rgba);
 }

@@ -40,8 +40,16 @@ class Session {
   // The current frame as a PNG; `options` can crop it to part of the domain and add a colour
   // bar (the colormap and range the chapter drew with, drawn by lib/display.frag itself).
   void writePng(const std::string& path, int scale, const PngOptions& options = {});
-  // Throws UsageError when the options do not fit this solver (a crop outside the domain).
+  // Throws UsageError when the options do not fit this solver (a crop outside the domain, a
+  // colour bar for a display that colours by no value: it draws the picture once to know).
   void checkPngOptions(const PngOptions& options, int scale);
+  // The colour bar of a picture coloured as `used` says: lib/display.frag's output for a ramp of
+  // `columns` values from min to max, drawn into the bound framebuffer (the PNG's bar, the
+  // window's); what its text says, for a picture `pictureWidth` pixels across; and why a picture
+  // coloured by no value has none.
+  void drawColorbarRamp(const gl::ColormapUse& used, int columns);
+  static ColorbarLegend legendOf(const gl::ColormapUse& used, int pictureWidth);
+  static std::string noColorbar(const gl::ColormapUse& used);
   // A PNG scale that makes small grids at least 512 pixels across.
   int defaultScale() const;
 
@@ -84,7 +92,8 @@ class Session {
   long lookEvery_ = 1;      // steps between the watch's looks
   double stepSeconds_ = 0;  // the wall time of the last step
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
-  std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for --colorbar, made when first needed
+  std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for colour bars, made when first needed
+  std::unique_ptr<gl::Field> colorbarRamp_;       // the bar's values, one texel a column
 };
 
 // The whole chapter program: parses the command line (DESIGN §4), then runs headless or in a

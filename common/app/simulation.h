@@ -36,10 +36,15 @@ class Simulation {
   virtual int width() const = 0;     // grid cells across
   virtual int height() const = 0;
 
-  // Draws the field through its colormap into the bound framebuffer, whose viewport is set.
-  // Returns what the picture was coloured by (gl::drawColormap's answer; drawn = false when it is
-  // not one field through a colormap), so that its colour bar says the same.
+  // Draws the picture the display parameters ask for into the bound framebuffer, whose viewport
+  // is set. Returns what it was coloured by (gl::drawColormap's answer, labelled with the field
+  // and its unit; gl::noColormap naming the display when the picture colours by no value), so
+  // that its colour bar says the same.
   virtual gl::ColormapUse draw() = 0;
+  // The picture's size in cells: the grid's, unless the display shows two views side by side
+  // (chapter 06's split view is twice as wide). PNGs and the window's letterbox follow it.
+  virtual int pictureWidth() const { return width(); }
+  virtual int pictureHeight() const { return height(); }
   virtual gl::PassList& passes() = 0;
 
   // Reads the state back: every field, for --dump and the tests (axes documented in each).

@@ -9,12 +9,15 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <memory>
 
 #include "app/errors.h"
 #include "app/files.h"
 #include "app/manifest.h"
 #include "app/session.h"
+#include "gl/canvas.h"
 #include "gl/gl.h"
 
 namespace sf::app {
@@ -22,6 +25,7 @@ namespace sf::app {
 namespace {
 
 constexpr int kFrameHistory = 120;  // frames in the frame-time plot
+constexpr int kBarColumns = 256;    // colours in the panel's colour bar
 const ImVec4 kRed(1.0f, 0.35f, 0.3f, 1.0f);
 const ImVec4 kAmber(1.0f, 0.75f, 0.3f, 1.0f);
 
@@ -52,6 +56,12 @@ Window::Window(Session& session) : session_(session), frameMs_(kFrameHistory, 0.
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini dropped into the working directory
+  // The built-in font with the Greek letters the colour bars' labels use (app/picture.h).
+  ImFontAtlas& fonts = *ImGui::GetIO().Fonts;
+  std::vector<int> extraGlyphs;
+  addLabelGlyphs(fonts, fonts.AddFontDefault(), extraGlyphs);
+  fonts.Build();
+  paintLabelGlyphs(fonts, extraGlyphs);
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);  // true: chains GLFW's input callbacks
   ImGui_ImplOpenGL3_Init("#version 410");      // the course's floor, OpenGL 4.1 core
@@ -169,7 +179,7 @@ void Window::drawField(int fw, int fh) {
   // Letterbox: the largest rectangle with square cells that fits left of the panel, centred.
   const ImGuiIO& io = ImGui::GetIO();
   const float areaW = std::max(1.0f, io.DisplaySize.x - kPanelWidth), areaH = std::max(1.0f, io.DisplaySize.y);
-  const int nx = session_.sim().width(), ny = session_.sim().height();
+  const int nx = session_.sim().pictureWidth(), ny = session_.sim().pictureHeight();
   const float cell = std::min(areaW / nx, areaH / ny);
   const float w = std::floor(cell * nx), h = std::floor(cell * ny);
   fieldRect_.x0 = std::floor(0.5f * (areaW - w));
@@ -182,10 +192,43 @@ void Window::drawField(int fw, int fh) {
   const ImVec2 s = io.DisplayFramebufferScale;
   glViewport(int(std::lround(fieldRect_.x0 * s.x)), int(std::lround((io.DisplaySize.y - fieldRect_.y1) * s.y)),
              int(std::lround(w * s.x)), int(std::lround(h * s.y)));
-  session_.sim().draw();
+  shown_ = session_.sim().draw();
+  if (shown_.drawn) {
+    // The panel's bar, drawn now so that ImGui's draw (after this) shows this frame's colours.
+    if (!barRamp_) barRamp_ = std::make_unique<gl::Canvas>(kBarColumns, 1);
+    barRamp_->bind();
+    session_.drawColorbarRamp(shown_, kBarColumns);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
   // Leave no program in use: ImGui's backend puts back the program it finds, and a solver may
   // delete that one (rebuild, hot reload) while it is still current; naming it then is an error.
   glUseProgram(0);
+}
+
+// The field on screen, its unit and its range, as the PNGs' --colorbar says them: the label, the
+// bar (this frame's colours, lib/display.frag's own) and its two ends and middle.
+void Window::drawColorbar() {
+  if (!shown_.drawn) {
+    if (!shown_.look.empty()) ImGui::TextDisabled("%s: no colour bar", shown_.look.c_str());
+    return;
+  }
+  const ColorbarLegend legend = Session::legendOf(shown_, 1);
+  ImGui::TextUnformatted(legend.label.c_str());
+  if (!legend.range.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("range: %s", legend.range.c_str());
+  }
+  const float width = ImGui::GetContentRegionAvail().x;
+  if (barRamp_)
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(barRamp_->texture())), ImVec2(width, 10));
+  const std::string low = colorbarLabel(legend.min), middle = colorbarLabel(0.5f * (legend.min + legend.max)),
+                    high = colorbarLabel(legend.max);
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(low.c_str());
+  ImGui::SameLine(x0 + 0.5f * (width - ImGui::CalcTextSize(middle.c_str()).x));
+  ImGui::TextUnformatted(middle.c_str());
+  ImGui::SameLine(x0 + width - ImGui::CalcTextSize(high.c_str()).x);
+  ImGui::TextUnformatted(high.c_str());
 }
 
 void Window::drawPanel() {
@@ -216,6 +259,7 @@ void Window::drawPanel() {
     ImGui::TextWrapped("%s", session_.nonFinite().c_str());
     ImGui::PopStyleColor();
   }
+  if (!solverMissing_) drawColorbar();
   if (ImGui::Button(paused_ ? "Resume" : "Pause")) paused_ = !paused_;
   ImGui::SameLine();
   if (ImGui::Button("Step") && paused_) stepOnce_ = true;

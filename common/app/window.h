@@ -6,10 +6,17 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "gl/pass.h"
+
 struct ImGuiIO;
+
+namespace sf::gl {
+class Canvas;
+}
 
 namespace sf::app {
 
@@ -72,6 +79,7 @@ class Window {
   void drawParameter(Param& p);
   void drawEffects();
   void drawField(int framebufferWidth, int framebufferHeight);
+  void drawColorbar();  // the panel's small bar for the field on screen
   void rebuild();
 
   Session& session_;
@@ -89,6 +97,8 @@ class Window {
   float brushX_ = 0, brushY_ = 0;  // last brush position, domain coordinates
   std::map<std::string, ScreenRect> widgetRects_;
   ScreenRect fieldRect_;
+  gl::ColormapUse shown_;                // what the last frame's picture was coloured by
+  std::unique_ptr<gl::Canvas> barRamp_;  // the panel bar's colours, drawn by lib/display.frag
 };
 
 }  // namespace sf::app

@@ -19,6 +19,7 @@ class Canvas {
   int width() const { return width_; }
   int height() const { return height_; }
   GLuint framebuffer() const { return framebuffer_.id(); }
+  GLuint texture() const { return texture_.id(); }  // the colour attachment (the window's panel shows one)
 
  private:
   int width_, height_;

@@ -22,17 +22,49 @@ void drawFullscreen(Field& target);
 long drawCount();
 // Draws into the framebuffer that is already bound (the window, or a PNG buffer).
 void drawFullscreenBound();
-// The display pass of every chapter (lib/display.frag, built by the chapter so that it hot
-// reloads with its other programs): one channel of `field` through colormap `colormap` (0
-// viridis, 1 grey, 2 diverging, 3 black body), min at the bottom of the map and max at the top, into the
-// framebuffer that is bound. Returns what it coloured by, for the picture's colour bar.
-// What a picture was coloured by: the colormap and its range. drawn = false for a picture that is
-// not one field through a colormap (particles, a mesh, fire): it has no colour bar of this kind.
+// What a picture was coloured by, for its colour bar (in PNGs and in the window's panel): one
+// value through `colormap` from `min` to `max`, named with its unit as the bar prints it
+// (`label`: "density ρ/ρ0", "speed |u| (domain/s)"). Every display that colours by a value says
+// so; a look that colours by none (a lit surface, a mesh) has drawn = false and says what it is
+// in `look` ("display = mesh: a lit surface"), so that --colorbar is refused naming it.
 struct ColormapUse {
   bool drawn = false;
   float min = 0, max = 1;
   int colormap = 0;
+  std::string label;          // the field and its unit
+  double unit = 1;            // the bar's numbers are the values divided by this (rho0, a uniform fill)
+  std::string range;          // "" when min and max are parameters; else where they came from ("p98 of |curl|")
+  float mapFrom = 0;          // the colours used are the colormap's [mapFrom, 1] (points on a dark background)
+  float left = 0, right = 1;  // the share of the picture's width it colours (a split view's half)
+  std::string look;           // drawn = false: what the picture is instead
+
+  // Chained onto drawColormap's answer by the display that drew it.
+  ColormapUse labelled(std::string text, double inUnitsOf = 1) const {
+    ColormapUse u = *this;
+    u.label = std::move(text), u.unit = inUnitsOf;
+    return u;
+  }
+  ColormapUse rangeFrom(std::string source) const {
+    ColormapUse u = *this;
+    u.range = std::move(source);
+    return u;
+  }
+  ColormapUse covering(float fromLeft, float toRight) const {
+    ColormapUse u = *this;
+    u.left = fromLeft, u.right = toRight;
+    return u;
+  }
 };
+// A picture coloured by no value: `look` says which display it is and what it shows.
+inline ColormapUse noColormap(std::string look) {
+  ColormapUse u;
+  u.look = std::move(look);
+  return u;
+}
+// The display pass of every chapter (lib/display.frag, built by the chapter so that it hot
+// reloads with its other programs): one channel of `field` through colormap `colormap` (0
+// viridis, 1 grey, 2 diverging, 3 black body), min at the bottom of the map and max at the top, into the
+// framebuffer that is bound. Returns what it coloured by (unnamed: the display adds its label).
 ColormapUse drawColormap(const Program& display, const Field& field, int channel, float min, float max, int colormap);
 // Runs a compute program over width x height x depth invocations in groups of `local` and waits
 // for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).

@@ -4,11 +4,13 @@
 // another working directory.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "gl/paths.h"
 #include "support/npy.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -145,4 +147,45 @@ TEST(Cli, WithoutASceneItRunsTheWavesFromAnyFolder) {
   const auto r = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("41209 particles on 256^2"), std::string::npos) << r.output;
+}
+
+// The split view as --png --colorbar writes it: two squares side by side (the mesh, the depth's
+// colormap), no band of the picture left black, and the bar under the right half only, the half
+// it colours.
+TEST(Cli, TheSplitViewFillsItsPictureAndItsBarCoversTheDepthHalf) {
+  const std::string png = sf::test::scratchDir() + "/split.png";
+  const auto r = runCommand(kProgram + " --headless --scene " + kScenes + "waves_small.toml --set resolution=32 --steps 2 --scale 8 " +
+                            "--set display=split --colorbar --png " + png);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sf::test::Png p = sf::test::loadPng(png);
+  const int side = 32 * 8;
+  ASSERT_EQ(p.width, 2 * side) << "the mesh and the depth, each a square";
+  ASSERT_GT(p.height, side) << "the bar adds rows under the picture";
+  auto dark = [&](int x, int y) { return p.at(x, y)[0] + p.at(x, y)[1] + p.at(x, y)[2] < 3 * 12; };
+  // No band of rows of either half is black (the old split view's quarter-high bands above and
+  // below the depth's square), and the depth's half has no black pixel at all.
+  for (int half = 0; half < 2; ++half)
+    for (int y = 0; y < side; ++y) {
+      int black = 0;
+      for (int x = half * side; x < (half + 1) * side; ++x) black += dark(x, y);
+      ASSERT_LT(black, side) << "row " << y << " of the " << (half ? "right" : "left") << " half is black";
+      if (half == 1) {
+        ASSERT_EQ(black, 0) << "row " << y << " of the depth's square";
+      }
+    }
+  // The bar: under the right half, the colormap's colours; under the left half, white.
+  int row = -1;
+  for (int y = side; y < p.height && row < 0; ++y)
+    if (std::abs(p.at(side, y)[0] - p.at(2 * side - 1, y)[0]) + std::abs(p.at(side, y)[2] - p.at(2 * side - 1, y)[2]) > 60) row = y;
+  ASSERT_GE(row, 0) << "no colour bar under the depth's half";
+  for (int x = 0; x < side; x += 16) EXPECT_EQ(p.at(x, row)[0] + p.at(x, row)[1] + p.at(x, row)[2], 3 * 255) << "column " << x;
+}
+
+// The mesh colours by no one value: --colorbar is refused before the first step, naming it.
+TEST(Cli, TheMeshHasNoColourBarAndSaysSoBeforeTheRun) {
+  const std::string png = sf::test::scratchDir() + "/mesh.png";
+  const auto r = runCommand(kProgram + " --headless --scene " + kScenes + "waves_small.toml --steps 100000000 --set display=mesh --colorbar --png " + png);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--colorbar: display = mesh"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(png));
 }

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -430,6 +432,31 @@ TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
   glfwSetWindowShouldClose(g_window->glfwWindow(), GLFW_TRUE);
   EXPECT_FALSE(window->frame());
   glfwSetWindowShouldClose(g_window->glfwWindow(), GLFW_FALSE);  // the window serves the next tests
+}
+
+// The panel's small colour bar for the field on screen: a row of the panel (right of the field)
+// with the colormap's many colours, lib/display.frag's own (viridis from 0 to display_max).
+TEST_F(WindowTest, ThePanelShowsTheDisplayedFieldsColourBar) {
+  start();
+  std::vector<std::uint8_t> pixels;
+  int fw = 0, fh = 0;
+  window->beforeSwap = [&] {
+    glfwGetFramebufferSize(g_window->glfwWindow(), &fw, &fh);
+    pixels.assign(size_t(fw) * fh * 4, 0);
+    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  };
+  frames(3);
+  ASSERT_GT(fw, 0);
+  size_t most = 0;
+  for (int y = 0; y < fh; ++y) {
+    std::set<unsigned> colours;
+    for (int x = fw - int(Window::kPanelWidth); x < fw; ++x) {
+      const std::uint8_t* p = &pixels[4 * (size_t(y) * fw + size_t(x))];
+      colours.insert(unsigned(p[0]) << 16 | unsigned(p[1]) << 8 | p[2]);
+    }
+    most = std::max(most, colours.size());
+  }
+  EXPECT_GE(most, 100u) << "no row of the panel holds a colour bar's ramp";
 }
 
 int main(int argc, char** argv) {

@@ -1,0 +1,149 @@
+#!/usr/bin/env python3
+"""Every chapter's every display with --colorbar: it draws its bar, or it is refused before the
+first step. The displays are the choices of the `display` or `show` parameter that each program's
+--list-params prints, so a display added later is tried too; the runs below say which setup each
+program is tried in (a small grid or scene) and which displays colour by no value.
+
+    colorbar_displays.py BIN_DIR [--only PROGRAM]
+
+A display that colours by a value must exit 0 and write a PNG taller than its picture, whose
+added rows hold the bar: a row of many colours, and dark label pixels under it. One that does not
+(a lit surface, a mesh) must exit 2 at once, before its first step (it is run with a step count
+it could never finish in the time allowed), naming itself, and write no PNG.
+"""
+import argparse
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+SCALE = 4
+
+# (program, the setup it is tried in, the resolution its pictures have in cells, the displays that
+# colour by no value). ch03's fire and ch07's fluids need their effects or scenes.
+RUNS = [
+    ("ch00_hello_grid", ["--set", "resolution=32"], 32, set()),
+    ("ch01_advection", ["--set", "resolution=32"], 32, set()),
+    ("ch02_density_pressure", ["--set", "resolution=32"], 32, set()),
+    ("ch03_one_pass_smoke", ["--set", "resolution=32", "--set", "smoke_resolution=32", "--set", "fire=true"], 32, set()),
+    ("ch04_splatting", ["--set", "resolution=32"], 32, set()),
+    ("ch05_pic_flip_liquid", ["--scene", "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml", "--set", "resolution=32"], 32,
+     {"surface"}),
+    ("ch06_shallow_water", ["--scene", "chapters/06_shallow_water/scenes/waves_small.toml", "--set", "resolution=32"], 32,
+     {"mesh"}),
+    ("ch07_obstacles", ["--set", "resolution=32", "--set", "smoke_resolution=32", "--set", "fire=true"], 32, set()),
+    ("ch07_obstacles", ["--scene", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "--set", "resolution=32"], 32,
+     {"surface"}),
+]
+
+
+def read_png(path):
+    """(width, height, rows top-down of RGBA bytes) of an 8-bit RGBA, non-interlaced PNG."""
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    at, idat, width, height = 8, b"", 0, 0
+    while at < len(data):
+        (length,) = struct.unpack(">I", data[at:at + 4])
+        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and colour == 6, "expected 8-bit RGBA"
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + length
+    raw, stride, rows, previous = zlib.decompress(idat), width * 4, [], bytearray(width * 4)
+    for y in range(height):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for x in range(stride):
+            a = line[x - 4] if x >= 4 else 0
+            b = previous[x]
+            c = previous[x - 4] if x >= 4 else 0
+            if kind == 1:
+                line[x] = (line[x] + a) & 255
+            elif kind == 2:
+                line[x] = (line[x] + b) & 255
+            elif kind == 3:
+                line[x] = (line[x] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        previous = line
+    return width, height, rows
+
+
+def displays(program, setup):
+    """The display parameter's name and choices, from --list-params."""
+    out = subprocess.run([program, "--list-params", *setup], capture_output=True, text=True, cwd=ROOT, timeout=120).stdout
+    for line in out.splitlines():
+        for name in ("display", "show"):
+            if line.startswith(name + " (choice)"):
+                return name, line.split(" range ")[1].split()[0].split("|")
+    return None, [None]
+
+
+def check_bar(png, picture_height):
+    width, height, rows = read_png(png)
+    if height <= picture_height:
+        return f"{width} x {height}: no rows added under the {picture_height}-row picture"
+    strip = rows[picture_height:]
+    colours = max(len({row[4 * x:4 * x + 3] for x in range(width)}) for row in strip)
+    if colours < 8:
+        return f"no row under the picture has the bar's colours (at most {colours} colours in a row)"
+    ink = sum(1 for row in strip for x in range(width) if max(row[4 * x:4 * x + 3]) < 60)
+    if ink == 0:
+        return "no label under the bar"
+    return ""
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("bin")
+    parser.add_argument("--only")
+    args = parser.parse_args()
+    failures, tried = [], 0
+    with tempfile.TemporaryDirectory() as scratch:
+        for name, setup, cells, refused in RUNS:
+            if args.only and name != args.only:
+                continue
+            program = str(Path(args.bin) / name)
+            parameter, choices = displays(program, setup)
+            for choice in choices:
+                tried += 1
+                png = Path(scratch) / f"{name}-{tried}.png"
+                chosen = ["--set", f"{parameter}={choice}"] if parameter else []
+                what = f"{name} {' '.join(setup + chosen)}"
+                steps = "100000000" if choice in refused else "1"
+                command = [program, "--headless", *setup, *chosen, "--steps", steps, "--scale", str(SCALE), "--colorbar", "--png", str(png)]
+                try:
+                    r = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=120)
+                except subprocess.TimeoutExpired:
+                    failures.append(f"{what}: still running after 120 s (a refusal must come before the first step)")
+                    continue
+                output = r.stdout + r.stderr
+                if choice in refused:
+                    if r.returncode != 2 or "--colorbar:" not in output or f"{parameter} = {choice}" not in output or png.exists():
+                        failures.append(f"{what}: expected exit 2 naming '{parameter} = {choice}' and no PNG; got exit {r.returncode}: {output.strip()}")
+                    else:
+                        print(f"ok  {what}: refused ({output.strip().splitlines()[-1]})")
+                    continue
+                if r.returncode != 0 or not png.exists():
+                    failures.append(f"{what}: expected exit 0 and a PNG with its bar; got exit {r.returncode}: {output.strip()}")
+                    continue
+                problem = check_bar(png, cells * SCALE)
+                if problem:
+                    failures.append(f"{what}: {problem}")
+                else:
+                    print(f"ok  {what}: bar drawn")
+    for f in failures:
+        print("FAIL " + f)
+    print(f"{tried - len(failures)} of {tried} displays behaved")
+    return 1 if failures or tried == 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
