@@ -193,12 +193,16 @@ void Window::drawField(int fw, int fh) {
   glViewport(int(std::lround(fieldRect_.x0 * s.x)), int(std::lround((io.DisplaySize.y - fieldRect_.y1) * s.y)),
              int(std::lround(w * s.x)), int(std::lround(h * s.y)));
   shown_ = session_.sim().draw();
-  if (shown_.drawn) {
-    // The panel's bar, drawn now so that ImGui's draw (after this) shows this frame's colours.
+  // The panel's bar, drawn now so that ImGui's draw (after this) shows this frame's colours; only
+  // when they change, so that a steady picture costs the GPU nothing more.
+  const bool same = barRamp_ && shown_.min == barOf_.min && shown_.max == barOf_.max && shown_.colormap == barOf_.colormap &&
+                    shown_.mapFrom == barOf_.mapFrom;
+  if (shown_.drawn && !same) {
     if (!barRamp_) barRamp_ = std::make_unique<gl::Canvas>(kBarColumns, 1);
     barRamp_->bind();
     session_.drawColorbarRamp(shown_, kBarColumns);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    barOf_ = shown_;
   }
   // Leave no program in use: ImGui's backend puts back the program it finds, and a solver may
   // delete that one (rebuild, hot reload) while it is still current; naming it then is an error.

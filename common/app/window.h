@@ -99,6 +99,7 @@ class Window {
   ScreenRect fieldRect_;
   gl::ColormapUse shown_;                // what the last frame's picture was coloured by
   std::unique_ptr<gl::Canvas> barRamp_;  // the panel bar's colours, drawn by lib/display.frag
+  gl::ColormapUse barOf_;                // what barRamp_ holds the colours of
 };
 
 }  // namespace sf::app
