@@ -142,12 +142,12 @@ int runHeadless(Session& session, const Options& o) {
     picture.cropped = true;
     picture.crop = parseDomainRect(o.crop, "--crop");
   }
-  if (picture.cropped || picture.colorbar) session.checkPngOptions(picture, scale);  // before the run, not after it
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
-  if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().width(), session.sim().height())) * scale > maxSize)
-    throw UsageError("--scale " + std::to_string(scale) + ": a picture of " + std::to_string(session.sim().width() * long(scale)) +
+  if ((!o.png.empty() || !o.frames.empty()) && long(std::max(session.sim().pictureWidth(), session.sim().pictureHeight())) * scale > maxSize)
+    throw UsageError("--scale " + std::to_string(scale) + ": a picture of " + std::to_string(session.sim().pictureWidth() * long(scale)) +
                      " pixels across is more than this GPU's " + std::to_string(maxSize));
+  if (picture.cropped || picture.colorbar) session.checkPngOptions(picture, scale);  // before the run, not after it
   prepareOutputs(o);
   const bool progress = ::isatty(2);
   std::string stats;

@@ -1,6 +1,7 @@
 // Chapter 04's program as a user runs it: a dumped particle set splatted again here, from the
 // paper's formulas written out afresh (not the chapter's twin), must give the dumped density and
-// velocity (every method); the stats gain the particle columns; bad input exits with code 2 and the reason.
+// velocity (every method); the stats gain the particle columns; bad input exits with code 2 and the
+// reason; the particle view's colour bar is the particles' own colours.
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include "gl/paths.h"
 #include "support/csv.h"
 #include "support/npy.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -108,4 +110,33 @@ TEST(Cli, AShapeOutsideTheDomainIsBadInputAtItsLine) {
   EXPECT_NE(r.output.find("outside.toml:7:"), std::string::npos) << "the second [[shape]]'s line: " << r.output;
   EXPECT_NE(r.output.find("shape 2 reaches outside the domain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("x from 0.7 to 1.1"), std::string::npos) << r.output;
+}
+
+// display = particles with --colorbar: still particles (motion = still, no step taken) are all at
+// rest, so every particle's pixel is the bar's left end: the bar follows the part of the
+// colormap the points use (its bright part), and that colour stands out from the dark ground.
+TEST(Cli, TheParticlesColourBarStartsAtTheColourOfAParticleAtRest) {
+  const std::string png = sf::test::scratchDir() + "/particles.png";
+  const auto r = runCommand(kProgram + " --headless --steps 0 --set resolution=64 --set motion=still --set display=particles " +
+                            "--scale 8 --colorbar --png " + png);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sf::test::Png p = sf::test::loadPng(png);
+  ASSERT_GT(p.height, 512);
+  auto sum = [&](int x, int y) { return p.at(x, y)[0] + p.at(x, y)[1] + p.at(x, y)[2]; };
+  const int ground = sum(0, 0);  // a corner of the picture: no particle there
+  int row = -1;  // the bar's first row: its two ends differ
+  for (int y = 512; y < p.height && row < 0; ++y)
+    if (std::abs(sum(0, y) - sum(p.width - 1, y)) > 100) row = y;
+  ASSERT_GE(row, 0) << "no colour bar under the particles";
+  int particles = 0, others = 0;
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < p.width; ++x) {
+      if (std::abs(sum(x, y) - ground) < 30) continue;  // the ground
+      const bool same = std::abs(p.at(x, y)[0] - p.at(0, row)[0]) + std::abs(p.at(x, y)[1] - p.at(0, row)[1]) +
+                            std::abs(p.at(x, y)[2] - p.at(0, row)[2]) <= 3;
+      (same ? particles : others) += 1;
+    }
+  EXPECT_GT(particles, 1000) << "the particles at rest are the bar's left end";
+  EXPECT_EQ(others, 0) << "pixels that are neither the ground nor a particle at rest";
+  EXPECT_GT(sum(0, row) - ground, 150) << "a particle at rest stands out from the ground";
 }

@@ -184,7 +184,9 @@ TEST(Cli, TheSplitViewFillsItsPictureAndItsBarCoversTheDepthHalf) {
 // The mesh colours by no one value: --colorbar is refused before the first step, naming it.
 TEST(Cli, TheMeshHasNoColourBarAndSaysSoBeforeTheRun) {
   const std::string png = sf::test::scratchDir() + "/mesh.png";
-  const auto r = runCommand(kProgram + " --headless --scene " + kScenes + "waves_small.toml --steps 100000000 --set display=mesh --colorbar --png " + png);
+  // A step count it could never finish: only a refusal before the first step ends it in time.
+  const auto r = runCommand("timeout 60 " + kProgram + " --headless --scene " + kScenes + "waves_small.toml --steps 100000000 " +
+                            "--set display=mesh --colorbar --png " + png);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("--colorbar: display = mesh"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(png));

@@ -119,10 +119,11 @@ def main():
                 what = f"{name} {' '.join(setup + chosen)}"
                 steps = "100000000" if choice in refused else "1"
                 command = [program, "--headless", *setup, *chosen, "--steps", steps, "--scale", str(SCALE), "--colorbar", "--png", str(png)]
+                limit = 30 if choice in refused else 120
                 try:
-                    r = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=120)
+                    r = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=limit)
                 except subprocess.TimeoutExpired:
-                    failures.append(f"{what}: still running after 120 s (a refusal must come before the first step)")
+                    failures.append(f"{what}: still running after {limit} s (a refusal must come before the first step)")
                     continue
                 output = r.stdout + r.stderr
                 if choice in refused:
