@@ -26,7 +26,7 @@ void drawFullscreenBound();
 // value through `colormap` from `min` to `max`, named with its unit as the bar prints it
 // (`label`: "density ρ/ρ0", "speed |u| (domain/s)"). Every display that colours by a value says
 // so; a look that colours by none (a lit surface, a mesh) has drawn = false and says what it is
-// in `look` ("display = mesh: a lit surface"), so that --colorbar is refused naming it.
+// in `look` ("display = mesh (a lit surface)"), so that --colorbar is refused naming it.
 struct ColormapUse {
   bool drawn = false;
   float min = 0, max = 1;

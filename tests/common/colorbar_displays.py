@@ -94,9 +94,11 @@ def check_bar(png, picture_height):
     colours = max(len({row[4 * x:4 * x + 3] for x in range(width)}) for row in strip)
     if colours < 8:
         return f"no row under the picture has the bar's colours (at most {colours} colours in a row)"
-    ink = sum(1 for row in strip for x in range(width) if max(row[4 * x:4 * x + 3]) < 60)
-    if ink == 0:
-        return "no label under the bar"
+    # Two lines of text under the bar: its numbers, then the field's name and unit.
+    inked = [any(max(row[4 * x:4 * x + 3]) < 60 for x in range(width)) for row in strip]
+    lines = sum(1 for y, ink in enumerate(inked) if ink and (y == 0 or not inked[y - 1]))
+    if lines < 3:  # the bar's ticks, the numbers, the name
+        return f"{lines} bands of dark pixels under the picture: expected the ticks, the numbers and the field's name"
     return ""
 
 
