@@ -203,6 +203,7 @@ const toml::array& arrayAt(const sf::app::Scene& scene, const toml::table& t, co
 float numberIn(const sf::app::Scene& scene, const toml::node& node, const char* what) {
   const auto v = node.value<double>();
   if (!v || !std::isfinite(*v)) scene.fail(node, std::string(what) + " must be a finite number");
+  if (!sf::app::fitsFloat(*v)) scene.fail(node, std::string(what) + " is beyond float range " + sf::app::floatRangeText());
   return float(*v);
 }
 

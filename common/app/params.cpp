@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "app/errors.h"
@@ -82,7 +84,20 @@ std::string Param::rangeText() const {
   }
 }
 
+std::string floatRangeText() {
+  // 8 digits: float's largest value as a float writes it (the double's 17 would say more than is there).
+  char text[64];
+  std::snprintf(text, sizeof text, "[%.8g, %.8g]", -double(std::numeric_limits<float>::max()), double(std::numeric_limits<float>::max()));
+  return text;
+}
+
+bool fitsFloat(double v) { return std::abs(v) <= double(std::numeric_limits<float>::max()); }
+
 Registry& Registry::addFloat(std::string name, double def, double min, double max, std::string unit, std::string help) {
+  // A float parameter reaches the GPU as a float: a range beyond float's would admit values that
+  // become infinite there.
+  if (!(fitsFloat(min) && fitsFloat(max) && min <= def && def <= max))
+    throw std::logic_error("parameter " + name + ": its range must hold its default and lie within float's");
   params_.push_back({std::move(name), ParamType::Float, def, def, min, max, std::move(unit), std::move(help), {}, false});
   return *this;
 }
@@ -176,6 +191,9 @@ void Registry::set(const std::string& name, const std::string& text) {
 
 void Registry::setNumber(const std::string& name, double v) {
   Param& p = mutableParam(name);
+  if (!fitsFloat(v))
+    throw UsageError("parameter " + name + " = " + formatNumber(v) + " is beyond float range " + floatRangeText() +
+                     " (the GPU reads it as a float); its range is " + p.rangeText() + (p.unit.empty() ? "" : " " + p.unit));
   if (!(v >= p.min && v <= p.max))
     throw UsageError("parameter " + name + " = " + formatNumber(v) + " is out of range " + p.rangeText() +
                      (p.unit.empty() ? "" : " " + p.unit));

@@ -13,6 +13,11 @@ enum class ParamType { Float, Int, Bool, Choice };
 // The candidate closest to `name` by edit distance, for "did you mean ...?" ("" if none).
 std::string nearest(const std::string& name, const std::vector<std::string>& candidates);
 
+// Every number a parameter or a scene gives reaches the GPU as a float: whether `v` is within
+// float's range (finite, |v| <= FLT_MAX), and that range as an error message writes it.
+bool fitsFloat(double v);
+std::string floatRangeText();
+
 struct Param {
   std::string name;
   ParamType type = ParamType::Float;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/errors.h"
+#include "app/text.h"
 #include "gl/paths.h"
 
 namespace sf::app {
@@ -109,6 +110,8 @@ double Scene::number(const toml::table& t, const std::string& key, double fallba
   else if (auto f = n->as_floating_point()) v = f->get();
   else fail(*n, "'" + key + "' must be a number");
   if (!std::isfinite(v)) fail(*n, "'" + key + "' must be a finite number");
+  // The chapters hand these to the GPU as floats, where a larger value becomes infinite.
+  if (!fitsFloat(v)) fail(*n, "'" + key + "' = " + format("%g", v) + " is beyond float range " + floatRangeText() + " (the GPU reads it as a float)");
   return v;
 }
 

@@ -34,7 +34,8 @@ class Scene {
   // Reports a key of `t` that is not in `allowed`, at its line, with the nearest allowed one:
   // a misspelt key must not fall back silently to a default.
   void checkKeys(const toml::table& t, const std::vector<std::string>& allowed) const;
-  // A finite number (integer or float) under `key` of `t`, or `fallback` when the key is absent.
+  // A number (integer or float) within float's range under `key` of `t` (the GPU reads it as a
+  // float), or `fallback` when the key is absent.
   double number(const toml::table& t, const std::string& key, double fallback) const;
   // The same, and it must be above zero (a size, a radius).
   double positive(const toml::table& t, const std::string& key, double fallback) const;

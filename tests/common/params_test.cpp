@@ -127,3 +127,25 @@ TEST(Scene, ParameterOfTheWrongTomlTypeIsReported) {
   Scene::load(writeScene("[params]\nviscosity = 1\n")).applyParams(r);  // an integer is a number too
   EXPECT_DOUBLE_EQ(r.number("viscosity"), 1.0);
 }
+
+// The values become floats on the GPU: one beyond float's range (about 3.4e38) would be infinite
+// there. It is refused naming the float range, from --set, from [params] and from a chapter's
+// own scene tables (Scene::number); a declaration whose range goes beyond float's is a mistake.
+TEST(Params, ValueBeyondFloatRangeIsRefused) {
+  Registry r;
+  r.addFloat("speed", 1, -1e30, 1e30, "m/s", "a wide range, still within float's");
+  const std::string msg = messageOf([&] { r.assign("speed=-1e39"); });
+  EXPECT_NE(msg.find("speed = -1e+39 is beyond float range [-3.4028235e+38, 3.4028235e+38]"), std::string::npos) << msg;
+  EXPECT_DOUBLE_EQ(r.number("speed"), 1.0) << "a rejected value must not stick";
+  r.assign("speed=1e30");
+  EXPECT_DOUBLE_EQ(r.number("speed"), 1e30);
+  EXPECT_THROW(Registry().addFloat("huge", 0, 0, 1e39, "", "beyond float"), std::logic_error);
+
+  const std::string path = writeScene("[params]\nspeed = 1e39\n\n[source]\nu = 1e39\nv = 2\n");
+  const Scene scene = Scene::load(path);
+  EXPECT_NE(messageOf([&] { scene.applyParams(r); }).find(path + ":2:9: parameter speed = 1e+39 is beyond float range"), std::string::npos);
+  const toml::table& source = *scene.table().get("source")->as_table();
+  const std::string own = messageOf([&] { scene.number(source, "u", 0); });
+  EXPECT_NE(own.find(path + ":5:5: 'u' = 1e+39 is beyond float range"), std::string::npos) << own;
+  EXPECT_DOUBLE_EQ(scene.number(source, "v", 0), 2.0);
+}
