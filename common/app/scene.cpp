@@ -27,10 +27,19 @@ Scene Scene::load(const std::filesystem::path& given) {
     }
     file = fromRoot;
   }
+  return read(file, [&] { return toml::parse_file(file.string()); });
+}
+
+Scene Scene::parse(std::string_view text, const std::filesystem::path& file) {
+  return read(file, [&] { return toml::parse(text, file.string()); });
+}
+
+template <class Parse>
+Scene Scene::read(const std::filesystem::path& file, const Parse& parse) {
   Scene s;
   s.file_ = file;
   try {
-    s.table_ = std::make_shared<toml::table>(toml::parse_file(file.string()));
+    s.table_ = std::make_shared<toml::table>(parse());
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     throw UsageError(file.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include <toml++/toml.h>
 
@@ -18,6 +19,8 @@ class Scene {
   // Throws UsageError "file:line:column: reason" for a malformed file. A relative path that is
   // not found from the working directory is looked up in the source tree.
   static Scene load(const std::filesystem::path& file);
+  // The same from the text of a scene, `file` naming it in messages (the scene fuzzer's way in).
+  static Scene parse(std::string_view text, const std::filesystem::path& file);
 
   // Sets each key of [params]; an unknown name or a bad value is reported at its line.
   void applyParams(Registry& params) const;
@@ -42,6 +45,8 @@ class Scene {
   std::string string(const toml::table& t, const std::string& key, const std::string& fallback) const;
 
  private:
+  template <class Parse>
+  static Scene read(const std::filesystem::path& file, const Parse& parse);  // parse() gives the table
   std::filesystem::path file_;
   std::shared_ptr<toml::table> table_;
 };
