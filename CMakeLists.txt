@@ -24,6 +24,20 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything built here (./course test
+# --sanitize builds into build-sanitize/ with it). Kept to its own build folder: its objects are
+# slower and larger, and mixing them with plain ones would not link. The run-time options and
+# the suppressions of the GL driver's own leaks are in tools/sanitizers/.
+option(SF_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(SF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  # The run-time options and the suppression file, built into every program and test binary.
+  add_library(sf_sanitizer_defaults OBJECT tools/sanitizers/defaults.cpp)
+  target_compile_definitions(sf_sanitizer_defaults PRIVATE SF_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tools/sanitizers/lsan.supp")
+  link_libraries(sf_sanitizer_defaults)
+endif()
+
 # Every dependency comes from Debian's packages (tools/setup-debian.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glfw3 3.3 REQUIRED)

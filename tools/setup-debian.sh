@@ -8,6 +8,9 @@ packages=(
   build-essential cmake pkg-config git
   # a cache of compiled objects: a second build of the same sources compiles only what differs
   ccache
+  # the scene fuzzer (tests/fuzz, fuzz.scenes): clang++ and its libFuzzer runtime (in Debian 12's
+  # libclang-rt-14-dev, which libclang-rt-dev names); the rest of the course builds with g++
+  clang libclang-rt-dev
   # libraries (headers + shared objects)
   libeigen3-dev libepoxy-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev
   libcli11-dev libtomlplusplus-dev libgtest-dev

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "app/errors.h"
@@ -27,19 +28,103 @@ Scene Scene::load(const std::filesystem::path& given) {
     }
     file = fromRoot;
   }
-  return read(file, [&] { return toml::parse_file(file.string()); });
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw UsageError("scene file cannot be read: " + file.string());
+  return parse(text.str(), file);
 }
+
+namespace {
+
+// "line:column" of byte `at` of `text` (columns count characters, as toml++'s messages do).
+std::string lineColumn(std::string_view text, size_t at) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') line += 1, column = 1;
+    else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;  // not a UTF-8 continuation byte
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+bool outsideAscii(char c) { return static_cast<unsigned char>(c) >= 0x80; }
+
+// Where a character outside ASCII stands outside a string or a comment, which TOML never allows,
+// or right after a multi-line string's line-ending backslash (npos when nowhere). toml++ 3.3.0,
+// the one Debian 12 ships, asks its table of Unicode whitespace about such a character and, for
+// many (U+00A1 to U+0499 among them: Greek letters, degree and power signs), reaches a point it
+// marks unreachable: undefined behaviour (marzer/tomlplusplus issues 190 and 295, mended after
+// 3.3.0). Found by the scene fuzzer; refusing them first gives the error a correct parser gives.
+size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
+  enum State { Code, Comment, Basic, Literal, MultiBasic, MultiLiteral } state = Code;
+  const auto at = [&](size_t i, std::string_view s) { return text.substr(i, s.size()) == s; };
+  const auto blank = [&](size_t j, bool newlines) {
+    return text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || (newlines && text[j] == '\n');
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    switch (state) {
+      case Code:
+        if (outsideAscii(c)) return *afterBackslash = false, i;
+        if (c == '#') state = Comment;
+        else if (at(i, "\"\"\"")) state = MultiBasic, i += 2;
+        else if (at(i, "'''")) state = MultiLiteral, i += 2;
+        else if (c == '"') state = Basic;
+        else if (c == '\'') state = Literal;
+        break;
+      case Comment:
+        if (c == '\n') state = Code;
+        break;
+      case Basic:
+        if (c == '\\') ++i;
+        else if (c == '"' || c == '\n') state = Code;
+        break;
+      case Literal:
+        if (c == '\'' || c == '\n') state = Code;
+        break;
+      case MultiBasic:
+        if (c == '\\') {
+          // A line-ending backslash: the whitespace and newlines after it are left out.
+          size_t j = i + 1;
+          while (j < text.size() && blank(j, false)) ++j;
+          if (j < text.size() && text[j] == '\n') {
+            while (j < text.size() && blank(j, true)) ++j;
+            if (j < text.size() && outsideAscii(text[j])) return *afterBackslash = true, j;
+            i = j - 1;
+          } else {
+            ++i;  // an escape: the character after it is the string's
+          }
+        } else if (at(i, "\"\"\"")) {
+          while (i + 1 < text.size() && text[i + 1] == '"') ++i;  // up to two more quotes are the string's
+          state = Code;
+        }
+        break;
+      case MultiLiteral:
+        if (at(i, "'''")) {
+          while (i + 1 < text.size() && text[i + 1] == '\'') ++i;
+          state = Code;
+        }
+        break;
+    }
+  }
+  return std::string_view::npos;
+}
+
+}  // namespace
 
 Scene Scene::parse(std::string_view text, const std::filesystem::path& file) {
-  return read(file, [&] { return toml::parse(text, file.string()); });
-}
-
-template <class Parse>
-Scene Scene::read(const std::filesystem::path& file, const Parse& parse) {
+  bool afterBackslash = false;
+  const size_t unsafe = unsafeCharacter(text, &afterBackslash);
+  if (unsafe != std::string_view::npos)
+    throw UsageError(file.string() + ":" + lineColumn(text, unsafe) + ": " +
+                     (afterBackslash ? "a character outside ASCII right after a line-ending backslash, which the TOML "
+                                       "reader (toml++ 3.3.0) cannot read safely: begin that line with another character"
+                                     : "a character outside ASCII outside a string or a comment (TOML allows them only "
+                                       "there)"));
   Scene s;
   s.file_ = file;
   try {
-    s.table_ = std::make_shared<toml::table>(parse());
+    s.table_ = std::make_shared<toml::table>(toml::parse(text, file.string()));
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     throw UsageError(file.string() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +

@@ -45,8 +45,6 @@ class Scene {
   std::string string(const toml::table& t, const std::string& key, const std::string& fallback) const;
 
  private:
-  template <class Parse>
-  static Scene read(const std::filesystem::path& file, const Parse& parse);  // parse() gives the table
   std::filesystem::path file_;
   std::shared_ptr<toml::table> table_;
 };

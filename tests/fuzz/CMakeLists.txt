@@ -41,6 +41,9 @@ if(SF_FUZZ_SCENES)
     DEPENDS ${sources} ${app}/scene.h ${app}/params.h ${app}/errors.h ${app}/text.h
     COMMENT "Building the scene fuzzer (clang++, libFuzzer)" VERBATIM)
   add_custom_target(fuzz_scenes ALL DEPENDS ${SF_FUZZ_SCENES})
+else()
+  add_custom_target(fuzz_scenes COMMAND ${CMAKE_COMMAND} -E echo "fuzz_scenes: not built: no clang++ with libFuzzer")
 endif()
-add_test(NAME fuzz.scenes COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz-scenes --fuzzer "${SF_FUZZ_SCENES}" --seconds 30)
+add_test(NAME fuzz.scenes COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz-scenes --fuzzer "${SF_FUZZ_SCENES}" --seconds 30 --fresh
+         --work ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 set_tests_properties(fuzz.scenes PROPERTIES LABELS "fuzz" TIMEOUT 120 SKIP_RETURN_CODE 77)

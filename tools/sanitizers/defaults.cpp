@@ -1,0 +1,23 @@
+// The sanitizers' run-time options, built into every program and test of an SF_SANITIZE=ON
+// build (the top CMakeLists.txt links this file into each), so that a test binary, a chapter
+// program a CLI test starts, or one run by hand from build-sanitize/bin behaves the same as
+// under ./course test --sanitize. ASAN_OPTIONS, LSAN_OPTIONS and UBSAN_OPTIONS set in the
+// environment still override each option named here.
+//
+// The sanitizer runtime calls these functions (weak in the runtime, strong here) before main.
+// SF_LSAN_SUPPRESSIONS is the absolute path of tools/sanitizers/lsan.supp: the GL driver's own
+// leaks, each suppression commented there.
+
+extern "C" {
+
+// Leaks are looked for at exit (the default on Linux, said here so that it is seen); a static
+// destroyed in the wrong order shows as a use after free, so destructors run as usual; an error
+// ends the run with exit code 1 like a failed assertion.
+const char* __asan_default_options() { return "detect_leaks=1:strict_init_order=1:check_initialization_order=1"; }
+
+const char* __lsan_default_options() { return "suppressions=" SF_LSAN_SUPPRESSIONS ":print_suppressions=0"; }
+
+// Undefined behaviour stops the run with a stack (the build adds -fno-sanitize-recover).
+const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
+
+}
