@@ -147,11 +147,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     throw UsageError("solver = split-jacobi with jacobi = 0: give it iterations (jacobi >= 1), or use solver = split");
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
-  // Without viscosity the one pass amplifies every sound wave (acousticEigenvalue, one_pass_cpu.h):
-  // its damping limit nu / c^2 is 0, and dt = auto would take steps of no time at all.
-  if (solver_ == Solver::OnePass && params_.choice("timestep") == "auto" && !(params_.number("nu") > 0))
-    throw UsageError("nu = 0 with solver = one-pass and timestep = auto: the one pass needs viscosity to damp its sound "
-                     "(its damping limit nu/c^2 is 0 s); give nu > 0, or solver = split, or a manual dt");
+  if (const std::string why = refuseLive(params_); !why.empty()) throw UsageError(why);
   if (solver_ == Solver::OnePass && !scene_.gas.jets.empty())
     throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
                      "[[emitter]] with u, v (or solver = split)");
@@ -178,6 +174,17 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
 }
 
 OnePassSmoke::~OnePassSmoke() = default;
+
+// The live parameters' combinations this solver cannot run: refused at start-up (the constructor)
+// and, in the window, at the change that would reach one (nu and timestep are read every step).
+std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
+  // Without viscosity the one pass amplifies every sound wave (acousticEigenvalue, one_pass_cpu.h):
+  // its damping limit nu / c^2 is 0, and dt = auto would take steps of no time at all.
+  if (solver_ == Solver::OnePass && params.choice("timestep") == "auto" && !(params.number("nu") > 0))
+    return "nu = 0 with solver = one-pass and timestep = auto: the one pass needs viscosity to damp its sound "
+           "(its damping limit nu/c^2 is 0 s); give nu > 0, or solver = split, or a manual dt";
+  return "";
+}
 
 void OnePassSmoke::beforeStep() {
   if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own

@@ -55,6 +55,10 @@ class Simulation {
   // Recompiles shaders whose files changed; returns the errors ("" when all compile). The
   // programs that fail keep their last good version.
   virtual std::string reloadShaders() { return ""; }
+  // Why this solver, as built, cannot go on with `params` as they now are ("" when it can): the
+  // window asks after each live change (one that does not rebuild) and puts the value back when
+  // there is a reason, shown in the panel; the constructor refuses the same at start-up.
+  virtual std::string refuseLive(const Registry& /*params*/) const { return ""; }
 };
 
 // What a solver is built from.

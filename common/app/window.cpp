@@ -335,7 +335,20 @@ void Window::drawParameter(Param& p) {
     hovered |= ImGui::IsItemHovered();
   }
   if (hovered) tooltip(p);
-  if (changed) params.setNumber(p.name, value);
+  if (changed) {
+    const double before = p.value;
+    params.setNumber(p.name, value);
+    refused_ = p.rebuild || solverMissing_ ? "" : session_.sim().refuseLive(params);
+    if (!refused_.empty()) p.value = before;  // the solver could not go on with it: not applied
+    refusedName_ = refused_.empty() ? "" : p.name;
+  }
+  if (refusedName_ == p.name) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::Text("not applied: %s", refused_.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+  }
   if (apply && p.rebuild) rebuildRequested_ = true;
   ImGui::PopID();
 }

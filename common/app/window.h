@@ -80,6 +80,7 @@ class Window {
   bool rebuildRequested_ = false;
   bool solverMissing_ = false;  // a rebuild failed: nothing to step or draw until one succeeds
   std::string errors_;
+  std::string refusedName_, refused_;  // the last live change refused (Simulation::refuseLive), and why
   double lastReload_ = 0;
   double lastFrameStart_ = 0;
   std::vector<float> frameMs_;  // the last frames' durations, a ring

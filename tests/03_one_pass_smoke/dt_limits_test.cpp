@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.h"
 #include "one_pass_smoke.h"
 #include "support/gl_environment.h"
 #include "support/solver_fixture.h"
@@ -131,6 +132,28 @@ TEST(DtLimits, SplitTakesTheAcousticAdvectiveOrViscousLimitOfItsState) {
     // The state is stored in fp32: the densest cell's rho and the fastest |u| to ~1e-7.
     EXPECT_NEAR(sim->dt(), kSafety * smallest, 1e-6 * smallest) << binds << " should bind, c at the densest cell " << cFast;
   }
+}
+
+// nu = 0 with the one pass and dt = auto is refused at start-up; the window's slider can reach it
+// while the solver runs, and asks refuseLive (Simulation) after each live change: the same
+// reason, for a change of nu or of timestep, and nothing for a solver that does not need it.
+TEST(DtLimits, OnePassRefusesNoViscosityLiveAsAtStartUp) {
+  const Gas gas{0.1, 1, 1.0};
+  sf::test::SolverFixture<OnePassSmoke> f(declareAll, settings(gas, 6e-4, "one-pass"));
+  auto sim = f.make();
+  EXPECT_EQ(sim->refuseLive(f.params), "");
+  f.params.assign("nu=0");
+  EXPECT_NE(sim->refuseLive(f.params).find("nu = 0 with solver = one-pass and timestep = auto"), std::string::npos);
+  EXPECT_THROW(f.make(), sf::app::UsageError) << "the constructor refuses the same";
+  f.params.assign("timestep=manual");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "a manual dt does not need the damping limit";
+  f.params.assign("timestep=auto");
+  EXPECT_NE(sim->refuseLive(f.params), "") << "going back to dt = auto with nu = 0";
+
+  sf::test::SolverFixture<OnePassSmoke> split(declareAll, settings(gas, 6e-4, "split"));
+  auto splitSim = split.make();
+  split.params.assign("nu=0");
+  EXPECT_EQ(splitSim->refuseLive(split.params), "") << "split's dt limits do not divide by nu";
 }
 
 }  // namespace
