@@ -53,10 +53,13 @@ std::vector<Exercise> select(const std::vector<Exercise>& all, const std::string
   throw UsageError("no chapter or exercise '" + arg + "'; chapters:" + chapters + "; exercises:" + known);
 }
 
-// A headless context for the checks, made once.
+// A headless context for the checks, made at the first need and ended by main() before it
+// returns, while everything it needs is there. A function's static, as it was, ends it during
+// exit, after statics made before it: gl/context.cpp's count of display users, which it read
+// once destroyed (a use after free AddressSanitizer found; that count is now never destroyed).
+std::unique_ptr<sf::gl::Context> checksContext;
 void needContext() {
-  static std::unique_ptr<sf::gl::Context> context;
-  if (!context) context = sf::gl::Context::headless();
+  if (!checksContext) checksContext = sf::gl::Context::headless();
 }
 
 // Indents every line of `text` by `pad`.
@@ -218,5 +221,7 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return sf::app::exitCodeOf([&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
+  const int code = sf::app::exitCodeOf([&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
+  checksContext.reset();
+  return code;
 }
