@@ -7,6 +7,27 @@
 // The sanitizer runtime calls these functions (weak in the runtime, strong here) before main.
 // SF_LSAN_SUPPRESSIONS is the absolute path of tools/sanitizers/lsan.supp: the GL driver's own
 // leaks, each suppression commented there.
+//
+// Mesa's DRI driver (llvmpipe's, loaded by eglInitialize) is kept loaded here until the process
+// ends. eglTerminate unloads it otherwise, and the blocks its globals still point to then look
+// leaked to LeakSanitizer, which runs at exit, with a stack in "<unknown module>" that no
+// suppression can name. Kept, its globals are scanned like the program's and nothing is reported.
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+__attribute__((constructor)) void keepTheGlDriverLoaded() {
+  const char* given = std::getenv("LIBGL_DRIVERS_PATH");
+  for (const std::string folder : {given ? given : "", "/usr/lib/x86_64-linux-gnu/dri", "/usr/lib64/dri", "/usr/lib/dri"}) {
+    if (folder.empty()) continue;
+    if (dlopen((folder + "/swrast_dri.so").c_str(), RTLD_LAZY | RTLD_LOCAL)) return;  // never closed
+  }
+}
+
+}  // namespace
 
 extern "C" {
 
