@@ -61,7 +61,8 @@ size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
   const auto blank = [&](size_t j, bool newlines) {
     return text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || (newlines && text[j] == '\n');
   };
-  for (size_t i = 0; i < text.size(); ++i) {
+  // A UTF-8 byte order mark first (some editors write one) is TOML's to skip, and safe.
+  for (size_t i = at(0, "\xEF\xBB\xBF") ? 3 : 0; i < text.size(); ++i) {
     const char c = text[i];
     switch (state) {
       case Code:

@@ -149,3 +149,21 @@ TEST(Params, ValueBeyondFloatRangeIsRefused) {
   EXPECT_NE(own.find(path + ":5:5: 'u' = 1e+39 is beyond float range"), std::string::npos) << own;
   EXPECT_DOUBLE_EQ(scene.number(source, "v", 0), 2.0);
 }
+
+// TOML allows characters outside ASCII in strings and comments only. toml++ 3.3.0 reaches
+// undefined behaviour on many of them elsewhere (scene.cpp says which), so the reader refuses
+// them first, at their line and column; in comments, strings and a leading byte order mark they
+// are read as before.
+TEST(Scene, CharactersOutsideAsciiAreReadOnlyWhereTomlAllowsThem) {
+  Registry r = sample();
+  Scene::load(writeScene("\xEF\xBB\xBF# the viscosity \xCE\xBD (nu)\n[params]\nviscosity = 0.5 # \xCF\x81\n"
+                         "[note]\ntext = \"\xCF\x81 = 1\"\nmore = '''\n\xC2\xB0'''\n"))
+      .applyParams(r);
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 0.5);
+  const std::string path = writeScene("[params]\nviscosity = 0.5 \xCF\x81\n");
+  const std::string msg = messageOf([&] { Scene::load(path); });
+  EXPECT_NE(msg.find(path + ":2:17: a character outside ASCII outside a string or a comment"), std::string::npos) << msg;
+  const std::string continued = writeScene("s = \"\"\"\\\n\xC2\xA7\"\"\"\n");
+  EXPECT_NE(messageOf([&] { Scene::load(continued); }).find(continued + ":2:1: a character outside ASCII right after a line-ending backslash"),
+            std::string::npos);
+}
