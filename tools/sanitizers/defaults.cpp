@@ -19,7 +19,12 @@
 
 namespace {
 
-__attribute__((constructor)) void keepTheGlDriverLoaded() {
+// LeakSanitizer stops every thread at exit to scan their stacks; llvmpipe's rasterizer threads,
+// still there, now and then crash its tracer ("Tracer caught signal 11", a failed test under a
+// parallel ctest). Sanitized programs rasterize on the calling thread instead, unless
+// LP_NUM_THREADS is set (the same pictures: llvmpipe's threads split the work, not the maths).
+__attribute__((constructor)) void quietTheGlDriver() {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   const char* given = std::getenv("LIBGL_DRIVERS_PATH");
   for (const std::string folder : {given ? given : "", "/usr/lib/x86_64-linux-gnu/dri", "/usr/lib64/dri", "/usr/lib/dri"}) {
     if (folder.empty()) continue;
