@@ -30,9 +30,13 @@ std::string scratchDir() {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
   for (char& c : name)
     if (c == '/') c = '_';
-  // Named after the build too, so that two checkouts testing at once keep out of each other's way.
+  // Named after the build too, so that two checkouts testing at once keep out of each other's way,
+  // and after the test binary, since two binaries can hold tests of the same name
+  // (Cli.UnknownShapeKindIsReportedAtItsLine in chapters 00 and 01) that a parallel ctest runs at once.
   const std::string build = std::to_string(std::hash<std::string>{}(SF_BIN_DIR) % 100000);
-  auto dir = std::filesystem::temp_directory_path() / ("sf-test-" + build + "-" + name);
+  std::error_code error;
+  const std::string binary = std::filesystem::read_symlink("/proc/self/exe", error).filename().string();
+  auto dir = std::filesystem::temp_directory_path() / ("sf-test-" + build + "-" + binary + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
