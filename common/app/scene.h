@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include <toml++/toml.h>
 
@@ -18,6 +19,8 @@ class Scene {
   // Throws UsageError "file:line:column: reason" for a malformed file. A relative path that is
   // not found from the working directory is looked up in the source tree.
   static Scene load(const std::filesystem::path& file);
+  // The same from the text of a scene, `file` naming it in messages (the scene fuzzer's way in).
+  static Scene parse(std::string_view text, const std::filesystem::path& file);
 
   // Sets each key of [params]; an unknown name or a bad value is reported at its line.
   void applyParams(Registry& params) const;
@@ -34,7 +37,8 @@ class Scene {
   // Reports a key of `t` that is not in `allowed`, at its line, with the nearest allowed one:
   // a misspelt key must not fall back silently to a default.
   void checkKeys(const toml::table& t, const std::vector<std::string>& allowed) const;
-  // A finite number (integer or float) under `key` of `t`, or `fallback` when the key is absent.
+  // A number (integer or float) within float's range under `key` of `t` (the GPU reads it as a
+  // float), or `fallback` when the key is absent.
   double number(const toml::table& t, const std::string& key, double fallback) const;
   // The same, and it must be above zero (a size, a radius).
   double positive(const toml::table& t, const std::string& key, double fallback) const;

@@ -127,3 +127,43 @@ TEST(Scene, ParameterOfTheWrongTomlTypeIsReported) {
   Scene::load(writeScene("[params]\nviscosity = 1\n")).applyParams(r);  // an integer is a number too
   EXPECT_DOUBLE_EQ(r.number("viscosity"), 1.0);
 }
+
+// The values become floats on the GPU: one beyond float's range (about 3.4e38) would be infinite
+// there. It is refused naming the float range, from --set, from [params] and from a chapter's
+// own scene tables (Scene::number); a declaration whose range goes beyond float's is a mistake.
+TEST(Params, ValueBeyondFloatRangeIsRefused) {
+  Registry r;
+  r.addFloat("speed", 1, -1e30, 1e30, "m/s", "a wide range, still within float's");
+  const std::string msg = messageOf([&] { r.assign("speed=-1e39"); });
+  EXPECT_NE(msg.find("speed = -1e+39 is beyond float range [-3.4028235e+38, 3.4028235e+38]"), std::string::npos) << msg;
+  EXPECT_DOUBLE_EQ(r.number("speed"), 1.0) << "a rejected value must not stick";
+  r.assign("speed=1e30");
+  EXPECT_DOUBLE_EQ(r.number("speed"), 1e30);
+  EXPECT_THROW(Registry().addFloat("huge", 0, 0, 1e39, "", "beyond float"), std::logic_error);
+
+  const std::string path = writeScene("[params]\nspeed = 1e39\n\n[source]\nu = 1e39\nv = 2\n");
+  const Scene scene = Scene::load(path);
+  EXPECT_NE(messageOf([&] { scene.applyParams(r); }).find(path + ":2:9: parameter speed = 1e+39 is beyond float range"), std::string::npos);
+  const toml::table& source = *scene.table().get("source")->as_table();
+  const std::string own = messageOf([&] { scene.number(source, "u", 0); });
+  EXPECT_NE(own.find(path + ":5:5: 'u' = 1e+39 is beyond float range"), std::string::npos) << own;
+  EXPECT_DOUBLE_EQ(scene.number(source, "v", 0), 2.0);
+}
+
+// TOML allows characters outside ASCII in strings and comments only. toml++ 3.3.0 reaches
+// undefined behaviour on many of them elsewhere (scene.cpp says which), so the reader refuses
+// them first, at their line and column; in comments, strings and a leading byte order mark they
+// are read as before.
+TEST(Scene, CharactersOutsideAsciiAreReadOnlyWhereTomlAllowsThem) {
+  Registry r = sample();
+  Scene::load(writeScene("\xEF\xBB\xBF# the viscosity \xCE\xBD (nu)\n[params]\nviscosity = 0.5 # \xCF\x81\n"
+                         "[note]\ntext = \"\xCF\x81 = 1\"\nmore = '''\n\xC2\xB0'''\n"))
+      .applyParams(r);
+  EXPECT_DOUBLE_EQ(r.number("viscosity"), 0.5);
+  const std::string path = writeScene("[params]\nviscosity = 0.5 \xCF\x81\n");
+  const std::string msg = messageOf([&] { Scene::load(path); });
+  EXPECT_NE(msg.find(path + ":2:17: a character outside ASCII outside a string or a comment"), std::string::npos) << msg;
+  const std::string continued = writeScene("s = \"\"\"\\\n\xC2\xA7\"\"\"\n");
+  EXPECT_NE(messageOf([&] { Scene::load(continued); }).find(continued + ":2:1: a character outside ASCII right after a line-ending backslash"),
+            std::string::npos);
+}
