@@ -39,9 +39,15 @@ struct Options {
   std::uint64_t seed = 1;
   bool listParams = false;
   bool describe = false;
-  bool learner = false;
+  std::string learner;  // "": reference shaders; "chapter" (--learner) or "all" (--learner=all)
   bool allowNonFinite = false;
 };
+
+// The reference shaders, or for --learner[=all] the learner's files as learnerShaders() resolves them.
+gl::ShaderLibrary shadersFor(const Chapter& chapter, const std::string& learner) {
+  if (learner.empty()) return gl::ShaderLibrary::reference();
+  return learnerShaders(chapter.id, learner == "all" ? LearnerScope::All : LearnerScope::Chapter);
+}
 
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
@@ -257,7 +263,12 @@ int run(int argc, char** argv, const Chapter& chapter) {
       ->excludes("--frames")
       ->excludes("--stats")
       ->excludes("--dump");
-  cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones (named when the run starts)");
+  // A flag whose value can only come with '=', so that `--learner --steps 1` stays a flag.
+  cli.add_flag("--learner{chapter}", o.learner,
+               "use your shaders from exercises/ in place of the reference ones: this chapter's exercises, and another "
+               "chapter's only where you changed its stub; --learner=all takes every stub (the files are named when the "
+               "run starts)")
+      ->check(CLI::IsMember({"chapter", "all"}));
   cli.add_flag("--allow-nonfinite", o.allowNonFinite,
                "a run that goes non-finite runs on to the end and exits 0 (without it, it stops there and exits 3)");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
@@ -282,8 +293,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
 
     if (o.describe) {  // on a headless context, display or not: it draws nothing and runs no step
       auto context = gl::Context::headless();
-      Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(), o.seed,
-                      *context);
+      Session session(chapter, params, std::move(scene), shadersFor(chapter, o.learner), o.seed, *context);
       std::cout << session.describe();
       return 0;
     }
@@ -302,9 +312,8 @@ int run(int argc, char** argv, const Chapter& chapter) {
                        ": run without --headless on a display (or under xvfb-run -a), or use --png for the field alone");
     if (window) prepareOutputs(o);  // a --screenshot place that cannot be written, before the window opens
     auto context = window ? gl::Context::window(Window::kWidth, Window::kHeight, chapter.id + " — " + chapter.title) : gl::Context::headless();
-    Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(),
-                    o.seed, *context);
-    if (o.learner) std::fprintf(stderr, "%s: --learner: %s\n", chapter.id.c_str(), describeLearnerFiles(session.shaders()).c_str());
+    Session session(chapter, params, std::move(scene), shadersFor(chapter, o.learner), o.seed, *context);
+    if (!o.learner.empty()) std::fprintf(stderr, "%s: --learner: %s\n", chapter.id.c_str(), describeLearnerFiles(session.shaders()).c_str());
     if (!window) return runHeadless(session, o);
     return runWindow(session, o.steps, o.screenshot);
   });

@@ -21,6 +21,61 @@ namespace sf::app {
 
 namespace {
 
+// Splits `text` after each of `separators`, the separator kept with the piece before it.
+std::vector<std::string> piecesAfter(const std::string& text, const std::vector<std::string>& separators) {
+  std::vector<std::string> pieces;
+  size_t start = 0;
+  for (size_t at = 0; at < text.size(); ++at)
+    for (const std::string& sep : separators)
+      if (text.compare(at, sep.size(), sep) == 0) {
+        pieces.push_back(text.substr(start, at + sep.size() - start));
+        start = at + sep.size();
+        at = start - 1;
+        break;
+      }
+  if (start < text.size()) pieces.push_back(text.substr(start));
+  return pieces;
+}
+
+std::string withoutTrailingSpace(std::string s) {
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// Adds the pieces of `text` at break level `level` to `line`, pushing it to `lines` each time the
+// next piece does not fit; a piece too wide for a line of its own is broken at the next level,
+// and the line it ends on goes on taking pieces.
+void fillLines(const std::string& text, size_t level, float width, const std::function<float(const std::string&)>& measure,
+               std::vector<std::string>& lines, std::string& line) {
+  static const std::vector<std::vector<std::string>> kLevels = {{"; ", ", "}, {" "}, {"/"}};
+  const auto fits = [&](const std::string& s) { return measure(withoutTrailingSpace(s)) <= width; };
+  for (const std::string& piece : piecesAfter(text, kLevels[level])) {
+    if (fits(line + piece)) {
+      line += piece;
+      continue;
+    }
+    if (!line.empty()) lines.push_back(withoutTrailingSpace(line));
+    line.clear();
+    if (fits(piece) || level + 1 == kLevels.size())
+      line = piece;  // at the last level a piece too wide stays whole: clipped, never cut inside
+    else
+      fillLines(piece, level + 1, width, measure, lines, line);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> linesBetweenFields(const std::string& text, float width,
+                                            const std::function<float(const std::string&)>& measure) {
+  std::vector<std::string> lines;
+  std::string line;
+  fillLines(text, 0, width, measure, lines, line);
+  if (!line.empty()) lines.push_back(withoutTrailingSpace(line));
+  return lines;
+}
+
+namespace {
+
 constexpr int kFrameHistory = 120;  // frames in the frame-time plot
 const ImVec4 kRed(1.0f, 0.35f, 0.3f, 1.0f);
 const ImVec4 kAmber(1.0f, 0.75f, 0.3f, 1.0f);
@@ -29,6 +84,15 @@ const ImVec4 kAmber(1.0f, 0.75f, 0.3f, 1.0f);
 // small values (a dt of 1e-4 next to 0.1) would all sit in the first pixel. A range that starts
 // at 0 stays linear, since a logarithm cannot reach 0.
 bool logarithmic(const Param& p) { return p.min > 0 && p.max > 10 * p.min; }
+
+// One line of text laid out in the panel's width, broken only between fields (linesBetweenFields).
+void textBetweenFields(const std::string& text, bool disabled = false) {
+  const float width = ImGui::GetContentRegionAvail().x;
+  const auto measure = [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; };
+  if (disabled) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  for (const std::string& line : linesBetweenFields(text, width, measure)) ImGui::TextUnformatted(line.c_str());
+  if (disabled) ImGui::PopStyleColor();
+}
 
 void tooltip(const Param& p) {
   ImGui::BeginTooltip();
@@ -202,14 +266,15 @@ void Window::drawPanel() {
   ImGui::TextWrapped("%s", chapter.title.c_str());
   ImGui::TextDisabled("%s", gl.renderer.c_str());
   ImGui::TextDisabled("OpenGL %s", gl.version.c_str());
-  // --learner: which of the learner's files the programs use (grows when a rebuild adds passes).
+  // --learner: which exercise files the programs use, the learner's and the reference (grows
+  // when a rebuild adds passes).
   if (const std::string learner = describeLearnerFiles(session_.shaders()); !learner.empty())
-    ImGui::TextWrapped("--learner: %s", learner.c_str());
+    textBetweenFields("--learner: " + learner);
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
   if (!solverMissing_)
-    if (const std::string s = session_.sim().status(); !s.empty()) ImGui::TextWrapped("%s", s.c_str());
+    if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);
   if (!session_.nonFinite().empty())
   {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.3f, 0.3f, 1.0f));
@@ -221,8 +286,9 @@ void Window::drawPanel() {
   if (ImGui::Button("Step") && paused_) stepOnce_ = true;
   ImGui::SameLine();
   if (ImGui::Button("Reset")) rebuildRequested_ = true;
-  ImGui::TextDisabled("keys: Space pause/resume, N or Right one step,");
-  ImGui::TextDisabled("R reset; %s", solverMissing_ ? "" : session_.sim().mouseHelp().c_str());
+  textBetweenFields("keys: Space pause/resume, N or Right one step, R reset" +
+                        (solverMissing_ ? std::string() : "; " + session_.sim().mouseHelp()),
+                    /*disabled=*/true);
 
   if (!errors_.empty()) {
     ImGui::Separator();

@@ -27,6 +27,12 @@ struct ScreenRect {
   bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
 
+// The lines the panel shows `text` in, each no wider than `width` as `measure` gives it: broken
+// only between fields (after "; " or ", "), a field too wide for a line of its own at its
+// spaces, then after a '/'. ImGui's word wrap also breaks after a '.', inside a number.
+std::vector<std::string> linesBetweenFields(const std::string& text, float width,
+                                            const std::function<float(const std::string&)>& measure);
+
 class Window {
  public:
   static constexpr float kPanelWidth = 380;  // pixels on the right; the field gets the rest

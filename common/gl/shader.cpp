@@ -20,7 +20,15 @@ ShaderLibrary ShaderLibrary::learner() {
   return ShaderLibrary({sourceRoot() / "exercises", sourceRoot() / "shaders"});
 }
 
-void ShaderLibrary::requireInFirstRoot(const std::string& name, const std::string& why) { requiredInFirst_[name] = why; }
+void ShaderLibrary::requireInFirstRoot(const std::string& name, const std::string& why) {
+  requiredInFirst_[name] = why;
+  skippedInFirst_.erase(name);
+}
+
+void ShaderLibrary::skipFirstRoot(const std::string& name, const std::string& why) {
+  skippedInFirst_[name] = why;
+  requiredInFirst_.erase(name);
+}
 
 fs::path ShaderLibrary::find(const std::string& name) const {
   auto found = [&](const fs::path& p) {
@@ -32,8 +40,10 @@ fs::path ShaderLibrary::find(const std::string& name) const {
     if (!fs::is_regular_file(p)) throw ShaderError(p.string() + " is missing: " + it->second);
     return found(p);
   }
+  const bool skipFirst = skippedInFirst_.count(name) > 0;
   std::string tried;
   for (const auto& root : roots_) {
+    if (skipFirst && &root == &roots_.front()) continue;
     fs::path p = root / name;
     if (fs::is_regular_file(p)) return found(p);
     tried += "\n  " + p.string();

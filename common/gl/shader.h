@@ -39,6 +39,16 @@ class ShaderLibrary {
   // (--learner requires the exercises' files, so that a deleted one is not silently replaced
   // by the reference answer.)
   void requireInFirstRoot(const std::string& name, const std::string& why);
+  // A name the first root may not give: find() looks for it in the later roots only, as if the
+  // first lacked it. (--learner passes over another chapter's exercise file that is still the
+  // shipped stub.) `why` is kept for the messages that say which file a run used.
+  void skipFirstRoot(const std::string& name, const std::string& why);
+  // The names given to skipFirstRoot, with their reasons.
+  const std::map<std::string, std::string>& skippedInFirstRoot() const { return skippedInFirst_; }
+  // What a name stands for, for the messages that list the files a run used (--learner: the
+  // exercise's id, "04.2"); find() does not read it.
+  void label(const std::string& name, const std::string& text) { labels_[name] = text; }
+  const std::map<std::string, std::string>& labels() const { return labels_; }
   // Every file find() has returned, in the order first found, for this library and its copies
   // (the programs built from it keep one): the files a run uses.
   const std::vector<std::filesystem::path>& found() const { return *found_; }
@@ -46,6 +56,8 @@ class ShaderLibrary {
  private:
   std::vector<std::filesystem::path> roots_;
   std::map<std::string, std::string> requiredInFirst_;  // name -> why
+  std::map<std::string, std::string> skippedInFirst_;   // name -> why
+  std::map<std::string, std::string> labels_;           // name -> what it stands for
   std::shared_ptr<std::vector<std::filesystem::path>> found_ = std::make_shared<std::vector<std::filesystem::path>>();
 };
 

@@ -156,14 +156,14 @@ TEST(Cli, EveryShippedSceneRuns) {
 // --learner names the learner's files the run's programs use: advect.glsl always, maccormack.glsl
 // only when the scheme builds the MacCormack pass.
 TEST(Cli, LearnerRunNamesTheLearnersFilesInUse) {
-  const std::string inUse = "01_advection: --learner: your files in use in place of the reference shaders: ";
+  const std::string inUse = "01_advection: --learner: yours: ";
   const auto plain = runCommand(kProgram + " --headless --learner --steps 1");
   EXPECT_EQ(plain.exitCode, 0) << plain.output;
-  EXPECT_NE(plain.output.find(inUse + "exercises/01_advection/advect.glsl\n"), std::string::npos) << plain.output;
+  EXPECT_NE(plain.output.find(inUse + "exercises/01_advection/advect.glsl (01.1)\n"), std::string::npos) << plain.output;
 
   const auto mac = runCommand(kProgram + " --headless --learner --steps 1 --set scheme=maccormack");
   EXPECT_EQ(mac.exitCode, 0) << mac.output;
-  EXPECT_NE(mac.output.find(inUse + "exercises/01_advection/advect.glsl, exercises/01_advection/maccormack.glsl\n"),
+  EXPECT_NE(mac.output.find(inUse + "exercises/01_advection/advect.glsl (01.1), exercises/01_advection/maccormack.glsl (01.2)\n"),
             std::string::npos)
       << mac.output;
 

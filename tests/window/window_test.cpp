@@ -518,3 +518,21 @@ TEST_F(WindowTest, TickingAnEffectChangesThePassListAfterTheRebuild) {
   for (const auto& f : session->solverFields()) effectFields += f.name.find("_field") != std::string::npos;
   EXPECT_EQ(effectFields, 2u) << "delta's and alpha's fields only";
 }
+
+// The panel's status, key help and --learner lines break only between fields, never inside a
+// number as ImGui's word wrap does after a '.' ("0." / "00391"); a field too wide for a line
+// breaks at its spaces, a path too wide after a '/'. Measured here one unit per character.
+TEST_F(WindowTest, PanelLinesBreakOnlyBetweenFields) {
+  const auto chars = [](const std::string& s) { return float(s.size()); };
+  using Lines = std::vector<std::string>;
+  EXPECT_EQ(sf::app::linesBetweenFields("rotation flow, dt = 0.00391 s, cfl 0.5", 20, chars),
+            (Lines{"rotation flow,", "dt = 0.00391 s,", "cfl 0.5"}));
+  EXPECT_EQ(sf::app::linesBetweenFields("one period = 1133 steps of dt = 0.00391 s, cfl 0.5, max |u| 1.2", 30, chars),
+            (Lines{"one period = 1133 steps of dt", "= 0.00391 s, cfl 0.5,", "max |u| 1.2"}));
+  EXPECT_EQ(sf::app::linesBetweenFields(
+                "--learner: yours: exercises/06_shallow_water/height_force.glsl (06.1); reference: 04.2 normalise.glsl (unchanged stub)",
+                40, chars),
+            (Lines{"--learner: yours:", "exercises/06_shallow_water/", "height_force.glsl (06.1);",
+                   "reference: 04.2 normalise.glsl", "(unchanged stub)"}));
+  EXPECT_EQ(sf::app::linesBetweenFields("short; enough", 80, chars), (Lines{"short; enough"}));
+}
