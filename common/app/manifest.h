@@ -51,11 +51,13 @@ std::filesystem::path manifestPath();
 enum class LearnerScope { Chapter, All };
 
 // gl::ShaderLibrary::learner() (exercises/ in front of shaders/) resolved per exercise for a run
-// of `chapter` ("06_shallow_water"; its first two characters are the manifest's chapter): each
+// of `chapter` ("06_shallow_water": the manifest's chapter "06", then "_" and a name): each
 // exercise file --learner takes is required (a missing one is an error naming it, not a
 // fall-back to the reference answer), each it leaves is skipped in exercises/ (its reference is
 // used) with the reason. Files of exercises/ that no exercise names stay in front of shaders/.
-// `root` is the course folder holding exercises/ and shaders/.
+// The choice is made once, when the run starts: hot reload re-reads the files chosen, so an
+// earlier chapter's stub edited during a run counts from the next run on. `root` is the course
+// folder holding exercises/ and shaders/.
 gl::ShaderLibrary learnerShaders(const std::string& chapter, LearnerScope scope,
                                  const std::filesystem::path& root);
 gl::ShaderLibrary learnerShaders(const std::string& chapter, LearnerScope scope);  // root: sourceRoot()
