@@ -39,7 +39,7 @@ struct Options {
   std::uint64_t seed = 1;
   bool listParams = false;
   bool describe = false;
-  std::string learner;  // "": reference shaders; "chapter" (--learner) or "all" (--learner=all)
+  std::string learner;  // "": the reference shaders; "true" (--learner) or "all" (--learner=all)
   bool allowNonFinite = false;
 };
 
@@ -263,12 +263,15 @@ int run(int argc, char** argv, const Chapter& chapter) {
       ->excludes("--frames")
       ->excludes("--stats")
       ->excludes("--dump");
-  // A flag whose value can only come with '=', so that `--learner --steps 1` stays a flag.
-  cli.add_flag("--learner{chapter}", o.learner,
+  // A flag that takes a value only with '=' (--learner=all), so that `--learner --steps 1` stays
+  // a flag; CLI11 gives a flag given alone the value "true".
+  cli.add_flag("--learner", o.learner,
                "use your shaders from exercises/ in place of the reference ones: this chapter's exercises, and another "
                "chapter's only where you changed its stub; --learner=all takes every stub (the files are named when the "
                "run starts)")
-      ->check(CLI::IsMember({"chapter", "all"}));
+      ->type_name("[=all]")
+      ->check(CLI::Validator(
+          [](std::string& v) { return v == "true" || v == "all" ? std::string() : "takes no value, or =all, not '" + v + "'"; }, ""));
   cli.add_flag("--allow-nonfinite", o.allowNonFinite,
                "a run that goes non-finite runs on to the end and exits 0 (without it, it stops there and exits 3)");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
