@@ -7,3 +7,8 @@ sf_add_test(test_common LABELS common
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME colorbar.every_display COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/colorbar_displays.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(colorbar.every_display PROPERTIES LABELS "common" TIMEOUT 900)
+
+# --learner resolved per exercise, exercises/stubs.sha256 against the committed stubs, and
+# chapter 06 run with --learner on a course copy (so it needs that program built).
+sf_add_test(test_learner LABELS exercises SOURCES learner_test.cpp)
+add_dependencies(test_learner ch06_shallow_water)
