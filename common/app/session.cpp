@@ -52,8 +52,10 @@ bool Session::watch(bool now) {
   const cpu::Diagnostics d = sim_->diagnose();
   const double look = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Look every step while a look costs under a twentieth of a step; otherwise as often as that
-  // budget allows.
-  lookEvery_ = std::max(1L, long(std::ceil(20 * look / std::max(stepSeconds_, 1e-9))));
+  // budget allows, but at least every kLookAtLeastEvery steps, so that a blow-up is said within
+  // that many steps of its start however cheap a step is against a read-back (a small grid on a
+  // loaded machine: the window's run would otherwise go on for thousands of steps unsaid).
+  lookEvery_ = std::clamp(long(std::ceil(20 * look / std::max(stepSeconds_, 1e-9))), 1L, kLookAtLeastEvery);
   return note(d);
 }
 

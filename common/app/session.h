@@ -66,7 +66,8 @@ class Session {
   // after a step, and says once, at the first step it finds a non-finite value, which fields hold
   // how many: nonFinite() is that message from then on ("" while the run is finite). A look
   // costs a read-back, so watch() looks every step while that costs less than a twentieth of a
-  // step, and every K-th step otherwise; the message then says the last step found finite.
+  // step, and every K-th step otherwise (K at most kLookAtLeastEvery); the message then says the
+  // last step found finite.
   // watch(true) looks whatever the spacing (a run's last step: it must not end non-finite
   // unsaid). Returns true at the step it first finds one.
   bool watch(bool now = false);
@@ -95,6 +96,7 @@ class Session {
   std::string nonFinite_;
   long finiteAt_ = 0;       // the last step the watch found finite
   long lookEvery_ = 1;      // steps between the watch's looks
+  static constexpr long kLookAtLeastEvery = 32;
   double stepSeconds_ = 0;  // the wall time of the last step
   RealtimeMeter realtime_;
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
