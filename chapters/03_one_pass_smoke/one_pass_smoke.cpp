@@ -384,12 +384,16 @@ sf::cpu::Diagnostics OnePassSmoke::diagnose() {
 }
 
 sf::app::Chapter chapter() {
-  return {"03_one_pass_smoke",
-          "one-pass smoke and fire: the gas in one draw a step, and only the effects a scene calls for",
-          declareParameters,
-          [](const sf::app::Setup& s) { return std::make_unique<OnePassSmoke>(s); },
-          {"emitter", "bump", "box", "jet", "taylor_green"},
-          effectSpecs()};
+  sf::app::Chapter c = {"03_one_pass_smoke",
+                        "one-pass smoke and fire: the gas in one draw a step, and only the effects a scene calls for",
+                        declareParameters,
+                        [](const sf::app::Setup& s) { return std::make_unique<OnePassSmoke>(s); },
+                        {"emitter", "bump", "box", "jet", "taylor_green"},
+                        effectSpecs()};
+  // Without --scene: the solver's own plume (scenes/plume.toml), or on a software renderer its
+  // 128^2 variant, which moves within seconds there.
+  c.smallScene = "chapters/03_one_pass_smoke/scenes/plume_small.toml";
+  return c;
 }
 
 }  // namespace one_pass_smoke

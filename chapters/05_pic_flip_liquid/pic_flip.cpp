@@ -16,8 +16,10 @@
 
 namespace pic_flip {
 
-// What `./course run 05` runs without --scene: the paper's 65k dam break, its [params] included.
+// What `./course run 05` runs without --scene: the paper's 65k dam break, its [params] included;
+// on a software renderer (llvmpipe, no GPU) its 64^2 variant, which moves within seconds there.
 const char* const kMainScene = "chapters/05_pic_flip_liquid/scenes/dam_break.toml";
+const char* const kSmallScene = "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml";
 
 using sf::app::UsageError;
 using sf::gl::Field;
@@ -572,7 +574,8 @@ sf::app::Chapter chapter() {
           [](const sf::app::Setup& s) { return std::make_unique<PicFlip>(s); },
           {"shape", "emitter"},
           effects(),
-          kMainScene};
+          kMainScene,
+          kSmallScene};
 }
 
 }  // namespace pic_flip

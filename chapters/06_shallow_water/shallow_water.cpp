@@ -17,8 +17,10 @@
 
 namespace shallow_water {
 
-// What `./course run 06` runs without --scene: a lake over a bump, stirred by an oscillating force.
+// What `./course run 06` runs without --scene: a lake over a bump, stirred by an oscillating force;
+// on a software renderer (llvmpipe, no GPU) its 64^2 variant, which moves within seconds there.
 const char* const kMainScene = "chapters/06_shallow_water/scenes/waves.toml";
+const char* const kSmallScene = "chapters/06_shallow_water/scenes/waves_small.toml";
 
 using sf::app::UsageError;
 using sf::gl::Field;
@@ -651,7 +653,8 @@ sf::app::Chapter chapter() {
           [](const sf::app::Setup& s) { return std::make_unique<ShallowWater>(s); },
           {"ground", "water", "shape"},
           effects(),
-          kMainScene};
+          kMainScene,
+          kSmallScene};
 }
 
 }  // namespace shallow_water

@@ -23,6 +23,7 @@ namespace {
 using sf::app::UsageError;
 
 const char* const kDefaultScene = "chapters/07_obstacles/scenes/smoke_past_cylinder.toml";
+const char* const kSmallScene = "chapters/07_obstacles/scenes/smoke_past_cylinder_small.toml";
 const char* const kEffect = "obstacles";
 
 GradientMode gradientOf(const sf::app::Registry& params) {
@@ -286,6 +287,7 @@ sf::app::Chapter chapter(Fluid fluid) {
   sf::app::Chapter c;
   c.id = "07_obstacles";
   c.defaultScene = kDefaultScene;
+  c.smallScene = kSmallScene;  // on a software renderer (llvmpipe): the 64^2 cylinder, which moves within seconds
   if (fluid == Fluid::Smoke) {
     c.title = "obstacles as signed distances in chapter 03's one-pass smoke: the gas goes round them";
     c.declare = one_pass_smoke::declareParameters;

@@ -41,6 +41,7 @@ struct Options {
   bool describe = false;
   bool learner = false;
   bool allowNonFinite = false;
+  bool full = false;  // without --scene: the default scene even on a software renderer
 };
 
 std::string jsonString(const std::string& s) {
@@ -260,30 +261,64 @@ int run(int argc, char** argv, const Chapter& chapter) {
   cli.add_flag("--learner", o.learner, "use your shaders from exercises/ in place of the reference ones (named when the run starts)");
   cli.add_flag("--allow-nonfinite", o.allowNonFinite,
                "a run that goes non-finite runs on to the end and exits 0 (without it, it stops there and exits 3)");
+  cli.add_flag("--full", o.full,
+               "without --scene: the chapter's full-size default scene even on a software renderer (llvmpipe: no GPU), "
+               "where a small variant of it runs otherwise")
+      ->excludes("--scene");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
 
   return exitCodeOf([&] {
-    // Without --scene, the chapter's own main scene when it names one (its shapes and [params]).
-    Scene scene = !o.scene.empty()                ? Scene::load(o.scene)
-                  : !chapter.defaultScene.empty() ? Scene::load((sourceRoot() / chapter.defaultScene).string())
-                                                  : Scene();
     // Declared defaults, then the scene's `effects` list, then its [params], then --set: each
-    // later one can change what an earlier one chose.
-    std::vector<std::string> sections = chapter.sceneSections;
-    if (!chapter.effects.empty()) sections.push_back("effects");
-    applySceneEffects(scene, chapter.effects, params);  // a chapter without effects: says it has none
-    scene.checkSections(sections);
-    scene.applyParams(params);
-    for (const auto& s : o.sets) params.assign(s);
+    // later one can change what an earlier one chose. `file` "": the solver's own initial state.
+    const Registry declared = params;
+    Scene scene;
+    auto configure = [&](const std::string& file) {
+      params = declared;
+      scene = file.empty() ? Scene() : Scene::load(file);
+      std::vector<std::string> sections = chapter.sceneSections;
+      if (!chapter.effects.empty()) sections.push_back("effects");
+      applySceneEffects(scene, chapter.effects, params);  // a chapter without effects: says it has none
+      scene.checkSections(sections);
+      scene.applyParams(params);
+      for (const auto& s : o.sets) params.assign(s);
+    };
+    // Without --scene, the chapter's own main scene when it names one (its shapes and [params]).
+    // Read before any context is made, so that a bad --set is said before a window opens.
+    configure(!o.scene.empty() ? o.scene : chapter.defaultScene.empty() ? "" : (sourceRoot() / chapter.defaultScene).string());
+    // On a software renderer the default gives way to its small variant (Chapter::smallScene),
+    // said in one line; the renderer is known once a context is made, so each mode below asks
+    // its own context before the solver is built on it.
+    std::string smallNote, smallHow;  // "no GPU (llvmpipe): running X.toml", "; --full ... default"
+    auto chooseScene = [&](const gl::Context& context) {
+      const gl::ContextInfo& info = context.info();
+      if (!o.scene.empty() || o.full || chapter.smallScene.empty() || !info.softwareRenderer()) return;
+      configure((sourceRoot() / chapter.smallScene).string());
+      const std::string full = chapter.defaultScene.empty() ? "" : " (or --scene " + chapter.defaultScene + ")";
+      smallNote = "no GPU (" + info.renderer.substr(0, info.renderer.find(' ')) + "): running " +
+                  fs::path(chapter.smallScene).filename().string();
+      smallHow = "; --full" + full + " for the full-size default";
+    };
+    // The note with the grid the solver was built on.
+    auto sayNote = [&](Session& session) {
+      if (smallNote.empty()) return;
+      std::fprintf(stderr, "%s: %s (%dx%d cells)%s\n", chapter.id.c_str(), smallNote.c_str(), session.sim().width(),
+                   session.sim().height(), smallHow.c_str());
+    };
     if (o.listParams) {  // after the scene and --set: it shows the values this run would use
+      if (o.scene.empty() && !o.full && !chapter.smallScene.empty()) {  // which needs the renderer
+        chooseScene(*gl::Context::headless());
+        if (!smallNote.empty()) std::fprintf(stderr, "%s: %s%s\n", chapter.id.c_str(), smallNote.c_str(), smallHow.c_str());
+      }
       std::cout << params.describe();
       return 0;
     }
 
     if (o.describe) {  // on a headless context, display or not: it draws nothing and runs no step
       auto context = gl::Context::headless();
+      chooseScene(*context);
       Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(), o.seed,
                       *context);
+      sayNote(session);
       std::cout << session.describe();
       return 0;
     }
@@ -302,8 +337,10 @@ int run(int argc, char** argv, const Chapter& chapter) {
                        ": run without --headless on a display (or under xvfb-run -a), or use --png for the field alone");
     if (window) prepareOutputs(o);  // a --screenshot place that cannot be written, before the window opens
     auto context = window ? gl::Context::window(Window::kWidth, Window::kHeight, chapter.id + " — " + chapter.title) : gl::Context::headless();
+    chooseScene(*context);
     Session session(chapter, params, std::move(scene), o.learner ? learnerShaders() : gl::ShaderLibrary::reference(),
                     o.seed, *context);
+    sayNote(session);
     if (o.learner) std::fprintf(stderr, "%s: --learner: %s\n", chapter.id.c_str(), describeLearnerFiles(session.shaders()).c_str());
     if (!window) return runHeadless(session, o);
     return runWindow(session, o.steps, o.screenshot);

@@ -79,6 +79,11 @@ struct Chapter {
   // The scene a run without --scene loads, relative to the course folder (sourceRoot()), e.g.
   // "chapters/05_pic_flip_liquid/scenes/dam_break.toml"; empty: the solver's own initial state.
   std::string defaultScene;
+  // Its small variant, run without --scene where the context is a software renderer
+  // (gl::ContextInfo::softwareRenderer: llvmpipe on a machine without a GPU), so that the default
+  // run shows its physics within seconds there; --full keeps the default. Same folder rule, e.g.
+  // "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml"; empty: the default everywhere.
+  std::string smallScene;
 
   // Every parameter the program has, as run() declares them: the chapter's own, then its effects'
   // switches and parameters (after, so the chapter's own come first in the panel).

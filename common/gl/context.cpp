@@ -182,6 +182,12 @@ unsigned Context::emptyVertexArray() {
   return emptyVao_;
 }
 
+bool ContextInfo::softwareRenderer() const {
+  for (const char* name : {"llvmpipe", "softpipe", "swrast"})
+    if (renderer.find(name) != std::string::npos) return true;
+  return false;
+}
+
 std::unique_ptr<Context> Context::headless() { return std::make_unique<EglContext>(); }
 
 std::unique_ptr<Context> Context::window(int width, int height, const std::string& title) {

@@ -17,6 +17,10 @@ struct ContextInfo {
   bool atLeast(int maj, int min) const { return major > maj || (major == maj && minor >= min); }
   // Compute shaders, SSBOs and image atomics: the optional, measured variants of the course.
   bool hasCompute() const { return atLeast(4, 3); }
+  // Mesa's CPU renderers (llvmpipe, softpipe, swrast): the GPU's work done by the processor,
+  // some hundred times slower, so that a run of the paper's sizes barely moves in a minute.
+  // The chapter programs then pick a smaller default scene (Chapter::smallScene).
+  bool softwareRenderer() const;
 };
 
 class Context {
