@@ -10,6 +10,7 @@
 
 #include "support/npy.h"
 #include "support/png.h"
+#include "support/gl_environment.h"
 #include "support/run_command.h"
 
 using sf::test::runCommand;
@@ -152,4 +153,29 @@ TEST(Cli03, HeadlessRunWritesAPictureInWhichTheSmokeRose) {
   // 7.85e-3 t of smoke on average over the domain, at rest (nothing transported, nothing lost);
   // 2 % for the disk's rim on 128 cells (measured 0.25 %).
   EXPECT_NEAR(still.mass, still.t * 3.141592653589793 * 0.05 * 0.05, 2e-2 * still.mass);
+}
+
+// Without --scene the program runs its own plume at the paper's sizes (256^2 gas, 512^2 smoke),
+// or, on a software renderer (llvmpipe: no GPU, as where the tests usually run), the same plume
+// at 128^2 for both (scenes/plume_small.toml), said in one line; --full runs the paper's there too.
+TEST(Cli03, WithoutASceneASoftwareRendererRunsTheSmallPlume) {
+  const bool software = sf::test::context().info().softwareRenderer();
+  const auto r = runCommand(kProgram + " --describe");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("03_one_pass_smoke: no GPU (") != std::string::npos, software) << r.output;
+  if (software) {
+    EXPECT_NE(r.output.find("): running plume_small.toml (128x128 cells); --full for the full-size default\n"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("smoke        128x128"), std::string::npos) << r.output;
+  }
+  const auto full = runCommand(kProgram + " --describe --full");
+  ASSERT_EQ(full.exitCode, 0) << full.output;
+  EXPECT_EQ(full.output.find("no GPU"), std::string::npos) << full.output;
+  EXPECT_NE(full.output.find("state        256x256"), std::string::npos) << full.output;
+  EXPECT_NE(full.output.find("smoke        512x512"), std::string::npos) << full.output;
+  // Both build the plume's effects (the small scene names the ones the program's own plume runs).
+  for (const char* effect : {"(smoke)", "(temperature)", "(buoyancy)", "(vorticity)"}) {
+    EXPECT_NE(r.output.find(effect), std::string::npos) << effect << " in\n" << r.output;
+    EXPECT_NE(full.output.find(effect), std::string::npos) << effect << " in\n" << full.output;
+  }
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gl/paths.h"
+#include "support/gl_environment.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -104,4 +105,17 @@ TEST(Cli07, WithoutASceneItRunsTheDefaultSceneFromAnyFolder) {
   const auto d = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --describe --set resolution=32 --set smoke_resolution=32");
   ASSERT_EQ(d.exitCode, 0) << d.output;
   EXPECT_NE(d.output.find("obstacle boundary"), std::string::npos) << "the default scene has its cylinder: " << d.output;
+  // Its smoke, which the cylinder sweeps into its wake: the smoke effect's passes run.
+  EXPECT_NE(d.output.find("(smoke)"), std::string::npos) << "the default scene draws smoke: " << d.output;
+  // On a software renderer (llvmpipe: no GPU) the small cylinder, said in one line; --full: the
+  // full-size one there too, without the line.
+  const bool software = sf::test::context().info().softwareRenderer();
+  EXPECT_EQ(r.output.find("): running smoke_past_cylinder_small.toml (32x32 cells); --full (or --scene "
+                          "chapters/07_obstacles/scenes/smoke_past_cylinder.toml) for the full-size default\n") != std::string::npos,
+            software)
+      << r.output;
+  const auto full = runCommand(kProgram + " --describe --full --set resolution=32 --set smoke_resolution=32");
+  ASSERT_EQ(full.exitCode, 0) << full.output;
+  EXPECT_EQ(full.output.find("no GPU"), std::string::npos) << full.output;
+  EXPECT_NE(full.output.find("obstacle boundary"), std::string::npos) << full.output;
 }
