@@ -34,3 +34,23 @@ add_dependencies(test_window_screenshot ch00_hello_grid ch01_advection ch02_dens
                  ch06_shallow_water ch07_obstacles)
 add_test(NAME window.screenshot COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_screenshot>)
 set_tests_properties(window.screenshot PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+
+# Every chapter's default window run moves: the program started with no flag at all, its screen
+# read twice 10 s apart from the file Xvfb keeps it in (-fbdir). One entry per chapter, each on
+# its own display and screen file; the screen is the window's size, and -br makes the root
+# window black where nothing is drawn.
+add_executable(test_window_motion motion_test.cpp)
+target_link_libraries(test_window_motion PRIVATE sf_test_support)
+set(motion_programs ch00_hello_grid ch01_advection ch02_density_pressure ch03_one_pass_smoke ch04_splatting ch05_pic_flip_liquid
+                    ch06_shallow_water ch07_obstacles)
+add_dependencies(test_window_motion ${motion_programs})
+foreach(program IN LISTS motion_programs)
+  math(EXPR display "${display} + 1")
+  set(screen_dir ${CMAKE_CURRENT_BINARY_DIR}/motion_screen_${program})
+  file(MAKE_DIRECTORY ${screen_dir})
+  add_test(NAME window.motion.${program}
+           COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24 -br -fbdir ${screen_dir}"
+                   $<TARGET_FILE:test_window_motion> --gtest_filter=EveryChapter/Motion.*/${program})
+  set_tests_properties(window.motion.${program} PROPERTIES LABELS window TIMEOUT 120 ENVIRONMENT "SF_XVFB_SCREEN=${screen_dir}/Xvfb_screen0"
+                       SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+endforeach()
