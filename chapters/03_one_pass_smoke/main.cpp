@@ -8,6 +8,7 @@
 // on the CPU, with the stability condition worked out.
 //
 //   ./course run 03                                   a plume rising from the bottom (drag to add smoke)
+//                                                     (no GPU: scenes/plume_small.toml; --full for 256^2)
 //   ./course run 03 --headless --steps 300 --png smoke.png
 //   ./course run 03 --scene chapters/03_one_pass_smoke/scenes/fire.toml
 //   ./course run 03 --set solver=split                the same plume by chapter 02's passes

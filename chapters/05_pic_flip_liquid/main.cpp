@@ -10,7 +10,8 @@
 // where there are no particles there is no density and no pressure. pic_flip.cpp holds the
 // passes, pic_flip_cpu.h their CPU twins.
 //
-//   ./course run 05                                  the paper's dam break (scenes/dam_break.toml)
+//   ./course run 05                                  the paper's dam break (scenes/dam_break.toml;
+//                                                    no GPU: dam_break_small.toml, --full for the paper's)
 //   ./course run 05 --headless --scene chapters/05_pic_flip_liquid/scenes/dam_break_small.toml --until 0.3 --dump out/
 //   ./course run 05 --scene chapters/05_pic_flip_liquid/scenes/pour.toml --set r=1 --set display=surface
 #include "app/session.h"

@@ -11,7 +11,8 @@
 // advection and continuity), to compare. shallow_water.cpp holds the passes, shallow_water_cpu.h
 // their CPU twins.
 //
-//   ./course run 06                                  waves over a bump (scenes/waves.toml)
+//   ./course run 06                                  waves over a bump (scenes/waves.toml;
+//                                                    no GPU: waves_small.toml, --full for the paper's)
 //   ./course run 06 --headless --scene chapters/06_shallow_water/scenes/dam_break_dry_small.toml --until 0.1 --dump out/
 //   ./course run 06 --scene chapters/06_shallow_water/scenes/dam_break_wet.toml --set solver=eulerian --set display=height
 #include "app/session.h"

@@ -13,7 +13,8 @@
 // obstacles.cpp wires the effect into both solvers, obstacle_field.cpp holds the GPU passes,
 // obstacles_cpu.h the shapes and every pass's CPU twin.
 //
-//   ./course run 07                                  smoke past a cylinder (scenes/smoke_past_cylinder.toml)
+//   ./course run 07                                  smoke past a cylinder (scenes/smoke_past_cylinder.toml;
+//                                                    no GPU: its _small.toml, --full for the big one)
 //   ./course run 07 --scene chapters/07_obstacles/scenes/paddle.toml    drag the paddle through the water
 //   ./course run 07 --headless --scene chapters/07_obstacles/scenes/liquid_over_terrain_small.toml --steps 200 --dump out/ --stats out/stats.csv
 #include "app/session.h"
