@@ -367,7 +367,7 @@ TEST(PicFlip, FieldsAndStatsColumns) {
   for (const auto& [name, value] : d.extra) columns.push_back(name);
   EXPECT_EQ(columns, (std::vector<std::string>{"particles", "particles_in_domain", "particles_per_cell_max", "rho0", "sound_speed",
                                                "dt_acoustic", "dt_advective", "particle_kinetic_energy", "potential_energy",
-                                               "front_x"}));
+                                               "front_x", "density_error", "mach"}));
   const Points x = sim->particles().positions();
   EXPECT_EQ(d.extra[0].second, double(x.rows()));
   EXPECT_EQ(d.extra[1].second, double(x.rows()));

@@ -55,13 +55,7 @@ class TrivialAnswer : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise00_1, ReferencePasses) { sf::test::expectReferencePasses(kCheck); }
 
-TEST(Exercise00_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kStub))
-    GTEST_SKIP() << kStub << " differs from the committed stub (your solution): nothing to test here";
-  const auto r = runCheck(kCheck, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
-}
+TEST(Exercise00_1, ShippedStubFails) { sf::test::expectShippedStubFails(kCheck, kStub, {"unchanged input?"}); }
 
 TEST(Exercise00_1, AnotherCorrectWritingPasses) {
   // Weights instead of the Laplacian, another rounding: the tolerance must accept it.

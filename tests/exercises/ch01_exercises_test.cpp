@@ -95,14 +95,7 @@ class WrongMacCormack : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise01_1, ReferencePasses) { sf::test::expectReferencePasses(kBacktrace); }
 
-TEST(Exercise01_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kAdvectStub))
-    GTEST_SKIP() << kAdvectStub << " differs from the committed stub (your solution): nothing to test here";
-  const auto r = runCheck(kBacktrace, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
-  EXPECT_NE(r.report.find("the dye did not move"), std::string::npos) << r.report;
-}
+TEST(Exercise01_1, ShippedStubFails) { sf::test::expectShippedStubFails(kBacktrace, kAdvectStub, {"unchanged input?", "the dye did not move"}); }
 
 TEST(Exercise01_1, AnotherCorrectWritingPasses) {
   // Bilinear written out, the midpoint in one expression: other rounding, the same answer.
@@ -165,13 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise01_2, ReferencePasses) { sf::test::expectReferencePasses(kMacCormack); }
 
-TEST(Exercise01_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kMacCormackStub))
-    GTEST_SKIP() << kMacCormackStub << " differs from the committed stub (your solution): nothing to test here";
-  const auto r = runCheck(kMacCormack, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("no correction"), std::string::npos) << r.report;
-}
+TEST(Exercise01_2, ShippedStubFails) { sf::test::expectShippedStubFails(kMacCormack, kMacCormackStub, {"no correction"}); }
 
 TEST(Exercise01_2, UnsolvedBacktraceDoesNotMatter) {
   // The learner's advect.glsl still the stub, maccormack.glsl solved: 01.2 is solved.

@@ -66,13 +66,7 @@ std::string edgeFile(const std::string& body) { return "float acousticEdge(int d
 
 TEST(Exercise02_1, ReferencePasses) { sf::test::expectReferencePasses(kState); }
 
-TEST(Exercise02_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kStateStub)) GTEST_SKIP() << kStateStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kState, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the pressure is 0 everywhere"), std::string::npos) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << "the stub's push is 0:\n" << r.report;
-}
+TEST(Exercise02_1, ShippedStubFails) { sf::test::expectShippedStubFails(kState, kStateStub, {"the pressure is 0 everywhere", "unchanged input?"}); }
 
 TEST(Exercise02_1, AnotherCorrectWritingPasses) {
   // pow() for the power (exact at r = 1 on llvmpipe, within 1e-6 elsewhere), the push written as
@@ -142,12 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise02_2, ReferencePasses) { sf::test::expectReferencePasses(kJacobi); }
 
-TEST(Exercise02_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kJacobiStub)) GTEST_SKIP() << kJacobiStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kJacobi, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
-}
+TEST(Exercise02_2, ShippedStubFails) { sf::test::expectShippedStubFails(kJacobi, kJacobiStub, {"unchanged input?"}); }
 
 // A trivial answer: phi = -dx^2 div, the first iteration from phi = 0, right only there.
 TEST(Exercise02_2, TrivialAnswerFails) {
@@ -178,12 +167,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise02_3, ReferencePasses) { sf::test::expectReferencePasses(kEdge); }
 
-TEST(Exercise02_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kEdgeStub)) GTEST_SKIP() << kEdgeStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kEdge, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("rule of thumb"), std::string::npos) << r.report;
-}
+TEST(Exercise02_3, ShippedStubFails) { sf::test::expectShippedStubFails(kEdge, kEdgeStub, {"rule of thumb"}); }
 
 TEST(Exercise02_3, AnotherCorrectWritingPasses) {
   const auto r = runCheck(kEdge, with("acoustic_edge.glsl", edgeFile("    return sqrt(4.0 / d);\n")));

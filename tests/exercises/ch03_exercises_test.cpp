@@ -46,12 +46,7 @@ class WrongForce : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise03_1, ReferencePasses) { sf::test::expectReferencePasses(kUpdate); }
 
-TEST(Exercise03_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kUpdateStub)) GTEST_SKIP() << kUpdateStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kUpdate, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << "the stub's density never changes:\n" << r.report;
-}
+TEST(Exercise03_1, ShippedStubFails) { sf::test::expectShippedStubFails(kUpdate, kUpdateStub, {"unchanged input?"}); }
 
 // The check must not depend on chapters 01 and 02's exercises: the stubs of advect.glsl and
 // equation_of_state.glsl (learner roots) with a right 03.1 still pass.
@@ -104,12 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise03_2, ReferencePasses) { sf::test::expectReferencePasses(kConfinement); }
 
-TEST(Exercise03_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kConfinementStub)) GTEST_SKIP() << kConfinementStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kConfinement, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("unchanged input?"), std::string::npos) << r.report;
-}
+TEST(Exercise03_2, ShippedStubFails) { sf::test::expectShippedStubFails(kConfinement, kConfinementStub, {"unchanged input?"}); }
 
 TEST(Exercise03_2, AnotherCorrectWritingPasses) {
   // N x w written as the cross product of 3D vectors.
@@ -154,12 +144,7 @@ class WrongGrowth : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise03_3, ReferencePasses) { sf::test::expectReferencePasses(kGrowth); }
 
-TEST(Exercise03_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kGrowthStub)) GTEST_SKIP() << kGrowthStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kGrowth, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the wave never doubles"), std::string::npos) << r.report;
-}
+TEST(Exercise03_3, ShippedStubFails) { sf::test::expectShippedStubFails(kGrowth, kGrowthStub, {"the wave never doubles"}); }
 
 TEST(Exercise03_3, AnotherCorrectWritingPasses) {
   const auto r = runCheck(kGrowth, with("centred_growth.glsl", growthFile("    return log2(4.0) / log2(1.0 + c * c);\n")));

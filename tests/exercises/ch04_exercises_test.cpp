@@ -40,12 +40,7 @@ TEST(Exercise04_1, ReferencePasses) {
   EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
 }
 
-TEST(Exercise04_1, ShippedStubFails) {
-  const std::string stub = "exercises/04_splatting/kernel.glsl";
-  if (sf::test::editedSinceCommit(stub)) GTEST_SKIP() << stub << " differs from the committed stub (your solution)";
-  const auto r = runCheck("splat-kernel", ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-}
+TEST(Exercise04_1, ShippedStubFails) { sf::test::expectShippedStubFails("splat-kernel", "exercises/04_splatting/kernel.glsl", {}); }
 
 TEST(Exercise04_1, AnotherCorrectWritingPasses) {
   // exp(1 - q) - 1 written as e * exp(-q) - 1, and the cut-off as a step(): the same numbers.
@@ -85,12 +80,7 @@ TEST(Exercise04_2, ReferencePasses) {
   EXPECT_EQ(r.report.find("FAIL"), std::string::npos) << r.report;
 }
 
-TEST(Exercise04_2, ShippedStubFails) {
-  const std::string stub = "exercises/04_splatting/normalise.glsl";
-  if (sf::test::editedSinceCommit(stub)) GTEST_SKIP() << stub << " differs from the committed stub (your solution)";
-  const auto r = runCheck("velocity-normalisation", ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-}
+TEST(Exercise04_2, ShippedStubFails) { sf::test::expectShippedStubFails("velocity-normalisation", "exercises/04_splatting/normalise.glsl", {}); }
 
 TEST(Exercise04_2, AnotherCorrectWritingPasses) {
   const auto r = runCheck("velocity-normalisation",
@@ -133,12 +123,7 @@ class WrongReach : public ::testing::TestWithParam<Answer> {};
 
 TEST(Exercise04_3, ReferencePasses) { sf::test::expectReferencePasses(kReach); }
 
-TEST(Exercise04_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kReachStub)) GTEST_SKIP() << kReachStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kReach, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the whole radius whatever the guard"), std::string::npos) << r.report;
-}
+TEST(Exercise04_3, ShippedStubFails) { sf::test::expectShippedStubFails(kReach, kReachStub, {"the whole radius whatever the guard"}); }
 
 TEST(Exercise04_3, AnotherCorrectWritingPasses) {
   const auto r = runCheck(kReach, with("04_splatting/guard_reach.glsl", reachFile("    return log(e / (1.0 + guard * (e - 1.0)));\n")));

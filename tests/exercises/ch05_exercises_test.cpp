@@ -49,12 +49,7 @@ class WrongMove : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise05_1, ReferencePasses) { sf::test::expectReferencePasses(kBlend); }
 
-TEST(Exercise05_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kBlendStub)) GTEST_SKIP() << kBlendStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kBlend, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("keeps its own velocity"), std::string::npos) << r.report;
-}
+TEST(Exercise05_1, ShippedStubFails) { sf::test::expectShippedStubFails(kBlend, kBlendStub, {"keeps its own velocity"}); }
 
 TEST(Exercise05_1, AnotherCorrectWritingPasses) {
   // FLIP plus r times the gap between PIC and FLIP, through mix(): the same numbers to rounding.
@@ -84,12 +79,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise05_2, ReferencePasses) { sf::test::expectReferencePasses(kMove); }
 
-TEST(Exercise05_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kMoveStub)) GTEST_SKIP() << kMoveStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kMove, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("do not move"), std::string::npos) << r.report;
-}
+TEST(Exercise05_2, ShippedStubFails) { sf::test::expectShippedStubFails(kMove, kMoveStub, {"do not move"}); }
 
 TEST(Exercise05_2, AnotherCorrectWritingPasses) {
   // min/max for the clamp, the midpoint's velocity in a variable, Euler in the else branch.
@@ -163,12 +153,7 @@ class WrongShare : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise05_3, ReferencePasses) { sf::test::expectReferencePasses(kShare); }
 
-TEST(Exercise05_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kShareStub)) GTEST_SKIP() << kShareStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kShare, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the paper's r = 0.05 whatever the half-life"), std::string::npos) << r.report;
-}
+TEST(Exercise05_3, ShippedStubFails) { sf::test::expectShippedStubFails(kShare, kShareStub, {"the paper's r = 0.05 whatever the half-life"}); }
 
 TEST(Exercise05_3, AnotherCorrectWritingPasses) {
   const auto r = runCheck(kShare, with("pic_share.glsl", shareFile("    return 1.0 - pow(0.5, 1.0 / steps);\n")));

@@ -48,12 +48,7 @@ class WrongMeshNormal : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise06_1, ReferencePasses) { sf::test::expectReferencePasses(kForce); }
 
-TEST(Exercise06_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kForceStub)) GTEST_SKIP() << kForceStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kForce, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("no force at all"), std::string::npos) << r.report;
-}
+TEST(Exercise06_1, ShippedStubFails) { sf::test::expectShippedStubFails(kForce, kForceStub, {"no force at all"}); }
 
 TEST(Exercise06_1, AnotherCorrectWritingPasses) {
   // The gradient as a vector first, then scaled by -g / (2 dx) in one go: the same to rounding.
@@ -83,12 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise06_2, ReferencePasses) { sf::test::expectReferencePasses(kNormal); }
 
-TEST(Exercise06_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kNormalStub)) GTEST_SKIP() << kNormalStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kNormal, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("as if it were flat"), std::string::npos) << r.report;
-}
+TEST(Exercise06_2, ShippedStubFails) { sf::test::expectShippedStubFails(kNormal, kNormalStub, {"as if it were flat"}); }
 
 TEST(Exercise06_2, AnotherCorrectWritingPasses) {
   // The cross product of the two tangents, written out with cross(): the same vector.
@@ -154,12 +144,7 @@ class WrongPeriod : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise06_3, ReferencePasses) { sf::test::expectReferencePasses(kPeriod); }
 
-TEST(Exercise06_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kPeriodStub)) GTEST_SKIP() << kPeriodStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kPeriod, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the same whatever the input"), std::string::npos) << r.report;
-}
+TEST(Exercise06_3, ShippedStubFails) { sf::test::expectShippedStubFails(kPeriod, kPeriodStub, {"the same whatever the input"}); }
 
 TEST(Exercise06_3, AnotherCorrectWritingPasses) {
   const auto r = runCheck(kPeriod, with("sloshing_period.glsl", periodFile("    float wavelength = 2.0 * BOX;\n    return wavelength / c;\n")));

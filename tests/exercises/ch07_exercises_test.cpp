@@ -55,12 +55,7 @@ class WrongBoundaryVelocity : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise07_1, ReferencePasses) { sf::test::expectReferencePasses(kBox); }
 
-TEST(Exercise07_1, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kBoxStub)) GTEST_SKIP() << kBoxStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kBox, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the box is nowhere"), std::string::npos) << r.report;
-}
+TEST(Exercise07_1, ShippedStubFails) { sf::test::expectShippedStubFails(kBox, kBoxStub, {"the box is nowhere"}); }
 
 TEST(Exercise07_1, AnotherCorrectWritingPasses) {
   // Inigo Quilez's one-line distance, the outside and inside parts added, and the gradient from
@@ -101,12 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Exercise07_2, ReferencePasses) { sf::test::expectReferencePasses(kWall); }
 
-TEST(Exercise07_2, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kWallStub)) GTEST_SKIP() << kWallStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kWall, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("flows into the obstacle"), std::string::npos) << r.report;
-}
+TEST(Exercise07_2, ShippedStubFails) { sf::test::expectShippedStubFails(kWall, kWallStub, {"flows into the obstacle"}); }
 
 TEST(Exercise07_2, AnotherCorrectWritingPasses) {
   // The fluid's own normal part taken out and the obstacle's put in: the same vector.
@@ -150,13 +140,7 @@ class WrongStiffness : public ::testing::TestWithParam<Wrong> {};
 
 TEST(Exercise07_3, ReferencePasses) { sf::test::expectReferencePasses(kStiffness); }
 
-TEST(Exercise07_3, ShippedStubFails) {
-  if (sf::test::editedSinceCommit(kStiffnessStub)) GTEST_SKIP() << kStiffnessStub << " differs from the committed stub (your solution)";
-  const auto r = runCheck(kStiffness, ShaderLibrary::learner());
-  EXPECT_FALSE(r.passed) << r.report;
-  EXPECT_NE(r.report.find("the chapter's default k whatever the speed"), std::string::npos) << r.report;
-  EXPECT_NE(r.report.find("never stops"), std::string::npos) << "k = 0.1 pushes less than gravity pulls:\n" << r.report;
-}
+TEST(Exercise07_3, ShippedStubFails) { sf::test::expectShippedStubFails(kStiffness, kStiffnessStub, {"the chapter's default k whatever the speed", "never stops"}); }
 
 TEST(Exercise07_3, AnotherCorrectWritingPasses) {
   // Through the braking acceleration: the push k rho0 / (2 l dx) minus g must stop v over l dx.

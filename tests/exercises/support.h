@@ -7,6 +7,7 @@
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "gl/paths.h"
 #include "check.h"
@@ -60,6 +61,16 @@ inline void expectRejected(const WrongAnswer& w, const std::string& check, const
   if (w.mustSay) {
     EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
   }
+}
+
+// The stub as shipped fails `check` (run with the learner's files, as ./course check does) and
+// its report says each of `mustSay`; skipped when the learner has edited `stub` since the last
+// commit (their solution is there, not the stub).
+inline void expectShippedStubFails(const std::string& check, const std::string& stub, const std::vector<std::string>& mustSay) {
+  if (editedSinceCommit(stub)) GTEST_SKIP() << stub << " differs from the committed stub (your solution)";
+  const auto r = exercises::runCheck(check, gl::ShaderLibrary::learner());
+  EXPECT_FALSE(r.passed) << r.report;
+  for (const std::string& text : mustSay) EXPECT_NE(r.report.find(text), std::string::npos) << "'" << text << "' in:\n" << r.report;
 }
 
 }  // namespace sf::test
