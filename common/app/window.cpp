@@ -321,7 +321,10 @@ void Window::drawPanel() {
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
   // Simulated seconds per wall second of stepping over the last second: 1 is real time.
+  // The line is there from step 0 (as "-") so that the panel's layout does not move when the
+  // first step is taken.
   if (session_.steps() > 0) ImGui::Text("realtime factor %.3g", session_.realtime().recent());
+  else ImGui::Text("realtime factor -");
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);
   if (!session_.nonFinite().empty())
