@@ -70,6 +70,17 @@ class WindowTest : public ::testing::Test {
   void frames(int n) {
     for (int k = 0; k < n; ++k) frame();
   }
+  // From now on each frame, just before its swap, is read back into pixels_ (fw_ x fh_ RGBA,
+  // rows bottom-up).
+  void readBackFrames() {
+    window->beforeSwap = [this] {
+      glfwGetFramebufferSize(g_window->glfwWindow(), &fw_, &fh_);
+      pixels_.assign(size_t(fw_) * fh_ * 4, 0);
+      glReadPixels(0, 0, fw_, fh_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+    };
+  }
+  std::vector<std::uint8_t> pixels_;
+  int fw_ = 0, fh_ = 0;
   // A key pressed during one frame, released before the next.
   void tap(int key) {
     input.key = key;
@@ -408,14 +419,10 @@ TEST_F(WindowTest, AStrokeGivesDomainPositionsAndMotion) {
 
 TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
   start();
-  std::vector<std::uint8_t> pixels;
-  int fw = 0, fh = 0;
-  window->beforeSwap = [&] {
-    glfwGetFramebufferSize(g_window->glfwWindow(), &fw, &fh);
-    pixels.assign(size_t(fw) * fh * 4, 0);
-    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  };
+  readBackFrames();
   frames(3);
+  const std::vector<std::uint8_t>& pixels = pixels_;
+  const int fw = fw_, fh = fh_;
   ASSERT_GT(fw, 0);
   auto pixel = [&](float x, float y) {  // window coordinates, y down
     const size_t k = 4 * (size_t(fh - 1 - int(y)) * fw + size_t(x));
@@ -438,14 +445,10 @@ TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
 // with the colormap's many colours, lib/display.frag's own (viridis from 0 to display_max).
 TEST_F(WindowTest, ThePanelShowsTheDisplayedFieldsColourBar) {
   start();
-  std::vector<std::uint8_t> pixels;
-  int fw = 0, fh = 0;
-  window->beforeSwap = [&] {
-    glfwGetFramebufferSize(g_window->glfwWindow(), &fw, &fh);
-    pixels.assign(size_t(fw) * fh * 4, 0);
-    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  };
+  readBackFrames();
   frames(3);
+  const std::vector<std::uint8_t>& pixels = pixels_;
+  const int fw = fw_, fh = fh_;
   ASSERT_GT(fw, 0);
   size_t most = 0;
   for (int y = 0; y < fh; ++y) {
