@@ -61,6 +61,13 @@ size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
   const auto blank = [&](size_t j, bool newlines) {
     return text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || (newlines && text[j] == '\n');
   };
+  // A quote opens a string only where a key or a value can begin (after a newline, '=', '[', ',',
+  // '{' or a dotted key's '.'): inside a bare word toml++ reads it as part of the word and asks
+  // about every character after it (the scene fuzzer's `x = ab"""` followed by a Greek letter).
+  char before = '\n';  // the code's last character that was not a space or a tab
+  const auto canOpen = [&] {
+    return before == '\n' || before == '=' || before == '[' || before == ',' || before == '{' || before == '.';
+  };
   // A UTF-8 byte order mark first (some editors write one) is TOML's to skip, and safe.
   for (size_t i = at(0, "\xEF\xBB\xBF") ? 3 : 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -68,20 +75,22 @@ size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
       case Code:
         if (outsideAscii(c)) return *afterBackslash = false, i;
         if (c == '#') state = Comment;
-        else if (at(i, "\"\"\"")) state = MultiBasic, i += 2;
-        else if (at(i, "'''")) state = MultiLiteral, i += 2;
-        else if (c == '"') state = Basic;
-        else if (c == '\'') state = Literal;
+        else if (canOpen() && at(i, "\"\"\"")) state = MultiBasic, i += 2;
+        else if (canOpen() && at(i, "'''")) state = MultiLiteral, i += 2;
+        else if (canOpen() && c == '"') state = Basic;
+        else if (canOpen() && c == '\'') state = Literal;
+        if (c != ' ' && c != '\t') before = c;
+        if (state != Code) before = 'q';  // after a string: what follows it begins no value
         break;
       case Comment:
-        if (c == '\n') state = Code;
+        if (c == '\n') state = Code, before = '\n';
         break;
       case Basic:
         if (c == '\\') ++i;
-        else if (c == '"' || c == '\n') state = Code;
+        else if (c == '"' || c == '\n') state = Code, before = c;
         break;
       case Literal:
-        if (c == '\'' || c == '\n') state = Code;
+        if (c == '\'' || c == '\n') state = Code, before = c;
         break;
       case MultiBasic:
         if (c == '\\') {
