@@ -28,9 +28,12 @@ f.add("fp16_peak_end", fp16[-1]["max"])
 
 
 # The benchmark: one row per scheme (and limiter) at fp32 with bilinear sampling.
+bench = f.table(f"{f.bench}/01.csv")
+
+
 def row(scheme, size=128, limiter=None, sampling="bilinear", precision="fp32"):
     limiter = limiter or ("-" if scheme == "semi-lagrangian" else "on")
-    for r in f.table(f"{f.bench}/01.csv"):
+    for r in bench:
         if (r["scheme"], r["limiter"], r["precision"], r["sampling"], r["size"]) == (scheme, limiter, precision, sampling, size):
             return r
     raise SystemExit(f"bench/01.csv has no row {scheme} {limiter} {precision} {sampling} {size}")

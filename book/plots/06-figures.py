@@ -3,12 +3,11 @@ rest is, as seeded and after 2 s; where the dry dam break's front stands against
 dry dam break's error and step cost at three resolutions. From the runs' stats and dumps
 (data/06-*), read through book/plots/06-profile.py as the plots read them."""
 import csv
-import importlib.util
 import math
 import statistics
 import subprocess
 
-from prose import figures
+from prose import figures, plot_module
 
 f = figures()
 
@@ -34,9 +33,7 @@ f.add("lake_spread_empty_percent_2", 100 * spread["empty"])
 # The dry dam break's front (the stats column front_x: where the depth first exceeds 1e-3) at
 # 0.15 s, and Ritter's by the same measure: the x beyond x0 where his depth falls to 1e-3 (the
 # scene's dam: h0 = 0.1, x0 = 0.5; g from the dump, as 06-profile.py reads it).
-spec = importlib.util.spec_from_file_location("profile", "book/plots/06-profile.py")
-ritter = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(ritter)
+ritter = plot_module("06-profile")
 h0, x0, threshold, t, g = 0.1, 0.5, 1e-3, 0.15, 9.81
 xi = 2 * math.sqrt(g * h0) - 2 * math.sqrt(threshold * 9 * g / 4)  # 4/(9g) (c0 - xi/2)^2 = threshold
 assert abs(ritter.ritter(xi, h0, g) - threshold) < 1e-9

@@ -7,6 +7,7 @@ A derive script is run by book/build.sh as
 and calls `figures()` for those folders, reads with `table()`, and ends with `write()`.
 """
 import argparse
+import importlib.util
 import csv
 import math
 import sys
@@ -68,6 +69,14 @@ def at(rows, x_column, x, y):
             w = 0.0 if x1 == x0 else (x - x0) / (x1 - x0)
             return (1 - w) * value(before) + w * value(after)
     sys.exit(f"{x_column} = {x} is outside the rows ({rows[0][x_column]} to {rows[-1][x_column]})")
+
+
+def plot_module(name):
+    """Another script of book/plots (06-profile.py, say: its name is no Python identifier) as a module."""
+    spec = importlib.util.spec_from_file_location(name.replace("-", "_"), f"book/plots/{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def listed(words):

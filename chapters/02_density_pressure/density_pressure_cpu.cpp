@@ -35,7 +35,7 @@ Compressibility compressibility(const Grid& rho, const Velocity& u, double rho0,
       if (fluid.size() && fluid(j, i) == 0) continue;
       const double r = rho(j, i), deviation = r / rho0 - 1;
       c.densityError = std::max(c.densityError, compressionOnly ? deviation : std::abs(deviation));
-      const double sound = soundSpeedAt(r) > 0 ? soundSpeedAt(r) : restSound;
+      const double atCell = soundSpeedAt(r), sound = atCell > 0 ? atCell : restSound;
       c.mach = std::max(c.mach, std::hypot(double(u.u(j, i)), double(u.v(j, i))) / sound);
     }
   return c;

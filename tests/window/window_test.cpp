@@ -70,14 +70,15 @@ class WindowTest : public ::testing::Test {
   void frames(int n) {
     for (int k = 0; k < n; ++k) frame();
   }
-  // From now on each frame, just before its swap, is read back into pixels_ (fw_ x fh_ RGBA,
-  // rows bottom-up).
-  void readBackFrames() {
+  // n frames, each read back just before its swap into pixels_ (fw_ x fh_ RGBA, rows bottom-up):
+  // pixels_ holds the last.
+  void readBackFrames(int n) {
     window->beforeSwap = [this] {
       glfwGetFramebufferSize(g_window->glfwWindow(), &fw_, &fh_);
       pixels_.assign(size_t(fw_) * fh_ * 4, 0);
       glReadPixels(0, 0, fw_, fh_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
     };
+    frames(n);
   }
   std::vector<std::uint8_t> pixels_;
   int fw_ = 0, fh_ = 0;
@@ -419,8 +420,7 @@ TEST_F(WindowTest, AStrokeGivesDomainPositionsAndMotion) {
 
 TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
   start();
-  readBackFrames();
-  frames(3);
+  readBackFrames(3);
   const std::vector<std::uint8_t>& pixels = pixels_;
   const int fw = fw_, fh = fh_;
   ASSERT_GT(fw, 0);
@@ -445,8 +445,7 @@ TEST_F(WindowTest, TheFrameShowsTheFieldAndThePanel) {
 // with the colormap's many colours, lib/display.frag's own (viridis from 0 to display_max).
 TEST_F(WindowTest, ThePanelShowsTheDisplayedFieldsColourBar) {
   start();
-  readBackFrames();
-  frames(3);
+  readBackFrames(3);
   const std::vector<std::uint8_t>& pixels = pixels_;
   const int fw = fw_, fh = fh_;
   ASSERT_GT(fw, 0);
