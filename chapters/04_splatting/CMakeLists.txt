@@ -1,6 +1,6 @@
 # Chapter 04: the solver, the CPU twins and the seeding as a library (tests, the benchmark and
 # the liquid of chapter 05 link it), and the program.
-add_library(ch04 STATIC splatter.cpp splatting.cpp splatting_cpu.cpp)
+add_library(ch04 STATIC cpu_loop.cpp splatter.cpp splatting.cpp splatting_cpu.cpp)
 target_include_directories(ch04 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ch04 PUBLIC ch01)  # chapter 01's flows, velocity pass and scene shapes
 

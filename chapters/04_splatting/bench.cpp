@@ -9,7 +9,12 @@
 //   atomics-float  a compute invocation per particle, float atomicAdd into every cell of its disk
 //   atomics-fixed  the same with int32 atomics (fixed point, 1/65536): order-free sums
 //   gather         a counting sort of the particles into bins (one a cell), then an invocation
-//                  per cell summing the particles of the (2 ceil(l + 1/2) - 1)^2 bins around it
+//                  per two cells summing the particles of the (2 ceil(l + 1/2) - 1)^2 bins around them
+//   cpu-loop       not a GPU method: the same sums by a plain loop on the CPU, threaded over its
+//                  cores (cpu_loop.h), timed on the same particles in the same run. Its splat_ms
+//                  is its wall time; every row's vs_cpu_loop is its splat_wall_ms over the loop's.
+//                  On llvmpipe both run on the same cores, so a ratio above 1 is what a method's
+//                  layout of the work costs on them; on a GPU it is what the GPU buys.
 // Atomics are bounded by the atomic adds (4 per cell reached, ~pi l^2 N) and by contention:
 // invocations that add to the same cell at once wait for each other, so a dense clump of
 // particles may cost more than the same number spread out. The gather pays for its sort at
@@ -34,9 +39,11 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/bench.h"
+#include "cpu_loop.h"
 #include "splatting.h"
 
 namespace bench = sf::app::bench;
@@ -93,7 +100,7 @@ void particles(const std::string& layout, int n, Points* x, Points* u) {
 struct Row {
   std::string way, layout;
   int count;
-  double radius, ms;
+  double radius, ms, wallMs;
 };
 
 // For each count (uniform layout), the fastest method at each radius, and the radii where the
@@ -146,9 +153,24 @@ void noteBudget(bench::Table& table, const std::vector<Row>& rows) {
   table.note(line);
 }
 
+// The paper's configuration against the plain CPU loop: "cpu-loop 7.5 ms on 2 threads; fastest
+// GPU method gather 7.1 ms wall, 0.95 of it". (Wall times: the loop has no other.)
+void noteCpuLoop(bench::Table& table, int threads, const std::vector<Row>& rows,
+                 const std::map<std::tuple<std::string, int, double>, double>& cpuLoopMs) {
+  const auto loop = cpuLoopMs.find({"uniform", kPaperParticles, kPaperRadius});
+  if (loop == cpuLoopMs.end()) return;
+  const Row* best = nullptr;
+  for (const Row& r : rows)
+    if (r.layout == "uniform" && r.count == kPaperParticles && r.radius == kPaperRadius && (!best || r.wallMs < best->wallMs)) best = &r;
+  char line[320];
+  std::snprintf(line, sizeof line, "65536 particles at radius 3 on 256^2: cpu-loop %.3g ms on %d threads; fastest GPU method %s, %.3g ms wall, %.2f of it",
+                loop->second, threads, best ? best->way.c_str() : "none", best ? best->wallMs : 0.0, best ? best->wallMs / loop->second : 0.0);
+  table.note(line);
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table({"method", "layout", "particles", "radius", "grid", "splat_ms", "splat_wall_ms", "ns_per_particle",
-                      "normalise_ms"});
+                      "normalise_ms", "vs_cpu_loop"});
   const bool quick = b.options.quick;
   // The uniform layout: every radius at every count (quick: at 16k, and the paper's radius at
   // 65k); the clump at the paper's count and radius, where contention shows.
@@ -170,7 +192,26 @@ bench::Table measureAll(bench::Bench& b) {
   if (atomics.compute) ways.push_back({"gather", splatting::Method::Gather, ""});
   if (!atomics.compute) std::printf("bench04: no atomics or gather rows: %s\n", atomics.why.c_str());
 
+  // The plain CPU loop first, on every case a method times (the union of their cases).
+  std::map<std::tuple<std::string, int, double>, double> cpuLoopMs;
+  splatting::CpuLoopSplat cpuLoop(kGrid);
+  for (const Way& way : ways)
+    for (const auto& c : casesFor(way)) cpuLoopMs[c] = 0;
+  for (auto& [c, ms] : cpuLoopMs) {
+    const auto& [layout, count, radius] = c;
+    Points x, u;
+    particles(layout, count, &x, &u);
+    bench::Options options = b.options;
+    if (quick) options.repeats = std::min(options.repeats, 5);
+    ms = bench::measure([&] { cpuLoop.run(x, u, splatting::Kernel::Exponential, float(radius)); }, options).wallMs;
+  }
+
   std::vector<Row> rows;
+  std::vector<std::vector<bench::Cell>> cells;
+  for (const auto& [c, ms] : cpuLoopMs) {
+    const auto& [layout, count, radius] = c;
+    cells.push_back({std::string("cpu-loop"), layout, double(count), radius, double(kGrid), ms, ms, ms * 1e6 / count, std::string("-"), 1.0});
+  }
   for (const Way& way : ways) {
     Solver solver(b, way);
     splatting::Splatting& sim = *solver.sim;
@@ -196,10 +237,14 @@ bench::Table measureAll(bench::Bench& b) {
       if (quick) options.repeats = std::min(options.repeats, 3), options.warmup = first ? options.warmup : 0;
       first = false;
       const bench::Timing t = bench::measure(solver.accumulate().run, options);
-      rows.push_back({way.name, layout, count, radius, t.gpuMs});
-      table.add({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs});
+      rows.push_back({way.name, layout, count, radius, t.gpuMs, t.wallMs});
+      const double loopMs = cpuLoopMs.at({layout, count, radius});
+      cells.push_back({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs,
+                       t.wallMs / loopMs});
     }
   }
+  for (auto& row : cells) table.add(std::move(row));
+  noteCpuLoop(table, cpuLoop.threads(), rows, cpuLoopMs);
   noteCrossovers(table, rows);
   noteBudget(table, rows);
   return table;

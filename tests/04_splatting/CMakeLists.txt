@@ -1,4 +1,4 @@
-sf_add_test(test_04_splatting LABELS ch04 SOURCES splat_test.cpp cli_test.cpp mass_test.cpp move_test.cpp LIBS ch04)
+sf_add_test(test_04_splatting LABELS ch04 SOURCES splat_test.cpp cli_test.cpp cpu_loop_test.cpp mass_test.cpp move_test.cpp LIBS ch04)
 add_dependencies(test_04_splatting ch04_splatting)  # the CLI tests run the program
 
 # The independent answers (physics_test.cpp) and the benchmark's smoke test, in a binary of their own.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "support/bench.h"
@@ -50,6 +51,20 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
   EXPECT_TRUE(noted("65536 particles, fastest: ")) << csv;
   EXPECT_TRUE(noted("65536 particles at radius 3 on 256^2: fastest ")) << csv;
   EXPECT_NE(r.output.find("ms budget"), std::string::npos) << "the budget is printed too:\n" << r.output;
+
+  // The plain CPU loop, timed on every case a method is: each row's vs_cpu_loop is its wall time
+  // over the loop's for the same layout, count and radius (1 for the loop itself).
+  EXPECT_TRUE(methods.count("cpu-loop")) << csv;
+  const auto wall = table.numbers("splat_wall_ms"), ratio = table.numbers("vs_cpu_loop");
+  std::map<std::tuple<std::string, double, double>, double> loopMs;
+  for (size_t k = 0; k < method.size(); ++k)
+    if (method[k] == "cpu-loop") loopMs[{layout[k], particles[k], radius[k]}] = wall[k];
+  for (size_t k = 0; k < method.size(); ++k) {
+    const auto loop = loopMs.find({layout[k], particles[k], radius[k]});
+    ASSERT_NE(loop, loopMs.end()) << "no cpu-loop row for row " << k << "\n" << csv;
+    EXPECT_NEAR(ratio[k], wall[k] / loop->second, 1e-3 * ratio[k]) << "row " << k << "\n" << csv;
+  }
+  EXPECT_TRUE(noted("65536 particles at radius 3 on 256^2: cpu-loop ")) << csv;
 }
 
 TEST(Bench04, BadFlagIsUsageError) {
