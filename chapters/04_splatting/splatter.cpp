@@ -1,7 +1,9 @@
 #include "splatter.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 
 #include "app/errors.h"
@@ -31,6 +33,15 @@ AtomicsSupport atomicsSupport(const sf::gl::ContextInfo& info) {
   return a;
 }
 
+Method chosenMethod(const sf::app::Registry& params, const AtomicsSupport& atomics) {
+  if (params.choice("method") == "auto") return atomics.compute ? Method::Gather : Method::Rasterizer;
+  return Method(params.i("method"));  // the first three choices, in the enum's order
+}
+
+std::string methodLabel(const sf::app::Registry& params, Method running) {
+  return std::string(name(running)) + (params.choice("method") == "auto" ? " (auto)" : "");
+}
+
 std::vector<MethodSettings> benchmarkMethods(const AtomicsSupport& atomics, bool quick) {
   std::vector<MethodSettings> methods = {{"rasterizer-instanced", {"method=rasterizer", "quads=instanced"}},
                                          {"rasterizer-geometry", {"method=rasterizer", "quads=geometry"}}};
@@ -40,10 +51,11 @@ std::vector<MethodSettings> benchmarkMethods(const AtomicsSupport& atomics, bool
   return methods;
 }
 
-void declareSplatParameters(sf::app::Registry& p) {
-  p.addChoice("method", "rasterizer", {"rasterizer", "atomics", "gather"},
+void declareSplatParameters(sf::app::Registry& p, const std::string& defaultMethod) {
+  p.addChoice("method", defaultMethod, {"rasterizer", "atomics", "gather", "auto"},
               "rasterizer: quads and additive blending (GL 4.1, the paper's); atomics: compute with atomicAdd (GL 4.3); "
-              "gather: bin by cell, each cell sums its neighbours (GL 4.3, deterministic)");
+              "gather: bin by cell, each cell sums its neighbours (GL 4.3, deterministic); auto: the gather where the "
+              "context has compute shaders, else the rasterizer");
   p.addChoice("quads", "instanced", {"instanced", "geometry"},
               "how the rasterizer makes each particle's quad: instanced 4-vertex strips, or a geometry shader (the paper's)");
   p.addChoice("atomics", "auto", {"auto", "float", "fixed"},
@@ -56,7 +68,7 @@ void declareSplatParameters(sf::app::Registry& p) {
 
 SplatOptions splatOptions(const sf::app::Registry& params, const AtomicsSupport& atomics, float mass) {
   SplatOptions o;
-  o.method = Method(params.i("method"));
+  o.method = chosenMethod(params, atomics);
   o.kernel = Kernel(params.i("kernel"));
   o.radius = params.f("radius");
   o.mass = mass;
@@ -171,33 +183,44 @@ void Splatter::accumulateAtomics(const sf::gl::ParticleSet& particles, const Spl
 }
 
 void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
-  const std::map<std::string, std::string> defines = {
-      {"IMAGE_FORMAT", splat_.spec().precision == sf::gl::Precision::F16 ? "rgba16f" : "rgba32f"},
-      {"PARTICLE_MASS", o.massQuantity >= 0 ? "1" : "0"}};
-  if (!gatherCount_.id()) {  // the binning passes do not read the masses
-    Program* built[] = {&gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_};
-    const char* files[] = {"count", "scan", "scatter", "order"};
-    for (int k = 0; k < 4; ++k) *built[k] = Program::compute(*shaders_, std::string("04_splatting/gather_") + files[k] + ".comp", defines);
+  const bool masses = o.massQuantity >= 0;
+  if (!gatherSum_.id() || builtFor_[4] != o.massQuantity || gatherKernel_ != o.kernel) {
+    // The sort carries the mass factors along where there are any (PARTICLE_MASS); the sum adds
+    // one kernel, named at build time, so that it evaluates that one alone.
+    const std::map<std::string, std::string> defines = {
+        {"IMAGE_FORMAT", splat_.spec().precision == sf::gl::Precision::F16 ? "rgba16f" : "rgba32f"},
+        {"PARTICLE_MASS", masses ? "1" : "0"},
+        {"KERNEL_W", o.kernel == Kernel::Exponential ? "exponentialW" : "cubicSplineW"}};
+    Program* built[] = {&gatherCount_, &gatherScan_, &gatherScatter_, &gatherOrder_, &gatherSum_};
+    const char* files[] = {"count", "scan", "scatter", "order", "sum"};
+    for (int k = 0; k < 5; ++k) *built[k] = Program::compute(*shaders_, std::string("04_splatting/gather_") + files[k] + ".comp", defines);
+    builtFor_[4] = o.massQuantity, gatherKernel_ = o.kernel;
   }
-  if (!gatherSum_.id() || builtFor_[4] != o.massQuantity) {
-    gatherSum_ = Program::compute(*shaders_, "04_splatting/gather_sum.comp", defines);
-    builtFor_[4] = o.massQuantity;
-  }
-  // gather.glsl's SSBOs: counts, offsets, each particle's bin, the sorted indices.
-  const size_t cells = size_t(n_) * n_;
-  if (!gatherBuffers_[0]) {
-    for (sf::gl::Buffer& b : gatherBuffers_) b = sf::gl::Buffer::make();
-    gatherCapacity_ = 0;  // the particles' two are sized below
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(cells * 4), nullptr, GL_DYNAMIC_COPY);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[1].id());
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr((cells + 1) * 4), nullptr, GL_DYNAMIC_COPY);
-  }
-  if (gatherCapacity_ < particles.capacity()) {
-    gatherCapacity_ = particles.capacity();
-    for (int k : {2, 3}) {
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k].id());
-      glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(gatherCapacity_ * 4), nullptr, GL_DYNAMIC_COPY);
+  // gather.glsl's SSBOs: counts, offsets (a bin's each), and a particle's each: its bin, the
+  // sorted indices, the records and, where the particles have masses, the mass factors. Each
+  // grows when it must; the sum reads three of them as buffer textures, which view a buffer's
+  // storage as it was when attached, so a buffer that grows is attached again.
+  const size_t cells = size_t(n_) * n_, capacity = particles.capacity();
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  if (std::max(capacity, cells + 1) > size_t(texels))
+    throw sf::gl::LimitError("the gather reads its records as a buffer texture of one texel a particle and its offsets as one of a "
+                             "texel a cell; this context's buffer textures hold at most " + std::to_string(texels) +
+                             " texels: use method=atomics or fewer particles");
+  const size_t bytes[6] = {4 * cells, 4 * (cells + 1), 4 * capacity, 4 * capacity, 16 * capacity, masses ? 4 * capacity : 0};
+  const std::pair<GLenum, int> views[3] = {{GL_R32I, 1}, {GL_RGBA32F, 4}, {GL_R32F, 5}};  // format, buffer
+  for (size_t k = 0; k < 6; ++k) {
+    if (bytes[k] <= gatherBytes_[k]) continue;
+    if (!gatherBuffers_[k]) gatherBuffers_[k] = sf::gl::Buffer::make();
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[k].id());
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(bytes[k]), nullptr, GL_DYNAMIC_COPY);
+    gatherBytes_[k] = bytes[k];
+    for (size_t t = 0; t < 3; ++t) {
+      if (size_t(views[t].second) != k) continue;
+      if (!gatherTextures_[t]) gatherTextures_[t] = sf::gl::Texture::make();
+      glBindTexture(GL_TEXTURE_BUFFER, gatherTextures_[t].id());
+      glTexBuffer(GL_TEXTURE_BUFFER, views[t].first, gatherBuffers_[k].id());
+      glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
   }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
@@ -206,7 +229,7 @@ void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const Spla
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   particles.bindStorage(0);
   bindMasses(particles, o.massQuantity);
-  for (int k = 0; k < 4; ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());
+  for (int k = 0; k < (masses ? 6 : 5); ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());
   const int count = int(particles.size());
   auto run = [&](Program& p, int width, int height, int local) {
     p.use();
@@ -219,11 +242,13 @@ void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const Spla
   run(gatherScatter_, count, 1, 64);
   run(gatherOrder_, n_, n_, 8);
   gatherSum_.use();
+  gatherSum_.set("u_cells", n_);
   gatherSum_.set("u_radius", o.radius);
   gatherSum_.set("u_mass", o.mass);
-  gatherSum_.set("u_kernel", int(o.kernel));
+  const char* samplers[] = {"u_offsets", "u_records", "u_masses"};
+  for (int t = 0; t < (masses ? 3 : 2); ++t) gatherSum_.texture(samplers[t], 1 + t, gatherTextures_[size_t(t)].id(), GL_TEXTURE_BUFFER);
   splat_.bindImage(0, GL_WRITE_ONLY);
-  run(gatherSum_, n_, n_, 8);
+  sf::gl::dispatchCompute(n_, (n_ + 1) / 2, 1, 8, 8);  // two cells an invocation
 }
 
 void Splatter::normalise() {
@@ -250,7 +275,7 @@ GridState Splatter::readGrid() const {
 size_t Splatter::bytes() const {
   const size_t cells = size_t(n_) * n_;
   return splat_.bytes() + grid_.bytes() + (accumulator_ ? 16 * cells : 0) +
-         (gatherBuffers_[0] ? 4 * (2 * cells + 1) + 8 * gatherCapacity_ : 0);
+         std::accumulate(gatherBytes_.begin(), gatherBytes_.end(), size_t(0));
 }
 
 std::vector<Program*> Splatter::programs() {

@@ -49,7 +49,13 @@ std::vector<MethodSettings> benchmarkMethods(const AtomicsSupport& atomics, bool
 
 // The splat's own parameters, declared once for chapter 04 and for every chapter that splats:
 // method, quads, atomics, radius, kernel, particles_per_cell (as splatting.h lists them).
-void declareSplatParameters(sf::app::Registry& params);
+// Chapter 04 starts on the paper's rasterizer; the chapters after it on `auto`.
+void declareSplatParameters(sf::app::Registry& params, const std::string& defaultMethod = "rasterizer");
+// The method the `method` parameter names; `auto` is the gather where the context has compute
+// shaders (the fastest on llvmpipe and as fast as any on a GPU: ./course bench 04), else the rasterizer.
+Method chosenMethod(const sf::app::Registry& params, const AtomicsSupport& atomics);
+// How a status line names the method running: "gather", or "gather (auto)" where auto chose it.
+std::string methodLabel(const sf::app::Registry& params, Method running);
 
 // How one splat is done (from those parameters, or set by a test).
 struct SplatOptions {
@@ -109,14 +115,19 @@ class Splatter {
   std::string noCompute_; // why not, when it does not
   sf::gl::Field splat_, grid_;
   sf::gl::Buffer accumulator_;                  // atomics: the sums, 4 x n x n
-  std::array<sf::gl::Buffer, 4> gatherBuffers_;  // gather: counts, offsets, bins, sorted indices
-  size_t gatherCapacity_ = 0;
+  // gather: counts, offsets, bins, sorted indices, records (x, y, u, v), sorted mass factors;
+  // the offsets, records and mass factors also as buffer textures, for the sum.
+  std::array<sf::gl::Buffer, 6> gatherBuffers_;
+  std::array<size_t, 6> gatherBytes_{};  // their sizes
+  std::array<sf::gl::Texture, 3> gatherTextures_;
   sf::gl::Program rasterize_, rasterizeGeometry_, atomicFloat_, atomicFixed_, resolveFloat_, resolveFixed_, normalise_;
   sf::gl::Program gatherCount_, gatherScan_, gatherScatter_, gatherOrder_, gatherSum_;
   // The massQuantity each program that reads the masses was built for (a define of its
   // shaders): rasterize_, rasterizeGeometry_, the float atomics (+ resolve), the fixed ones, the
-  // gather's sum. Another value rebuilds that program.
+  // gather's passes. Another value rebuilds that program. The gather's sum is also built for
+  // one kernel (gatherKernel_).
   int builtFor_[5] = {-1, -1, -1, -1, -1};
+  Kernel gatherKernel_ = Kernel::Exponential;
 };
 
 // Particles for the scene's [[shape]]s (chapter 01's shapes): `perCell` in every cell of the

@@ -44,7 +44,7 @@ void Splatting::buildStep() {
 void Splatting::beforeStep() {
   // method and motion switch live: the pass list changes, the particles stay. A method the
   // context cannot run is refused with a notice (status()), and the one running goes on.
-  Method wanted = Method(params_.i("method"));
+  Method wanted = chosenMethod(params_, atomics_);
   const bool moving = params_.choice("motion") == "flow";
   notice_.clear();
   if (wanted != Method::Rasterizer && !atomics_.compute) {
@@ -64,7 +64,7 @@ void Splatting::beforeStep() {
 Splatting::Splatting(const sf::app::Setup& s)
     : GridSolver(s, s.params.i("resolution")),
       atomics_(atomicsSupport(s.gl)),
-      method_(Method(s.params.i("method"))),
+      method_(chosenMethod(s.params, atomics_)),
       moving_(s.params.choice("motion") == "flow") {
   if (method_ != Method::Rasterizer && !atomics_.compute)
     throw UsageError(std::string("method=") + name(method_) + ": " + atomics_.why + "; use method=rasterizer");
@@ -230,7 +230,7 @@ sf::cpu::Diagnostics Splatting::diagnose() {
 }
 
 std::string Splatting::status() const {
-  std::string s = sf::app::format("%zu particles on %d^2, splat %s", particles_.size(), n_, name(method_));
+  std::string s = sf::app::format("%zu particles on %d^2, splat %s", particles_.size(), n_, methodLabel(params_, method_).c_str());
   if (method_ == Method::Atomics) s += fixedPoint() ? " (fixed point, 1/65536)" : " (float atomics)";
   s += sf::app::format(", radius %g cells", double(radius()));
   if (!notice_.empty()) s += "; " + notice_;

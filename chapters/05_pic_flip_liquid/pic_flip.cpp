@@ -92,7 +92,7 @@ void PicFlip::moveThroughGrid() {
 }
 
 void declareParameters(sf::app::Registry& p) {
-  splatting::declareSplatParameters(p);
+  splatting::declareSplatParameters(p, "auto");
   p.addInt("resolution", 256, 16, 1024, "cells", "grid cells across the unit square (the paper's liquid: 256)").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "the grids' storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   // The default is chapter 02's clamped equation of state, not the paper's literal form: with
@@ -298,7 +298,7 @@ void moveParticles(const Program& move, sf::gl::ParticleSet& particles, const Fi
 PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
     : GridSolver(s, s.params.i("resolution")),
       atomics_(splatting::atomicsSupport(s.gl)),
-      method_(splatting::Method(s.params.i("method"))),
+      method_(splatting::chosenMethod(s.params, atomics_)),
       emitters_(readEmitters(s.scene)),
       rng_(s.seed),
       attributes_(extra.attributes),
@@ -413,7 +413,7 @@ double PicFlip::chooseDt() const {
 void PicFlip::beforeStep() {
   // The splat method switches live, as in chapter 04; one the context lacks is refused with a
   // notice and the one running goes on.
-  splatting::Method wanted = splatting::Method(params_.i("method"));
+  splatting::Method wanted = splatting::chosenMethod(params_, atomics_);
   notice_.clear();
   if (wanted != splatting::Method::Rasterizer && !atomics_.compute) {
     notice_ = std::string("method=") + splatting::name(wanted) + " is off: " + atomics_.why;
@@ -566,7 +566,7 @@ std::vector<Program*> PicFlip::morePrograms() {
 std::string PicFlip::status() const {
   const double c = soundSpeed(forces(), rho0_);
   std::string s = sf::app::format("%zu particles on %d^2, splat %s, r = %g, c = %.3g domain/s, dt = %s %s", particles_.size(), n_,
-                                  splatting::name(method_), params_.number("r"), c, params_.choice("timestep").c_str(),
+                                  splatting::methodLabel(params_, method_).c_str(), params_.number("r"), c, params_.choice("timestep").c_str(),
                                   seconds(chooseDt()).c_str());
   if (fullAtStep_ >= 0)
     s += sf::app::format("; the emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full",

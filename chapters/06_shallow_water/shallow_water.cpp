@@ -33,7 +33,7 @@ constexpr int kHeightQuantity = 2;  // the particles' h_p: after position and ve
 }  // namespace
 
 void declareParameters(sf::app::Registry& p) {
-  splatting::declareSplatParameters(p);
+  splatting::declareSplatParameters(p, "auto");
   p.addInt("resolution", 256, 16, 1024, "cells", "grid cells across the unit square (the paper's: 256)").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "the grids' storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addChoice("solver", "particles", {"particles", "eulerian"},
@@ -144,7 +144,7 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s (or timestep=auto)");
   m.atomics = splatting::atomicsSupport(s.gl);
-  m.method = splatting::Method(params_.i("method"));
+  m.method = splatting::chosenMethod(params_, m.atomics);
   if (variant_ == Variant::Particles && m.method != splatting::Method::Rasterizer && !m.atomics.compute)
     throw UsageError(std::string("method=") + splatting::name(m.method) + ": " + m.atomics.why + "; use method=rasterizer");
 
@@ -256,7 +256,7 @@ void ShallowWater::beforeStep() {
   if (variant_ != Variant::Particles) return;
   updateCorrection();  // the kernel or the radius may have changed since the last step
   // The splat method switches live, as in chapter 05 (one the context lacks stays refused).
-  const splatting::Method wanted = splatting::Method(params_.i("method"));
+  const splatting::Method wanted = splatting::chosenMethod(params_, impl_->atomics);
   if (wanted != impl_->method && (wanted == splatting::Method::Rasterizer || impl_->atomics.compute)) {
     impl_->method = wanted;
     buildStep();
@@ -651,9 +651,11 @@ std::vector<Program*> ShallowWater::morePrograms() {
 
 std::string ShallowWater::status() const {
   const double c = std::sqrt(params_.number("gravity") * std::max(maxHeight_, 0.0));
-  const std::string what = variant_ == Variant::Particles ? std::to_string(particles_.size()) + " particles" : "eulerian";
-  return sf::app::format("%s on %d^2, c = %.3g domain/s, dt = %s %.2g s", what.c_str(), n_, c, params_.choice("timestep").c_str(),
-                         chooseDt());
+  const bool particles = variant_ == Variant::Particles;
+  const std::string what = particles ? std::to_string(particles_.size()) + " particles" : "eulerian";
+  const std::string splat = particles ? ", splat " + splatting::methodLabel(params_, impl_->method) : "";
+  return sf::app::format("%s on %d^2%s, c = %.3g domain/s, dt = %s %.2g s", what.c_str(), n_, splat.c_str(), c,
+                         params_.choice("timestep").c_str(), chooseDt());
 }
 
 sf::app::Chapter chapter() {

@@ -236,3 +236,36 @@ TEST(ParticleMass, AQuantityThatIsNotOneFloatAParticleIsRefused) {
   for (int q : {1, 4, 9})
     EXPECT_THROW(rig.splatter.accumulate(rig.particles, rig.options(kWays[0], 1, Kernel::Exponential, 3, q)), std::invalid_argument) << q;
 }
+
+TEST(GatherLayout, AnOddGridAndParticleSetsThatGrowKeepTheTwinsSums) {
+  // The gather sums two cells an invocation (the last row of an odd grid has one), and sizes its
+  // buffers for the particle set it is given: a larger set, with masses where the first had none,
+  // grows them. Each splat against the direct sum.
+  const int n = 17;
+  const AtomicsSupport support = atomicsSupport(sf::test::context().info());
+  if (!support.compute) GTEST_SKIP() << "no compute shaders: " << support.why;
+  const sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
+  Splatter splatter(shaders, n, sf::gl::Precision::F32, support);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> place(-0.02f, 1.02f), speed(-1, 1), heavy(0.5f, 2.0f);
+  for (size_t capacity : {size_t(40), size_t(900)}) {
+    const int count = int(capacity);
+    Points x(count, 2), u(count, 2), masses(count, 1), decoy = Points::Constant(count, 1, 5.0f);
+    for (int p = 0; p < count; ++p) x(p, 0) = place(rng), x(p, 1) = place(rng), u(p, 0) = speed(rng), u(p, 1) = speed(rng), masses(p, 0) = heavy(rng);
+    sf::gl::ParticleSet particles(sf::gl::ParticleSpec{capacity, 2, {{"decoy", 1}, {"mass", 1}}, "test particles"});
+    particles.upload(x, u, {&decoy, &masses});
+    for (const bool withMasses : {false, true}) {
+      SplatOptions o;
+      o.method = Method::Gather, o.radius = 2.5f, o.mass = 0.5f, o.massQuantity = withMasses ? kMasses : -1;
+      splatter.accumulate(particles, o);
+      const Splat gpu = splatter.readSplat();
+      const Splat cpu = splatDirect(x, u, 0.5f, Kernel::Exponential, 2.5f, n, withMasses ? &masses : nullptr);
+      const Grid* g[] = {&gpu.weight, &gpu.momentumU, &gpu.momentumV, &gpu.density};
+      const Grid* e[] = {&cpu.weight, &cpu.momentumU, &cpu.momentumV, &cpu.density};
+      for (int k = 0; k < 4; ++k)
+        EXPECT_TRUE(((*g[k] - *e[k]).abs() <= 1e-4f + 1e-5f * e[k]->abs()).all())
+            << count << " particles, masses " << withMasses << ", channel " << k << ": off by " << maxAbsDiff(*g[k], *e[k]);
+      EXPECT_GT(gpu.weight.row(n - 1).sum(), 0.f) << "the top row of the odd grid is summed";
+    }
+  }
+}

@@ -258,6 +258,36 @@ TEST(Methods, AtomicsAndGatherNeedOpenGL43AndSaySo) {
   EXPECT_NE(sim.status().find("method=atomics is off"), std::string::npos) << sim.status();
 }
 
+TEST(Methods, AutoIsTheGatherWhereThereAreComputeShadersElseTheRasterizer) {
+  // Chapter 04 starts on the paper's rasterizer; the chapters after it pass "auto".
+  Fixture f;
+  EXPECT_EQ(f.params.choice("method"), "rasterizer");
+  f.params.set("method", "auto");
+  const splatting::AtomicsSupport here = splatting::atomicsSupport(sf::test::context().info());
+  splatting::AtomicsSupport none;  // an OpenGL 4.1 context: no compute
+  EXPECT_EQ(splatting::chosenMethod(f.params, none), Method::Rasterizer);
+  EXPECT_EQ(splatting::chosenMethod(f.params, here), here.compute ? Method::Gather : Method::Rasterizer);
+  EXPECT_EQ(splatting::methodLabel(f.params, Method::Gather), "gather (auto)");
+  f.params.set("method", "atomics");
+  EXPECT_EQ(splatting::chosenMethod(f.params, here), Method::Atomics) << "a method named is the method run";
+  EXPECT_EQ(splatting::methodLabel(f.params, Method::Atomics), "atomics");
+
+  // auto on an OpenGL 4.1 context builds the rasterizer, and the status line says so.
+  f.params.set("method", "auto");
+  sf::gl::ContextInfo old = sf::test::context().info();
+  old.major = 4, old.minor = 1, old.version = "4.1 (pretend)";
+  Splatting sim({f.params, f.shaders, f.scene, 1, old});
+  EXPECT_EQ(sim.method(), Method::Rasterizer);
+  sim.step();
+  EXPECT_EQ(sim.method(), Method::Rasterizer);
+  EXPECT_NE(sim.status().find("splat rasterizer (auto)"), std::string::npos) << sim.status();
+  if (here.compute) {
+    Splatting gathering({f.params, f.shaders, f.scene, 1, sf::test::context().info()});
+    EXPECT_EQ(gathering.method(), Method::Gather);
+    EXPECT_EQ(gathering.passes().names(), (std::vector<std::string>{"velocity", "move", "splat gather", "normalise"}));
+  }
+}
+
 TEST(Fields, DumpNamesAndShapes) {
   Fixture f;
   auto sim = f.make();

@@ -62,7 +62,7 @@ TEST(Cli, DescribeListsThePasses) {
   const auto r = runCommand(kProgram + " --headless --describe --scene " + kScenes + "pour_small.toml --set projection=true");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   size_t at = 0;
-  for (const char* pass : {"dt limits", "splat rasterizer", "normalise", "forces", "walls", "divergence", "jacobi", "project", "blend",
+  for (const char* pass : {"dt limits", "splat gather", "normalise", "forces", "walls", "divergence", "jacobi", "project", "blend",
                            "move", "emit"}) {
     const size_t next = r.output.find(std::string(". ") + pass, at);
     EXPECT_NE(next, std::string::npos) << pass << " (in order) in:\n" << r.output;

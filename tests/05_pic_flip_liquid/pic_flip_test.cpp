@@ -326,7 +326,7 @@ TEST(PicFlip, PassListFollowsTheParametersAndEffects) {
     Fixture f({"resolution=32"}, "dam_break_small.toml");
     auto sim = f.make();
     EXPECT_EQ(sim->passes().names(),
-              (std::vector<std::string>{"dt limits", "splat rasterizer", "normalise", "forces", "walls", "blend", "move"}));
+              (std::vector<std::string>{"dt limits", "splat gather", "normalise", "forces", "walls", "blend", "move"}));
     const auto fields = liveFieldNames();
     EXPECT_TRUE(fields.count("wall density"));
     EXPECT_FALSE(fields.count("divergence"));
@@ -335,7 +335,7 @@ TEST(PicFlip, PassListFollowsTheParametersAndEffects) {
   {
     Fixture f({"resolution=32", "projection=true", "wall_density=false"}, "dam_break_small.toml");
     auto sim = f.make();
-    EXPECT_EQ(sim->passes().names(), (std::vector<std::string>{"dt limits", "splat rasterizer", "normalise", "forces", "walls",
+    EXPECT_EQ(sim->passes().names(), (std::vector<std::string>{"dt limits", "splat gather", "normalise", "forces", "walls",
                                                                "divergence", "jacobi", "project", "blend", "move"}));
     const auto fields = liveFieldNames();
     EXPECT_FALSE(fields.count("wall density"));

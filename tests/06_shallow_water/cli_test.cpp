@@ -65,7 +65,7 @@ TEST(Cli, DescribeListsEachVariantsPassesAndFieldsOnly) {
   const auto p = runCommand(kProgram + " --headless --describe --scene " + kScenes + "waves_small.toml");
   ASSERT_EQ(p.exitCode, 0) << p.output;
   size_t at = 0;
-  for (const char* pass : {"dt limits", "splat rasterizer", "normalise", "surface", "forces", "walls", "blend", "move"}) {
+  for (const char* pass : {"dt limits", "splat gather", "normalise", "surface", "forces", "walls", "blend", "move"}) {
     const size_t next = p.output.find(std::string(". ") + pass, at);
     EXPECT_NE(next, std::string::npos) << pass << " (in order) in:\n" << p.output;
     if (next != std::string::npos) at = next;

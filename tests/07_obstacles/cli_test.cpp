@@ -66,7 +66,7 @@ TEST(Cli07, DescribeListsTheObstaclePasses) {
   EXPECT_EQ(smoke.output.find("push out"), std::string::npos) << "the smoke has no push out";
   const auto liquid = runCommand(kProgram + " --describe --scene " + kScenes + "paddle_small.toml --set obstacle_gradient=analytic");
   ASSERT_EQ(liquid.exitCode, 0) << liquid.output;
-  for (const char* pass : {"obstacle field", "obstacle boundary", "push out", "splat rasterizer"})
+  for (const char* pass : {"obstacle field", "obstacle boundary", "push out", "splat gather"})
     EXPECT_NE(liquid.output.find(pass), std::string::npos) << pass << " in: " << liquid.output;
   EXPECT_EQ(liquid.output.find("obstacle gradient"), std::string::npos) << "analytic: no gradient pass";
 }

@@ -177,7 +177,7 @@ TEST(ObstacleEffect, PassesComeInTheListedOrder) {
     ChapterRun liquid(Fluid::Liquid, scene("paddle_small.toml"));
     auto sim = liquid.make();
     EXPECT_EQ(sim->passes().names(),
-              (std::vector<std::string>{"dt limits", "obstacle field", "obstacle gradient", "splat rasterizer", "normalise", "forces",
+              (std::vector<std::string>{"dt limits", "obstacle field", "obstacle gradient", "splat gather", "normalise", "forces",
                                         "walls", "obstacle boundary", "blend", "move", "push out"}));
     EXPECT_EQ(obstacleFieldsLive(), std::vector<std::string>({"obstacle", "obstacle", "obstacle velocity"}))
         << "a moving paddle: its velocity field too";
