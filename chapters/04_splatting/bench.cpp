@@ -15,6 +15,8 @@
 //                  is its wall time; every row's vs_cpu_loop is its splat_wall_ms over the loop's.
 //                  On llvmpipe both run on the same cores, so a ratio above 1 is what a method's
 //                  layout of the work costs on them; on a GPU it is what the GPU buys.
+//   gather:sort    the gather's two stages timed alone at the paper's configuration: the
+//   gather:sum     counting sort (four passes) and the sum of each cell's bins (wall time only)
 // Atomics are bounded by the atomic adds (4 per cell reached, ~pi l^2 N) and by contention:
 // invocations that add to the same cell at once wait for each other, so a dense clump of
 // particles may cost more than the same number spread out. The gather pays for its sort at
@@ -24,8 +26,7 @@
 //
 //   ./course bench 04            256^2; radius 1 to 5 at 16k, 65k, 262k and 1M particles
 //   ./course bench 04 --quick    256^2; radius 1, 3 and 5 at 16k particles, radius 3 at 65k,
-//                                the gather at 65k only (its sort makes it by far the slowest
-//                                on llvmpipe), the median of 3 runs: under a minute on llvmpipe
+//                                the median of 3 runs: under a minute on llvmpipe
 //
 // The notes under the table say, for each particle count, which method is the fastest at each
 // radius and where one overtakes another, and the time of the paper's configuration (65,536
@@ -174,16 +175,15 @@ bench::Table measureAll(bench::Bench& b) {
   const bool quick = b.options.quick;
   // The uniform layout: every radius at every count (quick: at 16k, and the paper's radius at
   // 65k); the clump at the paper's count and radius, where contention shows.
-  auto casesFor = [&](const Way& way) {
-    std::vector<std::tuple<std::string, int, double>> cases;
-    if (!quick || way.method != splatting::Method::Gather)
-      for (int count : quick ? std::vector<int>{16384} : std::vector<int>{16384, 65536, 262144, 1048576})
-        for (double radius : quick ? std::vector<double>{1, 3, 5} : std::vector<double>{1, 2, 3, 4, 5})
-          cases.push_back({"uniform", count, radius});
-    if (quick) cases.push_back({"uniform", kPaperParticles, kPaperRadius});
-    cases.push_back({"clump", kPaperParticles, kPaperRadius});
-    return cases;
-  };
+  const std::vector<std::tuple<std::string, int, double>> cases = [&] {
+    std::vector<std::tuple<std::string, int, double>> list;
+    for (int count : quick ? std::vector<int>{16384} : std::vector<int>{16384, 65536, 262144, 1048576})
+      for (double radius : quick ? std::vector<double>{1, 3, 5} : std::vector<double>{1, 2, 3, 4, 5})
+        list.push_back({"uniform", count, radius});
+    if (quick) list.push_back({"uniform", kPaperParticles, kPaperRadius});
+    list.push_back({"clump", kPaperParticles, kPaperRadius});
+    return list;
+  }();
 
   std::vector<Way> ways = {{"rasterizer", splatting::Method::Rasterizer, ""}};
   const splatting::AtomicsSupport atomics = splatting::atomicsSupport(b.context.info());
@@ -192,11 +192,10 @@ bench::Table measureAll(bench::Bench& b) {
   if (atomics.compute) ways.push_back({"gather", splatting::Method::Gather, ""});
   if (!atomics.compute) std::printf("bench04: no atomics or gather rows: %s\n", atomics.why.c_str());
 
-  // The plain CPU loop first, on every case a method times (the union of their cases).
+  // The plain CPU loop first, on every case the methods time.
   std::map<std::tuple<std::string, int, double>, double> cpuLoopMs;
   splatting::CpuLoopSplat cpuLoop(kGrid);
-  for (const Way& way : ways)
-    for (const auto& c : casesFor(way)) cpuLoopMs[c] = 0;
+  for (const auto& c : cases) cpuLoopMs[c] = 0;
   for (auto& [c, ms] : cpuLoopMs) {
     const auto& [layout, count, radius] = c;
     Points x, u;
@@ -220,7 +219,7 @@ bench::Table measureAll(bench::Bench& b) {
     std::string loadedLayout;
     double normaliseMs = 0;
     bool first = true;  // quick mode warms up once a method: its shaders compile on the first run
-    for (const auto& [layout, count, radius] : casesFor(way)) {
+    for (const auto& [layout, count, radius] : cases) {
       if (count != loaded || layout != loadedLayout) {
         Points x, u;
         particles(layout, count, &x, &u);
@@ -241,6 +240,23 @@ bench::Table measureAll(bench::Bench& b) {
       const double loopMs = cpuLoopMs.at({layout, count, radius});
       cells.push_back({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs,
                        t.wallMs / loopMs});
+    }
+  }
+  if (atomics.compute) {
+    // The gather's two stages, each timed alone at the paper's configuration: what its time is spent on.
+    Points x, u;
+    particles("uniform", kPaperParticles, &x, &u);
+    splatting::Splatter splatter(b.shaders, kGrid, sf::gl::Precision::F32, atomics);
+    sf::gl::ParticleSet set({size_t(kPaperParticles), 2, {}, "bench particles"});
+    set.upload(x, u);
+    splatting::SplatOptions o;
+    o.method = splatting::Method::Gather, o.radius = float(kPaperRadius);
+    const double loopMs = cpuLoopMs.at({"uniform", kPaperParticles, kPaperRadius});
+    for (const splatting::GatherStage& stage : splatter.gatherStages(set, o)) {
+      const bench::Timing t = bench::measure(stage.run, b.options);
+      // Wall time only: llvmpipe's timer query does not see compute work dispatched outside a pass.
+      cells.push_back({"gather:" + stage.name, std::string("uniform"), double(kPaperParticles), kPaperRadius, double(kGrid),
+                       std::string("-"), t.wallMs, std::string("-"), std::string("-"), t.wallMs / loopMs});
     }
   }
   for (auto& row : cells) table.add(std::move(row));

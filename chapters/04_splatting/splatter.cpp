@@ -183,6 +183,12 @@ void Splatter::accumulateAtomics(const sf::gl::ParticleSet& particles, const Spl
 }
 
 void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  for (const GatherStage& stage : gatherStages(particles, o)) stage.run();
+}
+
+std::vector<GatherStage> Splatter::gatherStages(const sf::gl::ParticleSet& particles, const SplatOptions& o) {
+  checkMassQuantity(particles, o.massQuantity);
+  if (!compute_) throw UsageError(std::string("method=gather: ") + noCompute_);
   const bool masses = o.massQuantity >= 0;
   if (!gatherSum_.id() || builtFor_[4] != o.massQuantity || gatherKernel_ != o.kernel) {
     // The sort carries the mass factors along where there are any (PARTICLE_MASS); the sum adds
@@ -223,32 +229,39 @@ void Splatter::accumulateGather(const sf::gl::ParticleSet& particles, const Spla
       glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
   }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
-  const GLuint zero = 0;
-  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  particles.bindStorage(0);
-  bindMasses(particles, o.massQuantity);
-  for (int k = 0; k < (masses ? 6 : 5); ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());
+  // The sort: the counts cleared, then the four binning passes (each stage binds what it reads,
+  // so that either may run again alone).
   const int count = int(particles.size());
-  auto run = [&](Program& p, int width, int height, int local) {
-    p.use();
-    p.set("u_count", count);
-    p.set("u_cells", n_);
-    sf::gl::dispatchCompute(width, height, 1, local, local == 8 ? 8 : 1);
+  auto sort = [this, &particles, o, masses, count] {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
+    const GLuint zero = 0;
+    glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    particles.bindStorage(0);
+    bindMasses(particles, o.massQuantity);
+    for (int k = 0; k < (masses ? 6 : 5); ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());
+    auto run = [&](Program& p, int width, int height, int local) {
+      p.use();
+      p.set("u_count", count);
+      p.set("u_cells", n_);
+      sf::gl::dispatchCompute(width, height, 1, local, local == 8 ? 8 : 1);
+    };
+    run(gatherCount_, count, 1, 64);
+    run(gatherScan_, 256, 1, 256);  // one work group
+    run(gatherScatter_, count, 1, 64);
+    run(gatherOrder_, n_, n_, 8);
   };
-  run(gatherCount_, count, 1, 64);
-  run(gatherScan_, 256, 1, 256);  // one work group
-  run(gatherScatter_, count, 1, 64);
-  run(gatherOrder_, n_, n_, 8);
-  gatherSum_.use();
-  gatherSum_.set("u_cells", n_);
-  gatherSum_.set("u_radius", o.radius);
-  gatherSum_.set("u_mass", o.mass);
-  const char* samplers[] = {"u_offsets", "u_records", "u_masses"};
-  for (int t = 0; t < (masses ? 3 : 2); ++t) gatherSum_.texture(samplers[t], 1 + t, gatherTextures_[size_t(t)].id(), GL_TEXTURE_BUFFER);
-  splat_.bindImage(0, GL_WRITE_ONLY);
-  sf::gl::dispatchCompute(n_, (n_ + 1) / 2, 1, 8, 8);  // two cells an invocation
+  auto sum = [this, o, masses] {
+    gatherSum_.use();
+    gatherSum_.set("u_cells", n_);
+    gatherSum_.set("u_radius", o.radius);
+    gatherSum_.set("u_mass", o.mass);
+    const char* samplers[] = {"u_offsets", "u_records", "u_masses"};
+    for (int t = 0; t < (masses ? 3 : 2); ++t) gatherSum_.texture(samplers[t], 1 + t, gatherTextures_[size_t(t)].id(), GL_TEXTURE_BUFFER);
+    splat_.bindImage(0, GL_WRITE_ONLY);
+    sf::gl::dispatchCompute(n_, (n_ + 1) / 2, 1, 8, 8);  // two cells an invocation
+  };
+  return {{"sort", sort}, {"sum", sum}};
 }
 
 void Splatter::normalise() {

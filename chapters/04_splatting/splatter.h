@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,13 @@ struct SplatOptions {
 // float atomics are missing gives fixed point (the caller's notice).
 SplatOptions splatOptions(const sf::app::Registry& params, const AtomicsSupport& atomics, float mass);
 
+// One stage of the gather: "sort" (the counting sort into bins, four passes) or "sum" (each
+// cell's bins summed into "splat"). Each binds what it reads, so either may run again alone.
+struct GatherStage {
+  std::string name;
+  std::function<void()> run;
+};
+
 class Splatter {
  public:
   Splatter() = default;
@@ -91,6 +99,10 @@ class Splatter {
     accumulate(particles, options);
     normalise();
   }
+
+  // The gather's stages for these particles and options, set up (programs built, buffers
+  // sized) and in order: accumulate() runs them one after the other; the benchmark times each.
+  std::vector<GatherStage> gatherStages(const sf::gl::ParticleSet& particles, const SplatOptions& options);
 
   sf::gl::Field& splatField() { return splat_; }
   sf::gl::Field& gridField() { return grid_; }

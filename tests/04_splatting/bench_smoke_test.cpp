@@ -17,7 +17,8 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
   const std::string& csv = bench.text;
   const auto& r = bench.run;
   const auto method = table.text("method"), layout = table.text("layout");
-  const auto particles = table.numbers("particles"), radius = table.numbers("radius"), ms = table.numbers("splat_ms");
+  const auto particles = table.numbers("particles"), radius = table.numbers("radius");
+  const auto ms = table.text("splat_ms");  // "-" in a stage row, which has its wall time only
 
   // llvmpipe has compute shaders and float atomics: all four methods. A context without them
   // has fewer, and the benchmark says so on its output.
@@ -30,15 +31,17 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
 
   std::set<std::tuple<std::string, double, double>> uniform;  // (method, particles, radius)
   for (size_t k = 0; k < method.size(); ++k) {
-    EXPECT_TRUE(std::isfinite(ms[k]) && ms[k] > 0) << "row " << k << ": splat_ms " << ms[k];
+    if (method[k].find(':') == std::string::npos) {
+      const double t = std::stod(ms[k]);
+      EXPECT_TRUE(std::isfinite(t) && t > 0) << "row " << k << ": splat_ms " << ms[k];
+    }
     if (layout[k] == "uniform") uniform.insert({method[k], particles[k], radius[k]});
   }
-  // Quick mode: the cost against radius at 16k particles (not for the gather, whose sort makes
-  // it slow on llvmpipe), and the paper's 65k at radius 3 for every method.
+  // Quick mode: the cost against radius at 16k particles, and the paper's 65k at radius 3, for
+  // every method (the gather's stages below).
   for (const std::string& m : methods) {
-    if (m != "gather") {
-      for (double l : {1.0, 3.0, 5.0}) EXPECT_TRUE(uniform.count({m, 16384.0, l})) << m << ", radius " << l << "\n" << csv;
-    }
+    if (m.find(':') != std::string::npos) continue;
+    for (double l : {1.0, 3.0, 5.0}) EXPECT_TRUE(uniform.count({m, 16384.0, l})) << m << ", radius " << l << "\n" << csv;
     EXPECT_TRUE(uniform.count({m, 65536.0, 3.0})) << m << ", 65536 particles at radius 3\n" << csv;
   }
   EXPECT_TRUE(std::find(layout.begin(), layout.end(), "clump") != layout.end()) << "the clumped layout, where contention shows";
@@ -65,6 +68,10 @@ TEST(Bench04, QuickRunHasEveryMethodRadiusAndCount) {
     EXPECT_NEAR(ratio[k], wall[k] / loop->second, 1e-3 * ratio[k]) << "row " << k << "\n" << csv;
   }
   EXPECT_TRUE(noted("65536 particles at radius 3 on 256^2: cpu-loop ")) << csv;
+  // The gather at the paper's configuration, whole and by stage.
+  if (methods.count("gather")) {
+    for (const char* m : {"gather", "gather:sort", "gather:sum"}) EXPECT_TRUE(uniform.count({m, 65536.0, 3.0})) << m << "\n" << csv;
+  }
 }
 
 TEST(Bench04, BadFlagIsUsageError) {
