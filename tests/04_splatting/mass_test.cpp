@@ -269,3 +269,36 @@ TEST(GatherLayout, AnOddGridAndParticleSetsThatGrowKeepTheTwinsSums) {
     }
   }
 }
+
+TEST(GatherLayout, ACrowdedBinComesBackInIndexOrder) {
+  // Thousands of particles in one cell: the scatter's places in that bin's run are a race between
+  // llvmpipe's threads, and the order pass must put them (and their records) back in index order.
+  // A record left behind counts one particle twice and loses another, which the momentum of
+  // particles with scattered velocities shows; a run out of order changes the float sums' last
+  // bits, which the second splat shows.
+  const int n = 16, count = 3000;
+  const AtomicsSupport support = atomicsSupport(sf::test::context().info());
+  if (!support.compute) GTEST_SKIP() << "no compute shaders: " << support.why;
+  const sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
+  Splatter splatter(shaders, n, sf::gl::Precision::F32, support);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> inCell(0.5f, 0.5f + 1.0f / n), speed(-1, 1);
+  Points x(count, 2), u(count, 2);
+  for (int p = 0; p < count; ++p) x(p, 0) = inCell(rng), x(p, 1) = inCell(rng), u(p, 0) = speed(rng), u(p, 1) = speed(rng);
+  sf::gl::ParticleSet particles(sf::gl::ParticleSpec{size_t(count), 2, {}, "crowded particles"});
+  particles.upload(x, u);
+  SplatOptions o;
+  o.method = Method::Gather, o.radius = 3;
+  splatter.accumulate(particles, o);
+  const Splat first = splatter.readSplat();
+  const Splat cpu = splatDirect(x, u, 1, Kernel::Exponential, 3, n);
+  const Grid* g[] = {&first.weight, &first.momentumU, &first.momentumV};
+  const Grid* e[] = {&cpu.weight, &cpu.momentumU, &cpu.momentumV};
+  for (int k = 0; k < 3; ++k)
+    EXPECT_TRUE(((*g[k] - *e[k]).abs() <= 1e-4f + 1e-5f * e[k]->abs()).all()) << "channel " << k << ": off by " << maxAbsDiff(*g[k], *e[k]);
+  for (int again = 0; again < 3; ++again) {
+    splatter.accumulate(particles, o);
+    const Splat next = splatter.readSplat();
+    EXPECT_TRUE((next.momentumU == first.momentumU).all() && (next.weight == first.weight).all()) << "run " << again + 2 << " differs";
+  }
+}
