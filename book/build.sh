@@ -9,7 +9,8 @@
 #   --pages DIR   where the pages are (default book/); the tests point it at broken fixtures
 #
 # In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
-# for OUT/OUTPUT; a line `window: OUTPUT: program args` runs the program in a window on a virtual
+# for OUT/OUTPUT; a line ending `> {out}` writes what the program prints into OUTPUT, for a page's
+# ```{.output} block; a line `window: OUTPUT: program args` runs the program in a window on a virtual
 # display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
 # runs in --quick mode into OUT/bench/, then the blocks' derive lines compute the figures the prose
 # cites and their plot lines are drawn, then pandoc turns
@@ -144,9 +145,17 @@ for page in "${page_files[@]}"; do
     program="$build/bin/${words[0]}"
     [ -x "$program" ] || die "$at: figure '$file' needs ${words[0]}, which is not built ($(shown "$program") missing)"
     args=("${words[@]:1}")
+    # `... > {out}`: what the program prints is the file (a --describe listing a page shows);
+    # its messages still go to the log.
+    printed=""
+    if [ ${#args[@]} -ge 2 ] && [ "${args[-2]}" = ">" ] && [ "${args[-1]}" = "{out}" ]; then
+      printed="$tmp/$file"
+      args=("${args[@]:0:${#args[@]}-2}")
+    fi
     args=("${args[@]//\{out\}/$tmp/$file}")
     mkdir -p "$(dirname "$tmp/$file")"
-    if ! (cd "$root" && "${in_window[@]}" "$program" "${args[@]}") >"$log" 2>&1; then
+    if ! (cd "$root" && if [ -n "$printed" ]; then "${in_window[@]}" "$program" "${args[@]}" >"$printed" 2>"$log"
+                        else "${in_window[@]}" "$program" "${args[@]}" >"$log" 2>&1; fi); then
       cat "$log" >&2
       die "$at: the command for '$file' failed: ${words[*]}"
     fi

@@ -46,6 +46,16 @@
 --       is the page's list of figure commands; book/build.sh has already run them. Here it is
 --       shown as the commands a reader can type to make the same pictures.
 --
+--   data/03-describe.txt: ch03_one_pass_smoke --headless --describe > {out}
+--       (a line of that block ending `> {out}`) writes what the program prints into the file,
+--       for an output block (below).
+--
+--   ```{.output file="data/03-describe.txt"}
+--   ```
+--       becomes that file as the program printed it, under the command that printed it (the
+--       page's figure line for the file): a listing of a program's output that cannot drift
+--       from the program. A file no figure line of the page prints stops the build.
+--
 --   window: figures/00-window.png: ch00_hello_grid --steps 5 --screenshot {out}
 --       (a line of that block starting `window:`) is run by book/build.sh in a window on a
 --       virtual display (xvfb-run): for --screenshot, which writes the window, panel included.
@@ -612,6 +622,30 @@ local function figures(block)
                     pandoc.Attr("", { "made-by" }))
 end
 
+-- A program's output as the page shows it: `$ command`, then what it printed into `file`.
+local function output(block)
+  local file = block.attributes.file
+  if not file then fail("an output block needs file=\"...\" (a file a figure line writes with `> {out}`)") end
+  local command
+  local source = read_lines((PANDOC_STATE.input_files or {})[1] or "") or {}
+  local inside = false
+  for _, line in ipairs(source) do
+    if line:match("^```+ *{ *%.figures *} *$") then inside = true
+    elseif inside and line:match("^```+ *$") then inside = false
+    elseif inside then
+      local written, printed = line:match("^%s*([^:%s]+)%s*:%s*(.-)%s*>%s*{out}%s*$")
+      if written == file then command = printed end
+    end
+  end
+  if not command then
+    fail("output block: no line of the page's ```{.figures} block prints '" .. file .. "' (`" .. file .. ": program args > {out}`)")
+  end
+  local lines = read_lines(out .. "/" .. file)
+  if not lines then fail("output block: '" .. file .. "' was not produced (looked for " .. out_shown .. "/" .. file .. ")") end
+  local text = "$ " .. wrapped(bin_shown .. "/" .. trim(command)) .. "\n" .. table.concat(lines, "\n")
+  return pandoc.CodeBlock(text, pandoc.Attr(block.identifier, { "program-output" }))
+end
+
 ------------------------------------------------------------------------------------------
 -- The box "what this chapter adds"
 
@@ -901,6 +935,7 @@ function CodeBlock(block)
   if block.attributes.include then return listing(block), false end
   if block.classes:includes("csv-table") then return csv_table(block), false end
   if block.classes:includes("figures") then return figures(block), false end
+  if block.classes:includes("output") then return output(block), false end
   if block.classes:includes("adds") then return adds(block), false end
   if block.attributes.region then fail("a code block has region=\"" .. block.attributes.region .. "\" but no include=\"file\"") end
   refuse_answers(block.text, "a code block")
