@@ -51,7 +51,9 @@ add_test(NAME book.fixture_with_everything_builds
     "book/plots/style.gp book/tests/fixtures/plots/99-stats-mass.gp" "!build/bin/figures/"
     "display_max=2 <span class=\"dt\">\\</span>" "    <span class=\"at\">--set</span> colormap=gray"
     # a figure in the prose from the run's data, not its reference
-    "mass is 0." ", read from the run" "!{csv:")
+    "mass is 0." ", read from the run" "!{csv:"
+    # a program's output shown under the command that printed it, from the page's figure line
+    "$ build/bin/ch00_hello_grid --headless --set resolution=16 --describe" "passes, in the order each step runs them")
 add_test(NAME book.fails_on_missing_listing_region
   COMMAND ${run_fixture} ${fixtures}/missing-region.md fail
     "no region 'no-such-region' in shaders/00_hello_grid/diffusion_stencil.glsl")
@@ -66,6 +68,9 @@ add_test(NAME book.fails_on_a_prose_figure_without_its_column
   COMMAND ${run_fixture} ${fixtures}/figure-missing-column.md fail "figure {csv:data/99-stats.csv:step=2:weight}: data/99-stats.csv has no column 'weight'")
 add_test(NAME book.fails_on_missing_csv
   COMMAND ${run_fixture} ${fixtures}/missing-csv.md fail "table file 'bench/99.csv' was not produced")
+add_test(NAME book.fails_on_output_without_its_figure_line
+  COMMAND ${run_fixture} ${fixtures}/output-without-figure-line.md fail
+    "output block: no line of the page's ```{.figures} block prints 'data/99-never-printed.txt'")
 add_test(NAME book.fails_on_broken_link
   COMMAND ${run_fixture} ${fixtures}/broken-link.md fail "link to 'reference/no-such-note.md'")
 add_test(NAME book.fails_on_failing_figure_command
