@@ -53,7 +53,7 @@ std::vector<MethodSettings> benchmarkMethods(const AtomicsSupport& atomics, bool
 // Chapter 04 starts on the paper's rasterizer; the chapters after it on `auto`.
 void declareSplatParameters(sf::app::Registry& params, const std::string& defaultMethod = "rasterizer");
 // The method the `method` parameter names; `auto` is the gather where the context has compute
-// shaders (the fastest on llvmpipe and as fast as any on a GPU: ./course bench 04), else the rasterizer.
+// shaders (the fastest on llvmpipe: ./course bench 04, which also says so on a GPU), else the rasterizer.
 Method chosenMethod(const sf::app::Registry& params, const AtomicsSupport& atomics);
 // How a status line names the method running: "gather", or "gather (auto)" where auto chose it.
 std::string methodLabel(const sf::app::Registry& params, Method running);
