@@ -14,3 +14,16 @@ add_test(NAME course.check_builds_only_its_chapter
     grep -q -- 'compile \"exercises_\$nn\"' '${PROJECT_SOURCE_DIR}/course'
     grep -q -- 'compile \"ch\$folder\"' '${PROJECT_SOURCE_DIR}/course'")
 set_tests_properties(course.check_builds_only_its_chapter PROPERTIES LABELS course)
+
+# tools/gpu-report on this machine's renderer, at the quick sizes: it names the renderer and
+# prints chapter 04's methods against the CPU loop; an unknown chapter or flag is refused.
+add_test(NAME course.gpu_report_dry_run
+  COMMAND bash -c "set -e; out=$(tools/gpu-report --dry-run --skip-tests --chapters 04)
+    echo \"$out\"
+    grep -q '^renderer: ' <<< \"$out\"
+    grep -Eq '^  cpu-loop +[0-9.]+ ms wall +vs_cpu_loop +1.000' <<< \"$out\"
+    grep -Eq '^  gather +[0-9.]+ ms wall' <<< \"$out\"
+    ! tools/gpu-report --dry-run --skip-tests --chapters 09 2>/dev/null
+    ! tools/gpu-report --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(course.gpu_report_dry_run PROPERTIES LABELS course TIMEOUT 300)
