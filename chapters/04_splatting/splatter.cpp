@@ -204,8 +204,8 @@ std::vector<GatherStage> Splatter::gatherStages(const sf::gl::ParticleSet& parti
   }
   // gather.glsl's SSBOs: counts, offsets (a bin's each), and a particle's each: its bin, the
   // sorted indices, the records and, where the particles have masses, the mass factors. Each
-  // grows when it must; the sum reads three of them as buffer textures, which view a buffer's
-  // storage as it was when attached, so a buffer that grows is attached again.
+  // grows when it must. The sum reads three of them as buffer textures, attached to their
+  // buffers when those are made or grow.
   const size_t cells = size_t(n_) * n_, capacity = particles.capacity();
   GLint texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
