@@ -1,23 +1,11 @@
-// Chapter 00's exercise 00.1 (the diffusion stencil): the reference passes its check, the shipped
-// stub fails it, and so does every trivial or nearly-right answer, each written into a temporary
-// root that stands in front of shaders/ exactly as exercises/ does for a learner.
-#include <gtest/gtest.h>
-
-#include "check.h"
+// Chapter 00's exercise 00.1 (the diffusion stencil) as data for the exercise suite (support.h):
+// the reference passes its check, the shipped stub fails it, and so does every trivial or
+// nearly-right answer; an answer wrong only along the walls is told so.
 #include "support.h"
-#include "support/gl_environment.h"
-
-namespace fs = std::filesystem;
-using sf::exercises::runCheck;
-using sf::gl::ShaderLibrary;
 
 namespace {
 
-const std::string kCheck = "diffusion-stencil";
-const std::string kStub = "exercises/00_hello_grid/diffusion_stencil.glsl";
-
-// A library whose 00_hello_grid/diffusion_stencil.glsl is `body`, everything else from shaders/.
-ShaderLibrary withStencil(const std::string& body) { return sf::test::libraryWith("00_hello_grid/diffusion_stencil.glsl", body); }
+const std::string kFile = "00_hello_grid/diffusion_stencil.glsl";
 
 // The function around a body that computes `result` from u, east, west, north, south.
 std::string stencil(const std::string& fetch, const std::string& result) {
@@ -38,70 +26,37 @@ const std::string kZeroOutside =
 const std::string kReflected =
     "#define get(f, p) texelFetch(f, (textureSize(f, 0) - 1) - abs((textureSize(f, 0) - 1) - abs(p)), 0).r\n";
 const std::string kLaplacian = "(east + west + north + south - 4.0 * u)";
+// What the report says of an answer right inside and wrong only along the walls.
+const std::string kOnlyWalls = "on the edge of the grid";
 
-struct Wrong {
-  const char* name;
-  std::string body;
-  bool onlyWalls;  // the answer is right inside and wrong only along the walls
-  const char* mustSay = nullptr;  // what the report must say about the mistake; nullptr: no diagnosis required
-};
+using Wrong = sf::test::WrongAnswer;
 
-// Test names and failure messages show the variant's name, not its bytes.
-void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
-
-class TrivialAnswer : public ::testing::TestWithParam<Wrong> {};
+sf::test::Exercise diffusionStencil() {
+  return {"00.1", "diffusion-stencil", kFile, {"unchanged input?"},
+          // Weights instead of the Laplacian, another rounding.
+          stencil(kClamped, "(1.0 - 4.0 * alpha) * u + alpha * (south + north + west + east)"),
+          {Wrong{"InputUnchanged", stencil(kClamped, "u"), {"unchanged input?"}},
+           Wrong{"Zero", stencil(kClamped, "0.0"), {}},
+           Wrong{"WrongSign", stencil(kClamped, "u - alpha * " + kLaplacian), {"wrong sign?"}},
+           Wrong{"WrapAround", stencil(kWrapped, "u + alpha * " + kLaplacian), {kOnlyWalls, "wrap around to the opposite wall"}},
+           Wrong{"ZeroOutside", stencil(kZeroOutside, "u + alpha * " + kLaplacian), {kOnlyWalls, "beyond the walls read as 0"}},
+           // texelFetch itself, as a learner writes it: outside the texture its result is undefined;
+           // llvmpipe (and most GPUs) give 0, which the check names, but any value fails it.
+           Wrong{"PlainTexelFetch", stencil("#define get(f, p) texelFetch(f, p, 0).r\n", "u + alpha * " + kLaplacian), {kOnlyWalls}},
+           Wrong{"ReflectingWalls", stencil(kReflected, "u + alpha * " + kLaplacian), {kOnlyWalls}},
+           Wrong{"FixedAlpha", stencil(kClamped, "u + 0.23 * " + kLaplacian), {}},
+           // x and y exchanged: the check's grids are not square, so this shows.
+           Wrong{"SwappedAxes", stencil("#define get(f, p) fetchClamped(f, (p).yx).r\n", "u + alpha * " + kLaplacian), {}},
+           Wrong{"OnlyX", stencil(kClamped, "u + alpha * (east + west - 2.0 * u)"), {}},
+           Wrong{"Laplacian", stencil(kClamped, "alpha * " + kLaplacian), {}}},
+          "unchanged input?"};
+}
 
 }  // namespace
 
-TEST(Exercise00_1, ReferencePasses) { sf::test::expectReferencePasses(kCheck); }
-
-TEST(Exercise00_1, ShippedStubFails) { sf::test::expectShippedStubFails(kCheck, kStub, {"unchanged input?"}); }
-
-TEST(Exercise00_1, AnotherCorrectWritingPasses) {
-  // Weights instead of the Laplacian, another rounding: the tolerance must accept it.
-  const auto r = runCheck(kCheck, withStencil(stencil(kClamped, "(1.0 - 4.0 * alpha) * u + alpha * (south + north + west + east)")));
-  EXPECT_TRUE(r.passed) << r.report;
-}
+SF_EXERCISE_TESTS(Chapter00, diffusionStencil());
 
 TEST(Exercise00_1, ShaderThatDoesNotCompileFailsWithItsLine) {
-  const auto r = runCheck(kCheck, withStencil("float diffuse(sampler2D field, ivec2 c, float alpha) {\n  return oops;\n}\n"));
-  EXPECT_FALSE(r.passed);
-  EXPECT_NE(r.report.find("diffusion_stencil.glsl:2:"), std::string::npos) << r.report;
+  sf::test::expectBuildErrorAt("diffusion-stencil", kFile, "float diffuse(sampler2D field, ivec2 c, float alpha) {\n  return oops;\n}\n",
+                               "diffusion_stencil.glsl:2:");
 }
-
-TEST_P(TrivialAnswer, IsRejected) {
-  const Wrong& w = GetParam();
-  const auto r = runCheck(kCheck, withStencil(w.body));
-  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
-  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
-  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
-  if (w.onlyWalls) {
-    EXPECT_NE(r.report.find("on the edge of the grid"), std::string::npos) << r.report;
-  }
-  if (w.mustSay) {
-    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
-  }
-  // "unchanged input?" only when the answer really returns its input.
-  if (std::string(w.name) != "InputUnchanged") {
-    EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise00_1, TrivialAnswer,
-    ::testing::Values(
-        Wrong{"InputUnchanged", stencil(kClamped, "u"), false, "unchanged input?"},
-        Wrong{"Zero", stencil(kClamped, "0.0"), false},
-        Wrong{"WrongSign", stencil(kClamped, "u - alpha * " + kLaplacian), false, "wrong sign?"},
-        Wrong{"WrapAround", stencil(kWrapped, "u + alpha * " + kLaplacian), true, "wrap around to the opposite wall"},
-        Wrong{"ZeroOutside", stencil(kZeroOutside, "u + alpha * " + kLaplacian), true, "beyond the walls read as 0"},
-        // texelFetch itself, as a learner writes it: outside the texture its result is undefined;
-        // llvmpipe (and most GPUs) give 0, which the check names, but any value fails it.
-        Wrong{"PlainTexelFetch", stencil("#define get(f, p) texelFetch(f, p, 0).r\n", "u + alpha * " + kLaplacian), true},
-        Wrong{"ReflectingWalls", stencil(kReflected, "u + alpha * " + kLaplacian), true},
-        Wrong{"FixedAlpha", stencil(kClamped, "u + 0.23 * " + kLaplacian), false},
-        // x and y exchanged: the check's grids are not square, so this shows.
-        Wrong{"SwappedAxes", stencil("#define get(f, p) fetchClamped(f, (p).yx).r\n", "u + alpha * " + kLaplacian), false},
-        Wrong{"OnlyX", stencil(kClamped, "u + alpha * (east + west - 2.0 * u)"), false},
-        Wrong{"Laplacian", stencil(kClamped, "alpha * " + kLaplacian), false}),
-    [](const auto& info) { return std::string(info.param.name); });

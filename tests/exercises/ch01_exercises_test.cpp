@@ -1,13 +1,9 @@
 // Chapter 01's exercises, 01.1 (the backtrace and the bilinear sample) and 01.2 (MacCormack's
-// correction and its limiter): the reference passes each check, the shipped stub fails it, and so
-// does every trivial or nearly-right answer, each written into a temporary root that stands in
-// front of shaders/ exactly as exercises/ does for a learner. Where the check can name the
-// mistake, the test asks that it does.
-#include <gtest/gtest.h>
-
-#include "check.h"
+// correction and its limiter), as data for the exercise suite (support.h): the reference passes
+// each check, the shipped stub fails it, and so does every trivial or nearly-right answer, each
+// named where the check can name the mistake. Below them, what is 01's own: a build error's
+// line, 01.2 solved beside an unsolved 01.1, and ./course check 01 as a learner runs it.
 #include "support.h"
-#include "support/gl_environment.h"
 
 namespace fs = std::filesystem;
 using sf::exercises::runCheck;
@@ -15,13 +11,8 @@ using sf::gl::ShaderLibrary;
 
 namespace {
 
-const std::string kBacktrace = "backtrace-bilinear";
-const std::string kMacCormack = "maccormack-correction";
-const std::string kAdvectStub = "exercises/01_advection/advect.glsl";
-const std::string kMacCormackStub = "exercises/01_advection/maccormack.glsl";
-
-// A library whose 01_advection/<file> is `text`, everything else from shaders/.
-ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("01_advection/" + file, text); }
+const std::string kAdvect = "01_advection/advect.glsl";
+const std::string kMacCormack = "01_advection/maccormack.glsl";
 
 // advect.glsl with the given bodies of sampleField() and backtrace(); advect() as the chapter's.
 std::string advectFile(const std::string& sample, const std::string& trace) {
@@ -64,142 +55,93 @@ std::string macCormackFile(const std::string& result) {
          "    return " + result + ";\n}\n";
 }
 
-struct Wrong {
-  const char* name;
-  std::string file;      // the whole file, advect.glsl or maccormack.glsl
-  const char* mustSay;   // what the report must say about the mistake; nullptr: no guess required
-};
+// What an answer that returns its input is told, and no other.
+const std::string kUnchanged = "unchanged input?";
 
-void PrintTo(const Wrong& w, std::ostream* os) { *os << w.name; }
+using Wrong = sf::test::WrongAnswer;
 
-void expectRejected(const Wrong& w, const std::string& check, const std::string& file) {
-  const auto r = runCheck(check, with(file, w.file));
-  ASSERT_FALSE(r.passed) << w.name << " passed the check:\n" << r.report;
-  EXPECT_EQ(r.report.find("does not build"), std::string::npos) << "the variant must compile:\n" << r.report;
-  EXPECT_NE(r.report.find("expected"), std::string::npos) << r.report;
-  if (w.mustSay) {
-    EXPECT_NE(r.report.find(w.mustSay), std::string::npos) << "the report should say '" << w.mustSay << "':\n" << r.report;
-  }
-  // "unchanged input?" only when the answer returns its input, as the shipped stub does.
-  if (std::string(w.name) != "NoMotion") {
-    EXPECT_EQ(r.report.find("unchanged input?"), std::string::npos) << r.report;
-  }
+sf::test::Exercise backtrace() {
+  // Bilinear written out, the midpoint in one expression: other rounding, the same answer.
+  const std::string sample = "#ifdef SF_HARDWARE_FILTER\n    return sampleHardware(field, p);\n#else\n" + bilinear(kClamped) + "#endif\n";
+  const std::string trace = "    return p - h * sampleField(velocity, p - sampleField(velocity, p).xy * (h / 2.0)).xy;\n";
+  return {"01.1", "backtrace-bilinear", kAdvect, {kUnchanged, "the dye did not move"}, advectFile(sample, trace),
+          {Wrong{"NoMotion", advectFile(kSample, "    return p;\n"), {"the dye did not move", "unchanged input?"}},
+           // The chapter's reference is the midpoint rule; an Euler step is a different scheme and
+           // must fail, with a report that says so.
+           Wrong{"Euler", advectFile(kSample, "    return p - h * sampleField(velocity, p).xy;\n"), {"single Euler step"}},
+           Wrong{"WrongSignOfH", advectFile(kSample, midpoint("-sampleField(velocity, x).xy")), {"the wrong way"}},
+           Wrong{"AbsoluteH", advectFile(kSample, "    float k = abs(h);\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
+                                                  "    return p - k * sampleField(velocity, mid).xy;\n"), {}},
+           Wrong{"FixedH", advectFile(kSample, "    float k = 2.5;\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
+                                               "    return p - k * sampleField(velocity, mid).xy;\n"), {}},
+           Wrong{"SwappedComponents", advectFile(kSample, midpoint("sampleField(velocity, x).yx")), {"u and v swapped"}},
+           // The full step taken instead of the half step to the midpoint.
+           Wrong{"MidpointAWholeStepBack", advectFile(kSample, "    vec2 mid = p - h * sampleField(velocity, p).xy;\n"
+                                                               "    return p - h * sampleField(velocity, mid).xy;\n"),
+                 {"the whole step taken to find the midpoint"}},
+           // Heun's rule: second order too, but not the chapter's rule; the check says why it asks
+           // for the midpoint rule (the two part where the path leaves the grid).
+           Wrong{"Heun", advectFile(kSample, "    vec2 u0 = sampleField(velocity, p).xy;\n"
+                                             "    vec2 u1 = sampleField(velocity, p - h * u0).xy;\n"
+                                             "    return p - h * 0.5 * (u0 + u1);\n"),
+                 {"Heun's rule"}},
+           Wrong{"NearestCell", advectFile("    return fetchClamped(field, ivec2(floor(p)));\n", midpoint()), {"nearest-cell"}},
+           // Always the texture unit, whatever SF_HARDWARE_FILTER says: the check's textures do not
+           // filter, so this reads the nearest cell.
+           Wrong{"HardwareOnly", advectFile("    return sampleHardware(field, p);\n", midpoint()), {"nearest-cell"}},
+           Wrong{"VelocityByTexelFetch", advectFile(kSample, midpoint("texelFetch(velocity, ivec2(x), 0).xy")), {}},
+           Wrong{"BilinearZeroOutside", advectFile(bilinear(kZeroOutside), midpoint()), {"beyond the walls read as 0"}},
+           Wrong{"BilinearWeightsFlipped", advectFile(bilinear(kClamped, "1.0 - f"), midpoint()), {"bilinear weights swapped"}},
+           // Cell centres taken at whole numbers: every read half a cell off.
+           Wrong{"BilinearOffByHalfACell", advectFile(bilinearFrom("p", "floor(q)", "q - floor(q)"), midpoint()), {"off by half a cell"}},
+           // int() truncates towards zero: right for positive positions, wrong beyond the west and
+           // south walls, where departure points are negative. Two ways to write the weights.
+           Wrong{"BilinearIntNotFloor", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "q - vec2(ivec2(q))"), midpoint()),
+                 {"int() in place of floor()"}},
+           Wrong{"BilinearIntNotFloorFract", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "fract(q)"), midpoint()),
+                 {"int() in place of floor()"}}},
+          kUnchanged};
 }
 
-class WrongBacktrace : public ::testing::TestWithParam<Wrong> {};
-class WrongMacCormack : public ::testing::TestWithParam<Wrong> {};
+sf::test::Exercise macCormack() {
+  return {"01.2", "maccormack-correction", kMacCormack, {"no correction"},
+          "vec4 maccormack(vec4 phiN, vec4 phiHat, vec4 phiBack, vec4 lo, vec4 hi, bool limit) {\n"
+          "    vec4 v = phiHat + (phiN - phiBack) * 0.5;\n"
+          "    if (limit) v = max(lo, min(hi, v));\n"
+          "    return v;\n}\n",
+          {Wrong{"NoCorrection", macCormackFile("phiHat"), {"no correction"}},
+           Wrong{"WrongSign", macCormackFile("limit ? clamp(phiHat - 0.5 * (phiN - phiBack), lo, hi) : phiHat - 0.5 * (phiN - phiBack)"),
+                 {"wrong sign"}},
+           Wrong{"FullCorrection", macCormackFile("limit ? clamp(phiHat + (phiN - phiBack), lo, hi) : phiHat + (phiN - phiBack)"),
+                 {"the whole of"}},
+           // Fails on the sharp-edged case with the limiter on, where the correction overshoots.
+           Wrong{"LimiterMissing", macCormackFile("corrected"), {"the limiter is missing"}},
+           Wrong{"LimiterAlwaysOn", macCormackFile("clamp(corrected, lo, hi)"), {"clamped although limit is false"}},
+           Wrong{"ClampToZeroOne", macCormackFile("limit ? clamp(corrected, 0.0, 1.0) : corrected"), {"a fixed range [0, 1]"}},
+           Wrong{"BfeccCompensationInstead", macCormackFile("phiN + 0.5 * (phiN - phiBack)"), {}}},
+          kUnchanged};
+}
 
 }  // namespace
 
-// ---- 01.1 ---------------------------------------------------------------------------------
-
-TEST(Exercise01_1, ReferencePasses) { sf::test::expectReferencePasses(kBacktrace); }
-
-TEST(Exercise01_1, ShippedStubFails) { sf::test::expectShippedStubFails(kBacktrace, kAdvectStub, {"unchanged input?", "the dye did not move"}); }
-
-TEST(Exercise01_1, AnotherCorrectWritingPasses) {
-  // Bilinear written out, the midpoint in one expression: other rounding, the same answer.
-  const std::string sample = "#ifdef SF_HARDWARE_FILTER\n    return sampleHardware(field, p);\n#else\n" +
-                             bilinear(kClamped) + "#endif\n";
-  const std::string trace = "    return p - h * sampleField(velocity, p - sampleField(velocity, p).xy * (h / 2.0)).xy;\n";
-  const auto r = runCheck(kBacktrace, with("advect.glsl", advectFile(sample, trace)));
-  EXPECT_TRUE(r.passed) << r.report;
-}
+SF_EXERCISE_TESTS(Chapter01, backtrace(), macCormack());
 
 TEST(Exercise01_1, ShaderThatDoesNotCompileFailsWithItsLine) {
-  const auto r = runCheck(kBacktrace, with("advect.glsl", advectFile(kSample, "    return oops;\n")));
-  EXPECT_FALSE(r.passed);
-  EXPECT_NE(r.report.find("advect.glsl:10:"), std::string::npos) << r.report;
+  sf::test::expectBuildErrorAt("backtrace-bilinear", kAdvect, advectFile(kSample, "    return oops;\n"), "advect.glsl:10:");
 }
 
-TEST_P(WrongBacktrace, IsRejected) { expectRejected(GetParam(), kBacktrace, "advect.glsl"); }
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise01_1, WrongBacktrace,
-    ::testing::Values(
-        Wrong{"NoMotion", advectFile(kSample, "    return p;\n"), "the dye did not move"},
-        // The chapter's reference is the midpoint rule; an Euler step is a different scheme and
-        // must fail, with a report that says so.
-        Wrong{"Euler", advectFile(kSample, "    return p - h * sampleField(velocity, p).xy;\n"), "single Euler step"},
-        Wrong{"WrongSignOfH", advectFile(kSample, midpoint("-sampleField(velocity, x).xy")), "the wrong way"},
-        Wrong{"AbsoluteH", advectFile(kSample, "    float k = abs(h);\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
-                                               "    return p - k * sampleField(velocity, mid).xy;\n"), nullptr},
-        Wrong{"FixedH", advectFile(kSample, "    float k = 2.5;\n    vec2 mid = p - 0.5 * k * sampleField(velocity, p).xy;\n"
-                                            "    return p - k * sampleField(velocity, mid).xy;\n"), nullptr},
-        Wrong{"SwappedComponents", advectFile(kSample, midpoint("sampleField(velocity, x).yx")), "u and v swapped"},
-        // The full step taken instead of the half step to the midpoint.
-        Wrong{"MidpointAWholeStepBack", advectFile(kSample, "    vec2 mid = p - h * sampleField(velocity, p).xy;\n"
-                                                            "    return p - h * sampleField(velocity, mid).xy;\n"),
-              "the whole step taken to find the midpoint"},
-        // Heun's rule: second order too, but not the chapter's rule; the check says why it asks
-        // for the midpoint rule (the two part where the path leaves the grid).
-        Wrong{"Heun", advectFile(kSample, "    vec2 u0 = sampleField(velocity, p).xy;\n"
-                                          "    vec2 u1 = sampleField(velocity, p - h * u0).xy;\n"
-                                          "    return p - h * 0.5 * (u0 + u1);\n"),
-              "Heun's rule"},
-        Wrong{"NearestCell", advectFile("    return fetchClamped(field, ivec2(floor(p)));\n", midpoint()), "nearest-cell"},
-        // Always the texture unit, whatever SF_HARDWARE_FILTER says: the check's textures do not
-        // filter, so this reads the nearest cell.
-        Wrong{"HardwareOnly", advectFile("    return sampleHardware(field, p);\n", midpoint()), "nearest-cell"},
-        Wrong{"VelocityByTexelFetch", advectFile(kSample, midpoint("texelFetch(velocity, ivec2(x), 0).xy")), nullptr},
-        Wrong{"BilinearZeroOutside", advectFile(bilinear(kZeroOutside), midpoint()), "beyond the walls read as 0"},
-        Wrong{"BilinearWeightsFlipped", advectFile(bilinear(kClamped, "1.0 - f"), midpoint()), "bilinear weights swapped"},
-        // Cell centres taken at whole numbers: every read half a cell off.
-        Wrong{"BilinearOffByHalfACell", advectFile(bilinearFrom("p", "floor(q)", "q - floor(q)"), midpoint()), "off by half a cell"},
-        // int() truncates towards zero: right for positive positions, wrong beyond the west and
-        // south walls, where departure points are negative. Two ways to write the weights.
-        Wrong{"BilinearIntNotFloor", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "q - vec2(ivec2(q))"), midpoint()),
-              "int() in place of floor()"},
-        Wrong{"BilinearIntNotFloorFract", advectFile(bilinearFrom("p - 0.5", "vec2(ivec2(q))", "fract(q)"), midpoint()),
-              "int() in place of floor()"}),
-    [](const auto& info) { return std::string(info.param.name); });
-
-// ---- 01.2 ---------------------------------------------------------------------------------
-
-TEST(Exercise01_2, ReferencePasses) { sf::test::expectReferencePasses(kMacCormack); }
-
-TEST(Exercise01_2, ShippedStubFails) { sf::test::expectShippedStubFails(kMacCormack, kMacCormackStub, {"no correction"}); }
+TEST(Exercise01_2, ShaderThatDoesNotCompileFailsWithItsLine) {
+  sf::test::expectBuildErrorAt("maccormack-correction", kMacCormack, macCormackFile("oops"), "maccormack.glsl:3:");
+}
 
 TEST(Exercise01_2, UnsolvedBacktraceDoesNotMatter) {
   // The learner's advect.glsl still the stub, maccormack.glsl solved: 01.2 is solved.
   const fs::path root = sf::test::scratchDir();
   fs::create_directories(root / "01_advection");
-  fs::copy_file(sf::sourceRoot() / kAdvectStub, root / "01_advection/advect.glsl");
-  const auto r = runCheck(kMacCormack, ShaderLibrary({root, sf::sourceRoot() / "shaders"}));
+  fs::copy_file(sf::sourceRoot() / "exercises" / kAdvect, root / kAdvect);
+  const auto r = runCheck("maccormack-correction", ShaderLibrary({root, sf::sourceRoot() / "shaders"}));
   EXPECT_TRUE(r.passed) << r.report;
 }
-
-TEST(Exercise01_2, AnotherCorrectWritingPasses) {
-  const auto r = runCheck(kMacCormack, with("maccormack.glsl",
-                                            "vec4 maccormack(vec4 phiN, vec4 phiHat, vec4 phiBack, vec4 lo, vec4 hi, bool limit) {\n"
-                                            "    vec4 v = phiHat + (phiN - phiBack) * 0.5;\n"
-                                            "    if (limit) v = max(lo, min(hi, v));\n"
-                                            "    return v;\n}\n"));
-  EXPECT_TRUE(r.passed) << r.report;
-}
-
-TEST(Exercise01_2, ShaderThatDoesNotCompileFailsWithItsLine) {
-  const auto r = runCheck(kMacCormack, with("maccormack.glsl", macCormackFile("oops")));
-  EXPECT_FALSE(r.passed);
-  EXPECT_NE(r.report.find("maccormack.glsl:3:"), std::string::npos) << r.report;
-}
-
-TEST_P(WrongMacCormack, IsRejected) { expectRejected(GetParam(), kMacCormack, "maccormack.glsl"); }
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise01_2, WrongMacCormack,
-    ::testing::Values(
-        Wrong{"NoCorrection", macCormackFile("phiHat"), "no correction"},
-        Wrong{"WrongSign", macCormackFile("limit ? clamp(phiHat - 0.5 * (phiN - phiBack), lo, hi) : phiHat - 0.5 * (phiN - phiBack)"),
-              "wrong sign"},
-        Wrong{"FullCorrection", macCormackFile("limit ? clamp(phiHat + (phiN - phiBack), lo, hi) : phiHat + (phiN - phiBack)"),
-              "the whole of"},
-        // Fails on the sharp-edged case with the limiter on, where the correction overshoots.
-        Wrong{"LimiterMissing", macCormackFile("corrected"), "the limiter is missing"},
-        Wrong{"LimiterAlwaysOn", macCormackFile("clamp(corrected, lo, hi)"), "clamped although limit is false"},
-        Wrong{"ClampToZeroOne", macCormackFile("limit ? clamp(corrected, 0.0, 1.0) : corrected"), "a fixed range [0, 1]"},
-        Wrong{"BfeccCompensationInstead", macCormackFile("phiN + 0.5 * (phiN - phiBack)"), nullptr}),
-    [](const auto& info) { return std::string(info.param.name); });
 
 // ---- ./course check 01 as a learner runs it -----------------------------------------------
 
@@ -208,7 +150,7 @@ const std::string kProgram = sf::test::program("exercises");
 }
 
 TEST(Exercises01Cli, StubsFailWithWhatWasExpected) {
-  if (sf::test::editedSinceCommit(kAdvectStub) || sf::test::editedSinceCommit(kMacCormackStub))
+  if (sf::test::editedSinceCommit("exercises/" + kAdvect) || sf::test::editedSinceCommit("exercises/" + kMacCormack))
     GTEST_SKIP() << "a chapter 01 stub differs from the committed one (your solution): nothing to test here";
   const auto r = sf::test::runCommand(kProgram + " check 01");
   EXPECT_EQ(r.exitCode, 1) << r.output;

@@ -1,25 +1,14 @@
 // Chapter 06's exercises, 06.1 (the height-gradient force), 06.2 (the mesh normal) and 06.3 (the
-// period of a lake's sloshing): the reference passes each check, the shipped stub fails it, and
-// so does every trivial or nearly-right answer, written into a temporary root that stands in
-// front of shaders/ as exercises/ does for a learner. Where the check can name the mistake, the
-// test asks that it does.
-#include <gtest/gtest.h>
-
-#include "check.h"
+// period of a lake's sloshing), as data for the exercise suite (support.h): the reference passes
+// each check, the shipped stub fails it, and so does every trivial or nearly-right answer, each
+// named where the check can name the mistake. Below them, what is 06's own: the report of 06.3
+// measures the period.
 #include "support.h"
-#include "support/gl_environment.h"
 
 using sf::exercises::runCheck;
 using sf::gl::ShaderLibrary;
 
 namespace {
-
-const std::string kForce = "height-force";
-const std::string kNormal = "mesh-normal";
-const std::string kForceStub = "exercises/06_shallow_water/height_force.glsl";
-const std::string kNormalStub = "exercises/06_shallow_water/mesh_normal.glsl";
-
-ShaderLibrary with(const std::string& file, const std::string& text) { return sf::test::libraryWith("06_shallow_water/" + file, text); }
 
 std::string forceFile(const std::string& body) {
   return "#include \"02_density_pressure/gas.glsl\"\n"
@@ -37,137 +26,87 @@ const std::string kUnmirrored =
     "    float e = texelFetch(surface, cell + EAST, 0).r, w = texelFetch(surface, cell + WEST, 0).r;\n"
     "    float n = texelFetch(surface, cell + NORTH, 0).r, s = texelFetch(surface, cell + SOUTH, 0).r;\n";
 const std::string kCentre = "    float c = scalarAt(surface, cell);\n";
-
-using Wrong = sf::test::WrongAnswer;
-class WrongHeightForce : public ::testing::TestWithParam<Wrong> {};
-class WrongMeshNormal : public ::testing::TestWithParam<Wrong> {};
-
-}  // namespace
-
-// ---- 06.1 ---------------------------------------------------------------------------------
-
-TEST(Exercise06_1, ReferencePasses) { sf::test::expectReferencePasses(kForce); }
-
-TEST(Exercise06_1, ShippedStubFails) { sf::test::expectShippedStubFails(kForce, kForceStub, {"no force at all"}); }
-
-TEST(Exercise06_1, AnotherCorrectWritingPasses) {
-  // The gradient as a vector first, then scaled by -g / (2 dx) in one go: the same to rounding.
-  const auto r = runCheck(kForce, with("height_force.glsl",
-                                       forceFile(kMirrored + "    return (-gravity / (2.0 * dx)) * vec2(e - w, n - s);\n")));
-  EXPECT_TRUE(r.passed) << r.report;
-}
-
-TEST_P(WrongHeightForce, IsRejected) { sf::test::expectRejected(GetParam(), kForce, with("height_force.glsl", GetParam().file)); }
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise06_1, WrongHeightForce,
-    ::testing::Values(
-        Wrong{"Zero", forceFile("    return vec2(0.0);\n"), "no force at all"},
-        Wrong{"Constant", forceFile("    return vec2(0.0, -gravity);\n"), nullptr},
-        Wrong{"WrongSign", forceFile(kMirrored + "    return gravity * vec2(e - w, n - s) / (2.0 * dx);\n"), "wrong sign"},
-        Wrong{"GravityMissing", forceFile(kMirrored + "    return -vec2(e - w, n - s) / (2.0 * dx);\n"), "g is missing"},
-        Wrong{"OneSided", forceFile(kMirrored + kCentre + "    return -gravity * vec2(e - c, n - c) / dx;\n"), "one-sided"},
-        Wrong{"OverDx", forceFile(kMirrored + "    return -gravity * vec2(e - w, n - s) / dx;\n"), "2 dx apart"},
-        Wrong{"InCells", forceFile(kMirrored + "    return -gravity * vec2(e - w, n - s) / 2.0;\n"), "per cell"},
-        Wrong{"AxesSwapped", forceFile(kMirrored + "    return -gravity * vec2(n - s, e - w) / (2.0 * dx);\n"), "axes are swapped"},
-        Wrong{"NoMirror", forceFile(kUnmirrored + "    return -gravity * vec2(e - w, n - s) / (2.0 * dx);\n"), nullptr},
-        Wrong{"OnlyX", forceFile(kMirrored + "    return -gravity * vec2(e - w, 0.0) / (2.0 * dx);\n"), nullptr}),
-    [](const auto& info) { return std::string(info.param.name); });
-
-// ---- 06.2 ---------------------------------------------------------------------------------
-
-TEST(Exercise06_2, ReferencePasses) { sf::test::expectReferencePasses(kNormal); }
-
-TEST(Exercise06_2, ShippedStubFails) { sf::test::expectShippedStubFails(kNormal, kNormalStub, {"as if it were flat"}); }
-
-TEST(Exercise06_2, AnotherCorrectWritingPasses) {
-  // The cross product of the two tangents, written out with cross(): the same vector.
-  const auto r = runCheck(
-      kNormal, with("mesh_normal.glsl",
-                    normalFile(kMirrored +
-                               "    vec3 tx = vec3(2.0 * dx, 0.0, heightScale * (e - w));\n"
-                               "    vec3 ty = vec3(0.0, 2.0 * dx, heightScale * (n - s));\n"
-                               "    return normalize(cross(tx, ty));\n")));
-  EXPECT_TRUE(r.passed) << r.report;
-}
-
-TEST_P(WrongMeshNormal, IsRejected) { sf::test::expectRejected(GetParam(), kNormal, with("mesh_normal.glsl", GetParam().file)); }
-
 // The slopes of the displayed surface, dz/dx and dz/dy, as most answers start.
 const std::string kSlopes = kMirrored +
                             "    float a = heightScale * (e - w) / (2.0 * dx);\n"
                             "    float b = heightScale * (n - s) / (2.0 * dx);\n";
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise06_2, WrongMeshNormal,
-    ::testing::Values(
-        Wrong{"Flat", normalFile("    return vec3(0.0, 0.0, 1.0);\n"), "as if it were flat"},
-        Wrong{"Zero", normalFile("    return vec3(0.0);\n"), nullptr},
-        Wrong{"NotNormalised", normalFile(kSlopes + "    return vec3(-a, -b, 1.0);\n"), "not normalised"},
-        Wrong{"Uphill", normalFile(kSlopes + "    return normalize(vec3(a, b, 1.0));\n"), "uphill"},
-        Wrong{"Downward", normalFile(kSlopes + "    return normalize(vec3(a, b, -1.0));\n"), "points down"},
-        Wrong{"CrossReversed",
-              normalFile(kMirrored +
-                         "    vec3 tx = vec3(2.0 * dx, 0.0, heightScale * (e - w));\n"
-                         "    vec3 ty = vec3(0.0, 2.0 * dx, heightScale * (n - s));\n"
-                         "    return normalize(cross(ty, tx));\n"),
-              "points down"},
-        Wrong{"HeightScaleIgnored",
-              normalFile(kMirrored + "    return normalize(vec3(-(e - w) / (2.0 * dx), -(n - s) / (2.0 * dx), 1.0));\n"),
-              "heightScale is ignored"},
-        Wrong{"OverDx", normalFile(kMirrored + "    return normalize(vec3(-heightScale * (e - w) / dx, -heightScale * (n - s) / dx, 1.0));\n"),
-              "2 dx apart"},
-        Wrong{"InCells", normalFile(kMirrored + "    return normalize(vec3(-heightScale * (e - w) / 2.0, -heightScale * (n - s) / 2.0, 1.0));\n"),
-              "per cell"},
-        Wrong{"OneSided",
-              normalFile(kMirrored + kCentre + "    return normalize(vec3(-heightScale * (e - c) / dx, -heightScale * (n - c) / dx, 1.0));\n"),
-              "one-sided"},
-        Wrong{"AxesSwapped", normalFile(kSlopes + "    return normalize(vec3(-b, -a, 1.0));\n"), "axes are swapped"},
-        Wrong{"YSign", normalFile(kSlopes + "    return normalize(vec3(-a, b, 1.0));\n"), "y component has the wrong sign"},
-        Wrong{"NoMirror",
-              normalFile(kUnmirrored +
-                         "    return normalize(vec3(-heightScale * (e - w) / (2.0 * dx), -heightScale * (n - s) / (2.0 * dx), 1.0));\n"),
-              nullptr}),
-    [](const auto& info) { return std::string(info.param.name); });
-
-// ---- 06.3 ---------------------------------------------------------------------------------
-
-namespace {
-const std::string kPeriod = "sloshing-period";
-const std::string kPeriodStub = "exercises/06_shallow_water/sloshing_period.glsl";
+// The two tangents of the displayed surface, along x and along y.
+const std::string kTangents =
+    "    vec3 tx = vec3(2.0 * dx, 0.0, heightScale * (e - w));\n"
+    "    vec3 ty = vec3(0.0, 2.0 * dx, heightScale * (n - s));\n";
 std::string periodFile(const std::string& body) {
   return "const float BOX = 1.0;\nconst float GRAVITY = 9.81;\nfloat sloshingPeriod(float depth) {\n"
          "    float c = sqrt(GRAVITY * depth);\n" + body + "}\n";
 }
-class WrongPeriod : public ::testing::TestWithParam<Wrong> {};
+
+using Wrong = sf::test::WrongAnswer;
+
+sf::test::Exercise heightForce() {
+  // The gradient as a vector first, then scaled by -g / (2 dx) in one go: the same to rounding.
+  return {"06.1", "height-force", "06_shallow_water/height_force.glsl", {"no force at all"},
+          forceFile(kMirrored + "    return (-gravity / (2.0 * dx)) * vec2(e - w, n - s);\n"),
+          {Wrong{"Zero", forceFile("    return vec2(0.0);\n"), {"no force at all"}},
+           Wrong{"Constant", forceFile("    return vec2(0.0, -gravity);\n"), {}},
+           Wrong{"WrongSign", forceFile(kMirrored + "    return gravity * vec2(e - w, n - s) / (2.0 * dx);\n"), {"wrong sign"}},
+           Wrong{"GravityMissing", forceFile(kMirrored + "    return -vec2(e - w, n - s) / (2.0 * dx);\n"), {"g is missing"}},
+           Wrong{"OneSided", forceFile(kMirrored + kCentre + "    return -gravity * vec2(e - c, n - c) / dx;\n"), {"one-sided"}},
+           Wrong{"OverDx", forceFile(kMirrored + "    return -gravity * vec2(e - w, n - s) / dx;\n"), {"2 dx apart"}},
+           Wrong{"InCells", forceFile(kMirrored + "    return -gravity * vec2(e - w, n - s) / 2.0;\n"), {"per cell"}},
+           Wrong{"AxesSwapped", forceFile(kMirrored + "    return -gravity * vec2(n - s, e - w) / (2.0 * dx);\n"), {"axes are swapped"}},
+           Wrong{"NoMirror", forceFile(kUnmirrored + "    return -gravity * vec2(e - w, n - s) / (2.0 * dx);\n"), {}},
+           Wrong{"OnlyX", forceFile(kMirrored + "    return -gravity * vec2(e - w, 0.0) / (2.0 * dx);\n"), {}}}};
+}
+
+sf::test::Exercise meshNormal() {
+  // The cross product of the two tangents, written out with cross(): the same vector.
+  return {"06.2", "mesh-normal", "06_shallow_water/mesh_normal.glsl", {"as if it were flat"},
+          normalFile(kMirrored + kTangents + "    return normalize(cross(tx, ty));\n"),
+          {Wrong{"Flat", normalFile("    return vec3(0.0, 0.0, 1.0);\n"), {"as if it were flat"}},
+           Wrong{"Zero", normalFile("    return vec3(0.0);\n"), {}},
+           Wrong{"NotNormalised", normalFile(kSlopes + "    return vec3(-a, -b, 1.0);\n"), {"not normalised"}},
+           Wrong{"Uphill", normalFile(kSlopes + "    return normalize(vec3(a, b, 1.0));\n"), {"uphill"}},
+           Wrong{"Downward", normalFile(kSlopes + "    return normalize(vec3(a, b, -1.0));\n"), {"points down"}},
+           Wrong{"CrossReversed",
+                 normalFile(kMirrored + kTangents + "    return normalize(cross(ty, tx));\n"),
+                 {"points down"}},
+           Wrong{"HeightScaleIgnored",
+                 normalFile(kMirrored + "    return normalize(vec3(-(e - w) / (2.0 * dx), -(n - s) / (2.0 * dx), 1.0));\n"),
+                 {"heightScale is ignored"}},
+           Wrong{"OverDx", normalFile(kMirrored + "    return normalize(vec3(-heightScale * (e - w) / dx, -heightScale * (n - s) / dx, 1.0));\n"),
+                 {"2 dx apart"}},
+           Wrong{"InCells", normalFile(kMirrored + "    return normalize(vec3(-heightScale * (e - w) / 2.0, -heightScale * (n - s) / 2.0, 1.0));\n"),
+                 {"per cell"}},
+           Wrong{"OneSided",
+                 normalFile(kMirrored + kCentre + "    return normalize(vec3(-heightScale * (e - c) / dx, -heightScale * (n - c) / dx, 1.0));\n"),
+                 {"one-sided"}},
+           Wrong{"AxesSwapped", normalFile(kSlopes + "    return normalize(vec3(-b, -a, 1.0));\n"), {"axes are swapped"}},
+           Wrong{"YSign", normalFile(kSlopes + "    return normalize(vec3(-a, b, 1.0));\n"), {"y component has the wrong sign"}},
+           Wrong{"NoMirror",
+                 normalFile(kUnmirrored +
+                            "    return normalize(vec3(-heightScale * (e - w) / (2.0 * dx), -heightScale * (n - s) / (2.0 * dx), 1.0));\n"),
+                 {}}}};
+}
+
+sf::test::Exercise sloshingPeriod() {
+  return {"06.3", "sloshing-period", "06_shallow_water/sloshing_period.glsl", {"the same whatever the input"},
+          periodFile("    float wavelength = 2.0 * BOX;\n    return wavelength / c;\n"),
+          {Wrong{"OneCrossing", periodFile("    return BOX / c;\n"), {"cross the box once"}},
+           Wrong{"QuarterWave", periodFile("    return 4.0 * BOX / c;\n"), {"quarter wavelength"}},
+           Wrong{"TwoPi", periodFile("    return 6.2831853 * BOX / c;\n"), {"2 pi L / c"}},
+           Wrong{"NoSquareRoot", periodFile("    return 2.0 * BOX / (GRAVITY * depth);\n"), {"square root is missing"}},
+           Wrong{"NoGravity", periodFile("    return 2.0 * BOX / sqrt(depth);\n"), {"gravity is missing"}},
+           Wrong{"UpsideDown", periodFile("    return c / (2.0 * BOX);\n"), {"upside down"}},
+           Wrong{"OneSecond", periodFile("    return 1.0;\n"), {"the same whatever the input"}},
+           Wrong{"NearMiss", periodFile("    return 2.0 * BOX / sqrt(9.8 * depth);\n"), {}}}};
+}
+
 }  // namespace
 
-TEST(Exercise06_3, ReferencePasses) { sf::test::expectReferencePasses(kPeriod); }
-
-TEST(Exercise06_3, ShippedStubFails) { sf::test::expectShippedStubFails(kPeriod, kPeriodStub, {"the same whatever the input"}); }
-
-TEST(Exercise06_3, AnotherCorrectWritingPasses) {
-  const auto r = runCheck(kPeriod, with("sloshing_period.glsl", periodFile("    float wavelength = 2.0 * BOX;\n    return wavelength / c;\n")));
-  EXPECT_TRUE(r.passed) << r.report;
-}
+SF_EXERCISE_TESTS(Chapter06, heightForce(), meshNormal(), sloshingPeriod());
 
 // The basin the report measures sloshes with the period the answer gives (to its grid's
 // dispersion and the step's rounding, well inside the last digit printed).
 TEST(Exercise06_3, ReportMeasuresThePeriod) {
-  const auto r = runCheck(kPeriod, ShaderLibrary::reference());
+  const auto r = runCheck("sloshing-period", ShaderLibrary::reference());
   EXPECT_NE(r.report.find("depth 0.01: 6.386 s, depth 0.05: 2.856 s, depth 0.1: 2.019 s"), std::string::npos) << r.report;
 }
-
-TEST_P(WrongPeriod, IsRejected) { sf::test::expectRejected(GetParam(), kPeriod, with("sloshing_period.glsl", GetParam().file)); }
-
-INSTANTIATE_TEST_SUITE_P(
-    Exercise06_3, WrongPeriod,
-    ::testing::Values(Wrong{"OneCrossing", periodFile("    return BOX / c;\n"), "cross the box once"},
-                      Wrong{"QuarterWave", periodFile("    return 4.0 * BOX / c;\n"), "quarter wavelength"},
-                      Wrong{"TwoPi", periodFile("    return 6.2831853 * BOX / c;\n"), "2 pi L / c"},
-                      Wrong{"NoSquareRoot", periodFile("    return 2.0 * BOX / (GRAVITY * depth);\n"), "square root is missing"},
-                      Wrong{"NoGravity", periodFile("    return 2.0 * BOX / sqrt(depth);\n"), "gravity is missing"},
-                      Wrong{"UpsideDown", periodFile("    return c / (2.0 * BOX);\n"), "upside down"},
-                      Wrong{"OneSecond", periodFile("    return 1.0;\n"), "the same whatever the input"},
-                      Wrong{"NearMiss", periodFile("    return 2.0 * BOX / sqrt(9.8 * depth);\n"), nullptr}),
-    [](const auto& info) { return std::string(info.param.name); });
