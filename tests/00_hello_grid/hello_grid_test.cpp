@@ -13,9 +13,7 @@ using sf::app::Scene;
 
 namespace {
 
-struct Fixture : sf::test::SolverFixture<HelloGrid> {
-  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
-};
+using Fixture = sf::test::ChapterFixture<HelloGrid, declareParameters>;
 
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
 

@@ -18,9 +18,7 @@ using sf::app::Scene;
 
 namespace {
 
-struct Fixture : sf::test::SolverFixture<Advection> {
-  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
-};
+using Fixture = sf::test::ChapterFixture<Advection, declareParameters>;
 
 Velocity velocityOf(Advection& sim) {
   const auto vel = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);

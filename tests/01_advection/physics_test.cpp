@@ -22,9 +22,7 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-struct Fixture : sf::test::SolverFixture<Advection> {
-  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
-};
+using Fixture = sf::test::ChapterFixture<Advection, declareParameters>;
 
 // f(x, y) on the cell centres of an n x n grid, x and y in domain units.
 template <class F>

@@ -23,9 +23,7 @@ using namespace density_pressure;
 
 namespace {
 
-struct Fixture : sf::test::SolverFixture<DensityPressure> {
-  explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareParameters, sets) {}
-};
+using Fixture = sf::test::ChapterFixture<DensityPressure, declareParameters>;
 
 Velocity velocityOf(DensityPressure& sim) {
   const auto vel = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);

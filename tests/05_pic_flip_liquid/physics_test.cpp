@@ -20,6 +20,7 @@
 
 #include "app/session.h"
 #include "pic_flip.h"
+#include "support/chapter_run.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -41,41 +42,24 @@ constexpr double kA = 0.25;  // dam_break_small's column: width a, height 2a, on
 // (0.91 for a disk of radius 10 cells): the liquid then starts above its rest density and bursts.
 const std::vector<std::string> kLiquidPressure = {"pressure=eos", "pressure_clamp=true", "rest_density=manual", "rho0=1"};
 
-// Chapter 05 as its program runs it: parameters and effects declared, the scene (a file of the
-// chapter's, or the text given) with its `effects` and [params], then kLiquidPressure and `sets`
-// as --set would.
-struct Liquid {
-  sf::app::Chapter chapter = pic_flip::chapter();
-  sf::app::Registry params;
-  sf::app::Scene scene;
-  std::unique_ptr<sf::app::Session> session;
+// The scene a Liquid runs: "file:" and a chapter file's path, or the scene's text.
+sf::app::Scene liquidScene(const std::string& sceneText) {
+  if (sceneText.rfind("file:", 0) == 0) return sf::app::Scene::load(sceneText.substr(5));
+  return sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
+}
+std::vector<std::string> withLiquidPressure(const std::vector<std::string>& sets) {
+  std::vector<std::string> all = kLiquidPressure;
+  all.insert(all.end(), sets.begin(), sets.end());
+  return all;
+}
 
-  Liquid(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1) {
-    chapter.declareAll(params);
-    if (sceneText.rfind("file:", 0) == 0) scene = sf::app::Scene::load(sceneText.substr(5));
-    else scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
-    sf::app::applySceneEffects(scene, chapter.effects, params);
-    scene.applyParams(params);
-    for (const auto& s : kLiquidPressure) params.assign(s);
-    for (const auto& s : sets) params.assign(s);
-    session = std::make_unique<sf::app::Session>(chapter, params, scene, sf::gl::ShaderLibrary::reference(), seed,
-                                                 sf::test::context());
-  }
-  PicFlip& sim() { return static_cast<PicFlip&>(session->sim()); }
-  int n() { return sim().width(); }
-  void step() { session->step(); }
-  // Steps until the solver's clock reaches t (the step that passes it is the last).
-  void runUntil(double t) {
-    while (sim().time() < t) step();
-  }
+// Chapter 05 as its program runs it (sf::test::ChapterRun): the scene (a file of the chapter's,
+// or the text given), then kLiquidPressure and `sets` as --set would.
+struct Liquid : sf::test::ChapterRun<PicFlip> {
+  Liquid(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1)
+      : ChapterRun(pic_flip::chapter(), liquidScene(sceneText), withLiquidPressure(sets), seed) {}
   Points x() { return sim().particles().positions(); }
   Points u() { return sim().particles().velocities(); }
-  double stat(const std::string& name) {
-    for (const auto& [key, value] : sim().diagnose().extra)
-      if (key == name) return value;
-    ADD_FAILURE() << "no stats column " << name;
-    return std::nan("");
-  }
 };
 
 std::string chapterScene(const std::string& name) { return "file:chapters/05_pic_flip_liquid/scenes/" + name; }

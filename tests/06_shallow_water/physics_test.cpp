@@ -24,6 +24,7 @@
 
 #include "app/session.h"
 #include "shallow_water.h"
+#include "support/chapter_run.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -34,38 +35,12 @@ namespace {
 constexpr double kG = 9.81;  // the chapter's default gravity, domain/s^2
 constexpr double kWet = 1e-3;  // a cell wetter than this (domain units) holds water
 
-// Chapter 06 as its program runs it: parameters and effects declared, the scene text with its
-// `effects` and [params], then `sets` as --set would.
-struct Pond {
-  sf::app::Chapter chapter = shallow_water::chapter();
-  sf::app::Registry params;
-  sf::app::Scene scene;
-  std::unique_ptr<sf::app::Session> session;
-
-  Pond(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1) {
-    chapter.declareAll(params);
-    scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
-    sf::app::applySceneEffects(scene, chapter.effects, params);
-    scene.applyParams(params);
-    for (const auto& s : sets) params.assign(s);
-    session = std::make_unique<sf::app::Session>(chapter, params, scene, sf::gl::ShaderLibrary::reference(), seed,
-                                                 sf::test::context());
-  }
-  ShallowWater& sim() { return static_cast<ShallowWater&>(session->sim()); }
+// Chapter 06 as its program runs it (sf::test::ChapterRun), on the scene text given.
+struct Pond : sf::test::ChapterRun<ShallowWater> {
+  Pond(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1)
+      : ChapterRun(shallow_water::chapter(), sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText)), sets, seed) {}
   bool particles() { return sim().variant() == Variant::Particles; }
-  int n() { return sim().width(); }
   double dx() { return sim().dx(); }
-  void step() { session->step(); }
-  // Steps until the solver's clock reaches t (the step that passes it is the last).
-  void runUntil(double t) {
-    while (sim().time() < t) step();
-  }
-  double stat(const std::string& name) {
-    for (const auto& [key, value] : sim().diagnose().extra)
-      if (key == name) return value;
-    ADD_FAILURE() << "no stats column " << name;
-    return std::nan("");
-  }
 };
 
 const char* variantName(Variant v) { return v == Variant::Particles ? "particles" : "eulerian"; }

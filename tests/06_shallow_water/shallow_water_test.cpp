@@ -22,17 +22,9 @@ using namespace shallow_water;
 
 namespace {
 
-struct Fixture : sf::test::SolverFixture<ShallowWater> {
-  // `sets` after the scene's [params], as the program applies --set after the scene.
-  explicit Fixture(std::vector<std::string> sets = {}, const std::string& sceneFile = "") : SolverFixture(declareAll, {}) {
-    if (!sceneFile.empty()) {
-      scene = sf::app::Scene::load(sceneFile[0] == '/' ? sceneFile : "chapters/06_shallow_water/scenes/" + sceneFile);
-      sf::app::applySceneEffects(scene, effects(), params);
-      scene.applyParams(params);
-    }
-    for (const auto& s : sets) params.assign(s);
-  }
-  static void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
+struct Fixture : sf::test::SceneFixture<ShallowWater, chapter> {
+  explicit Fixture(std::vector<std::string> sets = {}, const std::string& sceneFile = "")
+      : SceneFixture("chapters/06_shallow_water/scenes/", sets, sceneFile) {}
 };
 
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
