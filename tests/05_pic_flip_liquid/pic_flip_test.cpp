@@ -15,6 +15,7 @@
 #include "pic_flip.h"
 #include "pic_flip_cpu.h"
 #include "shapes.h"
+#include "support/error_message.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 #include "support/solver_fixture.h"
@@ -23,18 +24,9 @@ using namespace pic_flip;
 
 namespace {
 
-struct Fixture : sf::test::SolverFixture<PicFlip> {
-  // `sets` after the scene's [params], as the program applies --set after the scene.
+struct Fixture : sf::test::SceneFixture<PicFlip, chapter> {
   explicit Fixture(std::vector<std::string> sets = {}, const std::string& sceneFile = "")
-      : SolverFixture(declareAll, {}) {
-    if (!sceneFile.empty()) {
-      scene = sf::app::Scene::load(sceneFile[0] == '/' ? sceneFile : "chapters/05_pic_flip_liquid/scenes/" + sceneFile);
-      sf::app::applySceneEffects(scene, effects(), params);
-      scene.applyParams(params);
-    }
-    for (const auto& s : sets) params.assign(s);
-  }
-  static void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
+      : SceneFixture("chapters/05_pic_flip_liquid/scenes/", sets, sceneFile) {}
 };
 
 // A liquid with every case a pass meets, on an n x n grid: a block of particles in the lower
@@ -260,26 +252,18 @@ TEST(PicFlip, ChapterOnesShapeReaderLetsThroughOnlyTheKeysItIsTold) {
   // caller's, it reads the shape and still refuses a typo, its message listing them as valid.
   const std::string file = sf::test::scratchFile("keys.toml", "[[shape]]\nkind = \"disk\"\nx = 0.5\ny = 0.5\nradius = 0.1\nu = 1\n");
   const sf::app::Scene scene = sf::app::Scene::load(file);
-  try {
-    advection::readShapes(scene);
-    ADD_FAILURE() << "chapter 01's reader took u";
-  } catch (const sf::app::UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find(":6:5: unknown key 'u' (did you mean"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("here the keys are: kind, x, y, radius, value"), std::string::npos) << e.what();
-  }
+  const std::string refused = sf::test::messageOf<sf::app::UsageError>([&] { advection::readShapes(scene); }, "chapter 01's reader took u");
+  EXPECT_NE(refused.find(":6:5: unknown key 'u' (did you mean"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("here the keys are: kind, x, y, radius, value"), std::string::npos) << refused;
   const std::vector<advection::Shape> shapes = advection::readShapes(scene, {"u", "v"});
   ASSERT_EQ(shapes.size(), 1u);
   EXPECT_EQ(shapes[0].kind, advection::Shape::Disk);
   EXPECT_EQ(shapes[0].radius, 0.1);
   const std::string typo = sf::test::scratchFile("keys_typo.toml", "[[shape]]\nkind = \"disk\"\nvv = 2\n");
-  try {
-    advection::readShapes(sf::app::Scene::load(typo), {"u", "v"});
-    ADD_FAILURE() << "a typo passed";
-  } catch (const sf::app::UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'vv' (did you mean 'v'?); here the keys are: kind, x, y, radius, value, u, v"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string typoRefused =
+      sf::test::messageOf<sf::app::UsageError>([&] { advection::readShapes(sf::app::Scene::load(typo), {"u", "v"}); }, "a typo passed");
+  EXPECT_NE(typoRefused.find("unknown key 'vv' (did you mean 'v'?); here the keys are: kind, x, y, radius, value, u, v"), std::string::npos)
+      << typoRefused;
 }
 
 // ---- the emitter ------------------------------------------------------------------------------

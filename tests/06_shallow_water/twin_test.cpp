@@ -16,6 +16,7 @@
 #include "app/errors.h"
 #include "app/files.h"
 #include "shallow_water_cpu.h"
+#include "support/error_message.h"
 #include "support/run_command.h"
 
 using namespace shallow_water;
@@ -29,12 +30,7 @@ sf::app::Scene sceneOf(const std::string& text) { return sf::app::Scene::load(sf
 // The message of the UsageError that reading `text` with `read` throws ("" if none).
 template <typename Read>
 std::string usageError(const std::string& text, Read read) {
-  try {
-    read(sceneOf(text));
-  } catch (const sf::app::UsageError& e) {
-    return e.what();
-  }
-  return "";
+  return sf::test::messageOf<sf::app::UsageError>([&] { read(sceneOf(text)); }, "");
 }
 
 // A plane s = a + px x + py y on the cell centres of an n x n grid.
@@ -212,12 +208,8 @@ TEST(TwinWater, SeededParticlesCarryTheIntegralOfTheInitialHeight) {
 TEST(TwinWater, TooManyParticlesIsAUsageErrorNamingTheCount) {
   Water w;
   w.level = 0.1;
-  try {
-    seedWater(w, Ground{}, 40, 1, 1000);
-    FAIL() << "no exception";
-  } catch (const sf::app::UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("1600"), std::string::npos) << e.what();
-  }
+  const std::string msg = sf::test::messageOf<sf::app::UsageError>([&] { seedWater(w, Ground{}, 40, 1, 1000); }, "no exception");
+  EXPECT_NE(msg.find("1600"), std::string::npos) << msg;
 }
 
 // ---- the wall correction ------------------------------------------------------------------------

@@ -11,11 +11,7 @@
 #include "gl/field.h"
 #include "support/gl_environment.h"
 
-using sf::gl::Field;
-using sf::gl::FieldSpec;
-using sf::gl::Filter;
-using sf::gl::LiveField;
-using sf::gl::Precision;
+using namespace sf::gl;  // Field, FieldSpec, Filter, LiveField, Precision
 
 namespace {
 

@@ -15,6 +15,7 @@
 #include "common/effects_probe.h"
 #include "gl/pass.h"
 #include "gl/paths.h"
+#include "support/error_message.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -41,23 +42,9 @@ void switchOn(Registry& r, const std::set<std::string>& on) {
 
 Names active(const Registry& r) { return sf::app::activeEffects(effects_probe::specs(), r); }
 
-std::string usageMessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const sf::app::UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string usageMessageOf(const std::function<void()>& f) { return sf::test::messageOf<sf::app::UsageError>(f); }
 
-std::string logicMessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::logic_error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string logicMessageOf(const std::function<void()>& f) { return sf::test::messageOf<std::logic_error>(f); }
 
 // Runs the probe chapter's program in this process (as sf::app::run), returns its exit code and stdout.
 int runProbe(std::vector<std::string> args, std::string* out) {

@@ -14,16 +14,13 @@
 #include "app/manifest.h"
 #include "gl/paths.h"
 #include "gl/shader.h"
+#include "support/error_message.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
-using sf::app::describeLearnerFiles;
-using sf::app::LearnerScope;
-using sf::app::learnerShaders;
+using namespace sf::app;  // describeLearnerFiles, LearnerScope, learnerShaders
+using namespace sf::test;  // readText, runCommand, writeText
 using sf::gl::ShaderLibrary;
-using sf::test::readText;
-using sf::test::runCommand;
-using sf::test::writeText;
 
 namespace {
 
@@ -98,12 +95,8 @@ TEST(ExerciseStubs, HashesAreThoseOfTheCommittedStubs) {
 
 TEST(ExerciseStubs, AMalformedLineIsReportedAtItsLine) {
   const fs::path file = sf::test::scratchFile("stubs.sha256", std::string(64, 'a') + "  exercises/a.glsl\nnot a hash\n");
-  try {
-    sf::app::loadStubHashes(file);
-    FAIL() << "a malformed line was accepted";
-  } catch (const sf::app::UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("stubs.sha256:2:"), std::string::npos) << e.what();
-  }
+  const std::string msg = messageOf<UsageError>([&] { loadStubHashes(file); }, "a malformed line was accepted");
+  EXPECT_NE(msg.find("stubs.sha256:2:"), std::string::npos) << msg;
 }
 
 // The case: chapter 06 includes chapter 04's normalise.glsl, which the learner of 06
@@ -152,13 +145,10 @@ TEST(Learner, AMissingFileFallsBackOnlyForAnotherChapter) {
   fs::remove(tree / "exercises" / kHeightForce);
   const auto chapter = learnerShaders("06_shallow_water", LearnerScope::Chapter, tree);
   EXPECT_EQ(resolve(chapter, kNormalise).line, "yours: none; reference: 04.2 normalise.glsl (no file)");
-  try {
-    chapter.find(kHeightForce);
-    FAIL() << "the running chapter's missing file was replaced by the reference";
-  } catch (const sf::gl::ShaderError& e) {
-    EXPECT_NE(std::string(e.what()).find((tree / "exercises" / kHeightForce).string() + " is missing"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("exercise 06.1"), std::string::npos) << e.what();
-  }
+  const std::string msg = messageOf<sf::gl::ShaderError>([&] { chapter.find(kHeightForce); },
+                                                         "the running chapter's missing file was replaced by the reference");
+  EXPECT_NE(msg.find((tree / "exercises" / kHeightForce).string() + " is missing"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("exercise 06.1"), std::string::npos) << msg;
   EXPECT_THROW(learnerShaders("06_shallow_water", LearnerScope::All, tree).find(kNormalise), sf::gl::ShaderError);
 }
 

@@ -9,6 +9,7 @@
 #include "app/errors.h"
 #include "gl/field.h"
 #include "gl/particles.h"
+#include "support/error_message.h"
 #include "support/gl_environment.h"
 
 using sf::gl::Field;
@@ -17,14 +18,8 @@ using sf::gl::LimitError;
 
 namespace {
 
-std::string messageOf(const std::function<void()>& make) {
-  try {
-    make();
-  } catch (const LimitError& e) {
-    return e.what();
-  }
-  return "";
-}
+// The LimitError's message, "" when nothing was refused.
+std::string messageOf(const std::function<void()>& make) { return sf::test::messageOf<LimitError>(make, ""); }
 
 }  // namespace
 

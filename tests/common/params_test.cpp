@@ -6,6 +6,7 @@
 #include "app/errors.h"
 #include "app/params.h"
 #include "app/scene.h"
+#include "support/error_message.h"
 #include "support/run_command.h"
 
 using namespace sf::app;
@@ -20,14 +21,7 @@ Registry sample() {
   return r;
 }
 
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string messageOf(const std::function<void()>& f) { return sf::test::messageOf<UsageError>(f); }
 
 std::string writeScene(const std::string& text) { return sf::test::scratchFile("scene.toml", text); }
 }  // namespace

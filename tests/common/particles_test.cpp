@@ -3,7 +3,10 @@
 // say, and a compute pass sees the storage layout the header states.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "gl/field.h"
 #include "gl/particles.h"
@@ -17,6 +20,26 @@ using sf::cpu::Points;
 namespace {
 
 ShaderLibrary testShaders() { return ShaderLibrary({sf::sourceRoot() / "tests/common/shaders"}); }
+
+// A program of the test shaders: particles_points.frag after `vertex`.
+Program drawingProgram(const std::string& vertex) {
+  ProgramSources src;
+  src.vertex = vertex;
+  src.fragment = "particles_points.frag";
+  return Program(testShaders(), src);
+}
+
+// Runs `draw` with `program` into `target`, what lands on a pixel added up (blending one to
+// one), and reads the target back.
+std::vector<float> drawAdding(Field& target, Program& program, const std::function<void()>& draw) {
+  target.bindAsTarget();
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  program.use();
+  draw();
+  glDisable(GL_BLEND);
+  return target.download();
+}
 
 Points randomPoints(int n, int components, unsigned seed) {
   std::mt19937 rng(seed);
@@ -93,10 +116,7 @@ TEST(Particles, UpdateWritesTheOtherSideSwapsAndKeepsWhatItDoesNotWrite) {
 
 TEST(Particles, DrawPointsPutsEachParticleOnThePixelOfItsPosition) {
   sf::test::context();
-  ProgramSources src;
-  src.vertex = "particles_points.vert";
-  src.fragment = "particles_points.frag";
-  Program points(testShaders(), src);
+  Program points = drawingProgram("particles_points.vert");
   const int n = 16;
   // Three particles on pixel (3, 5) with weights 1, 2 and 4, one on (12, 0) with weight 8, and
   // one outside the target, which must be clipped.
@@ -106,13 +126,7 @@ TEST(Particles, DrawPointsPutsEachParticleOnThePixelOfItsPosition) {
   ParticleSet set({8, 2, {{"weight", 1}}, "test"});
   set.upload(x, u, {&w});
   Field target({n, n, 1, 2});
-  target.bindAsTarget();
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE);
-  points.use();
-  set.drawPoints();
-  glDisable(GL_BLEND);
-  const auto texels = target.download();
+  const auto texels = drawAdding(target, points, [&] { set.drawPoints(); });
   float total = 0, hits = 0;
   for (size_t k = 0; k < texels.size(); k += 2) total += texels[k], hits += texels[k + 1];
   EXPECT_EQ(texels[(5 * n + 3) * 2], 7.0f);
@@ -125,10 +139,7 @@ TEST(Particles, DrawPointsPutsEachParticleOnThePixelOfItsPosition) {
 
 TEST(Particles, DrawQuadsGivesEachParticleItsInstanceAndFourCorners) {
   sf::test::context();
-  ProgramSources src;
-  src.vertex = "particles_quads.vert";
-  src.fragment = "particles_points.frag";
-  Program quads(testShaders(), src);
+  Program quads = drawingProgram("particles_quads.vert");
   const int n = 16;
   // Two particles, each a 3 x 3 pixel square around its pixel; the second one's weight 2.
   Points x(2, 2), u = Points::Zero(2, 2), w(2, 1);
@@ -137,13 +148,7 @@ TEST(Particles, DrawQuadsGivesEachParticleItsInstanceAndFourCorners) {
   ParticleSet set({4, 2, {{"weight", 1}}, "test"});
   set.upload(x, u, {&w});
   Field target({n, n, 1, 2});
-  target.bindAsTarget();
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE);
-  quads.use();
-  set.drawQuads();
-  glDisable(GL_BLEND);
-  const auto texels = target.download();
+  const auto texels = drawAdding(target, quads, [&] { set.drawQuads(); });
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const bool first = std::abs(i - 4) <= 1 && std::abs(j - 4) <= 1, second = std::abs(i - 10) <= 1 && std::abs(j - 7) <= 1;
@@ -152,14 +157,8 @@ TEST(Particles, DrawQuadsGivesEachParticleItsInstanceAndFourCorners) {
     }
   // drawPoints works as before on the same set: the divisors were put back.
   target.fill(0);
-  ProgramSources points;
-  points.vertex = "particles_points.vert";
-  points.fragment = "particles_points.frag";
-  Program p(testShaders(), points);
-  target.bindAsTarget();
-  p.use();
-  set.drawPoints();
-  EXPECT_EQ(target.download()[(7 * n + 10) * 2], 2.0f);
+  Program points = drawingProgram("particles_points.vert");
+  EXPECT_EQ(drawAdding(target, points, [&] { set.drawPoints(); })[(7 * n + 10) * 2], 2.0f);
   checkError("particle quads test");
 }
 

@@ -11,6 +11,7 @@
 #include "gl/pass.h"
 #include "gl/paths.h"
 #include "gl/shader.h"
+#include "support/error_message.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -22,6 +23,11 @@ namespace {
 using sf::test::writeText;
 
 const char* kHeader = "#version 410 core\n";
+
+// The message of the ShaderError that `attempt` throws; `expected` when it throws none.
+std::string shaderError(const std::string& expected, const std::function<void()>& attempt) {
+  return sf::test::messageOf<ShaderError>(attempt, expected);
+}
 
 }  // namespace
 
@@ -43,13 +49,10 @@ TEST(Shader, CompileErrorNamesTheIncludedFileAndItsLine) {
   // The error (an undeclared name) is on line 3 of lib/broken.glsl.
   writeText(dir / "lib/broken.glsl", "// a comment\nfloat f() {\n  return undeclared_name;\n}\n");
   writeText(dir / "main.frag", std::string(kHeader) + "// line 2\n#include \"lib/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
-  try {
+  const std::string msg = shaderError("expected a compile error", [&] {
     Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
-    FAIL() << "expected a compile error";
-  } catch (const ShaderError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find((dir / "lib/broken.glsl").string() + ":3:"), std::string::npos) << msg;
-  }
+  });
+  EXPECT_NE(msg.find((dir / "lib/broken.glsl").string() + ":3:"), std::string::npos) << msg;
 }
 
 TEST(Shader, CompileErrorInTheMainFileAfterAnIncludeKeepsItsLine) {
@@ -57,12 +60,10 @@ TEST(Shader, CompileErrorInTheMainFileAfterAnIncludeKeepsItsLine) {
   writeText(dir / "lib/ok.glsl", "float g() {\n  return 2.0;\n}\n");
   // Line 5 of main.frag has the error, after a three-line include.
   writeText(dir / "main.frag", std::string(kHeader) + "#include \"lib/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(g() + nope);\n}\n");
-  try {
+  const std::string msg = shaderError("expected a compile error", [&] {
     Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
-    FAIL() << "expected a compile error";
-  } catch (const ShaderError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "main.frag").string() + ":5:"), std::string::npos) << e.what();
-  }
+  });
+  EXPECT_NE(msg.find((dir / "main.frag").string() + ":5:"), std::string::npos) << msg;
 }
 
 TEST(Shader, MapsTheLogDialectsOfThreeVendors) {
@@ -142,26 +143,17 @@ TEST(Shader, ErrorsInALearnersFileNameItAndItsLine) {
 
 TEST(Shader, MissingShaderListsEveryPathSearched) {
   const fs::path a = sf::test::scratchDir(), b = a / "second";
-  try {
-    ShaderLibrary({a, b}).find("nowhere/missing.frag");
-    FAIL();
-  } catch (const ShaderError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find((a / "nowhere/missing.frag").string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find((b / "nowhere/missing.frag").string()), std::string::npos) << msg;
-  }
+  const std::string msg = shaderError("expected an error for the missing shader", [&] { ShaderLibrary({a, b}).find("nowhere/missing.frag"); });
+  EXPECT_NE(msg.find((a / "nowhere/missing.frag").string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find((b / "nowhere/missing.frag").string()), std::string::npos) << msg;
 }
 
 TEST(Shader, MissingIncludeNamesTheIncludingLine) {
   const fs::path dir = sf::test::scratchDir();
   writeText(dir / "main.frag", std::string(kHeader) + "\n#include \"lib/absent.glsl\"\n");
-  try {
-    expandIncludes(ShaderLibrary({dir}), "main.frag");
-    FAIL();
-  } catch (const ShaderError& e) {
-    EXPECT_NE(std::string(e.what()).find("main.frag:3:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("lib/absent.glsl"), std::string::npos) << e.what();
-  }
+  const std::string msg = shaderError("expected an error for the missing include", [&] { expandIncludes(ShaderLibrary({dir}), "main.frag"); });
+  EXPECT_NE(msg.find("main.frag:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lib/absent.glsl"), std::string::npos) << msg;
 }
 
 TEST(Shader, EarlierRootsStandInFrontOfLaterOnes) {
@@ -180,12 +172,8 @@ TEST(Shader, ANameRequiredInTheFirstRootDoesNotFallBack) {
   writeText(ref / "y.glsl", "reference y\n");
   ShaderLibrary lib({mine, ref});
   lib.requireInFirstRoot("x.glsl", "the reason");
-  try {
-    lib.find("x.glsl");
-    FAIL() << "the reference was taken in place of the missing " << (mine / "x.glsl");
-  } catch (const ShaderError& e) {
-    EXPECT_EQ(std::string(e.what()), (mine / "x.glsl").string() + " is missing: the reason");
-  }
+  EXPECT_EQ(shaderError("the reference was taken in place of the missing " + (mine / "x.glsl").string(), [&] { lib.find("x.glsl"); }),
+            (mine / "x.glsl").string() + " is missing: the reason");
   writeText(mine / "x.glsl", "mine\n");
   EXPECT_EQ(lib.find("x.glsl"), mine / "x.glsl");
   EXPECT_EQ(lib.find("y.glsl"), ref / "y.glsl") << "names not required still fall back";

@@ -8,10 +8,20 @@
 #include "app/errors.h"
 #include "check.h"
 #include "support.h"
+#include "support/error_message.h"
 
 namespace fs = std::filesystem;
 using sf::exercises::loadManifest;
 using sf::exercises::manifestPath;
+
+namespace {
+
+// Why loading the manifest `file` was refused; `ifAccepted` when it was not.
+std::string refusal(const fs::path& file, const std::string& ifAccepted) {
+  return sf::test::messageOf<sf::app::UsageError>([&] { loadManifest(file); }, ifAccepted);
+}
+
+}  // namespace
 
 TEST(Manifest, EveryExerciseIsComplete) {
   const auto all = loadManifest(manifestPath());
@@ -75,14 +85,9 @@ TEST(Manifest, MissingKeyIsReportedAtItsEntry) {
                       "[[exercise]]\nid = \"00.1\"\nchapter = \"00\"\ntitle = \"t\"\nfile = \"f\"\nreference = \"r\"\n"
                       "check = \"c\"\nhints = [\"h\"]\nexpected = \"e\"\n\n"
                       "[[exercise]]\nid = \"00.2\"\nchapter = \"00\"\n");
-  try {
-    loadManifest(file);
-    FAIL() << "a manifest entry without its keys was accepted";
-  } catch (const sf::app::UsageError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("exercises.toml:11:"), std::string::npos) << what;  // the second [[exercise]]
-    EXPECT_NE(what.find("'file'"), std::string::npos) << what;  // the first key it lacks that --learner needs
-  }
+  const std::string what = refusal(file, "a manifest entry without its keys was accepted");
+  EXPECT_NE(what.find("exercises.toml:11:"), std::string::npos) << what;  // the second [[exercise]]
+  EXPECT_NE(what.find("'file'"), std::string::npos) << what;  // the first key it lacks that --learner needs
 }
 
 TEST(Manifest, IdMustStartWithItsChapter) {
@@ -98,12 +103,7 @@ TEST(Manifest, HintsMustBeAListOfStrings) {
   sf::test::writeText(file,
                       "[[exercise]]\nid = \"00.1\"\nchapter = \"00\"\ntitle = \"t\"\nfile = \"f\"\nreference = \"r\"\n"
                       "check = \"c\"\nhints = \"one string\"\nexpected = \"e\"\n");
-  try {
-    loadManifest(file);
-    FAIL() << "hints given as one string were accepted";
-  } catch (const sf::app::UsageError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("exercises.toml:8:"), std::string::npos) << what;  // the hints line
-    EXPECT_NE(what.find("'hints', a list of strings"), std::string::npos) << what;
-  }
+  const std::string what = refusal(file, "hints given as one string were accepted");
+  EXPECT_NE(what.find("exercises.toml:8:"), std::string::npos) << what;  // the hints line
+  EXPECT_NE(what.find("'hints', a list of strings"), std::string::npos) << what;
 }
