@@ -10,6 +10,7 @@
 #include "app/session.h"
 #include "gl/paths.h"
 #include "support/gl_environment.h"
+#include "support/grids.h"
 #include "support/solver_fixture.h"
 
 using namespace advection;
@@ -20,10 +21,7 @@ namespace {
 
 using Fixture = sf::test::ChapterFixture<Advection, declareParameters>;
 
-Velocity velocityOf(Advection& sim) {
-  const auto vel = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);
-  return {vel[0], vel[1]};
-}
+Velocity velocityOf(Advection& sim) { return sf::test::velocityOf<Velocity>(sim); }
 
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }
 

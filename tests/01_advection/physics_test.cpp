@@ -12,6 +12,7 @@
 
 #include "advection.h"
 #include "support/gl_environment.h"
+#include "support/grids.h"
 #include "support/moments.h"
 #include "support/solver_fixture.h"
 
@@ -24,14 +25,7 @@ constexpr double kPi = 3.141592653589793;
 
 using Fixture = sf::test::ChapterFixture<Advection, declareParameters>;
 
-// f(x, y) on the cell centres of an n x n grid, x and y in domain units.
-template <class F>
-Grid sampled(int n, F f) {
-  Grid g(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) g(j, i) = float(f((i + 0.5) / n, (j + 0.5) / n));
-  return g;
-}
+using sf::test::sampled;
 
 std::vector<Grid> velocityOf(Advection& sim) {
   return sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);

@@ -16,6 +16,7 @@
 #include "density_pressure_cpu.h"
 #include "gl/paths.h"
 #include "support/gl_environment.h"
+#include "support/grids.h"
 #include "support/run_command.h"
 #include "support/solver_fixture.h"
 
@@ -25,10 +26,7 @@ namespace {
 
 using Fixture = sf::test::ChapterFixture<DensityPressure, declareParameters>;
 
-Velocity velocityOf(DensityPressure& sim) {
-  const auto vel = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);
-  return {vel[0], vel[1]};
-}
+Velocity velocityOf(DensityPressure& sim) { return sf::test::velocityOf<Velocity>(sim); }
 
 float maxAbs(const Grid& g) { return g.abs().maxCoeff(); }
 float maxAbsDiff(const Grid& a, const Grid& b) { return (a - b).abs().maxCoeff(); }

@@ -19,6 +19,7 @@
 #include "density_pressure.h"
 #include "support/csv.h"
 #include "support/gl_environment.h"
+#include "support/grids.h"
 #include "support/npy.h"
 #include "support/run_command.h"
 #include "support/solver_fixture.h"
@@ -38,19 +39,9 @@ struct Fixture : sf::test::SolverFixture<DensityPressure> {
   }
 };
 
-Velocity velocityOf(DensityPressure& sim) {
-  const auto c = sf::cpu::splitChannels(sim.velocity().download(), sim.width(), sim.height(), 2);
-  return {c[0], c[1]};
-}
+Velocity velocityOf(DensityPressure& sim) { return sf::test::velocityOf<Velocity>(sim); }
 
-// f(x, y) on the cell centres of an n x n grid, in domain units.
-template <class F>
-Grid sampled(int n, F f) {
-  Grid g(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) g(j, i) = float(f((i + 0.5) / n, (j + 0.5) / n));
-  return g;
-}
+using sf::test::sampled;
 
 // Sum of rho dx^2, in double: the measurement adds nothing to the field's own rounding.
 double totalMass(const Grid& rho) {

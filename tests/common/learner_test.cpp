@@ -118,23 +118,29 @@ TEST(Learner, AChangedEarlierStubIsTheLearnersAndNamed) {
   EXPECT_EQ(r.line, "yours: exercises/04_splatting/normalise.glsl (04.2)");
 }
 
+namespace {
+
+// Chapter 06 run with `scope` on a fresh course copy, its stubs as shipped: the folder of the copy
+// (exercises or shaders) each of 06.1's and 04.2's files comes from, and the line naming them.
+void expectStubsTakenFrom(LearnerScope scope, const char* heightForceFrom, const char* normaliseFrom, const std::string& line) {
+  const fs::path tree = courseCopy();
+  const auto shaders = learnerShaders("06_shallow_water", scope, tree);
+  EXPECT_EQ(shaders.find(kHeightForce), tree / heightForceFrom / kHeightForce);
+  EXPECT_EQ(shaders.find(kNormalise), tree / normaliseFrom / kNormalise);
+  EXPECT_EQ(describeLearnerFiles(shaders), line);
+}
+
+}  // namespace
+
 // What --learner is for: the chapter's own exercises are the learner's, stub or not.
 TEST(Learner, TheRunningChaptersOwnStubIsTheLearners) {
-  const fs::path tree = courseCopy();
-  const auto shaders = learnerShaders("06_shallow_water", LearnerScope::Chapter, tree);
-  EXPECT_EQ(shaders.find(kHeightForce), tree / "exercises" / kHeightForce);
-  EXPECT_EQ(shaders.find(kNormalise), tree / "shaders" / kNormalise);
-  EXPECT_EQ(describeLearnerFiles(shaders),
-            "yours: exercises/06_shallow_water/height_force.glsl (06.1); reference: 04.2 normalise.glsl (unchanged stub)");
+  expectStubsTakenFrom(LearnerScope::Chapter, "exercises", "shaders",
+                       "yours: exercises/06_shallow_water/height_force.glsl (06.1); reference: 04.2 normalise.glsl (unchanged stub)");
 }
 
 TEST(Learner, AllTakesEveryStub) {
-  const fs::path tree = courseCopy();
-  const auto shaders = learnerShaders("06_shallow_water", LearnerScope::All, tree);
-  EXPECT_EQ(shaders.find(kHeightForce), tree / "exercises" / kHeightForce);
-  EXPECT_EQ(shaders.find(kNormalise), tree / "exercises" / kNormalise);
-  EXPECT_EQ(describeLearnerFiles(shaders),
-            "yours: exercises/06_shallow_water/height_force.glsl (06.1), exercises/04_splatting/normalise.glsl (04.2)");
+  expectStubsTakenFrom(LearnerScope::All, "exercises", "exercises",
+                       "yours: exercises/06_shallow_water/height_force.glsl (06.1), exercises/04_splatting/normalise.glsl (04.2)");
 }
 
 // Gone from exercises/: another chapter's file falls back to the reference, said so; the running

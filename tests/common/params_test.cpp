@@ -24,6 +24,11 @@ Registry sample() {
 std::string messageOf(const std::function<void()>& f) { return sf::test::messageOf<UsageError>(f); }
 
 std::string writeScene(const std::string& text) { return sf::test::scratchFile("scene.toml", text); }
+
+// Why applying the [params] of the scene file `path` to `r` was refused ("(no error)": it was not).
+std::string refusalApplying(const std::string& path, Registry& r) {
+  return messageOf([&] { Scene::load(path).applyParams(r); });
+}
 }  // namespace
 
 TEST(Params, SetParsesEachType) {
@@ -90,7 +95,7 @@ TEST(Scene, MalformedTomlGivesFileLineColumn) {
 TEST(Scene, BadParameterIsReportedAtItsLine) {
   Registry r = sample();
   const std::string path = writeScene("# comment\n[params]\nviscosity = 7.0\n");
-  const std::string msg = messageOf([&] { Scene::load(path).applyParams(r); });
+  const std::string msg = refusalApplying(path, r);
   EXPECT_NE(msg.find(path + ":3:13: parameter viscosity"), std::string::npos) << msg;
   EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
 }
@@ -113,11 +118,11 @@ TEST(Params, NumbersAreWrittenSoTheyReadBackExactly) {
 TEST(Scene, ParameterOfTheWrongTomlTypeIsReported) {
   Registry r = sample();
   const std::string path = writeScene("[params]\nviscosity = \"0.5\"\n");
-  const std::string msg = messageOf([&] { Scene::load(path).applyParams(r); });
+  const std::string msg = refusalApplying(path, r);
   EXPECT_NE(msg.find(path + ":2:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("viscosity needs a number"), std::string::npos) << msg;
   const std::string path2 = writeScene("[params]\nscheme = 3\n");
-  EXPECT_NE(messageOf([&] { Scene::load(path2).applyParams(r); }).find("semi-lagrangian|maccormack|bfecc"), std::string::npos);
+  EXPECT_NE(refusalApplying(path2, r).find("semi-lagrangian|maccormack|bfecc"), std::string::npos);
   Scene::load(writeScene("[params]\nviscosity = 1\n")).applyParams(r);  // an integer is a number too
   EXPECT_DOUBLE_EQ(r.number("viscosity"), 1.0);
 }

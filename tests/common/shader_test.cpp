@@ -29,6 +29,15 @@ std::string shaderError(const std::string& expected, const std::function<void()>
   return sf::test::messageOf<ShaderError>(attempt, expected);
 }
 
+// `dir`'s main.frag, whose lib/ is `libFile` reading `libText` and whose body is `mainBody`
+// (after the version line), built as a full-screen pass with shaders/ behind `dir`: the
+// compiler's error, mapped.
+std::string compileErrorOf(const fs::path& dir, const std::string& libFile, const std::string& libText, const std::string& mainBody) {
+  writeText(dir / libFile, libText);
+  writeText(dir / "main.frag", std::string(kHeader) + mainBody);
+  return shaderError("expected a compile error", [&] { Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag"); });
+}
+
 }  // namespace
 
 TEST(Shader, IncludesAreExpandedOnceAndInOrder) {
@@ -47,22 +56,16 @@ TEST(Shader, IncludesAreExpandedOnceAndInOrder) {
 TEST(Shader, CompileErrorNamesTheIncludedFileAndItsLine) {
   const fs::path dir = sf::test::scratchDir();
   // The error (an undeclared name) is on line 3 of lib/broken.glsl.
-  writeText(dir / "lib/broken.glsl", "// a comment\nfloat f() {\n  return undeclared_name;\n}\n");
-  writeText(dir / "main.frag", std::string(kHeader) + "// line 2\n#include \"lib/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
-  const std::string msg = shaderError("expected a compile error", [&] {
-    Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
-  });
+  const std::string msg = compileErrorOf(dir, "lib/broken.glsl", "// a comment\nfloat f() {\n  return undeclared_name;\n}\n",
+                                         "// line 2\n#include \"lib/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(f()); }\n");
   EXPECT_NE(msg.find((dir / "lib/broken.glsl").string() + ":3:"), std::string::npos) << msg;
 }
 
 TEST(Shader, CompileErrorInTheMainFileAfterAnIncludeKeepsItsLine) {
   const fs::path dir = sf::test::scratchDir();
-  writeText(dir / "lib/ok.glsl", "float g() {\n  return 2.0;\n}\n");
   // Line 5 of main.frag has the error, after a three-line include.
-  writeText(dir / "main.frag", std::string(kHeader) + "#include \"lib/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(g() + nope);\n}\n");
-  const std::string msg = shaderError("expected a compile error", [&] {
-    Program::fullscreen(ShaderLibrary({dir, sf::sourceRoot() / "shaders"}), "main.frag");
-  });
+  const std::string msg = compileErrorOf(dir, "lib/ok.glsl", "float g() {\n  return 2.0;\n}\n",
+                                         "#include \"lib/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(g() + nope);\n}\n");
   EXPECT_NE(msg.find((dir / "main.frag").string() + ":5:"), std::string::npos) << msg;
 }
 
