@@ -233,29 +233,30 @@ TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
               l.sim().time(), fastest, bound);
 }
 
+namespace {
+
+// The dam break of 32^2 with `set`, 600 steps, each within sqrt(10 k) (checkEveryStep); `what`
+// names the case in the failures and the line printed.
+void expectDamBreakWithinSpeedBound(const std::string& set, const std::string& what) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
+           {set});
+  const double bound = std::sqrt(10 * l.params.number("k"));
+  const double fastest = checkEveryStep(l, 600, bound, what);
+  std::printf("[   INFO   ] %s: t = %.3f s, fastest %.3g domain/s\n", what.c_str(), l.sim().time(), fastest);
+}
+
+}  // namespace
+
 // The step at the acoustic limit itself (safety 1: dt = dx / c, c at the densest cell): the
 // dam break of 32^2 for 600 steps (0.7 s: the surge reaches the far wall). Bound as above
 // (measured 6.3).
-TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) {
-  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
-           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
-           {"safety=1"});
-  const double bound = std::sqrt(10 * l.params.number("k"));
-  const double fastest = checkEveryStep(l, 600, bound, "safety 1");
-  std::printf("[   INFO   ] safety 1: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
-}
+TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) { expectDamBreakWithinSpeedBound("safety=1", "safety 1"); }
 
 // Gravity 10 x (98.1 domain/s^2) on the same dam break: the column hits the far wall in about
 // 0.1 s. 600 steps (0.3 s). Bound: sqrt(10 k) again; the free fall over the whole box, sqrt(2 g) =
 // 14 domain/s, is within it (measured 16).
-TEST(PicFlipPhysics, HardCaseTenTimesGravity) {
-  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
-           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
-           {"gravity=98.1"});
-  const double bound = std::sqrt(10 * l.params.number("k"));
-  const double fastest = checkEveryStep(l, 600, bound, "gravity 10x");
-  std::printf("[   INFO   ] gravity 10x: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
-}
+TEST(PicFlipPhysics, HardCaseTenTimesGravity) { expectDamBreakWithinSpeedBound("gravity=98.1", "gravity 10x"); }
 
 // 512 particles in one cell (64 times the fill; rho0 = 1): the splat sees a spike of density
 // rho_max ~ 7 that the pressure throws apart, and the auto step follows. They must spread, stay
