@@ -9,6 +9,7 @@
 
 #include "gl/paths.h"
 #include "support/npy.h"
+#include "support/default_scene.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -105,24 +106,10 @@ TEST(Cli, ListParamsNamesTheChaptersKnobs) {
 // (64^2: 4,096 particles) and says so in one line that names the way back; --full runs the
 // paper's there too, and says nothing. --full with --scene is refused: it is about the default.
 TEST(Cli, WithoutASceneItRunsTheDamBreakFromAnyFolderOrItsSmallOneWithoutAGpu) {
-  const bool software = sf::test::context().info().softwareRenderer();
-  const auto r = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  if (software) {
-    EXPECT_NE(r.output.find("05_pic_flip_liquid: no GPU ("), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("): running dam_break_small.toml (64x64 cells); --full (or --scene "
-                            "chapters/05_pic_flip_liquid/scenes/dam_break.toml) for the full-size default\n"),
-              std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("4096 particles on 64^2"), std::string::npos) << r.output;
-  } else {
-    EXPECT_EQ(r.output.find("no GPU"), std::string::npos) << "a GPU runs the default: " << r.output;
-    EXPECT_NE(r.output.find("65536 particles on 256^2"), std::string::npos) << r.output;
-  }
-  const auto full = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1 --full");
-  ASSERT_EQ(full.exitCode, 0) << full.output;
-  EXPECT_NE(full.output.find("65536 particles on 256^2"), std::string::npos) << full.output;
-  EXPECT_EQ(full.output.find("no GPU"), std::string::npos) << full.output;
+  sf::test::expectTheDefaultSceneFitsTheRenderer(kProgram, "05_pic_flip_liquid",
+                                                 "): running dam_break_small.toml (64x64 cells); --full (or --scene "
+                                                 "chapters/05_pic_flip_liquid/scenes/dam_break.toml) for the full-size default\n",
+                                                 "4096 particles on 64^2", "65536 particles on 256^2");
   const auto both = runCommand(kProgram + " --headless --steps 1 --full --scene " +
                                (sf::sourceRoot() / "chapters/05_pic_flip_liquid/scenes/pool_small.toml").string());
   EXPECT_EQ(both.exitCode, 2) << both.output;

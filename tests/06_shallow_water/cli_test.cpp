@@ -10,6 +10,7 @@
 
 #include "gl/paths.h"
 #include "support/npy.h"
+#include "support/default_scene.h"
 #include "support/gl_environment.h"
 #include "support/png.h"
 #include "support/run_command.h"
@@ -145,23 +146,10 @@ TEST(Cli, ListParamsNamesTheChaptersKnobs) {
 // renderer (llvmpipe: no GPU) waves_small.toml (64^2, 4,096), said in one line; --full runs the
 // main scene there too.
 TEST(Cli, WithoutASceneItRunsTheWavesFromAnyFolderOrTheSmallOnesWithoutAGpu) {
-  const bool software = sf::test::context().info().softwareRenderer();
-  const auto r = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  if (software) {
-    EXPECT_NE(r.output.find("): running waves_small.toml (64x64 cells); --full (or --scene "
-                            "chapters/06_shallow_water/scenes/waves.toml) for the full-size default\n"),
-              std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("4096 particles on 64^2"), std::string::npos) << r.output;
-  } else {
-    EXPECT_EQ(r.output.find("no GPU"), std::string::npos) << "a GPU runs the default: " << r.output;
-    EXPECT_NE(r.output.find("41209 particles on 256^2"), std::string::npos) << r.output;
-  }
-  const auto full = runCommand("cd '" + sf::test::scratchDir() + "' && " + kProgram + " --headless --steps 1 --full");
-  ASSERT_EQ(full.exitCode, 0) << full.output;
-  EXPECT_NE(full.output.find("41209 particles on 256^2"), std::string::npos) << full.output;
-  EXPECT_EQ(full.output.find("no GPU"), std::string::npos) << full.output;
+  sf::test::expectTheDefaultSceneFitsTheRenderer(kProgram, "06_shallow_water",
+                                                 "): running waves_small.toml (64x64 cells); --full (or --scene "
+                                                 "chapters/06_shallow_water/scenes/waves.toml) for the full-size default\n",
+                                                 "4096 particles on 64^2", "41209 particles on 256^2");
 }
 
 // The split view as --png --colorbar writes it: two squares side by side (the mesh, the depth's
