@@ -20,6 +20,7 @@
 
 #include "app/session.h"
 #include "pic_flip.h"
+#include "support/chapter_run.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
 
@@ -41,41 +42,24 @@ constexpr double kA = 0.25;  // dam_break_small's column: width a, height 2a, on
 // (0.91 for a disk of radius 10 cells): the liquid then starts above its rest density and bursts.
 const std::vector<std::string> kLiquidPressure = {"pressure=eos", "pressure_clamp=true", "rest_density=manual", "rho0=1"};
 
-// Chapter 05 as its program runs it: parameters and effects declared, the scene (a file of the
-// chapter's, or the text given) with its `effects` and [params], then kLiquidPressure and `sets`
-// as --set would.
-struct Liquid {
-  sf::app::Chapter chapter = pic_flip::chapter();
-  sf::app::Registry params;
-  sf::app::Scene scene;
-  std::unique_ptr<sf::app::Session> session;
+// The scene a Liquid runs: "file:" and a chapter file's path, or the scene's text.
+sf::app::Scene liquidScene(const std::string& sceneText) {
+  if (sceneText.rfind("file:", 0) == 0) return sf::app::Scene::load(sceneText.substr(5));
+  return sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
+}
+std::vector<std::string> withLiquidPressure(const std::vector<std::string>& sets) {
+  std::vector<std::string> all = kLiquidPressure;
+  all.insert(all.end(), sets.begin(), sets.end());
+  return all;
+}
 
-  Liquid(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1) {
-    chapter.declareAll(params);
-    if (sceneText.rfind("file:", 0) == 0) scene = sf::app::Scene::load(sceneText.substr(5));
-    else scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
-    sf::app::applySceneEffects(scene, chapter.effects, params);
-    scene.applyParams(params);
-    for (const auto& s : kLiquidPressure) params.assign(s);
-    for (const auto& s : sets) params.assign(s);
-    session = std::make_unique<sf::app::Session>(chapter, params, scene, sf::gl::ShaderLibrary::reference(), seed,
-                                                 sf::test::context());
-  }
-  PicFlip& sim() { return static_cast<PicFlip&>(session->sim()); }
-  int n() { return sim().width(); }
-  void step() { session->step(); }
-  // Steps until the solver's clock reaches t (the step that passes it is the last).
-  void runUntil(double t) {
-    while (sim().time() < t) step();
-  }
+// Chapter 05 as its program runs it (sf::test::ChapterRun): the scene (a file of the chapter's,
+// or the text given), then kLiquidPressure and `sets` as --set would.
+struct Liquid : sf::test::ChapterRun<PicFlip> {
+  Liquid(const std::string& sceneText, const std::vector<std::string>& sets, std::uint64_t seed = 1)
+      : ChapterRun(pic_flip::chapter(), liquidScene(sceneText), withLiquidPressure(sets), seed) {}
   Points x() { return sim().particles().positions(); }
   Points u() { return sim().particles().velocities(); }
-  double stat(const std::string& name) {
-    for (const auto& [key, value] : sim().diagnose().extra)
-      if (key == name) return value;
-    ADD_FAILURE() << "no stats column " << name;
-    return std::nan("");
-  }
 };
 
 std::string chapterScene(const std::string& name) { return "file:chapters/05_pic_flip_liquid/scenes/" + name; }
@@ -249,29 +233,30 @@ TEST(PicFlipPhysics, HardCaseFastDropIntoShallowPool) {
               l.sim().time(), fastest, bound);
 }
 
+namespace {
+
+// The dam break of 32^2 with `set`, 600 steps, each within sqrt(10 k) (checkEveryStep); `what`
+// names the case in the failures and the line printed.
+void expectDamBreakWithinSpeedBound(const std::string& set, const std::string& what) {
+  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
+           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
+           {set});
+  const double bound = std::sqrt(10 * l.params.number("k"));
+  const double fastest = checkEveryStep(l, 600, bound, what);
+  std::printf("[   INFO   ] %s: t = %.3f s, fastest %.3g domain/s\n", what.c_str(), l.sim().time(), fastest);
+}
+
+}  // namespace
+
 // The step at the acoustic limit itself (safety 1: dt = dx / c, c at the densest cell): the
 // dam break of 32^2 for 600 steps (0.7 s: the surge reaches the far wall). Bound as above
 // (measured 6.3).
-TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) {
-  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
-           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
-           {"safety=1"});
-  const double bound = std::sqrt(10 * l.params.number("k"));
-  const double fastest = checkEveryStep(l, 600, bound, "safety 1");
-  std::printf("[   INFO   ] safety 1: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
-}
+TEST(PicFlipPhysics, HardCaseStepAtTheAcousticLimit) { expectDamBreakWithinSpeedBound("safety=1", "safety 1"); }
 
 // Gravity 10 x (98.1 domain/s^2) on the same dam break: the column hits the far wall in about
 // 0.1 s. 600 steps (0.3 s). Bound: sqrt(10 k) again; the free fall over the whole box, sqrt(2 g) =
 // 14 domain/s, is within it (measured 16).
-TEST(PicFlipPhysics, HardCaseTenTimesGravity) {
-  Liquid l("[params]\nresolution = 32\nparticles_per_cell = 8\n"
-           "[[shape]]\nkind = \"box\"\nx = 0.125\ny = 0.25\nwidth = 0.25\nheight = 0.5\n",
-           {"gravity=98.1"});
-  const double bound = std::sqrt(10 * l.params.number("k"));
-  const double fastest = checkEveryStep(l, 600, bound, "gravity 10x");
-  std::printf("[   INFO   ] gravity 10x: t = %.3f s, fastest %.3g domain/s\n", l.sim().time(), fastest);
-}
+TEST(PicFlipPhysics, HardCaseTenTimesGravity) { expectDamBreakWithinSpeedBound("gravity=98.1", "gravity 10x"); }
 
 // 512 particles in one cell (64 times the fill; rho0 = 1): the splat sees a spike of density
 // rho_max ~ 7 that the pressure throws apart, and the auto step follows. They must spread, stay
