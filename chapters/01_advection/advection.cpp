@@ -26,19 +26,25 @@ void declareParameters(sf::app::Registry& p) {
 
 // [listing step]
 // One step of the chosen scheme, a pass a line; only these passes and their fields are built.
+// Each pass declares the texels a cell reads (gl::Reads): a semi-Lagrangian step reads 9, the
+// cell's own velocity, then the velocity at the midpoint and the dye at the departure point,
+// four each.
 void Advection::buildStep() {
   sf::app::Step step(passes_);
+  // The limiter is a live switch: with it a pass also reads the four cells at the departure point.
+  const auto limited = [this](int without, int with) { return sf::gl::Reads{[=] { return params_.b("limiter") ? with : without; }}; };
   // The velocity of the step's middle time: RK2 along a time-dependent flow stays second order.
-  step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });
-  if (scheme_ == Scheme::SemiLagrangian) step.pass("advect", [this] { advect(); });
+  step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); }, sf::gl::Reads{0});  // a formula, no field
+  if (scheme_ == Scheme::SemiLagrangian) step.pass("advect", [this] { advect(); }, sf::gl::Reads{9});
   if (scheme_ != Scheme::SemiLagrangian) {
-    step.pass("forward", [this] { forward(); });    // the dye one step on
-    step.pass("backward", [this] { backward(); });  // and back: the error of a round trip
+    step.pass("forward", [this] { forward(); }, sf::gl::Reads{9});    // the dye one step on
+    step.pass("backward", [this] { backward(); }, sf::gl::Reads{9});  // and back: the error of a round trip
   }
-  if (scheme_ == Scheme::MacCormack) step.pass("correct", [this] { correct(); });
+  // phi, its forward and its backward step at the cell; with the limiter its backtrace, 1 + 4, and range.
+  if (scheme_ == Scheme::MacCormack) step.pass("correct", [this] { correct(); }, limited(3, 12));
   if (scheme_ == Scheme::Bfecc) {
-    step.pass("compensate", [this] { compensate(); });
-    step.pass("advect compensated", [this] { advectCompensated(); });
+    step.pass("compensate", [this] { compensate(); }, sf::gl::Reads{2});  // phi and its round trip at the cell
+    step.pass("advect compensated", [this] { advectCompensated(); }, limited(9, 13));
   }
 }
 // [/listing]

@@ -44,24 +44,31 @@ void declareParameters(sf::app::Registry& p) {
 
 // [listing step]
 // One step, a pass a line in the order they run; a pass the parameters do not call for is not
-// built, nor its fields allocated.
+// built, nor its fields allocated. Each declares the texels a cell reads (gl::Reads): a
+// semi-Lagrangian step 9 (the cell's velocity, then four at the midpoint and four at the
+// departure point), a centred stencil the cell and its four neighbours.
 void DensityPressure::buildStep() {
+  using sf::gl::Reads;
   sf::app::Step step(passes_);
-  step.pass("dt limits", [this] { limitDt(); });  // max|u|, max rho read back: the step's dt
+  step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // max|u|, max rho read back: the step's dt (no shader)
   // u.grad(u): chapter 01's semi-Lagrangian step, or its MacCormack, on the velocity.
-  if (scheme_ == VelocityScheme::SemiLagrangian) step.pass("advect velocity", [this] { advectVelocity(); });
+  if (scheme_ == VelocityScheme::SemiLagrangian) step.pass("advect velocity", [this] { advectVelocity(); }, Reads{9});
   if (scheme_ == VelocityScheme::MacCormack) {
-    step.pass("advect velocity: forward", [this] { carryVelocity(velocity_.read(), forward_, cellsPerStep()); });
-    step.pass("advect velocity: backward", [this] { carryVelocity(forward_, backward_, -cellsPerStep()); });
-    step.pass("advect velocity: correct", [this] { correctVelocity(); });
+    step.pass("advect velocity: forward", [this] { carryVelocity(velocity_.read(), forward_, cellsPerStep()); }, Reads{9});
+    step.pass("advect velocity: backward", [this] { carryVelocity(forward_, backward_, -cellsPerStep()); }, Reads{9});
+    // u^n (also the backtrace's start), its forward and backward step; the limiter (a live
+    // switch) adds the midpoint's four and the four cells of the range.
+    step.pass("advect velocity: correct", [this] { correctVelocity(); }, Reads{[this] { return params_.b("limiter") ? 11 : 3; }});
   }
-  if (continuityForm_ == Continuity::Advective) step.pass("continuity: transport", [this] { transportDensity(); });
-  step.pass("continuity", [this] { continuity(); });
-  step.pass("equation of state", [this] { equationOfStatePass(); });
-  step.pass("pressure gradient", [this] { pressureGradient(); });
-  step.pass("viscosity", [this] { viscosity(); });
-  if (!scene_.jets.empty()) step.pass("jet", [this] { holdJets(); });  // u and rho held in the jets' disks
-  step.pass("walls", [this] { walls(); });
+  if (continuityForm_ == Continuity::Advective) step.pass("continuity: transport", [this] { transportDensity(); }, Reads{9});
+  // rho and the four neighbours' velocities; the conservative form also the cell's velocity and
+  // the neighbours' densities.
+  step.pass("continuity", [this] { continuity(); }, Reads{continuityForm_ == Continuity::Advective ? 5 : 10});
+  step.pass("equation of state", [this] { equationOfStatePass(); }, Reads{1});
+  step.pass("pressure gradient", [this] { pressureGradient(); }, Reads{6});  // u, rho, four pressures
+  step.pass("viscosity", [this] { viscosity(); }, Reads{5});
+  if (!scene_.jets.empty()) step.pass("jet", [this] { holdJets(); }, Reads{2});  // u and rho held in the jets' disks
+  step.pass("walls", [this] { walls(); }, Reads{1});
   if (jacobi_ > 0) projection_.addPasses(passes_, velocity_, float(dx()));  // divergence, jacobi, project
 }
 // [/listing]
@@ -84,7 +91,7 @@ void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& vel
     divergencePass_.texture("u_velocity", 0, velocity.read().texture());
     divergencePass_.set("u_dx", dx);
     sf::gl::drawFullscreen(divergence_);
-  });
+  }, sf::gl::Reads{4});  // the four neighbours' velocities
   passes.add("jacobi", [this, dx] {  // all the iterations, timed as one pass
     phi_.read().fill(0);
     jacobiPass_.use();
@@ -95,7 +102,7 @@ void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& vel
       sf::gl::drawFullscreen(phi_.write());
       phi_.swap();
     }
-  });
+  }, sf::gl::Reads{5 * iterations_});  // each iteration: four neighbours' phi and the divergence
   passes.add("project", [this, &velocity, dx] {
     project_.use();
     project_.texture("u_velocity", 0, velocity.read().texture());
@@ -103,7 +110,7 @@ void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& vel
     project_.set("u_dx", dx);
     sf::gl::drawFullscreen(velocity.write());
     velocity.swap();
-  });
+  }, sf::gl::Reads{5});  // u and the four neighbours' phi
 }
 
 DensityPressure::DensityPressure(const sf::app::Setup& s)

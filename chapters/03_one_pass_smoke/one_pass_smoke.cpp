@@ -83,12 +83,15 @@ void OnePassSmoke::buildStep() {
   step.effects(Sources);  // smoke, temperature, fire's fuel: emit (temperature also cools); 07's obstacles: mask distance, obstacle field
   // split: chapter 02's "dt limits", the step's dt (the effects' sources above take the last step's).
   if (split_) addSplit(step, SplitPart::DtLimits);
-  if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); });  // u held in the disks
+  if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); }, sf::gl::Reads{1});  // u held in the disks
   step.effects(Reactions);  // fire: burn
   step.effects(Forces);     // buoyancy; vorticity: curl, confinement
   step.effects(Flow);       // none: the gas is the solver's own, next
   if (split_) addSplit(step, SplitPart::Flow);  // chapter 02's passes after its "dt limits"
-  if (!split_) step.pass("one pass", [this] { onePass(); });
+  // The one pass reads each texel it needs once: its own, the four neighbours (velocity and
+  // density from one texel), four at the backtrace's midpoint and four at the departure point;
+  // the cubic fetch reads the 4 x 4 cells around it and the four of its clamp's range instead.
+  if (!split_) step.pass("one pass", [this] { onePass(); }, sf::gl::Reads{[this] { return params_.choice("state_fetch") == "cubic" ? 29 : 13; }});
   step.effects(Boundaries);  // none of chapter 03's; 07's obstacles: obstacle boundary
   step.effects(Transport);   // smoke, temperature, fire's fuel: advect (by the scalar_scheme's passes)
 }
@@ -204,7 +207,7 @@ std::vector<Program*> OnePassSmoke::morePrograms() {
 void OnePassSmoke::addSplit(sf::app::Step& step, SplitPart part) {
   // Chapter 02's passes as they are: their closures step split_'s own fields.
   for (const sf::gl::Pass& p : split_->passes().passes())
-    if ((p.name == "dt limits") == (part == SplitPart::DtLimits)) step.pass(p.name, p.run);
+    if ((p.name == "dt limits") == (part == SplitPart::DtLimits)) step.pass(p.name, p.run, p.reads);
 }
 
 void OnePassSmoke::emitVelocity() {

@@ -112,12 +112,19 @@ class Scalar {
       emit_.set("u_keep", float(std::exp(-double(decay) * double(dt))));
       sf::gl::drawFullscreen(field_.write());
       field_.swap();
-    });
+    }, sf::gl::Reads{1});  // the scalar at the cell
   }
 
   // Chapter 01's schemes, each step on the smoke grid with the velocity the flow left.
   void addTransport(PassList& passes) {
     const auto h = [this] { return float(host_.dt() * host_.scalarCells()); };
+    // Reads a cell: a semi-Lagrangian step 12, the velocity at the departure point's start and
+    // at the midpoint (the smoke cell is no cell centre of the velocity grid) and the scalar,
+    // four each; MacCormack's correction the three fields at the cell, and with the limiter (a
+    // live switch) the backtrace's eight and the range's four; BFECC's limiter the range's four.
+    const auto limited = [this](int without, int with) {
+      return sf::gl::Reads{[this, without, with] { return host_.params().b("scalar_limiter") ? with : without; }};
+    };
     auto semiLagrangian = [this](Field& in, Field& out, float step) {
       advect_.use();
       bindVelocity(advect_, in, 1);
@@ -128,11 +135,11 @@ class Scalar {
       passes.add(name_ + ": advect", [=] {
         semiLagrangian(field_.read(), field_.write(), h());
         field_.swap();
-      });
+      }, sf::gl::Reads{12});
       return;
     }
-    passes.add(name_ + ": forward", [=] { semiLagrangian(field_.read(), forward_, h()); });
-    passes.add(name_ + ": backward", [=] { semiLagrangian(forward_, backward_, -h()); });
+    passes.add(name_ + ": forward", [=] { semiLagrangian(field_.read(), forward_, h()); }, sf::gl::Reads{12});
+    passes.add(name_ + ": backward", [=] { semiLagrangian(forward_, backward_, -h()); }, sf::gl::Reads{12});
     if (scheme_ == ScalarScheme::MacCormack) {
       passes.add(name_ + ": correct", [=] {
         correct_.use();
@@ -143,7 +150,7 @@ class Scalar {
         correct_.set("u_limiter", int(host_.params().b("scalar_limiter")));
         sf::gl::drawFullscreen(field_.write());
         field_.swap();
-      });
+      }, limited(3, 15));
       return;
     }
     passes.add(name_ + ": compensate", [this] {
@@ -151,7 +158,7 @@ class Scalar {
       compensate_.texture("u_field", 0, field_.read().texture());
       compensate_.texture("u_backward", 1, backward_.texture());
       sf::gl::drawFullscreen(compensated_);
-    });
+    }, sf::gl::Reads{2});  // the scalar and its round trip at the cell
     passes.add(name_ + ": advect compensated", [=] {
       bfecc_.use();
       bindVelocity(bfecc_, field_.read(), 2);
@@ -160,7 +167,7 @@ class Scalar {
       bfecc_.set("u_limiter", int(host_.params().b("scalar_limiter")));
       sf::gl::drawFullscreen(field_.write());
       field_.swap();
-    });
+    }, limited(12, 16));
   }
 
   void paint(const sf::app::Brush& brush) { hello::paintBrush(paint_, field_, brush, host_.params(), host_.scalarCells()); }
@@ -271,7 +278,7 @@ class BuoyancyEffect final : public GasEffect {
       pass_.set("u_beta", p.f("buoyancy_beta"));
       sf::gl::drawFullscreen(host_.velocity().write());
       host_.velocity().swap();
-    });
+    }, sf::gl::Reads{9});  // the velocity; smoke and heat, bilinear on the smoke grid
   }
   std::vector<Program*> programs() override { return {&pass_}; }
 
@@ -305,7 +312,7 @@ class VorticityEffect final : public GasEffect {
       curlPass_.texture("u_velocity", 0, host_.velocity().read().texture());
       curlPass_.set("u_cells", float(host_.cells()));
       sf::gl::drawFullscreen(curl_);
-    });
+    }, sf::gl::Reads{4});  // the four neighbours' velocities
     passes.add("vorticity: confinement", [this] {
       force_.use();
       force_.texture("u_velocity", 0, host_.velocity().read().texture());
@@ -315,7 +322,7 @@ class VorticityEffect final : public GasEffect {
       force_.set("u_dt", float(host_.dt()));
       sf::gl::drawFullscreen(host_.velocity().write());
       host_.velocity().swap();
-    });
+    }, sf::gl::Reads{6});  // the velocity, the curl and its four neighbours
   }
   std::vector<Program*> programs() override { return {&curlPass_, &force_, &display_}; }
   void fields(std::vector<sf::cpu::NamedArray>& out) override {
@@ -352,7 +359,7 @@ class FireEffect final : public GasEffect {
         picture_(Program::fullscreen(host.shaders(), "03_one_pass_smoke/fire.frag")) {}
   void addPasses(int stage, PassList& passes) override {
     if (stage == Sources) fuel_.addSources(passes);
-    if (stage == Reactions) passes.add("fire: burn", [this] { burn(); });
+    if (stage == Reactions) passes.add("fire: burn", [this] { burn(); }, sf::gl::Reads{9});  // three draws: fuel, heat and the target
     if (stage == Transport) fuel_.addTransport(passes);
   }
   bool paint(const sf::app::Brush& b) override {

@@ -99,9 +99,9 @@ std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& par
   return joined(by);
 }
 
-Step& Step::pass(std::string name, std::function<void()> run) {
+Step& Step::pass(std::string name, std::function<void()> run, gl::Reads reads) {
   passes_.setBy("");
-  passes_.add(std::move(name), std::move(run));
+  passes_.add(std::move(name), std::move(run), reads);
   return *this;
 }
 

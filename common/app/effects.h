@@ -93,8 +93,8 @@ class Step {
   // A solver without effects.
   explicit Step(gl::PassList& passes) : passes_(passes) { passes_.clear(); }
 
-  // One of the solver's own passes, here in the step.
-  Step& pass(std::string name, std::function<void()> run);
+  // One of the solver's own passes, here in the step, with its read budget (gl::Reads).
+  Step& pass(std::string name, std::function<void()> run, gl::Reads reads = {});
   // Here each running effect adds its passes of `stage`, in the chapter's order of effects.
   Step& effects(int stage);
 

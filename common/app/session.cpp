@@ -198,8 +198,13 @@ std::string Session::describe() const {
   s << chapter_.id << ": the solver these parameters and this scene build\n\npasses, in the order each step runs them:\n";
   const auto& passes = sim_->passes().passes();
   for (size_t k = 0; k < passes.size(); ++k)
-    s << "  " << k + 1 << ". " << passes[k].name << (passes[k].by.empty() ? "" : "  (" + passes[k].by + ")") << "\n";
+    s << "  " << k + 1 << ". " << passes[k].name << (passes[k].by.empty() ? "" : "  (" + passes[k].by + ")")
+      << (passes[k].texelsRead() < 0 ? "" : "  " + gl::readsNote(passes[k])) << "\n";
   if (passes.empty()) s << "  (none)\n";
+  if (std::any_of(passes.begin(), passes.end(), [](const gl::Pass& p) { return p.texelsRead() >= 0; }))
+    s << "  (reads N texels a cell: the most texels one cell of the pass's target reads in a step, each\n"
+         "  texelFetch one and a filtered texture() four; declared by the solver, and counted from the\n"
+         "  shaders it runs by a test's instrument, tests/support/read_count.h)\n";
   if (!chapter_.effects.empty()) {
     // Which effects those passes come from, and which are left out (app/effects.h).
     const std::vector<std::string> active = activeEffects(chapter_.effects, params_);

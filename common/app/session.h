@@ -77,7 +77,8 @@ class Session {
   // between the start and the end of its construction), in the order it made them. Display
   // textures made later (the colour bar's ramp) are not among them.
   std::vector<gl::LiveField> solverFields() const;
-  // What --describe prints: the pass list in order, the solver's fields (name, size, format,
+  // What --describe prints: the pass list in order (each with the effect that added it and its
+  // read budget, gl::Reads, where it declares one), the solver's fields (name, size, format,
   // bytes) and their total.
   std::string describe() const;
 

@@ -102,8 +102,14 @@ double GpuTimer::waitMs() {
   return ms();
 }
 
-void PassList::add(std::string name, std::function<void()> run) {
-  passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0, by_});
+void PassList::add(std::string name, std::function<void()> run, Reads reads) {
+  passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0, by_, std::move(reads)});
+}
+
+std::string readsNote(const Pass& pass) {
+  const int texels = pass.texelsRead();
+  if (texels < 0) return "";
+  return "reads " + std::to_string(texels) + (texels == 1 ? " texel" : " texels") + " a cell";
 }
 
 void PassList::run() {

@@ -92,19 +92,39 @@ class GpuTimer {
   double ms_ = 0;
 };
 
+// A pass's read budget: the most texels one cell of its target reads, each texelFetch one and a
+// filtered texture() the four it blends, summed over the pass's draws. On a bandwidth-bound
+// GPU a pass costs about what it reads, so --describe and the bench list print it ("reads 13
+// texels a cell"). The solver declares it beside the pass, for the branches its parameters
+// take: a number, or a function of live parameters that change the branches without
+// rebuilding the pass list (a limiter). A test counts it independently from the shaders the
+// pass runs (tests/support/read_count.h).
+struct Reads {
+  Reads() = default;  // not declared (printed as nothing)
+  Reads(int texels) : count([texels] { return texels; }) {}
+  Reads(std::function<int()> texels) : count(std::move(texels)) {}
+  std::function<int()> count;
+};
+
 struct Pass {
   std::string name;
   std::function<void()> run;
   GpuTimer timer;
   double ms = 0;   // latest GPU time of this pass, summed over repeats within one step
   std::string by;  // the effect that added it ("" for the solver's own), for --describe and the panel
+  Reads reads;     // its read budget
+  // The texels a cell reads as the parameters stand now, -1 when not declared.
+  int texelsRead() const { return reads.count ? reads.count() : -1; }
 };
+
+// " reads N texels a cell" for a pass that declares its budget, "" for one that does not.
+std::string readsNote(const Pass& pass);
 
 class PassList {
  public:
   void clear() { passes_.clear(), by_.clear(); }
   // Adds a pass at the end, marked as added by `by()` (app::Step sets it around an effect's passes).
-  void add(std::string name, std::function<void()> run);
+  void add(std::string name, std::function<void()> run, Reads reads = {});
   void setBy(std::string effect) { by_ = std::move(effect); }
   const std::string& by() const { return by_; }
   // Runs every pass in order, each inside its timer.

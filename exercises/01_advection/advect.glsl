@@ -22,15 +22,17 @@ vec4 sampleField(sampler2D field, vec2 p) {
 #endif
 }
 
-// Where the fluid now at p was one step ago.
+// Where the fluid now at p was one step ago; uP is the velocity at p (the caller has it).
 // TODO 2: the midpoint rule (RK2): half a step back with the velocity at p, then the whole step
-// from p with the velocity found there. Read the velocity with sampleField(velocity, x).xy.
-vec2 backtrace(sampler2D velocity, vec2 p, float h) {
+// from p with the velocity found there. Read the velocity there with sampleField(velocity, x).xy.
+vec2 backtrace(sampler2D velocity, vec2 p, vec2 uP, float h) {
     return p;  // TODO: as if nothing moved
 }
 
-// Given, unchanged: the field advected by one step, at position p.
-vec4 advect(sampler2D field, sampler2D velocity, vec2 p, float h) {
-    return sampleField(field, backtrace(velocity, p, h));
+// Given, unchanged: the field advected by one step, at the centre of `cell`, where the velocity
+// is the cell's own texel.
+vec4 advect(sampler2D field, sampler2D velocity, ivec2 cell, float h) {
+    vec2 p = vec2(cell) + 0.5;
+    return sampleField(field, backtrace(velocity, p, texelFetch(velocity, cell, 0).xy, h));
 }
 // [/listing]

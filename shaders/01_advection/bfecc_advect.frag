@@ -11,7 +11,7 @@ uniform bool u_limiter;
 out float value;
 
 void main() {
-    vec2 from = backtrace(u_velocity, gl_FragCoord.xy, u_h);
+    vec2 from = backtrace(u_velocity, gl_FragCoord.xy, texelFetch(u_velocity, ivec2(gl_FragCoord.xy), 0).xy, u_h);
     vec4 v = sampleField(u_compensated, from);
     if (u_limiter) {
         vec4 lo, hi;

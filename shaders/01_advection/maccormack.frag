@@ -15,7 +15,7 @@ out float value;
 void main() {
     ivec2 c = ivec2(gl_FragCoord.xy);
     vec4 lo = vec4(0.0), hi = vec4(0.0);
-    if (u_limiter) cellRange(u_field, backtrace(u_velocity, gl_FragCoord.xy, u_h), lo, hi);
+    if (u_limiter) cellRange(u_field, backtrace(u_velocity, gl_FragCoord.xy, texelFetch(u_velocity, c, 0).xy, u_h), lo, hi);
     value = maccormack(texelFetch(u_field, c, 0), texelFetch(u_forward, c, 0), texelFetch(u_backward, c, 0),
                        lo, hi, u_limiter).r;
 }

@@ -9,5 +9,5 @@ uniform float u_h;  // dt / dx
 out float value;
 
 void main() {
-    value = advect(u_field, u_velocity, gl_FragCoord.xy, u_h).r;
+    value = advect(u_field, u_velocity, ivec2(gl_FragCoord.xy), u_h).r;
 }

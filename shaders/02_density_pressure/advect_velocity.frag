@@ -10,5 +10,5 @@ uniform float u_h;             // dt / dx
 out vec2 value;
 
 void main() {
-    value = advect(u_field, u_velocity, gl_FragCoord.xy, u_h).xy;
+    value = advect(u_field, u_velocity, ivec2(gl_FragCoord.xy), u_h).xy;
 }

@@ -33,11 +33,11 @@ float faceFlux(float rho, float rhoNext, float u, float uNext) {
 void main() {
     ivec2 c = ivec2(gl_FragCoord.xy);
     float rho = scalarAt(u_density, c);
-    vec2 u = velocityAt(u_velocity, c);
     vec2 ue = velocityAt(u_velocity, c + EAST), uw = velocityAt(u_velocity, c + WEST);
     vec2 un = velocityAt(u_velocity, c + NORTH), us = velocityAt(u_velocity, c + SOUTH);
     float next;
     if (u_conservative) {
+        vec2 u = velocityAt(u_velocity, c);  // the faces' upwind side needs the cell's own velocity
         float fe = faceFlux(rho, scalarAt(u_density, c + EAST), u.x, ue.x);
         float fw = faceFlux(scalarAt(u_density, c + WEST), rho, uw.x, u.x);
         float fn = faceFlux(rho, scalarAt(u_density, c + NORTH), u.y, un.y);

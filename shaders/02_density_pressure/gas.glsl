@@ -19,13 +19,16 @@ float scalarAt(sampler2D field, ivec2 c) {
 }
 
 // The velocity: the component normal to the wall crossed changes sign (no flow through the
-// wall face), the tangential one does not (free slip).
-vec2 velocityAt(sampler2D velocity, ivec2 c) {
-    ivec2 n = textureSize(velocity, 0);
-    vec2 u = mirroredTexel(velocity, c).xy;
+// wall face), the tangential one does not (free slip). wallMirrored applies that rule to a
+// velocity u already read from mirroredTexel(field, c) of an n-cell grid (the one pass reads
+// each neighbour's texel once, for its velocity and its density); velocityAt reads and applies it.
+vec2 wallMirrored(vec2 u, ivec2 c, ivec2 n) {
     if (c.x < 0 || c.x >= n.x) u.x = -u.x;
     if (c.y < 0 || c.y >= n.y) u.y = -u.y;
     return u;
+}
+vec2 velocityAt(sampler2D velocity, ivec2 c) {
+    return wallMirrored(mirroredTexel(velocity, c).xy, c, textureSize(velocity, 0));
 }
 // [/listing]
 

@@ -13,7 +13,8 @@ out vec2 value;
 void main() {
     ivec2 c = ivec2(gl_FragCoord.xy);
     vec4 lo = vec4(0.0), hi = vec4(0.0);
-    if (u_limiter) cellRange(u_field, backtrace(u_field, gl_FragCoord.xy, u_h), lo, hi);
-    value = maccormack(texelFetch(u_field, c, 0), texelFetch(u_forward, c, 0), texelFetch(u_backward, c, 0),
+    vec4 here = texelFetch(u_field, c, 0);  // u^n here: the backtrace's start and MacCormack's phi_n
+    if (u_limiter) cellRange(u_field, backtrace(u_field, gl_FragCoord.xy, here.xy, u_h), lo, hi);
+    value = maccormack(here, texelFetch(u_forward, c, 0), texelFetch(u_backward, c, 0),
                        lo, hi, u_limiter).xy;
 }

@@ -8,6 +8,7 @@
 uniform float u_to_velocity;
 
 vec2 departure(sampler2D velocity, vec2 p, float h) {
-    return backtrace(velocity, p * u_to_velocity, h * u_to_velocity) / u_to_velocity;
+    vec2 q = p * u_to_velocity;  // on the velocity grid, not a cell centre of it in general
+    return backtrace(velocity, q, sampleField(velocity, q).xy, h * u_to_velocity) / u_to_velocity;
 }
 // [/listing]

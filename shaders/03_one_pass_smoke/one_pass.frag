@@ -35,16 +35,20 @@ void main() {
     vec4 here = texelFetch(u_state, c, 0);
     vec2 u = here.xy;
     float rho = here.z;
-    vec2 ue = velocityAt(u_state, c + EAST), uw = velocityAt(u_state, c + WEST);
-    vec2 un = velocityAt(u_state, c + NORTH), us = velocityAt(u_state, c + SOUTH);
-    float re = mirroredTexel(u_state, c + EAST).z, rw = mirroredTexel(u_state, c + WEST).z;
-    float rn = mirroredTexel(u_state, c + NORTH).z, rs = mirroredTexel(u_state, c + SOUTH).z;
+    // Each neighbour's texel once, for its velocity and its density.
+    ivec2 n = textureSize(u_state, 0);
+    vec4 east = mirroredTexel(u_state, c + EAST), west = mirroredTexel(u_state, c + WEST);
+    vec4 north = mirroredTexel(u_state, c + NORTH), south = mirroredTexel(u_state, c + SOUTH);
+    vec2 ue = wallMirrored(east.xy, c + EAST, n), uw = wallMirrored(west.xy, c + WEST, n);
+    vec2 un = wallMirrored(north.xy, c + NORTH, n), us = wallMirrored(south.xy, c + SOUTH, n);
+    float re = east.z, rw = west.z, rn = north.z, rs = south.z;
     // [/listing]
 
     // [listing one-pass-step]
     // The state fetched from x - dt u: its velocity is the carried u, its density the carried rho.
     // Bilinear (GCE11), or the cubic kept within the four cells bilinear would blend (state_fetch).
-    vec2 from = backtrace(u_state, gl_FragCoord.xy, u_dt / u_dx);
+    // The backtrace starts at this cell's centre with its own velocity u, read above.
+    vec2 from = backtrace(u_state, gl_FragCoord.xy, u, u_dt / u_dx);
     vec4 carried;
     if (u_cubicFetch) {
         vec4 lo, hi;
@@ -67,7 +71,7 @@ void main() {
     vec2 laplacian = ue + uw + un + us - 4.0 * u;
     vec2 next = carried.xy + u_alpha * laplacian + u_dt * pressureForce(pe, pw, pn, ps, rhoNext, u_rho0, u_dx);
 
-    ivec2 last = textureSize(u_state, 0) - 1;
+    ivec2 last = n - 1;
     if (c.x == 0 || c.x == last.x) next.x = 0.0;
     if (c.y == 0 || c.y == last.y) next.y = 0.0;
     // [/listing]

@@ -6,6 +6,9 @@ sf_add_test(test_03_effects LABELS ch03 SOURCES effects_test.cpp LIBS ch03)
 # ---- the one pass (core) ----
 sf_add_test(test_03_one_pass LABELS ch03 SOURCES one_pass_test.cpp LIBS ch03)
 
+# ---- the read budget: each pass's declared texels a cell against a count from its shaders ----
+sf_add_test(test_03_read_budget LABELS ch03 SOURCES read_count_test.cpp LIBS ch03)
+
 # ---- physics helper: the independent answers and hard cases (test_03_physics); the program's bad
 # input, --describe, a headless run, and the benchmark's quick run (test_03_cli)
 sf_add_test(test_03_physics LABELS ch03 SOURCES physics_test.cpp dt_limits_test.cpp LIBS ch03)

@@ -27,9 +27,10 @@ ShaderLibrary with(const std::string& file, const std::string& text) { return sf
 std::string advectFile(const std::string& sample, const std::string& trace) {
   return "#include \"lib/sampling.glsl\"\n"
          "vec4 sampleField(sampler2D field, vec2 p) {\n" + sample + "}\n"
-         "vec2 backtrace(sampler2D velocity, vec2 p, float h) {\n" + trace + "}\n"
-         "vec4 advect(sampler2D field, sampler2D velocity, vec2 p, float h) {\n"
-         "    return sampleField(field, backtrace(velocity, p, h));\n}\n";
+         "vec2 backtrace(sampler2D velocity, vec2 p, vec2 uP, float h) {\n" + trace + "}\n"
+         "vec4 advect(sampler2D field, sampler2D velocity, ivec2 cell, float h) {\n"
+         "    vec2 p = vec2(cell) + 0.5;\n"
+         "    return sampleField(field, backtrace(velocity, p, texelFetch(velocity, cell, 0).xy, h));\n}\n";
 }
 
 const std::string kSample =

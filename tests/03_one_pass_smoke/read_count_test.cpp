@@ -1,0 +1,54 @@
+// The read budget of chapter 03's passes (gl::Reads, printed by --describe): each pass's
+// declared texels a cell against an independent count, from the shaders the solver runs
+// rebuilt with counting texelFetch and texture (tests/support/read_count.h). The one pass reads
+// each texel it needs once: its own, the four neighbours (velocity and density from one texel),
+// and two bilinear samples of four for the backtrace's midpoint and departure point, 13 where
+// reading the neighbours twice and sampling the cell's own centre bilinearly took 21.
+#include <gtest/gtest.h>
+
+#include "one_pass_smoke.h"
+#include "support/read_count.h"
+
+using namespace one_pass_smoke;
+
+namespace {
+
+void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
+
+std::vector<std::string> bare(std::vector<std::string> more = {}) {
+  std::vector<std::string> sets;
+  for (const auto& e : effectSpecs()) sets.push_back(e.name + "=false");
+  sets.insert(sets.end(), more.begin(), more.end());
+  return sets;
+}
+
+std::vector<sf::test::PassReads> countedReads(const std::vector<std::string>& sets) {
+  return sf::test::countSolverReads<OnePassSmoke>(declareAll, sets);
+}
+
+void expectDeclaredAsCounted(const std::vector<std::string>& sets, const std::string& label) {
+  sf::test::expectDeclaredAsCounted(countedReads(sets), label);
+}
+
+}  // namespace
+
+TEST(ReadBudget, TheOnePassReadsThirteenTexelsACell) {
+  const auto reads = countedReads(bare());
+  ASSERT_EQ(reads.size(), 1u);
+  EXPECT_EQ(reads[0].name, "one pass");
+  EXPECT_LE(reads[0].counted, 13u) << "the one pass reads each texel it needs once: 1 + 4 + 4 + 4";
+  EXPECT_EQ(reads[0].declared, int(reads[0].counted));
+}
+
+TEST(ReadBudget, EveryPassDeclaresWhatItReads) {
+  expectDeclaredAsCounted(bare(), "bare");
+  expectDeclaredAsCounted(bare({"state_fetch=cubic"}), "cubic");
+  expectDeclaredAsCounted(bare({"density_transport=centred"}), "centred");
+  expectDeclaredAsCounted({}, "default effects");
+  expectDeclaredAsCounted({"fire=true", "vorticity=true"}, "fire, vorticity");
+  expectDeclaredAsCounted(bare({"solver=split"}), "split");
+  expectDeclaredAsCounted(bare({"solver=split-jacobi", "jacobi=2"}), "split, jacobi 2");
+  for (const std::string scheme : {"maccormack", "bfecc"})
+    for (const std::string limiter : {"true", "false"})
+      expectDeclaredAsCounted({"scalar_scheme=" + scheme, "scalar_limiter=" + limiter}, scheme + ", limiter " + limiter);
+}
