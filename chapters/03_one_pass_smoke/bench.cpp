@@ -35,6 +35,14 @@
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
 // (config, size, precision, pass, pass_ms), for the book's per-pass table.
 //
+// The read budget (readBudgetRows): rows one-pass-reread, one-pass-no-midpoint, one-pass-no-fetch,
+// one-pass-no-pressure, one-pass-no-viscosity in the table above (fp32 at 256^2, the gas alone
+// on the vortex: the one pass with one piece removed, one_pass_ablations.h), and OUT/03-reads.csv:
+// config, size, precision, reads (texels a cell: the solver's declared budget, gl::Reads, which
+// tests count from the shaders; the yardsticks' from their shaders, copy 1 and stencil-5 5),
+// step_ms, time_vs_one_pass and reads_vs_one_pass (each over the one pass's, measured in the
+// same function). A note sets one-pass / stencil-5 in time beside the same ratio in reads.
+//
 // The targets are printed as notes (ratios, never asserted): one-pass / stencil-5 at 256^2
 // <= 2, smoke-scene >= 60 steps/s, jacobi-40 / one-pass at 256^2 >= 10. On llvmpipe the GPU
 // timer measures its CPU threads.
@@ -51,9 +59,12 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/bench.h"
 #include "app/files.h"
 #include "app/session.h"
+#include "one_pass_ablations.h"
 #include "one_pass_smoke.h"
 
 namespace bench = sf::app::bench;
@@ -225,6 +236,54 @@ void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, dou
 
 std::string verdict(bool met) { return met ? "met" : "MISSED"; }
 
+// ---- the read budget: what the one pass reads, and what bounds it on this machine ----------
+
+// The one pass (the gas alone, fp32, 256^2, on the vortex) and its ablations, each a row of
+// `table` and of OUT/03-reads.csv beside the yardsticks `at256` measured (copy, stencil-5).
+void readBudgetRows(bench::Bench& b, const std::map<std::string, double>& at256, bench::Table& table) {
+  const int n = 256;
+  bench::Table reads({"config", "size", "precision", "reads", "step_ms", "time_vs_one_pass", "reads_vs_one_pass"});
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("sf-bench03-ablations-" + std::to_string(::getpid()));
+  struct Measured {
+    std::string config;
+    int reads;
+    double ms;
+  };
+  std::vector<Measured> rows;
+  auto measureOnePass = [&](const std::string& config, const sf::gl::ShaderLibrary& shaders, int declared) {
+    bench::Bench with{b.options, b.context, shaders};
+    Solver s(with, n, {}, {"precision=fp32"});
+    s.startVortex();
+    const int budget = declared >= 0 ? declared : s.sim().passes().passes().at(0).texelsRead();
+    const bench::Timing t = timeStep(s.sim(), b.options);
+    if (config != "one-pass")
+      table.add({config, double(n), kNone, "fp32", s.effects(), double(s.sim().passes().passes().size()), double(drawsInAStep(s.sim())),
+                 std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, kNone, kNone, kNone, kNone, kNone});
+    rows.push_back({config, budget, t.gpuMs});
+  };
+  measureOnePass("one-pass", b.shaders, -1);
+  for (const auto& a : one_pass_smoke::onePassAblations())
+    measureOnePass("one-pass-" + a.name, one_pass_smoke::ablated(b.shaders, a, scratch), a.reads);
+  std::filesystem::remove_all(scratch);
+  rows.push_back({"stencil-5", 5, at256.at("stencil-5")});  // diffuse.frag: the cell and its four neighbours
+  rows.push_back({"copy", 1, at256.at("copy")});            // lib/copy.frag: the cell
+  const Measured base = rows.front();
+  for (const Measured& m : rows)
+    reads.add({m.config, double(n), "fp32", double(m.reads), m.ms, m.ms / base.ms, double(m.reads) / base.reads});
+  const Measured& stencil = rows[rows.size() - 2];
+  table.note(bench::fmt("read budget: one-pass / stencil-5 at 256^2 is %.3g in time and ", base.ms / stencil.ms) +
+             bench::fmt("%.3g in texels read a cell", double(base.reads) / stencil.reads) + " (" + std::to_string(base.reads) + " / " +
+             std::to_string(stencil.reads) + "; OUT/03-reads.csv)");
+  std::printf("the read budget (OUT/03-reads.csv):\n%s\n", reads.text().c_str());
+  if (!b.options.out.empty()) {
+    std::filesystem::create_directories(b.options.out);
+    sf::app::writeFileAtomically(b.options.out / "03-reads.csv",
+                                 "# chapter 03: the one pass, its ablations and the yardsticks: texels read a cell and GPU ms a step (median), fp32 256^2\n" +
+                                     reads.csv());
+  }
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(kColumns);
   bench::Table perPass({"config", "size", "precision", "pass", "pass_ms"});
@@ -251,6 +310,7 @@ bench::Table measureAll(bench::Bench& b) {
     }
   double stepsPerS = 0;
   effectRows(b, table, perPass, &stepsPerS);
+  readBudgetRows(b, at256, table);
 
   char line[200];
   const double stencilRatio = at256["one-pass"] / at256["stencil-5"], jacobiRatio = at256["jacobi-40"] / at256["one-pass"];

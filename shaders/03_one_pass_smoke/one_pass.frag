@@ -12,6 +12,10 @@
 //      clamp [0.5, 3] rho0
 //   4. u' = u(x - dt u) + nu dt lap(u) - dt grad(P) / rho', P chapter 02's equation of state
 //   5. walls: no velocity into a wall in the edge cells
+// It reads each texel it needs once, 13 a cell (the solver declares it, a test counts it): its
+// own, the four neighbours (velocity and density from one texel), and four at each of the
+// backtrace's midpoint and departure point; the backtrace starts from this cell's centre, whose
+// velocity is its own texel's. The cubic fetch reads 16 and its clamp's four at the departure.
 #include "01_advection/advect.glsl"
 #include "02_density_pressure/equation_of_state.glsl"
 #include "03_one_pass_smoke/one_pass_update.glsl"

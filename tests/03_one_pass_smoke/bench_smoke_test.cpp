@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "support/bench.h"
+#include "support/csv.h"
 
 TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench03_one_pass_smoke", "03.csv");
@@ -101,4 +103,38 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
 
 TEST(Bench03, BadFlagIsUsageError) {
   EXPECT_EQ(sf::test::runCommand(sf::test::program("bench03_one_pass_smoke") + " --repeats 0").exitCode, 2);
+}
+
+// The read budget's rows (readBudgetRows in bench.cpp): the one pass with one piece removed at
+// a time, each one draw on the state ping-pong, and OUT/03-reads.csv with each row's texels a
+// cell as the solver and the ablations declare them (the read-budget tests count them), their
+// ratios to the one pass's, and the note that sets one-pass / stencil-5 in time beside reads.
+TEST(Bench03, QuickRunHasTheReadBudgetRows) {
+  const sf::test::QuickBench bench = sf::test::runQuickBench("bench03_one_pass_smoke", "03.csv");
+  ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
+  const auto config = bench.csv.text("config"), draws = bench.csv.text("draws"), size = bench.csv.text("size");
+  for (const std::string ablation : {"reread", "no-midpoint", "no-fetch", "no-pressure", "no-viscosity"}) {
+    const auto k = std::find(config.begin(), config.end(), "one-pass-" + ablation) - config.begin();
+    ASSERT_LT(size_t(k), config.size()) << "one-pass-" << ablation << " missing\n" << bench.text;
+    EXPECT_EQ(std::stod(draws[k]), 1) << ablation;
+    EXPECT_EQ(size[k], "256") << ablation;
+  }
+  EXPECT_TRUE(bench.noted("read budget: one-pass / stencil-5 at 256^2 is ")) << bench.text;
+
+  const sf::test::Csv csv = sf::test::readCsv(std::filesystem::path(bench.dir) / "03-reads.csv");
+  std::string shown;
+  for (const auto& r : csv.rows) shown += r.at(0) + "\n";
+  const auto name = csv.text("config"), texels = csv.text("reads"), ratio = csv.text("reads_vs_one_pass"),
+             time = csv.text("time_vs_one_pass");
+  const std::map<std::string, double> expected = {{"one-pass", 13}, {"one-pass-reread", 21}, {"one-pass-no-midpoint", 9},
+                                                  {"one-pass-no-fetch", 5}, {"one-pass-no-pressure", 13},
+                                                  {"one-pass-no-viscosity", 13}, {"stencil-5", 5}, {"copy", 1}};
+  ASSERT_EQ(name.size(), expected.size()) << shown;
+  for (size_t k = 0; k < name.size(); ++k) {
+    ASSERT_TRUE(expected.count(name[k])) << name[k] << "\n" << shown;
+    EXPECT_EQ(std::stod(texels[k]), expected.at(name[k])) << name[k];
+    EXPECT_NEAR(std::stod(ratio[k]), expected.at(name[k]) / 13, 1e-3) << name[k];
+    EXPECT_GT(std::stod(time[k]), 0) << name[k];
+  }
+  EXPECT_EQ(std::stod(time[0]), 1) << "the first row is the one pass itself\n" << shown;
 }

@@ -6,7 +6,9 @@
 // reading the neighbours twice and sampling the cell's own centre bilinearly took 21.
 #include <gtest/gtest.h>
 
+#include "one_pass_ablations.h"
 #include "one_pass_smoke.h"
+#include "support/run_command.h"
 #include "support/read_count.h"
 
 using namespace one_pass_smoke;
@@ -51,4 +53,18 @@ TEST(ReadBudget, EveryPassDeclaresWhatItReads) {
   for (const std::string scheme : {"maccormack", "bfecc"})
     for (const std::string limiter : {"true", "false"})
       expectDeclaredAsCounted({"scalar_scheme=" + scheme, "scalar_limiter=" + limiter}, scheme + ", limiter " + limiter);
+}
+
+// The benchmark's ablations (one_pass_ablations.h) read what they declare: the one pass with one
+// piece removed, counted the same way from its edited shader.
+TEST(ReadBudget, EachAblationOfTheOnePassReadsWhatItDeclares) {
+  for (const auto& a : onePassAblations()) {
+    sf::test::SolverFixture<OnePassSmoke> f(declareAll, bare());
+    f.shaders = ablated(sf::test::countingLibrary(), a, sf::test::scratchDir());
+    auto sim = f.make();
+    sf::test::ReadCounter counter(sim->width(), sim->height());
+    const auto reads = sf::test::countReads(sim->passes(), counter);
+    ASSERT_EQ(reads.size(), 1u);
+    EXPECT_EQ(int(reads[0].counted), a.reads) << "one-pass-" << a.name;
+  }
 }

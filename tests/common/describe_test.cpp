@@ -180,3 +180,58 @@ TEST(Describe, WithAnOutputFlagIsBadInput) {
   EXPECT_EQ(sf::app::run(int(argv.size()), argv.data(), probeChapter()), 2) << "--describe writes nothing: --png would be ignored";
   sf::test::context().makeCurrent();
 }
+
+// ---- the read budget (gl::Reads): each pass's texels a cell, as the solver declares them ----
+
+namespace {
+
+int g_liveReads = 1;  // what the probe's "live" pass reads, changed by the test
+
+// Three passes that do nothing: "stencil" declares 5 texels a cell, "live" a function of a
+// switch (g_liveReads), "silent" nothing.
+class ReadsProbe final : public sf::app::Simulation {
+ public:
+  explicit ReadsProbe(const sf::app::Setup&) {
+    passes_.add("stencil", [] {}, sf::gl::Reads{5});
+    passes_.add("live", [] {}, sf::gl::Reads{[] { return g_liveReads; }});
+    passes_.add("silent", [] {});
+  }
+  void step() override { passes_.run(); }
+  double dt() const override { return 0.1; }
+  double dx() const override { return 0.2; }
+  int width() const override { return 5; }
+  int height() const override { return 3; }
+  sf::gl::ColormapUse draw() override { return {}; }
+  sf::gl::PassList& passes() override { return passes_; }
+  std::vector<sf::cpu::NamedArray> fields() override { return {}; }
+  sf::cpu::Diagnostics diagnose() override { return {}; }
+
+ private:
+  sf::gl::PassList passes_;
+};
+
+}  // namespace
+
+TEST(Describe, EachPassSaysTheTexelsACellReadsWhereItDeclaresThem) {
+  sf::app::Registry params;
+  const sf::app::Chapter chapter{"reads_probe", "declared reads", [](sf::app::Registry&) {},
+                                 [](const sf::app::Setup& s) { return std::make_unique<ReadsProbe>(s); }, {}};
+  sf::app::Session session(chapter, params, sf::app::Scene(), sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
+  g_liveReads = 1;
+  std::string text = session.describe();
+  EXPECT_NE(text.find("  1. stencil  reads 5 texels a cell\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  2. live  reads 1 texel a cell\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  3. silent\n"), std::string::npos) << "a pass that declares nothing says nothing\n" << text;
+  EXPECT_NE(text.find("texelFetch one and a filtered texture() four"), std::string::npos) << "it says how it counts\n" << text;
+  g_liveReads = 3;  // a live switch changes the branch a pass takes, and so its reads, without a rebuild
+  text = session.describe();
+  EXPECT_NE(text.find("  2. live  reads 3 texels a cell\n"), std::string::npos) << text;
+}
+
+TEST(Describe, WithoutADeclaredBudgetItPrintsNoReadsNote) {
+  sf::app::Registry params;
+  const sf::app::Chapter chapter = probeChapter();
+  sf::app::Session session(chapter, params, sf::app::Scene(), sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
+  const std::string text = session.describe();
+  EXPECT_EQ(text.find("reads"), std::string::npos) << text;
+}
