@@ -33,7 +33,8 @@
 // run_steps, ke_retained, enstrophy_retained, divergence_l2. A cell that does not apply is '-'.
 //
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
-// (config, size, precision, pass, pass_ms), for the book's per-pass table.
+// (config, size, precision, pass, pass_ms, reads: its texels a cell, gl::Reads), for the book's
+// per-pass table.
 //
 // The read budget (readBudgetRows): rows one-pass-reread, one-pass-no-midpoint, one-pass-no-fetch,
 // one-pass-no-pressure, one-pass-no-viscosity in the table above (fp32 at 256^2, the gas alone
@@ -142,7 +143,8 @@ long drawsInAStep(OnePassSmoke& sim) {
 void timePasses(OnePassSmoke& sim, const std::string& config, const std::string& precision, const bench::Options& options,
                 bench::Table& perPass) {
   for (const auto& pass : sim.passes().passes())
-    perPass.add({config, double(sim.width()), precision, pass.name, bench::measure(pass.run, options).gpuMs});
+    perPass.add({config, double(sim.width()), precision, pass.name, bench::measure(pass.run, options).gpuMs,
+                 pass.texelsRead() < 0 ? bench::Cell(kNone) : bench::Cell(double(pass.texelsRead()))});
 }
 
 struct GasRow {
@@ -286,7 +288,7 @@ void readBudgetRows(bench::Bench& b, const std::map<std::string, double>& at256,
 
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(kColumns);
-  bench::Table perPass({"config", "size", "precision", "pass", "pass_ms"});
+  bench::Table perPass({"config", "size", "precision", "pass", "pass_ms", "reads"});
   const double runTime = b.options.quick ? 0.05 : 0.5;
   const std::vector<GasRow> gas = {
       {"one-pass", "one-pass", 0}, {"one-pass-cubic", "one-pass", 0, "cubic"}, {"split", "split", 0}, {"jacobi-10", "split-jacobi", 10},

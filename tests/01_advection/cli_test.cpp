@@ -123,7 +123,7 @@ TEST(Cli, SchemeIsSetFromTheCommandLineAndBadValuesAreRefused) {
 TEST(Cli, DescribeListsTheSchemesPassesAndFieldsAndExitsZero) {
   const auto plain = runCommand(kProgram + " --describe --set scheme=semi-lagrangian --set resolution=32");
   ASSERT_EQ(plain.exitCode, 0) << plain.output;
-  EXPECT_NE(plain.output.find("1. velocity\n  2. advect\n"), std::string::npos) << plain.output;
+  EXPECT_NE(plain.output.find("1. velocity  reads 0 texels a cell\n  2. advect  reads 9 texels a cell\n"), std::string::npos) << plain.output;
   // dye twice (ping-pong) and the 2-channel velocity, at 32^2 in fp32: (2 + 2) * 32 * 32 * 4 bytes.
   EXPECT_NE(plain.output.find("total: 3 fields, 16384 bytes"), std::string::npos) << plain.output;
   EXPECT_EQ(plain.output.find("forward"), std::string::npos) << plain.output;

@@ -137,4 +137,12 @@ TEST(Bench03, QuickRunHasTheReadBudgetRows) {
     EXPECT_GT(std::stod(time[k]), 0) << name[k];
   }
   EXPECT_EQ(std::stod(time[0]), 1) << "the first row is the one pass itself\n" << shown;
+
+  // The per-pass list says what each pass reads too.
+  const sf::test::Csv passes = sf::test::readCsv(bench.dir + "/03-passes.csv");
+  const auto pass = passes.text("pass"), passReads = passes.text("reads"), passConfig = passes.text("config");
+  for (size_t k = 0; k < pass.size(); ++k) {
+    EXPECT_NE(passReads[k], "-") << pass[k] << ": every pass of chapter 03 declares its reads";
+    if (pass[k] == "one pass") EXPECT_EQ(passReads[k], passConfig[k] == "one-pass-cubic" ? "29" : "13") << passConfig[k];
+  }
 }
