@@ -258,9 +258,10 @@ void readBudgetRows(bench::Bench& b, const std::map<std::string, double>& at256,
     Solver s(with, n, {}, {"precision=fp32"});
     s.startVortex();
     const int budget = declared >= 0 ? declared : s.sim().passes().passes().at(0).texelsRead();
+    const long draws = drawsInAStep(s.sim());  // also its first draw, untimed (the shader's first use compiles it)
     const bench::Timing t = timeStep(s.sim(), b.options);
     if (config != "one-pass")
-      table.add({config, double(n), kNone, "fp32", s.effects(), double(s.sim().passes().passes().size()), double(drawsInAStep(s.sim())),
+      table.add({config, double(n), kNone, "fp32", s.effects(), double(s.sim().passes().passes().size()), double(draws),
                  std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, kNone, kNone, kNone, kNone, kNone});
     rows.push_back({config, budget, t.gpuMs});
   };
