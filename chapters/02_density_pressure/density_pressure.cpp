@@ -25,6 +25,7 @@ void declareParameters(sf::app::Registry& p) {
   // density_pressure_cpu.h works out the mapping.
   p.addFloat("k", 1, 1e-4, 1e4, "density (domain/s)^2",
              "stiffness of P = k((rho/rho0)^gamma - 1); sound speed c = sqrt(k gamma / rho0) (GCE11: c dt/dx = 0.17)");
+  sf::app::declareStiffness(p);  // k chosen from the budget (app/stiffness.h)
   p.addChoice("gamma", "1", {"1", "3", "5", "7"}, "exponent of the equation of state: 1 the paper's eq. (4), 3-7 Becker & Teschner");
   p.addBool("pressure_clamp", false, "P = max(P, 0): thin gas does not pull (BT07's clamp)");
   p.addBool("density_clamp", false, "clamp rho to [0.5, 3] rho0 after the continuity pass (GCE11)");
@@ -270,6 +271,27 @@ TimeStepLimits DensityPressure::limits() const {
 double DensityPressure::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
   return params_.number("safety") * limits().smallest();
+}
+
+// dt = auto with k put in: the acoustic limit at the densest cell and the advective and viscous
+// limits of the state now (the ones the next step's "dt limits" pass measures again).
+sf::app::StiffnessModel DensityPressure::stiffness() const {
+  sf::app::StiffnessModel m;
+  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
+  const sf::app::Param& k = params_.param("k");
+  m.kMin = k.min;
+  m.kMax = k.max;
+  const EquationOfState eos = equationOfState();
+  const double rhoMax = maxDensity_, speed = maxSpeed_, nu = params_.number("nu"), h = dx(), safety = params_.number("safety");
+  const auto with = [eos](double stiffness) {
+    EquationOfState e = eos;
+    e.k = float(stiffness);
+    return e;
+  };
+  m.dtAt = [=](double stiffness) { return safety * timeStepLimits(h, soundSpeedAt(with(stiffness), rhoMax), speed, nu).smallest(); };
+  m.soundAt = [=](double stiffness) { return density_pressure::soundSpeed(with(stiffness)); };
+  m.speedScale = speed;
+  return m;
 }
 
 std::string DensityPressure::status() const {

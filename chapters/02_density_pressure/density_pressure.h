@@ -57,6 +57,8 @@ class DensityPressure final : public sf::app::GridSolver {
   // The sound speed, the three dt limits, which binds and the dt taken (or by how much a manual
   // dt exceeds a limit).
   std::string status() const override;
+  // stiffness = realtime: dt = auto's rule with k put in; manual timestep refused.
+  sf::app::StiffnessModel stiffness() const override;
 
   // For tests, the benchmark and chapter 03.
   sf::gl::Field& velocity() { return velocity_.read(); }

@@ -267,6 +267,26 @@ double OnePassSmoke::chooseDt() const {
 
 double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
 
+sf::app::StiffnessModel OnePassSmoke::stiffness() const {
+  if (split_) return split_->stiffness();
+  sf::app::StiffnessModel m;
+  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
+  const sf::app::Param& k = params_.param("k");
+  m.kMin = k.min;
+  m.kMax = k.max;
+  const density_pressure::EquationOfState eos = equationOfState();
+  const double h = dx(), nu = params_.number("nu"), safety = params_.number("safety");
+  const auto with = [eos](double stiffness) {
+    density_pressure::EquationOfState e = eos;
+    e.k = float(stiffness);
+    return e;
+  };
+  // The damping limit nu/c^2 grows as k falls: a softer gas needs less viscosity to stay damped.
+  m.dtAt = [=](double stiffness) { return safety * onePassLimits(with(stiffness), h, nu).smallest(); };
+  m.soundAt = [=](double stiffness) { return density_pressure::soundSpeed(with(stiffness)); };
+  return m;  // speedScale: the session's last look at max|u|
+}
+
 sf::gl::PingPong& OnePassSmoke::velocity() { return split_ ? split_->velocityPair() : state_; }
 
 sf::gl::PingPong* OnePassSmoke::scalar(const std::string& name) {

@@ -63,6 +63,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   // The one pass's three limits and its damping condition (split: chapter 02's line), the effects.
   std::string status() const override;
   std::string refuseLive(const sf::app::Registry& params) const override;  // one-pass: nu = 0 with dt = auto
+  sf::app::StiffnessModel stiffness() const override;  // the one pass's three limits with k put in (split: chapter 02's)
 
   // Host (what the effects are lent)
   const sf::app::Registry& params() const override { return params_; }

@@ -105,6 +105,7 @@ void declareParameters(sf::app::Registry& p) {
               "eos: chapter 02's -grad(P)/rho, P = k((rho/rho0)^gamma - 1) (with pressure_clamp: a liquid)");
   p.addFloat("k", 200, 1e-3, 1e5, "(domain/s)^2",
              "stiffness: the sound speed is c = sqrt(k gamma / rho0) (eos) or sqrt(k rho) (paper); 200: c ~ 14 domain/s");
+  sf::app::declareStiffness(p);  // k chosen from the budget (app/stiffness.h)
   p.addChoice("gamma", "1", {"1", "3", "5", "7"}, "eos only: the exponent of P = k((rho/rho0)^gamma - 1)");
   p.addBool("pressure_clamp", true, "eos only: P = max(P, 0), so the thin liquid at the surface does not pull (off: it does, and the 1/rho blows up there)");
   p.addChoice("rest_density", "initial", {"initial", "manual"},
@@ -408,6 +409,30 @@ double PicFlip::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
   const double c = soundSpeed(forces(), std::max(maxDensity_, double(rho0_)));
   return params_.number("safety") * density_pressure::timeStepLimits(dx(), c, limitSpeed(), 0).smallest();
+}
+
+sf::app::StiffnessModel PicFlip::stiffness() const {
+  sf::app::StiffnessModel m;
+  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
+  const sf::app::Param& k = params_.param("k");
+  m.kMin = k.min;
+  m.kMax = k.max;
+  const Forces f = forces();
+  const double densest = std::max(maxDensity_, double(rho0_)), rest = rho0_, speed = limitSpeed(), h = dx(),
+               safety = params_.number("safety");
+  const auto with = [f](double stiffness) {
+    Forces g = f;
+    g.k = float(stiffness);
+    return g;
+  };
+  m.dtAt = [=](double stiffness) {
+    return safety * density_pressure::timeStepLimits(h, soundSpeed(with(stiffness), densest), speed, 0).smallest();
+  };
+  m.soundAt = [=](double stiffness) { return soundSpeed(with(stiffness), rest); };
+  // The speed of a fall through the whole domain, sqrt(2 |g| H): as fast as gravity alone makes
+  // the liquid go, so the floor holds before the flow has measured it.
+  m.speedScale = std::sqrt(2 * std::abs(double(f.gravity)) * height() * dx());
+  return m;
 }
 
 void PicFlip::beforeStep() {

@@ -105,6 +105,8 @@ class PicFlip final : public sf::app::GridSolver {
   // splat rasterizer, r = 0.05, c = ... domain/s, dt = auto ... s"), when an emitter filled the
   // buffer at which step and time it stopped, and a refused method switch.
   std::string status() const override;
+  // stiffness = realtime: dt = auto's rule with k put in; the floor's speed a fall through the domain.
+  sf::app::StiffnessModel stiffness() const override;
 
   // For tests and the benchmark.
   sf::gl::ParticleSet& particles() { return particles_; }

@@ -215,6 +215,7 @@ std::string Registry::describe() const {
     if (p.rebuild) s << "  [rebuilds]";
     // Chapters with effects (app/effects.h): which lines are switches and whose parameters the rest are.
     if (p.group == "effects") s << "  [effect: switches " << p.name << " on or off]";
+    else if (p.group == "realtime") s << "  [real time]";
     else if (!p.group.empty()) s << "  [effect " << p.group << "'s parameter]";
     s << "\n    " << p.help << "\n";
   }

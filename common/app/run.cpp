@@ -134,6 +134,16 @@ void prepareOutputs(const Options& o) {
   if (!o.dump.empty()) folder(o.dump, "--dump", o.dump);
 }
 
+// The progress line's live figures (the panel's): the realtime factor so far, and the density
+// error and Mach (or Froude) of the last look at the state, where the chapter reports them.
+std::string liveFigures(const Session& session) {
+  std::string s = format("  realtime %.3g", session.realtime().overall());
+  for (const auto& [name, label] : {std::pair{"density_error", "density error"}, std::pair{"mach", "Mach"}, std::pair{"froude", "Froude"}})
+    for (const auto& [column, value] : session.lastLook().extra)
+      if (column == name) s += format("  %s %.3g", label, value);
+  return s;
+}
+
 int runHeadless(Session& session, const Options& o) {
   const bool byTime = o.until >= 0;
   const long steps = o.steps < 0 ? 100 : o.steps;
@@ -167,6 +177,9 @@ int runHeadless(Session& session, const Options& o) {
   };
   if (const std::string s = session.sim().status(); !s.empty())
     std::fprintf(stderr, "%s: %s\n", session.chapter().id.c_str(), s.c_str());
+  if (session.params().has("pace") && session.params().choice("pace") == "realtime")
+    std::fprintf(stderr, "%s: pace = realtime keeps a window level with the clock; headless there is none to keep up with: the run "
+                 "steps as fast as it can, and its realtime factor measures the same\n", session.chapter().id.c_str());
   if (!o.frames.empty()) frame(0);
   const auto start = std::chrono::steady_clock::now();
   bool blewUp = false, said = false;  // the run went non-finite (Session::watch): said once; it ends there
@@ -186,10 +199,13 @@ int runHeadless(Session& session, const Options& o) {
     if (!o.frames.empty() && n % o.every == 0) frame(n);
     if (progress && (n % 10 == 0 || !more())) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const std::string figures = liveFigures(session);
       if (byTime)
-        std::fprintf(stderr, "\r%s: t = %.4g/%.4g s  %.2f ms/step  ", session.chapter().id.c_str(), session.time(), o.until, 1e3 * s / n);
+        std::fprintf(stderr, "\r%s: t = %.4g/%.4g s  %.2f ms/step%s  ", session.chapter().id.c_str(), session.time(), o.until,
+                     1e3 * s / n, figures.c_str());
       else
-        std::fprintf(stderr, "\r%s: step %ld/%ld  %.2f ms/step  ", session.chapter().id.c_str(), n, steps, 1e3 * s / n);
+        std::fprintf(stderr, "\r%s: step %ld/%ld  %.2f ms/step%s  ", session.chapter().id.c_str(), n, steps, 1e3 * s / n,
+                     figures.c_str());
     }
   }
   if (progress) std::fprintf(stderr, "\n");
@@ -208,6 +224,9 @@ int runHeadless(Session& session, const Options& o) {
   const std::string pace = session.steps() ? format(", %.3g simulated s per wall s", session.realtime().overall()) : "";
   std::fprintf(stderr, "%s: %ld steps, t = %.4g s%s%s\n", session.chapter().id.c_str(), session.steps(), session.time(), pace.c_str(),
                list.c_str());
+  if (const StiffnessChoice* c = session.stiffnessChoice())
+    std::fprintf(stderr, "%s: stiffness realtime chose k = %.4g (%s): c = %.4g domain/s, dt = %.4g s, expected factor %.3g\n",
+                 session.chapter().id.c_str(), c->k, boundName(c->bound), c->c, c->dt, c->expectedFactor);
   if (wrote.empty())
     std::fprintf(stderr, "%s: nothing written; ask for --png FILE, --stats FILE, --dump DIR or --frames DIR\n", session.chapter().id.c_str());
   if (blewUp) {

@@ -28,6 +28,12 @@ void Session::rebuild() {
   steps_ = 0;
   time_ = 0;
   realtime_.reset();
+  stiffnessClock_.reset();
+  chosen_.reset();
+  if (const std::string why = stiffnessRefusal(); !why.empty()) {
+    sim_.reset();
+    throw UsageError(why);
+  }
   nonFinite_.clear();
   finiteAt_ = 0;
   lookEvery_ = 1;
@@ -44,6 +50,37 @@ void Session::step() {
   sim_->passes().collect(false);
   stepSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   realtime_.add(sim_->dt(), stepSeconds_);
+  chooseStiffnessIfDue();
+}
+
+std::string Session::stiffnessRefusal() const {
+  if (!params_.has("stiffness") || params_.choice("stiffness") != "realtime") return "";
+  const StiffnessModel model = sim_->stiffness();
+  if (!model.dtAt) return "stiffness = realtime: this solver has no stiffness k to choose";
+  return model.refusal.empty() ? "" : "stiffness = realtime: " + model.refusal;
+}
+
+std::string Session::refuseLive(const Registry& params) const {
+  if (std::string why = sim_->refuseLive(params); !why.empty()) return why;
+  return stiffnessRefusal();
+}
+
+void Session::chooseStiffnessIfDue() {
+  if (!params_.has("stiffness") || params_.choice("stiffness") != "realtime") {
+    if (chosen_ || stiffnessClock_.chosen()) stiffnessClock_.reset();
+    chosen_.reset();
+    return;
+  }
+  stiffnessClock_.add(stepSeconds_);
+  const double budget = 1.0 / (params_.has("fps") ? params_.number("fps") : 60.0);
+  const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  double cost = 0;
+  if (!stiffnessRefusal().empty() || !stiffnessClock_.due(now, budget, &cost)) return;
+  StiffnessModel model = sim_->stiffness();
+  model.speedScale = std::max(model.speedScale, lastLook_.max_speed);
+  chosen_ = chooseStiffness(cost, budget, model);
+  const Param& k = params_.param("k");
+  params_.setNumber("k", std::clamp(chosen_->k, k.min, k.max));
 }
 
 bool Session::watch(bool now) {
@@ -60,6 +97,7 @@ bool Session::watch(bool now) {
 }
 
 bool Session::note(const cpu::Diagnostics& d) {
+  lastLook_ = d;
   if (!nonFinite_.empty()) return false;
   if (d.nan_count == 0) {
     finiteAt_ = steps_;

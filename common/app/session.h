@@ -2,12 +2,15 @@
 // from them. The headless loop, the window loop and the tests all drive a Session.
 #pragma once
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/picture.h"
 #include "app/realtime.h"
 #include "app/simulation.h"
+#include "app/stiffness.h"
 
 namespace sf::app {
 
@@ -37,6 +40,19 @@ class Session {
   // Simulated seconds per wall second of stepping (the stats' realtime_factor: overall(); the
   // window's: recent()). Only the steps count, not the pictures or the read-backs between them.
   const RealtimeMeter& realtime() const { return realtime_; }
+
+  // stiffness = realtime (app/stiffness.h): after a step, when its StiffnessClock says a choice
+  // is due, the session asks the solver's StiffnessModel (its speed scale raised to the last
+  // look's max|u|), chooses k from the mean step cost and the budget 1/fps, and sets the
+  // parameter k, which the solver reads at its next step. The last choice (none while stiffness
+  // is manual, before the first, or while refused); and why it is refused ("" when it is not).
+  const StiffnessChoice* stiffnessChoice() const { return chosen_ ? &*chosen_ : nullptr; }
+  std::string stiffnessRefusal() const;
+  // Why the solver, as built, cannot go on with `params` as they are now ("" when it can): the
+  // solver's own refuseLive, then the stiffness's refusal. The window asks after a live change.
+  std::string refuseLive(const Registry& params) const;
+  // The last diagnostics the watch or a stats row read back (the panel's density error and Mach).
+  const cpu::Diagnostics& lastLook() const { return lastLook_; }
 
   // The current frame as 8-bit RGBA (rows bottom-up), `scale` screen pixels per cell; `used`, when
   // given, gets what the picture was coloured by (Simulation::draw).
@@ -99,6 +115,11 @@ class Session {
   static constexpr long kLookAtLeastEvery = 32;
   double stepSeconds_ = 0;  // the wall time of the last step
   RealtimeMeter realtime_;
+  void chooseStiffnessIfDue();
+  StiffnessClock stiffnessClock_;
+  std::optional<StiffnessChoice> chosen_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  cpu::Diagnostics lastLook_;
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
   std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for colour bars, made when first needed
   std::unique_ptr<gl::Field> colorbarRamp_;       // the bar's values, one texel a column

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "app/effects.h"
+#include "app/pace.h"
 #include "app/params.h"
 #include "app/scene.h"
+#include "app/stiffness.h"
 #include "cpu/diagnostics.h"
 #include "cpu/grid.h"
 #include "gl/context.h"
@@ -64,6 +66,9 @@ class Simulation {
   // window asks after each live change (one that does not rebuild) and puts the value back when
   // there is a reason, shown in the panel; the constructor refuses the same at start-up.
   virtual std::string refuseLive(const Registry& /*params*/) const { return ""; }
+  // A solver with a stiffness k says how its dt and sound speed follow k, for stiffness =
+  // realtime (app/stiffness.h); the default, no dtAt, is a solver without one.
+  virtual StiffnessModel stiffness() const { return {}; }
 };
 
 // What a solver is built from.
@@ -95,10 +100,12 @@ struct Chapter {
   std::string smallScene;
 
   // Every parameter the program has, as run() declares them: the chapter's own, then its effects'
-  // switches and parameters (after, so the chapter's own come first in the panel).
+  // switches and parameters (after, so the chapter's own come first in the panel), then the
+  // window's pace (app/pace.h).
   void declareAll(Registry& params) const {
     declare(params);
     declareEffects(params, effects);
+    declarePace(params);
   }
 };
 

@@ -17,6 +17,7 @@
 #include "app/files.h"
 #include "app/manifest.h"
 #include "app/session.h"
+#include "app/text.h"
 #include "gl/canvas.h"
 #include "gl/gl.h"
 
@@ -165,10 +166,7 @@ bool Window::frame() {
   if (rebuildRequested_) rebuild();
   if (!solverMissing_) {
     handleMouse();
-    if (!paused_ || stepOnce_) {
-      session_.step();
-      if (session_.watch()) paused_ = true;  // a blow-up: stop there and say so (Space goes on)
-    }
+    stepFrame(now);
   }
   stepOnce_ = false;
 
@@ -179,9 +177,41 @@ bool Window::frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (beforeSwap) beforeSwap();
   glfwSwapBuffers(window);
+  // pace = realtime: the frame lasts 1/fps, so that frames come at the rate asked.
+  if (pacing_) glfwWaitEventsTimeout(std::max(0.0, now + 1.0 / session_.params().number("fps") - glfwGetTime()));
   return !glfwWindowShouldClose(window);
 }
 // [/listing]
+
+// One step a frame; pace = realtime as many as keep simulated time level with the wall time
+// (app/pace.h). The pace starts again when it is turned on, after a pause, and after a rebuild.
+void Window::stepFrame(double frameStart) {
+  const Registry& params = session_.params();
+  const bool realtime = params.has("pace") && params.choice("pace") == "realtime";
+  const double before = session_.time();
+  if (!realtime || paused_ || session_.steps() < pacedSteps_) pacing_ = false;  // off, paused, rebuilt
+  if (realtime && !paused_ && !pacing_) {
+    pace_.restart(frameStart, session_.time());
+    paceMeter_.reset();
+    lastPacedFrame_ = 0;
+    pacing_ = true;
+  }
+  const double budget = 1.0 / (params.has("fps") ? params.number("fps") : 60.0);
+  if (pacing_) {
+    for (int steps = 0; !paused_ && pace_.stepMore(frameStart, glfwGetTime(), session_.time(), session_.sim().dt(), budget, steps); ++steps) {
+      session_.step();
+      if (session_.watch()) paused_ = true;  // a blow-up: stop there and say so (Space goes on)
+    }
+    pace_.endFrame(frameStart, session_.time(), budget);
+    const double wall = glfwGetTime();
+    if (lastPacedFrame_ > 0) paceMeter_.add(session_.time() - before, wall - lastPacedFrame_);
+    lastPacedFrame_ = wall;
+    pacedSteps_ = session_.steps();
+  } else if (!paused_ || stepOnce_) {
+    session_.step();
+    if (session_.watch()) paused_ = true;
+  }
+}
 
 void Window::rebuild() {
   rebuildRequested_ = false;
@@ -323,8 +353,7 @@ void Window::drawPanel() {
   // Simulated seconds per wall second of stepping over the last second: 1 is real time.
   // The line is there from step 0 (as "-") so that the panel's layout does not move when the
   // first step is taken.
-  if (session_.steps() > 0) ImGui::Text("realtime factor %.3g", session_.realtime().recent());
-  else ImGui::Text("realtime factor -");
+  drawRealtime();
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);
   if (!session_.nonFinite().empty())
@@ -383,7 +412,50 @@ void Window::drawPanel() {
   }
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters();
   if (!session_.chapter().effects.empty() && ImGui::CollapsingHeader("Effects", ImGuiTreeNodeFlags_DefaultOpen)) drawEffects();
+  // pace, fps and stiffness (app/pace.h, app/stiffness.h): closed until opened, below the rest.
+  if (ImGui::CollapsingHeader("Real time"))
+    for (Param& p : session_.params().all())
+      if (p.group == "realtime") drawParameter(p);
   ImGui::End();
+}
+
+// Simulated seconds per wall second of stepping over the last second: 1 is real time. With pace
+// = realtime, the same over whole frames (drawing included), red while the pace cannot keep up.
+// Then what the method trades for it, from the last look at the state: the density error and
+// Mach (the gas, the liquid) or Froude (shallow water), and with stiffness = realtime the k it
+// chose. The lines are there from step 0 (as "-") so that the panel's layout does not move when
+// the first step is taken.
+void Window::drawRealtime() {
+  const Registry& params = session_.params();
+  realtimeRed_ = false;
+  if (pacing_) {
+    realtimeRed_ = pace_.behind(glfwGetTime());
+    if (realtimeRed_) ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::Text("realtime factor %.3g (pace realtime, %g fps%s)", paceMeter_.recent(), params.number("fps"),
+                realtimeRed_ ? ": cannot keep up" : "");
+    if (realtimeRed_) ImGui::PopStyleColor();
+  } else if (session_.steps() > 0) {
+    ImGui::Text("realtime factor %.3g", session_.realtime().recent());
+  } else {
+    ImGui::Text("realtime factor -");
+  }
+  if (solverMissing_) return;
+  std::string trade;
+  for (const auto& [name, label] : {std::pair{"density_error", "density error"}, std::pair{"mach", "Mach"}, std::pair{"froude", "Froude"}})
+    for (const auto& [column, value] : session_.lastLook().extra)
+      if (column == name) trade += (trade.empty() ? "" : ", ") + format("%s %.3g", label, value);
+  if (!trade.empty()) textBetweenFields(trade);
+  if (!params.has("stiffness") || params.choice("stiffness") != "realtime") return;
+  if (const std::string why = session_.stiffnessRefusal(); !why.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", why.c_str());
+    ImGui::PopStyleColor();
+  } else if (const StiffnessChoice* c = session_.stiffnessChoice()) {
+    textBetweenFields(format("stiffness realtime: k = %.3g (%s), c = %.3g domain/s, dt = %.3g s, %d steps a frame, expected factor %.3g",
+                             c->k, boundName(c->bound), c->c, c->dt, c->stepsPerFrame, c->expectedFactor));
+  } else {
+    textBetweenFields("stiffness realtime: measuring the step cost");
+  }
 }
 
 // [listing panel-parameters]
@@ -457,7 +529,7 @@ void Window::drawParameter(Param& p) {
   if (changed) {
     const double before = p.value;
     params.setNumber(p.name, value);
-    refused_ = p.rebuild || solverMissing_ ? "" : session_.sim().refuseLive(params);
+    refused_ = p.rebuild || solverMissing_ ? "" : session_.refuseLive(params);
     if (!refused_.empty()) p.value = before;  // the solver could not go on with it: not applied
     refusedName_ = refused_.empty() ? "" : p.name;
   }

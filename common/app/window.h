@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "app/pace.h"
+#include "app/realtime.h"
 #include "gl/pass.h"
 
 struct ImGuiIO;
@@ -64,6 +66,12 @@ class Window {
   // Runs when the frame is drawn, before the buffers swap (screenshots with glReadPixels).
   std::function<void()> beforeSwap;
 
+  // pace = realtime (app/pace.h): the realtime factor the panel shows then, simulated seconds per
+  // wall second of whole frames over the last second (drawing included), and whether the last
+  // frame showed it in red (the machine could not keep up).
+  double paceFactor() const { return paceMeter_.recent(); }
+  bool realtimeShownRed() const { return realtimeRed_; }
+
   bool paused() const { return paused_; }
   void setPaused(bool paused) { paused_ = paused; }
 
@@ -86,6 +94,8 @@ class Window {
   void drawEffects();
   void drawField(int framebufferWidth, int framebufferHeight);
   void drawColorbar();  // the panel's small bar for the field on screen
+  void drawRealtime();  // the realtime factor, density error and Mach, the chosen stiffness
+  void stepFrame(double frameStart);  // the steps of one frame: one, or as the pace asks
   void rebuild();
 
   Session& session_;
@@ -95,6 +105,12 @@ class Window {
   bool solverMissing_ = false;  // a rebuild failed: nothing to step or draw until one succeeds
   std::string errors_;
   std::string refusedName_, refused_;  // the last live change refused (Simulation::refuseLive), and why
+  Pace pace_;
+  bool pacing_ = false;      // pace = realtime was on at the last frame (off, paused: it restarts)
+  RealtimeMeter paceMeter_;  // (simulated, wall) of each frame
+  bool realtimeRed_ = false;
+  double lastPacedFrame_ = 0;  // when the last paced frame's stepping ended (0: none yet)
+  long pacedSteps_ = 0;        // the session's steps then: fewer now means it was rebuilt
   double lastReload_ = 0;
   double lastFrameStart_ = 0;
   std::vector<float> frameMs_;  // the last frames' durations, a ring

@@ -54,3 +54,14 @@ foreach(program IN LISTS motion_programs)
   set_tests_properties(window.motion.${program} PROPERTIES LABELS window TIMEOUT 120 ENVIRONMENT "SF_XVFB_SCREEN=${screen_dir}/Xvfb_screen0"
                        SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
+
+# The real-time pace (pace_test.cpp): its own binary on chapter 02's gas, one entry per case,
+# each on its own display.
+add_executable(test_window_pace pace_test.cpp)
+target_link_libraries(test_window_pace PRIVATE ch02 GTest::gtest)
+foreach(case ASmallSceneKeepsLevelWithTheClock ASceneTooBigToKeepUpShowsItsFactorInRed)
+  math(EXPR display "${display} + 1")
+  add_test(NAME PaceTest.${case}
+           COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_pace> --gtest_filter=PaceTest.${case})
+  set_tests_properties(PaceTest.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+endforeach()
