@@ -55,11 +55,14 @@ foreach(program IN LISTS motion_programs)
                        SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
 
-# The real-time pace (pace_test.cpp): its own binary on chapter 02's gas, one entry per case,
-# each on its own display.
+# The real-time pace (pace_test.cpp): its own binary on chapter 02's gas, one entry per case
+# (read from the source as above), each on its own display.
 add_executable(test_window_pace pace_test.cpp)
 target_link_libraries(test_window_pace PRIVATE ch02 GTest::gtest)
-foreach(case ASmallSceneKeepsLevelWithTheClock ASceneTooBigToKeepUpShowsItsFactorInRed)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS pace_test.cpp)
+file(STRINGS pace_test.cpp pace_cases REGEX "^TEST_F\\(PaceTest, [A-Za-z0-9_]+\\)")
+foreach(line IN LISTS pace_cases)
+  string(REGEX REPLACE "^TEST_F\\(PaceTest, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
   math(EXPR display "${display} + 1")
   add_test(NAME PaceTest.${case}
            COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_pace> --gtest_filter=PaceTest.${case})
