@@ -16,3 +16,7 @@ set_tests_properties(colorbar.every_display PROPERTIES LABELS "common" TIMEOUT 9
 # chapter 06 run with --learner on a course copy (so it needs that program built).
 sf_add_test(test_learner LABELS exercises SOURCES learner_test.cpp)
 add_dependencies(test_learner ch06_shallow_water)
+
+# The chapters' StiffnessModel against their own dt rule, and a run with stiffness = realtime in
+# each chapter that has a stiffness (chapters 02, 03, 05; chapter 07 runs 03's and 05's solvers).
+sf_add_test(test_stiffness_chapters LABELS common SOURCES stiffness_chapters_test.cpp LIBS ch03 ch05)
