@@ -350,10 +350,7 @@ void Window::drawPanel() {
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
-  // Simulated seconds per wall second of stepping over the last second: 1 is real time.
-  // The line is there from step 0 (as "-") so that the panel's layout does not move when the
-  // first step is taken.
-  drawRealtime();
+  drawRealtime();  // the realtime factor and what it costs
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);
   if (!session_.nonFinite().empty())
