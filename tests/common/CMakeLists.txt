@@ -18,5 +18,6 @@ sf_add_test(test_learner LABELS exercises SOURCES learner_test.cpp)
 add_dependencies(test_learner ch06_shallow_water)
 
 # The chapters' StiffnessModel against their own dt rule, and a run with stiffness = realtime in
-# each chapter that has a stiffness (chapters 02, 03, 05; chapter 07 runs 03's and 05's solvers).
-sf_add_test(test_stiffness_chapters LABELS common SOURCES stiffness_chapters_test.cpp LIBS ch03 ch05)
+# each chapter that has a stiffness (chapters 02, 03, 05; chapter 07 runs 03's and 05's solvers);
+# a label of its own (in `ctest -L common` too) for its mutants.
+sf_add_test(test_stiffness_chapters LABELS common_stiffness SOURCES stiffness_chapters_test.cpp LIBS ch03 ch05)
