@@ -38,4 +38,18 @@ f.add("front_worst_percent", max(abs(e) for e in errors))
 f.add("ppc_seeded", rows[0]["particles_per_cell_max"])
 f.add("ppc_largest", max(row["particles_per_cell_max"] for row in rows))
 f.add("rho0_error_percent", percent(abs(rows[0]["rho0"] - 1)))
+
+
+def compressibility_figures(f):
+    """What compressibility buys (the page's last section, bench/05-compressibility.csv): the k
+    sweep's fitted real-time k and what it costs, then the front's distance from Martin & Moyce
+    at T = 1.997 for the softest, the default and the stiffest k, in percent."""
+    from prose import plot_module  # here, so that this section stays in its own function
+
+    rows, sweep, default = plot_module("compressibility").add_figures(f, "05")
+    for name, row in (("softest", sweep[0]), ("default", default), ("stiffest", sweep[-1])):
+        f.add(f"compress_{name}_front_percent", percent(row["front_error"]))
+
+
+compressibility_figures(f)
 f.write()

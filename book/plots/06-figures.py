@@ -46,4 +46,20 @@ for variant in ("particles", "eulerian"):
         rows = profile(f"{f.data}/{run}", "height", "ritter", str(h0), str(x0))
         f.add(f"error_{variant}_{size}", statistics.mean(abs(r["h"] - r["exact"]) for r in rows))
         f.add(f"gpu_ms_{variant}_{size}", statistics.median(row["gpu_ms"] for row in stats[1:]))
+
+
+def compressibility_figures(f):
+    """What compressibility buys, chapter 06's way (the page's last section,
+    bench/06-compressibility.csv): gravity swept in the `k` column. The g at which the dam break
+    runs in real time, the speed Earth's flow would be played at to look like it (sqrt(g / g0)),
+    and Ritter's relative L1 of the default run (the same in every run of the sweep)."""
+    from prose import plot_module  # here, so that this section stays in its own function
+
+    rows, sweep, default = plot_module("compressibility").add_figures(f, "06")
+    f.add("compress_playback", math.sqrt(f.rows["compress_realtime_k"] / default["k"]))
+    f.add("compress_ritter_percent", percent(default["ritter_rel"]))
+    f.add("compress_ritter_spread_percent", percent(max(r["ritter_rel"] for r in sweep) / min(r["ritter_rel"] for r in sweep) - 1))
+
+
+compressibility_figures(f)
 f.write()

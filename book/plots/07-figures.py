@@ -28,4 +28,17 @@ for run in ("paddle", "terrain"):
     f.add(f"{run}_pushed_most", max(pushed))
     f.add(f"{run}_inside_most", max(row["particles_inside"] for row in rows))
     f.add(f"{run}_obstacle_speed", max(row["obstacle_speed"] for row in rows))
+
+
+def compressibility_figures(f):
+    """What compressibility buys (the page's last section, bench/07-compressibility.csv): the k
+    sweep on the liquid over the terrain, its fitted real-time k and what it costs, and the
+    largest share of the particles any run left inside the terrain."""
+    from prose import percent, plot_module  # here, so that this section stays in its own function
+
+    rows, sweep, default = plot_module("compressibility").add_figures(f, "07")
+    f.add("compress_inside_most_percent", percent(max(r["inside_share"] for r in sweep)))
+
+
+compressibility_figures(f)
 f.write()

@@ -24,6 +24,10 @@
 // against time: `t`, `front_radius` (the crest's radius, measured from the density field) and
 // `sound_speed`, for the book's plot of the front against c t.
 //
+// And OUT/02-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
+// the balanced Taylor-Green vortex, each run's realtime factor beside its density error, Mach
+// number, divergence and implied viscosity, then the real-time frontier.
+//
 // Timings are llvmpipe's on the machine at hand unless a GPU is there; the table prints ratios
 // to read, never a verdict.
 //
@@ -189,6 +193,57 @@ bench::Table pulseFront(bench::Bench& b) {
   return table;
 }
 
+// ---- what compressibility buys: k swept on the balanced Taylor-Green vortex ----
+
+// The vortex of amplitude 0.1 domain/s (Mach 0.1 at the default c = 1) in its balanced density,
+// on an n^2 grid at stiffness k: the chapter's defaults otherwise, density clamp off.
+std::shared_ptr<sf::app::Simulation> vortexAt(bench::Bench& b, double k, int n) {
+  struct Owner {
+    sf::app::Registry params;
+    sf::app::Scene scene;
+    std::unique_ptr<DensityPressure> sim;
+  };
+  auto owner = std::make_shared<Owner>();
+  density_pressure::declareParameters(owner->params);
+  owner->params.setNumber("resolution", n);
+  owner->params.setNumber("k", k);
+  owner->params.set("density_clamp", "false");
+  owner->sim = std::make_unique<DensityPressure>(sf::app::Setup{owner->params, b.shaders, owner->scene, 1, b.context.info()});
+  density_pressure::GasScene vortex;
+  vortex.taylorGreen.present = true;
+  vortex.taylorGreen.amplitude = 0.1;
+  const density_pressure::GasState start = density_pressure::initialState(vortex, n, owner->sim->equationOfState());
+  owner->sim->setState(start.density, start.velocity);
+  return std::shared_ptr<sf::app::Simulation>(owner, owner->sim.get());
+}
+
+// k from a tenth to ten times the default, on 64^2 (quick) or 128^2, each run for 0.5 s; the
+// accuracy figures at its end: divergence_l2, and the viscosity its kinetic energy's decay
+// implies, nu_implied = -ln(E/E0) / (4 pi^2 t) (the vortex's |k|^2 = 2 pi^2), beside nu.
+void compressibilitySweep(bench::Bench& b) {
+  sf::app::Registry defaults;
+  density_pressure::declareParameters(defaults);
+  const double k0 = defaults.number("k"), nu = defaults.number("nu");
+  bench::Sweep sweep;
+  sweep.id = "02";
+  sweep.scene = "the balanced Taylor-Green vortex";
+  sweep.knob = "k";
+  sweep.defaultValue = k0;
+  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.size = b.options.quick ? 64 : 128;
+  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+  sweep.make = [&b](double k, int n) { return vortexAt(b, k, n); };
+  sweep.until = [](double) { return 0.5; };
+  sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return static_cast<DensityPressure&>(sim).soundSpeed(); };
+  sweep.accuracyColumns = {"divergence_l2", "nu_implied", "nu"};
+  sweep.accuracy = [nu](sf::app::Simulation& sim, const sf::cpu::Diagnostics& start, double) {
+    const sf::cpu::Diagnostics end = sim.diagnose();
+    const double t = static_cast<DensityPressure&>(sim).time(), pi = 3.14159265358979323846;
+    return std::vector<double>{end.divergence_l2, -std::log(end.kinetic_energy / start.kinetic_energy) / (4 * pi * pi * t), nu};
+  };
+  bench::sweepStiffness(b, sweep);
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(kColumns);
   for (int n : {128, 256}) projections(b, n, table);
@@ -196,6 +251,9 @@ bench::Table measureAll(bench::Bench& b) {
   longRun(b, "tait-7", {"gamma=7"}, table);
   longRun(b, "advective", {"continuity=advective"}, table);
   longRun(b, "conservative", {"continuity=conservative"}, table);
+
+  // What compressibility buys: OUT/02-compressibility.csv.
+  compressibilitySweep(b);
 
   // The sound measurement has columns of its own: OUT/02-pulse.csv beside OUT/02.csv.
   const bench::Table pulse = pulseFront(b);

@@ -35,6 +35,10 @@
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
 // (config, size, precision, pass, pass_ms), for the book's per-pass table.
 //
+// And OUT/03-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
+// the one pass's Taylor-Green vortex (realtime factor, density error, Mach, divergence, implied
+// viscosity), then the real-time frontier of the smoke scene.
+//
 // The targets are printed as notes (ratios, never asserted): one-pass / stencil-5 at 256^2
 // <= 2, smoke-scene >= 60 steps/s, jacobi-40 / one-pass at 256^2 >= 10. On llvmpipe the GPU
 // timer measures its CPU threads.
@@ -223,6 +227,46 @@ void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, dou
   *smokeSceneStepsPerS = 1000 / row("smoke-scene", {"smoke", "temperature", "buoyancy", "vorticity"}, bare).wallMs;
 }
 
+// ---- what compressibility buys: k swept on the one pass's Taylor-Green vortex ----
+
+// Chapter 03 as its program builds it (a Session), k set, on an n^2 velocity grid; `effects`
+// on, the rest off; smoke fields on a grid twice as fine; started on the vortex when asked.
+std::shared_ptr<sf::app::Simulation> smokeAt(bench::Bench& b, double k, int n, const std::vector<std::string>& effects, bool vortex) {
+  auto solver = std::make_shared<Solver>(b, n, effects,
+                                         std::vector<std::string>{"k=" + bench::fmt("%.17g", k), "smoke_resolution=" + std::to_string(2 * n)});
+  if (vortex) solver->startVortex();
+  return std::shared_ptr<sf::app::Simulation>(solver, &solver->sim());
+}
+
+// The gas alone on the balanced vortex (startVortex: Mach 0.16 at the default k), k from a tenth
+// to ten times the default, on 64^2 (quick) or 128^2, each run for 0.5 s; accuracy at its end as
+// chapter 02's sweep: divergence_l2 and nu_implied = -ln(E/E0) / (4 pi^2 t) beside nu. The
+// frontier grows the smoke scene instead (smoke, temperature, buoyancy, vorticity; the smoke grid
+// twice the velocity's), the program's default plume.
+void compressibilitySweep(bench::Bench& b) {
+  Solver defaults(b, 32, {}, {});
+  const double k0 = defaults.params.number("k"), nu = defaults.params.number("nu");
+  bench::Sweep sweep;
+  sweep.id = "03";
+  sweep.scene = "the one pass on the balanced Taylor-Green vortex";
+  sweep.knob = "k";
+  sweep.defaultValue = k0;
+  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.size = b.options.quick ? 64 : 128;
+  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+  sweep.make = [&b](double k, int n) { return smokeAt(b, k, n, {}, true); };
+  sweep.makeFrontier = [&b](double k, int n) { return smokeAt(b, k, n, {"smoke", "temperature", "buoyancy", "vorticity"}, false); };
+  sweep.until = [](double) { return 0.5; };
+  sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return static_cast<OnePassSmoke&>(sim).soundSpeed(); };
+  sweep.accuracyColumns = {"divergence_l2", "nu_implied", "nu"};
+  sweep.accuracy = [nu](sf::app::Simulation& sim, const sf::cpu::Diagnostics& start, double) {
+    const sf::cpu::Diagnostics end = sim.diagnose();
+    const double t = static_cast<OnePassSmoke&>(sim).time(), pi = 3.14159265358979323846;
+    return std::vector<double>{end.divergence_l2, -std::log(end.kinetic_energy / start.kinetic_energy) / (4 * pi * pi * t), nu};
+  };
+  bench::sweepStiffness(b, sweep);
+}
+
 std::string verdict(bool met) { return met ? "met" : "MISSED"; }
 
 bench::Table measureAll(bench::Bench& b) {
@@ -251,6 +295,7 @@ bench::Table measureAll(bench::Bench& b) {
     }
   double stepsPerS = 0;
   effectRows(b, table, perPass, &stepsPerS);
+  compressibilitySweep(b);  // OUT/03-compressibility.csv
 
   char line[200];
   const double stencilRatio = at256["one-pass"] / at256["stencil-5"], jacobiRatio = at256["jacobi-40"] / at256["one-pass"];

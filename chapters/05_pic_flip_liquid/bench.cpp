@@ -28,6 +28,11 @@
 // normalise_ms, forces_ms, walls_ms, projection_ms (its divergence, jacobi and project passes;
 // '-' when off), blend_ms, move_ms.
 //
+// And OUT/05-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
+// the dam break (quick: on 64^2) to Martin & Moyce's T = 1.997, each run's realtime factor
+// beside its density error, Mach number and front against the experiment; then the real-time
+// frontier.
+//
 // The target, dam-break-65k at 30 steps/s or more on llvmpipe, is printed as met or
 // missed under the table, never asserted (on llvmpipe the GPU timer measures its CPU threads).
 //
@@ -145,6 +150,51 @@ void noteSweep(bench::Table& table, const std::string& what, std::vector<std::pa
   table.note(line);
 }
 
+// ---- what compressibility buys: k swept on the dam break against Martin & Moyce ----
+
+// Martin & Moyce's figure 3 for n^2 = 2 (validation.md; tests/05 physics_test.cpp has the whole
+// table): at T = t sqrt(2 g / a) = 1.997 the front is at Z = x_front / a = 2.292. The column's
+// width a is the scene's (a = 0.25, so the band surgeFront looks in is kFrontBand = a / 4).
+constexpr double kMartinMoyceT = 1.997, kMartinMoyceZ = 2.292, kColumnWidth = 0.25;
+
+// The dam break from its start at stiffness k on an n^2 grid, by the splat method `method` (the
+// fastest), on scenes/dam_break.toml with its grid set to n (64: dam_break_small.toml).
+std::shared_ptr<sf::app::Simulation> damBreakAt(bench::Bench& b, const Method& method, double k, int n) {
+  std::vector<std::string> sets = method.sets;
+  sets.insert(sets.end(), {"k=" + fmt("%.17g", k), "resolution=" + std::to_string(n)});
+  auto solver = std::make_shared<Solver>(b, sets);
+  return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
+}
+
+// k from a tenth to ten times the default on the dam break (quick: dam_break_small's 64^2, else
+// the paper's 256^2), each run to Martin & Moyce's T = 1.997; the accuracy figures at its end:
+// front_z (surgeFront over a) beside martin_moyce_z, and front_error = front_z / martin_moyce_z - 1.
+void compressibilitySweep(bench::Bench& b, const Method& method) {
+  Solver defaults(b, method.sets);
+  const double k0 = defaults.params.number("k"), g = defaults.params.number("gravity");
+  bench::Sweep sweep;
+  sweep.id = "05";
+  sweep.scene = "the dam break";
+  sweep.knob = "k";
+  sweep.defaultValue = k0;
+  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.size = b.options.quick ? 64 : 256;
+  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.make = [&b, method](double k, int n) { return damBreakAt(b, method, k, n); };
+  sweep.until = [g](double) { return kMartinMoyceT / std::sqrt(2 * g / kColumnWidth); };
+  sweep.soundSpeed = [](sf::app::Simulation& sim, double) {
+    for (const auto& [key, value] : sim.diagnose().extra)
+      if (key == "sound_speed") return value;
+    throw std::logic_error("bench05: the liquid's stats have no sound_speed");
+  };
+  sweep.accuracyColumns = {"front_z", "martin_moyce_z", "front_error"};
+  sweep.accuracy = [](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double) {
+    const double z = pic_flip::surgeFront(static_cast<pic_flip::PicFlip&>(sim).particles().positions(), pic_flip::kFrontBand) / kColumnWidth;
+    return std::vector<double>{z, kMartinMoyceZ, z / kMartinMoyceZ - 1};
+  };
+  bench::sweepStiffness(b, sweep);
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(columns());
   const bool quick = b.options.quick;
@@ -202,6 +252,8 @@ bench::Table measureAll(bench::Bench& b) {
   std::vector<std::pair<double, const Row*>> j = {{0.0, &base}};
   for (const Row& row : jacobis) j.push_back({double(row.jacobi), &row});
   noteSweep(table, "jacobi", j, "projection_ms");
+
+  compressibilitySweep(b, best);  // OUT/05-compressibility.csv
   return table;
 }
 

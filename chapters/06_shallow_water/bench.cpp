@@ -37,6 +37,11 @@
 // surface_ms, forces_ms, walls_ms, blend_ms, move_ms, advect_ms, continuity_ms ('-' where a
 // variant has no such pass), ritter_t, ritter_l1, ritter_rel ('-' in the timing rows).
 //
+// And OUT/06-compressibility.csv, chapter 06's answer to what compressibility buys
+// (bench::sweepStiffness): it has no k, so gravity g is swept, whose wave speed sqrt(g h) sets
+// the dt (its `k` column holds g), on the dry dam break to Ritter's time (Froude number, Ritter's
+// L1); then the real-time frontier of the waves scene.
+//
 // The target, waves-41k at 60 steps/s or more on llvmpipe, is printed as met or missed
 // under the table, never asserted.
 //
@@ -177,6 +182,18 @@ Row timeRow(bench::Bench& b, const std::string& config, const Method& method, co
   return row;
 }
 
+// h along the middle row j = n/2 against Ritter at the time that height belongs to.
+Accuracy againstRitter(ShallowWater& sim, const Dam& dam, double g) {
+  const int n = sim.width(), j = n / 2;
+  const double dx = 1.0 / n;
+  // The height the last step's forces saw: the particles' splat of where they were when it began.
+  const double t = sim.variant() == Variant::Particles ? sim.time() - sim.dt() : sim.time();
+  const shallow_water::Grid h = sim.readHeight();
+  double l1 = 0;
+  for (int i = 0; i < n; ++i) l1 += dx * std::abs(h(j, i) - shallow_water::ritter((i + 0.5) * dx, t, dam.h0, dam.x0, g).h);
+  return {t, l1, l1 / (dam.h0 * dam.x0)};
+}
+
 // An accuracy row on the dry dam break: to T, every step timed, then h along the middle row
 // against Ritter.
 Row ritterRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets, bench::Table& table) {
@@ -189,15 +206,8 @@ Row ritterRow(bench::Bench& b, const std::string& config, const Method& method, 
   const double T = 0.5 * std::min(dam.x0 / c0, (1 - dam.x0) / (2 * c0));
   Row row = describe(config, method.name, s);
   row.t = bench::timeSteps(sim, 0, int(kMostSteps), passColumn, [&] { return sim.time() >= T; });
-  const int n = sim.width(), j = n / 2;
-  const double dx = 1.0 / n;
-  // The height the last step's forces saw: the particles' splat of where they were when it began.
-  const double t = sim.variant() == Variant::Particles ? sim.time() - sim.dt() : sim.time();
-  const shallow_water::Grid h = sim.readHeight();
-  double l1 = 0;
-  for (int i = 0; i < n; ++i) l1 += dx * std::abs(h(j, i) - shallow_water::ritter((i + 0.5) * dx, t, dam.h0, dam.x0, g).h);
   row.accuracy = true;
-  row.a = {t, l1, l1 / (dam.h0 * dam.x0)};
+  row.a = againstRitter(sim, dam, g);
   addRow(table, "dam_break_dry", row, double(sim.textureBytes()));
   return row;
 }
@@ -213,6 +223,61 @@ void noteSweep(bench::Table& table, const std::string& what, std::vector<std::pa
     wall += sep + fmt("%.3g", row->t.wallMs);
   }
   table.note(what + " " + values + ": ritter_rel " + rel + ", step " + wall + " ms wall");
+}
+
+// ---- what compressibility buys: chapter 06 has no k, its wave speed sqrt(g h) sets dt ----
+
+// Ritter's dam break (kDamScene, `at` its settings, by `method`) from rest with gravity g on an
+// n^2 grid.
+std::shared_ptr<sf::app::Simulation> damAt(bench::Bench& b, const Method& method, std::vector<std::string> at, double g, int n) {
+  std::vector<std::string> sets = method.sets;
+  at.insert(at.end(), {"gravity=" + fmt("%.17g", g), "resolution=" + std::to_string(n)});
+  sets.insert(sets.end(), at.begin(), at.end());
+  auto solver = std::make_shared<Solver>(b, kDamScene, sets);
+  return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
+}
+
+// Gravity from a tenth to ten times Earth's on the dry dam break (the accuracy rows' settings
+// `at`), each run to Ritter's time T(g) = min(x0 / c0, (1 - x0) / (2 c0)) / 2, c0 = sqrt(g h0);
+// the accuracy at its end as ritterRow measures it: ritter_l1 and ritter_rel. The Froude number
+// max |u| / sqrt(g h) stands for the Mach number; shallow water has no density error (the height
+// is the unknown, not a density held near a rest value): its cells say '-'. The frontier grows the
+// waves scene (the paper's 41k particles on 256^2), particles_across scaled with the grid.
+void compressibilitySweep(bench::Bench& b, const Method& particles, const std::vector<std::string>& at, double across, double grid) {
+  Solver defaults(b, kDamScene, particles.sets);
+  const Dam dam = damOf(defaults.scene);
+  const double g0 = defaults.params.number("gravity");
+  const int n = int(std::stod(at[0].substr(at[0].find('=') + 1)));
+  auto ritterTime = [dam](double g) {
+    const double c0 = std::sqrt(g * dam.h0);
+    return 0.5 * std::min(dam.x0 / c0, (1 - dam.x0) / (2 * c0));
+  };
+  bench::Sweep sweep;
+  sweep.id = "06";
+  sweep.scene = "Ritter's dry dam break";
+  sweep.knob = "gravity";
+  sweep.defaultValue = g0;
+  sweep.values = {g0 / 10, g0 / std::sqrt(10.0), g0, g0 * std::sqrt(10.0), g0 * 10};
+  sweep.size = n;
+  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.make = [&b, particles, at](double g, int size) { return damAt(b, particles, at, g, size); };
+  sweep.makeFrontier = [&b, particles, across, grid](double g, int size) {
+    std::vector<std::string> sets = particles.sets;
+    sets.insert(sets.end(), {"gravity=" + fmt("%.17g", g), "resolution=" + std::to_string(size),
+                             "particles_across=" + std::to_string(std::max(1, int(std::lround(across * size / grid))))});
+    auto solver = std::make_shared<Solver>(b, kWavesScene, sets);
+    return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
+  };
+  sweep.until = ritterTime;
+  sweep.soundSpeed = [dam](sf::app::Simulation&, double g) { return std::sqrt(g * dam.h0); };
+  sweep.densityErrorStat = "";
+  sweep.machStat = "froude";
+  sweep.accuracyColumns = {"ritter_l1", "ritter_rel"};
+  sweep.accuracy = [dam](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double g) {
+    const Accuracy a = againstRitter(static_cast<ShallowWater&>(sim), dam, g);
+    return std::vector<double>{a.l1, a.rel};
+  };
+  bench::sweepStiffness(b, sweep);
 }
 
 bench::Table measureAll(bench::Bench& b) {
@@ -288,6 +353,8 @@ bench::Table measureAll(bench::Bench& b) {
   std::vector<std::pair<double, const Row*>> e = {{ritterEulerian.grid, &ritterEulerian}};
   for (const Row& row : eulerians) e.push_back({row.grid, &row});
   noteSweep(table, "eulerian resolution", e);
+
+  compressibilitySweep(b, particles, at, base.across, base.grid);  // OUT/06-compressibility.csv
   return table;
 }
 

@@ -36,6 +36,9 @@
 // the probe's whole record (t, transverse_velocity, measured: 1 after the start-up), for the
 // book's plot of the street.
 //
+// And OUT/07-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
+// the liquid over the terrain (realtime factor, density error, Mach), then the real-time frontier.
+//
 //   ./course bench 07            every row above at 256^2 (smoke) and 128^2 (liquid); 3 warm-up and
 //                                20 timed steps a row; then the cylinder (minutes on llvmpipe)
 //   ./course bench 07 --quick    the same rows on 64^2, 1 warm-up and 5 timed steps, no cylinder
@@ -366,6 +369,48 @@ double obstacleMs(const Row& row) {
   return sum;
 }
 
+// ---- what compressibility buys: k swept on the liquid over the terrain ----
+
+const char* kTerrainScene = "chapters/07_obstacles/scenes/liquid_over_terrain.toml";
+
+double statOf(sf::app::Simulation& sim, const std::string& name) {
+  for (const auto& [key, value] : sim.diagnose().extra)
+    if (key == name) return value;
+  throw std::logic_error("bench07: the liquid's stats have no column " + name);
+}
+
+// k from a tenth to ten times the default on scenes/liquid_over_terrain.toml (the dam on its
+// plateau), its grid set to 48^2 (quick: liquid_over_terrain_small.toml's) or 128^2 (its own),
+// each run for 0.4 s, the column broken and running down the slope. The scene has no reference
+// solution: the liquid's own density error is its accuracy, beside inside_share, the share of
+// the particles inside the terrain at the end (the stats' particles_inside: what the terrain's
+// density, pushing with the same k, and the push out after it let in).
+void compressibilitySweep(bench::Bench& b) {
+  const fs::path scene = sf::sourceRoot() / kTerrainScene;
+  Solver defaults(b, obstacles::Fluid::Liquid, scene, {});
+  const double k0 = defaults.params.number("k");
+  bench::Sweep sweep;
+  sweep.id = "07";
+  sweep.scene = "the liquid over the terrain";
+  sweep.knob = "k";
+  sweep.defaultValue = k0;
+  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.size = b.options.quick ? 48 : 128;
+  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.make = [&b, scene](double k, int n) {
+    auto solver = std::make_shared<Solver>(b, obstacles::Fluid::Liquid, scene,
+                                           std::vector<std::string>{"k=" + fmt("%.17g", k), "resolution=" + std::to_string(n)});
+    return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
+  };
+  sweep.until = [](double) { return 0.4; };
+  sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return statOf(sim, "sound_speed"); };
+  sweep.accuracyColumns = {"inside_share"};
+  sweep.accuracy = [](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double) {
+    return std::vector<double>{statOf(sim, "particles_inside") / statOf(sim, "particles_in_domain")};
+  };
+  bench::sweepStiffness(b, sweep);
+}
+
 bench::Table measureAll(bench::Bench& b) {
   bench::Table table(columns());
   const bool quick = b.options.quick;
@@ -412,6 +457,8 @@ bench::Table measureAll(bench::Bench& b) {
     table.note(fluid + " circle moving against still: obstacle passes " + fmt("%.3g", obstacleMs(moving)) + " / " + fmt("%.3g", obstacleMs(still)) +
                " ms, step " + fmt("%.3g", moving.t.wallMs) + " / " + fmt("%.3g", still.t.wallMs) + " ms wall");
   }
+
+  compressibilitySweep(b);  // OUT/07-compressibility.csv
 
   if (quick) {
     table.note("cylinder: not run with --quick (minutes on llvmpipe)");

@@ -257,4 +257,133 @@ std::string passSplitNote(const std::string& config, const StepTiming& t, const 
          fmt("%.3g", t.cpuMs) + " ms";
 }
 
+// ---- what compressibility buys ----
+
+namespace {
+
+double statOf(const cpu::Diagnostics& d, const std::string& name) {
+  for (const auto& [key, value] : d.extra)
+    if (key == name) return value;
+  throw std::logic_error("bench::sweepStiffness: the solver's stats have no column " + name);
+}
+
+// What the sweep measured at one value of the knob.
+struct SweepRun {
+  double value = 0, c = 0, simulated = 0, wallS = 0, densityError = 0, mach = 0;
+  long steps = 0;
+  std::vector<double> accuracy;
+  double stepsPerS() const { return steps / wallS; }
+  double realtimeFactor() const { return simulated / wallS; }
+};
+
+// The scene to until(value), the wall clock running only while it steps; ten readings of the
+// density error and the Mach number spread over the run, the last at its end (none of the start:
+// the seeded state is the scene's, not the run's).
+SweepRun runTo(const Sweep& sweep, double value) {
+  const std::shared_ptr<Simulation> sim = sweep.make(value, sweep.size);
+  SweepRun r;
+  r.value = value;
+  r.c = sweep.soundSpeed(*sim, value);
+  const double until = sweep.until(value);
+  const cpu::Diagnostics start = sim->diagnose();
+  auto read = [&](const cpu::Diagnostics& d) {
+    if (!sweep.densityErrorStat.empty()) r.densityError = std::max(r.densityError, statOf(d, sweep.densityErrorStat));
+    r.mach = std::max(r.mach, statOf(d, sweep.machStat));
+  };
+  double simulated = 0, nextReading = until / 10;
+  glFinish();
+  while (simulated < until) {
+    const auto begin = std::chrono::steady_clock::now();
+    while (simulated < until && simulated < nextReading) {
+      sim->step();
+      simulated += sim->dt();
+      ++r.steps;
+    }
+    glFinish();  // the steps are done when the GPU is
+    r.wallS += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    read(sim->diagnose());
+    nextReading += until / 10;
+  }
+  r.simulated = simulated;
+  if (sweep.accuracy) r.accuracy = sweep.accuracy(*sim, start, value);
+  return r;
+}
+
+}  // namespace
+
+Table sweepStiffness(Bench& b, const Sweep& sweep) {
+  if (std::find(sweep.values.begin(), sweep.values.end(), sweep.defaultValue) == sweep.values.end())
+    throw std::logic_error("bench::sweepStiffness: the default " + sweep.knob + " is not among the values swept");
+  std::vector<std::string> columns = {"config", "k", "c", "dt", "steps", "steps_per_s", "realtime_factor", "density_error",
+                                      "mach", "size", "particles", "realtime_60fps"};
+  columns.insert(columns.end(), sweep.accuracyColumns.begin(), sweep.accuracyColumns.end());
+  Table table(columns);
+  const Cell none = std::string("-");
+  auto densityCell = [&](double v) { return sweep.densityErrorStat.empty() ? none : Cell(v); };
+
+  std::vector<SweepRun> runs;
+  for (double value : sweep.values) {
+    const SweepRun r = runTo(sweep, value);
+    std::vector<Cell> row = {std::string("sweep"), value, r.c, r.simulated / r.steps, double(r.steps), r.stepsPerS(),
+                             r.realtimeFactor(), densityCell(r.densityError), r.mach, double(sweep.size), none, none};
+    for (double a : r.accuracy) row.push_back(a);
+    table.add(row);
+    runs.push_back(r);
+  }
+
+  // The realtime k: the stiffest run that kept up with the wall clock and stayed below Mach 1.
+  const SweepRun* realtime = nullptr;
+  // (Chapter 06's Froude number is the flow's, not a compressibility: a supercritical flow is no gas.)
+  for (const SweepRun& r : runs)
+    if (r.realtimeFactor() >= 1 && (r.mach < 1 || sweep.densityErrorStat.empty())) realtime = &r;
+  const bool reached = realtime != nullptr;
+  if (!realtime) realtime = &runs.front();
+  const SweepRun* standard = nullptr;
+  for (const SweepRun& r : runs)
+    if (r.value == sweep.defaultValue) standard = &r;
+  table.note(sweep.scene + " at " + std::to_string(sweep.size) + "^2: " +
+             (reached ? "the stiffest " + sweep.knob + " that runs in real time is " + fmt("%g", realtime->value)
+                      : "no " + sweep.knob + " swept runs in real time; the frontier's realtime rows take the softest, " +
+                            fmt("%g", realtime->value)) +
+             " (realtime factor " + fmt("%.3g", realtime->realtimeFactor()) + ", density error " +
+             (sweep.densityErrorStat.empty() ? "-" : fmt("%.3g", realtime->densityError)) + ", " + sweep.machStat + " " +
+             fmt("%.3g", realtime->mach) + ")");
+
+  const int warmup = std::max(1, b.options.warmup), repeats = std::min(b.options.repeats, b.options.quick ? 5 : 20);
+  for (const auto& [config, run] : {std::pair<std::string, const SweepRun*>{"frontier-default", standard}, {"frontier-realtime", realtime}}) {
+    int largest = 0;
+    double particlesThere = 0;
+    for (int n : sweep.frontierSizes) {
+      const std::shared_ptr<Simulation> sim = (sweep.makeFrontier ? sweep.makeFrontier : sweep.make)(run->value, n);
+      const StepTiming t = timeSteps(*sim, warmup, repeats, [](const std::string&) { return std::string("step_ms"); });
+      const double stepsPerS = 1000 / t.wallMs, dt = sim->dt(), factor = dt * stepsPerS;
+      const bool keepsUp = factor >= 1 && stepsPerS >= 60;
+      double particles = 0;
+      for (const auto& [key, value] : sim->diagnose().extra)
+        if (key == "particles_in_domain" || key == "particles") particles = value;  // chapter 06 counts them as "particles"
+      std::vector<Cell> row = {config, run->value, run->c, dt, double(t.steps), stepsPerS, factor, densityCell(run->densityError),
+                               run->mach, double(n), particles, keepsUp ? 1.0 : 0.0};
+      while (row.size() < columns.size()) row.push_back(none);
+      table.add(row);
+      if (!keepsUp) break;  // a larger grid costs more a step and takes a shorter one
+      largest = n, particlesThere = particles;
+    }
+    table.note(config + " (" + sweep.knob + " = " + fmt("%g", run->value) + "): " +
+               (largest ? "the largest grid that runs in real time at 60 fps is " + std::to_string(largest) + "^2" +
+                              (particlesThere > 0 ? " (" + fmt("%.0f", particlesThere) + " particles)" : "")
+                        : "no grid tried runs in real time at 60 fps"));
+  }
+
+  std::printf("what compressibility buys (OUT/%s-compressibility.csv):\n%s\n", sweep.id.c_str(), table.text().c_str());
+  for (const std::string& line : table.notes()) std::printf("%s\n", line.c_str());
+  if (!b.options.out.empty()) {
+    std::string about = "# bench " + sweep.id + ": what compressibility buys, " + sweep.scene + ", " + sweep.knob + " swept\n" +
+                        "# renderer " + b.context.info().renderer + "\n";
+    for (const std::string& line : table.notes()) about += "# note " + line + "\n";
+    std::filesystem::create_directories(b.options.out);
+    writeFileAtomically(b.options.out / (sweep.id + "-compressibility.csv"), about + table.csv());
+  }
+  return table;
+}
+
 }  // namespace sf::app::bench

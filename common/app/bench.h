@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -118,6 +119,60 @@ struct Info {
   std::string id;     // "00": the CSV is OUT/<id>.csv
   std::string title;  // one line, printed above the table
 };
+
+// ---- what compressibility buys: the stiffness sweep and the real-time frontier ----
+//
+// The method's trade (chapters 02, 03, 05, 06, 07): a softer stiffness k means a slower sound
+// speed c, a longer acoustic dt, and more simulated seconds per wall second, for a density error
+// of order Mach^2 = (|u|/c)^2. A chapter names its paper scene, the knob that sets c (k; chapter
+// 06 has none: gravity g, its wave speed sqrt(g h)), the values to sweep (its default among them)
+// and its accuracy figure; sweepStiffness does the rest, the same way in every chapter.
+
+struct Sweep {
+  std::string id;      // "05": the table is OUT/<id>-compressibility.csv
+  std::string scene;   // the scene's name, for the notes
+  std::string knob;    // the parameter swept: "k" (chapter 06: "gravity"), the table's column "k"
+  double defaultValue = 0;       // the chapter's: it must be one of `values`
+  std::vector<double> values;    // ascending
+  int size = 0;                  // the sweep's grid cells across
+  std::vector<int> frontierSizes;  // ascending: the grids the frontier tries
+  // Builds the scene's solver, at rest at its start, with knob = value on a size^2 grid.
+  std::function<std::shared_ptr<Simulation>(double value, int size)> make;
+  // The scene the frontier grows, when it is not `make`'s (chapter 03: the smoke plume, whose
+  // smoke grid is twice the velocity's); its density error and Mach number are still the sweep's.
+  std::function<std::shared_ptr<Simulation>(double value, int size)> makeFrontier;
+  // The simulated time each sweep run goes to (it may depend on the value: chapter 06's Ritter time).
+  std::function<double(double value)> until;
+  // The sound (wave) speed at rest, domain/s, of a solver made at `value`.
+  std::function<double(Simulation&, double value)> soundSpeed;
+  // The stats the sweep reads (Diagnostics::extra): its density error ("" where the chapter has
+  // none: the cells say '-') and its Mach number (chapter 06: the Froude number).
+  std::string densityErrorStat = "density_error", machStat = "mach";
+  // The chapter's accuracy figures at the end of a run at `value` (`start`: diagnose() before its
+  // first step).
+  std::vector<std::string> accuracyColumns;
+  std::function<std::vector<double>(Simulation&, const cpu::Diagnostics& start, double value)> accuracy;
+};
+
+// Runs the sweep, then the frontier, and returns their table (also printed, and written as
+// OUT/<id>-compressibility.csv when there is an OUT):
+//   config "sweep": a run of the scene on the size^2 grid to until(k) at each k, the wall clock
+//           stopped while the state is read back: steps, dt (the mean: simulated time over the
+//           steps), steps_per_s (steps over the wall seconds of stepping), realtime_factor
+//           (simulated over wall seconds), density_error and mach (the largest of ten readings
+//           spread over the run, after its start), and the accuracy columns at its end.
+//   config "frontier-default", "frontier-realtime": the scene's start on each frontier size at the
+//           default k and at the realtime k (the largest swept k whose run reached real time with
+//           mach < 1; the smallest swept k where none did), `warmup` steps then up to `repeats`
+//           timed (bench::timeSteps): dt the auto step after them, steps_per_s = 1000 / step_wall_ms,
+//           realtime_factor = dt x steps_per_s, realtime_60fps 1 when both realtime_factor >= 1
+//           and steps_per_s >= 60 (a step for every frame of 60 fps; the drawing is not counted).
+//           density_error and mach are the sweep's at that k (of order Mach^2: set by k and the
+//           flow, not by the grid). The sizes stop at the first that misses.
+// Columns: config, k, c, dt, steps, steps_per_s, realtime_factor, density_error, mach, size,
+// particles (the stats' particles_in_domain, chapter 06's particles; 0 for a grid), realtime_60fps, then the accuracy
+// columns ('-' where a row does not measure one).
+Table sweepStiffness(Bench& b, const Sweep& sweep);
 
 // The whole benchmark program: parses --quick, --out DIR, --warmup N, --repeats N; opens a
 // headless context; calls `body`; prints the renderer and the table; writes the CSV (with the

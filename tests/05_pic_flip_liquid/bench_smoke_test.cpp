@@ -11,6 +11,28 @@
 
 #include "support/bench.h"
 
+namespace {
+
+// What compressibility buys (OUT/05-compressibility.csv): the sweep reads as the issue asks
+// (support/bench.h), and the front of every run is near Martin & Moyce's at T = 1.997: within
+// 10 % at the default k (the physics test's tolerance, reasoned there), within 15 % over the
+// sweep (a softer liquid is a faster one: its front runs ahead).
+void expectCompressibilityRows(const sf::test::QuickBench& bench) {
+  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "05", true);
+  if (!csv.has("front_error")) {
+    ADD_FAILURE() << "no front_error column";
+    return;
+  }
+  const auto config = csv.text("config"), error = csv.text("front_error");
+  const auto k = csv.numbers("k");
+  for (size_t r = 0; r < config.size(); ++r) {
+    if (config[r] != "sweep") continue;
+    EXPECT_LT(std::abs(std::stod(error[r])), k[r] == 200 ? 0.10 : 0.15) << "front against Martin & Moyce at k " << k[r];
+  }
+}
+
+}  // namespace
+
 TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench05_pic_flip_liquid", "05.csv");
   ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
@@ -70,6 +92,7 @@ TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
   for (const std::string start : {"dam-break-65k by pass (GPU ms): ", "steps/s by splat method: ", "r ", "radius ",
                                   "particles per cell ", "jacobi "})
     EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
+  expectCompressibilityRows(bench);
 }
 
 TEST(Bench05, BadFlagIsUsageError) {

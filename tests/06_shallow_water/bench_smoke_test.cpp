@@ -14,6 +14,34 @@
 
 #include "support/bench.h"
 
+namespace {
+
+// What compressibility buys, chapter 06's way (OUT/06-compressibility.csv): gravity swept, no
+// density error ('-'). The dam break is self-similar in g: the speeds scale with sqrt(g h0), the
+// auto dt with 1/sqrt(g h0) and Ritter's time with it, so every run takes the same steps to the
+// same shape: the Froude number and Ritter's relative L1 are the same in every row (to 1 %: the
+// runs differ by fp32 rounding only), and only the time scale, so the realtime factor, changes.
+void expectCompressibilityRows(const sf::test::QuickBench& bench) {
+  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "06", false);
+  if (!csv.has("ritter_rel")) {
+    ADD_FAILURE() << "no ritter_rel column";
+    return;
+  }
+  const auto config = csv.text("config"), density = csv.text("density_error"), rel = csv.text("ritter_rel");
+  const auto froude = csv.numbers("mach"), steps = csv.numbers("steps");
+  size_t first = config.size();
+  for (size_t r = 0; r < config.size(); ++r) {
+    EXPECT_EQ(density[r], "-") << "shallow water has no density error";
+    if (config[r] != "sweep") continue;
+    if (first == config.size()) first = r;
+    EXPECT_EQ(steps[r], steps[first]) << "row " << r;
+    EXPECT_NEAR(froude[r], froude[first], 0.01 * froude[first]) << "row " << r;
+    EXPECT_NEAR(std::stod(rel[r]), std::stod(rel[first]), 0.01 * std::stod(rel[first])) << "row " << r;
+  }
+}
+
+}  // namespace
+
 TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench06_shallow_water", "06.csv");
   ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
@@ -107,6 +135,7 @@ TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
   for (const std::string start : {"waves-41k by pass (GPU ms): ", "steps/s by splat method: ", "particles against eulerian: ",
                                   "radius ", "particles_across ", "resolution ", "eulerian resolution "})
     EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
+  expectCompressibilityRows(bench);
 }
 
 TEST(Bench06, BadFlagIsUsageError) {

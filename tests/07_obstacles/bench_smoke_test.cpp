@@ -112,6 +112,7 @@ TEST(Bench07, QuickRunHasEveryKindGradientAndFluid) {
                                   "liquid normal error in the band", "smoke circle moving against still",
                                   "liquid circle moving against still", "cylinder: not run with --quick"})
     EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
+  sf::test::expectCompressibilitySweep(bench, "07", true);  // what compressibility buys
 }
 
 TEST(Bench07, BadFlagIsUsageError) {

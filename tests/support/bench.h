@@ -48,4 +48,14 @@ void expectOneRowPerSplatMethod(const QuickBench& bench, const std::string& fast
 // (`... steps/s ..., met` or `, missed`).
 void expectTargetWithItsVerdict(const QuickBench& bench, const std::string& target);
 
+// What compressibility buys (bench::sweepStiffness): DIR/<id>-compressibility.csv read back, with
+// its columns, five sweep rows or more over a factor of 30 in k at the scene's one size, and rows
+// that agree with themselves: realtime_factor = dt x steps_per_s, and c^2 / k the same in every
+// row (c = sqrt(k gamma / rho0), the equation of state's, whatever the scene); then the frontier,
+// both configs, the sizes growing, realtime_60fps 1 exactly where realtime_factor >= 1 and
+// steps_per_s >= 60, and only the last size of each short of it. `compressible`: the sweep
+// of a fluid whose density error is of order Mach^2 (chapter 06's is not: it has none), and it
+// checks what the issue asks of that reading (in the .cpp, with its factors). Returns the CSV.
+Csv expectCompressibilitySweep(const QuickBench& bench, const std::string& id, bool compressible);
+
 }  // namespace sf::test
