@@ -53,7 +53,7 @@ def compressibility_figures(f):
     bench/06-compressibility.csv): gravity swept in the `k` column. The g at which the dam break
     runs in real time, the speed Earth's flow would be played at to look like it (sqrt(g / g0)),
     and Ritter's relative L1 of the default run (the same in every run of the sweep)."""
-    from prose import plot_module  # here, so that this section stays in its own function
+    from prose import percent, plot_module  # here, so that this section stays in its own function
 
     rows, sweep, default = plot_module("compressibility").add_figures(f, "06")
     f.add("compress_playback", math.sqrt(f.rows["compress_realtime_k"] / default["k"]))

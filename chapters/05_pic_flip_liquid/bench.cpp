@@ -29,9 +29,9 @@
 // '-' when off), blend_ms, move_ms.
 //
 // And OUT/05-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
-// the dam break (quick: on 64^2) to Martin & Moyce's T = 1.997, each run's realtime factor
-// beside its density error, Mach number and front against the experiment; then the real-time
-// frontier.
+// the dam break (on 64^2, the full run on 128^2) to Martin & Moyce's T = 1.997, each run's
+// realtime factor beside its density error, Mach number and front against the experiment; then
+// the real-time frontier.
 //
 // The target, dam-break-65k at 30 steps/s or more on llvmpipe, is printed as met or
 // missed under the table, never asserted (on llvmpipe the GPU timer measures its CPU threads).
@@ -167,7 +167,8 @@ std::shared_ptr<sf::app::Simulation> damBreakAt(bench::Bench& b, const Method& m
 }
 
 // k from a tenth to ten times the default on the dam break (quick: dam_break_small's 64^2, else
-// the paper's 256^2), each run to Martin & Moyce's T = 1.997; the accuracy figures at its end:
+// 128^2: at 256^2 the stiffest run would take thousands of the paper's 65k steps), each run to
+// Martin & Moyce's T = 1.997; the accuracy figures at its end:
 // front_z (surgeFront over a) beside martin_moyce_z, and front_error = front_z / martin_moyce_z - 1.
 void compressibilitySweep(bench::Bench& b, const Method& method) {
   Solver defaults(b, method.sets);
@@ -178,7 +179,7 @@ void compressibilitySweep(bench::Bench& b, const Method& method) {
   sweep.knob = "k";
   sweep.defaultValue = k0;
   sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
-  sweep.size = b.options.quick ? 64 : 256;
+  sweep.size = b.options.quick ? 64 : 128;
   sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
   sweep.make = [&b, method](double k, int n) { return damBreakAt(b, method, k, n); };
   sweep.until = [g](double) { return kMartinMoyceT / std::sqrt(2 * g / kColumnWidth); };

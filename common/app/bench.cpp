@@ -324,9 +324,12 @@ Table sweepStiffness(Bench& b, const Sweep& sweep) {
   std::vector<SweepRun> runs;
   for (double value : sweep.values) {
     const SweepRun r = runTo(sweep, value);
-    std::vector<Cell> row = {std::string("sweep"), value, r.c, r.simulated / r.steps, double(r.steps), r.stepsPerS(),
-                             r.realtimeFactor(), densityCell(r.densityError), r.mach, double(sweep.size), none, none};
-    for (double a : r.accuracy) row.push_back(a);
+    std::vector<Cell> row = {Cell(std::string("sweep"))};
+    for (double v : {value, r.c, r.simulated / r.steps, double(r.steps), r.stepsPerS(), r.realtimeFactor()}) row.emplace_back(v);
+    row.push_back(densityCell(r.densityError));
+    for (double v : {r.mach, double(sweep.size)}) row.emplace_back(v);
+    row.insert(row.end(), 2, none);  // particles and realtime_60fps: the frontier's
+    for (double a : r.accuracy) row.emplace_back(a);
     table.add(row);
     runs.push_back(r);
   }
@@ -361,8 +364,10 @@ Table sweepStiffness(Bench& b, const Sweep& sweep) {
       double particles = 0;
       for (const auto& [key, value] : sim->diagnose().extra)
         if (key == "particles_in_domain" || key == "particles") particles = value;  // chapter 06 counts them as "particles"
-      std::vector<Cell> row = {config, run->value, run->c, dt, double(t.steps), stepsPerS, factor, densityCell(run->densityError),
-                               run->mach, double(n), particles, keepsUp ? 1.0 : 0.0};
+      std::vector<Cell> row = {Cell(config)};
+      for (double v : {run->value, run->c, dt, double(t.steps), stepsPerS, factor}) row.emplace_back(v);
+      row.push_back(densityCell(run->densityError));
+      for (double v : {run->mach, double(n), particles, keepsUp ? 1.0 : 0.0}) row.emplace_back(v);
       while (row.size() < columns.size()) row.push_back(none);
       table.add(row);
       if (!keepsUp) break;  // a larger grid costs more a step and takes a shorter one

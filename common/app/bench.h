@@ -163,15 +163,17 @@ struct Sweep {
 //           spread over the run, after its start), and the accuracy columns at its end.
 //   config "frontier-default", "frontier-realtime": the scene's start on each frontier size at the
 //           default k and at the realtime k (the largest swept k whose run reached real time with
-//           mach < 1; the smallest swept k where none did), `warmup` steps then up to `repeats`
+//           mach < 1, any Froude number in chapter 06; the smallest swept k where none did), at
+//           least one warm-up step (`warmup`) then up to `repeats` (at most 5 quick, 20 full)
 //           timed (bench::timeSteps): dt the auto step after them, steps_per_s = 1000 / step_wall_ms,
 //           realtime_factor = dt x steps_per_s, realtime_60fps 1 when both realtime_factor >= 1
 //           and steps_per_s >= 60 (a step for every frame of 60 fps; the drawing is not counted).
 //           density_error and mach are the sweep's at that k (of order Mach^2: set by k and the
 //           flow, not by the grid). The sizes stop at the first that misses.
 // Columns: config, k, c, dt, steps, steps_per_s, realtime_factor, density_error, mach, size,
-// particles (the stats' particles_in_domain, chapter 06's particles; 0 for a grid), realtime_60fps, then the accuracy
-// columns ('-' where a row does not measure one).
+// particles (the stats' particles_in_domain, chapter 06's particles; 0 for a grid),
+// realtime_60fps, then the accuracy columns ('-' where a row does not measure one). The notes
+// name the realtime k and each frontier's largest real-time grid.
 Table sweepStiffness(Bench& b, const Sweep& sweep);
 
 // The whole benchmark program: parses --quick, --out DIR, --warmup N, --repeats N; opens a

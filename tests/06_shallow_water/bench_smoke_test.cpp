@@ -18,8 +18,8 @@ namespace {
 
 // What compressibility buys, chapter 06's way (OUT/06-compressibility.csv): gravity swept, no
 // density error ('-'). The dam break is self-similar in g: the speeds scale with sqrt(g h0), the
-// auto dt with 1/sqrt(g h0) and Ritter's time with it, so every run takes the same steps to the
-// same shape: the Froude number and Ritter's relative L1 are the same in every row (to 1 %: the
+// auto dt with 1/sqrt(g h0) and Ritter's time with it, so every run takes the same steps (one
+// more or less where T falls on a step, by rounding) to the same shape: the Froude number and Ritter's relative L1 are the same in every row (to 1 %: the
 // runs differ by fp32 rounding only), and only the time scale, so the realtime factor, changes.
 void expectCompressibilityRows(const sf::test::QuickBench& bench) {
   const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "06", false);
@@ -34,7 +34,7 @@ void expectCompressibilityRows(const sf::test::QuickBench& bench) {
     EXPECT_EQ(density[r], "-") << "shallow water has no density error";
     if (config[r] != "sweep") continue;
     if (first == config.size()) first = r;
-    EXPECT_EQ(steps[r], steps[first]) << "row " << r;
+    EXPECT_NEAR(steps[r], steps[first], 1) << "row " << r << " (the last step may fall either side of T by rounding)";
     EXPECT_NEAR(froude[r], froude[first], 0.01 * froude[first]) << "row " << r;
     EXPECT_NEAR(std::stod(rel[r]), std::stod(rel[first]), 0.01 * std::stod(rel[first])) << "row " << r;
   }
