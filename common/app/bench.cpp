@@ -356,6 +356,18 @@ Table sweepStiffness(Bench& b, const Sweep& sweep) {
   for (const auto& [config, run] : {std::pair<std::string, const SweepRun*>{"frontier-default", standard}, {"frontier-realtime", realtime}}) {
     int largest = 0;
     double particlesThere = 0;
+    if (config == "frontier-realtime" && run == standard) {
+      // The realtime k is the default: its frontier is the one just measured, not a second
+      // reading of the same runs that the machine's noise could make disagree with the first.
+      const std::vector<std::vector<Cell>> measured = table.rows();
+      for (std::vector<Cell> row : measured)
+        if (std::get<std::string>(row[0]) == "frontier-default") {
+          row[0] = config;
+          table.add(row);
+        }
+      table.note(config + " (" + sweep.knob + " = " + fmt("%g", run->value) + "): the default's");
+      continue;
+    }
     for (int n : sweep.frontierSizes) {
       const std::shared_ptr<Simulation> sim = (sweep.makeFrontier ? sweep.makeFrontier : sweep.make)(run->value, n);
       const StepTiming t = timeSteps(*sim, warmup, repeats, [](const std::string&) { return std::string("step_ms"); });

@@ -169,7 +169,8 @@ struct Sweep {
 //           realtime_factor = dt x steps_per_s, realtime_60fps 1 when both realtime_factor >= 1
 //           and steps_per_s >= 60 (a step for every frame of 60 fps; the drawing is not counted).
 //           density_error and mach are the sweep's at that k (of order Mach^2: set by k and the
-//           flow, not by the grid). The sizes stop at the first that misses.
+//           flow, not by the grid). The sizes stop at the first that misses. Where the realtime
+//           k is the default, the realtime rows are the default's, measured once.
 // Columns: config, k, c, dt, steps, steps_per_s, realtime_factor, density_error, mach, size,
 // particles (the stats' particles_in_domain, chapter 06's particles; 0 for a grid),
 // realtime_60fps, then the accuracy columns ('-' where a row does not measure one). The notes
