@@ -1,7 +1,9 @@
 // The chapter 02 benchmark runs, names the device, has the rows and columns the book and its plot
 // read, and its accuracy columns order the choices as the theory says: the divergence falls
 // with the Jacobi iterations and the exact projection is below them all; the conservative form
-// keeps the mass of the closed box. Timings are written, never judged.
+// keeps the mass of the closed box. Its k sweep (02-compressibility.csv) reads as the issue asks:
+// density error and Mach falling with k as Mach^2 and 1/sqrt(k), loosely. Timings are written,
+// never judged.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,7 +1,8 @@
 // The chapter 03 benchmark runs, names the device, has the rows and columns the book's table reads
 // and prints the three targets; what it counts is checked against what the solver must be (one
 // pass is one draw, jacobi-N adds N draws to split's, a yardstick is one draw, the texture bytes
-// of the state), and its accuracy columns are those of a flow that barely decays in 0.05 s.
+// of the state), and its accuracy columns are those of a flow that barely decays in 0.05 s. Its k
+// sweep (03-compressibility.csv) reads as the issue asks, as chapter 02's.
 // Timings are written, never judged.
 #include <gtest/gtest.h>
 

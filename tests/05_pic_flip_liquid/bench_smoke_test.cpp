@@ -1,7 +1,9 @@
 // The chapter 05 benchmark runs, names the device, writes the dam break's row for every splat
 // method the context has (the fastest as dam-break-65k), the sweeps of r, radius, particles per
 // cell and Jacobi iterations of its quick mode, each row split by pass, and prints the 30 steps/s
-// target as met or missed. Timings are written, never judged: only that each is a positive number.
+// target as met or missed; its k sweep (05-compressibility.csv) reads as the issue asks and keeps
+// the front near Martin & Moyce's. Timings are written, never judged: only that each is a positive
+// number.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// The chapter 06 benchmark runs, names the device, writes the waves row for every splat method the
+// The chapter 06 benchmark runs (its gravity sweep, 06-compressibility.csv, self-similar in g: see
+// expectCompressibilityRows), names the device, writes the waves row for every splat method the
 // context has (the fastest as waves-41k) and the eulerian variant's, each split by pass, the
 // accuracy rows against Ritter for both variants and the quick sweeps, and prints the 60 steps/s
 // target as met or missed. Timings are written, never judged: only that each is a positive

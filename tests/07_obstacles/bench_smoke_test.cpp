@@ -1,4 +1,5 @@
-// The chapter 07 benchmark's quick run: it exits 0, names the device, and writes one row per
+// The chapter 07 benchmark's quick run (and its k sweep, 07-compressibility.csv, read as the issue
+// asks: support/bench.h): it exits 0, names the device, and writes one row per
 // config (each fluid without obstacles, each kind with the fd gradient, the analytic kinds with
 // the analytic one, the moving circle; no cylinder with --quick), each with the columns the book
 // plots. Timings are written, never judged: only that each is a positive number, and which pass
