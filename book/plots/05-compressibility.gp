@@ -1,5 +1,5 @@
 # Chapter 05: what compressibility buys. The k sweep of bench/05-compressibility.csv
-# (bench::sweepStiffness: the dam break to Martin & Moyce's T = 1.997, each run to a fixed
+# (bench::sweepStiffness: the dam break to a point of Martin & Moyce's, each run to a fixed
 # simulated time): simulated seconds per wall second (realtime_factor) against the density error,
 # max (ρ − ρ0) / ρ0 over the liquid during the run, each point labelled with its k; the dashed
 # line is real time (a factor of 1): points above it run faster than the wall clock on the machine

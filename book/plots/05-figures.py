@@ -42,11 +42,13 @@ f.add("rho0_error_percent", percent(abs(rows[0]["rho0"] - 1)))
 
 def compressibility_figures(f):
     """What compressibility buys (the page's last section, bench/05-compressibility.csv): the k
-    sweep's fitted real-time k and what it costs, then the front's distance from Martin & Moyce
-    at T = 1.997 for the softest, the default and the stiffest k, in percent."""
+    sweep's fitted real-time k and what it costs, the time T of Martin & Moyce's point the runs go
+    to, then the front's distance from theirs for the softest, the default and the stiffest k, in
+    percent."""
     from prose import plot_module  # here, so that this section stays in its own function
 
     rows, sweep, default = plot_module("compressibility").add_figures(f, "05")
+    f.add("compress_mm_T", default["martin_moyce_t"])
     for name, row in (("softest", sweep[0]), ("default", default), ("stiffest", sweep[-1])):
         f.add(f"compress_{name}_front_percent", percent(row["front_error"]))
 

@@ -29,9 +29,9 @@
 // '-' when off), blend_ms, move_ms.
 //
 // And OUT/05-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
-// the dam break (on 64^2, the full run on 128^2) to Martin & Moyce's T = 1.997, each run's
-// realtime factor beside its density error, Mach number and front against the experiment; then
-// the real-time frontier.
+// the dam break (quick: on 64^2 to Martin & Moyce's T = 1.219; full: on 128^2 to T = 1.997), each
+// run's realtime factor beside its density error, Mach number and front against the experiment;
+// then the real-time frontier.
 //
 // The target, dam-break-65k at 30 steps/s or more on llvmpipe, is printed as met or
 // missed under the table, never asserted (on llvmpipe the GPU timer measures its CPU threads).
@@ -152,10 +152,14 @@ void noteSweep(bench::Table& table, const std::string& what, std::vector<std::pa
 
 // ---- what compressibility buys: k swept on the dam break against Martin & Moyce ----
 
-// Martin & Moyce's figure 3 for n^2 = 2 (validation.md; tests/05 physics_test.cpp has the whole
-// table): at T = t sqrt(2 g / a) = 1.997 the front is at Z = x_front / a = 2.292. The column's
+// Two of Martin & Moyce's points (figure 3 for n^2 = 2, validation.md; tests/05 physics_test.cpp
+// has the whole table): at T = t sqrt(2 g / a) the front is at Z = x_front / a. The column's
 // width a is the scene's (a = 0.25, so the band surgeFront looks in is kFrontBand = a / 4).
-constexpr double kMartinMoyceT = 1.997, kMartinMoyceZ = 2.292, kColumnWidth = 0.25;
+struct MartinMoycePoint {
+  double T, Z;
+};
+constexpr MartinMoycePoint kEarlyPoint = {1.219, 1.474}, kLatePoint = {1.997, 2.292};
+constexpr double kColumnWidth = 0.25;
 
 // The dam break from its start at stiffness k on an n^2 grid, by the splat method `method` (the
 // fastest), on scenes/dam_break.toml with its grid set to n (64: dam_break_small.toml).
@@ -166,32 +170,37 @@ std::shared_ptr<sf::app::Simulation> damBreakAt(bench::Bench& b, const Method& m
   return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
 }
 
-// k from a tenth to ten times the default on the dam break (quick: dam_break_small's 64^2, else
-// 128^2: at 256^2 the stiffest run would take thousands of the paper's 65k steps), each run to
-// Martin & Moyce's T = 1.997; the accuracy figures at its end:
-// front_z (surgeFront over a) beside martin_moyce_z, and front_error = front_z / martin_moyce_z - 1.
+// k on the dam break, each run to a point of Martin & Moyce's; the accuracy figures at its end:
+// front_z (surgeFront over a) beside the experiment's martin_moyce_z at martin_moyce_t, and
+// front_error = front_z / martin_moyce_z - 1. Full: from a tenth to ten times the default, on
+// 128^2 (at 256^2 the stiffest run would take thousands of the paper's 65k steps), to T = 1.997.
+// Quick (the book's): from a tenth to three times the default on 64^2 (dam_break_small's grid), to
+// T = 1.219, so that the sweep takes seconds on llvmpipe.
 void compressibilitySweep(bench::Bench& b, const Method& method) {
   Solver defaults(b, method.sets);
   const double k0 = defaults.params.number("k"), g = defaults.params.number("gravity");
+  const bool quick = b.options.quick;
+  const MartinMoycePoint point = quick ? kEarlyPoint : kLatePoint;
   bench::Sweep sweep;
   sweep.id = "05";
   sweep.scene = "the dam break";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
-  sweep.size = b.options.quick ? 64 : 128;
-  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.values = quick ? std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(3.0), k0 * 3}
+                       : std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.size = quick ? 64 : 128;
+  sweep.frontierSizes = quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
   sweep.make = [&b, method](double k, int n) { return damBreakAt(b, method, k, n); };
-  sweep.until = [g](double) { return kMartinMoyceT / std::sqrt(2 * g / kColumnWidth); };
+  sweep.until = [g, point](double) { return point.T / std::sqrt(2 * g / kColumnWidth); };
   sweep.soundSpeed = [](sf::app::Simulation& sim, double) {
     for (const auto& [key, value] : sim.diagnose().extra)
       if (key == "sound_speed") return value;
     throw std::logic_error("bench05: the liquid's stats have no sound_speed");
   };
-  sweep.accuracyColumns = {"front_z", "martin_moyce_z", "front_error"};
-  sweep.accuracy = [](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double) {
+  sweep.accuracyColumns = {"front_z", "martin_moyce_t", "martin_moyce_z", "front_error"};
+  sweep.accuracy = [point](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double) {
     const double z = pic_flip::surgeFront(static_cast<pic_flip::PicFlip&>(sim).particles().positions(), pic_flip::kFrontBand) / kColumnWidth;
-    return std::vector<double>{z, kMartinMoyceZ, z / kMartinMoyceZ - 1};
+    return std::vector<double>{z, point.T, point.Z, z / point.Z - 1};
   };
   bench::sweepStiffness(b, sweep);
 }

@@ -379,12 +379,14 @@ double statOf(sf::app::Simulation& sim, const std::string& name) {
   throw std::logic_error("bench07: the liquid's stats have no column " + name);
 }
 
-// k from a tenth to ten times the default on scenes/liquid_over_terrain.toml (the dam on its
-// plateau), its grid set to 48^2 (quick: liquid_over_terrain_small.toml's) or 128^2 (its own),
-// each run for 0.4 s, the column broken and running down the slope. The scene has no reference
-// solution: the liquid's own density error is its accuracy, beside inside_share, the share of
-// the particles inside the terrain at the end (the stats' particles_inside: what the terrain's
-// density, pushing with the same k, and the push out after it let in).
+// k on scenes/liquid_over_terrain.toml (the dam on its plateau): full, from a tenth to ten times
+// the default on 128^2 (its own grid), each run for 0.4 s; quick (the book's), from a tenth to
+// three times the default on 48^2 (liquid_over_terrain_small.toml's), each run for 0.3 s, so that
+// the sweep takes seconds on llvmpipe. By then the column has broken and runs down the slope.
+// The scene has no reference solution: the liquid's own density error is its accuracy, beside
+// inside_share, the share of the particles inside the terrain at the end (the stats'
+// particles_inside: what the terrain's density, pushing with the same k, and the push out after
+// it let in).
 void compressibilitySweep(bench::Bench& b) {
   const fs::path scene = sf::sourceRoot() / kTerrainScene;
   Solver defaults(b, obstacles::Fluid::Liquid, scene, {});
@@ -394,7 +396,8 @@ void compressibilitySweep(bench::Bench& b) {
   sweep.scene = "the liquid over the terrain";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.values = b.options.quick ? std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(3.0), k0 * 3}
+                                  : std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
   sweep.size = b.options.quick ? 48 : 128;
   sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
   sweep.make = [&b, scene](double k, int n) {
@@ -402,7 +405,7 @@ void compressibilitySweep(bench::Bench& b) {
                                            std::vector<std::string>{"k=" + fmt("%.17g", k), "resolution=" + std::to_string(n)});
     return std::shared_ptr<sf::app::Simulation>(solver, solver->sim.get());
   };
-  sweep.until = [](double) { return 0.4; };
+  sweep.until = [quick = b.options.quick](double) { return quick ? 0.3 : 0.4; };
   sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return statOf(sim, "sound_speed"); };
   sweep.accuracyColumns = {"inside_share"};
   sweep.accuracy = [](sf::app::Simulation& sim, const sf::cpu::Diagnostics&, double) {
