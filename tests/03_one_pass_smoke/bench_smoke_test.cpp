@@ -1,7 +1,8 @@
 // The chapter 03 benchmark runs, names the device, has the rows and columns the book's table reads
 // and prints the three targets; what it counts is checked against what the solver must be (one
 // pass is one draw, jacobi-N adds N draws to split's, a yardstick is one draw, the texture bytes
-// of the state), and its accuracy columns are those of a flow that barely decays in 0.05 s.
+// of the state), and its accuracy columns are those of a flow that barely decays in 0.05 s. Its k
+// sweep (03-compressibility.csv) reads as the issue asks, as chapter 02's.
 // Timings are written, never judged.
 #include <gtest/gtest.h>
 
@@ -12,6 +13,28 @@
 
 #include "support/bench.h"
 #include "support/csv.h"
+
+namespace {
+
+// What compressibility buys (OUT/03-compressibility.csv): the sweep reads as the issue asks
+// (support/bench.h), and its accuracy figures are there: the divergence at the end of each run,
+// and the viscosity the vortex's energy decay implies, above the parameter's nu (the scheme only
+// adds dissipation to the physical one).
+void expectCompressibilityRows(const sf::test::QuickBench& bench) {
+  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "03", true);
+  if (!csv.has("nu_implied")) {
+    ADD_FAILURE() << "no nu_implied column";
+    return;
+  }
+  const auto config = csv.text("config"), divergence = csv.text("divergence_l2"), implied = csv.text("nu_implied"), nu = csv.text("nu");
+  for (size_t r = 0; r < config.size(); ++r) {
+    if (config[r] != "sweep") continue;
+    EXPECT_TRUE(std::isfinite(std::stod(divergence[r])) && std::stod(divergence[r]) >= 0) << divergence[r];
+    EXPECT_GT(std::stod(implied[r]), std::stod(nu[r])) << "row " << r;
+  }
+}
+
+}  // namespace
 
 TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench03_one_pass_smoke", "03.csv");
@@ -99,6 +122,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const auto passNames = passes.text("pass");
   EXPECT_NE(std::find(passNames.begin(), passNames.end(), "one pass"), passNames.end());
   EXPECT_NE(std::find(passNames.begin(), passNames.end(), "jacobi"), passNames.end());
+  expectCompressibilityRows(bench);
 }
 
 TEST(Bench03, BadFlagIsUsageError) {

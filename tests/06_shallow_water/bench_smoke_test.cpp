@@ -1,4 +1,5 @@
-// The chapter 06 benchmark runs, names the device, writes the waves row for every splat method the
+// The chapter 06 benchmark runs (its gravity sweep, 06-compressibility.csv, self-similar in g: see
+// expectCompressibilityRows), names the device, writes the waves row for every splat method the
 // context has (the fastest as waves-41k) and the eulerian variant's, each split by pass, the
 // accuracy rows against Ritter for both variants and the quick sweeps, and prints the 60 steps/s
 // target as met or missed. Timings are written, never judged: only that each is a positive
@@ -13,6 +14,34 @@
 #include <set>
 
 #include "support/bench.h"
+
+namespace {
+
+// What compressibility buys, chapter 06's way (OUT/06-compressibility.csv): gravity swept, no
+// density error ('-'). The dam break is self-similar in g: the speeds scale with sqrt(g h0), the
+// auto dt with 1/sqrt(g h0) and Ritter's time with it, so every run takes the same steps (one
+// more or less where T falls on a step, by rounding) to the same shape: the Froude number and Ritter's relative L1 are the same in every row (to 1 %: the
+// runs differ by fp32 rounding only), and only the time scale, so the realtime factor, changes.
+void expectCompressibilityRows(const sf::test::QuickBench& bench) {
+  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "06", false);
+  if (!csv.has("ritter_rel")) {
+    ADD_FAILURE() << "no ritter_rel column";
+    return;
+  }
+  const auto config = csv.text("config"), density = csv.text("density_error"), rel = csv.text("ritter_rel");
+  const auto froude = csv.numbers("mach"), steps = csv.numbers("steps");
+  size_t first = config.size();
+  for (size_t r = 0; r < config.size(); ++r) {
+    EXPECT_EQ(density[r], "-") << "shallow water has no density error";
+    if (config[r] != "sweep") continue;
+    if (first == config.size()) first = r;
+    EXPECT_NEAR(steps[r], steps[first], 1) << "row " << r << " (the last step may fall either side of T by rounding)";
+    EXPECT_NEAR(froude[r], froude[first], 0.01 * froude[first]) << "row " << r;
+    EXPECT_NEAR(std::stod(rel[r]), std::stod(rel[first]), 0.01 * std::stod(rel[first])) << "row " << r;
+  }
+}
+
+}  // namespace
 
 TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench06_shallow_water", "06.csv");
@@ -107,6 +136,7 @@ TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
   for (const std::string start : {"waves-41k by pass (GPU ms): ", "steps/s by splat method: ", "particles against eulerian: ",
                                   "radius ", "particles_across ", "resolution ", "eulerian resolution "})
     EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
+  expectCompressibilityRows(bench);
 }
 
 TEST(Bench06, BadFlagIsUsageError) {
