@@ -10,7 +10,7 @@
 # its own points across them (a '-' cell, style.gp's other missing mark, is only in columns a line does not read).
 set datafile missing NaN
 at(m) = (strcol('layout') eq 'uniform' && column('radius') == 3 && strcol('method') eq m) ? column('splat_ms') : NaN
-loop() = (strcol('layout') eq 'uniform' && column('radius') == 3 && strcol('method') eq 'cpu-loop') ? column('splat_wall_ms') : NaN
+wall(m) = (strcol('layout') eq 'uniform' && column('radius') == 3 && strcol('method') eq m) ? column('splat_wall_ms') : NaN
 
 set xlabel "particles (log scale); radius 3 cells, uniform, on 256²"
 set ylabel "ms per splat (log scale)"
@@ -24,4 +24,4 @@ plot bench.'/04.csv' using (column('particles')):(at('rasterizer')) with linespo
      '' using (column('particles')):(at('atomics-float')) with linespoints linetype 2 title 'float atomics', \
      '' using (column('particles')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics', \
      '' using (column('particles')):(at('gather')) with linespoints linetype 4 title 'gather (sort included)', \
-     '' using (column('particles')):(loop()) with linespoints linetype 5 dashtype 2 title 'the CPU loop (wall)'
+     '' using (column('particles')):(wall('cpu-loop')) with linespoints linetype 5 dashtype 2 title 'the CPU loop (wall)'

@@ -11,7 +11,7 @@
 # its own points across them (a '-' cell, style.gp's other missing mark, is only in columns a line does not read).
 set datafile missing NaN
 at(m) = (strcol('layout') eq 'uniform' && column('particles') == 16384 && strcol('method') eq m) ? column('splat_ms') : NaN
-loop() = (strcol('layout') eq 'uniform' && column('particles') == 16384 && strcol('method') eq 'cpu-loop') ? column('splat_wall_ms') : NaN
+wall(m) = (strcol('layout') eq 'uniform' && column('particles') == 16384 && strcol('method') eq m) ? column('splat_wall_ms') : NaN
 
 set xlabel "splat radius l (cells); 16,384 particles, uniform, on 256²"
 set ylabel "ms per splat (log scale)"
@@ -23,4 +23,4 @@ plot bench.'/04.csv' using (column('radius')):(at('rasterizer')) with linespoint
      '' using (column('radius')):(at('atomics-float')) with linespoints linetype 2 title 'float atomics', \
      '' using (column('radius')):(at('atomics-fixed')) with linespoints linetype 3 title 'fixed-point atomics', \
      '' using (column('radius')):(at('gather')) with linespoints linetype 4 title 'gather (sort included)', \
-     '' using (column('radius')):(loop()) with linespoints linetype 5 dashtype 2 title 'the CPU loop (wall)'
+     '' using (column('radius')):(wall('cpu-loop')) with linespoints linetype 5 dashtype 2 title 'the CPU loop (wall)'

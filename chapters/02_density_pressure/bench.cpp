@@ -229,9 +229,9 @@ void compressibilitySweep(bench::Bench& b) {
   sweep.scene = "the balanced Taylor-Green vortex";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.values = bench::aroundDefault(k0, 10, 10);
   sweep.size = b.options.quick ? 64 : 128;
-  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+  sweep.frontierSizes = bench::doublingSizes(b.options.quick ? 256 : 1024);
   sweep.make = [&b](double k, int n) { return vortexAt(b, k, n); };
   sweep.until = [](double) { return 0.5; };
   sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return static_cast<DensityPressure&>(sim).soundSpeed(); };

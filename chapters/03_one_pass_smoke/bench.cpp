@@ -264,9 +264,9 @@ void compressibilitySweep(bench::Bench& b) {
   sweep.scene = "the one pass on the balanced Taylor-Green vortex";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = {k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.values = bench::aroundDefault(k0, 10, 10);
   sweep.size = b.options.quick ? 64 : 128;
-  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+  sweep.frontierSizes = bench::doublingSizes(b.options.quick ? 256 : 1024);
   sweep.make = [&b](double k, int n) { return smokeAt(b, k, n, {}, true); };
   sweep.makeFrontier = [&b](double k, int n) { return smokeAt(b, k, n, {"smoke", "temperature", "buoyancy", "vorticity"}, false); };
   sweep.until = [](double) { return 0.5; };

@@ -186,10 +186,9 @@ void compressibilitySweep(bench::Bench& b, const Method& method) {
   sweep.scene = "the dam break";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = quick ? std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(3.0), k0 * 3}
-                       : std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.values = bench::aroundDefault(k0, 10, quick ? 3 : 10);
   sweep.size = quick ? 64 : 128;
-  sweep.frontierSizes = quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.frontierSizes = bench::doublingSizes(quick ? 256 : 512);
   sweep.make = [&b, method](double k, int n) { return damBreakAt(b, method, k, n); };
   sweep.until = [g, point](double) { return point.T / std::sqrt(2 * g / kColumnWidth); };
   sweep.soundSpeed = [](sf::app::Simulation& sim, double) {

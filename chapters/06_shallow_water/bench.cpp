@@ -257,9 +257,9 @@ void compressibilitySweep(bench::Bench& b, const Method& particles, const std::v
   sweep.scene = "Ritter's dry dam break";
   sweep.knob = "gravity";
   sweep.defaultValue = g0;
-  sweep.values = {g0 / 10, g0 / std::sqrt(10.0), g0, g0 * std::sqrt(10.0), g0 * 10};
+  sweep.values = bench::aroundDefault(g0, 10, 10);
   sweep.size = n;
-  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.frontierSizes = bench::doublingSizes(b.options.quick ? 256 : 512);
   sweep.make = [&b, particles, at](double g, int size) { return damAt(b, particles, at, g, size); };
   sweep.makeFrontier = [&b, particles, across, grid](double g, int size) {
     std::vector<std::string> sets = particles.sets;

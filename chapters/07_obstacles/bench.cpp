@@ -396,10 +396,9 @@ void compressibilitySweep(bench::Bench& b) {
   sweep.scene = "the liquid over the terrain";
   sweep.knob = "k";
   sweep.defaultValue = k0;
-  sweep.values = b.options.quick ? std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(3.0), k0 * 3}
-                                  : std::vector<double>{k0 / 10, k0 / std::sqrt(10.0), k0, k0 * std::sqrt(10.0), k0 * 10};
+  sweep.values = bench::aroundDefault(k0, 10, b.options.quick ? 3 : 10);
   sweep.size = b.options.quick ? 48 : 128;
-  sweep.frontierSizes = b.options.quick ? std::vector<int>{32, 64, 128, 256} : std::vector<int>{32, 64, 128, 256, 512};
+  sweep.frontierSizes = bench::doublingSizes(b.options.quick ? 256 : 512);
   sweep.make = [&b, scene](double k, int n) {
     auto solver = std::make_shared<Solver>(b, obstacles::Fluid::Liquid, scene,
                                            std::vector<std::string>{"k=" + fmt("%.17g", k), "resolution=" + std::to_string(n)});

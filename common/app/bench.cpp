@@ -403,4 +403,14 @@ Table sweepStiffness(Bench& b, const Sweep& sweep) {
   return table;
 }
 
+std::vector<double> aroundDefault(double def, double below, double above) {
+  return {def / below, def / std::sqrt(below), def, def * std::sqrt(above), def * above};
+}
+
+std::vector<int> doublingSizes(int largest) {
+  std::vector<int> sizes;
+  for (int n = 32; n <= largest; n *= 2) sizes.push_back(n);
+  return sizes;
+}
+
 }  // namespace sf::app::bench

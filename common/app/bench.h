@@ -128,6 +128,12 @@ struct Info {
 // 06 has none: gravity g, its wave speed sqrt(g h)), the values to sweep (its default among them)
 // and its accuracy figure; sweepStiffness does the rest, the same way in every chapter.
 
+// Five values about a default, evenly spaced in log: def / below, def / sqrt(below), def itself
+// (exactly), def sqrt(above), def above.
+std::vector<double> aroundDefault(double def, double below, double above);
+// The grids a frontier tries: 32^2 up to `largest`^2, doubling.
+std::vector<int> doublingSizes(int largest);
+
 struct Sweep {
   std::string id;      // "05": the table is OUT/<id>-compressibility.csv
   std::string scene;   // the scene's name, for the notes

@@ -12,28 +12,6 @@
 
 #include "support/bench.h"
 
-namespace {
-
-// What compressibility buys (OUT/02-compressibility.csv): the sweep reads as the issue asks
-// (support/bench.h), and its accuracy figures are there: the divergence at the end of each run,
-// and the viscosity the vortex's energy decay implies, above the parameter's nu (the scheme only
-// adds dissipation to the physical one).
-void expectCompressibilityRows(const sf::test::QuickBench& bench) {
-  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "02", true);
-  if (!csv.has("nu_implied")) {
-    ADD_FAILURE() << "no nu_implied column";
-    return;
-  }
-  const auto config = csv.text("config"), divergence = csv.text("divergence_l2"), implied = csv.text("nu_implied"), nu = csv.text("nu");
-  for (size_t r = 0; r < config.size(); ++r) {
-    if (config[r] != "sweep") continue;
-    EXPECT_TRUE(std::isfinite(std::stod(divergence[r])) && std::stod(divergence[r]) >= 0) << divergence[r];
-    EXPECT_GT(std::stod(implied[r]), std::stod(nu[r])) << "row " << r;
-  }
-}
-
-}  // namespace
-
 TEST(Bench02, QuickRunOrdersTheProjectionsAndKeepsTheMass) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench02_density_pressure", "02.csv");
   ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
@@ -71,7 +49,7 @@ TEST(Bench02, QuickRunOrdersTheProjectionsAndKeepsTheMass) {
   for (const char* c : {"linear", "tait-7", "advective", "conservative"}) ASSERT_TRUE(massDrift.count(std::string(c) + "/64")) << c << "\n" << text;
   EXPECT_LT(std::abs(massDrift["conservative/64"]), 1e-5) << text;
   EXPECT_LT(std::abs(massDrift["conservative/64"]), std::abs(massDrift["advective/64"])) << text;
-  expectCompressibilityRows(bench);
+  sf::test::expectVortexSweep(bench, "02");
 }
 
 TEST(Bench02, BadFlagIsUsageError) {

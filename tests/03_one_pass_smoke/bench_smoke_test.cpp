@@ -14,28 +14,6 @@
 #include "support/bench.h"
 #include "support/csv.h"
 
-namespace {
-
-// What compressibility buys (OUT/03-compressibility.csv): the sweep reads as the issue asks
-// (support/bench.h), and its accuracy figures are there: the divergence at the end of each run,
-// and the viscosity the vortex's energy decay implies, above the parameter's nu (the scheme only
-// adds dissipation to the physical one).
-void expectCompressibilityRows(const sf::test::QuickBench& bench) {
-  const sf::test::Csv csv = sf::test::expectCompressibilitySweep(bench, "03", true);
-  if (!csv.has("nu_implied")) {
-    ADD_FAILURE() << "no nu_implied column";
-    return;
-  }
-  const auto config = csv.text("config"), divergence = csv.text("divergence_l2"), implied = csv.text("nu_implied"), nu = csv.text("nu");
-  for (size_t r = 0; r < config.size(); ++r) {
-    if (config[r] != "sweep") continue;
-    EXPECT_TRUE(std::isfinite(std::stod(divergence[r])) && std::stod(divergence[r]) >= 0) << divergence[r];
-    EXPECT_GT(std::stod(implied[r]), std::stod(nu[r])) << "row " << r;
-  }
-}
-
-}  // namespace
-
 TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const sf::test::QuickBench bench = sf::test::runQuickBench("bench03_one_pass_smoke", "03.csv");
   ASSERT_EQ(bench.run.exitCode, 0) << bench.run.output;
@@ -122,7 +100,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const auto passNames = passes.text("pass");
   EXPECT_NE(std::find(passNames.begin(), passNames.end(), "one pass"), passNames.end());
   EXPECT_NE(std::find(passNames.begin(), passNames.end(), "jacobi"), passNames.end());
-  expectCompressibilityRows(bench);
+  sf::test::expectVortexSweep(bench, "03");
 }
 
 TEST(Bench03, BadFlagIsUsageError) {
@@ -167,6 +145,8 @@ TEST(Bench03, QuickRunHasTheReadBudgetRows) {
   const auto pass = passes.text("pass"), passReads = passes.text("reads"), passConfig = passes.text("config");
   for (size_t k = 0; k < pass.size(); ++k) {
     EXPECT_NE(passReads[k], "-") << pass[k] << ": every pass of chapter 03 declares its reads";
-    if (pass[k] == "one pass") EXPECT_EQ(passReads[k], passConfig[k] == "one-pass-cubic" ? "29" : "13") << passConfig[k];
+    if (pass[k] == "one pass") {
+      EXPECT_EQ(passReads[k], passConfig[k] == "one-pass-cubic" ? "29" : "13") << passConfig[k];
+    }
   }
 }

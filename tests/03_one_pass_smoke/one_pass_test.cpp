@@ -15,6 +15,7 @@
 #include "gl/pass.h"
 #include "gl/paths.h"
 #include "one_pass_cpu.h"
+#include "bare_gas.h"
 #include "one_pass_smoke.h"
 #include "support/gl_environment.h"
 #include "support/run_command.h"
@@ -27,15 +28,9 @@ namespace {
 const double kPi = 3.14159265358979323846;
 
 // The chapter's parameters and its effects' switches, as the program declares them.
-void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
+using sf::test::ch03::bare;
+using sf::test::ch03::declareAll;
 
-// The bare gas: every effect off (a scene's `effects = []`).
-std::vector<std::string> bare(std::vector<std::string> more = {}) {
-  std::vector<std::string> sets;
-  for (const auto& e : effectSpecs()) sets.push_back(e.name + "=false");
-  sets.insert(sets.end(), more.begin(), more.end());
-  return sets;
-}
 
 struct Fixture : sf::test::SolverFixture<OnePassSmoke> {
   explicit Fixture(std::vector<std::string> sets = {}) : SolverFixture(declareAll, bare(sets)) {}

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "one_pass_ablations.h"
+#include "bare_gas.h"
 #include "one_pass_smoke.h"
 #include "support/run_command.h"
 #include "support/read_count.h"
@@ -15,14 +16,9 @@ using namespace one_pass_smoke;
 
 namespace {
 
-void declareAll(sf::app::Registry& p) { chapter().declareAll(p); }
+using sf::test::ch03::bare;
+using sf::test::ch03::declareAll;
 
-std::vector<std::string> bare(std::vector<std::string> more = {}) {
-  std::vector<std::string> sets;
-  for (const auto& e : effectSpecs()) sets.push_back(e.name + "=false");
-  sets.insert(sets.end(), more.begin(), more.end());
-  return sets;
-}
 
 std::vector<sf::test::PassReads> countedReads(const std::vector<std::string>& sets) {
   return sf::test::countSolverReads<OnePassSmoke>(declareAll, sets);

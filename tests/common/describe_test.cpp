@@ -37,15 +37,9 @@ bool holdsSerial(std::uint64_t serial) {
 
 // Allocates, as it is built: "value" 5x3 R32F, then a ping-pong "flow" 5x3 RG16F (two fields),
 // then "scratch" 4x4x2 RGBA32F (3D). Two passes, "first" then "second", that do nothing.
-class FieldProbe final : public sf::app::Simulation {
+// A 5 x 3 solver whose step runs its passes and has nothing else: what the probes below share.
+class Probe : public sf::app::Simulation {
  public:
-  explicit FieldProbe(const sf::app::Setup&)
-      : value_({5, 3, 1, 1, Precision::F32, Filter::Nearest, "value"}),
-        flow_({5, 3, 1, 2, Precision::F16, Filter::Nearest, "flow"}),
-        scratch_({4, 4, 2, 4, Precision::F32, Filter::Nearest, "scratch"}) {
-    passes_.add("first", [] {});
-    passes_.add("second", [] {});
-  }
   void step() override { passes_.run(); }
   double dt() const override { return 0.1; }
   double dx() const override { return 0.2; }
@@ -56,11 +50,24 @@ class FieldProbe final : public sf::app::Simulation {
   std::vector<sf::cpu::NamedArray> fields() override { return {}; }
   sf::cpu::Diagnostics diagnose() override { return {}; }
 
+ protected:
+  sf::gl::PassList passes_;
+};
+
+class FieldProbe final : public Probe {
+ public:
+  explicit FieldProbe(const sf::app::Setup&)
+      : value_({5, 3, 1, 1, Precision::F32, Filter::Nearest, "value"}),
+        flow_({5, 3, 1, 2, Precision::F16, Filter::Nearest, "flow"}),
+        scratch_({4, 4, 2, 4, Precision::F32, Filter::Nearest, "scratch"}) {
+    passes_.add("first", [] {});
+    passes_.add("second", [] {});
+  }
+
  private:
   Field value_;
   sf::gl::PingPong flow_;
   Field scratch_;
-  sf::gl::PassList passes_;
 };
 
 sf::app::Chapter probeChapter() {
@@ -185,25 +192,13 @@ int g_liveReads = 1;  // what the probe's "live" pass reads, changed by the test
 
 // Three passes that do nothing: "stencil" declares 5 texels a cell, "live" a function of a
 // switch (g_liveReads), "silent" nothing.
-class ReadsProbe final : public sf::app::Simulation {
+class ReadsProbe final : public Probe {
  public:
   explicit ReadsProbe(const sf::app::Setup&) {
     passes_.add("stencil", [] {}, sf::gl::Reads{5});
     passes_.add("live", [] {}, sf::gl::Reads{[] { return g_liveReads; }});
     passes_.add("silent", [] {});
   }
-  void step() override { passes_.run(); }
-  double dt() const override { return 0.1; }
-  double dx() const override { return 0.2; }
-  int width() const override { return 5; }
-  int height() const override { return 3; }
-  sf::gl::ColormapUse draw() override { return {}; }
-  sf::gl::PassList& passes() override { return passes_; }
-  std::vector<sf::cpu::NamedArray> fields() override { return {}; }
-  sf::cpu::Diagnostics diagnose() override { return {}; }
-
- private:
-  sf::gl::PassList passes_;
 };
 
 }  // namespace

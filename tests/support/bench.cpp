@@ -181,4 +181,18 @@ Csv expectCompressibilitySweep(const QuickBench& bench, const std::string& id, b
   return csv;
 }
 
+void expectVortexSweep(const QuickBench& bench, const std::string& id) {
+  const Csv csv = expectCompressibilitySweep(bench, id, true);
+  if (!csv.has("nu_implied")) {
+    ADD_FAILURE() << "no nu_implied column";
+    return;
+  }
+  const auto config = csv.text("config"), divergence = csv.text("divergence_l2"), implied = csv.text("nu_implied"), nu = csv.text("nu");
+  for (size_t r = 0; r < config.size(); ++r) {
+    if (config[r] != "sweep") continue;
+    EXPECT_TRUE(std::isfinite(std::stod(divergence[r])) && std::stod(divergence[r]) >= 0) << divergence[r];
+    EXPECT_GT(std::stod(implied[r]), std::stod(nu[r])) << "row " << r;
+  }
+}
+
 }  // namespace sf::test

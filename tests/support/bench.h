@@ -57,5 +57,10 @@ void expectTargetWithItsVerdict(const QuickBench& bench, const std::string& targ
 // of a fluid whose density error is of order Mach^2 (chapter 06's is not: it has none), and it
 // checks what the issue asks of that reading (in the .cpp, with its factors). Returns the CSV.
 Csv expectCompressibilitySweep(const QuickBench& bench, const std::string& id, bool compressible);
+// The same for a gas on the Taylor-Green vortex (chapters 02 and 03), with its accuracy figures
+// besides: the divergence at the end of each sweep run, finite and >= 0, and the viscosity the
+// vortex's energy decay implies, above the parameter's nu (the scheme only adds dissipation to
+// the physical one).
+void expectVortexSweep(const QuickBench& bench, const std::string& id);
 
 }  // namespace sf::test
