@@ -249,7 +249,7 @@ std::vector<GatherStage> Splatter::gatherStages(const sf::gl::ParticleSet& parti
     run(gatherCount_, count, 1, 64);
     run(gatherScan_, 256, 1, 256);  // one work group
     run(gatherScatter_, count, 1, 64);
-    run(gatherOrder_, n_, n_, 8);
+    run(gatherOrder_, count, 1, 64);
   };
   auto sum = [this, o, masses] {
     gatherSum_.use();

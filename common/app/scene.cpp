@@ -61,12 +61,16 @@ size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
   const auto blank = [&](size_t j, bool newlines) {
     return text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || (newlines && text[j] == '\n');
   };
-  // A quote opens a string only where a key or a value can begin (after a newline, '=', '[', ',',
-  // '{' or a dotted key's '.'): inside a bare word toml++ reads it as part of the word and asks
-  // about every character after it (the scene fuzzer's `x = ab"""` followed by a Greek letter).
-  char before = '\n';  // the code's last character that was not a space or a tab
+  // A quote opens a string only where a key or a value can begin (after a newline, a key's '=',
+  // '[', ',', '{' or a dotted key's '.'): inside a bare word toml++ reads it as part of the word
+  // and asks about every character after it (the scene fuzzer's `x = ab"""` followed by a Greek
+  // letter). A key's '=' and '.' come before the statement's first '=' (since the last newline,
+  // '{' or ','); one after it is part of a value (the fuzzer's `n = 64<control bytes>='''`).
+  char before = '\n';      // the code's last character that was not a space or a tab
+  bool inKey = true;        // no '=' yet since the last newline, '{' or ','
+  bool keysEquals = false;  // `before` is an '=' or a '.' met in a key
   const auto canOpen = [&] {
-    return before == '\n' || before == '=' || before == '[' || before == ',' || before == '{' || before == '.';
+    return before == '\n' || ((before == '=' || before == '.') && keysEquals) || before == '[' || before == ',' || before == '{';
   };
   // A UTF-8 byte order mark first (some editors write one) is TOML's to skip, and safe.
   for (size_t i = at(0, "\xEF\xBB\xBF") ? 3 : 0; i < text.size(); ++i) {
@@ -79,18 +83,20 @@ size_t unsafeCharacter(std::string_view text, bool* afterBackslash) {
         else if (canOpen() && at(i, "'''")) state = MultiLiteral, i += 2;
         else if (canOpen() && c == '"') state = Basic;
         else if (canOpen() && c == '\'') state = Literal;
-        if (c != ' ' && c != '\t') before = c;
+        if (c != ' ' && c != '\t') before = c, keysEquals = (c == '=' || c == '.') && inKey;
+        if (c == '=') inKey = false;
+        if (c == '\n' || c == '{' || c == ',') inKey = true;
         if (state != Code) before = 'q';  // after a string: what follows it begins no value
         break;
       case Comment:
-        if (c == '\n') state = Code, before = '\n';
+        if (c == '\n') state = Code, before = '\n', inKey = true;
         break;
       case Basic:
         if (c == '\\') ++i;
-        else if (c == '"' || c == '\n') state = Code, before = c;
+        else if (c == '"' || c == '\n') state = Code, before = c, inKey = inKey || c == '\n';
         break;
       case Literal:
-        if (c == '\'' || c == '\n') state = Code, before = c;
+        if (c == '\'' || c == '\n') state = Code, before = c, inKey = inKey || c == '\n';
         break;
       case MultiBasic:
         if (c == '\\') {

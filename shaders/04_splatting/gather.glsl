@@ -9,11 +9,11 @@ layout(std430, binding = 1) readonly buffer Velocities { float velocities[]; };
 layout(std430, binding = 4) buffer Counts { int counts[]; };    // particles per bin (n * n)
 layout(std430, binding = 5) buffer Offsets { int offsets[]; };  // where each bin's run starts (n * n + 1)
 layout(std430, binding = 6) buffer Bins { int bins[]; };        // each particle's bin
-layout(std430, binding = 7) buffer Sorted { int sorted[]; };    // particle indices, bin by bin
-layout(std430, binding = 8) buffer Records { vec4 records[]; }; // x, y, u, v of sorted[k], bin by bin
+layout(std430, binding = 7) buffer Sorted { int sorted[]; };    // particle indices, bin by bin (in no order within a bin)
+layout(std430, binding = 8) buffer Records { vec4 records[]; }; // x, y, u, v: bin by bin, index order within a bin
 #if PARTICLE_MASS == 1
 layout(std430, binding = 2) readonly buffer Masses { float masses[]; };
-layout(std430, binding = 9) buffer SortedMasses { float sortedMasses[]; };  // the mass factor of sorted[k]
+layout(std430, binding = 9) buffer SortedMasses { float sortedMasses[]; };  // the mass factors, as the records
 #endif
 uniform int u_count;
 uniform int u_cells;

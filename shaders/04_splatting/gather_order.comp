@@ -1,33 +1,20 @@
 #version 430 core
-// Gather, pass 4: each bin's run sorted by particle index, the records moving with their
-// indices (insertion sort: runs are a few particles long), so that pass 5 adds in the same
-// order every time.
-layout(local_size_x = 8, local_size_y = 8) in;
+// Gather, pass 4: each particle's record (and mass factor) written at its place in index order
+// within its bin's run, the place counted from the run the scatter left in whatever order the
+// threads made: the particles of the run with a smaller index go first. Each particle counts on
+// its own (no sort in one invocation, whose loop a crowded bin would make long), and pass 5 then
+// adds in the same order every time.
+layout(local_size_x = 64) in;
 #include "04_splatting/gather.glsl"
 
 void main() {
-    ivec2 c = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(c, ivec2(u_cells)))) return;
-    int b = c.y * u_cells + c.x;
-    for (int k = offsets[b] + 1; k < offsets[b + 1]; ++k) {
-        int p = sorted[k];
-        vec4 record = records[k];
+    int p = int(gl_GlobalInvocationID.x);
+    if (p >= u_count) return;
+    int b = bins[p];
+    int first = offsets[b], place = first;
+    for (int k = first; k < offsets[b + 1]; ++k) place += sorted[k] < p ? 1 : 0;
+    records[place] = vec4(positions[2 * p], positions[2 * p + 1], velocities[2 * p], velocities[2 * p + 1]);
 #if PARTICLE_MASS == 1
-        float mass = sortedMasses[k];
+    sortedMasses[place] = masses[p];
 #endif
-        int m = k - 1;
-        while (m >= offsets[b] && sorted[m] > p) {
-            sorted[m + 1] = sorted[m];
-            records[m + 1] = records[m];
-#if PARTICLE_MASS == 1
-            sortedMasses[m + 1] = sortedMasses[m];
-#endif
-            --m;
-        }
-        sorted[m + 1] = p;
-        records[m + 1] = record;
-#if PARTICLE_MASS == 1
-        sortedMasses[m + 1] = mass;
-#endif
-    }
 }

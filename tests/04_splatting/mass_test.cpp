@@ -272,10 +272,11 @@ TEST(GatherLayout, AnOddGridAndParticleSetsThatGrowKeepTheTwinsSums) {
 
 TEST(GatherLayout, ACrowdedBinComesBackInIndexOrder) {
   // Thousands of particles in one cell: the scatter's places in that bin's run are a race between
-  // llvmpipe's threads, and the order pass must put them (and their records) back in index order.
-  // A record left behind counts one particle twice and loses another, which the momentum of
+  // llvmpipe's threads, and the order pass must give each particle its place in index order. A
+  // place counted wrong loses one record and counts another twice, which the momentum of
   // particles with scattered velocities shows; a run out of order changes the float sums' last
-  // bits, which the second splat shows.
+  // bits, which the next splats show. (A sort in one invocation per bin, as this pass once was,
+  // ran out of llvmpipe's loop budget on this bin and left it half sorted.)
   const int n = 16, count = 3000;
   const AtomicsSupport support = atomicsSupport(sf::test::context().info());
   if (!support.compute) GTEST_SKIP() << "no compute shaders: " << support.why;
