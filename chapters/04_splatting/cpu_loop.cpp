@@ -25,8 +25,9 @@ void CpuLoopSplat::run(const Points& x, const Points& u, Kernel kernel, float l)
       const int j0 = std::max(0, int(std::floor(cy - l - 0.5f))), j1 = std::min(n - 1, int(std::ceil(cy + l - 0.5f)));
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-          const float dx = i + 0.5f - cx, dy = j + 0.5f - cy;
-          const float w = kernelW(kernel, std::sqrt(dx * dx + dy * dy), l);
+          const float dx = i + 0.5f - cx, dy = j + 0.5f - cy, r2 = dx * dx + dy * dy;
+          if (r2 >= l * l) continue;  // the box's corners, beyond l: no kernel to evaluate
+          const float w = kernelW(kernel, std::sqrt(r2), l);
           if (w <= 0.f) continue;
           float* cell = &grid[size_t(3) * (size_t(j) * n + i)];
           cell[0] += w, cell[1] += w * up, cell[2] += w * vp;
