@@ -22,6 +22,8 @@ struct Case {
   const char* scene;  // under chapters/, "" for the solver's own start
   std::vector<std::string> sets;
 };
+// How ctest lists a case: by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 class ChapterStiffness : public ::testing::TestWithParam<Case> {
  protected:
