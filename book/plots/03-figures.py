@@ -29,6 +29,16 @@ f.add("one_pass_enstrophy_kept", one["enstrophy_retained"])
 f.add("split_enstrophy_kept", split["enstrophy_retained"])
 f.add("fixed_run_time", one["run_time"])
 
+
+def implied_nu(r):
+    """The viscosity a vortex run's energy decay implies: E = E0 exp(-4 pi^2 nu t)."""
+    import math
+    return -math.log(r["ke_retained"]) / (4 * math.pi ** 2 * r["run_time"])
+
+
+f.add("implied_nu_bilinear", implied_nu(one))
+f.add("implied_nu_cubic", implied_nu(row("one-pass-cubic", 128)))
+
 # The effects on the smoke scene's grids (256² velocity, 512² scalars).
 bare = row("bare")
 f.add("bare_ms", bare["step_ms"])

@@ -1,11 +1,15 @@
 """Chapter 07's figures cited in its prose ({fig:07:NAME}): the circle's normal error by
 differences and analytic at three resolutions (read through book/plots/07-normals.py, as the
 plot reads it), and what the push-out did in the paddle's and the terrain's runs (their stats:
-particles_pushed, particles_inside)."""
+particles_pushed, particles_inside), and the street's Strouhal number read again from the probe
+record the full benchmark left (book/measured/07-street.csv), with the cylinder's diameter and
+speed from its scene."""
 import csv
+import math
 import subprocess
+import tomllib
 
-from prose import figures
+from prose import figures, percent
 
 f = figures()
 sizes = ("32", "64", "128")
@@ -41,4 +45,27 @@ def compressibility_figures(f):
 
 
 compressibility_figures(f)
+
+
+# The street: the probe's zero crossings after the start-up, about its mean there (linear between
+# samples, as the benchmark's wake::afterStart and zeroCrossings), f = (n - 1) / (2 (t_n - t_1)), St = f d / U, with d and U from
+# the scene (U = 2 pi R / period on its circle).
+record = [row for row in f.table(f"{f.measured}/07-street.csv") if row["measured"] == 1]
+mean = sum(row["transverse_velocity"] for row in record) / len(record)  # as wake::afterStart, about the mean
+crossings = []
+for a, b in zip(record, record[1:]):
+    va, vb = a["transverse_velocity"] - mean, b["transverse_velocity"] - mean
+    if (va < 0 <= vb) or (va >= 0 > vb):
+        crossings.append(a["t"] + (b["t"] - a["t"]) * va / (va - vb))
+with open("chapters/07_obstacles/scenes/smoke_past_cylinder.toml", "rb") as scene:
+    cylinder = tomllib.load(scene)["obstacle"][0]
+diameter = 2 * cylinder["radius"]
+speed = 2 * math.pi * cylinder["path_radius"] / cylinder["period"]
+shedding = (len(crossings) - 1) / (2 * (crossings[-1] - crossings[0]))
+strouhal = shedding * diameter / speed
+f.add("street_crossings", len(crossings))
+f.add("street_periods", (len(crossings) - 1) / 2)
+f.add("street_shedding_hz", shedding)
+f.add("street_strouhal", strouhal)
+f.add("street_vs_williamson", percent(abs(strouhal / 0.164 - 1)))  # Williamson's fit at Re = 100
 f.write()
