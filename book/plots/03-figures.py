@@ -69,4 +69,15 @@ def compressibility_figures(f):
 
 
 compressibility_figures(f)
+# What bounds the one pass on the machine that built the book, from the read budget's rows
+# (bench/03-reads.csv): the version without the backtrace's fetches reads a fraction of the
+# texels; if its time falls less than halfway towards that fraction, the reads are not what the
+# pass waits on.
+reads = {r["config"]: r for r in f.table(f"{f.bench}/03-reads.csv")}
+no_fetch = reads["one-pass-no-fetch"]
+time_saved, reads_saved = 1 - no_fetch["time_vs_one_pass"], 1 - no_fetch["reads_vs_one_pass"]
+f.add("one_pass_bound", "its arithmetic more than its reads" if time_saved < reads_saved / 2 else "its reads")
+f.add("no_fetch_time_saved", percent(time_saved))
+f.add("no_fetch_reads_saved", percent(reads_saved))
+
 f.write()
