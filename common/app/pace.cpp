@@ -24,6 +24,12 @@ bool Pace::stepMore(double frameStart, double wall, double simulated, double dt,
   return stepsSoFar == 0 || wall - frameStart < frameSeconds;
 }
 
+void Pace::beginFrame(double frameStart, double simulated, double frameSeconds) {
+  if (target(frameStart) - simulated <= frameSeconds) return;
+  restart(frameStart, simulated);  // level with the clock from this frame on
+  droppedAt_ = frameStart;
+}
+
 void Pace::endFrame(double frameStart, double simulated, double frameSeconds) {
   if (target(frameStart + frameSeconds) - simulated <= frameSeconds) return;
   restart(frameStart, simulated);  // from the next frame on, level with the clock again

@@ -30,6 +30,10 @@ class Pace {
   // the frame is shown (its end, frameStart + frameSeconds) and the frame's budget is not spent
   // (`stepsSoFar`: the steps this frame took already; the first is always within it).
   bool stepMore(double frameStart, double wall, double simulated, double dt, double frameSeconds, int stepsSoFar) const;
+  // A frame begins at `frameStart` with the run at `simulated`: a debt of more than one frame,
+  // left by wall time that passed outside the stepping (a frame that drew slowly, its shaders
+  // compiling; a stall of the machine), is dropped here, before the frame could race after it.
+  void beginFrame(double frameStart, double simulated, double frameSeconds);
   // The frame's stepping is done with the run at `simulated`: drops a debt of more than one frame.
   void endFrame(double frameStart, double simulated, double frameSeconds);
   // Whether the pace dropped a debt within the last second before `wall`: the machine cannot keep up.

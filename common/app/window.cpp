@@ -198,6 +198,7 @@ void Window::stepFrame(double frameStart) {
   }
   const double budget = 1.0 / (params.has("fps") ? params.number("fps") : 60.0);
   if (pacing_) {
+    pace_.beginFrame(frameStart, session_.time(), budget);
     for (int steps = 0; !paused_ && pace_.stepMore(frameStart, glfwGetTime(), session_.time(), session_.sim().dt(), budget, steps); ++steps) {
       session_.step();
       if (session_.watch()) paused_ = true;  // a blow-up: stop there and say so (Space goes on)

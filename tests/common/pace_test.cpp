@@ -24,6 +24,7 @@ PacedRun pace(Pace& p, int frames, double dt, double cost, bool* wasBehind = nul
   p.restart(0, 0);
   for (int f = 0; f < frames; ++f, ++r.frames) {
     const double start = r.wall;
+    p.beginFrame(start, r.simulated, kFrame);
     for (int steps = 0; p.stepMore(start, r.wall, r.simulated, dt, kFrame, steps); ++steps) {
       r.simulated += dt;
       r.wall += cost;
@@ -66,4 +67,25 @@ TEST(Pace, ADearRunFallsBehindDropsItsDebtAndSaysSo) {
   EXPECT_NEAR(r.simulated / r.wall, 0.008 / 0.020, 0.01) << "a factor of 0.4, not a race to catch up";
   EXPECT_LT(p.target(r.wall) - r.simulated, 2 * kFrame + 0.02) << "the debt stays about a frame, not growing";
   EXPECT_FALSE(p.behind(r.wall + 1.5)) << "a second after the last drop it is no longer behind";
+}
+
+TEST(Pace, AStallBetweenFramesIsDroppedNotRacedAfter) {
+  // Half a second passes outside the stepping (the first frame's shaders compiling, a stalled
+  // machine); steps are cheap, so a pace that kept that debt would take it back at once and run
+  // ahead of the clock the test measures from the frame after the stall.
+  Pace p;
+  p.restart(0, 0);
+  const double dt = 0.004, cost = 1e-5, stall = 0.5;
+  double wall = stall, simulated = 0;
+  p.beginFrame(wall, simulated, kFrame);
+  EXPECT_TRUE(p.behind(wall)) << "the stall counts as falling behind";
+  const double from = wall;
+  for (int f = 0; f < 60; ++f) {
+    const double start = wall;
+    p.beginFrame(start, simulated, kFrame);
+    for (int steps = 0; p.stepMore(start, wall, simulated, dt, kFrame, steps); ++steps) simulated += dt, wall += cost;
+    p.endFrame(start, simulated, kFrame);
+    wall = std::max(wall, start + kFrame);
+  }
+  EXPECT_NEAR(simulated, wall - from, kFrame + dt) << "level with the clock from the stall on, not " << stall << " s ahead";
 }
