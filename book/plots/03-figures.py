@@ -57,15 +57,10 @@ f.add("confinement_raises_percent", percent(with_ / without - 1))
 
 def compressibility_figures(f):
     """What compressibility buys (the page's last section, bench/03-compressibility.csv): the
-    k sweep's fitted real-time k and what it costs, then the accuracy figures of the softest,
-    the default and the stiffest k: the viscosity the vortex's decay implies, over nu, and the
-    divergence at the end."""
+    k sweep's fitted real-time k and what it costs, and the vortex's accuracy figures."""
     from prose import plot_module  # here, so that this section stays in its own function
 
-    rows, sweep, default = plot_module("compressibility").add_figures(f, "03")
-    for name, row in (("softest", sweep[0]), ("default", default), ("stiffest", sweep[-1])):
-        f.add(f"compress_{name}_nu_ratio", row["nu_implied"] / row["nu"])
-        f.add(f"compress_{name}_divergence", row["divergence_l2"])
+    plot_module("compressibility").add_vortex_figures(f, "03")
 
 
 compressibility_figures(f)

@@ -71,3 +71,13 @@ def add_figures(f, nn):
         f.add("compress_stiffest_density_percent", 100 * sweep[-1]["density_error"])
         f.add("compress_realtime_density_percent", 100 * at_k(power_fit(sweep, "density_error"), k))
     return rows, sweep, default
+
+
+def add_vortex_figures(f, nn):
+    """A gas on the Taylor-Green vortex (chapters 02 and 03): add_figures, then the accuracy
+    figures of the softest, the default and the stiffest k: the viscosity the vortex's decay
+    implies, over nu, and the divergence at the end."""
+    rows, sweep, default = add_figures(f, nn)
+    for name, row in (("softest", sweep[0]), ("default", default), ("stiffest", sweep[-1])):
+        f.add(f"compress_{name}_nu_ratio", row["nu_implied"] / row["nu"])
+        f.add(f"compress_{name}_divergence", row["divergence_l2"])

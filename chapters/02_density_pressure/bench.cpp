@@ -235,12 +235,7 @@ void compressibilitySweep(bench::Bench& b) {
   sweep.make = [&b](double k, int n) { return vortexAt(b, k, n); };
   sweep.until = [](double) { return 0.5; };
   sweep.soundSpeed = [](sf::app::Simulation& sim, double) { return static_cast<DensityPressure&>(sim).soundSpeed(); };
-  sweep.accuracyColumns = {"divergence_l2", "nu_implied", "nu"};
-  sweep.accuracy = [nu](sf::app::Simulation& sim, const sf::cpu::Diagnostics& start, double) {
-    const sf::cpu::Diagnostics end = sim.diagnose();
-    const double t = static_cast<DensityPressure&>(sim).time(), pi = 3.14159265358979323846;
-    return std::vector<double>{end.divergence_l2, -std::log(end.kinetic_energy / start.kinetic_energy) / (4 * pi * pi * t), nu};
-  };
+  bench::vortexDecayAccuracy(sweep, nu);
   bench::sweepStiffness(b, sweep);
 }
 

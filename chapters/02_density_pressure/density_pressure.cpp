@@ -283,11 +283,7 @@ double DensityPressure::chooseDt() const {
 // dt = auto with k put in: the acoustic limit at the densest cell and the advective and viscous
 // limits of the state now (the ones the next step's "dt limits" pass measures again).
 sf::app::StiffnessModel DensityPressure::stiffness() const {
-  sf::app::StiffnessModel m;
-  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
-  const sf::app::Param& k = params_.param("k");
-  m.kMin = k.min;
-  m.kMax = k.max;
+  sf::app::StiffnessModel m = sf::app::stiffnessModelOf(params_);
   const EquationOfState eos = equationOfState();
   const double rhoMax = maxDensity_, speed = maxSpeed_, nu = params_.number("nu"), h = dx(), safety = params_.number("safety");
   const auto with = [eos](double stiffness) {

@@ -272,11 +272,7 @@ double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
 
 sf::app::StiffnessModel OnePassSmoke::stiffness() const {
   if (split_) return split_->stiffness();
-  sf::app::StiffnessModel m;
-  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
-  const sf::app::Param& k = params_.param("k");
-  m.kMin = k.min;
-  m.kMax = k.max;
+  sf::app::StiffnessModel m = sf::app::stiffnessModelOf(params_);
   const density_pressure::EquationOfState eos = equationOfState();
   const double h = dx(), nu = params_.number("nu"), safety = params_.number("safety");
   const auto with = [eos](double stiffness) {

@@ -412,11 +412,7 @@ double PicFlip::chooseDt() const {
 }
 
 sf::app::StiffnessModel PicFlip::stiffness() const {
-  sf::app::StiffnessModel m;
-  if (params_.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
-  const sf::app::Param& k = params_.param("k");
-  m.kMin = k.min;
-  m.kMax = k.max;
+  sf::app::StiffnessModel m = sf::app::stiffnessModelOf(params_);
   const Forces f = forces();
   const double densest = std::max(maxDensity_, double(rho0_)), rest = rho0_, speed = limitSpeed(), h = dx(),
                safety = params_.number("safety");

@@ -13,6 +13,7 @@
 
 #include "app/errors.h"
 #include "app/files.h"
+#include "app/grid_solver.h"
 #include "gl/gl.h"
 
 namespace sf::app::bench {
@@ -401,6 +402,15 @@ Table sweepStiffness(Bench& b, const Sweep& sweep) {
     writeFileAtomically(b.options.out / (sweep.id + "-compressibility.csv"), about + table.csv());
   }
   return table;
+}
+
+void vortexDecayAccuracy(Sweep& sweep, double nu) {
+  sweep.accuracyColumns = {"divergence_l2", "nu_implied", "nu"};
+  sweep.accuracy = [nu](Simulation& sim, const cpu::Diagnostics& start, double) {
+    const cpu::Diagnostics end = sim.diagnose();
+    const double t = dynamic_cast<GridSolver&>(sim).time(), pi = 3.14159265358979323846;
+    return std::vector<double>{end.divergence_l2, -std::log(end.kinetic_energy / start.kinetic_energy) / (4 * pi * pi * t), nu};
+  };
 }
 
 std::vector<double> aroundDefault(double def, double below, double above) {

@@ -160,6 +160,11 @@ struct Sweep {
   std::function<std::vector<double>(Simulation&, const cpu::Diagnostics& start, double value)> accuracy;
 };
 
+// The accuracy of a gas on the balanced Taylor-Green vortex (chapters 02 and 03), for a sweep of
+// a GridSolver: the columns divergence_l2 (at the end), nu_implied (the viscosity the energy's
+// decay implies, -ln(E/E0) / (4 pi^2 t): the vortex's |k|^2 = 2 pi^2) and nu, the parameter's.
+void vortexDecayAccuracy(Sweep& sweep, double nu);
+
 // Runs the sweep, then the frontier, and returns their table (also printed, and written as
 // OUT/<id>-compressibility.csv when there is an OUT):
 //   config "sweep": a run of the scene on the size^2 grid to until(k) at each k, the wall clock

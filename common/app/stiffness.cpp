@@ -47,6 +47,15 @@ double largestWhere(double lo, double hi, const std::function<bool(double)>& fit
 
 }  // namespace
 
+StiffnessModel stiffnessModelOf(const Registry& params) {
+  StiffnessModel m;
+  if (params.choice("timestep") == "manual") m.refusal = "timestep = manual: its dt does not follow k; set timestep = auto";
+  const Param& k = params.param("k");
+  m.kMin = k.min;
+  m.kMax = k.max;
+  return m;
+}
+
 StiffnessChoice chooseStiffness(double stepSeconds, double frameSeconds, const StiffnessModel& model) {
   StiffnessChoice out;
   const double kMin = model.kMin, kMax = model.kMax;

@@ -34,6 +34,10 @@ struct StiffnessModel {
   double speedScale = 0;               // the scene's speed, domain/s: the floor is Mach = speedScale / c = 1
 };
 
+// What every solver's model starts from: k's declared range, and the refusal where timestep =
+// manual (its dt does not follow k). The solver adds dtAt, soundAt and speedScale.
+StiffnessModel stiffnessModelOf(const Registry& params);
+
 struct StiffnessChoice {
   enum class Bound { Budget, Stiffest, Floor, Limits };
   double k = 0, c = 0, dt = 0;
