@@ -1,0 +1,7 @@
+# Chapter 08's tests (label ch08). Each part of the chapter appends its own lines in its section.
+
+# ---- render: camera, ray caster and FXAA against their twins and closed forms ----
+
+# ---- splat: the 3D splats against their twin and the kernel's 3D integral ----
+
+# ---- solvers and program: volume passes, smoke_3d against its twin, pulse, vortex decay, mass, CLI ----
