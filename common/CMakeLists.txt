@@ -1,6 +1,6 @@
 # The framework every chapter links: GL plumbing, the program loop, CPU grids and diagnostics.
 
-add_library(sf_cpu STATIC cpu/grid.cpp cpu/diagnostics.cpp)
+add_library(sf_cpu STATIC cpu/grid.cpp cpu/volume.cpp cpu/diagnostics.cpp)
 target_include_directories(sf_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cpu PUBLIC Eigen3::Eigen)
 

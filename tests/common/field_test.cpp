@@ -1,8 +1,10 @@
 // Fields: upload and read back, 2D and 3D, fp32 exactly and fp16 within half precision.
+#include <array>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
 
+#include "cpu/volume.h"
 #include "gl/field.h"
 #include "gl/pass.h"
 #include "gl/paths.h"
@@ -89,4 +91,27 @@ TEST(Field, CopyPassReproducesTheSource) {
   copy.texture("u_field", 0, src.texture());
   drawFullscreen(dst);
   EXPECT_EQ(dst.download(), in);
+}
+
+// cpu::Volume's order is the 3D texture's: the texel GL returns for cell (i, j, k), asked for
+// alone, is volume(i, j, k) of the volume uploaded (and the round trip keeps every channel).
+TEST(Field, AVolumeUploadsInTheTexturesOrder) {
+  const int nx = 5, ny = 4, nz = 3;
+  sf::cpu::Volume a(nx, ny, nz), b(nx, ny, nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) a(i, j, k) = float(i + 10 * j + 100 * k), b(i, j, k) = -a(i, j, k);
+  Field f({nx, ny, nz, 2});
+  f.upload(sf::cpu::interleaveVolumes({&a, &b}));
+  for (auto [i, j, k] : {std::array<int, 3>{0, 0, 0}, {4, 0, 0}, {0, 3, 0}, {0, 0, 2}, {3, 2, 1}}) {
+    float texel[2] = {0, 0};
+    glGetTextureSubImage(f.texture(), 0, i, j, k, 1, 1, 1, GL_RG, GL_FLOAT, sizeof texel, texel);
+    EXPECT_EQ(texel[0], a(i, j, k)) << i << "," << j << "," << k;
+    EXPECT_EQ(texel[1], b(i, j, k)) << i << "," << j << "," << k;
+  }
+  const auto back = sf::cpu::splitVolumeChannels(f.download(), nx, ny, nz, 2);
+  EXPECT_TRUE((back[0].values == a.values).all());
+  EXPECT_TRUE((back[1].values == b.values).all());
+  EXPECT_EQ(a.clamped(-1, 7, 1), a(0, ny - 1, 1));
+  EXPECT_EQ(a.named("a").shape, (std::vector<size_t>{size_t(nz), size_t(ny), size_t(nx)}));
 }
