@@ -53,7 +53,12 @@ add_test(NAME book.fixture_with_everything_builds
     # a figure in the prose from the run's data, not its reference
     "mass is 0." ", read from the run" "!{csv:"
     # a program's output shown under the command that printed it, from the page's figure line
-    "$ build/bin/ch00_hello_grid --headless --set resolution=16 --describe" "passes, in the order each step runs them")
+    "$ build/bin/ch00_hello_grid --headless --set resolution=16 --describe" "passes, in the order each step runs them"
+    # its messages (stderr) shown the same way, one line picked out of them
+    "$ build/bin/ch00_hello_grid --headless --set resolution=16 --steps 2" "00_hello_grid: nothing written" "!2 steps, t =")
+add_test(NAME book.fails_on_output_lines_beyond_the_file
+  COMMAND ${run_fixture} ${fixtures}/output-lines-beyond-the-file.md fail
+    "output block: lines=\"3-4\" is not a range of data/99-messages.txt's 2 lines")
 add_test(NAME book.fails_on_missing_listing_region
   COMMAND ${run_fixture} ${fixtures}/missing-region.md fail
     "no region 'no-such-region' in shaders/00_hello_grid/diffusion_stencil.glsl")

@@ -9,7 +9,8 @@
 #   --pages DIR   where the pages are (default book/); the tests point it at broken fixtures
 #
 # In order: each page's ```{.figures} block is run (lines `OUTPUT: program args`, {out} standing
-# for OUT/OUTPUT; a line ending `> {out}` writes what the program prints into OUTPUT, for a page's
+# for OUT/OUTPUT; a line ending `> {out}` writes what the program prints into OUTPUT, one ending
+# `2> {out}` the messages it writes to stderr (a headless run's status lines), for a page's
 # ```{.output} block; a line `window: OUTPUT: program args` runs the program in a window on a virtual
 # display, under xvfb-run, for a --screenshot of the window), each chapter's benchmark benchNN_*
 # runs in --quick mode into OUT/bench/, then the blocks' derive lines compute the figures the prose
@@ -147,15 +148,22 @@ for page in "${page_files[@]}"; do
     args=("${words[@]:1}")
     # `... > {out}`: what the program prints is the file (a --describe listing a page shows);
     # its messages still go to the log.
+    # `... 2> {out}`: its messages are (the status lines a headless run prints as it starts).
     printed=""
-    if [ ${#args[@]} -ge 2 ] && [ "${args[-2]}" = ">" ] && [ "${args[-1]}" = "{out}" ]; then
+    messages=""
+    if [ ${#args[@]} -ge 2 ] && [ "${args[-1]}" = "{out}" ] && [ "${args[-2]}" = ">" ]; then
       printed="$tmp/$file"
+      args=("${args[@]:0:${#args[@]}-2}")
+    elif [ ${#args[@]} -ge 2 ] && [ "${args[-1]}" = "{out}" ] && [ "${args[-2]}" = "2>" ]; then
+      messages="$tmp/$file"
       args=("${args[@]:0:${#args[@]}-2}")
     fi
     args=("${args[@]//\{out\}/$tmp/$file}")
     mkdir -p "$(dirname "$tmp/$file")"
     if ! (cd "$root" && if [ -n "$printed" ]; then "${in_window[@]}" "$program" "${args[@]}" >"$printed" 2>"$log"
+                        elif [ -n "$messages" ]; then "${in_window[@]}" "$program" "${args[@]}" >"$log" 2>"$messages"
                         else "${in_window[@]}" "$program" "${args[@]}" >"$log" 2>&1; fi); then
+      [ -z "$messages" ] || cat "$messages" >&2
       cat "$log" >&2
       die "$at: the command for '$file' failed: ${words[*]}"
     fi

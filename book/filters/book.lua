@@ -48,13 +48,16 @@
 --
 --   data/03-describe.txt: ch03_one_pass_smoke --headless --describe > {out}
 --       (a line of that block ending `> {out}`) writes what the program prints into the file,
---       for an output block (below).
+--       for an output block (below); a line ending `2> {out}` writes its messages instead (the
+--       status lines a headless run prints on stderr as it starts).
 --
 --   ```{.output file="data/03-describe.txt"}
 --   ```
 --       becomes that file as the program printed it, under the command that printed it (the
 --       page's figure line for the file): a listing of a program's output that cannot drift
 --       from the program. A file no figure line of the page prints stops the build.
+--       `lines="1"` or `lines="2-3"` shows only those lines of it (counted from 1): the one status
+--       line the prose is about; a range beyond the file's end stops the build.
 --
 --   window: figures/00-window.png: ch00_hello_grid --steps 5 --screenshot {out}
 --       (a line of that block starting `window:`) is run by book/build.sh in a window on a
@@ -633,8 +636,8 @@ local function output(block)
     if line:match("^```+ *{ *%.figures *} *$") then inside = true
     elseif inside and line:match("^```+ *$") then inside = false
     elseif inside then
-      local written, printed = line:match("^%s*([^:%s]+)%s*:%s*(.-)%s*>%s*{out}%s*$")
-      if written == file then command = printed end
+      local written, printed = line:match("^%s*([^:%s]+)%s*:%s*(.-)%s*(2?>)%s*{out}%s*$")
+      if written == file then command = printed end  -- a reader sees both streams in the terminal
     end
   end
   if not command then
@@ -642,6 +645,16 @@ local function output(block)
   end
   local lines = read_lines(out .. "/" .. file)
   if not lines then fail("output block: '" .. file .. "' was not produced (looked for " .. out_shown .. "/" .. file .. ")") end
+  local wanted = block.attributes.lines
+  if wanted then
+    local first, last = wanted:match("^(%d+)%-(%d+)$")
+    if not first then first = wanted:match("^(%d+)$"); last = first end
+    first, last = tonumber(first), tonumber(last)
+    if not first or first < 1 or last < first or last > #lines then
+      fail("output block: lines=\"" .. wanted .. "\" is not a range of " .. file .. "'s " .. #lines .. " lines")
+    end
+    lines = { table.unpack(lines, first, last) }
+  end
   local text = "$ " .. wrapped(bin_shown .. "/" .. trim(command)) .. "\n" .. table.concat(lines, "\n")
   return pandoc.CodeBlock(text, pandoc.Attr(block.identifier, { "program-output" }))
 end

@@ -74,4 +74,59 @@ f.add("bench_hardware_saves_percent", percent(1 - hardware["step_ms"] / base["st
 # revolution's GPU time (its steps times the benchmark's time a step).
 f.add("revolution_maccormack_128_s", row("maccormack")["zalesak_steps"] * row("maccormack")["step_ms"] / 1000)
 f.add("revolution_semi_lagrangian_256_s", last("01-zalesak-256")["step"] * row("semi-lagrangian", 256)["step_ms"] / 1000)
+
+# Why MacCormack lags, in the 1D model of the page: a box of ones moved by a constant velocity
+# of `a` cells a step, through the chapter's two corrected schemes with their limiters (written
+# here again from the page's equations, periodic, linear interpolation), and the lag of its two
+# edges (their 0.5 crossings) behind the exact shift. The speed and the number of steps are the
+# slot's in one revolution at 128^2.
+def model_lag(scheme, a=0.355, steps=565, cells=512, left=100, width=64):
+    import math
+
+    def semi_lagrangian(q, a):
+        out = []
+        for i in range(cells):
+            b = math.floor(i - a)
+            f = i - a - b
+            out.append((1 - f) * q[b % cells] + f * q[(b + 1) % cells])
+        return out
+
+    def limited(value, q, i):
+        b = math.floor(i - a)
+        lo, hi = sorted((q[b % cells], q[(b + 1) % cells]))
+        return min(max(value, lo), hi)
+
+    def step(q):
+        forward = semi_lagrangian(q, a)
+        back = semi_lagrangian(forward, -a)
+        if scheme == "maccormack":
+            return [limited(forward[i] + 0.5 * (q[i] - back[i]), q, i) for i in range(cells)]
+        compensated = semi_lagrangian([q[i] + 0.5 * (q[i] - back[i]) for i in range(cells)], a)
+        return [limited(compensated[i], q, i) for i in range(cells)]
+
+    def edges(q):
+        rising = [i + (0.5 - q[i]) / (q[i + 1] - q[i]) for i in range(cells - 1) if q[i] < 0.5 <= q[i + 1]]
+        falling = [i + (q[i] - 0.5) / (q[i] - q[i + 1]) for i in range(cells - 1) if q[i] >= 0.5 > q[i + 1]]
+        return rising[0], falling[-1]
+
+    q = [1.0 if left <= i < left + width else 0.0 for i in range(cells)]
+    start = edges(q)
+    for _ in range(steps):
+        q = step(q)
+    end = edges(q)
+    return sum(s + a * steps - e for s, e in zip(start, end)) / 2, a, steps
+
+
+for scheme in ("maccormack", "bfecc"):
+    lag, speed, steps = model_lag(scheme)
+    f.add(f"model_lag_{scheme}", lag)
+f.add("model_speed", speed)
+f.add("model_steps", steps)
+
+# The status line of Zalesak's scene at 256^2: the fastest speed and the steps of one period.
+import re
+status = open(f"{f.data}/01-zalesak-status.txt").readline()
+period = re.search(r"= (\d+) steps of dt .*max \|u\| ([0-9.]+)", status)
+f.add("zalesak_period_steps", int(period.group(1)))
+f.add("zalesak_max_speed", float(period.group(2)))
 f.write()
