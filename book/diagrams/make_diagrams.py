@@ -1190,6 +1190,145 @@ DIAGRAMS.update({"sdf-level-sets.svg": sdf_level_sets, "sdf-algebra.svg": sdf_al
                  "boundary-band.svg": boundary_band, "moving-wall.svg": moving_wall})
 
 
+# ---- chapter 08: going 3D --------------------------------------------------------------------
+
+def oblique(x, y, z, depth=0.45, angle=math.radians(35)):
+    """A 3D point (x right, y up, z into the page) drawn in cavalier-like oblique projection."""
+    return x + depth * z * math.cos(angle), y + depth * z * math.sin(angle)
+
+
+def polygon(d, points, fill="none", stroke=GRID, width=1.0, opacity=1.0):
+    path = " ".join(f"{d.X(x)},{d.Y(y)}" for x, y in points)
+    d.items.append(f'<polygon points="{path}" fill="{fill}" stroke="{stroke}" stroke-width="{width}" '
+                   f'fill-opacity="{opacity}"/>')
+
+
+def layered_pass():
+    """A full-volume pass: one quad drawn per layer of the 3D texture, instanced; the geometry
+    shader sends instance k's triangles to layer k (gl_Layer), where each fragment is one cell."""
+    n, layers = 4, 4
+    d = Drawing(-0.6, -1.6, 16.2, 7.4, unit=42, margin=14, title="A full-volume pass, one quad per layer")
+    colours = ["#dfe9f5", "#cfe0f1", "#bcd3ec", "#a9c6e6"]
+    for k in reversed(range(layers)):
+        corners = [oblique(0, 0, 2.6 * k), oblique(n, 0, 2.6 * k), oblique(n, n, 2.6 * k), oblique(0, n, 2.6 * k)]
+        polygon(d, corners, fill=colours[k], stroke=INK, width=1.2)
+        for i in range(1, n):
+            a, b = oblique(i, 0, 2.6 * k), oblique(i, n, 2.6 * k)
+            d.line(*a, *b, stroke=GRID)
+            a, b = oblique(0, i, 2.6 * k), oblique(n, i, 2.6 * k)
+            d.line(*a, *b, stroke=GRID)
+        lx, ly = oblique(n + 0.15, 0.25, 2.6 * k)
+        d.text(lx, ly, f"layer z = {k}", size=12, anchor="start")
+    # the cell a fragment computes, on layer 1
+    cx, cy = oblique(2.5, 1.5, 2.6)
+    d.dot(cx, cy, r=4.5, fill=RED)
+    d.text(cx - 0.2, cy - 0.55, "(i, j, 1)", size=12, anchor="end", fill=RED)
+    x = 10.4
+    d.text(x, 6.8, "one draw call, instanced", size=13, anchor="start", style='font-weight="bold"')
+    d.text(x, 6.3, "instance k: a quad over", size=12, anchor="start")
+    d.text(x, 5.9, "the whole slice", size=12, anchor="start")
+    arrow(d, x + 1.0, 5.6, 0, -0.5, INK, width=1.4)
+    d.text(x, 4.7, "geometry shader:", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 4.3, "gl_Layer = k", size=12, anchor="start", fill=BLUE)
+    d.text(x, 3.9, "(and hands k on)", size=12, anchor="start")
+    arrow(d, x + 1.0, 3.6, 0, -0.5, INK, width=1.4)
+    d.text(x, 2.7, "fragment: one cell", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 2.3, "(i, j) from gl_FragCoord,", size=12, anchor="start")
+    d.text(x, 1.9, "its z from the layer", size=12, anchor="start")
+    d.text(7.8, -1.1, "the framebuffer holds the whole 3D texture (layered); each layer is drawn like a 2D pass", size=12)
+    return d
+
+
+def ray_march():
+    """A ray through the volume, seen from the side: it enters the box at t_near and leaves at
+    t_far (the slab test), and is sampled at evenly spaced points between, nearest first; the
+    light reaching each sample comes through the volume towards the light."""
+    d = Drawing(-4.6, -1.5, 14.6, 6.6, unit=40, margin=14, title="Ray casting through the volume")
+    d.rect(0, 0, 6, 6, fill=CELL, stroke=INK, width=1.6)
+    # a blob of smoke inside
+    d.items.append(f'<ellipse cx="{d.X(3.3)}" cy="{d.Y(3.0)}" rx="{1.9 * d.unit:.1f}" ry="{1.3 * d.unit:.1f}" '
+                   f'fill="#8c8c94" fill-opacity="0.35" stroke="none"/>')
+    eye = (-3.8, 1.2)
+    direction = (1.0, 0.42)
+    norm = math.hypot(*direction)
+    direction = (direction[0] / norm, direction[1] / norm)
+    # the slab test against x in [0, 6], y in [0, 6]
+    tx = sorted(((0 - eye[0]) / direction[0], (6 - eye[0]) / direction[0]))
+    ty = sorted(((0 - eye[1]) / direction[1], (6 - eye[1]) / direction[1]))
+    near, far = max(tx[0], ty[0]), min(tx[1], ty[1])
+    at = lambda t: (eye[0] + t * direction[0], eye[1] + t * direction[1])
+    d.line(*eye, *at(near), stroke=INK, width=1.2, dash="4 3")
+    d.line(*at(near), *at(far), stroke=INK, width=1.6)
+    d.line(*at(far), *at(far + 0.9), stroke=INK, width=1.2, dash="4 3", arrow=True)
+    d.dot(*eye, r=5, fill=INK)
+    d.text(eye[0], eye[1] - 0.55, "camera", size=12)
+    d.dot(*at(near), r=4, fill=BLUE)
+    d.text(at(near)[0] - 0.15, at(near)[1] + 0.3, "t_near", size=12, anchor="end", fill=BLUE)
+    d.dot(*at(far), r=4, fill=BLUE)
+    d.text(at(far)[0] + 0.15, at(far)[1] - 0.45, "t_far", size=12, anchor="start", fill=BLUE)
+    steps = 9
+    for s in range(steps):
+        t = near + (s + 0.5) * (far - near) / steps
+        x, y = at(t)
+        d.dot(x, y, r=3, fill=RED)
+        if s in (2, 4, 6):
+            arrow(d, x, y, 1.1, 1.6, AMBER, width=1.3, dash="3 2")
+    d.text(at(near + 0.5 * (far - near) / steps)[0] + 0.1, at(near + 0.5 * (far - near) / steps)[1] - 0.45,
+           "1st", size=11, anchor="start", fill=RED)
+    d.text(3.0, 5.3, "towards the light", size=11, anchor="end", fill="#8a6a1c")
+    x = 8.4
+    d.text(x, 6.1, "the slab test: where the ray", size=12, anchor="start")
+    d.text(x, 5.7, "enters and leaves the box", size=12, anchor="start")
+    d.text(x, 4.9, "samples at even spacing,", size=12, anchor="start", fill=RED)
+    d.text(x, 4.5, "steps of them across the box;", size=12, anchor="start", fill=RED)
+    d.text(x, 4.1, "the nearest is composited first,", size=12, anchor="start", fill=RED)
+    d.text(x, 3.7, "and the march can stop once", size=12, anchor="start", fill=RED)
+    d.text(x, 3.3, "nothing behind can show", size=12, anchor="start", fill=RED)
+    d.text(x, 2.5, "each sample is lit by what", size=12, anchor="start", fill="#8a6a1c")
+    d.text(x, 2.1, "light the smoke between it", size=12, anchor="start", fill="#8a6a1c")
+    d.text(x, 1.7, "and the light lets through", size=12, anchor="start", fill="#8a6a1c")
+    d.text(3.0, -0.9, "the volume seen from the side: one ray of one pixel", size=12)
+    return d
+
+
+def splat_support_3d():
+    """The 3D splat: a particle's support is a ball of radius l cells; it meets the layers whose
+    centres lie within l of it, and on each the quad drawn need only cover the disc where the
+    ball cuts that layer, whose radius shrinks away from the particle's own layer."""
+    l, reach = 2.5, 2
+    d = Drawing(-3.0, -2.8, 16.6, 8.6, unit=38, margin=14, title="The 3D splat's support")
+    for k in range(-reach, reach + 1):
+        r = math.sqrt(l * l - k * k)
+        ox, oy = -2.2 + 0.9 * (k + reach), 1.45 * (k + reach) - 1.0
+        corners = [(ox - 0.6, oy - 0.75), (ox + 6.2, oy - 0.75), (ox + 7.4, oy + 0.85), (ox + 0.6, oy + 0.85)]
+        polygon(d, corners, fill="#eef1ea", stroke=GRID, width=1.0, opacity=0.92)
+        cx, cy = ox + 3.4, oy + 0.05
+        d.items.append(f'<ellipse cx="{d.X(cx)}" cy="{d.Y(cy)}" rx="{0.95 * r * d.unit:.1f}" ry="{0.26 * r * d.unit:.1f}" '
+                       f'fill="{BLUE}" fill-opacity="0.22" stroke="{BLUE}" stroke-width="1.3"/>')
+        name = "layer k" if k == 0 else f"layer k {'+' if k > 0 else '−'} {abs(k)}"
+        d.text(ox + 7.6, oy - 0.05, name, size=12, anchor="start")
+        if k == 0:
+            d.dot(cx, cy, r=4.5, fill=RED)
+            d.text(cx + 0.25, cy + 0.12, "particle", size=11, anchor="start", fill=RED)
+    x = 11.4
+    d.text(x, 7.6, "a ball of radius l cells", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 7.2, "meets the layers whose", size=12, anchor="start")
+    d.text(x, 6.8, "centres lie within l of it", size=12, anchor="start")
+    d.text(x, 6.4, "(2l + 1 of them at most,", size=12, anchor="start")
+    d.text(x, 6.0, "for a whole l)", size=12, anchor="start")
+    d.text(x, 5.2, "on each, the quad covers", size=12, anchor="start", fill=BLUE)
+    d.text(x, 4.8, "the disc the ball cuts;", size=12, anchor="start", fill=BLUE)
+    d.text(x, 4.4, "it shrinks away from", size=12, anchor="start", fill=BLUE)
+    d.text(x, 4.0, "the particle's layer", size=12, anchor="start", fill=BLUE)
+    d.text(x, 3.2, "each fragment weighs its", size=12, anchor="start")
+    d.text(x, 2.8, "cell by the 3D distance", size=12, anchor="start")
+    d.text(6.8, -2.45, f"one particle's instances, one per layer it meets (here l = {l}: {2 * reach + 1} layers)", size=12)
+    return d
+
+
+DIAGRAMS.update({"layered-pass.svg": layered_pass, "ray-march.svg": ray_march, "splat-support-3d.svg": splat_support_3d})
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)
