@@ -4,5 +4,9 @@
 # ---- render: the orbit camera, the ray caster (smoke and liquid), FXAA, and their CPU twins ----
 
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
+# The 3D splatter, its CPU twin and its benchmark rows (the chapter's bench calls them).
+add_library(ch08_splat STATIC splat_3d.cpp splat_3d_cpu.cpp splat_3d_bench.cpp)
+target_include_directories(ch08_splat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ch08_splat PUBLIC ch04)  # chapter 04's kernels, parameters and methods
 
 # ---- solvers and program: the 3D volume passes, smoke_3d (and later liquid_3d), main.cpp, bench ----
