@@ -4,8 +4,9 @@
 # ---- render: the orbit camera, the ray caster (smoke and liquid), FXAA, and their CPU twins ----
 
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
-# The 3D splatter, its CPU twin and its benchmark rows (the chapter's bench calls them).
-add_library(ch08_splat STATIC splat_3d.cpp splat_3d_cpu.cpp splat_3d_bench.cpp)
+# The 3D splatter, its CPU twin and its benchmark rows (the chapter's bench calls them), and the
+# 3D grid-to-particle transfer (PIC/FLIP) with its twin.
+add_library(ch08_splat STATIC splat_3d.cpp splat_3d_cpu.cpp splat_3d_bench.cpp transfer_3d.cpp)
 target_include_directories(ch08_splat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ch08_splat PUBLIC ch04)  # chapter 04's kernels, parameters and methods
 

@@ -3,6 +3,6 @@
 # ---- render: camera, ray caster and FXAA against their twins and closed forms ----
 
 # ---- splat: the 3D splats against their twin and the kernel's 3D integral ----
-sf_add_test(test_08_splat LABELS ch08 SOURCES splat_test.cpp splat_bench_test.cpp LIBS ch08_splat)
+sf_add_test(test_08_splat LABELS ch08 SOURCES splat_test.cpp splat_bench_test.cpp splat_transfer_test.cpp LIBS ch08_splat)
 
 # ---- solvers and program: volume passes, smoke_3d against its twin, pulse, vortex decay, mass, CLI ----
