@@ -150,9 +150,9 @@ TEST_P(TwinTest, SplatMatchesTheDirectSum) {
   if (!c.fixedPoint) {
     // Float sums of the same terms in another order (blending follows primitive order; float
     // atomics the threads' order), and the GPU's exp, accurate to a few ulps: each term (at most
-    // W3(0) = sigma3 / l^3, 1.33 at l = 1) is off by ~1e-7 relative, a cell's sum of at most a few
-    // hundred by well under 1e-5 of its largest. A wrong layer, axis or cell centre is off by
-    // W3's change over half a cell, 1e-3 of W3(0) and more.
+    // W3(0) = sigma3 / l^3: 1.3 for the exponential at l = 1, 2.5 for the cubic spline) is off by
+    // ~1e-7 relative, a cell's sum of at most a few hundred by well under 1e-5 of its largest. A
+    // wrong layer, axis or cell centre is off by W3's change over half a cell, 1e-3 of W3(0) and more.
     for (int k = 0; k < 4; ++k) EXPECT_LT(maxAbsDiff(*g[k], *e[k]), 1e-5f * (1 + maxAbs(*e[k]))) << kChannels[k];
   } else {
     // Fixed point: the twin's own integer sum must equal the GPU's but for a contribution the
