@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/errors.h"
+#include "app/text.h"
 #include "gl/context.h"
 #include "gl/pass.h"  // dispatchCompute
 
@@ -58,6 +59,12 @@ void Splatter3d::accumulate(const sf::gl::ParticleSet& particles, const Splat3dO
 
 void Splatter3d::accumulateRasterizer(const sf::gl::ParticleSet& particles, const Splat3dOptions& o) {
   const int layers = splatLayers(o.radius);
+  GLint most = 0;  // 32 at least (OpenGL 4.0): chapter 04's radius parameter stays far below
+  glGetIntegerv(GL_MAX_GEOMETRY_SHADER_INVOCATIONS, &most);
+  if (layers > most)
+    throw sf::gl::LimitError(sf::app::format("radius %g: the rasterizer splat runs its geometry shader once per layer, %d of them, and "
+                                             "this context runs it at most %d times a point: use a smaller radius or method=atomics",
+                                             double(o.radius), layers, int(most)));
   if (!rasterize_.id() || rasterizeLayers_ != layers) {
     // The geometry shader's invocation count is a constant of its source: one program a reach.
     rasterize_ = Program(*shaders_, {"08_going_3d/splat3d.vert", "08_going_3d/splat3d.frag", "08_going_3d/splat3d.geom", "",

@@ -374,4 +374,10 @@ TEST(Refusals, AMethodTheContextLacksIsRefusedAsChapterFourRefusesIt) {
   sf::gl::ParticleSet flat({16, 2, {}, "2D particles"});
   o.method = Method::Rasterizer;
   EXPECT_THROW(splatter.accumulate(flat, o), std::invalid_argument);
+  // A radius whose layers pass the geometry shader's invocations (only a caller of Splatter3d
+  // can ask it: the radius parameter's range stays far below) is a LimitError, not a bad draw.
+  GLint most = 0;
+  glGetIntegerv(GL_MAX_GEOMETRY_SHADER_INVOCATIONS, &most);
+  o.radius = float(most / 2 + 1);
+  EXPECT_THROW(splatter.accumulate(particles, o), sf::gl::LimitError);
 }
