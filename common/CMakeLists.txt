@@ -4,7 +4,7 @@ add_library(sf_cpu STATIC cpu/grid.cpp cpu/volume.cpp cpu/diagnostics.cpp)
 target_include_directories(sf_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_cpu PUBLIC Eigen3::Eigen)
 
-add_library(sf_gl STATIC gl/context.cpp gl/shader.cpp gl/field.cpp gl/pass.cpp gl/canvas.cpp gl/paths.cpp gl/particles.cpp)
+add_library(sf_gl STATIC gl/context.cpp gl/shader.cpp gl/field.cpp gl/pass.cpp gl/canvas.cpp gl/paths.cpp gl/particles.cpp gl/volume.cpp)
 target_include_directories(sf_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_gl PUBLIC sf_cpu PkgConfig::EPOXY glfw)
 # Shaders, scenes and exercises are found from the source tree whatever the working directory.

@@ -6,3 +6,15 @@
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
 
 # ---- solvers and program: the 3D volume passes, smoke_3d (and later liquid_3d), main.cpp, bench ----
+# The chapter's library (the book's "what this chapter adds"): smoke_3d, its CPU twin and the
+# chapter's choice of fluid; it links chapter 03 (and through it 02's equation of state and twins).
+add_library(ch08 STATIC smoke_3d.cpp smoke_3d_cpu.cpp going_3d.cpp)
+target_include_directories(ch08 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ch08 PUBLIC ch03)
+
+add_executable(ch08_going_3d main.cpp)
+target_link_libraries(ch08_going_3d PRIVATE ch08)
+
+# Its benchmark (./course bench 08): the 3D smoke's step at 32^3 and 64^3 with 100k particles.
+add_executable(bench08_going_3d bench.cpp)
+target_link_libraries(bench08_going_3d PRIVATE ch08)

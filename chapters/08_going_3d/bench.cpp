@@ -1,0 +1,109 @@
+// Chapter 08's benchmark (the smoke part): steps per second of the 3D one-pass smoke, split by
+// pass, at 32^3 and at the paper's 64^3 with 100,000 passive particles (scenes/smoke_64.toml).
+//
+// Each row is a fresh solver built as `./course run 08 --scene smoke_64` builds it (the chapter's
+// parameters and effects, the scene's [params], then the row's resolution and particles), run
+// `warmup` steps, then `repeats` steps timed one by one (bench::timeSteps): step_ms the median of
+// the GPU time its passes' own timers give, step_wall_ms the median wall-clock time of a step up to
+// glFinish, step_cpu_ms the process's CPU time of a step, steps_per_s = 1000 / step_wall_ms, each
+// <pass>_ms the median of that pass alone. render_ms is left 0 until the ray caster is wired (the
+// render part's bench function joins this program at the merge; the placeholder z slice is not a
+// rendering worth timing).
+//
+// Rows (`config`): smoke-32 (32^3, no particles), smoke-32-100k (32^3, 100k), smoke-64 (64^3,
+// no particles), smoke-64-100k (the paper's: the row). Columns: config, grid, particles,
+// precision, texture_bytes, steps, step_ms, render_ms, step_wall_ms, step_cpu_ms, steps_per_s,
+// then sources_ms (smoke: emit, temperature: emit + cool), buoyancy_ms, one_pass_ms, transport_ms
+// (the scalars' advects), particles_ms (the move; '-' without particles).
+//
+// The target, smoke-64-100k at 20 steps/s or more on llvmpipe (the step without
+// rendering), is printed as met or missed under the table, never asserted.
+//
+//   ./course bench 08            every row; 3 warm-up and 20 timed steps a row (--warmup, --repeats)
+//   ./course bench 08 --quick    1 warm-up and 5 timed steps a row; --warmup 0 --repeats 1 for seconds
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/bench.h"
+#include "app/scene.h"
+#include "gl/paths.h"
+#include "going_3d.h"
+#include "smoke_3d.h"
+
+namespace bench = sf::app::bench;
+using bench::fmt;
+
+namespace {
+
+const char* kScene = "chapters/08_going_3d/scenes/smoke_64.toml";
+constexpr double kTargetStepsPerS = 20;  // the issue's, on llvmpipe, without rendering
+const std::string kNone = "-";
+
+const std::vector<std::string> kPassColumns = {"sources_ms", "buoyancy_ms", "one_pass_ms", "transport_ms", "particles_ms"};
+std::string passColumn(const std::string& pass) {
+  if (pass == "smoke: emit" || pass == "temperature: emit + cool" || pass == "emitters: velocity") return "sources_ms";
+  if (pass == "buoyancy") return "buoyancy_ms";
+  if (pass == "one pass") return "one_pass_ms";
+  if (pass == "smoke: advect" || pass == "temperature: advect") return "transport_ms";
+  if (pass == "particles: move") return "particles_ms";
+  throw std::logic_error("bench08: no column for the pass '" + pass + "'");
+}
+
+struct Solver {
+  sf::app::Chapter chapter = going3d::chapter();
+  sf::app::Registry params;
+  sf::app::Scene scene;
+  std::unique_ptr<going3d::Smoke3D> sim;
+
+  Solver(bench::Bench& b, const std::vector<std::string>& sets) : scene(sf::app::Scene::load(sf::sourceRoot() / kScene)) {
+    chapter.declareAll(params);
+    sf::app::applySceneEffects(scene, chapter.effects, params);
+    scene.applyParams(params);
+    for (const auto& s : sets) params.assign(s);
+    sim = std::make_unique<going3d::Smoke3D>(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+  }
+};
+
+std::vector<std::string> columns() {
+  std::vector<std::string> c = {"config", "grid", "particles", "precision", "texture_bytes", "steps", "step_ms", "render_ms",
+                                "step_wall_ms", "step_cpu_ms", "steps_per_s"};
+  c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
+  return c;
+}
+
+bench::Table measureAll(bench::Bench& b) {
+  bench::Table table(columns());
+  struct Config {
+    std::string name;
+    int grid, particles;
+  };
+  const std::vector<Config> configs = {{"smoke-32", 32, 0}, {"smoke-32-100k", 32, 100000}, {"smoke-64", 64, 0}, {"smoke-64-100k", 64, 100000}};
+  bench::StepTiming paper;
+  for (const Config& c : configs) {
+    Solver s(b, {"resolution=" + std::to_string(c.grid), "particles=" + std::to_string(c.particles)});
+    const bench::StepTiming t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
+    size_t bytes = 0;
+    for (const sf::gl::LiveField& f : sf::gl::liveFields()) bytes += f.bytes;  // this row's solver holds every live field
+    std::vector<bench::Cell> cells = {c.name, double(c.grid), double(c.particles), s.params.choice("precision"), std::to_string(bytes),
+                                      double(t.steps), t.gpuMs, 0.0, t.wallMs, t.cpuMs, 1000 / t.wallMs};
+    for (const std::string& col : kPassColumns) {
+      const auto it = t.passMs.find(col);
+      cells.push_back(it == t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
+    }
+    table.add(cells);
+    if (c.name == "smoke-64-100k") paper = t;
+  }
+  table.note(bench::targetNote("smoke-64-100k", kTargetStepsPerS, paper, "64^3 fp16 with 100,000 particles, without rendering", b.context.info()));
+  table.note(bench::passSplitNote("smoke-64-100k", paper, kPassColumns));
+  table.note("render_ms is 0 until the ray caster is wired: the render part's benchmark times the picture");
+  return table;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run(argc, argv, {"08", "chapter 08, the 3D one-pass smoke: steps per second at 32^3 and 64^3, with 100,000 particles, by pass"},
+                    measureAll);
+}

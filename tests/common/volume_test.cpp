@@ -1,0 +1,76 @@
+// The full-volume pass (gl/volume.h): one draw writes every cell of every layer of a 3D field,
+// each fragment is told its own cell (i, j, k) and its centre's z, k + 0.5; and the trilinear
+// sample of lib/volume_sampling.glsl reproduces a linear field exactly between centres and holds
+// the edge value beyond the walls (the clamp), the independent answer for the 3D fetch.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "gl/paths.h"
+#include "gl/volume.h"
+#include "support/gl_environment.h"
+
+using namespace sf::gl;
+
+namespace {
+
+// The test's own fragments first, then the course's shaders (lib/volume.vert, .geom, .glsl).
+ShaderLibrary library() { return ShaderLibrary({sf::sourceRoot() / "tests/common/shaders", sf::sourceRoot() / "shaders"}); }
+
+TEST(VolumePass, EveryCellOfEveryLayerIsWrittenAndToldItsOwnCell) {
+  sf::test::context();
+  const int nx = 5, ny = 4, nz = 6;  // unequal sides: an axis swapped shows
+  Field f(FieldSpec{nx, ny, nz, 4, Precision::F32, Filter::Nearest, "index"});
+  f.fill(-1, -1, -1, -1);
+  Program p = volumeProgram(library(), "volume_index.frag");
+  p.use();
+  const long before = volumeDrawCount();
+  drawVolume(f);
+  EXPECT_EQ(volumeDrawCount() - before, 1) << "one instanced draw for the whole volume";
+  const std::vector<float> t = f.download();
+  int wrong = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t at = 4 * ((size_t(k) * ny + j) * nx + i);
+        const bool ok = t[at] == float(i) && t[at + 1] == float(j) && t[at + 2] == float(k) && t[at + 3] == float(k) + 0.5f;
+        if (!ok && wrong++ < 5)
+          ADD_FAILURE() << "cell (" << i << ", " << j << ", " << k << ") holds (" << t[at] << ", " << t[at + 1] << ", " << t[at + 2]
+                        << ", " << t[at + 3] << "); expected (i, j, k, k + 0.5), and -1 where nothing was written";
+      }
+  EXPECT_EQ(wrong, 0) << "cells wrong of " << nx * ny * nz;
+}
+
+// f(x, y, z) = 1 + 2x - 3y + 0.5z at the centres (in cells): trilinear interpolation is exact for
+// a linear field between centres; beyond the outer centres the clamp holds the edge cell's value.
+TEST(VolumePass, TrilinearSampleIsExactForALinearFieldAndClampsAtTheWalls) {
+  sf::test::context();
+  const int n = 6;
+  auto linear = [](double x, double y, double z) { return 1 + 2 * x - 3 * y + 0.5 * z; };
+  std::vector<float> values;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) values.push_back(float(linear(i + 0.5, j + 0.5, k + 0.5)));
+  Field field(FieldSpec{n, n, n, 1, Precision::F32});
+  field.upload(values);
+  Field out(FieldSpec{n, n, n, 1, Precision::F32});
+  Program p = volumeProgram(library(), "volume_sample.frag");
+  const float offset[3] = {0.3f, -0.45f, 0.7f};
+  p.use();
+  p.texture("u_field", 0, field.texture(), GL_TEXTURE_3D);
+  p.set("u_offset", offset[0], offset[1], offset[2]);
+  drawVolume(out);
+  const std::vector<float> got = out.download();
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        // Each coordinate clamped to the outer centres, where the clamped fetch holds the edge.
+        auto inside = [n](double c) { return std::clamp(c, 0.5, n - 0.5); };
+        const double want = linear(inside(i + 0.5 + offset[0]), inside(j + 0.5 + offset[1]), inside(k + 0.5 + offset[2]));
+        const float v = got[(size_t(k) * n + j) * n + i];
+        ASSERT_NEAR(v, want, 2e-5 * 16) << "cell (" << i << ", " << j << ", " << k << ")";
+      }
+}
+
+}  // namespace
