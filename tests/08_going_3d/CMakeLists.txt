@@ -5,3 +5,4 @@
 # ---- splat: the 3D splats against their twin and the kernel's 3D integral ----
 
 # ---- solvers and program: volume passes, smoke_3d against its twin, pulse, vortex decay, mass, CLI ----
+sf_add_test(test_08_smoke_twin LABELS ch08 SOURCES smoke_twin_test.cpp LIBS ch08)
