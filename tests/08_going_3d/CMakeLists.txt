@@ -6,3 +6,4 @@
 
 # ---- solvers and program: volume passes, smoke_3d against its twin, pulse, vortex decay, mass, CLI ----
 sf_add_test(test_08_smoke_twin LABELS ch08 SOURCES smoke_twin_test.cpp LIBS ch08)
+sf_add_test(test_08_smoke_physics LABELS ch08 SOURCES smoke_physics_test.cpp LIBS ch08)
