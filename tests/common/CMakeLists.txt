@@ -1,10 +1,15 @@
 sf_add_test(test_common LABELS common
   SOURCES shader_test.cpp field_test.cpp limits_test.cpp params_test.cpp files_test.cpp picture_test.cpp diagnostics_test.cpp bench_test.cpp context_test.cpp compute_test.cpp
-          io_contract_test.cpp display_test.cpp describe_test.cpp particles_test.cpp effects_test.cpp handle_test.cpp realtime_test.cpp volume_test.cpp)
+          io_contract_test.cpp display_test.cpp describe_test.cpp particles_test.cpp effects_test.cpp handle_test.cpp realtime_test.cpp)
 # The real-time pace and the stiffness from the budget (app/pace.h, app/stiffness.h): pure units
 # on fake clocks, in their own binary with a label of their own (`ctest -L common` takes it too,
 # -L being a regex), so that their mutants (mutants.toml) run these seconds-long tests alone.
 sf_add_test(test_realtime LABELS common_realtime SOURCES stiffness_test.cpp pace_test.cpp)
+
+# The full-volume pass of the 3D chapters (gl/volume.h, shaders/lib/volume.*): every layer written,
+# each fragment told its own cell, the trilinear sample exact on a linear field; a binary and a
+# label of its own (in `ctest -L common` too) so that its mutants run these seconds-long tests alone.
+sf_add_test(test_volume LABELS common_volume SOURCES volume_test.cpp)
 
 # Every chapter's every display with --colorbar: a bar, or a refusal before the first step
 # (colorbar_displays.py, on the chapter programs of this build).
