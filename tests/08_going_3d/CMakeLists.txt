@@ -6,3 +6,7 @@
 sf_add_test(test_08_splat LABELS ch08 SOURCES splat_test.cpp splat_bench_test.cpp splat_transfer_test.cpp LIBS ch08_splat)
 
 # ---- solvers and program: volume passes, smoke_3d against its twin, pulse, vortex decay, mass, CLI ----
+sf_add_test(test_08_smoke_twin LABELS ch08 SOURCES smoke_twin_test.cpp LIBS ch08)
+sf_add_test(test_08_smoke_physics LABELS ch08 SOURCES smoke_physics_test.cpp LIBS ch08)
+sf_add_test(test_08_smoke_cli LABELS ch08 SOURCES smoke_cli_test.cpp LIBS ch08)
+add_dependencies(test_08_smoke_cli ch08_going_3d bench08_going_3d)  # these tests run the programs

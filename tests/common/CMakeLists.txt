@@ -6,6 +6,11 @@ sf_add_test(test_common LABELS common
 # -L being a regex), so that their mutants (mutants.toml) run these seconds-long tests alone.
 sf_add_test(test_realtime LABELS common_realtime SOURCES stiffness_test.cpp pace_test.cpp)
 
+# The full-volume pass of the 3D chapters (gl/volume.h, shaders/lib/volume.*): every layer written,
+# each fragment told its own cell, the trilinear sample exact on a linear field; a binary and a
+# label of its own (in `ctest -L common` too) so that its mutants run these seconds-long tests alone.
+sf_add_test(test_volume LABELS common_volume SOURCES volume_test.cpp)
+
 # Every chapter's every display with --colorbar: a bar, or a refusal before the first step
 # (colorbar_displays.py, on the chapter programs of this build).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
