@@ -9,6 +9,7 @@
 #include "app/text.h"
 #include "gl/context.h"
 #include "gl/pass.h"  // dispatchCompute
+#include "gl/volume.h"
 
 namespace going3d {
 
@@ -40,8 +41,7 @@ Splatter3d::Splatter3d(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Prec
     : shaders_(&shaders), n_(n), atomics_(atomics) {
   splat_ = Field({n_, n_, n_, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "splat"});
   grid_ = Field({n_, n_, n_, 4, gridPrecision, sf::gl::Filter::Nearest, "grid"});
-  normalise_ = Program(shaders, {"08_going_3d/splat3d_layers.vert", "08_going_3d/splat3d_normalise.frag",
-                                 "08_going_3d/splat3d_layers.geom", "", {}, {}});
+  normalise_ = sf::gl::volumeProgram(shaders, "08_going_3d/splat3d_normalise.frag");
 }
 
 void Splatter3d::accumulate(const sf::gl::ParticleSet& particles, const Splat3dOptions& o) {
@@ -125,10 +125,7 @@ void Splatter3d::normalise() {
   normalise_.texture("u_splat", 0, splat_.texture(), GL_TEXTURE_3D);
   normalise_.set("u_mass", last_.mass);
   normalise_.set("u_guard", weightGuard3d(last_.kernel, last_.radius));
-  grid_.bindAsTarget();
-  glBindVertexArray(sf::gl::Context::current()->emptyVertexArray());
-  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, n_);  // one triangle a layer (splat3d_layers.vert)
-  glBindVertexArray(0);
+  sf::gl::drawVolume(grid_);
 }
 
 namespace {
