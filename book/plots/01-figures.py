@@ -1,7 +1,10 @@
 """Chapter 01's figures cited in its prose ({fig:01:NAME}): the semi-Lagrangian blur against the
-step (one Zalesak revolution at three CFL numbers, and at twice the resolution), the deformation
-test's L1 error per scheme, the fp16 run's losses, and the benchmark's accuracy and cost per
-scheme (bench/01.csv: fp32, bilinear sampling, 128² and 256²)."""
+step (one Zalesak revolution at three CFL numbers, and at twice the resolution, with the disk's
+fraction of a cell a step and the blur it predicts), the deformation test's L1 error per scheme,
+how far the corrected schemes undershoot without their limiter, the fp16 run's losses, and the
+benchmark's accuracy and cost per scheme (bench/01.csv: fp32, bilinear sampling, 128² and 256²)."""
+import math
+
 from prose import figures, listed, percent
 
 f = figures()
@@ -13,9 +16,31 @@ for name, run in (("cfl4", "01-zalesak-cfl4"), ("cfl1", "01-zalesak-fp32"), ("cf
     f.add(f"zalesak_{name}_steps", row["step"])
     f.add(f"zalesak_{name}_l1", row["l1_error"])
 
+# How far the disk's centre moves a step at 128² (cfl 1): its radius about the centre of the turn
+# (0.25) times the turn's rate 2 pi / T, times the run's dt / dx; and the blur sigma = sqrt(N a (1 - a))
+# of one revolution of N steps, in cells (the page's smearing formula).
+run = f"{f.data}/01-zalesak-fp32.csv"
+inputs = f.params(run)
+zalesak = f.table(run)
+centre_a = 0.25 * 2 * math.pi / float(inputs["period"]) * zalesak[1]["dt"] * float(inputs["resolution"])
+f.add("zalesak_centre_a", centre_a)
+f.add("zalesak_sigma_cells", math.sqrt(zalesak[-1]["step"] * centre_a * (1 - centre_a)))
+# Its phase errors per step in the 1D model, MacCormack's over BFECC's: (1 + a) / (1 - 2a).
+f.add("phase_error_ratio", (1 + centre_a) / (1 - 2 * centre_a))
+# The disk's area: the dye's mass at the start (phi = 1 inside, sum phi dx^2).
+f.add("zalesak_area", zalesak[0]["mass"])
+
 for scheme in ("semi-lagrangian", "maccormack", "bfecc"):
     f.add(f"deformation_{scheme}_l1", last(f"01-deformation-{scheme}")["l1_error"])
     f.add(f"deformation_{scheme}_drift_percent", percent(last(f"01-deformation-{scheme}")["mass_drift"]))
+f.add("deformation_steps", last("01-deformation-semi-lagrangian")["step"])
+f.add("deformation_semi-lagrangian_peak", last("01-deformation-semi-lagrangian")["max"])
+
+# The limiter's test without its limiter (data/01-unlimited-*: 100 steps at cfl 1, 2 and 4): how far
+# below the initial [0, 1] the corrected schemes fall, the least and the most of the six runs.
+unlimited = [last(f"01-unlimited-{scheme}-cfl{cfl}")["min"] for scheme in ("maccormack", "bfecc") for cfl in (1, 2, 4)]
+f.add("unlimited_min_shallowest", max(unlimited))
+f.add("unlimited_min_deepest", min(unlimited))
 
 # fp16 against fp32, the same semi-Lagrangian revolution.
 fp32, fp16 = f.table(f"{f.data}/01-zalesak-fp32.csv"), f.table(f"{f.data}/01-zalesak-fp16.csv")
@@ -66,6 +91,8 @@ f.add("bfecc_compensate_share", passes["compensate"] / passes["advect compensate
 off = row("maccormack", limiter="off")
 f.add("bench_unlimited_l1", off["l1_error"])
 f.add("bench_unlimited_overshoot_percent", percent(-off["peak_lost"]))
+f.add("bench_unlimited_peak_lost", off["peak_lost"])
+f.add("bench_unlimited_peak", 1 - off["peak_lost"])
 f.add("bench_limiter_cost", row("maccormack")["step_ms"] / off["step_ms"])
 hardware = row("semi-lagrangian", sampling="hardware")
 f.add("bench_hardware_ms", hardware["step_ms"])
@@ -79,9 +106,8 @@ f.add("revolution_semi_lagrangian_256_s", last("01-zalesak-256")["step"] * row("
 # of `a` cells a step, through the chapter's two corrected schemes with their limiters (written
 # here again from the page's equations, periodic, linear interpolation), and the lag of its two
 # edges (their 0.5 crossings) behind the exact shift. The speed and the number of steps are the
-# slot's in one revolution at 128^2.
-def model_lag(scheme, a=0.355, steps=565, cells=512, left=100, width=64):
-    import math
+# disk's in one revolution at 128^2 (centre_a and the run's steps, above).
+def model_lag(scheme, a, steps, cells=512, left=100, width=64):
 
     def semi_lagrangian(q, a):
         out = []
@@ -118,7 +144,7 @@ def model_lag(scheme, a=0.355, steps=565, cells=512, left=100, width=64):
 
 
 for scheme in ("maccormack", "bfecc"):
-    lag, speed, steps = model_lag(scheme)
+    lag, speed, steps = model_lag(scheme, centre_a, int(zalesak[-1]["step"]))
     f.add(f"model_lag_{scheme}", lag)
 f.add("model_speed", speed)
 f.add("model_steps", steps)

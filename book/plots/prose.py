@@ -33,6 +33,12 @@ class Figures:
                     pass
         return rows
 
+    def params(self, path):
+        """The parameters a run's stats CSV names in its comment lines (`# param name=value`), as
+        strings (a number as float(...) of it): the inputs of the run the figures are taken from."""
+        with open(path) as f:
+            return dict(line[len("# param "):].rstrip("\n").split("=", 1) for line in f if line.startswith("# param "))
+
     def add(self, name, value):
         """One figure; a non-finite one stops the build (the prose would print nan)."""
         if name in self.rows:
