@@ -1,8 +1,11 @@
 """Chapter 02's figures cited in its prose ({fig:02:NAME}): the pulse's crest speed (a straight
 line fitted to bench/02-pulse.csv), the Taylor-Green vortex's decay rates and the scheme's own
 viscosity (exponentials fitted to the kinetic energy of the runs data/02-tg-*.csv), and the
-benchmark's Jacobi, CG, Tait and conservative rows (bench/02.csv)."""
+benchmark's Jacobi, CG, Tait and conservative rows (bench/02.csv); where the sound step's edge
+lies (the pulse run at 1.4, 1.43 and 1.5 dx/c, and the growth the analysis gives at 1.5), the
+margin dt = auto keeps, and the shock tube of the hard cases (its exact middle state)."""
 import math
+import re
 
 from prose import figures, percent
 
@@ -62,6 +65,51 @@ f.add("linear_density_max", linear["density_max"])
 f.add("conservative_drift", abs(bench[("conservative", 64)]["mass_drift"]))
 f.add("advective_drift", abs(bench[("advective", 64)]["mass_drift"]))
 f.add("long_rows_steps", linear["steps"])
+
+# Where the edge really is: the pulse without viscosity at 1.4, 1.43 and 1.5 dx/c (data/02-edge-*).
+# Just inside sqrt 2 it must ring on, finite, for all its steps; past it, the step of the first
+# non-finite value (nan_count counts NaN and inf).
+def first_nonfinite_step(rows):
+    steps = [row["step"] for row in rows if row["nan_count"] > 0]
+    return steps[0] if steps else None
+
+
+stable = f.table(f"{f.data}/02-edge-1.4.csv")
+if first_nonfinite_step(stable) is not None:
+    raise SystemExit("02-edge-1.4.csv: the pulse at 1.4 dx/c went non-finite, which the page says it does not")
+f.add("edge_stable_steps", stable[-1]["step"])
+f.add("edge_stable_max_speed", max(row["max_speed"] for row in stable))
+for name, run in (("edge_unstable", "02-edge-1.43"), ("unstable", "02-edge-1.5")):
+    step = first_nonfinite_step(f.table(f"{f.data}/{run}.csv"))
+    if step is None:
+        raise SystemExit(f"{run}.csv: the pulse past sqrt 2 stayed finite, which the page says it does not")
+    f.add(f"{name}_nan_step", step)
+# The factor by which the mode of period four grows each step at c dt/dx = 1.5: the larger root in
+# size of mu^2 - (2 - C^2 dt^2 sigma^2) mu + 1 = 0 with sigma^2 = 2/dx^2.
+b = 2 - 1.5 ** 2 * 2
+f.add("unstable_growth", max(abs((b + sign * math.sqrt(b * b - 4)) / 2) for sign in (1, -1)))
+
+# dt = auto's acoustic Courant number, from the pulse's status line ("c dt/dx = 0.5"), and the
+# margin it keeps below the edge of sqrt 2.
+status = open(f"{f.data}/02-pulse-status.txt").readline()
+courant = float(re.search(r"\(c dt/dx = ([0-9.]+)", status).group(1))
+f.add("auto_margin", math.sqrt(2) / courant)
+
+# The 10:1 density step of the hard cases (the linear law: an isothermal gas, c = sqrt(k / rho0)):
+# the middle state of its exact solution, where the rarefaction from the dense side,
+# u = c ln(10 / rho), meets the shock into the thin side, u = c (rho - 1) / sqrt(rho) (densities in
+# rho0, speeds in c), found by bisection; and the first step's kick at the cell beside the step,
+# dt (10 - 1) k / (2 dx rho0) = (c dt/dx) 9 / 2 in units of c.
+lo, hi = 1.0, 10.0
+for _ in range(200):
+    mid = (lo + hi) / 2
+    if math.log(10 / mid) > (mid - 1) / math.sqrt(mid):
+        lo = mid
+    else:
+        hi = mid
+f.add("shock_middle_density", mid)
+f.add("shock_middle_speed", math.log(10 / mid))
+f.add("shock_first_kick", courant * 9 / 2)
 
 
 def compressibility_figures(f):
