@@ -1,7 +1,9 @@
 """Chapter 03's figures cited in its prose ({fig:03:NAME}): the benchmark's solvers against one
 another at 128² in fp32 (step time, divergence, enstrophy kept over the fixed run), and each
-effect's cost and the memory it takes on the smoke scene's grids (bench/03.csv); and what
-vorticity confinement adds to the plume's enstrophy (data/03-plume-vorticity-*.csv)."""
+effect's cost and the memory it takes on the smoke scene's grids (bench/03.csv); what
+vorticity confinement adds to the plume's enstrophy (data/03-plume-vorticity-*.csv); the default
+plume's step and how far and how viscously its gas moves (data/03-plume-start.csv and
+data/03-plume-128.csv); and the cubic fetch's overshoot, from its weights."""
 from prose import figures, percent
 
 f = figures()
@@ -53,6 +55,26 @@ with_, without = (f.table(f"{f.data}/03-plume-vorticity-{v}.csv")[-1]["enstrophy
 f.add("enstrophy_with", with_)
 f.add("enstrophy_without", without)
 f.add("confinement_raises_percent", percent(with_ / without - 1))
+
+# The default plume's step (the first row of its stats at 256², data/03-plume-start.csv), and how
+# fast the gas of the figure's plume moves over its 3 s (data/03-plume-128.csv: 128² velocity, the
+# same dt): the fraction of a 256² cell it crosses in a step at most, and the fetch's viscosity
+# |u| dx / 2 at that speed on 256², against the chapter's nu.
+start = f.table(f"{f.data}/03-plume-start.csv")[0]
+inputs = f.params(f"{f.data}/03-plume-start.csv")
+default_dx = 1 / float(inputs["resolution"])
+plume_speed = max(row["max_speed"] for row in f.table(f"{f.data}/03-plume-128.csv"))
+f.add("default_dt", start["dt"])
+f.add("default_nu", float(inputs["nu"]))
+f.add("plume_max_speed", plume_speed)
+f.add("plume_cells_per_step", plume_speed * start["dt"] / default_dx)
+fetch_nu = plume_speed * default_dx / 2
+f.add("plume_fetch_nu", fetch_nu)
+f.add("plume_viscosity_factor", (float(inputs["nu"]) + fetch_nu) / float(inputs["nu"]))
+
+# The Catmull-Rom fetch's overshoot at a jump: 1 minus its outer weight (f^3 - f^2) / 2 at its
+# most negative over the fraction f (at f = 2/3: 2/27 of the jump).
+f.add("cubic_overshoot_percent", percent(-min((k / 3000) ** 3 - (k / 3000) ** 2 for k in range(3001)) / 2))
 
 
 def compressibility_figures(f):
