@@ -1,8 +1,11 @@
 """Chapter 05's figures cited in its prose ({fig:05:NAME}): the energy the four PIC shares keep
 at the end of the shortest run, and the surge front's distance from Martin & Moyce at the experiment's points before
 the far wall. From the small dam break's stats (data/05-dam-r<r>.csv) and the experiment's table
-in book/reference/validation.md, read as book/plots/05-martin-moyce.awk reads it."""
+in book/reference/validation.md, read as book/plots/05-martin-moyce.awk reads it; the step
+dt = auto takes at 64² and at the paper's 256² (data/05-dam-full-start.csv), and the benchmark's
+paper configuration split between the splat and the other passes (bench/05.csv)."""
 import math
+import statistics
 import subprocess
 
 from prose import at, figures, percent
@@ -38,6 +41,17 @@ f.add("front_worst_percent", max(abs(e) for e in errors))
 f.add("ppc_seeded", rows[0]["particles_per_cell_max"])
 f.add("ppc_largest", max(row["particles_per_cell_max"] for row in rows))
 f.add("rho0_error_percent", percent(abs(rows[0]["rho0"] - 1)))
+
+# The step dt = auto takes: at 64², over the book's run of the paper's r (its median), and at
+# 256², the paper's dam break as it starts (data/05-dam-full-start.csv, its first row).
+f.add("dt_64", statistics.median(row["dt"] for row in rows[1:]))
+full = f.table(f"{f.data}/05-dam-full-start.csv")[0]
+f.add("dt_256", full["dt"])
+f.add("steps_per_second_256", round(1 / full["dt"]))
+# The benchmark's paper configuration: the splat's GPU time against the other passes' together.
+paper = next(r for r in f.table(f"{f.bench}/05.csv") if r["config"] == "dam-break-65k")
+f.add("bench_splat_ms", paper["splat_ms"])
+f.add("bench_other_passes_ms", sum(paper[p] for p in ("forces_ms", "walls_ms", "blend_ms", "move_ms")))
 
 
 def compressibility_figures(f):
