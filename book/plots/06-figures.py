@@ -1,7 +1,9 @@
 """Chapter 06's figures cited in its prose ({fig:06:NAME}): how rough and how still the lake at
 rest is, as seeded and after 2 s; where the dry dam break's front stands against Ritter's; and the
 dry dam break's error and step cost at three resolutions. From the runs' stats and dumps
-(data/06-*), read through book/plots/06-profile.py as the plots read them."""
+(data/06-*), read through book/plots/06-profile.py as the plots read them. Then Stoker's wet-bed
+middle state and bore, the paper's waves scene's time step against chapter 05's liquid, and the
+benchmark's passes other than the splat."""
 import csv
 import math
 import statistics
@@ -46,6 +48,35 @@ for variant in ("particles", "eulerian"):
         rows = profile(f"{f.data}/{run}", "height", "ritter", str(h0), str(x0))
         f.add(f"error_{variant}_{size}", statistics.mean(abs(r["h"] - r["exact"]) for r in rows))
         f.add(f"gpu_ms_{variant}_{size}", statistics.median(row["gpu_ms"] for row in stats[1:]))
+
+# Stoker's wet-bed dam break of the scene dam_break_wet_small.toml (h_l = 0.1, h_r = 0.02, the dam
+# at x0 = 0.5): the middle depth (his solution at xi = (x - x0) / t = 0, inside the middle state),
+# the bore's speed (where the solution drops from h_m to h_r, by bisection over xi) and where the
+# bore stands at 0.15 s.
+hl, hr = 0.1, 0.02
+hm = ritter.stoker(0.0, hl, hr, g)
+assert hr < hm < hl and ritter.stoker(-1e-3, hl, hr, g) == hm, "xi = 0 is not in Stoker's middle state"
+lo, hi = 0.0, 2 * math.sqrt(g * hl)
+for _ in range(200):
+    mid = (lo + hi) / 2
+    lo, hi = (mid, hi) if ritter.stoker(mid, hl, hr, g) == hm else (lo, mid)
+f.add("stoker_middle_depth", hm)
+f.add("stoker_bore_speed", lo)
+f.add("stoker_bore_x", x0 + lo * t)
+
+# The time step of the paper's waves scene as it starts (data/06-waves-full-start.csv): its wave
+# speed, its dt and the steps of a simulated second, against chapter 05's dam break at the same
+# 256² (data/05-dam-full-start.csv, a figure line of page 05).
+waves = f.table(f"{f.data}/06-waves-full-start.csv")[0]
+liquid = f.table(f"{f.data}/05-dam-full-start.csv")[0]
+f.add("waves_wave_speed", waves["wave_speed"])
+f.add("waves_dt_ms", 1000 * waves["dt"])
+f.add("waves_steps_per_second", round(1 / waves["dt"]))
+f.add("waves_steps_vs_05", waves["dt"] / liquid["dt"])
+# The benchmark's paper configuration: its passes other than the splat, the longest of them.
+bench = next(r for r in f.table(f"{f.bench}/06.csv") if r["config"] == "waves-41k")
+f.add("waves_other_pass_most_ms", max(bench[p] for p in ("dt_limits_ms", "normalise_ms", "surface_ms", "forces_ms",
+                                                          "walls_ms", "blend_ms", "move_ms")))
 
 
 def compressibility_figures(f):
