@@ -3,7 +3,8 @@ differences and analytic at three resolutions (read through book/plots/07-normal
 plot reads it), and what the push-out did in the paddle's and the terrain's runs (their stats:
 particles_pushed, particles_inside), and the street's Strouhal number read again from the probe
 record the full benchmark left (book/measured/07-street.csv), with the cylinder's diameter and
-speed from its scene."""
+speed from its scene; and the default scene's step, its steps a turn and the bilinear fetch's
+viscosity there (data/07-street-start.csv)."""
 import csv
 import math
 import subprocess
@@ -68,4 +69,19 @@ f.add("street_periods", (len(crossings) - 1) / 2)
 f.add("street_shedding_hz", shedding)
 f.add("street_strouhal", strouhal)
 f.add("street_vs_williamson", percent(abs(strouhal / 0.164 - 1)))  # Williamson's fit at Re = 100
+
+# The default scene's numbers (its first stats row, data/07-street-start.csv, and the parameters
+# it names): the Mach number U / c, the step dt = auto takes and the steps of one turn, the
+# bilinear fetch's viscosity U dx / 2 against nu, and the Reynolds number with it counted in.
+start_run = f"{f.data}/07-street-start.csv"
+start, inputs = f.table(start_run)[0], f.params(start_run)
+nu, dx = float(inputs["nu"]), 1 / float(inputs["resolution"])
+f.add("street_safety", float(inputs["safety"]))
+f.add("street_mach", speed / start["sound_speed"])
+f.add("street_dt", start["dt"])
+f.add("street_turn_steps", round(cylinder["period"] / start["dt"]))
+fetch_nu = speed * dx / 2
+f.add("street_fetch_nu", fetch_nu)
+f.add("street_fetch_over_nu", fetch_nu / nu)
+f.add("street_reynolds_with_fetch", speed * diameter / (nu + fetch_nu))
 f.write()
