@@ -65,6 +65,7 @@ inputs = f.params(f"{f.data}/03-plume-start.csv")
 default_dx = 1 / float(inputs["resolution"])
 plume_speed = max(row["max_speed"] for row in f.table(f"{f.data}/03-plume-128.csv"))
 f.add("default_dt", start["dt"])
+f.add("steps300_seconds", 300 * start["dt"])  # what `--steps 300` of the default plume simulates
 f.add("default_nu", float(inputs["nu"]))
 f.add("plume_max_speed", plume_speed)
 f.add("plume_cells_per_step", plume_speed * start["dt"] / default_dx)
