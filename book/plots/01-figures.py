@@ -17,7 +17,7 @@ for name, run in (("cfl4", "01-zalesak-cfl4"), ("cfl1", "01-zalesak-fp32"), ("cf
     f.add(f"zalesak_{name}_l1", row["l1_error"])
 
 # How far the disk's centre moves a step at 128² (cfl 1): its radius about the centre of the turn
-# (0.25) times the turn's rate 2 pi / T, times the run's dt / dx; and the blur sigma = sqrt(N a (1 - a))
+# (the scene's disk sits at (0.5, 0.75), 0.25 from it) times the turn's rate 2 pi / T, times the run's dt / dx; and the blur sigma = sqrt(N a (1 - a))
 # of one revolution of N steps, in cells (the page's smearing formula).
 run = f"{f.data}/01-zalesak-fp32.csv"
 inputs = f.params(run)
@@ -108,7 +108,6 @@ f.add("revolution_semi_lagrangian_256_s", last("01-zalesak-256")["step"] * row("
 # edges (their 0.5 crossings) behind the exact shift. The speed and the number of steps are the
 # disk's in one revolution at 128^2 (centre_a and the run's steps, above).
 def model_lag(scheme, a, steps, cells=512, left=100, width=64):
-
     def semi_lagrangian(q, a):
         out = []
         for i in range(cells):
