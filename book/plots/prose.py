@@ -10,6 +10,7 @@ import argparse
 import importlib.util
 import csv
 import math
+import struct
 import sys
 
 
@@ -75,6 +76,22 @@ def at(rows, x_column, x, y):
             w = 0.0 if x1 == x0 else (x - x0) / (x1 - x0)
             return (1 - w) * value(before) + w * value(after)
     sys.exit(f"{x_column} = {x} is outside the rows ({rows[0][x_column]} to {rows[-1][x_column]})")
+
+
+def npy(path):
+    """A field a run dumped (`--dump DIR`: DIR/NAME.npy, float32, C order) as a flat list of floats
+    and its shape."""
+    with open(path, "rb") as f:
+        if f.read(6) != b"\x93NUMPY":
+            sys.exit(f"{path}: not a .npy file")
+        major = f.read(2)[0]
+        size = struct.unpack("<H" if major == 1 else "<I", f.read(2 if major == 1 else 4))[0]
+        header = f.read(size).decode("latin1")
+        data = f.read()
+    if "'<f4'" not in header or "'fortran_order': False" not in header:
+        sys.exit(f"{path}: not float32 in C order ({header.strip()})")
+    shape = tuple(int(n) for n in header.split("'shape': (")[1].split(")")[0].split(",") if n.strip())
+    return list(struct.unpack(f"<{len(data) // 4}f", data)), shape
 
 
 def plot_module(name):
