@@ -181,8 +181,9 @@ TEST(Advection, LimiterKeepsTheInitialRangeUpToCfl4) {
       // Clamped to values that are in the field: exactly within the initial [0, 1].
       EXPECT_GE(a.minCoeff(), 0.0f) << scheme << " " << cfl;
       EXPECT_LE(a.maxCoeff(), 1.0f) << scheme << " " << cfl;
-      // Without the limiter the correction over- and undershoots at the disk's edges (measured
-      // min -0.08 to -0.32): the limiter is what keeps the bound.
+      // Without the limiter the correction over- and undershoots at the disk's edges (page 01
+      // prints the minima these runs reach, from the book's own runs): the limiter is what keeps
+      // the bound.
       EXPECT_LT(b.minCoeff(), -0.03f) << scheme << " " << cfl << " unlimited";
     }
 }

@@ -594,7 +594,8 @@ TEST(TimeStepPhysics, TheAcousticStepIsStableUpToSqrt2CellsPerStep) {
   };
   const double stable = run(1.35, 200), unstable = run(1.5, 100);
   std::printf("max|u| at c dt/dx = 1.35: %.4g (200 steps); at 1.5: %.4g (100 steps)\n", stable, unstable);
-  EXPECT_LT(stable, 0.1) << "a 5 % pulse makes at most ~0.05 c";  // measured TO FILL IN
+  // A linear pulse of 5 % sets the gas moving at about 0.05 c; a growing mode would pass 0.1 c.
+  EXPECT_LT(stable, 0.1) << "a 5 % pulse makes at most ~0.05 c";
   EXPECT_GT(unstable, 10.0) << "beyond sqrt 2 the step must blow up";
 }
 
