@@ -50,7 +50,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addInt("particles", 0, 0, 1000000, "particles", "passive particles advected RK2 through the velocity (the paper's: 100,000)")
       .rebuilds();
   p.addBool("show_particles", true, "draw the particles as points over the picture (seen along z)");
-  p.addFloat("particle_brightness", 0.15, 0, 1, "", "what one particle's point adds to the picture");
+  p.addFloat("particle_brightness", 0.25, 0, 1, "", "what one particle's point adds to the picture");
   p.addChoice("show", "smoke", {"smoke", "temperature", "density", "speed"},
               "the field of the z slice shown: an effect's (smoke, temperature) or the gas's; an effect that is off shows density");
   p.addFloat("slice", 0.5, 0, 1, "domain", "the z of the layer shown");
@@ -254,7 +254,7 @@ sf::gl::ProgramSources movePass() {
 // ---- the solver -----------------------------------------------------------------------------
 
 Smoke3D::Smoke3D(const sf::app::Setup& s)
-    : GridSolver(s, s.params.i("resolution")), precision_(sf::gl::parsePrecision(s.params.choice("precision"))),
+    : GridSolver(s, s.params.i("resolution"), s.params.i("resolution")), precision_(sf::gl::parsePrecision(s.params.choice("precision"))),
       emitters_(readEmitters(s.scene)) {
   using sf::app::UsageError;
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
@@ -429,10 +429,12 @@ sf::gl::ColormapUse Smoke3D::draw() {
   }
   if (particles_.capacity() && params_.b("show_particles")) {
     glEnable(GL_BLEND);
+    glEnable(GL_PROGRAM_POINT_SIZE);  // points_3d.vert sets the size
     glBlendFunc(GL_ONE, GL_ONE);
     points_.use();
     points_.set("u_intensity", params_.f("particle_brightness"));
     particles_.drawPoints();
+    glDisable(GL_PROGRAM_POINT_SIZE);
     glDisable(GL_BLEND);
   }
   return *used;

@@ -2,7 +2,8 @@
 
 namespace sf::app {
 
-GridSolver::GridSolver(const Setup& setup, int cells) : params_(setup.params), shaders_(setup.shaders), n_(cells) {}
+GridSolver::GridSolver(const Setup& setup, int cells, int depth)
+    : params_(setup.params), shaders_(setup.shaders), n_(cells), depth_(depth) {}
 
 void GridSolver::step() {
   beforeStep();

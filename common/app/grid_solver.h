@@ -1,5 +1,5 @@
 // What every grid solver of the course has in common, said once: a square grid of n cells across
-// the unit domain, the pass list a step runs, the programs hot reload recompiles, the simulated
+// the unit domain (a cube of n^3 cells for a 3D solver, chapter 08), the pass list a step runs, the programs hot reload recompiles, the simulated
 // time and the step's dt. A chapter's solver derives from GridSolver and declares only what is its
 // own: how it is built, its step (Step, app/effects.h), its picture, its read-backs and its stats.
 #pragma once
@@ -18,6 +18,7 @@ class GridSolver : public Simulation {
   double dx() const final { return 1.0 / n_; }
   int width() const final { return n_; }
   int height() const final { return n_; }
+  int depth() const final { return depth_; }
   gl::PassList& passes() final { return passes_; }
   // Recompiles the kept programs and morePrograms() whose files changed.
   std::string reloadShaders() final;
@@ -29,8 +30,8 @@ class GridSolver : public Simulation {
   long steps() const { return steps_; }  // steps taken
 
  protected:
-  // `cells`: the grid's cells across (and up).
-  GridSolver(const Setup& setup, int cells);
+  // `cells`: the grid's cells across (and up); `depth`: along z (n for a 3D solver's cube).
+  GridSolver(const Setup& setup, int cells, int depth = 1);
 
   // Makes `p` the full-screen program of `fragment` (relative to shaders/) and keeps it for hot
   // reload; returns it.
@@ -45,6 +46,7 @@ class GridSolver : public Simulation {
   const Registry& params_;
   const gl::ShaderLibrary& shaders_;
   const int n_;
+  const int depth_;
   double time_ = 0;
   double stepDt_ = 0;
   long steps_ = 0;

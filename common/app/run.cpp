@@ -343,8 +343,9 @@ int run(int argc, char** argv, const Chapter& chapter) {
     // The note with the grid the solver was built on.
     auto sayNote = [&](Session& session) {
       if (smallNote.empty()) return;
-      std::fprintf(stderr, "%s: %s (%dx%d cells)%s\n", chapter.id.c_str(), smallNote.c_str(), session.sim().width(),
-                   session.sim().height(), smallHow.c_str());
+      const int depth = session.sim().depth();
+      std::fprintf(stderr, "%s: %s (%dx%d%s cells)%s\n", chapter.id.c_str(), smallNote.c_str(), session.sim().width(),
+                   session.sim().height(), depth > 1 ? ("x" + std::to_string(depth)).c_str() : "", smallHow.c_str());
     };
     if (o.listParams) {  // after the scene and --set: it shows the values this run would use
       if (o.scene.empty() && !o.full && !chapter.smallScene.empty()) {  // which needs the renderer

@@ -37,6 +37,7 @@ class Simulation {
   virtual double dx() const = 0;     // cell size, domain units
   virtual int width() const = 0;     // grid cells across
   virtual int height() const = 0;
+  virtual int depth() const { return 1; }  // grid cells along z: 1 for a 2D solver
 
   // Draws the picture the display parameters ask for into the bound framebuffer, whose viewport
   // is set. Returns what it was coloured by (gl::drawColormap's answer, labelled with the field

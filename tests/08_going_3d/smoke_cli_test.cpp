@@ -10,6 +10,7 @@
 
 #include "gl/paths.h"
 #include "support/bench.h"
+#include "support/default_scene.h"
 #include "support/gl_environment.h"
 #include "support/npy.h"
 #include "support/run_command.h"
@@ -50,6 +51,15 @@ TEST(Cli08, ADumpHoldsTheVolumesAsZYXAndTheParticlesAsNBy3) {
   ASSERT_GT(mass, 0);
   // The ball alone, emitting into still gas, would leave it at 0.12.
   EXPECT_GT(moment / mass, 0.13) << "the smoke's centre of mass in y: the smoke rises (axis 1 is y)";
+}
+
+// Without --scene: the paper's 64^3 smoke (scenes/smoke_64.toml), or on a software renderer its
+// 24^3 variant, the note naming the cube's three sides and the way back.
+TEST(Cli08, WithoutASceneItRunsThePapersSmokeOrItsSmallOneWithoutAGpu) {
+  sf::test::expectTheDefaultSceneFitsTheRenderer(kProgram, "08_going_3d",
+                                                 "): running smoke_small.toml (24x24x24 cells); --full (or --scene "
+                                                 "chapters/08_going_3d/scenes/smoke_64.toml) for the full-size default\n",
+                                                 "smoke_3d, 24^3", "smoke_3d, 64^3");
 }
 
 TEST(Cli08, DescribeListsThePassesAndTheFieldsWithTheirBytes) {

@@ -223,6 +223,7 @@ TEST(SmokeTwin, EffectsLeftOutAreNeitherBuiltNorAllocated) {
       EXPECT_EQ(live.bytes, size_t(16 * 16 * 16 * 4 * 4)) << "RGBA32F: 16 bytes a cell";
     }
   EXPECT_EQ(made, 2) << "the state's ping-pong pair";
+  EXPECT_EQ(sim->depth(), 16) << "a cube: as deep as it is wide";
   EXPECT_EQ(sim->passes().names(), std::vector<std::string>({"one pass"}));
   const long draws = sf::gl::volumeDrawCount();
   sim->step();
