@@ -35,8 +35,7 @@ Gas3 uniformGas(int n, float rho0);  // at rest at rho0
 std::vector<float> stateTexels(const Gas3& g);
 Gas3 gasOfTexels(const std::vector<float>& texels, int n);
 
-// Trilinear interpolation at p (cells), cells beyond the walls clamped (sampleTrilinear in GLSL).
-float sampleTrilinear(const Volume& f, float px, float py, float pz);
+// Trilinear samples are sf::cpu::sampleTrilinear (cpu/volume.h), the GLSL one's twin.
 // The RK2 backtrace from p with the velocity up there (backtrace3 in GLSL).
 void backtrace3(const Gas3& g, const float p[3], const float up[3], float h, float out[3]);
 

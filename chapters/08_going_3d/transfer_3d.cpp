@@ -25,18 +25,6 @@ void Transfer3d::blend(sf::gl::ParticleSet& particles, const sf::gl::Field& grid
   particles.update(blend_);
 }
 
-float sampleTrilinear(const Volume& f, float x, float y, float z) {
-  const float qx = x - 0.5f, qy = y - 0.5f, qz = z - 0.5f;  // cell centres at integer q
-  const float bx = std::floor(qx), by = std::floor(qy), bz = std::floor(qz);
-  const float fx = qx - bx, fy = qy - by, fz = qz - bz;
-  const int i = int(bx), j = int(by), k = int(bz);
-  auto mix = [](float a, float b, float t) { return a + (b - a) * t; };  // GLSL's mix
-  const float lower = mix(mix(f.clamped(i, j, k), f.clamped(i + 1, j, k), fx), mix(f.clamped(i, j + 1, k), f.clamped(i + 1, j + 1, k), fx), fy);
-  const float upper =
-      mix(mix(f.clamped(i, j, k + 1), f.clamped(i + 1, j, k + 1), fx), mix(f.clamped(i, j + 1, k + 1), f.clamped(i + 1, j + 1, k + 1), fx), fy);
-  return mix(lower, upper, fz);
-}
-
 void blend3d(const Points& x, Points& u, const Velocity3d& before, const Velocity3d& after, float r) {
   if (x.cols() != 3 || u.cols() != 3 || u.rows() != x.rows()) throw std::invalid_argument("blend3d: positions and velocities must be N x 3");
   const float n = float(before.u.nx);

@@ -8,7 +8,7 @@
 // what the forces changed on the grid); the paper's 3D liquid takes 0.5.
 //
 // Places: positions in domain units, the fields cell-centred on n^3 cells (splat_3d_cpu.h). The
-// trilinear sample (shaders/08_going_3d/transfer3d_sample.glsl, sampleTrilinear below) reads a
+// trilinear sample (shaders/lib/volume_sampling.glsl, its twin sf::cpu::sampleTrilinear) reads a
 // position p in cells, cell (i, j, k)'s centre at (i, j, k) + 0.5, from the eight centres around
 // it; cells beyond the grid read as the nearest edge cell (a wall across which the velocity does
 // not change), so a particle beyond the last centre sees the edge cell's velocity.
@@ -46,8 +46,6 @@ class Transfer3d {
 struct Velocity3d {
   Volume u, v, w;
 };
-// The trilinear sample at p = (x, y, z) in cells, clamped to the edge cells as above.
-float sampleTrilinear(const Volume& field, float x, float y, float z);
 // Every particle's velocity blended in place, the grids sampled at its position (domain units).
 void blend3d(const Points& positions, Points& velocities, const Velocity3d& before, const Velocity3d& after, float r);
 

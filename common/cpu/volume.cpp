@@ -1,12 +1,26 @@
 #include "cpu/volume.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace sf::cpu {
 
 float Volume::clamped(int i, int j, int k) const {
   return (*this)(std::clamp(i, 0, nx - 1), std::clamp(j, 0, ny - 1), std::clamp(k, 0, nz - 1));
+}
+
+float sampleTrilinear(const Volume& f, float x, float y, float z) {
+  const float qx = x - 0.5f, qy = y - 0.5f, qz = z - 0.5f;  // cell centres sit at integer q
+  const float bx = std::floor(qx), by = std::floor(qy), bz = std::floor(qz);
+  const float fx = qx - bx, fy = qy - by, fz = qz - bz;      // weights in [0, 1)
+  const int i = int(bx), j = int(by), k = int(bz);
+  auto mix = [](float a, float b, float t) { return a * (1.0f - t) + b * t; };  // GLSL's mix
+  const float a = mix(f.clamped(i, j, k), f.clamped(i + 1, j, k), fx);
+  const float b = mix(f.clamped(i, j + 1, k), f.clamped(i + 1, j + 1, k), fx);
+  const float d = mix(f.clamped(i, j, k + 1), f.clamped(i + 1, j, k + 1), fx);
+  const float e = mix(f.clamped(i, j + 1, k + 1), f.clamped(i + 1, j + 1, k + 1), fx);
+  return mix(mix(a, b, fy), mix(d, e, fy), fz);
 }
 
 NamedArray Volume::named(std::string name) const {

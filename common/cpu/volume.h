@@ -33,6 +33,11 @@ struct Volume {
   NamedArray named(std::string name) const;
 };
 
+// Trilinear interpolation between the eight cell centres around (x, y, z) (in cells), cells
+// beyond the walls clamped to the edge cell: the CPU side of sampleTrilinear in
+// shaders/lib/volume_sampling.glsl, the same float steps (GLSL's mix) in the same order.
+float sampleTrilinear(const Volume& f, float x, float y, float z);
+
 // Splits interleaved channels (RGBA texels of a 3D texture, as read back) into one volume each.
 std::vector<Volume> splitVolumeChannels(const std::vector<float>& texels, int nx, int ny, int nz, int channels);
 // The inverse: interleaves equally sized volumes into texels.

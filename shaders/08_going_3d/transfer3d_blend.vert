@@ -5,7 +5,7 @@
 //   u_p <- r u^{n+1}(x_p) + (1 - r) (u_p + u^{n+1}(x_p) - u^n(x_p))
 // r the PIC share (1 pure PIC, 0 pure FLIP; 0.5 the paper's 3D liquid). The position passes
 // through unchanged.
-#include "08_going_3d/transfer3d_sample.glsl"
+#include "lib/volume_sampling.glsl"
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 velocity;
