@@ -2,6 +2,11 @@
 # ray casting and smoothed by FXAA. Each part of the chapter keeps its own section below.
 
 # ---- render: the orbit camera, the ray caster (smoke and liquid), FXAA, and their CPU twins ----
+# ch08_render draws any 3D gl::Field; it knows no solver. render_bench.cpp holds the rows the
+# chapter's bench adds for the pictures (the ray caster against its steps, FXAA).
+add_library(ch08_render STATIC camera.cpp ray_caster.cpp ray_caster_cpu.cpp fxaa.cpp render_bench.cpp)
+target_include_directories(ch08_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ch08_render PUBLIC sf_app)
 
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
 

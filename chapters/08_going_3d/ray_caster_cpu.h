@@ -1,0 +1,89 @@
+// Chapter 08's pictures on the CPU: the settings of the ray caster and of FXAA, and the CPU twins
+// of their passes (ray_caster.h, fxaa.h), for a handful of rays or a small picture, written as
+// plainly as the math in float like the shaders (shaders/08_going_3d/raycast.glsl, fxaa.frag).
+//
+// The ray march. A ray enters and leaves the unit cube at t0 < t1 (slab intersection: per axis
+// the interval between its two planes, the intersection of the three; t0 >= 0 when the eye is
+// inside); `steps` samples cut [t0, t1] into equal steps of h = (t1 - t0) / steps, however long
+// the chord. A sample is trilinear over the cell centres with cells beyond the walls clamped to
+// the nearest (the volume's `clamped`), a position x in domain units being x n in cells.
+//  smoke   emission and absorption, front to back, at the steps' midpoints: a sample of density
+//          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, and
+//          the march ends as soon as T < kOpaque (nothing behind shows). The emitted colour is
+//          c(x) = smokeColour (ambient + lightColour T_light(x)): a light march of lightSteps
+//          midpoint steps from x to the cube's exit towards the light, T_light = exp(-sigma
+//          sum rho h_light) (lightSteps = 0: no shadows, T_light = 1). Out: rgb = colour + T
+//          background, a = 1 - T (the smoke's opacity).
+//  liquid  the first crossing of the iso-level: samples at t0 + i h, i = 0..steps; the first
+//          with rho >= isoLevel after one below brackets the surface, `bisections` halvings
+//          refine it, the hit is the final bracket's middle (a ray entering inside the liquid
+//          hits the wall at t0). Shading at the hit: the normal n = -grad rho / |grad rho|
+//          (centred differences one cell apart), a diffuse term, then Schlick's fresnel F =
+//          F0 + (1 - F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient
+//          from horizon to zenith by the reflected ray's height). Out: a = 1 on the surface;
+//          a ray that misses it gives rgb = background, a = 0.
+// FXAA: fxaa.h says the algorithm; its constants are below.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "camera.h"
+#include "cpu/volume.h"
+
+namespace going3d {
+
+// Below this transmittance the march stops: less than an 8-bit picture's last step shows.
+constexpr float kOpaque = 1.0f / 256.0f;
+
+struct RenderSettings {
+  int steps = 64;               // samples along each ray (the paper's 64)
+  Eigen::Vector3f background{0.05f, 0.06f, 0.08f};
+  Eigen::Vector3f towardsLight{0.4f, 0.8f, 0.45f};  // unit after normalisation (lightDirection())
+  Eigen::Vector3f lightColour{1.0f, 0.97f, 0.9f};
+  float ambient = 0.25f;
+  // smoke
+  float sigma = 8;              // absorption per unit density per domain unit
+  Eigen::Vector3f smokeColour{0.9f, 0.9f, 0.92f};
+  int lightSteps = 16;
+  // liquid
+  float isoLevel = 0.5f;        // in the field's own units (rho / rho0 for a splatted liquid)
+  int bisections = 6;
+  Eigen::Vector3f liquidColour{0.1f, 0.35f, 0.6f};
+  Eigen::Vector3f horizon{0.75f, 0.8f, 0.85f}, zenith{0.25f, 0.45f, 0.8f};
+  float fresnelF0 = 0.02f;      // water's reflectance at normal incidence
+
+  Eigen::Vector3f lightDirection() const { return towardsLight.normalized(); }
+};
+
+// A picture as the GPU reads it back: RGBA texels, row by row from the bottom, x fastest.
+struct Picture {
+  Picture() = default;
+  Picture(int width, int height, const Eigen::Vector4f& fill = Eigen::Vector4f::Zero());
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // width * height * 4
+  Eigen::Vector4f at(int x, int y) const;           // clamped to the picture
+  void set(int x, int y, const Eigen::Vector4f& v);
+};
+
+// The ray's entry and exit of the unit cube (t0 clamped to 0); false when it misses.
+bool enterCube(const Ray& ray, float* t0, float* t1);
+// The trilinear sample at p (in cells), cells beyond the volume clamped.
+float sampleTrilinear(const sf::cpu::Volume& v, const Eigen::Vector3f& cells);
+// The same at x in domain units.
+float sampleAt(const sf::cpu::Volume& v, const Eigen::Vector3f& x);
+
+Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+
+// FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range
+// exceeds max(kFxaaContrastMin, kFxaaContrast * the largest luma); kFxaaSearch one-pixel steps
+// each way along it; kFxaaSubpix the most the sub-pixel blend may take.
+constexpr float kFxaaContrast = 0.125f, kFxaaContrastMin = 0.0312f, kFxaaSubpix = 0.75f;
+constexpr int kFxaaSearch = 12;
+float luma(const Eigen::Vector4f& colour);
+// FXAA of one pixel of `in`, and of the whole picture.
+Eigen::Vector4f fxaaPixel(const Picture& in, int x, int y);
+Picture fxaa(const Picture& in);
+
+}  // namespace going3d
