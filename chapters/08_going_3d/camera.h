@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross
 
 #include "app/params.h"
 #include "app/simulation.h"

@@ -23,7 +23,13 @@ out vec4 picture;
 const float kContrast = 0.125, kContrastMin = 0.0312, kSubpix = 0.75;
 const int kSearch = 12;
 
-float lumaOf(vec4 c) { return dot(c.rgb, vec3(0.299, 0.587, 0.114)); }
+// `precise` (here and below) keeps the compiler from fusing or reordering the arithmetic, so that
+// the branches compare the values the CPU twin computes: a near tie (a corner at 45 degrees makes
+// the orientation's two sums almost equal) goes the same way on both.
+float lumaOf(vec4 c) {
+    precise float l = 0.299 * c.r + 0.587 * c.g + 0.114 * c.b;
+    return l;
+}
 float lumaAt(ivec2 c) { return lumaOf(fetchClamped(u_colour, c)); }
 float lumaAt(vec2 p) { return lumaOf(sampleBilinear(u_colour, p)); }
 
@@ -43,14 +49,14 @@ void main() {
     float ne = lumaAt(c + ivec2(1, 1)), nw = lumaAt(c + ivec2(-1, 1));
     float se = lumaAt(c + ivec2(1, -1)), sw = lumaAt(c + ivec2(-1, -1));
 
-    float average = (2.0 * (n + s + e + w) + ne + nw + se + sw) / 12.0;
+    precise float average = (2.0 * (n + s + e + w) + ne + nw + se + sw) / 12.0;
     float subpix = clamp(abs(average - m) / range, 0.0, 1.0);
     subpix = (3.0 - 2.0 * subpix) * subpix * subpix;
     subpix = subpix * subpix * kSubpix;
 
     // A horizontal edge: luma changes more along y than along x.
-    float acrossY = 2.0 * abs(n + s - 2.0 * m) + abs(ne + se - 2.0 * e) + abs(nw + sw - 2.0 * w);
-    float acrossX = 2.0 * abs(e + w - 2.0 * m) + abs(ne + nw - 2.0 * n) + abs(se + sw - 2.0 * s);
+    precise float acrossY = 2.0 * abs(n + s - 2.0 * m) + abs(ne + se - 2.0 * e) + abs(nw + sw - 2.0 * w);
+    precise float acrossX = 2.0 * abs(e + w - 2.0 * m) + abs(ne + nw - 2.0 * n) + abs(se + sw - 2.0 * s);
     bool horizontal = acrossY >= acrossX;
     vec2 across = horizontal ? vec2(0.0, 1.0) : vec2(1.0, 0.0);
     vec2 along = horizontal ? vec2(1.0, 0.0) : vec2(0.0, 1.0);
@@ -59,7 +65,7 @@ void main() {
     if (abs(below - m) >= edgeStep) {
         across = -across, other = below, edgeStep = abs(below - m);
     }
-    float edgeLuma = 0.5 * (m + other), enough = 0.25 * edgeStep;
+    precise float edgeLuma = 0.5 * (m + other), enough = 0.25 * edgeStep;
 
     vec2 centre = vec2(c) + 0.5, onEdge = centre + 0.5 * across;
     float deltaNeg = 0.0, deltaPos = 0.0;

@@ -1,6 +1,8 @@
 # Chapter 08's tests (label ch08). Each part of the chapter appends its own lines in its section.
 
 # ---- render: camera, ray caster and FXAA against their twins and closed forms ----
+sf_add_test(test_08_render LABELS ch08 SOURCES render_camera_test.cpp render_raycast_test.cpp render_fxaa_test.cpp
+            render_bench_test.cpp LIBS ch08_render)
 
 # ---- splat: the 3D splats against their twin and the kernel's 3D integral ----
 

@@ -1,0 +1,244 @@
+// Chapter 08's ray caster: both looks on the GPU against their CPU twins for a handful of rays,
+// and the independent answers: the transmittance through a uniform cube along an axis is
+// exp(-sigma rho L); the march stops at the first sample below kOpaque; a sphere's silhouette has
+// the radius the camera's geometry gives, within a pixel, centred; and 64 steps stay within a
+// bound derived from the quadrature against 1024 on an analytic profile.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ray_caster.h"
+#include "ray_caster_cpu.h"
+#include "render_bench.h"
+#include "support/gl_environment.h"
+
+using namespace going3d;
+using sf::cpu::Volume;
+using sf::gl::Field;
+using sf::gl::FieldSpec;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979;
+
+template <class F>
+Volume fillVolume(int n, F f) {
+  Volume v(n, n, n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) v(i, j, k) = f((i + 0.5f) / n, (j + 0.5f) / n, (k + 0.5f) / n);
+  return v;
+}
+
+// The volume in channel `channel` of an RGBA 3D field (the other channels hold decoys), so that
+// the caster's channel is tested too.
+Field upload(const Volume& v, int channel = 2) {
+  Volume decoy(v.nx, v.ny, v.nz, 7.0f);
+  std::vector<const Volume*> channels(4, &decoy);
+  channels[channel] = &v;
+  Field f(FieldSpec{v.nx, v.ny, v.nz, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "test density"});
+  f.upload(sf::cpu::interleaveVolumes(channels));
+  return f;
+}
+
+// The GPU's picture of `v` from `camera` with `settings`, w x h pixels.
+Picture render(Look look, const Volume& v, const OrbitCamera& camera, const RenderSettings& settings, int w, int h) {
+  sf::test::context();
+  static const sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
+  RayCaster caster(shaders, look);
+  const Field volume = upload(v);
+  Field target(FieldSpec{w, h, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "test picture"});
+  Frame frame;
+  frame.volume = &volume;
+  frame.channel = 2;
+  frame.camera = camera;
+  frame.settings = settings;
+  frame.target = &target;
+  caster.draw(frame);
+  Picture p(w, h);
+  p.rgba = target.download();
+  return p;
+}
+
+OrbitCamera alongMinusZ(float distance = 2.5f) {
+  OrbitCamera c;
+  c.yawDegrees = 0, c.pitchDegrees = 0, c.distance = distance;
+  return c;
+}
+
+// A lopsided smoke (no symmetry a march in the wrong order or a shifted sample could hide behind).
+Volume lopsidedSmoke(int n) {
+  return fillVolume(n, [](float x, float y, float z) {
+    return 1.5f * std::exp(-((x - 0.35f) * (x - 0.35f) + (y - 0.55f) * (y - 0.55f) + (z - 0.7f) * (z - 0.7f)) / 0.02f) +
+           0.6f * std::exp(-((x - 0.65f) * (x - 0.65f) + (y - 0.4f) * (y - 0.4f) + (z - 0.3f) * (z - 0.3f)) / 0.04f) + 0.2f * x;
+  });
+}
+
+}  // namespace
+
+// The twins: the GPU's pixel and castSmoke / castLiquid's ray through the same pixel centre.
+// Both compute in fp32 from the same formulas and trilinear samples; what differs is the order
+// of floating-point operations (mix against a + f (b - a), fused multiply-adds), a few ulps on
+// each of the at most a few thousand operations a ray takes, so 1e-4 on colours of order 1.
+TEST(RayCasterTwin, SmokeMatchesForAHandfulOfRays) {
+  const Volume v = lopsidedSmoke(16);
+  OrbitCamera camera;  // the default view, from above at an angle
+  RenderSettings s;
+  s.steps = 48;
+  s.sigma = 6;
+  const int w = 40, h = 30;
+  const Picture gpu = render(Look::Smoke, v, camera, s, w, h);
+  int seen = 0;
+  for (int y = 2; y < h; y += 5)
+    for (int x = 3; x < w; x += 7) {
+      const Eigen::Vector4f cpu = castSmoke(v, camera.rayThrough(x + 0.5f, y + 0.5f, w, h), s);
+      EXPECT_LT((gpu.at(x, y) - cpu).cwiseAbs().maxCoeff(), 1e-4) << "pixel (" << x << ", " << y << "): GPU "
+                                                                 << gpu.at(x, y).transpose() << ", CPU " << cpu.transpose();
+      if (cpu.w() > 0.05f) ++seen;
+    }
+  EXPECT_GE(seen, 10) << "most of the rays must cross smoke for the comparison to mean something";
+}
+
+TEST(RayCasterTwin, LiquidMatchesForAHandfulOfRays) {
+  const Volume v = poolWithDrop(16);
+  OrbitCamera camera;
+  camera.distance = 1.4f;  // the cube fills the picture
+  RenderSettings s;
+  const int w = 40, h = 30;
+  const Picture gpu = render(Look::Liquid, v, camera, s, w, h);
+  int hits = 0, misses = 0;
+  for (int y = 2; y < h; y += 5)
+    for (int x = 3; x < w; x += 7) {
+      const Eigen::Vector4f cpu = castLiquid(v, camera.rayThrough(x + 0.5f, y + 0.5f, w, h), s);
+      EXPECT_LT((gpu.at(x, y) - cpu).cwiseAbs().maxCoeff(), 1e-4) << "pixel (" << x << ", " << y << "): GPU "
+                                                                 << gpu.at(x, y).transpose() << ", CPU " << cpu.transpose();
+      (cpu.w() > 0 ? hits : misses) += 1;
+    }
+  EXPECT_GE(hits, 8) << "rays that reach the surface";
+  EXPECT_GE(misses, 2) << "rays that miss it";
+}
+
+// The Beer-Lambert law: through a uniform density rho the transmittance over a length L is
+// exp(-sigma rho L) exactly, and the march reproduces it exactly (each step's exp(-sigma rho h)
+// multiplies up to it), whatever its steps. With no shadows (light_steps = 0) the emitted colour
+// is the constant e = smokeColour (ambient + lightColour), and front-to-back compositing sums it
+// to e (1 - T) over the background's T b. Along -z through the middle, L = 1; for rays that go
+// in through the face z = 1 and out through z = 0, L = 1 / |d_z|.
+TEST(RayCasterIndependent, UniformCubeTransmittanceIsBeerLambert) {
+  const float rho = 0.75f, sigma = 2.0f;
+  const Volume v(12, 12, 12, rho);
+  OrbitCamera camera = alongMinusZ(4);
+  camera.fovDegrees = 20;  // most of the picture sees both z faces
+  RenderSettings s;
+  s.sigma = sigma, s.lightSteps = 0, s.steps = 37;
+  const int w = 16, h = 12;
+  const Picture gpu = render(Look::Smoke, v, camera, s, w, h);
+  const Eigen::Vector3f e = s.smokeColour.cwiseProduct(Eigen::Vector3f::Constant(s.ambient) + s.lightColour);
+  int checked = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Ray ray = camera.rayThrough(x + 0.5f, y + 0.5f, w, h);
+      const float tIn = (1 - ray.origin.z()) / ray.direction.z(), tOut = (0 - ray.origin.z()) / ray.direction.z();
+      const Eigen::Vector3f in = ray.at(tIn), out = ray.at(tOut);
+      if (in.head<2>().minCoeff() < 0 || in.head<2>().maxCoeff() > 1 || out.head<2>().minCoeff() < 0 || out.head<2>().maxCoeff() > 1)
+        continue;  // the ray leaves through a side face
+      const double L = 1 / std::abs(double(ray.direction.z()));
+      const double T = std::exp(-sigma * rho * L);
+      for (const Eigen::Vector4f& got : {gpu.at(x, y), castSmoke(v, ray, s)}) {
+        EXPECT_NEAR(1 - got.w(), T, 2e-6) << "pixel (" << x << ", " << y << "), L = " << L;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], e[c] * (1 - T) + T * s.background[c], 2e-6);
+      }
+      ++checked;
+    }
+  EXPECT_GE(checked, 40) << "the rays through both z faces";
+  // And along the axis itself, L = 1: the middle four pixels are within 1e-3 of it.
+  EXPECT_NEAR(1 - gpu.at(w / 2, h / 2).w(), std::exp(-sigma * rho), 2e-3);
+}
+
+// Early termination: with sigma rho h = -ln 0.4 each step leaves 0.4 of the transmittance, 0.4,
+// 0.16, ...; the first below kOpaque = 1/256 is 0.4^7 (0.4^6 is 5 % above it), and there the
+// march stops: the opacity is 1 - 0.4^7, not the 1 - 0.4^64 the whole chord would give. A ray a
+// little off the axis has a chord L = 1 / |d_z| and steps of L / 64: it stops after 7 steps too,
+// at T = 0.4^(7 L).
+TEST(RayCasterIndependent, TheMarchStopsAtTheFirstSampleBelowOpaque) {
+  RenderSettings s;
+  s.steps = 64, s.lightSteps = 0;
+  s.sigma = float(-64 * std::log(0.4));  // h = 1/64 along the axis, rho = 1
+  const Volume v(8, 8, 8, 1.0f);
+  const OrbitCamera camera = alongMinusZ();
+  const Ray axis{camera.eye(), Eigen::Vector3f(0, 0, -1)};
+  EXPECT_NEAR(castSmoke(v, axis, s).w(), 1 - std::pow(0.4, 7), 1e-6);
+  const Picture gpu = render(Look::Smoke, v, camera, s, 8, 8);
+  const double L = 1 / std::abs(double(camera.rayThrough(4.5f, 4.5f, 8, 8).direction.z()));
+  EXPECT_NEAR(1 - gpu.at(4, 4).w(), std::pow(0.4, 7 * L), 1e-6) << "the march went on past T < 1/256 (or stopped early)";
+}
+
+// A sphere of radius R at the cube's centre, seen from distance d along -z: its silhouette is the
+// cone of half-angle asin(R / d), a circle of radius tan(asin(R / d)) / tan(fov / 2) * h / 2
+// pixels about the picture's centre. The density rho = 0.5 + 4 (R^2 - r^2) crosses the level
+// 0.5 at r = R; trilinear interpolation of r^2 errs by at most 3 dx^2 / 4 (a quarter cell^2 per
+// axis), moving the surface by 3 dx^2 / (4 * 8 R) domain units, far below a pixel. The
+// silhouette's area in pixels gives its radius; the hit pixels' centroid its centre (the
+// picture, the grid and the sampling are all mirror symmetric about it).
+TEST(RayCasterIndependent, SphereSilhouetteRadiusWithinAPixel) {
+  const float R = 0.3f;
+  const Volume v = fillVolume(32, [R](float x, float y, float z) {
+    return 0.5f + 4 * (R * R - ((x - 0.5f) * (x - 0.5f) + (y - 0.5f) * (y - 0.5f) + (z - 0.5f) * (z - 0.5f)));
+  });
+  OrbitCamera camera = alongMinusZ(2.2f);
+  camera.fovDegrees = 40;
+  const int w = 96, h = 80;
+  const Picture gpu = render(Look::Liquid, v, camera, RenderSettings(), w, h);
+  double hits = 0, sx = 0, sy = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (gpu.at(x, y).w() > 0.5f) hits += 1, sx += x + 0.5, sy += y + 0.5;
+  const double tanHalf = std::tan(camera.fovDegrees / 2 * kPi / 180);
+  const double expected = std::tan(std::asin(R / camera.distance)) / tanHalf * h / 2;
+  EXPECT_NEAR(std::sqrt(hits / kPi), expected, 1.0) << "silhouette radius in pixels";
+  EXPECT_NEAR(sx / hits, w / 2.0, 0.25) << "centred across";
+  EXPECT_NEAR(sy / hits, h / 2.0, 0.25) << "centred up";
+}
+
+// 64 steps against 1024 on rho(z) = 0.5 + a cos(pi z), seen along -z without shadows. Both march
+// the same trilinear interpolant g of the cell values (linear in z between cell centres, flat in
+// the half cells at the walls); each sums sigma g at the midpoints of N steps of h = chord / N,
+// the midpoint rule. Its error on one step is |int (g(t) - g(m) - g'(m)(t - m)) dt| <= V h^2 / 4,
+// V the variation of g' over the step, so over the chord |tau_N - tau| <= sigma V_chord h^2 / 4.
+// Along the ray g' = (dz/dt) rho_I'(z) with |dz/dt| <= 1, and the interpolant's slopes are
+// f'(xi_k) at points xi_k between the cell centres (the mean value theorem), so
+// V <= 2 max|f'| + int_0^1 |f''| = 2 pi a + pi^2 a (2 / pi) = 4 pi a. The transmittance
+// exp(-tau) is 1-Lipschitz for tau >= 0 and the colour is e + T (b - e) (the uniform cube's
+// test), so per pixel
+//   |T_64 - T_1024| <= sigma pi a (h_64^2 + h_1024^2),  |rgb_64 - rgb_1024| <= |b - e| that.
+// (fp32 rounding adds a few 1e-6.)
+TEST(RayCasterIndependent, SixtyFourStepsWithinTheirQuadratureBound) {
+  const float a = 0.4f, sigma = 2.0f;
+  const Volume v = fillVolume(32, [a](float, float, float z) { return 0.5f + a * std::cos(float(kPi) * z); });
+  const OrbitCamera camera = alongMinusZ(2.2f);
+  RenderSettings s;
+  s.sigma = sigma, s.lightSteps = 0;
+  const int w = 24, h = 18;
+  s.steps = 64;
+  const Picture coarse = render(Look::Smoke, v, camera, s, w, h);
+  s.steps = 1024;
+  const Picture fine = render(Look::Smoke, v, camera, s, w, h);
+  const Eigen::Vector3f e = s.smokeColour.cwiseProduct(Eigen::Vector3f::Constant(s.ambient) + s.lightColour);
+  int crossing = 0;
+  double largest = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float t0, t1;
+      if (!enterCube(camera.rayThrough(x + 0.5f, y + 0.5f, w, h), &t0, &t1)) continue;
+      const double chord = t1 - t0, h64 = chord / 64, h1024 = chord / 1024;
+      const double bound = sigma * kPi * a * (h64 * h64 + h1024 * h1024) + 5e-6;
+      const double dT = std::abs(double(coarse.at(x, y).w()) - fine.at(x, y).w());
+      EXPECT_LE(dT, bound) << "pixel (" << x << ", " << y << ")";
+      for (int c = 0; c < 3; ++c)
+        EXPECT_LE(std::abs(double(coarse.at(x, y)[c]) - fine.at(x, y)[c]), std::abs(s.background[c] - e[c]) * (bound - 5e-6) + 5e-6);
+      largest = std::max(largest, dT);
+      ++crossing;
+    }
+  EXPECT_GE(crossing, w * h / 4);
+  EXPECT_GT(largest, 0) << "the two marches differ somewhere (else the test compares one with itself)";
+}
