@@ -7,6 +7,19 @@
 add_library(ch08_render STATIC camera.cpp ray_caster.cpp ray_caster_cpu.cpp fxaa.cpp render_bench.cpp)
 target_include_directories(ch08_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ch08_render PUBLIC sf_app)
+# Until the solvers' section makes the chapter's library ch08 (which links ch08_render), exercise
+# 08.1's check (exercises/CMakeLists.txt links each chapter's checks with chNN) gets ch08_render
+# under that name: decided at the end of this file, after every section has run, so that it never
+# stands in for the real one. The lead removes it once ch08 exists.
+function(going3d_render_stands_in_for_ch08)
+  if(NOT TARGET ch08)
+    add_library(ch08 INTERFACE)
+    target_link_libraries(ch08 INTERFACE ch08_render)
+  endif()
+endfunction()
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.19)
+  cmake_language(DEFER CALL going3d_render_stands_in_for_ch08)
+endif()
 
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
 

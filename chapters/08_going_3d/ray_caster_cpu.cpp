@@ -75,7 +75,15 @@ float lightTransmittance(const Volume& v, const Vector3f& x, const RenderSetting
 
 }  // namespace
 
-Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s) {
+// [listing composite-cpu]
+bool compositeFrontToBack(Vector3f& colour, float& transmittance, float alpha, const Vector3f& emitted) {
+  colour += transmittance * alpha * emitted;
+  transmittance *= 1 - alpha;
+  return transmittance >= kOpaque;
+}
+// [/listing]
+
+Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite) {
   Vector3f colour = Vector3f::Zero();
   float transmittance = 1;
   float t0, t1;
@@ -88,9 +96,7 @@ Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s) {
       const float alpha = 1 - std::exp(-s.sigma * rho * h);
       const Vector3f lit = Vector3f::Constant(s.ambient) + s.lightColour * lightTransmittance(v, x, s);
       const Vector3f emitted = s.smokeColour.cwiseProduct(lit);
-      colour += transmittance * alpha * emitted;
-      transmittance *= 1 - alpha;
-      if (transmittance < kOpaque) break;
+      if (!composite(colour, transmittance, alpha, emitted)) break;
     }
   }
   const Vector3f rgb = colour + transmittance * s.background;

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "camera.h"
@@ -44,7 +45,7 @@ struct RenderSettings {
   float ambient = 0.25f;
   // smoke
   float sigma = 8;              // absorption per unit density per domain unit
-  Eigen::Vector3f smokeColour{0.9f, 0.9f, 0.92f};
+  Eigen::Vector3f smokeColour{0.72f, 0.72f, 0.74f};  // lit fully (ambient + light) it stays below 1
   int lightSteps = 16;
   // liquid
   float isoLevel = 0.5f;        // in the field's own units (rho / rho0 for a splatted liquid)
@@ -73,7 +74,14 @@ float sampleTrilinear(const sf::cpu::Volume& v, const Eigen::Vector3f& cells);
 // The same at x in domain units.
 float sampleAt(const sf::cpu::Volume& v, const Eigen::Vector3f& x);
 
-Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+// One sample composited front to back (raycast_composite.glsl's compositeSample): colour +=
+// T alpha emitted, T *= 1 - alpha; false once T < kOpaque (the march stops).
+bool compositeFrontToBack(Eigen::Vector3f& colour, float& transmittance, float alpha, const Eigen::Vector3f& emitted);
+// The compositing castSmoke uses: exercise 08.1's check passes the mistakes it names instead.
+using Composite = std::function<bool(Eigen::Vector3f& colour, float& transmittance, float alpha, const Eigen::Vector3f& emitted)>;
+
+Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s,
+                          const Composite& composite = compositeFrontToBack);
 Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
 
 // FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range

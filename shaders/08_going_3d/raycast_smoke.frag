@@ -2,10 +2,12 @@
 // The smoke's picture: emission and absorption along each pixel's ray, front to back, with one
 // light. u_steps samples at the midpoints of equal steps across the ray's chord through the cube;
 // each emits the smoke's colour lit by the light that reaches it (a light march of u_lightSteps
-// steps to the cube's exit, no precomputed volume) and absorbs what lies behind it. The march
-// ends when the transmittance falls below kOpaque. Out: rgb the picture over the background,
-// a the smoke's opacity 1 - T. The CPU twin: castSmoke (chapters/08_going_3d/ray_caster_cpu.cpp).
+// steps to the cube's exit, no precomputed volume) and absorbs what lies behind it, composited
+// front to back (raycast_composite.glsl); the march ends when the transmittance falls below
+// kOpaque. Out: rgb the picture over the background, a the smoke's opacity 1 - T. The CPU twin:
+// castSmoke (chapters/08_going_3d/ray_caster_cpu.cpp).
 #include "08_going_3d/raycast.glsl"
+#include "08_going_3d/raycast_composite.glsl"
 
 uniform int u_steps;
 uniform int u_lightSteps;      // 0: no shadows
@@ -39,9 +41,7 @@ void main() {
             if (rho <= 0.0) continue;
             float alpha = 1.0 - exp(-u_sigma * rho * h);
             vec3 emitted = u_smokeColour * (u_ambient + u_lightColour * lightTransmittance(x));
-            colour += transmittance * alpha * emitted;
-            transmittance *= 1.0 - alpha;
-            if (transmittance < kOpaque) break;
+            if (!compositeSample(colour, transmittance, alpha, emitted)) break;
         }
         // [/listing]
     }
