@@ -2,9 +2,11 @@
 // and the independent answers: the transmittance through a uniform cube along an axis is
 // exp(-sigma rho L); the march stops at the first sample below kOpaque; a sphere's silhouette has
 // the radius the camera's geometry gives, within a pixel, centred; and 64 steps stay within a
-// bound derived from the quadrature against 1024 on an analytic profile.
+// bound derived from the quadrature against 1024 on an analytic profile; a flat pool is shaded
+// with the normal its plane has.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ray_caster.h"
@@ -198,6 +200,46 @@ TEST(RayCasterIndependent, SphereSilhouetteRadiusWithinAPixel) {
   EXPECT_NEAR(std::sqrt(hits / kPi), expected, 1.0) << "silhouette radius in pixels";
   EXPECT_NEAR(sx / hits, w / 2.0, 0.25) << "centred across";
   EXPECT_NEAR(sy / hits, h / 2.0, 0.25) << "centred up";
+}
+
+// A flat pool, rho = 0.5 + 4 (0.4 - y): the level 0.5 is the plane y = 0.4, and the density's
+// gradient is (0, -4, 0) everywhere (trilinear interpolation and centred differences are exact for
+// a linear field, up to the walls' clamp, which the hits stay away from), so the normal is
+// n = (0, 1, 0) at every hit. Each ray that enters the cube above the pool and crosses the plane
+// inside the cube (two cells from the walls) then shows the model of ray_caster_cpu.h with that n, computed here: a diffuse
+// term n.l, Schlick's fresnel with cos = n.(-d), and the sky seen along reflect(d, n) = (d_x,
+// -d_y, d_z).
+TEST(RayCasterIndependent, FlatPoolIsShadedWithAnUpwardNormal) {
+  const Volume v = fillVolume(16, [](float, float y, float) { return 0.5f + 4 * (0.4f - y); });
+  OrbitCamera camera;
+  camera.yawDegrees = 20, camera.pitchDegrees = 35, camera.distance = 1.6f;
+  const RenderSettings s;
+  const int w = 32, h = 24;
+  const Picture gpu = render(Look::Liquid, v, camera, s, w, h);
+  const Eigen::Vector3f n(0, 1, 0), l = s.lightDirection();
+  int checked = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Ray ray = camera.rayThrough(x + 0.5f, y + 0.5f, w, h);
+      if (ray.direction.y() >= 0) continue;
+      float t0, t1;
+      if (!enterCube(ray, &t0, &t1) || ray.at(t0).y() < 0.45f) continue;  // it enters above the pool
+      const Eigen::Vector3f surface = ray.at((0.4f - ray.origin.y()) / ray.direction.y());
+      const float margin = 2.0f / 16;  // two cells from the side walls
+      if (surface.x() < margin || surface.x() > 1 - margin || surface.z() < margin || surface.z() > 1 - margin) continue;
+      const Eigen::Vector3f base = s.liquidColour.cwiseProduct(Eigen::Vector3f::Constant(s.ambient) + std::max(n.dot(l), 0.0f) * s.lightColour);
+      const float facing = -ray.direction.y();
+      const float fresnel = s.fresnelF0 + (1 - s.fresnelF0) * std::pow(1 - facing, 5.0f);
+      const float reflectedUp = std::clamp(-ray.direction.y(), 0.0f, 1.0f);
+      const Eigen::Vector3f sky = s.horizon + reflectedUp * (s.zenith - s.horizon);
+      const Eigen::Vector3f expected = base + fresnel * (sky - base);
+      const Eigen::Vector4f got = gpu.at(x, y);
+      EXPECT_EQ(got.w(), 1) << "pixel (" << x << ", " << y << ") misses the pool";
+      EXPECT_LT((got.head<3>() - expected).cwiseAbs().maxCoeff(), 1e-4) << "pixel (" << x << ", " << y << "): GPU "
+                                                                       << got.transpose() << ", expected " << expected.transpose();
+      ++checked;
+    }
+  EXPECT_GE(checked, 30);
 }
 
 // 64 steps against 1024 on rho(z) = 0.5 + a cos(pi z), seen along -z without shadows. Both march
