@@ -2,6 +2,11 @@
 # ray casting and smoothed by FXAA. Each part of the chapter keeps its own section below.
 
 # ---- render: the orbit camera, the ray caster (smoke and liquid), FXAA, and their CPU twins ----
+# ch08_render draws any 3D gl::Field; it knows no solver. render_bench.cpp holds the rows the
+# chapter's bench adds for the pictures (the ray caster against its steps, FXAA).
+add_library(ch08_render STATIC camera.cpp ray_caster.cpp ray_caster_cpu.cpp fxaa.cpp render_bench.cpp)
+target_include_directories(ch08_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ch08_render PUBLIC sf_app)
 
 # ---- splat: chapter 04's splats in 3D (layered rasterizer and compute atomics) and their twins ----
 # The 3D splatter, its CPU twin and its benchmark rows (the chapter's bench calls them), and the
@@ -15,7 +20,7 @@ target_link_libraries(ch08_splat PUBLIC ch04)  # chapter 04's kernels, parameter
 # chapter's choice of fluid; it links chapter 03 (and through it 02's equation of state and twins).
 add_library(ch08 STATIC smoke_3d.cpp smoke_3d_cpu.cpp going_3d.cpp)
 target_include_directories(ch08 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ch08 PUBLIC ch03)
+target_link_libraries(ch08 PUBLIC ch03 ch08_render ch08_splat)
 
 add_executable(ch08_going_3d main.cpp)
 target_link_libraries(ch08_going_3d PRIVATE ch08)
