@@ -237,12 +237,20 @@ std::string Session::describe() const {
   const auto& passes = sim_->passes().passes();
   for (size_t k = 0; k < passes.size(); ++k)
     s << "  " << k + 1 << ". " << passes[k].name << (passes[k].by.empty() ? "" : "  (" + passes[k].by + ")")
-      << (passes[k].texelsRead() < 0 ? "" : "  " + gl::readsNote(passes[k])) << "\n";
+      << (passes[k].reads.declared() ? "  " + gl::readsNote(passes[k]) : "") << "\n";
   if (passes.empty()) s << "  (none)\n";
-  if (std::any_of(passes.begin(), passes.end(), [](const gl::Pass& p) { return p.texelsRead() >= 0; }))
+  if (std::any_of(passes.begin(), passes.end(), [](const gl::Pass& p) { return p.reads.declared(); }))
     s << "  (reads N texels a cell: the most texels one cell of the pass's target reads in a step, each\n"
          "  texelFetch one and a filtered texture() four; declared by the solver, and counted from the\n"
          "  shaders it runs by a test's instrument, tests/support/read_count.h)\n";
+  const auto perParticleOrBuffer = [](const gl::Pass& p) {
+    return std::any_of(p.reads.parts.begin(), p.reads.parts.end(),
+                       [](const gl::Reads::Part& r) { return r.per == gl::Reads::Particle || r.of == gl::Reads::BufferValues; });
+  };
+  if (std::any_of(passes.begin(), passes.end(), perParticleOrBuffer))
+    s << "  (a particle: the most one particle's vertex, geometry or compute invocation reads, or that one\n"
+         "  particle's record is read; a buffer value: one element read from a storage buffer, or one\n"
+         "  float of a vertex attribute)\n";
   if (!chapter_.effects.empty()) {
     // Which effects those passes come from, and which are left out (app/effects.h).
     const std::vector<std::string> active = activeEffects(chapter_.effects, params_);

@@ -1,5 +1,6 @@
 #include "gl/pass.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "gl/context.h"
@@ -106,10 +107,32 @@ void PassList::add(std::string name, std::function<void()> run, Reads reads) {
   passes_.push_back(Pass{std::move(name), std::move(run), GpuTimer{}, 0, by_, std::move(reads)});
 }
 
+int Reads::of(Unit per, Kind kind) const {
+  if (parts.empty()) return -1;
+  int sum = 0;
+  for (const Part& p : parts)
+    if (p.per == per && p.of == kind) sum += p.count();
+  return sum;
+}
+
 std::string readsNote(const Pass& pass) {
-  const int texels = pass.texelsRead();
-  if (texels < 0) return "";
-  return "reads " + std::to_string(texels) + (texels == 1 ? " texel" : " texels") + " a cell";
+  if (!pass.reads.declared()) return "";
+  // Each unit and kind the budget has a part of, with what it reads now; those at zero are left
+  // out unless every one is.
+  std::vector<std::string> all, nonZero;
+  for (const Reads::Unit per : {Reads::Cell, Reads::Particle})
+    for (const Reads::Kind kind : {Reads::Texels, Reads::BufferValues}) {
+      const auto& parts = pass.reads.parts;
+      if (std::none_of(parts.begin(), parts.end(), [&](const Reads::Part& p) { return p.per == per && p.of == kind; })) continue;
+      const int n = pass.reads.of(per, kind);
+      const char* what = kind == Reads::Texels ? (n == 1 ? " texel" : " texels") : (n == 1 ? " buffer value" : " buffer values");
+      all.push_back(std::to_string(n) + what + (per == Reads::Cell ? " a cell" : " a particle"));
+      if (n != 0) nonZero.push_back(all.back());
+    }
+  const std::vector<std::string>& said = nonZero.empty() ? all : nonZero;
+  std::string note = "reads ";
+  for (size_t k = 0; k < said.size(); ++k) note += (k ? ", " : "") + said[k];
+  return note;
 }
 
 void PassList::run() {

@@ -92,18 +92,47 @@ class GpuTimer {
   double ms_ = 0;
 };
 
-// A pass's read budget: the most texels one cell of its target reads, each texelFetch one and a
+// A pass's read budget: the most one cell of its target reads, each texelFetch one texel and a
 // filtered texture() the four it blends, summed over the pass's draws. On a bandwidth-bound
 // GPU a pass costs about what it reads, so --describe and the bench list print it ("reads 13
 // texels a cell"). The solver declares it beside the pass, for the branches its parameters
 // take: a number, or a function of live parameters that change the branches without
 // rebuilding the pass list (a limiter). A test counts it independently from the shaders the
 // pass runs (tests/support/read_count.h).
+//
+// A pass over particles (vertex, geometry and compute shaders run once a particle) reads per
+// particle, and a compute pass also reads storage buffers: a budget is then a sum of parts,
+// each a count per Unit of one Kind ("reads 8 texels a particle, 4 buffer values a particle").
+// A buffer value is one element a shader reads from a storage buffer (a float, an int, a vec4)
+// or one float of a vertex attribute the vertex shader is given. A count that follows the data
+// (a bin's particles) is a function too, of the state the pass last left.
 struct Reads {
+  enum Unit { Cell, Particle };
+  enum Kind { Texels, BufferValues };
+  struct Part {
+    std::function<int()> count;
+    Unit per = Cell;
+    Kind of = Texels;
+  };
+
   Reads() = default;  // not declared (printed as nothing)
-  Reads(int texels) : count([texels] { return texels; }) {}
-  Reads(std::function<int()> texels) : count(std::move(texels)) {}
-  std::function<int()> count;
+  Reads(int texels) : Reads(texels, Cell) {}  // texels a cell
+  Reads(std::function<int()> texels) : Reads(std::move(texels), Cell) {}
+  Reads(int n, Unit per, Kind of = Texels) : Reads(std::function<int()>([n] { return n; }), per, of) {}
+  Reads(std::function<int()> n, Unit per, Kind of = Texels) { parts.push_back({std::move(n), per, of}); }
+  // This budget and another part: what one pass's several shaders read.
+  Reads plus(Reads more) const {
+    Reads sum = *this;
+    for (Part& p : more.parts) sum.parts.push_back(std::move(p));
+    return sum;
+  }
+
+  bool declared() const { return !parts.empty(); }
+  // The count per `per` of `of` as the parameters stand now, summed over the parts; 0 for a
+  // budget without such a part, -1 for one not declared.
+  int of(Unit per, Kind of) const;
+
+  std::vector<Part> parts;
 };
 
 struct Pass {
@@ -114,10 +143,12 @@ struct Pass {
   std::string by;  // the effect that added it ("" for the solver's own), for --describe and the panel
   Reads reads;     // its read budget
   // The texels a cell reads as the parameters stand now, -1 when not declared.
-  int texelsRead() const { return reads.count ? reads.count() : -1; }
+  int texelsRead() const { return reads.of(Reads::Cell, Reads::Texels); }
 };
 
-// " reads N texels a cell" for a pass that declares its budget, "" for one that does not.
+// "reads N texels a cell" for a pass that declares its budget, "" for one that does not; a
+// budget of several units or kinds names each that is not zero, cells first, texels before
+// buffer values ("reads 8 texels a particle, 4 buffer values a particle").
 std::string readsNote(const Pass& pass);
 
 class PassList {
