@@ -1,6 +1,7 @@
 #include "splatter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <numeric>
@@ -289,6 +290,43 @@ size_t Splatter::bytes() const {
   const size_t cells = size_t(n_) * n_;
   return splat_.bytes() + grid_.bytes() + (accumulator_ ? 16 * cells : 0) +
          std::accumulate(gatherBytes_.begin(), gatherBytes_.end(), size_t(0));
+}
+
+sf::gl::Reads Splatter::reads(std::function<SplatOptions()> options) const {
+  using sf::gl::Reads;
+  const auto masses = [options] { return options().massQuantity >= 0 ? 1 : 0; };
+  // The bins of the gather's sum within reach of a cell, each way: its radius + 1/2 (gather_sum.comp).
+  const auto reach = [options] { return int(std::ceil(options().radius + 0.5f)) - 1; };
+  const auto method = [options] { return options().method; };
+  const Reads particleValues([=] {
+    const SplatOptions o = options();
+    if (o.method == Method::Rasterizer) return (4 + masses()) * (o.geometryQuads ? 1 : 4);
+    if (o.method == Method::Atomics) return 4 + masses();
+    // count: its position; scatter: its bin, the run's start; order: its bin, the run's start and
+    // end, position, velocity (and mass factor), and the index of every particle of its bin.
+    return 2 + 2 + 7 + masses() + crowdedBin();
+  }, Reads::Particle, Reads::BufferValues);
+  const Reads cellValues([=] {
+    if (method() == Method::Atomics) return 3 + masses();  // resolve: the sums
+    return method() == Method::Gather ? 2 : 0;              // scan: the bin's count, twice
+  }, Reads::Cell, Reads::BufferValues);
+  // The sum: a record (and mass factor) from each of the 2 reach + 1 columns and reach + 1 rows of
+  // invocations (two cells each) whose search holds its bin; the offset that ends a row of bins
+  // and starts the next, from the reach + 1 columns clamped at either edge, reach + 1 rows each.
+  const Reads particleTexels([=] { return method() == Method::Gather ? (2 * reach() + 1) * (reach() + 1) * (1 + masses()) : 0; },
+                             Reads::Particle);
+  const Reads cellTexels([=] { return method() == Method::Gather ? 2 * (reach() + 1) * (reach() + 1) : 0; });
+  return cellTexels.plus(cellValues).plus(particleTexels).plus(particleValues);
+}
+
+int Splatter::crowdedBin() const {
+  if (!gatherBuffers_[0]) return 0;
+  // After the sort the counts are the scatter's cursors again: each bin's particles.
+  std::vector<GLint> counts(size_t(n_) * size_t(n_));
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(counts.size() * sizeof(GLint)), counts.data());
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  return counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
 }
 
 std::vector<Program*> Splatter::programs() {

@@ -21,6 +21,7 @@
 #include "gl/field.h"
 #include "gl/handle.h"
 #include "gl/particles.h"
+#include "gl/pass.h"
 #include "gl/shader.h"
 #include "splatting_cpu.h"
 
@@ -114,6 +115,19 @@ class Splatter {
   size_t bytes() const;
   // The programs built so far, for hot reload.
   std::vector<sf::gl::Program*> programs();
+
+  // The read budget of accumulate() by the options `options` gives when asked (the method and
+  // its switches as they stand), for the pass that runs it (gl::Reads; counted in
+  // tests/04_splatting/read_count_test.cpp). A particle's buffer values: its position, velocity
+  // and mass factor (where it has one), for each vertex of the rasterizer's instanced strip (4)
+  // or once; the atomics' resolve reads a cell's three or four sums; the gather's sort reads a
+  // particle's own values and its bin's run (as many as its bin's crowd, crowdedBin), the scan
+  // a bin's count twice (the run's total, then its offsets), and the sum, whose invocations each
+  // search the bins within reach of two cells, a record texel (and a mass factor) of every
+  // particle from each invocation reaching its bin, and each row's start and end offset.
+  sf::gl::Reads reads(std::function<SplatOptions()> options) const;
+  // The most particles in one bin at the gather's last sort (0 before any).
+  int crowdedBin() const;
 
  private:
   void accumulateRasterizer(const sf::gl::ParticleSet& particles, const SplatOptions& o);

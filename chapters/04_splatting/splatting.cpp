@@ -30,14 +30,17 @@ void declareParameters(sf::app::Registry& p) {
 
 // The step, in order: one line a pass (only those the parameters need are built).
 void Splatting::buildStep() {
+  using sf::gl::Reads;  // each pass's read budget (gl/pass.h), counted in tests/04_splatting/read_count_test.cpp
   // [listing step]
   sf::app::Step step(passes_);
   if (moving_) {
-    step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); });  // chapter 01's flow at the step's middle time
-    step.pass("move", [this] { moveParticles(); });  // every particle one RK2 step through it
+    step.pass("velocity", [this] { fillVelocity(time_ + 0.5 * stepDt_); }, Reads{0});  // chapter 01's flow at the step's middle time
+    step.pass("move", [this] { moveParticles(); },  // every particle one RK2 step through it
+              Reads{8, Reads::Particle}.plus(Reads{2, Reads::Particle, Reads::BufferValues}));  // two bilinear samples; its position
   }
-  step.pass(std::string("splat ") + name(method_), [this] { splatter_.accumulate(particles_, options(method_)); });
-  step.pass("normalise", [this] { splatter_.normalise(); });
+  step.pass(std::string("splat ") + name(method_), [this] { splatter_.accumulate(particles_, options(method_)); },
+            splatter_.reads([this] { return options(method_); }));
+  step.pass("normalise", [this] { splatter_.normalise(); }, Reads{1});
   // [/listing]
 }
 

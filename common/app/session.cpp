@@ -248,9 +248,9 @@ std::string Session::describe() const {
                        [](const gl::Reads::Part& r) { return r.per == gl::Reads::Particle || r.of == gl::Reads::BufferValues; });
   };
   if (std::any_of(passes.begin(), passes.end(), perParticleOrBuffer))
-    s << "  (a particle: the most one particle's vertex, geometry or compute invocation reads, or that one\n"
-         "  particle's record is read; a buffer value: one element read from a storage buffer, or one\n"
-         "  float of a vertex attribute)\n";
+    s << "  (a particle: the most one particle's vertex, geometry or compute invocation reads; where a\n"
+         "  pass searches (the gather's scan and sum), the most times one bin's or one particle's value is\n"
+         "  read; a buffer value: one element of a storage buffer, or one float of a vertex attribute)\n";
   if (!chapter_.effects.empty()) {
     // Which effects those passes come from, and which are left out (app/effects.h).
     const std::vector<std::string> active = activeEffects(chapter_.effects, params_);

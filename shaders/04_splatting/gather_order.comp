@@ -11,8 +11,8 @@ void main() {
     int p = int(gl_GlobalInvocationID.x);
     if (p >= u_count) return;
     int b = bins[p];
-    int first = offsets[b], place = first;
-    for (int k = first; k < offsets[b + 1]; ++k) place += sorted[k] < p ? 1 : 0;
+    int first = offsets[b], last = offsets[b + 1], place = first;  // the run's end read once, not at every turn
+    for (int k = first; k < last; ++k) place += sorted[k] < p ? 1 : 0;
     records[place] = vec4(positions[2 * p], positions[2 * p + 1], velocities[2 * p], velocities[2 * p + 1]);
 #if PARTICLE_MASS == 1
     sortedMasses[place] = masses[p];

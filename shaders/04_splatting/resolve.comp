@@ -19,14 +19,17 @@ void main() {
     int k = 4 * (c.y * u_cells + c.x);
 #if FIXED_POINT == 0
     vec3 value = vec3(sums[k], sums[k + 1], sums[k + 2]);
-    float massSum = sums[k + 3];
 #else
     vec3 value = vec3(float(sums[k]), float(sums[k + 1]), float(sums[k + 2])) / FIXED_SCALE;
-    float massSum = float(sums[k + 3]) / FIXED_SCALE;
 #endif
 #if PARTICLE_MASS == 0
     imageStore(u_splat, c, vec4(value, u_mass * value.x));
+#else  // the fourth value, read only where it was summed
+#if FIXED_POINT == 0
+    float massSum = sums[k + 3];
 #else
+    float massSum = float(sums[k + 3]) / FIXED_SCALE;
+#endif
     imageStore(u_splat, c, vec4(value, u_mass * massSum));
 #endif
 }

@@ -44,6 +44,9 @@ void main() {
     if (p >= u_count) return;
     vec2 centre = vec2(positions[2 * p], positions[2 * p + 1]) * float(u_cells);
     vec2 u = vec2(velocities[2 * p], velocities[2 * p + 1]);
+#if PARTICLE_MASS == 1
+    float mass = masses[p];  // read once, not in every cell of the disk
+#endif
     // The cells whose centres (i + 0.5, j + 0.5) can lie within l of the particle, clipped to the grid.
     ivec2 lo = max(ivec2(floor(centre - u_radius - 0.5)), ivec2(0));
     ivec2 hi = min(ivec2(ceil(centre + u_radius - 0.5)), ivec2(u_cells - 1));
@@ -56,7 +59,7 @@ void main() {
             add(cell + 1, w * u.x);
             add(cell + 2, w * u.y);
 #if PARTICLE_MASS == 1
-            add(cell + 3, w * masses[p]);
+            add(cell + 3, w * mass);
 #endif
         }
 }

@@ -21,3 +21,7 @@ foreach(variant IN ITEMS "rasterizer;exponential;rasterizer;auto" "atomics-fixed
     COMMAND bash -c "rm -rf '${dump}' && '$<TARGET_FILE:ch04_splatting>' --headless --scene '${PROJECT_SOURCE_DIR}/chapters/04_splatting/scenes/zalesak.toml' --set resolution=64 --set mass=0.7 --set kernel=${kernel} --set method=${method} --set atomics=${atomics} --steps 3 --dump '${dump}' >/dev/null && '${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/independent_splat.py' '${dump}' --guard 1e-3")
   set_tests_properties(ch04.independent_splat_${label} PROPERTIES LABELS ch04 TIMEOUT 120)
 endforeach()
+
+# The read budget: each pass's declared reads (texels and buffer values, a cell and a particle)
+# against a count from the shaders it runs, for every splat method.
+sf_add_test(test_04_read_budget LABELS ch04 SOURCES read_count_test.cpp LIBS ch04)

@@ -212,13 +212,14 @@ std::string instrumentGeometry(const std::string& text) {
 std::string instrumentVertex(const std::string& name, const std::string& text) {
   const std::string particle = kInstanced.count(name) ? "gl_InstanceID" : "gl_VertexID";
   static const std::regex attribute(R"(^\s*layout\s*\(\s*location\s*=\s*\w+\s*\)\s*in\s+(float|vec2|vec3|vec4)\s+(\w+)\s*;)");
+  const std::string code = std::regex_replace(text, std::regex("//[^\n]*"), "");  // a word in a comment is no use
   std::string body;
   int attributes = 0;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     body += line + "\n";
     std::smatch m;
-    if (!std::regex_search(line, m, attribute) || uses(text, m[2]) < 2) continue;  // declared, never used: not fetched
+    if (!std::regex_search(line, m, attribute) || uses(code, m[2]) < 2) continue;  // declared, never used: not fetched
     const std::string type = m[1];
     const int floats = type == "float" ? 1 : type[3] - '0';
     body += "#define SF_ATTRIBUTE_" + std::to_string(attributes++) + " " + std::to_string(floats) + "u\n";
