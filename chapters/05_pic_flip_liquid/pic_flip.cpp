@@ -29,21 +29,29 @@ using sf::gl::Program;
 // theirs (Stage, pic_flip.h), each with the effects whose passes land there. Built again when the
 // splat method switches live.
 void PicFlip::buildStep() {
+  using sf::gl::Reads;  // each pass's read budget (gl/pass.h), counted in tests/05_pic_flip_liquid/read_count_test.cpp
   // [listing step]
   sf::app::Step step(passes_, effectNames_, effects_);
   step.effects(Prepare);     // obstacles: mask distance (the first step only)
-  step.pass("dt limits", [this] { limitDt(); });  // from the last splat's grid: the step's dt
+  step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // from the last splat's grid: the step's dt
   step.effects(Limits);      // obstacles: obstacle field, obstacle gradient (the shapes at t + dt)
-  step.pass(std::string("splat ") + splatting::name(method_), [this] { splatter_.accumulate(particles_, splatOptions()); });
-  step.pass("normalise", [this] { splatter_.normalise(); });  // the grid: rho, u^n
+  step.pass(std::string("splat ") + splatting::name(method_), [this] { splatter_.accumulate(particles_, splatOptions()); },
+            splatter_.reads([this] { return splatOptions(); }));
+  step.pass("normalise", [this] { splatter_.normalise(); }, Reads{1});  // the grid: rho, u^n
   step.effects(Splat);       // (none of the course's effects)
-  step.pass("forces", [this] { applyForces(); });  // u^{n+1} = u^n + dt (-grad(P)/rho + g)
-  step.pass("walls", [this] { applyWalls(); });
+  step.pass("forces", [this] { applyForces(); }, Reads{[this] {  // u^{n+1} = u^n + dt (-grad(P)/rho + g)
+    const int density = 1 + (walls_ ? 1 : 0) + (extra_ ? 1 : 0);  // rho_t: rho (+ rho_walls) (+ rho_extra)
+    return 4 * density + (forces().pressure == Pressure::EquationOfState ? density : 0) + 1;  // four neighbours, (eos) the cell, u
+  }});
+  step.pass("walls", [this] { applyWalls(); }, Reads{1});
   step.effects(ForceStage);  // (none: wall_density lends the forces its texture, it has no pass)
   step.effects(Boundaries);  // obstacles: obstacle boundary
   step.effects(Projection);  // projection: divergence, jacobi, project
-  step.pass("blend", [this] { blendGridIntoParticles(); });  // PIC/FLIP: u_p from u^n and u^{n+1}
-  step.pass("move", [this] { moveThroughGrid(); });  // RK2 through u^{n+1}, kept inside the box
+  step.pass("blend", [this] { blendGridIntoParticles(); },  // PIC/FLIP: u_p from u^n and u^{n+1}
+            Reads{8, Reads::Particle}.plus(Reads{4, Reads::Particle, Reads::BufferValues}));  // u^n and u^{n+1} sampled; x_p, u_p
+  step.pass("move", [this] { moveThroughGrid(); },  // RK2 through u^{n+1}, kept inside the box
+            Reads{[this] { return params_.choice("integrator") == "euler" ? 4 : 8; }, Reads::Particle}.plus(
+                Reads{4, Reads::Particle, Reads::BufferValues}));  // one or two samples of u^{n+1}; x_p, u_p
   step.effects(Particles);   // (none of the course's effects)
   step.effects(Correction);  // obstacles: push out
   step.effects(EmitStage);   // emitter: emit
@@ -246,7 +254,7 @@ class PicFlip::EmitterEffect final : public LiquidEffect {
   explicit EmitterEffect(PicFlip& s) : s_(s) { s.owed_.assign(s.emitters_.size(), 0.0); }
   void addPasses(int stage, sf::gl::PassList& passes) override {
     if (stage != EmitStage || s_.emitters_.empty()) return;
-    passes.add("emit", [this] {
+    passes.add("emit", [this] {  // (reads nothing on the GPU: the new particles are uploaded to it)
       if (s_.fullAtStep_ >= 0) return;  // stopped
       const size_t room = s_.particles_.capacity() - s_.particles_.size();
       const Emission e = emit(s_.emitters_, s_.owed_, s_.stepDt_, room, s_.rng_);
@@ -257,7 +265,7 @@ class PicFlip::EmitterEffect final : public LiquidEffect {
         std::fprintf(stderr, "emitter stopped at step %ld (t = %.4g s): the particle buffer (max_particles %zu) is full\n",
                      s_.fullAtStep_, s_.fullAtTime_, s_.particles_.capacity());
       }
-    });
+    }, sf::gl::Reads{0});
   }
 
  private:

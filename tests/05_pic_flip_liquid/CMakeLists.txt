@@ -30,3 +30,7 @@ set_tests_properties(ch05.dam_break_front_martin_moyce PROPERTIES LABELS ch05 TI
 # ---- splatter: the benchmark's quick run ----
 sf_add_test(test_05_bench LABELS ch05 SOURCES bench_smoke_test.cpp LIBS ch05)
 add_dependencies(test_05_bench bench05_pic_flip_liquid)  # the smoke test runs the benchmark
+
+# ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
+# particle) against a count from the shaders it runs ----
+sf_add_test(test_05_read_budget LABELS ch05 SOURCES read_count_test.cpp LIBS ch05)
