@@ -224,30 +224,35 @@ void ShallowWater::buildStep() {
   const Impl& m = *impl_;
   const bool particles = variant_ == Variant::Particles;
   const bool advective = m.continuity == density_pressure::Continuity::Advective;
+  using sf::gl::Reads;  // each pass's read budget (gl/pass.h), counted in tests/06_shallow_water/read_count_test.cpp
   // [listing step]
   sf::app::Step step(passes_);
-  step.pass("dt limits", [this] { limitDt(); });  // from the last step's max h and max|u|
+  step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // from the last step's max h and max|u|
   if (particles) {  // chapter 04's splat, each particle's mass m h_p: the grid (h_raw, u^n, v^n, weight)
-    step.pass(std::string("splat ") + splatting::name(m.method), [this] { impl_->splatter.accumulate(particles_, splatOptions()); });
-    step.pass("normalise", [this] { impl_->splatter.normalise(); });
+    step.pass(std::string("splat ") + splatting::name(m.method), [this] { impl_->splatter.accumulate(particles_, splatOptions()); },
+              impl_->splatter.reads([this] { return splatOptions(); }));
+    step.pass("normalise", [this] { impl_->splatter.normalise(); }, Reads{1});
   } else if (m.scheme == density_pressure::VelocityScheme::SemiLagrangian) {  // chapter 02's gas read as water
-    step.pass("advect velocity", [this] { advectVelocity(); });
+    step.pass("advect velocity", [this] { advectVelocity(); }, Reads{9});
   } else {
-    step.pass("advect velocity: forward", [this] { advectForward(); });
-    step.pass("advect velocity: backward", [this] { advectBackward(); });
-    step.pass("advect velocity: correct", [this] { correctVelocity(); });
+    step.pass("advect velocity: forward", [this] { advectForward(); }, Reads{9});
+    step.pass("advect velocity: backward", [this] { advectBackward(); }, Reads{9});
+    step.pass("advect velocity: correct", [this] { correctVelocity(); }, Reads{[this] { return params_.b("limiter") ? 11 : 3; }});
   }
   if (!particles) {  // the height carried by the new velocity
-    if (advective) step.pass("continuity: transport", [this] { transportHeight(); });
-    step.pass("continuity", [this] { applyContinuity(); });
-    step.pass("dry cells", [this] { dryCells(); });
+    if (advective) step.pass("continuity: transport", [this] { transportHeight(); }, Reads{9});
+    step.pass("continuity", [this] { applyContinuity(); }, Reads{advective ? 5 : 10});
+    step.pass("dry cells", [this] { dryCells(); }, Reads{1});
   }
-  step.pass("surface", [this] { computeSurface(); });  // (s, h): h_raw x the correction + h_ground
-  step.pass("forces", [this] { applyForces(); });      // u + dt (-g grad(h + h_ground) + f)
-  step.pass("walls", [this] { applyWalls(); });
+  step.pass("surface", [this] { computeSurface(); }, Reads{m.corrected ? 3 : 2});  // (s, h): h_raw x the correction + h_ground
+  step.pass("forces", [this] { applyForces(); }, Reads{5});  // u + dt (-g grad(h + h_ground) + f): u, four surfaces
+  step.pass("walls", [this] { applyWalls(); }, Reads{1});
   if (particles) {  // chapter 05's passes; the particles' heights ride along unchanged
-    step.pass("blend", [this] { blendGridIntoParticles(); });
-    step.pass("move", [this] { moveThroughGrid(); });
+    step.pass("blend", [this] { blendGridIntoParticles(); },
+              Reads{8, Reads::Particle}.plus(Reads{4, Reads::Particle, Reads::BufferValues}));  // u^n and u^{n+1} sampled; x_p, u_p
+    step.pass("move", [this] { moveThroughGrid(); },
+              Reads{[this] { return params_.choice("integrator") == "euler" ? 4 : 8; }, Reads::Particle}.plus(
+                  Reads{4, Reads::Particle, Reads::BufferValues}));  // one or two samples of u^{n+1}; x_p, u_p
   }
   // [/listing]
 }

@@ -36,3 +36,7 @@ set_tests_properties(ch06.ritter_dry_bed PROPERTIES LABELS ch06 TIMEOUT 120)
 # ---- bench: the benchmark's quick run ----
 sf_add_test(test_06_bench LABELS ch06 SOURCES bench_smoke_test.cpp LIBS ch06)
 add_dependencies(test_06_bench bench06_shallow_water)  # the smoke test runs the benchmark
+
+# ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
+# particle) against a count from the shaders it runs, in both variants ----
+sf_add_test(test_06_read_budget LABELS ch06 SOURCES read_count_test.cpp LIBS ch06)
