@@ -61,9 +61,39 @@ bool obstacleFields(ObstacleField& field, double t, std::vector<sf::cpu::NamedAr
   return drawn;
 }
 
-// With obstacle_gradient = fd, the differences of the phi "obstacle field" drew (when it drew).
+// ---- what the obstacle passes read (gl::Reads; counted in tests/07_obstacles/read_count_test.cpp) ----
+// A budget is what a cell (a particle) reads in a step whose pass draws: a field that nothing
+// moved is not drawn again, and reads nothing.
+
+// A mask is the only shape read from a texture: its phi by five bilinear samples (its own and
+// the four of its centred differences), 20 texels wherever the shapes are evaluated.
+int maskTexels(const ObstacleField& field) {
+  const auto& s = field.shapes();
+  return 20 * int(std::count_if(s.begin(), s.end(), [](const Shape& shape) { return shape.kind == Kind::Mask; }));
+}
+
+// The jump flood on n x n cells: the mask's texel, in each round the cells a step away on the
+// grid (a cell has both neighbours a step k away along an axis only where 2k < n), then the
+// cell's seeds and its mask.
+int floodTexels(int n) {
+  int texels = 1 + 2;
+  for (const int k : jumpFloodSteps(n)) {
+    const int along = 2 + (2 * k < n ? 1 : 0);
+    texels += along * along;
+  }
+  return texels;
+}
+
+// The boundary passes: the state (smoke) or u (liquid), the obstacle's texel, and where a shape
+// moves, the obstacle velocity inside and in the band; the smoke's cell asks once more whether it
+// is inside.
+sf::gl::Reads boundaryReads(const ObstacleField& field, bool smoke) { return sf::gl::Reads{(smoke ? 3 : 2) + (field.moves() ? 1 : 0)}; }
+
+// With obstacle_gradient = fd, the differences of the phi "obstacle field" drew (when it drew):
+// phi at the four neighbours (one-sided at the edges) and the cell's texel.
 void addGradientPass(ObstacleField& field, const sf::app::Registry& params, sf::gl::PassList& passes) {
-  if (gradientOf(params) == GradientMode::FiniteDifference) passes.add("obstacle gradient", [&field] { field.updateGradient(); });
+  if (gradientOf(params) == GradientMode::FiniteDifference)
+    passes.add("obstacle gradient", [&field] { field.updateGradient(); }, sf::gl::Reads{5});
 }
 
 // The mouse, for both fluids: a left-drag near a draggable shape moves it (and takes the stroke).
@@ -99,15 +129,16 @@ class SmokeObstacles final : public one_pass_smoke::GasEffect {
 
   void addPasses(int stage, sf::gl::PassList& passes) override {
     if (stage == one_pass_smoke::Sources) {
-      if (field_.hasMask()) passes.add("mask distance", [this] { field_.updateMaskDistance(); });  // the first step only
-      passes.add("obstacle field", [this] { field_.updateField(host_.time() + host_.dt()); });
+      if (field_.hasMask())  // the first step only
+        passes.add("mask distance", [this] { field_.updateMaskDistance(); }, sf::gl::Reads{floodTexels(host_.cells())});
+      passes.add("obstacle field", [this] { field_.updateField(host_.time() + host_.dt()); }, sf::gl::Reads{maskTexels(field_)});
       addGradientPass(field_, host_.params(), passes);
     }
     if (stage == one_pass_smoke::Boundaries)
       passes.add("obstacle boundary", [this] {
         field_.smokeBoundary(host_.velocity(), rho0_);
         field_.endStep();  // a shape the mouse let go stops
-      });
+      }, boundaryReads(field_, true));
   }
   bool paint(const sf::app::Brush& b) override { return dragObstacle(field_, b, host_.params(), host_.dt()); }
   std::vector<sf::gl::Program*> programs() override { return field_.programs(); }
@@ -174,21 +205,24 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
     if (stage == pic_flip::Prepare && field_.hasMask())  // the first step only: the flood, and the field at t with it
       passes.add("mask distance", [this] {
         if (field_.updateMaskDistance() && field_.update(sim_.time())) sim_.extraDensityChanged();
-      });
+      }, sf::gl::Reads{floodTexels(sim_.width()) + maskTexels(field_) + (gradientOf(sim_.params()) == GradientMode::FiniteDifference ? 5 : 0)});
     if (stage == pic_flip::Limits) {  // after "dt limits": the step's dt is known
       passes.add("obstacle field", [this] {
         if (field_.updateField(sim_.time() + sim_.dt())) sim_.extraDensityChanged();  // the next dt reads it back
         sim_.setBoundarySpeed(field_.fastestSpeed());  // for the next step's dt
-      });
+      }, sf::gl::Reads{maskTexels(field_)});
       addGradientPass(field_, sim_.params(), passes);
     }
     if (stage == pic_flip::Boundaries)
-      passes.add("obstacle boundary", [this] { field_.liquidBoundary(sim_.velocityNew()); });
+      passes.add("obstacle boundary", [this] { field_.liquidBoundary(sim_.velocityNew()); }, boundaryReads(field_, false));
+    // push out: the particle's position and velocity, and the shapes at it, then again after
+    // each Newton step it needs (at most kPushIterations: the mask's texels a bound, not a count).
     if (stage == pic_flip::Correction)
       passes.add("push out", [this] {
         field_.pushOut(sim_.particles());
         field_.endStep();
-      });
+      }, sf::gl::Reads{maskTexels(field_) * (1 + kPushIterations), sf::gl::Reads::Particle}.plus(
+             sf::gl::Reads{4, sf::gl::Reads::Particle, sf::gl::Reads::BufferValues}));
   }
   bool paint(const sf::app::Brush& b) override { return dragObstacle(field_, b, sim_.params(), sim_.dt()); }
   std::vector<sf::gl::Program*> programs() override { return field_.programs(); }

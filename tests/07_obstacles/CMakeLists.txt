@@ -46,3 +46,7 @@ sf_add_test(test_07_bench LABELS ch07 SOURCES bench_smoke_test.cpp LIBS ch07)
 add_dependencies(test_07_bench bench07_obstacles)  # the smoke test runs the benchmark
 # the wake's frequency and Strouhal number on signals whose frequency is known (no GL)
 sf_add_test(test_07_wake LABELS ch07 SOURCES wake_test.cpp LIBS ch07)
+
+# ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
+# particle) against a count from the shaders it runs, in both fluids ----
+sf_add_test(test_07_read_budget LABELS ch07 SOURCES read_count_test.cpp LIBS ch07)

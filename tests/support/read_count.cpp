@@ -345,8 +345,9 @@ std::vector<PassReads> countReads(const gl::PassList& passes, ReadCounter& count
   std::vector<PassReads> out;
   for (const gl::Pass& p : passes.passes()) {
     counter.clear();
+    const long draws = gl::drawCount();
     p.run();
-    PassReads r{p.name, p.texelsRead(), 0, {}, {}};
+    PassReads r{p.name, p.texelsRead(), 0, {}, {}, gl::drawCount() - draws};
     for (const gl::Reads::Unit per : {gl::Reads::Cell, gl::Reads::Particle})
       for (const gl::Reads::Kind of : {gl::Reads::Texels, gl::Reads::BufferValues}) {
         r.declaredOf[size_t(readKind(per, of))] = p.reads.of(per, of);
@@ -372,6 +373,8 @@ void expectDeclaredAsCounted(const std::vector<PassReads>& reads, const std::str
                     << p.countedOf[3] << " buffer values a particle";
       continue;
     }
+    const bool skipped = p.draws == 0 && std::all_of(p.countedOf.begin(), p.countedOf.end(), [](unsigned n) { return n == 0; });
+    if (skipped) continue;
     for (int k = 0; k < kReadKinds; ++k)
       EXPECT_EQ(p.declaredOf[size_t(k)], int(p.countedOf[size_t(k)]))
           << label << ": pass '" << p.name << "' declares " << p.declaredOf[size_t(k)] << " " << readKindName(k)

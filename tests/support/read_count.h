@@ -73,6 +73,7 @@ struct PassReads {
   unsigned counted;  // the most texels a cell of it read, counted
   std::array<int, kReadKinds> declaredOf;      // gl::Reads::of for each kind (-1: not declared)
   std::array<unsigned, kReadKinds> countedOf;  // the most of each a cell or particle read
+  long draws;  // the full-screen draws and compute dispatches it made (gl::drawCount)
 };
 
 // Runs each pass of `passes` once, in order, and counts its reads.
@@ -93,7 +94,9 @@ std::vector<PassReads> countSolverReads(void (*declare)(app::Registry&), const s
 }
 
 // Every pass declares its budget, and each of its kinds is what was counted (`label` names the
-// settings).
+// settings). A pass that drew nothing and read nothing this step (a field that nothing moved
+// is not drawn again) passes: its budget is what it reads when it draws, which another step or
+// scene must count.
 void expectDeclaredAsCounted(const std::vector<PassReads>& reads, const std::string& label);
 
 }  // namespace sf::test
