@@ -226,3 +226,54 @@ TEST(Describe, WithoutADeclaredBudgetItPrintsNoReadsNote) {
   const std::string text = session.describe();
   EXPECT_EQ(text.find("reads"), std::string::npos) << text;
 }
+
+// ---- read budgets per particle and of buffer values (gl::Reads' parts) ----
+
+namespace {
+
+int g_crowd = 3;  // what the probe's "search" pass reads for each particle of a bin, changed by the test
+
+// "move" reads 8 texels and 4 buffer values a particle; "splat" 2 buffer values a cell, 28
+// texels a particle and 11 + g_crowd buffer values a particle, and no texel a cell (a part at
+// zero); "idle" declares zero texels a particle only.
+class ParticleReadsProbe final : public Probe {
+ public:
+  explicit ParticleReadsProbe(const sf::app::Setup&) {
+    using sf::gl::Reads;
+    passes_.add("move", [] {}, Reads{8, Reads::Particle}.plus(Reads{4, Reads::Particle, Reads::BufferValues}));
+    passes_.add("splat", [] {},
+                Reads{0}.plus(Reads{2, Reads::Cell, Reads::BufferValues}).plus(Reads{28, Reads::Particle}).plus(
+                    Reads{[] { return 11 + g_crowd; }, Reads::Particle, Reads::BufferValues}));
+    passes_.add("idle", [] {}, Reads{0, Reads::Particle});
+  }
+};
+
+}  // namespace
+
+TEST(Describe, APassOverParticlesSaysWhatAParticleReadsAndOfWhat) {
+  sf::app::Registry params;
+  const sf::app::Chapter chapter{"particle_reads_probe", "declared reads a particle", [](sf::app::Registry&) {},
+                                 [](const sf::app::Setup& s) { return std::make_unique<ParticleReadsProbe>(s); }, {}};
+  sf::app::Session session(chapter, params, sf::app::Scene(), sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
+  g_crowd = 3;
+  std::string text = session.describe();
+  EXPECT_NE(text.find("  1. move  reads 8 texels a particle, 4 buffer values a particle\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  2. splat  reads 2 buffer values a cell, 28 texels a particle, 14 buffer values a particle\n"), std::string::npos)
+      << "the parts in order, cells first, texels before buffer values, a part at zero left out\n" << text;
+  EXPECT_NE(text.find("  3. idle  reads 0 texels a particle\n"), std::string::npos) << "a budget of zero still says so\n" << text;
+  EXPECT_NE(text.find("one element of a storage buffer, or one float of a vertex attribute"), std::string::npos)
+      << "it says what a buffer value is\n" << text;
+  g_crowd = 40;  // a count that follows the data (a bin's crowd) is asked again each time
+  text = session.describe();
+  EXPECT_NE(text.find("28 texels a particle, 51 buffer values a particle\n"), std::string::npos) << text;
+}
+
+TEST(Describe, ABudgetOfTexelsACellAloneNeedsNoWordOnParticles) {
+  sf::app::Registry params;
+  const sf::app::Chapter chapter{"reads_probe", "declared reads", [](sf::app::Registry&) {},
+                                 [](const sf::app::Setup& s) { return std::make_unique<ReadsProbe>(s); }, {}};
+  sf::app::Session session(chapter, params, sf::app::Scene(), sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
+  const std::string text = session.describe();
+  EXPECT_EQ(text.find("a particle"), std::string::npos) << "chapters 01-03 print as they did\n" << text;
+  EXPECT_EQ(text.find("buffer value"), std::string::npos) << text;
+}
