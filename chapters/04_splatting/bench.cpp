@@ -207,6 +207,7 @@ bench::Table measureAll(bench::Bench& b) {
 
   std::vector<Row> rows;
   std::vector<std::vector<bench::Cell>> cells;
+  std::string reads;  // each method's splat pass's read budget at the paper's configuration
   for (const auto& [c, ms] : cpuLoopMs) {
     const auto& [layout, count, radius] = c;
     cells.push_back({std::string("cpu-loop"), layout, double(count), radius, double(kGrid), ms, ms, ms * 1e6 / count, std::string("-"), 1.0});
@@ -236,6 +237,8 @@ bench::Table measureAll(bench::Bench& b) {
       if (quick) options.repeats = std::min(options.repeats, 3), options.warmup = first ? options.warmup : 0;
       first = false;
       const bench::Timing t = bench::measure(solver.accumulate().run, options);
+      if (layout == "uniform" && count == kPaperParticles && radius == kPaperRadius)
+        reads += (reads.empty() ? "" : "; ") + way.name + " " + sf::gl::readsNote(solver.accumulate()).substr(6);  // less "reads "
       rows.push_back({way.name, layout, count, radius, t.gpuMs, t.wallMs});
       const double loopMs = cpuLoopMs.at({layout, count, radius});
       cells.push_back({way.name, layout, double(count), radius, double(kGrid), t.gpuMs, t.wallMs, t.gpuMs * 1e6 / count, normaliseMs,
@@ -260,6 +263,8 @@ bench::Table measureAll(bench::Bench& b) {
     }
   }
   for (auto& row : cells) table.add(std::move(row));
+  table.note("the splat pass's reads by method, uniform " + std::to_string(kPaperParticles) + " at radius " + bench::fmt("%g", kPaperRadius) +
+             " (gl::Reads, as --describe prints them): " + reads);
   noteCpuLoop(table, cpuLoop.threads(), rows, cpuLoopMs);
   noteCrossovers(table, rows);
   noteBudget(table, rows);

@@ -244,6 +244,7 @@ bench::Table measureAll(bench::Bench& b) {
   // The target, and where the step's time goes.
   table.note(bench::targetNote("dam-break-65k", kTargetStepsPerS, base.t, base.method + ", " + fmt("%.0f", base.particles) + " particles on 256^2", b.context.info()));
   table.note(bench::passSplitNote("dam-break-65k", base.t, kPassColumns));
+  table.note(bench::passReadsNote("dam-break-65k", base.t));
   std::string each;
   for (const Row& m : byMethod)
     each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +

@@ -334,6 +334,8 @@ bench::Table measureAll(bench::Bench& b) {
   const double stepsPerS = 1000 / base.t.wallMs;
   table.note(bench::targetNote("waves-41k", kTargetStepsPerS, base.t, base.method + ", " + fmt("%.0f", base.particles) + " particles on " + fmt("%g", base.grid) + "^2", b.context.info()));
   table.note(bench::passSplitNote("waves-41k", base.t, kPassColumns));
+  table.note(bench::passReadsNote("waves-41k", base.t));
+  table.note(bench::passReadsNote("waves-eulerian", eulerian.t));
   std::string each;
   for (const Row& m : byMethod)
     each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +

@@ -445,6 +445,7 @@ bench::Table measureAll(bench::Bench& b) {
         each += (each.empty() ? "" : ", ") + kind + " " + fmt("%.3g", obstacleMs(r)) + " (wall " + fmt("%+.3g", r.t.wallMs - none.t.wallMs) + ")";
       }
     table.note(fluid + " obstacle passes by kind (GPU ms a step; wall ms against " + fluid + "-none's " + fmt("%.3g", none.t.wallMs) + "): " + each);
+    table.note(bench::passReadsNote(fluid + "-circle", find(fluid + "-circle").t));
     std::string normals;
     for (const std::string& kind : kinds)
       if (kind != "none" && kind != "mask") {

@@ -180,6 +180,7 @@ StepTiming timeSteps(Simulation& sim, int warmup, int repeats, const std::functi
   t.cpuMs = median(cpu);
   t.steps = int(wall.size());
   for (const auto& [column, values] : perColumn) t.passMs[column] = median(values);
+  for (const auto& p : sim.passes().passes()) t.reads.emplace_back(p.name, gl::readsNote(p));
   return t;
 }
 
@@ -256,6 +257,13 @@ std::string passSplitNote(const std::string& config, const StepTiming& t, const 
   }
   return config + " by pass (GPU ms): " + split + "; wall " + fmt("%.3g", t.wallMs) + " ms a step, process CPU " +
          fmt("%.3g", t.cpuMs) + " ms";
+}
+
+std::string passReadsNote(const std::string& config, const StepTiming& t) {
+  std::string each;
+  for (const auto& [pass, note] : t.reads)
+    each += (each.empty() ? "" : "; ") + pass + (note.empty() ? " (none declared)" : " " + note.substr(note.find(' ') + 1));
+  return config + " reads by pass (gl::Reads, as --describe prints them): " + each;
 }
 
 // ---- what compressibility buys ----

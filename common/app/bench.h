@@ -86,6 +86,9 @@ struct StepTiming {
   double cpuMs = 0;   // median process CPU time of one step (processCpuMs)
   std::map<std::string, double> passMs;  // a column's name -> the median of the passes it sums
   int steps = 0;      // the steps timed
+  // Each pass's read budget as --describe prints it (gl::readsNote; "" where it declares none),
+  // in the step's order, after the last step timed.
+  std::vector<std::pair<std::string, std::string>> reads;
 };
 
 // `warmup` steps, then up to `repeats` steps timed one by one, each under the PassList's own
@@ -107,6 +110,10 @@ std::string targetNote(const std::string& config, double targetStepsPerS, const 
 // "CONFIG by pass (GPU ms): a 1.2, b 3.4; wall W ms a step, process CPU C ms": the `columns` the
 // step timed, in their order, each without its "_ms".
 std::string passSplitNote(const std::string& config, const StepTiming& t, const std::vector<std::string>& columns);
+
+// "CONFIG reads by pass (gl::Reads, as --describe prints them): a 5 texels a cell; b 8 texels a
+// particle, 4 buffer values a particle": each pass the step timed, its budget beside it.
+std::string passReadsNote(const std::string& config, const StepTiming& t);
 
 // What a benchmark body is handed.
 struct Bench {
