@@ -24,4 +24,5 @@ endforeach()
 
 # The read budget: each pass's declared reads (texels and buffer values, a cell and a particle)
 # against a count from the shaders it runs, for every splat method.
-sf_add_test(test_04_read_budget LABELS ch04 SOURCES read_count_test.cpp LIBS ch04)
+# A label of its own (ch04_reads, in -L ch04 too), so that its mutants run these tests alone.
+sf_add_test(test_04_read_budget LABELS ch04_reads SOURCES read_count_test.cpp LIBS ch04)

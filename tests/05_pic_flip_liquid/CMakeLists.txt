@@ -33,4 +33,5 @@ add_dependencies(test_05_bench bench05_pic_flip_liquid)  # the smoke test runs t
 
 # ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
 # particle) against a count from the shaders it runs ----
-sf_add_test(test_05_read_budget LABELS ch05 SOURCES read_count_test.cpp LIBS ch05)
+# A label of its own (ch05_reads, in -L ch05 too), so that its mutants run these tests alone.
+sf_add_test(test_05_read_budget LABELS ch05_reads SOURCES read_count_test.cpp LIBS ch05)

@@ -39,4 +39,5 @@ add_dependencies(test_06_bench bench06_shallow_water)  # the smoke test runs the
 
 # ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
 # particle) against a count from the shaders it runs, in both variants ----
-sf_add_test(test_06_read_budget LABELS ch06 SOURCES read_count_test.cpp LIBS ch06)
+# A label of its own (ch06_reads, in -L ch06 too), so that its mutants run these tests alone.
+sf_add_test(test_06_read_budget LABELS ch06_reads SOURCES read_count_test.cpp LIBS ch06)

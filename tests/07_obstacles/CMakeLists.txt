@@ -49,4 +49,5 @@ sf_add_test(test_07_wake LABELS ch07 SOURCES wake_test.cpp LIBS ch07)
 
 # ---- the read budget: each pass's declared reads (texels and buffer values, a cell and a
 # particle) against a count from the shaders it runs, in both fluids ----
-sf_add_test(test_07_read_budget LABELS ch07 SOURCES read_count_test.cpp LIBS ch07)
+# A label of its own (ch07_reads, in -L ch07 too), so that its mutants run these tests alone.
+sf_add_test(test_07_read_budget LABELS ch07_reads SOURCES read_count_test.cpp LIBS ch07)

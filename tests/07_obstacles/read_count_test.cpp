@@ -5,6 +5,7 @@
 // mask (whose jump flood reads on the first step only); the liquid round the dragged paddle (on
 // its path) and over the terrain (still: its field, made when the solver was, is not drawn
 // again, and its passes read nothing), each with the gradient by differences and analytic.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include "gl/paths.h"
@@ -45,4 +46,17 @@ TEST(ReadBudget, EveryPassOfTheLiquidDeclaresWhatItReads) {
     expectDeclaredAsCounted(Fluid::Liquid, "paddle_small.toml", {"obstacle_gradient=" + gradient});
     expectDeclaredAsCounted(Fluid::Liquid, "liquid_over_terrain_small.toml", {"obstacle_gradient=" + gradient});
   }
+}
+
+// The comparison itself: a pass that drew and read other than it declares fails, whichever kind
+// differs; one that drew nothing and read nothing (its field unchanged) passes.
+TEST(ReadBudget, TheComparisonFailsAPassThatDrewAndReadOtherThanItDeclares) {
+  const sf::test::PassReads fewer{"field", 5, 4, {5, 0, 0, 0}, {4, 0, 0, 0}, 1};
+  EXPECT_NONFATAL_FAILURE(sf::test::expectDeclaredAsCounted({fewer}, "fewer"), "declares 5 texels a cell, and its shaders read 4");
+  const sf::test::PassReads particles{"move", 0, 0, {0, 0, 8, 4}, {0, 0, 8, 5}, 0};
+  EXPECT_NONFATAL_FAILURE(sf::test::expectDeclaredAsCounted({particles}, "move"), "declares 4 buffer values a particle");
+  const sf::test::PassReads undeclared{"silent", -1, 0, {-1, -1, -1, -1}, {0, 0, 0, 0}, 1};
+  EXPECT_NONFATAL_FAILURE(sf::test::expectDeclaredAsCounted({undeclared}, "silent"), "declares no read budget");
+  const sf::test::PassReads unchanged{"field", 5, 0, {5, 0, 0, 0}, {0, 0, 0, 0}, 0};
+  sf::test::expectDeclaredAsCounted({unchanged}, "unchanged");
 }
