@@ -205,7 +205,8 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
     if (stage == pic_flip::Prepare && field_.hasMask())  // the first step only: the flood, and the field at t with it
       passes.add("mask distance", [this] {
         if (field_.updateMaskDistance() && field_.update(sim_.time())) sim_.extraDensityChanged();
-      }, sf::gl::Reads{floodTexels(sim_.width()) + maskTexels(field_) + (gradientOf(sim_.params()) == GradientMode::FiniteDifference ? 5 : 0)});
+      }, sf::gl::Reads{floodTexels(sim_.width()) + maskTexels(field_) +  // the flood, then the field at t (and its gradient)
+                       (gradientOf(sim_.params()) == GradientMode::FiniteDifference ? 5 : 0)});
     if (stage == pic_flip::Limits) {  // after "dt limits": the step's dt is known
       passes.add("obstacle field", [this] {
         if (field_.updateField(sim_.time() + sim_.dt())) sim_.extraDensityChanged();  // the next dt reads it back
