@@ -2,9 +2,10 @@
 // (gl::Pass::reads, which --describe prints as "reads N texels a cell", "reads 8 texels a
 // particle, 4 buffer values a particle").
 //
-// How it counts: countingLibrary() is the reference shaders/ with every shader rebuilt behind a
-// prelude whose wrappers add each read to an r32ui image (lib/'s included files are left as they
-// are, except those that declare storage buffers):
+// How it counts: countingLibrary() is the reference shaders/ with every shader stage's file
+// rebuilt behind a prelude whose wrappers add each read to an r32ui image (the included .glsl
+// files are left as they are, the prelude's macros reaching into them, except those that declare
+// storage buffers, whose reads are rewritten as calls):
 //   - fragment shaders: each texelFetch one texel and a filtered texture() the four of its
 //     bilinear footprint, at the fragment's cell (gl_FragCoord);
 //   - vertex shaders (transform feedback, the splat's quads) the same at their particle,
