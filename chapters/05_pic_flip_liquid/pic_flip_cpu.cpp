@@ -105,10 +105,11 @@ Velocity applyForces(const GridState& grid, const Grid& wallDensity, const Force
         ax = -forces.k * gx;
         ay = -forces.k * gy;
       } else {
-        // a = -grad(P(rho_t)) / rho_t, chapter 02's P and its guard against an emptied cell
+        // a = -grad(P(rho_t)) / rho_t, chapter 02's P; a thin cell divides by rho0 (an empty one
+        // beside compressed liquid would take a push without bound)
         const float gx = (pressureOf(scalarAt(total, i + 1, j), eos) - pressureOf(scalarAt(total, i - 1, j), eos)) / (2.0f * dx);
         const float gy = (pressureOf(scalarAt(total, i, j + 1), eos) - pressureOf(scalarAt(total, i, j - 1), eos)) / (2.0f * dx);
-        const float r = std::max(total(j, i), 1e-6f * eos.rho0);
+        const float r = std::max(total(j, i), eos.rho0);
         ax = -gx / r;
         ay = -gy / r;
       }

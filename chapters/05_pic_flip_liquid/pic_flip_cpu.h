@@ -73,7 +73,8 @@ struct Forces {
 // 2. and 3.: u^{n+1} from the splat's grid, walls applied (the "forces" and "walls" passes).
 // rho_t = rho + rho_walls (the density the walls stand in for), then in every cell
 //   pressure = paper:  a = -k grad(rho_t)                       (the paper's form)
-//   pressure = eos:    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0), P chapter 02's pressureOf
+//   pressure = eos:    a = -grad(P(rho_t)) / max(rho_t, rho0), P chapter 02's pressureOf
+// (a cell thinner than rho0 is pushed as one at rest density: forces.frag says why)
 // with central differences over two cells, rho_t mirrored beyond the walls, and
 // u^{n+1} = u^n + dt (a + (0, -gravity)): empty cells too, where u^n = 0 and u^{n+1} is the fall
 // the particles at the surface sample. Then chapter 02's walls: the normal component zero in the

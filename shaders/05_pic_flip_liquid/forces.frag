@@ -4,8 +4,12 @@
 // walls stand in for, when the wall_density effect runs) + rho_extra (a later chapter's: chapter
 // 07's obstacles, when set), read with chapter 02's mirror beyond the walls:
 //   u_pressure 0 (paper)  a = -k grad(rho_t)                      the paper's form for liquids
-//   u_pressure 1 (eos)    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0)   chapter 02's P
-// Central differences over two cells. pic_flip_cpu.h's applyForces is the twin.
+//   u_pressure 1 (eos)    a = -grad(P(rho_t)) / max(rho_t, rho0)   chapter 02's P
+// Central differences over two cells. A cell thinner than rho0 (the surface, spray, an empty
+// cell beside the liquid) is pushed as a cell at rest density would be: divided by its own
+// density, near zero, an empty cell beside compressed liquid (a splat radius of one cell makes
+// that edge) took a push without bound, and the blend handed a share of it to every particle
+// within reach (tests/stability/cases.toml: ch05_radius_one_cell). pic_flip_cpu.h's applyForces is the twin.
 #include "02_density_pressure/equation_of_state.glsl"
 
 uniform sampler2D u_grid;   // the splat's grid: density, u, v, weight
@@ -40,6 +44,6 @@ float pressureTerm(ivec2 c) {
 void main() {
     ivec2 c = ivec2(gl_FragCoord.xy);
     vec2 gradient = vec2(pressureTerm(c + EAST) - pressureTerm(c + WEST), pressureTerm(c + NORTH) - pressureTerm(c + SOUTH)) / (2.0 * u_dx);
-    vec2 a = u_pressure == 0 ? -u_k * gradient : -gradient / max(totalDensity(c), 1e-6 * u_rho0);
+    vec2 a = u_pressure == 0 ? -u_k * gradient : -gradient / max(totalDensity(c), u_rho0);
     value = texelFetch(u_grid, c, 0).yz + u_dt * (a + vec2(0.0, -u_gravity));
 }

@@ -321,6 +321,34 @@ TEST(Forces, TheEquationOfStateFormMatchesItsClosedForm) {
   EXPECT_EQ(none.u.abs().maxCoeff(), 0.0f);
 }
 
+// The eos form at a sharp edge (what a splat radius of one cell makes at the liquid's surface):
+// liquid compressed to 1.4 rho0 in the left half, nothing in the right. Gamma 1, clamped: P =
+// 0.4 k in the liquid, 0 beyond. The first empty cell sees the centred difference -0.4 k / (2 dx)
+// and is pushed as a cell at rest density, a = 0.4 k / (2 dx rho0), not divided by its own
+// density of zero; a thin cell (half rho0) the same. The last liquid cell divides by its 1.4
+// rho0. Float rounding of P = 80 over a difference of 80: 1e-6 relative; 1e-5 allowed.
+TEST(Forces, AnEmptyCellBesideCompressedLiquidIsPushedAsTheLiquidIs) {
+  const int n = 16;
+  const float dt = 1e-3f, dx = 1.0f / n;
+  const double rho0 = 1.25, k = 200;
+  Forces forces;
+  forces.pressure = Pressure::EquationOfState;
+  forces.k = float(k);
+  forces.gravity = 0;
+  forces.eos.rho0 = float(rho0);
+  forces.eos.gamma = 1;
+  forces.eos.clamp = true;
+  for (double thin : {0.0, 0.5}) {
+    Grid rho = Grid::Constant(n, n, float(thin * rho0));
+    rho.leftCols(n / 2).setConstant(float(1.4 * rho0));
+    const Velocity u = applyForces(gridOf(rho), Grid(), forces, dt, dx);
+    const double atRest = dt * 0.4 * k / (2 * dx * rho0);
+    EXPECT_NEAR(u.u(n / 2, n / 2), atRest, 1e-5 * atRest) << "the first cell beyond the edge, at " << thin << " rho0";
+    EXPECT_NEAR(u.u(n / 2, n / 2 - 1), atRest / 1.4, 1e-5 * atRest) << "the last liquid cell";
+    EXPECT_EQ(u.u(n / 2, n / 2 + 2), 0.0f) << "two cells beyond the edge: no pressure on either side";
+  }
+}
+
 // rho_walls counts in the eos form as in the paper's: a uniform rho0 - rho_walls with rho_walls
 // added back is uniform, so no force; the sound speeds are sqrt(k rho) and chapter 02's.
 TEST(Forces, WallDensityAndSoundSpeedInBothForms) {
