@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace one_pass_smoke {
 
@@ -83,5 +84,13 @@ std::complex<double> acousticEigenvalue(double courant, double viscous, double k
   return 0.5 * (trace + std::sqrt(std::complex<double>(trace * trace - 4 * det)));
 }
 
+
+double OnePassLimits::smallest() const { return std::min({acoustic, viscous, damping, advective}); }
+
+OnePassLimits onePassLimits(const EquationOfState& eos, double dx, double nu, double maxSpeed) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double c = density_pressure::soundSpeedAt(eos, density_pressure::kDensityClampHigh * eos.rho0);
+  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (4 * nu) : inf, c > 0 ? nu / (c * c) : inf, maxSpeed > 0 ? dx / maxSpeed : inf};
+}
 
 }  // namespace one_pass_smoke

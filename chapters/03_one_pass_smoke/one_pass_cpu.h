@@ -58,4 +58,16 @@ void pressureForce(float pe, float pw, float pn, float ps, float rho, float rho0
 // wave (forward Euler on an oscillator): that is why dt = auto keeps dt <= safety x nu/c^2.
 std::complex<double> acousticEigenvalue(double courant, double viscous, double k, double dx);
 
+// The one pass's dt limits (dt = auto takes safety x the smallest): acoustic dx/c_max, viscous
+// dx^2/(4 nu), damping nu/c_max^2 (the viscosity must out-damp forward Euler's sound, above), with
+// c_max the sound at the density clamp's top (3 rho0), and advective dx/max|u|: below c_max the
+// damping limit is the shorter, but buoyancy and fire drive the gas past its sound, and a step
+// that carries it several cells lets the forces act on gas that is already elsewhere. A limit
+// that does not apply (nu = 0, c = 0, the gas at rest) is infinite.
+struct OnePassLimits {
+  double acoustic, viscous, damping, advective;
+  double smallest() const;
+};
+OnePassLimits onePassLimits(const EquationOfState& eos, double dx, double nu, double maxSpeed);
+
 }  // namespace one_pass_smoke

@@ -190,7 +190,10 @@ std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
 }
 
 void OnePassSmoke::beforeStep() {
-  if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own
+  if (split_) return;  // the split solver sets its own dt, in its "dt limits" pass
+  // The parameters are live; max|u| is read back under dt = auto only (a manual dt ignores it).
+  if (params_.choice("timestep") == "auto") measureSpeed();
+  stepDt_ = chooseDt();
 }
 
 std::vector<Program*> OnePassSmoke::morePrograms() {
@@ -248,24 +251,15 @@ density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
 
 double OnePassSmoke::soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
 
-namespace {
-// The one pass's limits, from the parameters alone (one_pass_smoke.h): acoustic dx/c_max, viscous
-// dx^2/(4 nu), damping nu/c_max^2 (the viscosity must out-damp forward Euler's sound).
-struct OnePassLimits {
-  double acoustic, viscous, damping;
-  double smallest() const { return std::min({acoustic, viscous, damping}); }
-};
-OnePassLimits onePassLimits(const density_pressure::EquationOfState& eos, double dx, double nu) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const double c = density_pressure::soundSpeedAt(eos, density_pressure::kDensityClampHigh * eos.rho0);
-  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (4 * nu) : inf, c > 0 ? nu / (c * c) : inf};
-}
-}  // namespace
-
 double OnePassSmoke::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
-  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"), maxSpeed_);
   return params_.number("safety") * l.smallest();
+}
+
+void OnePassSmoke::measureSpeed() {
+  const std::vector<Grid> c = sf::cpu::splitChannels(state_.read().download(), n_, n_, 4);
+  maxSpeed_ = sf::cpu::maxSpeed(c[0], c[1]);
 }
 
 double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
@@ -281,9 +275,11 @@ sf::app::StiffnessModel OnePassSmoke::stiffness() const {
     return e;
   };
   // The damping limit nu/c^2 grows as k falls: a softer gas needs less viscosity to stay damped.
-  m.dtAt = [=](double stiffness) { return safety * onePassLimits(with(stiffness), h, nu).smallest(); };
+  const double speed = maxSpeed_;
+  m.dtAt = [=](double stiffness) { return safety * onePassLimits(with(stiffness), h, nu, speed).smallest(); };
   m.soundAt = [=](double stiffness) { return density_pressure::soundSpeed(with(stiffness)); };
-  return m;  // speedScale: the session's last look at max|u|
+  m.speedScale = speed;  // and the session's last look at max|u|
+  return m;
 }
 
 sf::gl::PingPong& OnePassSmoke::velocity() { return split_ ? split_->velocityPair() : state_; }
@@ -372,13 +368,15 @@ std::string OnePassSmoke::status() const {
   const std::string tail = "; effects: " + (effects.empty() ? std::string("none") : effects) +
                            (showNote_.empty() ? "" : "; " + showNote_);
   if (split_) return params_.choice("solver") + " (chapter 02's passes): " + split_->status() + tail;
-  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"), maxSpeed_);
   const double dt = chooseDt(), c = soundSpeed();
   const double courant = c * dt / dx(), viscous = params_.number("nu") * dt / (dx() * dx());
+  // The advective limit once the gas moves (dt = auto reads max|u| before each step).
+  const std::string advective = std::isfinite(l.advective) ? sf::app::format(", advective dx/max|u| %.3g s", l.advective) : "";
   return sf::app::format(
-             "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s; "
+             "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s%s; "
              "dt = %s %.3g s: acoustic Courant c dt/dx = %.3g, nu dt/dx^2 = %.3g %s (c dt/dx)^2 = %.3g%s",
-             c, l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt, courant, viscous,
+             c, l.acoustic, l.viscous, l.damping, advective.c_str(), params_.choice("timestep").c_str(), dt, courant, viscous,
              viscous >= courant * courant ? ">=" : "<", courant * courant, dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "") +
          tail;
 }

@@ -8,10 +8,11 @@
 // same parameters and scene) or split-jacobi (those and its `jacobi` Poisson iterations).
 //
 // Its step is buildStep() at the top of one_pass_smoke.cpp: its own passes and, at each Stage
-// (smoke_effects.h), the running effects' passes. One-pass reads nothing back: its dt is safety x
-// the smallest of the acoustic, viscous and damping limits, from the parameters alone
-// (one_pass_cpu.h works the damping limit out; the book's chapter 03 explains all three). The
-// dumps and stats columns are documented at fields() and diagnose() in the .cpp.
+// (smoke_effects.h), the running effects' passes. One-pass dt = auto is safety x the smallest of
+// the acoustic, viscous and damping limits (from the parameters; one_pass_cpu.h works the damping
+// limit out, the book's chapter 03 explains them) and the advective dx/max|u|, max|u| read back
+// before each step (a buoyant or burning gas outruns its sound). Dumps and stats: fields() and
+// diagnose() in the .cpp.
 #pragma once
 
 #include <memory>
@@ -93,9 +94,10 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
 
  private:
   void buildStep();
-  void beforeStep() override;  // one-pass: the step's dt, from the parameters (they are live)
+  void beforeStep() override;  // one-pass: the step's dt, from the parameters (they are live) and max|u|
   std::vector<sf::gl::Program*> morePrograms() override;  // the effects' and split's
   double chooseDt() const;
+  void measureSpeed();  // maxSpeed_ from the state (one-pass)
   // Chapter 02's passes, run as they are on split's own fields: its "dt limits" alone, or the rest.
   enum class SplitPart { DtLimits, Flow };
   void addSplit(sf::app::Step& step, SplitPart part);
@@ -116,6 +118,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<GasEffect>> effects_;
   mutable std::string showNote_;  // why the picture is not the one asked for ("" when it is)
+  double maxSpeed_ = 0;           // one-pass, dt = auto: max|u| at the start of the step, for its advective limit
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.

@@ -134,6 +134,38 @@ TEST(DtLimits, SplitTakesTheAcousticAdvectiveOrViscousLimitOfItsState) {
   }
 }
 
+// The one pass's advective limit: a gas driven past its sound (buoyancy, fire) must not be carried
+// several cells a step, so dt = auto also takes dx / max|u|, max|u| read back at the start of
+// the step. A uniform flow U with one cell at 2 U, fast enough that dx / (2 U) is below the
+// damping limit; then the same flow at a tenth of the speed, where the damping limit binds again;
+// and a manual dt, which stays what it is.
+TEST(DtLimits, OnePassTakesTheAdvectiveLimitOfAGasFasterThanItsSound) {
+  const Gas gas{0.1, 1, 1.0};
+  const double nu = 1e-4;
+  const double cMax = soundSpeed(gas.k, gas.gamma, gas.rho0, kClampTop * gas.rho0), damping = nu / (cMax * cMax);
+  for (const double speed : {10.0, 1.0}) {
+    SCOPED_TRACE("U " + text(speed));
+    sf::test::SolverFixture<OnePassSmoke> f(declareAll, settings(gas, nu, "one-pass"));
+    auto sim = f.make();
+    density_pressure::Velocity u{Grid::Constant(kN, kN, float(speed)), Grid::Zero(kN, kN)};
+    u.u(40, 10) = float(2 * speed);
+    sim->setState(Grid::Constant(kN, kN, float(gas.rho0)), u);
+    sim->step();
+    const double advective = kDx / (2 * speed);
+    const double smallest = std::min({kDx / cMax, kDx * kDx / (4 * nu), damping, advective});
+    ASSERT_EQ(smallest == advective, speed == 10.0) << "the case does not bind as meant";
+    EXPECT_NEAR(sim->dt(), kSafety * smallest, 1e-6 * smallest) << (smallest == advective ? "advective dx/max|u|" : "damping nu/c_max^2")
+                                                                 << " should bind";
+  }
+  sf::test::SolverFixture<OnePassSmoke> manual(declareAll, settings(gas, nu, "one-pass"));
+  manual.params.assign("timestep=manual");
+  manual.params.assign("dt=0.002");
+  auto sim = manual.make();
+  sim->setState(Grid::Constant(kN, kN, float(gas.rho0)), {Grid::Constant(kN, kN, 10.0f), Grid::Zero(kN, kN)});
+  sim->step();
+  EXPECT_EQ(sim->dt(), 0.002) << "a manual dt is the dt, however fast the gas";
+}
+
 // nu = 0 with the one pass and dt = auto is refused at start-up; the window's slider can reach it
 // while the solver runs, and asks refuseLive (Simulation) after each live change: the same
 // reason, for a change of nu or of timestep, and nothing for a solver that does not need it.
