@@ -29,6 +29,19 @@ void redefault(sf::app::Registry& p, const std::string& name, double value) {
   throw std::logic_error("redefault: chapter 02 declares no parameter '" + name + "'");
 }
 
+density_pressure::EquationOfState eosOf(const sf::app::Registry& params) {
+  return {params.f("k"), params.f("rho0"), std::stoi(params.choice("gamma")), params.b("pressure_clamp")};
+}
+
+// The one pass's limits that a manual dt must keep: those of the parameters (k, gamma, rho0, nu).
+// With nu = 0 there is no damping limit to keep: the undamped one pass, whose sound grows at any
+// dt, is a manual dt's to show (dt = auto refuses it).
+OnePassLimits manualLimits(const sf::app::Registry& params, double dx) {
+  OnePassLimits l = onePassLimits(eosOf(params), dx, params.number("nu"), 0);
+  if (!(params.number("nu") > 0)) l.damping = std::numeric_limits<double>::infinity();
+  return l;
+}
+
 }  // namespace
 
 void declareParameters(sf::app::Registry& p) {
@@ -150,7 +163,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     throw UsageError("solver = split-jacobi with jacobi = 0: give it iterations (jacobi >= 1), or use solver = split");
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
-  if (const std::string why = refuseLive(params_); !why.empty()) throw UsageError(why);
+  if (const std::string why = refusal(params_); !why.empty()) throw UsageError(why);
   if (solver_ == Solver::OnePass && !scene_.gas.jets.empty())
     throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
                      "[[emitter]] with u, v (or solver = split)");
@@ -170,6 +183,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
   if (std::any_of(scene_.emitters.begin(), scene_.emitters.end(), [](const Emitter& e) { return e.u != 0 || e.v != 0; }))
     fullscreen(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
   stepDt_ = chooseDt();
+  if (!split_) withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimits(params_, dx()).smallest();
 
   effectNames_ = sf::app::activeEffects(catalogue_.specs, params_);
   for (const std::string& name : effectNames_) effects_.push_back(catalogue_.make(name, *this));
@@ -180,7 +194,7 @@ OnePassSmoke::~OnePassSmoke() = default;
 
 // The live parameters' combinations this solver cannot run: refused at start-up (the constructor)
 // and, in the window, at the change that would reach one (nu and timestep are read every step).
-std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
+std::string OnePassSmoke::refusal(const sf::app::Registry& params) const {
   // Without viscosity the one pass amplifies every sound wave (acousticEigenvalue, one_pass_cpu.h):
   // its damping limit nu / c^2 is 0, and dt = auto would take steps of no time at all.
   if (solver_ == Solver::OnePass && params.choice("timestep") == "auto" && !(params.number("nu") > 0))
@@ -189,11 +203,28 @@ std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
   return "";
 }
 
+// Live, also a change that takes a manual dt the running one pass kept within its limits beyond
+// one of them (k or gamma raised: a faster sound; nu raised past the viscous limit or lowered past
+// the damping one; dt itself): the sound would grow from then on. A run started beyond them (a
+// blow-up shown on purpose) is the learner's choice, and its changes are not refused.
+std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
+  if (std::string why = refusal(params); !why.empty()) return why;
+  if (solver_ != Solver::OnePass || params.choice("timestep") != "manual" || !withinLimits_) return "";
+  const OnePassLimits l = manualLimits(params, dx());
+  const double dt = params.number("dt");
+  if (dt <= l.smallest()) return "";
+  const char* which = l.smallest() == l.damping ? "damping nu/c^2" : (l.smallest() == l.viscous ? "viscous dx^2/(4nu)" : "acoustic dx/c");
+  return sf::app::format("timestep = manual, dt = %.3g s: with this value dt is above the one pass's %s limit, %.3g s, and its sound "
+                         "would grow; lower dt first, or timestep = auto",
+                         dt, which, l.smallest());
+}
+
 void OnePassSmoke::beforeStep() {
   if (split_) return;  // the split solver sets its own dt, in its "dt limits" pass
   // The parameters are live; max|u| is read back under dt = auto only (a manual dt ignores it).
   if (params_.choice("timestep") == "auto") measureSpeed();
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimits(params_, dx()).smallest();
 }
 
 std::vector<Program*> OnePassSmoke::morePrograms() {
@@ -245,9 +276,7 @@ void OnePassSmoke::onePass() {
 
 // ---- the gas and its time step --------------------------------------------------------------
 
-density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
-  return {params_.f("k"), params_.f("rho0"), std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
-}
+density_pressure::EquationOfState OnePassSmoke::equationOfState() const { return eosOf(params_); }
 
 double OnePassSmoke::soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
 

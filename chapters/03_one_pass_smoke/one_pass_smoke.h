@@ -63,7 +63,8 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::string mouseHelp() const override;
   // The one pass's three limits and its damping condition (split: chapter 02's line), the effects.
   std::string status() const override;
-  std::string refuseLive(const sf::app::Registry& params) const override;  // one-pass: nu = 0 with dt = auto
+  // One-pass: nu = 0 with dt = auto; live, also a manual dt pushed beyond the one pass's limits.
+  std::string refuseLive(const sf::app::Registry& params) const override;
   sf::app::StiffnessModel stiffness() const override;  // the one pass's three limits with k put in (split: chapter 02's)
 
   // Host (what the effects are lent)
@@ -97,6 +98,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   void beforeStep() override;  // one-pass: the step's dt, from the parameters (they are live) and max|u|
   std::vector<sf::gl::Program*> morePrograms() override;  // the effects' and split's
   double chooseDt() const;
+  std::string refusal(const sf::app::Registry& params) const;  // what the constructor refuses too
   void measureSpeed();  // maxSpeed_ from the state (one-pass)
   // Chapter 02's passes, run as they are on split's own fields: its "dt limits" alone, or the rest.
   enum class SplitPart { DtLimits, Flow };
@@ -119,6 +121,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::vector<std::unique_ptr<GasEffect>> effects_;
   mutable std::string showNote_;  // why the picture is not the one asked for ("" when it is)
   double maxSpeed_ = 0;           // one-pass, dt = auto: max|u| at the start of the step, for its advective limit
+  bool withinLimits_ = true;      // one-pass: the last step's dt was within the limits (refuseLive)
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.

@@ -55,6 +55,7 @@ void PicFlip::limitDt() {
   // and acoustic limits, and dt from them.
   if (params_.choice("timestep") == "auto") measureLimits();
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimit(params_);
 }
 
 void PicFlip::applyForces() {
@@ -361,6 +362,7 @@ PicFlip::PicFlip(const sf::app::Setup& s, LiquidEffects extra)
   }
   measureLimits();
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimit(params_);
   buildStep();
 }
 
@@ -376,13 +378,29 @@ float PicFlip::mass() const {
   return liquidMass(Kernel(params_.i("kernel")), params_.f("radius"), params_.i("particles_per_cell"));
 }
 
-Forces PicFlip::forces() const {
+Forces PicFlip::forces() const { return forcesOf(params_); }
+
+Forces PicFlip::forcesOf(const sf::app::Registry& params) const {
   Forces f;
-  f.pressure = Pressure(params_.i("pressure"));
-  f.k = params_.f("k");
-  f.gravity = params_.f("gravity");
-  f.eos = {f.k, rho0_, std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
+  f.pressure = Pressure(params.i("pressure"));
+  f.k = params.f("k");
+  f.gravity = params.f("gravity");
+  f.eos = {f.k, rho0_, std::stoi(params.choice("gamma")), params.b("pressure_clamp")};
   return f;
+}
+
+// The acoustic limit dx/c at the densest liquid last measured (a manual dt measures nothing more).
+double PicFlip::manualLimit(const sf::app::Registry& params) const {
+  return density_pressure::timeStepLimits(dx(), soundSpeed(forcesOf(params), std::max(maxDensity_, double(rho0_))), 0, 0).acoustic;
+}
+
+std::string PicFlip::refuseLive(const sf::app::Registry& params) const {
+  if (params.choice("timestep") != "manual" || !withinLimits_) return "";
+  const double dt = params.number("dt"), limit = manualLimit(params);
+  if (dt <= limit) return "";
+  return sf::app::format("timestep = manual, dt = %.3g s: with this value dt is above the liquid's acoustic limit dx/c, %.3g s, "
+                         "beyond which the explicit pressure is unstable (the liquid bursts); lower dt first, or timestep = auto",
+                         dt, limit);
 }
 
 void PicFlip::measureLimits() {

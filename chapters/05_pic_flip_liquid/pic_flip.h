@@ -107,6 +107,9 @@ class PicFlip final : public sf::app::GridSolver {
   std::string status() const override;
   // stiffness = realtime: dt = auto's rule with k put in; the floor's speed a fall through the domain.
   sf::app::StiffnessModel stiffness() const override;
+  // Live: a change that takes a manual dt the liquid ran within its acoustic limit dx/c beyond it
+  // (k or gamma raised, dt itself); a run started beyond it is the learner's, not refused.
+  std::string refuseLive(const sf::app::Registry& params) const override;
 
   // For tests and the benchmark.
   sf::gl::ParticleSet& particles() { return particles_; }
@@ -153,6 +156,8 @@ class PicFlip final : public sf::app::GridSolver {
   void measureLimits();     // maxSpeed_, maxDensity_ from the splat's grid (and rho_walls, the extra density)
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
   double limitSpeed() const;  // the advective limit's speed: max(max|u|, the boundary speed)
+  Forces forcesOf(const sf::app::Registry& params) const;  // forces() for these parameters
+  double manualLimit(const sf::app::Registry& params) const;  // the acoustic limit a manual dt must keep
   sf::gl::ColormapUse drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
   splatting::SplatOptions splatOptions() const;
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
@@ -167,6 +172,7 @@ class PicFlip final : public sf::app::GridSolver {
   double fullAtTime_ = 0;
   float rho0_ = 1;
   double maxSpeed_ = 0, maxDensity_ = 0;  // of the splat's grid (maxDensity_: acousticDensity), for dt = auto
+  bool withinLimits_ = true;              // the last step's dt was within the acoustic limit (refuseLive)
   std::string notice_;                    // a live method switch that was refused, for status()
   sf::gl::ParticleSet particles_;
   splatting::Splatter splatter_;

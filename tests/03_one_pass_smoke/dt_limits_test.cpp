@@ -188,4 +188,51 @@ TEST(DtLimits, OnePassRefusesNoViscosityLiveAsAtStartUp) {
   EXPECT_EQ(splitSim->refuseLive(split.params), "") << "split's dt limits do not divide by nu";
 }
 
+
+// A manual dt the one pass runs within its limits (the plume's gas: k 0.1, nu 6e-4, dt 0.003 s
+// below the damping limit nu/c^2 = 0.006 s) is refused live a change that puts it beyond one:
+// k raised (a faster sound: nu/c^2 = 6e-4 s at k = 1), gamma raised (c at the clamp's top 3 rho0),
+// nu lowered (nu/c^2 = 1e-3 s at 1e-4) or raised past the viscous limit (dx^2/(4 nu) = 6.1e-4 s at
+// 0.1), dt itself raised; the window puts each value back, as done here. A change that keeps dt
+// within is let through, under dt = auto nothing of this is refused, and a run started beyond the
+// limits (a blow-up shown on purpose) is neither refused at start-up nor live.
+TEST(DtLimits, OnePassRefusesALiveChangeThatTakesAManualDtBeyondItsLimits) {
+  const Gas gas{0.1, 1, 1.0};
+  std::vector<std::string> sets = settings(gas, 6e-4, "one-pass");
+  sets.insert(sets.end(), {"timestep=manual", "dt=0.003"});
+  sf::test::SolverFixture<OnePassSmoke> f(declareAll, sets);
+  auto sim = f.make();
+  sim->step();
+  EXPECT_EQ(sim->refuseLive(f.params), "");
+  struct Change {
+    std::string set, back, limit;
+  };
+  for (const Change& c : std::vector<Change>{{"k=1", "k=0.1", "damping"},
+                                             {"gamma=7", "gamma=1", "damping"},
+                                             {"nu=1e-4", "nu=6e-4", "damping"},
+                                             {"nu=0.1", "nu=6e-4", "viscous"},
+                                             {"dt=0.01", "dt=0.003", "damping"}}) {
+    f.params.assign(c.set);
+    const std::string why = sim->refuseLive(f.params);
+    EXPECT_NE(why.find("timestep = manual"), std::string::npos) << c.set << ": " << why;
+    EXPECT_NE(why.find(c.limit), std::string::npos) << c.set << " should name the " << c.limit << " limit: " << why;
+    f.params.assign(c.back);
+    EXPECT_EQ(sim->refuseLive(f.params), "") << "back from " << c.set;
+  }
+  f.params.assign("dt=0.002");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "a smaller dt stays within";
+  f.params.assign("timestep=auto");
+  f.params.assign("k=1");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "dt = auto follows k";
+
+  std::vector<std::string> beyond = settings(gas, 6e-4, "one-pass");
+  beyond.insert(beyond.end(), {"timestep=manual", "dt=0.5"});
+  sf::test::SolverFixture<OnePassSmoke> g(declareAll, beyond);
+  std::unique_ptr<OnePassSmoke> shown;
+  ASSERT_NO_THROW(shown = g.make()) << "a manual dt beyond the limits is the learner's to start with";
+  shown->step();
+  g.params.assign("k=1");
+  EXPECT_EQ(shown->refuseLive(g.params), "") << "a run already beyond its limits: its changes are not refused";
+}
+
 }  // namespace

@@ -69,4 +69,45 @@ TEST(DtLimits, TheAcousticLimitIsTakenAtTheDensestLiquidCell) {
   }
 }
 
+// A manual dt the liquid runs within its acoustic limit (the pool at the defaults, eos at gamma
+// 1: c = sqrt(k / rho0), dx/c about 2.2e-3 s at 32^2, against dt 1e-3 s) is refused live a change
+// that takes it beyond: k raised fivefold (dx/c falls by sqrt 5), gamma 7 (c grows by sqrt 7 at
+// least), dt itself; the window puts each value back, as done here. A change that keeps dt
+// within is let through, under dt = auto nothing of this is refused, and a run started beyond
+// the limit (a burst shown on purpose) is neither refused at start-up nor live.
+TEST(DtLimits, ALiveChangeThatTakesAManualDtBeyondTheAcousticLimitIsRefused) {
+  const std::vector<std::string> sets = {"resolution=" + std::to_string(kN), "particles_per_cell=8", "k=200", "gamma=1",
+                                         "timestep=manual", "dt=1e-3"};
+  sf::test::SolverFixture<PicFlip> f(declareAll, sets);
+  f.scene = sf::app::Scene::load(sf::test::scratchFile("pool.toml", kPool));
+  auto sim = f.make();
+  sim->step();
+  const double limit = (1.0 / kN) / std::sqrt(200.0 / sim->restDensity());
+  ASSERT_GT(limit, 1.5e-3) << "the case is meant to start within the limit";
+  EXPECT_EQ(sim->refuseLive(f.params), "");
+  for (const auto& [set, back] : std::vector<std::pair<std::string, std::string>>{{"k=1000", "k=200"}, {"gamma=7", "gamma=1"},
+                                                                                  {"dt=0.004", "dt=1e-3"}}) {
+    f.params.assign(set);
+    const std::string why = sim->refuseLive(f.params);
+    EXPECT_NE(why.find("acoustic limit"), std::string::npos) << set << ": " << why;
+    f.params.assign(back);
+    EXPECT_EQ(sim->refuseLive(f.params), "") << "back from " << set;
+  }
+  f.params.assign("dt=1.4e-3");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "a dt still within the limit " << limit;
+  f.params.assign("timestep=auto");
+  f.params.assign("k=1000");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "dt = auto follows k";
+
+  std::vector<std::string> beyond = sets;
+  beyond.push_back("dt=0.01");
+  sf::test::SolverFixture<PicFlip> g(declareAll, beyond);
+  g.scene = f.scene;
+  std::unique_ptr<PicFlip> shown;
+  ASSERT_NO_THROW(shown = g.make()) << "a manual dt beyond the limit is the learner's to start with";
+  shown->step();
+  g.params.assign("k=1000");
+  EXPECT_EQ(shown->refuseLive(g.params), "") << "a run already beyond its limit: its changes are not refused";
+}
+
 }  // namespace
