@@ -19,10 +19,11 @@
 
 namespace {
 
-// LeakSanitizer stops every thread at exit to scan their stacks; llvmpipe's rasterizer threads,
-// still there, now and then crash its tracer ("Tracer caught signal 11", a failed test under a
-// parallel ctest). Sanitized programs rasterize on the calling thread instead, unless
-// LP_NUM_THREADS is set (the same pictures: llvmpipe's threads split the work, not the maths).
+// LeakSanitizer stops every thread at exit to scan their stacks and thread-local blocks.
+// Sanitized programs rasterize on llvmpipe's calling thread, unless LP_NUM_THREADS is set (the
+// same pictures: llvmpipe's threads split the work, not the maths), so that there are fewer
+// threads to stop; that alone did not end the tracer's crash at exit (intercept_tls_get_addr,
+// below, did).
 __attribute__((constructor)) void quietTheGlDriver() {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   const char* given = std::getenv("LIBGL_DRIVERS_PATH");
@@ -39,7 +40,16 @@ extern "C" {
 // Leaks are looked for at exit (the default on Linux, said here so that it is seen); a static
 // destroyed in the wrong order shows as a use after free, so destructors run as usual; an error
 // ends the run with exit code 1 like a failed assertion.
-const char* __asan_default_options() { return "detect_leaks=1:strict_init_order=1:check_initialization_order=1"; }
+// intercept_tls_get_addr=0: GCC 12's runtime (up to GCC 13 and LLVM 16) takes a dynamic TLS block
+// whose start lies at a certain offset in its page for one with a pre-2.25 glibc header, reads
+// the two words before it as an address and a length, and LeakSanitizer's tracer then faults on
+// them at exit ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error", after a
+// test that passed): which test depends on where malloc puts the block, not on llvmpipe's threads.
+// Mesa's DRI driver and LLVM, loaded with dlopen, hold such blocks. Without the interceptor the
+// tracer does not scan dynamic TLS blocks; leaks are still found, and none is reported here.
+const char* __asan_default_options() {
+  return "detect_leaks=1:strict_init_order=1:check_initialization_order=1:intercept_tls_get_addr=0";
+}
 
 const char* __lsan_default_options() { return "suppressions=" SF_LSAN_SUPPRESSIONS ":print_suppressions=0"; }
 
