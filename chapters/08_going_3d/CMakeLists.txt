@@ -18,7 +18,7 @@ target_link_libraries(ch08_splat PUBLIC ch04)  # chapter 04's kernels, parameter
 # ---- solvers and program: the 3D volume passes, smoke_3d (and later liquid_3d), main.cpp, bench ----
 # The chapter's library (the book's "what this chapter adds"): smoke_3d, its CPU twin and the
 # chapter's choice of fluid; it links chapter 03 (and through it 02's equation of state and twins).
-add_library(ch08 STATIC smoke_3d.cpp smoke_3d_cpu.cpp going_3d.cpp)
+add_library(ch08 STATIC volume_view.cpp smoke_3d.cpp smoke_3d_cpu.cpp going_3d.cpp)
 target_include_directories(ch08 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ch08 PUBLIC ch03 ch08_render ch08_splat)
 

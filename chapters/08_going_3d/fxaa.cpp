@@ -18,11 +18,14 @@ void Fxaa::draw(const sf::gl::Field& colour) {
   sf::gl::drawFullscreenBound();
 }
 
-void Fxaa::addPass(sf::gl::PassList& passes, std::function<const sf::gl::Field*()> colour) {
+void Fxaa::addPass(sf::gl::PassList& passes, std::function<const sf::gl::Field*()> colour, std::function<void()> bindTarget) {
   // Reads: its 3 x 3 lumas, then two bilinear samples (4 texels each) a search step each way,
   // and the final bilinear sample.
   constexpr int kReads = 9 + 2 * kFxaaSearch * 4 + 4;
-  passes.add("fxaa", [this, colour] { draw(*colour()); }, kReads);
+  passes.add("fxaa", [this, colour, bindTarget] {
+    if (bindTarget) bindTarget();
+    draw(*colour());
+  }, kReads);
 }
 
 }  // namespace going3d

@@ -26,8 +26,9 @@ class Fxaa {
   // Draws `colour`, smoothed, into the bound framebuffer's viewport (each fragment takes the
   // picture's pixel under it: a viewport of the picture's size gives pixel for pixel).
   void draw(const sf::gl::Field& colour);
-  // Adds the pass "fxaa" that draws colour() at each run.
-  void addPass(sf::gl::PassList& passes, std::function<const sf::gl::Field*()> colour);
+  // Adds the pass "fxaa" that draws colour() at each run, into the framebuffer and viewport
+  // bindTarget() binds first (the one bound when the pass runs, without it).
+  void addPass(sf::gl::PassList& passes, std::function<const sf::gl::Field*()> colour, std::function<void()> bindTarget = {});
   std::vector<sf::gl::Program*> programs() { return {&program_}; }
 
  private:

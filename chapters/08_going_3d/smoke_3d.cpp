@@ -49,8 +49,11 @@ void declareParameters(sf::app::Registry& p) {
   p.addFloat("safety", 0.5, 0.01, 1, "", "dt = auto takes this fraction of the smallest limit");
   p.addInt("particles", 0, 0, 1000000, "particles", "passive particles advected RK2 through the velocity (the paper's: 100,000)")
       .rebuilds();
-  p.addBool("show_particles", true, "draw the particles as points over the picture (seen along z)");
+  p.addBool("show_particles", true, "draw the particles as points over the picture");
   p.addFloat("particle_brightness", 0.25, 0, 1, "", "what one particle's point adds to the picture");
+  p.addChoice("view", "3d", {"3d", "slice"},
+              "3d: the smoke ray cast from the orbit camera (drag to turn it); slice: one z layer of `show` through a colormap");
+  declareViewParameters(p);
   p.addChoice("show", "smoke", {"smoke", "temperature", "density", "speed"},
               "the field of the z slice shown: an effect's (smoke, temperature) or the gas's; an effect that is off shows density");
   p.addFloat("slice", 0.5, 0, 1, "domain", "the z of the layer shown");
@@ -278,9 +281,9 @@ Smoke3D::Smoke3D(const sf::app::Setup& s)
       for (int a = 0; a < 3; ++a) x(r, a) = within(random);
     setParticles(x);
     keep(move_ = Program(shaders_, movePass()));
-    keep(points_ = Program(shaders_, sf::gl::ProgramSources{"08_going_3d/points_3d.vert", "08_going_3d/points_3d.frag", "", "", {}, {}}));
   }
   stepDt_ = chooseDt();
+  view_ = std::make_unique<VolumeView>(shaders_, Look::Smoke);
 
   effectNames_ = sf::app::activeEffects(effectSpecs(), params_);
   for (const std::string& name : effectNames_) effects_.push_back(makeEffect(name, *this));
@@ -299,7 +302,7 @@ std::string Smoke3D::refuseLive(const sf::app::Registry& params) const {
 void Smoke3D::beforeStep() { stepDt_ = chooseDt(); }  // the parameters are live
 
 std::vector<Program*> Smoke3D::morePrograms() {
-  std::vector<Program*> all;
+  std::vector<Program*> all = view_->programs();
   for (auto& e : effects_)
     for (Program* p : e->programs()) all.push_back(p);
   return all;
@@ -401,11 +404,29 @@ void Smoke3D::setParticles(const sf::cpu::Points& positions) {
 
 // ---- what the user sees ---------------------------------------------------------------------
 
-std::string Smoke3D::mouseHelp() const {
-  return "the mouse does nothing yet: the orbit camera comes with the ray caster (the picture is a z slice)";
+std::string Smoke3D::mouseHelp() const { return "left-drag turns the camera about the cube, right-drag zooms (view = 3d)"; }
+
+void Smoke3D::mouse(sf::app::Registry& params, const sf::app::Brush& brush) {
+  if (params.choice("view") == "3d") VolumeView::turnCamera(params, brush);
 }
 
+const sf::gl::Field* Smoke3D::pictured() {
+  for (const char* name : {"smoke", "temperature"})
+    if (sf::gl::PingPong* q = scalar(name)) return &q->read();
+  return nullptr;
+}
+
+int Smoke3D::pictureWidth() const { return params_.choice("view") == "3d" ? params_.i("picture_width") : n_; }
+int Smoke3D::pictureHeight() const { return params_.choice("view") == "3d" ? params_.i("picture_height") : n_; }
+sf::gl::PassList* Smoke3D::picturePasses() { return params_.choice("view") == "3d" ? &view_->passes() : nullptr; }
+
 sf::gl::ColormapUse Smoke3D::draw() {
+  const bool particlesShown = particles_.capacity() && params_.b("show_particles");
+  if (const sf::gl::Field* volume = pictured(); volume && params_.choice("view") == "3d") {
+    const sf::gl::ColormapUse used = view_->draw(*volume, 0, params_);
+    if (particlesShown) view_->drawParticles(particles_, params_, params_.f("particle_brightness"));
+    return used;
+  }
   const int layer = std::clamp(int(params_.number("slice") * n_), 0, n_ - 1);
   const std::string show = params_.choice("show");
   const std::string where = sf::app::format(", z slice %d of %d", layer, n_);
@@ -427,16 +448,7 @@ sf::gl::ColormapUse Smoke3D::draw() {
     used = sf::gl::ColormapUse{true, lo, hi, speedShown ? 0 : 2};
     used = speedShown ? used->labelled("speed |u| (domain/s)" + where) : used->labelled("density ρ/ρ0" + where, rho0);
   }
-  if (particles_.capacity() && params_.b("show_particles")) {
-    glEnable(GL_BLEND);
-    glEnable(GL_PROGRAM_POINT_SIZE);  // points_3d.vert sets the size
-    glBlendFunc(GL_ONE, GL_ONE);
-    points_.use();
-    points_.set("u_intensity", params_.f("particle_brightness"));
-    particles_.drawPoints();
-    glDisable(GL_PROGRAM_POINT_SIZE);
-    glDisable(GL_BLEND);
-  }
+  if (particlesShown) view_->drawParticlesAlongZ(particles_, params_.f("particle_brightness"));
   return *used;
 }
 

@@ -9,12 +9,12 @@
 // [[emitter]] balls and advected; temperature also cools; buoyancy (needs both) lifts the gas.
 // Passive particles (`particles`, a gl::ParticleSet of dimension 3) move RK2 through the new
 // velocity, clamped to the box less half a cell, and are drawn as points when `show_particles`.
+// The picture (volume_view.h): the smoke ray cast from the orbit camera and smoothed by FXAA,
+// passes of their own that the panel lists under "Picture"; or a z slice through a colormap.
 //
 // dt = auto: safety x the smallest of the one pass's limits from the parameters alone, as in
 // chapter 03: acoustic dx/c_max, viscous dx^2/(6 nu) (the 7-point Laplacian's), damping nu/c_max^2;
-// the semi-Lagrangian fetch needs no advective limit. Until the ray caster is wired (the render
-// part's going3d::OrbitCamera), the picture is one z slice through a colormap, particles
-// projected along z. The step's passes are listed at buildStep() in smoke_3d.cpp, the dumps at
+// the semi-Lagrangian fetch needs no advective limit. The step's passes are listed at buildStep() in smoke_3d.cpp, the dumps at
 // fields() and the stats columns at diagnose().
 #pragma once
 
@@ -27,6 +27,7 @@
 #include "gl/field.h"
 #include "gl/particles.h"
 #include "smoke_3d_cpu.h"
+#include "volume_view.h"
 
 namespace going3d {
 
@@ -66,7 +67,13 @@ class Smoke3D final : public sf::app::GridSolver {
   explicit Smoke3D(const sf::app::Setup& setup);
   ~Smoke3D() override;
 
-  sf::gl::ColormapUse draw() override;  // the z slice `show` asks for, the particles over it
+  // view = 3d: the smoke (or, without it, the temperature) ray cast from the orbit camera, the
+  // particles over it; view = slice: the z slice `show` asks for, the particles seen along z.
+  sf::gl::ColormapUse draw() override;
+  int pictureWidth() const override;
+  int pictureHeight() const override;
+  void mouse(sf::app::Registry& params, const sf::app::Brush& brush) override;  // turns the camera
+  sf::gl::PassList* picturePasses() override;
   std::vector<sf::cpu::NamedArray> fields() override;
   sf::cpu::Diagnostics diagnose() override;
   std::string mouseHelp() const override;
@@ -104,7 +111,11 @@ class Smoke3D final : public sf::app::GridSolver {
   std::vector<Emitter3> emitters_;
   sf::gl::PingPong state_;
   sf::gl::ParticleSet particles_;
-  sf::gl::Program onePass_, emitVelocity_, slice_, points_, move_;
+  // The volume the 3D view ray casts: the smoke, else the temperature; nullptr without either.
+  const sf::gl::Field* pictured();
+
+  sf::gl::Program onePass_, emitVelocity_, slice_, move_;
+  std::unique_ptr<VolumeView> view_;
   std::vector<std::pair<std::string, sf::gl::PingPong*>> scalars_;
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<SmokeEffect3>> effects_;

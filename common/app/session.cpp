@@ -118,7 +118,9 @@ bool Session::note(const cpu::Diagnostics& d) {
   return true;
 }
 
-int Session::defaultScale() const { return std::max(1, int(std::ceil(512.0 / sim_->width()))); }
+// At least 512 pixels high: a grid's cells enlarged, a picture already that tall (chapter 08's
+// ray cast, drawn at its own size) as it is.
+int Session::defaultScale() const { return std::max(1, int(std::ceil(512.0 / sim_->pictureHeight()))); }
 
 std::vector<std::uint8_t> Session::renderPixels(int scale, int* width, int* height, gl::ColormapUse* used) {
   gl::Canvas canvas(sim_->pictureWidth() * scale, sim_->pictureHeight() * scale);

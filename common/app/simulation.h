@@ -55,6 +55,12 @@ class Simulation {
   virtual cpu::Diagnostics diagnose() = 0;
 
   virtual void paint(const Brush&) {}
+  // What the window does with a mouse stroke, given the parameters it may change (chapter 08's
+  // orbit camera is parameters, which the stroke turns): paint(brush) unless a chapter says otherwise.
+  virtual void mouse(Registry& /*params*/, const Brush& brush) { paint(brush); }
+  // The passes that make the picture, where a chapter times them apart from the step's (chapter
+  // 08's ray cast and FXAA): the panel lists them under "Picture", beside the step's. nullptr: none.
+  virtual gl::PassList* picturePasses() { return nullptr; }
   // What the mouse does in this chapter, for the window's key help line.
   virtual std::string mouseHelp() const { return "left-drag paints, right-drag erases"; }
   // One line about the run the user should know (e.g. "one period = 1133 steps"): printed when

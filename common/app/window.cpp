@@ -254,7 +254,7 @@ void Window::handleMouse() {
   brush.dx = brushDown_ ? x - brushX_ : 0;
   brush.dy = brushDown_ ? y - brushY_ : 0;
   brush.erase = !io.MouseDown[0];  // right button alone
-  session_.sim().paint(brush);
+  session_.sim().mouse(session_.params(), brush);
   brushDown_ = true;
   brushX_ = x;
   brushY_ = y;
@@ -390,24 +390,11 @@ void Window::drawPanel() {
   ImGui::PlotLines("##frames", frameMs_.data(), kFrameHistory, frameMsNext_, overlay, 0.0f, FLT_MAX,
                    ImVec2(ImGui::GetContentRegionAvail().x, 48));
 
-  if (!solverMissing_ && ImGui::CollapsingHeader("Passes (GPU ms)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const gl::PassList& passes = session_.sim().passes();
-    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg)) {
-      for (const gl::Pass& p : passes.passes()) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(p.name.c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("%8.3f", p.ms);
-      }
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextDisabled("total");
-      ImGui::TableNextColumn();
-      ImGui::Text("%8.3f", passes.totalMs());
-      ImGui::EndTable();
-    }
-  }
+  if (!solverMissing_ && ImGui::CollapsingHeader("Passes (GPU ms)", ImGuiTreeNodeFlags_DefaultOpen))
+    drawPassTable("passes", session_.sim().passes());
+  if (gl::PassList* picture = solverMissing_ ? nullptr : session_.sim().picturePasses();
+      picture && ImGui::CollapsingHeader("Picture (GPU ms)", ImGuiTreeNodeFlags_DefaultOpen))
+    drawPassTable("picture", *picture);
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters();
   if (!session_.chapter().effects.empty() && ImGui::CollapsingHeader("Effects", ImGuiTreeNodeFlags_DefaultOpen)) drawEffects();
   // pace, fps and stiffness (app/pace.h, app/stiffness.h): closed until opened, below the rest.
@@ -459,6 +446,24 @@ void Window::drawRealtime() {
 // [listing panel-parameters]
 // The chapter's own parameters, one widget each; the registry is the only copy of the values.
 // An effect's switch and parameters (Param::group) are drawn by drawEffects instead.
+// A pass list's GPU times, one row a pass and their total (the step's, or the picture's).
+void Window::drawPassTable(const char* id, const gl::PassList& passes) {
+  if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg)) return;
+  for (const gl::Pass& p : passes.passes()) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(p.name.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%8.3f", p.ms);
+  }
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextDisabled("total");
+  ImGui::TableNextColumn();
+  ImGui::Text("%8.3f", passes.totalMs());
+  ImGui::EndTable();
+}
+
 void Window::drawParameters() {
   Registry& params = session_.params();
   for (Param& p : params.all())

@@ -89,6 +89,7 @@ class Window {
   void handleKeys();
   void handleMouse();
   void drawPanel();
+  void drawPassTable(const char* id, const gl::PassList& passes);
   void drawParameters();
   void drawParameter(Param& p);
   void drawEffects();

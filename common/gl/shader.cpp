@@ -344,6 +344,7 @@ void Program::set(const char* n, const float* values, int count, int components)
   }
 }
 void Program::setInts(const char* n, const int* values, int count) const { glUniform1iv(location(n), count, values); }
+void Program::setMatrix4(const char* n, const float* columnMajor) const { glUniformMatrix4fv(location(n), 1, GL_FALSE, columnMajor); }
 
 void Program::texture(const char* name, int unit, GLuint tex, GLenum target) const {
   glActiveTexture(GL_TEXTURE0 + unit);

@@ -124,6 +124,8 @@ class Program {
   // or `count` ints (int[]), from the start of the array.
   void set(const char* name, const float* values, int count, int components) const;
   void setInts(const char* name, const int* values, int count) const;
+  // A mat4 from 16 floats in column-major order (Eigen's default, GL's own).
+  void setMatrix4(const char* name, const float* columnMajor) const;
   // Binds a texture to `unit` and points the sampler uniform at it.
   void texture(const char* name, int unit, GLuint texture, GLenum target = GL_TEXTURE_2D) const;
 

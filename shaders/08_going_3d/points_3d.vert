@@ -1,9 +1,10 @@
 #version 410 core
-// The passive particles drawn over the placeholder picture: seen along z (the picture is a z
-// slice), each a point at (x, y), its depth ignored.
-layout(location = 0) in vec3 position;
+// The passive particles drawn over the picture: each a point where u_clip (the orbit camera's
+// projection times its view, or for the z-slice view the unit square seen along z) puts it.
+layout(location = 0) in vec3 position;  // domain units
+uniform mat4 u_clip;
 
 void main() {
-    gl_Position = vec4(position.xy * 2.0 - 1.0, 0.0, 1.0);
+    gl_Position = u_clip * vec4(position, 1.0);
     gl_PointSize = 2.0;
 }

@@ -1,0 +1,98 @@
+#include "volume_view.h"
+
+namespace going3d {
+
+using sf::gl::Field;
+using sf::gl::Program;
+
+void declareViewParameters(sf::app::Registry& p) {
+  declareCameraParameters(p);
+  declareRenderParameters(p);
+  p.addInt("picture_width", 1024, 16, 4096, "pixels", "the ray-cast picture's width headless (--png, --frames; times --scale): the paper's 1024");
+  p.addInt("picture_height", 768, 16, 4096, "pixels", "the ray-cast picture's height headless: the paper's 768");
+}
+
+VolumeView::VolumeView(const sf::gl::ShaderLibrary& shaders, Look look)
+    : rayCaster_(shaders, look),
+      fxaa_(shaders),
+      copy_(Program::fullscreen(shaders, "lib/copy.frag")),
+      points_(shaders, {"08_going_3d/points_3d.vert", "08_going_3d/points_3d.frag", "", "", {}, {}}) {}
+
+// The caller's framebuffer and viewport, made opaque: the picture's alpha (the smoke's opacity,
+// 1 - T) stays in the picture field, and a PNG of the framebuffer shows what the window shows.
+void VolumeView::bindCallersTarget() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer_));
+  glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+}
+
+void VolumeView::buildPasses(bool fxaa) {
+  passes_.clear();
+  rayCaster_.addPass(passes_, [this] { return frame_; });
+  if (fxaa) {
+    fxaa_.addPass(passes_, [this]() -> const Field* { return &picture_; }, [this] { bindCallersTarget(); });
+  } else {
+    passes_.add("copy", [this] {
+      bindCallersTarget();
+      copy_.use();
+      copy_.texture("u_field", 0, picture_.texture());
+      sf::gl::drawFullscreenBound();
+    }, 1);
+  }
+  builtWithFxaa_ = fxaa;
+}
+
+sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params) {
+  glGetIntegerv(GL_VIEWPORT, viewport_);
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer_);
+  const int w = viewport_[2], h = viewport_[3];
+  if (picture_.width() != w || picture_.height() != h || !picture_.texture())
+    picture_ = Field({w, h, 1, 4, sf::gl::Precision::F16, sf::gl::Filter::Linear, "picture"});
+  if (builtWithFxaa_ != params.b("fxaa")) buildPasses(params.b("fxaa"));
+  frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_};
+  passes_.run();
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  passes_.collect(false);
+  return sf::gl::noColormap(rayCaster_.look() == Look::Smoke ? "ray-cast smoke, lit: no colour scale"
+                                                            : "ray-cast liquid surface, shaded: no colour scale");
+}
+
+void VolumeView::drawParticles(const sf::gl::ParticleSet& particles, const sf::app::Registry& params, float brightness) {
+  const OrbitCamera camera = cameraFrom(params);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  const float aspect = viewport[3] > 0 ? float(viewport[2]) / float(viewport[3]) : 1.0f;
+  drawPoints(particles, camera.projection(aspect) * camera.view(), brightness);
+}
+
+void VolumeView::drawParticlesAlongZ(const sf::gl::ParticleSet& particles, float brightness) {
+  Eigen::Matrix4f unitSquare = Eigen::Matrix4f::Zero();  // (x, y) in [0, 1]^2 to [-1, 1]^2, z dropped
+  unitSquare(0, 0) = 2, unitSquare(0, 3) = -1;
+  unitSquare(1, 1) = 2, unitSquare(1, 3) = -1;
+  unitSquare(3, 3) = 1;
+  drawPoints(particles, unitSquare, brightness);
+}
+
+void VolumeView::drawPoints(const sf::gl::ParticleSet& particles, const Eigen::Matrix4f& clip, float brightness) {
+  glEnable(GL_BLEND);
+  glEnable(GL_PROGRAM_POINT_SIZE);  // points_3d.vert sets the size
+  glBlendFunc(GL_ONE, GL_ONE);
+  points_.use();
+  points_.setMatrix4("u_clip", clip.data());
+  points_.set("u_intensity", brightness);
+  particles.drawPoints();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  glDisable(GL_BLEND);
+}
+
+std::vector<Program*> VolumeView::programs() {
+  std::vector<Program*> all = rayCaster_.programs();
+  for (Program* p : fxaa_.programs()) all.push_back(p);
+  all.push_back(&points_);
+  return all;
+}
+
+}  // namespace going3d

@@ -1,0 +1,61 @@
+// How a chapter 08 solver shows its volume: the picture passes (the ray cast of one channel of a
+// 3D field from the orbit camera, then FXAA into the framebuffer), the particles drawn as points
+// through the same camera, and the mouse turning the camera. Smoke3D and the liquid each hold one;
+// its pass list is what the panel shows under "Picture" (Simulation::picturePasses), beside the
+// step's passes, so that a learner sees what a picture costs beside what a step costs.
+//
+// The picture is ray cast at the size of the viewport it is drawn into (the window's, or
+// --png's: picture_width x picture_height, times --scale), into an RGBA fp16 field of that size
+// made when the size first appears, then smoothed into the bound framebuffer by FXAA (fxaa =
+// false copies it through unsmoothed).
+#pragma once
+
+#include <optional>
+
+#include "app/params.h"
+#include "app/simulation.h"
+#include "fxaa.h"
+#include "gl/particles.h"
+#include "ray_caster.h"
+
+namespace going3d {
+
+// The camera's, the ray caster's and the picture's parameters (picture_width, picture_height:
+// the headless picture's size in pixels, the paper's 1024 x 768 by default).
+void declareViewParameters(sf::app::Registry& params);
+
+class VolumeView {
+ public:
+  VolumeView(const sf::gl::ShaderLibrary& shaders, Look look);
+
+  // Ray casts channel `channel` of `volume` into the bound framebuffer's viewport, through the
+  // picture passes; returns what the picture is coloured by (no colormap: light and shade).
+  sf::gl::ColormapUse draw(const sf::gl::Field& volume, int channel, const sf::app::Registry& params);
+  // The particles as points of `brightness` each (additive), seen through the camera, or for a z
+  // slice along z (the unit square filling the viewport).
+  void drawParticles(const sf::gl::ParticleSet& particles, const sf::app::Registry& params, float brightness);
+  void drawParticlesAlongZ(const sf::gl::ParticleSet& particles, float brightness);
+  // Left-drag turns the camera, right-drag zooms (orbitByBrush).
+  static void turnCamera(sf::app::Registry& params, const sf::app::Brush& brush) { orbitByBrush(params, brush); }
+
+  sf::gl::PassList& passes() { return passes_; }
+  std::vector<sf::gl::Program*> programs();
+
+ private:
+  // The picture passes: the ray cast, then "fxaa" or, with fxaa off, "copy" back to the caller.
+  void buildPasses(bool fxaa);
+  void bindCallersTarget() const;
+  void drawPoints(const sf::gl::ParticleSet& particles, const Eigen::Matrix4f& clip, float brightness);
+
+  RayCaster rayCaster_;
+  Fxaa fxaa_;
+  sf::gl::Program copy_, points_;
+  sf::gl::Field picture_;
+  sf::gl::PassList passes_;
+  Frame frame_;  // what the ray cast pass draws, set by draw() before the passes run
+  GLint viewport_[4] = {0, 0, 0, 0};
+  GLint framebuffer_ = 0;
+  std::optional<bool> builtWithFxaa_;
+};
+
+}  // namespace going3d
