@@ -6,9 +6,13 @@
 // `warmup` steps, then `repeats` steps timed one by one (bench::timeSteps): step_ms the median of
 // the GPU time its passes' own timers give, step_wall_ms the median wall-clock time of a step up to
 // glFinish, step_cpu_ms the process's CPU time of a step, steps_per_s = 1000 / step_wall_ms, each
-// <pass>_ms the median of that pass alone. render_ms is left 0 until the ray caster is wired (the
-// render part's bench function joins this program at the merge; the placeholder z slice is not a
-// rendering worth timing).
+// <pass>_ms the median of that pass alone. render_ms is the GPU time of one picture of the row's
+// state, the smoke ray cast (ray_steps 64) and FXAA at 1024 x 768 with the particles drawn
+// (the median of `repeats` pictures).
+//
+// Beside it, OUT/08-render.csv (render_bench.h: the ray caster's cost against its steps, beside
+// its picture's error against 512 steps, and FXAA's) and OUT/08-splat.csv (splat_3d_bench.h: the
+// 3D splat by method at 48^3 and 96^3).
 //
 // Rows (`config`): smoke-32 (32^3, no particles), smoke-32-100k (32^3, 100k), smoke-64 (64^3,
 // no particles), smoke-64-100k (the paper's: the row). Columns: config, grid, particles,
@@ -21,12 +25,19 @@
 //
 //   ./course bench 08            every row; 3 warm-up and 20 timed steps a row (--warmup, --repeats)
 //   ./course bench 08 --quick    1 warm-up and 5 timed steps a row; --warmup 0 --repeats 1 for seconds
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/bench.h"
+#include "app/files.h"
+#include "gl/canvas.h"
+#include "render_bench.h"
+#include "splat_3d_bench.h"
 #include "app/scene.h"
 #include "gl/paths.h"
 #include "going_3d.h"
@@ -66,6 +77,31 @@ struct Solver {
   }
 };
 
+// The median GPU time of `repeats` pictures of the solver's state, at the paper's 1024 x 768.
+double renderMs(going3d::Smoke3D& sim, int repeats) {
+  sf::gl::Canvas canvas(1024, 768);
+  std::vector<double> ms;
+  for (int r = 0; r < repeats + 1; ++r) {
+    canvas.bind();
+    sim.draw();
+    sim.picturePasses()->collect(true);
+    if (r > 0) ms.push_back(sim.picturePasses()->totalMs());  // the first compiles and allocates
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// A companion table as OUT/<file> (and printed), as bench::run writes the main one.
+void writeCompanion(bench::Bench& b, const std::string& file, const std::string& about, const bench::Table& table) {
+  std::printf("\n%s (OUT/%s):\n%s", about.c_str(), file.c_str(), table.text().c_str());
+  for (const std::string& line : table.notes()) std::printf("%s\n", line.c_str());
+  if (b.options.out.empty()) return;
+  std::string notes;
+  for (const std::string& line : table.notes()) notes += "# note " + line + "\n";
+  std::filesystem::create_directories(b.options.out);
+  sf::app::writeFileAtomically(b.options.out / file, "# chapter 08: " + about + "\n" + notes + table.csv());
+}
+
 std::vector<std::string> columns() {
   std::vector<std::string> c = {"config", "grid", "particles", "precision", "texture_bytes", "steps", "step_ms", "render_ms",
                                 "step_wall_ms", "step_cpu_ms", "steps_per_s"};
@@ -87,7 +123,7 @@ bench::Table measureAll(bench::Bench& b) {
     size_t bytes = 0;
     for (const sf::gl::LiveField& f : sf::gl::liveFields()) bytes += f.bytes;  // this row's solver holds every live field
     std::vector<bench::Cell> cells = {c.name, double(c.grid), double(c.particles), s.params.choice("precision"), std::to_string(bytes),
-                                      double(t.steps), t.gpuMs, 0.0, t.wallMs, t.cpuMs, 1000 / t.wallMs};
+                                      double(t.steps), t.gpuMs, renderMs(*s.sim, b.options.repeats), t.wallMs, t.cpuMs, 1000 / t.wallMs};
     for (const std::string& col : kPassColumns) {
       const auto it = t.passMs.find(col);
       cells.push_back(it == t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
@@ -97,7 +133,9 @@ bench::Table measureAll(bench::Bench& b) {
   }
   table.note(bench::targetNote("smoke-64-100k", kTargetStepsPerS, paper, "64^3 fp16 with 100,000 particles, without rendering", b.context.info()));
   table.note(bench::passSplitNote("smoke-64-100k", paper, kPassColumns));
-  table.note("render_ms is 0 until the ray caster is wired: the render part's benchmark times the picture");
+  table.note("render_ms: one picture, the smoke ray cast (ray_steps 64, light_steps 16) and FXAA at 1024x768 with the particles");
+  writeCompanion(b, "08-render.csv", "the ray caster's cost against its steps, and FXAA's", going3d::renderTable(b));
+  writeCompanion(b, "08-splat.csv", "the 3D splat by method", going3d::splat3dBenchTable(b, going3d::splatBenchSizes(b.options.quick)));
   return table;
 }
 
