@@ -23,3 +23,10 @@ target_link_libraries(ch08_going_3d PRIVATE ch08)
 # Its benchmark (./course bench 08): the 3D smoke's step at 32^3 and 64^3 with 100k particles.
 add_executable(bench08_going_3d bench.cpp)
 target_link_libraries(bench08_going_3d PRIVATE ch08)
+
+# ---- liquid: liquid_3d (chapter 05's PIC/FLIP liquid in 3D), its CPU twin, the 3D obstacles ----
+# The 3D liquid joins the chapter's library: its solver and twin, the terrain and stone as signed
+# distances (obstacles_3d*), on the 3D splat and transfer, with chapter 05's forces and chapter 07's
+# obstacle density.
+target_sources(ch08 PRIVATE liquid_3d.cpp liquid_3d_cpu.cpp obstacles_3d.cpp obstacles_3d_cpu.cpp)
+target_link_libraries(ch08 PUBLIC ch08_splat ch05 ch07)

@@ -97,7 +97,7 @@ void Smoke3D::buildStep() {
 std::vector<Emitter3> readEmitters(const sf::app::Scene& scene) {
   if (scene.empty()) return {Emitter3{}};
   if (const toml::node* fluid = scene.table().get("fluid"); fluid && scene.string(scene.table(), "fluid", "smoke") != "smoke")
-    scene.fail(*fluid, "fluid = '" + scene.string(scene.table(), "fluid", "") + "': chapter 08 runs \"smoke\" (the 3D liquid comes later)");
+    scene.fail(*fluid, "fluid = '" + scene.string(scene.table(), "fluid", "") + "': chapter 08 runs \"smoke\" or \"liquid\"");
   std::vector<Emitter3> out = density_pressure::readList<Emitter3>(scene, "emitter", [&](const toml::table& t) {
     scene.checkKeys(t, {"x", "y", "z", "radius", "smoke", "temperature", "u", "v", "w"});
     Emitter3 e;

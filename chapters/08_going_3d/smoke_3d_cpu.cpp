@@ -6,8 +6,6 @@
 namespace going3d {
 
 namespace {
-float mixf(float a, float b, float t) { return a * (1.0f - t) + b * t; }  // GLSL's mix
-
 int mirrorIndex(int k, int n) { return k < 0 ? -1 - k : (k >= n ? 2 * n - 1 - k : k); }
 
 // The neighbour's texel by the mirror rule: its density and its velocity, the normal component
@@ -45,17 +43,8 @@ Gas3 gasOfTexels(const std::vector<float>& texels, int n) {
   return {c[3], c[0], c[1], c[2]};
 }
 
-float sampleTrilinear(const Volume& f, float px, float py, float pz) {
-  const float qx = px - 0.5f, qy = py - 0.5f, qz = pz - 0.5f;
-  const float bx = std::floor(qx), by = std::floor(qy), bz = std::floor(qz);
-  const float fx = qx - bx, fy = qy - by, fz = qz - bz;
-  const int i = int(bx), j = int(by), k = int(bz);
-  const float a = mixf(f.clamped(i, j, k), f.clamped(i + 1, j, k), fx);
-  const float b = mixf(f.clamped(i, j + 1, k), f.clamped(i + 1, j + 1, k), fx);
-  const float d = mixf(f.clamped(i, j, k + 1), f.clamped(i + 1, j, k + 1), fx);
-  const float e = mixf(f.clamped(i, j + 1, k + 1), f.clamped(i + 1, j + 1, k + 1), fx);
-  return mixf(mixf(a, b, fy), mixf(d, e, fy), fz);
-}
+// sampleTrilinear (smoke_3d_cpu.h) is defined once for the chapter, in transfer_3d.cpp (the same
+// clamped trilinear sample: ch08 links ch08_splat).
 
 void backtrace3(const Gas3& g, const float p[3], const float up[3], float h, float out[3]) {
   float mid[3];

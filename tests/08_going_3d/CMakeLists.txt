@@ -10,3 +10,6 @@ sf_add_test(test_08_smoke_twin LABELS ch08 SOURCES smoke_twin_test.cpp LIBS ch08
 sf_add_test(test_08_smoke_physics LABELS ch08 SOURCES smoke_physics_test.cpp LIBS ch08)
 sf_add_test(test_08_smoke_cli LABELS ch08 SOURCES smoke_cli_test.cpp LIBS ch08)
 add_dependencies(test_08_smoke_cli ch08_going_3d bench08_going_3d)  # these tests run the programs
+
+# ---- liquid: liquid_3d against its twin, rest, free fall, hard cases, obstacles, CLI ----
+sf_add_test(test_08_liquid_twin LABELS ch08 SOURCES liquid_twin_test.cpp LIBS ch08)

@@ -71,7 +71,7 @@ TEST(Cli08, DescribeListsThePassesAndTheFieldsWithTheirBytes) {
 TEST(Cli08, BadScenesExitTwoWithTheReason) {
   const std::string outside = sf::test::scratchFile("outside.toml", "[[emitter]]\nx = 0.5\ny = 0.5\nz = 1.5\n");
   sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + outside, {outside + ":4:5:", "lies outside the unit cube"});
-  const std::string liquid = sf::test::scratchFile("liquid.toml", "fluid = \"liquid\"\n");
+  const std::string liquid = sf::test::scratchFile("lava.toml", "fluid = \"lava\"\n");
   sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + liquid, {liquid + ":1:9:", "chapter 08 runs \"smoke\""});
   const std::string rate = sf::test::scratchFile("rate.toml", "[[emitter]]\nsmoke = -1\n");
   sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + rate, {"emitter smoke rate is negative"});
