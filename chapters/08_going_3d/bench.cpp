@@ -19,6 +19,15 @@
 // The target, smoke-64-100k at 20 steps/s or more on llvmpipe (the step without
 // rendering), is printed as met or missed under the table, never asserted.
 //
+// The liquid's rows (liquidRows below, the liquid part): liquid-48-16k (48^3, about 16,384
+// particles, the llvmpipe target: 5 steps/s or more, printed against it) and
+// liquid-96-125k (the paper's 96^3 with about 125,000: scenes/liquid_96.toml, its terrain and
+// stone), built as `./course run 08 --scene liquid_96` builds them with the row's resolution and
+// particles; `particles` is the count seeded (the lattice, less what the obstacles hold). Their
+// pass columns: limits_ms (dt limits), splat_ms (splat and normalise), forces_ms,
+// obstacles_ms (obstacle density, boundary and push out), blend_ms, move_ms; the smoke's pass
+// columns are '-' on the liquid's rows and the liquid's on the smoke's.
+//
 //   ./course bench 08            every row; 3 warm-up and 20 timed steps a row (--warmup, --repeats)
 //   ./course bench 08 --quick    1 warm-up and 5 timed steps a row; --warmup 0 --repeats 1 for seconds
 #include <memory>
@@ -30,6 +39,7 @@
 #include "app/scene.h"
 #include "gl/paths.h"
 #include "going_3d.h"
+#include "liquid_3d.h"
 #include "smoke_3d.h"
 
 namespace bench = sf::app::bench;
@@ -66,11 +76,68 @@ struct Solver {
   }
 };
 
+// ---- the liquid's rows ----
+const char* kLiquidScene = "chapters/08_going_3d/scenes/liquid_96.toml";
+constexpr double kLiquidTargetStepsPerS = 5;  // the issue's, liquid-48-16k on llvmpipe
+const std::vector<std::string> kLiquidPassColumns = {"limits_ms", "splat_ms", "forces_ms", "obstacles_ms", "blend_ms", "move_ms"};
+std::string liquidPassColumn(const std::string& pass) {
+  if (pass == "dt limits") return "limits_ms";
+  if (pass.rfind("splat ", 0) == 0 || pass == "normalise") return "splat_ms";
+  if (pass == "forces") return "forces_ms";
+  if (pass == "obstacle density" || pass == "obstacle boundary" || pass == "push out") return "obstacles_ms";
+  if (pass == "blend") return "blend_ms";
+  if (pass == "move") return "move_ms";
+  throw std::logic_error("bench08: no column for the liquid's pass '" + pass + "'");
+}
+
+std::vector<std::string> allPassColumns() {
+  std::vector<std::string> c = kPassColumns;
+  c.insert(c.end(), kLiquidPassColumns.begin(), kLiquidPassColumns.end());
+  return c;
+}
+
 std::vector<std::string> columns() {
   std::vector<std::string> c = {"config", "grid", "particles", "precision", "texture_bytes", "steps", "step_ms", "render_ms",
                                 "step_wall_ms", "step_cpu_ms", "steps_per_s"};
-  c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
+  const std::vector<std::string> passes = allPassColumns();
+  c.insert(c.end(), passes.begin(), passes.end());
   return c;
+}
+
+// The liquid at 48^3 and at the paper's 96^3, rows added to `table` (its columns: columns()).
+void liquidRows(bench::Bench& b, bench::Table& table) {
+  struct Config {
+    std::string name;
+    int grid, particles;
+  };
+  // `particles` asks the lattice for a little more than the row's count: the obstacles take some.
+  const std::vector<Config> configs = {{"liquid-48-16k", 48, 18000}, {"liquid-96-125k", 96, 134000}};
+  bench::StepTiming target;
+  for (const Config& c : configs) {
+    const sf::app::Chapter chapter = going3d::chapter(going3d::Fluid::Liquid);
+    sf::app::Registry params;
+    const sf::app::Scene scene = sf::app::Scene::load(sf::sourceRoot() / kLiquidScene);
+    chapter.declareAll(params);
+    sf::app::applySceneEffects(scene, chapter.effects, params);
+    scene.applyParams(params);
+    params.assign("resolution=" + std::to_string(c.grid));
+    params.assign("particles=" + std::to_string(c.particles));
+    going3d::Liquid3D sim(sf::app::Setup{params, b.shaders, scene, 1, b.context.info()});
+    const bench::StepTiming t = bench::timeSteps(sim, b.options.warmup, b.options.repeats, liquidPassColumn);
+    size_t bytes = 0;
+    for (const sf::gl::LiveField& f : sf::gl::liveFields()) bytes += f.bytes;
+    std::vector<bench::Cell> cells = {c.name, double(c.grid), double(sim.particles().size()), params.choice("precision"), std::to_string(bytes),
+                                      double(t.steps), t.gpuMs, 0.0, t.wallMs, t.cpuMs, 1000 / t.wallMs};
+    for (const std::string& col : allPassColumns()) {
+      const auto it = t.passMs.find(col);
+      cells.push_back(it == t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
+    }
+    table.add(cells);
+    if (c.name == "liquid-48-16k") target = t;
+  }
+  table.note(bench::targetNote("liquid-48-16k", kLiquidTargetStepsPerS, target, "the 3D liquid at 48^3 with 16k particles, without rendering",
+                               b.context.info()));
+  table.note(bench::passSplitNote("liquid-48-16k", target, kLiquidPassColumns));
 }
 
 bench::Table measureAll(bench::Bench& b) {
@@ -88,7 +155,7 @@ bench::Table measureAll(bench::Bench& b) {
     for (const sf::gl::LiveField& f : sf::gl::liveFields()) bytes += f.bytes;  // this row's solver holds every live field
     std::vector<bench::Cell> cells = {c.name, double(c.grid), double(c.particles), s.params.choice("precision"), std::to_string(bytes),
                                       double(t.steps), t.gpuMs, 0.0, t.wallMs, t.cpuMs, 1000 / t.wallMs};
-    for (const std::string& col : kPassColumns) {
+    for (const std::string& col : allPassColumns()) {
       const auto it = t.passMs.find(col);
       cells.push_back(it == t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
     }
@@ -98,6 +165,7 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(bench::targetNote("smoke-64-100k", kTargetStepsPerS, paper, "64^3 fp16 with 100,000 particles, without rendering", b.context.info()));
   table.note(bench::passSplitNote("smoke-64-100k", paper, kPassColumns));
   table.note("render_ms is 0 until the ray caster is wired: the render part's benchmark times the picture");
+  liquidRows(b, table);
   return table;
 }
 
