@@ -4,8 +4,10 @@
 // by one full-volume pass a step, a layered draw of one quad per layer (common/gl/volume.h), the
 // smoke, temperature and buoyancy as effects, 100,000 passive particles moved RK2 through the
 // velocity. smoke_3d_cpu.h is every pass on the CPU. The scene's `fluid` picks the solver, as in
-// chapter 07 ("smoke"; the 3D liquid comes later).
+// chapter 07: "smoke", or "liquid" for chapter 05's PIC/FLIP liquid in 3D (liquid_3d.h: the
+// paper's 96^3 with 125,000 particles, a terrain and a stone; its twin liquid_3d_cpu.h).
 //
+//   ./course run 08 --scene chapters/08_going_3d/scenes/liquid_96.toml    the paper's 3D liquid (jet.toml: its jet)
 //   ./course run 08                                   the paper's 64^3 smoke (no GPU: scenes/smoke_small.toml)
 //   ./course run 08 --headless --steps 100 --png smoke.png    a z slice of the smoke, the particles over it
 //   ./course run 08 --headless --scene chapters/08_going_3d/scenes/smoke_small.toml --until 0.5 --dump out/

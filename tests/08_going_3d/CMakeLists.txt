@@ -12,8 +12,5 @@ sf_add_test(test_08_smoke_cli LABELS ch08 SOURCES smoke_cli_test.cpp LIBS ch08)
 add_dependencies(test_08_smoke_cli ch08_going_3d bench08_going_3d)  # these tests run the programs
 
 # ---- liquid: liquid_3d against its twin, rest, free fall, hard cases, obstacles, CLI ----
-# (also labelled ch08_liquid, the label the liquid's mutants run)
-sf_add_test(test_08_liquid_twin LABELS ch08 ch08_liquid SOURCES liquid_twin_test.cpp LIBS ch08)
-sf_add_test(test_08_liquid_physics LABELS ch08 ch08_liquid SOURCES liquid_physics_test.cpp LIBS ch08)
-sf_add_test(test_08_liquid_cli LABELS ch08 ch08_liquid SOURCES liquid_cli_test.cpp LIBS ch08)
-add_dependencies(test_08_liquid_cli ch08_going_3d bench08_going_3d)  # these tests run the programs
+# (built in liquid_tests/, whose folder adds the label ch08_liquid that the liquid's mutants run)
+add_subdirectory(liquid_tests)
