@@ -112,11 +112,23 @@ TEST(LiquidPhysics08, ADamBreaksFrontMovesAlongTheFloorAndTheCountIsKept) {
 }
 
 TEST(LiquidPhysics08, NoParticleEndsInsideTheStoneOrUnderTheTerrain) {
+  // The stone sits in the pool, the bump under it; after 0.2 s no particle is inside either, by
+  // this test's own distances (kObstacleScene's numbers), not the solver's.
   LiquidFixture f(poolScene(0.45) + kObstacleScene, {"obstacles=true", "wall_density=true", "particles=4000"});
   auto sim = f.make();
   runUntil(*sim, 0.2);
-  const Obstacles3& o = sim->obstacleField()->obstacles();
-  EXPECT_EQ(particlesInside3d(sim->particles().positions(), o, sim->time()), 0);
+  const Points x = sim->particles().positions();
+  int inStone = 0, underTerrain = 0, nearStone = 0;
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    const double dx = x(p, 0) - 0.6, dy = x(p, 1) - 0.35, dz = x(p, 2) - 0.45;
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    inStone += r < 0.15, nearStone += r < 0.2;
+    const double bx = x(p, 0) - 0.3, bz = x(p, 2) - 0.6;
+    underTerrain += x(p, 1) < 0.1 + 0.15 * std::exp(-(bx * bx + bz * bz) / (0.2 * 0.2));
+  }
+  EXPECT_EQ(inStone, 0);
+  EXPECT_EQ(underTerrain, 0);
+  EXPECT_GT(nearStone, 50) << "the liquid is there, around the stone";
   EXPECT_TRUE(finite(*sim));
 }
 
