@@ -29,6 +29,19 @@ void redefault(sf::app::Registry& p, const std::string& name, double value) {
   throw std::logic_error("redefault: chapter 02 declares no parameter '" + name + "'");
 }
 
+density_pressure::EquationOfState eosOf(const sf::app::Registry& params) {
+  return {params.f("k"), params.f("rho0"), std::stoi(params.choice("gamma")), params.b("pressure_clamp")};
+}
+
+// The one pass's limits that a manual dt must keep: those of the parameters (k, gamma, rho0, nu).
+// With nu = 0 there is no damping limit to keep: the undamped one pass, whose sound grows at any
+// dt, is a manual dt's to show (dt = auto refuses it).
+OnePassLimits manualLimits(const sf::app::Registry& params, double dx) {
+  OnePassLimits l = onePassLimits(eosOf(params), dx, params.number("nu"), 0);
+  if (!(params.number("nu") > 0)) l.damping = std::numeric_limits<double>::infinity();
+  return l;
+}
+
 }  // namespace
 
 void declareParameters(sf::app::Registry& p) {
@@ -150,7 +163,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     throw UsageError("solver = split-jacobi with jacobi = 0: give it iterations (jacobi >= 1), or use solver = split");
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
-  if (const std::string why = refuseLive(params_); !why.empty()) throw UsageError(why);
+  if (const std::string why = refusal(params_); !why.empty()) throw UsageError(why);
   if (solver_ == Solver::OnePass && !scene_.gas.jets.empty())
     throw UsageError("[[jet]] is chapter 02's nozzle, run by its split passes: with solver = one-pass use an "
                      "[[emitter]] with u, v (or solver = split)");
@@ -170,6 +183,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
   if (std::any_of(scene_.emitters.begin(), scene_.emitters.end(), [](const Emitter& e) { return e.u != 0 || e.v != 0; }))
     fullscreen(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
   stepDt_ = chooseDt();
+  if (!split_) withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimits(params_, dx()).smallest();
 
   effectNames_ = sf::app::activeEffects(catalogue_.specs, params_);
   for (const std::string& name : effectNames_) effects_.push_back(catalogue_.make(name, *this));
@@ -180,7 +194,7 @@ OnePassSmoke::~OnePassSmoke() = default;
 
 // The live parameters' combinations this solver cannot run: refused at start-up (the constructor)
 // and, in the window, at the change that would reach one (nu and timestep are read every step).
-std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
+std::string OnePassSmoke::refusal(const sf::app::Registry& params) const {
   // Without viscosity the one pass amplifies every sound wave (acousticEigenvalue, one_pass_cpu.h):
   // its damping limit nu / c^2 is 0, and dt = auto would take steps of no time at all.
   if (solver_ == Solver::OnePass && params.choice("timestep") == "auto" && !(params.number("nu") > 0))
@@ -189,8 +203,28 @@ std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
   return "";
 }
 
+// Live, also a change that takes a manual dt the running one pass kept within its limits beyond
+// one of them (k or gamma raised: a faster sound; nu raised past the viscous limit or lowered past
+// the damping one; dt itself): the sound would grow from then on. A run started beyond them (a
+// blow-up shown on purpose) is the learner's choice, and its changes are not refused.
+std::string OnePassSmoke::refuseLive(const sf::app::Registry& params) const {
+  if (std::string why = refusal(params); !why.empty()) return why;
+  if (solver_ != Solver::OnePass || params.choice("timestep") != "manual" || !withinLimits_) return "";
+  const OnePassLimits l = manualLimits(params, dx());
+  const double dt = params.number("dt");
+  if (dt <= l.smallest()) return "";
+  const char* which = l.smallest() == l.damping ? "damping nu/c^2" : (l.smallest() == l.viscous ? "viscous dx^2/(4nu)" : "acoustic dx/c");
+  return sf::app::format("timestep = manual, dt = %.3g s: with this value dt is above the one pass's %s limit, %.3g s, and its sound "
+                         "would grow; lower dt first, or timestep = auto",
+                         dt, which, l.smallest());
+}
+
 void OnePassSmoke::beforeStep() {
-  if (!split_) stepDt_ = chooseDt();  // parameters are live; the split solver sets its own
+  if (split_) return;  // the split solver sets its own dt, in its "dt limits" pass
+  // The parameters are live; max|u| is read back under dt = auto only (a manual dt ignores it).
+  if (params_.choice("timestep") == "auto") measureSpeed();
+  stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimits(params_, dx()).smallest();
 }
 
 std::vector<Program*> OnePassSmoke::morePrograms() {
@@ -242,30 +276,19 @@ void OnePassSmoke::onePass() {
 
 // ---- the gas and its time step --------------------------------------------------------------
 
-density_pressure::EquationOfState OnePassSmoke::equationOfState() const {
-  return {params_.f("k"), params_.f("rho0"), std::stoi(params_.choice("gamma")), params_.b("pressure_clamp")};
-}
+density_pressure::EquationOfState OnePassSmoke::equationOfState() const { return eosOf(params_); }
 
 double OnePassSmoke::soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
 
-namespace {
-// The one pass's limits, from the parameters alone (one_pass_smoke.h): acoustic dx/c_max, viscous
-// dx^2/(4 nu), damping nu/c_max^2 (the viscosity must out-damp forward Euler's sound).
-struct OnePassLimits {
-  double acoustic, viscous, damping;
-  double smallest() const { return std::min({acoustic, viscous, damping}); }
-};
-OnePassLimits onePassLimits(const density_pressure::EquationOfState& eos, double dx, double nu) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const double c = density_pressure::soundSpeedAt(eos, density_pressure::kDensityClampHigh * eos.rho0);
-  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (4 * nu) : inf, c > 0 ? nu / (c * c) : inf};
-}
-}  // namespace
-
 double OnePassSmoke::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
-  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"), maxSpeed_);
   return params_.number("safety") * l.smallest();
+}
+
+void OnePassSmoke::measureSpeed() {
+  const std::vector<Grid> c = sf::cpu::splitChannels(state_.read().download(), n_, n_, 4);
+  maxSpeed_ = sf::cpu::maxSpeed(c[0], c[1]);
 }
 
 double OnePassSmoke::dt() const { return split_ ? split_->dt() : stepDt_; }
@@ -281,9 +304,11 @@ sf::app::StiffnessModel OnePassSmoke::stiffness() const {
     return e;
   };
   // The damping limit nu/c^2 grows as k falls: a softer gas needs less viscosity to stay damped.
-  m.dtAt = [=](double stiffness) { return safety * onePassLimits(with(stiffness), h, nu).smallest(); };
+  const double speed = maxSpeed_;
+  m.dtAt = [=](double stiffness) { return safety * onePassLimits(with(stiffness), h, nu, speed).smallest(); };
   m.soundAt = [=](double stiffness) { return density_pressure::soundSpeed(with(stiffness)); };
-  return m;  // speedScale: the session's last look at max|u|
+  m.speedScale = speed;  // and the session's last look at max|u|
+  return m;
 }
 
 sf::gl::PingPong& OnePassSmoke::velocity() { return split_ ? split_->velocityPair() : state_; }
@@ -372,13 +397,15 @@ std::string OnePassSmoke::status() const {
   const std::string tail = "; effects: " + (effects.empty() ? std::string("none") : effects) +
                            (showNote_.empty() ? "" : "; " + showNote_);
   if (split_) return params_.choice("solver") + " (chapter 02's passes): " + split_->status() + tail;
-  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"));
+  const OnePassLimits l = onePassLimits(equationOfState(), dx(), params_.number("nu"), maxSpeed_);
   const double dt = chooseDt(), c = soundSpeed();
   const double courant = c * dt / dx(), viscous = params_.number("nu") * dt / (dx() * dx());
+  // The advective limit once the gas moves (dt = auto reads max|u| before each step).
+  const std::string advective = std::isfinite(l.advective) ? sf::app::format(", advective dx/max|u| %.3g s", l.advective) : "";
   return sf::app::format(
-             "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s; "
+             "one-pass: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(4nu) %.3g s, damping nu/c^2 %.3g s%s; "
              "dt = %s %.3g s: acoustic Courant c dt/dx = %.3g, nu dt/dx^2 = %.3g %s (c dt/dx)^2 = %.3g%s",
-             c, l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt, courant, viscous,
+             c, l.acoustic, l.viscous, l.damping, advective.c_str(), params_.choice("timestep").c_str(), dt, courant, viscous,
              viscous >= courant * courant ? ">=" : "<", courant * courant, dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "") +
          tail;
 }

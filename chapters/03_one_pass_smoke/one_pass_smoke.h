@@ -8,10 +8,11 @@
 // same parameters and scene) or split-jacobi (those and its `jacobi` Poisson iterations).
 //
 // Its step is buildStep() at the top of one_pass_smoke.cpp: its own passes and, at each Stage
-// (smoke_effects.h), the running effects' passes. One-pass reads nothing back: its dt is safety x
-// the smallest of the acoustic, viscous and damping limits, from the parameters alone
-// (one_pass_cpu.h works the damping limit out; the book's chapter 03 explains all three). The
-// dumps and stats columns are documented at fields() and diagnose() in the .cpp.
+// (smoke_effects.h), the running effects' passes. One-pass dt = auto is safety x the smallest of
+// the acoustic, viscous and damping limits (from the parameters; one_pass_cpu.h works the damping
+// limit out, the book's chapter 03 explains them) and the advective dx/max|u|, max|u| read back
+// before each step (a buoyant or burning gas outruns its sound). Dumps and stats: fields() and
+// diagnose() in the .cpp.
 #pragma once
 
 #include <memory>
@@ -62,7 +63,8 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::string mouseHelp() const override;
   // The one pass's three limits and its damping condition (split: chapter 02's line), the effects.
   std::string status() const override;
-  std::string refuseLive(const sf::app::Registry& params) const override;  // one-pass: nu = 0 with dt = auto
+  // One-pass: nu = 0 with dt = auto; live, also a manual dt pushed beyond the one pass's limits.
+  std::string refuseLive(const sf::app::Registry& params) const override;
   sf::app::StiffnessModel stiffness() const override;  // the one pass's three limits with k put in (split: chapter 02's)
 
   // Host (what the effects are lent)
@@ -93,9 +95,11 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
 
  private:
   void buildStep();
-  void beforeStep() override;  // one-pass: the step's dt, from the parameters (they are live)
+  void beforeStep() override;  // one-pass: the step's dt, from the parameters (they are live) and max|u|
   std::vector<sf::gl::Program*> morePrograms() override;  // the effects' and split's
   double chooseDt() const;
+  std::string refusal(const sf::app::Registry& params) const;  // what the constructor refuses too
+  void measureSpeed();  // maxSpeed_ from the state (one-pass)
   // Chapter 02's passes, run as they are on split's own fields: its "dt limits" alone, or the rest.
   enum class SplitPart { DtLimits, Flow };
   void addSplit(sf::app::Step& step, SplitPart part);
@@ -116,6 +120,8 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<GasEffect>> effects_;
   mutable std::string showNote_;  // why the picture is not the one asked for ("" when it is)
+  double maxSpeed_ = 0;           // one-pass, dt = auto: max|u| at the start of the step, for its advective limit
+  bool withinLimits_ = true;      // one-pass: the last step's dt was within the limits (refuseLive)
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.

@@ -266,7 +266,7 @@ sf::gl::ProgramSources particlePass3(const char* vertex) {
 }  // namespace
 
 Liquid3D::Liquid3D(const sf::app::Setup& s)
-    : GridSolver(s, s.params.i("resolution")),
+    : GridSolver(s, s.params.i("resolution"), s.params.i("resolution")),
       atomics_(splatting::atomicsSupport(s.gl)),
       method_(chosenMethod3d(s.params, atomics_)),
       jets_(readJets3(s.scene)),

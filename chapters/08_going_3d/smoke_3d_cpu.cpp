@@ -6,6 +6,7 @@
 namespace going3d {
 
 namespace {
+
 int mirrorIndex(int k, int n) { return k < 0 ? -1 - k : (k >= n ? 2 * n - 1 - k : k); }
 
 // The neighbour's texel by the mirror rule: its density and its velocity, the normal component
@@ -42,9 +43,6 @@ Gas3 gasOfTexels(const std::vector<float>& texels, int n) {
   std::vector<Volume> c = sf::cpu::splitVolumeChannels(texels, n, n, n, 4);
   return {c[3], c[0], c[1], c[2]};
 }
-
-// sampleTrilinear (smoke_3d_cpu.h) is defined once for the chapter, in transfer_3d.cpp (the same
-// clamped trilinear sample: ch08 links ch08_splat).
 
 void backtrace3(const Gas3& g, const float p[3], const float up[3], float h, float out[3]) {
   float mid[3];
