@@ -56,10 +56,13 @@ void declareLiquidParameters(sf::app::Registry& p) {
   p.addFloat("r", 0.5, 0, 1, "", "PIC share of the blend: 1 pure PIC, 0 pure FLIP; the paper's 3D liquid 0.5");
   p.addChoice("integrator", "rk2", {"rk2", "euler"}, "the particles' move through u^{n+1}: the midpoint rule or one Euler step");
   p.addFloat("surface_threshold", 0.5, 0.01, 10, "", "the density (1: the liquid as seeded) above which a cell is liquid (stats)");
+  p.addChoice("view", "3d", {"3d", "slice"},
+              "3d: the liquid's surface ray cast from the orbit camera (drag to turn it); slice: one z layer of `show` (drag the stone)");
+  declareViewParameters(p);
   p.addChoice("show", "density", {"density", "speed"}, "the field of the z slice shown: the splat's density or the speed of u^{n+1}");
   p.addFloat("slice", 0.5, 0, 1, "domain", "the z of the layer shown");
   p.addFloat("display_max", 1.5, 1e-3, 100, "", "the top of the colormap: density (1: as seeded) or speed in domain/s");
-  p.addBool("show_particles", true, "draw the particles as points over the slice (seen along z)");
+  p.addBool("show_particles", false, "draw the particles as points over the picture");
   p.addFloat("particle_brightness", 0.1, 0, 1, "", "what one particle's point adds to the picture");
   p.addFloat("brush_radius", 0.08, 0.005, 0.5, "domain", "radius of the mouse brush that pushes the liquid");
 }
@@ -309,7 +312,7 @@ Liquid3D::Liquid3D(const sf::app::Setup& s)
   keep(forces_ = sf::gl::volumeProgram(shaders_, "08_going_3d/liquid3d_forces.frag"));
   keep(move_ = Program(shaders_, particlePass3("08_going_3d/liquid3d_move.vert")));
   fullscreen(slice_, "08_going_3d/slice.frag");
-  keep(points_ = Program(shaders_, sf::gl::ProgramSources{"08_going_3d/points_3d.vert", "08_going_3d/points_3d.frag", "", "", {}, {}}));
+  view_ = std::make_unique<VolumeView>(shaders_, Look::Liquid);
 
   // The first splat, the liquid as seeded: its rest density, and the first step's limits.
   splatter_.splat(particles_, splatOptions());
@@ -369,6 +372,7 @@ void Liquid3D::beforeStep() {
 
 std::vector<Program*> Liquid3D::morePrograms() {
   std::vector<Program*> all = splatter_.programs();
+  for (Program* p : view_->programs()) all.push_back(p);
   all.push_back(transfer_.program());
   for (auto& e : effects_)
     for (Program* p : e->programs()) all.push_back(p);
@@ -405,11 +409,27 @@ void Liquid3D::paint(const sf::app::Brush& b) {
 }
 
 std::string Liquid3D::mouseHelp() const {
+  if (params_.choice("view") == "3d") return "left-drag turns the camera about the cube, right-drag zooms (view = slice: drag the stone, push the liquid)";
   return obstacles_ && obstacles_->obstacles().stone ? "left-drag on the stone moves it in the horizontal plane (up: +z); elsewhere it pushes the liquid"
                                                      : "left-drag pushes the liquid (seen along z)";
 }
 
+void Liquid3D::mouse(sf::app::Registry& params, const sf::app::Brush& brush) {
+  if (params.choice("view") == "3d") VolumeView::turnCamera(params, brush);
+  else paint(brush);
+}
+
+int Liquid3D::pictureWidth() const { return params_.choice("view") == "3d" ? params_.i("picture_width") : n_; }
+int Liquid3D::pictureHeight() const { return params_.choice("view") == "3d" ? params_.i("picture_height") : n_; }
+sf::gl::PassList* Liquid3D::picturePasses() { return params_.choice("view") == "3d" ? &view_->passes() : nullptr; }
+
 sf::gl::ColormapUse Liquid3D::draw() {
+  if (params_.choice("view") == "3d") {
+    // The splat's density (channel 3 of its grid: 1 where the liquid is as seeded), its surface at iso_level.
+    const sf::gl::ColormapUse used = view_->draw(splatter_.gridField(), 3, params_);
+    if (params_.b("show_particles")) view_->drawParticles(particles_, params_, params_.f("particle_brightness"));
+    return used;
+  }
   const int layer = std::clamp(int(params_.number("slice") * n_), 0, n_ - 1);
   const bool speed = params_.choice("show") == "speed";
   const float top = params_.f("display_max");
@@ -419,14 +439,7 @@ sf::gl::ColormapUse Liquid3D::draw() {
   slice_.set("u_channel", speed ? -1 : 3), slice_.set("u_min", 0.0f), slice_.set("u_max", top);
   slice_.set("u_colormap", 0);
   sf::gl::drawFullscreenBound();
-  if (params_.b("show_particles")) {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    points_.use();
-    points_.set("u_intensity", params_.f("particle_brightness"));
-    particles_.drawPoints();
-    glDisable(GL_BLEND);
-  }
+  if (params_.b("show_particles")) view_->drawParticlesAlongZ(particles_, params_.f("particle_brightness"));
   const std::string where = sf::app::format(", z slice %d of %d", layer, n_);
   return sf::gl::ColormapUse{true, 0.0f, top, 0}.labelled(speed ? "speed |u^{n+1}| (domain/s)" + where : "density (1: the liquid as seeded)" + where);
 }

@@ -30,6 +30,7 @@
 #include "liquid_3d_cpu.h"
 #include "obstacles_3d.h"
 #include "splat_3d.h"
+#include "volume_view.h"
 #include "transfer_3d.h"
 
 namespace going3d {
@@ -51,7 +52,12 @@ class Liquid3D final : public sf::app::GridSolver {
   explicit Liquid3D(const sf::app::Setup& setup);
   ~Liquid3D() override;
 
+  // view = 3d: the surface ray cast from the orbit camera; slice: a z slice through a colormap.
   sf::gl::ColormapUse draw() override;
+  int pictureWidth() const override;
+  int pictureHeight() const override;
+  void mouse(sf::app::Registry& params, const sf::app::Brush& brush) override;  // 3d: the camera; slice: paint
+  sf::gl::PassList* picturePasses() override;
   std::vector<sf::cpu::NamedArray> fields() override;
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;
@@ -106,7 +112,8 @@ class Liquid3D final : public sf::app::GridSolver {
   sf::gl::Field walls_;           // "wall density", when wall_density runs
   Volume wallGrid_;
   std::unique_ptr<ObstacleField3d> obstacles_;  // when obstacles runs and the scene has a shape
-  sf::gl::Program forces_, move_, push_, slice_, points_;
+  sf::gl::Program forces_, move_, push_, slice_;
+  std::unique_ptr<VolumeView> view_;
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<sf::app::Effect>> effects_;
 };
