@@ -66,6 +66,17 @@ void PicFlip::limitDt() {
   withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimit(params_);
 }
 
+void setForceLaw(const Program& p, const Forces& f, float dt, float dx) {
+  p.set("u_pressure", int(f.pressure));
+  p.set("u_k", f.k);
+  p.set("u_rho0", f.eos.rho0);
+  p.set("u_gamma", f.eos.gamma);
+  p.set("u_pressureClamp", int(f.eos.clamp));
+  p.set("u_gravity", f.gravity);
+  p.set("u_dt", dt);
+  p.set("u_dx", dx);
+}
+
 void PicFlip::applyForces() {
   const Forces f = forces();
   Program& p = forces_;
@@ -76,14 +87,7 @@ void PicFlip::applyForces() {
   p.texture("u_extra", 2, (extra_ ? *extra_ : splatter_.gridField()).texture());
   p.set("u_extraDensity", int(extra_ != nullptr));
   p.set("u_extraChannel", extraChannel_);
-  p.set("u_pressure", int(f.pressure));
-  p.set("u_k", f.k);
-  p.set("u_rho0", f.eos.rho0);
-  p.set("u_gamma", f.eos.gamma);
-  p.set("u_pressureClamp", int(f.eos.clamp));
-  p.set("u_gravity", f.gravity);
-  p.set("u_dt", float(stepDt_));
-  p.set("u_dx", float(dx()));
+  setForceLaw(p, f, float(stepDt_), float(dx()));
   sf::gl::drawFullscreen(velocityNew_.write());
   velocityNew_.swap();
 }

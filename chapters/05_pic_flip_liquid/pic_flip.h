@@ -199,6 +199,10 @@ class PicFlip final : public sf::app::GridSolver {
 // blend (picFlipBlend of the splat's grid u^n and u^{n+1}) and move (moveParticle through u^{n+1})
 // passes as they run each step, cells = n.
 sf::gl::ProgramSources particlePass(const char* vertex);
+// The forces pass's uniforms that say the force law (u_pressure, u_k, u_rho0, u_gamma,
+// u_pressureClamp, u_gravity) and the step (u_dt, u_dx), for the program in use: chapter 05's
+// forces.frag and chapter 08's liquid3d_forces.frag read the same ones.
+void setForceLaw(const sf::gl::Program& forces, const Forces& f, float dt, float dx);
 void blendParticles(const sf::gl::Program& blend, sf::gl::ParticleSet& particles, const sf::gl::Field& grid,
                     const sf::gl::Field& velocityNew, float cells, float r);
 void moveParticles(const sf::gl::Program& move, sf::gl::ParticleSet& particles, const sf::gl::Field& velocityNew, float dt,

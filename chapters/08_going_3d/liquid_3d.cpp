@@ -21,6 +21,7 @@
 #include "density_pressure_cpu.h"
 #include "gas_scene.h"  // chapter 02's readList
 #include "gl/volume.h"
+#include "pic_flip.h"  // chapter 05: the forces pass's uniforms
 
 namespace going3d {
 
@@ -122,14 +123,7 @@ void Liquid3D::applyForces() {
   p.set("u_wallDensity", int(walls_.texture() != 0));
   p.texture("u_obstacle", 2, (obstacles_ ? obstacles_->density() : grid).texture(), GL_TEXTURE_3D);
   p.set("u_obstacleDensity", int(obstacles_ != nullptr));
-  p.set("u_pressure", int(f.pressure));
-  p.set("u_k", f.k);
-  p.set("u_rho0", f.eos.rho0);
-  p.set("u_gamma", f.eos.gamma);
-  p.set("u_pressureClamp", int(f.eos.clamp));
-  p.set("u_gravity", f.gravity);
-  p.set("u_dt", float(stepDt_));
-  p.set("u_dx", float(dx()));
+  pic_flip::setForceLaw(p, f, float(stepDt_), float(dx()));
   sf::gl::drawVolume(velocityNew_.write());
   velocityNew_.swap();
 }

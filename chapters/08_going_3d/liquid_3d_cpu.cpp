@@ -94,7 +94,7 @@ Velocity3d applyForces3d(const Grid3d& grid, const Volume& walls, const Volume& 
         if (paper) {
           ax = -forces.k * gx, ay = -forces.k * gy, az = -forces.k * gz;
         } else {
-          const float r = std::max(total(i, j, k), 1e-6f * eos.rho0);
+          const float r = std::max(total(i, j, k), eos.rho0);
           ax = -gx / r, ay = -gy / r, az = -gz / r;
         }
         // u^{n+1} = u^n + dt (a + g), g = (0, -gravity, 0); then no flow into a wall in its edge cells

@@ -44,7 +44,7 @@ float restDensity3d(const Volume& density, const Volume& walls);
 
 // 2. u^{n+1} from the splat's grid (the "forces" pass): rho_t = rho + rho_walls + rho_obstacle
 // (empty volumes for none), read clamped beyond the walls (chapter 05's mirror, one cell deep),
-//   paper  a = -k grad(rho_t)       eos  a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0)
+//   paper  a = -k grad(rho_t)       eos  a = -grad(P(rho_t)) / max(rho_t, rho0)
 // by central differences over two cells, u^{n+1} = u^n + dt (a + (0, -gravity, 0)) in every
 // cell; then chapter 02's walls in 3D: the normal component zero in the edge cells of each face.
 Velocity3d applyForces3d(const Grid3d& grid, const Volume& walls, const Volume& obstacle, const Forces& forces, float dt, float dx);

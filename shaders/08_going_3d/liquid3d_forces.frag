@@ -4,7 +4,8 @@
 // pressure's acceleration a from rho_t = rho + rho_walls + rho_obstacle (each when its effect
 // runs), read clamped beyond the walls:
 //   u_pressure 0 (paper)  a = -k grad(rho_t)
-//   u_pressure 1 (eos)    a = -grad(P(rho_t)) / max(rho_t, 1e-6 rho0)   chapter 02's P
+//   u_pressure 1 (eos)    a = -grad(P(rho_t)) / max(rho_t, rho0)   chapter 02's P; a cell thinner
+//                         than rho0 is pushed as one at rest density (chapter 05's forces.frag says why)
 // central differences over two cells; then the walls: no normal velocity in a face's edge cells.
 // Reads the grid at the cell and its six neighbours, and as many of each density it adds.
 #include "lib/volume.glsl"
@@ -44,7 +45,7 @@ void main() {
     vec3 gradient = vec3(pressureTerm(c + ivec3(1, 0, 0)) - pressureTerm(c - ivec3(1, 0, 0)),
                          pressureTerm(c + ivec3(0, 1, 0)) - pressureTerm(c - ivec3(0, 1, 0)),
                          pressureTerm(c + ivec3(0, 0, 1)) - pressureTerm(c - ivec3(0, 0, 1))) / (2.0 * u_dx);
-    vec3 a = u_pressure == 0 ? -u_k * gradient : -gradient / max(totalDensity(c), 1e-6 * u_rho0);
+    vec3 a = u_pressure == 0 ? -u_k * gradient : -gradient / max(totalDensity(c), u_rho0);
     vec3 u = texelFetch(u_grid, c, 0).xyz + u_dt * (a + vec3(0.0, -u_gravity, 0.0));
     // the walls: no velocity through a face in the cells along it
     if (c.x == 0 || c.x == last.x) u.x = 0.0;
