@@ -7,8 +7,8 @@
 // the GPU time its passes' own timers give, step_wall_ms the median wall-clock time of a step up to
 // glFinish, step_cpu_ms the process's CPU time of a step, steps_per_s = 1000 / step_wall_ms, each
 // <pass>_ms the median of that pass alone. render_ms is the GPU time of one picture of the row's
-// state, the smoke ray cast (ray_steps 64) and FXAA at 1024 x 768 with the particles drawn
-// (the median of `repeats` pictures).
+// state at 1024 x 768, ray cast (ray_steps 64) and smoothed by FXAA: the smoke with its particles
+// drawn, the liquid's surface (the median of `repeats` pictures).
 //
 // Beside it, OUT/08-render.csv (render_bench.h: the ray caster's cost against its steps, beside
 // its picture's error against 512 steps, and FXAA's) and OUT/08-splat.csv (splat_3d_bench.h: the
@@ -88,7 +88,7 @@ struct Solver {
 };
 
 // The median GPU time of `repeats` pictures of the solver's state, at the paper's 1024 x 768.
-double renderMs(going3d::Smoke3D& sim, int repeats) {
+double renderMs(sf::app::Simulation& sim, int repeats) {
   sf::gl::Canvas canvas(1024, 768);
   std::vector<double> ms;
   for (int r = 0; r < repeats + 1; ++r) {
@@ -163,7 +163,7 @@ void liquidRows(bench::Bench& b, bench::Table& table) {
     size_t bytes = 0;
     for (const sf::gl::LiveField& f : sf::gl::liveFields()) bytes += f.bytes;
     std::vector<bench::Cell> cells = {c.name, double(c.grid), double(sim.particles().size()), params.choice("precision"), std::to_string(bytes),
-                                      double(t.steps), t.gpuMs, 0.0, t.wallMs, t.cpuMs, 1000 / t.wallMs};
+                                      double(t.steps), t.gpuMs, renderMs(sim, b.options.repeats), t.wallMs, t.cpuMs, 1000 / t.wallMs};
     for (const std::string& col : allPassColumns()) {
       const auto it = t.passMs.find(col);
       cells.push_back(it == t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
@@ -200,7 +200,8 @@ bench::Table measureAll(bench::Bench& b) {
   }
   table.note(bench::targetNote("smoke-64-100k", kTargetStepsPerS, paper, "64^3 fp16 with 100,000 particles, without rendering", b.context.info()));
   table.note(bench::passSplitNote("smoke-64-100k", paper, kPassColumns));
-  table.note("render_ms: one picture, the smoke ray cast (ray_steps 64, light_steps 16) and FXAA at 1024x768 with the particles");
+  table.note("render_ms: one picture at 1024x768, ray cast (ray_steps 64) and smoothed by FXAA: the smoke with its light march "
+             "(light_steps 16) and its particles drawn, the liquid's surface");
   writeCompanion(b, "08-render.csv", "the ray caster's cost against its steps, and FXAA's", going3d::renderTable(b));
   writeCompanion(b, "08-splat.csv", "the 3D splat by method", going3d::splat3dBenchTable(b, going3d::splatBenchSizes(b.options.quick)));
   liquidRows(b, table);

@@ -15,14 +15,17 @@ add_test(NAME course.check_builds_only_its_chapter
     grep -q -- 'compile \"ch\$folder\"' '${PROJECT_SOURCE_DIR}/course'")
 set_tests_properties(course.check_builds_only_its_chapter PROPERTIES LABELS course)
 
-# tools/gpu-report on this machine's renderer, at the quick sizes: it names the renderer and
-# prints chapter 04's methods against the CPU loop; an unknown chapter or flag is refused.
+# tools/gpu-report on this machine's renderer, at the quick sizes: it names the renderer,
+# prints chapter 04's methods against the CPU loop and chapter 08's two 3D scenes in frames per
+# second beside the paper's; an unknown chapter or flag is refused.
 add_test(NAME course.gpu_report_dry_run
-  COMMAND bash -c "set -e; out=$(tools/gpu-report --dry-run --skip-tests --chapters 04)
+  COMMAND bash -c "set -e; out=$(tools/gpu-report --dry-run --skip-tests --chapters 04,08)
     echo \"$out\"
     grep -q '^renderer: ' <<< \"$out\"
     grep -Eq '^  cpu-loop +[0-9.]+ ms wall +vs_cpu_loop +1.000' <<< \"$out\"
     grep -Eq '^  gather +[0-9.]+ ms wall' <<< \"$out\"
+    grep -Eq '^chapter 08, smoke-64-100k .*: [0-9.e+]+ frames/s .*the paper: 560 frames/s' <<< \"$out\"
+    grep -Eq '^chapter 08, liquid-96-125k .*: [0-9.e+]+ frames/s .*the paper: 80 frames/s' <<< \"$out\"
     ! tools/gpu-report --dry-run --skip-tests --chapters 09 2>/dev/null
     ! tools/gpu-report --bogus 2>/dev/null"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
