@@ -41,18 +41,7 @@ bool enterCube(const Ray& ray, float* t0, float* t1) {
   return leave > enter;
 }
 
-float sampleTrilinear(const Volume& v, const Vector3f& p) {
-  const Vector3f q = p.array() - 0.5f;  // cell centres sit at integer q
-  const Vector3f base = q.array().floor();
-  const Vector3f f = q - base;
-  const int i = int(base.x()), j = int(base.y()), k = int(base.z());
-  auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
-  const float below = lerp(lerp(v.clamped(i, j, k), v.clamped(i + 1, j, k), f.x()),
-                           lerp(v.clamped(i, j + 1, k), v.clamped(i + 1, j + 1, k), f.x()), f.y());
-  const float above = lerp(lerp(v.clamped(i, j, k + 1), v.clamped(i + 1, j, k + 1), f.x()),
-                           lerp(v.clamped(i, j + 1, k + 1), v.clamped(i + 1, j + 1, k + 1), f.x()), f.y());
-  return lerp(below, above, f.z());
-}
+float sampleTrilinear(const Volume& v, const Vector3f& p) { return sf::cpu::sampleTrilinear(v, p.x(), p.y(), p.z()); }
 
 float sampleAt(const Volume& v, const Vector3f& x) {
   return sampleTrilinear(v, Vector3f(x.x() * v.nx, x.y() * v.ny, x.z() * v.nz));

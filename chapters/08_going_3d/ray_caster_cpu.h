@@ -69,7 +69,7 @@ struct Picture {
 
 // The ray's entry and exit of the unit cube (t0 clamped to 0); false when it misses.
 bool enterCube(const Ray& ray, float* t0, float* t1);
-// The trilinear sample at p (in cells), cells beyond the volume clamped.
+// The trilinear sample at p (in cells), cells beyond the volume clamped: sf::cpu::sampleTrilinear.
 float sampleTrilinear(const sf::cpu::Volume& v, const Eigen::Vector3f& cells);
 // The same at x in domain units.
 float sampleAt(const sf::cpu::Volume& v, const Eigen::Vector3f& x);

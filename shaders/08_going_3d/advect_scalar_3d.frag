@@ -12,5 +12,5 @@ out float value;
 
 void main() {
     vec3 from = backtrace3(u_state, volumeCentre(), texelFetch(u_state, volumeCell(), 0).xyz, u_h);
-    value = sampleTrilinear(u_field, from).r;
+    value = sampleVolume(u_field, from).r;
 }

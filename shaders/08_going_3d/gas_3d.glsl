@@ -2,7 +2,7 @@
 // each in C++): the walls' mirror rule of chapter 02 on the six faces, the RK2 backtrace of
 // chapter 01 through a trilinear velocity, and the one pass's continuity and pressure lines with
 // the 7-point stencil. Positions in cells; a 3D state texel is (u, v, w, rho).
-#include "lib/volume_sampling.glsl"
+#include "08_going_3d/sample_volume.glsl"
 // chapter 02's mirrorIndex:
 #include "02_density_pressure/gas.glsl"
 
@@ -27,7 +27,7 @@ vec3 wallMirrored3(vec3 u, ivec3 c, ivec3 n) {
 // velocity at p, which the caller has read), then a whole step with the trilinear velocity there.
 vec3 backtrace3(sampler3D velocity, vec3 p, vec3 uP, float h) {
     vec3 mid = p - 0.5 * h * uP;
-    return p - h * sampleTrilinear(velocity, mid).xyz;
+    return p - h * sampleVolume(velocity, mid).xyz;
 }
 
 // The mass flux through the face between a cell (rho, velocity component u along the axis) and

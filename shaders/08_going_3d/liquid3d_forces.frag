@@ -9,7 +9,7 @@
 // central differences over two cells; then the walls: no normal velocity in a face's edge cells.
 // Reads the grid at the cell and its six neighbours, and as many of each density it adds.
 #include "lib/volume.glsl"
-#include "lib/volume_sampling.glsl"
+#include "08_going_3d/sample_volume.glsl"
 #include "02_density_pressure/equation_of_state.glsl"
 
 uniform sampler3D u_grid;      // the splat's grid: u, v, w, density

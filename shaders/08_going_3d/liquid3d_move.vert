@@ -3,7 +3,7 @@
 // through u^{n+1} by the midpoint rule (u_integrator 0) or one Euler step (1), the trilinear
 // velocity between centres, clamped after each stage into the box less WALL_GAP cells (chapter
 // 05's kWallGap). The velocity passes through: it is the blend's.
-#include "lib/volume_sampling.glsl"
+#include "08_going_3d/sample_volume.glsl"
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 velocity;
@@ -20,7 +20,7 @@ vec3 clampToBox(vec3 x) {
 }
 
 vec3 velocityAt(vec3 x) {
-    return sampleTrilinear(u_velocity, x * u_cells).xyz;
+    return sampleVolume(u_velocity, x * u_cells).xyz;
 }
 
 void main() {

@@ -19,7 +19,7 @@ vec3 clampToBox(vec3 x) {
 }
 
 vec3 velocityAt(vec3 x) {
-    return sampleTrilinear(u_state, x * u_cells).xyz;
+    return sampleVolume(u_state, x * u_cells).xyz;
 }
 
 void main() {

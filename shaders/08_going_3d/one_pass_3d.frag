@@ -42,7 +42,7 @@ void main() {
     vec3 uf = wallMirrored3(front.xyz, c + AXIS_Z, n), ub = wallMirrored3(back.xyz, c - AXIS_Z, n);
 
     vec3 from = backtrace3(u_state, volumeCentre(), u, u_dt / u_dx);
-    vec4 carried = sampleTrilinear(u_state, from);
+    vec4 carried = sampleVolume(u_state, from);
 
     float rhoNext;
     if (u_conservative) {

@@ -1,8 +1,9 @@
 // What both ray marches share (raycast_smoke.frag, raycast_liquid.frag): the camera's ray through
-// a pixel, the ray's entry and exit of the unit cube, and the trilinear sample of one channel of
-// the volume. Positions along rays are in domain units (the cube [0, 1]^3); a sample converts to
+// a pixel, the ray's entry and exit of the unit cube, and the density along it: one channel of
+// the chapter's trilinear sample (sample_volume.glsl). Positions along rays are in domain units (the cube [0, 1]^3); a sample converts to
 // cells, x n, cell (i, j, k)'s centre at (i + 0.5, j + 0.5, k + 0.5) as in lib/sampling.glsl.
 // The CPU twin of every function here is in chapters/08_going_3d/ray_caster_cpu.cpp.
+#include "08_going_3d/sample_volume.glsl"
 
 uniform vec3 u_eye;       // the camera's eye, domain units
 uniform vec3 u_forward;   // unit, towards the cube's centre
@@ -36,31 +37,7 @@ bool enterCube(vec3 o, vec3 d, out float t0, out float t1) {
 }
 // [/listing]
 
-// One channel of the cell `c`, cells beyond the volume clamped to the nearest edge cell.
-float fetchVolume(ivec3 c) {
-    ivec3 last = textureSize(u_volume, 0) - 1;
-    return texelFetch(u_volume, clamp(c, ivec3(0), last), 0)[u_channel];
-}
-
-// [listing trilinear]
-// Trilinear interpolation from the eight cells around p (in cells), written out like
-// sampleBilinear: exact in fp32, where a GPU's filter has about 8-bit weights.
-float sampleVolume(vec3 p) {
-    vec3 q = p - 0.5;            // cell centres sit at integer q
-    vec3 base = floor(q);
-    vec3 f = q - base;
-    ivec3 c = ivec3(base);
-    float c000 = fetchVolume(c), c100 = fetchVolume(c + ivec3(1, 0, 0));
-    float c010 = fetchVolume(c + ivec3(0, 1, 0)), c110 = fetchVolume(c + ivec3(1, 1, 0));
-    float c001 = fetchVolume(c + ivec3(0, 0, 1)), c101 = fetchVolume(c + ivec3(1, 0, 1));
-    float c011 = fetchVolume(c + ivec3(0, 1, 1)), c111 = fetchVolume(c + ivec3(1, 1, 1));
-    float below = mix(mix(c000, c100, f.x), mix(c010, c110, f.x), f.y);
-    float above = mix(mix(c001, c101, f.x), mix(c011, c111, f.x), f.y);
-    return mix(below, above, f.z);
-}
-// [/listing]
-
-// The density at x in domain units.
+// The density at x (domain units): channel u_channel of the volume's sample there.
 float densityAt(vec3 x) {
-    return sampleVolume(x * vec3(textureSize(u_volume, 0)));
+    return sampleVolume(u_volume, x * vec3(textureSize(u_volume, 0)))[u_channel];
 }

@@ -20,9 +20,9 @@ out vec4 picture;
 // centred differences one cell apart (the ray's own direction where the gradient vanishes).
 vec3 surfaceNormal(vec3 x, vec3 d) {
     vec3 p = x * vec3(textureSize(u_volume, 0));
-    vec3 g = vec3(sampleVolume(p + vec3(1.0, 0.0, 0.0)) - sampleVolume(p - vec3(1.0, 0.0, 0.0)),
-                  sampleVolume(p + vec3(0.0, 1.0, 0.0)) - sampleVolume(p - vec3(0.0, 1.0, 0.0)),
-                  sampleVolume(p + vec3(0.0, 0.0, 1.0)) - sampleVolume(p - vec3(0.0, 0.0, 1.0)));
+    vec3 g = vec3(sampleVolume(u_volume, p + vec3(1.0, 0.0, 0.0))[u_channel] - sampleVolume(u_volume, p - vec3(1.0, 0.0, 0.0))[u_channel],
+                  sampleVolume(u_volume, p + vec3(0.0, 1.0, 0.0))[u_channel] - sampleVolume(u_volume, p - vec3(0.0, 1.0, 0.0))[u_channel],
+                  sampleVolume(u_volume, p + vec3(0.0, 0.0, 1.0))[u_channel] - sampleVolume(u_volume, p - vec3(0.0, 0.0, 1.0))[u_channel]);
     return dot(g, g) > 1e-20 ? -normalize(g) : -d;
 }
 

@@ -5,7 +5,7 @@
 //   u_p <- r u^{n+1}(x_p) + (1 - r) (u_p + u^{n+1}(x_p) - u^n(x_p))
 // r the PIC share (1 pure PIC, 0 pure FLIP; 0.5 the paper's 3D liquid). The position passes
 // through unchanged.
-#include "lib/volume_sampling.glsl"
+#include "08_going_3d/sample_volume.glsl"
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 velocity;
@@ -18,8 +18,8 @@ out vec3 newVelocity;
 
 void main() {
     vec3 cell = position * u_cells;
-    vec3 before = sampleTrilinear(u_grid, cell).xyz;
-    vec3 after = sampleTrilinear(u_velocity, cell).xyz;
+    vec3 before = sampleVolume(u_grid, cell).xyz;
+    vec3 after = sampleVolume(u_velocity, cell).xyz;
     vec3 pic = after;
     vec3 flip = velocity + (after - before);
     newPosition = position;
