@@ -1,4 +1,4 @@
-// Chapter 08's check:
+// Chapter 08's checks:
 //   08.1  compositeSample() (raycast_composite.glsl), run inside the smoke's ray caster
 //         (going3d::RayCaster, shaders/08_going_3d/raycast_smoke.frag) on two volumes, every
 //         pixel's colour and opacity against the CPU twin going3d::castSmoke: a lit, lopsided
@@ -6,11 +6,18 @@
 //         and a dense cube where each step lets 0.4 of the light through (the march must stop at
 //         the first sample below kOpaque). Each mistake is the twin with its compositing replaced
 //         by the mistaken one, so the report names the one the learner's pictures match.
+//   08.2  sampleVolume() (sample_volume.glsl), run inside the smoke's scalar transport
+//         (advect_scalar_3d.frag: the RK2 backtrace through a velocity read by sampleVolume, then
+//         the scalar read by it at the departure point) on a lopsided scalar carried by a flow that
+//         sends backtraces beyond the walls, every cell against the twin going3d::advectScalar;
+//         each mistake is the same step with the sample made the mistaken way.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "check.h"
+#include "gl/volume.h"
+#include "smoke_3d_cpu.h"
 #include "ray_caster.h"
 #include "ray_caster_cpu.h"
 
@@ -146,7 +153,106 @@ CheckResult checkComposite(const gl::ShaderLibrary& shaders) {
   return combine(cases);
 }
 
-const bool registered = registerCheck("front-to-back", checkComposite);
+// ---- 08.2 the trilinear sample ------------------------------------------------------------
+
+// How a wrong sample reads a volume at p (in cells).
+enum class Sample { Trilinear, Nearest, NoHalfCell, ZWithYWeight, NoClamp, NoZBlend };
+
+float sampleThe(Sample how, const cpu::Volume& f, float x, float y, float z) {
+  if (how == Sample::Trilinear) return cpu::sampleTrilinear(f, x, y, z);
+  if (how == Sample::Nearest) return f.clamped(int(std::floor(x)), int(std::floor(y)), int(std::floor(z)));
+  const float half = how == Sample::NoHalfCell ? 0.0f : 0.5f;
+  const float qx = x - half, qy = y - half, qz = z - half;
+  const float bx = std::floor(qx), by = std::floor(qy), bz = std::floor(qz);
+  const float fx = qx - bx, fy = qy - by, fz = how == Sample::NoZBlend ? 0.0f : qz - bz;
+  const int i = int(bx), j = int(by), k = int(bz);
+  auto at = [&](int a, int b, int c) {
+    const bool outside = a < 0 || b < 0 || c < 0 || a >= f.nx || b >= f.ny || c >= f.nz;
+    return how == Sample::NoClamp && outside ? 0.0f : f.clamped(a, b, c);
+  };
+  auto mix = [](float a, float b, float t) { return a * (1.0f - t) + b * t; };
+  const float a = mix(at(i, j, k), at(i + 1, j, k), fx), b = mix(at(i, j + 1, k), at(i + 1, j + 1, k), fx);
+  const float d = mix(at(i, j, k + 1), at(i + 1, j, k + 1), fx), e = mix(at(i, j + 1, k + 1), at(i + 1, j + 1, k + 1), fx);
+  return mix(mix(a, b, fy), mix(d, e, fy), how == Sample::ZWithYWeight ? fy : fz);
+}
+
+// One scalar step of advect_scalar_3d.frag with the sample made `how`: the backtrace's midpoint
+// velocity and the departure point's scalar both read that way. A volume as a grid, (z, y) rows.
+cpu::Grid advectedWith(Sample how, const cpu::Volume& q, const going3d::Gas3& g, float h) {
+  cpu::Grid out(q.nz * q.ny, q.nx);
+  for (int k = 0; k < q.nz; ++k)
+    for (int j = 0; j < q.ny; ++j)
+      for (int i = 0; i < q.nx; ++i) {
+        const float p[3] = {i + 0.5f, j + 0.5f, k + 0.5f};
+        const float mid[3] = {p[0] - 0.5f * h * g.u(i, j, k), p[1] - 0.5f * h * g.v(i, j, k), p[2] - 0.5f * h * g.w(i, j, k)};
+        const float um[3] = {sampleThe(how, g.u, mid[0], mid[1], mid[2]), sampleThe(how, g.v, mid[0], mid[1], mid[2]),
+                             sampleThe(how, g.w, mid[0], mid[1], mid[2])};
+        out(k * q.ny + j, i) = sampleThe(how, q, p[0] - h * um[0], p[1] - h * um[1], p[2] - h * um[2]);
+      }
+  return out;
+}
+
+cpu::Grid asGrid(const cpu::Volume& v) {
+  cpu::Grid g(v.nz * v.ny, v.nx);
+  for (int k = 0; k < v.nz; ++k)
+    for (int j = 0; j < v.ny; ++j)
+      for (int i = 0; i < v.nx; ++i) g(k * v.ny + j, i) = v(i, j, k);
+  return g;
+}
+
+// [listing check-sample-volume]
+CheckResult checkSampleVolume(const gl::ShaderLibrary& shaders) {
+  // 10^3 cells: a lopsided scalar (different along each axis, so a swapped weight shows) and a
+  // flow that carries the gas about 1.3 cells a step towards the walls at the corner (so the
+  // backtraces from the far walls start beyond them and the clamp shows).
+  const int n = 10;
+  cpu::Volume q(n, n, n);
+  going3d::Gas3 gas = going3d::uniformGas(n, 1.0f);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const float x = (i + 0.5f) / n, y = (j + 0.5f) / n, z = (k + 0.5f) / n;
+        q(i, j, k) = 0.4f + 0.3f * x + 0.5f * y * y + 0.8f * z * z * z + 0.2f * std::sin(6.0f * x * y);
+        gas.u(i, j, k) = 0.9f + 0.3f * std::sin(3.0f * y), gas.v(i, j, k) = -0.6f + 0.2f * z, gas.w(i, j, k) = 0.7f - 0.3f * x;
+      }
+  const float h = 1.3f;  // dt / dx: cells a step per domain/s
+  gl::Field scalar({n, n, n, 1, gl::Precision::F32, gl::Filter::Nearest, "check scalar"});
+  scalar.upload(std::vector<float>(q.values.data(), q.values.data() + q.values.size()));
+  gl::Field state({n, n, n, 4, gl::Precision::F32, gl::Filter::Nearest, "check state"});
+  state.upload(going3d::stateTexels(gas));
+  gl::Field target({n, n, n, 1, gl::Precision::F32, gl::Filter::Nearest, "check transported"});
+  const gl::Program pass = gl::volumeProgram(shaders, "08_going_3d/advect_scalar_3d.frag");
+  pass.use();
+  pass.texture("u_field", 0, scalar.texture(), GL_TEXTURE_3D);
+  pass.texture("u_state", 1, state.texture(), GL_TEXTURE_3D);
+  pass.set("u_h", h);
+  gl::drawVolume(target);
+  cpu::Volume got(n, n, n);
+  const std::vector<float> texels = target.download();
+  for (size_t c = 0; c < texels.size(); ++c) got.values[Eigen::Index(c)] = texels[c];
+  const cpu::Grid expected = asGrid(going3d::advectScalar(q, gas, h));
+  auto made = [&](Sample how) { return [&, how](const cpu::Grid&) { return advectedWith(how, q, gas, h); }; };
+  const std::vector<Mistake> mistakes = {
+      {"the nearest cell, not a blend: the field jumps from cell to cell. Blend the eight cell centres\n"
+       "      around p, each weighted by how near p is to it along each axis.", made(Sample::Nearest)},
+      {"no half-cell shift: the cell centres are at i + 0.5, so the blend starts from p - 0.5. Without\n"
+       "      it the whole field is read half a cell off along every axis.", made(Sample::NoHalfCell)},
+      {"the last blend, between the two z layers, is weighted by the y fraction: each axis blends with\n"
+       "      its own fraction (x, then y, then z).", made(Sample::ZWithYWeight)},
+      {"no blend along z: only the layer below p is read, as a bilinear sample would in 2D. Blend the\n"
+       "      layer below and the layer above by the z fraction.", made(Sample::NoZBlend)},
+      {"the cells beyond the walls are read as they come (texelFetch outside the texture is undefined,\n"
+       "      here zero): read every cell with fetchClamped3, so that beyond a wall the field is the wall's.",
+       made(Sample::NoClamp)},
+  };
+  // The same float steps as the twin up to the order of a few multiplications: within 1e-5 of
+  // values below 2; every mistake differs by 1e-2 or more in many cells.
+  return judge("one step of the smoke's transport on 10^3 cells, read through your sampleVolume", asGrid(got), expected, 1e-5f,
+               mistakes);
+}
+// [/listing]
+
+const bool registered = registerCheck("front-to-back", checkComposite) && registerCheck("trilinear-sample", checkSampleVolume);
 
 }  // namespace
 }  // namespace sf::exercises

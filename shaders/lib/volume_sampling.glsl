@@ -8,6 +8,7 @@ vec4 fetchClamped3(sampler3D field, ivec3 c) {
     return texelFetch(field, clamp(c, ivec3(0), last), 0);
 }
 
+// [listing trilinear]
 // Trilinear interpolation from the eight cells around `p` (in cells), written out from texelFetch
 // (exact in fp32, as sampleBilinear is in 2D): bilinear in the two z layers, then along z.
 vec4 sampleTrilinear(sampler3D field, vec3 p) {
@@ -21,3 +22,4 @@ vec4 sampleTrilinear(sampler3D field, vec3 p) {
     vec4 e = mix(fetchClamped3(field, c + ivec3(0, 1, 1)), fetchClamped3(field, c + ivec3(1, 1, 1)), f.x);
     return mix(mix(a, b, f.y), mix(d, e, f.y), f.z);
 }
+// [/listing]

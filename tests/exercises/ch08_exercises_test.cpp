@@ -1,8 +1,10 @@
-// Chapter 08's exercise, 08.1 (front-to-back compositing with early termination), as data for the
-// exercise suite (support.h): the reference passes its check, the shipped stub fails it, and so
-// does every common mistake, each named: back-to-front order, no early termination, a sample's
-// light not dimmed by the smoke in front, the transmittance updated first or never, a march that
-// stops after one sample.
+// Chapter 08's exercises as data for the exercise suite (support.h): the reference passes its
+// check, the shipped stub fails it, and so does every common mistake, each named.
+//   08.1 (front-to-back compositing with early termination): back-to-front order, no early
+//        termination, a sample's light not dimmed by the smoke in front, the transmittance
+//        updated first or never, a march that stops after one sample.
+//   08.2 (the trilinear sample): the nearest cell, no half-cell shift, the z blend weighted by y,
+//        no z blend, no clamp at the walls.
 #include "support.h"
 
 namespace {
@@ -49,6 +51,38 @@ sf::test::Exercise frontToBack() {
                  {}}}};
 }
 
+std::string sampleFile(const std::string& body) {
+  return "#include \"lib/volume_sampling.glsl\"\nvec4 sampleVolume(sampler3D field, vec3 p) {\n" + body + "}\n";
+}
+
+// The eight cells blended with the fraction of each axis, written with `weights` between `mix`.
+std::string trilinearBody(const std::string& shift, const std::string& zWeight, const std::string& fetch = "fetchClamped3(field, ") {
+  return "    vec3 q = p" + shift + ";\n    vec3 c = floor(q);\n    vec3 f = q - c;\n    ivec3 i = ivec3(c);\n"
+         "    vec4 a = mix(" + fetch + "i), " + fetch + "i + ivec3(1, 0, 0)), f.x);\n"
+         "    vec4 b = mix(" + fetch + "i + ivec3(0, 1, 0)), " + fetch + "i + ivec3(1, 1, 0)), f.x);\n"
+         "    vec4 d = mix(" + fetch + "i + ivec3(0, 0, 1)), " + fetch + "i + ivec3(1, 0, 1)), f.x);\n"
+         "    vec4 e = mix(" + fetch + "i + ivec3(0, 1, 1)), " + fetch + "i + ivec3(1, 1, 1)), f.x);\n"
+         "    return mix(mix(a, b, f.y), mix(d, e, f.y), " + zWeight + ");\n";
+}
+
+sf::test::Exercise trilinearSample() {
+  // The same blend written with explicit weights, z first.
+  const std::string weights =
+      "    vec3 q = p - 0.5;\n    ivec3 i = ivec3(floor(q));\n    vec3 f = q - floor(q);\n    vec4 sum = vec4(0.0);\n"
+      "    for (int dz = 0; dz < 2; ++dz)\n      for (int dy = 0; dy < 2; ++dy)\n        for (int dx = 0; dx < 2; ++dx) {\n"
+      "          vec3 w = mix(1.0 - f, f, vec3(dx, dy, dz));\n"
+      "          sum += w.x * w.y * w.z * fetchClamped3(field, i + ivec3(dx, dy, dz));\n        }\n    return sum;\n";
+  return {"08.2", "trilinear-sample", "08_going_3d/sample_volume.glsl", {"the nearest cell"}, sampleFile(weights),
+          {Wrong{"Nearest", sampleFile("    return fetchClamped3(field, ivec3(floor(p)));\n"), {"the nearest cell"}},
+           Wrong{"NoHalfCell", sampleFile(trilinearBody("", "f.z")), {"no half-cell shift"}},
+           Wrong{"ZWithYWeight", sampleFile(trilinearBody(" - 0.5", "f.y")), {"weighted by the y fraction"}},
+           Wrong{"NoZBlend", sampleFile(trilinearBody(" - 0.5", "0.0")), {"no blend along z"}},
+           Wrong{"NoClamp",
+                 "#include \"lib/volume_sampling.glsl\"\nvec4 fetchAsItComes(sampler3D f, ivec3 c) { return texelFetch(f, c, 0); }\n"
+                 "vec4 sampleVolume(sampler3D field, vec3 p) {\n" + trilinearBody(" - 0.5", "f.z", "fetchAsItComes(field, ") + "}\n",
+                 {"fetchClamped3"}}}};
+}
+
 }  // namespace
 
-SF_EXERCISE_TESTS(Chapter08, frontToBack());
+SF_EXERCISE_TESTS(Chapter08, frontToBack(), trilinearSample());
