@@ -299,7 +299,17 @@ std::string Smoke3D::refuseLive(const sf::app::Registry& params) const {
   return "";
 }
 
-void Smoke3D::beforeStep() { stepDt_ = chooseDt(); }  // the parameters are live
+// The parameters are live; under dt = auto the fastest gas is read back first (its advective limit).
+void Smoke3D::beforeStep() {
+  if (params_.choice("timestep") == "auto") {
+    const std::vector<float> texels = state_.read().download();  // (u, v, w, rho) a cell
+    double top = 0;
+    for (size_t c = 0; c + 3 < texels.size(); c += 4)
+      top = std::max(top, double(texels[c]) * texels[c] + double(texels[c + 1]) * texels[c + 1] + double(texels[c + 2]) * texels[c + 2]);
+    maxSpeed_ = std::sqrt(top);
+  }
+  stepDt_ = chooseDt();
+}
 
 std::vector<Program*> Smoke3D::morePrograms() {
   std::vector<Program*> all = view_->programs();
@@ -371,19 +381,22 @@ namespace {
 // (the 7-point Laplacian's checkerboard, 12 alpha <= 2), damping nu/c_max^2 (the viscosity must
 // out-damp forward Euler's sound, as chapter 03 works out: one_pass_cpu.h); c_max at 3 rho0.
 struct Limits3 {
-  double acoustic, viscous, damping;
-  double smallest() const { return std::min({acoustic, viscous, damping}); }
+  double acoustic, viscous, damping, advective;
+  double smallest() const { return std::min({acoustic, viscous, damping, advective}); }
 };
-Limits3 limits3(const density_pressure::EquationOfState& eos, double dx, double nu) {
+// The advective limit dx / max|u| joins the three of the parameters, as in chapter 03: buoyancy
+// and the emitters can drive the gas past its sound, and a step that carries it cells away lets
+// the forcing act on gas that is already elsewhere (the plume then speeds up without bound).
+Limits3 limits3(const density_pressure::EquationOfState& eos, double dx, double nu, double maxSpeed) {
   const double inf = std::numeric_limits<double>::infinity();
   const double c = density_pressure::soundSpeedAt(eos, density_pressure::kDensityClampHigh * eos.rho0);
-  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (6 * nu) : inf, c > 0 ? nu / (c * c) : inf};
+  return {c > 0 ? dx / c : inf, nu > 0 ? dx * dx / (6 * nu) : inf, c > 0 ? nu / (c * c) : inf, maxSpeed > 0 ? dx / maxSpeed : inf};
 }
 }  // namespace
 
 double Smoke3D::chooseDt() const {
   if (params_.choice("timestep") == "manual") return params_.number("dt");
-  return params_.number("safety") * limits3(equationOfState(), dx(), params_.number("nu")).smallest();
+  return params_.number("safety") * limits3(equationOfState(), dx(), params_.number("nu"), maxSpeed_).smallest();
 }
 
 PingPong* Smoke3D::scalar(const std::string& name) {
@@ -455,11 +468,13 @@ sf::gl::ColormapUse Smoke3D::draw() {
 std::string Smoke3D::status() const {
   std::string effects;
   for (const std::string& e : effectNames_) effects += (effects.empty() ? "" : ", ") + e;
-  const Limits3 l = limits3(equationOfState(), dx(), params_.number("nu"));
+  const Limits3 l = limits3(equationOfState(), dx(), params_.number("nu"), maxSpeed_);
   const double dt = chooseDt();
-  return sf::app::format("smoke_3d, %d^3: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(6nu) %.3g s, damping nu/c^2 %.3g s; "
+  // The advective limit is named once the gas moves (a gas at rest has none).
+  const std::string advective = std::isfinite(l.advective) ? sf::app::format(", advective dx/max|u| %.3g s", l.advective) : "";
+  return sf::app::format("smoke_3d, %d^3: c = %.3g domain/s; limits acoustic dx/c %.3g s, viscous dx^2/(6nu) %.3g s, damping nu/c^2 %.3g s%s; "
                          "dt = %s %.3g s%s; effects: %s; %zu particles",
-                         n_, soundSpeed(), l.acoustic, l.viscous, l.damping, params_.choice("timestep").c_str(), dt,
+                         n_, soundSpeed(), l.acoustic, l.viscous, l.damping, advective.c_str(), params_.choice("timestep").c_str(), dt,
                          dt > l.smallest() ? " (EXCEEDS a limit: sound grows)" : "", effects.empty() ? "none" : effects.c_str(),
                          particles_.size());
 }

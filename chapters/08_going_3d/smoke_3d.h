@@ -13,8 +13,8 @@
 // passes of their own that the panel lists under "Picture"; or a z slice through a colormap.
 //
 // dt = auto: safety x the smallest of the one pass's limits from the parameters alone, as in
-// chapter 03: acoustic dx/c_max, viscous dx^2/(6 nu) (the 7-point Laplacian's), damping nu/c_max^2;
-// the semi-Lagrangian fetch needs no advective limit. The step's passes are listed at buildStep() in smoke_3d.cpp, the dumps at
+// chapter 03: acoustic dx/c_max, viscous dx^2/(6 nu) (the 7-point Laplacian's), damping nu/c_max^2,
+// and advective dx/max|u| (the state read back before each step). The step's passes are listed at buildStep() in smoke_3d.cpp, the dumps at
 // fields() and the stats columns at diagnose().
 #pragma once
 
@@ -116,6 +116,7 @@ class Smoke3D final : public sf::app::GridSolver {
 
   sf::gl::Program onePass_, emitVelocity_, slice_, move_;
   std::unique_ptr<VolumeView> view_;
+  double maxSpeed_ = 0;  // the fastest gas before the step (dt = auto's advective limit)
   std::vector<std::pair<std::string, sf::gl::PingPong*>> scalars_;
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<SmokeEffect3>> effects_;

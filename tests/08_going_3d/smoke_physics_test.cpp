@@ -3,12 +3,13 @@
 // travels at c = sqrt(k gamma / rho0); a 3D Taylor-Green vortex decays at its viscous rate
 // exp(-6 pi^2 nu t) in energy, the error shrinking with the cell as the walls' first-order
 // error says; the particles' RK2 move in a solid-body rotation lands where the midpoint rule's
-// closed form says; and a run at the acoustic limit (safety 1) stays finite and bounded.
+// closed form says; and a run at its limits (safety 1) stays finite and bounded.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "smoke_3d_cpu.h"
 #include "smoke_fixture.h"
@@ -213,11 +214,16 @@ TEST(SmokePhysics, ParticlesInASolidBodyRotationFollowTheMidpointRule) {
   EXPECT_LT(worst, 1e-5) << "largest distance from the midpoint rule's closed form";
 }
 
-// dt = auto with safety = 1: the step at its limits exactly, a strong pulse and a swirl. The one
-// pass must stay finite, its density inside the clamp, its speed below the sound speed.
-TEST(SmokePhysics, DtAtTheAcousticLimitStaysFiniteAndBounded) {
+// dt = auto with safety = 1: the step at its limits exactly, a strong pulse and a swirl driven by
+// a hot emitter, once where the acoustic limit binds (k = 1) and once at the small scene's own k and
+// nu (smoke_small.toml), where buoyancy drives the gas until the advective limit binds (without
+// it that plume sped up without bound). The one pass must stay finite, its density inside the
+// clamp, its speed below the sound speed.
+class SmokeAtItsLimits : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SmokeAtItsLimits, StaysFiniteAndBounded) {
   const int n = 24;
-  SmokeFixture f({"resolution=24", "safety=1", "k=1"}, R"(
+  SmokeFixture f({"resolution=24", "safety=1", GetParam()}, R"(
 effects = ["smoke", "temperature", "buoyancy"]
 [[emitter]]
 x = 0.5
@@ -240,7 +246,12 @@ v = 0.5
   const Gas3 end = sim->gas();
   EXPECT_GE(end.rho.values.minCoeff(), 0.5f);
   EXPECT_LE(end.rho.values.maxCoeff(), 3.0f);
-  EXPECT_LT(d.max_speed, sim->soundSpeed()) << "the gas stays subsonic";
+  // Where the acoustic limit binds the gas stays subsonic. At the scene's soft k the hot emitter's
+  // lift may carry it past its sound, but not without bound: ten times c is a speed no step of
+  // the advective limit reaches, and the run without that limit grew past any bound.
+  const bool soft = std::string(GetParam()) != "k=1";
+  EXPECT_LT(d.max_speed, (soft ? 10.0 : 1.0) * sim->soundSpeed()) << (soft ? "the lift stays bounded" : "the gas stays subsonic");
 }
+INSTANTIATE_TEST_SUITE_P(Limits, SmokeAtItsLimits, ::testing::Values("k=1", "nu=5.4e-3"));
 
 }  // namespace
