@@ -163,10 +163,7 @@ void Splatter::accumulateAtomics(const sf::gl::ParticleSet& particles, const Spl
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(4) * n_ * n_ * 4), nullptr, GL_DYNAMIC_COPY);
   }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
-  const GLuint zero = 0;  // 0.0f and int 0 have the same bits
-  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  sf::gl::clearStorage(accumulator_.id());
   particles.bindStorage(0);  // position 0, velocity 1 (the write side unused)
   bindMasses(particles, o.massQuantity);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, accumulator_.id());
@@ -234,10 +231,7 @@ std::vector<GatherStage> Splatter::gatherStages(const sf::gl::ParticleSet& parti
   // so that either may run again alone).
   const int count = int(particles.size());
   auto sort = [this, &particles, o, masses, count] {
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, gatherBuffers_[0].id());
-    const GLuint zero = 0;
-    glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    sf::gl::clearStorage(gatherBuffers_[0].id());
     particles.bindStorage(0);
     bindMasses(particles, o.massQuantity);
     for (int k = 0; k < (masses ? 6 : 5); ++k) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(4 + k), gatherBuffers_[size_t(k)].id());

@@ -16,16 +16,6 @@ using sf::gl::Precision;
 
 namespace {
 
-// The density at each cell centre of an n^3 grid from f(x, y, z) in domain units.
-template <class F>
-Volume fillVolume(int n, F f) {
-  Volume v(n, n, n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) v(i, j, k) = f((i + 0.5f) / n, (j + 0.5f) / n, (k + 0.5f) / n);
-  return v;
-}
-
 float gaussian(float x, float y, float z, float cx, float cy, float cz, float r) {
   const float d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
   return std::exp(-d2 / (r * r));
@@ -54,14 +44,14 @@ void imageError(const std::vector<float>& a, const std::vector<float>& b, double
 }  // namespace
 
 Volume smokePuff(int n) {
-  return fillVolume(n, [](float x, float y, float z) {
+  return sf::cpu::sampledAtCentres(n, [](float x, float y, float z) {
     return 1.2f * gaussian(x, y, z, 0.5f, 0.35f, 0.5f, 0.18f) + 0.8f * gaussian(x, y, z, 0.42f, 0.6f, 0.55f, 0.14f) +
            0.6f * gaussian(x, y, z, 0.6f, 0.75f, 0.45f, 0.1f);
   });
 }
 
 Volume poolWithDrop(int n) {
-  return fillVolume(n, [](float x, float y, float z) {
+  return sf::cpu::sampledAtCentres(n, [](float x, float y, float z) {
     const float pool = std::clamp(0.5f + (0.3f + 0.03f * std::sin(9 * x) * std::cos(7 * z) - y) * 12, 0.0f, 1.2f);
     const float r = std::sqrt((x - 0.55f) * (x - 0.55f) + (y - 0.65f) * (y - 0.65f) + (z - 0.45f) * (z - 0.45f));
     const float drop = std::clamp(0.5f + (0.12f - r) * 12, 0.0f, 1.2f);

@@ -102,10 +102,7 @@ void Splatter3d::accumulateAtomics(const sf::gl::ParticleSet& particles, const S
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(16 * cells), nullptr, GL_DYNAMIC_COPY);
   }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, accumulator_.id());
-  const GLuint zero = 0;  // 0.0f and int 0 have the same bits
-  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  sf::gl::clearStorage(accumulator_.id());
   particles.bindStorage(0);  // position 0, velocity 1 (the write side unused)
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, accumulator_.id());
   add.use();

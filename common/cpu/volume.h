@@ -33,6 +33,16 @@ struct Volume {
   NamedArray named(std::string name) const;
 };
 
+// An n^3 volume of f(x, y, z) at each cell centre, x, y and z in domain units ([0, 1]^3).
+template <class F>
+Volume sampledAtCentres(int n, F f) {
+  Volume v(n, n, n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) v(i, j, k) = f((i + 0.5f) / n, (j + 0.5f) / n, (k + 0.5f) / n);
+  return v;
+}
+
 // Trilinear interpolation between the eight cell centres around (x, y, z) (in cells), cells
 // beyond the walls clamped to the edge cell: the CPU side of sampleTrilinear in
 // shaders/lib/volume_sampling.glsl, the same float steps (GLSL's mix) in the same order.

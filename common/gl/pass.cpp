@@ -48,6 +48,13 @@ void dispatchCompute(int width, int height, int depth, int lx, int ly, int lz) {
                   GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
 }
 
+void clearStorage(GLuint buffer) {
+  const GLuint zero = 0;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
 GpuTimer::GpuTimer() {
   for (Query& q : queries_) q = Query::make();
   // Mesa's llvmpipe (22.3) writes the start of a time query into every tile of the batch of

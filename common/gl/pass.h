@@ -69,6 +69,9 @@ ColormapUse drawColormap(const Program& display, const Field& field, int channel
 // Runs a compute program over width x height x depth invocations in groups of `local` and waits
 // for its image and texture writes to be visible. Needs OpenGL 4.3 (ContextInfo::hasCompute).
 void dispatchCompute(int width, int height, int depth, int localX, int localY = 1, int localZ = 1);
+// Sets every 32-bit word of the storage buffer `buffer` to 0 (0.0f and int 0 share their bits):
+// the atomics splats' and the gather's sums and counts before they are added into.
+void clearStorage(GLuint buffer);
 
 // GL_TIME_ELAPSED around a piece of GPU work. Results arrive a few frames later without
 // stalling the pipeline; ms() is the latest one available (0 before the first). Its queries are

@@ -23,15 +23,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979;
 
-template <class F>
-Volume fillVolume(int n, F f) {
-  Volume v(n, n, n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) v(i, j, k) = f((i + 0.5f) / n, (j + 0.5f) / n, (k + 0.5f) / n);
-  return v;
-}
-
 // The volume in channel `channel` of an RGBA 3D field (the other channels hold decoys), so that
 // the caster's channel is tested too.
 Field upload(const Volume& v, int channel = 2) {
@@ -70,7 +61,7 @@ OrbitCamera alongMinusZ(float distance = 2.5f) {
 
 // A lopsided smoke (no symmetry a march in the wrong order or a shifted sample could hide behind).
 Volume lopsidedSmoke(int n) {
-  return fillVolume(n, [](float x, float y, float z) {
+  return sf::cpu::sampledAtCentres(n, [](float x, float y, float z) {
     return 1.5f * std::exp(-((x - 0.35f) * (x - 0.35f) + (y - 0.55f) * (y - 0.55f) + (z - 0.7f) * (z - 0.7f)) / 0.02f) +
            0.6f * std::exp(-((x - 0.65f) * (x - 0.65f) + (y - 0.4f) * (y - 0.4f) + (z - 0.3f) * (z - 0.3f)) / 0.04f) + 0.2f * x;
   });
@@ -184,7 +175,7 @@ TEST(RayCasterIndependent, TheMarchStopsAtTheFirstSampleBelowOpaque) {
 // picture, the grid and the sampling are all mirror symmetric about it).
 TEST(RayCasterIndependent, SphereSilhouetteRadiusWithinAPixel) {
   const float R = 0.3f;
-  const Volume v = fillVolume(32, [R](float x, float y, float z) {
+  const Volume v = sf::cpu::sampledAtCentres(32, [R](float x, float y, float z) {
     return 0.5f + 4 * (R * R - ((x - 0.5f) * (x - 0.5f) + (y - 0.5f) * (y - 0.5f) + (z - 0.5f) * (z - 0.5f)));
   });
   OrbitCamera camera = alongMinusZ(2.2f);
@@ -210,7 +201,7 @@ TEST(RayCasterIndependent, SphereSilhouetteRadiusWithinAPixel) {
 // term n.l, Schlick's fresnel with cos = n.(-d), and the sky seen along reflect(d, n) = (d_x,
 // -d_y, d_z).
 TEST(RayCasterIndependent, FlatPoolIsShadedWithAnUpwardNormal) {
-  const Volume v = fillVolume(16, [](float, float y, float) { return 0.5f + 4 * (0.4f - y); });
+  const Volume v = sf::cpu::sampledAtCentres(16, [](float, float y, float) { return 0.5f + 4 * (0.4f - y); });
   OrbitCamera camera;
   camera.yawDegrees = 20, camera.pitchDegrees = 35, camera.distance = 1.6f;
   const RenderSettings s;
@@ -256,7 +247,7 @@ TEST(RayCasterIndependent, FlatPoolIsShadedWithAnUpwardNormal) {
 // (fp32 rounding adds a few 1e-6.)
 TEST(RayCasterIndependent, SixtyFourStepsWithinTheirQuadratureBound) {
   const float a = 0.4f, sigma = 2.0f;
-  const Volume v = fillVolume(32, [a](float, float, float z) { return 0.5f + a * std::cos(float(kPi) * z); });
+  const Volume v = sf::cpu::sampledAtCentres(32, [a](float, float, float z) { return 0.5f + a * std::cos(float(kPi) * z); });
   const OrbitCamera camera = alongMinusZ(2.2f);
   RenderSettings s;
   s.sigma = sigma, s.lightSteps = 0;
