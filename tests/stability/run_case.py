@@ -19,16 +19,24 @@ every step (exit 0, no "went non-finite", a nan_count of 0 in every row); then e
                  and 01, the water height h_max in chapter 06 (lo is then 0), the splatted
                  density of the final state (its --dump) in the particle chapters
   mass_drift     the largest |mass_drift| of any step
-  outside        particles outside the box [0, 1]^2: in the final --dump, and particles minus
-                 particles_in_domain at any step where the stats have both
-  inside         particles inside an obstacle at any step (chapter 07's particles_inside)
+  outside        particles outside the box [0, 1]^2 ([0, 1]^3 in chapter 08, whose dumps are
+                 [N, 3]): in the final --dump, and particles minus particles_in_domain at any
+                 step where the stats have both
+  inside         particles inside an obstacle at any step (chapter 07's particles_inside,
+                 chapter 08's particles_inside_obstacles) and, in chapter 08, in the final --dump
+                 by this checker's own count: a particle below the terrain's height h(x, z) or
+                 within the stone's radius of its centre at the dump's time, both computed here
+                 from the scene's [terrain] and [stone] (not from the solver's signed distances)
   obstacle_cells_per_step
-                 the most cells a moving obstacle went in one step (obstacle_speed dt / dx)
+                 the most cells a moving obstacle went in one step (obstacle_speed dt / dx; in
+                 chapter 08 the stone's speed on its circular path, 2 pi path_radius / period,
+                 from the scene)
   columns        {COLUMN = [lo, hi]}: any other stats column, its min and max over the run
 A case's `naive` is the setting the chapter's safeguard stands against: the same run with its
 `set` values on top, which must go non-finite (expect = "nonfinite", by step `by_step` at the
 latest; the program exits 3 naming the step) or break the case's bound on one figure
-(expect = "exceeds", figure = NAME; the first step it did is reported); where the chapter's
+(expect = "exceeds", figure = NAME, a bound or a column of `columns`; the first step it did is
+reported); where the chapter's
 other safeguards hold the naive setting within that bound anyway, the table says so with
 expect = "holds" (checked too, so the atlas notices the day it stops holding). Exit 0 when
 every case kept its bounds and every naive setting behaved as stated, 1 otherwise.
@@ -54,6 +62,7 @@ ROOT = HERE.parent.parent
 PROGRAMS = {
     "00": "ch00_hello_grid", "01": "ch01_advection", "02": "ch02_density_pressure", "03": "ch03_one_pass_smoke",
     "04": "ch04_splatting", "05": "ch05_pic_flip_liquid", "06": "ch06_shallow_water", "07": "ch07_obstacles",
+    "08": "ch08_going_3d",
 }
 BOUND_KEYS = ("max_speed", "density", "mass_drift", "outside", "inside", "obstacle_cells_per_step", "columns")
 NONFINITE = re.compile(r"step (\d+): the run went non-finite")
@@ -87,8 +96,9 @@ def load_table(path):
         if naive is not None:
             if naive.get("expect") not in ("nonfinite", "exceeds", "holds"):
                 raise TableError(f"{where}: naive.expect must be 'nonfinite', 'exceeds' or 'holds'")
-            if naive["expect"] != "nonfinite" and naive.get("figure") not in c["bounds"]:
-                raise TableError(f"{where}: naive.figure must name one of the case's bounds")
+            if naive["expect"] != "nonfinite" and naive.get("figure") not in c["bounds"] and \
+                    naive.get("figure") not in c["bounds"].get("columns", {}):
+                raise TableError(f"{where}: naive.figure must name one of the case's bounds (or a column of its columns)")
             if naive["expect"] == "nonfinite" and "by_step" not in naive:
                 raise TableError(f"{where}: a naive setting that goes non-finite states by_step")
     return table
@@ -171,6 +181,73 @@ def run(args, timeout=300):
     return r.returncode, r.stdout + r.stderr
 
 
+def scene_table(case):
+    """The case's scene as a TOML table (empty without one)."""
+    if "scene" in case:
+        with open(ROOT / "chapters" / case["scene"], "rb") as f:
+            return tomllib.load(f)
+    if "scene_text" in case:
+        return tomllib.loads(case["scene_text"])
+    return {}
+
+
+# Chapter 08's obstacles, read from the scene here with the defaults its reader documents
+# (chapters/08_going_3d/obstacles_3d_cpu.h): the terrain's height map and the stone's centre on its
+# path, so that the checker's count of particles inside them does not rest on the solver's own
+# signed distances. A particle counts as inside when it is past the surface by more than SLACK
+# domain units: the solver puts a particle it pushes out a twentieth of a cell outside, and float
+# rounding of a shape's distance is far below that.
+SLACK = 1e-5
+
+
+def obstacles_3d(scene):
+    """(terrain, stone): the terrain's base and bumps, the stone's centre, radius and path; None
+    for a shape the scene does not have, or when its obstacles effect is off."""
+    effects = scene.get("effects")
+    if effects is not None and "obstacles" not in effects:
+        return None, None
+    terrain = stone = None
+    if "terrain" in scene:
+        t = scene["terrain"]
+        bumps = [(b.get("x", 0.5), b.get("z", 0.5), b.get("height", 0.1), b.get("width", 0.15)) for b in t.get("bump", [])]
+        terrain = (t.get("base", 0.05), bumps)
+    if "stone" in scene:
+        st = scene["stone"]
+        stone = {"x": st.get("x", 0.5), "y": st.get("y", 0.5), "z": st.get("z", 0.5), "radius": st.get("radius", 0.1),
+                 "circular": st.get("path", "none") == "circular", "path_radius": st.get("path_radius", 0.2),
+                 "period": st.get("period", 4.0)}
+    return terrain, stone
+
+
+def terrain_height(terrain, x, z):
+    base, bumps = terrain
+    return base + sum(h * math.exp(-((x - bx) ** 2 + (z - bz) ** 2) / (w * w)) for bx, bz, h, w in bumps)
+
+
+def stone_centre(stone, t):
+    x, y, z = stone["x"], stone["y"], stone["z"]
+    if stone["circular"]:
+        a = 2 * math.pi * t / stone["period"]
+        x, z = x + stone["path_radius"] * math.cos(a), z + stone["path_radius"] * math.sin(a)
+    return x, y, z
+
+
+def stone_speed(stone):
+    return 2 * math.pi * stone["path_radius"] / stone["period"] if stone and stone["circular"] else 0.0
+
+
+def inside_3d(positions, count, terrain, stone, t):
+    """How many of the dump's particles lie under the terrain or in the stone at time t."""
+    centre = stone_centre(stone, t) if stone else None
+    inside = 0
+    for p in range(count):
+        x, y, z = positions[3 * p], positions[3 * p + 1], positions[3 * p + 2]
+        under = terrain is not None and y < terrain_height(terrain, x, z) - SLACK
+        within = centre is not None and math.dist((x, y, z), centre) < stone["radius"] - SLACK
+        inside += under or within
+    return inside
+
+
 def figures_of(case, scratch):
     """What a run reached, from its stats and its dump."""
     rows = read_stats(scratch / "stats.csv")
@@ -189,20 +266,29 @@ def figures_of(case, scratch):
     elif (dump / "density.npy").exists():
         _, d = read_npy(dump / "density.npy")
         fig["density"] = (min(d), max(d)) if len(d) else (math.nan, math.nan)
+    three_d = case["chapter"] == "08"
+    terrain, stone = obstacles_3d(scene_table(case)) if three_d else (None, None)
+    fields = json.loads((dump / "fields.json").read_text()) if (dump / "fields.json").exists() else {}
     outside = 0
     if rows and "particles" in rows[0] and "particles_in_domain" in rows[0]:
         outside = int(max(r["particles"] - r["particles_in_domain"] for r in rows))
+    inside_dump = None
     if (dump / "particles_x.npy").exists():
         shape, x = read_npy(dump / "particles_x.npy")
-        count = sum(1 for p in range(shape[0]) if not (0 <= x[2 * p] <= 1 and 0 <= x[2 * p + 1] <= 1))
+        dims = shape[1] if len(shape) == 2 else 2
+        count = sum(1 for p in range(shape[0]) if not all(0 <= x[dims * p + a] <= 1 for a in range(dims)))
         outside = max(outside, count)
         fig["particles"] = shape[0]
+        if three_d and dims == 3 and (terrain or stone):
+            inside_dump = inside_3d(x, shape[0], terrain, stone, fields.get("t", 0.0))
     fig["outside"] = outside
-    inside = column(rows, "particles_inside")
-    fig["inside"] = int(max(inside)) if inside else math.nan
-    if rows and "obstacle_speed" in rows[0] and (dump / "fields.json").exists():
-        dx = json.loads((dump / "fields.json").read_text())["dx"]
-        fig["obstacle_cells_per_step"] = max(r["obstacle_speed"] * r["dt"] for r in rows) / dx
+    inside = column(rows, "particles_inside") or column(rows, "particles_inside_obstacles")
+    counts = ([max(inside)] if inside else []) + ([inside_dump] if inside_dump is not None else [])
+    fig["inside"] = int(max(counts)) if counts else math.nan
+    if rows and "obstacle_speed" in rows[0] and "dx" in fields:
+        fig["obstacle_cells_per_step"] = max(r["obstacle_speed"] * r["dt"] for r in rows) / fields["dx"]
+    elif rows and stone and "dx" in fields:
+        fig["obstacle_cells_per_step"] = stone_speed(stone) * max(r["dt"] for r in rows) / fields["dx"]
     fig["rows"] = rows
     return fig
 
@@ -275,8 +361,10 @@ def run_case(case, program, keep_png=None):
         if naive:
             shutil.rmtree(scratch / "dump", ignore_errors=True)
             (scratch / "stats.csv").unlink(missing_ok=True)
-            png = keep_png or scratch / "naive.png"
-            nargs = command_of(case, program, scratch, naive["set"], png=png)
+            # The picture only when one is asked for (--picture): a 3D chapter's picture is a ray
+            # cast, dear on a machine without a GPU; picture_set sizes it (those values only then).
+            extra = dict(naive["set"], **(naive.get("picture_set", {}) if keep_png else {}))
+            nargs = command_of(case, program, scratch, extra, png=keep_png)
             nstatus, noutput = run(nargs)
             report.append(f"  naive: {shown(nargs)}")
             row["naive"] = " ".join(f"{k}={v}" for k, v in naive["set"].items())
@@ -294,20 +382,26 @@ def run_case(case, program, keep_png=None):
                         problems.append(f"the naive setting went non-finite at step {step}, later than {naive['by_step']}")
             else:
                 figure = naive["figure"]
-                bound = case["bounds"][figure]
                 rows = read_stats(scratch / "stats.csv")
                 nfig = figures_of(case, scratch)
-                broke = bool(check_bounds({"bounds": {figure: bound}}, nfig)[0])
-                name = {"max_speed": "max_speed", "inside": "particles_inside"}.get(figure)
-                step = first_step_beyond(rows, name, -math.inf, bound) if name else None
+                if figure in case["bounds"]:
+                    bound = case["bounds"][figure]
+                    broke = bool(check_bounds({"bounds": {figure: bound}}, nfig)[0])
+                    inside = next((n for n in ("particles_inside", "particles_inside_obstacles") if rows and n in rows[0]), None)
+                    name = {"max_speed": "max_speed", "inside": inside}.get(figure)
+                    step = first_step_beyond(rows, name, -math.inf, bound) if name else None
+                else:  # a column of the case's columns
+                    lo, hi = case["bounds"]["columns"][figure]
+                    broke = bool(check_bounds({"bounds": {"columns": {figure: (lo, hi)}}}, nfig)[0])
+                    step = first_step_beyond(rows, figure, lo, hi)
                 m = NONFINITE.search(noutput)
                 if m:
                     row["naive_result"] = f"non-finite at step {m.group(1)}"
                     broke = True
                 elif step is not None:
-                    row["naive_result"] = f"{figure} beyond its bound from step {step} (reached {fmt(nfig[figure])})"
+                    row["naive_result"] = f"{figure} beyond its bound from step {step} (reached {fmt(nfig.get(figure, math.nan))})"
                 else:
-                    row["naive_result"] = f"{figure} reached {fmt(nfig[figure])}" + ("" if broke else ", within its bound")
+                    row["naive_result"] = f"{figure} reached {fmt(nfig.get(figure, math.nan))}" + ("" if broke else ", within its bound")
                 report.append(f"  naive: {row['naive_result']}")
                 if naive["expect"] == "exceeds" and not broke:
                     problems.append(f"the naive setting kept {figure} within its bound")
