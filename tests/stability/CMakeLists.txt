@@ -26,6 +26,9 @@ sf_blowup(ch03_one_pass_beyond_its_limits ch03 stop ch03_one_pass_smoke --set re
 sf_blowup(ch06_eulerian_beyond_the_wave_limit ch06 stop ch06_shallow_water --scene ${scenes}/06_shallow_water/scenes/dam_break_dry.toml --set solver=eulerian --set resolution=64 --set timestep=manual --set dt=0.05 --steps 100)
 # The smoke past the cylinder at a manual dt far beyond the one pass's limits.
 sf_blowup(ch07_smoke_past_cylinder_beyond_its_limits ch07 stop ch07_obstacles --scene ${scenes}/07_obstacles/scenes/smoke_past_cylinder_small.toml --set timestep=manual --set dt=0.5 --steps 150)
+# The 3D plume at a manual dt of 0.2 s, far beyond the one pass's damping limit (its picture the
+# z slice: a ray cast of the paper's size is slow on a machine without a GPU).
+sf_blowup(ch08_smoke_beyond_its_limits ch08 stop ch08_going_3d --scene ${scenes}/08_going_3d/scenes/smoke_small.toml --set resolution=16 --set view=slice --set timestep=manual --set dt=0.2 --steps 150)
 
 # The stability atlas (cases.toml, run by run_case.py): one test per case, labels `stability`
 # and the case's chapter; the list is read from the table when CMake configures (and again
