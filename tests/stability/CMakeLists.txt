@@ -3,7 +3,8 @@
 # the fields, write what was asked, and exit 3 (or, with --allow-nonfinite, run on and exit 0).
 # Chapters 01, 04 and 05 have no setting within their parameters' ranges that goes non-finite:
 # semi-Lagrangian transport is unconditionally stable, chapter 04's particles follow a prescribed
-# flow, and chapter 05's liquid is held by its pressure clamp and its particles' clamp to the box.
+# flow, and chapter 05's liquid is held by its pressure clamp and its particles' clamp to the box
+# (chapter 08's 3D liquid too: its blow-up is its smoke's).
 # Then the stability atlas (cases.toml, run by run_case.py), below.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_nonfinite.sh)
 set(scenes ${PROJECT_SOURCE_DIR}/chapters)

@@ -6,13 +6,14 @@ particular values, keep the runs finite.
     off_table.py --bin BIN_DIR [--variants N] [--seed S] [--jobs J] [CHAPTER ...]
 
 For each case (of the chapters named, or all) and each of N variants: the case's scene and
-steps, its `set` values drawn again and one or two of the chapter's hard-case parameters added
+steps, its `set` numbers drawn again (its choices, such as its solver or scheme, are what the case
+is, and stay) and one or two of the chapter's hard-case parameters added
 (the stiffness, gamma, gravity, viscosity, lift, PIC share, splat radius, precision, ... that the
 chapter has), each drawn from its declared range (`--list-params`), never a value the table uses.
 A number is drawn log-uniformly between a tenth and ten times the table's value (or the
 parameter's default), clipped to its range; a choice or a switch uniformly. Sizes (resolution,
-particles) stay the case's, and the time step stays the chapter's safeguard: dt = auto where the
-chapter has it (no naive setting is drawn). A set the program refuses as bad input (exit 2) is
+particles) stay the case's, and the safeguards stay as the chapter runs them: dt = auto where the
+chapter has it, the substeps, the clamps, the limiter (no naive setting is drawn). A set the program refuses as bad input (exit 2) is
 drawn again. A variant fails when the run goes non-finite (exit 3), crashes or exits otherwise;
 bounds are the table's reasoning for its own values, so a variant's figures are reported beside
 them, not held to them. Exit 0 when no variant blew up, 1 otherwise, with the command that
@@ -34,10 +35,10 @@ import run_case as atlas
 SIZES = {"resolution", "smoke_resolution", "particles", "particles_per_cell", "particles_across", "max_particles"}
 # The knobs the atlas turns, chapter by chapter where the program has them.
 HARD = ["k", "gamma", "gravity", "nu", "buoyancy_beta", "buoyancy_alpha", "vorticity_epsilon", "r", "radius", "precision",
-        "cfl", "diffusivity", "safety", "rho0", "continuity", "integrator", "kernel", "pressure", "scheme", "limiter",
+        "cfl", "diffusivity", "safety", "rho0", "continuity", "integrator", "kernel", "pressure", "scheme",
         "burn_rate", "heat_per_fuel", "cooling", "mass", "drag_speed_max"]
 # What the safeguard is: these stay as the chapter runs them.
-FIXED = {"timestep", "substeps", "stiffness", "pressure_clamp", "density_clamp"}
+FIXED = {"timestep", "substeps", "stiffness", "pressure_clamp", "density_clamp", "limiter"}
 PARAM = re.compile(r"^(\S+) \((\w+)\) = (\S*)  default (\S*)  range (\[[^]]*\]|\S+)")  # "[lo, hi]" or "a|b"
 
 
@@ -87,7 +88,8 @@ def variant(case, params, rand):
     """The case with its set values drawn again and one or two hard-case parameters added."""
     values = {}
     for name, v in case.get("set", {}).items():
-        if name in SIZES or name in FIXED or name not in params:
+        # sizes, safeguards and the case's choices (its solver, scheme, precision: what the case is) stay
+        if name in SIZES or name in FIXED or name not in params or params[name][0] in ("choice", "bool"):
             values[name] = v
             continue
         kind, _, rng_text = params[name]
