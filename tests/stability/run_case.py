@@ -200,11 +200,13 @@ def scene_table(case):
 SLACK = 1e-5
 
 
-def obstacles_3d(scene):
+def obstacles_3d(scene, values):
     """(terrain, stone): the terrain's base and bumps, the stone's centre, radius and path; None
-    for a shape the scene does not have, or when its obstacles effect is off."""
-    effects = scene.get("effects")
-    if effects is not None and "obstacles" not in effects:
+    for a shape the scene does not have, or both when the obstacles effect is off (it is unless
+    the scene's effects name it; a case's set may switch it)."""
+    running = "obstacles" in scene.get("effects", [])
+    running = str(values.get("obstacles", running)).lower() == "true"
+    if not running:
         return None, None
     terrain = stone = None
     if "terrain" in scene:
@@ -267,7 +269,7 @@ def figures_of(case, scratch):
         _, d = read_npy(dump / "density.npy")
         fig["density"] = (min(d), max(d)) if len(d) else (math.nan, math.nan)
     three_d = case["chapter"] == "08"
-    terrain, stone = obstacles_3d(scene_table(case)) if three_d else (None, None)
+    terrain, stone = obstacles_3d(scene_table(case), case.get("set", {})) if three_d else (None, None)
     fields = json.loads((dump / "fields.json").read_text()) if (dump / "fields.json").exists() else {}
     outside = 0
     if rows and "particles" in rows[0] and "particles_in_domain" in rows[0]:
