@@ -66,3 +66,7 @@ file(COPY ${CMAKE_CURRENT_BINARY_DIR}/stability_atlas DESTINATION ${CMAKE_RUNTIM
 add_test(NAME stability.atlas_a_broken_bound_fails
   COMMAND bash -c "sed 's/^bounds = { density = \\[0, 0\\] }$/bounds = { density = [1, 1] }/' '${CMAKE_CURRENT_SOURCE_DIR}/cases.toml' > '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' && ! cmp -s '${CMAKE_CURRENT_SOURCE_DIR}/cases.toml' '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' && ! '${Python3_EXECUTABLE}' '${atlas}' --cases '${CMAKE_CURRENT_BINARY_DIR}/broken.toml' --program $<TARGET_FILE:ch00_hello_grid> ch00_empty_scene")
 set_tests_properties(stability.atlas_a_broken_bound_fails PROPERTIES LABELS "stability;ch00" TIMEOUT 60)
+# Chapter 08's count of particles inside the terrain and the stone, made by run_case.py from the
+# scene, against points placed by hand.
+add_test(NAME stability.atlas_counts_3d_particles_inside COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/inside_3d_test.py)
+set_tests_properties(stability.atlas_counts_3d_particles_inside PROPERTIES LABELS "stability;ch08" TIMEOUT 60)
