@@ -200,7 +200,7 @@ bench::Table measureAll(bench::Bench& b) {
   }
   table.note(bench::targetNote("smoke-64-100k", kTargetStepsPerS, paper, "64^3 fp16 with 100,000 particles, without rendering", b.context.info()));
   table.note(bench::passSplitNote("smoke-64-100k", paper, kPassColumns));
-  table.note("render_ms: one picture at 1024x768, ray cast (ray_steps 64) and smoothed by FXAA: the smoke with its light march "
+  table.note("render_ms: one picture at 1024x768, ray cast (ray_steps 64) and smoothed by FXAA: the smoke with its light volume "
              "(light_steps 16) and its particles drawn, the liquid's surface");
   writeCompanion(b, "08-render.csv", "the ray caster's cost against its steps, and FXAA's", going3d::renderTable(b));
   writeCompanion(b, "08-splat.csv", "the 3D splat by method", going3d::splat3dBenchTable(b, going3d::splatBenchSizes(b.options.quick)));

@@ -1,8 +1,10 @@
-// Chapter 08's ray caster on the GPU: one full-screen pass draws a picture of any 3D gl::Field
+// Chapter 08's ray caster on the GPU: a full-screen pass draws a picture of any 3D gl::Field
 // (one channel of it holds the density) seen from the orbit camera (camera.h), into an RGBA
 // picture field, by one of two looks:
 //   smoke   emission and absorption front to back with early termination, lit by one light
-//           through a light march (shaders/08_going_3d/raycast_smoke.frag);
+//           through a light volume: a volume pass first marches from every cell centre to the
+//           light (raycast_light.frag, "light volume (smoke)"), then the view march reads that
+//           transmittance once a sample (raycast_smoke.frag);
 //   liquid  the first crossing of an iso-level, refined by bisection, shaded from the density's
 //           gradient with a fresnel term towards a sky colour (raycast_liquid.frag).
 // ray_caster_cpu.h states both marches (and holds their CPU twins, castSmoke and castLiquid);
@@ -10,7 +12,8 @@
 //
 // How a program uses it: declareRenderParameters beside declareCameraParameters; one RayCaster
 // for its fluid's look; addPass puts the picture into the pass list the program draws with,
-// "ray cast (smoke)" or "ray cast (liquid)", so its GPU time shows beside the step's passes; then
+// "light volume (smoke)" and "ray cast (smoke)", or "ray cast (liquid)", so their GPU time shows
+// beside the step's passes; then
 // Fxaa (fxaa.h) draws the picture, smoothed, into the framebuffer. Nothing here knows a solver.
 #pragma once
 
@@ -50,21 +53,34 @@ class RayCaster {
  public:
   RayCaster(const sf::gl::ShaderLibrary& shaders, Look look);
 
-  // Draws the picture into frame.target now.
+  // Draws the picture into frame.target now (the smoke: its light volume first).
   void draw(const Frame& frame);
-  // Adds the pass "ray cast (smoke)" / "ray cast (liquid)" that draws frame() at each run.
-  void addPass(sf::gl::PassList& passes, std::function<Frame()> frame);
-  // An upper bound on the texels one pixel reads (8 a trilinear sample), as the settings stand.
+  // The smoke's light volume alone, and the view march alone (it reads the light volume the last
+  // drawLight left); draw is the two. drawLight does nothing without shadows (light_steps 0).
+  void drawLight(const Frame& frame);
+  void drawView(const Frame& frame);
+  // Adds the passes that draw frame() at each run: "light volume (smoke)" (when shadows is true)
+  // and "ray cast (smoke)", or "ray cast (liquid)".
+  void addPass(sf::gl::PassList& passes, std::function<Frame()> frame, bool shadows = true);
+  // An upper bound on the texels one pixel reads (8 a trilinear sample), as the settings stand;
+  // and those the light volume reads a cell.
   int readsPerPixel(const RenderSettings& settings) const;
+  int lightReadsPerCell(const RenderSettings& settings) const;
 
   Look look() const { return look_; }
   const char* passName() const;
-  // Its program, for the solver's hot reload (GridSolver::morePrograms).
-  std::vector<sf::gl::Program*> programs() { return {&program_}; }
+  static constexpr const char* kLightPassName = "light volume (smoke)";
+  // The last light volume drawn: T_light at the density's cell centres (R32F; none before the
+  // first smoke picture with shadows).
+  const sf::gl::Field& lightVolume() const { return light_; }
+  // Its programs, for the solver's hot reload (GridSolver::morePrograms).
+  std::vector<sf::gl::Program*> programs();
 
  private:
   Look look_;
   sf::gl::Program program_;
+  sf::gl::Program lightPass_;  // the smoke's only
+  sf::gl::Field light_;
 };
 
 }  // namespace going3d

@@ -49,9 +49,8 @@ float sampleAt(const Volume& v, const Vector3f& x) {
 
 // ---- smoke ----
 
-namespace {
-
-float lightTransmittance(const Volume& v, const Vector3f& x, const RenderSettings& s) {
+// [listing light-volume-cpu]
+float lightMarch(const Volume& v, const Vector3f& x, const RenderSettings& s) {
   if (s.lightSteps == 0) return 1.0f;
   const Ray towardsLight{x, s.lightDirection()};
   float t0, t1;
@@ -62,7 +61,15 @@ float lightTransmittance(const Volume& v, const Vector3f& x, const RenderSetting
   return std::exp(-s.sigma * depth * h);
 }
 
-}  // namespace
+Volume lightVolume(const Volume& v, const RenderSettings& s) {
+  Volume light(v.nx, v.ny, v.nz);
+  for (int k = 0; k < v.nz; ++k)
+    for (int j = 0; j < v.ny; ++j)
+      for (int i = 0; i < v.nx; ++i)
+        light(i, j, k) = lightMarch(v, Vector3f((i + 0.5f) / float(v.nx), (j + 0.5f) / float(v.ny), (k + 0.5f) / float(v.nz)), s);
+  return light;
+}
+// [/listing]
 
 // [listing composite-cpu]
 bool compositeFrontToBack(Vector3f& colour, float& transmittance, float alpha, const Vector3f& emitted) {
@@ -72,7 +79,11 @@ bool compositeFrontToBack(Vector3f& colour, float& transmittance, float alpha, c
 }
 // [/listing]
 
-Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+namespace {
+
+// The march of castSmoke with the light at each sample given by `lightAt`.
+template <class LightAt>
+Vector4f marchSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite, LightAt lightAt) {
   Vector3f colour = Vector3f::Zero();
   float transmittance = 1;
   float t0, t1;
@@ -83,13 +94,27 @@ Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, con
       const float rho = std::max(sampleAt(v, x), 0.0f);
       if (rho <= 0) continue;
       const float alpha = 1 - std::exp(-s.sigma * rho * h);
-      const Vector3f lit = Vector3f::Constant(s.ambient) + s.lightColour * lightTransmittance(v, x, s);
+      const Vector3f lit = Vector3f::Constant(s.ambient) + s.lightColour * lightAt(x);
       const Vector3f emitted = s.smokeColour.cwiseProduct(lit);
       if (!composite(colour, transmittance, alpha, emitted)) break;
     }
   }
   const Vector3f rgb = colour + transmittance * s.background;
   return {rgb.x(), rgb.y(), rgb.z(), 1 - transmittance};
+}
+
+}  // namespace
+
+Vector4f castSmoke(const Volume& v, const Volume& light, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+  return marchSmoke(v, ray, s, composite, [&](const Vector3f& x) { return s.lightSteps == 0 ? 1.0f : sampleAt(light, x); });
+}
+
+Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+  return castSmoke(v, s.lightSteps == 0 ? Volume() : lightVolume(v, s), ray, s, composite);
+}
+
+Vector4f castSmokeLitByMarch(const Volume& v, const Ray& ray, const RenderSettings& s) {
+  return marchSmoke(v, ray, s, compositeFrontToBack, [&](const Vector3f& x) { return lightMarch(v, x, s); });
 }
 
 // ---- liquid ----

@@ -10,10 +10,12 @@
 //  smoke   emission and absorption, front to back, at the steps' midpoints: a sample of density
 //          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, and
 //          the march ends as soon as T < kOpaque (nothing behind shows). The emitted colour is
-//          c(x) = smokeColour (ambient + lightColour T_light(x)): a light march of lightSteps
-//          midpoint steps from x to the cube's exit towards the light, T_light = exp(-sigma
-//          sum rho h_light) (lightSteps = 0: no shadows, T_light = 1). Out: rgb = colour + T
-//          background, a = 1 - T (the smoke's opacity).
+//          c(x) = smokeColour (ambient + lightColour T_light(x)). T_light is the light volume's
+//          trilinear sample at x: the volume holds, at every cell centre c, the light march of
+//          lightSteps midpoint steps from c to the cube's exit towards the light, exp(-sigma
+//          sum rho h_light), computed once a picture (lightSteps = 0: no shadows, T_light = 1).
+//          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity). castSmokeLitByMarch
+//          is the picture before the light volume: the same march from every sample itself.
 //  liquid  the first crossing of the iso-level: samples at t0 + i h, i = 0..steps; the first
 //          with rho >= isoLevel after one below brackets the surface, `bisections` halvings
 //          refine it, the hit is the final bracket's middle (a ray entering inside the liquid
@@ -80,8 +82,21 @@ bool compositeFrontToBack(Eigen::Vector3f& colour, float& transmittance, float a
 // The compositing castSmoke uses: exercise 08.1's check passes the mistakes it names instead.
 using Composite = std::function<bool(Eigen::Vector3f& colour, float& transmittance, float alpha, const Eigen::Vector3f& emitted)>;
 
+// The light march from x (domain units) to the cube's exit towards the light: T_light at x.
+float lightMarch(const sf::cpu::Volume& density, const Eigen::Vector3f& x, const RenderSettings& s);
+// The light volume (the pass "light volume (smoke)"): lightMarch at every cell centre.
+sf::cpu::Volume lightVolume(const sf::cpu::Volume& density, const RenderSettings& s);
+
+// The smoke's ray through `density` lit through `light` (lightVolume's; unread when lightSteps is 0).
+Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const sf::cpu::Volume& light, const Ray& ray, const RenderSettings& s,
+                          const Composite& composite = compositeFrontToBack);
+// The same, making the light volume first: for a handful of rays (a picture's worth of rays makes
+// lightVolume once and calls the above).
 Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s,
                           const Composite& composite = compositeFrontToBack);
+// The smoke lit by a light march from every sample (lightMarch at the sample itself): what the
+// ray caster drew before its light volume, the reference the light volume's picture is held to.
+Eigen::Vector4f castSmokeLitByMarch(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
 Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
 
 // FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range

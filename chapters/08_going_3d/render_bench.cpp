@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/text.h"
 #include "fxaa.h"
 #include "ray_caster.h"
 
@@ -63,7 +64,7 @@ bench::Table renderTable(bench::Bench& b) {
   const bool quick = b.options.quick;
   const int n = quick ? 32 : 64, w = quick ? 128 : 512, h = quick ? 96 : 384;
   bench::Table table({"config", "grid", "width", "height", "steps", "render_ms", "render_wall_ms", "error_rms", "error_max"});
-  double smoke64Ms = 0;
+  double smoke64Ms = 0, lightMs = 0;
   Field picture = pictureField(w, h, "bench picture"), reference = pictureField(w, h, "bench reference");
 
   for (Look look : {Look::Smoke, Look::Liquid}) {
@@ -84,6 +85,19 @@ bench::Table renderTable(bench::Bench& b) {
       table.add({std::string("raycast-") + name(look), double(n), double(w), double(h), double(steps), t.gpuMs, t.wallMs, rms, largest});
       if (look == Look::Smoke && steps == 64) smoke64Ms = t.wallMs;
     }
+  }
+
+  // The smoke's light volume alone (the default light_steps): what each smoke picture above
+  // spends before its view march.
+  {
+    const Field volume = volumeField(smokePuff(n));
+    RayCaster caster(b.shaders, Look::Smoke);
+    Frame frame;
+    frame.volume = &volume;
+    frame.target = &picture;
+    const bench::Timing t = bench::measure([&] { caster.drawLight(frame); }, b.options);
+    table.add({std::string("light-volume"), double(n), double(w), double(h), double(frame.settings.lightSteps), t.gpuMs, t.wallMs, 0.0, 0.0});
+    lightMs = t.wallMs;
   }
 
   // FXAA over the 64-step smoke picture, into a picture of its own size.
@@ -107,6 +121,8 @@ bench::Table renderTable(bench::Bench& b) {
     table.note(bench::fmt("target 64-step smoke ray cast at 512x384 <= 100 ms on llvmpipe: %.4g ms (wall), ", smoke64Ms) +
                (smoke64Ms <= kTargetMs ? "met" : "missed") + (llvmpipe ? "" : " (renderer: " + b.context.info().renderer + ")"));
   }
+  table.note(sf::app::format("64-step smoke ray cast at %dx%d on %d^3: %.4g ms (wall) a picture, of which its light volume %.4g ms", w, h, n,
+                             smoke64Ms, lightMs));
   return table;
 }
 

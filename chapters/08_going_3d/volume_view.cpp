@@ -29,10 +29,10 @@ void VolumeView::bindCallersTarget() const {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
 }
 
-void VolumeView::buildPasses(bool fxaa) {
+void VolumeView::buildPasses(Built how) {
   passes_.clear();
-  rayCaster_.addPass(passes_, [this] { return frame_; });
-  if (fxaa) {
+  rayCaster_.addPass(passes_, [this] { return frame_; }, how.shadows);
+  if (how.fxaa) {
     fxaa_.addPass(passes_, [this]() -> const Field* { return &picture_; }, [this] { bindCallersTarget(); });
   } else {
     passes_.add("copy", [this] {
@@ -42,7 +42,7 @@ void VolumeView::buildPasses(bool fxaa) {
       sf::gl::drawFullscreenBound();
     }, 1);
   }
-  builtWithFxaa_ = fxaa;
+  built_ = how;
 }
 
 sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params) {
@@ -51,7 +51,8 @@ sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf:
   const int w = viewport_[2], h = viewport_[3];
   if (picture_.width() != w || picture_.height() != h || !picture_.texture())
     picture_ = Field({w, h, 1, 4, sf::gl::Precision::F16, sf::gl::Filter::Linear, "picture"});
-  if (builtWithFxaa_ != params.b("fxaa")) buildPasses(params.b("fxaa"));
+  const Built how{params.b("fxaa"), params.i("light_steps") > 0};
+  if (!built_ || *built_ != how) buildPasses(how);
   frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_};
   passes_.run();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

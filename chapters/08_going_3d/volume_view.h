@@ -42,8 +42,13 @@ class VolumeView {
   std::vector<sf::gl::Program*> programs();
 
  private:
-  // The picture passes: the ray cast, then "fxaa" or, with fxaa off, "copy" back to the caller.
-  void buildPasses(bool fxaa);
+  // The picture passes: the smoke's light volume (with shadows), the ray cast, then "fxaa" or,
+  // with fxaa off, "copy" back to the caller. Rebuilt when fxaa or shadows (light_steps > 0) flip.
+  struct Built {
+    bool fxaa, shadows;
+    bool operator!=(const Built& o) const { return fxaa != o.fxaa || shadows != o.shadows; }
+  };
+  void buildPasses(Built how);
   void bindCallersTarget() const;
   void drawPoints(const sf::gl::ParticleSet& particles, const Eigen::Matrix4f& clip, float brightness);
 
@@ -55,7 +60,7 @@ class VolumeView {
   Frame frame_;  // what the ray cast pass draws, set by draw() before the passes run
   GLint viewport_[4] = {0, 0, 0, 0};
   GLint framebuffer_ = 0;
-  std::optional<bool> builtWithFxaa_;
+  std::optional<Built> built_;
 };
 
 }  // namespace going3d

@@ -54,10 +54,11 @@ Components pictureOnGpu(const gl::ShaderLibrary& shaders, const Scene& s) {
 
 Components pictureOnCpu(const Scene& s, const Composite& composite) {
   Components c(4, cpu::Grid(s.height, s.width));
+  const cpu::Volume light = going3d::lightVolume(s.density, s.settings);  // once for the picture
   for (int j = 0; j < s.height; ++j)
     for (int i = 0; i < s.width; ++i) {
       const Eigen::Vector4f p =
-          going3d::castSmoke(s.density, s.camera.rayThrough(i + 0.5f, j + 0.5f, s.width, s.height), s.settings, composite);
+          going3d::castSmoke(s.density, light, s.camera.rayThrough(i + 0.5f, j + 0.5f, s.width, s.height), s.settings, composite);
       for (int k = 0; k < 4; ++k) c[k](j, i) = p[k];
     }
   return c;

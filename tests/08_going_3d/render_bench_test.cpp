@@ -1,10 +1,11 @@
 // Chapter 08's bench rows for the pictures, run quick in this process: one row per look and
-// steps, and FXAA's; the image error against the 512-step reference falling as the steps grow.
+// steps, the light volume's and FXAA's; the image error against the 512-step reference falling as the steps grow.
 // Timings are only checked to be numbers a timer could give, never judged.
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "ray_caster_cpu.h"
 #include "render_bench.h"
 #include "support/gl_environment.h"
 
@@ -27,7 +28,7 @@ TEST(RenderBench, RowsForEachStepsAndFxaa) {
 
   std::map<std::string, std::vector<const std::vector<bench::Cell>*>> byConfig;
   for (const auto& row : table.rows()) byConfig[std::get<std::string>(row[column["config"]])].push_back(&row);
-  ASSERT_EQ(byConfig.size(), 3u);
+  ASSERT_EQ(byConfig.size(), 4u);
   for (const char* config : {"raycast-smoke", "raycast-liquid"}) {
     const auto& rows = byConfig[config];
     ASSERT_EQ(rows.size(), 4u) << config;
@@ -45,8 +46,14 @@ TEST(RenderBench, RowsForEachStepsAndFxaa) {
     }
     EXPECT_LT(number(*rows.back(), "error_rms"), number(*rows.front(), "error_rms")) << config;
   }
+  ASSERT_EQ(byConfig["light-volume"].size(), 1u);
+  EXPECT_EQ(number(*byConfig["light-volume"][0], "steps"), RenderSettings().lightSteps) << "the light volume's steps: light_steps";
+  EXPECT_GT(number(*byConfig["light-volume"][0], "render_wall_ms"), 0);
   ASSERT_EQ(byConfig["fxaa"].size(), 1u);
   EXPECT_GT(number(*byConfig["fxaa"][0], "render_wall_ms"), 0);
   ASSERT_FALSE(table.notes().empty());
   EXPECT_NE(table.notes()[0].find("target 64-step smoke ray cast"), std::string::npos);
+  bool printsTheMs = false;
+  for (const std::string& note : table.notes()) printsTheMs |= note.find("of which its light volume") != std::string::npos;
+  EXPECT_TRUE(printsTheMs) << "a note prints the 64-step smoke picture's ms and its light volume's";
 }

@@ -1,6 +1,9 @@
 // Chapter 08's ray caster: both looks on the GPU against their CPU twins for a handful of rays,
-// and the independent answers: the transmittance through a uniform cube along an axis is
-// exp(-sigma rho L); the march stops at the first sample below kOpaque; a sphere's silhouette has
+// the smoke's light volume against its twin, and the independent answers: the transmittance
+// through a uniform cube along an axis is exp(-sigma rho L), towards the light as towards the eye
+// (the light volume and the far side's darker smoke in closed form); the picture lit through the
+// light volume stays within a bound of the light march from every sample it replaced; the march
+// stops at the first sample below kOpaque; a sphere's silhouette has
 // the radius the camera's geometry gives, within a pixel, centred; and 64 steps stay within a
 // bound derived from the quadrature against 1024 on an analytic profile; a flat pool is shaded
 // with the normal its plane has.
@@ -53,6 +56,25 @@ Picture render(Look look, const Volume& v, const OrbitCamera& camera, const Rend
   return p;
 }
 
+// The GPU's light volume of `v` (the pass "light volume (smoke)") with `settings`, read back.
+Volume lightOnGpu(const Volume& v, const RenderSettings& settings) {
+  sf::test::context();
+  static const sf::gl::ShaderLibrary shaders = sf::gl::ShaderLibrary::reference();
+  RayCaster caster(shaders, Look::Smoke);
+  const Field volume = upload(v);
+  Field target(FieldSpec{4, 4, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "test picture"});
+  Frame frame;
+  frame.volume = &volume;
+  frame.channel = 2;
+  frame.settings = settings;
+  frame.target = &target;
+  caster.drawLight(frame);
+  Volume light(v.nx, v.ny, v.nz);
+  const std::vector<float> texels = caster.lightVolume().download();
+  for (size_t k = 0; k < texels.size(); ++k) light.values[Eigen::Index(k)] = texels[k];
+  return light;
+}
+
 OrbitCamera alongMinusZ(float distance = 2.5f) {
   OrbitCamera c;
   c.yawDegrees = 0, c.pitchDegrees = 0, c.distance = distance;
@@ -90,6 +112,25 @@ TEST(RayCasterTwin, SmokeMatchesForAHandfulOfRays) {
       if (cpu.w() > 0.05f) ++seen;
     }
   EXPECT_GE(seen, 10) << "most of the rays must cross smoke for the comparison to mean something";
+}
+
+// The light volume: every cell's march to the light on the GPU against lightVolume's, the same
+// formulas in fp32 (a sum of at most light_steps trilinear samples under one exp), so 1e-5 on
+// transmittances of order 1. The light comes from the side and above at an angle, so no axis of
+// the march can be swapped or dropped unseen, and the smoke is lopsided.
+TEST(RayCasterTwin, LightVolumeMatchesItsTwin) {
+  const Volume v = lopsidedSmoke(16);
+  RenderSettings s;
+  s.sigma = 6;
+  s.towardsLight = Eigen::Vector3f(0.7f, 0.5f, -0.3f);
+  const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
+  double largest = 0, darkest = 1;
+  for (Eigen::Index k = 0; k < cpu.values.size(); ++k) {
+    largest = std::max(largest, std::abs(double(gpu.values[k]) - cpu.values[k]));
+    darkest = std::min(darkest, double(cpu.values[k]));
+  }
+  EXPECT_LT(largest, 1e-5) << "the light volume on the GPU against its twin";
+  EXPECT_LT(darkest, 0.5) << "some cells must lie in the smoke's shadow for the comparison to mean something";
 }
 
 TEST(RayCasterTwin, LiquidMatchesForAHandfulOfRays) {
@@ -146,6 +187,110 @@ TEST(RayCasterIndependent, UniformCubeTransmittanceIsBeerLambert) {
   EXPECT_GE(checked, 40) << "the rays through both z faces";
   // And along the axis itself, L = 1: the middle four pixels are within 1e-3 of it.
   EXPECT_NEAR(1 - gpu.at(w / 2, h / 2).w(), std::exp(-sigma * rho), 2e-3);
+}
+
+// The light volume through a uniform cube lit along +x: from the centre of cell i the light
+// crosses L = 1 - x_i of density rho to the face x = 1, so T_light = exp(-sigma rho (1 - x_i)),
+// the midpoint sum exact on a uniform density whatever the light's steps, at every cell alike
+// across y and z. On the GPU and its twin.
+TEST(RayCasterIndependent, UniformCubeLitAlongXHasBeerLambertLight) {
+  const float rho = 0.75f, sigma = 2.0f;
+  const int n = 12;
+  const Volume v(n, n, n, rho);
+  RenderSettings s;
+  s.sigma = sigma, s.lightSteps = 7;
+  s.towardsLight = Eigen::Vector3f(1, 0, 0);
+  const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double expected = std::exp(-sigma * rho * (1 - (i + 0.5) / n));
+        EXPECT_NEAR(gpu(i, j, k), expected, 2e-6) << "GPU, cell (" << i << ", " << j << ", " << k << ")";
+        EXPECT_NEAR(cpu(i, j, k), expected, 2e-6) << "CPU, cell (" << i << ", " << j << ", " << k << ")";
+      }
+}
+
+// The smoke lit from one side is darker on the far side by the closed-form amount. The same cube
+// lit along +x, seen along -z by rays at the height of cell centres x_i: the light volume is read
+// at its own centres in x and is uniform in y and z, so each sample emits e_i = smokeColour
+// (ambient + lightColour exp(-sigma rho (1 - x_i))), and front-to-back compositing sums them to
+// e_i (1 - T) + T background with T = exp(-sigma rho) (the uniform cube's test): the colour falls
+// from the lit face to the far one as exp(-sigma rho (1 - x_i)) does.
+TEST(RayCasterIndependent, SmokeLitFromOneSideIsDarkerOnTheFarSide) {
+  const float rho = 0.75f, sigma = 2.0f;
+  const int n = 12;
+  const Volume v(n, n, n, rho);
+  RenderSettings s;
+  s.sigma = sigma, s.lightSteps = 7, s.steps = 40;
+  s.towardsLight = Eigen::Vector3f(1, 0, 0);
+  const Volume light = lightVolume(v, s);
+  const double T = std::exp(-sigma * rho);
+  double nearSide = 0, farSide = 0;
+  for (int i = 0; i < n; ++i) {
+    const float x = (i + 0.5f) / n;
+    const Ray ray{Eigen::Vector3f(x, 0.37f, 3), Eigen::Vector3f(0, 0, -1)};
+    const Eigen::Vector4f got = castSmoke(v, light, ray, s);
+    const double lit = std::exp(-sigma * rho * (1 - x));
+    for (int c = 0; c < 3; ++c) {
+      const double e = s.smokeColour[c] * (s.ambient + s.lightColour[c] * lit);
+      EXPECT_NEAR(got[c], e * (1 - T) + T * s.background[c], 2e-6) << "column x = " << x << ", channel " << c;
+    }
+    EXPECT_NEAR(1 - got.w(), T, 2e-6);
+    if (i == 0) farSide = got.x();
+    if (i == n - 1) nearSide = got.x();
+  }
+  EXPECT_NEAR(nearSide - farSide,
+              s.smokeColour.x() * s.lightColour.x() * (1 - T) * (std::exp(-sigma * rho * 0.5 / n) - std::exp(-sigma * rho * (1 - 0.5 / n))), 4e-6);
+}
+
+// The light volume against the light march from every sample it replaced, on the bench's puff
+// (smokePuff, 32^3, the default light and light_steps). The two differ only in T_light at a
+// sample x: the march from x itself against the trilinear blend of the marches from the eight
+// cell centres around it. The opacity does not depend on the light, so both marches take the same
+// samples with the same weights w_i = T_i alpha_i (the transmittance in front times the sample's
+// absorption); sample i's emitted colour differs by smokeColour lightColour |dT_light(x_i)|, so
+// per pixel |d rgb| <= max_c (smokeColour lightColour)_c sum_i w_i |dT_light(x_i)|. The test
+// computes that bound for every pixel from the CPU's marches along the picture's own rays, holds
+// the GPU's picture to it (plus the twins' 1e-4), and states the tolerance the bound itself must
+// keep: 0.01 in any channel at any pixel, 0.001 in RMS over the picture.
+TEST(RayCasterIndependent, LightVolumePictureStaysWithinBoundOfTheLightMarch) {
+  const Volume v = smokePuff(32);
+  const OrbitCamera camera;
+  RenderSettings s;
+  const int w = 48, h = 36;
+  const Picture gpu = render(Look::Smoke, v, camera, s, w, h);
+  const Volume light = lightVolume(v, s);
+  const double brightest = s.smokeColour.cwiseProduct(s.lightColour).maxCoeff();
+  double largest = 0, sum = 0;
+  int seen = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Ray ray = camera.rayThrough(x + 0.5f, y + 0.5f, w, h);
+      double weighted = 0;  // sum_i w_i |dT_light(x_i)|
+      float t0, t1;
+      if (enterCube(ray, &t0, &t1)) {
+        const float step = (t1 - t0) / float(s.steps);
+        double T = 1;
+        for (int i = 0; i < s.steps && T >= kOpaque; ++i) {
+          const Eigen::Vector3f p = ray.at(t0 + (float(i) + 0.5f) * step);
+          const double alpha = 1 - std::exp(-s.sigma * std::max(double(sampleAt(v, p)), 0.0) * step);
+          weighted += T * alpha * std::abs(double(sampleAt(light, p)) - lightMarch(v, p, s));
+          T *= 1 - alpha;
+        }
+      }
+      const double bound = brightest * weighted + 1e-4;
+      EXPECT_LT(bound, 0.01) << "pixel (" << x << ", " << y << "): the stated tolerance";
+      const Eigen::Vector4f marched = castSmokeLitByMarch(v, ray, s);
+      const Eigen::Vector4f got = gpu.at(x, y);
+      const double d = (got.head<3>() - marched.head<3>()).cwiseAbs().maxCoeff();
+      EXPECT_LE(d, bound) << "pixel (" << x << ", " << y << "): light volume " << got.transpose() << ", light march " << marched.transpose();
+      EXPECT_NEAR(got.w(), marched.w(), 1e-4) << "pixel (" << x << ", " << y << "): the opacity does not depend on the light";
+      largest = std::max(largest, d), sum += d * d;
+      if (marched.w() > 0.05f) ++seen;
+    }
+  EXPECT_LT(std::sqrt(sum / (w * h)), 0.001) << "RMS over the picture";
+  EXPECT_GE(seen, w * h / 10) << "the puff must fill a part of the picture";
+  EXPECT_GT(largest, 1e-4) << "the two lights differ somewhere (else the test compares one with itself)";
 }
 
 // Early termination: with sigma rho h = -ln 0.4 each step leaves 0.4 of the transmittance, 0.4,
