@@ -420,7 +420,7 @@ sf::gl::PassList* Liquid3D::picturePasses() { return params_.choice("view") == "
 sf::gl::ColormapUse Liquid3D::draw() {
   if (params_.choice("view") == "3d") {
     // The splat's density (channel 3 of its grid: 1 where the liquid is as seeded), its surface at iso_level.
-    const sf::gl::ColormapUse used = view_->draw(splatter_.gridField(), 3, params_);
+    const sf::gl::ColormapUse used = view_->draw(splatter_.gridField(), 3, params_, obstacles_.get());
     if (params_.b("show_particles")) view_->drawParticles(particles_, params_, params_.f("particle_brightness"));
     return used;
   }

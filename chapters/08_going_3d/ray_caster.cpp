@@ -121,6 +121,10 @@ void RayCaster::drawView(const Frame& f) {
     program_.set("u_liquidColour", s.liquidColour.x(), s.liquidColour.y(), s.liquidColour.z());
     program_.set("u_horizon", s.horizon.x(), s.horizon.y(), s.horizon.z());
     program_.set("u_zenith", s.zenith.x(), s.zenith.y(), s.zenith.z());
+    program_.set("u_terrainColour", s.terrainColour.x(), s.terrainColour.y(), s.terrainColour.z());
+    program_.set("u_stoneColour", s.stoneColour.x(), s.stoneColour.y(), s.stoneColour.z());
+    program_.set("u_hasTerrain", 0), program_.set("u_hasStone", 0), program_.set("u_bumpCount", 0);
+    if (f.solids) f.solids(program_);
   }
   sf::gl::drawFullscreenBound();
 }

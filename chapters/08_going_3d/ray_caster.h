@@ -6,7 +6,8 @@
 //           light (raycast_light.frag, "light volume (smoke)"), then the view march reads that
 //           transmittance once a sample (raycast_smoke.frag);
 //   liquid  the first crossing of an iso-level, refined by bisection, shaded from the density's
-//           gradient with a fresnel term towards a sky colour (raycast_liquid.frag).
+//           gradient with a fresnel term towards a sky colour, beside the solids (the terrain and
+//           the stone, from their signed distances) in depth order (raycast_liquid.frag).
 // ray_caster_cpu.h states both marches (and holds their CPU twins, castSmoke and castLiquid);
 // raycast.glsl has the parts they share (the camera's ray, the cube's slab, the trilinear sample).
 //
@@ -47,6 +48,9 @@ struct Frame {
   OrbitCamera camera;
   RenderSettings settings;
   sf::gl::Field* target = nullptr;        // RGBA, the picture's size
+  // The liquid's solids: sets obstacle3d.glsl's uniforms (u_hasTerrain, u_bumps, u_stone, ...) on
+  // the program in use for the shapes to draw (volume_view.h's bindSolids); empty: none.
+  std::function<void(const sf::gl::Program&)> solids;
 };
 
 class RayCaster {

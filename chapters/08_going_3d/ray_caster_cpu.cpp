@@ -142,29 +142,59 @@ Vector3f shade(const Volume& v, const Vector3f& x, const Vector3f& d, const Rend
   return base + fresnel * (environment - base);
 }
 
+// [listing solids-cpu]
+// The nearer of the solids at x and its colour (phi = 1e30 where the scene has none).
+SolidSample nearestSolid(const Solids& solids, const Vector3f& x, const RenderSettings& s, Vector3f* colour) {
+  SolidSample nearest;
+  *colour = s.terrainColour;
+  if (solids.terrain) nearest = solids.terrain(x);
+  if (solids.stone) {
+    const SolidSample b = solids.stone(x);
+    if (b.phi < nearest.phi) nearest = b, *colour = s.stoneColour;
+  }
+  return nearest;
+}
+
+float solidDistance(const Solids& solids, const Vector3f& x, const RenderSettings& s) {
+  Vector3f colour;
+  return nearestSolid(solids, x, s, &colour).phi;
+}
+
+Vector3f shadeSolid(const Solids& solids, const Vector3f& x, const RenderSettings& s) {
+  Vector3f colour;
+  const Vector3f n = nearestSolid(solids, x, s, &colour).normal;
+  const float diffuse = std::max(n.dot(s.lightDirection()), 0.0f);
+  return colour.cwiseProduct(Vector3f::Constant(s.ambient) + diffuse * s.lightColour);
+}
+// [/listing]
+
 }  // namespace
 
-Vector4f castLiquid(const Volume& v, const Ray& ray, const RenderSettings& s) {
+Vector4f castLiquid(const Volume& v, const Ray& ray, const RenderSettings& s, const Solids& solids) {
+  auto inside = [&](const Vector3f& x) { return sampleAt(v, x) >= s.isoLevel || solidDistance(solids, x, s) < 0; };
   float t0, t1;
   if (enterCube(ray, &t0, &t1)) {
     const float h = (t1 - t0) / float(s.steps);
-    bool hit = sampleAt(v, ray.at(t0)) >= s.isoLevel;  // inside at the entry: the wall is the surface
-    float tHit = t0;
+    bool hit = inside(ray.at(t0));  // inside at the entry: the wall is the surface
+    float tHit = t0, tInside = t0;
     for (int i = 1; i <= s.steps && !hit; ++i) {
       const float t = t0 + float(i) * h;
-      if (sampleAt(v, ray.at(t)) >= s.isoLevel) {
+      if (inside(ray.at(t))) {
         float below = t - h, above = t;
         for (int b = 0; b < s.bisections; ++b) {
           const float middle = 0.5f * (below + above);
-          if (sampleAt(v, ray.at(middle)) >= s.isoLevel) above = middle;
+          const Vector3f m = ray.at(middle);
+          if (sampleAt(v, m) >= s.isoLevel || solidDistance(solids, m, s) < 0) above = middle;
           else below = middle;
         }
         tHit = 0.5f * (below + above);
+        tInside = above;
         hit = true;
       }
     }
     if (hit) {
-      const Vector3f rgb = shade(v, ray.at(tHit), ray.direction, s);
+      const bool solid = solidDistance(solids, ray.at(tInside), s) < 0;
+      const Vector3f rgb = solid ? shadeSolid(solids, ray.at(tHit), s) : shade(v, ray.at(tHit), ray.direction, s);
       return {rgb.x(), rgb.y(), rgb.z(), 1};
     }
   }

@@ -16,10 +16,14 @@
 //          sum rho h_light), computed once a picture (lightSteps = 0: no shadows, T_light = 1).
 //          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity). castSmokeLitByMarch
 //          is the picture before the light volume: the same march from every sample itself.
-//  liquid  the first crossing of the iso-level: samples at t0 + i h, i = 0..steps; the first
-//          with rho >= isoLevel after one below brackets the surface, `bisections` halvings
-//          refine it, the hit is the final bracket's middle (a ray entering inside the liquid
-//          hits the wall at t0). Shading at the hit: the normal n = -grad rho / |grad rho|
+//  liquid  the first surface of the liquid (the density's iso-level) or of a solid (Solids: the
+//          terrain and the stone by their signed distances, phi < 0 inside): samples at t0 + i h,
+//          i = 0..steps; the first inside their union (rho >= isoLevel or phi < 0) after one
+//          outside brackets the surface, `bisections` halvings refine it, the hit is the final
+//          bracket's middle (a ray entering inside hits the wall at t0); whichever surface is
+//          nearer the eye hides the other. Where the bracket's inner end is inside a solid the
+//          hit is the nearer solid's, shaded colour (ambient + max(n.l, 0) lightColour) with n its
+//          distance's gradient; otherwise the liquid's. Shading at the hit: the normal n = -grad rho / |grad rho|
 //          (centred differences one cell apart), a diffuse term, then Schlick's fresnel F =
 //          F0 + (1 - F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient
 //          from horizon to zenith by the reflected ray's height). Out: a = 1 on the surface;
@@ -55,6 +59,7 @@ struct RenderSettings {
   Eigen::Vector3f liquidColour{0.1f, 0.35f, 0.6f};
   Eigen::Vector3f horizon{0.75f, 0.8f, 0.85f}, zenith{0.25f, 0.45f, 0.8f};
   float fresnelF0 = 0.02f;      // water's reflectance at normal incidence
+  Eigen::Vector3f terrainColour{0.42f, 0.36f, 0.26f}, stoneColour{0.55f, 0.53f, 0.5f};  // the solids
 
   Eigen::Vector3f lightDirection() const { return towardsLight.normalized(); }
 };
@@ -97,7 +102,17 @@ Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const 
 // The smoke lit by a light march from every sample (lightMarch at the sample itself): what the
 // ray caster drew before its light volume, the reference the light volume's picture is held to.
 Eigen::Vector4f castSmokeLitByMarch(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
-Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+// The solids the liquid's picture draws (chapter 08's terrain and stone): each shape's signed
+// distance at x (domain units, < 0 inside) and its outward normal there; an empty function is a
+// shape the scene does not have. volume_view.h's solidsOf makes them from the liquid's obstacles.
+struct SolidSample {
+  float phi = 1e30f;
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitY();
+};
+struct Solids {
+  std::function<SolidSample(const Eigen::Vector3f&)> terrain, stone;
+};
+Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s, const Solids& solids = {});
 
 // FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range
 // exceeds max(kFxaaContrastMin, kFxaaContrast * the largest luma); kFxaaSearch one-pixel steps

@@ -12,6 +12,30 @@ void declareViewParameters(sf::app::Registry& p) {
   p.addInt("picture_height", 768, 16, 4096, "pixels", "the ray-cast picture's height headless: the paper's 768");
 }
 
+void bindSolids(const Program& p, const Obstacles3& o, double t) {
+  p.set("u_hasTerrain", int(o.terrain));
+  p.set("u_terrainBase", o.ground.base);
+  std::vector<float> bumps;
+  for (const Bump3& b : o.ground.bumps) bumps.insert(bumps.end(), {b.x, b.z, b.height, b.width});
+  p.set("u_bumpCount", int(o.ground.bumps.size()));
+  if (!bumps.empty()) p.set("u_bumps", bumps.data(), int(bumps.size() / 4), 4);
+  p.set("u_hasStone", int(o.stone));
+  const Vec3 c = stoneCentre(o.ball, t);
+  p.set("u_stone", c.x, c.y, c.z, o.ball.radius);
+}
+
+Solids solidsOf(const Obstacles3& o, double t) {
+  auto sample = [](const Sample3& s) {
+    return SolidSample{s.phi, Eigen::Vector3f(s.gradient.x, s.gradient.y, s.gradient.z)};
+  };
+  Solids solids;
+  if (o.terrain)
+    solids.terrain = [ground = o.ground, sample](const Eigen::Vector3f& x) { return sample(terrainDistance(ground, {x.x(), x.y(), x.z()})); };
+  if (o.stone)
+    solids.stone = [ball = o.ball, t, sample](const Eigen::Vector3f& x) { return sample(stoneDistance(ball, {x.x(), x.y(), x.z()}, t)); };
+  return solids;
+}
+
 VolumeView::VolumeView(const sf::gl::ShaderLibrary& shaders, Look look)
     : rayCaster_(shaders, look),
       fxaa_(shaders),
@@ -45,7 +69,7 @@ void VolumeView::buildPasses(Built how) {
   built_ = how;
 }
 
-sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params) {
+sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params, const ObstacleField3d* obstacles) {
   glGetIntegerv(GL_VIEWPORT, viewport_);
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer_);
   const int w = viewport_[2], h = viewport_[3];
@@ -53,7 +77,9 @@ sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf:
     picture_ = Field({w, h, 1, 4, sf::gl::Precision::F16, sf::gl::Filter::Linear, "picture"});
   const Built how{params.b("fxaa"), params.i("light_steps") > 0};
   if (!built_ || *built_ != how) buildPasses(how);
-  frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_};
+  frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_, {}};
+  if (obstacles && obstacles->obstacles().any())
+    frame_.solids = [shapes = obstacles->obstacles(), t = obstacles->time()](const Program& p) { bindSolids(p, shapes, t); };
   passes_.run();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   passes_.collect(false);

@@ -4,6 +4,10 @@
 // its pass list is what the panel shows under "Picture" (Simulation::picturePasses), beside the
 // step's passes, so that a learner sees what a picture costs beside what a step costs.
 //
+// The liquid's picture draws its obstacles too (the terrain and the stone of obstacles_3d.h), from
+// their signed distances at the obstacle field's time: bindSolids sets obstacle3d.glsl's uniforms
+// for the ray caster's shader, solidsOf gives castLiquid (the twin) the same shapes.
+//
 // The picture is ray cast at the size of the viewport it is drawn into (the window's, or
 // --png's: picture_width x picture_height, times --scale), into an RGBA fp16 field of that size
 // made when the size first appears, then smoothed into the bound framebuffer by FXAA (fxaa =
@@ -16,6 +20,7 @@
 #include "app/simulation.h"
 #include "fxaa.h"
 #include "gl/particles.h"
+#include "obstacles_3d.h"
 #include "ray_caster.h"
 
 namespace going3d {
@@ -24,13 +29,20 @@ namespace going3d {
 // the headless picture's size in pixels, the paper's 1024 x 768 by default).
 void declareViewParameters(sf::app::Registry& params);
 
+// The shapes of `obstacles` at time t as the ray caster draws them: obstacle3d.glsl's uniforms
+// on `program` (as ObstacleField3d sets them for its passes), and their CPU distances.
+void bindSolids(const sf::gl::Program& program, const Obstacles3& obstacles, double t);
+Solids solidsOf(const Obstacles3& obstacles, double t);
+
 class VolumeView {
  public:
   VolumeView(const sf::gl::ShaderLibrary& shaders, Look look);
 
   // Ray casts channel `channel` of `volume` into the bound framebuffer's viewport, through the
-  // picture passes; returns what the picture is coloured by (no colormap: light and shade).
-  sf::gl::ColormapUse draw(const sf::gl::Field& volume, int channel, const sf::app::Registry& params);
+  // picture passes, with the obstacles' shapes where given (the liquid's look); returns what the
+  // picture is coloured by (no colormap: light and shade).
+  sf::gl::ColormapUse draw(const sf::gl::Field& volume, int channel, const sf::app::Registry& params,
+                           const ObstacleField3d* obstacles = nullptr);
   // The particles as points of `brightness` each (additive), seen through the camera, or for a z
   // slice along z (the unit square filling the viewport).
   void drawParticles(const sf::gl::ParticleSet& particles, const sf::app::Registry& params, float brightness);

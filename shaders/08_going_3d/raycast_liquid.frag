@@ -1,18 +1,25 @@
 #version 410 core
-// The liquid's picture: each pixel's ray stops at the first crossing of the density's iso-level.
-// Samples at t0 + i h (i = 0..u_steps) find the first step that goes from below the level to
-// above it; u_bisections halvings of that step place the surface, shaded from the density's
-// gradient: a diffuse term under the light, then Schlick's fresnel term blending towards an
-// environment colour (a sky gradient) seen in the reflected direction. Out: a = 1 on the surface,
-// 0 (and the background) for a ray that misses it. The CPU twin: castLiquid
+// The liquid's picture: each pixel's ray stops at the first surface it meets, of the liquid (where
+// the density crosses its iso-level) or of a solid (chapter 08's terrain and stone, drawn from
+// their own signed distances: obstacle3d.glsl, its uniforms set by the host as for the obstacle
+// passes). Samples at t0 + i h (i = 0..u_steps) find the first step that goes from outside to
+// inside the union of the liquid and the solids; u_bisections halvings of that step place the
+// surface, so whichever is nearer the eye hides the other: the picture's depth order. Inside a
+// solid there, the hit is that solid's (the nearer shape's), shaded by its colour under a diffuse
+// and an ambient light from its distance's gradient; otherwise the liquid's, shaded from the
+// density's gradient: a diffuse term under the light, then Schlick's fresnel term blending towards
+// an environment colour (a sky gradient) seen in the reflected direction. Out: a = 1 on a surface,
+// 0 (and the background) for a ray that misses them. The CPU twin: castLiquid
 // (chapters/08_going_3d/ray_caster_cpu.cpp).
 #include "08_going_3d/raycast.glsl"
+#include "08_going_3d/obstacle3d.glsl"
 
 uniform int u_steps;
 uniform int u_bisections;
 uniform float u_iso;           // the iso-level, in the field's units
 uniform float u_ambient, u_fresnelF0;
 uniform vec3 u_liquidColour, u_lightColour, u_background, u_horizon, u_zenith;
+uniform vec3 u_terrainColour, u_stoneColour;
 uniform vec3 u_towardsLight;   // unit
 out vec4 picture;
 
@@ -37,30 +44,70 @@ vec3 shade(vec3 x, vec3 d) {
     return mix(base, environment, fresnel);
 }
 
+// [listing solids]
+// The nearer of the solids at x: its signed distance (1e30 where the scene has none), its outward
+// normal and its colour.
+ObstacleSample3 nearestSolid(vec3 x, out vec3 colour) {
+    ObstacleSample3 s = ObstacleSample3(1e30, vec3(0.0, 1.0, 0.0), vec3(0.0));
+    colour = u_terrainColour;
+    if (u_hasTerrain) s = terrainDistance(x);
+    if (u_hasStone) {
+        ObstacleSample3 b = stoneDistance(x);
+        if (b.phi < s.phi) {
+            s = b;
+            colour = u_stoneColour;
+        }
+    }
+    return s;
+}
+
+float solidDistance(vec3 x) {
+    vec3 colour;
+    return nearestSolid(x, colour).phi;
+}
+
+// A solid under a diffuse and an ambient light, from its distance's gradient.
+vec3 shadeSolid(vec3 x) {
+    vec3 colour;
+    vec3 n = nearestSolid(x, colour).gradient;
+    float diffuse = max(dot(n, u_towardsLight), 0.0);
+    return colour * (u_ambient + diffuse * u_lightColour);
+}
+// [/listing]
+
+// Inside the liquid or a solid.
+bool inside(vec3 x) {
+    return densityAt(x) >= u_iso || solidDistance(x) < 0.0;
+}
+
 void main() {
     vec3 o = u_eye, d = cameraRay(gl_FragCoord.xy);
     float t0, t1;
     if (enterCube(o, d, t0, t1)) {
         float h = (t1 - t0) / float(u_steps);
-        bool hit = densityAt(o + t0 * d) >= u_iso;  // inside at the entry: the wall is the surface
-        float tHit = t0;
+        bool hit = inside(o + t0 * d);  // inside at the entry: the wall is the surface
+        float tHit = t0, tInside = t0;
         // [listing iso-crossing]
         for (int i = 1; i <= u_steps && !hit; ++i) {
             float t = t0 + float(i) * h;
-            if (densityAt(o + t * d) >= u_iso) {
+            if (inside(o + t * d)) {
                 float below = t - h, above = t;
                 for (int b = 0; b < u_bisections; ++b) {
                     float middle = 0.5 * (below + above);
-                    if (densityAt(o + middle * d) >= u_iso) above = middle;
+                    vec3 m = o + middle * d;
+                    if (densityAt(m) >= u_iso || solidDistance(m) < 0.0) above = middle;
                     else below = middle;
                 }
                 tHit = 0.5 * (below + above);
+                tInside = above;
                 hit = true;
             }
         }
         // [/listing]
         if (hit) {
-            picture = vec4(shade(o + tHit * d, d), 1.0);
+            // the surface is the solid's where the bracket's inner end is inside a solid
+            bool solid = solidDistance(o + tInside * d) < 0.0;
+            picture = vec4(solid ? shadeSolid(o + tHit * d) : shade(o + tHit * d, d), 1.0);
             return;
         }
     }
