@@ -8,26 +8,14 @@
 // the chord. A sample is trilinear over the cell centres with cells beyond the walls clamped to
 // the nearest (the volume's `clamped`), a position x in domain units being x n in cells.
 //  smoke   emission and absorption, front to back, at the steps' midpoints: a sample of density
-//          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, and
-//          the march ends as soon as T < kOpaque (nothing behind shows). The emitted colour is
-//          c(x) = smokeColour (ambient + lightColour T_light(x)). T_light is the light volume's
-//          trilinear sample at x: the volume holds, at every cell centre c, the light march of
-//          lightSteps midpoint steps from c to the cube's exit towards the light, exp(-sigma
-//          sum rho h_light), computed once a picture (lightSteps = 0: no shadows, T_light = 1).
-//          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity). castSmokeLitByMarch
-//          is the picture before the light volume: the same march from every sample itself.
-//  liquid  the first surface of the liquid (the density's iso-level) or of a solid (Solids: the
-//          terrain and the stone by their signed distances, phi < 0 inside): samples at t0 + i h,
-//          i = 0..steps; the first inside their union (rho >= isoLevel or phi < 0) after one
-//          outside brackets the surface, `bisections` halvings refine it, the hit is the final
-//          bracket's middle (a ray entering inside hits the wall at t0); whichever surface is
-//          nearer the eye hides the other. Where the bracket's inner end is inside a solid the
-//          hit is the nearer solid's, shaded colour (ambient + max(n.l, 0) lightColour) with n its
-//          distance's gradient; otherwise the liquid's. Shading at the hit: the normal n = -grad rho / |grad rho|
-//          (centred differences one cell apart), a diffuse term, then Schlick's fresnel F =
-//          F0 + (1 - F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient
-//          from horizon to zenith by the reflected ray's height). Out: a = 1 on the surface;
-//          a ray that misses it gives rgb = background, a = 0.
+//          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, until
+//          T < kOpaque (nothing behind shows). c(x) = smokeColour (ambient + lightColour
+//          T_light(x)), T_light the light volume's trilinear sample at x (lightVolume below).
+//          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity).
+//  liquid  the first surface of the liquid (the density's iso-level) or of a solid, refined by
+//          bisection, shaded: the liquid with a diffuse term and Schlick's fresnel term towards
+//          a sky colour, a solid in its colour (castLiquid below). Out: a = 1 on a surface; a
+//          ray that misses gives rgb = background, a = 0.
 // FXAA: fxaa.h says the algorithm; its constants are below.
 #pragma once
 
@@ -87,9 +75,12 @@ bool compositeFrontToBack(Eigen::Vector3f& colour, float& transmittance, float a
 // The compositing castSmoke uses: exercise 08.1's check passes the mistakes it names instead.
 using Composite = std::function<bool(Eigen::Vector3f& colour, float& transmittance, float alpha, const Eigen::Vector3f& emitted)>;
 
-// The light march from x (domain units) to the cube's exit towards the light: T_light at x.
+// The light march from x (domain units) to the cube's exit towards the light: lightSteps midpoint
+// steps, T_light = exp(-sigma sum rho h_light) (lightSteps = 0: no shadows, T_light = 1).
 float lightMarch(const sf::cpu::Volume& density, const Eigen::Vector3f& x, const RenderSettings& s);
-// The light volume (the pass "light volume (smoke)"): lightMarch at every cell centre.
+// The light volume (the pass "light volume (smoke)"): lightMarch at every cell centre, once a
+// picture; the view march reads it trilinearly where a light march from each sample took
+// lightSteps samples (castSmokeLitByMarch keeps that march, the picture before the light volume).
 sf::cpu::Volume lightVolume(const sf::cpu::Volume& density, const RenderSettings& s);
 
 // The smoke's ray through `density` lit through `light` (lightVolume's; unread when lightSteps is 0).
@@ -112,6 +103,15 @@ struct SolidSample {
 struct Solids {
   std::function<SolidSample(const Eigen::Vector3f&)> terrain, stone;
 };
+// The liquid's ray: samples at t0 + i h, i = 0..steps; the first inside the union of the liquid
+// and the solids (rho >= isoLevel or phi < 0) after one outside brackets the surface,
+// `bisections` halvings refine it, the hit is the final bracket's middle (a ray entering inside
+// hits the wall at t0): whichever surface is nearer the eye hides the other. Where the bracket's
+// inner end is inside a solid the hit is the nearer solid's, shaded colour (ambient + max(n.l, 0)
+// lightColour), n its distance's gradient. Otherwise the liquid's: n = -grad rho / |grad rho|
+// (centred differences one cell apart), a diffuse term, then Schlick's fresnel F = F0 + (1 -
+// F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient from horizon to zenith by
+// the reflected ray's height).
 Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s, const Solids& solids = {});
 
 // FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range
