@@ -403,14 +403,19 @@ void Liquid3D::paint(const sf::app::Brush& b) {
 }
 
 std::string Liquid3D::mouseHelp() const {
-  if (params_.choice("view") == "3d") return "left-drag turns the camera about the cube, right-drag zooms (view = slice: drag the stone, push the liquid)";
+  if (params_.choice("view") == "3d")
+    return "left-drag on the stone moves it in the horizontal plane under the mouse; elsewhere it turns the camera about the cube, right-drag zooms (view = slice: push the liquid)";
   return obstacles_ && obstacles_->obstacles().stone ? "left-drag on the stone moves it in the horizontal plane (up: +z); elsewhere it pushes the liquid"
                                                      : "left-drag pushes the liquid (seen along z)";
 }
 
 void Liquid3D::mouse(sf::app::Registry& params, const sf::app::Brush& brush) {
-  if (params.choice("view") == "3d") VolumeView::turnCamera(params, brush);
-  else paint(brush);
+  if (params.choice("view") != "3d") return paint(brush);
+  // a left drag on the stone moves it (volume_view.h's dragStoneInView); any other turns the camera
+  if (!brush.erase && obstacles_ &&
+      dragStoneInView(*obstacles_, cameraFrom(params), pictureWidth(), pictureHeight(), brush, stepDt_, params.f("drag_speed_max")))
+    return;
+  VolumeView::turnCamera(params, brush);
 }
 
 int Liquid3D::pictureWidth() const { return params_.choice("view") == "3d" ? params_.i("picture_width") : n_; }

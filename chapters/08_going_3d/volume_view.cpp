@@ -1,5 +1,7 @@
 #include "volume_view.h"
 
+#include <cmath>
+
 namespace going3d {
 
 using sf::gl::Field;
@@ -35,6 +37,47 @@ Solids solidsOf(const Obstacles3& o, double t) {
     solids.stone = [ball = o.ball, t, sample](const Eigen::Vector3f& x) { return sample(stoneDistance(ball, {x.x(), x.y(), x.z()}, t)); };
   return solids;
 }
+
+// [listing pick-stone]
+Ray brushRay(const OrbitCamera& camera, const sf::app::Brush& brush, int width, int height) {
+  return camera.rayThrough(brush.x * float(width), brush.y * float(width), width, height);
+}
+
+bool hitSphere(const Ray& ray, const Eigen::Vector3f& centre, float radius, float* t) {
+  const Eigen::Vector3f oc = ray.origin - centre;
+  const float b = oc.dot(ray.direction), c = oc.squaredNorm() - radius * radius;
+  const float discriminant = b * b - c;  // |d| = 1
+  if (discriminant < 0) return false;
+  const float root = std::sqrt(discriminant);
+  *t = -b - root > 0 ? -b - root : -b + root;  // from inside the sphere: where the ray leaves it
+  return *t > 0;
+}
+
+bool dragStoneInView(ObstacleField3d& field, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush, double dt,
+                     float maxSpeed) {
+  const Obstacles3& o = field.obstacles();
+  if (!o.stone || !o.ball.drag) return false;
+  const Vec3 c = stoneCentre(o.ball, field.time());
+  const Eigen::Vector3f centre(c.x, c.y, c.z);
+  sf::app::Brush before = brush;
+  before.x -= brush.dx, before.y -= brush.dy;
+  const Ray from = brushRay(camera, before, width, height), to = brushRay(camera, brush, width, height);
+  float t = 0;
+  if (!hitSphere(from, centre, o.ball.radius, &t)) return false;
+  // the two rays' points on the horizontal plane y = c.y (a ray nearly parallel to it moves nothing)
+  auto onPlane = [&](const Ray& r, Eigen::Vector3f* p) {
+    if (std::abs(r.direction.y()) < 1e-6f) return false;
+    const float s = (c.y - r.origin.y()) / r.direction.y();
+    *p = r.at(s);
+    return s > 0;
+  };
+  Eigen::Vector3f a, b;
+  const bool moves = onPlane(from, &a) && onPlane(to, &b);
+  const Eigen::Vector3f motion = moves ? Eigen::Vector3f(b - a) : Eigen::Vector3f::Zero();
+  // ObstacleField3d::drag picks by the disc seen along z and moves in x and z: its own centre picks
+  return field.drag(c.x, c.y, motion.x(), motion.z(), dt, maxSpeed);
+}
+// [/listing]
 
 VolumeView::VolumeView(const sf::gl::ShaderLibrary& shaders, Look look)
     : rayCaster_(shaders, look),

@@ -34,6 +34,19 @@ void declareViewParameters(sf::app::Registry& params);
 void bindSolids(const sf::gl::Program& program, const Obstacles3& obstacles, double t);
 Solids solidsOf(const Obstacles3& obstacles, double t);
 
+// The mouse on the stone in the 3D view. brushRay is the orbit camera's ray through the brush's
+// point of a width x height picture (the brush's x is [0, 1] across the picture, its y up from
+// the bottom in the same unit: the window's Brush). hitSphere is where a ray first meets a sphere
+// (the smaller root t > 0 of |o + t d - c| = r). dragStoneInView picks the stone when the ray
+// through the stroke's previous point meets it, and moves it by the motion, between that ray and
+// the present one, of their points on the horizontal plane through its centre: the stone follows
+// the point under the mouse. The plane is horizontal because the stone's drag holds x and z alone
+// (obstacles_3d.h's Stone3). False (nothing moved) when the ray misses the stone.
+Ray brushRay(const OrbitCamera& camera, const sf::app::Brush& brush, int width, int height);
+bool hitSphere(const Ray& ray, const Eigen::Vector3f& centre, float radius, float* t);
+bool dragStoneInView(ObstacleField3d& obstacles, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush,
+                     double dt, float maxSpeed);
+
 class VolumeView {
  public:
   VolumeView(const sf::gl::ShaderLibrary& shaders, Look look);

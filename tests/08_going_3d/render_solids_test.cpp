@@ -193,8 +193,9 @@ TEST(RenderSolidsIndependent, PoolHidesTheTerrainBehindIt) {
         const Eigen::Vector3f liquid = base + fresnel * (sky - base);
         EXPECT_LT((got.head<3>() - liquid).cwiseAbs().maxCoeff(), 1e-4) << "pixel (" << x << ", " << y << "): GPU " << got.transpose()
                                                                        << ", the liquid " << liquid.transpose();
-        if (awayFromWalls(ground))
+        if (awayFromWalls(ground)) {
           EXPECT_LT((dry.at(x, y).head<3>() - terrain).cwiseAbs().maxCoeff(), 1e-5) << "pixel (" << x << ", " << y << ") without the pool";
+        }
         ++hidden;
       } else if (surface.x() > 0.5f + margin && ground.x() > 0.5f + margin && awayFromWalls(ground)) {
         EXPECT_LT((got.head<3>() - terrain).cwiseAbs().maxCoeff(), 1e-5) << "pixel (" << x << ", " << y << "): GPU " << got.transpose()
