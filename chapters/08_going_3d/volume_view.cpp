@@ -38,7 +38,6 @@ Solids solidsOf(const Obstacles3& o, double t) {
   return solids;
 }
 
-// [listing pick-stone]
 Ray brushRay(const OrbitCamera& camera, const sf::app::Brush& brush, int width, int height) {
   return camera.rayThrough(brush.x * float(width), brush.y * float(width), width, height);
 }
@@ -77,7 +76,6 @@ bool dragStoneInView(ObstacleField3d& field, const OrbitCamera& camera, int widt
   // ObstacleField3d::drag picks by the disc seen along z and moves in x and z: its own centre picks
   return field.drag(c.x, c.y, motion.x(), motion.z(), dt, maxSpeed);
 }
-// [/listing]
 
 VolumeView::VolumeView(const sf::gl::ShaderLibrary& shaders, Look look)
     : rayCaster_(shaders, look),
