@@ -1,11 +1,8 @@
 # Chapter 08's tests (label ch08). Each part of the chapter appends its own lines in its section.
 
 # ---- render: camera, ray caster and FXAA against their twins and closed forms ----
-sf_add_test(test_08_render LABELS ch08 SOURCES render_camera_test.cpp render_raycast_test.cpp render_fxaa_test.cpp
-            render_bench_test.cpp LIBS ch08_render)
-# the liquid's picture with its obstacles, and the stone picked in the 3D view: the solids come
-# from the chapter's library (obstacles_3d)
-sf_add_test(test_08_render_solids LABELS ch08 SOURCES render_solids_test.cpp render_pick_test.cpp LIBS ch08)
+# (built in render_tests/, whose folder adds the label ch08_render that the render's mutants run)
+add_subdirectory(render_tests)
 
 # ---- splat: the 3D splats against their twin and the kernel's 3D integral ----
 sf_add_test(test_08_splat LABELS ch08 SOURCES splat_test.cpp splat_bench_test.cpp splat_transfer_test.cpp LIBS ch08_splat)
