@@ -49,9 +49,8 @@ float sampleAt(const Volume& v, const Vector3f& x) {
 
 // ---- smoke ----
 
-namespace {
-
-float lightTransmittance(const Volume& v, const Vector3f& x, const RenderSettings& s) {
+// [listing light-volume-cpu]
+float lightMarch(const Volume& v, const Vector3f& x, const RenderSettings& s) {
   if (s.lightSteps == 0) return 1.0f;
   const Ray towardsLight{x, s.lightDirection()};
   float t0, t1;
@@ -62,7 +61,15 @@ float lightTransmittance(const Volume& v, const Vector3f& x, const RenderSetting
   return std::exp(-s.sigma * depth * h);
 }
 
-}  // namespace
+Volume lightVolume(const Volume& v, const RenderSettings& s) {
+  Volume light(v.nx, v.ny, v.nz);
+  for (int k = 0; k < v.nz; ++k)
+    for (int j = 0; j < v.ny; ++j)
+      for (int i = 0; i < v.nx; ++i)
+        light(i, j, k) = lightMarch(v, Vector3f((i + 0.5f) / float(v.nx), (j + 0.5f) / float(v.ny), (k + 0.5f) / float(v.nz)), s);
+  return light;
+}
+// [/listing]
 
 // [listing composite-cpu]
 bool compositeFrontToBack(Vector3f& colour, float& transmittance, float alpha, const Vector3f& emitted) {
@@ -72,7 +79,11 @@ bool compositeFrontToBack(Vector3f& colour, float& transmittance, float alpha, c
 }
 // [/listing]
 
-Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+namespace {
+
+// The march of castSmoke with the light at each sample given by `lightAt`.
+template <class LightAt>
+Vector4f marchSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite, LightAt lightAt) {
   Vector3f colour = Vector3f::Zero();
   float transmittance = 1;
   float t0, t1;
@@ -83,13 +94,27 @@ Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, con
       const float rho = std::max(sampleAt(v, x), 0.0f);
       if (rho <= 0) continue;
       const float alpha = 1 - std::exp(-s.sigma * rho * h);
-      const Vector3f lit = Vector3f::Constant(s.ambient) + s.lightColour * lightTransmittance(v, x, s);
+      const Vector3f lit = Vector3f::Constant(s.ambient) + s.lightColour * lightAt(x);
       const Vector3f emitted = s.smokeColour.cwiseProduct(lit);
       if (!composite(colour, transmittance, alpha, emitted)) break;
     }
   }
   const Vector3f rgb = colour + transmittance * s.background;
   return {rgb.x(), rgb.y(), rgb.z(), 1 - transmittance};
+}
+
+}  // namespace
+
+Vector4f castSmoke(const Volume& v, const Volume& light, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+  return marchSmoke(v, ray, s, composite, [&](const Vector3f& x) { return s.lightSteps == 0 ? 1.0f : sampleAt(light, x); });
+}
+
+Vector4f castSmoke(const Volume& v, const Ray& ray, const RenderSettings& s, const Composite& composite) {
+  return castSmoke(v, s.lightSteps == 0 ? Volume() : lightVolume(v, s), ray, s, composite);
+}
+
+Vector4f castSmokeLitByMarch(const Volume& v, const Ray& ray, const RenderSettings& s) {
+  return marchSmoke(v, ray, s, compositeFrontToBack, [&](const Vector3f& x) { return lightMarch(v, x, s); });
 }
 
 // ---- liquid ----
@@ -117,29 +142,59 @@ Vector3f shade(const Volume& v, const Vector3f& x, const Vector3f& d, const Rend
   return base + fresnel * (environment - base);
 }
 
+// [listing solids-cpu]
+// The nearer of the solids at x and its colour (phi = 1e30 where the scene has none).
+SolidSample nearestSolid(const Solids& solids, const Vector3f& x, const RenderSettings& s, Vector3f* colour) {
+  SolidSample nearest;
+  *colour = s.terrainColour;
+  if (solids.terrain) nearest = solids.terrain(x);
+  if (solids.stone) {
+    const SolidSample b = solids.stone(x);
+    if (b.phi < nearest.phi) nearest = b, *colour = s.stoneColour;
+  }
+  return nearest;
+}
+
+float solidDistance(const Solids& solids, const Vector3f& x, const RenderSettings& s) {
+  Vector3f colour;
+  return nearestSolid(solids, x, s, &colour).phi;
+}
+
+Vector3f shadeSolid(const Solids& solids, const Vector3f& x, const RenderSettings& s) {
+  Vector3f colour;
+  const Vector3f n = nearestSolid(solids, x, s, &colour).normal;
+  const float diffuse = std::max(n.dot(s.lightDirection()), 0.0f);
+  return colour.cwiseProduct(Vector3f::Constant(s.ambient) + diffuse * s.lightColour);
+}
+// [/listing]
+
 }  // namespace
 
-Vector4f castLiquid(const Volume& v, const Ray& ray, const RenderSettings& s) {
+Vector4f castLiquid(const Volume& v, const Ray& ray, const RenderSettings& s, const Solids& solids) {
+  auto inside = [&](const Vector3f& x) { return sampleAt(v, x) >= s.isoLevel || solidDistance(solids, x, s) < 0; };
   float t0, t1;
   if (enterCube(ray, &t0, &t1)) {
     const float h = (t1 - t0) / float(s.steps);
-    bool hit = sampleAt(v, ray.at(t0)) >= s.isoLevel;  // inside at the entry: the wall is the surface
-    float tHit = t0;
+    bool hit = inside(ray.at(t0));  // inside at the entry: the wall is the surface
+    float tHit = t0, tInside = t0;
     for (int i = 1; i <= s.steps && !hit; ++i) {
       const float t = t0 + float(i) * h;
-      if (sampleAt(v, ray.at(t)) >= s.isoLevel) {
+      if (inside(ray.at(t))) {
         float below = t - h, above = t;
         for (int b = 0; b < s.bisections; ++b) {
           const float middle = 0.5f * (below + above);
-          if (sampleAt(v, ray.at(middle)) >= s.isoLevel) above = middle;
+          const Vector3f m = ray.at(middle);
+          if (sampleAt(v, m) >= s.isoLevel || solidDistance(solids, m, s) < 0) above = middle;
           else below = middle;
         }
         tHit = 0.5f * (below + above);
+        tInside = above;
         hit = true;
       }
     }
     if (hit) {
-      const Vector3f rgb = shade(v, ray.at(tHit), ray.direction, s);
+      const bool solid = solidDistance(solids, ray.at(tInside), s) < 0;
+      const Vector3f rgb = solid ? shadeSolid(solids, ray.at(tHit), s) : shade(v, ray.at(tHit), ray.direction, s);
       return {rgb.x(), rgb.y(), rgb.z(), 1};
     }
   }

@@ -8,20 +8,14 @@
 // the chord. A sample is trilinear over the cell centres with cells beyond the walls clamped to
 // the nearest (the volume's `clamped`), a position x in domain units being x n in cells.
 //  smoke   emission and absorption, front to back, at the steps' midpoints: a sample of density
-//          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, and
-//          the march ends as soon as T < kOpaque (nothing behind shows). The emitted colour is
-//          c(x) = smokeColour (ambient + lightColour T_light(x)): a light march of lightSteps
-//          midpoint steps from x to the cube's exit towards the light, T_light = exp(-sigma
-//          sum rho h_light) (lightSteps = 0: no shadows, T_light = 1). Out: rgb = colour + T
-//          background, a = 1 - T (the smoke's opacity).
-//  liquid  the first crossing of the iso-level: samples at t0 + i h, i = 0..steps; the first
-//          with rho >= isoLevel after one below brackets the surface, `bisections` halvings
-//          refine it, the hit is the final bracket's middle (a ray entering inside the liquid
-//          hits the wall at t0). Shading at the hit: the normal n = -grad rho / |grad rho|
-//          (centred differences one cell apart), a diffuse term, then Schlick's fresnel F =
-//          F0 + (1 - F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient
-//          from horizon to zenith by the reflected ray's height). Out: a = 1 on the surface;
-//          a ray that misses it gives rgb = background, a = 0.
+//          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, until
+//          T < kOpaque (nothing behind shows). c(x) = smokeColour (ambient + lightColour
+//          T_light(x)), T_light the light volume's trilinear sample at x (lightVolume below).
+//          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity).
+//  liquid  the first surface of the liquid (the density's iso-level) or of a solid, refined by
+//          bisection, shaded: the liquid with a diffuse term and Schlick's fresnel term towards
+//          a sky colour, a solid in its colour (castLiquid below). Out: a = 1 on a surface; a
+//          ray that misses gives rgb = background, a = 0.
 // FXAA: fxaa.h says the algorithm; its constants are below.
 #pragma once
 
@@ -53,6 +47,7 @@ struct RenderSettings {
   Eigen::Vector3f liquidColour{0.1f, 0.35f, 0.6f};
   Eigen::Vector3f horizon{0.75f, 0.8f, 0.85f}, zenith{0.25f, 0.45f, 0.8f};
   float fresnelF0 = 0.02f;      // water's reflectance at normal incidence
+  Eigen::Vector3f terrainColour{0.42f, 0.36f, 0.26f}, stoneColour{0.55f, 0.53f, 0.5f};  // the solids
 
   Eigen::Vector3f lightDirection() const { return towardsLight.normalized(); }
 };
@@ -80,9 +75,44 @@ bool compositeFrontToBack(Eigen::Vector3f& colour, float& transmittance, float a
 // The compositing castSmoke uses: exercise 08.1's check passes the mistakes it names instead.
 using Composite = std::function<bool(Eigen::Vector3f& colour, float& transmittance, float alpha, const Eigen::Vector3f& emitted)>;
 
+// The light march from x (domain units) to the cube's exit towards the light: lightSteps midpoint
+// steps, T_light = exp(-sigma sum rho h_light) (lightSteps = 0: no shadows, T_light = 1).
+float lightMarch(const sf::cpu::Volume& density, const Eigen::Vector3f& x, const RenderSettings& s);
+// The light volume (the pass "light volume (smoke)"): lightMarch at every cell centre, once a
+// picture; the view march reads it trilinearly where a light march from each sample took
+// lightSteps samples (castSmokeLitByMarch keeps that march, the picture before the light volume).
+sf::cpu::Volume lightVolume(const sf::cpu::Volume& density, const RenderSettings& s);
+
+// The smoke's ray through `density` lit through `light` (lightVolume's; unread when lightSteps is 0).
+Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const sf::cpu::Volume& light, const Ray& ray, const RenderSettings& s,
+                          const Composite& composite = compositeFrontToBack);
+// The same, making the light volume first: for a handful of rays (a picture's worth of rays makes
+// lightVolume once and calls the above).
 Eigen::Vector4f castSmoke(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s,
                           const Composite& composite = compositeFrontToBack);
-Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+// The smoke lit by a light march from every sample (lightMarch at the sample itself): what the
+// ray caster drew before its light volume, the reference the light volume's picture is held to.
+Eigen::Vector4f castSmokeLitByMarch(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s);
+// The solids the liquid's picture draws (chapter 08's terrain and stone): each shape's signed
+// distance at x (domain units, < 0 inside) and its outward normal there; an empty function is a
+// shape the scene does not have. volume_view.h's solidsOf makes them from the liquid's obstacles.
+struct SolidSample {
+  float phi = 1e30f;
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitY();
+};
+struct Solids {
+  std::function<SolidSample(const Eigen::Vector3f&)> terrain, stone;
+};
+// The liquid's ray: samples at t0 + i h, i = 0..steps; the first inside the union of the liquid
+// and the solids (rho >= isoLevel or phi < 0) after one outside brackets the surface,
+// `bisections` halvings refine it, the hit is the final bracket's middle (a ray entering inside
+// hits the wall at t0): whichever surface is nearer the eye hides the other. Where the bracket's
+// inner end is inside a solid the hit is the nearer solid's, shaded colour (ambient + max(n.l, 0)
+// lightColour), n its distance's gradient. Otherwise the liquid's: n = -grad rho / |grad rho|
+// (centred differences one cell apart), a diffuse term, then Schlick's fresnel F = F0 + (1 -
+// F0)(1 - n.v)^5 blending towards an environment colour (a sky gradient from horizon to zenith by
+// the reflected ray's height).
+Eigen::Vector4f castLiquid(const sf::cpu::Volume& density, const Ray& ray, const RenderSettings& s, const Solids& solids = {});
 
 // FXAA's constants (fxaa.frag has the same): an edge is treated where the local luma range
 // exceeds max(kFxaaContrastMin, kFxaaContrast * the largest luma); kFxaaSearch one-pixel steps

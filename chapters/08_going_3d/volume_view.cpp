@@ -1,5 +1,7 @@
 #include "volume_view.h"
 
+#include <cmath>
+
 namespace going3d {
 
 using sf::gl::Field;
@@ -10,6 +12,69 @@ void declareViewParameters(sf::app::Registry& p) {
   declareRenderParameters(p);
   p.addInt("picture_width", 1024, 16, 4096, "pixels", "the ray-cast picture's width headless (--png, --frames; times --scale): the paper's 1024");
   p.addInt("picture_height", 768, 16, 4096, "pixels", "the ray-cast picture's height headless: the paper's 768");
+}
+
+void bindSolids(const Program& p, const Obstacles3& o, double t) {
+  p.set("u_hasTerrain", int(o.terrain));
+  p.set("u_terrainBase", o.ground.base);
+  std::vector<float> bumps;
+  for (const Bump3& b : o.ground.bumps) bumps.insert(bumps.end(), {b.x, b.z, b.height, b.width});
+  p.set("u_bumpCount", int(o.ground.bumps.size()));
+  if (!bumps.empty()) p.set("u_bumps", bumps.data(), int(bumps.size() / 4), 4);
+  p.set("u_hasStone", int(o.stone));
+  const Vec3 c = stoneCentre(o.ball, t);
+  p.set("u_stone", c.x, c.y, c.z, o.ball.radius);
+}
+
+Solids solidsOf(const Obstacles3& o, double t) {
+  auto sample = [](const Sample3& s) {
+    return SolidSample{s.phi, Eigen::Vector3f(s.gradient.x, s.gradient.y, s.gradient.z)};
+  };
+  Solids solids;
+  if (o.terrain)
+    solids.terrain = [ground = o.ground, sample](const Eigen::Vector3f& x) { return sample(terrainDistance(ground, {x.x(), x.y(), x.z()})); };
+  if (o.stone)
+    solids.stone = [ball = o.ball, t, sample](const Eigen::Vector3f& x) { return sample(stoneDistance(ball, {x.x(), x.y(), x.z()}, t)); };
+  return solids;
+}
+
+Ray brushRay(const OrbitCamera& camera, const sf::app::Brush& brush, int width, int height) {
+  return camera.rayThrough(brush.x * float(width), brush.y * float(width), width, height);
+}
+
+bool hitSphere(const Ray& ray, const Eigen::Vector3f& centre, float radius, float* t) {
+  const Eigen::Vector3f oc = ray.origin - centre;
+  const float b = oc.dot(ray.direction), c = oc.squaredNorm() - radius * radius;
+  const float discriminant = b * b - c;  // |d| = 1
+  if (discriminant < 0) return false;
+  const float root = std::sqrt(discriminant);
+  *t = -b - root > 0 ? -b - root : -b + root;  // from inside the sphere: where the ray leaves it
+  return *t > 0;
+}
+
+bool dragStoneInView(ObstacleField3d& field, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush, double dt,
+                     float maxSpeed) {
+  const Obstacles3& o = field.obstacles();
+  if (!o.stone || !o.ball.drag) return false;
+  const Vec3 c = stoneCentre(o.ball, field.time());
+  const Eigen::Vector3f centre(c.x, c.y, c.z);
+  sf::app::Brush before = brush;
+  before.x -= brush.dx, before.y -= brush.dy;
+  const Ray from = brushRay(camera, before, width, height), to = brushRay(camera, brush, width, height);
+  float t = 0;
+  if (!hitSphere(from, centre, o.ball.radius, &t)) return false;
+  // the two rays' points on the horizontal plane y = c.y (a ray nearly parallel to it moves nothing)
+  auto onPlane = [&](const Ray& r, Eigen::Vector3f* p) {
+    if (std::abs(r.direction.y()) < 1e-6f) return false;
+    const float s = (c.y - r.origin.y()) / r.direction.y();
+    *p = r.at(s);
+    return s > 0;
+  };
+  Eigen::Vector3f a, b;
+  const bool moves = onPlane(from, &a) && onPlane(to, &b);
+  const Eigen::Vector3f motion = moves ? Eigen::Vector3f(b - a) : Eigen::Vector3f::Zero();
+  // ObstacleField3d::drag picks by the disc seen along z and moves in x and z: its own centre picks
+  return field.drag(c.x, c.y, motion.x(), motion.z(), dt, maxSpeed);
 }
 
 VolumeView::VolumeView(const sf::gl::ShaderLibrary& shaders, Look look)
@@ -29,10 +94,10 @@ void VolumeView::bindCallersTarget() const {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
 }
 
-void VolumeView::buildPasses(bool fxaa) {
+void VolumeView::buildPasses(Built how) {
   passes_.clear();
-  rayCaster_.addPass(passes_, [this] { return frame_; });
-  if (fxaa) {
+  rayCaster_.addPass(passes_, [this] { return frame_; }, how.shadows);
+  if (how.fxaa) {
     fxaa_.addPass(passes_, [this]() -> const Field* { return &picture_; }, [this] { bindCallersTarget(); });
   } else {
     passes_.add("copy", [this] {
@@ -42,17 +107,20 @@ void VolumeView::buildPasses(bool fxaa) {
       sf::gl::drawFullscreenBound();
     }, 1);
   }
-  builtWithFxaa_ = fxaa;
+  built_ = how;
 }
 
-sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params) {
+sf::gl::ColormapUse VolumeView::draw(const Field& volume, int channel, const sf::app::Registry& params, const ObstacleField3d* obstacles) {
   glGetIntegerv(GL_VIEWPORT, viewport_);
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer_);
   const int w = viewport_[2], h = viewport_[3];
   if (picture_.width() != w || picture_.height() != h || !picture_.texture())
     picture_ = Field({w, h, 1, 4, sf::gl::Precision::F16, sf::gl::Filter::Linear, "picture"});
-  if (builtWithFxaa_ != params.b("fxaa")) buildPasses(params.b("fxaa"));
-  frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_};
+  const Built how{params.b("fxaa"), params.i("light_steps") > 0};
+  if (!built_ || *built_ != how) buildPasses(how);
+  frame_ = Frame{&volume, channel, cameraFrom(params), renderSettingsFrom(params), &picture_, {}};
+  if (obstacles && obstacles->obstacles().any())
+    frame_.solids = [shapes = obstacles->obstacles(), t = obstacles->time()](const Program& p) { bindSolids(p, shapes, t); };
   passes_.run();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   passes_.collect(false);
