@@ -71,7 +71,6 @@ Constants constantsOf(const sf::app::Registry& p, const Points& x, const Points&
   k.cfl = p.f("cfl");
   k.walls = p.b("walls");
   k.rho0 = kRho0;
-  k.mass = k.rho0 * k.spacing * k.spacing;
   const double height = x.rows() ? double(x.col(1).maxCoeff() - x.col(1).minCoeff()) + k.spacing : 0.0;
   const double g = std::abs(double(k.gravity));
   double speed = std::max(std::sqrt(2 * g * height), maxNorm(v));
@@ -92,6 +91,7 @@ Constants constantsOf(const sf::app::Registry& p, const Points& x, const Points&
     k.h = float(p.number("smoothing") * k.spacing);
     k.dtMax = 1;
   }
+  k.mass = latticeMass(k.rho0, k.spacing, k.h);
   k.wallPush = float(10 * speed * speed / k.spacing);
   return k;
 }

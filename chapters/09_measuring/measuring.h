@@ -32,7 +32,7 @@ void seedLattice(const sf::app::Scene& scene, float spacing, Points* positions, 
 // liquid's height, sqrt(2 g H) (H = max y - min y + dp of the seeds), or the fastest seed where
 // that is faster. wcsph: c0 = c0_factor V, gamma 7, h = smoothing dp. fluidcs11: the sample's
 // constants carried to this scene by its own scales: c0 / V, gamma and h / dp as in the sample,
-// dt at most its 0.005 s in units of sqrt(H / g). Both: m = rho0 dp^2, the walls' push 10 V^2 / dp.
+// dt at most its 0.005 s in units of sqrt(H / g). Both: m = latticeMass (the seeded lattice at rho0), the walls' push 10 V^2 / dp.
 Constants constantsOf(const sf::app::Registry& params, const Points& positions, const Points& velocities);
 
 sf::app::Chapter chapter();

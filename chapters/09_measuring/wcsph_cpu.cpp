@@ -150,6 +150,14 @@ double step(State& s, const Constants& k) {
   return dt;
 }
 
+float latticeMass(float rho0, float dp, float h) {
+  const int reach = int(std::ceil(2.0f * h / dp));
+  float sum = 0;
+  for (int j = -reach; j <= reach; ++j)
+    for (int i = -reach; i <= reach; ++i) sum += kernelW(dp * std::sqrt(float(i * i + j * j)), h);
+  return rho0 / sum;
+}
+
 Points latticeIn(float x0, float y0, float x1, float y1, float dp) {
   std::vector<float> xy;
   const int across = int(std::floor(1.0f / dp));

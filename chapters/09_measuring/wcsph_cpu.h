@@ -94,6 +94,11 @@ struct State {
 };
 double step(State& s, const Constants& k);
 
+// The mass that gives an infinite square lattice of spacing dp a summation density of exactly
+// rho0: rho0 / sum_ij W(dp |(i, j)|, h), near rho0 dp^2 (the sum is the kernel's integral by the
+// midpoint rule), so that the liquid as seeded is at rest and feels no pressure.
+float latticeMass(float rho0, float spacing, float h);
+
 // The lattice a scene's box is seeded with: points (i + 1/2) dp, (j + 1/2) dp of the unit box
 // that lie in [x0, x1] x [y0, y1].
 Points latticeIn(float x0, float y0, float x1, float y1, float spacing);
