@@ -2,3 +2,23 @@
 
 # ---- twin: the CPU twin against independent answers (no GL) ----
 sf_add_test(test_09_twin LABELS ch09 SOURCES twin_test.cpp LIBS ch09)
+
+# ---- core: the GPU passes against the twin, the program's solvers and refusals ----
+sf_add_test(test_09_wcsph LABELS ch09 SOURCES wcsph_test.cpp LIBS ch09)
+add_dependencies(test_09_wcsph ch09_measuring)  # the program's tests run it
+
+# The dam break measured from outside the program, by chapter 05's script: dam_break_small with
+# solver = wcsph dumped at two of Martin & Moyce's times (T = 0.832 and 2.547: t = T / sqrt(2 g / a)),
+# its front read from particles_x.npy against their table. --tolerance: 10 %, chapter 05's.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(ch09_front_runs "")
+set(ch09_front_dumps "")
+foreach(t IN ITEMS 0.0939 0.2875)
+  set(dump ${CMAKE_CURRENT_BINARY_DIR}/dam_break_front_${t})
+  string(APPEND ch09_front_runs "rm -rf '${dump}' && '$<TARGET_FILE:ch09_measuring>' --headless --scene '${PROJECT_SOURCE_DIR}/chapters/09_measuring/scenes/dam_break_small.toml' --set solver=wcsph --until ${t} --dump '${dump}' >/dev/null && ")
+  list(APPEND ch09_front_dumps "'${dump}'")
+endforeach()
+list(JOIN ch09_front_dumps " " ch09_front_dumps)
+add_test(NAME ch09.dam_break_front_martin_moyce
+  COMMAND bash -c "${ch09_front_runs}'${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/tests/05_pic_flip_liquid/dam_break_front.py' --a 0.25 --tolerance 0.1 --table '${PROJECT_SOURCE_DIR}/book/reference/validation.md' ${ch09_front_dumps}")
+set_tests_properties(ch09.dam_break_front_martin_moyce PROPERTIES LABELS ch09 TIMEOUT 300)
