@@ -94,17 +94,23 @@ Eigen::VectorXf density(const Points& x, const CellLists& l, const CellGrid& g, 
   return rho;
 }
 
+// [listing twin-pressure-term]
+float pressureTerm(float pressureI, float rhoI, float pressureJ, float rhoJ) {
+  return pressureI / (rhoI * rhoI) + pressureJ / (rhoJ * rhoJ);
+}
+// [/listing]
+
 // [listing twin-forces]
 Points accelerations(const Points& x, const Points& v, const Eigen::VectorXf& rho, const CellLists& l, const CellGrid& g,
-                     const Constants& k) {
+                     const Constants& k, PressureTerm term) {
   Points a = Points::Zero(x.rows(), 2);
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    const float pi = pressure(rho(i), k) / (rho(i) * rho(i));
+    const float pi = pressure(rho(i), k);
     float ax = 0, ay = 0;
     forNeighbours(x(i, 0), x(i, 1), l, g, [&](int j) {
       const float rx = x(i, 0) - x(j, 0), ry = x(i, 1) - x(j, 1), r = std::sqrt(rx * rx + ry * ry);
       if (j == i || r >= 2.0f * k.h || r <= 0.0f) return;
-      const float pj = pressure(rho(j), k) / (rho(j) * rho(j));
+      const float pj = pressure(rho(j), k);
       // Monaghan's artificial viscosity, for approaching pairs only.
       const float ux = v(i, 0) - v(j, 0), uy = v(i, 1) - v(j, 1), ur = ux * rx + uy * ry;
       float viscous = 0;
@@ -112,7 +118,7 @@ Points accelerations(const Points& x, const Points& v, const Eigen::VectorXf& rh
         const float mu = k.h * ur / (r * r + 0.01f * k.h * k.h);
         viscous = -k.alpha * k.c0 * mu / (0.5f * (rho(i) + rho(j)));
       }
-      const float f = k.mass * (pi + pj + viscous) * kernelDW(r, k.h) / r;  // grad W_ij = W'(r) r_ij / r
+      const float f = k.mass * (term(pi, rho(i), pj, rho(j)) + viscous) * kernelDW(r, k.h) / r;  // grad W_ij = W'(r) r_ij / r
       ax -= f * rx, ay -= f * ry;
     });
     ay -= k.gravity;

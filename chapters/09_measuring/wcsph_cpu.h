@@ -75,11 +75,16 @@ float pressure(float rho, const Constants& k);
 // away from it, for each wall (none when walls is off).
 void wallAcceleration(float x, float y, const Constants& k, float* ax, float* ay);
 
+// The pressure part of a pair's force, P_i / rho_i^2 + P_j / rho_j^2 (pressure_term.glsl's twin),
+// and the type of a function in its place (exercise 09.2's check passes the mistakes it names).
+float pressureTerm(float pressureI, float rhoI, float pressureJ, float rhoJ);
+using PressureTerm = float (*)(float pressureI, float rhoI, float pressureJ, float rhoJ);
+
 // Summation density rho_i = sum_j m W(|x_i - x_j|, h), j over the 3 x 3 cells (i included).
 Eigen::VectorXf density(const Points& x, const CellLists& lists, const CellGrid& grid, const Constants& k);
 // The accelerations (N x 2): pressure, artificial viscosity, gravity, walls.
 Points accelerations(const Points& x, const Points& v, const Eigen::VectorXf& rho, const CellLists& lists, const CellGrid& grid,
-                     const Constants& k);
+                     const Constants& k, PressureTerm term = pressureTerm);
 
 // dt = min(cfl h / (c0 + max|v|), 0.25 sqrt(h / max|a|), dtMax): the CFL and force limits.
 double chooseDt(double maxSpeed, double maxAcceleration, const Constants& k);

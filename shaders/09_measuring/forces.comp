@@ -7,6 +7,7 @@
 // with the sign turned: the momentum one gains the other loses.
 layout(local_size_x = 64) in;
 #include "09_measuring/sph.glsl"
+#include "09_measuring/pressure_term.glsl"
 
 uniform float u_mass;
 uniform float u_h;
@@ -33,7 +34,7 @@ void main() {
     if (i >= u_count) return;
     vec2 xi = positionOf(i), vi = velocityOf(i);
     float rhoI = density[i];
-    float pI = pressureOf(rhoI) / (rhoI * rhoI);
+    float pI = pressureOf(rhoI);
     ivec2 c = cellOf(xi);
     vec2 a = vec2(0.0);
     for (int dj = -1; dj <= 1; ++dj)
@@ -47,7 +48,7 @@ void main() {
                 float r = sqrt(rij.x * rij.x + rij.y * rij.y);
                 if (j == i || r >= 2.0 * u_h || r <= 0.0) continue;
                 float rhoJ = density[j];
-                float pJ = pressureOf(rhoJ) / (rhoJ * rhoJ);
+                float pJ = pressureOf(rhoJ);
                 vec2 vij = vi - velocityOf(j);
                 float ur = vij.x * rij.x + vij.y * rij.y;
                 float viscous = 0.0;
@@ -55,7 +56,7 @@ void main() {
                     float mu = u_h * ur / (r * r + 0.01 * u_h * u_h);
                     viscous = -u_alpha * u_c0 * mu / (0.5 * (rhoI + rhoJ));
                 }
-                float f = u_mass * (pI + pJ + viscous) * kernelDW(r, u_h) / r;
+                float f = u_mass * (pressureTerm(pI, rhoI, pJ, rhoJ) + viscous) * kernelDW(r, u_h) / r;
                 a -= f * rij;
             }
         }

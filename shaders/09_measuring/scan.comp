@@ -3,6 +3,7 @@
 // counts[c - 1] (start[cells] = the particles), by one work group: each of its 256 threads sums
 // a run of cells, thread 0 scans the runs' totals in shared memory, and each thread writes the
 // starts of its run.
+// [listing scan]
 layout(local_size_x = 256) in;
 #include "09_measuring/sph.glsl"
 
@@ -33,3 +34,4 @@ void main() {
         offset += counts[c];
     }
 }
+// [/listing]
