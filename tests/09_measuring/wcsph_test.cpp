@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "bins.h"
@@ -94,16 +95,17 @@ TEST(Seeding, FluidCS11KeepsTheSamplesMachScale) {
   EXPECT_LT(k.dtMax, 0.005);
 }
 
-TEST(GpuTwin, StepsOfTheSmallDamBreak) {
-  // Eight steps of the dam break on both: the sums run over the same neighbours in another order
+TEST(GpuTwin, FortyStepsOfTheSmallDamBreak) {
+  // Forty steps of the dam break on both: the sums run over the same neighbours in another order
   // (the atomics'), so they agree to float rounding, a few units in the last place of each term,
   // which the steps carry on. Tolerances: density 1e-5 relative, positions 1e-6 m (a lattice
-  // spacing is 5e-3 m), accelerations 1e-3 of the largest.
+  // spacing is 5e-3 m; an explicit Euler drift in place of the symplectic one is off by about
+  // n^2 dt^2 g / 2, tens of times that), accelerations 1e-3 of the largest.
   Fixture f;
   auto s = f.make();
   State twin;
   twin.x = s->particles().positions(), twin.v = s->particles().velocities();
-  for (int n = 0; n < 8; ++n) {
+  for (int n = 0; n < 40; ++n) {
     s->step();
     const double dt = step(twin, s->constants());
     EXPECT_NEAR(s->dt(), dt, 1e-6 * dt) << "step " << n;
@@ -113,6 +115,9 @@ TEST(GpuTwin, StepsOfTheSmallDamBreak) {
   const Points a = s->readAccelerations();
   EXPECT_LT((a - twin.a).abs().maxCoeff(), 1e-3 * twin.a.abs().maxCoeff());
   EXPECT_LT((s->particles().positions() - twin.x).abs().maxCoeff(), 1e-6f);
+  EXPECT_LT((s->particles().velocities() - twin.v).abs().maxCoeff(), 1e-4f * float(maxNorm(twin.v)));
+  std::printf("GPU against twin after 40 steps: positions within %.3g m, velocities %.3g m/s\n",
+              double((s->particles().positions() - twin.x).abs().maxCoeff()), double((s->particles().velocities() - twin.v).abs().maxCoeff()));
   EXPECT_GT(maxNorm(twin.v), 0.0) << "the column did start to fall";
 }
 
