@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "app/errors.h"
-#include "gl/paths.h"
 #include "pic_flip.h"  // chapter 05: its parameters, effects and solver
 #include "shapes.h"    // chapter 01: the scene's shapes
 #include "wcsph.h"
@@ -14,6 +13,7 @@ namespace measuring {
 namespace {
 const char* const kMainScene = "chapters/09_measuring/scenes/dam_break.toml";
 const char* const kSmallScene = "chapters/09_measuring/scenes/dam_break_small.toml";
+constexpr float kDamBreakWidth = 0.25f;  // the scenes' column: a = 0.25 wide, 2a high, on the left wall
 }  // namespace
 
 void declareParameters(sf::app::Registry& p) {
@@ -37,9 +37,13 @@ float latticeSpacing(const sf::app::Registry& p) {
   return float(1.0 / (p.number("resolution") * std::sqrt(p.number("particles_per_cell"))));
 }
 
-void seedLattice(const sf::app::Scene& given, float dp, Points* x, Points* u) {
-  const sf::app::Scene scene = given.empty() ? sf::app::Scene::load((sf::sourceRoot() / kMainScene).string()) : given;
+void seedLattice(const sf::app::Scene& scene, float dp, Points* x, Points* u) {
   *x = Points(0, 2), *u = Points(0, 2);
+  if (scene.empty()) {  // a solver made without a scene (the program loads kMainScene itself): its column
+    *x = latticeIn(0, 0, kDamBreakWidth, 2 * kDamBreakWidth, dp);
+    *u = Points::Zero(x->rows(), 2);
+    return;
+  }
   const toml::node* list = scene.table().get("shape");
   if (!list) return;
   const std::vector<std::string> velocityKeys = {"u", "v"};

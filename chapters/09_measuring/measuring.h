@@ -24,7 +24,7 @@ void declareParameters(sf::app::Registry& params);
 
 // The lattice spacing dp = 1 / (resolution sqrt(particles_per_cell)) and the liquid's seeds: a
 // lattice of dp in the scene's [[shape]]s, with each point's u, v (m/s) those of the last shape
-// it lies in. Without a scene: chapter 05's dam break.
+// it lies in. Without a scene (empty()): the dam break's column, a = 0.25 by 2a on the left wall.
 float latticeSpacing(const sf::app::Registry& params);
 void seedLattice(const sf::app::Scene& scene, float spacing, Points* positions, Points* velocities);
 
