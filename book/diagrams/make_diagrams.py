@@ -1329,6 +1329,66 @@ def splat_support_3d():
 DIAGRAMS.update({"layered-pass.svg": layered_pass, "ray-march.svg": ray_march, "splat-support-3d.svg": splat_support_3d})
 
 
+# ---- chapter 09 ----------------------------------------------------------------------------------
+
+def neighbour_grid():
+    """WCSPH's neighbour grid: cells as wide as the kernel's support 2h, a particle's support
+    circle inside the 3 x 3 cells around its own, and the counting sort's arrays for the cells
+    of one row: the counts, the exclusive prefix sum (start) and the sorted indices."""
+    across, rows = 5, 4
+    rng = random.Random(9)
+    pts = []
+    for j in range(rows):
+        for i in range(across):
+            for _ in range(rng.randint(1, 3)):
+                pts.append((i + 0.15 + 0.7 * rng.random(), j + 0.15 + 0.7 * rng.random()))
+    d = Drawing(-0.4, -3.9, 11.6, 4.6, unit=52, margin=14, title="The neighbour grid and its counting sort")
+    me = (2.45, 1.55)
+    for j in range(rows):
+        for i in range(across):
+            near = abs(i - int(me[0])) <= 1 and abs(j - int(me[1])) <= 1
+            d.rect(i, j, 1, 1, fill=CELL if near else "none", stroke=GRID)
+    d.rect(int(me[0]), int(me[1]), 1, 1, fill="none", stroke=INK, width=2)
+    d.items.append(f'<circle cx="{d.X(me[0])}" cy="{d.Y(me[1])}" r="{1.0 * d.unit:.1f}" fill="{BLUE}" fill-opacity="0.12" '
+                   f'stroke="{BLUE}" stroke-width="1.3"/>')
+    for x, y in pts:
+        inside = math.hypot(x - me[0], y - me[1]) < 1.0
+        d.dot(x, y, r=3.2, fill=BLUE if inside else GRID)
+    d.dot(me[0], me[1], r=4.5, fill=RED)
+    d.line(me[0], me[1], me[0] + 1.0, me[1], stroke=BLUE, width=1.2)
+    d.text(me[0] + 0.5, me[1] + 0.1, "2h", size=12, fill=BLUE)
+    d.text(2.5, 4.25, "cells 2h wide: all of a particle's neighbours lie in the 3 x 3 cells around its own", size=12)
+    x = 5.6
+    d.text(x, 3.6, "each step, three passes:", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 3.1, "count   each particle adds 1 to its cell", size=12, anchor="start")
+    d.text(x, 2.7, "            (an atomic add: its rank there)", size=12, anchor="start")
+    d.text(x, 2.2, "scan     start[c] = counts before cell c", size=12, anchor="start")
+    d.text(x, 1.7, "scatter sorted[start[cell] + rank] = particle", size=12, anchor="start")
+    d.text(x, 0.9, "then density and forces loop over the", size=12, anchor="start", fill=BLUE)
+    d.text(x, 0.5, "3 x 3 cells' lists, testing |x_i - x_j| < 2h", size=12, anchor="start", fill=BLUE)
+    # The arrays of the bottom row's cells.
+    counts = [sum(1 for px, py in pts if int(py) == 0 and int(px) == i) for i in range(across)]
+    start = [sum(counts[:i]) for i in range(across)] + [sum(counts)]
+    d.text(-0.3, -0.7, "bottom row, cells 0-4:", size=12, anchor="start", style='font-weight="bold"')
+    for label, values, y in (("counts", counts, -1.5), ("start", start, -2.3)):
+        d.text(-0.3, y + 0.28, label, size=12, anchor="start")
+        for k, v in enumerate(values):
+            d.rect(1.6 + k * 0.8, y, 0.8, 0.6, fill=CELL if label == "start" else "none", stroke=GRID)
+            d.text(2.0 + k * 0.8, y + 0.2, str(v), size=12)
+    d.text(-0.3, -2.82, "sorted", size=12, anchor="start")
+    for k in range(sum(counts)):
+        cell = next(i for i in range(across) if start[i] <= k < start[i + 1])
+        d.rect(1.6 + k * 0.5, -3.1, 0.5, 0.6, fill=CELL if cell % 2 == 0 else "none", stroke=GRID)
+        d.text(1.85 + k * 0.5, -2.9, f"c{cell}", size=10)
+    d.text(8.4, -2.0, "start is the exclusive prefix sum", size=12, anchor="start")
+    d.text(8.4, -2.4, "of counts; cell c's particles are", size=12, anchor="start")
+    d.text(8.4, -2.8, "sorted[start[c] .. start[c+1] - 1]", size=12, anchor="start")
+    return d
+
+
+DIAGRAMS.update({"neighbour-grid.svg": neighbour_grid})
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)
