@@ -22,3 +22,8 @@ list(JOIN ch09_front_dumps " " ch09_front_dumps)
 add_test(NAME ch09.dam_break_front_martin_moyce
   COMMAND bash -c "${ch09_front_runs}'${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/tests/05_pic_flip_liquid/dam_break_front.py' --a 0.25 --tolerance 0.1 --table '${PROJECT_SOURCE_DIR}/book/reference/validation.md' ${ch09_front_dumps}")
 set_tests_properties(ch09.dam_break_front_martin_moyce PROPERTIES LABELS ch09 TIMEOUT 300)
+
+
+# ---- the benchmark's quick run: its rows and columns, never its times ----
+sf_add_test(test_09_bench LABELS ch09 SOURCES bench_smoke_test.cpp LIBS ch09)
+add_dependencies(test_09_bench bench09_measuring)  # the smoke test runs the benchmark
