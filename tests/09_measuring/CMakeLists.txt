@@ -1,7 +1,9 @@
 # Chapter 09's tests (label ch09).
 
 # ---- twin: the CPU twin against independent answers (no GL) ----
-sf_add_test(test_09_twin LABELS ch09 SOURCES twin_test.cpp LIBS ch09)
+# A label of its own as well (ch09_twin), so that the mutants made alike in a pass and the twin,
+# which only these answers can see, run these tests alone.
+sf_add_test(test_09_twin LABELS ch09 ch09_twin SOURCES twin_test.cpp LIBS ch09)
 
 # ---- core: the GPU passes against the twin, the program's solvers and refusals ----
 sf_add_test(test_09_wcsph LABELS ch09 SOURCES wcsph_test.cpp LIBS ch09)
