@@ -3,7 +3,8 @@
 // differences, the counting sort against a brute-force binning, a lattice's summation density
 // against rho0, a settled column against hydrostatic pressure rho0 g depth, and the momentum of
 // two blocks that collide with nothing else around. No OpenGL: wcsph_test.cpp judges the GPU's
-// passes against this twin.
+// passes against this twin. Label ch09_twin too: the mutants made alike in a pass and the twin
+// run these tests alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
