@@ -1,9 +1,9 @@
 # Chapter 09's tests (label ch09).
 
 # ---- twin: the CPU twin against independent answers (no GL) ----
-# A label of its own as well (ch09_twin), so that the mutants made alike in a pass and the twin,
+# A label of its own (ch09_twin, in -L ch09 too), so that the mutants made alike in a pass and the twin,
 # which only these answers can see, run these tests alone.
-sf_add_test(test_09_twin LABELS ch09 ch09_twin SOURCES twin_test.cpp LIBS ch09)
+sf_add_test(test_09_twin LABELS ch09_twin SOURCES twin_test.cpp LIBS ch09)
 
 # ---- core: the GPU passes against the twin, the program's solvers and refusals ----
 sf_add_test(test_09_wcsph LABELS ch09 SOURCES wcsph_test.cpp LIBS ch09)
