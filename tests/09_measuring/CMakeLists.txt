@@ -6,7 +6,15 @@
 sf_add_test(test_09_twin LABELS ch09_twin SOURCES twin_test.cpp LIBS ch09)
 
 # ---- core: the GPU passes against the twin, the program's solvers and refusals ----
-sf_add_test(test_09_wcsph LABELS ch09 SOURCES wcsph_test.cpp LIBS ch09)
+# llvmpipe with one thread (LP_NUM_THREADS=1, DESIGN.md section 4): the count pass's atomic adds
+# then hand out the ranks in the particles' order, as the twin's loop does, so that the density
+# and force sums run in the same order and the forty steps compare to rounding; with several
+# threads the order, and so each sum's last bits, changes from run to run, and the walls' stiff
+# push amplifies a position's last bits into the accelerations.
+add_executable(test_09_wcsph wcsph_test.cpp)
+target_link_libraries(test_09_wcsph PRIVATE sf_test_support ch09)
+gtest_discover_tests(test_09_wcsph PROPERTIES LABELS ch09 ENVIRONMENT LP_NUM_THREADS=1 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}"
+                     DISCOVERY_TIMEOUT 60)
 add_dependencies(test_09_wcsph ch09_measuring)  # the program's tests run it
 
 # The dam break measured from outside the program, by chapter 05's script: dam_break_small with
