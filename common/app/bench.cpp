@@ -184,13 +184,47 @@ StepTiming timeSteps(Simulation& sim, int warmup, int repeats, const std::functi
   return t;
 }
 
-int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body) {
+AtlasRun runTimed(GridSolver& sim, double until, const std::function<void()>& observe) {
+  AtlasRun r;
+  // The first step untimed: on llvmpipe it pays for compiling the solver's shaders.
+  sim.step();
+  if (observe) observe();
+  glFinish();
+  const double t0 = sim.time();
+  while (sim.time() < until) {
+    const auto start = std::chrono::steady_clock::now();
+    sim.step();
+    glFinish();  // the step's work done, not only queued
+    r.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++r.steps;
+    if (observe) observe();
+  }
+  r.simulated = sim.time() - t0;
+  return r;
+}
+
+Table atlasTable() {
+  return Table({"case", "method", "setting", "knob", "value", "steps", "simulated_s", "wall_s", "error", "measure"});
+}
+
+void addAtlasRow(Table& table, const std::string& caseName, const std::string& method, const std::string& knob, double value,
+                 const AtlasRun& run, double error, const std::string& measure, const std::string& setting) {
+  const std::string shown = setting.empty() ? knob + "=" + fmt("%g", value) : setting;
+  table.add({caseName, method, shown, knob, value, double(run.steps), run.simulated, run.wall, error, measure});
+  std::printf("atlas: %s, %s, %s: %ld steps, %.4g simulated s in %.4g wall s, error %.4g\n", caseName.c_str(), method.c_str(),
+              shown.c_str(), run.steps, run.simulated, run.wall, error);
+  std::fflush(stdout);
+}
+
+int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body, const std::function<Table(Bench&)>& atlas) {
   Options o;
   CLI::App cli{"bench " + info.id + " — " + info.title};
   cli.add_flag("--quick", o.quick, "fewer sizes and repetitions (a few seconds; the book build uses it)");
   cli.add_option("--out", o.out, "write the table as DIR/" + info.id + ".csv (default: print it only)")->type_name("DIR");
   auto* warmup = cli.add_option("--warmup", o.warmup, "untimed runs before timing (default 3, quick 1)")->check(CLI::Range(0, 100000));
   auto* repeats = cli.add_option("--repeats", o.repeats, "timed runs, the median is reported (default 20, quick 5)")->check(CLI::Range(1, 100000));
+  if (atlas)
+    cli.add_flag("--atlas", o.atlas, "the accuracy-versus-time rows of tools/atlas instead of the table: DIR/" + info.id + "-atlas.csv");
   if (const int code = parseCommandLine(cli, argc, argv); code >= 0) return code;
   if (o.quick && !warmup->count()) o.warmup = 1;
   if (o.quick && !repeats->count()) o.repeats = 5;
@@ -205,7 +239,7 @@ int run(int argc, char** argv, const Info& info, const std::function<Table(Bench
     auto context = gl::Context::headless();
     const gl::ShaderLibrary shaders = gl::ShaderLibrary::reference();
     Bench bench{o, *context, shaders};
-    const Table table = body(bench);
+    const Table table = o.atlas ? atlas(bench) : body(bench);
 
     // Numbers only mean something with the device named: it heads the table and the CSV.
     const gl::ContextInfo& gl = context->info();
@@ -225,7 +259,7 @@ int run(int argc, char** argv, const Info& info, const std::function<Table(Bench
     for (const std::string& line : table.notes()) std::cout << line << "\n";
     std::cout << std::flush;
     if (!o.out.empty()) {
-      const auto file = o.out / (info.id + ".csv");
+      const auto file = o.out / (info.id + (o.atlas ? "-atlas" : "") + ".csv");
       writeFileAtomically(file, about.str() + table.csv());
       std::cout << "\nwrote " << file.string() << "\n";
     }

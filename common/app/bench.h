@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "app/grid_solver.h"
 #include "app/simulation.h"
 #include "gl/context.h"
 #include "gl/pass.h"
@@ -55,6 +56,7 @@ struct Options {
   std::filesystem::path out;  // where <NN>.csv goes; empty: print the table only
   int warmup = 3;             // runs before timing: shader compile, first-use allocations
   int repeats = 20;           // timed runs; the median is reported
+  bool atlas = false;         // the atlas rows instead of the table (a benchmark that has them)
 };
 
 // The median of a few timings: unlike the mean, one run disturbed by the OS does not move it.
@@ -195,10 +197,37 @@ void vortexDecayAccuracy(Sweep& sweep, double nu);
 // name the realtime k and each frontier's largest real-time grid.
 Table sweepStiffness(Bench& b, const Sweep& sweep);
 
+// ---- the atlas: accuracy against wall seconds per simulated second (tools/atlas) ----
+//
+// With --atlas, a chapter's benchmark runs its validation case at each setting of its accuracy
+// knobs instead of its table, one row a run, into OUT/<id>-atlas.csv (atlasTable's columns).
+// tools/atlas gathers those files, divides wall by simulated seconds and draws the course's
+// work-precision plots; the benchmark only runs and measures.
+
+// One run of a validation case, timed: its steps, the simulated seconds they covered and the
+// wall seconds the stepping alone took (each step waited for with glFinish). The run's first
+// step is not among them: on llvmpipe it pays for compiling the solver's shaders.
+struct AtlasRun {
+  long steps = 0;
+  double simulated = 0, wall = 0;
+};
+// Steps `sim` until its time reaches `until`: one untimed step, then the timed ones. `observe`,
+// called after every step with the clock stopped, reads back what the error needs.
+AtlasRun runTimed(GridSolver& sim, double until, const std::function<void()>& observe = {});
+
+// The columns: case, method (a polyline of the plot), setting (the run's knobs, "resolution=64"),
+// knob (the one its method varies), value (the knob's), steps, simulated_s, wall_s, error (the
+// case's measure), measure (what the error is, in words). `setting` empty: "knob=value".
+Table atlasTable();
+void addAtlasRow(Table& table, const std::string& caseName, const std::string& method, const std::string& knob, double value,
+                 const AtlasRun& run, double error, const std::string& measure, const std::string& setting = "");
+
 // The whole benchmark program: parses --quick, --out DIR, --warmup N, --repeats N; opens a
 // headless context; calls `body`; prints the renderer and the table; writes the CSV (with the
 // renderer and the options as '#' comment lines) atomically. Returns the exit code: 2 for bad
 // input (sf::app::UsageError or a bad flag), 1 for other failures.
-int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body);
+// `atlas`, when given, is the body --atlas runs instead (its table goes to OUT/<id>-atlas.csv).
+int run(int argc, char** argv, const Info& info, const std::function<Table(Bench&)>& body,
+        const std::function<Table(Bench&)>& atlas = {});
 
 }  // namespace sf::app::bench
