@@ -137,9 +137,35 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): Zalesak's disk, each scheme at each resolution ----
+
+// One revolution (oneRevolution's run and L1 error) at each scheme, fp32 and bilinear (the
+// defaults), and each resolution, the stepping alone timed. Quick: 32^2 to 128^2; full: to 512^2.
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  const std::vector<int> sizes = b.options.quick ? std::vector<int>{32, 64, 128} : std::vector<int>{32, 64, 128, 256, 512};
+  const std::vector<std::pair<std::string, Variant>> methods = {
+      {"semi-lagrangian", {"semi-lagrangian", "-", "fp32", "bilinear"}},
+      {"maccormack", {"maccormack", "on", "fp32", "bilinear"}},
+      {"maccormack-unlimited", {"maccormack", "off", "fp32", "bilinear"}},
+      {"bfecc", {"bfecc", "on", "fp32", "bilinear"}}};
+  for (const auto& [method, v] : methods)
+    for (int n : sizes) {
+      Solver solver(b, v, n);
+      advection::Advection& sim = *solver.sim;
+      const sf::cpu::Grid start = sim.dye().downloadChannel(0);
+      // Exactly stepsPerPeriod() steps: the clock's sum of dt stops half a step short of T.
+      const bench::AtlasRun run = bench::runTimed(sim, (sim.stepsPerPeriod() - 0.5) * sim.dt());
+      const sf::cpu::Grid end = sim.dye().downloadChannel(0);
+      const double l1 = double((end - start).abs().sum()) * sim.dx() * sim.dx();
+      bench::addAtlasRow(table, "zalesak", method, "resolution", n, run, l1, "L1 sum |phi - phi0| dx^2 after one revolution");
+    }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv, {"01", "chapter 01, what accuracy costs: advection schemes, time per step and Zalesak error"},
-                    measureAll);
+                    measureAll, atlasRows);
 }

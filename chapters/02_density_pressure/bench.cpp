@@ -197,7 +197,7 @@ bench::Table pulseFront(bench::Bench& b) {
 
 // The vortex of amplitude 0.1 domain/s (Mach 0.1 at the default c = 1) in its balanced density,
 // on an n^2 grid at stiffness k: the chapter's defaults otherwise, density clamp off.
-std::shared_ptr<sf::app::Simulation> vortexAt(bench::Bench& b, double k, int n) {
+std::shared_ptr<DensityPressure> vortexAt(bench::Bench& b, double k, int n, const std::vector<std::string>& sets = {}) {
   struct Owner {
     sf::app::Registry params;
     sf::app::Scene scene;
@@ -208,13 +208,14 @@ std::shared_ptr<sf::app::Simulation> vortexAt(bench::Bench& b, double k, int n) 
   owner->params.setNumber("resolution", n);
   owner->params.setNumber("k", k);
   owner->params.set("density_clamp", "false");
+  for (const auto& set : sets) owner->params.assign(set);
   owner->sim = std::make_unique<DensityPressure>(sf::app::Setup{owner->params, b.shaders, owner->scene, 1, b.context.info()});
   density_pressure::GasScene vortex;
   vortex.taylorGreen.present = true;
   vortex.taylorGreen.amplitude = 0.1;
   const density_pressure::GasState start = density_pressure::initialState(vortex, n, owner->sim->equationOfState());
   owner->sim->setState(start.density, start.velocity);
-  return std::shared_ptr<sf::app::Simulation>(owner, owner->sim.get());
+  return std::shared_ptr<DensityPressure>(owner, owner->sim.get());
 }
 
 // k from a tenth to ten times the default, on 64^2 (quick) or 128^2, each run for 0.5 s; the
@@ -261,11 +262,35 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): the Taylor-Green vortex, each velocity scheme at each resolution ----
+
+// The balanced vortex of the stiffness sweep (vortexAt, the default k and nu) run for 0.5 s at
+// each velocity scheme and resolution, the stepping alone timed; the error is the relative
+// excess of the viscosity its energy's decay implies, |nu_implied - nu| / nu, nu_implied =
+// -ln(E/E0) / (4 pi^2 t): the scheme's own numerical viscosity, in units of the physical one.
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  sf::app::Registry defaults;
+  density_pressure::declareParameters(defaults);
+  const double k = defaults.number("k"), nu = defaults.number("nu"), pi = 3.14159265358979323846, runTime = 0.5;
+  const std::vector<int> sizes = b.options.quick ? std::vector<int>{32, 64, 128} : std::vector<int>{32, 64, 128, 256, 512};
+  for (const std::string scheme : {"semi-lagrangian", "maccormack"})
+    for (int n : sizes) {
+      const std::shared_ptr<DensityPressure> sim = vortexAt(b, k, n, {"velocity_scheme=" + scheme});
+      const double e0 = sim->diagnose().kinetic_energy;
+      const bench::AtlasRun run = bench::runTimed(*sim, runTime);
+      const double implied = -std::log(sim->diagnose().kinetic_energy / e0) / (4 * pi * pi * sim->time());
+      bench::addAtlasRow(table, "taylor-green", scheme, "resolution", n, run, std::abs(implied - nu) / nu,
+                         "|nu_implied - nu| / nu after 0.5 s");
+    }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv,
                     {"02", "chapter 02, what divergence-free costs: Jacobi iterations against CG, linear against Tait, "
                            "advective against conservative continuity"},
-                    measureAll);
+                    measureAll, atlasRows);
 }

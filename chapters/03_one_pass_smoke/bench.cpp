@@ -376,10 +376,36 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): the Taylor-Green vortex, each solver and fetch at each resolution ----
+
+// The gas alone on the balanced vortex (startVortex, the chapter's k and nu) for 0.5 s, the one
+// pass with either fetch of the state and chapter 02's split passes, at each resolution, the
+// stepping alone timed; the error as chapter 02's atlas: |nu_implied - nu| / nu.
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  const double pi = 3.14159265358979323846, runTime = 0.5;
+  const std::vector<int> sizes = b.options.quick ? std::vector<int>{32, 64, 128} : std::vector<int>{32, 64, 128, 256, 512};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> methods = {
+      {"one-pass", {"solver=one-pass", "state_fetch=bilinear"}},
+      {"one-pass-cubic", {"solver=one-pass", "state_fetch=cubic"}},
+      {"split", {"solver=split"}}};
+  for (const auto& [method, sets] : methods)
+    for (int n : sizes) {
+      Solver s(b, n, {}, sets);
+      s.startVortex();
+      const double nu = s.params.number("nu"), e0 = s.sim().diagnose().kinetic_energy;
+      const bench::AtlasRun run = bench::runTimed(s.sim(), runTime);
+      const double implied = -std::log(s.sim().diagnose().kinetic_energy / e0) / (4 * pi * pi * s.sim().time());
+      bench::addAtlasRow(table, "taylor-green", method, "resolution", n, run, std::abs(implied - nu) / nu,
+                         "|nu_implied - nu| / nu after 0.5 s");
+    }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv,
                     {"03", "chapter 03, one pass against split passes and Jacobi, the yardsticks, and the cost of each effect"},
-                    measureAll);
+                    measureAll, atlasRows);
 }

@@ -267,10 +267,67 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): the dam break against Martin & Moyce, each accuracy knob ----
+
+// Martin & Moyce's points the front reaches inside the box (Z = x / a < 1 / a = 4).
+constexpr MartinMoycePoint kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995}};
+const char* kFrontMeasure = "mean |Z - Z_MM| / Z_MM over T <= 2.547";
+
+// The dam break (the scene, the splat method `auto`: the gather where the context has compute) from rest to Martin & Moyce's last point
+// inside the box, the stepping alone timed; at the first step at or past each point's time the
+// front (surgeFront over a), and the error: the mean of |Z - Z_MM| / Z_MM over the points.
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  const bool quick = b.options.quick;
+  // The base: 64^2 (dam_break_small's grid), the scene's 8 particles a cell and radius 3, k 200.
+  // Each polyline changes one knob from it.
+  const std::vector<std::pair<std::string, std::vector<double>>> knobs = {
+      {"resolution", quick ? std::vector<double>{32, 64, 128} : std::vector<double>{32, 64, 128, 256}},
+      {"radius", quick ? std::vector<double>{2, 3, 4} : std::vector<double>{1.5, 2, 3, 4, 5}},
+      {"particles_per_cell", quick ? std::vector<double>{2, 4, 8} : std::vector<double>{1, 2, 4, 8, 16}},
+      {"k", quick ? std::vector<double>{50, 200, 800} : std::vector<double>{20, 50, 200, 800, 2000}}};
+  const std::map<std::string, double> base = {{"resolution", 64}, {"radius", 3}, {"particles_per_cell", 8}, {"k", 200}};
+  struct Measured {
+    bench::AtlasRun run;
+    double error = 0;
+  };
+  std::map<std::map<std::string, double>, Measured> done;  // the base is run once, for every polyline
+  for (const auto& [knob, values] : knobs)
+    for (double value : values) {
+      std::map<std::string, double> settings = base;
+      settings[knob] = value;
+      std::string shown;
+      for (const char* name : {"resolution", "radius", "particles_per_cell", "k"})
+        shown += std::string(shown.empty() ? "" : " ") + name + "=" + fmt("%g", settings[name]);
+      if (const auto it = done.find(settings); it != done.end()) {
+        bench::addAtlasRow(table, "dam-break", knob, knob, value, it->second.run, it->second.error, kFrontMeasure, shown);
+        continue;
+      }
+      std::vector<std::string> sets;
+      for (const auto& [name, v] : settings) sets.push_back(name + "=" + fmt("%.17g", v));
+      Solver s(b, sets);
+      pic_flip::PicFlip& sim = *s.sim;
+      const double g = s.params.number("gravity"), toT = std::sqrt(2 * g / kColumnWidth);
+      size_t next = 0;
+      double sum = 0;
+      const bench::AtlasRun run = bench::runTimed(sim, kMartinMoyce[std::size(kMartinMoyce) - 1].T / toT, [&] {
+        if (next < std::size(kMartinMoyce) && sim.time() * toT >= kMartinMoyce[next].T) {
+          const double z = pic_flip::surgeFront(sim.particles().positions(), pic_flip::kFrontBand) / kColumnWidth;
+          sum += std::abs(z - kMartinMoyce[next].Z) / kMartinMoyce[next].Z;
+          ++next;
+        }
+      });
+      if (next != std::size(kMartinMoyce)) throw std::logic_error("bench05: the atlas' dam break ended before Martin & Moyce's last point");
+      done[settings] = {run, sum / next};
+      bench::addAtlasRow(table, "dam-break", knob, knob, value, run, sum / next, kFrontMeasure, shown);
+    }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv, {"05", "chapter 05, the PIC/FLIP liquid: steps per second of the 65k dam break, by pass, splat "
                                        "method, r, radius, particles per cell and Jacobi iterations"},
-                    measureAll);
+                    measureAll, atlasRows);
 }

@@ -57,6 +57,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/bench.h"
@@ -360,10 +361,36 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): Ritter's dry dam break, each solver at each resolution ----
+
+// The dry dam break (kDamScene, the splat method `auto`) from rest to ritterRow's time, both
+// solvers at each resolution n, the particles one a cell (particles_across = n, the course's
+// heuristic) and four a cell (2n), the stepping alone timed; the error as the table's
+// ritter_rel: the L1 distance of h along the middle row from Ritter's, over the water's section.
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  const std::vector<int> sizes = b.options.quick ? std::vector<int>{32, 64, 128} : std::vector<int>{32, 64, 128, 256, 512};
+  // method -> solver and particles across the box per cell across
+  const std::vector<std::tuple<std::string, std::string, int>> methods = {
+      {"particles", "particles", 1}, {"particles-4-a-cell", "particles", 2}, {"eulerian", "eulerian", 1}};
+  for (const auto& [method, solver, perCell] : methods)
+    for (int n : sizes) {
+      Solver s(b, kDamScene, {"solver=" + solver, "resolution=" + std::to_string(n), "particles_across=" + std::to_string(perCell * n)});
+      ShallowWater& sim = *s.sim;
+      const Dam dam = damOf(s.scene);
+      const double g = s.params.number("gravity"), c0 = std::sqrt(g * dam.h0);
+      const double T = 0.5 * std::min(dam.x0 / c0, (1 - dam.x0) / (2 * c0));
+      const bench::AtlasRun run = bench::runTimed(sim, T);
+      bench::addAtlasRow(table, "ritter", method, "resolution", n, run, againstRitter(sim, dam, g).rel,
+                         "L1 of h along the middle row against Ritter, over h0 x0");
+    }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv, {"06", "chapter 06, shallow water: steps per second of the 41k waves by pass and splat method, "
                                        "particles against eulerian, and each against Ritter's dry dam break"},
-                    measureAll);
+                    measureAll, atlasRows);
 }

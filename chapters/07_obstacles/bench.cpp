@@ -296,8 +296,10 @@ struct Cylinder {
   int grid = 0;
 };
 
-Cylinder cylinderRun(bench::Bench& b) {
-  Solver s(b, obstacles::Fluid::Smoke, sf::sourceRoot() / kCylinderScene, {});
+// `sets` on top of the scene's; with `atlas`, the run is timed whole instead (bench::runTimed:
+// its wall seconds, the probe's reads outside them) and `t` stays empty.
+Cylinder cylinderRun(bench::Bench& b, const std::vector<std::string>& sets = {}, bench::AtlasRun* atlas = nullptr) {
+  Solver s(b, obstacles::Fluid::Smoke, sf::sourceRoot() / kCylinderScene, sets);
   auto& smoke = dynamic_cast<one_pass_smoke::OnePassSmoke&>(*s.sim);
   const int n = smoke.width();
   const std::vector<obstacles::Shape> shapes = obstacles::readObstacles(s.scene, n);
@@ -330,7 +332,8 @@ Cylinder cylinderRun(bench::Bench& b) {
     }
     return t >= r.duration;
   };
-  r.t = bench::timeSteps(smoke, 0, int(kMostSteps), passColumn, sample);
+  if (atlas) *atlas = bench::runTimed(smoke, r.duration, [&] { sample(); });
+  else r.t = bench::timeSteps(smoke, 0, int(kMostSteps), passColumn, sample);
   const wake::Signal after = wake::afterStart(probe, r.tStart);
   r.crossings = int(wake::zeroCrossings(after).size());
   r.f = wake::crossingFrequency(after);
@@ -488,10 +491,35 @@ bench::Table measureAll(bench::Bench& b) {
   return table;
 }
 
+// ---- the atlas (--atlas): the cylinder's Strouhal number at two resolutions ----
+
+// The cylinder's run (cylinderRun: the scene's cubic fetch, nu and safety) on 128^2 and on the
+// scene's 256^2, each timed whole; the error: |St - St_W| / St_W against Williamson's St(Re) at
+// the run's effective Reynolds number. A run that read no shedding, or whose Re_eff is outside
+// Williamson's laminar range, has no error to plot: it is left out, and a note says why. No
+// quick variant: one turn is some 22,000 steps at either size (dt is set by nu / c^2).
+bench::Table atlasRows(bench::Bench& b) {
+  bench::Table table = bench::atlasTable();
+  for (int n : {128, 256}) {
+    bench::AtlasRun run;
+    const Cylinder c = cylinderRun(b, {"resolution=" + std::to_string(n)}, &run);
+    const double st = wake::strouhal(c.f, c.diameter, c.speed);
+    if (c.f <= 0 || !(c.re.effective > 49 && c.re.effective < 178)) {
+      table.note("cylinder on " + std::to_string(n) + "^2 left out: " +
+                 (c.f <= 0 ? std::string("no shedding read") : "Re_eff " + fmt("%.0f", c.re.effective) + " outside Williamson's 49-178"));
+      continue;
+    }
+    const double expected = wake::williamson1988(c.re.effective);
+    bench::addAtlasRow(table, "cylinder", "one-pass-cubic", "resolution", n, run, std::abs(st - expected) / expected,
+                       "|St - St_Williamson(Re_eff)| / St_Williamson");
+  }
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return bench::run(argc, argv, {"07", "chapter 07, obstacles: their cost by kind and gradient in smoke and liquid, the fd normal's "
                                        "accuracy, moving against still, and the cylinder's Strouhal number"},
-                    measureAll);
+                    measureAll, atlasRows);
 }
