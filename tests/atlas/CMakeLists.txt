@@ -1,5 +1,5 @@
 # The accuracy-versus-time atlas (tools/atlas, ./course atlas): label `atlas`.
-#   atlas.quick      runs the quick atlas on this build's benchmarks (about a minute on llvmpipe)
+#   atlas.quick      runs the quick atlas on this build's benchmarks
 #                    and checks what it wrote: every case and method, positive finite costs and
 #                    errors, the error falling with the resolution where theory says it must, the
 #                    cost recomputed from the benchmarks' own rows, the Pareto table against a
