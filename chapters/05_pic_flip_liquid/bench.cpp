@@ -280,10 +280,9 @@ bench::Table atlasRows(bench::Bench& b) {
   bench::Table table = bench::atlasTable();
   const bool quick = b.options.quick;
   // The base: 64^2 (dam_break_small's grid), the scene's 8 particles a cell and radius 3, k 200.
-  // Each polyline changes one knob from it. Quick: no grid finer than the base (a 128^2 run
-  // alone would take most of the quick atlas' time).
+  // Each polyline changes one knob from it.
   const std::vector<std::pair<std::string, std::vector<double>>> knobs = {
-      {"resolution", quick ? std::vector<double>{32, 48, 64} : std::vector<double>{32, 48, 64, 128, 256}},
+      {"resolution", quick ? std::vector<double>{32, 64, 128} : std::vector<double>{32, 48, 64, 128, 256}},
       {"radius", quick ? std::vector<double>{2, 3, 4} : std::vector<double>{1.5, 2, 3, 4, 5}},
       {"particles_per_cell", quick ? std::vector<double>{2, 4, 8} : std::vector<double>{1, 2, 4, 8, 16}},
       {"k", quick ? std::vector<double>{50, 200, 800} : std::vector<double>{20, 50, 200, 800, 2000}}};
