@@ -173,10 +173,9 @@ def quick(args):
             if check(svg.is_file() and "<svg" in svg.read_text(), f"no plot {svg.name}"):
                 text = svg.read_text()
                 machines = {r["machine"] for r in rows if plot_of(r["chapter"], r["case"]) == plot}
-                for m in machines:
-                    shown = m.replace("&", "&amp;").replace("(", "").replace(")", "")
-                    check(shown.split(" on ")[0][:8] in text and m.split(" on ")[1][:6] in text,
-                          f"{svg.name} does not name the machine '{m}'")
+                for m in machines:  # its renderer and its CPU, each by the start of its name
+                    renderer, _, cpu = m.partition(" on ")
+                    check(renderer[:8] in text and cpu[:6] in text, f"{svg.name} does not name the machine '{m}'")
         print(f"atlas.quick: {len(rows)} rows, {len(prows)} Pareto-optimal, checked")
 
 
