@@ -24,6 +24,7 @@
 //
 //   ./course bench 01            256^2 (accuracy too) and 512^2; writes build/bench/01.csv
 //   ./course bench 01 --quick    128^2 (accuracy too) and 256^2, 5 runs each: seconds
+//   bench01_advection --atlas [--quick]   Zalesak's disk for ./course atlas (tools/atlas): OUT/01-atlas.csv
 
 #include <cstdio>
 #include <memory>

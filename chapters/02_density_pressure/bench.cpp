@@ -33,6 +33,7 @@
 //
 //   ./course bench 02            128^2 and 256^2; writes build/bench/02.csv and 02-pulse.csv
 //   ./course bench 02 --quick    the same sizes with 5 timed runs, the 1000-step runs at 64^2
+//   bench02_density_pressure --atlas [--quick]   the vortex for ./course atlas (tools/atlas): OUT/02-atlas.csv
 
 #include <algorithm>
 #include <chrono>

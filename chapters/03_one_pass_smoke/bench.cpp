@@ -54,6 +54,7 @@
 //
 //   ./course bench 03            128^2 and 256^2; fixed runs of 0.5 s; writes build/bench/03.csv
 //   ./course bench 03 --quick    the same rows, 5 timed runs, fixed runs of 0.05 s at 128^2 only
+//   bench03_one_pass_smoke --atlas [--quick]   the vortex for ./course atlas (tools/atlas): OUT/03-atlas.csv
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -41,6 +41,7 @@
 //                                sweep: r 1, radius 1, ppc 1, jacobi 10 (a 65k step takes about half a
 //                                second on a loaded 2-core llvmpipe); 1 warm-up and 5 timed steps a
 //                                row, --warmup 0 --repeats 1 for a smoke run of seconds
+//   bench05_pic_flip_liquid --atlas [--quick]   the dam break for ./course atlas (tools/atlas): OUT/05-atlas.csv
 #include <algorithm>
 #include <cstdio>
 #include <map>

@@ -50,6 +50,7 @@
 //                                steps), the accuracy rows on 64^2 with particles_across 51 (the
 //                                same 0.63 particles a cell), and one value of each sweep: radius-2,
 //                                across-32, resolution-32, eulerian-resolution-32
+//   bench06_shallow_water --atlas [--quick]   Ritter's dam break for ./course atlas (tools/atlas): OUT/06-atlas.csv
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -42,6 +42,8 @@
 //   ./course bench 07            every row above at 256^2 (smoke) and 128^2 (liquid); 3 warm-up and
 //                                20 timed steps a row; then the cylinder (minutes on llvmpipe)
 //   ./course bench 07 --quick    the same rows on 64^2, 1 warm-up and 5 timed steps, no cylinder
+//   bench07_obstacles --atlas     the cylinder's Strouhal number for ./course atlas (tools/atlas, full
+//                                 atlas only): OUT/07-atlas.csv
 #include <unistd.h>
 
 #include <algorithm>

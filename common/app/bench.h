@@ -3,7 +3,9 @@
 //
 // A chapter's benchmark is a small program, bench<NN>_<name>, whose main() is one call to
 // sf::app::bench::run: it gets a headless context and the options, fills a Table, and the
-// framework prints it and writes OUT/<NN>.csv.
+// framework prints it and writes OUT/<NN>.csv. A benchmark that also gives an atlas body runs
+// that instead with --atlas, into OUT/<NN>-atlas.csv (its validation case at each setting of its
+// accuracy knobs, for tools/atlas; below).
 #pragma once
 
 #include <filesystem>
