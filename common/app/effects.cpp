@@ -1,7 +1,11 @@
 #include "app/effects.h"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+
+#include "gl/field.h"
 
 namespace sf::app {
 
@@ -57,7 +61,15 @@ void declareEffects(Registry& params, const std::vector<EffectSpec>& effects) {
   }
 }
 
-void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params) {
+// Whether a and b may not run together (either one says so).
+bool conflict(const EffectSpec& a, const EffectSpec& b) {
+  auto names = [](const EffectSpec& e, const std::string& other) {
+    return std::find(e.conflicts.begin(), e.conflicts.end(), other) != e.conflicts.end();
+  };
+  return names(a, b.name) || names(b, a.name);
+}
+
+void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params, bool namesEveryNeed) {
   const toml::node* node = scene.table().get("effects");
   if (!node) return;
   if (effects.empty())
@@ -72,10 +84,32 @@ void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effect
     if (!name) scene.fail(entry, "an entry of 'effects' must be an effect's name in quotes; " + list);
     const int k = indexOf(effects, name->get());
     if (k < 0) scene.fail(entry, "unknown effect '" + name->get() + "' (did you mean '" + nearest(name->get(), known) + "'?); " + list);
+    for (size_t j = 0; j < effects.size(); ++j)
+      if (on[j] && conflict(effects[j], effects[size_t(k)]))
+        scene.fail(entry, "effect '" + name->get() + "' conflicts with '" + effects[j].name + "', listed before it: name one of them; " + list);
     on[size_t(k)] = true;
   }
+  if (namesEveryNeed)
+    for (const toml::node& entry : *entries) {
+      const EffectSpec& e = effects[size_t(indexOf(effects, entry.as_string()->get()))];
+      std::vector<std::string> missing;
+      for (const auto& need : e.needs)
+        if (!on[size_t(indexOf(effects, need))]) missing.push_back(need);
+      if (!missing.empty())
+        scene.fail(entry, "effect '" + e.name + "' needs " + joined(missing) + ", which the list does not name: a scene here builds "
+                   "exactly the effects it lists, so add " + (missing.size() == 1 ? "it" : "them") + "; " + list);
+    }
   // Exactly the listed ones: every effect not named is switched off, whatever its default.
   for (size_t k = 0; k < effects.size(); ++k) params.setNumber(effects[k].name, on[k] ? 1 : 0);
+}
+
+std::string conflictAmong(const std::vector<EffectSpec>& effects, const Registry& params) {
+  const std::vector<std::string> running = activeEffects(effects, params);
+  for (size_t a = 0; a < running.size(); ++a)
+    for (size_t b = a + 1; b < running.size(); ++b)
+      if (conflict(effects[size_t(indexOf(effects, running[a]))], effects[size_t(indexOf(effects, running[b]))]))
+        return "effects " + running[a] + " and " + running[b] + " cannot run together: switch one off";
+  return "";
 }
 
 std::vector<std::string> activeEffects(const std::vector<EffectSpec>& effects, const Registry& params) {
@@ -97,6 +131,35 @@ std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& par
     if (runs && std::find(e.needs.begin(), e.needs.end(), name) != e.needs.end()) by.push_back(e.name);
   }
   return joined(by);
+}
+
+namespace {
+// Serial of a field -> the effect whose construction made it (Effect's opening comment).
+std::mutex madeByMutex;
+std::map<std::uint64_t, std::string>& madeBy() {
+  static std::map<std::uint64_t, std::string> owners;
+  return owners;
+}
+}  // namespace
+
+Effect::Effect() : fieldsBefore_(gl::fieldsMadeSoFar()) {}
+
+std::string effectThatMade(std::uint64_t serial) {
+  std::lock_guard<std::mutex> lock(madeByMutex);
+  const auto it = madeBy().find(serial);
+  return it == madeBy().end() ? "" : it->second;
+}
+
+void Step::nameFields() {
+  const std::uint64_t now = gl::fieldsMadeSoFar();
+  std::lock_guard<std::mutex> lock(madeByMutex);
+  for (size_t k = 0; k < effects_.size(); ++k) {
+    Effect& e = *effects_[k].effect;
+    if (e.named_) continue;  // a later Step over the same effects (a live rebuild of the pass list)
+    e.named_ = true;
+    const std::uint64_t upTo = k + 1 < effects_.size() ? effects_[k + 1].effect->fieldsBefore_ : now;
+    for (std::uint64_t s = e.fieldsBefore_ + 1; s <= upTo; ++s) madeBy()[s] = effects_[k].name;
+  }
 }
 
 Step& Step::pass(std::string name, std::function<void()> run, gl::Reads reads) {

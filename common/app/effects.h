@@ -19,6 +19,7 @@
 // means no fuel field and no combustion pass, with no `if` in the solver.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,6 +40,9 @@ struct EffectSpec {
   bool onByDefault = false;        // without a scene's `effects` list
   // Its own parameters (declared whether it is on or off); may be empty.
   std::function<void(Registry&)> declareParameters;
+  // Effects it cannot run beside (either side may say so): a scene naming both fails at the
+  // second, and a --set that switches both on is refused when the solver is built.
+  std::vector<std::string> conflicts = {};
 };
 
 // Declares, for each effect in order, its switch (a Bool named after it, that rebuilds, with
@@ -47,9 +51,16 @@ struct EffectSpec {
 void declareEffects(Registry& params, const std::vector<EffectSpec>& effects);
 
 // The scene's `effects` array: its effects on, every other off. An entry that is not a string,
-// or names no effect, fails at its line (file:line:column) with the list of known effects.
-// Without the key, nothing changes.
-void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params);
+// or names no effect, fails at its line (file:line:column) with the list of known effects, and
+// so does an entry naming an effect that conflicts with one listed before it. With
+// `namesEveryNeed` (chapter 10's scenes: exactly what they name), an entry whose needs the list
+// does not also name fails at its line too, rather than pulling them in. Without the key,
+// nothing changes.
+void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effects, Registry& params, bool namesEveryNeed = false);
+
+// Why the effects these parameters switch on cannot run together ("fire conflicts with ..."),
+// or "" when they can: checked when a solver is built (app::Session).
+std::string conflictAmong(const std::vector<EffectSpec>& effects, const Registry& params);
 
 // The effects that run: those switched on and those they need (transitively), in list order.
 std::vector<std::string> activeEffects(const std::vector<EffectSpec>& effects, const Registry& params);
@@ -60,8 +71,16 @@ std::string neededBy(const std::vector<EffectSpec>& effects, const Registry& par
 
 // One effect as built into a solver. It owns what it made (fields, programs): destroying it frees
 // them. `stage` is the chapter's enum of the parts of a step, as an int.
+//
+// Which fields are whose: the base constructor notes how many fields the process had made
+// (gl::fieldsMadeSoFar) before the effect's own constructor runs, and the first Step over the
+// solver's effects names each effect's fields, those made from its start to the next effect's
+// start (the last's: to the Step), after it (effectThatMade). So a solver builds each effect's
+// fields in its constructor, one effect after another, and its own fields before or after the
+// effects, never between two of them.
 class Effect {
  public:
+  Effect();
   virtual ~Effect() = default;
   // Adds this effect's passes that run at `stage`, in order (most effects add at one stage only).
   virtual void addPasses(int stage, gl::PassList& passes) = 0;
@@ -71,7 +90,16 @@ class Effect {
   virtual bool paint(const Brush&) { return false; }
   // Its programs, for hot reload.
   virtual std::vector<gl::Program*> programs() { return {}; }
+
+ private:
+  friend class Step;
+  std::uint64_t fieldsBefore_ = 0;  // gl::fieldsMadeSoFar() when its construction began
+  bool named_ = false;              // its fields named by a Step already
 };
+
+// The running effect whose construction made the field of this serial (gl::LiveField::serial),
+// or "" for a field no effect made (the solver's own): --describe prints it beside each field.
+std::string effectThatMade(std::uint64_t serial);
 
 // A solver's step as its .cpp writes it, top to bottom in one function: its own passes, one line
 // each, and the places where the running effects add theirs. The pass list is rebuilt from it, so
@@ -89,6 +117,7 @@ class Step {
       : passes_(passes) {
     passes_.clear();
     for (size_t k = 0; k < effects.size(); ++k) effects_.push_back({names.at(k), effects[k].get()});
+    nameFields();
   }
   // A solver without effects.
   explicit Step(gl::PassList& passes) : passes_(passes) { passes_.clear(); }
@@ -105,6 +134,7 @@ class Step {
   };
   gl::PassList& passes_;
   std::vector<Named> effects_;
+  void nameFields();  // the first Step over these effects: effectThatMade for their fields
 };
 
 }  // namespace sf::app

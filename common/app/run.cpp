@@ -319,7 +319,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
       scene = file.empty() ? Scene() : Scene::load(file);
       std::vector<std::string> sections = chapter.sceneSections;
       if (!chapter.effects.empty()) sections.push_back("effects");
-      applySceneEffects(scene, chapter.effects, params);  // a chapter without effects: says it has none
+      applySceneEffects(scene, chapter.effects, params, chapter.sceneNamesEveryNeed);  // a chapter without effects: says it has none
       scene.checkSections(sections);
       scene.applyParams(params);
       for (const auto& s : o.sets) params.assign(s);

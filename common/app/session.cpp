@@ -21,6 +21,8 @@ Session::Session(const Chapter& chapter, Registry& params, Scene scene, gl::Shad
 }
 
 void Session::rebuild() {
+  // Two effects that cannot run together (EffectSpec::conflicts): refused before the running solver goes.
+  if (const std::string why = conflictAmong(chapter_.effects, params_); !why.empty()) throw UsageError(why);
   sim_.reset();  // release the old fields before allocating new ones
   firstSolverField_ = gl::fieldsMadeSoFar() + 1;
   sim_ = chapter_.create(Setup{params_, shaders_, scene_, seed_, context_.info()});
@@ -274,13 +276,14 @@ std::string Session::describe() const {
   auto size = [](const gl::LiveField& f) {
     return std::to_string(f.width) + "x" + std::to_string(f.height) + (f.depth > 1 ? "x" + std::to_string(f.depth) : "");
   };
-  auto row = [&](const std::string& name, const std::string& sz, const std::string& format, const std::string& bytes) {
+  auto row = [&](const std::string& name, const std::string& sz, const std::string& format, const std::string& bytes, const std::string& by) {
     s << "  " << std::left << std::setw(int(nameWidth)) << name << "  " << std::setw(11) << sz << "  " << std::setw(8) << format
-      << "  " << std::right << std::setw(10) << bytes << "\n";
+      << "  " << std::right << std::setw(10) << bytes << (by.empty() ? "" : "  (" + by + ")") << "\n";
   };
-  s << "\nfields the solver allocated (GPU textures; a ping-pong pair is two fields of one name):\n";
-  row("name", "size", "format", "bytes");
-  for (const auto& f : fields) row(f.name.empty() ? "(unnamed)" : f.name, size(f), f.format, std::to_string(f.bytes));
+  s << "\nfields the solver allocated (GPU textures; a ping-pong pair is two fields of one name; in parentheses the\n"
+       "effect whose construction made it, as the passes name theirs):\n";
+  row("name", "size", "format", "bytes", "");
+  for (const auto& f : fields) row(f.name.empty() ? "(unnamed)" : f.name, size(f), f.format, std::to_string(f.bytes), effectThatMade(f.serial));
   char mib[32];
   std::snprintf(mib, sizeof mib, "%.2f MiB", double(total) / (1024.0 * 1024.0));
   s << "  total: " << fields.size() << " field" << (fields.size() == 1 ? "" : "s") << ", " << total << " bytes (" << mib << ")\n";

@@ -97,6 +97,9 @@ struct Chapter {
   // before 03. The framework declares their switches, reads a scene's `effects` list, shows them
   // in the panel and names the running ones in --describe.
   std::vector<EffectSpec> effects;
+  // A scene's `effects` list must name every effect that runs, needs included (chapter 10:
+  // exactly what it names); otherwise a listed effect pulls in what it needs.
+  bool sceneNamesEveryNeed = false;
   // The scene a run without --scene loads, relative to the course folder (sourceRoot()), e.g.
   // "chapters/05_pic_flip_liquid/scenes/dam_break.toml"; empty: the solver's own initial state.
   std::string defaultScene;
