@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "app/errors.h"
+#include "app/session.h"
 #include "gl/paths.h"
 #include "density_pressure.h"
 #include "going_3d.h"
@@ -85,14 +86,9 @@ sf::app::Chapter chapter(Solver solver) {
 Configured configure(const std::filesystem::path& file, const std::vector<std::string>& sets) {
   sf::app::Scene scene = sf::app::Scene::load(file);
   Configured c{chapter(solverOf(scene)), {}, scene};
-  // As sf::app::run reads it: declared defaults, the effects list, the sections, [params], --set.
+  // As sf::app::run reads it: the declared defaults, then the scene and the --set values.
   c.chapter.declareAll(c.params);
-  std::vector<std::string> sections = c.chapter.sceneSections;
-  if (!c.chapter.effects.empty()) sections.push_back("effects");
-  sf::app::applySceneEffects(c.scene, c.chapter.effects, c.params, c.chapter.sceneNamesEveryNeed);
-  c.scene.checkSections(sections);
-  c.scene.applyParams(c.params);
-  for (const std::string& set : sets) c.params.assign(set);
+  sf::app::applyScene(c.chapter, c.scene, c.params, sets);
   return c;
 }
 

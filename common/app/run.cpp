@@ -317,12 +317,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
     auto configure = [&](const std::string& file) {
       params = declared;
       scene = file.empty() ? Scene() : Scene::load(file);
-      std::vector<std::string> sections = chapter.sceneSections;
-      if (!chapter.effects.empty()) sections.push_back("effects");
-      applySceneEffects(scene, chapter.effects, params, chapter.sceneNamesEveryNeed);  // a chapter without effects: says it has none
-      scene.checkSections(sections);
-      scene.applyParams(params);
-      for (const auto& s : o.sets) params.assign(s);
+      applyScene(chapter, scene, params, o.sets);
     };
     // Without --scene, the chapter's own main scene when it names one (its shapes and [params]).
     // Read before any context is made, so that a bad --set is said before a window opens.
@@ -383,6 +378,7 @@ int run(int argc, char** argv, const Chapter& chapter) {
     Session session(chapter, params, std::move(scene), shadersFor(chapter, o.learner), o.seed, *context);
     sayNote(session);
     if (!o.learner.empty()) std::fprintf(stderr, "%s: --learner: %s\n", chapter.id.c_str(), describeLearnerFiles(session.shaders()).c_str());
+    session.setSceneSets(o.sets);  // a hot reload of the scene file applies them again
     if (!window) return runHeadless(session, o);
     return runWindow(session, o.steps, o.screenshot);
   });

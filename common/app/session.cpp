@@ -13,11 +13,60 @@
 
 namespace sf::app {
 
+void applyScene(const Chapter& chapter, const Scene& scene, Registry& params, const std::vector<std::string>& sets) {
+  std::vector<std::string> sections = chapter.sceneSections;
+  if (!chapter.effects.empty()) sections.push_back("effects");
+  applySceneEffects(scene, chapter.effects, params, chapter.sceneNamesEveryNeed);  // a chapter without effects: says it has none
+  scene.checkSections(sections);
+  scene.applyParams(params);
+  for (const auto& s : sets) params.assign(s);
+}
+
 Session::Session(const Chapter& chapter, Registry& params, Scene scene, gl::ShaderLibrary shaders,
                  std::uint64_t seed, gl::Context& context)
     : chapter_(chapter), params_(params), scene_(std::move(scene)), shaders_(std::move(shaders)),
       seed_(seed), context_(context) {
+  sceneTime_ = sceneTimeNow();
   rebuild();
+}
+
+std::filesystem::file_time_type Session::sceneTimeNow() const {
+  std::error_code ignored;  // a file being saved may be missing for a moment: no time, no change
+  return scene_.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(scene_.file(), ignored);
+}
+
+bool Session::sceneFileChanged() const {
+  const auto now = sceneTimeNow();
+  return !scene_.empty() && now != std::filesystem::file_time_type{} && now != sceneTime_;
+}
+
+std::string Session::reloadScene() {
+  sceneTime_ = sceneTimeNow();  // one try per change: a broken file is not read again until it changes
+  Scene fresh;
+  Registry params;
+  try {
+    fresh = Scene::load(scene_.file());
+    chapter_.declareAll(params);
+    applyScene(chapter_, fresh, params, sceneSets_);
+  } catch (const std::exception& e) {
+    sceneError_ = std::string("scene file: ") + e.what() + " (the last good scene runs on)";
+    return sceneError_;  // the running solver goes on
+  }
+  const Registry lastGood = params_;
+  Scene lastScene = scene_;
+  params_ = params;
+  scene_ = fresh;
+  try {
+    rebuild();
+    sceneError_.clear();
+    return "";
+  } catch (const std::exception& e) {
+    params_ = lastGood;
+    scene_ = lastScene;
+    rebuild();  // the last good scene built before; it builds again
+    sceneError_ = std::string("scene file: ") + e.what() + " (the last good scene runs again)";
+    return sceneError_;
+  }
 }
 
 void Session::rebuild() {

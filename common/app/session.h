@@ -3,9 +3,11 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/picture.h"
 #include "app/realtime.h"
@@ -13,6 +15,11 @@
 #include "app/stiffness.h"
 
 namespace sf::app {
+
+// The parameters a scene sets, in the order a run applies them: into `params` (the declared
+// defaults) the scene's `effects` list, then a check of its sections, its [params], then each of
+// `sets` (--set name=value). Throws UsageError for bad input, at the scene's line.
+void applyScene(const Chapter& chapter, const Scene& scene, Registry& params, const std::vector<std::string>& sets);
 
 struct PngOptions {
   bool colorbar = false;
@@ -34,6 +41,19 @@ class Session {
 
   // A new solver from the current parameters and the scene: back to step 0.
   void rebuild();
+
+  // Hot reload of the scene file (the window asks twice a second, as for shaders): whether its
+  // time stamp changed since it was read; and reading it again as the run did at its start
+  // (applyScene from the declared defaults, with the command line's --set values given by
+  // setSceneSets) to rebuild the solver from it, back to step 0. On an error the running scene
+  // and parameters stay, and the error is returned ("" when the new scene runs): a file that does
+  // not read leaves the solver running as it was; a solver that does not build from it is built
+  // again from the last good scene.
+  bool sceneFileChanged() const;
+  std::string reloadScene();
+  // The last reload's error, "scene file: ..." (kept until a reload succeeds; "" when none failed).
+  const std::string& sceneError() const { return sceneError_; }
+  void setSceneSets(std::vector<std::string> sets) { sceneSets_ = std::move(sets); }
   void step();  // one step; the pass timings are collected without stalling
   long steps() const { return steps_; }
   double time() const { return time_; }
@@ -124,6 +144,10 @@ class Session {
   std::uint64_t firstSolverField_ = 0, lastSolverField_ = 0;  // serials of the fields the build made
   std::unique_ptr<gl::Program> colorbarDisplay_;  // lib/display.frag for colour bars, made when first needed
   std::unique_ptr<gl::Field> colorbarRamp_;       // the bar's values, one texel a column
+  std::vector<std::string> sceneSets_;             // the --set values, applied again on a reload
+  std::string sceneError_;
+  std::filesystem::file_time_type sceneTime_{};    // the scene file's time stamp when it was read
+  std::filesystem::file_time_type sceneTimeNow() const;
 };
 
 // The whole chapter program: parses the command line (DESIGN §4), then runs headless or in a

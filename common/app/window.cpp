@@ -67,6 +67,22 @@ void fillLines(const std::string& text, size_t level, float width, const std::fu
   }
 }
 
+
+// The memory line: the solver's fields (Session::solverFields, as --describe lists them) and
+// their total; unticking an effect rebuilds the solver without its fields, and this line shows it.
+std::string memoryLine(const Session& session) {
+  size_t bytes = 0, count = 0;
+  for (const gl::LiveField& f : session.solverFields()) bytes += f.bytes, ++count;
+  return format("memory: %zu fields, %.2f MiB (the solver's textures, as --describe lists them)", count, double(bytes) / (1024.0 * 1024.0));
+}
+
+// One effect's share of it: the fields its construction made (app::effectThatMade).
+std::string effectMemory(const Session& session, const std::string& effect) {
+  size_t bytes = 0, count = 0;
+  for (const gl::LiveField& f : session.solverFields())
+    if (effectThatMade(f.serial) == effect) bytes += f.bytes, ++count;
+  return format("%zu, %.2f MiB", count, double(bytes) / (1024.0 * 1024.0));
+}
 }  // namespace
 
 std::vector<std::string> linesBetweenFields(const std::string& text, float width,
@@ -155,11 +171,16 @@ bool Window::frame() {
   ImGui::NewFrame();
 
   // Hot reload: a few file-time checks twice a second cost nothing. A shader that fails keeps
-  // its last good program running; the panel shows why.
+  // its last good program running; the panel shows why. So does the scene file: a changed one
+  // is read again and the solver rebuilt from it, and one that fails keeps the last good scene.
   if (now - lastReload_ >= reloadInterval) {
     lastReload_ = now;
     if (solverMissing_) rebuildRequested_ = true;  // perhaps the file that broke it is fixed
-    else errors_ = session_.sim().reloadShaders();
+    else {
+      if (session_.sceneFileChanged()) session_.reloadScene();
+      const std::string shaders = session_.sim().reloadShaders(), scene = session_.sceneError();
+      errors_ = scene + (!scene.empty() && !shaders.empty() ? "\n" : "") + shaders;
+    }
   }
   handleKeys();
   drawPanel();  // the widgets write the registry; the solver reads it in the step below
@@ -351,6 +372,7 @@ void Window::drawPanel() {
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
+  if (!solverMissing_) textBetweenFields(memoryLine(session_), /*disabled=*/true);  // what unticking an effect frees
   drawRealtime();  // the realtime factor and what it costs
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);
@@ -581,6 +603,7 @@ void Window::drawEffects() {
     }
     if (std::find(running.begin(), running.end(), e.name) == running.end()) continue;
     ImGui::Indent();
+    if (!solverMissing_) ImGui::TextDisabled("its fields: %s", effectMemory(session_, e.name).c_str());
     for (Param& p : params.all())
       if (p.group == e.name) drawParameter(p);
     ImGui::Unindent();

@@ -9,3 +9,6 @@ sf_add_test(test_10_gallery LABELS ch10 SOURCES gallery_test.cpp LIBS ch10)
 # ---- the program: the solver dispatch, describe, bad scenes at their line ----
 sf_add_test(test_10_cli LABELS ch10 SOURCES cli_test.cpp LIBS ch10)
 add_dependencies(test_10_cli ch10_scenes)  # these tests run the program
+
+# ---- live: unticking an effect frees its fields; the scene file's hot reload ----
+sf_add_test(test_10_live LABELS ch10 SOURCES live_test.cpp LIBS ch10)
