@@ -1329,6 +1329,52 @@ def splat_support_3d():
 DIAGRAMS.update({"layered-pass.svg": layered_pass, "ray-march.svg": ray_march, "splat-support-3d.svg": splat_support_3d})
 
 
+# ---- chapter 10: how a scene becomes a solver ------------------------------------------------
+
+def solver_assembly():
+    """A scene file on the left: its `solver` picks the chapter, its `effects` list the effects;
+    each effect, when built, makes its fields (named after it) and adds its passes at the stages
+    of the step, which runs top to bottom; the solver's own passes sit between the stages."""
+    d = Drawing(0, 0, 13, 8.2, unit=56, title="How a scene becomes a solver: the solver, its effects, their fields and passes")
+    # The scene.
+    d.rect(0.2, 2.6, 3.2, 4.6, fill=CELL, stroke=INK)
+    for k, line in enumerate(['solver = "smoke"', 'effects = ["smoke",', '  "temperature",', '  "buoyancy"]', "[[emitter]] ...", "[params] ..."]):
+        d.text(0.4, 6.7 - 0.62 * k, line, size=12, anchor="start", style='font-family="DejaVu Sans Mono, monospace"')
+    d.text(1.8, 7.5, "the scene file", size=13)
+    # The chapter, picked by solver.
+    d.rect(4.3, 6.2, 3.6, 1.0, fill="#e4ecf5", stroke=BLUE)
+    d.text(6.1, 6.6, "chapter 07's smoke (03 + obstacles)", size=11, fill=BLUE)
+    d.line(3.4, 6.7, 4.3, 6.7, stroke=BLUE, width=1.6, arrow=True)
+    # The effects that run, each with its fields.
+    effects = [("smoke", "smoke x2 (smoke grid)"), ("temperature", "temperature x2"), ("buoyancy", "no field")]
+    for k, (name, fields) in enumerate(effects):
+        y = 4.9 - 1.2 * k
+        d.rect(4.3, y, 3.6, 0.9, fill="#f6efe0", stroke=AMBER)
+        d.text(4.45, y + 0.55, name, size=12, anchor="start", fill=INK, style='font-weight="bold"')
+        d.text(4.45, y + 0.2, "fields: " + fields, size=10, anchor="start")
+        d.line(3.4, 5.3 - 0.05 * k, 4.3, y + 0.45, stroke=AMBER, width=1.2, arrow=True)
+    d.text(6.1, 1.2, "each built effect makes its fields", size=11)
+    d.text(6.1, 0.8, "(freed when it is switched off)", size=11)
+    # The step, stage by stage.
+    d.rect(9.0, 0.6, 3.8, 6.8, fill="none", stroke=INK)
+    d.text(10.9, 7.6, "the step, top to bottom", size=13)
+    rows = [("Sources", "smoke: emit", AMBER), ("", "temperature: emit + cool", AMBER), ("Forces", "buoyancy", AMBER),
+            ("Flow", "one pass", BLUE), ("Transport", "smoke: advect", AMBER), ("", "temperature: advect", AMBER)]
+    for k, (stage, name, colour) in enumerate(rows):
+        y = 6.7 - 1.0 * k
+        if stage:
+            d.text(9.1, y + 0.32, stage, size=10, anchor="start", fill=GRID)
+        d.rect(10.1, y, 2.5, 0.6, fill="#fdfdfb", stroke=colour, width=1.4)
+        d.text(11.35, y + 0.2, name, size=10)
+    for k, target in ((0, 6.7), (1, 5.7), (2, 4.7)):
+        d.line(7.9, 5.35 - 1.2 * k, 10.1, target + 0.3, stroke=AMBER, width=1.0, arrow=True, dash="4,3")
+    d.text(10.9, 0.2, "amber: an effect's pass (its name in --describe); blue: the solver's own", size=10)
+    return d
+
+
+DIAGRAMS.update({"solver-assembly.svg": solver_assembly})
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)

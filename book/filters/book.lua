@@ -38,7 +38,8 @@
 --   ```{.csv-table file="bench/00.csv" caption="..." columns="a,b" steps="0,100"}
 --   ```
 --       becomes a table of that CSV (written by a benchmark or a figure command into the
---       output folder). '#' lines of the CSV are shown as a note under the table.
+--       output folder). '#' lines of the CSV are shown as a note under the table. images="col":
+--       that column's cells are the paths of pictures (each must exist, as below), shown as them.
 --
 --   ```{.figures}
 --   figures/00-start.png: ch00_hello_grid --headless --steps 0 --png {out}
@@ -462,7 +463,15 @@ local function csv_table(block)
   for r, row in ipairs(rows) do
     if #row ~= #header then fail("table file '" .. file .. "': row " .. r .. " has " .. #row .. " cells, the header " .. #header) end
     local cells = {}
-    for k, col in ipairs(picked) do cells[k] = { pandoc.Plain({ pandoc.Str(show(row[col], digits)) }) } end
+    for k, col in ipairs(picked) do
+      if header[col] == block.attributes.images then  -- images="column": its cells are pictures' paths
+        local image = pandoc.Image({}, row[col])
+        Image(image)
+        cells[k] = { pandoc.Plain({ image }) }
+      else
+        cells[k] = { pandoc.Plain({ pandoc.Str(show(row[col], digits)) }) }
+      end
+    end
     body[r] = cells
   end
   local caption = {}
