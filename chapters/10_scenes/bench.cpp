@@ -15,7 +15,7 @@
 // elsewhere), steps (the steps timed). On llvmpipe the GPU timer measures its CPU threads.
 //
 //   ./course bench 10            the full-size gallery; writes build/bench/10.csv
-//   ./course bench 10 --quick    the small variants, 5 timed steps each: seconds, for the book
+//   ./course bench 10 --quick    the small variants, the quick repetitions: seconds, for the book
 #include <algorithm>
 #include <map>
 #include <string>
@@ -56,7 +56,7 @@ void addScene(bench::Bench& b, bench::Table& table, const std::string& name) {
     bytes[part] += double(f.bytes), total += double(f.bytes);
     if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);  // an effect with fields, no pass
   }
-  const int warmup = small ? 2 : b.options.warmup, repeats = small ? 5 : b.options.repeats;
+  const int warmup = b.options.warmup, repeats = b.options.repeats;  // --quick: fewer, as the header says
   const bench::StepTiming t = bench::timeSteps(sim, warmup, repeats, [&](const std::string& pass) {
     const auto it = partOf.find(pass);
     if (it == partOf.end()) throw std::logic_error("bench 10: pass '" + pass + "' was not in " + name + "'s list when it was built");

@@ -33,6 +33,7 @@ std::string solverList() {
 }
 
 // The chapter whose solver runs, as that chapter's own program runs it.
+// [listing dispatch]
 sf::app::Chapter baseChapter(Solver solver) {
   switch (solver) {
     case Solver::Gas: return density_pressure::chapter();
@@ -44,6 +45,7 @@ sf::app::Chapter baseChapter(Solver solver) {
   }
   throw std::logic_error("scenes: a solver without a chapter");
 }
+// [/listing]
 
 }  // namespace
 
