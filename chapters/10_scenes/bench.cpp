@@ -11,7 +11,8 @@
 // chapter's order), and a row "total". Columns: config (the scene's name), variant (small |
 // full), solver, cells (the grid: n^2 or n^3), part, ms (the median GPU ms a step of that part's
 // passes; total: the whole step's), passes (the part's passes in a step), texture_bytes (the
-// part's fields; total: all the solver's, Session::solverFields), step_wall_ms (total only; '-'
+// part's fields; total: all the solver's, Session::solverFields; written whole: %g would round
+// it), step_wall_ms (total only; '-'
 // elsewhere), steps (the steps timed). On llvmpipe the GPU timer measures its CPU threads.
 //
 //   ./course bench 10            the full-size gallery; writes build/bench/10.csv
@@ -48,12 +49,12 @@ void addScene(bench::Bench& b, bench::Table& table, const std::string& name) {
     ++passes[part];
     if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);
   }
-  std::map<std::string, double> bytes;
-  double total = 0;
+  std::map<std::string, size_t> bytes;
+  size_t total = 0;
   for (const sf::gl::LiveField& f : session.solverFields()) {
     const std::string by = sf::app::effectThatMade(f.serial);
     const std::string part = by.empty() ? "core" : by;
-    bytes[part] += double(f.bytes), total += double(f.bytes);
+    bytes[part] += f.bytes, total += f.bytes;
     if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);  // an effect with fields, no pass
   }
   const int warmup = b.options.warmup, repeats = b.options.repeats;  // --quick: fewer, as the header says
@@ -69,12 +70,12 @@ void addScene(bench::Bench& b, bench::Table& table, const std::string& name) {
   const std::string variant = small ? "small" : "full";
   for (const std::string& part : parts) {
     const auto ms = t.passMs.find(part);
-    table.add({name, variant, solver, cells, part, ms == t.passMs.end() ? 0.0 : ms->second, double(passes[part]), bytes[part],
-               std::string("-"), double(t.steps)});
+    table.add({name, variant, solver, cells, part, ms == t.passMs.end() ? 0.0 : ms->second, double(passes[part]),
+               std::to_string(bytes[part]), std::string("-"), double(t.steps)});
   }
   int all = 0;
   for (const auto& [part, count] : passes) all += count;
-  table.add({name, variant, solver, cells, std::string("total"), t.gpuMs, double(all), total, t.wallMs, double(t.steps)});
+  table.add({name, variant, solver, cells, std::string("total"), t.gpuMs, double(all), std::to_string(total), t.wallMs, double(t.steps)});
 }
 
 }  // namespace

@@ -5,8 +5,9 @@
 //     by app::effectThatMade) and its two passes, "wind: gust" then "wind: drag", before the one pass;
 //   - its measured consequence, step by step: in the middle of the box, where the walls' sound has
 //     not arrived and the shear wind's velocity has neither divergence nor curvature (so the one
-//     pass leaves it alone), the gas's u after a step against w + (u - w) exp(-drag dt), from
-//     rest, from a flow already under way, in a gust, and with a drag so stiff that drag dt >> 1.
+//     pass leaves it alone), the gas's u after a step against the CPU's exact relaxation, from
+//     rest with a gentle drag and a firm one, from a flow already under way, in a gust, and with
+//     a drag so stiff that drag dt >> 1.
 // A wrong answer is named when it matches: the velocity unchanged, the wind imposed at once, the
 // explicit Euler step u + dt drag (w - u) (which overshoots once drag dt > 1), dt left out.
 #include <cmath>
@@ -124,8 +125,10 @@ CheckResult checkWind(const gl::ShaderLibrary& shaders) {
   CheckResult all;
   all.passed = true;
   append(all, builtEffect(shaders));
-  for (const Case& c : {Case{"from rest, a steady wind", 25, 0, 1, 0}, Case{"a flow under way, a steady wind", 25, 0, 1, 4},
-                        Case{"in a gust", 10, 0.8, 0.05, 3}, Case{"a stiff drag", 400, 0.3, 0.7, 2}})
+  // A gentle drag (exp(-drag) far from 0: a step of one second is not the wind at once), then stiffer ones.
+  for (const Case& c : {Case{"from rest, a gentle drag", 1.5, 0, 1, 0}, Case{"from rest, a steady wind", 25, 0, 1, 0},
+                        Case{"a flow under way, a steady wind", 25, 0, 1, 4}, Case{"in a gust", 10, 0.8, 0.05, 3},
+                        Case{"a stiff drag", 400, 0.3, 0.7, 2}})
     append(all, runCase(shaders, c));
   return all;
 }
