@@ -6,7 +6,7 @@
 //   temperature  "temperature" (ping-pong, n^3, R)  temperature: emit + cool (Sources),
 //                                                   temperature: advect (Transport)
 //   buoyancy     none                               buoyancy (Forces)
-// The core: "state" (ping-pong, n^3, RGBA: u, v, w, rho), the passes "emitters: velocity" (with
+// The core: "state" (ping-pong, n^3, RGBA: u, v, w, rho - the rest density at build), the passes "emitters: velocity" (with
 // an emitter that pushes), "one pass", and "particles: move" (with particles > 0).
 #include "smoke_3d.h"
 
@@ -33,6 +33,10 @@ using sf::gl::Program;
 void declareParameters(sf::app::Registry& p) {
   p.addInt("resolution", 32, 8, 256, "cells", "grid cells along each axis of the unit cube (the paper's smoke: 64)").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic (the paper's), keeps ~3 digits")
+      .rebuilds();
+  p.addChoice("density_storage", "difference", {"difference", "whole"},
+              "the state's density: difference stores rho - rho0 (fp16 keeps the small changes near rest); whole stores rho "
+              "(fp16 rounds it to 2^-11 below 1 and 2^-10 above: small gains vanish, small losses grow, the mass drains)")
       .rebuilds();
   p.addFloat("rho0", 1, 1e-3, 1e3, "density", "rest density: the gas starts here and the pressure pulls it back");
   // Chapter 03's gas: soft, so that a plume rises visibly; its viscosity where the viscous and the
@@ -265,6 +269,7 @@ Smoke3D::Smoke3D(const sf::app::Setup& s)
   if (const std::string why = refuseLive(params_); !why.empty()) throw UsageError(why);
 
   state_ = PingPong(sf::gl::FieldSpec{n_, n_, n_, 4, precision_, sf::gl::Filter::Nearest, "state"});
+  densityOffset_ = params_.choice("density_storage") == "difference" ? params_.f("rho0") : 0.0f;
   setGas(uniformGas(n_, params_.f("rho0")));
   keep(onePass_ = sf::gl::volumeProgram(shaders_, "08_going_3d/one_pass_3d.frag"));
   fullscreen(slice_, "08_going_3d/slice.frag");
@@ -331,6 +336,7 @@ void Smoke3D::onePass() {
   onePass_.set("u_alpha", params_.f("nu") * dt / (dx * dx));  // as onePassStep3() computes it
   onePass_.set("u_k", eos.k);
   onePass_.set("u_rho0", eos.rho0);
+  onePass_.set("u_densityOffset", densityOffset_);
   onePass_.set("u_gamma", eos.gamma);
   onePass_.set("u_pressureClamp", int(eos.clamp));
   onePass_.set("u_densityClamp", int(params_.b("density_clamp")));
@@ -407,9 +413,9 @@ PingPong* Smoke3D::scalar(const std::string& name) {
 
 void Smoke3D::addScalar(const std::string& name, PingPong& field) { scalars_.emplace_back(name, &field); }
 
-Gas3 Smoke3D::gas() { return gasOfTexels(state_.read().download(), n_); }
+Gas3 Smoke3D::gas() { return gasOfTexels(state_.read().download(), n_, densityOffset_); }
 
-void Smoke3D::setGas(const Gas3& g) { state_.read().upload(stateTexels(g)); }
+void Smoke3D::setGas(const Gas3& g) { state_.read().upload(stateTexels(g, densityOffset_)); }
 
 void Smoke3D::setParticles(const sf::cpu::Points& positions) {
   particles_.upload(positions, sf::cpu::Points::Zero(positions.rows(), 3));
@@ -455,7 +461,8 @@ sf::gl::ColormapUse Smoke3D::draw() {
     const float r = params_.f("display_range"), rho0 = params_.f("rho0"), speed = params_.f("speed_range");
     const bool speedShown = show == "speed";
     const float lo = speedShown ? 0.0f : rho0 * (1 - r), hi = speedShown ? speed : rho0 * (1 + r);
-    slice_.set("u_channel", speedShown ? -1 : 3), slice_.set("u_min", lo), slice_.set("u_max", hi);
+    const float stored = speedShown ? 0.0f : densityOffset_;  // channel 3 holds rho less the offset
+    slice_.set("u_channel", speedShown ? -1 : 3), slice_.set("u_min", lo - stored), slice_.set("u_max", hi - stored);
     slice_.set("u_colormap", speedShown ? 0 : 2);
     sf::gl::drawFullscreenBound();
     used = sf::gl::ColormapUse{true, lo, hi, speedShown ? 0 : 2};

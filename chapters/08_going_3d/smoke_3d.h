@@ -85,7 +85,11 @@ class Smoke3D final : public sf::app::GridSolver {
   const sf::gl::ShaderLibrary& shaders() const { return shaders_; }
   const std::vector<Emitter3>& emitters() const { return emitters_; }
   sf::gl::Precision precision() const { return precision_; }
-  sf::gl::PingPong& state() { return state_; }  // (u, v, w, rho)
+  sf::gl::PingPong& state() { return state_; }  // (u, v, w, rho - densityOffset())
+  // The density the state's fourth channel is stored less: with density_storage = difference,
+  // rho0 as the solver was built (fp16 keeps the differences from it; a live change of rho0
+  // moves the rest state, not the offset); 0 with whole.
+  float densityOffset() const { return densityOffset_; }
   sf::gl::PingPong* scalar(const std::string& name);  // "smoke", "temperature"; nullptr when not built
   void addScalar(const std::string& name, sf::gl::PingPong& field);
   const std::vector<std::string>& effectNames() const { return effectNames_; }
@@ -110,6 +114,7 @@ class Smoke3D final : public sf::app::GridSolver {
   sf::gl::Precision precision_;
   std::vector<Emitter3> emitters_;
   sf::gl::PingPong state_;
+  float densityOffset_ = 1;
   sf::gl::ParticleSet particles_;
   // The volume the 3D view ray casts: the smoke, else the temperature; nullptr without either.
   const sf::gl::Field* pictured();

@@ -37,10 +37,15 @@ float coverage(const Ball& b, float px, float py, float pz) {
 
 Gas3 uniformGas(int n, float rho0) { return {Volume(n, n, n, rho0), Volume(n, n, n), Volume(n, n, n), Volume(n, n, n)}; }
 
-std::vector<float> stateTexels(const Gas3& g) { return sf::cpu::interleaveVolumes({&g.u, &g.v, &g.w, &g.rho}); }
+std::vector<float> stateTexels(const Gas3& g, float densityOffset) {
+  Volume stored = g.rho;
+  stored.values -= densityOffset;
+  return sf::cpu::interleaveVolumes({&g.u, &g.v, &g.w, &stored});
+}
 
-Gas3 gasOfTexels(const std::vector<float>& texels, int n) {
+Gas3 gasOfTexels(const std::vector<float>& texels, int n, float densityOffset) {
   std::vector<Volume> c = sf::cpu::splitVolumeChannels(texels, n, n, n, 4);
+  c[3].values += densityOffset;
   return {c[3], c[0], c[1], c[2]};
 }
 

@@ -31,9 +31,12 @@ struct Gas3 {
 };
 Gas3 uniformGas(int n, float rho0);  // at rest at rho0
 
-// The state texel (u, v, w, rho) of a Gas3, as uploaded and read back.
-std::vector<float> stateTexels(const Gas3& g);
-Gas3 gasOfTexels(const std::vector<float>& texels, int n);
+// The state texel (u, v, w, rho - densityOffset) of a Gas3, as uploaded and read back: the
+// solver stores the density less the rest density it was built with, so that an fp16 state
+// rounds the small differences near rest, not the density (whose ulp just above 1 is twice the
+// one just below: rounding there takes small gains away and makes small losses larger).
+std::vector<float> stateTexels(const Gas3& g, float densityOffset);
+Gas3 gasOfTexels(const std::vector<float>& texels, int n, float densityOffset);
 
 // Trilinear samples are sf::cpu::sampleTrilinear (cpu/volume.h), the GLSL one's twin.
 // The RK2 backtrace from p with the velocity up there (backtrace3 in GLSL).

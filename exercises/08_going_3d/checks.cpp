@@ -219,7 +219,7 @@ CheckResult checkSampleVolume(const gl::ShaderLibrary& shaders) {
   gl::Field scalar({n, n, n, 1, gl::Precision::F32, gl::Filter::Nearest, "check scalar"});
   scalar.upload(std::vector<float>(q.values.data(), q.values.data() + q.values.size()));
   gl::Field state({n, n, n, 4, gl::Precision::F32, gl::Filter::Nearest, "check state"});
-  state.upload(going3d::stateTexels(gas));
+  state.upload(going3d::stateTexels(gas, 1.0f));
   gl::Field target({n, n, n, 1, gl::Precision::F32, gl::Filter::Nearest, "check transported"});
   const gl::Program pass = gl::volumeProgram(shaders, "08_going_3d/advect_scalar_3d.frag");
   pass.use();

@@ -11,12 +11,16 @@
 //   4. u' = u(x - dt u) + nu dt lap7(u) - dt grad(P) / rho', P chapter 02's equation of state
 //   5. walls: no velocity into a wall in the edge cells
 // It reads 23 texels a cell: its own, the six neighbours, eight at the backtrace's midpoint and
-// eight at the departure point.
+// eight at the departure point. The state's fourth channel holds rho - u_densityOffset (the rest
+// density the solver was built with: smoke_3d.h), so that an fp16 state keeps the small density
+// differences near rest; every density is made whole as it is read and the offset taken off as
+// it is written.
 #include "lib/volume.glsl"
 #include "02_density_pressure/equation_of_state.glsl"
 #include "08_going_3d/gas_3d.glsl"
 
-uniform sampler3D u_state;  // (u, v, w, rho), domain/s and density
+uniform sampler3D u_state;  // (u, v, w, rho - u_densityOffset), domain/s and density
+uniform float u_densityOffset;
 uniform float u_dt;
 uniform float u_dx;
 uniform float u_alpha;      // nu dt / dx^2, as the host computes it
@@ -32,17 +36,21 @@ void main() {
     ivec3 c = volumeCell();
     ivec3 n = textureSize(u_state, 0);
     vec4 here = texelFetch(u_state, c, 0);
+    here.w += u_densityOffset;
     vec3 u = here.xyz;
     float rho = here.w;
     vec4 east = mirroredTexel3(u_state, c + AXIS_X), west = mirroredTexel3(u_state, c - AXIS_X);
     vec4 north = mirroredTexel3(u_state, c + AXIS_Y), south = mirroredTexel3(u_state, c - AXIS_Y);
     vec4 front = mirroredTexel3(u_state, c + AXIS_Z), back = mirroredTexel3(u_state, c - AXIS_Z);
+    east.w += u_densityOffset, west.w += u_densityOffset, north.w += u_densityOffset;
+    south.w += u_densityOffset, front.w += u_densityOffset, back.w += u_densityOffset;
     vec3 ue = wallMirrored3(east.xyz, c + AXIS_X, n), uw = wallMirrored3(west.xyz, c - AXIS_X, n);
     vec3 un = wallMirrored3(north.xyz, c + AXIS_Y, n), us = wallMirrored3(south.xyz, c - AXIS_Y, n);
     vec3 uf = wallMirrored3(front.xyz, c + AXIS_Z, n), ub = wallMirrored3(back.xyz, c - AXIS_Z, n);
 
     vec3 from = backtrace3(u_state, volumeCentre(), u, u_dt / u_dx);
     vec4 carried = sampleVolume(u_state, from);
+    carried.w += u_densityOffset;
 
     float rhoNext;
     if (u_conservative) {
@@ -69,5 +77,5 @@ void main() {
     if (c.x == 0 || c.x == last.x) next.x = 0.0;
     if (c.y == 0 || c.y == last.y) next.y = 0.0;
     if (c.z == 0 || c.z == last.z) next.z = 0.0;
-    value = vec4(next, rhoNext);
+    value = vec4(next, rhoNext - u_densityOffset);
 }

@@ -1,5 +1,6 @@
 // Chapter 08's 3D smoke against answers its twin cannot share: a gas at rest stays exactly at
-// rest; the conservative continuity keeps the mass to rounding; a spherical sound pulse's front
+// rest; the conservative continuity keeps the mass to rounding, in fp16 within the rounding of the
+// stored differences from rho0 (and beyond it when rho is stored whole); a spherical sound pulse's front
 // travels at c = sqrt(k gamma / rho0); a 3D Taylor-Green vortex decays at its viscous rate
 // exp(-6 pi^2 nu t) in energy, the error shrinking with the cell as the walls' first-order
 // error says; the particles' RK2 move in a solid-body rotation lands where the midpoint rule's
@@ -60,6 +61,50 @@ TEST(SmokePhysics, TheConservativeContinuityKeepsTheMass) {
   // Every face's flux leaves one cell and enters the next; the wall faces carry none: what is left
   // is the rounding of 8,000 fp32 updates a step, a few 1e-8 of the mass over 100 steps.
   EXPECT_LE(std::abs(d.mass - m0) / m0, 1e-6) << "mass " << m0 << " -> " << d.mass;
+}
+
+// The same stir, a hundredth as strong: a gas near rest, as most of a plume's box is.
+Gas3 gentlyStirredGas(int n) {
+  Gas3 g = stirredGas(n);
+  for (Volume* v : {&g.u, &g.v, &g.w}) v->values *= 0.1f;
+  g.rho.values = 1.0f + 0.1f * (g.rho.values - 1.0f);
+  return g;
+}
+
+// fp16 keeps 11 significant bits: each step rounds every cell's stored value by at most 2^-11 of
+// it. Stored as the difference from rho0, a cell's rounding is at most 2^-11 |rho - rho0|, so a
+// step moves the mass by at most 2^-11 sum |rho - rho0| dx^3: the bound, summed over the run's
+// steps (the fp32 arithmetic before the store adds a few 1e-8). Stored whole, rho near 1 rounds
+// to steps of 2^-11 below 1 and 2^-10 above: a gain smaller than half the upper step is lost, a
+// loss rounds to the finer lower one, and the mass drains far beyond that bound.
+struct HalfPrecisionRun {
+  double drift, bound;
+};
+HalfPrecisionRun runInHalfPrecision(const std::string& storage, const Gas3& start) {
+  SmokeFixture f({"continuity=conservative", "density_clamp=false", "resolution=20", "precision=fp16", "density_storage=" + storage});
+  auto sim = f.make();
+  sim->setGas(start);
+  const double m0 = sim->diagnose().mass;
+  const double cell = std::pow(1.0 / 20, 3);
+  double bound = 0;  // relative to m0
+  for (int s = 0; s < 100; ++s) {
+    sim->step();
+    bound += std::ldexp(1.0, -11) * (sim->gas().rho.values.cast<double>() - 1.0).abs().sum() * cell / m0;  // rho0 = 1
+  }
+  return {(sim->diagnose().mass - m0) / m0, bound};
+}
+
+TEST(SmokePhysics, TheConservativeContinuityKeepsTheMassInHalfPrecision) {
+  for (const bool gentle : {false, true}) {
+    const Gas3 start = gentle ? gentlyStirredGas(20) : stirredGas(20);
+    const HalfPrecisionRun kept = runInHalfPrecision("difference", start);
+    const std::string what = gentle ? "the gently stirred gas" : "the stirred gas";
+    if (printing()) std::printf("fp16 %s: drift %.3g, bound %.3g\n", what.c_str(), kept.drift, kept.bound);
+    EXPECT_LE(std::abs(kept.drift), kept.bound) << what << ": the mass drifts beyond fp16's rounding of the differences";
+    const HalfPrecisionRun whole = runInHalfPrecision("whole", start);
+    if (printing()) std::printf("fp16 %s stored whole: drift %.3g\n", what.c_str(), whole.drift);
+    EXPECT_LT(whole.drift, -kept.bound) << what << ", rho stored whole: the asymmetric rounding at 1 should drain the mass beyond the bound";
+  }
 }
 
 // The pulse: rho = rho0 (1 + A exp(-r^2/s^2)) at rest at the centre of the cube. Linear acoustics
