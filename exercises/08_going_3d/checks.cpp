@@ -11,7 +11,15 @@
 //         the scalar read by it at the departure point) on a lopsided scalar carried by a flow that
 //         sends backtraces beyond the walls, every cell against the twin going3d::advectScalar;
 //         each mistake is the same step with the sample made the mistaken way.
+//   08.3  splatLayer() and layerCentreZ() (splat3d_layer.glsl), run inside the liquid's
+//         rasterizer splat (going3d::Splatter3d, splat3d.geom asks them where each of a
+//         particle's squares goes) on particles spread unevenly over a 12^3 grid, the walls
+//         included, every cell's four sums against the twin's direct sum going3d::splatDirect3d;
+//         each mistake is the splat with its layers chosen the mistaken way (the rasterizer's
+//         squares modelled cell by cell: a layer an invocation, its cells weighed from its z).
 #include <cmath>
+#include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -20,6 +28,9 @@
 #include "smoke_3d_cpu.h"
 #include "ray_caster.h"
 #include "ray_caster_cpu.h"
+#include "splat_3d.h"
+#include "splat_3d_cpu.h"
+#include "splatting_cpu.h"
 
 namespace sf::exercises {
 namespace {
@@ -252,7 +263,117 @@ CheckResult checkSampleVolume(const gl::ShaderLibrary& shaders) {
 }
 // [/listing]
 
-const bool registered = registerCheck("front-to-back", checkComposite) && registerCheck("trilinear-sample", checkSampleVolume);
+// ---- 08.3 the layer index of the layered splat ---------------------------------------------
+
+// Where a splat's squares go: the layer of invocation m (0 .. 2 reach) of a particle at c (in
+// cells) on an n^3 grid, and the z its cells are weighed from.
+struct LayerRule {
+  std::function<int(const float c[3], int m, int reach, int n)> layer;
+  std::function<float(int layer, int n)> z;
+};
+
+// The rasterizer splat (splat3d.geom and .frag) with its layers chosen by `rule`: for each
+// invocation whose layer lies in the grid and whose z the ball reaches, every cell of that layer
+// with W3 > 0 at its 3D distance from the particle (the square drawn there holds all of them).
+going3d::Splat3d splatByLayers(const LayerRule& rule, const going3d::Points& x, const going3d::Points& u, going3d::Kernel kernel,
+                               float l, int n) {
+  going3d::Splat3d s{cpu::Volume(n, n, n), cpu::Volume(n, n, n), cpu::Volume(n, n, n), cpu::Volume(n, n, n)};
+  const int reach = int(std::ceil(l));
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    const float c[3] = {x(p, 0) * float(n), x(p, 1) * float(n), x(p, 2) * float(n)};
+    for (int m = 0; m <= 2 * reach; ++m) {
+      const int layer = rule.layer(c, m, reach, n);
+      if (layer < 0 || layer >= n) continue;
+      const float z = rule.z(layer, n), dz = z - c[2];
+      if (l * l - dz * dz <= 0) continue;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const float dx = float(i) + 0.5f - c[0], dy = float(j) + 0.5f - c[1];
+          const float w = going3d::kernelW3d(kernel, std::sqrt(dx * dx + dy * dy + dz * dz), l);
+          if (w <= 0) continue;
+          s.weight(i, j, layer) += w;
+          s.momentumU(i, j, layer) += w * u(p, 0), s.momentumV(i, j, layer) += w * u(p, 1), s.momentumW(i, j, layer) += w * u(p, 2);
+        }
+    }
+  }
+  return s;
+}
+
+Components splatComponents(const going3d::Splat3d& s) {
+  return {asGrid(s.weight), asGrid(s.momentumU), asGrid(s.momentumV), asGrid(s.momentumW)};
+}
+
+// [listing check-splat-layer]
+CheckResult checkSplatLayer(const gl::ShaderLibrary& shaders) {
+  // 12^3 cells, l = 3 (7 layers a particle): 40 particles spread unevenly (x, y and z drawn from
+  // different ranges, so that a layer taken from another axis shows), 6 of them within a cell of
+  // the bottom or the top wall (their support crosses it), each with its own velocity.
+  const int n = 12;
+  const float l = 3;
+  const going3d::Kernel kernel = going3d::Kernel::Exponential;
+  std::mt19937 random(83);
+  std::uniform_real_distribution<float> across(0.05f, 0.95f), low(0.1f, 0.6f), speed(-1, 1), wall(0, 1.0f / n);
+  going3d::Points x(40, 3), u(40, 3);
+  for (Eigen::Index p = 0; p < x.rows(); ++p) {
+    x(p, 0) = across(random), x(p, 1) = low(random), x(p, 2) = 1.0f - std::sqrt(across(random));
+    if (p < 3) x(p, 2) = wall(random);
+    if (p >= 3 && p < 6) x(p, 2) = 1.0f - wall(random);
+    for (int a = 0; a < 3; ++a) u(p, a) = speed(random);
+  }
+  // The splat's fragments weigh by chapter 04's kernel, exercise 04.1: the course's own here.
+  const WithReferenceFiles isolated(shaders, {"04_splatting/kernel.glsl"});
+  going3d::Splatter3d splatter(isolated.library(), n, gl::Precision::F32, splatting::AtomicsSupport{});
+  gl::ParticleSet particles(gl::ParticleSpec{size_t(x.rows()), 3, {}, "check particles"});
+  particles.upload(x, u);
+  going3d::Splat3dOptions options;
+  options.method = going3d::Method::Rasterizer, options.kernel = kernel, options.radius = l;
+  splatter.accumulate(particles, options);
+  const Components got = splatComponents(splatter.readSplat());
+  const Components expected = splatComponents(going3d::splatDirect3d(x, u, kernel, l, n));
+
+  const auto fromOwn = [](const float c[3], int, int, int) { return int(std::floor(c[2])); };
+  const auto around = [](int axis) {
+    return [axis](const float c[3], int m, int reach, int) { return int(std::floor(c[axis])) - reach + m; };
+  };
+  const auto centre = [](int layer, int) { return float(layer) + 0.5f; };
+  const auto layerNumber = [](int layer, int) { return float(layer); };
+  const auto made = [&](LayerRule rule) { return [&, rule] { return splatComponents(splatByLayers(rule, x, u, kernel, l, n)); }; };
+  const std::string backToFront =
+      "back to front: the layers counted from the far wall. Layer 0 is the z slice nearest z = 0, the 3D\n"
+      "      texture's first; layer k holds the cells (i, j, k).";
+  const std::vector<ComponentMistake> mistakes = {
+      {"every invocation draws into the particle's own layer, its cells weighed from z = layer: the support's\n"
+       "      other layers get nothing. Give each invocation its own layer, from REACH below the particle's to\n"
+       "      REACH above, and weigh a layer's cells from their centres.",
+       made({fromOwn, layerNumber})},
+      {"every invocation draws into the particle's own layer: that layer gets 2 REACH + 1 squares and the\n"
+       "      support's other layers none. Invocation m takes the m-th layer from REACH below the particle's own.",
+       made({fromOwn, centre})},
+      {"an axis swapped: the layer comes from the particle's y. The layers of a 3D texture are its z slices:\n"
+       "      take the layer from z.",
+       made({around(1), centre})},
+      {"an axis swapped: the layer comes from the particle's x. The layers of a 3D texture are its z slices:\n"
+       "      take the layer from z.",
+       made({around(0), centre})},
+      {backToFront, made({[](const float c[3], int m, int reach, int cells) { return cells - 1 - (int(std::floor(c[2])) - reach + m); },
+                          centre})},
+      {backToFront, made({around(2), [](int layer, int cells) { return float(cells - layer) - 0.5f; }})},
+      {"no half-cell offset in z: layer k's cells have their centres at z = k + 1/2, and weighed from z = k\n"
+       "      every weight is that of a cell half a cell lower.",
+       made({around(2), layerNumber})},
+      {"the layers start at the particle's own: the support below it gets nothing. Start REACH layers below.",
+       made({[](const float c[3], int m, int, int) { return int(std::floor(c[2])) + m; }, centre})},
+  };
+  // Float sums of the same terms in another order, and the GPU's exp, accurate to a few ulps:
+  // within 1e-5 of sums below 0.5 (W3(0) = 0.049 at l = 3). Every mistake moves weights of 1e-3
+  // and more, in many cells.
+  return judgeComponents("the rasterizer splat of 40 particles on 12^3 cells, l = 3, its layers from your splatLayer",
+                         {"weight", "momentum u", "momentum v", "momentum w"}, got, expected, 1e-5f, mistakes);
+}
+// [/listing]
+
+const bool registered = registerCheck("front-to-back", checkComposite) && registerCheck("trilinear-sample", checkSampleVolume) &&
+                        registerCheck("splat-layer", checkSplatLayer);
 
 }  // namespace
 }  // namespace sf::exercises

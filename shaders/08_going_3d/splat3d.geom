@@ -1,9 +1,9 @@
 #version 410 core
 // The 3D rasterizer splat, stage 2 (the paper's splat made layered): the geometry shader runs
 // LAYERS = 2 REACH + 1 times a particle (instanced, gl_InvocationID), REACH = ceil(l) (both
-// defines, from Splatter3d). Invocation m takes layer floor(z) - REACH + m, so that the layers
-// run from REACH below the particle's own to REACH above it: every layer whose cell centres
-// (z = layer + 1/2) can lie within l of the particle. On that layer the support is a disk of
+// defines, from Splatter3d). splat3d_layer.glsl says which layer invocation m takes (from REACH
+// below the particle's own to REACH above it: every layer whose cell centres can lie within l of
+// the particle) and where that layer's cell centres are. On that layer the support is a disk of
 // radius sqrt(l^2 - dz^2) about the particle; the invocation emits a square of half side that
 // radius + 1/2 (every cell centre of the disk, half a cell to spare) into the layer (gl_Layer)
 // of the layered framebuffer. Layers outside the grid, or that the support misses, get nothing;
@@ -18,10 +18,12 @@ flat out vec3 g_centre;
 flat out vec3 g_velocity;
 flat out float g_layerZ;  // the z of this layer's cell centres, in cells
 
+#include "08_going_3d/splat3d_layer.glsl"
+
 void main() {
-    int layer = int(floor(v_centre[0].z)) - REACH + gl_InvocationID;
+    int layer = splatLayer(v_centre[0], gl_InvocationID);
     if (layer < 0 || layer >= int(u_cells)) return;
-    float z = float(layer) + 0.5;
+    float z = layerCentreZ(layer);
     float dz = z - v_centre[0].z;
     float slice = u_radius * u_radius - dz * dz;  // the disk's radius, squared
     if (slice <= 0.0) return;

@@ -5,6 +5,9 @@
 //        updated first or never, a march that stops after one sample.
 //   08.2 (the trilinear sample): the nearest cell, no half-cell shift, the z blend weighted by y,
 //        no z blend, no clamp at the walls.
+//   08.3 (the layer index of the layered splat): every square in the particle's own layer, the
+//        layer from y or x, the layers counted back to front (either function), no half cell in
+//        z, the layers below the particle's own left out.
 #include "support.h"
 
 namespace {
@@ -83,6 +86,26 @@ sf::test::Exercise trilinearSample() {
                  {"fetchClamped3"}}}};
 }
 
+std::string layerFile(const std::string& layer, const std::string& z) {
+  return "int splatLayer(vec3 centre, int invocation) {\n    return " + layer + ";\n}\n"
+         "float layerCentreZ(int layer) {\n    return " + z + ";\n}\n";
+}
+
+sf::test::Exercise splatLayer() {
+  // The invocations visiting the layers top down, the centre written as the layer's middle.
+  const std::string around = "int(floor(centre.z)) - REACH + invocation", centre = "float(layer) + 0.5";
+  return {"08.3", "splat-layer", "08_going_3d/splat3d_layer.glsl", {"the particle's own layer"},
+          layerFile("int(floor(centre.z)) + REACH - invocation", "(float(layer) + float(layer + 1)) / 2.0"),
+          {Wrong{"OwnLayer", layerFile("int(floor(centre.z))", centre), {"own layer"}},
+           Wrong{"FromY", layerFile("int(floor(centre.y)) - REACH + invocation", centre), {"an axis swapped", "y"}},
+           Wrong{"FromX", layerFile("int(floor(centre.x)) - REACH + invocation", centre), {"an axis swapped", "x"}},
+           Wrong{"BackToFront", layerFile("int(u_cells) - 1 - (" + around + ")", centre), {"back to front"}},
+           Wrong{"BackToFrontZ", layerFile(around, "u_cells - float(layer) - 0.5"), {"back to front"}},
+           Wrong{"NoHalfCell", layerFile(around, "float(layer)"), {"no half-cell offset in z"}},
+           Wrong{"OnlyAbove", layerFile("int(floor(centre.z)) + invocation", centre), {"the support below it"}},
+           Wrong{"OneLayerShort", layerFile("int(floor(centre.z)) - REACH + 1 + invocation", centre), {}}}};
+}
+
 }  // namespace
 
-SF_EXERCISE_TESTS(Chapter08, frontToBack(), trilinearSample());
+SF_EXERCISE_TESTS(Chapter08, frontToBack(), trilinearSample(), splatLayer());
