@@ -86,16 +86,25 @@ std::vector<sf::app::EffectSpec> liquidEffectSpecs() {
 // [listing liquid-step-3d]
 // One step, in chapter 05's order: the solver's own passes and, at each stage, the effects'.
 void Liquid3D::buildStep() {
+  using sf::gl::Reads;  // each pass's read budget (gl/pass.h), counted in tests/08_going_3d/read_budget_test.cpp
   sf::app::Step step(passes_, effectNames_, effects_);
-  step.pass("dt limits", [this] { limitDt(); });  // from the last splat's grid: the step's dt
-  step.effects(LiquidLimits);                      // obstacles: obstacle density (the shapes at t + dt)
-  step.pass(std::string("splat ") + splatting::name(method_), [this] { splatter_.accumulate(particles_, splatOptions()); });
-  step.pass("normalise", [this] { splatter_.normalise(); });  // the grid: u^n, rho
-  // u^{n+1} = u^n + dt (-grad(P)/rho + g) from the cell and its six neighbours, walls applied
-  step.pass("forces", [this] { applyForces(); }, sf::gl::Reads{7 * (1 + (walls_.texture() ? 1 : 0) + (obstacles_ ? 1 : 0))});
+  step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // from the last splat's grid: the step's dt
+  step.effects(LiquidLimits);                                // obstacles: obstacle density (the shapes at t + dt)
+  step.pass(std::string("splat ") + splatting::name(method_), [this] { splatter_.accumulate(particles_, splatOptions()); },
+            splatReads3d(method_));  // x_p, u_p a particle (and the atomics' four sums a cell)
+  step.pass("normalise", [this] { splatter_.normalise(); }, Reads{1});  // the grid: u^n, rho
+  // u^{n+1} = u^n + dt (-grad(P)/rho + g) from the cell and its six neighbours, walls applied: the
+  // grid at all seven, each added density at the six and, with eos, at the cell
+  step.pass("forces", [this] { applyForces(); }, Reads{[this] {
+              const int added = (walls_.texture() ? 1 : 0) + (obstacles_ ? 1 : 0);
+              return 7 + 6 * added + (params_.choice("pressure") == "eos" ? added : 0);
+            }});
   step.effects(LiquidBoundaries);  // obstacles: obstacle boundary
-  step.pass("blend", [this] { blendGridIntoParticles(); });  // PIC/FLIP: u_p from u^n and u^{n+1}
-  step.pass("move", [this] { moveThroughGrid(); });          // RK2 through u^{n+1}, kept inside the box
+  step.pass("blend", [this] { blendGridIntoParticles(); },   // PIC/FLIP: u_p from u^n and u^{n+1}
+            Reads{16, Reads::Particle}.plus(Reads{6, Reads::Particle, Reads::BufferValues}));  // both sampled; x_p, u_p
+  step.pass("move", [this] { moveThroughGrid(); },           // RK2 through u^{n+1}, kept inside the box
+            Reads{[this] { return params_.choice("integrator") == "euler" ? 8 : 16; }, Reads::Particle}.plus(
+                Reads{6, Reads::Particle, Reads::BufferValues}));  // one or two samples of u^{n+1}; x_p, u_p
   step.effects(LiquidCorrection);  // obstacles: push out
   step.effects(LiquidEmit);        // emitter: emit
 }
@@ -213,7 +222,7 @@ class Liquid3D::ObstaclesEffect final : public sf::app::Effect {
     if (stage == LiquidCorrection) passes.add("push out", [this, o] {
       o->pushOut(s_.particles_);
       o->endStep();
-    });
+    }, sf::gl::Reads{0, sf::gl::Reads::Particle}.plus(sf::gl::Reads{6, sf::gl::Reads::Particle, sf::gl::Reads::BufferValues}));  // x_p, u_p: the shapes are analytic
   }
   bool paint(const sf::app::Brush& b) override {
     return s_.obstacles_ && s_.obstacles_->drag(b.x, b.y, b.dx, b.dy, s_.stepDt_, s_.params_.f("drag_speed_max"));
@@ -229,7 +238,7 @@ class Liquid3D::EmitterEffect final : public sf::app::Effect {
   explicit EmitterEffect(Liquid3D& s) : s_(s) { s.owed_.assign(s.jets_.size(), 0.0); }
   void addPasses(int stage, sf::gl::PassList& passes) override {
     if (stage != LiquidEmit || s_.jets_.empty()) return;
-    passes.add("emit", [this] {
+    passes.add("emit", [this] {  // on the CPU: appends to the particle buffer, reads nothing on the GPU
       if (s_.fullAtStep_ >= 0) return;
       const size_t room = s_.particles_.capacity() - s_.particles_.size();
       const Emission3 e = emit3d(s_.jets_, s_.owed_, s_.stepDt_, room, s_.rng_);
@@ -239,7 +248,7 @@ class Liquid3D::EmitterEffect final : public sf::app::Effect {
         std::fprintf(stderr, "emitter stopped at step %ld: the particle buffer (max_particles %zu) is full\n", s_.fullAtStep_,
                      s_.particles_.capacity());
       }
-    });
+    }, sf::gl::Reads{0});
   }
 
  private:

@@ -95,7 +95,9 @@ void Smoke3D::buildStep() {
   // Its own texel, the six neighbours, eight at the backtrace's midpoint, eight at the departure.
   step.pass("one pass", [this] { onePass(); }, sf::gl::Reads{23});
   step.effects(Transport);  // smoke, temperature: advect through the new velocity
-  if (particles_.capacity()) step.pass("particles: move", [this] { moveParticles(); });  // RK2, clamped to the box
+  if (particles_.capacity())  // RK2, clamped to the box: two trilinear samples of the velocity; x_p
+    step.pass("particles: move", [this] { moveParticles(); },
+              sf::gl::Reads{16, sf::gl::Reads::Particle}.plus(sf::gl::Reads{3, sf::gl::Reads::Particle, sf::gl::Reads::BufferValues}));
 }
 // [/listing]
 

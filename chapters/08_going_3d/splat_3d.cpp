@@ -37,6 +37,12 @@ Splat3dOptions splat3dOptions(const sf::app::Registry& params, const AtomicsSupp
 
 int splatLayers(float radius) { return 2 * int(std::ceil(radius)) + 1; }
 
+sf::gl::Reads splatReads3d(Method method) {
+  using sf::gl::Reads;
+  const Reads particles{6, Reads::Particle, Reads::BufferValues};
+  return method == Method::Atomics ? particles.plus(Reads{4, Reads::Cell, Reads::BufferValues}) : particles;
+}
+
 Splatter3d::Splatter3d(const sf::gl::ShaderLibrary& shaders, int n, sf::gl::Precision gridPrecision, const AtomicsSupport& atomics)
     : shaders_(&shaders), n_(n), atomics_(atomics) {
   splat_ = Field({n_, n_, n_, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "splat"});

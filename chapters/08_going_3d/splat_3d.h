@@ -27,6 +27,7 @@
 #include "app/params.h"
 #include "gl/field.h"
 #include "gl/handle.h"
+#include "gl/pass.h"
 #include "gl/particles.h"
 #include "gl/shader.h"
 #include "splat_3d_cpu.h"
@@ -55,6 +56,11 @@ Splat3dOptions splat3dOptions(const sf::app::Registry& params, const AtomicsSupp
 
 // The layers one particle's rasterizer splat covers: 2 ceil(l) + 1, centred on its own.
 int splatLayers(float radius);
+
+// What one splat by `method` reads (gl::Reads, for the pass that runs it): each particle's
+// position and velocity, 6 floats (the rasterizer's vertex attributes, the atomics' storage);
+// the atomics' resolve also reads each cell's four sums.
+sf::gl::Reads splatReads3d(Method method);
 
 class Splatter3d {
  public:

@@ -25,16 +25,19 @@ namespace {
 const char* kImages = R"(// Counting every read (tests/support/read_count.h).
 #extension GL_ARB_shader_image_load_store : require
 #extension GL_ARB_shading_language_420pack : require
-layout(r32ui, binding = 7) uniform coherent uimage2D sf_cellTexels;
-layout(r32ui, binding = 6) uniform coherent uimage2D sf_cellValues;
+layout(r32ui, binding = 7) uniform coherent uimage3D sf_cellTexels;
+layout(r32ui, binding = 6) uniform coherent uimage3D sf_cellValues;
 layout(r32ui, binding = 5) uniform coherent uimage2D sf_particleTexels;
 layout(r32ui, binding = 4) uniform coherent uimage2D sf_particleValues;
 ivec2 sf_particleAt(int p) { return ivec2(p % 1024, p / 1024); }
 )";
 
-// Texel reads of 2D fields, counted by the stage's sf_countReads.
+// Texel reads of 2D and 3D fields, counted by the stage's sf_countReads: a filtered texture()
+// the four texels of its bilinear footprint, or the eight of its trilinear one.
 const char* kTexelWrappers = R"(vec4 sf_texelFetch(sampler2D s, ivec2 c, int lod) { sf_countReads(1u); return texelFetch(s, c, lod); }
 vec4 sf_texture(sampler2D s, vec2 p) { sf_countReads(4u); return texture(s, p); }
+vec4 sf_texelFetch(sampler3D s, ivec3 c, int lod) { sf_countReads(1u); return texelFetch(s, c, lod); }
+vec4 sf_texture(sampler3D s, vec3 p) { sf_countReads(8u); return texture(s, p); }
 #define texelFetch sf_texelFetch
 #define texture sf_texture
 )";
@@ -60,12 +63,15 @@ const std::map<std::string, ComputeRule> kComputeRules = {
     {"04_splatting/gather_scatter.comp", {"particle", {}}},
     {"04_splatting/gather_order.comp", {"particle", {}}},
     {"04_splatting/gather_sum.comp", {"", {{"u_offsets", "bin"}, {"u_records", "particle"}, {"u_masses", "particle"}}}},
+    {"08_going_3d/splat3d_atomics.comp", {"particle", {}}},
+    {"08_going_3d/splat3d_resolve.comp", {"cell", {}}},
 };
 
 std::string countAt(const std::string& where, const std::string& image, const std::string& index) {
   if (where == "particle") return "imageAtomicAdd(sf_particle" + image + ", sf_particleAt(" + index + "), 1u)";
-  if (where == "cell") return "imageAtomicAdd(sf_cell" + image + ", ivec2(gl_GlobalInvocationID.xy), 1u)";
-  if (where == "bin") return "imageAtomicAdd(sf_cell" + image + ", ivec2((" + index + ") % u_cells, (" + index + ") / u_cells), 1u)";
+  if (where == "cell") return "imageAtomicAdd(sf_cell" + image + ", ivec3(gl_GlobalInvocationID), 1u)";  // z = 0 in 2D
+  if (where == "bin")
+    return "imageAtomicAdd(sf_cell" + image + ", ivec3((" + index + ") % u_cells, (" + index + ") / u_cells, 0), 1u)";
   throw std::logic_error("read_count: no such place to count at: " + where);
 }
 
@@ -195,9 +201,11 @@ std::string withPrelude(const std::string& text, const std::string& prelude) {
   return out;
 }
 
+// A fragment's cell: (x, y) from gl_FragCoord and z from the layer a layered pass drew it into
+// (gl_Layer, 0 where no geometry shader sets it: every 2D pass).
 std::string instrumentFragment(const std::string& text) {
-  return withPrelude(text, std::string(kImages) +
-                               "void sf_countReads(uint n) { imageAtomicAdd(sf_cellTexels, ivec2(gl_FragCoord.xy), n); }\n" +
+  return withPrelude(text, std::string("#extension GL_ARB_fragment_layer_viewport : require\n") + kImages +
+                               "void sf_countReads(uint n) { imageAtomicAdd(sf_cellTexels, ivec3(ivec2(gl_FragCoord.xy), gl_Layer), n); }\n" +
                                kTexelWrappers);
 }
 
@@ -305,13 +313,17 @@ gl::ShaderLibrary countingLibrary() {
   return gl::ShaderLibrary({root, shaders});
 }
 
-ReadCounter::ReadCounter(int width, int height, int particles)
-    : width_(width), height_(height), particleRows_((particles + kParticlesAcross - 1) / kParticlesAcross) {
+ReadCounter::ReadCounter(int width, int height, int particles, int depth)
+    : width_(width), height_(height), depth_(depth), particleRows_((particles + kParticlesAcross - 1) / kParticlesAcross) {
   glGenTextures(4, textures_.data());
   for (int k = 0; k < 4; ++k) {
-    glBindTexture(GL_TEXTURE_2D, textures_[size_t(k)]);
-    if (k < 2) glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
-    else glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, kParticlesAcross, particleRows_);
+    if (k < 2) {
+      glBindTexture(GL_TEXTURE_3D, textures_[size_t(k)]);
+      glTexStorage3D(GL_TEXTURE_3D, 1, GL_R32UI, width, height, depth);
+    } else {
+      glBindTexture(GL_TEXTURE_2D, textures_[size_t(k)]);
+      glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, kParticlesAcross, particleRows_);
+    }
   }
   clear();
 }
@@ -322,7 +334,7 @@ void ReadCounter::clear() {
   const GLuint zero = 0;
   for (int k = 0; k < 4; ++k) {
     glClearTexImage(textures_[size_t(k)], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    glBindImageTexture(GLuint(kUnit - k), textures_[size_t(k)], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindImageTexture(GLuint(kUnit - k), textures_[size_t(k)], 0, k < 2 ? GL_TRUE : GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);  // cells: every layer
   }
 }
 
@@ -330,9 +342,10 @@ unsigned ReadCounter::most(gl::Reads::Unit per, gl::Reads::Kind of) const {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
   const int k = readKind(per, of);
   const bool cells = per == gl::Reads::Cell;
-  std::vector<GLuint> counts(cells ? size_t(width_) * size_t(height_) : size_t(kParticlesAcross) * size_t(particleRows_));
-  glBindTexture(GL_TEXTURE_2D, textures_[size_t(k)]);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, counts.data());
+  std::vector<GLuint> counts(cells ? size_t(width_) * size_t(height_) * size_t(depth_) : size_t(kParticlesAcross) * size_t(particleRows_));
+  const GLenum target = cells ? GL_TEXTURE_3D : GL_TEXTURE_2D;
+  glBindTexture(target, textures_[size_t(k)]);
+  glGetTexImage(target, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, counts.data());
   return counts.empty() ? 0u : *std::max_element(counts.begin(), counts.end());
 }
 
@@ -361,6 +374,11 @@ std::vector<PassReads> countReads(const gl::PassList& passes, ReadCounter& count
 
 std::vector<PassReads> countStepReads(app::Simulation& sim) {
   ReadCounter counter(4 * sim.width(), 4 * sim.height());  // a finer scalar grid fits too
+  return countReads(sim.passes(), counter);
+}
+
+std::vector<PassReads> countVolumeStepReads(app::Simulation& sim) {
+  ReadCounter counter(sim.width(), sim.height(), 1 << 18, sim.width());
   return countReads(sim.passes(), counter);
 }
 

@@ -7,23 +7,27 @@
 // files are left as they are, the prelude's macros reaching into them, except those that declare
 // storage buffers, whose reads are rewritten as calls):
 //   - fragment shaders: each texelFetch one texel and a filtered texture() the four of its
-//     bilinear footprint, at the fragment's cell (gl_FragCoord);
+//     bilinear footprint (of a 3D field, the eight of its trilinear one), at the fragment's cell
+//     (gl_FragCoord, and in a layered pass the layer it was drawn into, gl_Layer: a 3D field's
+//     cell (i, j, k));
 //   - vertex shaders (transform feedback, the splat's quads) the same at their particle,
 //     gl_VertexID (one point a particle) or gl_InstanceID where a particle is one instance of a
 //     strip (kInstanced below); and each attribute the shader uses, one buffer value a float, at
 //     every invocation (the vertex puller fetches each active attribute for each vertex);
-//   - geometry shaders: texels at gl_PrimitiveIDIn (one point a particle);
+//   - geometry shaders: texels at gl_PrimitiveIDIn (one point a particle, whatever the number of
+//     invocations: the 3D splat's layers);
 //   - compute shaders: every element read from a storage buffer (not a write, nor an atomic's
 //     read-modify-write, which is the splat's add) and every texelFetch of a buffer texture, at
 //     the place each file's rule in read_count.cpp names: its invocation's particle
-//     (gl_GlobalInvocationID.x) or cell (gl_GlobalInvocationID.xy), or the bin or particle
+//     (gl_GlobalInvocationID.x) or cell (gl_GlobalInvocationID.xyz), or the bin or particle
 //     whose element is read (the gather's scan and sum, whose loops run over what they read).
 //     A compute shader without a rule fails to build, so none goes uncounted.
 // A solver built from that library runs its own passes with its own uniforms, so the count is
 // of what its shaders execute for each cell and particle (the branches its parameters take, the
 // loops its data makes), not of what a compiler keeps. countReads runs the passes one by one and
 // takes, for each, the most reads any cell and any particle made: the budget is a bound.
-// The wrappers need image load/store (OpenGL 4.2, llvmpipe has it); only tests use them.
+// The wrappers need image load/store (OpenGL 4.2) and gl_Layer in fragment shaders
+// (ARB_fragment_layer_viewport, core in 4.3); llvmpipe has both; only tests use them.
 #pragma once
 
 #include <array>
@@ -43,13 +47,13 @@ namespace sf::test {
 // shaders/ with every shader counting its reads (see above), from a scratch root in front of it.
 gl::ShaderLibrary countingLibrary();
 
-// The counts, on image units 4 to 7: per cell over cells [0, width) x [0, height) of any target,
-// per particle for particles [0, particles).
+// The counts, on image units 4 to 7: per cell over cells [0, width) x [0, height) x [0, depth) of
+// any target (depth 1: a 2D grid), per particle for particles [0, particles).
 class ReadCounter {
  public:
   static constexpr int kUnit = 7;  // the cells' texels, as the prelude's binding says (then 6, 5, 4)
   static constexpr int kParticlesAcross = 1024;  // particle p counts at (p % 1024, p / 1024)
-  ReadCounter(int width, int height, int particles = 1 << 18);
+  ReadCounter(int width, int height, int particles = 1 << 18, int depth = 1);
   ~ReadCounter();
   ReadCounter(const ReadCounter&) = delete;
   ReadCounter& operator=(const ReadCounter&) = delete;
@@ -59,7 +63,7 @@ class ReadCounter {
   unsigned most(gl::Reads::Unit per = gl::Reads::Cell, gl::Reads::Kind of = gl::Reads::Texels) const;
 
  private:
-  int width_, height_, particleRows_;
+  int width_, height_, depth_, particleRows_;
   std::array<GLuint, 4> textures_{};  // cell texels, cell buffer values, particle texels, particle buffer values
 };
 
@@ -83,6 +87,10 @@ std::vector<PassReads> countReads(const gl::PassList& passes, ReadCounter& count
 // One step of `sim`, built from the counting library: the reads of each of its passes (a finer
 // scalar grid fits in the cells counted).
 std::vector<PassReads> countStepReads(app::Simulation& sim);
+
+// One step of a 3D `sim`, a cube of sim.width() cells a side, built from the counting library:
+// the reads of each of its passes, per cell of the cube.
+std::vector<PassReads> countVolumeStepReads(app::Simulation& sim);
 
 // One step of the solver `declare` and `sets` build (on the fixture's 64^2 grid), from the
 // counting library: the reads of each of its passes.
