@@ -1,6 +1,8 @@
 """Chapter 08's figures cited in its prose ({fig:08:NAME}): what a third dimension costs in cells,
 bytes and support (from the grid sizes and the paper's radius, and the field list --describe
-printed for the paper's 64^3 smoke, data/08-describe.txt), and the benchmark's figures
+printed for the paper's 64^3 smoke, data/08-describe.txt), the mass the paper's smoke keeps in
+fp16 with each storage of its density (data/08-fp16-*.csv, data/08-fp32.csv: the runs' stats), and
+the benchmark's figures
 (bench/08.csv, 08-render.csv and 08-splat.csv: quick mode, llvmpipe where the book was built)."""
 import math
 import re
@@ -28,6 +30,16 @@ f.add("smoke_fields_64", int(total.group(1)))
 f.add("smoke_mib_64", round(int(total.group(2)) / 2 ** 20, 2))
 # The edge of the explicit sound step: sqrt 2 in 2D, 2 / sqrt 3 in 3D (page 02's analysis).
 f.add("edge_3d", round(2 / math.sqrt(3), 3))
+
+# The paper's smoke in fp16 for 1.5 s, the density stored whole and as its difference from rho0,
+# and in fp32: what each run's mass had drifted by at its last step (stats column mass_drift).
+runs = {name: f.table(f"{f.data}/08-{name}.csv")[-1] for name in ("fp16-whole", "fp16-difference", "fp32")}
+whole_params = f.params(f"{f.data}/08-fp16-whole.csv")
+f.add("fp16_grid", int(whole_params["resolution"]))
+f.add("fp16_seconds", round(runs["fp16-whole"]["t"], 2))
+f.add("fp16_whole_loss_percent", round(-100 * runs["fp16-whole"]["mass_drift"], 2))
+f.add("fp16_difference_drift_ppm", round(1e6 * runs["fp16-difference"]["mass_drift"], 1))
+f.add("fp32_drift_ppm", round(1e6 * runs["fp32"]["mass_drift"], 1))
 
 # The benchmark.
 bench = f.table(f"{f.bench}/08.csv")
