@@ -1,10 +1,15 @@
 #include "hello_grid.h"
 
+#include "app/text.h"
 #include "diffusion_cpu.h"
 
 namespace hello {
 
 using sf::gl::Program;
+
+namespace {
+constexpr float kStableAlpha = 0.25f;  // the explicit diffusion's limit on alpha = D dt / dx^2
+}  // namespace
 
 void declareParameters(sf::app::Registry& p) {
   p.addInt("resolution", 128, 16, 1024, "cells", "grid cells across the square domain").rebuilds();
@@ -30,6 +35,7 @@ HelloGrid::HelloGrid(const sf::app::Setup& s)
   fullscreen(paint_, "00_hello_grid/paint.frag");
   fullscreen(display_, "lib/display.frag");
   state_.read().upload(initialField(s.scene, n_, s.seed));
+  beforeStep();
   buildStep();
 }
 
@@ -54,10 +60,25 @@ void HelloGrid::diffuse() {
 }
 // [/listing]
 
-Substeps HelloGrid::plannedSubsteps() const {
-  const double diffusivity = params_.number("diffusivity");
-  if (params_.choice("substeps") == "off") return {1, float(diffusivity * dt() / (dx() * dx()))};  // unprotected
-  return substeps(diffusivity, dt(), dx());
+Substeps HelloGrid::plannedSubsteps(const sf::app::Registry& params) const {
+  const double diffusivity = params.number("diffusivity"), dt = params.number("dt");
+  if (params.choice("substeps") == "off") return {1, float(diffusivity * dt / (dx() * dx()))};  // unprotected
+  return substeps(diffusivity, dt, dx());
+}
+
+void HelloGrid::beforeStep() { withinLimits_ = plannedSubsteps().alpha <= kStableAlpha; }
+
+// Live, a change that takes a run whose passes kept alpha <= 1/4 beyond it (substeps = off with
+// dt or D raised, or substeps switched off at such a dt): the field's checkerboard mode would grow
+// from then on. A run started beyond it (substeps = off on purpose) is not refused.
+std::string HelloGrid::refuseLive(const sf::app::Registry& params) const {
+  if (!withinLimits_) return "";
+  const Substeps planned = plannedSubsteps(params);
+  if (planned.alpha <= kStableAlpha) return "";
+  const double limit = kStableAlpha * dx() * dx() / params.number("diffusivity");
+  return sf::app::format("substeps = off, dt = %.3g s: alpha = D dt/dx^2 = %.3g, above the diffusion limit 1/4 (dt <= dx^2/(4D) = "
+                         "%.3g s), beyond which the field blows up; lower dt or diffusivity first, or substeps = auto",
+                         params.number("dt"), double(planned.alpha), limit);
 }
 
 void paintBrush(const Program& paint, sf::gl::PingPong& field, const sf::app::Brush& b, const sf::app::Registry& params,

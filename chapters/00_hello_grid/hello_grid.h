@@ -1,6 +1,10 @@
 // Chapter 00's solver: a scalar field (heat, dye) diffusing on the GPU, one fragment pass per
 // substep, painted with the mouse, shown through a colormap. Its step is buildStep() at the top
 // of hello_grid.cpp; the CPU twin of the pass and the substep rule are in diffusion_cpu.h.
+// Its one limit is the diffusion's, alpha = D dt/dx^2 <= 1/4: with substeps = auto the passes
+// keep it whatever dt is; with substeps = off, a live change that takes a run kept within it
+// beyond it is refused (refuseLive), and a run started beyond it is the learner's to watch.
+// It has no effects: the solver is one pass, with nothing a scene may add or leave out.
 #pragma once
 
 #include "app/grid_solver.h"
@@ -30,18 +34,24 @@ class HelloGrid final : public sf::app::GridSolver {
   std::vector<sf::cpu::NamedArray> fields() override;  // "value" [y, x]
   sf::cpu::Diagnostics diagnose() override;
   void paint(const sf::app::Brush& brush) override;
+  // Live: substeps = off and a change (dt, diffusivity, substeps itself) that takes alpha, which
+  // the run kept within 1/4, beyond it.
+  std::string refuseLive(const sf::app::Registry& params) const override;
 
   // For tests and the benchmark: the field being diffused.
   sf::gl::Field& field() { return state_.read(); }
 
  private:
   void buildStep();
+  void beforeStep() override;  // withinLimits_ for the step about to run
   void diffuse();
   // The passes of one step: substeps(), or with substeps=off a single pass of the whole alpha.
-  Substeps plannedSubsteps() const;
+  Substeps plannedSubsteps() const { return plannedSubsteps(params_); }
+  Substeps plannedSubsteps(const sf::app::Registry& params) const;
 
   sf::gl::PingPong state_;
   sf::gl::Program diffuse_, paint_, display_;
+  bool withinLimits_ = true;  // the last step's passes each had alpha <= 1/4 (refuseLive)
 };
 
 // For main.cpp and the tests: the chapter as the framework runs it.

@@ -251,3 +251,11 @@ TEST(Cli, OutputPlacesThatCannotBeMadeAreBadInputFoundBeforeTheRun) {
   sf::test::expectRefused(kProgram + " --headless --steps 1 --stats " + (dir / "s.csv").string() + " --png " + (dir / "adir").string(), {"is a folder"});
   EXPECT_FALSE(fs::exists(dir / "s.csv")) << "nothing is written when an output cannot be";
 }
+
+// Chapter 00 offers no effects (its solver is one pass, nothing to add or leave out): a scene
+// that names one fails at its `effects` key with exit 2 and says so.
+TEST(Cli, ASceneThatNamesAnEffectFailsAtItsLine) {
+  const std::string scene = sf::test::scratchFile("effects.toml", "# a scene\neffects = [\"smoke\"]\n");
+  sf::test::expectRefused(kProgram + " --headless --steps 1 --scene " + scene,
+                          {scene + ":2:11: 'effects': this chapter has no effects to choose from"});
+}

@@ -159,3 +159,37 @@ TEST(HelloGrid, NoiseSceneIsDeterministicForASeed) {
   EXPECT_TRUE((a == b).all());
   EXPECT_FALSE((a == c).all());
 }
+
+// ---- live refusals -------------------------------------------------------------------------------
+
+// With substeps = off, a run whose one pass keeps alpha = D dt/dx^2 within 1/4 (D 0.005, dt 0.01
+// on 64^2: alpha 0.2) is refused live a change that takes it beyond: dt raised (0.02: 0.41), D
+// raised (0.01: 0.41); and so is switching the substeps off at a dt that needs them. Each names
+// the diffusion limit; the window puts the value back, as done here. With substeps = auto nothing
+// is refused (the passes keep alpha within), and a run started beyond the limit is the learner's.
+TEST(HelloGrid, ALiveChangeThatTakesTheOnePassBeyondItsLimitIsRefused) {
+  Fixture f({"diffusivity=0.005", "dt=0.01", "substeps=off"});
+  auto sim = f.make();
+  sim->step();
+  EXPECT_EQ(sim->refuseLive(f.params), "");
+  for (const auto& [set, back] : std::vector<std::pair<std::string, std::string>>{{"dt=0.02", "dt=0.01"},
+                                                                                 {"diffusivity=0.01", "diffusivity=0.005"}}) {
+    f.params.assign(set);
+    const std::string why = sim->refuseLive(f.params);
+    EXPECT_NE(why.find("above the diffusion limit 1/4"), std::string::npos) << set << ": " << why;
+    f.params.assign(back);
+    EXPECT_EQ(sim->refuseLive(f.params), "") << "back from " << set;
+  }
+  f.params.assign("substeps=auto");
+  f.params.assign("dt=0.05");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "substeps = auto keeps every pass within";
+  sim->step();
+  f.params.assign("substeps=off");
+  EXPECT_NE(sim->refuseLive(f.params).find("substeps = off"), std::string::npos) << "switching the substeps off at alpha 1";
+
+  Fixture g({"diffusivity=0.01", "dt=0.05", "substeps=off"});
+  auto shown = g.make();
+  shown->step();
+  g.params.assign("dt=0.1");
+  EXPECT_EQ(shown->refuseLive(g.params), "") << "a run started beyond the limit: its changes are not refused";
+}
