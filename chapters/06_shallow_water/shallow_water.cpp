@@ -56,10 +56,6 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("continuity", "conservative", {"advective", "conservative"},
               "eulerian: the height's step, chapter 02's: advective (semi-Lagrangian transport, then -h div u), conservative (donor-cell fluxes, volume kept)")
       .rebuilds();
-  p.addFloat("force_x", 0, -100, 100, "domain/s^2", "f along x, on all the water");
-  p.addFloat("force_y", 0, -100, 100, "domain/s^2", "f along y, on all the water");
-  p.addFloat("force_max", 2, 0, 100, "domain/s^2", "the force of a left-drag, along the drag");
-  p.addFloat("force_period", 0, 0, 100, "s", "0: f constant; else f x sin(2 pi t / period)");
   p.addChoice("display", "split", {"split", "mesh", "height", "speed", "particles"},
               "split: the shaded mesh beside the height's colormap; mesh; height h; speed |u|; particles (coloured by speed)");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
@@ -70,12 +66,23 @@ void declareParameters(sf::app::Registry& p) {
   p.addFloat("camera_distance", 1.9, 0.5, 10, "domain", "the mesh's camera: from the box's centre");
 }
 
+namespace {
+void declareForce(sf::app::Registry& p) {
+  p.addFloat("force_x", 0, -100, 100, "domain/s^2", "f along x, on all the water");
+  p.addFloat("force_y", 0, -100, 100, "domain/s^2", "f along y, on all the water");
+  p.addFloat("force_max", 2, 0, 100, "domain/s^2", "the force of a left-drag, along the drag");
+  p.addFloat("force_period", 0, 0, 100, "s", "0: f constant; else f x sin(2 pi t / period)");
+}
+}  // namespace
+
 std::vector<sf::app::EffectSpec> effects() {
   return {
       {"wall_correction",
        "particles: h_raw x 1 / (1 - wallFraction), the kernel's share the walls cut off given back (a texture, made once); "
        "off, a lake at rest runs into the walls",
        {}, true, nullptr},
+      {"force", "the user's force on all the water: force_x, force_y on their schedule and the left-drag's (1 pass, u += dt f)",
+       {}, true, declareForce},
   };
 }
 
@@ -132,6 +139,31 @@ class ShallowWater::Impl {
   // The mesh is drawn offscreen with a depth buffer, then copied into the framebuffer that was
   // bound (the window's, or a PNG canvas), which has none; made when a mesh is first drawn.
   std::unique_ptr<sf::gl::Canvas> meshCanvas;
+};
+
+// The force effect: its program, made here, and its pass after the forces (force.frag, twin
+// userForce); the solver's force() is f while it runs, and the left-drag pushes only then.
+class ShallowWater::ForceEffect final : public sf::app::Effect {
+ public:
+  explicit ForceEffect(ShallowWater& s) : s_(s), push_(Program::fullscreen(s.shaders_, "06_shallow_water/force.frag")) {}
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage != Push) return;
+    passes.add("force", [this] {
+      sf::gl::PingPong& velocity = s_.impl_->velocity;
+      const Vec2 f = s_.force();
+      push_.use();
+      push_.texture("u_velocity", 0, velocity.read().texture());
+      push_.set("u_force", f.x, f.y);
+      push_.set("u_dt", float(s_.stepDt_));
+      sf::gl::drawFullscreen(velocity.write());
+      velocity.swap();
+    }, sf::gl::Reads{1});  // u^{n+1} at the cell
+  }
+  std::vector<Program*> programs() override { return {&push_}; }
+
+ private:
+  ShallowWater& s_;
+  Program push_;
 };
 
 ShallowWater::ShallowWater(const sf::app::Setup& s)
@@ -209,9 +241,16 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
       build(m.correct, "02_density_pressure/velocity_maccormack.frag");
     }
   }
+  for (const std::string& name : running)
+    if (name == "force") {
+      effectNames_.push_back(name);
+      effects_.push_back(std::make_unique<ForceEffect>(*this));
+      pushing_ = true;
+    }
   computeSurface();  // the water as seeded, for the displays and stats before the first step
   measureLimits();
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= timeStepLimit(dx(), params_.number("gravity"), maxHeight_, maxSpeed_);
   buildStep();
 }
 
@@ -226,7 +265,7 @@ void ShallowWater::buildStep() {
   const bool advective = m.continuity == density_pressure::Continuity::Advective;
   using sf::gl::Reads;  // each pass's read budget (gl/pass.h), counted in tests/06_shallow_water/read_count_test.cpp
   // [listing step]
-  sf::app::Step step(passes_);
+  sf::app::Step step(passes_, effectNames_, effects_);
   step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // from the last step's max h and max|u|
   if (particles) {  // chapter 04's splat, each particle's mass m h_p: the grid (h_raw, u^n, v^n, weight)
     step.pass(std::string("splat ") + splatting::name(m.method), [this] { impl_->splatter.accumulate(particles_, splatOptions()); },
@@ -245,7 +284,8 @@ void ShallowWater::buildStep() {
     step.pass("dry cells", [this] { dryCells(); }, Reads{1});
   }
   step.pass("surface", [this] { computeSurface(); }, Reads{m.corrected ? 3 : 2});  // (s, h): h_raw x the correction + h_ground
-  step.pass("forces", [this] { applyForces(); }, Reads{5});  // u + dt (-g grad(h + h_ground) + f): u, four surfaces
+  step.pass("forces", [this] { applyForces(); }, Reads{5});  // u - dt g grad(h + h_ground): u, four surfaces
+  step.effects(Push);  // force: u + dt f
   step.pass("walls", [this] { applyWalls(); }, Reads{1});
   if (particles) {  // chapter 05's passes; the particles' heights ride along unchanged
     step.pass("blend", [this] { blendGridIntoParticles(); },
@@ -278,6 +318,32 @@ void ShallowWater::step() {
 void ShallowWater::limitDt() {
   if (params_.choice("timestep") == "auto") measureLimits();
   stepDt_ = chooseDt();
+  // Under a manual dt the limit is the one measured last (at start-up, or under dt = auto).
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= timeStepLimit(dx(), params_.number("gravity"), maxHeight_, maxSpeed_);
+}
+
+// Live, a change that takes a manual dt the water ran within its gravity-wave limit
+// dx / (max|u| + sqrt(g max h)) beyond it (gravity raised, dt itself): the waves would outrun a
+// cell a step. The limit is the water's now (read back here, once a change). A run started
+// beyond it (a blow-up shown on purpose) is the learner's choice, and its changes are not refused.
+std::string ShallowWater::refuseLive(const sf::app::Registry& params) const {
+  if (params.choice("timestep") != "manual" || !withinLimits_) return "";
+  double height = 0, speed = 0;
+  if (variant_ == Variant::Particles) {
+    const GridState g = impl_->splatter.readGrid();
+    speed = sf::cpu::maxSpeed(g.u, g.v);
+    height = (g.density.array() * correctionGrid_.array()).maxCoeff();
+  } else {
+    const auto c = sf::cpu::splitChannels(impl_->velocity.read().download(), n_, n_, 2);
+    speed = sf::cpu::maxSpeed(c[0], c[1]);
+    height = impl_->height.read().downloadChannel(0).maxCoeff();
+  }
+  const double dt = params.number("dt"), limit = timeStepLimit(dx(), params.number("gravity"), height, speed);
+  if (dt <= limit) return "";
+  return sf::app::format("timestep = manual, dt = %.3g s: with this value dt is above the water's gravity-wave limit "
+                         "dx/(max|u| + sqrt(g h)), %.3g s, beyond which its waves outrun a cell a step; lower dt first, or "
+                         "timestep = auto",
+                         dt, limit);
 }
 
 namespace {
@@ -347,13 +413,11 @@ void ShallowWater::dryCells() {
 void ShallowWater::applyForces() {
   Impl& m = *impl_;
   const bool particles = variant_ == Variant::Particles;
-  const Vec2 f = force();
   m.forces.use();
   m.forces.texture("u_velocity", 0, (particles ? m.splatter.gridField() : m.velocity.read()).texture());
   m.forces.set("u_fromGrid", int(particles));
   m.forces.texture("u_surface", 1, m.surface.texture());
   m.forces.set("u_gravity", params_.f("gravity"));
-  m.forces.set("u_force", f.x, f.y);
   m.forces.set("u_dt", float(stepDt_));
   m.forces.set("u_dx", float(dx()));
   sf::gl::drawFullscreen(m.velocity.write());
@@ -428,6 +492,7 @@ double ShallowWater::chooseDt() const {
 }
 
 Vec2 ShallowWater::force() const {
+  if (!pushing_) return {0, 0};
   const double period = params_.number("force_period");
   const float schedule = period > 0 ? float(std::sin(2 * M_PI * time_ / period)) : 1.0f;
   Vec2 f{params_.f("force_x") * schedule, params_.f("force_y") * schedule};
@@ -508,8 +573,9 @@ void ShallowWater::paint(const sf::app::Brush& b) {
     pitchTurn_ = std::clamp(pitchTurn_ - 90 * b.dy, 5 - params_.f("camera_pitch"), 89 - params_.f("camera_pitch"));
     return;
   }
-  // Left-drag: the whole water pushed along the drag at force_max while the button is held; a
-  // drag that pauses keeps its last direction.
+  // Left-drag: the whole water pushed along the drag at force_max while the button is held (the
+  // force effect's push: without it the drag does nothing); a drag that pauses keeps its last direction.
+  if (!pushing_) return;
   const float length = std::hypot(b.dx, b.dy);
   if (length > 0) drag_ = {params_.f("force_max") * b.dx / length, params_.f("force_max") * b.dy / length};
   dragHeld_ = true;
@@ -650,8 +716,11 @@ sf::cpu::Diagnostics ShallowWater::diagnose() {
 }
 
 std::vector<Program*> ShallowWater::morePrograms() {
-  if (variant_ != Variant::Particles) return {};
-  return impl_->splatter.programs();
+  std::vector<Program*> all;
+  if (variant_ == Variant::Particles) all = impl_->splatter.programs();
+  for (auto& e : effects_)
+    for (Program* p : e->programs()) all.push_back(p);
+  return all;
 }
 
 std::string ShallowWater::status() const {

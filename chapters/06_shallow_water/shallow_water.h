@@ -1,14 +1,17 @@
 // Chapter 06's solver: chapter 05's liquid read as the shallow-water (Saint-Venant) equations, the
 // paper's §3.5, on the GPU (book/06-shallow-water.md). Seen from above, the splatted density is
 // the water's height h, and the pressure gradient becomes gravity on the surface h + h_ground.
-// Two variants (`solver`): particles (the paper's: each carries a fixed height, which never
-// diffuses) and eulerian (h and u fields of the grid, chapter 02's advection and continuity).
+// Two variants (`solver`, a choice rather than an effect: each is its own set of passes and
+// fields): particles (the paper's: each carries a fixed height, which never diffuses) and
+// eulerian (h and u fields of the grid, chapter 02's advection and continuity).
 // shallow_water_cpu.h writes every pass out as its CPU twin, for both.
 //
-// The step (buildStep in shallow_water.cpp, top to bottom, one line a pass): dt limits; splat
-// <method>, normalise (particles) or the advection and continuity passes (eulerian); surface,
-// forces, walls; blend, move (particles). The effect wall_correction (on) gives back the
-// kernel's share the walls cut off, one texture made once; it has no pass of its own.
+// The step (buildStep in shallow_water.cpp, one line a pass): dt limits; splat <method>,
+// normalise (particles) or the advection and continuity passes (eulerian); surface, forces, the
+// effects' (Stage), walls; blend, move (particles). Effects: wall_correction (on) gives back the
+// kernel's share the walls cut off, a texture made once, no pass; force (on), the user's force
+// (the parameters' and the left-drag's) in its own pass "force". Live, a change that takes a
+// manual dt the water ran within its gravity-wave limit beyond it is refused (refuseLive).
 // The picture (not a pass): a mesh displaced by h + h_ground and lit, beside the colormap of h
 // (display = split), or one of mesh, height, speed, particles.
 //
@@ -21,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "app/effects.h"
 #include "app/grid_solver.h"
 #include "gl/field.h"
 #include "gl/particles.h"
@@ -31,6 +35,7 @@ namespace shallow_water {
 
 void declareParameters(sf::app::Registry& params);
 std::vector<sf::app::EffectSpec> effects();
+enum Stage : int { Push };  // where the effects add passes: after the forces, before the walls
 
 class ShallowWater final : public sf::app::GridSolver {
  public:
@@ -55,8 +60,11 @@ class ShallowWater final : public sf::app::GridSolver {
   // Left-drag: the whole water pushed along the drag at force_max while the button is held;
   // right-drag: the camera orbits (display = split | mesh).
   void paint(const sf::app::Brush& brush) override;
-  std::string mouseHelp() const override { return "left-drag pushes the water, right-drag turns the camera"; }
+  std::string mouseHelp() const override {
+    return pushing_ ? "left-drag pushes the water, right-drag turns the camera" : "right-drag turns the camera (no force effect: nothing pushes)";
+  }
   std::string status() const override;
+  std::string refuseLive(const sf::app::Registry& params) const override;
 
   // For tests and the benchmark.
   Variant variant() const { return variant_; }
@@ -70,14 +78,16 @@ class ShallowWater final : public sf::app::GridSolver {
   const Grid& ground() const { return groundGrid_; }
   const Grid& correction() const { return correctionGrid_; }  // ones when wall_correction is off
   StepOptions options() const;       // as the parameters say now (dt: the last step's)
-  Vec2 force() const;                // f this step (parameters, schedule and the mouse)
+  Vec2 force() const;                // f this step (parameters, schedule and the mouse); 0 without the force effect
+  const std::vector<std::string>& effectNames() const { return effectNames_; }  // built as Effects, in order
   size_t textureBytes() const;
 
  private:
   class Impl;  // shallow_water.cpp: fields, programs, the mesh renderer
+  class ForceEffect;
   void buildStep();
   void beforeStep() override;  // the wall correction and the splat method, as the parameters are now
-  std::vector<sf::gl::Program*> morePrograms() override;  // the Splatter's (particles)
+  std::vector<sf::gl::Program*> morePrograms() override;  // the Splatter's (particles) and the effects'
   // The solver's own passes (buildStep names them).
   void limitDt();          // "dt limits"
   void advectVelocity();   // "advect velocity" (semi-Lagrangian), or MacCormack's three:
@@ -104,6 +114,10 @@ class ShallowWater final : public sf::app::GridSolver {
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
 
   std::unique_ptr<Impl> impl_;
+  std::vector<std::string> effectNames_;  // the running effects built as Effects (force)
+  std::vector<std::unique_ptr<sf::app::Effect>> effects_;
+  bool pushing_ = false;     // the force effect runs
+  bool withinLimits_ = true;  // the last step's dt was within the gravity-wave limit (refuseLive)
   Variant variant_;
   Grid groundGrid_, correctionGrid_;
   double level_ = 0;       // the scene's still-water level (0: none)

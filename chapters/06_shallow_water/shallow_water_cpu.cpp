@@ -35,6 +35,16 @@ Velocity heightForces(const Velocity& u, const Grid& h, const Grid& ground, floa
 }
 // [/listing]
 
+Velocity userForce(const Velocity& u, Vec2 force, float dt) {
+  Velocity out{Grid(u.u.rows(), u.u.cols()), Grid(u.u.rows(), u.u.cols())};
+  for (int j = 0; j < int(u.u.rows()); ++j)
+    for (int i = 0; i < int(u.u.cols()); ++i) {
+      out.u(j, i) = u.u(j, i) + dt * force.x;
+      out.v(j, i) = u.v(j, i) + dt * force.y;
+    }
+  return out;
+}
+
 // ---- the two steps ------------------------------------------------------------------------------
 
 StepResult stepParticles(ParticleState& p, const Grid& ground, const Grid& correction, const StepOptions& o, int n) {
@@ -46,7 +56,8 @@ StepResult stepParticles(ParticleState& p, const Grid& ground, const Grid& corre
   // 2. forces on h = h_raw x the walls' share given back
   result.height = o.wallCorrection && correction.size() ? Grid(result.before.density * correction) : result.before.density;
   const Velocity before{result.before.u, result.before.v};
-  result.after = heightForces(before, result.height, ground, o.gravity, o.force, o.dt, dx);
+  result.after = heightForces(before, result.height, ground, o.gravity, {0, 0}, o.dt, dx);
+  result.after = userForce(result.after, o.force, o.dt);                           //    the force effect's f
   result.after = density_pressure::walls(result.after);                            // 3. walls
   pic_flip::blend(p.positions, p.velocities, before, result.after, o.r, n);        // 4. blend
   pic_flip::move(p.positions, result.after, o.dt, n, o.integrator);                // 5. move
@@ -61,7 +72,7 @@ void stepEulerian(GridWater& w, const Grid& ground, const StepOptions& o) {
   // 2. the height's continuity with u* (chapter 02's, no clamp), then a cell may dry but not go below
   w.h = density_pressure::continuity(w.h, advected, o.dt, dx, o.continuity, false, 1.0f).max(0.0f);
   // 3. forces on u*, walls
-  w.u = density_pressure::walls(heightForces(advected, w.h, ground, o.gravity, o.force, o.dt, dx));
+  w.u = density_pressure::walls(userForce(heightForces(advected, w.h, ground, o.gravity, {0, 0}, o.dt, dx), o.force, o.dt));
 }
 
 double timeStepLimit(double dx, double gravity, double maxHeight, double maxSpeed) {

@@ -59,6 +59,10 @@ Grid wallCorrection(int n, Kernel kernel, float radius);
 Velocity heightForces(const Velocity& u, const Grid& h, const Grid& ground, float g, Vec2 force, float dt, float dx);
 // [/listing]
 
+// The force effect's pass (force.frag): u + dt f in every cell, f the user's force (the step's
+// forces pass gives heightForces f = 0, and this adds it after, as the GPU's two passes do).
+Velocity userForce(const Velocity& u, Vec2 force, float dt);
+
 struct StepOptions {
   Variant variant = Variant::Particles;
   Kernel kernel = Kernel::Exponential;

@@ -194,3 +194,22 @@ TEST(Cli, TheMeshHasNoColourBarAndSaysSoBeforeTheRun) {
   EXPECT_NE(r.output.find("--colorbar: display = mesh"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(png));
 }
+
+// The user's force is an effect: --describe marks its pass with its name, a scene's list without
+// it builds no such pass, and a scene naming an effect the chapter does not offer fails at its
+// line with the list of those it does.
+TEST(Cli, TheForceIsAnEffectAndAnUnknownOneFailsAtItsLine) {
+  const auto on = runCommand(kProgram + " --headless --describe --scene " + kScenes + "waves_small.toml");
+  ASSERT_EQ(on.exitCode, 0) << on.output;
+  EXPECT_NE(on.output.find(". force  (force)"), std::string::npos) << on.output;
+  const std::string still = sf::test::scratchFile("still.toml", "effects = [\"wall_correction\"]\n[params]\nresolution = 32\n"
+                                                                "particles_across = 32\n[water]\nlevel = 0.1\n");
+  const auto off = runCommand(kProgram + " --headless --describe --scene " + still);
+  ASSERT_EQ(off.exitCode, 0) << off.output;
+  EXPECT_EQ(off.output.find("(force)"), std::string::npos) << off.output;
+  EXPECT_NE(off.output.find("effects off: force"), std::string::npos) << off.output;
+
+  const std::string unknown = sf::test::scratchFile("unknown.toml", "effects = [\"forse\"]\n");
+  expectUsageError("--scene " + unknown, unknown + ":1:12: unknown effect 'forse' (did you mean 'force'?)");
+  expectUsageError("--scene " + unknown, "this chapter's effects: wall_correction, force");
+}

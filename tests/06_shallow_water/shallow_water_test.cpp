@@ -420,3 +420,94 @@ TEST(ShallowWater, TheForceFollowsItsScheduleAndTheDrag) {
   sim->paint(drag);
   EXPECT_NEAR(sim->force().x, 2 * later, 1e-5) << "a right-drag orbits, it does not push";
 }
+
+// ---- the user's force as an effect ---------------------------------------------------------------
+
+namespace {
+
+// What a solver built: its passes as --describe names them ("force (force)": the effect that
+// added it in brackets) and its fields by name and bytes (gl::liveFields while it lives).
+struct Built {
+  std::vector<std::string> passes;
+  std::multiset<std::string> fields;
+};
+Built builtWith(const std::vector<std::string>& sets) {
+  auto sim = Fixture(sets, "waves_small.toml").make();
+  Built b;
+  for (const auto& p : sim->passes().passes()) b.passes.push_back(p.by.empty() ? p.name : p.name + " (" + p.by + ")");
+  for (const auto& f : sf::gl::liveFields()) b.fields.insert(f.name + " " + std::to_string(f.bytes));
+  return b;
+}
+
+}  // namespace
+
+// Switching the force off removes its one pass, right after the forces, and no field (it makes a
+// program, no texture); every other pass stays, in order, in both variants. Off, nothing pushes:
+// f is zero whatever the parameters, and a left-drag adds nothing.
+TEST(ShallowWater, TheForceOffRemovesExactlyItsPass) {
+  for (const std::string solver : {"particles", "eulerian"}) {
+    const Built with = builtWith({"solver=" + solver, "force=true"}), without = builtWith({"solver=" + solver, "force=false"});
+    std::vector<std::string> kept = with.passes;
+    const auto at = std::find(kept.begin(), kept.end(), "force (force)");
+    ASSERT_NE(at, kept.end()) << solver;
+    ASSERT_NE(at, kept.begin());
+    EXPECT_EQ(*(at - 1), "forces") << solver << ": the force runs after the height's forces";
+    kept.erase(at);
+    EXPECT_EQ(std::count(kept.begin(), kept.end(), "force (force)"), 0) << solver << ": one force pass";
+    EXPECT_EQ(kept, without.passes) << solver;
+    EXPECT_EQ(with.fields, without.fields) << solver << ": the force allocates no field";
+  }
+  Fixture f({"resolution=32", "particles_across=32", "force=false", "force_x=2", "force_y=-1", "force_max=3"}, "waves_small.toml");
+  auto sim = f.make();
+  EXPECT_EQ(sim->effectNames(), std::vector<std::string>{});
+  sf::app::Brush drag;
+  drag.dx = 0.03f, drag.dy = -0.04f;
+  sim->paint(drag);
+  EXPECT_EQ(sim->force().x, 0.0f);
+  EXPECT_EQ(sim->force().y, 0.0f);
+  sim->step();
+  EXPECT_EQ(sim->options().force.x, 0.0f) << "the twin is told no force either";
+}
+
+// ---- live refusals of a manual dt ------------------------------------------------------------------
+
+namespace {
+double statOf(ShallowWater& sim, const std::string& name) {
+  for (const auto& [key, value] : sim.diagnose().extra)
+    if (key == name) return value;
+  ADD_FAILURE() << "no stats column " << name;
+  return std::nan("");
+}
+}  // namespace
+
+// A manual dt the lake at rest runs within its gravity-wave limit dx / (max|u| + sqrt(g h)) (dt
+// at 0.6 of it) is refused live a change that puts it beyond: gravity raised (100: the limit
+// falls to 0.31 of it), dt itself raised past the limit; the window puts each value back, as
+// done here. A change that keeps dt within is let through, under dt = auto nothing is refused,
+// and a run started beyond the limit is neither refused at start-up nor live. Both variants.
+TEST(ShallowWater, ALiveChangeThatTakesAManualDtBeyondTheWaveLimitIsRefused) {
+  for (const std::string solver : {"particles", "eulerian"}) {
+    Fixture f({"solver=" + solver, "timestep=manual", "dt=1e-4"}, "lake_at_rest_small.toml");
+    auto sim = f.make();
+    sim->step();
+    const double limit = statOf(*sim, "dt_cfl");
+    ASSERT_TRUE(std::isfinite(limit) && limit > 0) << solver;
+    f.params.setNumber("dt", 0.6 * limit);
+    EXPECT_EQ(sim->refuseLive(f.params), "") << solver;
+    f.params.assign("gravity=100");
+    const std::string why = sim->refuseLive(f.params);
+    EXPECT_NE(why.find("gravity-wave limit"), std::string::npos) << solver << ": " << why;
+    f.params.assign("gravity=9.81");
+    EXPECT_EQ(sim->refuseLive(f.params), "") << solver << ": back";
+    f.params.setNumber("dt", 2 * limit);
+    EXPECT_NE(sim->refuseLive(f.params).find("timestep = manual"), std::string::npos) << solver;
+    f.params.assign("timestep=auto");
+    EXPECT_EQ(sim->refuseLive(f.params), "") << solver << ": dt = auto follows the water";
+
+    Fixture g({"solver=" + solver, "timestep=manual", "dt=0.2"}, "lake_at_rest_small.toml");
+    std::unique_ptr<ShallowWater> shown;
+    ASSERT_NO_THROW(shown = g.make()) << "a manual dt beyond the limit is the learner's to start with";
+    g.params.assign("gravity=100");
+    EXPECT_EQ(shown->refuseLive(g.params), "") << solver << ": a run started beyond its limit";
+  }
+}
