@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "app/errors.h"
 #include "app/text.h"
@@ -12,7 +13,9 @@ namespace density_pressure {
 using sf::gl::Field;
 using sf::gl::Program;
 
-void declareParameters(sf::app::Registry& p) {
+namespace {
+// The chapter's own parameters, but the projection's (its effect's, declareProjection below).
+void declareGas(sf::app::Registry& p) {
   p.addInt("resolution", 128, 16, 1024, "cells", "grid cells across the unit box").rebuilds();
   p.addChoice("precision", "fp32", {"fp32", "fp16"}, "texture storage: fp16 halves the memory traffic, keeps ~3 digits").rebuilds();
   p.addChoice("velocity_scheme", "semi-lagrangian", {"semi-lagrangian", "maccormack"},
@@ -33,12 +36,30 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("timestep", "auto", {"auto", "manual"}, "auto: dt = safety x the smallest of the acoustic, advective and viscous limits");
   p.addFloat("dt", 0.002, 0, 1, "s", "the time step when timestep = manual (a dt beyond a limit runs, and the panel says so)");
   p.addFloat("safety", 0.5, 0.01, 1, "", "dt = auto takes this fraction of the smallest limit");
-  p.addInt("jacobi", 0, 0, 200, "iterations", "Jacobi iterations of the Poisson projection after the pressure (0: none built)").rebuilds();
   p.addChoice("show", "density", {"density", "pressure", "u", "v"}, "the field on screen");
   p.addFloat("display_range", 0.05, 1e-4, 10, "",
              "colour range: rho0 (1 +- r) for density, +-k r for pressure, +-c r for u and v");
   p.addFloat("brush_radius", 0.06, 0.005, 0.5, "domain", "radius of the mouse's stirring");
   p.addFloat("stir_gain", 20, 0, 1000, "1/s", "velocity added per domain unit the mouse moves (right button damps)");
+}
+}  // namespace
+
+void declareParameters(sf::app::Registry& p) {
+  declareGas(p);
+  p.addInt("jacobi", 0, 0, 200, "iterations", "Jacobi iterations of the Poisson projection after the walls (0: none built)").rebuilds();
+}
+
+namespace {
+void declareProjection(sf::app::Registry& p) {
+  p.addInt("jacobi", 20, 1, 200, "iterations", "Jacobi iterations of the Poisson projection after the walls").rebuilds();
+}
+}  // namespace
+
+std::vector<sf::app::EffectSpec> effects() {
+  return {
+      {"projection", "`jacobi` iterations of a Poisson projection after the walls (3 passes, jacobi draws; fields divergence, phi)",
+       {}, false, declareProjection},
+  };
 }
 
 // ---- the step ------------------------------------------------------------------------------
@@ -50,7 +71,7 @@ void declareParameters(sf::app::Registry& p) {
 // departure point), a centred stencil the cell and its four neighbours.
 void DensityPressure::buildStep() {
   using sf::gl::Reads;
-  sf::app::Step step(passes_);
+  sf::app::Step step(passes_, effectNames_, effects_);
   step.pass("dt limits", [this] { limitDt(); }, Reads{0});  // max|u|, max rho read back: the step's dt (no shader)
   // u.grad(u): chapter 01's semi-Lagrangian step, or its MacCormack, on the velocity.
   if (scheme_ == VelocityScheme::SemiLagrangian) step.pass("advect velocity", [this] { advectVelocity(); }, Reads{9});
@@ -70,7 +91,7 @@ void DensityPressure::buildStep() {
   step.pass("viscosity", [this] { viscosity(); }, Reads{5});
   if (!scene_.jets.empty()) step.pass("jet", [this] { holdJets(); }, Reads{2});  // u and rho held in the jets' disks
   step.pass("walls", [this] { walls(); }, Reads{1});
-  if (jacobi_ > 0) projection_.addPasses(passes_, velocity_, float(dx()));  // divergence, jacobi, project
+  step.effects(Projection);  // projection: divergence, jacobi, project
 }
 // [/listing]
 
@@ -114,12 +135,43 @@ void JacobiProjection::addPasses(sf::gl::PassList& passes, sf::gl::PingPong& vel
   }, sf::gl::Reads{5});  // u and the four neighbours' phi
 }
 
-DensityPressure::DensityPressure(const sf::app::Setup& s)
+// The projection effect: chapter 02's JacobiProjection (its fields and programs made here, freed
+// with it) after the walls, `jacobi` iterations, lent to the solver for its readbacks.
+class DensityPressure::ProjectionEffect final : public sf::app::Effect {
+ public:
+  ProjectionEffect(DensityPressure& s, sf::gl::Precision precision)
+      : s_(s), projection_(s.shaders_, s.n_, precision, s.params_.i("jacobi")) {
+    s.projection_ = &projection_;
+  }
+  ~ProjectionEffect() override { s_.projection_ = nullptr; }
+  void addPasses(int stage, sf::gl::PassList& passes) override {
+    if (stage == Projection) projection_.addPasses(passes, s_.velocity_, float(s_.dx()));
+  }
+  std::vector<Program*> programs() override { return projection_.programs(); }
+  size_t bytes() const { return projection_.bytes(); }
+
+ private:
+  DensityPressure& s_;
+  JacobiProjection projection_;
+};
+
+namespace {
+// The effects the registry switches on; where it declares no switch (declareParameters' registry,
+// the benchmark's), `jacobi` > 0 runs the projection, as before it was an effect.
+std::vector<std::string> switchedOn(const sf::app::Registry& params) {
+  if (!params.has("projection")) return params.i("jacobi") > 0 ? std::vector<std::string>{"projection"} : std::vector<std::string>{};
+  return sf::app::activeEffects(effects(), params);
+}
+}  // namespace
+
+DensityPressure::DensityPressure(const sf::app::Setup& s) : DensityPressure(s, switchedOn(s.params)) {}
+
+DensityPressure::DensityPressure(const sf::app::Setup& s, std::vector<std::string> running)
     : GridSolver(s, s.params.i("resolution")),
       scheme_(VelocityScheme(s.params.i("velocity_scheme"))),
       continuityForm_(Continuity(s.params.i("continuity"))),
-      jacobi_(s.params.i("jacobi")),
-      scene_(readGasScene(s.scene)) {
+      scene_(readGasScene(s.scene)),
+      effectNames_(std::move(running)) {
   if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
     throw sf::app::UsageError("dt = " + params_.param("dt").text() + ": a manual time step must be > 0 s");
 
@@ -149,15 +201,25 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
     backward_ = Field(spec(2, "velocity backward"));
     fullscreen(correct_, "02_density_pressure/velocity_maccormack.frag");
   }
-  if (jacobi_ > 0) {
-    projection_ = JacobiProjection(s.shaders, n_, precision, jacobi_);
-    for (Program* p : projection_.programs()) keep(*p);
+  for (const std::string& name : effectNames_) {
+    if (name != "projection") throw std::logic_error("DensityPressure: chapter 02 has no effect '" + name + "'");
+    effects_.push_back(std::make_unique<ProjectionEffect>(*this, precision));
   }
 
   const GasState start = initialState(scene_, n_, equationOfState());
   setState(start.density, start.velocity);
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= limits().smallest();
   buildStep();
+}
+
+DensityPressure::~DensityPressure() = default;
+
+std::vector<Program*> DensityPressure::morePrograms() {
+  std::vector<Program*> all;
+  for (auto& e : effects_)
+    for (Program* p : e->programs()) all.push_back(p);
+  return all;
 }
 
 // ---- the passes -----------------------------------------------------------------------------
@@ -165,6 +227,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s)
 void DensityPressure::limitDt() {
   measureLimits();
   stepDt_ = chooseDt();
+  withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= limits().smallest();
 }
 
 void DensityPressure::carryVelocity(const Field& what, Field& out, float h) {
@@ -271,8 +334,27 @@ void DensityPressure::measureLimits() {
   maxDensity_ = density_.read().downloadChannel(0).maxCoeff();
 }
 
-TimeStepLimits DensityPressure::limits() const {
-  return timeStepLimits(dx(), fastestSoundSpeed(), maxSpeed_, params_.number("nu"));
+TimeStepLimits DensityPressure::limits() const { return limitsWith(params_); }
+
+TimeStepLimits DensityPressure::limitsWith(const sf::app::Registry& params) const {
+  const EquationOfState eos{params.f("k"), params.f("rho0"), std::stoi(params.choice("gamma")), params.b("pressure_clamp")};
+  return timeStepLimits(dx(), soundSpeedAt(eos, maxDensity_), maxSpeed_, params.number("nu"));
+}
+
+// Live, a change that takes a manual dt the gas ran within its limits beyond one of them (k or
+// gamma raised: a faster sound; nu raised: a smaller viscous limit; dt itself): the explicit
+// pressure or viscosity would grow from then on. A run started beyond them (a blow-up shown on
+// purpose) is the learner's choice, and its changes are not refused.
+std::string DensityPressure::refuseLive(const sf::app::Registry& params) const {
+  if (params.choice("timestep") != "manual" || !withinLimits_) return "";
+  const TimeStepLimits l = limitsWith(params);
+  const double dt = params.number("dt");
+  if (dt <= l.smallest()) return "";
+  const TimeStepLimits::Which broken = l.binding();
+  const char* rule = broken == TimeStepLimits::Acoustic ? "acoustic dx/c" : broken == TimeStepLimits::Advective ? "advective dx/max|u|" : "viscous dx^2/(4nu)";
+  return sf::app::format("timestep = manual, dt = %.3g s: with this value dt is above the gas's %s limit, %.3g s, beyond which "
+                         "the explicit step grows; lower dt first, or timestep = auto",
+                         dt, rule, l.smallest());
 }
 
 double DensityPressure::chooseDt() const {
@@ -321,7 +403,7 @@ std::string DensityPressure::status() const {
 size_t DensityPressure::textureBytes() const {
   // A ping-pong pair is two fields of one spec; an empty Field (a pass not built) counts 0.
   return 2 * velocity_.read().bytes() + 2 * density_.read().bytes() + pressure_.bytes() + transported_.bytes() +
-         forward_.bytes() + backward_.bytes() + projection_.bytes();
+         forward_.bytes() + backward_.bytes() + (projection_ ? projection_->bytes() : 0);
 }
 
 void applyWalls(const Program& walls, sf::gl::PingPong& velocity) {
@@ -414,9 +496,10 @@ sf::cpu::Diagnostics DensityPressure::diagnose() {
 
 sf::app::Chapter chapter() {
   return {"02_density_pressure", "density-based pressure: a weakly compressible gas, its sound speed, and the Poisson alternative",
-          declareParameters,
+          declareGas,  // and the projection as an effect, with its own `jacobi`
           [](const sf::app::Setup& s) { return std::make_unique<DensityPressure>(s); },
-          {"bump", "box", "jet", "taylor_green"}};
+          {"bump", "box", "jet", "taylor_green"},
+          effects()};
 }
 
 }  // namespace density_pressure

@@ -1,16 +1,21 @@
 // Chapter 02's solver: a weakly compressible gas in a closed box, on the GPU. The pressure is not
 // solved for: an equation of state gives it from the density (the paper's §3.1-3.2), and a few
-// Jacobi iterations of a Poisson projection can follow it (§3.3's remedy, `jacobi` > 0).
+// Jacobi iterations of a Poisson projection can follow it (§3.3's remedy: the effect
+// `projection`, off by default, with its `jacobi` iterations).
 //
 // Its step is buildStep() at the top of density_pressure.cpp, a pass a line; the discretisation
 // of each pass is written out in density_pressure_cpu.h beside its CPU twin. Only the passes and
-// fields the parameters call for are built (--describe lists them). The scenes it reads are in
-// gas_scene.h; the dumps and stats columns are documented at fields() and diagnose() in the .cpp.
+// fields the parameters and effects call for are built (--describe lists them, each effect's
+// pass marked with its name). The scenes it reads are in gas_scene.h; the dumps and stats
+// columns are documented at fields() and diagnose() in the .cpp. Live, a change that would take
+// a manual dt the gas ran within its limits beyond one is refused (refuseLive).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "app/effects.h"
 #include "app/grid_solver.h"
 #include "density_pressure_cpu.h"
 #include "gas_scene.h"
@@ -18,8 +23,16 @@
 
 namespace density_pressure {
 
-// The chapter's parameters, declared once for the panel, --set, scenes and --list-params.
+// The chapter's parameters, as chapter 03's split solvers and the benchmark build the solver:
+// with `jacobi` (0..200, 0: no projection), which runs the projection where the registry has no
+// effect switch. The chapter's own program declares them without it, and the projection as an
+// effect (effects(): its switch, and its own `jacobi`, 1..200).
 void declareParameters(sf::app::Registry& params);
+
+// Its effects (app/effects.h): projection, divergence + jacobi + project after the walls, with
+// the fields "divergence" and "phi"; off by default. Its parameter: jacobi (iterations, >= 1).
+std::vector<sf::app::EffectSpec> effects();
+enum Stage : int { Projection };  // where the effects add their passes: after the walls
 
 // The Jacobi projection on the GPU as a part other solvers hold too (chapter 05 projects its
 // liquid's u^{n+1} with it): the fields "divergence" and "phi" (ping-pong), n x n at `precision`,
@@ -46,7 +59,12 @@ class JacobiProjection {
 
 class DensityPressure final : public sf::app::GridSolver {
  public:
+  // With the effects the registry switches on (effects(); without their switches, as
+  // declareParameters declares it: the projection where jacobi > 0).
   explicit DensityPressure(const sf::app::Setup& setup);
+  // With exactly `running` of effects() (chapter 03's split solvers choose theirs by `solver`).
+  DensityPressure(const sf::app::Setup& setup, std::vector<std::string> running);
+  ~DensityPressure() override;
 
   sf::gl::ColormapUse draw() override;
   // "density", "pressure", "u", "v" (domain/s), "divergence" (D u, the projection's), [y, x].
@@ -59,19 +77,24 @@ class DensityPressure final : public sf::app::GridSolver {
   std::string status() const override;
   // stiffness = realtime: dt = auto's rule with k put in; manual timestep refused.
   sf::app::StiffnessModel stiffness() const override;
+  // Live: a change that takes a manual dt the gas ran within its acoustic, advective and viscous
+  // limits beyond one of them (k, gamma or nu raised, dt itself); a run started beyond is not.
+  std::string refuseLive(const sf::app::Registry& params) const override;
 
   // For tests, the benchmark and chapter 03.
   sf::gl::Field& velocity() { return velocity_.read(); }
   sf::gl::PingPong& velocityPair() { return velocity_; }  // chapter 03 lends it to its effects
   sf::gl::Field& density() { return density_.read(); }
   sf::gl::Field& pressureField() { return pressure_; }
-  sf::gl::Field& divergenceField() { return projection_.divergence(); }  // jacobi > 0 only
-  sf::gl::Field& phi() { return projection_.phi(); }                     // jacobi > 0 only
+  sf::gl::Field& divergenceField() { return projection_->divergence(); }  // with the projection only
+  sf::gl::Field& phi() { return projection_->phi(); }                     // with the projection only
+  const std::vector<std::string>& effectNames() const { return effectNames_; }  // built, in order
   EquationOfState equationOfState() const;  // as the parameters say now
   double soundSpeed() const { return density_pressure::soundSpeed(equationOfState()); }
   // The limits for the state now (max|u| and max rho as measured at the start of the last step,
   // or now before the first step).
   TimeStepLimits limits() const;
+  TimeStepLimits limitsWith(const sf::app::Registry& params) const;  // the same state, other parameters
   double fastestSoundSpeed() const { return soundSpeedAt(equationOfState(), maxDensity_); }
   const GasScene& scene() const { return scene_; }
   size_t textureBytes() const;  // GPU memory of the fields allocated
@@ -79,7 +102,9 @@ class DensityPressure final : public sf::app::GridSolver {
   void setState(const Grid& density, const Velocity& velocity);
 
  private:
+  class ProjectionEffect;  // density_pressure.cpp
   void buildStep();
+  std::vector<sf::gl::Program*> morePrograms() override;  // the effects'
   double chooseDt() const;  // auto: safety x the smallest limit; manual: the dt parameter
   void measureLimits();     // maxSpeed_, maxDensity_ from the fields
   // The passes, in the step's order (density_pressure_cpu.h has each one's CPU twin).
@@ -98,18 +123,20 @@ class DensityPressure final : public sf::app::GridSolver {
 
   VelocityScheme scheme_;
   Continuity continuityForm_;
-  int jacobi_;
   GasScene scene_;
   double maxSpeed_ = 0;    // max|u| at the start of the step
   double maxDensity_ = 0;  // max rho at the start of the step
+  bool withinLimits_ = true;  // the last step's dt was within every limit (refuseLive)
 
   sf::gl::PingPong velocity_, density_;  // "velocity" (2 channels), "density"
   sf::gl::Field pressure_;
   sf::gl::Field forward_, backward_;  // MacCormack only: "velocity forward", "velocity backward"
-  JacobiProjection projection_;       // jacobi > 0 only: "divergence", "phi"
   sf::gl::Field transported_;         // continuity = advective only: rho*, "density transported"
   sf::gl::Program advect_, transport_, correct_, continuity_, stateEquation_, gradient_, viscosity_, jet_, walls_,
       stir_, display_;
+  std::vector<std::string> effectNames_;
+  std::vector<std::unique_ptr<sf::app::Effect>> effects_;
+  JacobiProjection* projection_ = nullptr;  // the projection effect's, while it runs
 };
 
 // The mouse's stir (stir.frag, built into `stir`) on a velocity pair, brush_radius and stir_gain

@@ -61,7 +61,7 @@ void applySceneEffects(const Scene& scene, const std::vector<EffectSpec>& effect
   const toml::node* node = scene.table().get("effects");
   if (!node) return;
   if (effects.empty())
-    scene.fail(*node, "'effects': this chapter has no effects to choose from (chapters offer them from 03 on); remove the key");
+    scene.fail(*node, "'effects': this chapter has no effects to choose from (chapters offer them from 02 on); remove the key");
   const std::vector<std::string> known = namesOf(effects);
   const std::string list = "this chapter's effects: " + joined(known);
   const toml::array* entries = node->as_array();

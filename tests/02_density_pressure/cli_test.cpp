@@ -105,3 +105,21 @@ TEST(Cli, ManualDtIsUsedAndAnAutoDtIgnoresIt) {
   const auto automatic = runCommand(kProgram + " --headless --steps 1 --set resolution=16 --set dt=0");
   EXPECT_EQ(automatic.exitCode, 0) << "dt = 0 is only wrong when it is used\n" << automatic.output;
 }
+
+// The projection is an effect: a scene or --set switches it on, --describe marks its passes with
+// its name, and a scene naming an effect the chapter does not offer fails at its line with the
+// list of those it does.
+TEST(Cli, TheProjectionIsAnEffectAndAnUnknownOneFailsAtItsLine) {
+  const std::string scene = sf::test::scratchFile("projection.toml", "effects = [\"projection\"]\n[params]\njacobi = 3\n");
+  const auto on = runCommand(kProgram + " --headless --describe --set resolution=16 --scene " + scene);
+  ASSERT_EQ(on.exitCode, 0) << on.output;
+  for (const char* pass : {"divergence  (projection)", "jacobi  (projection)", "project  (projection)"})
+    EXPECT_NE(on.output.find(pass), std::string::npos) << pass << " in:\n" << on.output;
+  const auto off = runCommand(kProgram + " --headless --describe --set resolution=16");
+  ASSERT_EQ(off.exitCode, 0) << off.output;
+  EXPECT_EQ(off.output.find("(projection)"), std::string::npos) << "off by default:\n" << off.output;
+
+  const std::string unknown = sf::test::scratchFile("unknown.toml", "effects = [\"projection\", \"smoke\"]\n");
+  expectRefused("--scene " + unknown, unknown + ":1:26: unknown effect 'smoke' (did you mean 'projection'?)");
+  expectRefused("--scene " + unknown, "this chapter's effects: projection");
+}

@@ -9,8 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <functional>
+#include <iterator>
 #include <limits>
+#include <set>
 
 #include "density_pressure.h"
 #include "density_pressure_cpu.h"
@@ -24,7 +27,9 @@ using namespace density_pressure;
 
 namespace {
 
-using Fixture = sf::test::ChapterFixture<DensityPressure, declareParameters>;
+// The chapter's parameters and its effects' switches and parameters, as the program declares them.
+void declareChapter(sf::app::Registry& p) { chapter().declareAll(p); }
+using Fixture = sf::test::ChapterFixture<DensityPressure, declareChapter>;
 
 Velocity velocityOf(DensityPressure& sim) { return sf::test::velocityOf<Velocity>(sim); }
 
@@ -172,7 +177,7 @@ TEST(Twin, SemiLagrangianAdvectiveLinear) {
 
 TEST(Twin, MacCormackConservativeTaitClampedWithJetsAndJacobi) {
   runPassByPass({{"velocity_scheme=maccormack", "limiter=true", "continuity=conservative", "gamma=7", "pressure_clamp=true",
-                  "nu=5e-4", "jacobi=20"},
+                  "nu=5e-4", "projection=true", "jacobi=20"},
                  "[[jet]]\nx = 0.05\ny = 0.5\nradius = 0.06\nu = 0.4\nv = 0.1\n\n[[jet]]\nx = 0.7\ny = 0.95\nradius = 0.04\nu = 0\nv = -0.3\n",
                  false},
                 2);
@@ -180,7 +185,7 @@ TEST(Twin, MacCormackConservativeTaitClampedWithJetsAndJacobi) {
 
 TEST(Twin, MacCormackUnlimitedDensityClampManualDt) {
   runPassByPass({{"velocity_scheme=maccormack", "limiter=false", "continuity=advective", "gamma=3", "density_clamp=true",
-                  "k=4", "rho0=2", "timestep=manual", "dt=0.003", "jacobi=5"},
+                  "k=4", "rho0=2", "timestep=manual", "dt=0.003", "projection=true", "jacobi=5"},
                  "",
                  true},
                 2);
@@ -188,7 +193,7 @@ TEST(Twin, MacCormackUnlimitedDensityClampManualDt) {
 
 // Running the passes one by one above is running a step: the same passes, in order.
 TEST(Twin, StepRunsThePassListInItsOrder) {
-  Fixture f({"velocity_scheme=maccormack", "continuity=advective", "jacobi=3"});
+  Fixture f({"velocity_scheme=maccormack", "continuity=advective", "projection=true", "jacobi=3"});
   f.scene = sf::app::Scene::load(sf::test::scratchFile("jet.toml", "[[jet]]\nx = 0.1\ny = 0.5\nradius = 0.05\nu = 0.2\nv = 0\n"));
   EXPECT_EQ(f.make()->passes().names(),
             (std::vector<std::string>{"dt limits", "advect velocity: forward", "advect velocity: backward",
@@ -241,7 +246,7 @@ TEST(Projection, JacobiResidualNeverGrowsAndHeadsForTheExactProjection) {
 TEST(Discretisation, GasAtRestIsAnExactFixedPointOfEveryConfiguration) {
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{"continuity=advective", "gamma=1"},
-        {"continuity=conservative", "gamma=7", "velocity_scheme=maccormack", "jacobi=10", "pressure_clamp=true", "density_clamp=true"},
+        {"continuity=conservative", "gamma=7", "velocity_scheme=maccormack", "projection=true", "jacobi=10", "pressure_clamp=true", "density_clamp=true"},
         {"continuity=advective", "gamma=3", "velocity_scheme=maccormack", "limiter=false", "rho0=2.5", "k=7"}}) {
     Fixture f(sets);
     f.params.assign("resolution=32");
@@ -341,7 +346,7 @@ TEST(Twin, StirringMatchesItsTwin) {
   }
 }
 
-// What is not needed is not allocated: jacobi = 0 allocates no divergence or phi, semi-Lagrangian
+// What is not needed is not allocated: the projection off allocates no divergence or phi, semi-Lagrangian
 // no MacCormack fields, the conservative form no transported density.
 TEST(Fields, OnlyTheChosenPassesAllocate) {
   const size_t cell = 64 * 64 * 4;  // one fp32 channel of the 64^2 test grid, in bytes
@@ -349,7 +354,7 @@ TEST(Fields, OnlyTheChosenPassesAllocate) {
   // velocity 2 x 2 channels, density 2, pressure 1, transported density 1
   EXPECT_EQ(bytes({"continuity=advective"}), (4 + 2 + 1 + 1) * cell);
   EXPECT_EQ(bytes({"continuity=conservative"}), (4 + 2 + 1) * cell);
-  EXPECT_EQ(bytes({"continuity=conservative", "jacobi=1"}), (4 + 2 + 1 + 1 + 2) * cell) << "+ divergence, 2 x phi";
+  EXPECT_EQ(bytes({"continuity=conservative", "projection=true", "jacobi=1"}), (4 + 2 + 1 + 1 + 2) * cell) << "+ divergence, 2 x phi";
   EXPECT_EQ(bytes({"continuity=conservative", "velocity_scheme=maccormack"}), (4 + 2 + 1 + 4) * cell) << "+ 2 x 2 channels";
   EXPECT_EQ(bytes({"continuity=conservative", "precision=fp16"}), (4 + 2 + 1) * cell / 2);
 }
@@ -400,4 +405,112 @@ TEST(Scene, BumpsAndBoxesAddToTheRestDensityAndTaylorGreenIsFreeSlip) {
   EXPECT_LT(v.velocity.u.col(0).abs().maxCoeff(), 0.2 * 0.05);
   // Balanced: the density is highest where the pressure of the vortex is, at the corners.
   EXPECT_GT(v.density(0, 0), v.density(16, 16));
+}
+
+// ---- the projection as an effect ------------------------------------------------------------------
+
+namespace {
+
+// What a solver built: its passes as --describe names them ("jacobi (projection)": the effect
+// that added it in brackets) and its fields by name and bytes (gl::liveFields while it lives).
+struct Built {
+  std::vector<std::string> passes;
+  std::multiset<std::string> fields;
+};
+Built builtWith(const std::vector<std::string>& sets) {
+  auto sim = Fixture(sets).make();
+  Built b;
+  for (const auto& p : sim->passes().passes()) b.passes.push_back(p.by.empty() ? p.name : p.name + " (" + p.by + ")");
+  for (const auto& f : sf::gl::liveFields()) b.fields.insert(f.name + " " + std::to_string(f.bytes));
+  return b;
+}
+
+}  // namespace
+
+// Switching the projection off removes its three passes and its fields (divergence, phi twice:
+// 64^2 fp32 each) and nothing else; the other passes keep their order. Under each velocity
+// scheme and continuity form, since those change what else is built.
+TEST(Effects, TheProjectionOffRemovesExactlyItsPassesAndFields) {
+  const std::string cell = std::to_string(64 * 64 * 4);
+  for (const std::string scheme : {"semi-lagrangian", "maccormack"})
+    for (const std::string form : {"advective", "conservative"}) {
+      const std::vector<std::string> base = {"velocity_scheme=" + scheme, "continuity=" + form, "jacobi=4"};
+      std::vector<std::string> on = base, off = base;
+      on.push_back("projection=true"), off.push_back("projection=false");
+      const Built with = builtWith(on), without = builtWith(off);
+      std::vector<std::string> kept, removed;
+      for (const auto& p : with.passes) (p.size() > 13 && p.substr(p.size() - 13) == " (projection)" ? removed : kept).push_back(p);
+      EXPECT_EQ(removed, (std::vector<std::string>{"divergence (projection)", "jacobi (projection)", "project (projection)"}))
+          << scheme << ", " << form;
+      EXPECT_EQ(kept, without.passes) << scheme << ", " << form << ": the projection took or moved another pass";
+      std::multiset<std::string> extra;
+      std::set_difference(with.fields.begin(), with.fields.end(), without.fields.begin(), without.fields.end(),
+                          std::inserter(extra, extra.end()));
+      EXPECT_EQ(extra, (std::multiset<std::string>{"divergence " + cell, "phi " + cell, "phi " + cell})) << scheme << ", " << form;
+      EXPECT_TRUE(std::includes(with.fields.begin(), with.fields.end(), without.fields.begin(), without.fields.end()))
+          << scheme << ", " << form << ": the projection off allocated a field the projection on does not";
+      for (const std::string& f : without.fields)
+        EXPECT_TRUE(f.rfind("divergence ", 0) != 0 && f.rfind("phi ", 0) != 0) << scheme << ", " << form << ": off, yet " << f;
+    }
+}
+
+// The effect is the chapter's, listed with its switch and its parameter. A registry with no
+// switch (declareParameters': the benchmark's, chapter 03's) keeps the old spelling: jacobi > 0
+// runs the projection, jacobi = 0 none.
+TEST(Effects, TheProjectionIsTheChaptersOnlyEffectOffByDefaultAndJacobiStillWorksWithoutItsSwitch) {
+  const std::vector<sf::app::EffectSpec> e = effects();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].name, "projection");
+  EXPECT_FALSE(e[0].onByDefault);
+  Fixture f;
+  EXPECT_TRUE(f.params.has("jacobi"));
+  EXPECT_EQ(f.params.param("jacobi").group, "projection");
+  EXPECT_TRUE(f.make()->effectNames().empty()) << "off by default";
+  sf::test::SolverFixture<DensityPressure> core(declareParameters, {});
+  EXPECT_FALSE(core.params.has("projection"));
+  EXPECT_TRUE(core.make()->effectNames().empty()) << "jacobi = 0: no projection";
+  core.params.assign("jacobi=3");
+  auto old = core.make();
+  EXPECT_EQ(old->effectNames(), std::vector<std::string>{"projection"}) << "jacobi = 3 without a switch";
+  EXPECT_EQ(old->passes().names().back(), "project");
+}
+
+// ---- live refusals of a manual dt ------------------------------------------------------------------
+
+// A manual dt the gas runs within its limits (at rest, k 1, rho0 1: c = 1, dx/c = 1/64 s; nu
+// 1e-4: dx^2/(4 nu) = 0.61 s; dt 0.005 s) is refused live a change that puts it beyond one: k
+// raised (c = 4: dx/c = 0.0039 s), nu raised (0.1: dx^2/(4 nu) = 6.1e-4 s), dt itself raised past
+// dx/c; the window puts each value back, as done here. A change that keeps dt within is let
+// through, under dt = auto nothing is refused, and a run started beyond the limits (a blow-up
+// shown on purpose) is neither refused at start-up nor live.
+TEST(DtLimits, ALiveChangeThatTakesAManualDtBeyondALimitIsRefused) {
+  Fixture f({"timestep=manual", "dt=0.005", "k=1", "rho0=1", "gamma=1", "nu=1e-4"});
+  auto sim = f.make();
+  sim->step();
+  EXPECT_EQ(sim->refuseLive(f.params), "");
+  struct Change {
+    std::string set, back, limit;
+  };
+  for (const Change& c : std::vector<Change>{{"k=16", "k=1", "acoustic dx/c"},
+                                             {"nu=0.1", "nu=1e-4", "viscous dx^2/(4nu)"},
+                                             {"dt=0.02", "dt=0.005", "acoustic dx/c"}}) {
+    f.params.assign(c.set);
+    const std::string why = sim->refuseLive(f.params);
+    EXPECT_NE(why.find("timestep = manual"), std::string::npos) << c.set << ": " << why;
+    EXPECT_NE(why.find(c.limit), std::string::npos) << c.set << " should name the " << c.limit << " limit: " << why;
+    f.params.assign(c.back);
+    EXPECT_EQ(sim->refuseLive(f.params), "") << "back from " << c.set;
+  }
+  f.params.assign("k=2");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "c = 1.41: dx/c = 0.011 s, still above dt";
+  f.params.assign("timestep=auto");
+  f.params.assign("k=16");
+  EXPECT_EQ(sim->refuseLive(f.params), "") << "dt = auto follows k";
+
+  Fixture g({"timestep=manual", "dt=0.05", "k=1"});
+  std::unique_ptr<DensityPressure> shown;
+  ASSERT_NO_THROW(shown = g.make()) << "a manual dt beyond the limits is the learner's to start with";
+  shown->step();
+  g.params.assign("k=16");
+  EXPECT_EQ(shown->refuseLive(g.params), "") << "a run already beyond its limits: its changes are not refused";
 }

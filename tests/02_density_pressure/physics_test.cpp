@@ -32,9 +32,12 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 
 // The solver as its program builds it (64^2 unless told), with an optional scene given as text.
+// The chapter's parameters and its effects' switches and parameters, as the program declares them.
+void declareChapter(sf::app::Registry& p) { density_pressure::chapter().declareAll(p); }
+
 struct Fixture : sf::test::SolverFixture<DensityPressure> {
   explicit Fixture(std::vector<std::string> sets = {}, const std::string& sceneText = "")
-      : SolverFixture(declareParameters, sets) {
+      : SolverFixture(declareChapter, sets) {
     if (!sceneText.empty()) scene = sf::app::Scene::load(sf::test::scratchFile("scene.toml", sceneText));
   }
 };
@@ -83,7 +86,7 @@ TEST(RestPhysics, GasAtRestStaysExactlyAtRestFor1000Steps) {
   const std::vector<std::vector<std::string>> configs = {
       {"continuity=advective", "gamma=1"},
       {"continuity=conservative", "gamma=7", "pressure_clamp=true", "density_clamp=true"},
-      {"continuity=advective", "gamma=3", "velocity_scheme=maccormack", "k=40", "jacobi=5", "nu=0.01"},
+      {"continuity=advective", "gamma=3", "velocity_scheme=maccormack", "k=40", "projection=true", "jacobi=5", "nu=0.01"},
   };
   for (auto sets : configs) {
     std::string what;
@@ -335,8 +338,9 @@ Velocity mixedVelocity(int n) {
 // (dt = 1e-7 s: the velocity moves 5e-6 of a cell).
 Velocity projectedByTheSolver(const Velocity& start, int jacobi) {
   const int n = int(start.u.cols());
-  Fixture f({"resolution=" + std::to_string(n), "jacobi=" + std::to_string(jacobi), "nu=0", "timestep=manual",
-             "dt=1e-7", "density_clamp=false"});
+  std::vector<std::string> sets = {"resolution=" + std::to_string(n), "nu=0", "timestep=manual", "dt=1e-7", "density_clamp=false"};
+  if (jacobi > 0) sets.insert(sets.end(), {"projection=true", "jacobi=" + std::to_string(jacobi)});  // 0: the projection off
+  Fixture f(sets);
   auto sim = f.make();
   sim->setState(Grid::Constant(n, n, 1.0f), start);
   sim->step();

@@ -8,13 +8,18 @@
 
 using namespace density_pressure;
 
+namespace {
+void declareChapter(sf::app::Registry& p) { chapter().declareAll(p); }
+}  // namespace
+
 TEST(ReadBudget, EveryPassDeclaresWhatItReads) {
   for (const std::string scheme : {"semi-lagrangian", "maccormack"})
     for (const std::string continuity : {"advective", "conservative"})
-      for (const std::string jacobi : {"0", "3"}) {
-        const std::vector<std::string> sets = {"velocity_scheme=" + scheme, "continuity=" + continuity, "jacobi=" + jacobi};
-        sf::test::expectDeclaredAsCounted(sf::test::countSolverReads<DensityPressure>(declareParameters, sets),
-                                          scheme + ", " + continuity + ", jacobi " + jacobi);
+      for (const std::string projection : {"false", "true"}) {
+        const std::vector<std::string> sets = {"velocity_scheme=" + scheme, "continuity=" + continuity, "projection=" + projection,
+                                               "jacobi=3"};
+        sf::test::expectDeclaredAsCounted(sf::test::countSolverReads<DensityPressure>(declareChapter, sets),
+                                          scheme + ", " + continuity + ", projection " + projection + " (jacobi 3)");
       }
   sf::test::expectDeclaredAsCounted(
       sf::test::countSolverReads<DensityPressure>(declareParameters, {"velocity_scheme=maccormack", "limiter=false"}),
