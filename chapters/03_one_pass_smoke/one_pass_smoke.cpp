@@ -96,7 +96,7 @@ void OnePassSmoke::buildStep() {
   step.effects(Sources);  // smoke, temperature, fire's fuel: emit (temperature also cools); 07's obstacles: mask distance, obstacle field
   // split: chapter 02's "dt limits", the step's dt (the effects' sources above take the last step's).
   if (split_) addSplit(step, SplitPart::DtLimits);
-  if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); }, sf::gl::Reads{1});  // u held in the disks
+  step.effects(Inflow);     // emitters: velocity (u held in the disks of those that push)
   step.effects(Reactions);  // fire: burn
   step.effects(Forces);     // buoyancy; vorticity: curl, confinement
   step.effects(Flow);       // none: the gas is the solver's own, next
@@ -174,14 +174,14 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
     state_ = sf::gl::PingPong(sf::gl::FieldSpec{n_, n_, 1, 4, precision_, sf::gl::Filter::Nearest, "state"});
     fullscreen(onePass_, "03_one_pass_smoke/one_pass.frag");
   } else {
-    split_ = std::make_unique<density_pressure::DensityPressure>(s);
+    // split-jacobi: chapter 02's projection effect with `jacobi` iterations; split: none of its effects.
+    split_ = std::make_unique<density_pressure::DensityPressure>(
+        s, solver_ == Solver::SplitJacobi ? std::vector<std::string>{"projection"} : std::vector<std::string>{});
   }
   setState(start.density, start.velocity);
   fullscreen(display_, "lib/display.frag");
   fullscreen(speed_, "03_one_pass_smoke/speed.frag");
   fullscreen(stir_, "02_density_pressure/stir.frag");
-  if (std::any_of(scene_.emitters.begin(), scene_.emitters.end(), [](const Emitter& e) { return e.u != 0 || e.v != 0; }))
-    fullscreen(emitVelocity_, "03_one_pass_smoke/emit_velocity.frag");
   stepDt_ = chooseDt();
   if (!split_) withinLimits_ = params_.choice("timestep") == "auto" || stepDt_ <= manualLimits(params_, dx()).smallest();
 
@@ -242,15 +242,6 @@ void OnePassSmoke::addSplit(sf::app::Step& step, SplitPart part) {
   // Chapter 02's passes as they are: their closures step split_'s own fields.
   for (const sf::gl::Pass& p : split_->passes().passes())
     if ((p.name == "dt limits") == (part == SplitPart::DtLimits)) step.pass(p.name, p.run, p.reads);
-}
-
-void OnePassSmoke::emitVelocity() {
-  emitVelocity_.use();
-  density_pressure::setDisks(emitVelocity_, scene_.emitters, n_);
-  sf::gl::PingPong& field = velocity();
-  emitVelocity_.texture("u_field", 0, field.read().texture());
-  sf::gl::drawFullscreen(field.write());
-  field.swap();
 }
 
 // [listing one-pass-host]

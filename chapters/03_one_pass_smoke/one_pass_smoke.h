@@ -103,7 +103,6 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   // Chapter 02's passes, run as they are on split's own fields: its "dt limits" alone, or the rest.
   enum class SplitPart { DtLimits, Flow };
   void addSplit(sf::app::Step& step, SplitPart part);
-  void emitVelocity();
   void onePass();
   sf::gl::ColormapUse drawPicture();  // the picture `show` asks for (draw() adds the effects' drawOver)
 
@@ -115,7 +114,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
 
   sf::gl::PingPong state_;  // one-pass: "state", (u, v, rho, 0)
   std::unique_ptr<density_pressure::DensityPressure> split_;
-  sf::gl::Program onePass_, emitVelocity_, display_, speed_, stir_;
+  sf::gl::Program onePass_, display_, speed_, stir_;
   std::vector<std::pair<std::string, sf::gl::PingPong*>> scalars_;
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<GasEffect>> effects_;

@@ -9,6 +9,8 @@
 //   vorticity    "curl" (velocity grid)                   vorticity: curl, vorticity: confinement (Forces)
 //   fire         "fuel" (ping-pong, smoke grid)           fuel: emit (Sources, with an emitter of fuel),
 //                                                         fire: burn (Reactions), fuel: advect (Transport)
+//   emitters     none                                     emitters: velocity (Inflow, only with an
+//                                                         emitter whose u or v is not zero)
 // With scalar_scheme = maccormack a scalar's advect becomes "<name>: forward", "<name>: backward",
 // "<name>: correct" with the fields "<name> forward", "<name> backward"; with bfecc also
 // "<name>: compensate" and "<name>: advect compensated", and the field "<name> compensated".
@@ -31,6 +33,7 @@
 #include "app/errors.h"
 #include "app/picture.h"
 #include "app/simulation.h"
+#include "gas_scene.h"  // chapter 02: setDisks
 #include "gl/pass.h"
 #include "hello_grid.h"  // chapter 00's brush
 #include "smoke_effects_cpu.h"
@@ -426,6 +429,36 @@ class FireEffect final : public GasEffect {
   Program burn_, picture_;
 };
 
+// The scene's emitters that push: the velocity held at (u, v) in each one's disk
+// (emit_velocity.frag; its CPU twin is density_pressure's jet rule on the velocity alone).
+class EmittersEffect final : public GasEffect {
+ public:
+  explicit EmittersEffect(Host& host) : host_(host) {
+    for (const Emitter& e : host.emitters()) pushes_ = pushes_ || e.u != 0 || e.v != 0;
+    if (pushes_) push_ = Program::fullscreen(host.shaders(), "03_one_pass_smoke/emit_velocity.frag");
+  }
+  void addPasses(int stage, PassList& passes) override {
+    if (stage != Inflow || !pushes_) return;
+    passes.add("emitters: velocity", [this] {
+      PingPong& field = host_.velocity();
+      push_.use();
+      density_pressure::setDisks(push_, host_.emitters(), host_.cells());
+      push_.texture("u_field", 0, field.read().texture());
+      sf::gl::drawFullscreen(field.write());
+      field.swap();
+    }, sf::gl::Reads{1});  // u held in the disks
+  }
+  std::vector<Program*> programs() override {
+    if (!pushes_) return {};
+    return {&push_};
+  }
+
+ private:
+  Host& host_;
+  bool pushes_ = false;  // an emitter has a velocity: otherwise nothing is built
+  Program push_;
+};
+
 // ---- the effects' parameters ---------------------------------------------------------------
 // Read live every step unless marked .rebuilds(). The solver declares the ones every effect
 // shares: scalar_scheme (semi-lagrangian|maccormack|bfecc, rebuilds), scalar_limiter,
@@ -474,6 +507,8 @@ std::vector<sf::app::EffectSpec> effectSpecs() {
        declareVorticity},
       {"fire", "fuel burning into heat and soot (a fuel field, its emission and transport, a combustion pass)",
        {"smoke", "temperature"}, false, declareFire},
+      {"emitters", "the [[emitter]]s' push: the gas held at their (u, v) in each disk (1 pass, built only when one has a "
+       "velocity; the smoke, heat and fuel they give are those effects' own)", {}, true, nullptr},
   };
 }
 
@@ -483,6 +518,7 @@ std::unique_ptr<GasEffect> makeEffect(const std::string& name, Host& host) {
   if (name == "buoyancy") return std::make_unique<BuoyancyEffect>(host);
   if (name == "vorticity") return std::make_unique<VorticityEffect>(host);
   if (name == "fire") return std::make_unique<FireEffect>(host);
+  if (name == "emitters") return std::make_unique<EmittersEffect>(host);
   throw std::logic_error("makeEffect: chapter 03 has no effect '" + name + "'");
 }
 

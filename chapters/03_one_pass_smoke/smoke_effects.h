@@ -9,6 +9,8 @@
 //   buoyancy     f = (beta (T - T_amb) - alpha s) up (Fedkiw, Stam & Jensen 2001); needs both
 //   vorticity    vorticity confinement (FSJ01): a curl pass and a force pass
 //   fire         fuel, a third scalar, burning into heat and soot; needs smoke and temperature
+//   emitters     the [[emitter]]s' push: the velocity held at their (u, v) in their disks (the
+//                smoke, heat and fuel they give are those effects' own emit passes)
 #pragma once
 
 #include <functional>
@@ -28,7 +30,8 @@ namespace one_pass_smoke {
 
 // The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
 enum Stage : int {
-  Sources,     // emitters put smoke, heat, fuel and push into the fields
+  Sources,     // emitters put smoke, heat and fuel into the fields
+  Inflow,      // emitters: the velocity held in their disks (after split's dt limits)
   Reactions,   // fire: fuel burns into heat and soot
   Forces,      // buoyancy, vorticity confinement: u += dt f
   Flow,        // the solver's own step (one pass, or chapter 02's split passes)

@@ -28,7 +28,7 @@ TEST(Cli03, BadInputExitsTwoWithTheReason) {
   // An unknown effect, in a scene's list and as a switch: the known ones are named.
   const std::string unknown = sf::test::scratchFile("unknown.toml", "effects = [\"smoke\", \"smok\"]\n");
   expectRefused("--scene " + unknown, unknown + ":1:21: unknown effect 'smok' (did you mean 'smoke'?)");
-  expectRefused("--scene " + unknown, "this chapter's effects: smoke, temperature, buoyancy, vorticity, fire");
+  expectRefused("--scene " + unknown, "this chapter's effects: smoke, temperature, buoyancy, vorticity, fire, emitters");
   expectRefused("--set vorticty=true", "did you mean 'vorticity'?");
 
   const std::string outside = sf::test::scratchFile("outside.toml", "[[emitter]]\nx = 0.5\ny = 1.25\nradius = 0.05\n");
@@ -176,4 +176,19 @@ TEST(Cli03, WithoutASceneASoftwareRendererRunsTheSmallPlume) {
     EXPECT_NE(r.output.find(effect), std::string::npos) << effect << " in\n" << r.output;
     EXPECT_NE(full.output.find(effect), std::string::npos) << effect << " in\n" << full.output;
   }
+}
+
+// The emitters' push is an effect: --describe marks its pass with its name when a scene's
+// emitter has a velocity and the effect is listed, and a list without it builds no such pass.
+TEST(Cli03, TheEmittersPushIsAnEffect) {
+  const std::string tables = "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.1\nsmoke = 1\nv = 0.3\n";
+  const std::string with = sf::test::scratchFile("with.toml", "effects = [\"smoke\", \"emitters\"]\n" + tables);
+  const auto on = runCommand(kProgram + " --headless --describe --set resolution=16 --set smoke_resolution=16 --scene " + with);
+  ASSERT_EQ(on.exitCode, 0) << on.output;
+  EXPECT_NE(on.output.find(". emitters: velocity  (emitters)"), std::string::npos) << on.output;
+  const std::string without = sf::test::scratchFile("without.toml", "effects = [\"smoke\"]\n" + tables);
+  const auto off = runCommand(kProgram + " --headless --describe --set resolution=16 --set smoke_resolution=16 --scene " + without);
+  ASSERT_EQ(off.exitCode, 0) << off.output;
+  EXPECT_EQ(off.output.find("emitters: velocity"), std::string::npos) << off.output;
+  EXPECT_NE(off.output.find(". smoke: emit  (smoke)"), std::string::npos) << "the smoke still emits its own:\n" << off.output;
 }

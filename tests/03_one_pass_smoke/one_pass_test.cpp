@@ -6,12 +6,15 @@
 // shrinks. The solver's refusals of bad parameters and scenes are checked here too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "app/errors.h"
+#include "gl/field.h"
 #include "gl/pass.h"
 #include "gl/paths.h"
 #include "one_pass_cpu.h"
@@ -158,7 +161,7 @@ TEST(OnePass, SplitSolversRunChapter02Passes) {
 }
 
 TEST(OnePass, AMovingEmitterAddsOnePassAtSources) {
-  Fixture f;
+  Fixture f({"emitters=true"});  // the effect that holds the velocity in an emitter's disk
   f.scene = sf::app::Scene::load(sf::test::scratchFile("jet.toml", "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.1\nv = 0.3\n"));
   auto sim = f.make();
   EXPECT_EQ(sim->passes().names(), (std::vector<std::string>{"emitters: velocity", "one pass"}));
@@ -440,4 +443,28 @@ TEST(OnePass, RefusesWhatItCannotRun) {
   refuses({}, "[[emitter]]\nx = 0.5\nsmoke = -1\n", "bad.toml:3:9: emitter smoke rate -1");
   refuses({}, "[[emitter]]\nradius = 0\n", "bad.toml:2");
   refuses({}, "[[jet]]\nx = 0.5\ny = 0.5\n", "use an [[emitter]]");
+}
+
+// The emitters' push off removes exactly its pass and no field (it makes a program only), and
+// built, its pass is there once; without an emitter that has a velocity it builds nothing.
+TEST(OnePass, TheEmittersOffRemoveExactlyTheirPass) {
+  const std::string jet = sf::test::scratchFile("jet.toml", "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.1\nsmoke = 1\nv = 0.3\n");
+  auto built = [&](const std::string& emitters, const std::string& scene) {
+    Fixture f({"smoke=true", "emitters=" + emitters});
+    f.scene = sf::app::Scene::load(scene);
+    auto sim = f.make();
+    std::vector<std::string> passes;
+    for (const auto& p : sim->passes().passes()) passes.push_back(p.by.empty() ? p.name : p.name + " (" + p.by + ")");
+    std::multiset<std::string> fields;
+    for (const auto& field : sf::gl::liveFields()) fields.insert(field.name + " " + std::to_string(field.bytes));
+    return std::make_pair(passes, fields);
+  };
+  const auto with = built("true", jet), without = built("false", jet);
+  std::vector<std::string> kept = with.first;
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), "emitters: velocity (emitters)"), 1);
+  kept.erase(std::remove(kept.begin(), kept.end(), "emitters: velocity (emitters)"), kept.end());
+  EXPECT_EQ(kept, without.first);
+  EXPECT_EQ(with.second, without.second) << "the push allocates no field";
+  const std::string still = sf::test::scratchFile("still.toml", "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.1\nsmoke = 1\n");
+  EXPECT_EQ(built("true", still).first, built("false", still).first) << "no emitter pushes: nothing built";
 }

@@ -102,6 +102,7 @@ const std::map<std::string, Owned> kOwned = {
     {"buoyancy", {{}, false, {"buoyancy"}}},
     {"vorticity", {{"curl"}, false, {"vorticity:"}}},
     {"fire", {{"fuel", "fuel"}, true, {"fire:", "fuel:"}}},
+    {"emitters", {{}, false, {"emitters:"}}},
 };
 
 bool ownedPass(const std::string& pass, const Owned& o) {
@@ -116,8 +117,8 @@ struct Built {
   size_t bytes = 0;
 };
 
-Built build(const std::vector<std::string>& effects, int n, int m) {
-  Smoke s(effects, kPlume, {"resolution=" + std::to_string(n), "smoke_resolution=" + std::to_string(m)});
+Built build(const std::vector<std::string>& effects, int n, int m, const std::string& scene = kPlume) {
+  Smoke s(effects, scene, {"resolution=" + std::to_string(n), "smoke_resolution=" + std::to_string(m)});
   Built b;
   b.passes = s.sim().passes().names();
   b.effects = s.sim().effectNames();
@@ -148,6 +149,9 @@ TEST(EffectsPhysics, NoEffectsIsTheStateTextureAndOnePass) {
   EXPECT_EQ(b.bytes, size_t(2 * n * n * 16));
 }
 
+// The plume and a second emitter that blows upwards, so that every effect has its passes to build.
+const std::string kBlowingPlume = std::string(kPlume) + "[[emitter]]\nx = 0.5\ny = 0.5\nradius = 0.05\nv = 0.1\n";
+
 // For every effect: the scene with every other effect that does not need it, against the same
 // scene with it. The difference is exactly its documented passes and fields, their bytes are
 // what the documented sizes give (smoke grid m^2, velocity grid n^2, 4 bytes a texel), and the
@@ -164,7 +168,7 @@ TEST(EffectsPhysics, EachEffectBuildsItsPassesAndFieldsAndNoSceneWithoutItDoes) 
       if (s.name != spec.name && !needs(specs, s.name, spec.name)) others.push_back(s.name);
     std::vector<std::string> with = others;
     with.push_back(spec.name);
-    const Built without = build(others, n, m), withIt = build(with, n, m);
+    const Built without = build(others, n, m, kBlowingPlume), withIt = build(with, n, m, kBlowingPlume);
 
     EXPECT_EQ(std::count(without.effects.begin(), without.effects.end(), spec.name), 0);
     EXPECT_EQ(std::count(withIt.effects.begin(), withIt.effects.end(), spec.name), 1);
@@ -211,7 +215,7 @@ TEST(EffectsPhysics, WithNoEffectsTheOnePassIsOneDrawAStep) {
   };
   Smoke bare({}, kPlume, {});
   EXPECT_EQ(drawsIn(bare, 10), 10);
-  Smoke pushing({}, "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.05\nv = 0.2\n", {});
+  Smoke pushing({"emitters"}, "[[emitter]]\nx = 0.5\ny = 0.1\nradius = 0.05\nv = 0.2\n", {});
   EXPECT_EQ(drawsIn(pushing, 10), 20);
   Smoke split({}, kPlume, {"solver=split"});
   EXPECT_EQ(drawsIn(split, 10), 70);
@@ -551,7 +555,7 @@ TEST(HardPhysics, HalfPrecisionWithLargeTemperatures) {
 // second, so after t the smoke's mean over the domain is pi R^2 t / 4 (within 2 % for the rim on
 // 64 cells); an emitter that counted its whole disk, or wrapped it round, would give 4 times that.
 TEST(HardPhysics, EmitterInACornerAgainstTwoWalls) {
-  checkHardCase({"corner emitter", kGas,
+  checkHardCase({"corner emitter", {"smoke", "temperature", "buoyancy", "vorticity", "emitters"},
                  "[[emitter]]\nx = 0.0\ny = 0.0\nradius = 0.1\nsmoke = 1\ntemperature = 1\nu = -0.2\nv = -0.2\n",
                  {"resolution=32", "smoke_resolution=64"}, 300, 1, 1, true});
   Smoke still({"smoke"}, "[[emitter]]\nx = 0.0\ny = 0.0\nradius = 0.1\nsmoke = 1\n", {"resolution=32", "smoke_resolution=64"});
