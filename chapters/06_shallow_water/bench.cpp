@@ -88,6 +88,7 @@ std::string passColumn(const std::string& pass) {
   if (starts("splat ")) return "splat_ms";
   if (starts("advect velocity")) return "advect_ms";
   if (starts("continuity") || pass == "dry cells") return "continuity_ms";
+  if (pass == "force") return "forces_ms";  // the force effect's u += dt f: the forces' share, as before it was an effect
   for (const char* p : {"normalise", "surface", "forces", "walls", "blend", "move"})
     if (pass == p) return pass + "_ms";
   throw std::logic_error("bench06: no column for the pass '" + pass + "'");
