@@ -66,7 +66,7 @@ TEST(BadScene, AnEffectTheSolverDoesNotOfferFailsAtItsEntryWithWhatItOffers) {
 TEST(BadScene, AnEffectWithoutOneItNeedsFailsAtItsEntry) {
   sf::test::expectRefused(ch10() + " --headless --describe --scene '" +
                               sf::test::scratchFile("needs.toml", "solver = \"smoke\"\neffects = [\"smoke\", \"fire\"]\n") + "'",
-                          {"needs.toml:2:21", "effect 'fire' needs temperature", "smoke, temperature, buoyancy, vorticity, fire, obstacles"});
+                          {"needs.toml:2:21", "effect 'fire' needs temperature", "smoke, temperature, buoyancy, vorticity, fire, emitters, obstacles"});
 }
 
 TEST(BadScene, AnUnknownKeyInAnEffectsTableFailsAtItWithDidYouMean) {

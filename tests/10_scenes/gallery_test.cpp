@@ -253,9 +253,9 @@ std::vector<Expected> liquid3d() {
 
 std::vector<Expected> expectedFields(const std::string& scene) {
   if (scene == "smoke_dye") return smoke({"smoke", "temperature", "buoyancy", "vorticity"}, false);
-  if (scene == "candle") return smoke({"smoke", "temperature", "buoyancy", "vorticity", "fire"}, false);
+  if (scene == "candle") return smoke({"smoke", "temperature", "buoyancy", "vorticity", "fire", "emitters"}, false);
   if (scene == "smoke_grate") return smoke({"smoke", "temperature", "buoyancy", "obstacles"}, false);
-  if (scene == "fire_moving_obstacle") return smoke({"smoke", "temperature", "buoyancy", "vorticity", "fire", "obstacles"}, true);
+  if (scene == "fire_moving_obstacle") return smoke({"smoke", "temperature", "buoyancy", "vorticity", "fire", "emitters", "obstacles"}, true);
   if (scene == "dam_break") return liquid({"wall_density"});
   if (scene == "dam_break_jacobi") return liquid({"wall_density", "projection"});
   if (scene == "pour_terrain") return liquid({"wall_density", "emitter", "obstacles"});
