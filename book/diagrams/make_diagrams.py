@@ -55,8 +55,9 @@ class Drawing:
 
     def text(self, x, y, s, size=13, anchor="middle", fill=INK, style=""):
         s = s.replace("&", "&amp;").replace("<", "&lt;")
+        font = "" if "font-family" in style else FONT  # a style may name its own font (monospace)
         self.items.append(f'<text x="{self.X(x)}" y="{self.Y(y)}" font-size="{size}" text-anchor="{anchor}" '
-                          f'fill="{fill}" {FONT} {style}>{s}</text>')
+                          f'fill="{fill}" {font} {style}>{s}</text>')
 
     def svg(self):
         head = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{self.width:.0f}" height="{self.height:.0f}" '

@@ -40,6 +40,8 @@ Wcsph::Wcsph(const sf::app::Setup& s) : GridSolver(s, s.params.i("resolution")) 
   Points x, u;
   seedLattice(s.scene, latticeSpacing(params_), &x, &u);
   if (x.rows() == 0) throw UsageError("the scene seeds no particle: give it a [[shape]] of liquid");
+  if (params_.choice("timestep") == "manual" && !(params_.number("dt") > 0))
+    throw UsageError("timestep = manual needs dt > 0");
   k_ = constantsOf(params_, x, u);
   grid_ = cellGridFor(k_.h);
   allocate(size_t(x.rows()));
@@ -98,7 +100,9 @@ void Wcsph::limitDt() {
   const double speed = maxNorm(particles_.velocities()), accel = maxNorm(readAccelerations());
   dtCfl_ = double(k_.cfl) * k_.h / (k_.c0 + speed);
   dtForce_ = accel > 0 ? 0.25 * std::sqrt(double(k_.h) / accel) : INFINITY;
-  stepDt_ = chooseDt(speed, accel, k_);
+  // timestep = manual keeps the learner's dt whatever the limits say (the stats' dt_cfl and
+  // dt_force show how far past them it is): the way to see the SPH blow up.
+  stepDt_ = params_.choice("timestep") == "manual" ? params_.number("dt") : chooseDt(speed, accel, k_);
 }
 
 void Wcsph::countCells() {

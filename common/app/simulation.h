@@ -97,9 +97,6 @@ struct Chapter {
   // before 03. The framework declares their switches, reads a scene's `effects` list, shows them
   // in the panel and names the running ones in --describe.
   std::vector<EffectSpec> effects;
-  // A scene's `effects` list must name every effect that runs, needs included (chapter 10:
-  // exactly what it names); otherwise a listed effect pulls in what it needs.
-  bool sceneNamesEveryNeed = false;
   // The scene a run without --scene loads, relative to the course folder (sourceRoot()), e.g.
   // "chapters/05_pic_flip_liquid/scenes/dam_break.toml"; empty: the solver's own initial state.
   std::string defaultScene;
@@ -108,6 +105,10 @@ struct Chapter {
   // run shows its physics within seconds there; --full keeps the default. Same folder rule, e.g.
   // "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml"; empty: the default everywhere.
   std::string smallScene;
+  // A scene's `effects` list must name every effect that runs, needs included (chapter 10:
+  // exactly what it names); otherwise a listed effect pulls in what it needs. Last, so that the
+  // chapters' positional {id, title, ..., defaultScene, smallScene} leave it false.
+  bool sceneNamesEveryNeed = false;
 
   // Every parameter the program has, as run() declares them: the chapter's own, then its effects'
   // switches and parameters (after, so the chapter's own come first in the panel), then the
