@@ -62,7 +62,7 @@ ROOT = HERE.parent.parent
 PROGRAMS = {
     "00": "ch00_hello_grid", "01": "ch01_advection", "02": "ch02_density_pressure", "03": "ch03_one_pass_smoke",
     "04": "ch04_splatting", "05": "ch05_pic_flip_liquid", "06": "ch06_shallow_water", "07": "ch07_obstacles",
-    "08": "ch08_going_3d",
+    "08": "ch08_going_3d", "09": "ch09_measuring",
 }
 BOUND_KEYS = ("max_speed", "density", "mass_drift", "outside", "inside", "obstacle_cells_per_step", "columns")
 NONFINITE = re.compile(r"step (\d+): the run went non-finite")
