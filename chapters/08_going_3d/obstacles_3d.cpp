@@ -29,16 +29,21 @@ ObstacleField3d::ObstacleField3d(const sf::gl::ShaderLibrary& shaders, const Obs
   push_ = sf::gl::Program(shaders, src);
 }
 
-void ObstacleField3d::bind(const sf::gl::Program& p) const {
-  p.set("u_hasTerrain", int(obstacles_.terrain));
-  p.set("u_terrainBase", obstacles_.ground.base);
+void bindObstacleShapes(const sf::gl::Program& p, const Obstacles3& o, double t) {
+  p.set("u_hasTerrain", int(o.terrain));
+  p.set("u_terrainBase", o.ground.base);
   std::vector<float> bumps;
-  for (const Bump3& b : obstacles_.ground.bumps) bumps.insert(bumps.end(), {b.x, b.z, b.height, b.width});
-  p.set("u_bumpCount", int(obstacles_.ground.bumps.size()));
+  for (const Bump3& b : o.ground.bumps) bumps.insert(bumps.end(), {b.x, b.z, b.height, b.width});
+  p.set("u_bumpCount", int(o.ground.bumps.size()));
   if (!bumps.empty()) p.set("u_bumps", bumps.data(), int(bumps.size() / 4), 4);
-  p.set("u_hasStone", int(obstacles_.stone));
-  const Vec3 c = stoneCentre(obstacles_.ball, time_), u = stoneVelocity(obstacles_.ball, time_);
-  p.set("u_stone", c.x, c.y, c.z, obstacles_.ball.radius);
+  p.set("u_hasStone", int(o.stone));
+  const Vec3 c = stoneCentre(o.ball, t);
+  p.set("u_stone", c.x, c.y, c.z, o.ball.radius);
+}
+
+void ObstacleField3d::bind(const sf::gl::Program& p) const {
+  bindObstacleShapes(p, obstacles_, time_);
+  const Vec3 u = stoneVelocity(obstacles_.ball, time_);
   p.set("u_stoneVelocity", u.x, u.y, u.z);
 }
 

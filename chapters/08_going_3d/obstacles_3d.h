@@ -19,6 +19,10 @@
 
 namespace going3d {
 
+// obstacle3d.glsl's uniforms for the terrain and the stone at time t (the stone's velocity aside,
+// which only the solver's passes read): for the solver's passes and the ray caster's picture alike.
+void bindObstacleShapes(const sf::gl::Program& p, const Obstacles3& o, double t);
+
 class ObstacleField3d {
  public:
   ObstacleField3d(const sf::gl::ShaderLibrary& shaders, const Obstacles3& obstacles, int n, float rho0, float radiusCells);

@@ -14,17 +14,7 @@ void declareViewParameters(sf::app::Registry& p) {
   p.addInt("picture_height", 768, 16, 4096, "pixels", "the ray-cast picture's height headless: the paper's 768");
 }
 
-void bindSolids(const Program& p, const Obstacles3& o, double t) {
-  p.set("u_hasTerrain", int(o.terrain));
-  p.set("u_terrainBase", o.ground.base);
-  std::vector<float> bumps;
-  for (const Bump3& b : o.ground.bumps) bumps.insert(bumps.end(), {b.x, b.z, b.height, b.width});
-  p.set("u_bumpCount", int(o.ground.bumps.size()));
-  if (!bumps.empty()) p.set("u_bumps", bumps.data(), int(bumps.size() / 4), 4);
-  p.set("u_hasStone", int(o.stone));
-  const Vec3 c = stoneCentre(o.ball, t);
-  p.set("u_stone", c.x, c.y, c.z, o.ball.radius);
-}
+void bindSolids(const Program& p, const Obstacles3& o, double t) { bindObstacleShapes(p, o, t); }
 
 Solids solidsOf(const Obstacles3& o, double t) {
   auto sample = [](const Sample3& s) {
