@@ -53,13 +53,19 @@ Grid windAt(double speed, const Case& c, double t) {
   return w;
 }
 
-CheckResult runCase(const gl::ShaderLibrary& shaders, const Case& c) {
-  app::Chapter chapter = scenes::windChapter();
+// Chapter 03's smoke with the wind as its only effect, on the check's small grid.
+app::Registry windOnlyParams() {
+  const app::Chapter chapter = scenes::windChapter();
   app::Registry params;
   chapter.declareAll(params);
   for (const auto& e : chapter.effects) params.setNumber(e.name, e.name == "wind" ? 1 : 0);
   params.setNumber("resolution", kCells);
   params.setNumber("smoke_resolution", kCells);
+  return params;
+}
+
+CheckResult runCase(const gl::ShaderLibrary& shaders, const Case& c) {
+  app::Registry params = windOnlyParams();
   params.setNumber("nu", 5e-3);
   const double speed = 0.2;
   params.setNumber("wind_speed", speed);
@@ -93,12 +99,7 @@ CheckResult runCase(const gl::ShaderLibrary& shaders, const Case& c) {
 
 // The effect as built: its field and its passes (whatever the learner's windPush does).
 CheckResult builtEffect(const gl::ShaderLibrary& shaders) {
-  app::Chapter chapter = scenes::windChapter();
-  app::Registry params;
-  chapter.declareAll(params);
-  for (const auto& e : chapter.effects) params.setNumber(e.name, e.name == "wind" ? 1 : 0);
-  params.setNumber("resolution", kCells);
-  params.setNumber("smoke_resolution", kCells);
+  app::Registry params = windOnlyParams();
   const app::Scene scene;
   gl::ContextInfo info;
   info.major = 4, info.minor = 1;
