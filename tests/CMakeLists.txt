@@ -6,7 +6,7 @@ include(GoogleTest)
 # support/: one EGL context per test binary (a GoogleTest global environment), a main, a
 # helper that runs a program and captures its exit code and output, and readers of the CSV and
 # .npy files the programs write.
-add_library(sf_test_support STATIC support/gl_environment.cpp support/run_command.cpp support/bench.cpp support/csv.cpp support/npy.cpp support/png.cpp
+add_library(sf_test_support STATIC support/gl_environment.cpp support/run_command.cpp support/bench.cpp support/csv.cpp support/npy.cpp support/png.cpp support/picture_checks.cpp
             support/read_count.cpp)
 target_include_directories(sf_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_test_support PUBLIC sf_app GTest::gtest)

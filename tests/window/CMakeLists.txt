@@ -68,3 +68,18 @@ foreach(line IN LISTS pace_cases)
            COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_pace> --gtest_filter=PaceTest.${case})
   set_tests_properties(PaceTest.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
+
+# Each chapter's look (looks_test.cpp): its window's default picture against a diagnostic view
+# of the same run, one entry per row of the table, each on its own display.
+add_executable(test_window_looks looks_test.cpp)
+target_link_libraries(test_window_looks PRIVATE sf_test_support)
+add_dependencies(test_window_looks ch03_one_pass_smoke ch05_pic_flip_liquid ch06_shallow_water ch07_obstacles)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS looks_test.cpp)
+file(STRINGS looks_test.cpp look_rows REGEX "^ *LookRun{\"[a-z0-9_]+\"")
+foreach(line IN LISTS look_rows)
+  string(REGEX REPLACE "^ *LookRun{\"([a-z0-9_]+)\".*" "\\1" look "${line}")
+  math(EXPR display "${display} + 1")
+  add_test(NAME window.look.${look}
+           COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_looks> --gtest_filter=EveryLook/Look.*/${look})
+  set_tests_properties(window.look.${look} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+endforeach()
