@@ -143,6 +143,14 @@ void append(CheckResult& all, const CheckResult& one) {
 
 std::filesystem::path manifestPath() { return app::manifestPath(); }
 
+WithReferenceFiles judgedAlone(const Exercise& x, const std::vector<Exercise>& all, const gl::ShaderLibrary& learner) {
+  const std::string below = "shaders/";  // the library's names are paths below it
+  std::vector<std::string> others;
+  for (const Exercise& e : all)
+    if (e.reference != x.reference && e.reference.rfind(below, 0) == 0) others.push_back(e.reference.substr(below.size()));
+  return WithReferenceFiles(learner, others);
+}
+
 std::vector<Exercise> loadManifest(const std::filesystem::path& file) {
   // id, chapter, file and reference are read (and checked) by app::Manifest, the part the
   // chapter programs' --learner needs too; the other keys here.

@@ -127,6 +127,12 @@ std::vector<Exercise> loadManifest(const std::filesystem::path& file);
 // exercises/exercises.toml of the source tree (sf::sourceRoot()).
 std::filesystem::path manifestPath();
 
+// The library ./course check runs exercise `x`'s check with: the learner's (`learner`), except
+// that the file of every other exercise of `all` is the course's own. So an exercise is judged
+// by its own file alone: a later chapter's pass that #includes an earlier exercise's file (the
+// 3D splat weighs by chapter 04's kernel) does not fail because that one is not solved yet.
+WithReferenceFiles judgedAlone(const Exercise& x, const std::vector<Exercise>& all, const gl::ShaderLibrary& learner);
+
 // ---- The harness: what a chapter's checks are written with ---------------------------------
 //
 // A case of a check reads top to bottom: the inputs go up, the chapter's pass runs, the result

@@ -79,7 +79,7 @@ std::string indent(const std::string& text, const std::string& pad) {
 // deleted or renamed stub would be "solved" by the reference answer.
 bool learnerFileExists(const Exercise& x) { return std::filesystem::is_regular_file(sf::sourceRoot() / x.file); }
 
-int check(const std::vector<Exercise>& exercises) {
+int check(const std::vector<Exercise>& exercises, const std::vector<Exercise>& all) {
   for (const auto& x : exercises)
     if (!learnerFileExists(x))
       throw UsageError(x.id + ": your file " + x.file + " is missing (restore the stub with: git checkout -- " + x.file + ")");
@@ -89,7 +89,8 @@ int check(const std::vector<Exercise>& exercises) {
   for (const auto& x : exercises) {
     std::cout << x.id << "  " << x.title << "  (your file: " << x.file << ")\n"
               << "      expected: " << x.expected << "\n";
-    const auto result = sf::exercises::runCheck(x.check, learner);
+    const auto alone = sf::exercises::judgedAlone(x, all, learner);
+    const auto result = sf::exercises::runCheck(x.check, alone.library());
     std::cout << indent(result.report, "      ");
     if (result.passed) {
       ++solved;
@@ -178,7 +179,11 @@ int list(const std::vector<Exercise>& all) {
     for (const auto& x : all) {
       if (x.chapter != nn) continue;
       ++count;
-      const char* status = !learnerFileExists(x) ? "missing " : sf::exercises::runCheck(x.check, learner).passed ? "solved  " : "unsolved";
+      const char* status = "missing ";
+      if (learnerFileExists(x)) {
+        const auto alone = sf::exercises::judgedAlone(x, all, learner);
+        status = sf::exercises::runCheck(x.check, alone.library()).passed ? "solved  " : "unsolved";
+      }
       std::cout << "  " << x.id << "  " << status << "  " << x.title << "  (" << x.file << ")\n";
     }
     if (count == 0) std::cout << "  (no exercises)\n";
@@ -213,7 +218,7 @@ int run(const std::vector<std::string>& args) {
       std::cout << "chapter " << rest[0] << " has no exercises.\n";
       return 0;
     }
-    return command == "check" ? check(chosen) : hint(chosen, mode);
+    return command == "check" ? check(chosen, all) : hint(chosen, mode);
   }
   throw UsageError(std::string("bad command line\n") + kUsage);
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "check.h"
+#include "gl/paths.h"
+#include "support/run_command.h"
 
 using sf::cpu::Grid;
 using sf::exercises::compareGrids;
@@ -83,4 +85,24 @@ TEST(NameMistake, NamesTheFirstMistakeThatGivesTheResult) {
   almost(0, 0) = 0.9f;
   EXPECT_EQ(sf::exercises::nameMistake(almost, before, mistakes, 1e-5f), "");
   EXPECT_EQ(sf::exercises::nameMistake(almost, before, mistakes, 1e-5f, 0.9), "\n      it looks like doubled");
+}
+
+// ./course check judges an exercise by its own file alone: in the library it runs the check
+// with, every other exercise's file is the course's own, and the exercise's own file is the
+// learner's (an unsolved stub of chapter 04 must not fail a solved exercise of chapter 08 that
+// #includes it, nor may the course's answer stand in for the learner's own file).
+TEST(JudgedAlone, OtherExercisesFilesAreTheCoursesOwnAndItsOwnIsTheLearners) {
+  const std::filesystem::path mine = sf::test::scratchDir();
+  for (const char* name : {"04_splatting/kernel.glsl", "08_going_3d/splat3d_layer.glsl"})
+    sf::test::writeText(mine / name, "// the learner's unsolved stub\n");
+  const sf::gl::ShaderLibrary learner({mine, sf::sourceRoot() / "shaders"});
+  sf::exercises::Exercise kernel, layer;
+  kernel.id = "04.1", kernel.reference = "shaders/04_splatting/kernel.glsl";
+  layer.id = "08.3", layer.reference = "shaders/08_going_3d/splat3d_layer.glsl";
+
+  const auto alone = sf::exercises::judgedAlone(layer, {kernel, layer}, learner);
+  const sf::gl::ShaderLibrary reference = sf::gl::ShaderLibrary::reference();
+  EXPECT_EQ(sf::test::readText(alone.library().find("04_splatting/kernel.glsl")),
+            sf::test::readText(reference.find("04_splatting/kernel.glsl")));
+  EXPECT_EQ(sf::test::readText(alone.library().find("08_going_3d/splat3d_layer.glsl")), "// the learner's unsolved stub\n");
 }

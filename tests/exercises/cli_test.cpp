@@ -45,6 +45,23 @@ TEST(ExercisesCli, ReferenceSolutionInPlacePasses) {
   EXPECT_NE(list.output.find("00.1  solved"), std::string::npos) << list.output;
 }
 
+// A learner who starts at chapter 10: its wind (10.1) solved, every earlier exercise still the
+// shipped stub. The wind's check runs chapter 03's smoke, whose passes #include the stubs of
+// 01.1, 02.1 and 03.1; ./course check judges 10.1 by its own file alone, so it is solved.
+TEST(ExercisesCli, AnExerciseIsJudgedByItsOwnFileAlone) {
+  const fs::path tree = copyOfTree();
+  const std::string wind = "10_scenes/wind_push.glsl";
+  fs::copy_file(tree / "shaders" / wind, tree / "exercises" / wind, fs::copy_options::overwrite_existing);
+  for (const char* earlier : {"01_advection/advect.glsl", "02_density_pressure/equation_of_state.glsl",
+                              "03_one_pass_smoke/one_pass_update.glsl"})
+    ASSERT_NE(sf::test::readText(tree / "exercises" / earlier), sf::test::readText(tree / "shaders" / earlier))
+        << earlier << " should be the shipped stub in the copy";
+  const std::string env = "SF_ROOT='" + tree.string() + "' ";
+  const auto r = runCommand(env + kProgram + " check 10");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("1 of 1 exercise solved"), std::string::npos) << r.output;
+}
+
 TEST(ExercisesCli, ListShowsAnUnsolvedExercise) {
   const fs::path tree = copyOfTree();
   sf::test::writeText(tree / kStub, "float diffuse(sampler2D field, ivec2 c, float alpha) { return 0.0; }\n");
