@@ -59,9 +59,10 @@ void declareParameters(sf::app::Registry& p) {
   redefault(p, "density_clamp", 1);
   for (sf::app::Param& q : p.all())
     if (q.name == "show") {
-      q.choices = {"smoke", "temperature", "fuel", "fire", "curl", "density", "speed", "u", "v"};
+      q.choices = {"look", "smoke", "temperature", "fuel", "fire", "curl", "density", "speed", "u", "v"};
       q.value = q.defaultValue = 0;
-      q.help = "the picture: an effect's field (smoke, temperature, fuel, fire, curl) or the gas's; an effect that is off shows density";
+      q.help = "the picture: look (the smoke lit, the fire glowing: smoke_look.h), an effect's field (smoke, temperature, fuel, "
+               "fire, curl) or the gas's; an effect that is off shows density";
     } else if (q.name == "display_range") {
       q.help = "colour range of density: rho0 (1 +- r)";
     }
@@ -82,6 +83,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addBool("scalar_limiter", true, "clamp MacCormack's and BFECC's scalars to the cells they were interpolated from");
   p.addFloat("speed_range", 0.5, 1e-4, 100, "domain/s", "colour range of speed (0 .. r) and of u, v (+-r)");
   p.addFloat("brush_amount", 5, 0, 1000, "per second", "what the mouse adds to the smoke and heat under it, per second");
+  declareLookParameters(p);
 }
 
 Solver solverOf(const sf::app::Registry& params) { return Solver(params.i("solver")); }
@@ -187,6 +189,7 @@ OnePassSmoke::OnePassSmoke(const sf::app::Setup& s, EffectCatalogue effects)
 
   effectNames_ = sf::app::activeEffects(catalogue_.specs, params_);
   for (const std::string& name : effectNames_) effects_.push_back(catalogue_.make(name, *this));
+  look_ = std::make_unique<SmokeLook>(*this);
   buildStep();
 }
 
@@ -233,6 +236,7 @@ std::vector<Program*> OnePassSmoke::morePrograms() {
     for (Program* p : e->programs()) all.push_back(p);
   if (split_)
     for (Program* p : split_->programs()) all.push_back(p);
+  for (Program* p : look_->programs()) all.push_back(p);
   return all;
 }
 
@@ -367,9 +371,14 @@ sf::gl::ColormapUse OnePassSmoke::draw() {
   return used;
 }
 
+sf::gl::PassList* OnePassSmoke::picturePasses() {
+  return params_.choice("show") == "look" && look_->canDraw() ? &look_->passes() : nullptr;
+}
+
 sf::gl::ColormapUse OnePassSmoke::drawPicture() {
   const std::string show = params_.choice("show");
   showNote_.clear();
+  if (show == "look" && look_->canDraw()) return look_->draw();
   for (auto& e : effects_)
     if (const std::optional<sf::gl::ColormapUse> used = e->draw(show)) return *used;
   const float r = params_.f("display_range"), rho0 = params_.f("rho0"), speed = params_.f("speed_range");
@@ -377,7 +386,8 @@ sf::gl::ColormapUse OnePassSmoke::drawPicture() {
   if (show == "speed") return sf::gl::drawColormap(speed_, vel, 0, 0, speed, 0).labelled("speed |u| (domain/s)");
   if (show == "u" || show == "v")
     return sf::gl::drawColormap(display_, vel, show == "u" ? 0 : 1, -speed, speed, 2).labelled("velocity " + show + " (domain/s)");
-  if (show != "density") showNote_ = "show = " + show + " but no effect running draws it: showing density";
+  if (show == "look") showNote_ = "show = look but neither smoke nor temperature runs: showing density";
+  else if (show != "density") showNote_ = "show = " + show + " but no effect running draws it: showing density";
   const Field& rho = split_ ? split_->density() : state_.read();
   return sf::gl::drawColormap(display_, rho, split_ ? 0 : 2, rho0 * (1 - r), rho0 * (1 + r), 2).labelled("density ρ/ρ0", rho0);
 }

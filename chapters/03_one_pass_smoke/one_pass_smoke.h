@@ -24,6 +24,7 @@
 #include "density_pressure_cpu.h"
 #include "gl/field.h"
 #include "smoke_effects.h"
+#include "smoke_look.h"
 
 namespace one_pass_smoke {
 
@@ -56,6 +57,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   // sf::app::Simulation
   double dt() const override;  // split: chapter 02's, chosen by its "dt limits" pass; also Host::dt()
   sf::gl::ColormapUse draw() override;  // the picture `show` asks for, then what each effect draws over it
+  sf::gl::PassList* picturePasses() override;  // show = look: the look's passes (smoke_look.h); otherwise none
   std::vector<sf::cpu::NamedArray> fields() override;  // "density", "u", "v", then the effects'
   sf::cpu::Diagnostics diagnose() override;
   // The effect built last is offered the stroke first; if none takes it, the core stirs the gas.
@@ -118,6 +120,7 @@ class OnePassSmoke final : public sf::app::GridSolver, public Host {
   std::vector<std::pair<std::string, sf::gl::PingPong*>> scalars_;
   std::vector<std::string> effectNames_;
   std::vector<std::unique_ptr<GasEffect>> effects_;
+  std::unique_ptr<SmokeLook> look_;  // show = look, from the effects built
   mutable std::string showNote_;  // why the picture is not the one asked for ("" when it is)
   double maxSpeed_ = 0;           // one-pass, dt = auto: max|u| at the start of the step, for its advective limit
   bool withinLimits_ = true;      // one-pass: the last step's dt was within the limits (refuseLive)

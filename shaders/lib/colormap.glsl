@@ -20,16 +20,39 @@ vec3 diverging(float t) {
 }
 
 // [listing blackbody]
-// Black body: the colours of a glowing body as it heats, black - dark red - orange - yellow -
-// white (chapter 03's fire). Hand-picked stops whose luminance (0.2126 R + 0.7152 G + 0.0722 B)
-// rises from 0 to 1 at every stop, so the map is monotone in brightness and black at t = 0.
+// Black body: the colours of a glowing body as it heats (chapter 03's fire), from Planck's law.
+// planckRatio is a body's spectral radiance B(lambda, T) = 2hc^2 / lambda^5 / (exp(c2 / (lambda T)) - 1)
+// at the wavelengths of the CIE 1931 RGB primaries (700, 546.1, 435.8 nm), each divided by a
+// body's at `white` kelvin: a camera white-balanced for that body sees it white and cooler ones
+// dimmer and redder. c2 = hc/k = 1.438777e-2 m K (CODATA). Written with exp(-x) so that a cold
+// body underflows to 0 instead of overflowing.
+vec3 planckRatio(float kelvin, float white) {
+    const vec3 lambda = vec3(700.0e-9, 546.1e-9, 435.8e-9);
+    const float c2 = 1.438777e-2;
+    vec3 x = c2 / (lambda * max(kelvin, 1.0)), xWhite = c2 / (lambda * white);
+    return (exp(xWhite) - 1.0) * exp(-x) / (1.0 - exp(-x));
+}
+
+// The hue of that light: planckRatio scaled so that its red channel is 1 (the largest below the
+// white point). Green over red and blue over red rise with the temperature, so every channel
+// rises with it for a brightness that does (black where even the red has underflowed).
+vec3 planckChroma(float kelvin, float white) {
+    vec3 r = planckRatio(kelvin, white);
+    return r / max(r.r, 1e-30);
+}
+
+// The colormap (3): t in [0, 1] is a body from 800 K (the Draper point, where solids start to
+// glow dull red) to 3000 K (the white point), its hue planckChroma and its brightness t exposed
+// as a photograph is, 1 - exp(-4 t hue) per channel (so the red channel saturates first, then
+// the green: red, orange, yellow, white), scaled so that t = 1 is exactly white. Each channel
+// rises with t, so the map is monotone in brightness, and black at t = 0. The brightness is
+// linear in t, not the radiance's own (which grows as exp(-c2 / (lambda T)) and would leave most
+// of the map black): a diagnostic map must show every value.
 vec3 blackbody(float t) {
-    const vec3 stops[7] = vec3[7](
-        vec3(0.0, 0.0, 0.0), vec3(0.45, 0.02, 0.0), vec3(0.80, 0.14, 0.0), vec3(0.98, 0.45, 0.02),
-        vec3(1.0, 0.75, 0.20), vec3(1.0, 0.95, 0.60), vec3(1.0, 1.0, 1.0));
-    float x = clamp(t, 0.0, 1.0) * 6.0;
-    int k = min(int(x), 5);
-    return mix(stops[k], stops[k + 1], x - float(k));
+    const float exposure = 4.0;
+    float x = clamp(t, 0.0, 1.0);
+    vec3 hue = planckChroma(mix(800.0, 3000.0, x), 3000.0);
+    return (1.0 - exp(-exposure * x * hue)) / (1.0 - exp(-exposure));
 }
 // [/listing]
 

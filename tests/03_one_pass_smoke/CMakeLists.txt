@@ -14,3 +14,7 @@ sf_add_test(test_03_read_budget LABELS ch03 SOURCES read_count_test.cpp LIBS ch0
 sf_add_test(test_03_physics LABELS ch03 SOURCES physics_test.cpp dt_limits_test.cpp LIBS ch03)
 sf_add_test(test_03_cli LABELS ch03 SOURCES cli_test.cpp bench_smoke_test.cpp LIBS ch03)
 add_dependencies(test_03_cli ch03_one_pass_smoke bench03_one_pass_smoke)  # these tests run the programs
+
+# ---- the look (smoke_look.h): the default picture, its passes, the flame's ramp and the light ----
+sf_add_test(test_03_look LABELS ch03 SOURCES look_test.cpp LIBS ch03)
+add_dependencies(test_03_look ch03_one_pass_smoke)  # it runs the program
