@@ -76,5 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
     EveryLook, Look,
     ::testing::Values(
         LookRun{"ch03_fire", "ch03_one_pass_smoke", "chapters/03_one_pass_smoke/scenes/fire.toml", "show=temperature",
-                "resolution=64", 40, 0.25, 0.9}),
+                "resolution=64", 40, 0.25, 0.9},
+        LookRun{"ch03_smoke", "ch03_one_pass_smoke", "", "show=smoke", "", 150, 0.01, 0.05},
+        LookRun{"ch07_smoke", "ch07_obstacles", "", "show=smoke", "", 150, 0.01, 0.05}),
     [](const ::testing::TestParamInfo<LookRun>& info) { return std::string(info.param.name); });
