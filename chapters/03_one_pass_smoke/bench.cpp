@@ -25,12 +25,15 @@
 //   smoke-scene
 //           256^2 velocity + 512^2 smoke with smoke, temperature, buoyancy and vorticity (the
 //           default plume): step_ms and steps_per_s = 1000 / step_wall_ms.
+//   In these rows look_ms is the cost of the picture beside the step's: the look's picture passes
+//   (show = look, smoke_look.h: the light's march on the smoke grid and the picture) drawing a
+//   512 x 512 picture, GPU ms; '-' where there is no look to draw (no smoke, no temperature).
 //
 // Columns: config, size, smoke_size ('-' where no field is on the smoke grid), precision,
 // effects (the ones running, '+'-joined, '-' for none), passes, draws (in one step),
 // texture_bytes (Session::solverFields() total, written whole: %g would round it; the
 // yardsticks: the texture they read), step_ms, step_wall_ms, steps_per_s, effect_ms, run_time,
-// run_steps, ke_retained, enstrophy_retained, divergence_l2. A cell that does not apply is '-'.
+// run_steps, ke_retained, enstrophy_retained, divergence_l2, look_ms. A cell that does not apply is '-'.
 //
 // And OUT/03-passes.csv: each pass of the gas-only and smoke-scene configurations timed alone
 // (config, size, precision, pass, pass_ms, reads: its texels a cell, gl::Reads), for the book's
@@ -70,6 +73,7 @@
 #include "app/bench.h"
 #include "app/files.h"
 #include "app/session.h"
+#include "gl/canvas.h"
 #include "one_pass_ablations.h"
 #include "one_pass_smoke.h"
 
@@ -81,7 +85,7 @@ namespace {
 const std::vector<std::string> kColumns = {"config",  "size",        "smoke_size",         "precision",    "effects",
                                            "passes",  "draws",       "texture_bytes",      "step_ms",      "step_wall_ms",
                                            "steps_per_s", "effect_ms", "run_time",         "run_steps",    "ke_retained",
-                                           "enstrophy_retained", "divergence_l2"};
+                                           "enstrophy_retained", "divergence_l2", "look_ms"};
 const std::string kNone = "-";
 
 // A chapter 03 solver as its program builds it: the chapter's parameters (the effects' switches
@@ -192,6 +196,7 @@ GasResult gasRow(bench::Bench& b, const GasRow& g, int n, const std::string& pre
   std::vector<bench::Cell> row = {g.config, double(n), kNone, precision, s.effects(), double(s.sim().passes().passes().size()),
                                   double(draws), std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone};
   row.insert(row.end(), run.begin(), run.end());
+  row.push_back(kNone);  // look_ms: the effect rows'
   table.add(row);
   return result;
 }
@@ -217,13 +222,31 @@ std::map<std::string, double> yardsticks(bench::Bench& b, int n, const std::stri
         b.options);
     ms[config] = t.gpuMs;
     table.add({config, double(n), kNone, precision, kNone, 1.0, 1.0, std::to_string(state.bytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
-               kNone, kNone, kNone, kNone, kNone, kNone});
+               kNone, kNone, kNone, kNone, kNone, kNone, kNone});
   }
   return ms;
 }
 
-// The bare one pass with each effect, and the smoke scene, at 256^2 velocity and 512^2 smoke.
-void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, double* smokeSceneStepsPerS) {
+// The look's picture passes (show = look, the default) drawing a kLookPixels^2 picture, all of
+// them under one GPU timer as timeStep times a step; -1 where the solver has no look to draw.
+constexpr int kLookPixels = 512;
+double lookMs(OnePassSmoke& sim, const bench::Options& options) {
+  sf::gl::PassList* picture = sim.picturePasses();
+  if (!picture) return -1;
+  sf::gl::Canvas canvas(kLookPixels, kLookPixels);
+  canvas.bind();
+  sim.draw();  // once, untimed: the light field made, the picture's target and viewport taken
+  return bench::measure(
+             [&] {
+               for (const auto& pass : picture->passes()) pass.run();
+             },
+             options)
+      .gpuMs;
+}
+
+// The bare one pass with each effect, and the smoke scene, at 256^2 velocity and 512^2 smoke;
+// the smoke scene's step and look GPU ms into `smokeScene`.
+void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, double* smokeSceneStepsPerS, double smokeScene[2]) {
   const int n = 256;
   auto row = [&](const std::string& config, const std::vector<std::string>& effects, double bare) {
     Solver s(b, n, effects, {"smoke_resolution=512"});
@@ -231,9 +254,12 @@ void effectRows(bench::Bench& b, bench::Table& table, bench::Table& perPass, dou
     const long draws = drawsInAStep(s.sim());
     const bench::Timing t = timeStep(s.sim(), b.options);
     if (config == "smoke-scene") timePasses(s.sim(), config, "fp32", b.options, perPass);
+    const double look = lookMs(s.sim(), b.options);
+    if (config == "smoke-scene") smokeScene[0] = t.gpuMs, smokeScene[1] = look;
     table.add({config, double(n), double(s.sim().scalarCells()), "fp32", s.effects(), double(s.sim().passes().passes().size()),
                double(draws), std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs,
-               bare > 0 ? bench::Cell(t.gpuMs - bare) : bench::Cell(kNone), kNone, kNone, kNone, kNone, kNone});
+               bare > 0 ? bench::Cell(t.gpuMs - bare) : bench::Cell(kNone), kNone, kNone, kNone, kNone, kNone,
+               look >= 0 ? bench::Cell(look) : bench::Cell(kNone)});
     return t;
   };
   const double bare = row("bare", {}, 0).gpuMs;
@@ -302,7 +328,7 @@ void readBudgetRows(bench::Bench& b, const std::map<std::string, double>& at256,
     const bench::Timing t = timeStep(s.sim(), b.options);
     if (config != "one-pass")
       table.add({config, double(n), kNone, "fp32", s.effects(), double(s.sim().passes().passes().size()), double(draws),
-                 std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, kNone, kNone, kNone, kNone, kNone});
+                 std::to_string(s.textureBytes()), t.gpuMs, t.wallMs, 1000 / t.wallMs, kNone, kNone, kNone, kNone, kNone, kNone, kNone});
     rows.push_back({config, budget, t.gpuMs});
   };
   measureOnePass("one-pass", b.shaders, -1);
@@ -351,8 +377,10 @@ bench::Table measureAll(bench::Bench& b) {
       for (const auto& [config, ms] : yardsticks(b, n, precision, table))
         if (n == 256 && precision == "fp32") at256[config] = ms;
     }
-  double stepsPerS = 0;
-  effectRows(b, table, perPass, &stepsPerS);
+  double stepsPerS = 0, smokeScene[2] = {0, 0};
+  effectRows(b, table, perPass, &stepsPerS, smokeScene);
+  table.note(bench::fmt("the look: a %d^2 picture of the smoke scene ", kLookPixels) +
+             bench::fmt("took %.3g GPU ms, ", smokeScene[1]) + bench::fmt("%.3g of its step's (look_ms / step_ms)", smokeScene[1] / smokeScene[0]));
   readBudgetRows(b, at256, table);
   compressibilitySweep(b);  // OUT/03-compressibility.csv
 

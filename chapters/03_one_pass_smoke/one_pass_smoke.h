@@ -12,7 +12,8 @@
 // the acoustic, viscous and damping limits (from the parameters; one_pass_cpu.h works the damping
 // limit out, the book's chapter 03 explains them) and the advective dx/max|u|, max|u| read back
 // before each step (a buoyant or burning gas outruns its sound). Dumps and stats: fields() and
-// diagnose() in the .cpp.
+// diagnose() in the .cpp. The picture: show = look (the default, smoke_look.h, its passes the
+// picturePasses()) or a diagnostic view of one field.
 #pragma once
 
 #include <memory>

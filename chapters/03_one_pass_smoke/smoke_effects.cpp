@@ -22,7 +22,7 @@
 //   fuel_mass        sum fuel dx_s^2 (fire)
 //   burned           the fuel mass the next fire: burn pass burns at this state and dt (fire)
 // Pictures (draw, the solver's `show`): smoke (grey), temperature (black body), curl
-// (diverging), fuel (viridis), fire (fire.frag). The brush (paint) adds to, or with the right
+// (diverging), fuel (viridis), fire (fire.frag); the look is the solver's (smoke_look.h). The brush (paint) adds to, or with the right
 // button erases, smoke, temperature and fuel, each with chapter 00's brush.
 #include "smoke_effects.h"
 

@@ -21,7 +21,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const std::string& text = bench.text;
   for (const char* column : {"config", "size", "smoke_size", "precision", "effects", "passes", "draws", "texture_bytes", "step_ms",
                              "step_wall_ms", "steps_per_s", "effect_ms", "run_time", "run_steps", "ke_retained",
-                             "enstrophy_retained", "divergence_l2"})
+                             "enstrophy_retained", "divergence_l2", "look_ms"})
     ASSERT_TRUE(csv.has(column)) << column << " missing:\n" << text;
   for (const char* target : {"one-pass / stencil-5 at 256^2 <= 2", "smoke-scene (256^2 + 512^2 smoke) >= 60 steps/s",
                              "jacobi-40 / one-pass at 256^2 >= 10"})
@@ -30,7 +30,7 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
   const auto config = csv.text("config"), size = csv.text("size"), precision = csv.text("precision"), draws = csv.text("draws"),
              stepMs = csv.text("step_ms"), bytes = csv.text("texture_bytes"), ke = csv.text("ke_retained"),
              enstrophy = csv.text("enstrophy_retained"), smokeSize = csv.text("smoke_size"), effects = csv.text("effects"),
-             effectMs = csv.text("effect_ms");
+             effectMs = csv.text("effect_ms"), lookMs = csv.text("look_ms");
   std::map<std::string, size_t> row;  // "config/size/precision" -> row
   for (size_t k = 0; k < config.size(); ++k) {
     const std::string key = config[k] + "/" + size[k] + "/" + precision[k];
@@ -92,8 +92,14 @@ TEST(Bench03, QuickRunHasTheRowsColumnsAndTargets) {
     EXPECT_EQ(effects[k], names) << c;
     EXPECT_EQ(smokeSize[k], "512") << c;
     EXPECT_NE(effectMs[k], "-") << c;
+    // The look's cost beside the step's, where there is smoke or heat to draw (vorticity alone has none).
+    if (c == "+vorticity") EXPECT_EQ(lookMs[k], "-") << c;
+    else EXPECT_GT(std::stod(lookMs[k]), 0) << c;
   }
   EXPECT_EQ(std::stod(draws[at("bare/256/fp32")]), 1);
+  EXPECT_EQ(lookMs[at("bare/256/fp32")], "-") << "the bare gas has no look";
+  EXPECT_EQ(lookMs[at("one-pass/256/fp32")], "-") << "the gas rows time no picture";
+  EXPECT_TRUE(bench.noted("the look: a 512^2 picture of the smoke scene took ")) << text;
 
   const sf::test::Csv passes = sf::test::readCsv(bench.dir + "/03-passes.csv");
   for (const char* column : {"config", "size", "precision", "pass", "pass_ms"}) EXPECT_TRUE(passes.has(column)) << column;
