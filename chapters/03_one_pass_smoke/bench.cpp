@@ -379,7 +379,7 @@ bench::Table measureAll(bench::Bench& b) {
     }
   double stepsPerS = 0, smokeScene[2] = {0, 0};
   effectRows(b, table, perPass, &stepsPerS, smokeScene);
-  table.note(bench::fmt("the look: a %d^2 picture of the smoke scene ", kLookPixels) +
+  table.note(bench::fmt("the look: a %g^2 picture of the smoke scene ", double(kLookPixels)) +
              bench::fmt("took %.3g GPU ms, ", smokeScene[1]) + bench::fmt("%.3g of its step's (look_ms / step_ms)", smokeScene[1] / smokeScene[0]));
   readBudgetRows(b, at256, table);
   compressibilitySweep(b);  // OUT/03-compressibility.csv
