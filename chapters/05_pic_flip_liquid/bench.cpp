@@ -26,7 +26,10 @@
 // particles_per_cell, r, jacobi (0: the projection off), steps (timed), texture_bytes, step_ms,
 // step_wall_ms, step_cpu_ms, steps_per_s, then dt_limits_ms, splat_ms (the accumulation of whichever method),
 // normalise_ms, forces_ms, walls_ms, projection_ms (its divergence, jacobi and project passes;
-// '-' when off), blend_ms, move_ms.
+// '-' when off), blend_ms, move_ms; then look_ms, the median GPU time of the look's picture passes
+// (display = look: blur x, blur y, depth, shade; PicFlip::picturePasses) drawing the row's state
+// at kLookPixels^2 after its timed steps, and look_over_step = look_ms / step_ms: what a picture
+// costs beside a step (the method rows only; '-' in the sweeps, whose picture is the same).
 //
 // And OUT/05-compressibility.csv, what compressibility buys (bench::sweepStiffness): k swept on
 // the dam break (quick: on 64^2 to Martin & Moyce's T = 1.219; full: on 128^2 to T = 1.997), each
@@ -52,6 +55,7 @@
 
 #include "app/bench.h"
 #include "app/scene.h"
+#include "gl/canvas.h"
 #include "gl/paths.h"
 #include "pic_flip.h"
 
@@ -78,6 +82,9 @@ std::string passColumn(const std::string& pass) {
 
 using Method = splatting::MethodSettings;  // a splat method and the --sets that choose it
 
+// The look's picture is timed at this size, a square window's (the box is square).
+constexpr int kLookPixels = 1024;
+
 // One row's solver: chapter 05 as its program builds it for the dam-break scene.
 struct Solver {
   sf::app::Chapter chapter = pic_flip::chapter();
@@ -98,22 +105,43 @@ struct Row {
   double particles = 0, radius = 0, perCell = 0, r = 0;
   int jacobi = 0;
   bench::StepTiming t;
+  double lookMs = -1;  // the look's picture passes; < 0: not measured
 };
 
 std::vector<std::string> columns() {
   std::vector<std::string> c = {"config", "method", "particles", "grid", "radius", "particles_per_cell", "r", "jacobi",
                                 "steps",  "texture_bytes", "step_ms", "step_wall_ms", "step_cpu_ms", "steps_per_s"};
   c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
+  c.insert(c.end(), {"look_ms", "look_over_step"});
   return c;
 }
 
+// The median GPU time of the look's picture passes over `repeats` pictures of the solver's state
+// at kLookPixels^2 (the first, which compiles and allocates, left out).
+double lookMs(pic_flip::PicFlip& sim, int repeats) {
+  sf::gl::Canvas canvas(kLookPixels, kLookPixels);
+  std::vector<double> ms;
+  for (int r = 0; r < std::max(repeats, 1) + 1; ++r) {
+    canvas.bind();
+    sim.draw();
+    sf::gl::PassList* picture = sim.picturePasses();
+    if (!picture) throw std::logic_error("bench05: display = look drew no picture passes");
+    picture->collect(true);
+    if (r > 0) ms.push_back(picture->totalMs());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
 Row measureRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets,
-               bench::Table& table) {
+               bench::Table& table, bool withLook = false) {
   std::vector<std::string> all = method.sets;
   all.insert(all.end(), sets.begin(), sets.end());
+  if (withLook) all.push_back("display=look");
   Solver s(b, all);
   Row row{config, method.name};
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
+  if (withLook) row.lookMs = lookMs(*s.sim, b.options.repeats);
   row.particles = double(s.sim->particles().size());
   row.radius = s.params.number("radius");
   row.perCell = s.params.number("particles_per_cell");
@@ -128,6 +156,8 @@ Row measureRow(bench::Bench& b, const std::string& config, const Method& method,
     const auto it = row.t.passMs.find(c);
     cells.push_back(it == row.t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
   }
+  cells.push_back(row.lookMs < 0 ? bench::Cell(kNone) : bench::Cell(row.lookMs));
+  cells.push_back(row.lookMs < 0 ? bench::Cell(kNone) : bench::Cell(row.lookMs / row.t.gpuMs));
   table.add(cells);
   return row;
 }
@@ -216,7 +246,7 @@ bench::Table measureAll(bench::Bench& b) {
   // The methods at the scene's settings; the fastest (by wall time: what a run sees) is the
   // issue's dam-break-65k. Rows are added as measured, then the fastest's renamed.
   std::vector<Row> byMethod;
-  for (const Method& m : methods) byMethod.push_back(measureRow(b, "splat-" + m.name, m, {}, table));
+  for (const Method& m : methods) byMethod.push_back(measureRow(b, "splat-" + m.name, m, {}, table, true));
   size_t fastest = 0;
   for (size_t k = 1; k < byMethod.size(); ++k)
     if (byMethod[k].t.wallMs < byMethod[fastest].t.wallMs) fastest = k;
@@ -246,6 +276,8 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(bench::targetNote("dam-break-65k", kTargetStepsPerS, base.t, base.method + ", " + fmt("%.0f", base.particles) + " particles on 256^2", b.context.info()));
   table.note(bench::passSplitNote("dam-break-65k", base.t, kPassColumns));
   table.note(bench::passReadsNote("dam-break-65k", base.t));
+  table.note("look at " + fmt("%d", kLookPixels) + "^2: " + fmt("%.3g", base.lookMs) + " ms GPU a picture against the step's " +
+             fmt("%.3g", base.t.gpuMs) + " ms (dam-break-65k)");
   std::string each;
   for (const Row& m : byMethod)
     each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +

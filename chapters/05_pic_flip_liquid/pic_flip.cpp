@@ -134,9 +134,21 @@ void declareParameters(sf::app::Registry& p) {
   p.addInt("max_particles", 131072, 1, 1 << 21, "particles",
            "the particle buffer: the most a scene may seed, and what an emitter fills before it stops")
       .rebuilds();
-  p.addChoice("display", "particles", {"particles", "density", "surface", "speed"},
-              "what is drawn: the particles coloured by speed, the splatted density, the liquid's surface, the grid's speed");
-  p.addFloat("surface_threshold", 0.5, 0.01, 10, "", "surface display: the density (units of a uniform fill) that is liquid");
+  p.addChoice("display", "look", {"look", "particles", "density", "surface", "speed"},
+              "what is drawn: look, the liquid's shaded surface (the window's picture); the diagnostic views: the particles "
+              "coloured by speed, the splatted density, the surface in flat colours, the grid's speed");
+  p.addFloat("surface_threshold", 0.5, 0.01, 10, "",
+             "look and surface displays (and the stats' liquid): the density (units of a uniform fill) that is liquid");
+  // The look's parameters (display = look): what it draws, never what the liquid does.
+  p.addFloat("look_blur", 1.5, 0, 8, "cells",
+             "look: the display-only Gaussian blur's sigma before the threshold (0: the splat as it is; the physics reads the splat)");
+  p.addFloat("look_light", 135, 0, 360, "degrees",
+             "look: where the light comes from in the picture's plane, anticlockwise from +x (90: above), 45 degrees up from it");
+  p.addChoice("look_tint", "depth", {"depth", "speed"},
+              "look: the water's blue, light to deep, by the depth below the surface (look_depth) or by the speed (display_max)");
+  p.addInt("look_depth", 24, 1, 64, "cells", "look: the depth below the surface that look_tint = depth draws deepest");
+  p.addFloat("look_foam", 0.8, 0, 1, "", "look: the foam's strength (0: none): white where the liquid is fast, spray where it is isolated");
+  p.addFloat("foam_speed", 1.5, 0.01, 100, "domain/s", "look: the speed at which foam begins (full at twice it)");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
   p.addFloat("display_max", 3, 1e-3, 100, "", "the top of the colormap: speed in domain/s, density in units of a uniform fill");
   p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush that pushes the liquid");
@@ -541,6 +553,7 @@ sf::gl::ColormapUse PicFlip::drawPicture() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
   const float top = params_.f("display_max");
+  if (what == "look") return drawLook();
   if (what == "particles") {
     Program& points = program(points_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
     return splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
@@ -561,6 +574,88 @@ sf::gl::ColormapUse PicFlip::drawPicture() {
   }
   return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, top, colormap)  // density: 1 is a uniform fill
       .labelled("density (1: a uniform fill)");
+}
+
+// ---- the look (display = look): three picture passes, timed apart from the step's -------------
+
+// [listing look-passes]
+// The display-only smoothing of the splat's density (two passes of a Gaussian, x then y), the
+// depth below the surface on the grid, then the shading per pixel into the caller's framebuffer.
+// The passes read the splat's grid and write fields of their own: no value the step uses changes.
+void PicFlip::buildPicture() {
+  using sf::gl::Reads;
+  const auto taps = [this] { return 1 + 2 * std::min(int(std::ceil(3 * params_.number("look_blur"))), 24); };
+  picture_.clear();
+  picture_.add("look blur x", [this] { blurForLook(lookRough_, splatter_.gridField(), 1, 0); }, Reads{taps});
+  picture_.add("look blur y", [this] { blurForLook(lookSmooth_, lookRough_, 0, 1); }, Reads{taps});
+  picture_.add("look depth", [this] { measureLookDepth(); }, Reads{[this] { return 1 + params_.i("look_depth"); }});
+  picture_.add("look shade", [this] { shadeLook(); }, Reads{5 + 1});  // the surface at the pixel and its four differences; the raw splat
+}
+// [/listing]
+
+void PicFlip::blurForLook(Field& out, const Field& source, int x, int y) {
+  Program& blur = program(lookBlur_, {"lib/fullscreen.vert", "05_pic_flip_liquid/look_blur.frag", "", "", {}, {}});
+  blur.use();
+  blur.texture("u_source", 0, source.texture());
+  blur.set("u_fromGrid", int(&source == &splatter_.gridField()));
+  blur.set("u_axis", float(x), float(y));
+  blur.set("u_sigma", params_.f("look_blur"));
+  blur.texture("u_walls", 1, (walls_ ? *walls_ : source).texture());
+  blur.set("u_hasWalls", int(walls_ != nullptr));
+  blur.texture("u_extra", 2, (extra_ ? *extra_ : source).texture());
+  blur.set("u_hasExtra", int(extra_ != nullptr));
+  blur.set("u_extraChannel", extraChannel_);
+  blur.set("u_rho0", rho0_);
+  sf::gl::drawFullscreen(out);
+}
+
+void PicFlip::measureLookDepth() {
+  Program& depth = program(lookDepth_, {"lib/fullscreen.vert", "05_pic_flip_liquid/look_depth.frag", "", "", {}, {}});
+  depth.use();
+  depth.texture("u_smoothed", 0, lookSmooth_.texture());
+  depth.set("u_threshold", params_.f("surface_threshold"));
+  depth.set("u_depthCells", params_.i("look_depth"));
+  sf::gl::drawFullscreen(lookRough_);  // (rho, speed, depth): the x pass's field, free again
+}
+
+void PicFlip::shadeLook() {
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(callerFramebuffer_));
+  glViewport(callerViewport_[0], callerViewport_[1], callerViewport_[2], callerViewport_[3]);
+  Program& look = program(look_, {"lib/fullscreen.vert", "05_pic_flip_liquid/look.frag", "", "", {}, {}});
+  const double angle = params_.number("look_light") * M_PI / 180, up = M_PI / 4;
+  look.use();
+  look.texture("u_surface", 0, lookRough_.texture());
+  look.texture("u_grid", 1, splatter_.gridField().texture());
+  look.set("u_threshold", params_.f("surface_threshold"));
+  look.set("u_light", float(std::cos(angle) * std::cos(up)), float(std::sin(angle) * std::cos(up)), float(std::sin(up)));
+  look.set("u_tint", params_.choice("look_tint") == "speed" ? 1 : 0);
+  look.set("u_depthCells", float(params_.i("look_depth")));
+  look.set("u_speedMax", params_.f("display_max"));
+  look.set("u_foam", params_.f("look_foam"));
+  look.set("u_foamSpeed", params_.f("foam_speed"));
+  look.set("u_particlePeak", mass() * splatting::kernelW(Kernel(params_.i("kernel")), 0, params_.f("radius")));
+  sf::gl::drawFullscreenBound();
+}
+
+sf::gl::ColormapUse PicFlip::drawLook() {
+  if (!lookRough_.texture()) {
+    lookRough_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look surface"});
+    lookSmooth_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look smoothed"});
+    buildPicture();
+  }
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &callerFramebuffer_);
+  glGetIntegerv(GL_VIEWPORT, callerViewport_);
+  picture_.run();
+  picture_.collect(false);
+  return sf::gl::noColormap(sf::app::format(
+      "display = look: the liquid's surface (density %g after a %g-cell blur), lit from %g degrees, tinted by %s, foam white",
+      params_.number("surface_threshold"), params_.number("look_blur"), params_.number("look_light"), params_.choice("look_tint").c_str()));
+}
+
+sf::gl::PassList* PicFlip::picturePasses() { return params_.choice("display") == "look" && lookRough_.texture() ? &picture_ : nullptr; }
+
+const Field& PicFlip::pictureDensity() const {
+  return params_.choice("display") == "look" && lookRough_.texture() ? lookRough_ : splatter_.gridField();
 }
 
 std::vector<sf::cpu::NamedArray> PicFlip::fields() {

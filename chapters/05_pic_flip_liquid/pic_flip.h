@@ -10,8 +10,8 @@
 // project) and emitter (emit), and a later chapter's (LiquidEffects: chapter 07's obstacles).
 //
 // Fields: the Splatter's "splat" and "grid"; "velocity new" (u^{n+1}, ping-pong); "wall density"
-// (wall_density); chapter 02's "divergence", "phi" (projection); "speed" (display = speed). The
-// particle set "particles": the seeded count, or max_particles when the scene pours.
+// (wall_density); chapter 02's "divergence", "phi" (projection); "speed" (display = speed), "look
+// surface", "look smoothed" (display = look, the picture passes'). The particle set "particles".
 // Scenes: chapter 01's [[shape]]s seed the liquid, with optional u, v (domain/s) for their
 // particles; [[emitter]] x, y, radius, u, v, rate (pic_flip::Emitter). Bad input exits 2.
 #pragma once
@@ -35,8 +35,9 @@ namespace pic_flip {
 //   set 4 or 8), resolution (16-1024, rebuilds), precision (rebuilds), pressure (paper|eos),
 //   k, gamma, pressure_clamp (eos only), rest_density (initial|manual), rho0 (manual),
 //   gravity (domain/s^2), timestep (auto|manual), dt, safety, r (0..1), integrator (rk2|euler),
-//   max_particles (the buffer when the scene pours, rebuilds), display (particles|density|
-//   surface|speed), surface_threshold, colormap, display_max, brush_radius.
+//   max_particles (the buffer when the scene pours, rebuilds), display (look|particles|density|
+//   surface|speed), surface_threshold, the look's look_blur, look_light, look_tint, look_depth,
+//   look_foam, foam_speed, then colormap, display_max, brush_radius.
 void declareParameters(sf::app::Registry& params);
 std::vector<sf::app::EffectSpec> effects();
 
@@ -91,6 +92,12 @@ class PicFlip final : public sf::app::GridSolver {
   ~PicFlip() override;
 
   sf::gl::ColormapUse draw() override;
+  // display = look: "look blur x", "look blur y", "look depth", "look shade" (the panel's
+  // "Picture"); nullptr for the diagnostic views, and before the look is first drawn.
+  sf::gl::PassList* picturePasses() override;
+  // The liquid's density as the picture shows it (channel 0): the look's smoothed one when the
+  // look is drawn, else the splat's grid. Chapter 07's obstacles draw the contact line from it.
+  const sf::gl::Field& pictureDensity() const;
   // "density", "u", "v", "weight" (the splat's grid, [y, x]), "u_new", "v_new" (u^{n+1}),
   // "particles_x", "particles_u" ([N, 2]: domain units, domain/s), then the effects'.
   std::vector<sf::cpu::NamedArray> fields() override;
@@ -159,6 +166,12 @@ class PicFlip final : public sf::app::GridSolver {
   Forces forcesOf(const sf::app::Registry& params) const;  // forces() for these parameters
   double manualLimit(const sf::app::Registry& params) const;  // the acoustic limit a manual dt must keep
   sf::gl::ColormapUse drawPicture();       // what `display` asks for (draw() adds the effects' drawOver)
+  // display = look: its picture passes (buildPicture, in pic_flip.cpp's look section) and their parts.
+  sf::gl::ColormapUse drawLook();
+  void buildPicture();
+  void blurForLook(sf::gl::Field& out, const sf::gl::Field& source, int x, int y);
+  void measureLookDepth();
+  void shadeLook();
   splatting::SplatOptions splatOptions() const;
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
   void addParticles(const Points& positions, const Points& velocities);  // the emitter's, within capacity
@@ -188,6 +201,12 @@ class PicFlip final : public sf::app::GridSolver {
   std::vector<sf::gl::ParticleQuantity> attributes_;  // the particle set's, from the effects
   sf::gl::Field speed_;                   // display = speed only
   sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
+  // display = look only: "look surface" (the x blur's, then (rho, speed, depth)), "look smoothed"
+  // (after the y blur), the picture passes, their programs and the framebuffer they end in.
+  sf::gl::Field lookRough_, lookSmooth_;
+  sf::gl::PassList picture_;
+  sf::gl::Program lookBlur_, lookDepth_, look_;
+  GLint callerFramebuffer_ = 0, callerViewport_[4] = {0, 0, 1, 1};
   std::vector<std::string> effectNames_;
   LiquidEffects extraEffects_;
   std::vector<std::unique_ptr<LiquidEffect>> effects_;

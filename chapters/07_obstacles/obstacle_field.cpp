@@ -21,7 +21,7 @@ void declareObstacleParameters(sf::app::Registry& p) {
               "grad phi of the obstacles: fd centred differences on the grid (the paper's), analytic the shapes' own (a mask's is always fd)")
       .rebuilds();
   p.addFloat("drag_speed_max", 2, 0, 100, "domain/s", "the fastest a dragged obstacle moves: the mouse's velocity is clamped to it");
-  p.addBool("show_obstacle", true, "draw the obstacles' outline and a grey fill over the picture");
+  p.addBool("show_obstacle", true, "draw the obstacles over the picture: shaded by their normal, outlined (over a liquid, the contact line light)");
   for (size_t k = p.all().size() - 3; k < p.all().size(); ++k) p.all()[k].group = "obstacles";
 }
 
@@ -302,13 +302,16 @@ void ObstacleField::pushOut(sf::gl::ParticleSet& particles) {
 
 // ---- the picture ---------------------------------------------------------------------------------
 
-void ObstacleField::drawOutline() {
+void ObstacleField::drawOutline(const GlField* liquid, float threshold) {
   if (!made_) return;  // nothing to outline before the field is first made
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   outline_.use();
   outline_.texture("u_obstacle", 0, field_.texture());
   outline_.set("u_pixel", 1.0f / float(std::max(1, std::min(viewport[2], viewport[3]))));
+  outline_.set("u_hasLiquid", int(liquid != nullptr));
+  outline_.texture("u_liquid", 1, (liquid ? *liquid : field_).texture());
+  outline_.set("u_threshold", threshold);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   sf::gl::drawFullscreenBound();

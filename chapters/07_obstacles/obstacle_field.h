@@ -21,7 +21,7 @@ namespace obstacles {
 
 // The obstacle effect's parameters (Param::group "obstacles"), for both fluids:
 //   obstacle_gradient (analytic|fd), drag_speed_max (domain/s: the drag's velocity is clamped to
-//   it), show_obstacle (bool: the outline drawn over the picture).
+//   it), show_obstacle (bool: the obstacles drawn, shaded and outlined, over the picture).
 void declareObstacleParameters(sf::app::Registry& params);
 
 class ObstacleField {
@@ -65,9 +65,11 @@ class ObstacleField {
   // particle moved this step, else 0).
   void pushOut(sf::gl::ParticleSet& particles);
 
-  // Draws the obstacles' outline (phi = 0) and a grey fill over the bound framebuffer, blended
-  // (nothing before the field is first made).
-  void drawOutline();
+  // Draws the obstacles over the bound framebuffer, blended (nothing before the field is first
+  // made): each shaded by its normal (grad phi) and outlined on phi = 0 (outline.frag). Over a
+  // liquid (`liquid`: its density in channel 0, n x n), the contact line: the outline light and
+  // wider where the liquid beside it is at or above `threshold`.
+  void drawOutline(const sf::gl::Field* liquid = nullptr, float threshold = 0);
 
   // "obstacle" as last made (RGBA, F32, n x n): (phi, d phi/dx, d phi/dy, rho_obstacle) at the
   // cell centres, obstacles_cpu.h's obstacleField.

@@ -237,8 +237,8 @@ class LiquidObstacles final : public pic_flip::LiquidEffect {
     d.extra.emplace_back("particles_pushed", double(pushed.sum()));
     d.extra.emplace_back("particles_inside", double(particlesInside(particles.positions(), field_.shapes(), field_.time())));
   }
-  void drawOver() override {
-    if (sim_.params().b("show_obstacle")) field_.drawOutline();
+  void drawOver() override {  // with the contact line where the liquid (as the picture shows it) meets an obstacle
+    if (sim_.params().b("show_obstacle")) field_.drawOutline(&sim_.pictureDensity(), sim_.params().f("surface_threshold"));
   }
 
  private:

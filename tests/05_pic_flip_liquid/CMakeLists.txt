@@ -8,6 +8,10 @@ sf_add_test(test_05_pic_flip LABELS ch05 SOURCES pic_flip_test.cpp LIBS ch05)
 sf_add_test(test_05_cli LABELS ch05 SOURCES cli_test.cpp LIBS ch05)
 add_dependencies(test_05_cli ch05_pic_flip_liquid)  # the CLI tests run the program
 
+# ---- the look: display = look's PNGs (not blank, display-only, the pool's surface line, the shading) ----
+sf_add_test(test_05_look LABELS ch05 SOURCES look_test.cpp LIBS ch05)
+add_dependencies(test_05_look ch05_pic_flip_liquid)
+
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----
 sf_add_test(test_05_physics LABELS ch05 SOURCES physics_test.cpp dt_limits_test.cpp LIBS ch05)
 

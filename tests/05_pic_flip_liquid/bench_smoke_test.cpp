@@ -89,10 +89,21 @@ TEST(Bench05, QuickRunHasEveryMethodSweepAndPass) {
     else EXPECT_GT(std::stod(projection[k]), 0) << config[k];
   }
 
+  // The look's picture passes timed beside the step on the method rows (the sweeps: '-').
+  const auto look = table.text("look_ms"), lookOverStep = table.text("look_over_step");
+  for (size_t k = 0; k < look.size(); ++k) {
+    if (config[k] == "dam-break-65k" || config[k].rfind("splat-", 0) == 0) {
+      EXPECT_GT(std::stod(look[k]), 0) << config[k];
+      EXPECT_GT(std::stod(lookOverStep[k]), 0) << config[k];
+    } else {
+      EXPECT_EQ(look[k], "-") << config[k];
+    }
+  }
+
   // The notes: the target as met or missed, the split by pass, by method, and each sweep.
   sf::test::expectTargetWithItsVerdict(bench, "target dam-break-65k >= 30 steps/s on llvmpipe: ");
   for (const std::string start : {"dam-break-65k by pass (GPU ms): ", "steps/s by splat method: ", "r ", "radius ",
-                                  "particles per cell ", "jacobi "})
+                                  "particles per cell ", "jacobi ", "look at 1024^2: "})
     EXPECT_TRUE(bench.noted(start)) << start << "\n" << csv;
   expectCompressibilityRows(bench);
 }

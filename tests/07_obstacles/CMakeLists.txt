@@ -11,6 +11,10 @@ sf_add_test(test_07_obstacles LABELS ch07 SOURCES obstacles_test.cpp LIBS ch07)
 sf_add_test(test_07_cli LABELS ch07 SOURCES cli_test.cpp LIBS ch07)
 add_dependencies(test_07_cli ch07_obstacles)  # the CLI tests run the program
 
+# ---- the picture: obstacles shaded by their normal in both fluids, the liquid's contact line ----
+sf_add_test(test_07_look LABELS ch07 SOURCES look_test.cpp LIBS ch07)
+add_dependencies(test_07_look ch07_obstacles)
+
 # ---- physics: no smoke or particle inside, rest stays at rest, mass kept, moving and thin obstacles ----
 sf_add_test(test_07_physics LABELS ch07 SOURCES physics_test.cpp LIBS ch07)
 

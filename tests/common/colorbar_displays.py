@@ -31,12 +31,12 @@ RUNS = [
     ("ch03_one_pass_smoke", ["--set", "resolution=32", "--set", "smoke_resolution=32", "--set", "fire=true"], 32, set()),
     ("ch04_splatting", ["--set", "resolution=32"], 32, set()),
     ("ch05_pic_flip_liquid", ["--scene", "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml", "--set", "resolution=32"], 32,
-     {"surface"}),
+     {"look", "surface"}),
     ("ch06_shallow_water", ["--scene", "chapters/06_shallow_water/scenes/waves_small.toml", "--set", "resolution=32"], 32,
      {"mesh"}),
     ("ch07_obstacles", ["--set", "resolution=32", "--set", "smoke_resolution=32", "--set", "fire=true"], 32, set()),
     ("ch07_obstacles", ["--scene", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "--set", "resolution=32"], 32,
-     {"surface"}),
+     {"look", "surface"}),
 ]
 
 

@@ -76,5 +76,8 @@ INSTANTIATE_TEST_SUITE_P(
     EveryLook, Look,
     ::testing::Values(
         LookRun{"ch03_fire", "ch03_one_pass_smoke", "chapters/03_one_pass_smoke/scenes/fire.toml", "show=temperature",
-                "resolution=64", 40, 0.25, 0.9}),
+                "resolution=64", 40, 0.25, 0.9},
+        // The liquid's look (foam and spray stop short of white, the slate above black): 1 % each.
+        LookRun{"ch05_liquid", "ch05_pic_flip_liquid", "chapters/05_pic_flip_liquid/scenes/drop_small.toml", "display=particles", "", 20, 0.01, 0.01},
+        LookRun{"ch07_liquid", "ch07_obstacles", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "display=particles", "", 20, 0.01, 0.01}),
     [](const ::testing::TestParamInfo<LookRun>& info) { return std::string(info.param.name); });
