@@ -39,6 +39,7 @@ void main() {
     float rho = s.r;
     vec2 grad = 0.5 * vec2(sampleBilinear(u_surface, p + vec2(1.0, 0.0)).r - sampleBilinear(u_surface, p - vec2(1.0, 0.0)).r,
                            sampleBilinear(u_surface, p + vec2(0.0, 1.0)).r - sampleBilinear(u_surface, p - vec2(0.0, 1.0)).r);
+    // [listing look-shading]
     vec3 n = normalize(vec3(-RELIEF * grad / u_threshold, 1.0));
     float diffuse = max(dot(n, u_light), 0.0);
     float specular = pow(max(dot(n, normalize(u_light + vec3(0.0, 0.0, 1.0))), 0.0), SHININESS);
@@ -53,5 +54,6 @@ void main() {
     float raw = sampleBilinear(u_grid, p).r;
     float spray = u_foam * (1.0 - inside) * smoothstep(0.1 * u_particlePeak, 0.3 * u_particlePeak, raw - rho);
     vec3 c = mix(mix(background, water, inside), vec3(0.85, 0.9, 0.94), spray);
+    // [/listing]
     color = vec4(c, 1.0);
 }

@@ -9,7 +9,8 @@ sf_add_test(test_05_cli LABELS ch05 SOURCES cli_test.cpp LIBS ch05)
 add_dependencies(test_05_cli ch05_pic_flip_liquid)  # the CLI tests run the program
 
 # ---- the look: display = look's PNGs (not blank, display-only, the pool's surface line, the shading) ----
-sf_add_test(test_05_look LABELS ch05 SOURCES look_test.cpp LIBS ch05)
+# A label of its own (ch05_look, in -L ch05 too), so that its mutants run these tests alone.
+sf_add_test(test_05_look LABELS ch05_look SOURCES look_test.cpp LIBS ch05)
 add_dependencies(test_05_look ch05_pic_flip_liquid)
 
 # ---- physics: the independent answers, hard cases, the dam break against Martin & Moyce ----

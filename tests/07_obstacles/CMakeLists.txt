@@ -12,7 +12,8 @@ sf_add_test(test_07_cli LABELS ch07 SOURCES cli_test.cpp LIBS ch07)
 add_dependencies(test_07_cli ch07_obstacles)  # the CLI tests run the program
 
 # ---- the picture: obstacles shaded by their normal in both fluids, the liquid's contact line ----
-sf_add_test(test_07_look LABELS ch07 SOURCES look_test.cpp LIBS ch07)
+# A label of its own (ch07_look, in -L ch07 too), so that its mutants run these tests alone.
+sf_add_test(test_07_look LABELS ch07_look SOURCES look_test.cpp LIBS ch07)
 add_dependencies(test_07_look ch07_obstacles)
 
 # ---- physics: no smoke or particle inside, rest stays at rest, mass kept, moving and thin obstacles ----
