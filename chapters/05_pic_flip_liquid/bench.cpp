@@ -276,7 +276,7 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(bench::targetNote("dam-break-65k", kTargetStepsPerS, base.t, base.method + ", " + fmt("%.0f", base.particles) + " particles on 256^2", b.context.info()));
   table.note(bench::passSplitNote("dam-break-65k", base.t, kPassColumns));
   table.note(bench::passReadsNote("dam-break-65k", base.t));
-  table.note("look at " + fmt("%d", kLookPixels) + "^2: " + fmt("%.3g", base.lookMs) + " ms GPU a picture against the step's " +
+  table.note("look at " + std::to_string(kLookPixels) + "^2: " + fmt("%.3g", base.lookMs) + " ms GPU a picture against the step's " +
              fmt("%.3g", base.t.gpuMs) + " ms (dam-break-65k)");
   std::string each;
   for (const Row& m : byMethod)

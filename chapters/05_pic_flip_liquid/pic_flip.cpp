@@ -588,8 +588,8 @@ void PicFlip::buildPicture() {
   picture_.clear();
   picture_.add("look blur x", [this] { blurForLook(lookRough_, splatter_.gridField(), 1, 0); }, Reads{taps});
   picture_.add("look blur y", [this] { blurForLook(lookSmooth_, lookRough_, 0, 1); }, Reads{taps});
-  picture_.add("look depth", [this] { measureLookDepth(); }, Reads{[this] { return 1 + params_.i("look_depth"); }});
-  picture_.add("look shade", [this] { shadeLook(); }, Reads{5 + 1});  // the surface at the pixel and its four differences; the raw splat
+  picture_.add("look depth", [this] { measureLookDepth(); }, Reads{[this] { return 5 + params_.i("look_depth"); }});  // the cell, its four neighbours, the column above
+  picture_.add("look shade", [this] { shadeLook(); }, Reads{3 * 4});  // a pixel: the surface, the speed and the raw splat, bilinearly
 }
 // [/listing]
 
@@ -615,7 +615,7 @@ void PicFlip::measureLookDepth() {
   depth.texture("u_smoothed", 0, lookSmooth_.texture());
   depth.set("u_threshold", params_.f("surface_threshold"));
   depth.set("u_depthCells", params_.i("look_depth"));
-  sf::gl::drawFullscreen(lookRough_);  // (rho, speed, depth): the x pass's field, free again
+  sf::gl::drawFullscreen(lookRough_);  // (rho, grad rho, depth): the x pass's field, free again
 }
 
 void PicFlip::shadeLook() {
@@ -625,7 +625,8 @@ void PicFlip::shadeLook() {
   const double angle = params_.number("look_light") * M_PI / 180, up = M_PI / 4;
   look.use();
   look.texture("u_surface", 0, lookRough_.texture());
-  look.texture("u_grid", 1, splatter_.gridField().texture());
+  look.texture("u_smoothed", 1, lookSmooth_.texture());
+  look.texture("u_grid", 2, splatter_.gridField().texture());
   look.set("u_threshold", params_.f("surface_threshold"));
   look.set("u_light", float(std::cos(angle) * std::cos(up)), float(std::sin(angle) * std::cos(up)), float(std::sin(up)));
   look.set("u_tint", params_.choice("look_tint") == "speed" ? 1 : 0);
@@ -639,8 +640,9 @@ void PicFlip::shadeLook() {
 
 sf::gl::ColormapUse PicFlip::drawLook() {
   if (!lookRough_.texture()) {
-    lookRough_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look surface"});
-    lookSmooth_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look smoothed"});
+    // Filtered: the shading pass reads them between cell centres through the texture unit.
+    lookRough_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Linear, "look surface"});
+    lookSmooth_ = Field({n_, n_, 1, 4, sf::gl::Precision::F32, sf::gl::Filter::Linear, "look smoothed"});
     buildPicture();
   }
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &callerFramebuffer_);

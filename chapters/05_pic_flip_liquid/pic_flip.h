@@ -201,7 +201,7 @@ class PicFlip final : public sf::app::GridSolver {
   std::vector<sf::gl::ParticleQuantity> attributes_;  // the particle set's, from the effects
   sf::gl::Field speed_;                   // display = speed only
   sf::gl::Program forces_, wallsPass_, blend_, move_, push_, points_, speedPass_, surface_, display_;
-  // display = look only: "look surface" (the x blur's, then (rho, speed, depth)), "look smoothed"
+  // display = look only: "look surface" (the x blur's, then (rho, grad rho, depth)), "look smoothed"
   // (after the y blur), the picture passes, their programs and the framebuffer they end in.
   sf::gl::Field lookRough_, lookSmooth_;
   sf::gl::PassList picture_;

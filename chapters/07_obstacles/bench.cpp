@@ -32,7 +32,10 @@
 // step_wall_ms, step_cpu_ms, steps_per_s, fluid_ms (every pass of the fluid's own), mask_distance_ms,
 // obstacle_field_ms, obstacle_gradient_ms, obstacle_boundary_ms, push_out_ms ('-' where a row has
 // no such pass), band_cells, normal_err_mean_deg, normal_err_max_deg, reynolds, reynolds_eff,
-// mach, shedding_hz, strouhal, strouhal_spectral ('-' outside the cylinder row). And OUT/07-street.csv:
+// mach, shedding_hz, strouhal, strouhal_spectral ('-' outside the cylinder row), look_ms (the
+// liquid-none and liquid-circle rows: the median GPU time of chapter 05's look, its picture
+// passes, drawing the row's state at kLookPixels^2 after its timed steps, with the obstacle
+// drawn over it; '-' elsewhere). And OUT/07-street.csv:
 // the probe's whole record (t, transverse_velocity, measured: 1 after the start-up), for the
 // book's plot of the street.
 //
@@ -59,6 +62,7 @@
 #include "app/bench.h"
 #include "app/files.h"
 #include "app/scene.h"
+#include "gl/canvas.h"
 #include "gl/field.h"
 #include "gl/paths.h"
 #include "obstacles.h"
@@ -79,6 +83,7 @@ constexpr double kProbeDiameters = 3;     // the probe rides this far behind the
 constexpr long kProbeEvery = 10;          // steps between its readings
 constexpr long kMostSteps = 200000;       // a cylinder run that has not ended by then is reported as it is
 const std::string kNone = "-";
+constexpr int kLookPixels = 1024;  // the liquid's look is timed at this size (chapter 05's bench's)
 
 // The per-pass columns; every pass of the fluid's own is fluid_ms.
 const std::vector<std::string> kPassColumns = {"fluid_ms",           "mask_distance_ms",     "obstacle_field_ms",
@@ -99,7 +104,7 @@ std::vector<std::string> columns() {
                                 "step_cpu_ms",   "steps_per_s"};
   c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
   c.insert(c.end(), {"band_cells", "normal_err_mean_deg", "normal_err_max_deg", "reynolds", "reynolds_eff", "mach", "shedding_hz",
-                     "strouhal", "strouhal_spectral"});
+                     "strouhal", "strouhal_spectral", "look_ms"});
   return c;
 }
 
@@ -186,7 +191,25 @@ struct Row {
   double particles = 0, textureBytes = 0, obstacleBytes = 0;
   int bandCells = 0;
   double errMean = 0, errMax = 0;
+  double lookMs = -1;  // the liquid's look; < 0: not measured
 };
+
+// The median GPU time of the liquid's look (its picture passes) over `repeats` pictures of the
+// solver's state at kLookPixels^2, the first (which compiles and allocates) left out.
+double lookMs(sf::app::Simulation& sim, int repeats) {
+  sf::gl::Canvas canvas(kLookPixels, kLookPixels);
+  std::vector<double> ms;
+  for (int r = 0; r < std::max(repeats, 1) + 1; ++r) {
+    canvas.bind();
+    sim.draw();
+    sf::gl::PassList* picture = sim.picturePasses();
+    if (!picture) throw std::logic_error("bench07: the liquid's look drew no picture passes");
+    picture->collect(true);
+    if (r > 0) ms.push_back(picture->totalMs());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
 
 // The live fields' bytes: all, and the obstacle effect's.
 void fieldBytes(Row& row) {
@@ -260,6 +283,7 @@ void addRow(bench::Table& table, const Row& row, double grid) {
   if (row.kind == "none") cells.insert(cells.end(), {kNone, kNone, kNone});
   else cells.insert(cells.end(), {double(row.bandCells), row.errMean, row.errMax});
   for (int k = 0; k < 6; ++k) cells.push_back(kNone);  // the cylinder's columns
+  cells.push_back(row.lookMs < 0 ? bench::Cell(kNone) : bench::Cell(row.lookMs));
   table.add(cells);
 }
 
@@ -279,6 +303,8 @@ Row timeRow(bench::Bench& b, const Scratch& scratch, const Plan& plan, int n, co
   Row row{plan.config(), plan.fluid, plan.kind, plan.gradient, plan.moving};
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
   if (!smoke) row.particles = double(dynamic_cast<pic_flip::PicFlip&>(*s.sim).particles().size());
+  if (!smoke && (plan.kind == "none" || plan.kind == "circle") && plan.gradient == "fd" && !plan.moving && s.params.choice("display") == "look")
+    row.lookMs = lookMs(*s.sim, b.options.repeats);
   fieldBytes(row);
   if (plan.kind != "none") normalAccuracy(row, s, disk);
   addRow(table, row, s.sim->width());
@@ -357,7 +383,7 @@ void addCylinderRow(bench::Table& table, const Cylinder& r) {
     cells.push_back(it == r.t.passMs.end() ? bench::Cell(kNone) : bench::Cell(it->second));
   }
   cells.insert(cells.end(), {kNone, kNone, kNone, r.re.physical, r.re.effective, r.speed / r.c, r.f,
-                             wake::strouhal(r.f, r.diameter, r.speed), wake::strouhal(r.fSpectral, r.diameter, r.speed)});
+                             wake::strouhal(r.f, r.diameter, r.speed), wake::strouhal(r.fSpectral, r.diameter, r.speed), kNone});
   table.add(cells);
 }
 
@@ -462,6 +488,10 @@ bench::Table measureAll(bench::Bench& b) {
     normals += ", mask (fd always) " + fmt("%.2g", mask.errMean) + " / " + fmt("%.2g", mask.errMax);
     table.note(fluid + " normal error in the band, fd against analytic (mean / max degrees): " + normals);
     const Row &still = find(fluid + "-circle"), &moving = find(fluid + "-circle-moving");
+    if (fluid == "liquid" && find("liquid-circle").lookMs >= 0)
+      table.note("liquid look at " + std::to_string(kLookPixels) + "^2 (GPU ms a picture against the step's): liquid-none " +
+                 fmt("%.3g", find("liquid-none").lookMs) + " / " + fmt("%.3g", find("liquid-none").t.gpuMs) + ", liquid-circle " +
+                 fmt("%.3g", find("liquid-circle").lookMs) + " / " + fmt("%.3g", find("liquid-circle").t.gpuMs));
     table.note(fluid + " circle moving against still: obstacle passes " + fmt("%.3g", obstacleMs(moving)) + " / " + fmt("%.3g", obstacleMs(still)) +
                " ms, step " + fmt("%.3g", moving.t.wallMs) + " / " + fmt("%.3g", still.t.wallMs) + " ms wall");
   }

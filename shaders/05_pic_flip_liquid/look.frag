@@ -17,7 +17,8 @@
 // The background is a dark slate gradient, against which the blue and the foam both stand out.
 #include "lib/sampling.glsl"
 
-uniform sampler2D u_surface;   // (rho smoothed, speed, depth in cells, 0), the grid's n x n
+uniform sampler2D u_surface;   // (rho smoothed, its gradient per cell, depth in cells), n x n, filtered
+uniform sampler2D u_smoothed;  // (rho, rho |u|) smoothed, n x n, filtered: the speed
 uniform sampler2D u_grid;      // the splat's grid (raw rho in channel 0)
 uniform float u_threshold;     // surface_threshold
 uniform vec3 u_light;          // unit vector toward the light
@@ -34,24 +35,25 @@ const float RELIEF = 6.0;
 const float SHININESS = 48.0;
 
 void main() {
-    vec2 p = v_uv * vec2(textureSize(u_surface, 0));  // in cells
-    vec4 s = sampleBilinear(u_surface, p);
-    float rho = s.r;
-    vec2 grad = 0.5 * vec2(sampleBilinear(u_surface, p + vec2(1.0, 0.0)).r - sampleBilinear(u_surface, p - vec2(1.0, 0.0)).r,
-                           sampleBilinear(u_surface, p + vec2(0.0, 1.0)).r - sampleBilinear(u_surface, p - vec2(0.0, 1.0)).r);
+    // The look's fields by the texture unit's bilinear filter (a picture, not a value any test
+    // compares: the filter's 8-bit weights on a real GPU do not matter here); the raw splat exactly.
+    vec4 s = texture(u_surface, v_uv);
+    vec2 m = texture(u_smoothed, v_uv).rg;
+    float rho = s.r, speed = m.g / max(m.r, 1e-6);
+    vec2 grad = s.gb;
     // [listing look-shading]
     vec3 n = normalize(vec3(-RELIEF * grad / u_threshold, 1.0));
     float diffuse = max(dot(n, u_light), 0.0);
     float specular = pow(max(dot(n, normalize(u_light + vec3(0.0, 0.0, 1.0))), 0.0), SHININESS);
 
-    float t = u_tint == 0 ? clamp(s.b / max(u_depthCells, 1e-6), 0.0, 1.0) : clamp(s.g / max(u_speedMax, 1e-6), 0.0, 1.0);
+    float t = u_tint == 0 ? clamp(s.a / max(u_depthCells, 1e-6), 0.0, 1.0) : clamp(speed / max(u_speedMax, 1e-6), 0.0, 1.0);
     vec3 shallow = vec3(0.28, 0.66, 0.90), deep = vec3(0.04, 0.22, 0.52);
     vec3 water = mix(shallow, deep, sqrt(t)) * (0.3 + 0.7 * diffuse) + vec3(0.55) * specular;
-    water = mix(water, vec3(0.93, 0.96, 0.98), u_foam * smoothstep(u_foamSpeed, 2.0 * u_foamSpeed, s.g));
+    water = mix(water, vec3(0.93, 0.96, 0.98), u_foam * smoothstep(u_foamSpeed, 2.0 * u_foamSpeed, speed));
 
     vec3 background = mix(vec3(0.06, 0.07, 0.09), vec3(0.17, 0.19, 0.23), v_uv.y);
     float inside = clamp((rho - u_threshold) / max(fwidth(rho), 1e-6) + 0.5, 0.0, 1.0);
-    float raw = sampleBilinear(u_grid, p).r;
+    float raw = sampleBilinear(u_grid, v_uv * vec2(textureSize(u_grid, 0))).r;
     float spray = u_foam * (1.0 - inside) * smoothstep(0.1 * u_particlePeak, 0.3 * u_particlePeak, raw - rho);
     vec3 c = mix(mix(background, water, inside), vec3(0.85, 0.9, 0.94), spray);
     // [/listing]

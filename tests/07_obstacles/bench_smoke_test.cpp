@@ -109,6 +109,15 @@ TEST(Bench07, QuickRunHasEveryKindGradientAndFluid) {
     const auto cells = table.text(c);
     for (size_t k = 0; k < cells.size(); ++k) EXPECT_EQ(cells[k], "-") << config[k] << ": " << c;
   }
+  // The liquid's look timed beside the step where the liquid has no obstacle and a still circle.
+  ASSERT_TRUE(table.has("look_ms")) << csv;
+  const auto look = table.text("look_ms");
+  for (size_t k = 0; k < look.size(); ++k) {
+    if (config[k] == "liquid-none" || config[k] == "liquid-circle") EXPECT_GT(std::stod(look[k]), 0) << config[k];
+    else EXPECT_EQ(look[k], "-") << config[k];
+  }
+  EXPECT_TRUE(bench.noted("liquid look at 1024^2")) << csv;
+
   for (const std::string start : {"smoke obstacle passes by kind", "liquid obstacle passes by kind", "smoke normal error in the band",
                                   "liquid normal error in the band", "smoke circle moving against still",
                                   "liquid circle moving against still", "cylinder: not run with --quick"})
