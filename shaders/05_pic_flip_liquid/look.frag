@@ -38,6 +38,14 @@ void main() {
     // The look's fields by the texture unit's bilinear filter (a picture, not a value any test
     // compares: the filter's 8-bit weights on a real GPU do not matter here); the raw splat exactly.
     vec4 s = texture(u_surface, v_uv);
+    vec3 background = mix(vec3(0.06, 0.07, 0.09), vec3(0.17, 0.19, 0.23), v_uv.y);
+    // Air far from any particle (the blur reaches past the splat, so the raw splat is empty
+    // wherever the smoothed density is): the background alone, the rest not worked out. Most of
+    // a picture is air, and a software renderer pays for every pixel it shades.
+    if (s.r <= 1e-4 * u_threshold) {
+        color = vec4(background, 1.0);
+        return;
+    }
     vec2 m = texture(u_smoothed, v_uv).rg;
     float rho = s.r, speed = m.g / max(m.r, 1e-6);
     vec2 grad = s.gb;
@@ -51,7 +59,6 @@ void main() {
     vec3 water = mix(shallow, deep, sqrt(t)) * (0.3 + 0.7 * diffuse) + vec3(0.55) * specular;
     water = mix(water, vec3(0.93, 0.96, 0.98), u_foam * smoothstep(u_foamSpeed, 2.0 * u_foamSpeed, speed));
 
-    vec3 background = mix(vec3(0.06, 0.07, 0.09), vec3(0.17, 0.19, 0.23), v_uv.y);
     float inside = clamp((rho - u_threshold) / max(fwidth(rho), 1e-6) + 0.5, 0.0, 1.0);
     float raw = sampleBilinear(u_grid, v_uv * vec2(textureSize(u_grid, 0))).r;
     float spray = u_foam * (1.0 - inside) * smoothstep(0.1 * u_particlePeak, 0.3 * u_particlePeak, raw - rho);
