@@ -8,7 +8,9 @@
 // grid's new velocity (PIC) and its own plus the grid's change (FLIP), then moves through the
 // grid by RK2, kept inside the box. There is no neighbour search and no free surface to track:
 // where there are no particles there is no density and no pressure. pic_flip.cpp holds the
-// passes, pic_flip_cpu.h their CPU twins.
+// passes, pic_flip_cpu.h their CPU twins. The window draws the liquid's look (display = look: a
+// surface from the splatted density, smoothed for the picture only, lit and foaming); the
+// particles, density, surface and speed are the diagnostic views.
 //
 //   ./course run 05                                  the paper's dam break (scenes/dam_break.toml;
 //                                                    no GPU: dam_break_small.toml, --full for the paper's)

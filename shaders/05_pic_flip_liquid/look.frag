@@ -11,9 +11,10 @@
 //            u_depthCells, or slow to fast by the speed over u_speedMax;
 //   foam     white where the liquid is fast (smoothstep from u_foamSpeed to twice it) and spray
 //            where the surface leaves particles out: outside the smoothed surface, where the raw
-//            splat stands above the smoothed one by a fifth of one particle's peak density
-//            (m W(0)) or more: a drop or a lone particle, which the blur flattens (the foot of
-//            the bulk's surface, which the blur fills, never does). No spray with look_blur = 0.
+//            splat stands above the smoothed one by a tenth of one particle's peak density
+//            (m W(0)), fully at three tenths: a drop or a lone particle, which the blur flattens
+//            (the foot of the bulk's surface, which the blur fills, never does). No spray with
+//            look_blur = 0.
 // The background is a dark slate gradient, against which the blue and the foam both stand out.
 #include "lib/sampling.glsl"
 
