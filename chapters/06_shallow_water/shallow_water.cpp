@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <Eigen/Geometry>
 
@@ -56,11 +57,17 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("continuity", "conservative", {"advective", "conservative"},
               "eulerian: the height's step, chapter 02's: advective (semi-Lagrangian transport, then -h div u), conservative (donor-cell fluxes, volume kept)")
       .rebuilds();
-  p.addChoice("display", "split", {"split", "mesh", "height", "speed", "particles"},
-              "split: the shaded mesh beside the height's colormap; mesh; height h; speed |u|; particles (coloured by speed)");
+  p.addChoice("display", "look", {"look", "split", "mesh", "height", "speed", "particles"},
+              "look: the water as it looks (a smoothed surface, the sky reflected, the ground seen through by depth); the diagnostic "
+              "views: split, the shaded mesh beside the height's colormap; mesh; height h; speed |u|; particles (coloured by speed)");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
   p.addFloat("display_max", 0.25, 1e-3, 100, "", "the top of the colormap: height in domain units (the mesh's darkest water), speed in domain/s");
-  p.addFloat("height_scale", 1, 0, 20, "", "the mesh: heights drawn this many times taller");
+  p.addFloat("height_scale", 1, 0, 20, "", "the mesh and the look: heights drawn this many times taller");
+  p.addInt("look_smoothing", 4, 0, 32, "cells",
+           "the look: the depth smoothed for display by a Gaussian (sigma = half this radius, cut at it; 0: none); the solver "
+           "reads the unsmoothed depth");
+  p.addFloat("look_absorption", 8, 0, 200, "1/domain", "the look: Beer-Lambert's sigma for green along the path through the water "
+             "(red x 2.2, blue x 0.6): higher, deep water hides its ground sooner");
   p.addFloat("camera_yaw", 30, -360, 360, "degrees", "the mesh's camera: turned about the vertical (0: from the south, y = 0)");
   p.addFloat("camera_pitch", 40, 5, 89, "degrees", "the mesh's camera: above the horizon");
   p.addFloat("camera_distance", 1.9, 0.5, 10, "domain", "the mesh's camera: from the box's centre");
@@ -90,11 +97,15 @@ std::vector<sf::app::EffectSpec> effects() {
 
 namespace {
 
-// A perspective camera on a sphere around the box's centre, z up; yaw 0 looks from the south.
-Eigen::Matrix4f viewProjection(float yawDegrees, float pitchDegrees, float distance, float aspect) {
+// The camera's place on a sphere around the box's centre, z up; yaw 0 looks from the south.
+Eigen::Vector3f eyeOf(float yawDegrees, float pitchDegrees, float distance) {
   const float yaw = yawDegrees * kPi / 180, pitch = pitchDegrees * kPi / 180;
-  const Eigen::Vector3f eye(distance * std::cos(pitch) * std::sin(yaw), -distance * std::cos(pitch) * std::cos(yaw),
-                            distance * std::sin(pitch));
+  return {distance * std::cos(pitch) * std::sin(yaw), -distance * std::cos(pitch) * std::cos(yaw), distance * std::sin(pitch)};
+}
+
+// A perspective camera at eyeOf(...), looking at the box's centre.
+Eigen::Matrix4f viewProjection(float yawDegrees, float pitchDegrees, float distance, float aspect) {
+  const Eigen::Vector3f eye = eyeOf(yawDegrees, pitchDegrees, distance);
   const Eigen::Vector3f forward = (-eye).normalized();
   const Eigen::Vector3f right = forward.cross(Eigen::Vector3f(0, 0, 1)).normalized();
   const Eigen::Vector3f up = right.cross(forward);
@@ -139,6 +150,11 @@ class ShallowWater::Impl {
   // The mesh is drawn offscreen with a depth buffer, then copied into the framebuffer that was
   // bound (the window's, or a PNG canvas), which has none; made when a mesh is first drawn.
   std::unique_ptr<sf::gl::Canvas> meshCanvas;
+  // The look (display = look): its programs and fields, made when it is first drawn; its passes
+  // are the picture's (picturePasses), timed apart from the step's.
+  Program lookSmooth, lookPass;
+  Field lookAlongX, lookSmoothed;  // the depth smoothed along x; then along y, as (h_s + h_ground, h_s)
+  sf::gl::PassList look;
 };
 
 // The force effect: its program, made here, and its pass after the forces (force.frag, twin
@@ -586,46 +602,157 @@ sf::gl::ColormapUse ShallowWater::drawHeight() {
   return sf::gl::drawColormap(impl_->display, impl_->surface, 1, 0.0f, params_.f("display_max"), colormap).labelled("depth h (domain)");
 }
 
-void ShallowWater::drawMesh() {
-  Impl& m = *impl_;
+namespace {
+// Draws the grid's (n - 1)^2 squares as triangles with `mesh` (its vertices from gl_VertexID),
+// offscreen with a depth buffer so that near waves hide far ones, cleared to `background` first,
+// then copies the picture into the framebuffer that was bound (the window's, or a PNG canvas,
+// which have none), where its viewport was. `uniforms(aspect)` sets the program's uniforms.
+void drawGridMesh(std::unique_ptr<sf::gl::Canvas>& canvas, const Program& mesh, int n, const Eigen::Vector3f& background,
+                  const std::function<void(float)>& uniforms) {
   GLint framebuffer = 0, viewport[4];
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
   glGetIntegerv(GL_VIEWPORT, viewport);
   const int width = std::max(1, viewport[2]), height = std::max(1, viewport[3]);
-  if (!m.meshCanvas || m.meshCanvas->width() != width || m.meshCanvas->height() != height)
-    m.meshCanvas = std::make_unique<sf::gl::Canvas>(width, height, /*depth=*/true);
-  m.meshCanvas->bind();
-  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  if (!canvas || canvas->width() != width || canvas->height() != height)
+    canvas = std::make_unique<sf::gl::Canvas>(width, height, /*depth=*/true);
+  canvas->bind();
+  glClearColor(background.x(), background.y(), background.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-
-  Program& mesh = program(m.meshPass, {"06_shallow_water/mesh.vert", "06_shallow_water/mesh.frag", "", "", {}, {}});
-  const Eigen::Matrix4f vp = viewProjection(params_.f("camera_yaw") + yawTurn_, params_.f("camera_pitch") + pitchTurn_,
-                                            params_.f("camera_distance"), float(width) / float(height));
   mesh.use();
-  glUniformMatrix4fv(glGetUniformLocation(mesh.id(), "u_viewProjection"), 1, GL_FALSE, vp.data());
-  mesh.texture("u_surface", 0, m.surface.texture());
-  mesh.set("u_heightScale", params_.f("height_scale"));
-  mesh.set("u_dx", float(dx()));
-  mesh.set("u_cells", n_);
-  const Eigen::Vector3f light = Eigen::Vector3f(-0.5f, -0.4f, 0.75f).normalized();  // from the south-west, above
-  mesh.set("u_light", light.x(), light.y(), light.z());
-  mesh.set("u_depthMax", params_.f("display_max"));
-  mesh.set("u_groundMin", float(groundGrid_.minCoeff()));
-  mesh.set("u_groundMax", float(groundGrid_.maxCoeff()));
-  mesh.set("u_wet", float(kWet));
+  uniforms(float(width) / float(height));
   glBindVertexArray(sf::gl::Context::current()->emptyVertexArray());  // the vertices come from gl_VertexID
-  glDrawArrays(GL_TRIANGLES, 0, 6 * (n_ - 1) * (n_ - 1));
+  glDrawArrays(GL_TRIANGLES, 0, 6 * (n - 1) * (n - 1));
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
 
-  // Into the framebuffer that was bound, where its viewport was.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.meshCanvas->framebuffer());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, canvas->framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(framebuffer));
   glBlitFramebuffer(0, 0, width, height, viewport[0], viewport[1], viewport[0] + width, viewport[1] + height, GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+const Eigen::Vector3f kLight = Eigen::Vector3f(-0.5f, -0.4f, 0.75f).normalized();  // towards the light: from the south-west, above
+}  // namespace
+
+void ShallowWater::drawMesh() {
+  Impl& m = *impl_;
+  Program& mesh = program(m.meshPass, {"06_shallow_water/mesh.vert", "06_shallow_water/mesh.frag", "", "", {}, {}});
+  drawGridMesh(m.meshCanvas, mesh, n_, {0.08f, 0.08f, 0.09f}, [&](float aspect) {
+    const Eigen::Matrix4f vp =
+        viewProjection(params_.f("camera_yaw") + yawTurn_, params_.f("camera_pitch") + pitchTurn_, params_.f("camera_distance"), aspect);
+    glUniformMatrix4fv(glGetUniformLocation(mesh.id(), "u_viewProjection"), 1, GL_FALSE, vp.data());
+    mesh.texture("u_surface", 0, m.surface.texture());
+    mesh.set("u_heightScale", params_.f("height_scale"));
+    mesh.set("u_dx", float(dx()));
+    mesh.set("u_cells", n_);
+    mesh.set("u_light", kLight.x(), kLight.y(), kLight.z());
+    mesh.set("u_depthMax", params_.f("display_max"));
+    mesh.set("u_groundMin", float(groundGrid_.minCoeff()));
+    mesh.set("u_groundMax", float(groundGrid_.maxCoeff()));
+    mesh.set("u_wet", float(kWet));
+  });
+}
+
+// ---- the look ---------------------------------------------------------------------------------
+
+// The look's passes, the picture's own (picturePasses): the depth h smoothed for display along x,
+// then along y (look_smooth.frag: a Gaussian of radius look_smoothing), then the mesh displaced
+// by the smoothed surface and shaded (look.vert, look.frag: Fresnel's blend of the sky and the
+// ground seen through the water). They read the surface pass's (s, h) and write only their own
+// fields: the step never reads them.
+void ShallowWater::buildLook() {
+  Impl& m = *impl_;
+  fullscreen(m.lookSmooth, "06_shallow_water/look_smooth.frag");
+  program(m.lookPass, {"06_shallow_water/look.vert", "06_shallow_water/look.frag", "", "", {}, {}});
+  m.lookAlongX = Field({n_, n_, 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look: depth smoothed along x"});
+  m.lookSmoothed = Field({n_, n_, 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "look: smoothed surface"});
+  const auto smoothing = [this] { return 2 * params_.i("look_smoothing") + 1; };
+  m.look.clear();
+  m.look.add("look: smooth along x", [this] { smoothForLook(impl_->surface, impl_->lookAlongX, 0); }, sf::gl::Reads{smoothing});
+  m.look.add("look: smooth along y", [this] { smoothForLook(impl_->lookAlongX, impl_->lookSmoothed, 1); },
+             sf::gl::Reads{[smoothing] { return smoothing() + 1; }});  // and the ground
+  m.look.add("look: surface", [this] { shadeLook(); });
+}
+
+void ShallowWater::smoothForLook(const Field& from, Field& to, int axis) {
+  Impl& m = *impl_;
+  GLint framebuffer = 0, viewport[4];
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  m.lookSmooth.use();
+  m.lookSmooth.texture("u_field", 0, from.texture());
+  m.lookSmooth.set("u_channel", 1);  // h: the surface pass's second channel, and the x pass's
+  m.lookSmooth.set("u_axis", axis);
+  m.lookSmooth.set("u_radius", params_.i("look_smoothing"));
+  m.lookSmooth.set("u_withGround", int(axis == 1));
+  m.lookSmooth.texture("u_ground", 1, m.ground.texture());
+  sf::gl::drawFullscreen(to);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+void ShallowWater::shadeLook() {
+  Impl& m = *impl_;
+  const float yaw = params_.f("camera_yaw") + yawTurn_, pitch = params_.f("camera_pitch") + pitchTurn_, distance = params_.f("camera_distance");
+  const Eigen::Vector3f eye = eyeOf(yaw, pitch, distance);
+  const Eigen::Vector3f background(0.62f, 0.70f, 0.78f);  // a hazy sky behind the box
+  drawGridMesh(m.meshCanvas, m.lookPass, n_, background, [&](float aspect) {
+    const Program& look = m.lookPass;
+    const Eigen::Matrix4f vp = viewProjection(yaw, pitch, distance, aspect);
+    glUniformMatrix4fv(glGetUniformLocation(look.id(), "u_viewProjection"), 1, GL_FALSE, vp.data());
+    look.texture("u_smoothed", 0, m.lookSmoothed.texture());
+    look.texture("u_ground", 1, m.ground.texture());
+    look.set("u_heightScale", params_.f("height_scale"));
+    look.set("u_dx", float(dx()));
+    look.set("u_cells", n_);
+    look.set("u_eye", eye.x(), eye.y(), eye.z());
+    look.set("u_light", kLight.x(), kLight.y(), kLight.z());
+    look.set("u_absorption", params_.f("look_absorption"));
+    look.set("u_groundMin", float(groundGrid_.minCoeff()));
+    look.set("u_groundMax", float(groundGrid_.maxCoeff()));
+    look.set("u_wet", float(kWet));
+  });
+}
+
+sf::gl::ColormapUse ShallowWater::drawLook() {
+  Impl& m = *impl_;
+  if (!m.lookSmoothed.texture()) buildLook();
+  m.look.run();
+  m.look.collect(false);
+  return sf::gl::noColormap(sf::app::format(
+      "display = look: the water's surface (its depth smoothed over %d cells for display, drawn %g times taller), the sky "
+      "reflected by Fresnel's law, the ground seen through the water and fading with depth: no colour scale",
+      params_.i("look_smoothing"), params_.number("height_scale")));
+}
+
+sf::gl::PassList* ShallowWater::picturePasses() {
+  return params_.choice("display") == "look" && impl_->lookSmoothed.texture() ? &impl_->look : nullptr;
+}
+
+Grid ShallowWater::readLookDepth() const {
+  return impl_->lookSmoothed.texture() ? impl_->lookSmoothed.downloadChannel(1) : Grid();
+}
+
+// Chapter 04's particle points (points.vert: coloured by speed), on a light background that the
+// whole colormap reads against: its dark end (a particle at rest) most, its bright end still by its hue.
+sf::gl::ColormapUse ShallowWater::drawParticles(float speedMax, int colormap) {
+  Program& points = program(impl_->points, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glClearColor(0.93f, 0.93f, 0.91f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  points.use();
+  points.set("u_pointSize", std::max(1.0f, 0.8f * float(viewport[2]) / float(n_)));  // about a cell across
+  points.set("u_speedMax", speedMax);
+  points.set("u_colormap", colormap);
+  points.set("u_mapFrom", 0.0f);  // the whole map
+  particles_.drawPoints();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  return sf::gl::ColormapUse{true, 0.0f, speedMax, colormap}.labelled("particle speed |u| (domain/s)");
 }
 
 int ShallowWater::pictureWidth() const { return params_.choice("display") == "split" ? 2 * n_ : n_; }
@@ -636,10 +763,8 @@ sf::gl::ColormapUse ShallowWater::draw() {
   if (what == "particles" && variant_ != Variant::Particles) what = "height";  // eulerian: none to draw
   const int colormap = int(params_.number("colormap"));
   const float top = params_.f("display_max");
-  if (what == "particles") {
-    Program& points = program(m.points, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}});
-    return splatting::drawParticles(points, particles_, n_, top, colormap);  // chapter 04's
-  }
+  if (what == "look") return drawLook();
+  if (what == "particles") return drawParticles(top, colormap);
   if (what == "speed") {
     Program& speed = program(m.speedPass, {"lib/fullscreen.vert", "06_shallow_water/speed.frag", "", "", {}, {}});
     if (!m.speed.texture()) m.speed = Field({n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "speed"});

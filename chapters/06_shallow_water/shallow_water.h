@@ -12,7 +12,10 @@
 // kernel's share the walls cut off, a texture made once, no pass; force (on), the user's force
 // (the parameters' and the left-drag's) in its own pass "force". Live, a change that takes a
 // manual dt the water ran within its gravity-wave limit beyond it is refused (refuseLive).
-// The picture (not a pass): a mesh displaced by h + h_ground and lit, beside the colormap of h
+// The picture: display = look (the default) smooths h for display only (a Gaussian of radius
+// look_smoothing), displaces the mesh by it and shades it (Fresnel's blend of the sky and the
+// ground seen through the water by depth), in passes of its own (picturePasses); the diagnostic
+// views (not passes): a mesh displaced by h + h_ground and lit beside the colormap of h
 // (display = split), or one of mesh, height, speed, particles.
 //
 // Scenes (scenes/*.toml): [ground] (ground.h), [water] level, chapter 01's [[shape]]s adding
@@ -46,6 +49,7 @@ class ShallowWater final : public sf::app::GridSolver {
   // The step's passes; a drag's force lasts the step it was painted before.
   void step() override;
   sf::gl::ColormapUse draw() override;
+  sf::gl::PassList* picturePasses() override;  // display = look, once drawn: the look's passes (the smoothing, the surface)
   int pictureWidth() const override;  // display = split: the mesh and the depth side by side, twice the grid's width
   // "height" (h as the forces saw it), "ground", "surface" (h + h_ground), "u", "v" (u^{n+1} of
   // the last step), all [y, x]; particles: "particles_x", "particles_u" ([N, 2]), "particles_h"
@@ -78,6 +82,7 @@ class ShallowWater final : public sf::app::GridSolver {
   const Grid& ground() const { return groundGrid_; }
   const Grid& correction() const { return correctionGrid_; }  // ones when wall_correction is off
   StepOptions options() const;       // as the parameters say now (dt: the last step's)
+  Grid readLookDepth() const;        // the look's smoothed depth h_s, [y, x] (empty before the look is first drawn)
   Vec2 force() const;                // f this step (parameters, schedule and the mouse); 0 without the force effect
   const std::vector<std::string>& effectNames() const { return effectNames_; }  // built as Effects, in order
   size_t textureBytes() const;
@@ -111,6 +116,13 @@ class ShallowWater final : public sf::app::GridSolver {
   float mass() const;
   void drawMesh();
   sf::gl::ColormapUse drawHeight();
+  sf::gl::ColormapUse drawParticles(float speedMax, int colormap);
+  // The look: its programs, fields and passes (made when first drawn); one axis of the smoothing
+  // (0: x, reading h from the surface; 1: y, adding h_ground); the shaded surface.
+  sf::gl::ColormapUse drawLook();
+  void buildLook();
+  void smoothForLook(const sf::gl::Field& from, sf::gl::Field& to, int axis);
+  void shadeLook();
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
 
   std::unique_ptr<Impl> impl_;

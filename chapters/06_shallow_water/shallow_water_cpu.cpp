@@ -158,6 +158,26 @@ Eigen::Vector3f meshNormal(const Grid& s, int i, int j, float dx, float heightSc
 }
 // [/listing]
 
+Grid displaySmoothing(const Grid& h, int radius) {
+  const float sigma = 0.5f * float(radius);
+  std::vector<float> w(size_t(2 * radius + 1));
+  float weights = 0;
+  for (int k = -radius; k <= radius; ++k) weights += w[size_t(k + radius)] = radius == 0 ? 1.0f : std::exp(-float(k * k) / (2 * sigma * sigma));
+  const int rows = int(h.rows()), cols = int(h.cols());
+  auto along = [&](const Grid& in, int di, int dj) {
+    Grid out(rows, cols);
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < cols; ++i) {
+        float sum = 0;
+        for (int k = -radius; k <= radius; ++k)
+          sum += w[size_t(k + radius)] * in(std::clamp(j + k * dj, 0, rows - 1), std::clamp(i + k * di, 0, cols - 1));
+        out(j, i) = sum / weights;
+      }
+    return out;
+  };
+  return along(along(h, 1, 0), 0, 1);
+}
+
 // ---- measures -----------------------------------------------------------------------------------
 
 double volume(const Grid& h, float dx) { return h.cast<double>().sum() * double(dx) * double(dx); }

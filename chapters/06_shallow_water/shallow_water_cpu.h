@@ -133,6 +133,11 @@ ParticleState seedWater(const Water& water, const Ground& ground, int particlesA
 Eigen::Vector3f meshNormal(const Grid& surface, int i, int j, float dx, float heightScale);
 // [/listing]
 
+// The look's display-only smoothing of the depth h (look_smooth.frag): a separable Gaussian,
+// sigma = radius / 2 cells, cut at `radius` cells, normalised over what it keeps, along x then
+// along y, the edge cell repeated beyond the walls. radius 0: h as it is. The solver never reads it.
+Grid displaySmoothing(const Grid& h, int radius);
+
 // ---- what the tests and the book measure ---------------------------------------------------
 
 double volume(const Grid& h, float dx);                      // sum h dx^2
