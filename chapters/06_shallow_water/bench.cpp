@@ -35,7 +35,14 @@
 // particles_across, steps (timed), texture_bytes, step_ms, step_wall_ms, step_cpu_ms,
 // steps_per_s, dt_limits_ms, splat_ms (the accumulation of whichever method), normalise_ms,
 // surface_ms, forces_ms, walls_ms, blend_ms, move_ms, advect_ms, continuity_ms ('-' where a
-// variant has no such pass), ritter_t, ritter_l1, ritter_rel ('-' in the timing rows).
+// variant has no such pass), ritter_t, ritter_l1, ritter_rel ('-' in the timing rows), look_ms,
+// look_per_step ('-' in the accuracy rows).
+//
+// The look (display = look, the window's default picture) in the timing rows: look_ms the median
+// GPU time of its picture passes (the smoothing along x and y, the shaded surface:
+// ShallowWater::picturePasses) over `repeats` pictures at 1024 x 768 (the paper's rendering size) of
+// the state the timed steps left, the first (which compiles and allocates) left out;
+// look_per_step = look_ms / step_ms, what a picture costs in steps.
 //
 // And OUT/06-compressibility.csv, chapter 06's answer to what compressibility buys
 // (bench::sweepStiffness): it has no k, so gravity g is swept, whose wave speed sqrt(g h) sets
@@ -63,6 +70,7 @@
 
 #include "app/bench.h"
 #include "app/scene.h"
+#include "gl/canvas.h"
 #include "gl/paths.h"
 #include "shallow_water.h"
 
@@ -100,7 +108,7 @@ std::vector<std::string> columns() {
   std::vector<std::string> c = {"config", "scene", "solver", "method", "particles", "grid", "radius", "particles_across",
                                 "steps",  "texture_bytes", "step_ms", "step_wall_ms", "step_cpu_ms", "steps_per_s"};
   c.insert(c.end(), kPassColumns.begin(), kPassColumns.end());
-  c.insert(c.end(), {"ritter_t", "ritter_l1", "ritter_rel"});
+  c.insert(c.end(), {"ritter_t", "ritter_l1", "ritter_rel", "look_ms", "look_per_step"});
   return c;
 }
 
@@ -150,6 +158,7 @@ struct Row {
   bench::StepTiming t;
   bool accuracy = false;
   Accuracy a;
+  double lookMs = -1;  // timing rows: the look's picture passes (< 0: not measured)
 };
 
 void addRow(bench::Table& table, const std::string& scene, const Row& row, double textureBytes) {
@@ -162,6 +171,8 @@ void addRow(bench::Table& table, const std::string& scene, const Row& row, doubl
   }
   if (row.accuracy) cells.insert(cells.end(), {row.a.t, row.a.l1, row.a.rel});
   else cells.insert(cells.end(), {kNone, kNone, kNone});
+  if (row.lookMs >= 0) cells.insert(cells.end(), {row.lookMs, row.lookMs / row.t.gpuMs});
+  else cells.insert(cells.end(), {kNone, kNone});
   table.add(cells);
 }
 
@@ -174,13 +185,31 @@ Row describe(const std::string& config, const std::string& method, Solver& s) {
   return row;
 }
 
-// A timing row on the waves scene.
+// The median GPU time of the look's picture passes over `repeats` pictures of the solver's
+// state at 1024 x 768, the first picture (which compiles and allocates) left out.
+double lookMs(ShallowWater& sim, int repeats) {
+  sf::gl::Canvas canvas(1024, 768);
+  std::vector<double> ms;
+  for (int r = 0; r < std::max(1, repeats) + 1; ++r) {
+    canvas.bind();
+    sim.draw();
+    sf::gl::PassList* look = sim.picturePasses();
+    if (!look) throw std::logic_error("bench06: display is not look");
+    look->collect(true);
+    if (r > 0) ms.push_back(look->totalMs());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// A timing row on the waves scene, with the look's cost.
 Row timeRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets, bench::Table& table) {
   std::vector<std::string> all = method.sets;
   all.insert(all.end(), sets.begin(), sets.end());
   Solver s(b, kWavesScene, all);
   Row row = describe(config, method.name, s);
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
+  row.lookMs = lookMs(*s.sim, b.options.repeats);
   addRow(table, "waves", row, double(s.sim->textureBytes()));
   return row;
 }
@@ -339,6 +368,8 @@ bench::Table measureAll(bench::Bench& b) {
   table.note(bench::passSplitNote("waves-41k", base.t, kPassColumns));
   table.note(bench::passReadsNote("waves-41k", base.t));
   table.note(bench::passReadsNote("waves-eulerian", eulerian.t));
+  table.note("the look (display = look, 1024 x 768) on waves-41k: " + fmt("%.3g", base.lookMs) + " ms a picture, " +
+             fmt("%.3g", base.lookMs / base.t.gpuMs) + " steps' GPU time (" + fmt("%.3g", base.t.gpuMs) + " ms a step)");
   std::string each;
   for (const Row& m : byMethod)
     each += (each.empty() ? "" : ", ") + m.method + " " + fmt("%.3g", 1000 / m.t.wallMs) + " (splat " +

@@ -96,6 +96,18 @@ TEST(Bench06, QuickRunHasEveryMethodVariantAccuracyRowAndPass) {
     }
   }
 
+  // The look's cost in the timing rows (waves-*, splat-*), none in the accuracy rows.
+  const auto lookMs = table.text("look_ms"), lookPerStep = table.text("look_per_step");
+  for (size_t k = 0; k < config.size(); ++k) {
+    if (scene[k] == "waves") {
+      EXPECT_TRUE(std::isfinite(std::stod(lookMs[k])) && std::stod(lookMs[k]) >= 0) << config[k] << ": look_ms " << lookMs[k];
+      EXPECT_TRUE(std::isfinite(std::stod(lookPerStep[k])) && std::stod(lookPerStep[k]) >= 0) << config[k] << ": look_per_step " << lookPerStep[k];
+    } else {
+      EXPECT_EQ(lookMs[k], "-") << config[k];
+      EXPECT_EQ(lookPerStep[k], "-") << config[k];
+    }
+  }
+
   // The accuracy rows: both variants and the quick sweeps on the dry dam break, each with its
   // settings, all at one time; timing rows have none.
   const auto ritterT = table.text("ritter_t"), l1 = table.text("ritter_l1"), rel = table.text("ritter_rel");

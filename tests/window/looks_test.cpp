@@ -76,5 +76,6 @@ INSTANTIATE_TEST_SUITE_P(
     EveryLook, Look,
     ::testing::Values(
         LookRun{"ch03_fire", "ch03_one_pass_smoke", "chapters/03_one_pass_smoke/scenes/fire.toml", "show=temperature",
-                "resolution=64", 40, 0.25, 0.9}),
+                "resolution=64", 40, 0.25, 0.9},
+        LookRun{"ch06_water", "ch06_shallow_water", "", "display=height", "", 20, 0.02, 0.02}),
     [](const ::testing::TestParamInfo<LookRun>& info) { return std::string(info.param.name); });
