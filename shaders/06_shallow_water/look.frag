@@ -30,6 +30,7 @@ const vec3 SUN = vec3(1.0, 0.95, 0.85);
 const vec3 DEEP_WATER = vec3(0.03, 0.17, 0.27);      // what a path too long to see through shows
 const vec3 ABSORPTION_SHARE = vec3(2.2, 1.0, 0.6);   // per colour, times u_absorption
 
+// [listing look-colour]
 float schlick(float cosTheta) {
     const float F0 = ((WATER_INDEX - 1.0) / (WATER_INDEX + 1.0)) * ((WATER_INDEX - 1.0) / (WATER_INDEX + 1.0));
     return F0 + (1.0 - F0) * pow(1.0 - clamp(cosTheta, 0.0, 1.0), 5.0);
@@ -65,3 +66,4 @@ void main() {
     float wetness = smoothstep(u_wet, 4.0 * u_wet, v_depth);
     color = vec4(mix(bed, water, wetness), 1.0);
 }
+// [/listing]

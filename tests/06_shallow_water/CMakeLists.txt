@@ -43,6 +43,7 @@ add_dependencies(test_06_bench bench06_shallow_water)  # the smoke test runs the
 sf_add_test(test_06_read_budget LABELS ch06_reads SOURCES read_count_test.cpp LIBS ch06)
 
 # ---- the look: display = look, the water's surface smoothed for display only and shaded (Fresnel,
-# absorption by depth); the physics untouched, the picture checked (support/picture_checks.h) ----
-sf_add_test(test_06_look LABELS ch06 SOURCES look_test.cpp LIBS ch06)
+# absorption by depth); the physics untouched, the picture checked (support/picture_checks.h).
+# A label of its own (ch06_look, in -L ch06 too), so that the look's mutants run these tests alone ----
+sf_add_test(test_06_look LABELS ch06_look SOURCES look_test.cpp LIBS ch06)
 add_dependencies(test_06_look ch06_shallow_water)  # --list-params runs the program
