@@ -6,8 +6,9 @@
 // u += dt (-g grad(h + h_ground) + f), and the particles take the grid's change back and move,
 // as in chapter 05. Nothing integrates the height: a particle keeps its h_p, the water rises
 // where particles gather and falls where they part, so the height never diffuses. The force f
-// (the scene's, or a left-drag) makes waves; the height is drawn as a shaded mesh beside its
-// colormap. solver=eulerian runs the same step with h a field of the grid (chapter 02's
+// (the scene's, or a left-drag) makes waves; the window draws the water as it looks (display =
+// look: the height smoothed for the picture only, the sky reflected, the ground seen through),
+// and as the diagnostic views (the shaded mesh, the height's colormap ...). solver=eulerian runs the same step with h a field of the grid (chapter 02's
 // advection and continuity), to compare. shallow_water.cpp holds the passes, shallow_water_cpu.h
 // their CPU twins.
 //

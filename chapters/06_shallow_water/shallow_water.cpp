@@ -859,7 +859,7 @@ std::string ShallowWater::status() const {
 
 sf::app::Chapter chapter() {
   return {"06_shallow_water",
-          "shallow water: particles carrying the water's height, gravity on its surface (Saint-Venant), a shaded mesh",
+          "shallow water: particles carrying the water's height, gravity on its surface (Saint-Venant), drawn as water that shines",
           declareParameters,
           [](const sf::app::Setup& s) { return std::make_unique<ShallowWater>(s); },
           {"ground", "water", "shape"},

@@ -1,26 +1,23 @@
 // Chapter 06's solver: chapter 05's liquid read as the shallow-water (Saint-Venant) equations, the
 // paper's §3.5, on the GPU (book/06-shallow-water.md). Seen from above, the splatted density is
 // the water's height h, and the pressure gradient becomes gravity on the surface h + h_ground.
-// Two variants (`solver`, a choice rather than an effect: each is its own set of passes and
-// fields): particles (the paper's: each carries a fixed height, which never diffuses) and
-// eulerian (h and u fields of the grid, chapter 02's advection and continuity).
-// shallow_water_cpu.h writes every pass out as its CPU twin, for both.
+// Two variants (`solver`, a choice: each its own passes and fields): particles (the paper's: each
+// carries a fixed height, which never diffuses) and eulerian (h and u fields of the grid, chapter
+// 02's advection and continuity). shallow_water_cpu.h writes every pass out as its CPU twin.
 //
 // The step (buildStep in shallow_water.cpp, one line a pass): dt limits; splat <method>,
 // normalise (particles) or the advection and continuity passes (eulerian); surface, forces, the
 // effects' (Stage), walls; blend, move (particles). Effects: wall_correction (on) gives back the
-// kernel's share the walls cut off, a texture made once, no pass; force (on), the user's force
-// (the parameters' and the left-drag's) in its own pass "force". Live, a change that takes a
-// manual dt the water ran within its gravity-wave limit beyond it is refused (refuseLive).
-// The picture: display = look (the default) smooths h for display only (a Gaussian of radius
-// look_smoothing), displaces the mesh by it and shades it (Fresnel's blend of the sky and the
-// ground seen through the water by depth), in passes of its own (picturePasses); the diagnostic
-// views (not passes): a mesh displaced by h + h_ground and lit beside the colormap of h
-// (display = split), or one of mesh, height, speed, particles.
+// kernel's share the walls cut off, a texture made once, no pass; force (on), the user's force in
+// its own pass "force". Live, a change that takes a manual dt beyond the gravity-wave limit the
+// water ran within is refused (refuseLive).
+// The picture: display = look (the default) smooths h for display only, displaces the mesh by
+// it and shades it (Fresnel's blend of sky and ground seen through the water), in passes of its
+// own (picturePasses); the diagnostic views: split (the lit mesh of h + h_ground beside the
+// colormap of h), mesh, height, speed, particles.
 //
 // Scenes (scenes/*.toml): [ground] (ground.h), [water] level, chapter 01's [[shape]]s adding
-// height (shallow_water_cpu.h: Water). Bad input (a ground image missing, a negative height,
-// gravity <= 0) exits 2 with the reason.
+// height (shallow_water_cpu.h: Water). Bad input exits 2 with the reason.
 #pragma once
 
 #include <memory>
@@ -62,7 +59,7 @@ class ShallowWater final : public sf::app::GridSolver {
   // (from the scene's level; 0 without one), front_x (frontX, wet = 1e-3).
   sf::cpu::Diagnostics diagnose() override;
   // Left-drag: the whole water pushed along the drag at force_max while the button is held;
-  // right-drag: the camera orbits (display = split | mesh).
+  // right-drag: the camera orbits (display = look | split | mesh).
   void paint(const sf::app::Brush& brush) override;
   std::string mouseHelp() const override {
     return pushing_ ? "left-drag pushes the water, right-drag turns the camera" : "right-drag turns the camera (no force effect: nothing pushes)";
