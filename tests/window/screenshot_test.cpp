@@ -77,8 +77,8 @@ TEST_P(Screenshot, WritesTheWholeWindowWithFieldAndPanel) {
   EXPECT_GT(panelColours, 10u) << "the panel region looks empty";
   // The two regions are different pictures: the colormapped field (chapter 00's and 01's
   // default scenes fill the middle with mid-range viridis: green, blue, yellow; chapter 05's drop
-  // is particles coloured by speed on a dark ground; chapter 06's waves are the shaded mesh beside
-  // the height's colormap; chapter 07's carved capsule is grey and outlined in the middle of the smoke) against the
+  // is particles coloured by speed on a dark ground; chapter 06's waves are its look, the water's
+  // surface reflecting the sky, the sand seen through it; chapter 07's carved capsule is grey and outlined in the middle of the smoke) against the
   // near-black panel. 20 of 255 per channel on average is far above what antialiasing moves.
   const double difference = std::abs(fieldMean[0] - panelMean[0]) + std::abs(fieldMean[1] - panelMean[1]) +
                             std::abs(fieldMean[2] - panelMean[2]);
