@@ -81,5 +81,6 @@ INSTANTIATE_TEST_SUITE_P(
         LookRun{"ch07_smoke", "ch07_obstacles", "", "show=smoke", "", 150, 0.01, 0.05},
         // The liquid's look (foam and spray stop short of white, the slate above black): 1 % each.
         LookRun{"ch05_liquid", "ch05_pic_flip_liquid", "chapters/05_pic_flip_liquid/scenes/drop_small.toml", "display=particles", "", 20, 0.01, 0.01},
-        LookRun{"ch07_liquid", "ch07_obstacles", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "display=particles", "", 20, 0.01, 0.01}),
+        LookRun{"ch07_liquid", "ch07_obstacles", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "display=particles", "", 20, 0.01, 0.01},
+        LookRun{"ch06_water", "ch06_shallow_water", "", "display=height", "", 20, 0.02, 0.02}),
     [](const ::testing::TestParamInfo<LookRun>& info) { return std::string(info.param.name); });
