@@ -35,6 +35,18 @@ add_test(NAME book.browser_check_finds_faults
     -- ${browser_check} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser-fixture
        --screenshot blank.html ${CMAKE_CURRENT_BINARY_DIR}/blank-screenshot.png)
 
+# The gallery (book/gallery.md, its table book/gallery.toml): a picture of every chapter, 00 to 10,
+# each at least 512 pixels wide (its PNG header's width) and not blank; and the same check on a
+# hand-made page with one fault of each kind (book/tests/gallery-fixture), which it must find.
+set(gallery_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery_check.py)
+add_test(NAME book.gallery COMMAND ${gallery_check} ${CMAKE_BINARY_DIR}/book-test)
+set_tests_properties(book.gallery PROPERTIES FIXTURES_REQUIRED book_built)
+add_test(NAME book.gallery_check_finds_faults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect-faults.sh
+    "chapter 01: figures/gallery-01.png is 256 pixels wide, below 512" "chapter 02: figures/gallery-02.png looks blank"
+    "chapter 03: gallery.html shows no figures/gallery-03.png" "4 chapters, 3 faults"
+    -- ${gallery_check} ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery-fixture --chapters 00-03)
+
 # The checked-in diagrams are what book/diagrams/make_diagrams.py draws (run it and commit both).
 add_test(NAME book.diagrams_are_current
   COMMAND bash -c "out=$(mktemp -d) && trap 'rm -rf $out' EXIT && ${Python3_EXECUTABLE} '${CMAKE_CURRENT_SOURCE_DIR}/diagrams/make_diagrams.py' $out && diff -r --exclude=make_diagrams.py --exclude=__pycache__ $out '${CMAKE_CURRENT_SOURCE_DIR}/diagrams'")

@@ -34,6 +34,10 @@
 # The pages, in reading order (each with previous / contents / next links, all on the index):
 #   book/NN-name.md                 -> NN-name.html        a chapter
 #   exercises/NN_name/README.md     -> NN-exercises.html   that chapter's exercises
+#   book/gallery.md                 -> gallery.html        the best picture of each chapter: its
+#                                                          ```{.gallery} block is the table
+#                                                          book/gallery.toml, whose rows are figure
+#                                                          lines too (book/gallery.py)
 #   book/reference/NAME.md          -> reference-NAME.html the reference notes the pages cite
 # A Markdown link in a page names the *source* file ([notes](reference/validation.md)), so it
 # also works when the sources are read on their own; the filter points it at the built page,
@@ -74,6 +78,8 @@ for chapter in "${chapter_files[@]}"; do
   nn="$(basename "$chapter" | cut -c1-2)"
   for readme in "$root"/exercises/"$nn"_*/README.md; do [ -f "$readme" ] && page_files+=("$readme"); done
 done
+# The gallery (gallery.md, its pictures from the table gallery.toml beside it) after the chapters.
+[ -f "$pages/gallery.md" ] && page_files+=("$pages/gallery.md")
 mapfile -t reference_files < <(find "$pages/reference" -maxdepth 1 -name '*.md' 2>/dev/null | sort)
 page_files+=("${reference_files[@]}")
 
@@ -98,12 +104,21 @@ export SF_ROOT="$root"
 
 # 1. Figures (and data files) from the pages' ```{.figures} blocks, each line with its number
 # in the page ("12<TAB>line") so that a message can point at it.
+# A page with a ```{.gallery} block (gallery.md) has one more line a row of its table
+# (gallery.toml beside it), which book/gallery.py writes, numbered by the row's line there.
 figure_lines() {
   awk '/^```+ *\{ *\.figures *\} *$/ { inside = 1; next } inside && /^```+ *$/ { inside = 0; next } inside { print NR "\t" $0 }' "$1"
+  if grep -qE '^```+ *\{ *\.gallery *\} *$' "$1"; then
+    python3 "$here/gallery.py" figures "$(dirname "$1")/gallery.toml"
+  fi
 }
 plots=()    # "PAGE<TAB>LINE<TAB>SVG<TAB>SCRIPT", drawn in step 3 once every CSV is written
 derives=()  # "PAGE<TAB>LINE<TAB>CSV<TAB>SCRIPT", computed in step 3 before the plots
 for page in "${page_files[@]}"; do
+  if grep -qE '^```+ *\{ *\.gallery *\} *$' "$page"; then  # its table must read before its lines are run
+    python3 "$here/gallery.py" figures "$(dirname "$page")/gallery.toml" >/dev/null ||
+      die "$(basename "$page"): its table $(shown "$(dirname "$page")/gallery.toml") does not read (the message above)"
+  fi
   while IFS=$'\t' read -r lineno line; do
     [[ "$line" =~ ^[[:space:]]*(#|$) ]] && continue
     at="$(basename "$page"), line $lineno"
@@ -305,6 +320,7 @@ done
     case "$page" in
       */README.md) echo "    - [$(title_of "$page")]($(html_of "$page"))" ;;
       */reference/*) ;;
+      */gallery.md) ;;  # the index's own text links it
       *) echo "- [$(title_of "$page")]($(html_of "$page"))" ;;
     esac
   done

@@ -934,6 +934,33 @@ end
 
 ------------------------------------------------------------------------------------------
 
+------------------------------------------------------------------------------------------
+-- The gallery
+
+--   ```{.gallery}
+--   ```
+--       (book/gallery.md) becomes the entries of the table gallery.toml beside the page, as
+--       book/gallery.py writes them (a heading, the picture, what it shows, the paper's figure),
+--       then the commands that made the pictures, like a ```{.figures} block's. book/build.sh
+--       ran the rows' commands as the page's figure lines; a picture, link or table missing stops
+--       the build as anywhere else.
+local function gallery(block)
+  local source = (PANDOC_STATE.input_files or {})[1] or "."
+  local dir = source:match("^(.*)/[^/]*$") or "."
+  local table_file = dir .. "/gallery.toml"
+  local script = root .. "/book/gallery.py"
+  local ok, markdown = pcall(pandoc.pipe, "python3", { script, "page", table_file }, "")
+  if not ok then fail("gallery block: book/gallery.py page " .. table_file .. " failed: " .. tostring(markdown)) end
+  local ok_lines, lines = pcall(pandoc.pipe, "python3", { script, "figures", table_file }, "")
+  if not ok_lines then fail("gallery block: book/gallery.py figures " .. table_file .. " failed") end
+  local figure_lines = {}
+  for line in lines:gmatch("[^\n]+") do figure_lines[#figure_lines + 1] = line:match("^[^\t]*\t(.*)$") or line end
+  local blocks = pandoc.read(markdown, "markdown").blocks
+  local checked = pandoc.walk_block(pandoc.Div(blocks), { Image = Image, Link = Link, Code = Code }).content
+  checked[#checked + 1] = figures(pandoc.CodeBlock(table.concat(figure_lines, "\n")))
+  return pandoc.Div(checked, pandoc.Attr("", { "gallery" }))
+end
+
 -- Top down, so that a solution block is seen before what it holds: what is inside one is shown
 -- as it is (listings without a stub, no answer refused), and nothing inside is visited again.
 traverse = "topdown"
@@ -959,6 +986,7 @@ function CodeBlock(block)
   if block.classes:includes("figures") then return figures(block), false end
   if block.classes:includes("output") then return output(block), false end
   if block.classes:includes("adds") then return adds(block), false end
+  if block.classes:includes("gallery") then return gallery(block), false end
   if block.attributes.region then fail("a code block has region=\"" .. block.attributes.region .. "\" but no include=\"file\"") end
   refuse_answers(block.text, "a code block")
 end
