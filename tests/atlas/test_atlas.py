@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
 """The atlas' tests (ctest label atlas; tests/atlas/CMakeLists.txt says what each is).
 
-    test_atlas.py quick --bin BUILD/bin [--needs PROGRAM...]   the quick atlas, run and read back
-    test_atlas.py units                                        the Pareto front and the cost alone
+    test_atlas.py quick --bin BUILD/bin [--needs PROGRAM...] [--book-raw DIR]
+                                                  the quick atlas, run (or gathered again) and read back
+    test_atlas.py units                           the Pareto front and the cost alone
 
 The tool is tools/atlas of $SF_ROOT when that is set (tools/mutants points it at its mutated
 copy), else of this source tree. What a check expects is written here, not taken from the tool:
 the cases and methods, the brute-force front, the cost recomputed from the benchmarks' rows.
+
+--book-raw DIR: the benchmarks' own rows of the quick atlas the book build ran (its
+data/atlas-raw/, for reference/atlas.md). When they are there, newer than every program --needs
+names and than the shaders and scenes those read, and the sources are this tree (no SF_ROOT
+pointing elsewhere, as tools/mutants does), the tool gathers them again (--from) instead of
+running the benchmarks a second time; every check below is the same either way.
 """
 
 import argparse
@@ -86,11 +93,45 @@ def plot_of(chapter, case):
 
 # ------------------------------------------------------------------------------------- quick
 
+def newest_input(programs):
+    """The latest time stamp of what the quick atlas' rows depend on: the benchmarks, and the
+    shaders and scenes they read at run time."""
+    paths = [Path(p) for p in programs]
+    for folder in ("shaders", "chapters"):
+        paths += [f for f in (ROOT / folder).rglob("*") if f.is_file() and (folder == "shaders" or "scenes" in f.parts)]
+    return max(p.stat().st_mtime for p in paths)
+
+
+def reusable_book_rows(args):
+    """The book build's folder of benchmark rows when they can stand for a run of this build, else
+    None (and why, printed)."""
+    if not args.book_raw:
+        return None
+    raw = args.book_raw
+    found = sorted(raw.glob("*-atlas.csv")) if raw.is_dir() else []
+    if not found:
+        print(f"atlas.quick: no book rows in {raw}: running the quick atlas")
+        return None
+    if os.environ.get("SF_ROOT") and Path(os.environ["SF_ROOT"]).resolve() != HERE.parent.parent:
+        print(f"atlas.quick: SF_ROOT={os.environ['SF_ROOT']} is not the tree the book was built from: running the quick atlas")
+        return None
+    if not args.needs:
+        print("atlas.quick: --book-raw without --needs (the benchmarks to compare with): running the quick atlas")
+        return None
+    if min(f.stat().st_mtime for f in found) <= newest_input(args.needs):
+        print(f"atlas.quick: the book's rows in {raw} are older than a benchmark, shader or scene: running the quick atlas")
+        return None
+    print(f"atlas.quick: gathering the book build's rows in {raw} again (tools/atlas --from)")
+    return raw
+
+
 def quick(args):
     with tempfile.TemporaryDirectory(prefix="atlas-test-") as tmp:
         out = Path(tmp) / "atlas"
+        book_rows = reusable_book_rows(args)
+        reuse = ["--from", str(book_rows)] if book_rows else []
         run = subprocess.run([sys.executable, str(TOOL), "--quick", "--bin", str(args.bin), "--out", str(out),
-                              "--wcsph", str(FIXTURE_09)], capture_output=True, text=True)
+                              "--wcsph", str(FIXTURE_09)] + reuse, capture_output=True, text=True)
         print(run.stdout[-4000:])
         if not check(run.returncode == 0, f"tools/atlas --quick exited {run.returncode}:\n{run.stderr[-3000:]}"):
             return
@@ -116,7 +157,7 @@ def quick(args):
 
         # The cost: the benchmark's wall seconds over its simulated seconds, row by row.
         raw = {}
-        for f in sorted((out / "atlas-raw").glob("*-atlas.csv")):
+        for f in sorted((book_rows or out / "atlas-raw").glob("*-atlas.csv")):
             bench_comments, _, bench_rows = read(f)
             renderer = next((c[len("renderer "):] for c in bench_comments if c.startswith("renderer ")), None)
             check(renderer, f"{f.name} names no renderer")
@@ -221,6 +262,7 @@ def main():
     parser.add_argument("what", choices=["quick", "units"])
     parser.add_argument("--bin", type=Path)
     parser.add_argument("--needs", nargs="*", default=[], help="the programs the run needs (for tools/mutants; checked to exist)")
+    parser.add_argument("--book-raw", type=Path, help="the book build's data/atlas-raw/, gathered again when it is current")
     args = parser.parse_args()
     for program in args.needs:
         check(Path(program).is_file(), f"{program} is not built")
