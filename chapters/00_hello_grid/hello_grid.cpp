@@ -25,7 +25,7 @@ void declareBrushAndView(sf::app::Registry& p, const std::string& what) {
   p.addFloat("brush_radius", 0.05, 0.005, 0.5, "domain", "radius of the mouse brush");
   p.addFloat("brush_amount", 0.2, 0, 5, "per frame", what + " the brush adds at its centre each frame");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
-  p.addFloat("display_max", 1, 1e-3, 100, "", what + " shown at the top of the colormap (0 at the bottom)");
+  p.addFloat("display_max", 1, 1e-3, 100, "", what + " shown at the top of the colormap (0 at the bottom; -display_max on the diverging map, 0 its middle)");
 }
 
 HelloGrid::HelloGrid(const sf::app::Setup& s)
@@ -95,8 +95,13 @@ void paintBrush(const Program& paint, sf::gl::PingPong& field, const sf::app::Br
 
 void HelloGrid::paint(const sf::app::Brush& b) { paintBrush(paint_, state_, b, params_, n_); }
 
+sf::gl::ColormapUse drawScalar(const Program& display, const sf::gl::Field& field, float top, int colormap) {
+  const float bottom = colormap == kDivergingColormap ? -top : 0.0f;
+  return sf::gl::drawColormap(display, field, 0, bottom, top, colormap);
+}
+
 sf::gl::ColormapUse HelloGrid::draw() {
-  return sf::gl::drawColormap(display_, state_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")))
+  return drawScalar(display_, state_.read(), params_.f("display_max"), int(params_.number("colormap")))
       .labelled("value u (what diffuses; no unit)");
 }
 

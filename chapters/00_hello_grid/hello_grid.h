@@ -20,6 +20,14 @@ void declareParameters(sf::app::Registry& params);
 // display_max), which chapters that paint and show a scalar share; `what` names the scalar.
 void declareBrushAndView(sf::app::Registry& params, const std::string& what);
 
+// The `colormap` parameter's choices in lib/colormap.glsl's order: viridis, gray, diverging.
+constexpr int kDivergingColormap = 2;
+// A scalar of `field` (its channel 0) shown through colormap `colormap` from 0 at the bottom to
+// `top`; on the diverging map, whose middle means zero, from -top to top instead, so that zero is
+// its white middle and the range is symmetric: a sign reads as blue or red (the checkerboard of an
+// unstable step swings both ways). The answer is unlabelled, as drawColormap's.
+sf::gl::ColormapUse drawScalar(const sf::gl::Program& display, const sf::gl::Field& field, float top, int colormap);
+
 // Chapter 00's brush (paint.frag) applied to `field`, a grid of n cells across, with the
 // brush_radius and brush_amount parameters. Chapter 01 paints its dye with it too.
 void paintBrush(const sf::gl::Program& paint, sf::gl::PingPong& field, const sf::app::Brush& brush,

@@ -201,7 +201,7 @@ void Advection::paint(const sf::app::Brush& b) {
 }
 
 sf::gl::ColormapUse Advection::draw() {
-  return sf::gl::drawColormap(display_, dye_.read(), 0, 0.0f, params_.f("display_max"), int(params_.number("colormap")))
+  return hello::drawScalar(display_, dye_.read(), params_.f("display_max"), int(params_.number("colormap")))
       .labelled("dye concentration (1: the shape's)");
 }
 

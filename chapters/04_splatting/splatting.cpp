@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "advection.h"  // chapter 01's velocity pass
+#include "hello_grid.h"  // chapter 00's drawScalar
 #include "app/effects.h"
 #include "app/errors.h"
 #include "app/text.h"
@@ -191,7 +192,7 @@ sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const 
   sf::gl::drawFullscreen(speed);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  return sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap).labelled("speed |u| (domain/s)");
+  return hello::drawScalar(display, speed, speedMax, colormap).labelled("speed |u| (domain/s)");
 }
 
 sf::gl::ColormapUse Splatting::draw() {
@@ -212,7 +213,7 @@ sf::gl::ColormapUse Splatting::draw() {
   }
   // Density in units of a region filled uniformly: 1 is "as dense as the seeding".
   const double uniform = params_.number("mass") * params_.i("particles_per_cell") * radius() * radius() * kernelIntegral(kernel());
-  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap)
+  return hello::drawScalar(display_, splatter_.gridField(), float(params_.number("display_max") * uniform), colormap)
       .labelled("density (1: a uniform region's)", uniform);
 }
 

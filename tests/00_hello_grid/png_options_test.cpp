@@ -67,3 +67,25 @@ TEST(PngOptions, WithoutAPngToChangeTheyAreBadInput) {
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("--colorbar changes the PNGs, and none was asked for"), std::string::npos) << r.output;
 }
+
+// The diverging map is for signed values: its white middle is zero, and the range is symmetric
+// about it (-display_max to display_max), so that a sign reads as blue or red. It used to run
+// from 0 to display_max like the others, which put zero at its blue end.
+TEST(PngOptions, TheDivergingMapIsCentredOnZero) {
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand(kProgram + " --headless --steps 0 --set resolution=64 --set colormap=diverging --scale 8 --colorbar --png " +
+                            (dir / "diverging.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Png p = sf::test::loadPng(dir / "diverging.png");
+  // A corner of the default scene is 0: lib/colormap.glsl's diverging(0.5), grey 0.865.
+  const unsigned char white[3] = {221, 221, 221}, blue[3] = {59, 76, 192};
+  EXPECT_LE(distance(p.at(0, 0), white), 3) << "the field's 0 is not the map's middle";
+  // The bar's left end is -display_max: the map's blue end (the bar's first row under the field
+  // whose ends differ).
+  int row = -1;
+  for (int y = 512; y < p.height && row < 0; ++y)
+    if (distance(p.at(0, y), p.at(p.width - 1, y)) > 100) row = y;
+  ASSERT_GE(row, 0) << "no colour bar under the field";
+  EXPECT_LE(distance(p.at(0, row), blue), 6) << "the bar does not start at the map's blue end";
+  EXPECT_LE(distance(p.at(p.width / 2, row), white), 6) << "the bar's middle (0) is not white";
+}

@@ -10,6 +10,7 @@
 #include "app/files.h"
 #include "gl/paths.h"
 #include "support/csv.h"
+#include "support/png.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -176,4 +177,18 @@ TEST(Cli, LearnerTreeMissingAnExerciseFileExitsTwoNamingIt) {
   // Without MacCormack no program includes it: nothing stands in for it, and the run goes on.
   const auto semiLagrangian = runCommand(run);
   EXPECT_EQ(semiLagrangian.exitCode, 0) << semiLagrangian.output;
+}
+
+// The diverging map's white middle is zero and its range symmetric (-display_max to display_max),
+// as in every chapter that offers it: it used to run from 0 to display_max here, which put an
+// empty cell at its blue end.
+TEST(Cli, TheDivergingMapIsCentredOnZero) {
+  const fs::path dir = sf::test::scratchDir();
+  const auto r = runCommand(kProgram + " --headless --steps 0 --set resolution=64 --set colormap=diverging --scale 8 --png " +
+                            (dir / "diverging.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sf::test::Png p = sf::test::loadPng(dir / "diverging.png");
+  // The top-right corner of the default scene holds no dye: lib/colormap.glsl's diverging(0.5), grey 0.865.
+  const unsigned char* c = p.at(p.width - 1, 0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(int(c[k]), 221, 2) << "channel " << k << ": an empty cell is not the map's middle";
 }
