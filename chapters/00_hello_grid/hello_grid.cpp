@@ -26,6 +26,17 @@ void declareBrushAndView(sf::app::Registry& p, const std::string& what) {
   p.addFloat("brush_amount", 0.2, 0, 5, "per frame", what + " the brush adds at its centre each frame");
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
   p.addFloat("display_max", 1, 1e-3, 100, "", what + " shown at the top of the colormap (0 at the bottom; -display_max on the diverging map, 0 its middle)");
+  declareDisplayFilter(p);
+}
+
+void declareDisplayFilter(sf::app::Registry& p) {
+  p.addChoice("display_filter", "cells", {"cells", "smooth"},
+              "how the picture reads the field between cells: cells, one flat colour each; smooth, bilinear between their centres");
+}
+
+void setDisplayFilter(const Program& display, const sf::app::Registry& params) {
+  display.use();
+  display.set("u_smooth", params.choice("display_filter") == "smooth" ? 1 : 0);
 }
 
 HelloGrid::HelloGrid(const sf::app::Setup& s)
@@ -33,7 +44,7 @@ HelloGrid::HelloGrid(const sf::app::Setup& s)
       state_({n_, n_, 1, 1, sf::gl::parsePrecision(s.params.choice("precision")), sf::gl::Filter::Nearest, "value"}) {
   fullscreen(diffuse_, "00_hello_grid/diffuse.frag");
   fullscreen(paint_, "00_hello_grid/paint.frag");
-  fullscreen(display_, "lib/display.frag");
+  fullscreen(display_, "00_hello_grid/display.frag");
   state_.read().upload(initialField(s.scene, n_, s.seed));
   beforeStep();
   buildStep();
@@ -101,6 +112,7 @@ sf::gl::ColormapUse drawScalar(const Program& display, const sf::gl::Field& fiel
 }
 
 sf::gl::ColormapUse HelloGrid::draw() {
+  setDisplayFilter(display_, params_);
   return drawScalar(display_, state_.read(), params_.f("display_max"), int(params_.number("colormap")))
       .labelled("value u (what diffuses; no unit)");
 }

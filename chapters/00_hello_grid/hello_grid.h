@@ -28,6 +28,13 @@ constexpr int kDivergingColormap = 2;
 // unstable step swings both ways). The answer is unlabelled, as drawColormap's.
 sf::gl::ColormapUse drawScalar(const sf::gl::Program& display, const sf::gl::Field& field, float top, int colormap);
 
+// How a field's display reads it between cells (00_hello_grid/display.frag, which chapters 00,
+// 01, 02 and 04 draw with): the parameter display_filter, cells (each cell one flat colour: the
+// default, the texels as they are) or smooth (bilinear between cell centres, for pictures many
+// pixels a cell: the book's figures). setDisplayFilter sets it on the display program before a draw.
+void declareDisplayFilter(sf::app::Registry& params);
+void setDisplayFilter(const sf::gl::Program& display, const sf::app::Registry& params);
+
 // Chapter 00's brush (paint.frag) applied to `field`, a grid of n cells across, with the
 // brush_radius and brush_amount parameters. Chapter 01 paints its dye with it too.
 void paintBrush(const sf::gl::Program& paint, sf::gl::PingPong& field, const sf::app::Brush& brush,

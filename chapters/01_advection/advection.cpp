@@ -75,7 +75,7 @@ Advection::Advection(const sf::app::Setup& s)
   build(velocityPass_, "01_advection/velocity.frag");
   build(semiLagrangian_, "01_advection/semi_lagrangian.frag");
   build(paint_, "00_hello_grid/paint.frag");  // chapter 00's brush
-  build(display_, "lib/display.frag");
+  build(display_, "00_hello_grid/display.frag");
   if (scheme_ != Scheme::SemiLagrangian) {
     forward_ = Field(named("forward"));
     backward_ = Field(named("backward"));
@@ -201,6 +201,7 @@ void Advection::paint(const sf::app::Brush& b) {
 }
 
 sf::gl::ColormapUse Advection::draw() {
+  hello::setDisplayFilter(display_, params_);
   return hello::drawScalar(display_, dye_.read(), params_.f("display_max"), int(params_.number("colormap")))
       .labelled("dye concentration (1: the shape's)");
 }

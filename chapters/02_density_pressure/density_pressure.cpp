@@ -7,6 +7,7 @@
 
 #include "app/errors.h"
 #include "app/text.h"
+#include "hello_grid.h"  // chapter 00's display filter
 
 namespace density_pressure {
 
@@ -190,7 +191,7 @@ DensityPressure::DensityPressure(const sf::app::Setup& s, std::vector<std::strin
   fullscreen(viscosity_, "02_density_pressure/viscosity.frag");
   fullscreen(walls_, "02_density_pressure/walls.frag");
   fullscreen(stir_, "02_density_pressure/stir.frag");
-  fullscreen(display_, "lib/display.frag");
+  fullscreen(display_, "00_hello_grid/display.frag");
   if (continuityForm_ == Continuity::Advective) {
     transported_ = Field(spec(1, "density transported"));
     fullscreen(transport_, "01_advection/semi_lagrangian.frag");  // chapter 01's pass, on rho
@@ -443,6 +444,7 @@ void DensityPressure::paint(const sf::app::Brush& b) { stirVelocity(stir_, veloc
 sf::gl::ColormapUse DensityPressure::draw() {
   const std::string show = params_.choice("show");
   const float r = params_.f("display_range");
+  hello::setDisplayFilter(display_, params_);
   if (show == "density") {
     const float rho0 = params_.f("rho0");
     return sf::gl::drawColormap(display_, density_.read(), 0, rho0 * (1 - r), rho0 * (1 + r), 2).labelled("density ρ/ρ0", rho0);
@@ -496,7 +498,10 @@ sf::cpu::Diagnostics DensityPressure::diagnose() {
 
 sf::app::Chapter chapter() {
   return {"02_density_pressure", "density-based pressure: a weakly compressible gas, its sound speed, and the Poisson alternative",
-          declareGas,  // and the projection as an effect, with its own `jacobi`
+          [](sf::app::Registry& p) {
+            declareGas(p);  // and the projection as an effect, with its own `jacobi`
+            hello::declareDisplayFilter(p);
+          },
           [](const sf::app::Setup& s) { return std::make_unique<DensityPressure>(s); },
           {"bump", "box", "jet", "taylor_green"},
           effects()};

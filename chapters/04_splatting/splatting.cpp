@@ -27,6 +27,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
   p.addFloat("display_max", 1.5, 1e-3, 100, "",
              "the top of the colormap: density in units of a uniform region's (m ppc l^2 times the kernel's integral); speed in domain/s");
+  hello::declareDisplayFilter(p);
 }
 
 // The step, in order: one line a pass (only those the parameters need are built).
@@ -82,7 +83,7 @@ Splatting::Splatting(const sf::app::Setup& s)
   splatter_ = Splatter(shaders_, n_, sf::gl::parsePrecision(params_.choice("precision")), atomics_);
   velocity_ = Field({n_, n_, 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "velocity"});
 
-  fullscreen(display_, "lib/display.frag");
+  fullscreen(display_, "00_hello_grid/display.frag");
   stepDt_ = flowDt();
   buildStep();
   splat(method_);  // step 0 shows the splat of the particles as seeded
@@ -198,6 +199,7 @@ sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const 
 sf::gl::ColormapUse Splatting::draw() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
+  hello::setDisplayFilter(display_, params_);
   if (what == "particles") {
     if (!points_.id()) {
       keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
