@@ -320,9 +320,12 @@ done
     case "$page" in
       */README.md) echo "    - [$(title_of "$page")]($(html_of "$page"))" ;;
       */reference/*) ;;
-      */gallery.md) ;;  # the index's own text links it
+      */gallery.md) ;;  # listed under its own heading, below
       *) echo "- [$(title_of "$page")]($(html_of "$page"))" ;;
     esac
+  done
+  for page in "${page_files[@]}"; do
+    [[ "$page" == */gallery.md ]] && printf '\n## Gallery\n\n- [%s](%s)\n' "$(title_of "$page")" "$(html_of "$page")"
   done
   if [ ${#reference_files[@]} -gt 0 ]; then
     printf '\n## Reference notes\n\n'

@@ -89,3 +89,28 @@ TEST(PngOptions, TheDivergingMapIsCentredOnZero) {
   EXPECT_LE(distance(p.at(0, row), blue), 6) << "the bar does not start at the map's blue end";
   EXPECT_LE(distance(p.at(p.width / 2, row), white), 6) << "the bar's middle (0) is not white";
 }
+
+// display_filter = smooth (00_hello_grid/display.frag) reads the field bilinearly between cell
+// centres: at each cell's centre it is the cell's own value, the colour the flat view gives the
+// whole cell; between centres it blends, so across the warm box's sharp edge it differs from the
+// flat view.
+TEST(PngOptions, TheSmoothDisplayIsTheCellsValueAtItsCentreAndBlendsBetween) {
+  const fs::path dir = sf::test::scratchDir();
+  const std::string run = kProgram + " --headless --steps 0 --set resolution=64 --scale 9 --png ";
+  const auto cells = runCommand(run + (dir / "cells.png").string());
+  const auto smooth = runCommand(run + (dir / "smooth.png").string() + " --set display_filter=smooth");
+  ASSERT_EQ(cells.exitCode, 0) << cells.output;
+  ASSERT_EQ(smooth.exitCode, 0) << smooth.output;
+  const Png c = sf::test::loadPng(dir / "cells.png"), s = sf::test::loadPng(dir / "smooth.png");
+  ASSERT_EQ(c.width, s.width);
+  ASSERT_EQ(c.height, s.height);
+  int differing = 0;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i) {
+      // The pixel whose centre is the cell's centre (9 pixels a cell, an odd number: its middle one).
+      const int x = 9 * i + 4, y = 9 * j + 4;
+      ASSERT_LE(distance(c.at(x, y), s.at(x, y)), 3) << "cell " << i << ", " << j << ": not the cell's value at its centre";
+      if (distance(c.at(9 * i, y), s.at(9 * i, y)) > 30) ++differing;  // at the cell's left edge
+    }
+  EXPECT_GT(differing, 20) << "the smooth view is the flat one: it does not blend between centres";
+}
