@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "advection.h"  // chapter 01's velocity pass
+#include "hello_grid.h"  // chapter 00's drawScalar
 #include "app/effects.h"
 #include "app/errors.h"
 #include "app/text.h"
@@ -26,6 +27,7 @@ void declareParameters(sf::app::Registry& p) {
   p.addChoice("colormap", "viridis", {"viridis", "gray", "diverging"}, "how values become colours");
   p.addFloat("display_max", 1.5, 1e-3, 100, "",
              "the top of the colormap: density in units of a uniform region's (m ppc l^2 times the kernel's integral); speed in domain/s");
+  hello::declareDisplayFilter(p);
 }
 
 // The step, in order: one line a pass (only those the parameters need are built).
@@ -81,7 +83,7 @@ Splatting::Splatting(const sf::app::Setup& s)
   splatter_ = Splatter(shaders_, n_, sf::gl::parsePrecision(params_.choice("precision")), atomics_);
   velocity_ = Field({n_, n_, 1, 2, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "velocity"});
 
-  fullscreen(display_, "lib/display.frag");
+  fullscreen(display_, "00_hello_grid/display.frag");
   stepDt_ = flowDt();
   buildStep();
   splat(method_);  // step 0 shows the splat of the particles as seeded
@@ -191,12 +193,13 @@ sf::gl::ColormapUse drawGridSpeed(const Program& speedPass, Field& speed, const 
   sf::gl::drawFullscreen(speed);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(framebuffer));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  return sf::gl::drawColormap(display, speed, 0, 0.0f, speedMax, colormap).labelled("speed |u| (domain/s)");
+  return hello::drawScalar(display, speed, speedMax, colormap).labelled("speed |u| (domain/s)");
 }
 
 sf::gl::ColormapUse Splatting::draw() {
   const std::string& what = params_.choice("display");
   const int colormap = int(params_.number("colormap"));
+  hello::setDisplayFilter(display_, params_);
   if (what == "particles") {
     if (!points_.id()) {
       keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
@@ -212,7 +215,7 @@ sf::gl::ColormapUse Splatting::draw() {
   }
   // Density in units of a region filled uniformly: 1 is "as dense as the seeding".
   const double uniform = params_.number("mass") * params_.i("particles_per_cell") * radius() * radius() * kernelIntegral(kernel());
-  return sf::gl::drawColormap(display_, splatter_.gridField(), 0, 0.0f, float(params_.number("display_max") * uniform), colormap)
+  return hello::drawScalar(display_, splatter_.gridField(), float(params_.number("display_max") * uniform), colormap)
       .labelled("density (1: a uniform region's)", uniform);
 }
 
