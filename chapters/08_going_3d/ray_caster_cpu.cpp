@@ -62,11 +62,73 @@ float lightMarch(const Volume& v, const Vector3f& x, const RenderSettings& s) {
 }
 
 Volume lightVolume(const Volume& v, const RenderSettings& s) {
+  if (s.lightMethod == RenderSettings::LightMethod::Sweep) return lightSweep(v, s);
   Volume light(v.nx, v.ny, v.nz);
   for (int k = 0; k < v.nz; ++k)
     for (int j = 0; j < v.ny; ++j)
       for (int i = 0; i < v.nx; ++i)
         light(i, j, k) = lightMarch(v, Vector3f((i + 0.5f) / float(v.nx), (j + 0.5f) / float(v.ny), (k + 0.5f) / float(v.nz)), s);
+  return light;
+}
+// [/listing]
+
+std::array<int, 3> sweepAxes(const Vector3f& l) {
+  int c = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(l[a]) > std::abs(l[c])) c = a;
+  std::array<int, 3> axes{};
+  int next = 0;
+  for (int a = 0; a < 3; ++a)
+    if (a != c) axes[size_t(next++)] = a;
+  axes[2] = c;
+  return axes;
+}
+
+namespace {
+// Bilinear over the cell centres of an na x nb layer (x fastest) at (pa, pb) in cells, the cells
+// beyond its edges clamped: lib/sampling.glsl's sampleBilinear.
+float layerBilinear(const std::vector<float>& layer, int na, int nb, float pa, float pb) {
+  const float qa = pa - 0.5f, qb = pb - 0.5f;
+  const float ba = std::floor(qa), bb = std::floor(qb);
+  const float fa = qa - ba, fb = qb - bb;
+  auto at = [&](int i, int j) { return layer[size_t(std::clamp(j, 0, nb - 1)) * na + size_t(std::clamp(i, 0, na - 1))]; };
+  const int i = int(ba), j = int(bb);
+  const float lower = at(i, j) + fa * (at(i + 1, j) - at(i, j)), upper = at(i, j + 1) + fa * (at(i + 1, j + 1) - at(i, j + 1));
+  return lower + fb * (upper - lower);
+}
+}  // namespace
+
+// [listing light-sweep-cpu]
+Volume lightSweep(const Volume& v, const RenderSettings& s) {
+  const Vector3f l = s.lightDirection();
+  const std::array<int, 3> axes = sweepAxes(l);
+  const int n[3] = {v.nx, v.ny, v.nz};
+  const int na = n[axes[0]], nb = n[axes[1]], nc = n[axes[2]];
+  const float toNext = 1.0f / (float(nc) * std::abs(l[axes[2]]));
+  Volume light(v.nx, v.ny, v.nz);
+  std::vector<float> previous(size_t(na) * nb, 1.0f), current(previous.size());
+  for (int layer = 0; layer < nc; ++layer) {  // from the layer nearest the light
+    const int r = l[axes[2]] > 0 ? nc - 1 - layer : layer;
+    for (int q = 0; q < nb; ++q)
+      for (int p = 0; p < na; ++p) {
+        int cell[3];
+        cell[axes[0]] = p, cell[axes[1]] = q, cell[axes[2]] = r;
+        const Vector3f x((cell[0] + 0.5f) / float(v.nx), (cell[1] + 0.5f) / float(v.ny), (cell[2] + 0.5f) / float(v.nz));
+        float t0, t1;
+        enterCube(Ray{x, l}, &t0, &t1);
+        const Vector3f y = x + toNext * l;
+        const float pa = y[axes[0]] * float(na), pb = y[axes[1]] * float(nb);  // in the layer's cells
+        float T = 1, segment = t1;  // from outside the cube, straight to its exit
+        if (t1 > toNext && pa >= 0.5f && pa <= na - 0.5f && pb >= 0.5f && pb <= nb - 0.5f) {
+          segment = toNext;  // from the layer before, between its cell centres
+          T = layerBilinear(previous, na, nb, pa, pb);
+        }
+        T *= std::exp(-s.sigma * std::max(sampleAt(v, x + 0.5f * segment * l), 0.0f) * segment);
+        current[size_t(q) * na + p] = T;
+        light(cell[0], cell[1], cell[2]) = T;
+      }
+    std::swap(previous, current);
+  }
   return light;
 }
 // [/listing]

@@ -10,7 +10,8 @@
 //  smoke   emission and absorption, front to back, at the steps' midpoints: a sample of density
 //          rho gives alpha = 1 - exp(-sigma rho h), colour += T alpha c(x), T *= 1 - alpha, until
 //          T < kOpaque (nothing behind shows). c(x) = smokeColour (ambient + lightColour
-//          T_light(x)), T_light the light volume's trilinear sample at x (lightVolume below).
+//          T_light(x)), T_light the light volume's trilinear sample at x (lightVolume below: by
+//          the sweep, the default, or by the march from every cell).
 //          Out: rgb = colour + T background, a = 1 - T (the smoke's opacity).
 //  liquid  the first surface of the liquid (the density's iso-level) or of a solid, refined by
 //          bisection, shaded: the liquid with a diffuse term and Schlick's fresnel term towards
@@ -20,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -40,7 +42,11 @@ struct RenderSettings {
   // smoke
   float sigma = 8;              // absorption per unit density per domain unit
   Eigen::Vector3f smokeColour{0.72f, 0.72f, 0.74f};  // lit fully (ambient + light) it stays below 1
-  int lightSteps = 16;
+  int lightSteps = 16;          // the march's steps; 0: no shadows (either way)
+  // How the light volume is made (the parameter light_volume; lightVolume below): Sweep carries
+  // the transmittance layer to layer along the light (one step a layer, O(n^3)); March marches
+  // lightSteps steps from every cell (O(n^3 lightSteps)).
+  enum class LightMethod { Sweep, March } lightMethod = LightMethod::Sweep;
   // liquid
   float isoLevel = 0.5f;        // in the field's own units (rho / rho0 for a splatted liquid)
   int bisections = 6;
@@ -78,9 +84,25 @@ using Composite = std::function<bool(Eigen::Vector3f& colour, float& transmittan
 // The light march from x (domain units) to the cube's exit towards the light: lightSteps midpoint
 // steps, T_light = exp(-sigma sum rho h_light) (lightSteps = 0: no shadows, T_light = 1).
 float lightMarch(const sf::cpu::Volume& density, const Eigen::Vector3f& x, const RenderSettings& s);
-// The light volume (the pass "light volume (smoke)"): lightMarch at every cell centre, once a
-// picture; the view march reads it trilinearly where a light march from each sample took
-// lightSteps samples (castSmokeLitByMarch keeps that march, the picture before the light volume).
+// The sweep's axes for a light direction: {a, b, c}, c the axis along which the light travels
+// furthest (the largest |l_c|, the first of equals), a < b the other two. The sweep's layers are
+// cut across c; the GPU's light volume stores its texels with the density's axes a, b, c as its
+// x, y, z, so that each layer is one layer of its texture.
+std::array<int, 3> sweepAxes(const Eigen::Vector3f& towardsLight);
+// The light volume by the sweep (raycast_light_sweep.frag's twin): the layers across c from the
+// one nearest the light; from a cell's centre x the light reaches the next layer's plane after
+// toNext = 1 / (n_c |l_c|) at y = x + toNext l, where the layer before is read bilinearly
+// (between its cell centres), T(x) = T_previous(y) exp(-sigma rho(x + toNext l / 2) toNext);
+// where the light does not cross the layer before between its centres (the first layer, a ray
+// that leaves the cube first, or one that crosses it in the half cell beside a wall) it comes
+// from outside: T = exp(-sigma rho(x + t1 l / 2) t1), t1 the chord to its exit. One density
+// sample a cell's spacing along the light, where the march takes lightSteps over the chord; the
+// bilinear blend of T in each layer (a numerical diffusion of the shadow) is what it adds.
+sf::cpu::Volume lightSweep(const sf::cpu::Volume& density, const RenderSettings& s);
+// The light volume (the pass "light volume (smoke)"), once a picture: lightSweep, or with
+// LightMethod::March lightMarch at every cell centre; the view march reads it trilinearly where a
+// light march from each sample took lightSteps samples (castSmokeLitByMarch keeps that march,
+// the picture before the light volume).
 sf::cpu::Volume lightVolume(const sf::cpu::Volume& density, const RenderSettings& s);
 
 // The smoke's ray through `density` lit through `light` (lightVolume's; unread when lightSteps is 0).

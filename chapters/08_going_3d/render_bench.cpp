@@ -87,17 +87,22 @@ bench::Table renderTable(bench::Bench& b) {
     }
   }
 
-  // The smoke's light volume alone (the default light_steps): what each smoke picture above
-  // spends before its view march.
-  {
+  // The smoke's light volume alone: what each smoke picture above spends before its view march,
+  // by the sweep (the default, "light-volume", steps: the layers it sweeps) and by the march
+  // ("light-volume-march", steps: the default light_steps), in the same run.
+  double marchMs = 0;
+  for (RenderSettings::LightMethod method : {RenderSettings::LightMethod::Sweep, RenderSettings::LightMethod::March}) {
     const Field volume = volumeField(smokePuff(n));
     RayCaster caster(b.shaders, Look::Smoke);
     Frame frame;
     frame.volume = &volume;
     frame.target = &picture;
+    frame.settings.lightMethod = method;
+    const bool sweep = method == RenderSettings::LightMethod::Sweep;
     const bench::Timing t = bench::measure([&] { caster.drawLight(frame); }, b.options);
-    table.add({std::string("light-volume"), double(n), double(w), double(h), double(frame.settings.lightSteps), t.gpuMs, t.wallMs, 0.0, 0.0});
-    lightMs = t.wallMs;
+    table.add({std::string(sweep ? "light-volume" : "light-volume-march"), double(n), double(w), double(h),
+               double(sweep ? n : frame.settings.lightSteps), t.gpuMs, t.wallMs, 0.0, 0.0});
+    (sweep ? lightMs : marchMs) = t.wallMs;
   }
 
   // FXAA over the 64-step smoke picture, into a picture of its own size.
@@ -121,8 +126,9 @@ bench::Table renderTable(bench::Bench& b) {
     table.note(bench::fmt("target 64-step smoke ray cast at 512x384 <= 100 ms on llvmpipe: %.4g ms (wall), ", smoke64Ms) +
                (smoke64Ms <= kTargetMs ? "met" : "missed") + (llvmpipe ? "" : " (renderer: " + b.context.info().renderer + ")"));
   }
-  table.note(sf::app::format("64-step smoke ray cast at %dx%d on %d^3: %.4g ms (wall) a picture, of which its light volume %.4g ms", w, h, n,
-                             smoke64Ms, lightMs));
+  table.note(sf::app::format("64-step smoke ray cast at %dx%d on %d^3: %.4g ms (wall) a picture, of which its light volume %.4g ms "
+                             "(the sweep; the march from every cell: %.4g ms, %.3g times the sweep's)",
+                             w, h, n, smoke64Ms, lightMs, marchMs, lightMs > 0 ? marchMs / lightMs : 0.0));
   return table;
 }
 

@@ -1,5 +1,5 @@
 // Chapter 08's bench rows for the pictures, run quick in this process: one row per look and
-// steps, the light volume's and FXAA's; the image error against the 512-step reference falling as the steps grow.
+// steps, the light volume's (by the sweep and by the march) and FXAA's; the image error against the 512-step reference falling as the steps grow.
 // Timings are only checked to be numbers a timer could give, never judged.
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ TEST(RenderBench, RowsForEachStepsAndFxaa) {
 
   std::map<std::string, std::vector<const std::vector<bench::Cell>*>> byConfig;
   for (const auto& row : table.rows()) byConfig[std::get<std::string>(row[column["config"]])].push_back(&row);
-  ASSERT_EQ(byConfig.size(), 4u);
+  ASSERT_EQ(byConfig.size(), 5u);
   for (const char* config : {"raycast-smoke", "raycast-liquid"}) {
     const auto& rows = byConfig[config];
     ASSERT_EQ(rows.size(), 4u) << config;
@@ -47,8 +47,11 @@ TEST(RenderBench, RowsForEachStepsAndFxaa) {
     EXPECT_LT(number(*rows.back(), "error_rms"), number(*rows.front(), "error_rms")) << config;
   }
   ASSERT_EQ(byConfig["light-volume"].size(), 1u);
-  EXPECT_EQ(number(*byConfig["light-volume"][0], "steps"), RenderSettings().lightSteps) << "the light volume's steps: light_steps";
+  EXPECT_EQ(number(*byConfig["light-volume"][0], "steps"), number(*byConfig["light-volume"][0], "grid")) << "the sweep's steps: its layers";
   EXPECT_GT(number(*byConfig["light-volume"][0], "render_wall_ms"), 0);
+  ASSERT_EQ(byConfig["light-volume-march"].size(), 1u);
+  EXPECT_EQ(number(*byConfig["light-volume-march"][0], "steps"), RenderSettings().lightSteps) << "the march's steps: light_steps";
+  EXPECT_GT(number(*byConfig["light-volume-march"][0], "render_wall_ms"), 0);
   ASSERT_EQ(byConfig["fxaa"].size(), 1u);
   EXPECT_GT(number(*byConfig["fxaa"][0], "render_wall_ms"), 0);
   ASSERT_FALSE(table.notes().empty());

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ray_caster.h"
@@ -69,11 +70,11 @@ Volume lightOnGpu(const Volume& v, const RenderSettings& settings) {
   frame.settings = settings;
   frame.target = &target;
   caster.drawLight(frame);
-  Volume light(v.nx, v.ny, v.nz);
-  const std::vector<float> texels = caster.lightVolume().download();
-  for (size_t k = 0; k < texels.size(); ++k) light.values[Eigen::Index(k)] = texels[k];
-  return light;
+  return caster.downloadLight();
 }
+
+using Method = RenderSettings::LightMethod;
+const char* nameOf(Method m) { return m == Method::Sweep ? "sweep" : "march"; }
 
 OrbitCamera alongMinusZ(float distance = 2.5f) {
   OrbitCamera c;
@@ -118,19 +119,26 @@ TEST(RayCasterTwin, SmokeMatchesForAHandfulOfRays) {
 // formulas in fp32 (a sum of at most light_steps trilinear samples under one exp), so 1e-5 on
 // transmittances of order 1. The light comes from the side and above at an angle, so no axis of
 // the march can be swapped or dropped unseen, and the smoke is lopsided.
+// Both ways of making it: the march, and the sweep (a product of at most n factors, each one
+// exp and a bilinear blend of the layer before), whose layers here run across x, and, for a
+// light from above and behind, across y from its top: the same 1e-5.
 TEST(RayCasterTwin, LightVolumeMatchesItsTwin) {
   const Volume v = lopsidedSmoke(16);
-  RenderSettings s;
-  s.sigma = 6;
-  s.towardsLight = Eigen::Vector3f(0.7f, 0.5f, -0.3f);
-  const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
-  double largest = 0, darkest = 1;
-  for (Eigen::Index k = 0; k < cpu.values.size(); ++k) {
-    largest = std::max(largest, std::abs(double(gpu.values[k]) - cpu.values[k]));
-    darkest = std::min(darkest, double(cpu.values[k]));
-  }
-  EXPECT_LT(largest, 1e-5) << "the light volume on the GPU against its twin";
-  EXPECT_LT(darkest, 0.5) << "some cells must lie in the smoke's shadow for the comparison to mean something";
+  for (Method method : {Method::March, Method::Sweep})
+    for (const Eigen::Vector3f& light : {Eigen::Vector3f(0.7f, 0.5f, -0.3f), Eigen::Vector3f(-0.3f, 0.8f, -0.5f)}) {
+      RenderSettings s;
+      s.sigma = 6;
+      s.towardsLight = light;
+      s.lightMethod = method;
+      const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
+      double largest = 0, darkest = 1;
+      for (Eigen::Index k = 0; k < cpu.values.size(); ++k) {
+        largest = std::max(largest, std::abs(double(gpu.values[k]) - cpu.values[k]));
+        darkest = std::min(darkest, double(cpu.values[k]));
+      }
+      EXPECT_LT(largest, 1e-5) << "the light volume on the GPU against its twin, " << nameOf(method) << ", light " << light.transpose();
+      EXPECT_LT(darkest, 0.5) << "some cells must lie in the smoke's shadow for the comparison to mean something";
+    }
 }
 
 TEST(RayCasterTwin, LiquidMatchesForAHandfulOfRays) {
@@ -192,22 +200,74 @@ TEST(RayCasterIndependent, UniformCubeTransmittanceIsBeerLambert) {
 // The light volume through a uniform cube lit along +x: from the centre of cell i the light
 // crosses L = 1 - x_i of density rho to the face x = 1, so T_light = exp(-sigma rho (1 - x_i)),
 // the midpoint sum exact on a uniform density whatever the light's steps, at every cell alike
-// across y and z. On the GPU and its twin.
+// across y and z. The sweep's layers run across x: each reads the layer before at a cell centre
+// (the bilinear blend exact there) and multiplies by exp(-sigma rho dx), the first exp(-sigma
+// rho dx / 2), so it too is exact, up to the rounding of its n products. By the march and the
+// sweep, on the GPU and its twin.
 TEST(RayCasterIndependent, UniformCubeLitAlongXHasBeerLambertLight) {
   const float rho = 0.75f, sigma = 2.0f;
   const int n = 12;
   const Volume v(n, n, n, rho);
+  for (Method method : {Method::March, Method::Sweep}) {
+    RenderSettings s;
+    s.sigma = sigma, s.lightSteps = 7, s.lightMethod = method;
+    s.towardsLight = Eigen::Vector3f(1, 0, 0);
+    const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const double expected = std::exp(-sigma * rho * (1 - (i + 0.5) / n));
+          EXPECT_NEAR(gpu(i, j, k), expected, 2e-6) << nameOf(method) << ", GPU, cell (" << i << ", " << j << ", " << k << ")";
+          EXPECT_NEAR(cpu(i, j, k), expected, 2e-6) << nameOf(method) << ", CPU, cell (" << i << ", " << j << ", " << k << ")";
+        }
+  }
+}
+
+// The sweep across the axes: a uniform cube lit from (0.5, 0.85, -0.3), its layers across y from
+// the top. The exact light at a cell is T*(x) = exp(-sigma rho L(x)), L the chord from x to the
+// cube's exit towards the light (the slab test, here in double); the march from every cell is
+// exact on it (a uniform density), so T* is also the full march's. The sweep's midpoint sample of
+// a uniform density is exact too, so it errs only where it blends the layer before between its
+// cell centres:
+//   T(x) - T*(x) = exp(-sigma rho s) (B[T - T*](y) + B[T*](y) - T*(y)),
+// B the bilinear blend, a convex combination that makes no error larger: each layer adds the
+// blend's error on the exact light, second order (h^2 / 8 |T*''|) where T* is smooth, first
+// order (h / 4 |jump of dT*/da|) on the planes where the exit changes faces, which contain the
+// light's direction, so that the error gathers along them, smoothed as it goes (the sweep is a
+// numerical diffusion of the shadow). The band stated for this cube (16^3, sigma rho = 1.5, an
+// optical depth up to 2.3 along the light): 0.1 at any cell, 0.03 RMS over the cells, on the GPU
+// and its twin; both keep the light's order (a cell's light no more than its neighbour's nearer
+// the light along y, up to 1e-5).
+TEST(RayCasterIndependent, UniformCubeLitAcrossTheAxesStaysWithinTheSweepsBand) {
+  const float rho = 0.75f, sigma = 2.0f;
+  const int n = 16;
+  const Volume v(n, n, n, rho);
   RenderSettings s;
-  s.sigma = sigma, s.lightSteps = 7;
-  s.towardsLight = Eigen::Vector3f(1, 0, 0);
+  s.sigma = sigma, s.lightMethod = Method::Sweep;
+  s.towardsLight = Eigen::Vector3f(0.5f, 0.85f, -0.3f);
+  const Eigen::Vector3d l = s.lightDirection().cast<double>();
+  ASSERT_EQ(sweepAxes(s.lightDirection())[2], 1) << "the layers run across y";
+  auto exact = [&](int i, int j, int k) {
+    const Eigen::Vector3d x((i + 0.5) / n, (j + 0.5) / n, (k + 0.5) / n);
+    double chord = 1e30;
+    for (int a = 0; a < 3; ++a) chord = std::min(chord, ((l[a] > 0 ? 1.0 : 0.0) - x[a]) / l[a]);
+    return std::exp(-double(sigma) * rho * chord);
+  };
   const Volume gpu = lightOnGpu(v, s), cpu = lightVolume(v, s);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const double expected = std::exp(-sigma * rho * (1 - (i + 0.5) / n));
-        EXPECT_NEAR(gpu(i, j, k), expected, 2e-6) << "GPU, cell (" << i << ", " << j << ", " << k << ")";
-        EXPECT_NEAR(cpu(i, j, k), expected, 2e-6) << "CPU, cell (" << i << ", " << j << ", " << k << ")";
-      }
+  for (const Volume* got : {&gpu, &cpu}) {
+    const char* which = got == &gpu ? "GPU" : "CPU";
+    double largest = 0, sum = 0;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const double d = std::abs(double((*got)(i, j, k)) - exact(i, j, k));
+          largest = std::max(largest, d), sum += d * d;
+          if (j + 1 < n) EXPECT_LE((*got)(i, j, k), (*got)(i, j + 1, k) + 1e-5) << which << ", cell (" << i << ", " << j << ", " << k << ")";
+        }
+    EXPECT_LT(largest, 0.1) << which << ": the largest error against exp(-sigma rho L)";
+    EXPECT_LT(std::sqrt(sum / (n * n * n)), 0.03) << which << ": the RMS error";
+    EXPECT_GT(largest, 1e-4) << which << ": the blend errs somewhere (else the test compares the sweep with itself)";
+  }
 }
 
 // The smoke lit from one side is darker on the far side by the closed-form amount. The same cube
