@@ -413,19 +413,29 @@ void Liquid3D::paint(const sf::app::Brush& b) {
 
 std::string Liquid3D::mouseHelp() const {
   if (params_.choice("view") == "3d")
-    return "left-drag on the stone moves it in the horizontal plane under the mouse; elsewhere it turns the camera about the cube, right-drag zooms (view = slice: push the liquid)";
+    return "left-drag from the stone moves it in the horizontal plane under the mouse; from elsewhere it turns the camera about the cube (the press decides the stroke), right-drag zooms (view = slice: push the liquid)";
   return obstacles_ && obstacles_->obstacles().stone ? "left-drag on the stone moves it in the horizontal plane (up: +z); elsewhere it pushes the liquid"
                                                      : "left-drag pushes the liquid (seen along z)";
 }
 
+// [listing stroke]
+// What the press lands on decides the stroke until the release: a left press on the stone drags
+// it (volume_view.h's dragStoneInView) for the whole stroke, even where the mouse runs ahead of it;
+// any other press turns the camera for the whole stroke, even across the stone. A brush that
+// begins no stroke (Brush::begins false, before any press) decides for itself.
 void Liquid3D::mouse(sf::app::Registry& params, const sf::app::Brush& brush) {
   if (params.choice("view") != "3d") return paint(brush);
-  // a left drag on the stone moves it (volume_view.h's dragStoneInView); any other turns the camera
-  if (!brush.erase && obstacles_ &&
-      dragStoneInView(*obstacles_, cameraFrom(params), pictureWidth(), pictureHeight(), brush, stepDt_, params.f("drag_speed_max")))
+  const OrbitCamera camera = cameraFrom(params);
+  if (brush.begins || stroke_ == Stroke::None)
+    stroke_ = !brush.erase && obstacles_ && stoneUnderBrush(*obstacles_, camera, pictureWidth(), pictureHeight(), brush) ? Stroke::Stone
+                                                                                                                       : Stroke::Camera;
+  if (stroke_ == Stroke::Stone && !brush.erase) {
+    dragStoneInView(*obstacles_, camera, pictureWidth(), pictureHeight(), brush, stepDt_, params.f("drag_speed_max"), true);
     return;
+  }
   VolumeView::turnCamera(params, brush);
 }
+// [/listing]
 
 int Liquid3D::pictureWidth() const { return params_.choice("view") == "3d" ? params_.i("picture_width") : n_; }
 int Liquid3D::pictureHeight() const { return params_.choice("view") == "3d" ? params_.i("picture_height") : n_; }

@@ -112,6 +112,8 @@ class Liquid3D final : public sf::app::GridSolver {
   sf::gl::Field walls_;           // "wall density", when wall_density runs
   Volume wallGrid_;
   std::unique_ptr<ObstacleField3d> obstacles_;  // when obstacles runs and the scene has a shape
+  // What the mouse's stroke in the 3D view holds, decided by its press (mouse()); None before any.
+  enum class Stroke { None, Camera, Stone } stroke_ = Stroke::None;
   sf::gl::Program forces_, move_, push_, slice_;
   std::unique_ptr<VolumeView> view_;
   std::vector<std::string> effectNames_;

@@ -42,8 +42,16 @@ bool hitSphere(const Ray& ray, const Eigen::Vector3f& centre, float radius, floa
   return *t > 0;
 }
 
+bool stoneUnderBrush(const ObstacleField3d& field, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush) {
+  const Obstacles3& o = field.obstacles();
+  if (!o.stone || !o.ball.drag) return false;
+  const Vec3 c = stoneCentre(o.ball, field.time());
+  float t = 0;
+  return hitSphere(brushRay(camera, brush, width, height), Eigen::Vector3f(c.x, c.y, c.z), o.ball.radius, &t);
+}
+
 bool dragStoneInView(ObstacleField3d& field, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush, double dt,
-                     float maxSpeed) {
+                     float maxSpeed, bool picked) {
   const Obstacles3& o = field.obstacles();
   if (!o.stone || !o.ball.drag) return false;
   const Vec3 c = stoneCentre(o.ball, field.time());
@@ -52,7 +60,7 @@ bool dragStoneInView(ObstacleField3d& field, const OrbitCamera& camera, int widt
   before.x -= brush.dx, before.y -= brush.dy;
   const Ray from = brushRay(camera, before, width, height), to = brushRay(camera, brush, width, height);
   float t = 0;
-  if (!hitSphere(from, centre, o.ball.radius, &t)) return false;
+  if (!picked && !hitSphere(from, centre, o.ball.radius, &t)) return false;
   // the two rays' points on the horizontal plane y = c.y (a ray nearly parallel to it moves nothing)
   auto onPlane = [&](const Ray& r, Eigen::Vector3f* p) {
     if (std::abs(r.direction.y()) < 1e-6f) return false;

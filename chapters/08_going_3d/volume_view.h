@@ -42,10 +42,14 @@ Solids solidsOf(const Obstacles3& obstacles, double t);
 // the present one, of their points on the horizontal plane through its centre: the stone follows
 // the point under the mouse. The plane is horizontal because the stone's drag holds x and z alone
 // (obstacles_3d.h's Stone3). False (nothing moved) when the ray misses the stone.
+// stoneUnderBrush: whether the ray through the brush's point meets the (draggable) stone, the
+// press's test of a stroke. dragStoneInView with `picked` (the stroke's press was on the stone)
+// moves it whether or not the ray through the previous point still meets it.
 Ray brushRay(const OrbitCamera& camera, const sf::app::Brush& brush, int width, int height);
 bool hitSphere(const Ray& ray, const Eigen::Vector3f& centre, float radius, float* t);
+bool stoneUnderBrush(const ObstacleField3d& obstacles, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush);
 bool dragStoneInView(ObstacleField3d& obstacles, const OrbitCamera& camera, int width, int height, const sf::app::Brush& brush,
-                     double dt, float maxSpeed);
+                     double dt, float maxSpeed, bool picked = false);
 
 class VolumeView {
  public:

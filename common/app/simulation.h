@@ -26,6 +26,10 @@ struct Brush {
   float x = 0, y = 0;    // position
   float dx = 0, dy = 0;  // motion since the last frame (for chapters that push the flow)
   bool erase = false;    // right button
+  // The first brush of a stroke (the press): what it lands on may decide the whole stroke until
+  // the release, as chapter 08's stone or camera does. The window sets it; false for a brush
+  // made without a stroke around it.
+  bool begins = false;
 };
 
 class Simulation {

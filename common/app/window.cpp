@@ -275,6 +275,7 @@ void Window::handleMouse() {
   brush.dx = brushDown_ ? x - brushX_ : 0;
   brush.dy = brushDown_ ? y - brushY_ : 0;
   brush.erase = !io.MouseDown[0];  // right button alone
+  brush.begins = !brushDown_;
   session_.sim().mouse(session_.params(), brush);
   brushDown_ = true;
   brushX_ = x;

@@ -3,12 +3,15 @@
 // centre to passes through that centre and meets the stone at |eye - c| - r; and a drag from
 // there leaves the stone's centre under the mouse: where the ray through the brush's new point,
 // unprojected here through the inverse of the camera's matrices, meets the horizontal plane
-// through the centre.
+// through the centre. And the stroke is its press's (Liquid3D::mouse): pressed on empty space it
+// turns the camera even across the stone, pressed on the stone it drags it.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 #include <cmath>
 
+#include "camera.h"
+#include "liquid_fixture.h"
 #include "support/gl_environment.h"
 #include "volume_view.h"
 
@@ -109,4 +112,54 @@ TEST(StonePicking, DraggingKeepsTheStoneUnderTheMouse) {
   const Vec3 still = stoneCentre(field.obstacles().ball, field.time());
   EXPECT_EQ(still.x, moved.x);
   EXPECT_EQ(still.z, moved.z);
+}
+
+// Synthetic strokes as the window makes them (Brush::begins on the press, then the motion since
+// the last brush), on the liquid in the 3D view with kObstacleScene's draggable stone. Each move
+// puts the brush a hair (0.002 of the width) beyond where the stone's centre projects through the
+// camera as it then is, so that the ray through its previous point passes through the stone: a
+// stroke pressed on empty space that runs over the stone turns the camera and leaves the stone
+// where it was; one pressed on the stone drags it and leaves the camera.
+TEST(StonePicking, AStrokeDoesWhatItsPressHit) {
+  using sf::test::ch08::kObstacleScene;
+  using sf::test::ch08::LiquidFixture;
+  using sf::test::ch08::poolScene;
+  LiquidFixture f(poolScene(0.3) + kObstacleScene, {"obstacles=true", "particles=500", "view=3d"});
+  auto sim = f.make();
+  ASSERT_EQ(sim->pictureWidth(), kWidth);
+  ASSERT_EQ(sim->pictureHeight(), kHeight);
+  ObstacleField3d& field = *sim->obstacleField();
+  auto centre = [&] {
+    const Vec3 c = stoneCentre(field.obstacles().ball, field.time());
+    return Eigen::Vector3f(c.x, c.y, c.z);
+  };
+  // Presses at `press`, then `moves` brushes over the stone's centre.
+  auto stroke = [&](sf::app::Brush press, int moves) {
+    press.begins = true;
+    sim->mouse(f.params, press);
+    sf::app::Brush last = press;
+    for (int m = 0; m < moves; ++m) {
+      sf::app::Brush b = brushAt(cameraFrom(f.params), centre());
+      b.x += 0.002f;
+      b.dx = b.x - last.x, b.dy = b.y - last.y;
+      sim->mouse(f.params, b);
+      last = b;
+    }
+  };
+
+  const Eigen::Vector3f before = centre();
+  const double yaw = f.params.number("camera_yaw"), pitch = f.params.number("camera_pitch");
+  const sf::app::Brush empty = brushAt(cameraFrom(f.params), Eigen::Vector3f(0.1f, 0.95f, 0.1f));
+  ASSERT_FALSE(stoneUnderBrush(field, cameraFrom(f.params), kWidth, kHeight, empty)) << "the first press is on empty space";
+  stroke(empty, 6);
+  EXPECT_EQ(centre(), before) << "a stroke pressed on empty space moves no stone, whatever it passes over";
+  EXPECT_NE(f.params.number("camera_yaw"), yaw) << "it turns the camera";
+  EXPECT_NE(f.params.number("camera_pitch"), pitch);
+
+  const sf::app::Brush onStone = brushAt(cameraFrom(f.params), centre());
+  ASSERT_TRUE(stoneUnderBrush(field, cameraFrom(f.params), kWidth, kHeight, onStone)) << "the second press is on the stone";
+  const double turned = f.params.number("camera_yaw");
+  stroke(onStone, 6);
+  EXPECT_GT((centre() - before).norm(), 1e-3) << "a stroke pressed on the stone drags it";
+  EXPECT_EQ(f.params.number("camera_yaw"), turned) << "and leaves the camera";
 }
