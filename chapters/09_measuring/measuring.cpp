@@ -30,6 +30,8 @@ void declareParameters(sf::app::Registry& p) {
   p.addFloat("smoothing", 1.3, 1, 2.5, "dp", "config = wcsph: the smoothing length h in lattice spacings (the kernel reaches 2h)").rebuilds();
   p.addFloat("alpha", 0.1, 0, 2, "", "Monaghan's artificial viscosity (both configs)").rebuilds();
   p.addFloat("cfl", 0.4, 0.05, 1, "", "dt <= cfl h / (c0 + max|v|), with the force limit 0.25 sqrt(h / max|a|)").rebuilds();
+  p.addFloat("error_max", 0.05, 1e-4, 10, "",
+             "solver = wcsph, display = density: the density error |rho - rho0| / rho0 at the colormap's top (0.05: 5 %)");
   p.addBool("walls", true, "the box's walls push the particles back (off: they fly free, binned at the grid's edge)").rebuilds();
 }
 

@@ -1,6 +1,7 @@
 #include "wcsph.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "app/effects.h"
@@ -17,6 +18,16 @@ namespace measuring {
 
 using sf::app::UsageError;
 using sf::gl::Program;
+
+namespace {
+// The storage buffers, in the order of their bindings 4..10 (sph.glsl): what --describe calls
+// each and its length in 4-byte words, for a neighbour grid of `cells` and `capacity` particles.
+const char* const kBufferNames[] = {"counts (a cell)",   "start (a cell, + 1)",  "cell of (a particle)",          "rank (a particle)",
+                                    "sorted (a particle)", "density (a particle)", "acceleration (a particle, x y)"};
+std::array<size_t, 7> bufferWords(size_t cells, size_t capacity) {
+  return {cells, cells + 1, capacity, capacity, capacity, capacity, 2 * capacity};
+}
+}  // namespace
 
 // The step: one line a pass, in the order they run.
 void Wcsph::buildStep() {
@@ -54,7 +65,7 @@ Wcsph::Wcsph(const sf::app::Setup& s) : GridSolver(s, s.params.i("resolution")) 
   const char* names[] = {"count", "scan", "scatter", "density", "forces", "integrate"};
   Program* programs[] = {&count_, &scan_, &scatter_, &densityPass_, &forces_, &integrate_};
   for (int p = 0; p < 6; ++p) keep(*programs[p] = Program::compute(shaders_, std::string("09_measuring/") + names[p] + ".comp"));
-  keep(points_ = Program(shaders_, {"04_splatting/points.vert", "04_splatting/points.frag", "", "", {}, {}}));
+  keep(points_ = Program(shaders_, {"09_measuring/particles.vert", "09_measuring/particles.frag", "", "", {}, {}}));
   stepDt_ = chooseDt(maxNorm(u), 0, k_);
   buildStep();
 }
@@ -63,7 +74,7 @@ void Wcsph::allocate(size_t capacity) {
   particles_ = sf::gl::ParticleSet({capacity, 2, {}, "particles"});
   const size_t cells = size_t(grid_.cells());
   sf::gl::Buffer* buffers[] = {&counts_, &start_, &cellOf_, &rank_, &sorted_, &density_, &acceleration_};
-  const size_t words[] = {cells, cells + 1, capacity, capacity, capacity, capacity, 2 * capacity};
+  const std::array<size_t, 7> words = bufferWords(cells, capacity);
   for (int b = 0; b < 7; ++b) {
     *buffers[b] = sf::gl::Buffer::make();
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[b]->id());
@@ -187,7 +198,46 @@ Points Wcsph::readAccelerations() const {
 }
 
 sf::gl::ColormapUse Wcsph::draw() {
-  return splatting::drawParticles(points_, particles_, n_, params_.f("display_max"), int(params_.number("colormap")));
+  const std::string& what = params_.choice("display");
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  const bool surface = what == "surface", discs = surface || what == "speed";
+  // The dark ground of chapter 04's particles, or the surface look's air.
+  if (surface) glClearColor(0.93f, 0.95f, 0.97f, 1);
+  else glClearColor(0.05f, 0.05f, 0.08f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const float pixelsPerMetre = float(viewport[2]);  // the domain is 1 m across the viewport
+  const float cell = pixelsPerMetre / float(n_);
+  const float size = discs ? 2 * k_.h * pixelsPerMetre : 0.6f * cell;
+  const bool density = what == "density";
+  const float top = density || surface ? params_.f("error_max") : params_.f("display_max");
+  const float mapFrom = what == "speed" ? 0.0f : splatting::kParticleMapFrom;
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  points_.use();
+  points_.set("u_mode", surface ? 2 : density ? 1 : 0);
+  points_.set("u_pointSize", std::max(1.0f, size));
+  points_.set("u_valueMax", top);
+  points_.set("u_rho0", k_.rho0);
+  points_.set("u_colormap", int(params_.number("colormap")));
+  points_.set("u_mapFrom", mapFrom);
+  points_.set("u_round", int(discs));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, density_.id());  // sph.glsl's Density binding
+  particles_.drawPoints();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  if (surface) return sf::gl::noColormap(
+        "display = surface (SPH: each particle a disc of radius h in the liquid's colours, deeper where compressed, on air)");
+  sf::gl::ColormapUse used{true, 0.0f, top, int(params_.number("colormap"))};
+  used.mapFrom = mapFrom;
+  if (density)
+    return used.labelled("SPH density error |rho - rho0| / rho0 (each particle's summation density; 1 = 100 %)");
+  return used.labelled(what == "speed" ? "particle speed |v| (m/s), on discs of the kernel's reach 2h" : "particle speed |v| (m/s)");
+}
+
+std::vector<sf::app::Simulation::BufferUse> Wcsph::buffers() const {
+  std::vector<BufferUse> out = {{"particles (x, v; both sides)", particles_.bytes() / 4, particles_.bytes()}};
+  const std::array<size_t, 7> words = bufferWords(size_t(grid_.cells()), particles_.capacity());
+  for (int b = 0; b < 7; ++b) out.push_back({kBufferNames[b], words[b], 4 * words[b]});
+  return out;
 }
 
 std::vector<sf::cpu::NamedArray> Wcsph::fields() {

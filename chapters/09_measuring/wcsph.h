@@ -33,7 +33,15 @@ class Wcsph final : public sf::app::GridSolver {
   // seeds no particle.
   explicit Wcsph(const sf::app::Setup& setup);
 
-  sf::gl::ColormapUse draw() override;  // the particles coloured by speed (chapter 04's points)
+  // The picture `display` asks for, all of the particles (the SPH has no grid): particles, each
+  // a point coloured by its speed; density, each coloured by its density error |rho - rho0| /
+  // rho0 (its summation density, from 0 to error_max); speed, the speed again on discs as wide
+  // as the kernel's reach 2h, so the liquid reads as one field as FLIP's grid speed does;
+  // surface, those discs in the liquid's colours on air, deeper where compressed (the look).
+  sf::gl::ColormapUse draw() override;
+  // The particle set and the seven storage buffers, with their bytes (--describe).
+  std::vector<BufferUse> buffers() const override;
+  bool runsChapterEffects() const override { return false; }  // chapter 05's effects are the flip solver's
   // "particles_x", "particles_u" ([N, 2]: m, m/s), "particles_density" ([N, 1], kg/m^3).
   std::vector<sf::cpu::NamedArray> fields() override;
   // mass = N m; extra columns: particles, particles_in_domain, particles_per_cell_max (on the
@@ -75,7 +83,7 @@ class Wcsph final : public sf::app::GridSolver {
   sf::gl::ParticleSet particles_;
   // The storage buffers, at bindings 4..10 of shaders/09_measuring/sph.glsl.
   sf::gl::Buffer counts_, start_, cellOf_, rank_, sorted_, density_, acceleration_;
-  sf::gl::Program count_, scan_, scatter_, densityPass_, forces_, integrate_, points_;
+  sf::gl::Program count_, scan_, scatter_, densityPass_, forces_, integrate_, points_;  // points_: the displays
 };
 
 }  // namespace measuring

@@ -304,7 +304,9 @@ std::string Session::describe() const {
     s << "  (a particle: the most one particle's vertex, geometry or compute invocation reads; where a\n"
          "  pass searches (the gather's scan and sum), the most times one bin's or one particle's value is\n"
          "  read; a buffer value: one element of a storage buffer, or one float of a vertex attribute)\n";
-  if (!chapter_.effects.empty()) {
+  if (!chapter_.effects.empty() && !sim_->runsChapterEffects())
+    s << "\neffects: none (this solver runs none of the chapter's effects, which another of its solvers takes)\n";
+  if (!chapter_.effects.empty() && sim_->runsChapterEffects()) {
     // Which effects those passes come from, and which are left out (app/effects.h).
     const std::vector<std::string> active = activeEffects(chapter_.effects, params_);
     std::string running, off;
@@ -336,6 +338,19 @@ std::string Session::describe() const {
   char mib[32];
   std::snprintf(mib, sizeof mib, "%.2f MiB", double(total) / (1024.0 * 1024.0));
   s << "  total: " << fields.size() << " field" << (fields.size() == 1 ? "" : "s") << ", " << total << " bytes (" << mib << ")\n";
+  const std::vector<Simulation::BufferUse> buffers = sim_->buffers();
+  if (!buffers.empty()) {
+    size_t bufferBytes = 0, bufferWidth = 4;
+    for (const auto& b : buffers) bufferBytes += b.bytes, bufferWidth = std::max(bufferWidth, b.name.size());
+    s << "\nstorage buffers the solver allocated (4-byte elements):\n";
+    s << "  " << std::left << std::setw(int(bufferWidth)) << "name" << "  " << std::right << std::setw(10) << "elements" << "  "
+      << std::setw(10) << "bytes" << "\n";
+    for (const auto& b : buffers)
+      s << "  " << std::left << std::setw(int(bufferWidth)) << b.name << "  " << std::right << std::setw(10) << b.elements << "  "
+        << std::setw(10) << b.bytes << "\n";
+    std::snprintf(mib, sizeof mib, "%.2f MiB", double(bufferBytes) / (1024.0 * 1024.0));
+    s << "  total: " << buffers.size() << " buffer" << (buffers.size() == 1 ? "" : "s") << ", " << bufferBytes << " bytes (" << mib << ")\n";
+  }
   s << "\nNot listed: the textures the program makes only to show the field (the colour bar's ramp, the PNG\n"
        "and window canvases, the panel's font); they are not the solver's, and --describe makes none.\n";
   return s.str();

@@ -76,6 +76,17 @@ class Simulation {
   // A solver with a stiffness k says how its dt and sound speed follow k, for stiffness =
   // realtime (app/stiffness.h); the default, no dtAt, is a solver without one.
   virtual StiffnessModel stiffness() const { return {}; }
+  // Storage buffers the solver holds beside its textures (a particle solver's per-particle and
+  // per-cell arrays), which gl::liveFields() does not see: --describe lists them with their bytes.
+  struct BufferUse {
+    std::string name;
+    size_t elements = 0;  // floats or ints, 4 bytes each
+    size_t bytes = 0;
+  };
+  virtual std::vector<BufferUse> buffers() const { return {}; }
+  // False for a solver that runs none of its chapter's effects (chapter 09's WCSPH, beside
+  // chapter 05's liquid whose effects the chapter offers): --describe then names none of them.
+  virtual bool runsChapterEffects() const { return true; }
 };
 
 // What a solver is built from.

@@ -37,3 +37,9 @@ set_tests_properties(ch09.dam_break_front_martin_moyce PROPERTIES LABELS ch09 TI
 # ---- the benchmark's quick run: its rows and columns, never its times ----
 sf_add_test(test_09_bench LABELS ch09 SOURCES bench_smoke_test.cpp LIBS ch09)
 add_dependencies(test_09_bench bench09_measuring)  # the smoke test runs the benchmark
+
+# ---- the program's describe and pictures: what runs is what --describe names; each display draws its own ----
+add_executable(test_09_describe_display describe_display_test.cpp)
+target_link_libraries(test_09_describe_display PRIVATE sf_test_support)
+gtest_discover_tests(test_09_describe_display PROPERTIES LABELS ch09 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}" DISCOVERY_TIMEOUT 60)
+add_dependencies(test_09_describe_display ch09_measuring)  # its tests run the program
