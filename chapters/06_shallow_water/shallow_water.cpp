@@ -124,7 +124,7 @@ class ShallowWater::Impl {
   splatting::Method method = splatting::Method::Rasterizer;
   density_pressure::VelocityScheme scheme = density_pressure::VelocityScheme::SemiLagrangian;
   density_pressure::Continuity continuity = density_pressure::Continuity::Conservative;
-  bool corrected = false;                   // the wall_correction effect runs (particles only)
+  bool corrected = false;                   // the wall_correction effect is built (particles only)
   Kernel correctionKernel = Kernel::Exponential;  // what the correction was made for (kernel and
   float correctionRadius = 0;                     // radius change live: it is made again then)
   splatting::Splatter splatter;             // particles
@@ -166,6 +166,27 @@ class ShallowWater::ForceEffect final : public sf::app::Effect {
   Program push_;
 };
 
+// The wall correction effect: its field, made here (and made again when the kernel or radius
+// changes, updateCorrection), read by the surface pass; no pass of its own.
+class ShallowWater::WallCorrectionEffect final : public sf::app::Effect {
+ public:
+  explicit WallCorrectionEffect(ShallowWater& s) : s_(s) {
+    Impl& m = *s.impl_;
+    m.corrected = true;
+    m.correctionRadius = 0;  // not made yet: updateCorrection makes it
+    m.correction = Field(sf::gl::FieldSpec{s.n_, s.n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall correction"});
+    s.updateCorrection();
+  }
+  ~WallCorrectionEffect() override {  // the solver's impl_ outlives its effects
+    Impl& m = *s_.impl_;
+    m.corrected = false, m.correction = Field();
+  }
+  void addPasses(int, sf::gl::PassList&) override {}
+
+ private:
+  ShallowWater& s_;
+};
+
 ShallowWater::ShallowWater(const sf::app::Setup& s)
     : GridSolver(s, s.params.i("resolution")),
       impl_(std::make_unique<Impl>()),
@@ -202,7 +223,6 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
   build(m.display, "lib/display.frag");
 
   const std::vector<std::string> running = sf::app::activeEffects(effects(), params_);
-  m.corrected = variant_ == Variant::Particles && std::find(running.begin(), running.end(), "wall_correction") != running.end();
   correctionGrid_ = Grid::Ones(n_, n_);
 
   if (variant_ == Variant::Particles) {
@@ -216,10 +236,6 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
     m.move = Program(shaders_, pic_flip::particlePass("05_pic_flip_liquid/move.vert"));
     keep(m.blend);
     keep(m.move);
-    if (m.corrected) {
-      m.correction = Field(sf::gl::FieldSpec{n_, n_, 1, 1, sf::gl::Precision::F32, sf::gl::Filter::Nearest, "wall correction"});
-      updateCorrection();
-    }
     m.splatter.splat(particles_, splatOptions());  // the grid the first step's dt is measured on
   } else {
     m.scheme = density_pressure::VelocityScheme(params_.i("velocity_scheme"));
@@ -241,12 +257,17 @@ ShallowWater::ShallowWater(const sf::app::Setup& s)
       build(m.correct, "02_density_pressure/velocity_maccormack.frag");
     }
   }
-  for (const std::string& name : running)
+  for (const std::string& name : running) {
+    if (name == "wall_correction" && variant_ == Variant::Particles) {  // the eulerian heights need none
+      effectNames_.push_back(name);
+      effects_.push_back(std::make_unique<WallCorrectionEffect>(*this));
+    }
     if (name == "force") {
       effectNames_.push_back(name);
       effects_.push_back(std::make_unique<ForceEffect>(*this));
       pushing_ = true;
     }
+  }
   computeSurface();  // the water as seeded, for the displays and stats before the first step
   measureLimits();
   stepDt_ = chooseDt();

@@ -85,6 +85,7 @@ class ShallowWater final : public sf::app::GridSolver {
  private:
   class Impl;  // shallow_water.cpp: fields, programs, the mesh renderer
   class ForceEffect;
+  class WallCorrectionEffect;
   void buildStep();
   void beforeStep() override;  // the wall correction and the splat method, as the parameters are now
   std::vector<sf::gl::Program*> morePrograms() override;  // the Splatter's (particles) and the effects'
@@ -114,7 +115,7 @@ class ShallowWater final : public sf::app::GridSolver {
   sf::gl::Program& program(sf::gl::Program& p, const sf::gl::ProgramSources& sources);  // built when first used
 
   std::unique_ptr<Impl> impl_;
-  std::vector<std::string> effectNames_;  // the running effects built as Effects (force)
+  std::vector<std::string> effectNames_;  // the running effects built as Effects (wall_correction with particles, force)
   std::vector<std::unique_ptr<sf::app::Effect>> effects_;
   bool pushing_ = false;     // the force effect runs
   bool withinLimits_ = true;  // the last step's dt was within the gravity-wave limit (refuseLive)

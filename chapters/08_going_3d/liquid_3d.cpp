@@ -211,9 +211,14 @@ class Liquid3D::WallDensityEffect final : public sf::app::Effect {
   Liquid3D& s_;
 };
 
+// The scene's shapes as a field of rho_obstacle ("obstacle density", made here: a scene with
+// shapes but without this effect allocates none) and its passes.
 class Liquid3D::ObstaclesEffect final : public sf::app::Effect {
  public:
-  explicit ObstaclesEffect(Liquid3D& s) : s_(s) {}
+  ObstaclesEffect(Liquid3D& s, const Obstacles3& shapes) : s_(s) {
+    if (shapes.any()) s.obstacles_ = std::make_unique<ObstacleField3d>(s.shaders_, shapes, s.n_, s.rho0_, s.params_.f("radius"));
+  }
+  ~ObstaclesEffect() override { s_.obstacles_.reset(); }  // obstacles_ outlives the effects
   void addPasses(int stage, sf::gl::PassList& passes) override {
     ObstacleField3d* o = s_.obstacles_.get();
     if (!o) return;
@@ -326,11 +331,10 @@ Liquid3D::Liquid3D(const sf::app::Setup& s)
     rho0_ = restDensity3d(splatter_.readGrid().density, walls);
   }
   if (!(rho0_ > 0)) rho0_ = 1;
-  if (shapes.any()) obstacles_ = std::make_unique<ObstacleField3d>(shaders_, shapes, n_, rho0_, params_.f("radius"));
 
   for (const std::string& name : effectNames_) {
     if (name == "wall_density") effects_.push_back(std::make_unique<WallDensityEffect>(*this));
-    else if (name == "obstacles") effects_.push_back(std::make_unique<ObstaclesEffect>(*this));
+    else if (name == "obstacles") effects_.push_back(std::make_unique<ObstaclesEffect>(*this, shapes));
     else effects_.push_back(std::make_unique<EmitterEffect>(*this));
   }
   if (obstacles_) obstacles_->update(0);

@@ -10,12 +10,9 @@
 //   - removing an effect from a copy of the scene (and what needs it, as a scene must then drop
 //     them too) removes exactly its passes and the fields written down as its, changes
 //     something, and leaves every other line as it was.
-//
-// Two fields are made by their solver for an effect, outside the effect's construction, so
-// --describe names them the solver's although removing the effect removes them: chapter 06's
-// "wall correction" (wall_correction) and chapter 08's liquid "obstacle density" (obstacles).
-// They are written down so (by "core", removed with the effect) until those chapters make them
-// in the effect's constructor, when their `by` becomes the effect's.
+//   Every field an effect needs is made in that effect's constructor (chapter 06's "wall
+//   correction" by wall_correction, chapter 08's liquid "obstacle density" by obstacles), so each
+//   is written down as its effect's, and removing the effect removes it.
 //   - 50 steps headless stay finite (the watch finds nothing, and the last diagnostics are finite).
 #include <gtest/gtest.h>
 
@@ -242,11 +239,11 @@ std::vector<Expected> liquid(const std::vector<std::string>& effects) {
 }
 
 // Chapter 08's liquid (24^3): splat, grid, the new velocity ping-pong; rho_walls (wall_density);
-// the obstacles' density, made by the solver before its effects (above).
+// the obstacles' density (obstacles).
 std::vector<Expected> liquid3d() {
   std::vector<Expected> out = {field("splat", 24, 24, 24, "RGBA32F", 4, "core"), field("grid", 24, 24, 24, "RGBA32F", 4, "core")};
   pair(out, field("velocity new", 24, 24, 24, "RGBA32F", 4, "core"));
-  out.push_back(field("obstacle density", 24, 24, 24, "R32F", 1, "core", "obstacles"));
+  out.push_back(field("obstacle density", 24, 24, 24, "R32F", 1, "obstacles"));
   out.push_back(field("wall density", 24, 24, 24, "R32F", 1, "wall_density"));
   return out;
 }
@@ -262,11 +259,11 @@ std::vector<Expected> expectedFields(const std::string& scene) {
   if (scene == "liquid_jet" || scene == "liquid_3d_terrain") return liquid3d();
   if (scene == "island_waves") {
     // Chapter 06 (64^2): the ground's height, the surface h + h_ground with its gradient's
-    // inputs, the splat and grid, the new velocity; the wall correction, made by the solver (above).
+    // inputs, the splat and grid, the new velocity; the wall correction (wall_correction).
     std::vector<Expected> out = {field("ground", 64, 64, 1, "R32F", 1, "core"), field("surface", 64, 64, 1, "RG32F", 2, "core"),
                                  field("splat", 64, 64, 1, "RGBA32F", 4, "core"), field("grid", 64, 64, 1, "RGBA32F", 4, "core")};
     pair(out, field("velocity new", 64, 64, 1, "RG32F", 2, "core"));
-    out.push_back(field("wall correction", 64, 64, 1, "R32F", 1, "core", "wall_correction"));
+    out.push_back(field("wall correction", 64, 64, 1, "R32F", 1, "wall_correction"));
     return out;
   }
   if (scene == "smoke_3d_particles") {
