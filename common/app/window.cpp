@@ -372,7 +372,8 @@ void Window::drawPanel() {
   ImGui::Separator();
 
   ImGui::Text("step %ld   t = %.4g s   %s", session_.steps(), session_.time(), paused_ ? "PAUSED" : "running");
-  if (!solverMissing_) textBetweenFields(memoryLine(session_), /*disabled=*/true);  // what unticking an effect frees
+  memoryShown_ = solverMissing_ ? "" : memoryLine(session_);
+  if (!solverMissing_) textBetweenFields(memoryShown_, /*disabled=*/true);  // what unticking an effect frees
   drawRealtime();  // the realtime factor and what it costs
   if (!solverMissing_)
     if (const std::string s = session_.sim().status(); !s.empty()) textBetweenFields(s);

@@ -79,6 +79,8 @@ class Window {
   double reloadInterval = 0.5;
   // What the panel shows in red: the last hot-reload errors, or why a rebuild failed; "" if none.
   const std::string& errors() const { return errors_; }
+  // The panel's memory line as the last frame drew it ("" while no solver runs): for the tests.
+  const std::string& memoryShown() const { return memoryShown_; }
 
   // Where each parameter's widget was drawn in the last frame, by parameter name.
   const std::map<std::string, ScreenRect>& widgetRects() const { return widgetRects_; }
@@ -105,6 +107,7 @@ class Window {
   bool rebuildRequested_ = false;
   bool solverMissing_ = false;  // a rebuild failed: nothing to step or draw until one succeeds
   std::string errors_;
+  std::string memoryShown_;
   std::string refusedName_, refused_;  // the last live change refused (Simulation::refuseLive), and why
   Pace pace_;
   bool pacing_ = false;      // pace = realtime was on at the last frame (off, paused: it restarts)

@@ -83,3 +83,20 @@ foreach(line IN LISTS look_rows)
            COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_looks> --gtest_filter=EveryLook/Look.*/${look})
   set_tests_properties(window.look.${look} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
+
+# Chapter 10 in the window (scenes_test.cpp): the memory line and an effect's checkbox, the scene
+# file's hot reload; its own binary, one entry per case (read from the source as above), each on
+# its own display numbered from its own start.
+add_executable(test_window_scenes scenes_test.cpp)
+target_link_libraries(test_window_scenes PRIVATE ch10 GTest::gtest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenes_test.cpp)
+file(STRINGS scenes_test.cpp scenes_window_cases REGEX "^TEST_F\\(ScenesWindow, [A-Za-z0-9_]+\\)")
+set(scenes_window_display 420)
+foreach(line IN LISTS scenes_window_cases)
+  string(REGEX REPLACE "^TEST_F\\(ScenesWindow, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
+  math(EXPR scenes_window_display "${scenes_window_display} + 1")
+  add_test(NAME ScenesWindow.${case}
+           COMMAND xvfb-run -a -n ${scenes_window_display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_scenes>
+                   --gtest_filter=ScenesWindow.${case})
+  set_tests_properties(ScenesWindow.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+endforeach()
