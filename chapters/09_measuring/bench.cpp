@@ -30,13 +30,17 @@
 //   ./course bench 09            every row (the 65k rows run thousands of steps: many minutes)
 //   ./course bench 09 --quick    the book's: the 65k rows a few steps from rest, the small ones
 //                                to T = 1.219
+#include <unistd.h>  // gethostname
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/bench.h"
@@ -195,6 +199,14 @@ bench::Table measureAll(bench::Bench& b) {
   for (const std::string& c : kPassColumns)
     if (wcsph.passWallMs.count(c)) split += (split.empty() ? "" : ", ") + c.substr(0, c.size() - 3) + " " + fmt("%.3g", wcsph.passWallMs.at(c));
   table.note("wcsph-65k by pass (wall ms, each pass alone): " + split + "; a whole step " + fmt("%.3g", wcsph.t.wallMs) + " ms");
+  // Where and when it ran, for the book's citation of a checked-in full run (book/measured/).
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  table.note("machine " + std::string(host) + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores");
+  table.note("date " + std::string(date));
   return table;
 }
 
