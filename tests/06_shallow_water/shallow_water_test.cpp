@@ -457,9 +457,15 @@ TEST(ShallowWater, TheForceOffRemovesExactlyItsPass) {
     EXPECT_EQ(kept, without.passes) << solver;
     EXPECT_EQ(with.fields, without.fields) << solver << ": the force allocates no field";
   }
+  // The scene's other effects (its wall correction) run either way; the force alone goes.
+  std::vector<std::string> effectsWith =
+      Fixture({"resolution=32", "particles_across=32", "force=true"}, "waves_small.toml").make()->effectNames();
+  const auto force = std::find(effectsWith.begin(), effectsWith.end(), "force");
+  ASSERT_NE(force, effectsWith.end()) << "force = true runs the force";
+  effectsWith.erase(force);
   Fixture f({"resolution=32", "particles_across=32", "force=false", "force_x=2", "force_y=-1", "force_max=3"}, "waves_small.toml");
   auto sim = f.make();
-  EXPECT_EQ(sim->effectNames(), std::vector<std::string>{});
+  EXPECT_EQ(sim->effectNames(), effectsWith);
   sf::app::Brush drag;
   drag.dx = 0.03f, drag.dy = -0.04f;
   sim->paint(drag);

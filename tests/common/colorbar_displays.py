@@ -33,7 +33,7 @@ RUNS = [
     ("ch05_pic_flip_liquid", ["--scene", "chapters/05_pic_flip_liquid/scenes/dam_break_small.toml", "--set", "resolution=32"], 32,
      {"look", "surface"}),
     ("ch06_shallow_water", ["--scene", "chapters/06_shallow_water/scenes/waves_small.toml", "--set", "resolution=32"], 32,
-     {"mesh"}),
+     {"look", "mesh"}),
     ("ch07_obstacles", ["--set", "resolution=32", "--set", "smoke_resolution=32", "--set", "fire=true"], 32, {"look"}),
     ("ch07_obstacles", ["--scene", "chapters/07_obstacles/scenes/liquid_over_terrain_small.toml", "--set", "resolution=32"], 32,
      {"look", "surface"}),

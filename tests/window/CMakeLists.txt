@@ -100,3 +100,20 @@ foreach(line IN LISTS scenes_window_cases)
                    --gtest_filter=ScenesWindow.${case})
   set_tests_properties(ScenesWindow.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
+
+# Chapter 08's liquid in the window (going_3d_test.cpp): a drag pressed on the stone moves it, one
+# pressed elsewhere turns the camera; its own binary, one entry per case (read from the source as
+# above), each on its own display numbered from its own start.
+add_executable(test_window_going_3d going_3d_test.cpp)
+target_link_libraries(test_window_going_3d PRIVATE ch08 GTest::gtest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS going_3d_test.cpp)
+file(STRINGS going_3d_test.cpp going_3d_window_cases REGEX "^TEST_F\\(Liquid3DWindow, [A-Za-z0-9_]+\\)")
+set(going_3d_window_display 440)
+foreach(line IN LISTS going_3d_window_cases)
+  string(REGEX REPLACE "^TEST_F\\(Liquid3DWindow, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
+  math(EXPR going_3d_window_display "${going_3d_window_display} + 1")
+  add_test(NAME Liquid3DWindow.${case}
+           COMMAND xvfb-run -a -n ${going_3d_window_display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_going_3d>
+                   --gtest_filter=Liquid3DWindow.${case})
+  set_tests_properties(Liquid3DWindow.${case} PROPERTIES LABELS "window;ch08" TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+endforeach()
