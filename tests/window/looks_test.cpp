@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -63,12 +64,16 @@ TEST_P(Look, IsAPictureOfItsOwnAndTheWindowsDefault) {
 
   const sf::test::PixelRect field = fieldRegion();
   const sf::test::PictureSummary s = sf::test::summarise(look, field);
+  const double difference = sf::test::meanDifference(look, diagnostic, field);
+  std::printf("%s: blown %.4f (at most %.4f), crushed %.4f (at most %.4f), luminance spread %.1f, %d colours, %.1f from the diagnostic\n",
+              run.name, s.blownShare, run.maxBlownShare, s.crushedShare, run.maxCrushedShare, s.luminanceSpread,
+              int(s.distinctColours), difference);
   EXPECT_FALSE(sf::test::looksBlank(s)) << "luminance spread " << s.luminanceSpread << ", " << s.distinctColours << " colours";
   EXPECT_LE(s.blownShare, run.maxBlownShare) << "share of the field blown to white";
   EXPECT_LE(s.crushedShare, run.maxCrushedShare) << "share of the field crushed to black";
   // 8 of 255 per channel on average: far above what the panel's text or antialiasing moves, far
   // below what a different colouring of the same state changes.
-  EXPECT_GT(sf::test::meanDifference(look, diagnostic, field), 8.0)
+  EXPECT_GT(difference, 8.0)
       << "the look is (nearly) the diagnostic view " << run.diagnostic;
 }
 
@@ -76,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(
     EveryLook, Look,
     ::testing::Values(
         LookRun{"ch03_fire", "ch03_one_pass_smoke", "chapters/03_one_pass_smoke/scenes/fire.toml", "show=temperature",
-                "resolution=64", 40, 0.25, 0.9},
+                "resolution=64", 40, 0.10, 0.05},
         LookRun{"ch03_smoke", "ch03_one_pass_smoke", "", "show=smoke", "", 150, 0.01, 0.05},
         LookRun{"ch07_smoke", "ch07_obstacles", "", "show=smoke", "", 150, 0.01, 0.05},
         // The liquid's look (foam and spray stop short of white, the slate above black): 1 % each.
