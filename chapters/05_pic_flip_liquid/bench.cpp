@@ -116,23 +116,6 @@ std::vector<std::string> columns() {
   return c;
 }
 
-// The median GPU time of the look's picture passes over `repeats` pictures of the solver's state
-// at kLookPixels^2 (the first, which compiles and allocates, left out).
-double lookMs(pic_flip::PicFlip& sim, int repeats) {
-  sf::gl::Canvas canvas(kLookPixels, kLookPixels);
-  std::vector<double> ms;
-  for (int r = 0; r < std::max(repeats, 1) + 1; ++r) {
-    canvas.bind();
-    sim.draw();
-    sf::gl::PassList* picture = sim.picturePasses();
-    if (!picture) throw std::logic_error("bench05: display = look drew no picture passes");
-    picture->collect(true);
-    if (r > 0) ms.push_back(picture->totalMs());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
-
 Row measureRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets,
                bench::Table& table, bool withLook = false) {
   std::vector<std::string> all = method.sets;
@@ -141,7 +124,7 @@ Row measureRow(bench::Bench& b, const std::string& config, const Method& method,
   Solver s(b, all);
   Row row{config, method.name};
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
-  if (withLook) row.lookMs = lookMs(*s.sim, b.options.repeats);
+  if (withLook) row.lookMs = bench::pictureMs(*s.sim, kLookPixels, kLookPixels, b.options.repeats);
   row.particles = double(s.sim->particles().size());
   row.radius = s.params.number("radius");
   row.perCell = s.params.number("particles_per_cell");

@@ -185,23 +185,6 @@ Row describe(const std::string& config, const std::string& method, Solver& s) {
   return row;
 }
 
-// The median GPU time of the look's picture passes over `repeats` pictures of the solver's
-// state at 1024 x 768, the first picture (which compiles and allocates) left out.
-double lookMs(ShallowWater& sim, int repeats) {
-  sf::gl::Canvas canvas(1024, 768);
-  std::vector<double> ms;
-  for (int r = 0; r < std::max(1, repeats) + 1; ++r) {
-    canvas.bind();
-    sim.draw();
-    sf::gl::PassList* look = sim.picturePasses();
-    if (!look) throw std::logic_error("bench06: display is not look");
-    look->collect(true);
-    if (r > 0) ms.push_back(look->totalMs());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
-
 // A timing row on the waves scene, with the look's cost.
 Row timeRow(bench::Bench& b, const std::string& config, const Method& method, const std::vector<std::string>& sets, bench::Table& table) {
   std::vector<std::string> all = method.sets;
@@ -209,7 +192,7 @@ Row timeRow(bench::Bench& b, const std::string& config, const Method& method, co
   Solver s(b, kWavesScene, all);
   Row row = describe(config, method.name, s);
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
-  row.lookMs = lookMs(*s.sim, b.options.repeats);
+  row.lookMs = bench::pictureMs(*s.sim, 1024, 768, b.options.repeats);  // the paper's rendering size
   addRow(table, "waves", row, double(s.sim->textureBytes()));
   return row;
 }

@@ -194,23 +194,6 @@ struct Row {
   double lookMs = -1;  // the liquid's look; < 0: not measured
 };
 
-// The median GPU time of the liquid's look (its picture passes) over `repeats` pictures of the
-// solver's state at kLookPixels^2, the first (which compiles and allocates) left out.
-double lookMs(sf::app::Simulation& sim, int repeats) {
-  sf::gl::Canvas canvas(kLookPixels, kLookPixels);
-  std::vector<double> ms;
-  for (int r = 0; r < std::max(repeats, 1) + 1; ++r) {
-    canvas.bind();
-    sim.draw();
-    sf::gl::PassList* picture = sim.picturePasses();
-    if (!picture) throw std::logic_error("bench07: the liquid's look drew no picture passes");
-    picture->collect(true);
-    if (r > 0) ms.push_back(picture->totalMs());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
-
 // The live fields' bytes: all, and the obstacle effect's.
 void fieldBytes(Row& row) {
   row.textureBytes = row.obstacleBytes = 0;
@@ -304,7 +287,7 @@ Row timeRow(bench::Bench& b, const Scratch& scratch, const Plan& plan, int n, co
   row.t = bench::timeSteps(*s.sim, b.options.warmup, b.options.repeats, passColumn);
   if (!smoke) row.particles = double(dynamic_cast<pic_flip::PicFlip&>(*s.sim).particles().size());
   if (!smoke && (plan.kind == "none" || plan.kind == "circle") && plan.gradient == "fd" && !plan.moving && s.params.choice("display") == "look")
-    row.lookMs = lookMs(*s.sim, b.options.repeats);
+    row.lookMs = bench::pictureMs(*s.sim, kLookPixels, kLookPixels, b.options.repeats);
   fieldBytes(row);
   if (plan.kind != "none") normalAccuracy(row, s, disk);
   addRow(table, row, s.sim->width());

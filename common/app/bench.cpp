@@ -14,6 +14,7 @@
 #include "app/errors.h"
 #include "app/files.h"
 #include "app/grid_solver.h"
+#include "gl/canvas.h"
 #include "gl/gl.h"
 
 namespace sf::app::bench {
@@ -152,6 +153,20 @@ double processCpuMs() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double pictureMs(Simulation& sim, int width, int height, int repeats) {
+  gl::Canvas canvas(width, height);
+  std::vector<double> ms;
+  for (int r = 0; r < std::max(repeats, 1) + 1; ++r) {
+    canvas.bind();
+    sim.draw();
+    gl::PassList* picture = sim.picturePasses();
+    if (!picture) throw std::logic_error("bench: the picture drew no picture passes (is the display a look?)");
+    picture->collect(true);
+    if (r > 0) ms.push_back(picture->totalMs());
+  }
+  return median(ms);
 }
 
 StepTiming timeSteps(Simulation& sim, int warmup, int repeats, const std::function<std::string(const std::string&)>& columnOf,

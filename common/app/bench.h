@@ -103,6 +103,12 @@ struct StepTiming {
 StepTiming timeSteps(Simulation& sim, int warmup, int repeats, const std::function<std::string(const std::string&)>& columnOf,
                      const std::function<bool()>& done = {});
 
+// What a picture costs: the median GPU time of the solver's picture passes
+// (Simulation::picturePasses, under their own timers) over `repeats` pictures of its present
+// state drawn at width x height, the first (which compiles and allocates) left out. Throws when
+// the solver's picture has no passes (a display that is not a look): the row would be empty.
+double pictureMs(Simulation& sim, int width, int height, int repeats);
+
 // ---- the notes a solver's benchmark ends with (chapters 05 and 06) ----
 
 // One number printed into a string (a printf format for a double).

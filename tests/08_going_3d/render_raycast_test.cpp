@@ -262,7 +262,9 @@ TEST(RayCasterIndependent, UniformCubeLitAcrossTheAxesStaysWithinTheSweepsBand) 
         for (int i = 0; i < n; ++i) {
           const double d = std::abs(double((*got)(i, j, k)) - exact(i, j, k));
           largest = std::max(largest, d), sum += d * d;
-          if (j + 1 < n) EXPECT_LE((*got)(i, j, k), (*got)(i, j + 1, k) + 1e-5) << which << ", cell (" << i << ", " << j << ", " << k << ")";
+          if (j + 1 < n) {
+            EXPECT_LE((*got)(i, j, k), (*got)(i, j + 1, k) + 1e-5) << which << ", cell (" << i << ", " << j << ", " << k << ")";
+          }
         }
     EXPECT_LT(largest, 0.1) << which << ": the largest error against exp(-sigma rho L)";
     EXPECT_LT(std::sqrt(sum / (n * n * n)), 0.03) << which << ": the RMS error";
