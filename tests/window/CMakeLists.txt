@@ -84,36 +84,31 @@ foreach(line IN LISTS look_rows)
   set_tests_properties(window.look.${look} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
 endforeach()
 
+# One ctest entry per `TEST_F(SUITE, Case)` of a window test binary's source (read from the
+# source, as above, CMake reconfiguring when it changes), named SUITE.Case, each on its own
+# display numbered up from FIRST_DISPLAY, under the labels window and EXTRA_LABELS.
+function(add_window_cases binary source suite first_display extra_labels)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(STRINGS ${source} cases REGEX "^TEST_F\\(${suite}, [A-Za-z0-9_]+\\)")
+  set(display ${first_display})
+  foreach(line IN LISTS cases)
+    string(REGEX REPLACE "^TEST_F\\(${suite}, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
+    math(EXPR display "${display} + 1")
+    add_test(NAME ${suite}.${case}
+             COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x800x24" $<TARGET_FILE:${binary}> --gtest_filter=${suite}.${case})
+    set_tests_properties(${suite}.${case} PROPERTIES LABELS "window;${extra_labels}" TIMEOUT 120
+                         SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
+  endforeach()
+endfunction()
+
 # Chapter 10 in the window (scenes_test.cpp): the memory line and an effect's checkbox, the scene
-# file's hot reload; its own binary, one entry per case (read from the source as above), each on
-# its own display numbered from its own start.
+# file's hot reload; its own binary and displays from 420.
 add_executable(test_window_scenes scenes_test.cpp)
 target_link_libraries(test_window_scenes PRIVATE ch10 GTest::gtest)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenes_test.cpp)
-file(STRINGS scenes_test.cpp scenes_window_cases REGEX "^TEST_F\\(ScenesWindow, [A-Za-z0-9_]+\\)")
-set(scenes_window_display 420)
-foreach(line IN LISTS scenes_window_cases)
-  string(REGEX REPLACE "^TEST_F\\(ScenesWindow, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
-  math(EXPR scenes_window_display "${scenes_window_display} + 1")
-  add_test(NAME ScenesWindow.${case}
-           COMMAND xvfb-run -a -n ${scenes_window_display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_scenes>
-                   --gtest_filter=ScenesWindow.${case})
-  set_tests_properties(ScenesWindow.${case} PROPERTIES LABELS window TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
-endforeach()
+add_window_cases(test_window_scenes scenes_test.cpp ScenesWindow 420 ch10)
 
 # Chapter 08's liquid in the window (going_3d_test.cpp): a drag pressed on the stone moves it, one
-# pressed elsewhere turns the camera; its own binary, one entry per case (read from the source as
-# above), each on its own display numbered from its own start.
+# pressed elsewhere turns the camera; its own binary and displays from 440.
 add_executable(test_window_going_3d going_3d_test.cpp)
 target_link_libraries(test_window_going_3d PRIVATE ch08 GTest::gtest)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS going_3d_test.cpp)
-file(STRINGS going_3d_test.cpp going_3d_window_cases REGEX "^TEST_F\\(Liquid3DWindow, [A-Za-z0-9_]+\\)")
-set(going_3d_window_display 440)
-foreach(line IN LISTS going_3d_window_cases)
-  string(REGEX REPLACE "^TEST_F\\(Liquid3DWindow, ([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
-  math(EXPR going_3d_window_display "${going_3d_window_display} + 1")
-  add_test(NAME Liquid3DWindow.${case}
-           COMMAND xvfb-run -a -n ${going_3d_window_display} -s "-screen 0 1280x800x24" $<TARGET_FILE:test_window_going_3d>
-                   --gtest_filter=Liquid3DWindow.${case})
-  set_tests_properties(Liquid3DWindow.${case} PROPERTIES LABELS "window;ch08" TIMEOUT 120 SKIP_REGULAR_EXPRESSION "${SF_GTEST_SKIPPED}")
-endforeach()
+add_window_cases(test_window_going_3d going_3d_test.cpp Liquid3DWindow 440 ch08)

@@ -23,6 +23,7 @@
 #include "liquid_3d.h"
 #include "obstacles_3d_cpu.h"
 #include "gl/paths.h"
+#include "window_main.h"
 
 using namespace going3d;
 
@@ -146,21 +147,4 @@ TEST_F(Liquid3DWindow, ADragPressedOnEmptySpaceTurnsTheCameraEvenOverTheStone) {
   EXPECT_EQ(stone(), before) << "and moved no stone, though it passed over it";
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "test_window_going_3d needs an X display: run it as `xvfb-run -a %s` (ctest -L window does)\n", argv[0]);
-    return 1;
-  }
-  try {
-    g_window = sf::gl::Context::window(1280, 800, "test_window_going_3d");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "test_window_going_3d: %s\n", e.what());
-    return 1;
-  }
-  const int result = RUN_ALL_TESTS();
-  g_window.reset();
-  return result;
-}
+int main(int argc, char** argv) { return sf::test::runInWindow(argc, argv, "test_window_going_3d", g_window); }

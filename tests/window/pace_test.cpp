@@ -11,6 +11,7 @@
 #include "app/window.h"
 #include "density_pressure.h"
 #include "gl/gl.h"
+#include "window_main.h"
 
 using sf::app::Registry;
 using sf::app::Session;
@@ -88,21 +89,4 @@ TEST_F(PaceTest, ASceneTooBigToKeepUpShowsItsFactorInRed) {
   EXPECT_GT(redPanelPixels(), 20) << "the factor's line is drawn in red";
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "test_window_pace needs an X display: run it as `xvfb-run -a %s` (ctest -L window does)\n", argv[0]);
-    return 1;
-  }
-  try {
-    g_window = sf::gl::Context::window(1280, 800, "test_window_pace");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "test_window_pace: %s\n", e.what());
-    return 1;
-  }
-  const int result = RUN_ALL_TESTS();
-  g_window.reset();
-  return result;
-}
+int main(int argc, char** argv) { return sf::test::runInWindow(argc, argv, "test_window_pace", g_window); }

@@ -23,6 +23,7 @@
 #include "app/window.h"
 #include "gl/gl.h"
 #include "scenes.h"
+#include "window_main.h"
 
 namespace fs = std::filesystem;
 
@@ -190,21 +191,4 @@ TEST_F(ScenesWindow, ARewrittenSceneIsReloadedAndABrokenOneKeepsTheLastGood) {
   fs::remove_all(file.parent_path());
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "test_window_scenes needs an X display: run it as `xvfb-run -a %s` (ctest -L window does)\n", argv[0]);
-    return 1;
-  }
-  try {
-    g_window = sf::gl::Context::window(1280, 800, "test_window_scenes");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "test_window_scenes: %s\n", e.what());
-    return 1;
-  }
-  const int result = RUN_ALL_TESTS();
-  g_window.reset();
-  return result;
-}
+int main(int argc, char** argv) { return sf::test::runInWindow(argc, argv, "test_window_scenes", g_window); }

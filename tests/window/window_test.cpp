@@ -23,6 +23,7 @@
 #include "advection.h"
 #include "hello_grid.h"
 #include "../common/effects_probe.h"
+#include "window_main.h"
 
 namespace fs = std::filesystem;
 using sf::app::Registry;
@@ -461,24 +462,7 @@ TEST_F(WindowTest, ThePanelShowsTheDisplayedFieldsColourBar) {
   EXPECT_GE(most, 100u) << "no row of the panel holds a colour bar's ramp";
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "test_window needs an X display: run it as `xvfb-run -a %s` (ctest -L window does)\n", argv[0]);
-    return 1;
-  }
-  try {
-    g_window = sf::gl::Context::window(1280, 800, "test_window");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "test_window: %s\n", e.what());
-    return 1;
-  }
-  const int result = RUN_ALL_TESTS();
-  g_window.reset();
-  return result;
-}
+int main(int argc, char** argv) { return sf::test::runInWindow(argc, argv, "test_window", g_window); }
 
 TEST_F(WindowTest, ChoosingFromAComboSetsTheChoice) {
   start();
