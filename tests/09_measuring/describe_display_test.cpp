@@ -84,3 +84,25 @@ TEST(Display, EachChoiceOfTheSphDrawsItsOwnPicture) {
       EXPECT_GT(sf::test::meanDifference(a->second, b->second), 1.0)
           << "display = " << a->first << " and display = " << b->first << " draw the same picture";
 }
+
+// display = density colours each particle by its density error, not by its speed: after one step
+// from rest every particle's speed is about g dt, so display = particles draws them all in one
+// colour (the control: the picture is of a column at rest), while the summation density is short
+// of rho0 at the free surface and the walls, where a particle lacks neighbours, so display =
+// density draws the edges' particles apart from the interior's, in several colours.
+TEST(Display, TheSphsDensityIsColouredByTheDensityErrorNotTheSpeed) {
+  const std::string dir = sf::test::scratchDir();
+  std::map<std::string, size_t> colours;
+  for (const char* display : {"particles", "density"}) {
+    const std::string png = dir + "/wcsph_rest_" + display + ".png";
+    const sf::test::CommandResult r =
+        sf::test::runCommand(sf::test::program("ch09_measuring") + smallDamBreak() +
+                             " --set solver=wcsph --set display=" + display + " --steps 1 --png " + png + " 2>&1");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const sf::test::Png picture = sf::test::loadPng(png);
+    ASSERT_TRUE(picture.failure.empty()) << picture.failure;
+    colours[display] = sf::test::summarise(picture).distinctColours;
+  }
+  EXPECT_EQ(colours["particles"], 2u) << "the background and one colour for particles all at rest";
+  EXPECT_GE(colours["density"], 4u) << "the background, the interior and the under-dense edges in more than one shade";
+}
