@@ -60,6 +60,14 @@ TEST(ExercisesCli, AnExerciseIsJudgedByItsOwnFileAlone) {
   const auto r = runCommand(env + kProgram + " check 10");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("1 of 1 exercise solved"), std::string::npos) << r.output;
+
+  // Halfway through 03.1, its file does not even compile: chapter 03's one pass, which the wind's
+  // check builds the smoke with, includes it. 10.1 is judged with the course's own 03.1 and is
+  // still solved; a check run with every learner file would fail to build the smoke.
+  sf::test::writeText(tree / "exercises" / "03_one_pass_smoke/one_pass_update.glsl", "this is not GLSL yet\n");
+  const auto halfway = runCommand(env + kProgram + " check 10");
+  EXPECT_EQ(halfway.exitCode, 0) << halfway.output;
+  EXPECT_NE(halfway.output.find("1 of 1 exercise solved"), std::string::npos) << halfway.output;
 }
 
 TEST(ExercisesCli, ListShowsAnUnsolvedExercise) {
