@@ -29,7 +29,8 @@ import tempfile
 import time
 import urllib.parse
 import urllib.request
-import zlib
+
+from png_rows import decode
 
 LOAD_TIMEOUT_S = 20  # one page from disk loads in well under a second; this is for a loaded machine
 
@@ -215,46 +216,10 @@ PAGE_REPORT = r"""(() => {
 
 
 def is_blank(png):
-    """True when the PNG (8-bit RGB or RGBA, as Chromium writes) has one colour only."""
+    """True when the PNG (as Chromium writes it) has one colour only, read every 8th row and every 4th pixel."""
     if png[:8] != b"\x89PNG\r\n\x1a\n":
         return True
-    pos, idat, width, height, channels = 8, b"", 0, 0, 0
-    while pos < len(png):
-        n, kind = struct.unpack(">I4s", png[pos:pos + 8])
-        data = png[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", data[:10])
-            channels = {2: 3, 6: 4}.get(colour, 0)
-            if depth != 8 or not channels:
-                raise RuntimeError(f"screenshot PNG of an unexpected kind (depth {depth}, colour type {colour})")
-        elif kind == b"IDAT":
-            idat += data
-        pos += 12 + n
-    raw = zlib.decompress(idat)
-    stride = width * channels
-    previous = bytearray(stride)
-    colours = set()
-    for y in range(height):
-        line = raw[y * (stride + 1):(y + 1) * (stride + 1)]
-        kind, row = line[0], bytearray(line[1:])
-        for x in range(stride):  # undo the PNG row filter
-            a = row[x - channels] if x >= channels else 0
-            b = previous[x]
-            c = previous[x - channels] if x >= channels else 0
-            if kind == 1:
-                row[x] = (row[x] + a) & 0xFF
-            elif kind == 2:
-                row[x] = (row[x] + b) & 0xFF
-            elif kind == 3:
-                row[x] = (row[x] + (a + b) // 2) & 0xFF
-            elif kind == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                row[x] = (row[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 0xFF
-        if y % 8 == 0:  # every 8th row is plenty to tell a page from a blank
-            colours.update(bytes(row[k:k + channels]) for k in range(0, stride, channels * 4))
-        previous = row
-    return len(colours) <= 1
+    return len({pixel for row in decode(png)[2][::8] for pixel in row[::4]}) <= 1
 
 
 def main():
