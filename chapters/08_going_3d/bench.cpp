@@ -17,8 +17,9 @@
 // Rows (`config`): smoke-32 (32^3, no particles), smoke-32-100k (32^3, 100k), smoke-64 (64^3,
 // no particles), smoke-64-100k (the paper's: the row). Columns: config, grid, particles,
 // precision, texture_bytes, steps, step_ms, render_ms, step_wall_ms, step_cpu_ms, steps_per_s,
-// then sources_ms (smoke: emit, temperature: emit + cool), buoyancy_ms, one_pass_ms, transport_ms
-// (the scalars' advects), particles_ms (the move; '-' without particles).
+// then sources_ms (smoke: emit, temperature: emit, each over its balls' cells only), buoyancy_ms,
+// one_pass_ms, transport_ms (the scalars' advects, the temperature's with its cooling),
+// particles_ms (the move; '-' without particles).
 //
 // The target, smoke-64-100k at 20 steps/s or more on llvmpipe (the step without
 // rendering), is printed as met or missed under the table, never asserted.
@@ -64,10 +65,10 @@ const std::string kNone = "-";
 
 const std::vector<std::string> kPassColumns = {"sources_ms", "buoyancy_ms", "one_pass_ms", "transport_ms", "particles_ms"};
 std::string passColumn(const std::string& pass) {
-  if (pass == "smoke: emit" || pass == "temperature: emit + cool" || pass == "emitters: velocity") return "sources_ms";
+  if (pass == "smoke: emit" || pass == "temperature: emit" || pass == "emitters: velocity") return "sources_ms";
   if (pass == "buoyancy") return "buoyancy_ms";
   if (pass == "one pass") return "one_pass_ms";
-  if (pass == "smoke: advect" || pass == "temperature: advect") return "transport_ms";
+  if (pass == "smoke: advect" || pass == "temperature: advect + cool") return "transport_ms";
   if (pass == "particles: move") return "particles_ms";
   throw std::logic_error("bench08: no column for the pass '" + pass + "'");
 }

@@ -3,9 +3,12 @@
 //   effect       fields (FieldSpec::name)           passes (stage)
 //   smoke        "smoke" (ping-pong, n^3, R)        smoke: emit (Sources, with an emitter of smoke),
 //                                                   smoke: advect (Transport)
-//   temperature  "temperature" (ping-pong, n^3, R)  temperature: emit + cool (Sources),
-//                                                   temperature: advect (Transport)
+//   temperature  "temperature" (ping-pong, n^3, R)  temperature: emit (Sources, with an emitter of heat),
+//                                                   temperature: advect + cool (Transport)
 //   buoyancy     none                               buoyancy (Forces)
+// A scalar's emit pass draws each ball's box of cells only and adds into the field in place
+// (gl::drawVolumeBox, additive blending): in 3D a whole-volume pass to change one ball would cost
+// nearly what the transport does. The cooling, which changes every cell, rides in the transport.
 // The core: "state" (ping-pong, n^3, RGBA: u, v, w, rho - the rest density at build), the passes "emitters: velocity" (with
 // an emitter that pushes), "one pass", and "particles: move" (with particles > 0).
 #include "smoke_3d.h"
@@ -21,7 +24,6 @@
 #include "app/text.h"
 #include "density_pressure_cpu.h"
 #include "gas_scene.h"  // chapter 02's readList
-#include "gl/volume.h"
 
 namespace going3d {
 
@@ -89,12 +91,12 @@ std::vector<sf::app::EffectSpec> effectSpecs() {
 // One step, in order: the solver's own passes and, at each stage, the running effects'.
 void Smoke3D::buildStep() {
   sf::app::Step step(passes_, effectNames_, effects_);
-  step.effects(Sources);  // smoke: emit; temperature: emit + cool
+  step.effects(Sources);  // smoke, temperature: emit, each over its balls' cells
   if (emitVelocity_.id()) step.pass("emitters: velocity", [this] { emitVelocity(); }, sf::gl::Reads{1});  // u held in the balls
   step.effects(Forces);   // buoyancy
   // Its own texel, the six neighbours, eight at the backtrace's midpoint, eight at the departure.
   step.pass("one pass", [this] { onePass(); }, sf::gl::Reads{23});
-  step.effects(Transport);  // smoke, temperature: advect through the new velocity
+  step.effects(Transport);  // smoke, temperature: advect through the new velocity (temperature cools)
   if (particles_.capacity())  // RK2, clamped to the box: two trilinear samples of the velocity; x_p
     step.pass("particles: move", [this] { moveParticles(); },
               sf::gl::Reads{16, sf::gl::Reads::Particle}.plus(sf::gl::Reads{3, sf::gl::Reads::Particle, sf::gl::Reads::BufferValues}));
@@ -124,16 +126,25 @@ std::vector<Emitter3> readEmitters(const sf::app::Scene& scene) {
     return e;
   });
   if (int(out.size()) > kMaxEmitters3)
-    scene.fail(*scene.table().get("emitter"), "at most 8 [[emitter]]s (emit_3d.frag's MAX_EMITTERS)");
+    scene.fail(*scene.table().get("emitter"), "at most 8 [[emitter]]s (emit_velocity_3d.frag's MAX_EMITTERS)");
   return out;
+}
+
+sf::gl::CellBox coveredCells(const Ball& b) {
+  // The ramp reaches the cells floor(c - r) .. ceil(c + r) - 1 along each axis (their centres lie
+  // within r + 0.5 of c); one cell more on each side leaves the rounding of the shader's no say.
+  const float reach = b.radius + 1.0f;
+  auto from = [reach](float c) { return int(std::floor(c - reach)); };
+  auto to = [reach](float c) { return int(std::ceil(c + reach)); };
+  return {from(b.x), from(b.y), from(b.z), to(b.x), to(b.y), to(b.z)};
 }
 
 // ---- the effects ----------------------------------------------------------------------------
 
 namespace {
 
-// A passive scalar on the velocity's grid (smoke, temperature): its field, its sources pass, its
-// transport pass, its dump, stats and picture.
+// A passive scalar on the velocity's grid (smoke, temperature): its field, its sources pass (the
+// emitters), its transport pass (with its cooling), its dump, stats and picture.
 class Scalar3 final : public SmokeEffect3 {
  public:
   Scalar3(Smoke3D& host, std::string name, double Emitter3::*rate, std::string cooling, std::string displayMax, int colormap)
@@ -143,15 +154,14 @@ class Scalar3 final : public SmokeEffect3 {
     field_ = PingPong(sf::gl::FieldSpec{n, n, n, 1, host.precision(), sf::gl::Filter::Nearest, name_});
     host.addScalar(name_, field_);
     for (const Emitter3& e : host.emitters()) emits_ = emits_ || e.*rate_ > 0;
-    if (emits_ || !cooling_.empty()) emit_ = sf::gl::volumeProgram(host.shaders(), "08_going_3d/emit_3d.frag");
+    if (emits_) emit_ = sf::gl::volumeProgram(host.shaders(), "08_going_3d/emit_3d.frag");
     advect_ = sf::gl::volumeProgram(host.shaders(), "08_going_3d/advect_scalar_3d.frag");
     slice_ = Program::fullscreen(host.shaders(), "08_going_3d/slice.frag");
   }
 
   void addPasses(int stage, PassList& passes) override {
-    if (stage == Sources && (emits_ || !cooling_.empty()))
-      passes.add(name_ + (cooling_.empty() ? ": emit" : emits_ ? ": emit + cool" : ": cool"), [this] { emit(); }, sf::gl::Reads{1});
-    if (stage == Transport) passes.add(name_ + ": advect", [this] { advect(); }, sf::gl::Reads{17});
+    if (stage == Sources && emits_) passes.add(name_ + ": emit", [this] { emit(); }, sf::gl::Reads{0});  // blends, reads nothing
+    if (stage == Transport) passes.add(name_ + (cooling_.empty() ? ": advect" : ": advect + cool"), [this] { advect(); }, sf::gl::Reads{17});
   }
 
   void fields(std::vector<sf::cpu::NamedArray>& out) override { out.push_back(volume().named(name_)); }
@@ -181,25 +191,27 @@ class Scalar3 final : public SmokeEffect3 {
   }
 
  private:
+  // q += rate dt coverage, ball by ball, over each ball's cells only, in place.
   void emit() {
-    const float dt = float(host_.dt()), decay = cooling_.empty() ? 0.0f : host_.params().f(cooling_);
     emit_.use();
-    emit_.texture("u_field", 0, field_.read().texture(), GL_TEXTURE_3D);
-    const std::vector<Ball> balls = host_.balls(rate_);
-    std::vector<float> centres, rates;
-    for (const Ball& b : balls) centres.insert(centres.end(), {b.x, b.y, b.z, b.radius}), rates.push_back(b.rate);
-    if (!balls.empty()) emit_.set("u_emitters", centres.data(), int(balls.size()), 4), emit_.set("u_rates", rates.data(), int(balls.size()), 1);
-    emit_.set("u_count", emits_ ? int(balls.size()) : 0);
-    emit_.set("u_dt", dt);
-    emit_.set("u_keep", float(std::exp(-double(decay) * double(dt))));
-    sf::gl::drawVolume(field_.write());
-    field_.swap();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    for (const Ball& b : host_.balls(rate_)) {
+      if (b.rate <= 0) continue;
+      emit_.set("u_ball", b.x, b.y, b.z, b.radius);
+      emit_.set("u_amount", float(host_.dt()) * b.rate);
+      sf::gl::drawVolumeBox(emit_, field_.read(), coveredCells(b));
+    }
+    glDisable(GL_BLEND);
   }
+  // q <- q(departure) keep: carried through the new velocity, and cooled (temperature).
   void advect() {
+    const float keep = cooling_.empty() ? 1.0f : float(std::exp(-double(host_.params().f(cooling_)) * host_.dt()));
     advect_.use();
     advect_.texture("u_field", 0, field_.read().texture(), GL_TEXTURE_3D);
     advect_.texture("u_state", 1, host_.state().read().texture(), GL_TEXTURE_3D);
     advect_.set("u_h", float(host_.dt() * host_.width()));
+    advect_.set("u_keep", keep);
     sf::gl::drawVolume(field_.write());
     field_.swap();
   }

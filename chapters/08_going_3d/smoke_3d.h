@@ -26,13 +26,18 @@
 #include "app/grid_solver.h"
 #include "gl/field.h"
 #include "gl/particles.h"
+#include "gl/volume.h"
 #include "smoke_3d_cpu.h"
 #include "volume_view.h"
 
 namespace going3d {
 
-constexpr int kMaxEmitters3 = 8;     // the uniform arrays of emit_3d.frag and emit_velocity_3d.frag
+constexpr int kMaxEmitters3 = 8;     // the uniform arrays of emit_velocity_3d.frag
 constexpr float kWallGap3 = 0.5f;    // cells: how near a wall a particle may come (move_3d.vert)
+
+// The cells an emitter's ball reaches (a cell centre within radius + 0.5 of the ball's centre),
+// and one more on each side: the box its emit pass draws (gl::drawVolumeBox).
+sf::gl::CellBox coveredCells(const Ball& b);
 
 // The parts of a step, in the order they run (the stage of sf::app::Effect::addPasses).
 enum Stage3 : int { Sources, Forces, Flow, Transport };

@@ -29,11 +29,12 @@ float donorFlux(float rho, float rhoNext, float u, float uNext) {
   return face * (face > 0.0f ? rho : rhoNext);
 }
 
+}  // namespace
+
 float coverage(const Ball& b, float px, float py, float pz) {
   const float d = std::sqrt((px - b.x) * (px - b.x) + (py - b.y) * (py - b.y) + (pz - b.z) * (pz - b.z));
   return std::clamp(b.radius - d + 0.5f, 0.0f, 1.0f);
 }
-}  // namespace
 
 Gas3 uniformGas(int n, float rho0) { return {Volume(n, n, n, rho0), Volume(n, n, n), Volume(n, n, n), Volume(n, n, n)}; }
 
@@ -106,15 +107,12 @@ Gas3 onePassStep3(const Gas3& in, const OnePass3Constants& c) {
 }
 // [/listing]
 
-Volume emitScalar(const Volume& q, const std::vector<Ball>& balls, float dt, float keep) {
+Volume emitScalar(const Volume& q, const std::vector<Ball>& balls, float dt) {
   Volume out = q;
-  for (int k = 0; k < q.nz; ++k)
-    for (int j = 0; j < q.ny; ++j)
-      for (int i = 0; i < q.nx; ++i) {
-        float v = q(i, j, k) * keep;
-        for (const Ball& b : balls) v += dt * b.rate * coverage(b, i + 0.5f, j + 0.5f, k + 0.5f);
-        out(i, j, k) = v;
-      }
+  for (const Ball& b : balls)
+    for (int k = 0; k < q.nz; ++k)
+      for (int j = 0; j < q.ny; ++j)
+        for (int i = 0; i < q.nx; ++i) out(i, j, k) += dt * b.rate * coverage(b, i + 0.5f, j + 0.5f, k + 0.5f);
   return out;
 }
 
@@ -138,7 +136,7 @@ Gas3 buoyancy(const Gas3& g, const Volume& smoke, const Volume& temperature, flo
   return out;
 }
 
-Volume advectScalar(const Volume& q, const Gas3& g, float h) {
+Volume advectScalar(const Volume& q, const Gas3& g, float h, float keep) {
   Volume out = q;
   for (int k = 0; k < q.nz; ++k)
     for (int j = 0; j < q.ny; ++j)
@@ -146,7 +144,7 @@ Volume advectScalar(const Volume& q, const Gas3& g, float h) {
         const float p[3] = {i + 0.5f, j + 0.5f, k + 0.5f}, up[3] = {g.u(i, j, k), g.v(i, j, k), g.w(i, j, k)};
         float from[3];
         backtrace3(g, p, up, h, from);
-        out(i, j, k) = sampleTrilinear(q, from[0], from[1], from[2]);
+        out(i, j, k) = sampleTrilinear(q, from[0], from[1], from[2]) * keep;
       }
   return out;
 }

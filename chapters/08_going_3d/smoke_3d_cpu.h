@@ -12,7 +12,7 @@
 //               the fetch the RK2 backtrace read trilinearly, alpha = nu dt/dx^2, P = P(rho^n)
 //   walls       the normal component of u' zeroed in the edge cells
 // Effects and particles: emit (a ball's coverage ramp), the velocity emitters, buoyancy
-// v += dt (beta T - alpha s), a scalar's semi-Lagrangian step, the particles' RK2 move.
+// v += dt (beta T - alpha s), a scalar's semi-Lagrangian step (and cooling), the particles' RK2 move.
 #pragma once
 
 #include <vector>
@@ -56,14 +56,17 @@ struct Ball {
   float rate = 0;                         // of the scalar being emitted, per second
   float u = 0, v = 0, w = 0;              // domain/s
 };
-// q <- q keep + dt sum rate coverage (emit_3d.frag).
-Volume emitScalar(const Volume& q, const std::vector<Ball>& balls, float dt, float keep);
+// q <- q + dt rate coverage, ball by ball (emit_3d.frag, each ball's draw blended onto the last).
+Volume emitScalar(const Volume& q, const std::vector<Ball>& balls, float dt);
+// The ball's coverage of the cell centred at p (in cells): 1 inside, a one-cell ramp at the rim.
+float coverage(const Ball& b, float px, float py, float pz);
 // The velocity held at (u, v, w) inside each ball that pushes (emit_velocity_3d.frag).
 Gas3 emitVelocity(const Gas3& g, const std::vector<Ball>& balls);
 // v += dt (beta T - alpha s) (buoyancy_3d.frag).
 Gas3 buoyancy(const Gas3& g, const Volume& smoke, const Volume& temperature, float dt, float alpha, float beta);
-// A scalar's semi-Lagrangian step through the gas's velocity (advect_scalar_3d.frag).
-Volume advectScalar(const Volume& q, const Gas3& g, float h);
+// A scalar's semi-Lagrangian step through the gas's velocity, h = dt/dx, times keep =
+// exp(-cooling dt) (advect_scalar_3d.frag).
+Volume advectScalar(const Volume& q, const Gas3& g, float h, float keep = 1.0f);
 
 // The passive particles' RK2 move (move_3d.vert): positions N x 3 in domain units, the velocity
 // each moved with written to `velocities`; wallGap in cells.

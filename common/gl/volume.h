@@ -10,6 +10,11 @@
 // reads a 3D field with the clamp at the walls (texelFetch) and trilinearly between centres.
 //
 // volumeProgram() builds such a program from a fragment file, as Program::fullscreen does in 2D.
+//
+// drawVolumeBox(program, target, box) runs the same program over a box of cells only: the layers
+// z0 .. z1 - 1 (the instances start at lib/volume.vert's u_firstLayer) and, in each, the scissor
+// of x0 .. x1 - 1, y0 .. y1 - 1. The other cells keep what they hold, so a pass that changes a
+// small part of a volume (an emitter's ball) pays for that part, not for the n^3 cells.
 #pragma once
 
 #include <map>
@@ -27,7 +32,16 @@ Program volumeProgram(const ShaderLibrary& lib, const std::string& fragment, std
 // framebuffer, sets the viewport to a layer, and draws depth() instances of one triangle.
 void drawVolume(Field& target);
 
-// The layer draws drawVolume has issued since the program started (one a call): a test takes the
+// The cells [x0, x1) x [y0, y1) x [z0, z1) of a 3D field.
+struct CellBox {
+  int x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+};
+
+// Runs `program` (in use) once per cell of `box` clipped to `target`, leaving the target's
+// other cells as they are; nothing when the clipped box is empty.
+void drawVolumeBox(const Program& program, Field& target, const CellBox& box);
+
+// The layer draws drawVolume and drawVolumeBox have issued since the program started (one a call): a test takes the
 // difference across a step to count a 3D solver's volume passes.
 long volumeDrawCount();
 

@@ -238,6 +238,7 @@ CheckResult checkSampleVolume(const gl::ShaderLibrary& shaders) {
   pass.texture("u_field", 0, scalar.texture(), GL_TEXTURE_3D);
   pass.texture("u_state", 1, state.texture(), GL_TEXTURE_3D);
   pass.set("u_h", h);
+  pass.set("u_keep", 1.0f);  // carried only: nothing cools
   gl::drawVolume(target);
   cpu::Volume got(n, n, n);
   const std::vector<float> texels = target.download();

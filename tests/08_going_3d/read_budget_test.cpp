@@ -40,7 +40,7 @@ void expectSmokeAsCounted(const std::vector<std::string>& sets) {
   auto sim = f.make();
   sim->step();  // the emitters have put smoke and heat in: every pass has something to read
   const std::vector<sf::test::PassReads> reads = sf::test::countVolumeStepReads(*sim);
-  EXPECT_EQ(reads.size(), 8u) << "smoke: emit, temperature: emit + cool, the velocity emitter, buoyancy, one pass, two advections, particles";
+  EXPECT_EQ(reads.size(), 8u) << "smoke: emit, temperature: emit, the velocity emitter, buoyancy, one pass, two advections, particles";
   sf::test::expectDeclaredAsCounted(reads, labelOf("smoke", sets));
 }
 

@@ -65,8 +65,8 @@ TEST(Cli08, WithoutASceneItRunsThePapersSmokeOrItsSmallOneWithoutAGpu) {
 TEST(Cli08, DescribeListsThePassesAndTheFieldsWithTheirBytes) {
   const auto r = runCommand(kProgram + " --headless --scene " + kSmall + " --set precision=fp16 --describe");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* pass : {"smoke: emit  (smoke)  reads 1 texel a cell", "buoyancy  (buoyancy)  reads 3 texels a cell", "one pass  reads 23 texels a cell",
-                           "temperature: advect  (temperature)  reads 17 texels a cell", "particles: move"})
+  for (const char* pass : {"smoke: emit  (smoke)  reads 0 texels a cell", "buoyancy  (buoyancy)  reads 3 texels a cell", "one pass  reads 23 texels a cell",
+                           "temperature: advect + cool  (temperature)  reads 17 texels a cell", "particles: move"})
     EXPECT_NE(r.output.find(pass), std::string::npos) << pass << "\n" << r.output;
   // 24^3 cells: RGBA16F 8 bytes a cell, R16F 2.
   EXPECT_TRUE(std::regex_search(r.output, std::regex("state +24x24x24 +RGBA16F +110592"))) << r.output;

@@ -142,11 +142,17 @@ TEST(SmokeTwin, EmittersMatchTheirTwins) {
   upload(*sim->scalar("temperature"), testScalar(n, 6));
   const Volume smoke = download(*sim->scalar("smoke"), n), heat = download(*sim->scalar("temperature"), n);
   runPass(*sim, "smoke: emit");
-  runPass(*sim, "temperature: emit + cool");
-  expectClose(download(*sim->scalar("smoke"), n), emitScalar(smoke, sim->balls(&Emitter3::smoke), dt, 1.0f), "smoke: emit");
+  runPass(*sim, "temperature: emit");
+  expectClose(download(*sim->scalar("smoke"), n), emitScalar(smoke, sim->balls(&Emitter3::smoke), dt), "smoke: emit");
+  expectClose(download(*sim->scalar("temperature"), n), emitScalar(heat, sim->balls(&Emitter3::temperature), dt), "temperature: emit");
+
+  // The cooling rides in the temperature's transport.
+  sim->setGas(testGas(n, 1, 0.4f));
+  const Gas3 moving = sim->gas();
+  const Volume warm = download(*sim->scalar("temperature"), n);
+  runPass(*sim, "temperature: advect + cool");
   const float keep = float(std::exp(-0.8 * double(dt)));
-  expectClose(download(*sim->scalar("temperature"), n), emitScalar(heat, sim->balls(&Emitter3::temperature), dt, keep),
-              "temperature: emit + cool");
+  expectClose(download(*sim->scalar("temperature"), n), advectScalar(warm, moving, dt * float(n), keep), "temperature: advect + cool");
 
   sim->setGas(testGas(n, 1, 0.3f));
   const Gas3 in = sim->gas();
@@ -235,8 +241,8 @@ TEST(SmokeTwin, TheScenesEffectsBuildTheirPassesInTheStepsOrder) {
   SmokeFixture f({"particles=64"}, kEmitterScene);
   auto sim = f.make();
   EXPECT_EQ(sim->passes().names(),
-            std::vector<std::string>({"smoke: emit", "temperature: emit + cool", "emitters: velocity", "buoyancy", "one pass",
-                                      "smoke: advect", "temperature: advect", "particles: move"}));
+            std::vector<std::string>({"smoke: emit", "temperature: emit", "emitters: velocity", "buoyancy", "one pass",
+                                      "smoke: advect", "temperature: advect + cool", "particles: move"}));
 }
 
 }  // namespace

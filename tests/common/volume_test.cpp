@@ -1,5 +1,6 @@
 // The full-volume pass (gl/volume.h): one draw writes every cell of every layer of a 3D field,
-// each fragment is told its own cell (i, j, k) and its centre's z, k + 0.5; and the trilinear
+// each fragment is told its own cell (i, j, k) and its centre's z, k + 0.5; a box draw writes
+// its box's cells alone, told the same; and the trilinear
 // sample of lib/volume_sampling.glsl reproduces a linear field exactly between centres and holds
 // the edge value beyond the walls (the clamp), the independent answer for the 3D fetch.
 #include <gtest/gtest.h>
@@ -40,6 +41,41 @@ TEST(VolumePass, EveryCellOfEveryLayerIsWrittenAndToldItsOwnCell) {
                         << ", " << t[at + 3] << "); expected (i, j, k, k + 0.5), and -1 where nothing was written";
       }
   EXPECT_EQ(wrong, 0) << "cells wrong of " << nx * ny * nz;
+}
+
+// A box draw writes its cells, each told its own (i, j, k), and leaves every other cell as it was;
+// a box reaching past the field is clipped to it, and one wholly outside draws nothing.
+TEST(VolumePass, ABoxDrawWritesItsCellsAndNoOther) {
+  sf::test::context();
+  const int nx = 7, ny = 5, nz = 6;
+  Field f(FieldSpec{nx, ny, nz, 4, Precision::F32, Filter::Nearest, "index"});
+  f.fill(-1, -1, -1, -1);
+  Program p = volumeProgram(library(), "volume_index.frag");
+  p.use();
+  const CellBox box{2, -3, 1, 5, 3, 9};  // x 2..4, y 0..2 (clipped below), z 1..5 (clipped above)
+  drawVolumeBox(p, f, box);
+  const long before = volumeDrawCount();
+  drawVolumeBox(p, f, CellBox{0, 0, nz, nx, ny, nz + 2});  // beyond the last layer: nothing
+  EXPECT_EQ(volumeDrawCount() - before, 0) << "an empty box issues no draw";
+  const std::vector<float> t = f.download();
+  int wrong = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t at = 4 * ((size_t(k) * ny + j) * nx + i);
+        const bool inside = i >= 2 && i < 5 && j < 3 && k >= 1;
+        const bool ok = inside ? t[at] == float(i) && t[at + 1] == float(j) && t[at + 2] == float(k) && t[at + 3] == float(k) + 0.5f
+                               : t[at] == -1 && t[at + 1] == -1 && t[at + 2] == -1 && t[at + 3] == -1;
+        if (!ok && wrong++ < 5)
+          ADD_FAILURE() << "cell (" << i << ", " << j << ", " << k << ") " << (inside ? "inside" : "outside") << " the box holds (" << t[at]
+                        << ", " << t[at + 1] << ", " << t[at + 2] << ", " << t[at + 3]
+                        << "); expected (i, j, k, k + 0.5) inside, -1 (untouched) outside";
+      }
+  EXPECT_EQ(wrong, 0) << "cells wrong of " << nx * ny * nz;
+  // The program's next whole-volume draw starts at layer 0 again.
+  f.fill(-1, -1, -1, -1);
+  drawVolume(f);
+  EXPECT_EQ(f.download()[2], 0.0f) << "cell (0, 0, 0) after a whole-volume draw: its layer";
 }
 
 // f(x, y, z) = 1 + 2x - 3y + 0.5z at the centres (in cells): trilinear interpolation is exact for
