@@ -19,6 +19,26 @@ namespace {
 // The test's own fragments first, then the course's shaders (lib/volume.vert, .geom, .glsl).
 ShaderLibrary library() { return ShaderLibrary({sf::sourceRoot() / "tests/common/shaders", sf::sourceRoot() / "shaders"}); }
 
+// Counts the cells of an RGBA field written by volume_index.frag that do not hold what `expected`
+// says: (i, j, k, k + 0.5) where it returns true, the fill -1 where false; reports the first few.
+template <typename Written>
+int wrongCells(const Field& f, Written expected) {
+  const std::vector<float> t = f.download();
+  int wrong = 0;
+  for (int k = 0; k < f.depth(); ++k)
+    for (int j = 0; j < f.height(); ++j)
+      for (int i = 0; i < f.width(); ++i) {
+        const size_t at = 4 * ((size_t(k) * f.height() + j) * f.width() + i);
+        const bool written = expected(i, j, k);
+        const float want[4] = {written ? float(i) : -1, written ? float(j) : -1, written ? float(k) : -1, written ? k + 0.5f : -1};
+        if (std::equal(want, want + 4, t.begin() + long(at))) continue;
+        if (wrong++ < 5)
+          ADD_FAILURE() << "cell (" << i << ", " << j << ", " << k << ") holds (" << t[at] << ", " << t[at + 1] << ", " << t[at + 2] << ", "
+                        << t[at + 3] << "); expected " << (written ? "(i, j, k, k + 0.5): written" : "-1: untouched");
+      }
+  return wrong;
+}
+
 TEST(VolumePass, EveryCellOfEveryLayerIsWrittenAndToldItsOwnCell) {
   sf::test::context();
   const int nx = 5, ny = 4, nz = 6;  // unequal sides: an axis swapped shows
@@ -29,18 +49,7 @@ TEST(VolumePass, EveryCellOfEveryLayerIsWrittenAndToldItsOwnCell) {
   const long before = volumeDrawCount();
   drawVolume(f);
   EXPECT_EQ(volumeDrawCount() - before, 1) << "one instanced draw for the whole volume";
-  const std::vector<float> t = f.download();
-  int wrong = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const size_t at = 4 * ((size_t(k) * ny + j) * nx + i);
-        const bool ok = t[at] == float(i) && t[at + 1] == float(j) && t[at + 2] == float(k) && t[at + 3] == float(k) + 0.5f;
-        if (!ok && wrong++ < 5)
-          ADD_FAILURE() << "cell (" << i << ", " << j << ", " << k << ") holds (" << t[at] << ", " << t[at + 1] << ", " << t[at + 2]
-                        << ", " << t[at + 3] << "); expected (i, j, k, k + 0.5), and -1 where nothing was written";
-      }
-  EXPECT_EQ(wrong, 0) << "cells wrong of " << nx * ny * nz;
+  EXPECT_EQ(wrongCells(f, [](int, int, int) { return true; }), 0) << "cells wrong of " << nx * ny * nz;
 }
 
 // A box draw writes its cells, each told its own (i, j, k), and leaves every other cell as it was;
@@ -57,25 +66,11 @@ TEST(VolumePass, ABoxDrawWritesItsCellsAndNoOther) {
   const long before = volumeDrawCount();
   drawVolumeBox(p, f, CellBox{0, 0, nz, nx, ny, nz + 2});  // beyond the last layer: nothing
   EXPECT_EQ(volumeDrawCount() - before, 0) << "an empty box issues no draw";
-  const std::vector<float> t = f.download();
-  int wrong = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const size_t at = 4 * ((size_t(k) * ny + j) * nx + i);
-        const bool inside = i >= 2 && i < 5 && j < 3 && k >= 1;
-        const bool ok = inside ? t[at] == float(i) && t[at + 1] == float(j) && t[at + 2] == float(k) && t[at + 3] == float(k) + 0.5f
-                               : t[at] == -1 && t[at + 1] == -1 && t[at + 2] == -1 && t[at + 3] == -1;
-        if (!ok && wrong++ < 5)
-          ADD_FAILURE() << "cell (" << i << ", " << j << ", " << k << ") " << (inside ? "inside" : "outside") << " the box holds (" << t[at]
-                        << ", " << t[at + 1] << ", " << t[at + 2] << ", " << t[at + 3]
-                        << "); expected (i, j, k, k + 0.5) inside, -1 (untouched) outside";
-      }
-  EXPECT_EQ(wrong, 0) << "cells wrong of " << nx * ny * nz;
+  EXPECT_EQ(wrongCells(f, [](int i, int j, int k) { return i >= 2 && i < 5 && j < 3 && k >= 1; }), 0) << "cells wrong of " << nx * ny * nz;
   // The program's next whole-volume draw starts at layer 0 again.
   f.fill(-1, -1, -1, -1);
   drawVolume(f);
-  EXPECT_EQ(f.download()[2], 0.0f) << "cell (0, 0, 0) after a whole-volume draw: its layer";
+  EXPECT_EQ(wrongCells(f, [](int, int, int) { return true; }), 0) << "a whole-volume draw after the box's";
 }
 
 // f(x, y, z) = 1 + 2x - 3y + 0.5z at the centres (in cells): trilinear interpolation is exact for
