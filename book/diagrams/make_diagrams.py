@@ -1327,7 +1327,56 @@ def splat_support_3d():
     return d
 
 
-DIAGRAMS.update({"layered-pass.svg": layered_pass, "ray-march.svg": ray_march, "splat-support-3d.svg": splat_support_3d})
+def box_pass():
+    """A box pass: an emitter's ball touches a few layers and, in each, a few rows and columns;
+    the draw's instances start at the box's first layer (u_firstLayer) and stop at its last, and
+    a scissor keeps each layer's triangle to the box's cells. The fragments add into the field in
+    place by blending; every other cell keeps what it holds."""
+    n, layers, gap = 6, 6, 1.5
+    first, last, cols, rows = 1, 3, (2, 5), (1, 4)  # the box: layers 1..3, columns 2..4, rows 1..3
+
+    def at(i, j, k):  # cell corner (i, j) of layer k: x to the right, y into the page, layers up
+        return 0.9 * i + 0.55 * j, 0.2 * j + gap * k
+
+    d = Drawing(-3.8, -1.4, 18.4, 9.4, unit=38, margin=14, title="A box pass: only the cells an emitter's ball reaches")
+    for k in reversed(range(layers)):
+        inside = first <= k <= last
+        polygon(d, [at(0, 0, k), at(n, 0, k), at(n, n, k), at(0, n, k)], fill="#e3ecf6" if inside else CELL,
+                stroke=INK if inside else GRID, width=1.1)
+        for i in range(1, n):
+            d.line(*at(i, 0, k), *at(i, n, k), stroke=GRID)
+            d.line(*at(0, i, k), *at(n, i, k), stroke=GRID)
+        if inside:
+            polygon(d, [at(cols[0], rows[0], k), at(cols[1], rows[0], k), at(cols[1], rows[1], k), at(cols[0], rows[1], k)],
+                    fill=BLUE, stroke=BLUE, width=1.8, opacity=0.45)
+        d.text(at(n, n, k)[0] + 0.3, at(n, 0, k)[1] + 0.5, f"layer {k}" + (": drawn" if inside else ""), size=12, anchor="start",
+               fill=BLUE if inside else GRID)
+    # the ball, centred in the box's middle layer, reaching the layers above and below
+    cx, cy = at(3.5, 2.5, 2)
+    d.items.append(f'<circle cx="{d.X(cx)}" cy="{d.Y(cy)}" r="{1.55 * d.unit:.1f}" fill="{AMBER}" fill-opacity="0.18" '
+                   f'stroke="{AMBER}" stroke-width="1.4" stroke-dasharray="5 3"/>')
+    d.dot(cx, cy, r=4, fill=AMBER)
+    d.line(cx - 1.55, cy, -0.4, cy, stroke=AMBER, width=1.2)
+    d.text(-0.5, cy - 0.1, "the emitter's ball", size=12, anchor="end", fill=AMBER)
+    x = 12.0
+    d.text(x, 8.8, "one draw call, instanced", size=13, anchor="start", style='font-weight="bold"')
+    d.text(x, 8.4, "from the box's first layer", size=12, anchor="start")
+    d.text(x, 8.0, "(u_firstLayer) to its last", size=12, anchor="start", fill=BLUE)
+    arrow(d, x + 1.0, 7.7, 0, -0.5, INK, width=1.4)
+    d.text(x, 6.8, "scissor: on each layer,", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 6.4, "the box's rows and columns", size=12, anchor="start")
+    arrow(d, x + 1.0, 6.1, 0, -0.5, INK, width=1.4)
+    d.text(x, 5.2, "fragment: what the ball", size=12, anchor="start", style='font-weight="bold"')
+    d.text(x, 4.8, "adds to its cell, blended", size=12, anchor="start")
+    d.text(x, 4.4, "onto what the cell holds", size=12, anchor="start")
+    d.text(x, 3.6, "every other cell is", size=12, anchor="start", fill=GRID)
+    d.text(x, 3.2, "never written", size=12, anchor="start", fill=GRID)
+    d.text(7.3, -1.0, "the cost is the box's cells, not the volume's: the same field, changed in place", size=12)
+    return d
+
+
+DIAGRAMS.update({"layered-pass.svg": layered_pass, "box-pass.svg": box_pass, "ray-march.svg": ray_march,
+                 "splat-support-3d.svg": splat_support_3d})
 
 
 # ---- chapter 09 ----------------------------------------------------------------------------------
