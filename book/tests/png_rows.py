@@ -1,5 +1,6 @@
-"""Reading PNGs for the book's checks (gallery_check.py, browser_check.py), with the standard
-library alone: decode() gives the pixels of an 8-bit, non-interlaced PNG of any colour type."""
+"""Reading PNGs for the course's checks (book/tests: gallery_check.py, browser_check.py; tests/common:
+colorbar_displays.py), with the standard library alone: decode() gives the pixels of an 8-bit,
+non-interlaced PNG of any colour type."""
 import struct
 import zlib
 

@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <string>
 
 #include "app/session.h"
 #include "scenes.h"
 #include "support/gl_environment.h"
+#include "support/live_scene.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -29,27 +29,7 @@ bool hasField(const sf::app::Session& s, const std::string& name) {
   return std::any_of(fields.begin(), fields.end(), [&](const sf::gl::LiveField& f) { return f.name == name; });
 }
 
-// Writes `text` over the scene and moves its time stamp on, as an editor's save does (two
-// saves within the file system's time resolution would otherwise look like one).
-void save(const fs::path& file, const std::string& text) {
-  const auto before = fs::last_write_time(file);
-  sf::test::writeText(file, text);
-  fs::last_write_time(file, before + std::chrono::seconds(2));
-}
 
-const char* const kScene = R"(solver = "smoke"
-effects = ["smoke", "temperature", "buoyancy", "vorticity"]
-
-[params]
-resolution = 32
-smoke_resolution = 64
-nu = 5e-3
-
-[[emitter]]
-x = 0.5
-y = 0.1
-radius = 0.1
-)";
 
 }  // namespace
 
@@ -65,14 +45,14 @@ TEST(Live, UntickingAnEffectFreesItsFields) {
 }
 
 TEST(Live, AChangedSceneFileRebuildsTheSolverFromIt) {
-  const fs::path file = sf::test::scratchFile("live.toml", kScene);
+  const fs::path file = sf::test::scratchFile("live.toml", sf::test::kLiveSmokeScene);
   scenes::Configured c = scenes::configure(file);
   sf::app::Session session(c.chapter, c.params, c.scene, sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
   session.step();
   EXPECT_FALSE(session.sceneFileChanged());
-  std::string text = kScene;
+  std::string text = sf::test::kLiveSmokeScene;
   text.replace(text.find(", \"vorticity\""), 13, "");
-  save(file, text);
+  sf::test::saveAsAnEditorDoes(file, text);
   ASSERT_TRUE(session.sceneFileChanged());
   EXPECT_EQ(session.reloadScene(), "");
   EXPECT_FALSE(session.sceneFileChanged()) << "read once per change";
@@ -83,12 +63,12 @@ TEST(Live, AChangedSceneFileRebuildsTheSolverFromIt) {
 }
 
 TEST(Live, ASceneFileThatDoesNotReadLeavesTheLastGoodSceneRunning) {
-  const fs::path file = sf::test::scratchFile("live.toml", kScene);
+  const fs::path file = sf::test::scratchFile("live.toml", sf::test::kLiveSmokeScene);
   scenes::Configured c = scenes::configure(file);
   sf::app::Session session(c.chapter, c.params, c.scene, sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
   session.step();
   session.step();
-  save(file, "solver = \"smoke\"\neffects = [\"smoke\", \"vortex\"]\n");
+  sf::test::saveAsAnEditorDoes(file, "solver = \"smoke\"\neffects = [\"smoke\", \"vortex\"]\n");
   const std::string why = session.reloadScene();
   EXPECT_NE(why.find("live.toml:2:21"), std::string::npos) << why;
   EXPECT_NE(why.find("unknown effect 'vortex'"), std::string::npos) << why;
@@ -99,18 +79,18 @@ TEST(Live, ASceneFileThatDoesNotReadLeavesTheLastGoodSceneRunning) {
   session.step();
   EXPECT_EQ(session.steps(), 3);
 
-  save(file, kScene);  // mended
+  sf::test::saveAsAnEditorDoes(file, sf::test::kLiveSmokeScene);  // mended
   EXPECT_EQ(session.reloadScene(), "");
   EXPECT_EQ(session.sceneError(), "");
 }
 
 TEST(Live, ASceneItsSolverRefusesBuildsTheLastGoodOneAgain) {
-  const fs::path file = sf::test::scratchFile("live.toml", kScene);
+  const fs::path file = sf::test::scratchFile("live.toml", sf::test::kLiveSmokeScene);
   scenes::Configured c = scenes::configure(file);
   sf::app::Session session(c.chapter, c.params, c.scene, sf::gl::ShaderLibrary::reference(), 1, sf::test::context());
-  std::string text = kScene;
+  std::string text = sf::test::kLiveSmokeScene;
   text.replace(text.find("smoke_resolution = 64"), 21, "smoke_resolution = 16");  // below resolution: refused at build
-  save(file, text);
+  sf::test::saveAsAnEditorDoes(file, text);
   const std::string why = session.reloadScene();
   EXPECT_NE(why.find("below resolution"), std::string::npos) << why;
   EXPECT_EQ(session.params().i("smoke_resolution"), 64) << "the last good parameters";

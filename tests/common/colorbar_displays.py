@@ -12,14 +12,14 @@ added rows hold the bar: a row of many colours, and dark label pixels under it. 
 it could never finish in the time allowed), naming itself, and write no PNG.
 """
 import argparse
-import struct
 import subprocess
 import sys
 import tempfile
-import zlib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent.parent
+sys.path.insert(0, str(ROOT / "book" / "tests"))
+from png_rows import decode  # noqa: E402  the one PNG reader of the course's checks
 SCALE = 4
 
 # (program, the setup it is tried in, the resolution its pictures have in cells, the displays that
@@ -40,42 +40,6 @@ RUNS = [
 ]
 
 
-def read_png(path):
-    """(width, height, rows top-down of RGBA bytes) of an 8-bit RGBA, non-interlaced PNG."""
-    data = path.read_bytes()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-    at, idat, width, height = 8, b"", 0, 0
-    while at < len(data):
-        (length,) = struct.unpack(">I", data[at:at + 4])
-        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            assert depth == 8 and colour == 6, "expected 8-bit RGBA"
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + length
-    raw, stride, rows, previous = zlib.decompress(idat), width * 4, [], bytearray(width * 4)
-    for y in range(height):
-        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for x in range(stride):
-            a = line[x - 4] if x >= 4 else 0
-            b = previous[x]
-            c = previous[x - 4] if x >= 4 else 0
-            if kind == 1:
-                line[x] = (line[x] + a) & 255
-            elif kind == 2:
-                line[x] = (line[x] + b) & 255
-            elif kind == 3:
-                line[x] = (line[x] + (a + b) // 2) & 255
-            elif kind == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        previous = line
-    return width, height, rows
-
-
 def displays(program, setup):
     """The display parameter's name and choices, from --list-params."""
     out = subprocess.run([program, "--list-params", *setup], capture_output=True, text=True, cwd=ROOT, timeout=120).stdout
@@ -87,15 +51,15 @@ def displays(program, setup):
 
 
 def check_bar(png, picture_height):
-    width, height, rows = read_png(png)
+    width, height, rows = decode(png.read_bytes())
     if height <= picture_height:
         return f"{width} x {height}: no rows added under the {picture_height}-row picture"
     strip = rows[picture_height:]
-    colours = max(len({row[4 * x:4 * x + 3] for x in range(width)}) for row in strip)
+    colours = max(len(set(row)) for row in strip)
     if colours < 8:
         return f"no row under the picture has the bar's colours (at most {colours} colours in a row)"
     # Two lines of text under the bar: its numbers, then the field's name and unit.
-    inked = [any(max(row[4 * x:4 * x + 3]) < 60 for x in range(width)) for row in strip]
+    inked = [any(max(pixel) < 60 for pixel in row) for row in strip]
     lines = sum(1 for y, ink in enumerate(inked) if ink and (y == 0 or not inked[y - 1]))
     if lines < 3:  # the bar's ticks, the numbers, the name
         return f"{lines} bands of dark pixels under the picture: expected the ticks, the numbers and the field's name"

@@ -105,6 +105,7 @@ endfunction()
 # file's hot reload; its own binary and displays from 420.
 add_executable(test_window_scenes scenes_test.cpp)
 target_link_libraries(test_window_scenes PRIVATE ch10 GTest::gtest)
+target_include_directories(test_window_scenes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)  # support/live_scene.h (header-only)
 add_window_cases(test_window_scenes scenes_test.cpp ScenesWindow 420 ch10)
 
 # Chapter 08's liquid in the window (going_3d_test.cpp): a drag pressed on the stone moves it, one

@@ -9,7 +9,6 @@
 #include <imgui.h>
 
 #include <cfloat>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +22,7 @@
 #include "app/window.h"
 #include "gl/gl.h"
 #include "scenes.h"
+#include "support/live_scene.h"
 #include "window_main.h"
 
 namespace fs = std::filesystem;
@@ -31,19 +31,6 @@ namespace {
 
 std::unique_ptr<sf::gl::Context> g_window;  // one GLFW window for the whole binary
 
-const char* const kScene = R"(solver = "smoke"
-effects = ["smoke", "temperature", "buoyancy", "vorticity"]
-
-[params]
-resolution = 32
-smoke_resolution = 64
-nu = 5e-3
-
-[[emitter]]
-x = 0.5
-y = 0.1
-radius = 0.1
-)";
 
 class ScenesWindow : public ::testing::Test {
  protected:
@@ -90,17 +77,11 @@ class ScenesWindow : public ::testing::Test {
     for (const auto& f : session->solverFields()) bytes += f.bytes;
     return bytes;
   }
-  // Writes `text` over the scene and moves its time stamp on, as an editor's save does.
-  static void save(const fs::path& file, const std::string& text) {
-    const auto before = fs::last_write_time(file);
-    sf::app::writeFileAtomically(file, text);
-    fs::last_write_time(file, before + std::chrono::seconds(2));
-  }
   static fs::path scratchScene() {
     const fs::path dir = fs::temp_directory_path() / ("sf_scenes_window_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const fs::path file = dir / "live.toml";
-    sf::app::writeFileAtomically(file, kScene);
+    sf::app::writeFileAtomically(file, sf::test::kLiveSmokeScene);
     return file;
   }
 
@@ -162,10 +143,10 @@ TEST_F(ScenesWindow, ARewrittenSceneIsReloadedAndABrokenOneKeepsTheLastGood) {
   ASSERT_EQ(session->sim().width(), 32);
   EXPECT_EQ(window->errors(), "");
 
-  std::string text = kScene;
+  std::string text = sf::test::kLiveSmokeScene;
   text.replace(text.find("resolution = 32"), 15, "resolution = 48");
   text.replace(text.find("nu = 5e-3"), 9, "nu = 1e-2");
-  save(file, text);
+  sf::test::saveAsAnEditorDoes(file, text);
   frame();
   EXPECT_EQ(window->errors(), "");
   EXPECT_EQ(session->sim().width(), 48) << "the new resolution";
@@ -174,7 +155,7 @@ TEST_F(ScenesWindow, ARewrittenSceneIsReloadedAndABrokenOneKeepsTheLastGood) {
   const long steps = session->steps();
   EXPECT_GT(steps, 0);
 
-  save(file, "solver = \"smoke\"\neffects = [\"smoke\", \"vortex\"]\n");
+  sf::test::saveAsAnEditorDoes(file, "solver = \"smoke\"\neffects = [\"smoke\", \"vortex\"]\n");
   frame();
   EXPECT_NE(window->errors().find("live.toml:2:"), std::string::npos) << window->errors();
   EXPECT_NE(window->errors().find("unknown effect 'vortex'"), std::string::npos) << window->errors();
@@ -183,7 +164,7 @@ TEST_F(ScenesWindow, ARewrittenSceneIsReloadedAndABrokenOneKeepsTheLastGood) {
   frames(2);
   EXPECT_GT(session->steps(), steps) << "and keeps stepping";
 
-  save(file, text);  // mended
+  sf::test::saveAsAnEditorDoes(file, text);  // mended
   frame();
   EXPECT_EQ(window->errors(), "");
   window.reset();
