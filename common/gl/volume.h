@@ -41,8 +41,8 @@ struct CellBox {
 // other cells as they are; nothing when the clipped box is empty.
 void drawVolumeBox(const Program& program, Field& target, const CellBox& box);
 
-// The layer draws drawVolume and drawVolumeBox have issued since the program started (one a call): a test takes the
-// difference across a step to count a 3D solver's volume passes.
+// The layer draws drawVolume and drawVolumeBox have issued since the program started (one a
+// call): a test takes the difference across a step to count a 3D solver's volume passes.
 long volumeDrawCount();
 
 }  // namespace sf::gl
